@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(versor VERSION 0.1.0 DESCRIPTION "Headless renderer for rotation animations" LANGUAGES CXX)
+
+# C++20: std::numbers, std::span, designated initialisers and concepts keep the
+# quaternion core and the scene model short and explicit; g++ 12 supports it fully.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+set(VERSOR_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+option(VERSOR_BUILD_TESTS "Build versor's tests" ${VERSOR_TOP_LEVEL})
+option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${VERSOR_TOP_LEVEL})
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VersorCompileOptions)
+
+find_package(glm REQUIRED)
+
+add_subdirectory(quat)
+add_subdirectory(cli)
+
+if(VERSOR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VERSOR_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,21 @@
+# Compile options shared by every versor target.
+#
+# Reproducibility: renders and goldens must not depend on the machine that built
+# versor, so floating-point contraction (FMA) is off and neither -ffast-math nor
+# -march=native is ever used.
+option(VERSOR_WERROR "Treat compiler warnings as errors" OFF)
+option(VERSOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_library(versor_compile_options INTERFACE)
+add_library(versor::compile_options ALIAS versor_compile_options)
+target_compile_features(versor_compile_options INTERFACE cxx_std_20)
+target_compile_options(versor_compile_options INTERFACE
+  -ffp-contract=off
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-qual -Wformat=2
+  -Wimplicit-fallthrough -Wmissing-declarations
+  $<$<BOOL:${VERSOR_WERROR}>:-Werror>)
+if(VERSOR_SANITIZE)
+  target_compile_options(versor_compile_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
+endif()

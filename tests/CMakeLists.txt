@@ -1,0 +1,6 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+# One executable per component; every TEST_CASE becomes its own CTest test.
+add_subdirectory(support)
+add_subdirectory(quat)

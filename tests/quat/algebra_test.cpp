@@ -1,0 +1,140 @@
+// Algebra of quaternions (essay §1-2): properties over seeded random inputs.
+// Tolerance: inputs have components up to 3, products up to ~100; double
+// rounding gives ~1e-14 there, so 1e-12 is far above noise and far below any
+// formula error (which shows as O(1)).
+#include "quat_test_support.hpp"
+
+using namespace versor;
+
+TEST_CASE("default quaternion is the identity, and factories name their order") {
+    CHECK(Quatd() == Quatd::fromWxyz(1, 0, 0, 0));
+    const Quatd a = Quatd::fromWxyz(1, 2, 3, 4), b = Quatd::fromXyzw(2, 3, 4, 1);
+    CHECK(a == b);
+    CHECK(a.w() == 1);
+    CHECK(a.x() == 2);
+    CHECK(a.y() == 3);
+    CHECK(a.z() == 4);
+    CHECK(Quatd::fromScalarVector(1, {2, 3, 4}) == a);
+    CHECK(Quatd::pure({2, 3, 4}) == Quatd::fromWxyz(0, 2, 3, 4));
+}
+
+TEST_CASE("addition, subtraction and scalar multiplication are componentwise") {
+    const Quatd a = Quatd::fromWxyz(1, 2, 3, 4), b = Quatd::fromWxyz(-5, 6, 0.5, 8);
+    CHECK(a + b == Quatd::fromWxyz(-4, 8, 3.5, 12));
+    CHECK(a - b == Quatd::fromWxyz(6, -4, 2.5, -4));
+    CHECK(2.0 * a == Quatd::fromWxyz(2, 4, 6, 8));
+    CHECK(a * 2.0 == 2.0 * a);
+    CHECK(-a == Quatd::fromWxyz(-1, -2, -3, -4));
+    CHECK(a + b == b + a);
+}
+
+TEST_CASE("the Hamilton product is associative and distributive") {
+    for (int n = 0; n < 2000; ++n) {
+        const Quatd p = test::randomQuaternion(), q = test::randomQuaternion(), r = test::randomQuaternion();
+        CHECK(test::close((p * q) * r, p * (q * r), 1e-12));
+        CHECK(test::close(p * (q + r), p * q + p * r, 1e-12));
+        CHECK(test::close((q + r) * p, q * p + r * p, 1e-12));
+        const double s = test::uniform(-3, 3);
+        CHECK(test::close(s * (p * q), p * (s * q), 1e-12));  // essay eq. 18
+    }
+}
+
+TEST_CASE("the Hamilton product is not commutative: pq - qp is twice the cross product of the vector parts") {
+    int differing = 0;
+    for (int n = 0; n < 1000; ++n) {
+        const Quatd p = test::randomQuaternion(), q = test::randomQuaternion();
+        const Quatd commutator = p * q - q * p;
+        const Vector3<double> expected = 2.0 * glm::cross(p.vector(), q.vector());
+        CHECK(std::abs(commutator.w()) <= 1e-12);
+        CHECK(test::close(commutator.vector(), expected, 1e-12));
+        if (norm(commutator) > 1e-6) ++differing;
+    }
+    CHECK(differing == 1000);
+}
+
+TEST_CASE("conjugate, dot and norm") {
+    const Quatd q = Quatd::fromWxyz(1, -2, 3, -4);
+    CHECK(conjugate(q) == Quatd::fromWxyz(1, 2, -3, 4));
+    CHECK(dot(q, q) == 30);
+    CHECK(norm(q) == doctest::Approx(std::sqrt(30.0)).epsilon(1e-15));
+    for (int n = 0; n < 1000; ++n) {
+        const Quatd a = test::randomQuaternion(), b = test::randomQuaternion();
+        CHECK(test::close(conjugate(a * b), conjugate(b) * conjugate(a), 1e-12));
+        CHECK(test::close(a * conjugate(a), Quatd::fromWxyz(normSquared(a), 0, 0, 0), 1e-12));
+    }
+}
+
+TEST_CASE("norm does not overflow or underflow") {
+    CHECK(norm(Quatd::fromWxyz(1e200, 1e200, 0, 0)) == doctest::Approx(std::sqrt(2.0) * 1e200));
+    CHECK(norm(Quatd::fromWxyz(3e-200, 4e-200, 0, 0)) == doctest::Approx(5e-200));
+    const auto tiny = normalized(Quatd::fromWxyz(0, 3e-300, 0, 4e-300));
+    REQUIRE(tiny);
+    CHECK(test::close(*tiny, Quatd::fromWxyz(0, 0.6, 0, 0.8), 1e-15));
+}
+
+TEST_CASE("normalization: unit result for any finite non-zero input, empty for zero and non-finite") {
+    for (int n = 0; n < 1000; ++n) {
+        const auto u = normalized(test::randomQuaternion());
+        REQUIRE(u);
+        CHECK(isUnit(*u));
+    }
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    CHECK_FALSE(normalized(Quatd::fromWxyz(0, 0, 0, 0)));
+    CHECK_FALSE(normalized(Quatd::fromWxyz(0, 0, 0, 4.9e-324)));  // denormal: no reliable direction
+    CHECK_FALSE(normalized(Quatd::fromWxyz(nan, 0, 0, 0)));
+    CHECK_FALSE(normalized(Quatd::fromWxyz(1, inf, 0, 0)));
+    CHECK_FALSE(normalized(Quatf::fromWxyz(0, 0, 0, 0)));
+}
+
+TEST_CASE("inverse: q q^-1 = q^-1 q = 1, empty for zero") {
+    for (int n = 0; n < 1000; ++n) {
+        const Quatd q = test::randomQuaternion();
+        const auto inv = inverse(q);
+        REQUIRE(inv);
+        CHECK(test::close(q * *inv, Quatd(), 1e-13));
+        CHECK(test::close(*inv * q, Quatd(), 1e-13));
+    }
+    CHECK_FALSE(inverse(Quatd::fromWxyz(0, 0, 0, 0)));
+    const Quatd unit = test::randomRotation();
+    CHECK(test::close(*inverse(unit), conjugate(unit), 1e-15));
+}
+
+TEST_CASE("exp and log are inverse to each other") {
+    for (int n = 0; n < 2000; ++n) {
+        const Quatd q = test::randomQuaternion();
+        CHECK(test::close(exp(log(q)), q, 1e-12));
+        // log(exp(p)) = p while the vector part is shorter than π (principal branch).
+        const Quatd p = Quatd::fromScalarVector(test::uniform(-2, 2), test::randomVector(1.0));
+        CHECK(test::close(log(exp(p)), p, 1e-12));
+    }
+    CHECK(exp(Quatd::fromWxyz(0, 0, 0, 0)) == Quatd());
+    CHECK(test::close(log(Quatd::fromWxyz(-2, 0, 0, 0)), Quatd::fromWxyz(std::log(2.0), std::numbers::pi, 0, 0), 1e-15));
+    CHECK(test::close(exp(Quatd::fromWxyz(0, std::numbers::pi / 2, 0, 0)), Quatd::fromWxyz(0, 1, 0, 0), 1e-15));
+    CHECK_THROWS_AS(log(Quatd::fromWxyz(0, 0, 0, 0)), ContractViolation);
+}
+
+TEST_CASE("pow: integer powers are repeated products, and q^t scales the angle") {
+    for (int n = 0; n < 500; ++n) {
+        const Quatd q = test::randomQuaternion(1.0);
+        CHECK(test::close(pow(q, 2.0), q * q, 1e-12));
+        CHECK(test::close(pow(q, 3.0), q * q * q, 1e-11));
+        CHECK(test::close(pow(q, 0.0), Quatd(), 1e-15));
+        const Quatd u = test::randomRotation();
+        const Quatd half = pow(u, 0.5);
+        CHECK(test::close(half * half, u, 1e-13));
+    }
+}
+
+TEST_CASE("float quaternions work too") {
+    const Quatf q = Quatf::fromWxyz(2, 3, -4, 5);
+    const auto u = normalized(q);
+    REQUIRE(u);
+    CHECK(u->y() == doctest::Approx(-4 / (3 * std::sqrt(6.0))).epsilon(1e-6));
+    CHECK(test::close(*u * conjugate(*u), Quatf(), 1e-6f));
+}
+
+TEST_CASE("operator<< prints w first and names it") {
+    std::ostringstream out;
+    out << Quatd::fromWxyz(1, 2, 3, 4);
+    CHECK(out.str() == "wxyz(1, 2, 3, 4)");
+}
