@@ -109,7 +109,7 @@ TEST_CASE("gimbal lock at both poles: the third angle is 0 and the first carries
         }
 }
 
-TEST_CASE("toEuler ranges: outer angles in (-pi, pi], middle in its half range") {
+TEST_CASE("toEuler ranges: outer angles within plus or minus pi, middle in its half range") {
     const double pi = std::numbers::pi;
     for (EulerOrder order : kAllEulerOrders)
         for (EulerConvention convention : kConventions)

@@ -119,9 +119,12 @@ TEST_CASE("cubic through keys: passes through keys and is C1 in angular velocity
     const auto velocity = [&](double t, double h) { return arcVelocity(evaluate(t), evaluate(t + h), h); };
     for (std::size_t i = 0; i < keys.size(); ++i) CHECK(test::sameRotation(evaluate(times[i]), keys[i], 1e-12));
     for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
-        const double h = 1e-6;
+        const double h = 1e-7;  // one-sided differences: error ~ h·|angular acceleration|, ~1e-5 here
         const V before = velocity(times[i] - 2 * h, h), after = velocity(times[i] + h, h);
         CAPTURE(i);
+        CAPTURE(before);
+        CAPTURE(after);
+        CAPTURE(velocities[i]);
         CHECK(test::close(before, after, 1e-4));
         CHECK(test::close(after, velocities[i], 1e-4));
     }

@@ -45,7 +45,7 @@ TEST_CASE("axis-angle: the half-angle form of essay eq. 53, right-handed") {
                          doctest::Contains("fromAxisAngle(): direction (0, 0, 0) is zero"), ContractViolation);
 }
 
-TEST_CASE("toAxisAngle returns the angle in [0, pi] and the same answer for q and -q") {
+TEST_CASE("toAxisAngle returns the angle from 0 to pi and the same answer for q and -q") {
     for (int n = 0; n < 2000; ++n) {
         const Quatd q = test::randomRotation();
         const AxisAngle<double> aa = toAxisAngle(q);
@@ -153,7 +153,7 @@ TEST_CASE("lookAt: -Z goes along the direction and +Y towards up, with a fallbac
     }
 }
 
-TEST_CASE("angularDistance is the angle between orientations, in [0, pi], exact for tiny angles") {
+TEST_CASE("angularDistance is the angle between orientations, 0 to pi, exact for tiny angles") {
     for (int n = 0; n < 2000; ++n) {
         const Quatd a = test::randomRotation(), b = test::randomRotation();
         const double d = angularDistance(a, b).value;

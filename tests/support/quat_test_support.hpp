@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 #include <glm/glm.hpp>
 
+#include "random_seed.hpp"
 #include "versor/quat/quat.hpp"
 
 namespace glm {
@@ -21,11 +22,6 @@ std::ostream& operator<<(std::ostream& out, const vec<L, T, Q>& v) {
 
 namespace versor::test {
 
-/// Same seed every run: a failure reproduces.
-inline std::mt19937_64& rng() {
-    static std::mt19937_64 generator(0x5eed'0f'ae'5ULL);
-    return generator;
-}
 
 inline double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng()); }
 
