@@ -21,6 +21,7 @@ include(VersorCompileOptions)
 find_package(glm REQUIRED)
 
 add_subdirectory(quat)
+add_subdirectory(scene)
 add_subdirectory(cli)
 
 if(VERSOR_BUILD_TESTS)

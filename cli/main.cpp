@@ -1,19 +1,30 @@
-// versor: the command line. Parses arguments and hands each subcommand to its module.
-#include <CLI/CLI.hpp>
+// versor: the command line. Each subcommand lives in its own file.
 #include <iostream>
 
+#include "commands.hpp"
+
 int main(int argc, char** argv) {
+    using namespace versor::cli;
     CLI::App app{"versor: headless renderer for rotation animations"};
     app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
     app.require_subcommand(0, 1);
-    bool demo = false;
-    CLI::App* render = app.add_subcommand("render", "Render a scene to a PNG frame sequence");
-    render->add_flag("--demo", demo, "Render the built-in demo scene");
-    CLI11_PARSE(app, argc, argv);
-    if (app.got_subcommand(render)) {
-        std::cout << "versor render: the renderer is not built yet; it will render the built-in demo to out/demo/\n";
-        return 0;
+    std::vector<std::pair<CLI::App*, Command>> commands;
+    const auto add = [&](Command (*factory)(CLI::App&)) {
+        const std::size_t before = app.get_subcommands({}).size();
+        Command run = factory(app);
+        commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+    };
+    add(addValidateCommand);
+    add(addSampleCommand);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // Usage errors are bad input (2); --help and --version exit 0.
+        const int status = app.exit(e);
+        return status == 0 ? kSuccess : kBadInput;
     }
+    for (auto& [subcommand, run] : commands)
+        if (subcommand->parsed()) return run();
     std::cout << app.help();
-    return 0;
+    return kSuccess;
 }

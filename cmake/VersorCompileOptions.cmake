@@ -13,6 +13,9 @@ target_compile_options(versor_compile_options INTERFACE
   -ffp-contract=off
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-qual -Wformat=2
   -Wimplicit-fallthrough -Wmissing-declarations
+  # g++ 12 reports -Wrestrict inside std::string's operator+ at -O2 (GCC bug
+  # 105329, a false positive fixed in g++ 13); it would fail -Werror builds.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   $<$<BOOL:${VERSOR_WERROR}>:-Werror>)
 if(VERSOR_SANITIZE)
   target_compile_options(versor_compile_options INTERFACE

@@ -1,0 +1,106 @@
+// versor sample SCENE: every object's evaluated state per frame, as JSON
+// Lines or CSV, with doubles printed to round-trip exactly.
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "scene_input.hpp"
+#include "versor/scene/animation.hpp"
+#include "versor/scene/frames.hpp"
+
+namespace versor::cli {
+
+namespace {
+// The shortest text that reads back as the same double.
+void appendNumber(std::string& out, double v) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.append(buffer, result.ptr);
+}
+
+void appendJsonString(std::string& out, const std::string& s) {
+    out += '"';
+    for (const char c : s) {
+        if (c == '"' || c == '\\') out += '\\', out += c;
+        else if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+            out += buffer;
+        } else out += c;
+    }
+    out += '"';
+}
+
+void appendCsvString(std::string& out, const std::string& s) {
+    out += '"';
+    for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    out += '"';
+}
+}  // namespace
+
+Command addSampleCommand(CLI::App& app) {
+    struct Options {
+        std::string path, frames, format = "jsonl";
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("sample", "Print every object's evaluated rotation and world matrix per frame");
+    cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
+    cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
+    cmd->add_option("--format", o->format, "Output format")->check(CLI::IsMember({"jsonl", "csv"}));
+    return [o]() {
+        const auto scene = loadSceneReporting(o->path);
+        if (!scene) return int(kBadInput);
+        scene::FrameRange range{0, scene->output.frameCount - 1};
+        if (!o->frames.empty()) {
+            std::string error;
+            const auto parsed = scene::parseFrameRange(o->frames, error);
+            if (!parsed) {
+                std::cerr << "versor sample: --frames: " << error << "\n";
+                return int(kBadInput);
+            }
+            range = *parsed;
+        }
+        const bool csv = o->format == "csv";
+        std::string line;
+        if (csv) {
+            line = "frame,time,object,w,x,y,z";
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r) line += ",m" + std::to_string(r) + std::to_string(c);
+            std::puts(line.c_str());
+        }
+        std::vector<scene::ObjectState> states;
+        for (std::int64_t f = range.first; f <= range.last; ++f) {
+            const double time = scene->output.timeOfFrame(f);
+            scene::evaluateScene(*scene, time, states);
+            for (std::size_t i = 0; i < scene->objects.size(); ++i) {
+                const Quatd& q = states[i].rotation;
+                const double* m = &states[i].world[0][0];  // column-major
+                line.clear();
+                if (csv) {
+                    line += std::to_string(f) + ",";
+                    appendNumber(line, time);
+                    line += ",";
+                    appendCsvString(line, scene->objects[i].name);
+                    for (double v : {q.w(), q.x(), q.y(), q.z()}) line += ",", appendNumber(line, v);
+                    for (int k = 0; k < 16; ++k) line += ",", appendNumber(line, m[k]);
+                } else {
+                    line += "{\"frame\":" + std::to_string(f) + ",\"time\":";
+                    appendNumber(line, time);
+                    line += ",\"object\":";
+                    appendJsonString(line, scene->objects[i].name);
+                    line += ",\"wxyz\":[";
+                    const double wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
+                    for (int k = 0; k < 4; ++k) (k ? line += "," : line), appendNumber(line, wxyz[k]);
+                    line += "],\"world\":[";
+                    for (int k = 0; k < 16; ++k) (k ? line += "," : line), appendNumber(line, m[k]);
+                    line += "]}";
+                }
+                std::puts(line.c_str());
+            }
+        }
+        return std::fflush(stdout) == 0 ? int(kSuccess) : int(kSystemFailure);
+    };
+}
+
+}  // namespace versor::cli

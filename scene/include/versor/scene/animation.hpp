@@ -1,0 +1,42 @@
+#pragma once
+// Evaluating a scene at a time: every object's rotation q(t) and world matrix.
+//
+//   world = parent_world · T(position) · T(pivot) · R(q(t)) · R(orient) · S(scale) · T(−pivot)
+//
+// Between keys k and k+1, with s = ease((t − t_k) / (t_{k+1} − t_k)):
+//   step    q_k until t_{k+1}
+//   linear  q_k · R(axis, angle · s): the shortest arc, or the written angle
+//           when both keys are axis-angle about one axis, plus `turns`
+//   cubic   a C1 curve through the keys (Catmull-Rom angular velocities)
+// Before the first key the first holds; after the last, the loop mode decides.
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "versor/scene/scene.hpp"
+
+namespace versor::scene {
+
+/// The rotation of a track at time t (seconds). Exactly the key's quaternion
+/// at a key's time.
+Quatd evaluateRotation(const RotationTrack& track, double t);
+
+/// T(position) · T(pivot) · R(q) · R(orient) · S(scale) · T(−pivot)
+glm::dmat4 localTransform(const Object& object, const Quatd& rotation);
+
+struct ObjectState {
+    Quatd rotation;    ///< q(t), the animated rotation
+    glm::dmat4 world;  ///< the full transform, parents included
+};
+
+/// Every object's state at time t, in the order of scene.objects. Reuses
+/// `states`' storage, so a render loop allocates nothing per frame.
+void evaluateScene(const Scene& scene, double t, std::vector<ObjectState>& states);
+
+/// Computes a track's segments (axis and angle of each) and the velocities
+/// cubic segments need, after its keys are loaded. Reports what the keys
+/// cannot mean: a 180° segment (ambiguous: warning), turns or multi-turn
+/// angles on a cubic segment, turns between equal orientations (errors).
+void prepareTrack(RotationTrack& track, Diagnostics& diagnostics);
+
+}  // namespace versor::scene

@@ -1,0 +1,39 @@
+#pragma once
+// Reading scene files (TOML; the format is docs/scene-format.md).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "versor/scene/diagnostics.hpp"
+#include "versor/scene/scene.hpp"
+
+namespace versor::scene {
+
+/// Maxima that guard the machine against a scene that asks for too much.
+struct Limits {
+    static constexpr int maxSide = 16384;                      ///< pixels, width and height
+    static constexpr std::int64_t maxPixels = 8192LL * 8192;   ///< width × height
+    static constexpr std::int64_t maxFrames = 1'000'000;
+    static constexpr double maxFps = 1000;
+    static constexpr int maxSamples = 16;                      ///< the GL implementation may allow fewer
+    static constexpr std::size_t maxObjects = 10'000;
+    static constexpr std::size_t maxKeysPerObject = 100'000;
+    static constexpr std::size_t maxTriangles = 20'000'000;    ///< the whole scene
+    static constexpr int maxSubdivisions = 8;                  ///< icosphere: 1,310,720 triangles
+    static constexpr int maxSegments = 4096;
+};
+
+struct LoadResult {
+    std::optional<Scene> scene;  ///< set when there were no errors
+    Diagnostics diagnostics;     ///< errors and warnings, in file order
+};
+
+/// Loads and validates a scene file. Mesh paths are relative to its folder.
+LoadResult loadSceneFile(const std::string& path);
+
+/// Loads a scene from text; `file` names it in messages and `baseDirectory`
+/// resolves mesh paths.
+LoadResult loadSceneText(std::string_view text, const std::string& file, const std::string& baseDirectory = ".");
+
+}  // namespace versor::scene

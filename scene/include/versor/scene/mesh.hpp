@@ -1,0 +1,60 @@
+#pragma once
+// Triangle meshes: the built-in shapes generated in code, and files read
+// through Assimp (OBJ, STL, PLY, glTF geometry).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace versor::scene {
+
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;  ///< unit
+    glm::vec3 color;   ///< used when the mesh has vertex colours (the `axes` gizmo)
+};
+
+struct Bounds {
+    glm::dvec3 min{0}, max{0};
+    glm::dvec3 center() const { return (min + max) * 0.5; }
+    double radius() const;  ///< of the sphere about center() that holds the box
+};
+
+struct Mesh {
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise outside
+    bool hasVertexColors = false;
+    Bounds bounds;
+
+    std::size_t triangleCount() const { return indices.size() / 3; }
+    /// Recomputes bounds from the vertices.
+    void computeBounds();
+};
+
+/// Parameters of a built-in shape; each applies to the shapes that name it.
+struct BuiltinParameters {
+    int subdivisions = 3;  ///< icosphere: 20·4^n triangles
+    int segments = 48;     ///< sphere, torus, cylinder, cone: around the axis
+    int rings = 24;        ///< sphere: pole to pole; torus: around the tube
+    double minorRadius = 0.35;  ///< torus tube radius (the ring radius is 1)
+};
+
+/// The names of the built-in meshes: cube, sphere, icosphere, torus,
+/// cylinder, cone, plane, arrow, axes.
+const std::vector<std::string>& builtinMeshNames();
+bool isBuiltinMesh(const std::string& name);
+/// Generates a built-in mesh. Sizes: cube spans −1..1 on each axis; sphere,
+/// icosphere, cylinder and cone have radius 1 and span −1..1 in Y; torus lies
+/// in the XZ plane with ring radius 1; plane spans −1..1 in X and Z facing +Y;
+/// arrow runs from the origin to (1, 0, 0); axes are three unit arrows
+/// coloured red (X), green (Y) and blue (Z).
+Mesh makeBuiltinMesh(const std::string& name, const BuiltinParameters& parameters = {});
+
+/// Reads a mesh file; computes smooth normals when the file has none. On
+/// failure returns nothing and sets `error` to what went wrong.
+std::optional<Mesh> readMeshFile(const std::string& path, std::string& error);
+
+}  // namespace versor::scene

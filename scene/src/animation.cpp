@@ -1,0 +1,155 @@
+// Evaluating rotation tracks and world transforms (the semantics are in
+// animation.hpp and docs/scene-format.md).
+#include "versor/scene/animation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "versor/quat/interpolation.hpp"
+#include "versor/quat/rotation.hpp"
+
+namespace versor::scene {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+// Two axis-angle keys about one axis interpolate the written angle.
+bool sameAxis(const Vec3& a, const Vec3& b) { return glm::dot(glm::normalize(a), glm::normalize(b)) > 1 - 1e-12; }
+
+std::string degreesText(double radians) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g°", radians * 180 / kPi);
+    return buffer;
+}
+
+Quatd evaluateSegment(const RotationTrack& track, std::size_t k, double t) {
+    const Key& a = track.keys[k];
+    const Key& b = track.keys[k + 1];
+    const double dt = b.time - a.time;
+    const double s = a.ease((t - a.time) / dt);
+    switch (a.interp) {
+        case Interpolation::Step: return a.rotation;
+        case Interpolation::Linear: {
+            const Segment& seg = track.segments[k];
+            return a.rotation * fromAxisAngle(seg.axis, Radians<double>(seg.angle * s));
+        }
+        case Interpolation::Cubic:
+            return cubicSegment(a.rotation, track.velocities[k], b.rotation, track.velocities[k + 1], dt, s);
+    }
+    return a.rotation;
+}
+}  // namespace
+
+Quatd evaluateRotation(const RotationTrack& track, double t) {
+    if (track.spin) return fromAxisAngle(track.spin->axis, Radians<double>(track.spin->speed * t));
+    if (track.keys.empty()) return track.rotation;
+    const double t0 = track.keys.front().time, tn = track.keys.back().time;
+    if (track.keys.size() == 1 || t <= t0) return track.keys.front().rotation;
+    const double length = tn - t0;
+    Quatd carried;  // net rotation of the cycles already played (loop = continue)
+    if (t > tn) {
+        switch (track.loop) {
+            case LoopMode::Hold: return track.keys.back().rotation;
+            case LoopMode::Repeat: t = t0 + std::fmod(t - t0, length); break;
+            case LoopMode::PingPong: {
+                const double phase = std::fmod(t - t0, 2 * length);
+                t = phase <= length ? t0 + phase : t0 + 2 * length - phase;
+                break;
+            }
+            case LoopMode::Continue: {
+                const double cycles = std::floor((t - t0) / length);
+                t = t0 + ((t - t0) - cycles * length);
+                if (t >= tn) t = t0;  // rounding put it at the seam, which is cycle + 1 at t0
+                const Quatd net = track.keys.back().rotation * conjugate(track.keys.front().rotation);
+                carried = *normalized(pow(net, cycles));
+                break;
+            }
+        }
+    }
+    // The segment k with t_k <= t < t_{k+1}.
+    const auto after = std::upper_bound(track.keys.begin(), track.keys.end(), t,
+                                        [](double time, const Key& key) { return time < key.time; });
+    const std::size_t k = std::size_t(after - track.keys.begin()) - 1;
+    if (k + 1 >= track.keys.size()) return carried * track.keys.back().rotation;
+    if (t == track.keys[k].time) return carried * track.keys[k].rotation;
+    return carried * evaluateSegment(track, k, t);
+}
+
+glm::dmat4 localTransform(const Object& object, const Quatd& rotation) {
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), object.position + object.pivot);
+    m = m * toMatrix4(rotation) * toMatrix4(object.orient);
+    m = glm::scale(m, object.scale);
+    return glm::translate(m, -object.pivot);
+}
+
+void evaluateScene(const Scene& scene, double t, std::vector<ObjectState>& states) {
+    states.resize(scene.objects.size());
+    for (std::size_t i : scene.evaluationOrder) {
+        const Object& object = scene.objects[i];
+        ObjectState& state = states[i];
+        state.rotation = evaluateRotation(object.track, t);
+        const glm::dmat4 local = localTransform(object, state.rotation);
+        state.world = object.parent ? states[*object.parent].world * local : local;
+    }
+}
+
+void prepareTrack(RotationTrack& track, Diagnostics& diagnostics) {
+    track.segments.clear();
+    track.velocities.clear();
+    if (track.keys.size() < 2) return;
+    for (std::size_t k = 0; k + 1 < track.keys.size(); ++k) {
+        const Key& a = track.keys[k];
+        const Key& b = track.keys[k + 1];
+        Segment seg;
+        if (a.axis && b.axis && sameAxis(*a.axis, *b.axis)) {
+            seg.axis = glm::normalize(*a.axis);
+            seg.angle = b.angle - a.angle;
+            seg.followsAngle = true;
+        } else {
+            Quatd relative = conjugate(a.rotation) * b.rotation;
+            if (relative.w() < 0) relative = -relative;
+            const AxisAngle<double> aa = toAxisAngle(relative);
+            seg.axis = aa.axis;
+            seg.angle = aa.angle.value;
+            if (std::abs(seg.angle - kPi) < 1e-9 && a.turns == 0 && a.interp != Interpolation::Step)
+                diagnostics.warning(a.where, a.path,
+                                    "the rotation from this key to " + b.path +
+                                        " is exactly 180°, so the direction of the turn is ambiguous; versor "
+                                        "turns about the axis it computes, which float rounding can flip. Add a "
+                                        "key in between, or write both keys as axis + angle");
+            if (a.turns != 0 && seg.angle == 0)
+                diagnostics.error(a.where, a.path + ".turns",
+                                  "turns between two equal orientations have no axis to turn about; write this "
+                                  "key and " + b.path + " as axis + angle");
+        }
+        if (a.turns != 0) {
+            seg.angle += (seg.angle < 0 ? -1.0 : 1.0) * 2 * kPi * a.turns;
+            seg.followsAngle = true;
+        }
+        if (a.interp == Interpolation::Cubic && std::abs(seg.angle) > kPi + 1e-12)
+            diagnostics.error(a.where, a.path + ".interp",
+                              "cubic interpolation follows the shortest path, but the segment to " + b.path +
+                                  " turns " + degreesText(std::abs(seg.angle)) +
+                                  "; use interp = \"linear\" for turns beyond 180°");
+        track.segments.push_back(seg);
+    }
+    // Body angular velocities at the keys, for cubic segments (Catmull-Rom,
+    // weighted for uneven spacing; the chord velocity at the ends).
+    const std::size_t n = track.keys.size();
+    const auto chord = [&](std::size_t k) {
+        return (track.segments[k].angle / (track.keys[k + 1].time - track.keys[k].time)) * track.segments[k].axis;
+    };
+    track.velocities.resize(n);
+    track.velocities[0] = chord(0);
+    track.velocities[n - 1] = chord(n - 2);
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+        const double dtIn = track.keys[k].time - track.keys[k - 1].time;
+        const double dtOut = track.keys[k + 1].time - track.keys[k].time;
+        track.velocities[k] = (dtOut * chord(k - 1) + dtIn * chord(k)) / (dtIn + dtOut);
+    }
+}
+
+}  // namespace versor::scene
