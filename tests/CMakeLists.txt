@@ -4,3 +4,5 @@ include(doctest)
 # One executable per component; every TEST_CASE becomes its own CTest test.
 add_subdirectory(support)
 add_subdirectory(quat)
+add_subdirectory(scene)
+add_subdirectory(cli)

@@ -1,0 +1,52 @@
+#pragma once
+// Runs the built `versor` binary and captures its exit status and output.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace versor::test {
+
+struct CommandResult {
+    int status = -1;
+    std::string out, err;
+};
+
+/// `arguments` are passed through the shell as written.
+inline CommandResult runVersor(const std::string& arguments, const std::string& environment = "") {
+    static int counter = 0;
+    const std::filesystem::path errFile =
+        std::filesystem::temp_directory_path() / ("versor-test-stderr-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    const std::string command = environment + " " + VERSOR_BINARY + " " + arguments + " 2>" + errFile.string();
+    CommandResult result;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return result;
+    std::array<char, 4096> buffer;
+    std::size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+    const int raw = pclose(pipe);
+    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::ifstream err(errFile);
+    std::ostringstream text;
+    text << err.rdbuf();
+    result.err = text.str();
+    std::filesystem::remove(errFile);
+    return result;
+}
+
+/// A fresh, empty directory under the build tree for one test's files.
+inline std::filesystem::path scratchDirectory(const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::path(VERSOR_TEST_OUTPUT_DIR) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+inline void writeFile(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+}
+
+}  // namespace versor::test

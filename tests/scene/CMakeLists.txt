@@ -1,0 +1,11 @@
+add_executable(scene_tests
+  animation_test.cpp
+  example_scenes_test.cpp
+  loader_errors_test.cpp
+  mesh_test.cpp)
+target_link_libraries(scene_tests PRIVATE versor::scene versor_test_main versor::compile_options)
+target_include_directories(scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(scene_tests PRIVATE
+  VERSOR_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  VERSOR_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+doctest_discover_tests(scene_tests TEST_PREFIX "scene/")

@@ -1,0 +1,172 @@
+// Bad input: every error names file:line:column, the key path, what was
+// found and what was expected.
+#include "scene_test_support.hpp"
+
+using versor::test::loadText;
+using versor::test::messages;
+
+namespace {
+// The one error a text produces, formatted.
+std::string onlyError(const std::string& text) {
+    const auto r = loadText(text);
+    CHECK_FALSE(r.scene);
+    CHECK(r.diagnostics.errorCount() == 1);
+    return messages(r);
+}
+const char* kCube = "[[object]]\nname = \"cube\"\nmesh = \"cube\"\n";
+}  // namespace
+
+TEST_CASE("a TOML syntax error gives its line and column") {
+    const std::string m = onlyError("[output]\nsize = [640, 480\nfps = 30\n");
+    CHECK(m.find("test.toml:3:") == 0);
+    CHECK(m.find("error: not valid TOML") != std::string::npos);
+}
+
+TEST_CASE("an unknown key is reported at the key with a suggestion") {
+    CHECK(onlyError("[output]\nsize = [64, 64]\nsampels = 4\n") ==
+          "test.toml:3:1: error: output.sampels: unknown key \"sampels\"; did you mean \"samples\"?\n");
+    CHECK(onlyError("[camara]\nfov = 30\n") == "test.toml:1:2: error: camara: unknown key \"camara\"; did you mean \"camera\"?\n");
+    const std::string far = onlyError("[output]\nzzzzzzzz = 1\n");
+    CHECK(far.find("expected one of \"size\", \"fps\"") != std::string::npos);
+}
+
+TEST_CASE("a wrong type names what was found and what was expected") {
+    CHECK(onlyError("[output]\nfps = \"thirty\"\n") ==
+          "test.toml:2:7: error: output.fps: expected a number, found the string \"thirty\"\n");
+    CHECK(onlyError("[output]\nsize = [640]\n") ==
+          "test.toml:2:8: error: output.size: expected an array of 2 numbers, found an array of 1 value\n");
+    CHECK(onlyError("[output]\nframes = 2.5\n") ==
+          "test.toml:2:10: error: output.frames: expected a whole number, found the number 2.5\n");
+}
+
+TEST_CASE("paths index objects and keys from 0") {
+    const auto r = loadText(std::string(kCube) + "[[object]]\nname = \"b\"\nmesh = \"cube\"\n"
+                            "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
+                            "[[object.keys]]\ntime = 1\naxis = [0, 1, 0]\nangle = \"ninety\"\n");
+    CHECK(messages(r) == "test.toml:14:9: error: object[1].keys[1].angle: expected a number, found the string \"ninety\"\n");
+}
+
+TEST_CASE("all errors in a file are reported together, in file order") {
+    const auto r = loadText("[output]\nfps = -1\nsamples = 3\n[camera]\nfov = 200\n[[object]]\nname = \"x\"\nmesh = \"cube\"\ncolour = [1, 0, 0]\n");
+    CHECK(r.diagnostics.errorCount() == 4);
+    const std::string m = messages(r);
+    CHECK(m.find("test.toml:2:7: error: output.fps: expected a number above 0 up to 1000, found the integer -1") != std::string::npos);
+    CHECK(m.find("test.toml:3:11: error: output.samples: expected 1, 2, 4, 8 or 16 samples, found 3") != std::string::npos);
+    CHECK(m.find("test.toml:5:7: error: camera.fov:") != std::string::npos);
+    CHECK(m.find("test.toml:9:1: error: object[0].colour: unknown key \"colour\"; did you mean \"color\"?") != std::string::npos);
+    CHECK(m.find("fps") < m.find("samples"));
+}
+
+TEST_CASE("key times must strictly increase; the error names both keys") {
+    const std::string keys = std::string(kCube) +
+                             "[[object.keys]]\ntime = 1.0\nwxyz = [1, 0, 0, 0]\n"
+                             "[[object.keys]]\ntime = 1.0\nwxyz = [0, 1, 0, 0]\n";
+    CHECK(onlyError(keys) == "test.toml:8:8: error: object[0].keys[1]: time 1.000000 s is not after the time 1.000000 s "
+                             "of object[0].keys[0]; key times must strictly increase\n");
+    const std::string decreasing = std::string(kCube) +
+                                   "[[object.keys]]\ntime = 2.0\nwxyz = [1, 0, 0, 0]\n"
+                                   "[[object.keys]]\nframe = 30\nwxyz = [0, 1, 0, 0]\n";
+    CHECK(onlyError(decreasing).find("object[0].keys[1]: time 1.000000 s is not after the time 2.000000 s of object[0].keys[0]") != std::string::npos);
+}
+
+TEST_CASE("quaternion keys: zero or non-finite is an error, off unit length a warning") {
+    CHECK(onlyError(std::string(kCube) + "rotation = { wxyz = [0, 0, 0, 1e-10] }\n").find(
+              "test.toml:4:21: error: object[0].rotation.wxyz: a rotation quaternion needs a norm of at least 1e-9") == 0);
+    CHECK(onlyError(std::string(kCube) + "rotation = { xyzw = [nan, 0, 0, 1] }\n").find(
+              "object[0].rotation.xyzw[0]: expected a finite number, found the number nan") != std::string::npos);
+    const auto r = loadText(std::string(kCube) + "rotation = { wxyz = [2, 0, 0, 0] }\n");
+    REQUIRE(r.scene);
+    CHECK(messages(r) == "test.toml:4:21: warning: object[0].rotation.wxyz: quaternion has norm 2.000000, not 1; versor normalizes it\n");
+    CHECK(r.scene->objects[0].track.rotation == versor::Quatd());
+    const auto slightly = loadText(std::string(kCube) + "rotation = { wxyz = [1.0005, 0, 0, 0] }\n");
+    CHECK(slightly.diagnostics.all().empty());
+}
+
+TEST_CASE("rotation forms: exactly one, complete") {
+    CHECK(onlyError(std::string(kCube) + "rotation = { wxyz = [1, 0, 0, 0], euler = [0, 0, 0], order = \"XYZ\" }\n")
+              .find("object[0].rotation.euler: give one rotation form; found both wxyz and euler") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30] }\n")
+              .find("object[0].rotation.order: missing; expected the Euler sequence") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"XYX\", convention = \"fixed\" }\n")
+              .find("expected \"intrinsic\" or \"extrinsic\", found the string \"fixed\"") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"XXY\" }\n")
+              .find("expected one of the 12 Euler sequences") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "rotation = { angle = 30 }\n")
+              .find("object[0].rotation.axis: missing; expected the rotation axis") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "rotation = { axis = [0, 0, 0], angle = 30 }\n")
+              .find("object[0].rotation.axis: a rotation axis must not be zero") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "[[object.keys]]\ntime = 0\n").find(
+              "test.toml:4:1: error: object[0].keys[0]: missing a rotation; expected one of wxyz") == 0);
+}
+
+TEST_CASE("choices suggest the nearest valid word") {
+    CHECK(onlyError(std::string(kCube) + "interp = \"linaer\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n") ==
+          "test.toml:4:10: error: object[0].interp: expected \"step\", \"linear\" or \"cubic\", found the string \"linaer\"; did you mean \"linear\"?\n");
+    CHECK(onlyError(std::string(kCube) + "loop = \"pingpnog\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n")
+              .find("did you mean \"pingpong\"?") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "ease = \"cubic-bezier(1.5, 0, 0.5, 1)\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n")
+              .find("x1 and x2 must lie in [0, 1]") != std::string::npos);
+}
+
+TEST_CASE("parents: a missing parent and a cycle are errors") {
+    CHECK(onlyError(std::string(kCube) + "parent = \"bsae\"\n[[object]]\nname = \"base\"\nmesh = \"cube\"\n") ==
+          "test.toml:4:10: error: object[0].parent: no object is named \"bsae\"; did you mean \"base\"?\n");
+    const auto r = loadText("[[object]]\nname = \"a\"\nmesh = \"cube\"\nparent = \"b\"\n"
+                            "[[object]]\nname = \"b\"\nmesh = \"cube\"\nparent = \"a\"\n");
+    CHECK_FALSE(r.scene);
+    CHECK(messages(r).find("parents form a cycle: \"a\" -> \"b\" -> \"a\"") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "parent = \"cube\"\n").find("parents form a cycle: \"cube\" -> \"cube\"") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + kCube).find("object[1].name: \"cube\" is already the name of object[0]") != std::string::npos);
+}
+
+TEST_CASE("mesh files that are missing, empty or not finite are scene errors at the mesh line") {
+    const std::string dir = VERSOR_TEST_DATA_DIR;
+    const auto meshError = [&](const std::string& file) {
+        const auto r = versor::scene::loadSceneText("[[object]]\nname = \"m\"\nmesh = \"" + file + "\"\n", "test.toml", dir);
+        CHECK_FALSE(r.scene);
+        return messages(r);
+    };
+    CHECK(meshError("missing.obj").find("test.toml:3:8: error: object[0].mesh: no built-in mesh or mesh file named \"missing.obj\"") == 0);
+    CHECK(meshError("empty.obj").find("test.toml:3:8: error: object[0].mesh: cannot use mesh file") == 0);
+    CHECK(meshError("nonfinite.obj").find("object[0].mesh: cannot use mesh file") != std::string::npos);
+    CHECK(meshError("cueb").find("did you mean \"cube\"?") != std::string::npos);
+    const auto ok = versor::scene::loadSceneText("[[object]]\nname = \"m\"\nmesh = \"tetrahedron.obj\"\n", "test.toml", dir);
+    INFO(messages(ok));
+    REQUIRE(ok.scene);
+    CHECK(ok.scene->objects[0].mesh->triangleCount() == 4);
+    for (const auto& v : ok.scene->objects[0].mesh->vertices) CHECK(glm::length(v.normal) == doctest::Approx(1.0));
+}
+
+TEST_CASE("limits guard the machine") {
+    CHECK(onlyError("[output]\nsize = [100000, 10]\n").find("from 1 to 16384") != std::string::npos);
+    CHECK(onlyError("[output]\nsize = [16384, 16384]\n").find("at most 67108864 pixels") != std::string::npos);
+    CHECK(onlyError("[output]\nframes = 2000000\n").find("expected a whole number from 1 to 1000000") != std::string::npos);
+    CHECK(onlyError("[output]\nduration = 100000\nfps = 1000\n").find("the animation would have 100000001 frames") != std::string::npos);
+    CHECK(onlyError("[output]\nsamples = 32\n").find("expected a whole number from 1 to 16") != std::string::npos);
+    CHECK(onlyError("[[object]]\nname = \"s\"\nmesh = { shape = \"icosphere\", subdivisions = 9 }\n")
+              .find("object[0].mesh.subdivisions: expected a whole number from 0 to 8, found the integer 9") != std::string::npos);
+}
+
+TEST_CASE("a segment of exactly 180 degrees is ambiguous: a warning naming the key") {
+    const auto r = loadText(std::string(kCube) + "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                            "[[object.keys]]\ntime = 1\nwxyz = [0, 0, 1, 0]\n");
+    REQUIRE(r.scene);
+    CHECK(r.diagnostics.errorCount() == 0);
+    CHECK(messages(r).find("test.toml:4:1: warning: object[0].keys[0]: the rotation from this key to object[0].keys[1] is exactly 180°") == 0);
+}
+
+TEST_CASE("cubic segments cannot carry turns") {
+    CHECK(onlyError(std::string(kCube) + "interp = \"cubic\"\n[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
+                    "[[object.keys]]\ntime = 1\naxis = [0, 1, 0]\nangle = 400\n")
+              .find("object[0].keys[0].interp: cubic interpolation follows the shortest path, but the segment to "
+                    "object[0].keys[1] turns 400°") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\nturns = 2\n"
+                    "[[object.keys]]\ntime = 1\nwxyz = [1, 0, 0, 0]\n")
+              .find("turns between two equal orientations have no axis") != std::string::npos);
+}
+
+TEST_CASE("cannot open a missing scene file: an error naming it") {
+    const auto r = versor::scene::loadSceneFile("no/such/scene.toml");
+    CHECK_FALSE(r.scene);
+    CHECK(messages(r).find("no/such/scene.toml: error: cannot open the scene file") == 0);
+}
