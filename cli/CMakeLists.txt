@@ -1,8 +1,19 @@
 find_package(CLI11 REQUIRED)
+
+# The demo scene is compiled in from scenes/demo.toml.
+set(demo_source ${PROJECT_SOURCE_DIR}/scenes/demo.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${demo_source})
+file(READ ${demo_source} VERSOR_DEMO_SCENE)
+configure_file(demo_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp @ONLY)
+
 add_executable(versor
   main.cpp
-  scene_input.cpp
+  progress_printer.cpp
+  render_command.cpp
   sample_command.cpp
-  validate_command.cpp)
-target_link_libraries(versor PRIVATE versor::scene versor::quat CLI11::CLI11 versor::compile_options)
+  scene_input.cpp
+  validate_command.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)
+target_include_directories(versor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(versor PRIVATE versor::render versor::scene versor::quat CLI11::CLI11 versor::compile_options)
 target_compile_definitions(versor PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")

@@ -13,5 +13,6 @@ using Command = std::function<int()>;
 
 Command addValidateCommand(CLI::App& app);
 Command addSampleCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
 
 }  // namespace versor::cli

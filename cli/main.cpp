@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
         Command run = factory(app);
         commands.emplace_back(app.get_subcommands({})[before], std::move(run));
     };
+    add(addRenderCommand);
     add(addValidateCommand);
     add(addSampleCommand);
     try {

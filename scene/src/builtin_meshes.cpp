@@ -213,6 +213,19 @@ Mesh axes(int segments) {
     b.append(unit, yToZ);
     return b.finish(true);
 }
+
+Mesh makeShape(const std::string& name, const BuiltinParameters& p) {
+    if (name == "cube") return cube();
+    if (name == "sphere") return uvSphere(p.segments, p.rings);
+    if (name == "icosphere") return icosphere(p.subdivisions);
+    if (name == "torus") return torus(p.segments, p.rings, float(p.minorRadius));
+    if (name == "cylinder") return cylinder(p.segments);
+    if (name == "cone") return cone(p.segments);
+    if (name == "plane") return plane();
+    if (name == "arrow") return arrow(std::max(8, p.segments / 2));
+    if (name == "axes") return axes(std::max(8, p.segments / 2));
+    throw std::invalid_argument("makeBuiltinMesh(): no built-in mesh named \"" + name + "\"");
+}
 }  // namespace
 
 double Bounds::radius() const { return glm::length(max - min) * 0.5; }
@@ -241,16 +254,9 @@ bool isBuiltinMesh(const std::string& name) {
 }
 
 Mesh makeBuiltinMesh(const std::string& name, const BuiltinParameters& p) {
-    if (name == "cube") return cube();
-    if (name == "sphere") return uvSphere(p.segments, p.rings);
-    if (name == "icosphere") return icosphere(p.subdivisions);
-    if (name == "torus") return torus(p.segments, p.rings, float(p.minorRadius));
-    if (name == "cylinder") return cylinder(p.segments);
-    if (name == "cone") return cone(p.segments);
-    if (name == "plane") return plane();
-    if (name == "arrow") return arrow(std::max(8, p.segments / 2));
-    if (name == "axes") return axes(std::max(8, p.segments / 2));
-    throw std::invalid_argument("makeBuiltinMesh(): no built-in mesh named \"" + name + "\"");
+    Mesh mesh = makeShape(name, p);
+    mesh.closed = name != "plane";
+    return mesh;
 }
 
 }  // namespace versor::scene

@@ -27,6 +27,8 @@ struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise outside
     bool hasVertexColors = false;
+    /// Encloses a volume, so its back faces are never seen and can be culled.
+    bool closed = false;
     Bounds bounds;
 
     std::size_t triangleCount() const { return indices.size() / 3; }

@@ -1,0 +1,155 @@
+// versor render SCENE | --demo: the main job.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "commands.hpp"
+#include "demo_scene.hpp"
+#include "progress_printer.hpp"
+#include "scene_input.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/render/render_job.hpp"
+
+namespace versor::cli {
+
+namespace {
+std::atomic<bool> gStop{false};
+extern "C" void requestStop(int) { gStop = true; }
+
+struct Options {
+    std::string scene, output, frames, size, pattern = "frame_####.png";
+    std::int64_t frame = -1;
+    int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
+    bool demo = false, resume = false, quiet = false;
+};
+
+int badInput(const std::string& message) {
+    std::cerr << "versor render: " << message << "\n";
+    return kBadInput;
+}
+
+std::optional<std::pair<int, int>> parseSize(const std::string& text) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return std::nullopt;
+    if (w < 1 || h < 1 || w > scene::Limits::maxSide || h > scene::Limits::maxSide ||
+        std::int64_t(w) * h > scene::Limits::maxPixels)
+        return std::nullopt;
+    return std::pair{w, h};
+}
+
+/// Creates the folder and proves it takes files, so a bad -o fails before any drawing.
+std::optional<std::string> prepareDirectory(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return "cannot create the output folder " + dir.string() + ": " + ec.message();
+    const std::filesystem::path probe = dir / (".versor-write-test-" + std::to_string(::getpid()));
+    {
+        std::ofstream out(probe);
+        if (!(out << "x") || !(out.flush())) return "cannot write into the output folder " + dir.string();
+    }
+    std::filesystem::remove(probe, ec);
+    return std::nullopt;
+}
+
+int run(const Options& o) {
+    if (o.demo == !o.scene.empty()) return badInput("give a SCENE file or --demo (one of them)");
+    std::optional<scene::Scene> loaded;
+    if (o.demo) {
+        auto result = scene::loadSceneText(demoSceneText(), "<demo>");
+        result.diagnostics.print(std::cerr);
+        loaded = std::move(result.scene);
+        if (loaded) loaded->name = "demo";
+    } else {
+        loaded = loadSceneReporting(o.scene);
+    }
+    if (!loaded) return kBadInput;
+    scene::Scene& s = *loaded;
+
+    render::RenderRequest request;
+    request.software = std::string("versor ") + VERSOR_VERSION;
+    request.size = {s.output.width, s.output.height, s.output.samples};
+    if (!o.size.empty()) {
+        const auto size = parseSize(o.size);
+        if (!size) return badInput("--size: expected WIDTHxHEIGHT in pixels, each 1 to 16384 and at most 8192·8192 in all, found \"" + o.size + "\"");
+        request.size.width = size->first, request.size.height = size->second;
+    }
+    if (o.samples) request.size.samples = o.samples;
+    std::string error;
+    const auto pattern = render::FramePattern::parse(o.pattern, error);
+    if (!pattern) return badInput("--pattern: " + error);
+    if (!render::canWriteFormat(pattern->extension()))
+        return badInput("--pattern: no image writer for \"" + pattern->extension() + "\" files");
+    request.pattern = *pattern;
+    const scene::FrameRange all{0, s.output.frameCount - 1};
+    request.frames = all;
+    if (!o.frames.empty() && o.frame >= 0) return badInput("give --frames or --frame, not both");
+    if (!o.frames.empty()) {
+        const auto range = scene::parseFrameRange(o.frames, error);
+        if (!range) return badInput("--frames: " + error);
+        request.frames = *range;
+    }
+    if (o.frame >= 0) request.frames = {o.frame, o.frame};
+    if (request.frames.last > all.last)
+        return badInput("the scene has frames 0 to " + std::to_string(all.last) + "; asked for " +
+                        std::to_string(request.frames.first) + " to " + std::to_string(request.frames.last));
+    request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+    request.resume = o.resume;
+    request.encode.pngCompression = o.pngCompression;
+    request.outputDirectory = o.output.empty() ? (std::filesystem::path("out") / s.name).string() : o.output;
+    if (auto problem = prepareDirectory(request.outputDirectory)) {
+        std::cerr << "versor render: error: " << *problem << "\n";
+        return kSystemFailure;
+    }
+
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+    ProgressPrinter progress(o.quiet);
+    try {
+        const render::RenderReport report = render::renderSequence(
+            s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
+        progress.finish(report, request.outputDirectory);
+        if (report.interrupted) {
+            std::cerr << "versor render: interrupted; the frames on disk are whole. Run again with --resume to finish.\n";
+            return 130;
+        }
+        return kSuccess;
+    } catch (const render::UnsupportedRequest& e) {
+        progress.abandon();
+        return badInput(e.what());
+    } catch (const render::RenderError& e) {
+        progress.abandon();
+        std::cerr << "versor render: error: " << e.what() << "\n";
+        return kSystemFailure;
+    }
+}
+}  // namespace
+
+Command addRenderCommand(CLI::App& app) {
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene to a PNG frame sequence");
+    cmd->add_option("scene", o->scene, "Scene file (TOML)");
+    cmd->add_flag("--demo", o->demo, "Render the built-in demo scene (to out/demo/)");
+    cmd->add_option("-o,--output", o->output, "Output folder (default: out/<scene name>/)");
+    cmd->add_option("--frames", o->frames, "Inclusive frame range A-B");
+    cmd->add_option("--frame", o->frame, "One frame")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT, overriding the scene");
+    cmd->add_option("--samples", o->samples, "Anti-aliasing samples per pixel, overriding the scene")->check(CLI::Range(1, 16));
+    cmd->add_option("--pattern", o->pattern, "File names; # runs become the zero-padded frame number")->capture_default_str();
+    cmd->add_option("--jobs", o->jobs, "Encoder threads (default: all cores)")->check(CLI::Range(1, 256));
+    cmd->add_option("--png-compression", o->pngCompression, "PNG zlib level, 0 (fastest) to 9 (smallest)")
+        ->check(CLI::Range(0, 9))->capture_default_str();
+    cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
+    cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
+    return [o]() { return run(*o); };
+}
+
+}  // namespace versor::cli

@@ -1,0 +1,50 @@
+#pragma once
+// Where the camera is and what lights the scene: from the scene file, or,
+// when it gives none, framed and lit automatically.
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "versor/scene/scene.hpp"
+
+namespace versor::render {
+
+/// The sphere that holds every object over the whole animation.
+struct BoundingSphere {
+    glm::dvec3 center{0};
+    double radius = 1;
+};
+
+/// Bounds every object at every frame (at most 512 evenly spaced frames of
+/// a longer animation, which is plenty to frame it).
+BoundingSphere animationBounds(const scene::Scene& scene);
+
+struct View {
+    glm::dmat4 view{1.0};
+    glm::dmat4 projection{1.0};
+    glm::dvec3 eye{0};
+    glm::dvec3 forward{0, 0, -1};  ///< unit view direction
+    bool orthographic = false;
+};
+
+/// The scene's camera, or, when it has none, a three-quarter view from above
+/// and to the right that fits the animation's bounds. Near and far planes
+/// hug the bounds, for depth precision.
+View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double aspect);
+
+struct DirectionalLight {
+    glm::dvec3 towardLight;  ///< unit, world space
+    glm::dvec3 radiance;     ///< colour × intensity
+};
+
+struct Lighting {
+    std::vector<DirectionalLight> directional;
+    glm::dvec3 ambient{0};
+};
+
+/// The scene's lights, or the default rig: a warm key light from the upper
+/// left of the camera, a cool fill from its right, and ambient, placed
+/// relative to the view so every camera sees the form.
+Lighting makeLighting(const scene::Scene& scene, const View& view);
+
+}  // namespace versor::render

@@ -1,0 +1,42 @@
+#pragma once
+// Draws frames of one scene with OpenGL. Shaders are compiled and meshes
+// uploaded once, when it is made; a frame only sets transforms and draws,
+// then reads the picture back.
+#include <memory>
+#include <vector>
+
+#include "versor/render/camera_rig.hpp"
+#include "versor/render/gl_context.hpp"
+#include "versor/render/image.hpp"
+#include "versor/scene/animation.hpp"
+#include "versor/scene/scene.hpp"
+
+namespace versor::render {
+
+struct FrameSize {
+    int width = 0, height = 0, samples = 1;
+};
+
+class FrameRenderer {
+public:
+    /// Needs a current context. Throws UnsupportedRequest when the GL cannot
+    /// give `size` (too many samples, too large) and RenderError on GL failure.
+    FrameRenderer(const scene::Scene& scene, const FrameSize& size, const GlContextInfo& gl);
+    ~FrameRenderer();
+    FrameRenderer(const FrameRenderer&) = delete;
+    FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+    /// Draws the objects in the given states (scene::evaluateScene's output).
+    void draw(const std::vector<scene::ObjectState>& states);
+    /// Reads the last drawn frame into `image` (resized as needed): RGBA when
+    /// the background is transparent, RGB otherwise; bottom-up rows.
+    void read(Image& image);
+
+    int channels() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace versor::render

@@ -1,0 +1,20 @@
+#pragma once
+// The two ways a render fails. RenderError is a failure of the system
+// (OSMesa, OpenGL, OpenImageIO, the disk): exit status 1. UnsupportedRequest
+// is input the machine cannot honour (more samples than the GL offers, a
+// frame larger than its buffers, an image format nobody writes): exit 2.
+#include <stdexcept>
+
+namespace versor::render {
+
+class RenderError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class UnsupportedRequest : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace versor::render

@@ -1,0 +1,54 @@
+#pragma once
+// Rendering a sequence of frames to files.
+//
+// One thread owns the GL context and draws; `jobs` encoder threads turn
+// frames into files. Frames travel between them through a bounded queue of
+// reused pixel buffers, so drawing and encoding overlap, every core works,
+// and memory stays the same however many frames there are.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "versor/render/frame_files.hpp"
+#include "versor/render/frame_renderer.hpp"
+#include "versor/scene/frames.hpp"
+#include "versor/scene/scene.hpp"
+
+namespace versor::render {
+
+struct RenderRequest {
+    std::string outputDirectory;
+    FramePattern pattern;
+    scene::FrameRange frames;
+    FrameSize size;
+    int jobs = 1;              ///< encoder threads
+    bool resume = false;       ///< skip frames whose file is already whole
+    EncodeOptions encode;
+    std::string software;      ///< "versor 0.1.0", written into each file
+};
+
+struct RenderProgress {
+    std::int64_t written = 0;  ///< frames on disk, this run
+    std::int64_t skipped = 0;  ///< frames already there (resume)
+    std::int64_t total = 0;    ///< frames in the request
+    double seconds = 0;        ///< since the render started
+};
+
+struct RenderReport {
+    RenderProgress progress;
+    double firstFrameSeconds = -1;  ///< when the first file was on disk; -1 if none
+    std::string glRenderer;
+    bool interrupted = false;
+};
+
+/// Renders the request. Calls `onProgress` from the drawing thread after
+/// each frame is handed to the encoders. Stops early, keeping every finished
+/// frame, when `stop` becomes true. Throws RenderError (with the frame
+/// number) when the GL or the writer fails, UnsupportedRequest when the GL
+/// cannot honour the request.
+RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& request,
+                            const std::function<void(const RenderProgress&)>& onProgress,
+                            const std::atomic<bool>& stop);
+
+}  // namespace versor::render

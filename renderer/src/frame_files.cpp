@@ -1,0 +1,109 @@
+#include "versor/render/frame_files.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace versor::render {
+
+std::optional<FramePattern> FramePattern::parse(const std::string& pattern, std::string& error) {
+    if (pattern.find('#') == std::string::npos) {
+        error = "the pattern \"" + pattern + "\" has no # for the frame number (e.g. frame_####.png)";
+        return std::nullopt;
+    }
+    if (pattern.find('/') != std::string::npos) {
+        error = "the pattern \"" + pattern + "\" names a folder; give the folder with -o and a file name here";
+        return std::nullopt;
+    }
+    const auto dot = pattern.rfind('.');
+    if (dot == std::string::npos || dot + 1 == pattern.size() || pattern.find('#', dot) != std::string::npos) {
+        error = "the pattern \"" + pattern + "\" has no file extension to choose the image format (e.g. .png)";
+        return std::nullopt;
+    }
+    FramePattern p;
+    p.pattern_ = pattern;
+    p.extension_ = pattern.substr(dot);
+    std::transform(p.extension_.begin(), p.extension_.end(), p.extension_.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return p;
+}
+
+std::string FramePattern::fileName(std::int64_t frame) const {
+    std::string out;
+    for (std::size_t i = 0; i < pattern_.size();) {
+        if (pattern_[i] != '#') {
+            out += pattern_[i++];
+            continue;
+        }
+        std::size_t run = 0;
+        while (i + run < pattern_.size() && pattern_[i + run] == '#') ++run;
+        std::string number = std::to_string(frame);
+        if (number.size() < run) number.insert(0, run - number.size(), '0');
+        out += number;
+        i += run;
+    }
+    return out;
+}
+
+bool canWriteFormat(const std::string& extension) {
+    return bool(OIIO::ImageOutput::create("probe" + extension));
+}
+
+std::optional<std::string> writeFrame(const std::string& path, const Image& image, const FrameMetadata& metadata,
+                                      const EncodeOptions& options) {
+    const std::filesystem::path target(path);
+    // Hidden, unique per process and file, in the same folder so rename is atomic.
+    const std::filesystem::path temporary =
+        target.parent_path() / ("." + target.filename().string() + ".versor-" + std::to_string(::getpid()) + ".tmp");
+    auto out = OIIO::ImageOutput::create(path);  // the format follows the final name
+    if (!out) return "no image writer for " + path + ": " + OIIO::geterror();
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
+    if (image.channels == 4) spec.alpha_channel = 3;
+    for (const auto& [key, value] : metadata.text) spec.attribute(key, value);
+    spec.attribute("png:compressionLevel", options.pngCompression);
+    if (!out->open(temporary.string(), spec)) {
+        const std::string error = out->geterror();
+        std::filesystem::remove(temporary);
+        return "cannot write " + path + ": " + error;
+    }
+    // Rows are bottom-up in memory; a negative stride writes them top-down.
+    const auto rowBytes = OIIO::stride_t(image.rowBytes());
+    const std::uint8_t* topRow = image.pixels.data() + std::size_t(image.height - 1) * image.rowBytes();
+    const bool written = out->write_image(OIIO::TypeDesc::UINT8, topRow, OIIO::AutoStride, -rowBytes);
+    const bool closed = out->close();
+    if (!written || !closed) {
+        const std::string error = out->geterror();
+        std::filesystem::remove(temporary);
+        return "cannot write " + path + ": " + (error.empty() ? "the encoder failed" : error);
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, target, ec);
+    if (ec) {
+        std::filesystem::remove(temporary);
+        return "cannot move the finished frame into place as " + path + ": " + ec.message();
+    }
+    return std::nullopt;
+}
+
+bool isCompleteFrame(const std::string& path, int width, int height, int channels) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return false;
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        OIIO::geterror();  // clear it: a bad file is simply not complete
+        return false;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width != width || spec.height != height || spec.nchannels != channels) return false;
+    std::vector<std::uint8_t> pixels(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+    const bool ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data());
+    in->close();
+    if (!ok) in->geterror();
+    return ok;
+}
+
+}  // namespace versor::render

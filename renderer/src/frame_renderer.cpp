@@ -1,0 +1,257 @@
+#include "versor/render/frame_renderer.hpp"
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl.hpp"
+#include "shaders.hpp"
+#include "versor/render/render_error.hpp"
+
+namespace versor::render {
+
+void gl::check(const char* what) {
+    const GLenum error = glGetError();
+    if (error != GL_NO_ERROR) throw RenderError(std::string("OpenGL error ") + std::to_string(error) + " in " + what);
+}
+
+namespace {
+constexpr int kMaxLights = 8;
+
+GLuint compile(GLenum stage, const char* source) {
+    const GLuint shader = glCreateShader(stage);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        glDeleteShader(shader);
+        throw RenderError(std::string("the GL could not compile versor's shader: ") + log);
+    }
+    return shader;
+}
+
+GLuint link(const char* vertexSource, const char* fragmentSource) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertexSource), fs = compile(GL_FRAGMENT_SHADER, fragmentSource);
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        glDeleteProgram(program);
+        throw RenderError(std::string("the GL could not link versor's shaders: ") + log);
+    }
+    return program;
+}
+
+struct GpuMesh {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    GLsizei indexCount = 0;
+};
+
+// GL 3.3-style bind-to-edit calls throughout: libOSMesa exports the entry
+// points up to GL 3.x statically, but not the 4.5 direct-state-access ones.
+GpuMesh upload(const scene::Mesh& mesh) {
+    GpuMesh g;
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(scene::Vertex)), mesh.vertices.data(),
+                 GL_STATIC_DRAW);
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
+                 GL_STATIC_DRAW);
+    const std::size_t offsets[3] = {offsetof(scene::Vertex, position), offsetof(scene::Vertex, normal),
+                                    offsetof(scene::Vertex, color)};
+    for (GLuint a = 0; a < 3; ++a) {
+        glEnableVertexAttribArray(a);
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(scene::Vertex), reinterpret_cast<const void*>(offsets[a]));
+    }
+    glBindVertexArray(0);
+    g.indexCount = GLsizei(mesh.indices.size());
+    return g;
+}
+
+struct Framebuffer {
+    GLuint fbo = 0, color = 0, depth = 0;
+};
+
+GLuint makeRenderbuffer(GLenum format, int width, int height, int samples) {
+    GLuint rb = 0;
+    glGenRenderbuffers(1, &rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, format, width, height);
+    return rb;
+}
+
+Framebuffer makeFramebuffer(int width, int height, int samples, bool withDepth) {
+    Framebuffer f;
+    glGenFramebuffers(1, &f.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
+    f.color = makeRenderbuffer(GL_RGBA8, width, height, samples);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.color);
+    if (withDepth) {
+        f.depth = makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, samples);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f.depth);
+    }
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw RenderError("the GL could not make a " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer with " +
+                          std::to_string(samples) + " samples (status " + std::to_string(status) + ")");
+    return f;
+}
+
+void destroy(Framebuffer& f) {
+    glDeleteFramebuffers(1, &f.fbo);
+    glDeleteRenderbuffers(1, &f.color);
+    if (f.depth) glDeleteRenderbuffers(1, &f.depth);
+}
+}  // namespace
+
+struct FrameRenderer::Impl {
+    const scene::Scene& scene;
+    FrameSize size;
+    GLuint program = 0;
+    std::map<const scene::Mesh*, GpuMesh> meshes;
+    Framebuffer draw, resolve;  // resolve is unused (fbo 0) without multisampling
+    View view;
+    Lighting lighting;
+    bool transparent = false;
+    struct Uniforms {
+        GLint model, viewProjection, normalMatrix, color, useVertexColor, flat, orthographic, eye, forward, lightCount,
+            towardLight, radiance, ambient;
+    } u{};
+
+    Impl(const scene::Scene& s, const FrameSize& fs, const GlContextInfo& gl) : scene(s), size(fs) {
+        if (size.samples > gl.maxSamples)
+            throw UnsupportedRequest(std::to_string(size.samples) + " samples asked for, but this OpenGL (" + gl.renderer +
+                                     ") offers at most " + std::to_string(gl.maxSamples) + " per pixel");
+        if (size.width > gl.maxRenderbufferSize || size.height > gl.maxRenderbufferSize)
+            throw UnsupportedRequest("a " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                     " frame is larger than this OpenGL's largest buffer (" +
+                                     std::to_string(gl.maxRenderbufferSize) + " pixels a side)");
+        transparent = s.output.transparent();
+        program = link(shaders::kVertex, shaders::kFragment);
+        const auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
+        u = {loc("uModel"), loc("uViewProjection"), loc("uNormalMatrix"), loc("uColor"), loc("uUseVertexColor"),
+             loc("uFlat"), loc("uOrthographic"), loc("uEye"), loc("uForward"), loc("uLightCount"),
+             loc("uTowardLight"), loc("uRadiance"), loc("uAmbient")};
+        for (const scene::Object& o : s.objects)
+            if (o.mesh && !meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(*o.mesh));
+        draw = makeFramebuffer(size.width, size.height, size.samples, true);
+        if (size.samples > 1) resolve = makeFramebuffer(size.width, size.height, 1, false);
+
+        const double aspect = double(size.width) / double(size.height);
+        view = makeView(s, animationBounds(s), aspect);
+        lighting = makeLighting(s, view);
+        if (lighting.directional.size() > kMaxLights) lighting.directional.resize(kMaxLights);
+
+        // Everything that does not change between frames is set once.
+        glUseProgram(program);
+        const glm::mat4 viewProjection(view.projection * view.view);
+        glUniformMatrix4fv(u.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
+        glUniform1i(u.orthographic, view.orthographic ? 1 : 0);
+        glUniform3fv(u.eye, 1, glm::value_ptr(glm::vec3(view.eye)));
+        glUniform3fv(u.forward, 1, glm::value_ptr(glm::vec3(view.forward)));
+        glUniform1i(u.lightCount, GLint(lighting.directional.size()));
+        for (std::size_t i = 0; i < lighting.directional.size(); ++i) {
+            glUniform3fv(u.towardLight + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].towardLight)));
+            glUniform3fv(u.radiance + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].radiance)));
+        }
+        glUniform3fv(u.ambient, 1, glm::value_ptr(glm::vec3(lighting.ambient)));
+        glViewport(0, 0, size.width, size.height);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        gl::check("setting up the renderer");
+    }
+
+    ~Impl() {
+        for (auto& [mesh, g] : meshes) {
+            glDeleteVertexArrays(1, &g.vao);
+            glDeleteBuffers(1, &g.vbo);
+            glDeleteBuffers(1, &g.ibo);
+        }
+        destroy(draw);
+        if (resolve.fbo) destroy(resolve);
+        glDeleteProgram(program);
+    }
+
+    void drawFrame(const std::vector<scene::ObjectState>& states) {
+        glBindFramebuffer(GL_FRAMEBUFFER, draw.fbo);
+        const auto& bg = scene.output.background;
+        // Premultiplied: edge samples then average correctly against a
+        // transparent background; read() divides alpha back out.
+        glClearColor(float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3]));
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glUseProgram(program);
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const scene::Object& object = scene.objects[i];
+            if (!object.mesh) continue;
+            const glm::dmat4& world = states[i].world;
+            const glm::mat4 model(world);
+            const glm::mat3 normalMatrix(glm::inverseTranspose(glm::dmat3(world)));
+            // A mirroring transform reverses the winding; keep "front" the outside.
+            const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
+            glFrontFace(mirrored ? GL_CW : GL_CCW);
+            if (object.mesh->closed) glEnable(GL_CULL_FACE);
+            else glDisable(GL_CULL_FACE);
+            glUniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(model));
+            glUniformMatrix3fv(u.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+            glUniform3fv(u.color, 1, glm::value_ptr(glm::vec3(object.color)));
+            glUniform1i(u.useVertexColor, object.mesh->hasVertexColors ? 1 : 0);
+            glUniform1i(u.flat, object.shading == scene::Shading::Flat ? 1 : 0);
+            const GpuMesh& g = meshes.at(object.mesh.get());
+            glBindVertexArray(g.vao);
+            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
+        if (size.samples > 1) {
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, draw.fbo);
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve.fbo);
+            glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
+        gl::check("drawing a frame");
+    }
+
+    void readFrame(Image& image) {
+        image.width = size.width;
+        image.height = size.height;
+        image.channels = transparent ? 4 : 3;
+        image.pixels.resize(image.byteCount());
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, size.samples > 1 ? resolve.fbo : draw.fbo);
+        glReadPixels(0, 0, size.width, size.height, transparent ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, image.pixels.data());
+        gl::check("reading a frame back");
+        if (transparent) unpremultiply(image);
+    }
+
+    static void unpremultiply(Image& image) {
+        std::uint8_t* p = image.pixels.data();
+        for (std::size_t i = 0, n = image.byteCount(); i < n; i += 4) {
+            const unsigned a = p[i + 3];
+            if (a == 255) continue;
+            for (int c = 0; c < 3; ++c) p[i + std::size_t(c)] = a ? std::uint8_t(std::min(255u, (p[i + std::size_t(c)] * 255u + a / 2) / a)) : 0;
+        }
+    }
+};
+
+FrameRenderer::FrameRenderer(const scene::Scene& scene, const FrameSize& size, const GlContextInfo& gl)
+    : impl_(std::make_unique<Impl>(scene, size, gl)) {}
+FrameRenderer::~FrameRenderer() = default;
+void FrameRenderer::draw(const std::vector<scene::ObjectState>& states) { impl_->drawFrame(states); }
+void FrameRenderer::read(Image& image) { impl_->readFrame(image); }
+int FrameRenderer::channels() const { return impl_->transparent ? 4 : 3; }
+
+}  // namespace versor::render

@@ -1,0 +1,131 @@
+#include "versor/render/render_job.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "bounded_queue.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/scene/animation.hpp"
+
+namespace versor::render {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+struct PendingFrame {
+    std::int64_t frame = 0;
+    double time = 0;
+    Image image;
+};
+
+// Frames in flight: enough to keep every encoder busy while the drawing
+// thread works ahead, capped so large frames never hold more than ~512 MiB.
+std::size_t buffersInFlight(const FrameSize& size, int channels, int jobs) {
+    const double frameBytes = double(size.width) * size.height * channels;
+    const auto byMemory = std::size_t(std::max(2.0, (512.0 * 1024 * 1024) / frameBytes));
+    return std::clamp<std::size_t>(std::size_t(jobs) + 2, 2, byMemory);
+}
+
+std::string timeText(double t) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", t);
+    return buffer;
+}
+}  // namespace
+
+RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& request,
+                            const std::function<void(const RenderProgress&)>& onProgress,
+                            const std::atomic<bool>& stop) {
+    const auto start = Clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    const auto context = createOffscreenContext();
+    FrameRenderer renderer(scene, request.size, context->info());
+    const int channels = renderer.channels();
+
+    RenderReport report;
+    report.glRenderer = context->info().renderer;
+    report.progress.total = request.frames.count();
+    const std::filesystem::path directory(request.outputDirectory);
+    const auto pathOf = [&](std::int64_t f) { return (directory / request.pattern.fileName(f)).string(); };
+
+    // Metadata common to every frame; the frame's own entries are appended per frame.
+    FrameMetadata common;
+    common.text = {{"Software", request.software},
+                   {"versor:scene", scene.file},
+                   {"versor:gl_renderer", context->info().renderer},
+                   {"versor:gl_version", context->info().version}};
+
+    const int jobs = std::max(1, request.jobs);
+    const std::size_t buffers = buffersInFlight(request.size, channels, jobs);
+    detail::BoundedQueue<PendingFrame> toEncode(buffers);
+    detail::BoundedQueue<Image> freeBuffers(buffers);
+    for (std::size_t i = 0; i < buffers; ++i) freeBuffers.push(Image{});
+
+    std::atomic<std::int64_t> written{0};
+    std::atomic<bool> failed{false};
+    std::atomic<double> firstFrame{-1};
+    std::mutex errorMutex;
+    std::string error;
+
+    std::vector<std::thread> encoders;
+    for (int j = 0; j < jobs; ++j)
+        encoders.emplace_back([&] {
+            FrameMetadata metadata;
+            while (auto pending = toEncode.pop()) {
+                if (!failed) {
+                    metadata.text = common.text;
+                    metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
+                    metadata.text.emplace_back("versor:time", timeText(pending->time));
+                    if (auto message = writeFrame(pathOf(pending->frame), pending->image, metadata, request.encode)) {
+                        std::lock_guard lock(errorMutex);
+                        if (!failed.exchange(true)) error = "frame " + std::to_string(pending->frame) + ": " + *message;
+                    } else {
+                        double expected = -1;
+                        firstFrame.compare_exchange_strong(expected, elapsed());
+                        ++written;
+                    }
+                }
+                freeBuffers.push(std::move(pending->image));
+            }
+        });
+
+    const auto finish = [&] {
+        toEncode.close();
+        for (std::thread& t : encoders) t.join();
+    };
+    try {
+        std::vector<scene::ObjectState> states;
+        for (std::int64_t f = request.frames.first; f <= request.frames.last; ++f) {
+            if (stop || failed) break;
+            if (request.resume && isCompleteFrame(pathOf(f), request.size.width, request.size.height, channels)) {
+                ++report.progress.skipped;
+                continue;
+            }
+            std::optional<Image> buffer = freeBuffers.pop();
+            const double time = scene.output.timeOfFrame(f);
+            scene::evaluateScene(scene, time, states);
+            renderer.draw(states);
+            renderer.read(*buffer);
+            toEncode.push({f, time, std::move(*buffer)});
+            report.progress.written = written;
+            report.progress.seconds = elapsed();
+            if (onProgress) onProgress(report.progress);
+        }
+    } catch (const RenderError& e) {
+        finish();
+        throw;
+    }
+    finish();
+    if (failed) throw RenderError(error);
+    report.interrupted = stop && written + report.progress.skipped < report.progress.total;
+    report.progress.written = written;
+    report.progress.seconds = elapsed();
+    report.firstFrameSeconds = firstFrame;
+    return report;
+}
+
+}  // namespace versor::render
