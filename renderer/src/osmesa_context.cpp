@@ -23,9 +23,11 @@ public:
         if (!context_)
             throw RenderError("OSMesa could not create an OpenGL 4.5 core context (OSMesaCreateContextAttribs failed); "
                               "is Mesa's libOSMesa (llvmpipe) installed?");
-        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide)) {
+        try {
+            makeCurrent();
+        } catch (...) {
             OSMesaDestroyContext(context_);
-            throw RenderError("OSMesa could not make its context current (OSMesaMakeCurrent failed)");
+            throw;
         }
         const auto text = [](GLenum name) {
             const auto* s = reinterpret_cast<const char*>(glGetString(name));
@@ -41,6 +43,11 @@ public:
                               "that is not OSMesa's");
     }
     ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+
+    void makeCurrent() override {
+        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide))
+            throw RenderError("OSMesa could not make its context current (OSMesaMakeCurrent failed)");
+    }
 
 private:
     static constexpr int kSide = 16;

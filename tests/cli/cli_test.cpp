@@ -15,6 +15,7 @@ TEST_CASE("--version and --help exit 0") {
     CHECK(h.status == 0);
     CHECK(h.out.find("validate") != std::string::npos);
     CHECK(h.out.find("sample") != std::string::npos);
+    CHECK(h.out.find("render") != std::string::npos);
 }
 
 TEST_CASE("an unknown option is bad input, exit 2") {

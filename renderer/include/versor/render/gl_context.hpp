@@ -28,6 +28,8 @@ public:
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;
     const GlContextInfo& info() const { return info_; }
+    /// Makes this the calling thread's current context (creation already does).
+    virtual void makeCurrent() = 0;
 
 protected:
     GlContext() = default;

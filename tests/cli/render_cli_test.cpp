@@ -1,0 +1,87 @@
+// versor render from the command line: output, determinism across runs and
+// --jobs, and the errors a user meets.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "run_command.hpp"
+
+using versor::test::runVersor;
+using versor::test::scratchDirectory;
+namespace fs = std::filesystem;
+
+namespace {
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+const std::string kScenes = VERSOR_SCENES_DIR;
+}  // namespace
+
+TEST_CASE("render writes the frames and a summary, exit 0") {
+    const auto dir = scratchDirectory("render-basic");
+    const auto r = runVersor("render " + kScenes + "/essay-rotation.toml -o " + dir.string() + " --frames 0-3 --size 64x48");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("versor render: 4 frames in") == 0);
+    CHECK(r.out.find(dir.string()) != std::string::npos);
+    for (const char* n : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"}) CHECK(fs::exists(dir / n));
+    CHECK_FALSE(fs::exists(dir / "frame_0004.png"));
+}
+
+TEST_CASE("the same frames in two runs and with different --jobs are identical byte for byte") {
+    const auto a = scratchDirectory("render-jobs1"), b = scratchDirectory("render-jobs2");
+    const std::string common = " --frames 10-15 --size 96x72 -q";
+    REQUIRE(runVersor("render --demo -o " + a.string() + " --jobs 1" + common).status == 0);
+    REQUIRE(runVersor("render --demo -o " + b.string() + " --jobs 2" + common).status == 0);
+    for (int f = 10; f <= 15; ++f) {
+        const std::string name = "frame_00" + std::to_string(f) + ".png";
+        CHECK(bytesOf(a / name).size() > 100);
+        CHECK(bytesOf(a / name) == bytesOf(b / name));
+    }
+}
+
+TEST_CASE("an output folder that cannot be made is a failure of the system, exit 1") {
+    const auto dir = scratchDirectory("render-unwritable");
+    versor::test::writeFile(dir / "a-file", "not a folder");
+    const auto r = runVersor("render --demo --frame 0 -o " + (dir / "a-file" / "frames").string());
+    CHECK(r.status == 1);
+    CHECK(r.err.find("versor render: error: cannot create the output folder") != std::string::npos);
+}
+
+TEST_CASE("an impossible size is bad input, exit 2") {
+    for (const char* size : {"0x10", "100000x10", "64", "64x48x2"}) {
+        const auto r = runVersor(std::string("render --demo --frame 0 -o ") + scratchDirectory("render-size").string() + " --size " + size);
+        CAPTURE(size);
+        CHECK(r.status == 2);
+        CHECK(r.err.find("--size: expected WIDTHxHEIGHT") != std::string::npos);
+    }
+}
+
+TEST_CASE("more samples than llvmpipe offers is bad input, exit 2, and says so") {
+    const auto r = runVersor("render --demo --frame 0 --samples 16 -o " + scratchDirectory("render-samples").string());
+    CHECK(r.status == 2);
+    CHECK(r.err.find("16 samples asked for, but this OpenGL") != std::string::npos);
+    CHECK(r.err.find("offers at most") != std::string::npos);
+}
+
+TEST_CASE("frames outside the scene and scene errors are bad input, exit 2") {
+    const auto dir = scratchDirectory("render-bad");
+    CHECK(runVersor("render --demo --frames 100-200 -o " + dir.string()).status == 2);
+    versor::test::writeFile(dir / "bad.toml", "[output]\nsize = [0, 0]\n");
+    const auto r = runVersor("render " + (dir / "bad.toml").string() + " -o " + dir.string());
+    CHECK(r.status == 2);
+    CHECK(r.err.find("bad.toml:2:8: error: output.size") != std::string::npos);
+    CHECK(runVersor("render -o " + dir.string()).status == 2);  // neither a scene nor --demo
+    CHECK(runVersor("render --demo --pattern frame.png -o " + dir.string()).status == 2);
+}
+
+TEST_CASE("transparent backgrounds and other formats by the pattern's extension") {
+    const auto dir = scratchDirectory("render-formats");
+    versor::test::writeFile(dir / "clear.toml",
+                            "[output]\nsize = [32, 32]\nbackground = [0, 0, 0, 0]\n[[object]]\nname = \"c\"\nmesh = \"cube\"\n");
+    CHECK(runVersor("render " + (dir / "clear.toml").string() + " -q -o " + dir.string()).status == 0);
+    CHECK(fs::exists(dir / "frame_0000.png"));
+    CHECK(runVersor("render " + (dir / "clear.toml").string() + " -q --pattern f_#.tif -o " + dir.string()).status == 0);
+    CHECK(fs::exists(dir / "f_0.tif"));
+}

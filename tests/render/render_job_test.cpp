@@ -1,0 +1,143 @@
+// Rendering sequences to files: atomic frames, resume, determinism, metadata.
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "render_test_support.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/render/render_job.hpp"
+
+using namespace versor;
+namespace fs = std::filesystem;
+
+namespace {
+const char* kSpinningCube =
+    "[output]\nsize = [48, 32]\nfps = 10\nframes = 12\nsamples = 4\n"
+    "[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.8, 0.4, 0.2]\nspin = { axis = [1, 1, 0], speed = 90 }\n";
+
+fs::path freshDirectory(const std::string& name) {
+    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int jobs) {
+    render::RenderRequest r;
+    r.outputDirectory = dir.string();
+    std::string error;
+    r.pattern = *render::FramePattern::parse("frame_####.png", error);
+    r.frames = {0, s.output.frameCount - 1};
+    r.size = {s.output.width, s.output.height, s.output.samples};
+    r.jobs = jobs;
+    r.software = "versor test";
+    return r;
+}
+
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+const std::atomic<bool> kNeverStop{false};
+}  // namespace
+
+TEST_CASE("frame patterns: # runs become zero-padded frame numbers") {
+    std::string error;
+    const auto p = render::FramePattern::parse("frame_####.png", error);
+    REQUIRE(p);
+    CHECK(p->fileName(7) == "frame_0007.png");
+    CHECK(p->fileName(123456) == "frame_123456.png");
+    CHECK(render::FramePattern::parse("shot#_v##.EXR", error)->fileName(3) == "shot3_v03.EXR");
+    CHECK(render::FramePattern::parse("shot#_v##.EXR", error)->extension() == ".exr");
+    CHECK_FALSE(render::FramePattern::parse("frame.png", error));
+    CHECK(error.find("has no #") != std::string::npos);
+    CHECK_FALSE(render::FramePattern::parse("a/frame_#.png", error));
+    CHECK_FALSE(render::FramePattern::parse("frame_#", error));
+}
+
+TEST_CASE("a sequence renders every frame, whole, with no temporary files left") {
+    const auto s = test::parseScene(kSpinningCube);
+    const fs::path dir = freshDirectory("sequence");
+    const auto report = render::renderSequence(s, requestFor(s, dir, 2), {}, kNeverStop);
+    CHECK(report.progress.written == 12);
+    CHECK_FALSE(report.interrupted);
+    const auto names = listing(dir);
+    REQUIRE(names.size() == 12);
+    CHECK(names.front() == "frame_0000.png");
+    CHECK(names.back() == "frame_0011.png");
+    for (const auto& n : names) CHECK(render::isCompleteFrame((dir / n).string(), 48, 32, 3));
+}
+
+TEST_CASE("each PNG carries the scene, frame, time, versor version and GL renderer") {
+    const auto s = test::parseScene(kSpinningCube);
+    const fs::path dir = freshDirectory("metadata");
+    auto request = requestFor(s, dir, 1);
+    request.frames = {5, 5};
+    render::renderSequence(s, request, {}, kNeverStop);
+    auto in = OIIO::ImageInput::open((dir / "frame_0005.png").string());
+    REQUIRE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    CHECK(spec.get_string_attribute("versor:scene") == "test.toml");
+    CHECK(spec.get_string_attribute("versor:frame") == "5");
+    CHECK(spec.get_string_attribute("versor:time") == "0.5");
+    CHECK(spec.get_string_attribute("Software") == "versor test");
+    CHECK(spec.get_string_attribute("versor:gl_renderer") == test::context().info().renderer);
+    CHECK(spec.get_string_attribute("versor:gl_version").find("Mesa") != std::string::npos);
+}
+
+TEST_CASE("the same frames with one or several encoder threads are identical byte for byte") {
+    const auto s = test::parseScene(kSpinningCube);
+    const fs::path one = freshDirectory("jobs1"), three = freshDirectory("jobs3");
+    render::renderSequence(s, requestFor(s, one, 1), {}, kNeverStop);
+    render::renderSequence(s, requestFor(s, three, 3), {}, kNeverStop);
+    for (const auto& n : listing(one)) CHECK(bytesOf(one / n) == bytesOf(three / n));
+}
+
+TEST_CASE("--resume after an interrupted run gives the same files as an uninterrupted run") {
+    const auto s = test::parseScene(kSpinningCube);
+    const fs::path whole = freshDirectory("resume-whole"), resumed = freshDirectory("resume-interrupted");
+    render::renderSequence(s, requestFor(s, whole, 2), {}, kNeverStop);
+
+    // Interrupt after five frames have been handed to the encoders.
+    std::atomic<bool> stop{false};
+    const auto first = render::renderSequence(
+        s, requestFor(s, resumed, 2), [&](const render::RenderProgress& p) { stop = p.written + 1 >= 5 || stop; }, stop);
+    CHECK(first.interrupted);
+    CHECK(first.progress.written < 12);
+    CHECK(listing(resumed).size() == std::size_t(first.progress.written));  // only whole frames, no temporaries
+    // A frame cut short by something else (a full disk, a killed copy) is not whole: resume redraws it.
+    {
+        const std::string good = bytesOf(whole / "frame_0011.png");
+        std::ofstream(resumed / "frame_0011.png", std::ios::binary) << good.substr(0, good.size() / 2);
+    }
+    auto request = requestFor(s, resumed, 2);
+    request.resume = true;
+    const auto second = render::renderSequence(s, request, {}, kNeverStop);
+    CHECK(second.progress.skipped == first.progress.written);
+    CHECK(second.progress.written == 12 - first.progress.written);
+    CHECK(listing(resumed) == listing(whole));
+    for (const auto& n : listing(whole)) CHECK(bytesOf(resumed / n) == bytesOf(whole / n));
+}
+
+TEST_CASE("a failing writer names the frame and leaves the frames before it whole") {
+    const auto s = test::parseScene(kSpinningCube);
+    const fs::path dir = freshDirectory("failing");
+    // A folder where frame 3's file should go makes its rename fail.
+    fs::create_directories(dir / "frame_0003.png" / "blocker");
+    auto request = requestFor(s, dir, 1);
+    CHECK_THROWS_WITH_AS(render::renderSequence(s, request, {}, kNeverStop), doctest::Contains("frame 3: "),
+                         render::RenderError);
+    for (const char* n : {"frame_0000.png", "frame_0001.png", "frame_0002.png"})
+        CHECK(render::isCompleteFrame((dir / n).string(), 48, 32, 3));
+    for (const auto& n : listing(dir)) CHECK(n.find(".tmp") == std::string::npos);
+}
