@@ -73,6 +73,11 @@ private:
             parent.error(key, "expected an array of tables ([[" + std::string(key) + "]]), found " + describe(*n));
             return;
         }
+        if (key == "object" && array->size() > Limits::maxObjects) {
+            parent.error(key, "at most " + std::to_string(Limits::maxObjects) + " objects in a scene, found " +
+                                  std::to_string(array->size()));
+            return;
+        }
         for (std::size_t i = 0; i < array->size(); ++i)
             load(TableReader(context_, *array->get(i)->as_table(), parent.pathOf(indexed(key, i)), allowed));
     }

@@ -2,6 +2,8 @@
 // --jobs, and the errors a user meets.
 #include <doctest/doctest.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include <fstream>
 #include <iterator>
 
@@ -84,4 +86,28 @@ TEST_CASE("transparent backgrounds and other formats by the pattern's extension"
     CHECK(fs::exists(dir / "frame_0000.png"));
     CHECK(runVersor("render " + (dir / "clear.toml").string() + " -q --pattern f_#.tif -o " + dir.string()).status == 0);
     CHECK(fs::exists(dir / "f_0.tif"));
+}
+
+TEST_CASE("every example scene renders, and not to a blank picture") {
+    for (const auto& entry : fs::directory_iterator(kScenes)) {
+        if (entry.path().extension() != ".toml") continue;
+        const auto dir = scratchDirectory("render-example-" + entry.path().stem().string());
+        CAPTURE(entry.path().string());
+        const auto r = runVersor("render " + entry.path().string() + " --frame 1 --size 64x48 -q -o " + dir.string());
+        CHECK(r.status == 0);
+        auto in = OIIO::ImageInput::open((dir / "frame_0001.png").string());
+        REQUIRE(in);
+        const int channels = in->spec().nchannels;
+        std::vector<unsigned char> pixels(std::size_t(64 * 48 * channels));
+        REQUIRE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data()));
+        // At least a hundredth of the picture differs from its top-left corner.
+        int differing = 0;
+        for (std::size_t p = 0; p < pixels.size(); p += std::size_t(channels))
+            for (int c = 0; c < channels; ++c)
+                if (std::abs(int(pixels[p + std::size_t(c)]) - int(pixels[std::size_t(c)])) > 8) {
+                    ++differing;
+                    break;
+                }
+        CHECK(differing > 64 * 48 / 100);
+    }
 }

@@ -143,6 +143,9 @@ TEST_CASE("limits guard the machine") {
     CHECK(onlyError("[output]\nframes = 2000000\n").find("expected a whole number from 1 to 1000000") != std::string::npos);
     CHECK(onlyError("[output]\nduration = 100000\nfps = 1000\n").find("the animation would have 100000001 frames") != std::string::npos);
     CHECK(onlyError("[output]\nsamples = 32\n").find("expected a whole number from 1 to 16") != std::string::npos);
+    std::string many;
+    for (int i = 0; i <= 10000; ++i) many += "[[object]]\nname = \"o" + std::to_string(i) + "\"\nmesh = \"cube\"\n";
+    CHECK(onlyError(many).find("at most 10000 objects in a scene, found 10001") != std::string::npos);
     CHECK(onlyError("[[object]]\nname = \"s\"\nmesh = { shape = \"icosphere\", subdivisions = 9 }\n")
               .find("object[0].mesh.subdivisions: expected a whole number from 0 to 8, found the integer 9") != std::string::npos);
 }
