@@ -23,6 +23,7 @@ find_package(glm REQUIRED)
 add_subdirectory(quat)
 add_subdirectory(scene)
 add_subdirectory(renderer)
+add_subdirectory(regression)
 add_subdirectory(cli)
 
 if(VERSOR_BUILD_TESTS)

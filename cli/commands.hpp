@@ -14,5 +14,7 @@ using Command = std::function<int()>;
 Command addValidateCommand(CLI::App& app);
 Command addSampleCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+Command addDiffCommand(CLI::App& app);
+Command addCheckCommand(CLI::App& app);
 
 }  // namespace versor::cli

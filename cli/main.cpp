@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
     add(addRenderCommand);
     add(addValidateCommand);
     add(addSampleCommand);
+    add(addCheckCommand);
+    add(addDiffCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -90,17 +90,18 @@ int run(const Options& o) {
         return badInput("--pattern: no image writer for \"" + pattern->extension() + "\" files");
     request.pattern = *pattern;
     const scene::FrameRange all{0, s.output.frameCount - 1};
-    request.frames = all;
+    scene::FrameRange range = all;
     if (!o.frames.empty() && o.frame >= 0) return badInput("give --frames or --frame, not both");
     if (!o.frames.empty()) {
-        const auto range = scene::parseFrameRange(o.frames, error);
-        if (!range) return badInput("--frames: " + error);
-        request.frames = *range;
+        const auto parsed = scene::parseFrameRange(o.frames, error);
+        if (!parsed) return badInput("--frames: " + error);
+        range = *parsed;
     }
-    if (o.frame >= 0) request.frames = {o.frame, o.frame};
-    if (request.frames.last > all.last)
+    if (o.frame >= 0) range = {o.frame, o.frame};
+    if (range.last > all.last)
         return badInput("the scene has frames 0 to " + std::to_string(all.last) + "; asked for " +
-                        std::to_string(request.frames.first) + " to " + std::to_string(request.frames.last));
+                        std::to_string(range.first) + " to " + std::to_string(range.last));
+    request.frames = render::framesOf(range);
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
     request.encode.pngCompression = o.pngCompression;

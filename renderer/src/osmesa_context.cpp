@@ -42,7 +42,12 @@ public:
             throw RenderError("the OSMesa context answers no GL_RENDERER: versor is linked against a GL library "
                               "that is not OSMesa's");
     }
-    ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+    ~OsmesaContext() override {
+        // Release the context from the thread before destroying it; Mesa
+        // frees a current context's drawable only when it is unbound.
+        if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+        OSMesaDestroyContext(context_);
+    }
 
     void makeCurrent() override {
         if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide))

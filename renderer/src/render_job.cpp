@@ -37,6 +37,13 @@ std::string timeText(double t) {
 }
 }  // namespace
 
+std::vector<std::int64_t> framesOf(const scene::FrameRange& range) {
+    std::vector<std::int64_t> frames;
+    frames.reserve(std::size_t(range.count()));
+    for (std::int64_t f = range.first; f <= range.last; ++f) frames.push_back(f);
+    return frames;
+}
+
 RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& request,
                             const std::function<void(const RenderProgress&)>& onProgress,
                             const std::atomic<bool>& stop) {
@@ -48,7 +55,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
 
     RenderReport report;
     report.glRenderer = context->info().renderer;
-    report.progress.total = request.frames.count();
+    report.glVersion = context->info().version;
+    report.progress.total = std::int64_t(request.frames.size());
     const std::filesystem::path directory(request.outputDirectory);
     const auto pathOf = [&](std::int64_t f) { return (directory / request.pattern.fileName(f)).string(); };
 
@@ -99,7 +107,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     };
     try {
         std::vector<scene::ObjectState> states;
-        for (std::int64_t f = request.frames.first; f <= request.frames.last; ++f) {
+        for (const std::int64_t f : request.frames) {
             if (stop || failed) break;
             if (request.resume && isCompleteFrame(pathOf(f), request.size.width, request.size.height, channels)) {
                 ++report.progress.skipped;

@@ -44,7 +44,9 @@ public:
     Loader(LoadContext& context, std::string baseDirectory) : context_(context), base_(std::move(baseDirectory)) {}
 
     std::optional<Scene> load(const toml::table& root) {
-        const TableReader top(context_, root, "", {"output", "camera", "light", "object"});
+        const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
+        if (const toml::table* t = top.subtable("check")) loadCheck(TableReader(context_, *t, "check",
+            {"fail", "fail_percent", "hard_fail", "mean_fail"}));
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
@@ -125,6 +127,14 @@ private:
             for (std::size_t i = 0; i < bg->size(); ++i) out.background[i] = (*bg)[i];
             if (bg->size() == 3) out.background[3] = 1;
         }
+    }
+
+    void loadCheck(const TableReader& t) {
+        CheckSettings& c = scene_.check;
+        c.fail = t.number("fail", 0, 1);
+        c.failPercent = t.number("fail_percent", 0, 100);
+        c.hardFail = t.number("hard_fail", 0, 1);
+        c.meanFail = t.number("mean_fail", 0, 1);
     }
 
     void loadCamera(const TableReader& t) {

@@ -29,7 +29,7 @@ render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int
     r.outputDirectory = dir.string();
     std::string error;
     r.pattern = *render::FramePattern::parse("frame_####.png", error);
-    r.frames = {0, s.output.frameCount - 1};
+    r.frames = render::framesOf({0, s.output.frameCount - 1});
     r.size = {s.output.width, s.output.height, s.output.samples};
     r.jobs = jobs;
     r.software = "versor test";
@@ -82,7 +82,7 @@ TEST_CASE("each PNG carries the scene, frame, time, versor version and GL render
     const auto s = test::parseScene(kSpinningCube);
     const fs::path dir = freshDirectory("metadata");
     auto request = requestFor(s, dir, 1);
-    request.frames = {5, 5};
+    request.frames = {5};
     render::renderSequence(s, request, {}, kNeverStop);
     auto in = OIIO::ImageInput::open((dir / "frame_0005.png").string());
     REQUIRE(in);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "versor/render/frame_files.hpp"
 #include "versor/render/frame_renderer.hpp"
@@ -20,7 +21,9 @@ namespace versor::render {
 struct RenderRequest {
     std::string outputDirectory;
     FramePattern pattern;
-    scene::FrameRange frames;
+    /// The frames to draw, in order: a range, a few chosen frames, or one
+    /// shard of a sequence split between machines.
+    std::vector<std::int64_t> frames;
     FrameSize size;
     int jobs = 1;              ///< encoder threads
     bool resume = false;       ///< skip frames whose file is already whole
@@ -38,7 +41,8 @@ struct RenderProgress {
 struct RenderReport {
     RenderProgress progress;
     double firstFrameSeconds = -1;  ///< when the first file was on disk; -1 if none
-    std::string glRenderer;
+    std::string glRenderer;  ///< GL_RENDERER
+    std::string glVersion;   ///< GL_VERSION, which names the Mesa release
     bool interrupted = false;
 };
 
@@ -47,6 +51,9 @@ struct RenderReport {
 /// frame, when `stop` becomes true. Throws RenderError (with the frame
 /// number) when the GL or the writer fails, UnsupportedRequest when the GL
 /// cannot honour the request.
+/// Every frame of an inclusive range.
+std::vector<std::int64_t> framesOf(const scene::FrameRange& range);
+
 RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& request,
                             const std::function<void(const RenderProgress&)>& onProgress,
                             const std::atomic<bool>& stop);

@@ -111,12 +111,19 @@ struct Object {
     RotationTrack track;
 };
 
+/// A scene's own tolerances for `versor check` (its [check] table); unset
+/// values keep versor's defaults.
+struct CheckSettings {
+    std::optional<double> fail, failPercent, hardFail, meanFail;
+};
+
 struct Scene {
     std::string file;  ///< where it was loaded from ("<demo>" for the built-in)
     std::string name;  ///< the file's stem, used for the default output folder
     Output output;
     std::optional<Camera> camera;  ///< none: framed automatically
     std::vector<Light> lights;     ///< empty: the default rig
+    CheckSettings check;
     std::vector<Object> objects;   ///< in file order
     std::vector<std::size_t> evaluationOrder;  ///< indices into objects, every parent before its children
 };

@@ -1,0 +1,65 @@
+#pragma once
+// `versor check`: render the frames that have goldens, compare each, and
+// optionally update the goldens and write a report.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "versor/regression/image_compare.hpp"
+#include "versor/regression/tolerances.hpp"
+#include "versor/render/render_job.hpp"
+#include "versor/scene/scene.hpp"
+
+namespace versor::regression {
+
+enum class UpdateMode { None, Missing, Changed, All };
+
+/// Where an image was made: versor's version, the GL renderer and the GL
+/// version (which names the Mesa release). Read from a golden's metadata.
+struct Environment {
+    std::string software, glRenderer, glVersion;
+    bool operator==(const Environment&) const = default;
+    std::string describe() const;
+};
+
+/// The environment recorded in an image file's metadata (empty fields when absent).
+Environment environmentOf(const std::string& imagePath);
+
+struct CheckRequest {
+    std::string goldenDirectory;
+    std::vector<std::int64_t> frames;  ///< empty: the frames that have goldens
+    std::string reportDirectory;       ///< empty: no report
+    UpdateMode update = UpdateMode::None;
+    Tolerances tolerances;
+    render::RenderRequest render;      ///< pattern, size, jobs, software; frames and folder are set here
+};
+
+struct FrameCheck {
+    std::int64_t frame = 0;
+    std::string fileName;
+    std::string goldenPath, actualPath, diffPath;  ///< diffPath empty unless a difference image was written
+    bool goldenMissing = false;
+    bool updated = false;  ///< the golden was (re)written from this run
+    Comparison comparison;
+    Environment goldenEnvironment;
+    bool passed() const { return !goldenMissing && comparison.passed(); }
+};
+
+struct CheckOutcome {
+    std::vector<FrameCheck> frames;
+    Environment environment;          ///< of this run
+    std::vector<std::string> written; ///< goldens written by --update
+    bool allPassed() const;
+    /// For a failing run: whether the goldens were made elsewhere, in words.
+    std::optional<std::string> environmentNote() const;
+};
+
+/// The frames checked when there are no goldens yet and none are named:
+/// the first, the last and two between, which show the motion.
+std::vector<std::int64_t> sampleFrames(std::int64_t frameCount);
+
+/// Runs the check. Throws render::RenderError / UnsupportedRequest like
+/// render::renderSequence.
+CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request);
+
+}  // namespace versor::regression
