@@ -86,6 +86,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     renderRequest.resume = false;
     const std::atomic<bool> never{false};
     CheckOutcome outcome;
+    outcome.sequenceLength = scene.output.frameCount;
     if (!frames.empty()) {
         const render::RenderReport report = render::renderSequence(scene, renderRequest, {}, never);
         outcome.environment = {request.render.software, report.glRenderer, report.glVersion};
@@ -112,7 +113,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         }
         const bool write = request.update == UpdateMode::All ||
                            (request.update == UpdateMode::Missing && check.goldenMissing) ||
-                           (request.update == UpdateMode::Changed && !check.goldenMissing && !check.passed());
+                           (request.update == UpdateMode::Changed && !check.passed());  // a missing golden fails too
         if (write) {
             std::error_code ec;
             fs::copy_file(check.actualPath, check.goldenPath, fs::copy_options::overwrite_existing, ec);

@@ -70,8 +70,8 @@ body { font: 14px/1.45 system-ui, sans-serif; margin: 24px; background: #f4f5f7;
 h1 { font-size: 22px; margin: 0 0 4px; }
 .summary { margin: 0 0 16px; }
 .note { background: #fff4d6; border-left: 4px solid #e0a800; padding: 8px 12px; margin: 0 0 16px; }
-.strip { display: flex; align-items: flex-end; gap: 2px; height: 64px; padding: 6px; background: #fff; border: 1px solid #d5d8de; margin-bottom: 6px; }
-.strip a { flex: 1; min-width: 6px; display: block; border-radius: 2px 2px 0 0; }
+.strip { position: relative; height: 64px; background: #fff; border: 1px solid #d5d8de; margin-bottom: 6px; }
+.strip a { position: absolute; bottom: 0; min-width: 6px; display: block; border-radius: 2px 2px 0 0; }
 .strip a.exact { background: #2e9e5b; } .strip a.pass { background: #8cc56a; }
 .strip a.fail { background: #d93b3b; } .strip a.updated { background: #6b7bd6; }
 .strip a.first { outline: 3px solid #1d2026; outline-offset: 1px; }
@@ -83,7 +83,7 @@ section.fail { border-color: #d93b3b; } section h2 { font-size: 16px; margin: 0 
 .figures { font-family: ui-monospace, monospace; font-size: 12px; color: #333; }
 .images { display: flex; flex-wrap: wrap; gap: 12px; }
 figure { margin: 0; } figcaption { font-size: 12px; color: #555; text-align: center; }
-figure img { display: block; max-width: 360px; border: 1px solid #ccc; image-rendering: pixelated; }
+figure img { display: block; max-width: 290px; border: 1px solid #ccc; image-rendering: pixelated; }
 .stack { position: relative; } .stack img.top { position: absolute; left: 0; top: 0; }
 .controls { display: flex; gap: 8px; align-items: center; justify-content: center; margin-top: 4px; }
 )css";
@@ -115,8 +115,6 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
             if (!firstFailure) firstFailure = &f;
         }
     }
-    double worst = 0;
-    for (const FrameCheck& f : outcome.frames) worst = std::max(worst, f.comparison.maxError);
 
     std::ostringstream html;
     html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>versor check: " << escape(sceneName)
@@ -127,16 +125,22 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
          << detail::significant(t.hardFail, 4) << ", mean-fail " << detail::significant(t.meanFail, 3) << ". This run: "
          << escape(outcome.environment.describe()) << ".</p>\n";
     if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << escape(*note) << "</p>\n";
-    // The error strip: one bar per frame in sequence order, its height the frame's largest error.
-    html << "<div class=\"strip\" title=\"largest error per frame\">";
+    // The error strip spans the whole sequence: each checked frame is a bar at
+    // its place in time, as tall as its largest error is near the hard limit.
+    html << "<div class=\"strip\" title=\"largest error per frame, over the whole sequence\">";
+    const double length = double(std::max<std::int64_t>(outcome.sequenceLength, 1));
     for (const FrameCheck& f : outcome.frames) {
-        const double h = f.passed() ? (worst > 0 ? 8 + 92 * f.comparison.maxError / worst : 8) : 100;
+        const double failed = f.passed() || f.updated ? 0 : 1;
+        const double h = std::max(failed * 60, std::min(100.0, 6 + 94 * f.comparison.maxError / t.hardFail));
         html << "<a href=\"#frame-" << f.frame << "\" class=\"" << cssClass(f) << (&f == firstFailure ? " first" : "")
-             << "\" style=\"height:" << std::to_string(int(std::lround(h))) << "%\" title=\"frame " << f.frame << ": " << statusOf(f)
+             << "\" style=\"left:" << detail::significant(100 * double(f.frame) / length, 4) << "%;width:"
+             << detail::significant(100 / length, 4) << "%;height:" << std::to_string(int(std::lround(h)))
+             << "%\" title=\"frame " << f.frame << ": " << statusOf(f)
              << ", max error " << detail::significant(f.comparison.maxError, 4) << "\"></a>";
     }
-    html << "</div>\n<p class=\"legend\">Each bar is a frame, in order; its height is the frame's largest error. Green: exact "
-            "or within tolerance; red: failing";
+    html << "</div>\n<p class=\"legend\">The strip is the whole sequence, frame 0 at the left and frame "
+         << outcome.sequenceLength - 1 << " at the right; each checked frame is a bar, as tall as its largest error "
+            "(full height at the hard limit). Green: exact or within tolerance; red: failing";
     if (firstFailure) html << "; the first failing frame, <a href=\"#frame-" << firstFailure->frame << "\">frame " << firstFailure->frame << "</a>, is outlined";
     html << ".</p>\n";
 

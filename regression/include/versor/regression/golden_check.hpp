@@ -12,6 +12,8 @@
 
 namespace versor::regression {
 
+/// Which goldens --update writes: Missing only absent ones, Changed every
+/// failing one (absent ones fail too), All every checked frame.
 enum class UpdateMode { None, Missing, Changed, All };
 
 /// Where an image was made: versor's version, the GL renderer and the GL
@@ -47,6 +49,7 @@ struct FrameCheck {
 
 struct CheckOutcome {
     std::vector<FrameCheck> frames;
+    std::int64_t sequenceLength = 0;  ///< frames in the scene, for placing the checked ones
     Environment environment;          ///< of this run
     std::vector<std::string> written; ///< goldens written by --update
     bool allPassed() const;

@@ -1,0 +1,246 @@
+// Comparing images and checking goldens: every tolerance can fail, exact
+// matches are exact, and the reports say what moved.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "render_test_support.hpp"
+#include "versor/regression/golden_check.hpp"
+#include "versor/regression/image_compare.hpp"
+#include "versor/regression/report.hpp"
+
+using namespace versor;
+using namespace versor::regression;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path freshDirectory(const std::string& name) {
+    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+/// A 64x64 RGB image of grey 0.5, changed by `edit`, written as 8-bit PNG.
+template <class Edit>
+std::string writeImage(const fs::path& path, Edit edit, int width = 64, int channels = 3) {
+    OIIO::ImageBuf image(OIIO::ImageSpec(width, 64, channels, OIIO::TypeDesc::FLOAT));
+    const float grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    OIIO::ImageBufAlgo::fill(image, grey);
+    edit(image);
+    REQUIRE(image.write(path.string(), OIIO::TypeDesc::UINT8));
+    return path.string();
+}
+void nothing(OIIO::ImageBuf&) {}
+
+/// Adds `delta` to every channel of the first `count` pixels (row by row).
+auto shiftPixels(int count, float delta) {
+    return [=](OIIO::ImageBuf& image) {
+        for (int i = 0; i < count; ++i) {
+            const int x = i % 64, y = i / 64;
+            float p[3];
+            image.getpixel(x, y, p, 3);
+            for (float& v : p) v += delta;
+            image.setpixel(x, y, p, 3);
+        }
+    };
+}
+
+std::string text(const fs::path& p) {
+    std::ifstream in(p);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST_CASE("identical pixels are an exact match, found by hash first") {
+    const fs::path dir = freshDirectory("compare-exact");
+    const auto a = writeImage(dir / "a.png", nothing), b = writeImage(dir / "b.png", nothing);
+    const Comparison c = compareFiles(a, b, {});
+    CHECK(c.verdict == Verdict::Exact);
+    CHECK(describe(c, {}) == "exact");
+}
+
+TEST_CASE("each tolerance can fail on its own") {
+    const fs::path dir = freshDirectory("compare-tolerances");
+    const auto base = writeImage(dir / "base.png", nothing);
+    const Tolerances defaults;
+
+    // 1% of pixels off by 0.05: above `fail`, so they count as different and exceed
+    // `fail_percent`; max and mean stay within their limits.
+    const auto some = writeImage(dir / "some.png", shiftPixels(41, 0.05f));
+    const Comparison percent = compareFiles(base, some, defaults);
+    CHECK(percent.verdict == Verdict::Fail);
+    CHECK(percent.differing == 41);
+    CHECK(percent.message.find("of pixels differ by more than") != std::string::npos);
+    CHECK(percent.message.find("hard limit") == std::string::npos);
+    CHECK(percent.message.find("mean error") == std::string::npos);
+    // A looser `fail` stops counting them: the same pair passes.
+    Tolerances looseFail = defaults;
+    looseFail.fail = 0.06;
+    CHECK(compareFiles(base, some, looseFail).verdict == Verdict::Pass);
+    // A looser `fail_percent` lets them through as well.
+    Tolerances loosePercent = defaults;
+    loosePercent.failPercent = 2;
+    CHECK(compareFiles(base, some, loosePercent).verdict == Verdict::Pass);
+
+    // One pixel off by 0.5: a tiny share and mean, but above `hard_fail`.
+    const auto one = writeImage(dir / "one.png", shiftPixels(1, 0.5f));
+    const Comparison hard = compareFiles(base, one, defaults);
+    CHECK(hard.verdict == Verdict::Fail);
+    CHECK(hard.message.find("above the hard limit 0.25") != std::string::npos);
+    CHECK(hard.message.find("of pixels differ") == std::string::npos);
+    CHECK(hard.maxX == 0);
+    CHECK(hard.maxY == 0);
+
+    // Every pixel off by 0.01: below `fail`, so none differ, but the mean is above `mean_fail`.
+    const auto all = writeImage(dir / "all.png", shiftPixels(64 * 64, 0.01f));
+    const Comparison mean = compareFiles(base, all, defaults);
+    CHECK(mean.verdict == Verdict::Fail);
+    CHECK(mean.differing == 0);
+    CHECK(mean.message == "the mean error " + std::string(mean.message.substr(15, mean.message.find(' ', 15) - 15)) +
+                              " is above 0.001");
+    Tolerances looseMean = defaults;
+    looseMean.meanFail = 0.02;
+    CHECK(compareFiles(base, all, looseMean).verdict == Verdict::Pass);
+}
+
+TEST_CASE("different sizes or channel counts are a failure with their own message") {
+    const fs::path dir = freshDirectory("compare-mismatch");
+    const auto base = writeImage(dir / "base.png", nothing);
+    const Comparison size = compareFiles(base, writeImage(dir / "wide.png", nothing, 80), {});
+    CHECK(size.verdict == Verdict::Mismatch);
+    CHECK(size.message == "the images are not comparable: 64x64 with 3 channels against 80x64 with 3");
+    CHECK_FALSE(size.passed());
+    const Comparison channels = compareFiles(base, writeImage(dir / "rgba.png", nothing, 64, 4), {});
+    CHECK(channels.verdict == Verdict::Mismatch);
+    CHECK(channels.message.find("against 64x64 with 4") != std::string::npos);
+    const Comparison missing = compareFiles(base, (dir / "nope.png").string(), {});
+    CHECK(missing.verdict == Verdict::Unreadable);
+    CHECK(missing.message.find("cannot read") == 0);
+}
+
+TEST_CASE("the difference image marks what moved in red on the dimmed reference") {
+    const fs::path dir = freshDirectory("compare-diffimage");
+    const auto base = writeImage(dir / "base.png", nothing), one = writeImage(dir / "one.png", shiftPixels(1, 0.1f));
+    REQUIRE_FALSE(writeDifferenceImage(base, one, (dir / "diff.png").string()));
+    OIIO::ImageBuf diff((dir / "diff.png").string());
+    float moved[3], still[3];
+    diff.getpixel(0, 0, moved, 3);
+    diff.getpixel(10, 10, still, 3);
+    CHECK(still[0] == doctest::Approx(0.5 * 0.33).epsilon(0.02));  // dimmed grey
+    CHECK(still[1] == doctest::Approx(still[0]).epsilon(0.02));
+    CHECK(moved[0] > still[0] + 0.5);                                // 0.1 × 8 added in red
+    CHECK(moved[1] == doctest::Approx(still[1]).epsilon(0.02));
+}
+
+namespace {
+std::string cubeScene(double degrees) {
+    // A fixed camera: an automatic one would follow each scene's bounds.
+    return std::string("[output]\nsize = [96, 72]\nfps = 10\nframes = 4\nsamples = 4\n"
+                       "[camera]\nposition = [3, 2.5, 4]\ntarget = [0, 0, 0]\n"
+                       "[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.8, 0.5, 0.3]\n"
+                       "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
+                       "[[object.keys]]\ntime = 0.3\naxis = [0, 1, 0]\nangle = ") +
+           std::to_string(degrees) + "\n";
+}
+CheckRequest checkRequest(const fs::path& golden, UpdateMode update = UpdateMode::None) {
+    CheckRequest r;
+    r.goldenDirectory = golden.string();
+    r.update = update;
+    std::string error;
+    r.render.pattern = *render::FramePattern::parse("frame_####.png", error);
+    r.render.size = {96, 72, 4};
+    r.render.jobs = 2;
+    r.render.software = "versor test";
+    return r;
+}
+}  // namespace
+
+TEST_CASE("a golden rendered with a rotation off by one degree fails; the same frame re-rendered passes exactly") {
+    const fs::path golden = freshDirectory("check-golden");
+    const auto scene = test::parseScene(cubeScene(60));
+    const CheckOutcome made = runCheck(scene, checkRequest(golden, UpdateMode::Missing));
+    REQUIRE(made.written.size() == 4);  // frames 0, 1, 2, 3 (sampleFrames of 4)
+    const CheckOutcome again = runCheck(scene, checkRequest(golden));
+    REQUIRE(again.frames.size() == 4);
+    for (const FrameCheck& f : again.frames) CHECK(f.comparison.verdict == Verdict::Exact);
+    CHECK(again.allPassed());
+
+    const auto offByOne = test::parseScene(cubeScene(61));
+    const CheckOutcome moved = runCheck(offByOne, checkRequest(golden));
+    CHECK_FALSE(moved.allPassed());
+    CHECK(moved.frames[0].comparison.verdict == Verdict::Exact);  // frame 0 is before the motion
+    for (std::size_t i = 1; i < 4; ++i) {
+        CAPTURE(i);
+        CHECK(moved.frames[i].comparison.verdict == Verdict::Fail);
+    }
+    // Same environment: the note says the scene changed, not the renderer.
+    REQUIRE(moved.environmentNote());
+    CHECK(moved.environmentNote()->find("this same environment") != std::string::npos);
+}
+
+TEST_CASE("update modes: missing writes new goldens only, changed the failing ones, all every frame") {
+    const fs::path golden = freshDirectory("check-update");
+    const auto scene = test::parseScene(cubeScene(60));
+    CHECK(runCheck(scene, checkRequest(golden, UpdateMode::Missing)).written.size() == 4);
+    CHECK(runCheck(scene, checkRequest(golden, UpdateMode::Missing)).written.empty());
+    fs::remove(golden / "frame_0002.png");
+    const auto moved = test::parseScene(cubeScene(70));
+    // Without --frames only frames that have goldens are checked; name them all.
+    auto request = checkRequest(golden, UpdateMode::Changed);
+    request.frames = {0, 1, 2, 3};
+    const CheckOutcome changed = runCheck(moved, request);
+    // Frames 1 and 3 fail and frame 2 is missing: three written; frame 0 is unchanged.
+    CHECK(changed.written.size() == 3);
+    CHECK(changed.allPassed());
+    CHECK(runCheck(moved, checkRequest(golden)).allPassed());
+    CHECK(runCheck(moved, checkRequest(golden, UpdateMode::All)).written.size() == 4);
+}
+
+TEST_CASE("goldens from another environment are named as such when they fail") {
+    const fs::path golden = freshDirectory("check-environment");
+    const auto scene = test::parseScene(cubeScene(60));
+    runCheck(scene, checkRequest(golden, UpdateMode::Missing));
+    // Rewrite frame 1 as if made by another Mesa, and with the rotation of another scene.
+    const fs::path other = freshDirectory("check-environment-other");
+    const auto moved = test::parseScene(cubeScene(64));
+    auto request = checkRequest(other, UpdateMode::Missing);
+    runCheck(moved, request);
+    OIIO::ImageBuf image((other / "frame_0001.png").string());
+    image.read();
+    image.specmod().attribute("versor:gl_version", "4.5 (Core Profile) Mesa 25.0.0");
+    REQUIRE(image.write((golden / "frame_0001.png").string()));
+    CHECK(environmentOf((golden / "frame_0001.png").string()).glVersion == "4.5 (Core Profile) Mesa 25.0.0");
+    const CheckOutcome outcome = runCheck(scene, checkRequest(golden));
+    CHECK_FALSE(outcome.frames[1].passed());
+    REQUIRE(outcome.environmentNote());
+    CHECK(outcome.environmentNote()->find("another environment") != std::string::npos);
+    CHECK(outcome.environmentNote()->find("Mesa 25.0.0") != std::string::npos);
+}
+
+TEST_CASE("the report is one self-contained page with every frame, and JUnit XML for CI") {
+    const fs::path golden = freshDirectory("report-golden"), report = freshDirectory("report-out");
+    runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing));
+    auto request = checkRequest(golden);
+    request.reportDirectory = report.string();
+    const CheckOutcome outcome = runCheck(test::parseScene(cubeScene(62)), request);
+    REQUIRE_FALSE(writeReports(report.string(), "cube", outcome, request.tolerances));
+    const std::string html = text(report / "index.html");
+    CHECK(html.find("<section id=\"frame-0\" class=\"exact\">") != std::string::npos);
+    CHECK(html.find("<section id=\"frame-1\" class=\"fail\">") != std::string::npos);
+    CHECK(html.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);  // PNG signature, embedded
+    CHECK(html.find("src=\"http") == std::string::npos);                       // nothing from the network
+    CHECK(html.find("<script src") == std::string::npos);
+    CHECK(html.find("type=\"range\"") != std::string::npos);                   // the golden/actual slider
+    CHECK(html.find("class=\"fail first\"") != std::string::npos);             // first failure outlined in the strip
+    CHECK(fs::exists(report / "diff" / "frame_0001.png"));
+    const std::string junit = text(report / "junit.xml");
+    CHECK(junit.find("<testsuite name=\"cube\" tests=\"4\" failures=\"3\">") != std::string::npos);
+    CHECK(junit.find("<testcase classname=\"versor.check.cube\" name=\"frame 0 (frame_0000.png)\"/>") != std::string::npos);
+    CHECK(junit.find("<failure message=\"FAIL: ") != std::string::npos);
+}
