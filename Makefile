@@ -6,7 +6,7 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON
 
-.PHONY: all deps build demo test sanitize bench clean
+.PHONY: all deps build demo test sanitize bench update-goldens clean
 
 all: build
 
@@ -32,6 +32,15 @@ sanitize: deps
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan-suppressions.txt:print_suppressions=0 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
+
+# Rewrites the goldens of every scene in scenes/ that changed (or are new)
+# and lists the files it wrote; review them with `git diff --stat tests/golden`.
+update-goldens: build
+	@for scene in scenes/*.toml; do \
+	  name=$$(basename $$scene .toml); \
+	  $(BUILD)/bin/versor check $$scene --golden tests/golden/$$name --update changed | grep -E '^wrote|FAIL' || true; \
+	done
+	@git status --short tests/golden 2>/dev/null || true
 
 bench: build
 	@$(BUILD)/bin/quat_bench

@@ -8,3 +8,14 @@ add_subdirectory(scene)
 add_subdirectory(cli)
 add_subdirectory(render)
 add_subdirectory(regression)
+
+# versor's own golden tests: every example scene against its goldens in
+# tests/golden/<scene>/, through `versor check`, the path users take.
+# `make update-goldens` rewrites the goldens that changed.
+file(GLOB example_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.toml)
+foreach(scene ${example_scenes})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME golden/${name}
+    COMMAND versor check ${scene} --golden ${PROJECT_SOURCE_DIR}/tests/golden/${name}
+            --report ${CMAKE_CURRENT_BINARY_DIR}/golden-reports/${name})
+endforeach()

@@ -111,3 +111,43 @@ TEST_CASE("every example scene renders, and not to a blank picture") {
         CHECK(differing > 64 * 48 / 100);
     }
 }
+
+TEST_CASE("diff: exit 0 for a match, 1 for a difference, 2 for a missing file") {
+    const auto dir = scratchDirectory("diff-cli");
+    REQUIRE(runVersor("render --demo --frames 0-1 --size 64x48 -q -o " + dir.string()).status == 0);
+    const std::string a = (dir / "frame_0000.png").string(), b = (dir / "frame_0001.png").string();
+    const auto same = runVersor("diff " + a + " " + a);
+    CHECK(same.status == 0);
+    CHECK(same.out.find(": exact") != std::string::npos);
+    const auto different = runVersor("diff " + a + " " + b + " -o " + (dir / "d.png").string());
+    CHECK(different.status == 1);
+    CHECK(different.out.find("FAIL: ") != std::string::npos);
+    CHECK(different.out.find("max error ") != std::string::npos);
+    CHECK(fs::exists(dir / "d.png"));
+    CHECK(runVersor("diff " + a + " " + b + " --fail-percent 100 --hard-fail 1 --mean-fail 1").status == 0);
+    const auto missing = runVersor("diff " + a + " " + (dir / "nope.png").string());
+    CHECK(missing.status == 2);
+    CHECK(missing.err.find("no such file") != std::string::npos);
+}
+
+TEST_CASE("check: makes goldens, passes against them, fails with a report when the scene moves") {
+    const auto dir = scratchDirectory("check-cli");
+    const std::string scene = kScenes + "/essay-rotation.toml";
+    const auto made = runVersor("check " + scene + " --golden " + (dir / "golden").string() + " --update missing");
+    CHECK(made.status == 0);
+    CHECK(made.out.find("wrote ") != std::string::npos);
+    CHECK(runVersor("check " + scene + " --golden " + (dir / "golden").string()).status == 0);
+    std::ifstream in(scene);
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    text.replace(text.find("euler = [45, 90, -45]"), 21, "euler = [46, 90, -45]");
+    versor::test::writeFile(dir / "moved.toml", text);
+    const auto moved = runVersor("check " + (dir / "moved.toml").string() + " --golden " + (dir / "golden").string() +
+                                 " --report " + (dir / "report").string());
+    CHECK(moved.status == 1);
+    CHECK(moved.out.find("frame 0: exact") != std::string::npos);
+    CHECK(moved.out.find("frame 60: FAIL") != std::string::npos);
+    CHECK(moved.out.find("note: the goldens were made in this same environment") != std::string::npos);
+    CHECK(fs::exists(dir / "report" / "index.html"));
+    CHECK(fs::exists(dir / "report" / "junit.xml"));
+    CHECK(runVersor("check " + scene + " --golden " + (dir / "no-such").string()).status == 2);
+}

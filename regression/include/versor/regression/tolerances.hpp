@@ -15,7 +15,7 @@ struct Tolerances {
     /// A pixel is "different" when any channel differs by more than this.
     double fail = 4.0 / 255;
     /// The share of pixels (percent) allowed to be different.
-    double failPercent = 0.1;
+    double failPercent = 0.05;
     /// No channel of any pixel may differ by more than this.
     double hardFail = 0.25;
     /// The mean error over every channel of every pixel may not exceed this.
