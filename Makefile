@@ -43,6 +43,7 @@ update-goldens: build
 	@git status --short tests/golden 2>/dev/null || true
 
 bench: build
+	@$(BUILD)/bin/render_bench --versor $(BUILD)/bin/versor --workloads bench/workloads
 	@$(BUILD)/bin/quat_bench
 
 clean:

@@ -1,6 +1,16 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
+# doctest_discover_tests splits a test name at ';' and cannot quote '[' or
+# ']': such a case would silently run as several empty CTest tests.
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${test_sources})
+  file(STRINGS ${source} bad_names REGEX "TEST_CASE\\(\"[^\"]*[][;]")
+  if(bad_names)
+    message(FATAL_ERROR "${source}: a TEST_CASE name has ';', '[' or ']', which CTest cannot run: ${bad_names}")
+  endif()
+endforeach()
+
 # One executable per component; every TEST_CASE becomes its own CTest test.
 add_subdirectory(support)
 add_subdirectory(quat)

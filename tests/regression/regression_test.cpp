@@ -161,7 +161,7 @@ CheckRequest checkRequest(const fs::path& golden, UpdateMode update = UpdateMode
 }
 }  // namespace
 
-TEST_CASE("a golden rendered with a rotation off by one degree fails; the same frame re-rendered passes exactly") {
+TEST_CASE("a golden rendered with a rotation off by one degree fails, and the same frame re-rendered passes exactly") {
     const fs::path golden = freshDirectory("check-golden");
     const auto scene = test::parseScene(cubeScene(60));
     const CheckOutcome made = runCheck(scene, checkRequest(golden, UpdateMode::Missing));

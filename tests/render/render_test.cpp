@@ -46,7 +46,7 @@ TEST_CASE("a cube rotated about the view axis has the outline of the rotated squ
     }
 }
 
-TEST_CASE("an arrow along +X points right; rotated +90 degrees about +Z it points up the image") {
+TEST_CASE("an arrow along +X points right, and rotated +90 degrees about +Z it points up the image") {
     const std::string arrow = std::string(kOrthographicFront) +
                               "[[object]]\nname = \"a\"\nmesh = \"arrow\"\nscale = [1.8, 3, 3]\ncolor = [1, 1, 1]\n";
     const Image right = renderText(arrow);

@@ -119,7 +119,7 @@ TEST_CASE("easing shapes the motion of a segment") {
     CHECK(test::sameRotation(at(s, 0.3), fromAxisAngle<double>({0, 1, 0}, Degrees<double>(90 * eased)), 1e-13));
 }
 
-TEST_CASE("before the first key the first holds; hold keeps the last") {
+TEST_CASE("before the first key the first holds, and hold keeps the last") {
     const scene::Scene s = loadValid(object() + axisKey(1, 10) + axisKey(2, 80));
     CHECK(at(s, -5) == s.objects[0].track.keys[0].rotation);
     CHECK(at(s, 0.5) == s.objects[0].track.keys[0].rotation);

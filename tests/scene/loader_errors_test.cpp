@@ -57,7 +57,7 @@ TEST_CASE("all errors in a file are reported together, in file order") {
     CHECK(m.find("fps") < m.find("samples"));
 }
 
-TEST_CASE("key times must strictly increase; the error names both keys") {
+TEST_CASE("key times must strictly increase, and the error names both keys") {
     const std::string keys = std::string(kCube) +
                              "[[object.keys]]\ntime = 1.0\nwxyz = [1, 0, 0, 0]\n"
                              "[[object.keys]]\ntime = 1.0\nwxyz = [0, 1, 0, 0]\n";

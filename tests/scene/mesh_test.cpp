@@ -34,7 +34,7 @@ TEST_CASE("convex built-ins face away from their centre") {
     }
 }
 
-TEST_CASE("built-in sizes: the cube spans -1..1 so (1,1,1) is a corner; the arrow points along +X") {
+TEST_CASE("built-in sizes: the cube spans -1..1 so (1,1,1) is a corner, and the arrow points along +X") {
     const Mesh cube = makeBuiltinMesh("cube");
     CHECK(cube.bounds.min == glm::dvec3(-1));
     CHECK(cube.bounds.max == glm::dvec3(1));

@@ -1,0 +1,181 @@
+// versor's render benchmark: whole-process figures for each workload beside
+// the cost floor of writing the same frames as PNG with OpenImageIO alone.
+// Prints a table; never fails on time.
+//
+//   render_bench [--versor build/bin/versor] [--workloads bench/workloads]
+//                [--runs 5] [--jobs N] [--png-compression L]
+#include <OpenImageIO/imageio.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+struct Run {
+    double seconds = 0, firstFrame = -1;
+    long peakKiB = 0;
+};
+
+double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+
+// Runs versor as its own process, watching for the first frame to land.
+Run runVersor(const std::string& versor, const std::vector<std::string>& args, const fs::path& firstFile) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(versor.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    Run run;
+    const auto start = Clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execv(versor.c_str(), argv.data());
+        _exit(127);
+    }
+    std::atomic<bool> done{false};
+    std::thread watcher([&] {
+        while (!done) {
+            if (fs::exists(firstFile)) {
+                run.firstFrame = seconds(start);
+                return;
+            }
+            std::this_thread::sleep_for(std::chrono::microseconds(500));
+        }
+    });
+    int status = 0;
+    rusage usage{};
+    wait4(pid, &status, 0, &usage);
+    run.seconds = seconds(start);
+    done = true;
+    watcher.join();
+    run.peakKiB = usage.ru_maxrss;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::fprintf(stderr, "render_bench: %s failed (status %d)\n", versor.c_str(), status);
+        std::exit(1);
+    }
+    return run;
+}
+
+struct Frame {
+    int width, height, channels;
+    std::vector<unsigned char> pixels;
+};
+
+std::vector<Frame> readFrames(const fs::path& dir, std::size_t& bytes) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".png") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    std::vector<Frame> frames;
+    bytes = 0;
+    for (const auto& f : files) {
+        bytes += fs::file_size(f);
+        auto in = OIIO::ImageInput::open(f.string());
+        const auto& spec = in->spec();
+        Frame frame{spec.width, spec.height, spec.nchannels, {}};
+        frame.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+        in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, frame.pixels.data());
+        frames.push_back(std::move(frame));
+    }
+    return frames;
+}
+
+// The floor: the same frames written as PNG files by OpenImageIO on `jobs`
+// threads at the same zlib level, nothing else.
+double encodeFloor(const std::vector<Frame>& frames, const fs::path& dir, int jobs, int level) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::atomic<std::size_t> next{0};
+    const auto start = Clock::now();
+    std::vector<std::thread> workers;
+    for (int j = 0; j < jobs; ++j)
+        workers.emplace_back([&] {
+            for (std::size_t i; (i = next++) < frames.size();) {
+                const Frame& f = frames[i];
+                const std::string path = (dir / ("frame_" + std::to_string(i) + ".png")).string();
+                auto out = OIIO::ImageOutput::create(path);
+                OIIO::ImageSpec spec(f.width, f.height, f.channels, OIIO::TypeDesc::UINT8);
+                spec.attribute("png:compressionLevel", level);
+                out->open(path, spec);
+                out->write_image(OIIO::TypeDesc::UINT8, f.pixels.data());
+                out->close();
+            }
+        });
+    for (auto& w : workers) w.join();
+    return seconds(start);
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"versor render benchmark"};
+    std::string versor = "build/bin/versor", workloads = "bench/workloads";
+    int runs = 5, jobs = int(std::max(1u, std::thread::hardware_concurrency())), level = -1;
+    app.add_option("--versor", versor, "The versor binary")->capture_default_str();
+    app.add_option("--workloads", workloads, "Folder of workload scenes")->capture_default_str();
+    app.add_option("--runs", runs, "Runs of each workload")->capture_default_str();
+    app.add_option("--jobs", jobs, "Encoder threads for versor and for the floor")->capture_default_str();
+    app.add_option("--png-compression", level, "zlib level for both (default: versor's default)");
+    CLI11_PARSE(app, argc, argv);
+
+    const fs::path scratch = fs::temp_directory_path() / ("versor-bench-" + std::to_string(getpid()));
+    std::vector<std::string> common = {"-q", "--jobs", std::to_string(jobs)};
+    if (level >= 0) common.insert(common.end(), {"--png-compression", std::to_string(level)});
+    const int floorLevel = level >= 0 ? level : 6;  // keep in step with EncodeOptions' default
+    std::printf("versor render benchmark: %d runs each, --jobs %d, PNG level %s, %u cores\n\n", runs, jobs,
+                level >= 0 ? std::to_string(level).c_str() : "default", std::thread::hardware_concurrency());
+    std::printf("%-18s %7s %9s %8s %8s %9s %9s %10s %9s %7s\n", "workload", "frames", "wall s", "spread", "fps",
+                "1st frame", "peak MiB", "PNG KiB/f", "floor s", "floor/v");
+    for (const char* name : {"w2-cube", "w1-icosphere-20k", "w1-icosphere-82k"}) {
+        const fs::path scene = fs::path(workloads) / (std::string(name) + ".toml");
+        const fs::path out = scratch / name;
+        std::vector<double> walls, firsts, floors;
+        long peak = 0;
+        for (int r = 0; r < runs; ++r) {
+            fs::remove_all(out);
+            std::vector<std::string> args = {"render", scene.string(), "-o", out.string()};
+            args.insert(args.end(), common.begin(), common.end());
+            const Run run = runVersor(versor, args, out / "frame_0000.png");
+            walls.push_back(run.seconds);
+            firsts.push_back(run.firstFrame);
+            peak = std::max(peak, run.peakKiB);
+        }
+        std::size_t bytes = 0;
+        const std::vector<Frame> frames = readFrames(out, bytes);
+        for (int r = 0; r < runs; ++r) floors.push_back(encodeFloor(frames, scratch / "floor", jobs, floorLevel));
+        const double wall = median(walls), floor = median(floors);
+        const auto [lo, hi] = std::minmax_element(walls.begin(), walls.end());
+        std::printf("%-18s %7zu %9.3f %8.3f %8.1f %9.3f %9.1f %10.1f %9.3f %7.2f\n", name, frames.size(), wall, *hi - *lo,
+                    double(frames.size()) / wall, median(firsts), double(peak) / 1024, double(bytes) / 1024 / double(frames.size()),
+                    floor, floor / wall);
+    }
+    // Memory must not grow with the number of frames.
+    std::printf("\nmemory: peak resident set of W2 drawn as 100 and as 1000 frames\n");
+    long peaks[2] = {0, 0};
+    int i = 0;
+    for (const char* name : {"w2-cube-100", "w2-cube-1000"}) {
+        const fs::path out = scratch / name;
+        fs::remove_all(out);
+        std::vector<std::string> args = {"render", (fs::path(workloads) / (std::string(name) + ".toml")).string(), "-o", out.string()};
+        args.insert(args.end(), common.begin(), common.end());
+        peaks[i++] = runVersor(versor, args, out / "frame_0000.png").peakKiB;
+    }
+    std::printf("  100 frames: %.1f MiB, 1000 frames: %.1f MiB, ratio %.3f\n", peaks[0] / 1024.0, peaks[1] / 1024.0,
+                double(peaks[1]) / double(peaks[0]));
+    fs::remove_all(scratch);
+    return 0;
+}
