@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include "versor/render/frame_files.hpp"  // versor's PNG settings, so the floor uses the same
+
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -106,6 +108,7 @@ double encodeFloor(const std::vector<Frame>& frames, const fs::path& dir, int jo
                 auto out = OIIO::ImageOutput::create(path);
                 OIIO::ImageSpec spec(f.width, f.height, f.channels, OIIO::TypeDesc::UINT8);
                 spec.attribute("png:compressionLevel", level);
+                spec.attribute("png:filter", versor::render::pngFilterFlags(versor::render::EncodeOptions{}.pngFilter));
                 out->open(path, spec);
                 out->write_image(OIIO::TypeDesc::UINT8, f.pixels.data());
                 out->close();
@@ -135,9 +138,10 @@ int main(int argc, char** argv) {
     const fs::path scratch = fs::temp_directory_path() / ("versor-bench-" + std::to_string(getpid()));
     std::vector<std::string> common = {"-q", "--jobs", std::to_string(jobs)};
     if (level >= 0) common.insert(common.end(), {"--png-compression", std::to_string(level)});
-    const int floorLevel = level >= 0 ? level : 6;  // keep in step with EncodeOptions' default
-    std::printf("versor render benchmark: %d runs each, --jobs %d, PNG level %s, %u cores\n\n", runs, jobs,
-                level >= 0 ? std::to_string(level).c_str() : "default", std::thread::hardware_concurrency());
+    const int floorLevel = level >= 0 ? level : versor::render::EncodeOptions{}.pngCompression;
+    std::printf("versor render benchmark: %d runs each, --jobs %d, PNG level %d (versor's filter for both), %u cores\n"
+                "floor: the same frames written by OpenImageIO alone on %d threads; floor/v = floor seconds / versor seconds\n\n",
+                runs, jobs, floorLevel, std::thread::hardware_concurrency(), jobs);
     std::printf("%-18s %7s %9s %8s %8s %9s %9s %10s %9s %7s\n", "workload", "frames", "wall s", "spread", "fps",
                 "1st frame", "peak MiB", "PNG KiB/f", "floor s", "floor/v");
     for (const char* name : {"w2-cube", "w1-icosphere-20k", "w1-icosphere-82k"}) {

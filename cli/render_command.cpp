@@ -25,11 +25,17 @@ std::atomic<bool> gStop{false};
 extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
-    std::string scene, output, frames, size, pattern = "frame_####.png";
+    std::string scene, output, frames, size, pattern = "frame_####.png", pngFilter = "none";
     std::int64_t frame = -1;
     int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
-    bool demo = false, resume = false, quiet = false;
+    bool demo = false, resume = false, quiet = false, timings = false;
 };
+
+render::PngFilter parsePngFilter(const std::string& name) {
+    using render::PngFilter;
+    return name == "sub" ? PngFilter::Sub : name == "up" ? PngFilter::Up : name == "average" ? PngFilter::Average
+         : name == "paeth" ? PngFilter::Paeth : name == "adaptive" ? PngFilter::Adaptive : PngFilter::None;
+}
 
 int badInput(const std::string& message) {
     std::cerr << "versor render: " << message << "\n";
@@ -58,6 +64,15 @@ std::optional<std::string> prepareDirectory(const std::filesystem::path& dir) {
     }
     std::filesystem::remove(probe, ec);
     return std::nullopt;
+}
+
+void printTimings(const render::RenderReport& r) {
+    const render::StageTimes& t = r.stages;
+    const double n = double(std::max<std::int64_t>(r.progress.written, 1));
+    std::printf("stage timings, milliseconds a frame (drawing thread, then encoders):\n"
+                "  evaluate %.3f  draw %.3f  read back %.3f  waiting for a free buffer %.3f\n"
+                "  encode and write %.3f (summed over encoder threads)\n",
+                1e3 * t.evaluate / n, 1e3 * t.draw / n, 1e3 * t.read / n, 1e3 * t.waitForBuffer / n, 1e3 * t.encode / n);
 }
 
 int run(const Options& o) {
@@ -105,6 +120,7 @@ int run(const Options& o) {
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
     request.encode.pngCompression = o.pngCompression;
+    request.encode.pngFilter = parsePngFilter(o.pngFilter);
     request.outputDirectory = o.output.empty() ? (std::filesystem::path("out") / s.name).string() : o.output;
     if (auto problem = prepareDirectory(request.outputDirectory)) {
         std::cerr << "versor render: error: " << *problem << "\n";
@@ -118,6 +134,7 @@ int run(const Options& o) {
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         progress.finish(report, request.outputDirectory);
+        if (o.timings) printTimings(report);
         if (report.interrupted) {
             std::cerr << "versor render: interrupted; the frames on disk are whole. Run again with --resume to finish.\n";
             return 130;
@@ -148,8 +165,11 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--jobs", o->jobs, "Encoder threads (default: all cores)")->check(CLI::Range(1, 256));
     cmd->add_option("--png-compression", o->pngCompression, "PNG zlib level, 0 (fastest) to 9 (smallest)")
         ->check(CLI::Range(0, 9))->capture_default_str();
+    cmd->add_option("--png-filter", o->pngFilter, "PNG row filter: none, sub, up, average, paeth or adaptive")
+        ->check(CLI::IsMember({"none", "sub", "up", "average", "paeth", "adaptive"}))->capture_default_str();
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
+    cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline");
     return [o]() { return run(*o); };
 }
 

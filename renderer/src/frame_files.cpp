@@ -49,6 +49,18 @@ std::string FramePattern::fileName(std::int64_t frame) const {
     return out;
 }
 
+int pngFilterFlags(PngFilter filter) {
+    switch (filter) {  // PNG_FILTER_NONE ... PNG_ALL_FILTERS in png.h
+        case PngFilter::None: return 0x08;
+        case PngFilter::Sub: return 0x10;
+        case PngFilter::Up: return 0x20;
+        case PngFilter::Average: return 0x40;
+        case PngFilter::Paeth: return 0x80;
+        case PngFilter::Adaptive: return 0xF8;
+    }
+    return 0x08;
+}
+
 bool canWriteFormat(const std::string& extension) {
     return bool(OIIO::ImageOutput::create("probe" + extension));
 }
@@ -61,19 +73,21 @@ std::optional<std::string> writeFrame(const std::string& path, const Image& imag
         target.parent_path() / ("." + target.filename().string() + ".versor-" + std::to_string(::getpid()) + ".tmp");
     auto out = OIIO::ImageOutput::create(path);  // the format follows the final name
     if (!out) return "no image writer for " + path + ": " + OIIO::geterror();
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-    if (image.channels == 4) spec.alpha_channel = 3;
+    OIIO::ImageSpec spec(image.width, image.height, image.fileChannels(), OIIO::TypeDesc::UINT8);
+    if (image.alpha) spec.alpha_channel = 3;
     for (const auto& [key, value] : metadata.text) spec.attribute(key, value);
     spec.attribute("png:compressionLevel", options.pngCompression);
+    spec.attribute("png:filter", pngFilterFlags(options.pngFilter));
     if (!out->open(temporary.string(), spec)) {
         const std::string error = out->geterror();
         std::filesystem::remove(temporary);
         return "cannot write " + path + ": " + error;
     }
-    // Rows are bottom-up in memory; a negative stride writes them top-down.
+    // Rows are bottom-up in memory: a negative row stride writes them
+    // top-down; a pixel stride of 4 bytes skips alpha in opaque frames.
     const auto rowBytes = OIIO::stride_t(image.rowBytes());
     const std::uint8_t* topRow = image.pixels.data() + std::size_t(image.height - 1) * image.rowBytes();
-    const bool written = out->write_image(OIIO::TypeDesc::UINT8, topRow, OIIO::AutoStride, -rowBytes);
+    const bool written = out->write_image(OIIO::TypeDesc::UINT8, topRow, Image::kStride, -rowBytes);
     const bool closed = out->close();
     if (!written || !closed) {
         const std::string error = out->geterror();

@@ -1,6 +1,9 @@
 #include "versor/render/frame_renderer.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -86,7 +89,7 @@ GpuMesh upload(const scene::Mesh& mesh) {
 }
 
 struct Framebuffer {
-    GLuint fbo = 0, color = 0, depth = 0;
+    GLuint fbo = 0, color = 0, colorTexture = 0, depth = 0;
 };
 
 GLuint makeRenderbuffer(GLenum format, int width, int height, int samples) {
@@ -97,12 +100,21 @@ GLuint makeRenderbuffer(GLenum format, int width, int height, int samples) {
     return rb;
 }
 
+// The colour of a multisampled framebuffer is a texture, so the resolve pass
+// can read its samples; a single-sampled one is a renderbuffer.
 Framebuffer makeFramebuffer(int width, int height, int samples, bool withDepth) {
     Framebuffer f;
     glGenFramebuffers(1, &f.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
-    f.color = makeRenderbuffer(GL_RGBA8, width, height, samples);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.color);
+    if (samples > 1) {
+        glGenTextures(1, &f.colorTexture);
+        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, f.colorTexture);
+        glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, width, height, GL_TRUE);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, f.colorTexture, 0);
+    } else {
+        f.color = makeRenderbuffer(GL_RGBA8, width, height, 1);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.color);
+    }
     if (withDepth) {
         f.depth = makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, samples);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f.depth);
@@ -114,9 +126,18 @@ Framebuffer makeFramebuffer(int width, int height, int samples, bool withDepth) 
     return f;
 }
 
+// The sRGB transfer function, inverted: colours in scene files are sRGB.
+glm::vec3 toLinear(const glm::dvec3& c) {
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i)
+        out[i] = float(c[i] <= 0.04045 ? c[i] / 12.92 : std::pow((c[i] + 0.055) / 1.055, 2.4));
+    return out;
+}
+
 void destroy(Framebuffer& f) {
     glDeleteFramebuffers(1, &f.fbo);
-    glDeleteRenderbuffers(1, &f.color);
+    if (f.color) glDeleteRenderbuffers(1, &f.color);
+    if (f.colorTexture) glDeleteTextures(1, &f.colorTexture);
     if (f.depth) glDeleteRenderbuffers(1, &f.depth);
 }
 }  // namespace
@@ -125,14 +146,20 @@ struct FrameRenderer::Impl {
     const scene::Scene& scene;
     FrameSize size;
     GLuint program = 0;
+    GLuint resolveProgram = 0, emptyVao = 0;  // the multisample resolve pass
     std::map<const scene::Mesh*, GpuMesh> meshes;
     Framebuffer draw, resolve;  // resolve is unused (fbo 0) without multisampling
     View view;
     Lighting lighting;
+    std::vector<glm::vec3> albedo;  ///< each object's colour in linear light
+    // Frames on their way out: a ring of pixel buffers, each with its fence.
+    GLuint pixelBuffers[FrameRenderer::kFramesInFlight] = {};
+    GLsync fences[FrameRenderer::kFramesInFlight] = {};
+    int oldest = 0, waiting = 0;
     bool transparent = false;
     struct Uniforms {
-        GLint model, viewProjection, normalMatrix, color, useVertexColor, flat, orthographic, eye, forward, lightCount,
-            towardLight, radiance, ambient;
+        GLint model, viewProjection, normalMatrix, albedo, useVertexColor, flat, orthographic, eye, forward, towardLight,
+            radiance, ambient;
     } u{};
 
     Impl(const scene::Scene& s, const FrameSize& fs, const GlContextInfo& gl) : scene(s), size(fs) {
@@ -144,20 +171,33 @@ struct FrameRenderer::Impl {
                                      " frame is larger than this OpenGL's largest buffer (" +
                                      std::to_string(gl.maxRenderbufferSize) + " pixels a side)");
         transparent = s.output.transparent();
-        program = link(shaders::kVertex, shaders::kFragment);
-        const auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-        u = {loc("uModel"), loc("uViewProjection"), loc("uNormalMatrix"), loc("uColor"), loc("uUseVertexColor"),
-             loc("uFlat"), loc("uOrthographic"), loc("uEye"), loc("uForward"), loc("uLightCount"),
-             loc("uTowardLight"), loc("uRadiance"), loc("uAmbient")};
-        for (const scene::Object& o : s.objects)
-            if (o.mesh && !meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(*o.mesh));
-        draw = makeFramebuffer(size.width, size.height, size.samples, true);
-        if (size.samples > 1) resolve = makeFramebuffer(size.width, size.height, 1, false);
-
+        glGenBuffers(FrameRenderer::kFramesInFlight, pixelBuffers);
+        for (GLuint buffer : pixelBuffers) {
+            glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
+            glBufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(std::size_t(size.width) * std::size_t(size.height) * 4), nullptr,
+                         GL_STREAM_READ);
+        }
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
         const double aspect = double(size.width) / double(size.height);
         view = makeView(s, animationBounds(s), aspect);
         lighting = makeLighting(s, view);
         if (lighting.directional.size() > kMaxLights) lighting.directional.resize(kMaxLights);
+        program = link(shaders::kVertex, shaders::fragment(int(lighting.directional.size())).c_str());
+        const auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
+        u = {loc("uModel"), loc("uViewProjection"), loc("uNormalMatrix"), loc("uAlbedo"), loc("uUseVertexColor"),
+             loc("uFlat"), loc("uOrthographic"), loc("uEye"), loc("uForward"), loc("uTowardLight"), loc("uRadiance"),
+             loc("uAmbient")};
+        for (const scene::Object& o : s.objects) albedo.push_back(toLinear(o.color));
+        for (const scene::Object& o : s.objects)
+            if (o.mesh && !meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(*o.mesh));
+        draw = makeFramebuffer(size.width, size.height, size.samples, true);
+        if (size.samples > 1) {
+            resolve = makeFramebuffer(size.width, size.height, 1, false);
+            resolveProgram = link(shaders::kResolveVertex, shaders::resolveFragment(size.samples).c_str());
+            glUseProgram(resolveProgram);
+            glUniform1i(glGetUniformLocation(resolveProgram, "uFrame"), 0);
+            glGenVertexArrays(1, &emptyVao);  // core profile draws need a bound VAO, even an empty one
+        }
 
         // Everything that does not change between frames is set once.
         glUseProgram(program);
@@ -166,7 +206,6 @@ struct FrameRenderer::Impl {
         glUniform1i(u.orthographic, view.orthographic ? 1 : 0);
         glUniform3fv(u.eye, 1, glm::value_ptr(glm::vec3(view.eye)));
         glUniform3fv(u.forward, 1, glm::value_ptr(glm::vec3(view.forward)));
-        glUniform1i(u.lightCount, GLint(lighting.directional.size()));
         for (std::size_t i = 0; i < lighting.directional.size(); ++i) {
             glUniform3fv(u.towardLight + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].towardLight)));
             glUniform3fv(u.radiance + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].radiance)));
@@ -185,8 +224,15 @@ struct FrameRenderer::Impl {
             glDeleteBuffers(1, &g.vbo);
             glDeleteBuffers(1, &g.ibo);
         }
+        for (GLsync fence : fences)
+            if (fence) glDeleteSync(fence);
+        glDeleteBuffers(FrameRenderer::kFramesInFlight, pixelBuffers);
         destroy(draw);
-        if (resolve.fbo) destroy(resolve);
+        if (resolve.fbo) {
+            destroy(resolve);
+            glDeleteProgram(resolveProgram);
+            glDeleteVertexArrays(1, &emptyVao);
+        }
         glDeleteProgram(program);
     }
 
@@ -211,7 +257,7 @@ struct FrameRenderer::Impl {
             else glDisable(GL_CULL_FACE);
             glUniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(model));
             glUniformMatrix3fv(u.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
-            glUniform3fv(u.color, 1, glm::value_ptr(glm::vec3(object.color)));
+            glUniform3fv(u.albedo, 1, glm::value_ptr(albedo[i]));
             glUniform1i(u.useVertexColor, object.mesh->hasVertexColors ? 1 : 0);
             glUniform1i(u.flat, object.shading == scene::Shading::Flat ? 1 : 0);
             const GpuMesh& g = meshes.at(object.mesh.get());
@@ -219,20 +265,55 @@ struct FrameRenderer::Impl {
             glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
         }
         if (size.samples > 1) {
-            glBindFramebuffer(GL_READ_FRAMEBUFFER, draw.fbo);
-            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve.fbo);
-            glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            glBindFramebuffer(GL_FRAMEBUFFER, resolve.fbo);
+            glDisable(GL_DEPTH_TEST);
+            glDisable(GL_CULL_FACE);
+            glUseProgram(resolveProgram);
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, draw.colorTexture);
+            glBindVertexArray(emptyVao);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glEnable(GL_DEPTH_TEST);
         }
+        startRead();
         gl::check("drawing a frame");
     }
 
+    // Starts the copy of the finished frame into the next pixel buffer and
+    // fences it, so read() waits only for that copy.
+    void startRead() {
+        if (waiting >= FrameRenderer::kFramesInFlight)
+            throw std::logic_error("FrameRenderer::draw(): every pixel buffer holds an unread frame");
+        const int slot = (oldest + waiting) % FrameRenderer::kFramesInFlight;
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, size.samples > 1 ? resolve.fbo : draw.fbo);
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, pixelBuffers[slot]);
+        glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        fences[slot] = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        glFlush();
+        ++waiting;
+        gl::check("starting to read a frame back");
+    }
+
     void readFrame(Image& image) {
+        if (waiting == 0) throw std::logic_error("FrameRenderer::read(): no frame has been drawn");
+        const int slot = oldest;
         image.width = size.width;
         image.height = size.height;
-        image.channels = transparent ? 4 : 3;
+        image.alpha = transparent;
         image.pixels.resize(image.byteCount());
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, size.samples > 1 ? resolve.fbo : draw.fbo);
-        glReadPixels(0, 0, size.width, size.height, transparent ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, image.pixels.data());
+        const GLenum waited = glClientWaitSync(fences[slot], GL_SYNC_FLUSH_COMMANDS_BIT, ~GLuint64(0));
+        glDeleteSync(fences[slot]);
+        fences[slot] = nullptr;
+        if (waited == GL_WAIT_FAILED) throw RenderError("the GL failed while finishing a frame");
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, pixelBuffers[slot]);
+        const void* mapped = glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(image.byteCount()), GL_MAP_READ_BIT);
+        if (!mapped) throw RenderError("the GL could not map a frame's pixel buffer");
+        std::memcpy(image.pixels.data(), mapped, image.byteCount());
+        glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        oldest = (oldest + 1) % FrameRenderer::kFramesInFlight;
+        --waiting;
         gl::check("reading a frame back");
         if (transparent) unpremultiply(image);
     }
@@ -252,6 +333,7 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene, const FrameSize& size, c
 FrameRenderer::~FrameRenderer() = default;
 void FrameRenderer::draw(const std::vector<scene::ObjectState>& states) { impl_->drawFrame(states); }
 void FrameRenderer::read(Image& image) { impl_->readFrame(image); }
-int FrameRenderer::channels() const { return impl_->transparent ? 4 : 3; }
+int FrameRenderer::framesWaiting() const { return impl_->waiting; }
+bool FrameRenderer::alpha() const { return impl_->transparent; }
 
 }  // namespace versor::render

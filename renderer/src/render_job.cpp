@@ -1,6 +1,7 @@
 #include "versor/render/render_job.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -24,10 +25,13 @@ struct PendingFrame {
 
 // Frames in flight: enough to keep every encoder busy while the drawing
 // thread works ahead, capped so large frames never hold more than ~512 MiB.
-std::size_t buffersInFlight(const FrameSize& size, int channels, int jobs) {
-    const double frameBytes = double(size.width) * size.height * channels;
-    const auto byMemory = std::size_t(std::max(2.0, (512.0 * 1024 * 1024) / frameBytes));
-    return std::clamp<std::size_t>(std::size_t(jobs) + 2, 2, byMemory);
+// Frames in flight: one per encoder, the ones the GL is finishing, and one
+// more so the drawing thread can work ahead; capped so large frames never
+// hold more than ~512 MiB.
+std::size_t buffersInFlight(const FrameSize& size, int jobs) {
+    const double frameBytes = double(size.width) * size.height * Image::kStride;
+    const auto byMemory = std::size_t(std::max(double(FrameRenderer::kFramesInFlight + 1), (512.0 * 1024 * 1024) / frameBytes));
+    return std::min<std::size_t>(std::size_t(jobs) + FrameRenderer::kFramesInFlight + 1, byMemory);
 }
 
 std::string timeText(double t) {
@@ -51,7 +55,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
     const auto context = createOffscreenContext();
     FrameRenderer renderer(scene, request.size, context->info());
-    const int channels = renderer.channels();
+    const int channels = renderer.alpha() ? 4 : 3;
 
     RenderReport report;
     report.glRenderer = context->info().renderer;
@@ -68,12 +72,13 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                    {"versor:gl_version", context->info().version}};
 
     const int jobs = std::max(1, request.jobs);
-    const std::size_t buffers = buffersInFlight(request.size, channels, jobs);
+    const std::size_t buffers = buffersInFlight(request.size, jobs);
     detail::BoundedQueue<PendingFrame> toEncode(buffers);
     detail::BoundedQueue<Image> freeBuffers(buffers);
     for (std::size_t i = 0; i < buffers; ++i) freeBuffers.push(Image{});
 
     std::atomic<std::int64_t> written{0};
+    std::atomic<double> encodeSeconds{0};
     std::atomic<bool> failed{false};
     std::atomic<double> firstFrame{-1};
     std::mutex errorMutex;
@@ -88,7 +93,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                     metadata.text = common.text;
                     metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
                     metadata.text.emplace_back("versor:time", timeText(pending->time));
-                    if (auto message = writeFrame(pathOf(pending->frame), pending->image, metadata, request.encode)) {
+                    const auto encodeStart = Clock::now();
+                    auto message = writeFrame(pathOf(pending->frame), pending->image, metadata, request.encode);
+                    encodeSeconds += std::chrono::duration<double>(Clock::now() - encodeStart).count();
+                    if (message) {
                         std::lock_guard lock(errorMutex);
                         if (!failed.exchange(true)) error = "frame " + std::to_string(pending->frame) + ": " + *message;
                     } else {
@@ -107,22 +115,44 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     };
     try {
         std::vector<scene::ObjectState> states;
+        // Frames drawn whose pixels the GL is still copying out, oldest first.
+        std::deque<PendingFrame> drawn;
+        auto t0 = Clock::now();
+        const auto lap = [&t0](double& stage) {
+            const auto now = Clock::now();
+            stage += std::chrono::duration<double>(now - t0).count();
+            t0 = now;
+        };
+        const auto handOver = [&] {
+            t0 = Clock::now();
+            renderer.read(drawn.front().image);
+            lap(report.stages.read);
+            toEncode.push(std::move(drawn.front()));
+            drawn.pop_front();
+            report.progress.written = written;
+            report.progress.seconds = elapsed();
+            if (onProgress) onProgress(report.progress);
+        };
         for (const std::int64_t f : request.frames) {
             if (stop || failed) break;
             if (request.resume && isCompleteFrame(pathOf(f), request.size.width, request.size.height, channels)) {
                 ++report.progress.skipped;
                 continue;
             }
+            t0 = Clock::now();
             std::optional<Image> buffer = freeBuffers.pop();
+            lap(report.stages.waitForBuffer);
             const double time = scene.output.timeOfFrame(f);
             scene::evaluateScene(scene, time, states);
+            lap(report.stages.evaluate);
+            // Draw this frame before reading the previous one, so the GL
+            // finishes that one while this one is being set up.
             renderer.draw(states);
-            renderer.read(*buffer);
-            toEncode.push({f, time, std::move(*buffer)});
-            report.progress.written = written;
-            report.progress.seconds = elapsed();
-            if (onProgress) onProgress(report.progress);
+            lap(report.stages.draw);
+            drawn.push_back({f, time, std::move(*buffer)});
+            if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
         }
+        while (!drawn.empty()) handOver();
     } catch (const RenderError& e) {
         finish();
         throw;
@@ -133,6 +163,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     report.progress.written = written;
     report.progress.seconds = elapsed();
     report.firstFrameSeconds = firstFrame;
+    report.stages.encode = encodeSeconds;
     return report;
 }
 

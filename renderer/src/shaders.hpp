@@ -1,45 +1,52 @@
 #pragma once
 // GLSL for versor's one material: Blinn-Phong with directional and ambient
 // light, computed in linear light and written as sRGB.
+//
+// llvmpipe runs the fragment shader on the CPU, so it is kept lean: colours
+// arrive already linear (converted per object or per vertex, not per
+// fragment), the light count is a compile-time constant so the loop unrolls,
+// and the specular power is a chain of squarings instead of pow().
+#include <string>
+
 namespace versor::render::shaders {
 
 inline constexpr const char* kVertex = R"glsl(#version 450 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec3 aColor;
+layout(location = 2) in vec3 aColor;   // sRGB
 uniform mat4 uModel;
 uniform mat4 uViewProjection;
 uniform mat3 uNormalMatrix;
 out vec3 vWorldPosition;
 out vec3 vNormal;
-out vec3 vColor;
+out vec3 vAlbedo;                      // linear
 void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
     vWorldPosition = world.xyz;
     vNormal = uNormalMatrix * aNormal;
-    vColor = aColor;
+    vAlbedo = mix(aColor / 12.92, pow((aColor + 0.055) / 1.055, vec3(2.4)), step(0.04045, aColor));
     gl_Position = uViewProjection * world;
 }
 )glsl";
 
-inline constexpr const char* kFragment = R"glsl(#version 450 core
-const int kMaxLights = 8;
+/// The fragment shader for `lightCount` directional lights (at least 1 slot).
+inline std::string fragment(int lightCount) {
+    return "#version 450 core\n#define LIGHT_COUNT " + std::to_string(lightCount > 0 ? lightCount : 1) + "\n" +
+           "#define HAS_LIGHTS " + std::to_string(lightCount > 0 ? 1 : 0) + "\n" + R"glsl(
 in vec3 vWorldPosition;
 in vec3 vNormal;
-in vec3 vColor;
-uniform vec3 uColor;            // sRGB
+in vec3 vAlbedo;
+uniform vec3 uAlbedo;           // linear
 uniform bool uUseVertexColor;
 uniform bool uFlat;
 uniform bool uOrthographic;
 uniform vec3 uEye;
 uniform vec3 uForward;
-uniform int uLightCount;
-uniform vec3 uTowardLight[kMaxLights];
-uniform vec3 uRadiance[kMaxLights];
+uniform vec3 uTowardLight[LIGHT_COUNT];
+uniform vec3 uRadiance[LIGHT_COUNT];
 uniform vec3 uAmbient;
 out vec4 fragColor;
 
-vec3 toLinear(vec3 c) { return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c)); }
 vec3 toSrgb(vec3 c) {
     c = clamp(c, 0.0, 1.0);
     return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
@@ -55,16 +62,43 @@ void main() {
         if (!gl_FrontFacing) n = -n;  // the inside of an open mesh
     }
     vec3 toEye = uOrthographic ? -uForward : normalize(uEye - vWorldPosition);
-    vec3 albedo = toLinear(uUseVertexColor ? vColor : uColor);
+    vec3 albedo = uUseVertexColor ? vAlbedo : uAlbedo;
     vec3 light = uAmbient * albedo;
-    for (int i = 0; i < uLightCount; ++i) {
+#if HAS_LIGHTS
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         float diffuse = max(dot(n, uTowardLight[i]), 0.0);
-        vec3 halfway = normalize(uTowardLight[i] + toEye);
-        float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), 64.0) * 0.25 : 0.0;
-        light += uRadiance[i] * (diffuse * albedo + specular);
+        float s = max(dot(n, normalize(uTowardLight[i] + toEye)), 0.0);
+        s *= s; s *= s; s *= s; s *= s; s *= s; s *= s;  // s^64
+        light += uRadiance[i] * (diffuse * albedo + (diffuse > 0.0 ? 0.25 * s : 0.0));
     }
+#endif
     fragColor = vec4(toSrgb(light), 1.0);
 }
 )glsl";
+}
+
+// Resolving multisampled frames: one full-screen triangle whose fragments
+// average the samples of their pixel. On llvmpipe this costs a third of
+// what glBlitFramebuffer's general-purpose resolve does.
+inline constexpr const char* kResolveVertex = R"glsl(#version 450 core
+void main() {
+    // (-1,-1), (3,-1), (-1,3): one triangle that covers the viewport.
+    vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+)glsl";
+
+inline std::string resolveFragment(int samples) {
+    return "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n" + R"glsl(
+uniform sampler2DMS uFrame;
+out vec4 fragColor;
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    vec4 sum = vec4(0.0);
+    for (int i = 0; i < SAMPLES; ++i) sum += texelFetch(uFrame, p, i);
+    fragColor = sum * (1.0 / float(SAMPLES));
+}
+)glsl";
+}
 
 }  // namespace versor::render::shaders

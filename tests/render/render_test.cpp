@@ -20,7 +20,7 @@ std::string rotatedCube(double degrees, const std::string& extra = "") {
 
 TEST_CASE("the background colour fills the corners") {
     const Image image = renderText(std::string(kOrthographicFront) + "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.5\n");
-    CHECK(image.channels == 3);
+    CHECK_FALSE(image.alpha);
     for (auto [x, y] : {std::pair{0, 0}, {63, 0}, {0, 63}, {63, 63}}) CHECK(pixel(image, x, y) == kBackground);
     CHECK(isObject(image, 32, 32, kBackground));
 }
@@ -102,7 +102,7 @@ TEST_CASE("a transparent background gives RGBA with alpha 0 outside and 255 insi
     std::string text = rotatedCube(0);
     text.replace(text.find("background = [0.2, 0.4, 0.6]"), 28, "background = [0.2, 0.4, 0.6, 0.0]");
     const Image image = renderText(text);
-    REQUIRE(image.channels == 4);
+    REQUIRE(image.alpha);
     CHECK(pixel(image, 0, 0).a == 0);
     CHECK(pixel(image, 63, 63).a == 0);
     CHECK(pixel(image, 32, 32).a == 255);

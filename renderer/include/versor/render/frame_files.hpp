@@ -32,9 +32,19 @@ struct FrameMetadata {
     std::vector<std::pair<std::string, std::string>> text;  ///< written as text attributes, in order
 };
 
+/// libpng's row filters. Rendered frames are mostly flat colour and smooth
+/// gradients, where no filter at all compresses as well as libpng's
+/// adaptive choice (often better) at a third of the time; see
+/// docs/performance.md for the measurement.
+enum class PngFilter { None, Sub, Up, Average, Paeth, Adaptive };
+
 struct EncodeOptions {
-    int pngCompression = 6;  ///< zlib level 0-9 for PNG
+    int pngCompression = 6;               ///< zlib level 0-9 for PNG
+    PngFilter pngFilter = PngFilter::None;
 };
+
+/// The "png:filter" value OpenImageIO passes to libpng's png_set_filter.
+int pngFilterFlags(PngFilter filter);
 
 /// True when OpenImageIO has a writer for files named like `extension`.
 bool canWriteFormat(const std::string& extension);

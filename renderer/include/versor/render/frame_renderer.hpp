@@ -26,13 +26,22 @@ public:
     FrameRenderer(const FrameRenderer&) = delete;
     FrameRenderer& operator=(const FrameRenderer&) = delete;
 
-    /// Draws the objects in the given states (scene::evaluateScene's output).
-    void draw(const std::vector<scene::ObjectState>& states);
-    /// Reads the last drawn frame into `image` (resized as needed): RGBA when
-    /// the background is transparent, RGB otherwise; bottom-up rows.
-    void read(Image& image);
+    /// Frames that may be drawn before the oldest is read.
+    static constexpr int kFramesInFlight = 2;
 
-    int channels() const;
+    /// Draws the objects in the given states (scene::evaluateScene's output)
+    /// and starts copying the frame into a pixel buffer object, so the GL
+    /// can finish it while the next frame is drawn. Contract: fewer than
+    /// kFramesInFlight frames are waiting to be read.
+    void draw(const std::vector<scene::ObjectState>& states);
+    /// Reads the oldest drawn frame into `image` (resized as needed).
+    /// Contract: a frame is waiting.
+    void read(Image& image);
+    /// Frames drawn and not yet read.
+    int framesWaiting() const;
+
+    /// Whether frames carry alpha (the background is transparent).
+    bool alpha() const;
 
 private:
     struct Impl;

@@ -38,11 +38,21 @@ struct RenderProgress {
     double seconds = 0;        ///< since the render started
 };
 
+/// Seconds spent in each stage, summed over frames (encode over all threads).
+struct StageTimes {
+    double evaluate = 0;       ///< animation: every object's transform
+    double draw = 0;           ///< issuing GL commands (llvmpipe rasterizes asynchronously)
+    double read = 0;           ///< waiting for the frame to finish and copying it out
+    double waitForBuffer = 0;  ///< the drawing thread idle because every buffer is queued
+    double encode = 0;         ///< encoding and writing files, all encoder threads together
+};
+
 struct RenderReport {
     RenderProgress progress;
     double firstFrameSeconds = -1;  ///< when the first file was on disk; -1 if none
     std::string glRenderer;  ///< GL_RENDERER
     std::string glVersion;   ///< GL_VERSION, which names the Mesa release
+    StageTimes stages;
     bool interrupted = false;
 };
 
