@@ -28,7 +28,10 @@ namespace detail {
 // exactly 0 and the other exactly 1 (x/x == 1 in IEEE arithmetic).
 template <class T>
 Quaternion<T> arc(const Quaternion<T>& a, const Quaternion<T>& b, T t) {
-    const T phi = T(2) * std::atan2(norm(a - b), norm(a + b));
+    // Unit inputs: sqrt of the sum of squares cannot overflow, and is far
+    // cheaper than norm()'s hypot.
+    const Quaternion<T> d = a - b, s2 = a + b;
+    const T phi = T(2) * std::atan2(std::sqrt(dot(d, d)), std::sqrt(dot(s2, s2)));
     const T s = sinc(phi);
     const T wa = (T(1) - t) * sinc((T(1) - t) * phi) / s;
     const T wb = t * sinc(t * phi) / s;
