@@ -17,8 +17,13 @@ option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${VERSOR_TOP_LEVEL})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VersorCompileOptions)
+include(VersorLibrary)
 
 find_package(glm REQUIRED)
+# OpenImageIO through pkg-config: Debian 12's CMake package for it names
+# OpenCV include paths and tool binaries that its -dev package does not bring.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
 
 add_subdirectory(quat)
 add_subdirectory(scene)

@@ -5,7 +5,5 @@ target_link_libraries(quat_bench PRIVATE versor::quat benchmark::benchmark verso
 
 # The render benchmark runs the versor binary as a whole process.
 find_package(CLI11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE versor::render CLI11::CLI11 PkgConfig::OIIO Threads::Threads versor::compile_options)

@@ -24,18 +24,25 @@ void gl::check(const char* what) {
 namespace {
 constexpr int kMaxLights = 8;
 
+// Throws with the GL's log when a shader or program object failed its step.
+template <class GetParameter, class GetLog, class Delete>
+void requireStatus(GLuint object, GLenum status, GetParameter getParameter, GetLog getLog, Delete destroy,
+                   const char* what) {
+    GLint ok = 0;
+    getParameter(object, status, &ok);
+    if (ok) return;
+    char log[2048] = {};
+    getLog(object, GLsizei(sizeof log), nullptr, log);
+    destroy(object);
+    throw RenderError(std::string("the GL could not ") + what + ": " + log);
+}
+
 GLuint compile(GLenum stage, const char* source) {
     const GLuint shader = glCreateShader(stage);
     glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-        glDeleteShader(shader);
-        throw RenderError(std::string("the GL could not compile versor's shader: ") + log);
-    }
+    requireStatus(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
+                  "compile versor's shader");
     return shader;
 }
 
@@ -47,14 +54,8 @@ GLuint link(const char* vertexSource, const char* fragmentSource) {
     glLinkProgram(program);
     glDeleteShader(vs);
     glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetProgramInfoLog(program, sizeof log, nullptr, log);
-        glDeleteProgram(program);
-        throw RenderError(std::string("the GL could not link versor's shaders: ") + log);
-    }
+    requireStatus(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram,
+                  "link versor's shaders");
     return program;
 }
 

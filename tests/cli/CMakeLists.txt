@@ -1,5 +1,3 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_executable(cli_tests cli_test.cpp render_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE PkgConfig::OIIO versor_test_main versor::compile_options)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

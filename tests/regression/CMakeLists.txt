@@ -1,5 +1,3 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_executable(regression_tests regression_test.cpp)
 target_link_libraries(regression_tests PRIVATE versor::regression versor::render PkgConfig::OIIO versor_test_main versor::compile_options)
 target_include_directories(regression_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)

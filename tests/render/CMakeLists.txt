@@ -1,5 +1,3 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_executable(render_tests render_test.cpp render_job_test.cpp)
 target_link_libraries(render_tests PRIVATE versor::render versor::scene PkgConfig::OIIO versor_test_main versor::compile_options)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
