@@ -137,6 +137,21 @@ TEST_CASE("mesh files that are missing, empty or not finite are scene errors at 
     for (const auto& v : ok.scene->objects[0].mesh->vertices) CHECK(glm::length(v.normal) == doctest::Approx(1.0));
 }
 
+TEST_CASE("STL, PLY and glTF mesh files load through Assimp, with normals computed when missing") {
+    const std::string dir = VERSOR_TEST_DATA_DIR;
+    for (const auto& [file, triangles] : {std::pair{"triangle.stl", 1}, {"square.ply", 2}, {"triangle.gltf", 1}}) {
+        CAPTURE(file);
+        const auto r = versor::scene::loadSceneText(std::string("[[object]]\nname = \"m\"\nmesh = \"") + file + "\"\n",
+                                                    "test.toml", dir);
+        INFO(messages(r));
+        REQUIRE(r.scene);
+        const auto& mesh = *r.scene->objects[0].mesh;
+        CHECK(mesh.triangleCount() == std::size_t(triangles));
+        CHECK(mesh.bounds.max.x == doctest::Approx(1.0));
+        for (const auto& v : mesh.vertices) CHECK(std::abs(v.normal.z) == doctest::Approx(1.0));  // all lie in z = 0
+    }
+}
+
 TEST_CASE("limits guard the machine") {
     CHECK(onlyError("[output]\nsize = [100000, 10]\n").find("from 1 to 16384") != std::string::npos);
     CHECK(onlyError("[output]\nsize = [16384, 16384]\n").find("at most 67108864 pixels") != std::string::npos);
