@@ -153,8 +153,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
         }
         while (!drawn.empty()) handOver();
-    } catch (const RenderError& e) {
-        finish();
+    } catch (...) {
+        finish();  // the encoders finish the frames they hold before the error travels on
         throw;
     }
     finish();
