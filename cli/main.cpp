@@ -9,10 +9,10 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
     app.require_subcommand(0, 1);
     std::vector<std::pair<CLI::App*, Command>> commands;
+    // Each factory adds one subcommand to the app: the newest one is its.
     const auto add = [&](Command (*factory)(CLI::App&)) {
-        const std::size_t before = app.get_subcommands({}).size();
         Command run = factory(app);
-        commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+        commands.emplace_back(app.get_subcommands([](const CLI::App*) { return true; }).back(), std::move(run));
     };
     add(addRenderCommand);
     add(addValidateCommand);
