@@ -71,8 +71,10 @@ void printTimings(const render::RenderReport& r) {
     const double n = double(std::max<std::int64_t>(r.progress.written, 1));
     std::printf("stage timings, milliseconds a frame (drawing thread, then encoders):\n"
                 "  evaluate %.3f  draw %.3f  read back %.3f  waiting for a free buffer %.3f\n"
-                "  encode and write %.3f (summed over encoder threads)\n",
-                1e3 * t.evaluate / n, 1e3 * t.draw / n, 1e3 * t.read / n, 1e3 * t.waitForBuffer / n, 1e3 * t.encode / n);
+                "  encode and write %.3f (summed over encoder threads)\n"
+                "first frame on disk %.3f s after the render started\n",
+                1e3 * t.evaluate / n, 1e3 * t.draw / n, 1e3 * t.read / n, 1e3 * t.waitForBuffer / n, 1e3 * t.encode / n,
+                r.firstFrameSeconds);
 }
 
 int run(const Options& o) {

@@ -334,7 +334,6 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene, const FrameSize& size, c
 FrameRenderer::~FrameRenderer() = default;
 void FrameRenderer::draw(const std::vector<scene::ObjectState>& states) { impl_->drawFrame(states); }
 void FrameRenderer::read(Image& image) { impl_->readFrame(image); }
-int FrameRenderer::framesWaiting() const { return impl_->waiting; }
 bool FrameRenderer::alpha() const { return impl_->transparent; }
 
 }  // namespace versor::render

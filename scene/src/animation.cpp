@@ -107,7 +107,6 @@ void prepareTrack(RotationTrack& track, Diagnostics& diagnostics) {
         if (a.axis && b.axis && sameAxis(*a.axis, *b.axis)) {
             seg.axis = glm::normalize(*a.axis);
             seg.angle = b.angle - a.angle;
-            seg.followsAngle = true;
         } else {
             Quatd relative = conjugate(a.rotation) * b.rotation;
             if (relative.w() < 0) relative = -relative;
@@ -127,7 +126,6 @@ void prepareTrack(RotationTrack& track, Diagnostics& diagnostics) {
         }
         if (a.turns != 0) {
             seg.angle += (seg.angle < 0 ? -1.0 : 1.0) * 2 * kPi * a.turns;
-            seg.followsAngle = true;
         }
         if (a.interp == Interpolation::Cubic && std::abs(seg.angle) > kPi + 1e-12)
             diagnostics.error(a.where, a.path + ".interp",

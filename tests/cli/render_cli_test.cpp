@@ -151,3 +151,12 @@ TEST_CASE("check: makes goldens, passes against them, fails with a report when t
     CHECK(fs::exists(dir / "report" / "junit.xml"));
     CHECK(runVersor("check " + scene + " --golden " + (dir / "no-such").string()).status == 2);
 }
+
+TEST_CASE("--timings prints the time of each stage and of the first frame") {
+    const auto dir = scratchDirectory("render-timings");
+    const auto r = runVersor("render --demo --frames 0-2 --size 64x48 -q --timings -o " + dir.string());
+    CHECK(r.status == 0);
+    CHECK(r.out.find("stage timings, milliseconds a frame") != std::string::npos);
+    CHECK(r.out.find("encode and write ") != std::string::npos);
+    CHECK(r.out.find("first frame on disk ") != std::string::npos);
+}

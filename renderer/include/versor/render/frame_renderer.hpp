@@ -37,8 +37,6 @@ public:
     /// Reads the oldest drawn frame into `image` (resized as needed).
     /// Contract: a frame is waiting.
     void read(Image& image);
-    /// Frames drawn and not yet read.
-    int framesWaiting() const;
 
     /// Whether frames carry alpha (the background is transparent).
     bool alpha() const;

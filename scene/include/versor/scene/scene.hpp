@@ -73,7 +73,6 @@ struct Key {
 struct Segment {
     Vec3 axis{1, 0, 0};  ///< unit, in the body frame of key k
     double angle = 0;    ///< radians, any size (turns included)
-    bool followsAngle = false;  ///< true when the angle came from axis-angle keys or turns
 };
 
 struct Spin {
