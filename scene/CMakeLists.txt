@@ -8,6 +8,7 @@ versor_add_library(scene
     src/builtin_meshes.cpp
     src/diagnostics.cpp
     src/easing.cpp
+    src/file_access.cpp
     src/frames.cpp
     src/loader.cpp
     src/mesh_file.cpp

@@ -11,6 +11,7 @@
 
 #include "rotation_forms.hpp"
 #include "toml_reader.hpp"
+#include "versor/scene/file_access.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/frames.hpp"
@@ -41,7 +42,8 @@ std::optional<std::vector<double>> parseHexColor(const std::string& text, bool a
 
 class Loader {
 public:
-    Loader(LoadContext& context, std::string baseDirectory) : context_(context), base_(std::move(baseDirectory)) {}
+    Loader(LoadContext& context, std::string baseDirectory, const ReadPolicy& policy)
+        : context_(context), base_(std::move(baseDirectory)), policy_(policy) {}
 
     std::optional<Scene> load(const toml::table& root) {
         const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
@@ -203,29 +205,31 @@ private:
         written = name;
         const bool builtin = isBuiltinMesh(name);
         std::string cacheKey = name;
+        std::filesystem::path file;
         if (builtin) {
             cacheKey += "/" + std::to_string(parameters.subdivisions) + "/" + std::to_string(parameters.segments) + "/" +
                         std::to_string(parameters.rings) + "/" + std::to_string(parameters.minorRadius);
         } else {
-            const std::filesystem::path p = std::filesystem::path(base_) / name;
-            cacheKey = p.lexically_normal().string();
+            std::string error;
+            const auto resolved = policy_.resolve(base_, name, error);
+            if (!resolved) {
+                std::string message = "no built-in mesh named \"" + printable(name) + "\", and as a mesh file: " + error;
+                if (const auto guess = closestMatch(name, builtinMeshNames())) message += "; did you mean \"" + *guess + "\"?";
+                t.error("mesh", message);
+                return nullptr;
+            }
+            file = *resolved;
+            cacheKey = file.string();
         }
         if (const auto it = meshes_.find(cacheKey); it != meshes_.end()) return countTriangles(t, it->second);
         std::shared_ptr<const Mesh> mesh;
         if (builtin) {
             mesh = std::make_shared<const Mesh>(makeBuiltinMesh(name, parameters));
         } else {
-            std::error_code ec;
-            if (!std::filesystem::is_regular_file(cacheKey, ec)) {
-                std::string message = "no built-in mesh or mesh file named \"" + name + "\" (looked for " + cacheKey + ")";
-                if (const auto guess = closestMatch(name, builtinMeshNames())) message += "; did you mean \"" + *guess + "\"?";
-                t.error("mesh", message);
-                return nullptr;
-            }
             std::string error;
-            auto read = readMeshFile(cacheKey, error);
+            auto read = readMeshFile(file, policy_, error);
             if (!read) {
-                t.error("mesh", "cannot use mesh file " + cacheKey + ": " + error);
+                t.error("mesh", "cannot use mesh file " + printable(name) + ": " + error);
                 return nullptr;
             }
             mesh = std::make_shared<const Mesh>(std::move(*read));
@@ -454,6 +458,7 @@ private:
 
     LoadContext& context_;
     std::string base_;
+    const ReadPolicy& policy_;
     Scene scene_;
     std::optional<std::int64_t> framesGiven_;
     std::optional<double> durationGiven_;
@@ -465,9 +470,16 @@ private:
 };
 }  // namespace
 
-LoadResult loadSceneText(std::string_view text, const std::string& file, const std::string& baseDirectory) {
+LoadResult loadSceneText(std::string_view text, const std::string& file, const std::string& baseDirectory,
+                         const LoadOptions& options) {
     LoadResult result;
     LoadContext context{file, result.diagnostics};
+    ReadPolicy policy;
+    for (const std::string& folder : options.allowRead)
+        if (auto problem = policy.allow(folder)) result.diagnostics.error({file, 0, 0}, "", *problem);
+    // The scene's own folder; a folder that does not exist simply allows nothing.
+    (void)policy.allow(baseDirectory);
+    if (result.diagnostics.hasErrors()) return result;
     toml::table root;
     try {
         root = toml::parse(text, file);
@@ -475,7 +487,7 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
         result.diagnostics.error(locate(context, e.source()), "", "not valid TOML: " + std::string(e.description()));
         return result;
     }
-    Loader loader(context, baseDirectory);
+    Loader loader(context, baseDirectory, policy);
     auto scene = loader.load(root);
     if (scene) {
         scene->file = file;
@@ -485,17 +497,22 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     return result;
 }
 
-LoadResult loadSceneFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+LoadResult loadSceneFile(const std::string& path, const LoadOptions& options) {
+    std::string error;
+    // The user named this file, so it is read wherever it is; symlinks are
+    // followed to it, but it must be a regular file of bounded size.
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::canonical(path, ec);
+    std::optional<std::string> text;
+    if (ec) error = "cannot open the scene file: " + ec.message();
+    else text = readWholeFile(canonical, kMaxSceneFileBytes, error);
+    if (!text) {
         LoadResult result;
-        result.diagnostics.error({path, 0, 0}, "", "cannot open the scene file: " + std::string(std::strerror(errno)));
+        result.diagnostics.error({path, 0, 0}, "", error);
         return result;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
     const std::string parent = std::filesystem::path(path).parent_path().string();
-    return loadSceneText(text.str(), path, parent.empty() ? "." : parent);
+    return loadSceneText(*text, path, parent.empty() ? "." : parent, options);
 }
 
 }  // namespace versor::scene

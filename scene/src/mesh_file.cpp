@@ -11,7 +11,7 @@
 
 namespace versor::scene {
 
-std::optional<Mesh> readMeshFile(const std::string& path, std::string& error) {
+std::optional<Mesh> readMeshFile(const std::filesystem::path& path, const ReadPolicy&, std::string& error) {
     Assimp::Importer importer;
     // Points and lines cannot be shaded; ask Assimp to drop them.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

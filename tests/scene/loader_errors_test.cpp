@@ -126,7 +126,7 @@ TEST_CASE("mesh files that are missing, empty or not finite are scene errors at 
         CHECK_FALSE(r.scene);
         return messages(r);
     };
-    CHECK(meshError("missing.obj").find("test.toml:3:8: error: object[0].mesh: no built-in mesh or mesh file named \"missing.obj\"") == 0);
+    CHECK(meshError("missing.obj").find("test.toml:3:8: error: object[0].mesh: no built-in mesh named \"missing.obj\", and as a mesh file: cannot open") == 0);
     CHECK(meshError("empty.obj").find("test.toml:3:8: error: object[0].mesh: cannot use mesh file") == 0);
     CHECK(meshError("nonfinite.obj").find("object[0].mesh: cannot use mesh file") != std::string::npos);
     CHECK(meshError("cueb").find("did you mean \"cube\"?") != std::string::npos);

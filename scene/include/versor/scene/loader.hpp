@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "versor/scene/diagnostics.hpp"
 #include "versor/scene/scene.hpp"
@@ -29,11 +30,20 @@ struct LoadResult {
     Diagnostics diagnostics;     ///< errors and warnings, in file order
 };
 
-/// Loads and validates a scene file. Mesh paths are relative to its folder.
-LoadResult loadSceneFile(const std::string& path);
+/// What a load may read besides the scene file itself.
+struct LoadOptions {
+    /// Folders whose files the scene may read, beside its own folder
+    /// (`--allow-read`).
+    std::vector<std::string> allowRead;
+};
+
+/// Loads and validates a scene file. Mesh paths are relative to its folder,
+/// and only files under that folder (or `options.allowRead`) may be read.
+LoadResult loadSceneFile(const std::string& path, const LoadOptions& options = {});
 
 /// Loads a scene from text; `file` names it in messages and `baseDirectory`
-/// resolves mesh paths.
-LoadResult loadSceneText(std::string_view text, const std::string& file, const std::string& baseDirectory = ".");
+/// resolves mesh paths and is the folder the scene may read from.
+LoadResult loadSceneText(std::string_view text, const std::string& file, const std::string& baseDirectory = ".",
+                         const LoadOptions& options = {});
 
 }  // namespace versor::scene

@@ -3,11 +3,14 @@
 // through Assimp (OBJ, STL, PLY, glTF geometry).
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "versor/scene/file_access.hpp"
 
 namespace versor::scene {
 
@@ -55,8 +58,10 @@ bool isBuiltinMesh(const std::string& name);
 /// coloured red (X), green (Y) and blue (Z).
 Mesh makeBuiltinMesh(const std::string& name, const BuiltinParameters& parameters = {});
 
-/// Reads a mesh file; computes smooth normals when the file has none. On
-/// failure returns nothing and sets `error` to what went wrong.
-std::optional<Mesh> readMeshFile(const std::string& path, std::string& error);
+/// Reads the mesh file at `path` (already resolved by `policy`); any file it
+/// names in turn (a glTF's buffers) must be allowed by `policy` too.
+/// Computes smooth normals when the file has none. On failure returns
+/// nothing and sets `error` to what went wrong.
+std::optional<Mesh> readMeshFile(const std::filesystem::path& path, const ReadPolicy& policy, std::string& error);
 
 }  // namespace versor::scene

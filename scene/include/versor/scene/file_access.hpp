@@ -1,0 +1,55 @@
+#pragma once
+// Which files a scene may read, and reading them within bounds.
+//
+// A scene is untrusted input (CI renders scenes from pull requests), and so
+// is every file it names: a mesh, a glTF's buffers and images, a data file.
+// By default a scene may read only files under its own folder, after every
+// symlink is resolved; `--allow-read DIR` adds folders. Reads are bounded in
+// size and refuse anything that is not a regular file (folders, devices,
+// FIFOs), so /dev/zero or a named pipe can neither exhaust memory nor hang.
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace versor::scene {
+
+/// The folders a scene may read from. An empty policy allows nothing.
+class ReadPolicy {
+public:
+    ReadPolicy() = default;
+    /// Allows every file under `directory` (resolved to its canonical path).
+    /// Returns an error message when the folder does not exist.
+    std::optional<std::string> allow(const std::filesystem::path& directory);
+
+    /// Resolves `written`, a path as a file wrote it, relative to `base` (the
+    /// folder of the file that names it), following every symlink. Empty,
+    /// with `error` saying why, when the file does not exist or lies outside
+    /// the allowed folders.
+    std::optional<std::filesystem::path> resolve(const std::filesystem::path& base, const std::string& written,
+                                                 std::string& error) const;
+    /// True when the canonical path `path` lies under an allowed folder.
+    bool allows(const std::filesystem::path& canonicalPath) const;
+    const std::vector<std::filesystem::path>& roots() const { return roots_; }
+
+private:
+    std::vector<std::filesystem::path> roots_;  ///< canonical
+};
+
+/// The most a single input file may hold; larger files are refused before
+/// they are read.
+inline constexpr std::size_t kMaxSceneFileBytes = 64u << 20;   ///< a TOML scene
+inline constexpr std::size_t kMaxAssetFileBytes = 1024u << 20; ///< a mesh, buffer or image
+
+/// Reads all of the regular file `path`, refusing folders, devices, FIFOs and
+/// files over `maxBytes` without reading them. The final path component must
+/// not be a symlink (resolve() has already followed them). Empty, with
+/// `error` saying why (never quoting the file's bytes), on failure.
+std::optional<std::string> readWholeFile(const std::filesystem::path& path, std::size_t maxBytes, std::string& error);
+
+/// Text safe to print in a message or a report: control characters and
+/// terminal escapes become \xNN, and at most `maxLength` bytes are kept.
+std::string printable(std::string_view text, std::size_t maxLength = 200);
+
+}  // namespace versor::scene

@@ -1,0 +1,136 @@
+#include "versor/scene/file_access.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace versor::scene {
+
+namespace fs = std::filesystem;
+
+namespace {
+bool isUnder(const fs::path& path, const fs::path& root) {
+    auto p = path.begin();
+    for (auto r = root.begin(); r != root.end(); ++r, ++p) {
+        if (r->empty()) continue;  // the trailing "" of "/a/b/"
+        if (p == path.end() || *p != *r) return false;
+    }
+    return true;
+}
+
+std::string listOf(const std::vector<fs::path>& roots) {
+    std::string out;
+    for (const fs::path& r : roots) out += (out.empty() ? "" : ", ") + r.string();
+    return out.empty() ? "none" : out;
+}
+}  // namespace
+
+std::optional<std::string> ReadPolicy::allow(const fs::path& directory) {
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(directory.empty() ? fs::path(".") : directory, ec);
+    if (ec) return "cannot allow reading from " + printable(directory.string()) + ": " + ec.message();
+    if (!fs::is_directory(canonical, ec)) return "cannot allow reading from " + printable(directory.string()) + ": not a folder";
+    roots_.push_back(canonical);
+    return std::nullopt;
+}
+
+bool ReadPolicy::allows(const fs::path& canonicalPath) const {
+    for (const fs::path& root : roots_)
+        if (isUnder(canonicalPath, root)) return true;
+    return false;
+}
+
+std::optional<fs::path> ReadPolicy::resolve(const fs::path& base, const std::string& written, std::string& error) const {
+    if (written.empty()) {
+        error = "the path is empty";
+        return std::nullopt;
+    }
+    if (written.find('\0') != std::string::npos) {
+        error = "the path contains a NUL character";
+        return std::nullopt;
+    }
+    const fs::path joined = fs::path(written).is_absolute() ? fs::path(written) : base / written;
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(joined, ec);
+    if (ec) {
+        error = "cannot open " + printable(joined.lexically_normal().string()) + ": " + ec.message();
+        return std::nullopt;
+    }
+    if (!allows(canonical)) {
+        error = printable(written) + " is " + printable(canonical.string()) +
+                ", outside the folders this scene may read (" + printable(listOf(roots_)) +
+                "); pass --allow-read DIR to allow another folder";
+        return std::nullopt;
+    }
+    return canonical;
+}
+
+std::optional<std::string> readWholeFile(const fs::path& path, std::size_t maxBytes, std::string& error) {
+    const std::string shown = printable(path.string());
+    // O_NONBLOCK: opening a FIFO must not wait for a writer; O_NOFOLLOW: a
+    // symlink planted after resolve() is refused rather than followed.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK | O_NOFOLLOW);
+    if (fd < 0) {
+        error = "cannot open " + shown + ": " + std::strerror(errno);
+        return std::nullopt;
+    }
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat info {};
+    if (::fstat(fd, &info) != 0) {
+        error = "cannot read " + shown + ": " + std::strerror(errno);
+        return std::nullopt;
+    }
+    if (S_ISDIR(info.st_mode)) {
+        error = shown + " is a folder, not a file";
+        return std::nullopt;
+    }
+    if (!S_ISREG(info.st_mode)) {
+        error = shown + " is not a regular file (a device, pipe or socket)";
+        return std::nullopt;
+    }
+    if (std::uint64_t(info.st_size) > maxBytes) {
+        error = shown + " has " + std::to_string(info.st_size) + " bytes; at most " + std::to_string(maxBytes) +
+                " are read";
+        return std::nullopt;
+    }
+    std::string bytes(std::size_t(info.st_size), '\0');
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            error = "cannot read " + shown + ": " + std::strerror(errno);
+            return std::nullopt;
+        }
+        if (n == 0) break;  // the file shrank while it was read
+        done += std::size_t(n);
+    }
+    bytes.resize(done);
+    return bytes;
+}
+
+std::string printable(std::string_view text, std::size_t maxLength) {
+    std::string out;
+    const std::size_t n = std::min(text.size(), maxLength);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x20 || c == 0x7f) {
+            static const char* digits = "0123456789abcdef";
+            out += "\\x";
+            out += digits[c >> 4];
+            out += digits[c & 15];
+        } else {
+            out += char(c);
+        }
+    }
+    if (text.size() > maxLength) out += "...";
+    return out;
+}
+
+}  // namespace versor::scene
