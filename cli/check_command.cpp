@@ -94,7 +94,7 @@ Command addCheckCommand(CLI::App& app) {
             }
             std::cout << "versor check: " << outcome.frames.size() - failed << " of " << outcome.frames.size()
                       << " frames pass\n";
-            return failed ? 1 : int(kSuccess);
+            return failed ? int(kDiffer) : int(kSuccess);
         } catch (const render::UnsupportedRequest& e) {
             std::cerr << "versor check: " << e.what() << "\n";
             return int(kBadInput);

@@ -6,8 +6,12 @@
 
 namespace versor::cli {
 
-/// Exit statuses shared by every command.
-enum ExitStatus : int { kSuccess = 0, kSystemFailure = 1, kBadInput = 2 };
+/// Exit statuses, the same in every command (README "Exit status" and
+/// `versor --help` list them):
+/// 0 success; 1 images or frames differ (check, diff); 2 bad input (a scene,
+/// an option, an image that is not one); 3 a failure of the system (GL, the
+/// image library, the disk); 130 interrupted by SIGINT or SIGTERM.
+enum ExitStatus : int { kSuccess = 0, kDiffer = 1, kBadInput = 2, kSystemFailure = 3, kInterrupted = 130 };
 
 using Command = std::function<int()>;
 

@@ -39,7 +39,7 @@ Command addDiffCommand(CLI::App& app) {
             }
             std::cout << "difference image: " << o->output << "\n";
         }
-        return c.passed() ? int(kSuccess) : 1;
+        return c.passed() ? int(kSuccess) : int(kDiffer);
     };
 }
 

@@ -139,7 +139,7 @@ int run(const Options& o) {
         if (o.timings) printTimings(report);
         if (report.interrupted) {
             std::cerr << "versor render: interrupted; the frames on disk are whole. Run again with --resume to finish.\n";
-            return 130;
+            return kInterrupted;
         }
         return kSuccess;
     } catch (const render::UnsupportedRequest& e) {

@@ -43,11 +43,11 @@ TEST_CASE("the same frames in two runs and with different --jobs are identical b
     }
 }
 
-TEST_CASE("an output folder that cannot be made is a failure of the system, exit 1") {
+TEST_CASE("an output folder that cannot be made is a failure of the system, exit 3") {
     const auto dir = scratchDirectory("render-unwritable");
     versor::test::writeFile(dir / "a-file", "not a folder");
     const auto r = runVersor("render --demo --frame 0 -o " + (dir / "a-file" / "frames").string());
-    CHECK(r.status == 1);
+    CHECK(r.status == 3);
     CHECK(r.err.find("versor render: error: cannot create the output folder") != std::string::npos);
 }
 
