@@ -1,5 +1,6 @@
 #include "versor/regression/image_compare.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -11,8 +12,11 @@
 namespace versor::regression {
 
 namespace {
-bool readInto(OIIO::ImageBuf& image, const std::string& path, std::string& error) {
-    image.reset(path);
+// Reads the file at `path`, or with `bytes` the file those bytes hold (then
+// `path` only names it), every pixel as float. `bytes` must outlive `image`.
+bool readInto(OIIO::ImageBuf& image, const std::string& path, std::string& error,
+              OIIO::Filesystem::IOProxy* bytes = nullptr) {
+    image.reset(path, 0, 0, nullptr, nullptr, bytes);
     if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
         error = "cannot read " + path + ": " + image.geterror();
         return false;
@@ -20,12 +24,8 @@ bool readInto(OIIO::ImageBuf& image, const std::string& path, std::string& error
     return true;
 }
 
-}  // namespace
-
-Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& t) {
+Comparison compareImages(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const Tolerances& t) {
     Comparison c;
-    OIIO::ImageBuf a, b;
-    if (!readInto(a, reference, c.message) || !readInto(b, actual, c.message)) return c;
     const OIIO::ImageSpec &sa = a.spec(), &sb = b.spec();
     c.width = sa.width, c.height = sa.height, c.channels = sa.nchannels;
     if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels) {
@@ -55,6 +55,26 @@ Comparison compareFiles(const std::string& reference, const std::string& actual,
     c.verdict = why.empty() ? Verdict::Pass : Verdict::Fail;
     c.message = why;
     return c;
+}
+
+}  // namespace
+
+Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& t) {
+    OIIO::ImageBuf a, b;
+    Comparison c;
+    if (!readInto(a, reference, c.message) || !readInto(b, actual, c.message)) return c;
+    return compareImages(a, b, t);
+}
+
+Comparison compareImageBytes(std::span<const unsigned char> reference, const std::string& referenceName,
+                             std::span<const unsigned char> actual, const std::string& actualName, const Tolerances& t) {
+    OIIO::Filesystem::IOMemReader referenceBytes(reference.data(), reference.size());
+    OIIO::Filesystem::IOMemReader actualBytes(actual.data(), actual.size());
+    OIIO::ImageBuf a, b;
+    Comparison c;
+    if (!readInto(a, referenceName, c.message, &referenceBytes) || !readInto(b, actualName, c.message, &actualBytes))
+        return c;
+    return compareImages(a, b, t);
 }
 
 std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,

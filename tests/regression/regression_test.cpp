@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include "render_test_support.hpp"
 #include "versor/regression/golden_check.hpp"
@@ -122,6 +123,26 @@ TEST_CASE("different sizes or channel counts are a failure with their own messag
     const Comparison missing = compareFiles(base, (dir / "nope.png").string(), {});
     CHECK(missing.verdict == Verdict::Unreadable);
     CHECK(missing.message.find("cannot read") == 0);
+}
+
+TEST_CASE("images held in memory compare as their files do") {
+    const fs::path dir = freshDirectory("compare-bytes");
+    const auto base = writeImage(dir / "base.png", nothing), one = writeImage(dir / "one.png", shiftPixels(1, 0.1f));
+    const auto bytes = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::vector<unsigned char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    const std::vector<unsigned char> a = bytes(base), b = bytes(one);
+    const Comparison fromFiles = compareFiles(base, one, {});
+    const Comparison fromBytes = compareImageBytes(a, "golden.png", b, "frame.png", {});
+    CHECK(fromBytes.verdict == fromFiles.verdict);
+    CHECK(describe(fromBytes, {}) == describe(fromFiles, {}));
+    CHECK(compareImageBytes(a, "golden.png", a, "frame.png", {}).verdict == Verdict::Exact);
+
+    const std::vector<unsigned char> cut(a.begin(), a.begin() + 60);
+    const Comparison truncated = compareImageBytes(cut, "golden.png", b, "frame.png", {});
+    CHECK(truncated.verdict == Verdict::Unreadable);
+    CHECK(truncated.message.find("cannot read golden.png") == 0);
 }
 
 TEST_CASE("the difference image marks what moved in red on the dimmed reference") {

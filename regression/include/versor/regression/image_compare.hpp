@@ -3,6 +3,7 @@
 // picture of their difference.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "versor/regression/tolerances.hpp"
@@ -30,6 +31,13 @@ struct Comparison {
 
 /// Compares `actual` with `reference` (both files).
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& tolerances);
+
+/// compareFiles for two image files held in memory. Each name stands for
+/// that file's path: its extension picks the format, as a path's does, and
+/// messages name it. For callers that hold the bytes, such as the fuzz targets.
+Comparison compareImageBytes(std::span<const unsigned char> reference, const std::string& referenceName,
+                             std::span<const unsigned char> actual, const std::string& actualName,
+                             const Tolerances& tolerances);
 
 /// Writes the difference of two same-sized images: the reference dimmed to a
 /// third, with each pixel's largest channel error amplified ×`gain` added in
