@@ -29,8 +29,17 @@ add_subdirectory(quat)
 add_subdirectory(scene)
 add_subdirectory(renderer)
 add_subdirectory(regression)
-add_subdirectory(cli)
 
+# A fuzzing build (VERSOR_FUZZ, docs/fuzzing.md) builds the libraries and the
+# fuzz targets only; the command line, the doctest suites and the benchmarks
+# belong to the ordinary builds.
+if(VERSOR_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
+add_subdirectory(cli)
 if(VERSOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

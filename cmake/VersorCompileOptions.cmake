@@ -5,6 +5,7 @@
 # -march=native is ever used.
 option(VERSOR_WERROR "Treat compiler warnings as errors" OFF)
 option(VERSOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VERSOR_FUZZ "Build only the libraries and the libFuzzer targets of tests/fuzz, with ASan and UBSan (clang)" OFF)
 
 add_library(versor_compile_options INTERFACE)
 add_library(versor::compile_options ALIAS versor_compile_options)
@@ -20,5 +21,17 @@ target_compile_options(versor_compile_options INTERFACE
 if(VERSOR_SANITIZE)
   target_compile_options(versor_compile_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(VERSOR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VERSOR_FUZZ needs clang's libFuzzer: configure a fresh build folder with CC=clang-15 CXX=clang++-15")
+  endif()
+  # Every library gets libFuzzer's coverage instrumentation but not its main();
+  # the targets in tests/fuzz link -fsanitize=fuzzer themselves. The ignore
+  # list names the checks left out and why.
+  target_compile_options(versor_compile_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/sanitizer-ignorelist.txt)
   target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
 endif()

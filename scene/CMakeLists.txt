@@ -2,6 +2,22 @@
 find_package(tomlplusplus REQUIRED)
 find_package(assimp REQUIRED)
 
+set(toml tomlplusplus::tomlplusplus)
+if(VERSOR_FUZZ)
+  # Debian's toml++ is a compiled shared library, which the fuzzer cannot see
+  # into. The fuzzing build compiles the same release from its headers into a
+  # library of its own, instrumented, so the parser's branches guide the
+  # fuzzer and ASan watches its memory.
+  get_target_property(toml_include tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/toml_implementation.cpp
+       CONTENT "#define TOML_IMPLEMENTATION\n#include <toml++/toml.h>\n")
+  add_library(versor_toml STATIC ${CMAKE_CURRENT_BINARY_DIR}/toml_implementation.cpp)
+  target_include_directories(versor_toml SYSTEM PUBLIC ${toml_include})
+  target_compile_definitions(versor_toml PUBLIC TOML_HEADER_ONLY=0)
+  target_link_libraries(versor_toml PRIVATE versor::compile_options)
+  set(toml versor_toml)
+endif()
+
 versor_add_library(scene
   SOURCES
     src/animation.cpp
@@ -15,4 +31,4 @@ versor_add_library(scene
     src/rotation_forms.cpp
     src/toml_reader.cpp
   PUBLIC versor::quat glm::glm
-  PRIVATE tomlplusplus::tomlplusplus assimp::assimp)
+  PRIVATE ${toml} assimp::assimp)
