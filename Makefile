@@ -3,10 +3,12 @@
 # machine `make demo` and `make test` are the whole set-up.
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 600
 JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON
 
-.PHONY: all deps build demo test sanitize bench update-goldens clean
+.PHONY: all deps build demo test sanitize fuzz-build fuzz fuzz-ci bench update-goldens clean
 
 all: build
 
@@ -33,6 +35,22 @@ sanitize: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan-suppressions.txt:print_suppressions=0 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
+# libFuzzer targets (docs/fuzzing.md), built by clang in their own folder.
+$(FUZZ_BUILD)/CMakeCache.txt: | deps
+	@CC=clang-15 CXX=clang++-15 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVERSOR_WERROR=ON \
+	  -DVERSOR_FUZZ=ON >/dev/null
+
+fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
+
+# Each target for FUZZ_SECONDS (TARGETS="scene_loader" picks some).
+fuzz: fuzz-build
+	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS) $(TARGETS)
+
+# CI: every regression input once, then each target for a minute.
+fuzz-ci: fuzz-build
+	@scripts/fuzz --regressions $(FUZZ_BUILD) 60
+
 # Rewrites the goldens of every scene in scenes/ that changed (or are new)
 # and lists the files it wrote; review them with `git diff --stat tests/golden`.
 update-goldens: build
@@ -47,4 +65,4 @@ bench: build
 	@$(BUILD)/bin/quat_bench
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
