@@ -24,5 +24,5 @@ set(VERSOR_FUZZ_ENVIRONMENT
   "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/scripts/lsan-suppressions.txt:print_suppressions=0")
 
-versor_add_fuzzer(scene_loader scene_loader.cpp versor::scene)
+versor_add_fuzzer(scene_loader scene_loader.cpp versor::scene versor::render)
 versor_add_fuzzer(golden_image golden_image.cpp versor::regression)

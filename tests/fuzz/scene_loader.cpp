@@ -1,18 +1,22 @@
 // Fuzz target: the text of a scene file, as `versor validate`, `render` and
 // `check` read one from a pull request, then what they do with a scene that
-// loads: print its diagnostics and evaluate its animation. The scene's folder
-// does not exist, so a mesh path is refused and never read (mesh files have
-// their own targets).
+// loads before any GL call: print its diagnostics, evaluate its animation at
+// its first, middle and last frames, and frame and light it (the camera rig
+// bounds the animation over up to 512 frames). The scene's folder does not
+// exist, so a mesh path is refused and never read (mesh files have targets of
+// their own).
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
+#include "versor/render/camera_rig.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     namespace scene = versor::scene;
+    namespace render = versor::render;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     const scene::LoadResult result = scene::loadSceneText(text, "fuzz.toml", "/nonexistent");
     for (const scene::Diagnostic& d : result.diagnostics.all()) (void)scene::format(d);
@@ -20,9 +24,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (result.scene.has_value() == result.diagnostics.hasErrors()) __builtin_trap();
     if (!result.scene) return 0;
 
-    const scene::Output& output = result.scene->output;
+    const scene::Scene& s = *result.scene;
     std::vector<scene::ObjectState> states;
-    for (const std::int64_t frame : {std::int64_t(0), output.frameCount / 2, output.frameCount - 1})
-        scene::evaluateScene(*result.scene, output.timeOfFrame(frame), states);
+    for (const std::int64_t frame : {std::int64_t(0), s.output.frameCount / 2, s.output.frameCount - 1})
+        scene::evaluateScene(s, s.output.timeOfFrame(frame), states);
+    const double aspect = double(s.output.width) / double(s.output.height);
+    const render::View view = render::makeView(s, render::animationBounds(s), aspect);
+    (void)render::makeLighting(s, view);
     return 0;
 }
