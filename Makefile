@@ -43,9 +43,10 @@ $(FUZZ_BUILD)/CMakeCache.txt: | deps
 fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
 
-# Each target for FUZZ_SECONDS (TARGETS="scene_loader" picks some).
+# Each target for FUZZ_SECONDS, collecting every finding (TARGETS="scene_loader"
+# picks some).
 fuzz: fuzz-build
-	@scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS) $(TARGETS)
+	@scripts/fuzz --keep-going $(FUZZ_BUILD) $(FUZZ_SECONDS) $(TARGETS)
 
 # CI: every regression input once, then each target for a minute.
 fuzz-ci: fuzz-build
