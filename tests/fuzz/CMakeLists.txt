@@ -4,25 +4,34 @@
 # that once failed, each run once by CTest; <target>.options its libFuzzer
 # options (max_len, dict), read by scripts/fuzz.
 
+# The sanitizers' settings, compiled into every target: stack traces with
+# source lines (llvm-symbolizer), and the leak suppressions of `make sanitize`.
+find_program(VERSOR_LLVM_SYMBOLIZER NAMES llvm-symbolizer-15 llvm-symbolizer)
+set(VERSOR_ASAN_OPTIONS "")
+if(VERSOR_LLVM_SYMBOLIZER)
+  set(VERSOR_ASAN_OPTIONS "external_symbolizer_path=${VERSOR_LLVM_SYMBOLIZER}")
+endif()
+set(suppressions ${PROJECT_SOURCE_DIR}/scripts/lsan-suppressions.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${suppressions})
+file(READ ${suppressions} VERSOR_LSAN_SUPPRESSIONS)
+configure_file(sanitizer_options.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_options.cpp @ONLY)
+add_library(versor_fuzz_sanitizer_options OBJECT ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_options.cpp)
+target_link_libraries(versor_fuzz_sanitizer_options PRIVATE versor::compile_options)
+
 # versor_add_fuzzer(NAME SOURCE LIBRARIES...): the target fuzz_NAME, and a
 # CTest test fuzz/NAME/FILE for every file in regressions/NAME/.
 function(versor_add_fuzzer name source)
   add_executable(fuzz_${name} ${source})
-  target_link_libraries(fuzz_${name} PRIVATE ${ARGN} versor::compile_options)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN} versor_fuzz_sanitizer_options versor::compile_options)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
   foreach(input ${inputs})
     get_filename_component(file ${input} NAME)
     add_test(NAME fuzz/${name}/${file} COMMAND fuzz_${name} -rss_limit_mb=2048 -timeout=10 ${input})
-    set_tests_properties(fuzz/${name}/${file} PROPERTIES TIMEOUT 120 ENVIRONMENT "${VERSOR_FUZZ_ENVIRONMENT}")
+    set_tests_properties(fuzz/${name}/${file} PROPERTIES TIMEOUT 120)
   endforeach()
 endfunction()
-
-# The sanitizers' settings for the regression tests, the same scripts/fuzz uses.
-set(VERSOR_FUZZ_ENVIRONMENT
-  "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
-  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/scripts/lsan-suppressions.txt:print_suppressions=0")
 
 versor_add_fuzzer(scene_loader scene_loader.cpp versor::scene versor::render)
 versor_add_fuzzer(golden_image golden_image.cpp versor::regression)
