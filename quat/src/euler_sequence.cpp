@@ -24,6 +24,14 @@ std::string_view name(EulerConvention convention) {
 }
 
 std::optional<EulerOrder> parseEulerOrder(std::string_view text) {
+    // Exact: scipy reads "zyx" as extrinsic and "ZYX" as intrinsic, others read
+    // both as intrinsic, so a lower-case name has no one meaning to guess.
+    for (std::size_t i = 0; i < kOrderNames.size(); ++i)
+        if (text == kOrderNames[i]) return static_cast<EulerOrder>(i);
+    return std::nullopt;
+}
+
+std::optional<EulerOrder> parseEulerOrderIgnoringCase(std::string_view text) {
     for (std::size_t i = 0; i < kOrderNames.size(); ++i)
         if (equalsIgnoringCase(text, kOrderNames[i])) return static_cast<EulerOrder>(i);
     return std::nullopt;

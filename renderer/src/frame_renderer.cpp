@@ -11,6 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl.hpp"
+#include "versor/scene/loader.hpp"
 #include "shaders.hpp"
 #include "versor/render/render_error.hpp"
 
@@ -22,7 +23,6 @@ void gl::check(const char* what) {
 }
 
 namespace {
-constexpr int kMaxLights = 8;
 
 // Throws with the GL's log when a shader or program object failed its step.
 template <class GetParameter, class GetLog, class Delete>
@@ -182,7 +182,10 @@ struct FrameRenderer::Impl {
         const double aspect = double(size.width) / double(size.height);
         view = makeView(s, animationBounds(s), aspect);
         lighting = makeLighting(s, view);
-        if (lighting.directional.size() > kMaxLights) lighting.directional.resize(kMaxLights);
+        // The loader refuses scenes with more lights than this; the shader
+        // has a uniform slot for each.
+        if (lighting.directional.size() > scene::Limits::maxLights)
+            throw std::logic_error("FrameRenderer: more directional lights than scene::Limits::maxLights");
         program = link(shaders::kVertex, shaders::fragment(int(lighting.directional.size())).c_str());
         const auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
         u = {loc("uModel"), loc("uViewProjection"), loc("uNormalMatrix"), loc("uAlbedo"), loc("uUseVertexColor"),

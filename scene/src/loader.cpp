@@ -77,8 +77,9 @@ private:
             parent.error(key, "expected an array of tables ([[" + std::string(key) + "]]), found " + describe(*n));
             return;
         }
-        if (key == "object" && array->size() > Limits::maxObjects) {
-            parent.error(key, "at most " + std::to_string(Limits::maxObjects) + " objects in a scene, found " +
+        const std::size_t limit = key == "object" ? Limits::maxObjects : key == "light" ? Limits::maxLights : array->size();
+        if (array->size() > limit) {
+            parent.error(key, "at most " + std::to_string(limit) + " " + std::string(key) + "s in a scene, found " +
                                   std::to_string(array->size()));
             return;
         }

@@ -5,6 +5,7 @@
 
 #include "versor/quat/euler.hpp"
 #include "versor/quat/rotation.hpp"
+#include "versor/scene/file_access.hpp"
 
 namespace versor::scene::detail {
 
@@ -73,9 +74,17 @@ std::optional<WrittenRotation> readRotation(const TableReader& table) {
         table.missing("order", "the Euler sequence, e.g. order = \"YXZ\" (any of the 12: XYZ ... ZYZ)");
     } else if (const auto text = table.string("order")) {
         order = parseEulerOrder(*text);
-        if (!order)
-            table.error("order", "expected one of the 12 Euler sequences XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, "
-                                 "YZY, ZXZ, ZYZ; found the string \"" + *text + "\"");
+        if (!order) {
+            if (const auto anyCase = parseEulerOrderIgnoringCase(*text)) {
+                const std::string upper(name(*anyCase));
+                table.error("order", "the sequence \"" + printable(*text) + "\" is not upper case, and lower case means "
+                                     "different things to different tools (scipy reads it as extrinsic); write order = \"" + upper + "\" with convention = \"intrinsic\" (rotating axes, the "
+                                     "default) or convention = \"extrinsic\" (fixed axes)");
+            } else {
+                table.error("order", "expected one of the 12 Euler sequences XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, "
+                                     "YZY, ZXZ, ZYZ; found " + describe(*table.node("order")));
+            }
+        }
     }
     EulerConvention convention = EulerConvention::Intrinsic;
     if (const auto text = table.choice("convention", {"intrinsic", "extrinsic"})) convention = *parseEulerConvention(*text);

@@ -1,5 +1,7 @@
 #include "toml_reader.hpp"
 
+#include "versor/scene/file_access.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -45,7 +47,7 @@ SourceLocation locate(const LoadContext& context, const toml::source_region& reg
 
 std::string describe(const toml::node& node) {
     switch (node.type()) {
-        case toml::node_type::string: return "the string \"" + node.as_string()->get() + "\"";
+        case toml::node_type::string: return "the string \"" + printable(node.as_string()->get()) + "\"";
         case toml::node_type::integer: return "the integer " + std::to_string(node.as_integer()->get());
         case toml::node_type::floating_point: return "the number " + numberText(node.as_floating_point()->get());
         case toml::node_type::boolean: return node.as_boolean()->get() ? "true" : "false";

@@ -24,7 +24,10 @@ EulerAngles<double> randomCanonicalAngles(EulerOrder order) {
 
 TEST_CASE("names of sequences parse both ways, case-insensitively") {
     for (EulerOrder order : kAllEulerOrders) CHECK(parseEulerOrder(name(order)) == order);
-    CHECK(parseEulerOrder("yxz") == EulerOrder::YXZ);
+    // Lower and mixed case mean extrinsic to scipy and intrinsic elsewhere: refused.
+    CHECK_FALSE(parseEulerOrder("yxz"));
+    CHECK_FALSE(parseEulerOrder("Yxz"));
+    CHECK(parseEulerOrderIgnoringCase("yxz") == EulerOrder::YXZ);
     CHECK_FALSE(parseEulerOrder("XXY"));
     CHECK_FALSE(parseEulerOrder("XY"));
     CHECK(parseEulerConvention("Extrinsic") == EulerConvention::Extrinsic);

@@ -188,3 +188,17 @@ TEST_CASE("cannot open a missing scene file: an error naming it") {
     CHECK_FALSE(r.scene);
     CHECK(messages(r).find("no/such/scene.toml: error: cannot open the scene file") == 0);
 }
+
+TEST_CASE("a lower-case or mixed-case Euler order is refused with both correct spellings") {
+    for (const char* written : {"zyx", "Zyx", "zYX"}) {
+        CAPTURE(written);
+        const std::string message =
+            onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"" + written + "\" }\n");
+        CHECK(message.find("object[0].rotation.order: the sequence \"" + std::string(written) + "\" is not upper case") !=
+              std::string::npos);
+        CHECK(message.find("order = \"ZYX\" with convention = \"intrinsic\"") != std::string::npos);
+        CHECK(message.find("convention = \"extrinsic\"") != std::string::npos);
+    }
+    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"zyz\", convention = \"extrinsic\" }\n")
+              .find("order = \"ZYZ\"") != std::string::npos);
+}

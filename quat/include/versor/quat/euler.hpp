@@ -35,8 +35,12 @@ inline constexpr std::array<EulerOrder, 12> kAllEulerOrders = {
 /// "XYZ", "ZXZ", ... (upper case).
 std::string_view name(EulerOrder order);
 std::string_view name(EulerConvention convention);
-/// Parses a sequence name, case-insensitively; empty for anything else.
+/// Parses a sequence name written in upper case ("ZYX"); empty for anything
+/// else, lower or mixed case included (whose meaning differs between tools).
 std::optional<EulerOrder> parseEulerOrder(std::string_view text);
+/// The sequence a name spells in any case, for messages that name the
+/// correct spelling of "zyx".
+std::optional<EulerOrder> parseEulerOrderIgnoringCase(std::string_view text);
 std::optional<EulerConvention> parseEulerConvention(std::string_view text);
 
 /// The three axes of a sequence as indices 0 = X, 1 = Y, 2 = Z.

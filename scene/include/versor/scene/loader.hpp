@@ -19,6 +19,8 @@ struct Limits {
     static constexpr double maxFps = 1000;
     static constexpr int maxSamples = 16;                      ///< the GL implementation may allow fewer
     static constexpr std::size_t maxObjects = 10'000;
+    /// [[light]] tables; each directional light is one loop pass per fragment.
+    static constexpr std::size_t maxLights = 64;
     static constexpr std::size_t maxKeysPerObject = 100'000;
     static constexpr std::size_t maxTriangles = 20'000'000;    ///< the whole scene
     static constexpr int maxSubdivisions = 8;                  ///< icosphere: 1,310,720 triangles
