@@ -13,6 +13,7 @@ versor_add_library(scene
     src/loader.cpp
     src/mesh_file.cpp
     src/rotation_forms.cpp
+    src/toml_nesting.cpp
     src/toml_reader.cpp
   PUBLIC versor::quat glm::glm
   PRIVATE tomlplusplus::tomlplusplus assimp::assimp)

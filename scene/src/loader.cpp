@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "rotation_forms.hpp"
+#include "toml_nesting.hpp"
 #include "toml_reader.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/quat/rotation.hpp"
@@ -481,6 +482,12 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     // The scene's own folder; a folder that does not exist simply allows nothing.
     (void)policy.allow(baseDirectory);
     if (result.diagnostics.hasErrors()) return result;
+    if (const auto deep = findDeepNesting(text, Limits::maxNesting)) {
+        result.diagnostics.error({file, deep->line, deep->column}, "",
+                                 "tables, keys and arrays nest more than " + std::to_string(Limits::maxNesting) +
+                                     " levels deep here; a scene needs at most 6");
+        return result;
+    }
     toml::table root;
     try {
         root = toml::parse(text, file);

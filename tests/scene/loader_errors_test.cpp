@@ -202,3 +202,29 @@ TEST_CASE("a lower-case or mixed-case Euler order is refused with both correct s
     CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"zyz\", convention = \"extrinsic\" }\n")
               .find("order = \"ZYZ\"") != std::string::npos);
 }
+
+TEST_CASE("TOML nested deeper than the limit is refused before parsing, at the place it goes too deep") {
+    const auto deepKey = [](std::size_t parts) {
+        std::string key = "a";
+        for (std::size_t i = 1; i < parts; ++i) key += ".a";
+        return key;
+    };
+    // Forty thousand levels overflowed the parser's stack; now a located error.
+    const std::string dotted = onlyError(deepKey(40000) + " = 1\n");
+    CHECK(dotted.find("test.toml:1:") == 0);
+    CHECK(dotted.find("nest more than 32 levels deep") != std::string::npos);
+    CHECK(onlyError("[" + deepKey(40000) + "]\n").find("test.toml:1:") == 0);
+    CHECK(onlyError("x = " + std::string(40000, '[') + "\n").find("nest more than 32 levels deep") != std::string::npos);
+    std::string inlineTables = "x = ";
+    for (int i = 0; i < 5000; ++i) inlineTables += "{ a = ";
+    CHECK(onlyError(inlineTables + "\n").find("nest more than 32 levels deep") != std::string::npos);
+    // The limit counts a header's parts, dotted keys and brackets together.
+    CHECK(onlyError("[" + deepKey(20) + "]\n" + deepKey(13) + " = 1\n").find("test.toml:2:") == 0);
+    // Dots, brackets and '=' inside strings and comments are not structure.
+    const auto r = versor::scene::loadSceneText(
+        "# " + deepKey(100) + " = [[[[\n[output]\nbackground = \"" + deepKey(100) + "\"\n", "test.toml", ".");
+    CHECK(messages(r).find("nest more than") == std::string::npos);
+    const auto multiLine = versor::scene::loadSceneText(
+        "[output]\nbackground = '''\n" + deepKey(100) + " = {{{{\n'''\n", "test.toml", ".");
+    CHECK(messages(multiLine).find("nest more than") == std::string::npos);
+}

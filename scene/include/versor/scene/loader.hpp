@@ -25,6 +25,9 @@ struct Limits {
     static constexpr std::size_t maxTriangles = 20'000'000;    ///< the whole scene
     static constexpr int maxSubdivisions = 8;                  ///< icosphere: 1,310,720 triangles
     static constexpr int maxSegments = 4096;
+    /// Levels of tables, dotted keys, arrays and inline tables in the TOML
+    /// text, checked before parsing (the parser recurses on each level).
+    static constexpr std::size_t maxNesting = 32;
 };
 
 struct LoadResult {

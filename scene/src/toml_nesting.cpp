@@ -1,0 +1,134 @@
+#include "toml_nesting.hpp"
+
+#include <vector>
+
+namespace versor::scene::detail {
+
+namespace {
+class Scanner {
+public:
+    Scanner(std::string_view text, std::size_t maxDepth) : text_(text), max_(maxDepth) {}
+
+    std::optional<TextPosition> run() {
+        while (i_ < text_.size()) {
+            if (lineStart_ && brackets_.empty()) {
+                skipBlanks();
+                if (i_ < text_.size() && text_[i_] == '[') {
+                    if (header()) return found_;
+                    continue;
+                }
+                lineStart_ = false;
+                keyMode_ = true;
+                keyParts_ = 1;
+                continue;
+            }
+            const char c = text_[i_];
+            if (c == '\n') {
+                advance();
+                if (brackets_.empty()) lineStart_ = true;
+                continue;
+            }
+            if (c == '#') {
+                while (i_ < text_.size() && text_[i_] != '\n') advance();
+                continue;
+            }
+            if (c == '"' || c == '\'') {
+                skipString();
+                continue;
+            }
+            if (keyMode_) {
+                if (c == '.') ++keyParts_;
+                if (c == '=') {
+                    if (tooDeep(headerParts_ + brackets_.size() + keyParts_)) return found_;
+                    keyMode_ = false;
+                }
+                advance();
+                continue;
+            }
+            if (c == '[' || c == '{') {
+                brackets_.push_back(c);
+                if (tooDeep(headerParts_ + brackets_.size())) return found_;
+                if (c == '{') keyMode_ = true, keyParts_ = 1;
+            } else if ((c == ']' || c == '}') && !brackets_.empty()) {
+                brackets_.pop_back();
+            } else if (c == ',' && !brackets_.empty() && brackets_.back() == '{') {
+                keyMode_ = true, keyParts_ = 1;
+            }
+            advance();
+        }
+        return std::nullopt;
+    }
+
+private:
+    void advance() {
+        if (text_[i_] == '\n') ++position_.line, position_.column = 1;
+        else ++position_.column;
+        ++i_;
+    }
+
+    void skipBlanks() {
+        while (i_ < text_.size() && (text_[i_] == ' ' || text_[i_] == '\t' || text_[i_] == '\r' || text_[i_] == '\n')) advance();
+    }
+
+    bool tooDeep(std::size_t depth) {
+        if (depth <= max_) return false;
+        found_ = position_;
+        return true;
+    }
+
+    // [a.b.c] or [[a.b.c]]: its parts are the depth of the keys below it.
+    bool header() {
+        advance();
+        std::size_t parts = 1;
+        while (i_ < text_.size() && text_[i_] != ']' && text_[i_] != '\n') {
+            if (text_[i_] == '"' || text_[i_] == '\'') {
+                skipString();
+                continue;
+            }
+            if (text_[i_] == '.' && ++parts > max_) return tooDeep(parts);
+            advance();
+        }
+        headerParts_ = parts;
+        lineStart_ = false;
+        keyMode_ = false;  // the rest of the line holds only ']' and a comment
+        return false;
+    }
+
+    // Basic and literal strings, single- and multi-line; a string left open
+    // runs to the end of its line (or of the text, when multi-line).
+    void skipString() {
+        const char quote = text_[i_];
+        const bool multiLine = text_.substr(i_, 3) == std::string_view(quote == '"' ? "\"\"\"" : "'''");
+        for (int k = 0; k < (multiLine ? 3 : 1); ++k) advance();
+        while (i_ < text_.size()) {
+            const char c = text_[i_];
+            if (c == '\\' && quote == '"' && i_ + 1 < text_.size()) {
+                advance();
+                advance();
+                continue;
+            }
+            if (c == '\n' && !multiLine) return;
+            if (c == quote && (!multiLine || text_.substr(i_, 3) == std::string_view(quote == '"' ? "\"\"\"" : "'''"))) {
+                for (int k = 0; k < (multiLine ? 3 : 1); ++k) advance();
+                return;
+            }
+            advance();
+        }
+    }
+
+    std::string_view text_;
+    std::size_t max_;
+    std::size_t i_ = 0;
+    TextPosition position_;
+    std::optional<TextPosition> found_;
+    std::vector<char> brackets_;  // open arrays '[' and inline tables '{'
+    bool lineStart_ = true, keyMode_ = false;
+    std::size_t keyParts_ = 1, headerParts_ = 0;
+};
+}  // namespace
+
+std::optional<TextPosition> findDeepNesting(std::string_view text, std::size_t maxDepth) {
+    return Scanner(text, maxDepth).run();
+}
+
+}  // namespace versor::scene::detail
