@@ -1,5 +1,6 @@
 #include "versor/scene/frames.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -30,9 +31,9 @@ std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& er
     return range;
 }
 
-std::int64_t frameCountForDuration(double duration, double fps, bool seamlessLoop) {
-    const auto frames = static_cast<std::int64_t>(std::llround(duration * fps));
-    return seamlessLoop ? std::max<std::int64_t>(frames, 1) : frames + 1;
+double frameCountForDuration(double duration, double fps, bool seamlessLoop) {
+    const double frames = std::round(duration * fps);
+    return seamlessLoop ? std::max(frames, 1.0) : frames + 1;
 }
 
 }  // namespace versor::scene

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -61,6 +62,7 @@ public:
                       "keys", "loop", "interp", "ease", "shading"});
         resolveParents();
         resolveFrameCount();
+        if (!context_.diagnostics.hasErrors()) checkWorldExtent();
         if (context_.diagnostics.hasErrors()) return std::nullopt;
         return std::move(scene_);
     }
@@ -122,7 +124,10 @@ private:
         if (const auto fps = t.number("fps", 0, Limits::maxFps, true)) out.fps = *fps;
         if (t.has("frames") && t.has("duration")) t.error("duration", "give frames or duration, not both");
         if (const auto frames = t.integer("frames", 1, Limits::maxFrames)) framesGiven_ = *frames;
-        if (const auto duration = t.number("duration", 0, 1e7, true)) durationGiven_ = *duration;
+        if (const auto duration = t.number("duration", 0, 1e7, true)) {
+            durationGiven_ = *duration;
+            lengthSetBy_ = {t.where("duration"), t.pathOf("duration"), "[output] duration"};
+        }
         if (const auto samples = t.integer("samples", 1, Limits::maxSamples)) {
             if ((*samples & (*samples - 1)) != 0) t.error("samples", "expected 1, 2, 4, 8 or 16 samples, found " + std::to_string(*samples));
             else out.samples = int(*samples);
@@ -143,9 +148,9 @@ private:
 
     void loadCamera(const TableReader& t) {
         Camera camera;
-        if (const auto v = t.vec3("position")) camera.position = *v;
-        if (const auto v = t.vec3("target")) camera.target = *v;
-        if (const auto v = t.vec3("up")) camera.up = *v;
+        if (const auto v = t.point("position")) camera.position = *v;
+        if (const auto v = t.point("target")) camera.target = *v;
+        if (const auto v = t.direction("up", "the up vector")) camera.up = *v;
         if (const auto fov = t.number("fov", 0, 180, true)) {
             if (*fov >= 180) t.error("fov", "the vertical field of view must be below 180 degrees");
             else camera.fovDegrees = *fov;
@@ -157,8 +162,7 @@ private:
             t.warning("height", "only applies with projection = \"orthographic\"");
         const Vec3 view = camera.target - camera.position;
         if (glm::length(view) < 1e-12) t.error("target", "the camera's target is its position; there is no view direction");
-        else if (glm::length(camera.up) < 1e-12) t.error("up", "the up vector must not be zero");
-        else if (glm::length(glm::cross(glm::normalize(view), glm::normalize(camera.up))) < 1e-9)
+        else if (glm::length(glm::cross(glm::normalize(view), camera.up)) < 1e-9)
             t.warning("up", "up is parallel to the view direction; versor picks another up vector");
         scene_.camera = camera;
     }
@@ -167,10 +171,7 @@ private:
         Light light;
         if (const auto type = t.choice("type", {"directional", "ambient"}))
             light.type = *type == "ambient" ? LightType::Ambient : LightType::Directional;
-        if (const auto d = t.vec3("direction")) {
-            if (glm::length(*d) < 1e-12) t.error("direction", "a light direction must not be zero");
-            light.direction = *d;
-        }
+        if (const auto d = t.direction("direction", "a light direction")) light.direction = *d;
         if (light.type == LightType::Ambient && t.has("direction")) t.warning("direction", "an ambient light has no direction");
         if (const auto c = t.numbers("color", {3})) {
             for (double v : *c)
@@ -273,6 +274,8 @@ private:
     void loadObject(const TableReader& t) {
         Object object;
         const std::size_t index = scene_.objects.size();
+        objectWhere_.push_back(t.where());
+        objectPath_.push_back(t.path());
         if (!t.has("name")) t.missing("name", "a name for the object, unique in the scene");
         if (const auto name = t.string("name")) {
             if (name->empty()) t.error("name", "an object's name must not be empty");
@@ -283,21 +286,29 @@ private:
         }
         object.mesh = loadMesh(t, object.meshName);
         if (const auto c = color(t, "color", false)) object.color = Vec3((*c)[0], (*c)[1], (*c)[2]);
-        if (const auto p = t.vec3("position")) object.position = *p;
+        if (const auto p = t.point("position")) object.position = *p;
         if (const toml::node* s = t.node("scale")) {
             if (s->is_number()) {
                 if (const auto v = t.number("scale")) object.scale = Vec3(*v);
             } else if (const auto v = t.vec3("scale")) {
                 object.scale = *v;
             }
-            if (object.scale.x == 0 || object.scale.y == 0 || object.scale.z == 0)
+            if (object.scale.x == 0 || object.scale.y == 0 || object.scale.z == 0) {
                 t.error("scale", "a scale of 0 flattens the object to nothing");
+                object.scale = Vec3(1);
+            }
+            for (int i = 0; i < 3; ++i)
+                if (std::abs(object.scale[i]) > Limits::maxScale || std::abs(object.scale[i]) < 1 / Limits::maxScale) {
+                    t.error("scale", "scale factors lie within 1e-06 to 1e+06 in size, found " + std::to_string(object.scale[i]));
+                    object.scale = Vec3(1);
+                    break;
+                }
         }
         if (const toml::node* p = t.node("pivot")) {
             if (p->is_string()) {
                 if (p->as_string()->get() != "center") t.error("pivot", "expected [x, y, z] or \"center\", found " + describe(*p));
                 else if (object.mesh) object.pivot = object.mesh->bounds.center();
-            } else if (const auto v = t.vec3("pivot")) {
+            } else if (const auto v = t.point("pivot")) {
                 object.pivot = *v;
             }
         }
@@ -320,10 +331,10 @@ private:
             const TableReader s(context_, *spin, t.pathOf("spin"), {"axis", "speed"});
             if (!s.has("axis")) s.missing("axis", "the spin axis [x, y, z]");
             if (!s.has("speed")) s.missing("speed", "the spin speed in degrees per second");
-            const auto axis = s.vec3("axis");
+            const auto axis = s.direction("axis", "a spin axis");
             const auto speed = s.number("speed");
-            if (axis && glm::length(*axis) < 1e-12) s.error("axis", "a spin axis must not be zero");
-            else if (axis && speed) object.track.spin = Spin{glm::normalize(*axis), *speed * kDegree};
+            if (axis && speed) object.track.spin = Spin{*axis, *speed * kDegree};
+            if (speed) spinSpeeds_.push_back({index, s.where("speed"), s.pathOf("speed")});
         }
         if (t.has("keys")) loadKeys(t, object, interp, ease);
         for (std::string_view key : {"loop", "interp", "ease"})
@@ -431,31 +442,88 @@ private:
         }
     }
 
+    // Where the animation's length comes from, for the message when it is too long.
+    struct LengthSource {
+        SourceLocation where;
+        std::string path, what;
+    };
+
     void resolveFrameCount() {
         Output& out = scene_.output;
         bool anyAnimated = false, allEndless = true;
         double lastKey = 0, slowestTurn = 0;
-        for (const Object& o : scene_.objects) {
+        LengthSource lastKeySource, slowestSpinSource;
+        for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+            const Object& o = scene_.objects[i];
             if (!o.track.animated()) continue;
             anyAnimated = true;
             allEndless = allEndless && o.track.endless();
-            if (!o.track.keys.empty()) lastKey = std::max(lastKey, o.track.keys.back().time);
-            if (o.track.spin && o.track.spin->speed != 0)
-                slowestTurn = std::max(slowestTurn, 2 * std::numbers::pi / std::abs(o.track.spin->speed));
+            if (!o.track.keys.empty() && o.track.keys.back().time > lastKey) {
+                lastKey = o.track.keys.back().time;
+                lastKeySource = {o.track.keys.back().where, o.track.keys.back().path, "the last key's time"};
+            }
+            if (o.track.spin && o.track.spin->speed != 0) {
+                const double turn = 2 * std::numbers::pi / std::abs(o.track.spin->speed);
+                if (turn > slowestTurn) {
+                    slowestTurn = turn;
+                    for (const SpinSpeed& sp : spinSpeeds_)
+                        if (sp.object == i) slowestSpinSource = {sp.where, sp.path, "one turn of the slowest spin"};
+                }
+            }
         }
         const bool seamless = anyAnimated && allEndless;
+        // A spin of 1e-300 degrees a second asks for more frames than any
+        // integer holds; it meets the same limit as one of 1e-3.
         double frames = 1;
+        LengthSource source;
+        const auto count = [&](double duration, bool loops) { return frameCountForDuration(duration, out.fps, loops); };
         if (framesGiven_) frames = double(*framesGiven_);
-        else if (durationGiven_) frames = double(frameCountForDuration(*durationGiven_, out.fps, seamless));
-        else if (lastKey > 0) frames = double(frameCountForDuration(lastKey, out.fps, seamless));
-        else if (slowestTurn > 0) frames = double(frameCountForDuration(slowestTurn, out.fps, true));
-        if (frames > double(Limits::maxFrames)) {
-            context_.diagnostics.error({context_.file, 0, 0}, "output",
-                                       "the animation would have " + std::to_string(std::llround(frames)) +
-                                           " frames; at most " + std::to_string(Limits::maxFrames) + " are allowed");
+        else if (durationGiven_) frames = count(*durationGiven_, seamless), source = lengthSetBy_;
+        else if (lastKey > 0) frames = count(lastKey, seamless), source = lastKeySource;
+        else if (slowestTurn > 0) frames = count(slowestTurn, true), source = slowestSpinSource;
+        if (!(frames <= double(Limits::maxFrames))) {
+            std::ostringstream n;
+            if (frames < 1e15) n << std::llround(frames);
+            else n << std::setprecision(3) << frames;
+            context_.diagnostics.error(source.where, source.path,
+                                       source.what + " makes the animation " + n.str() + " frames long at " +
+                                           std::to_string(std::llround(out.fps)) + " fps; at most " +
+                                           std::to_string(Limits::maxFrames) +
+                                           " are allowed (set [output] frames or duration to render part of it)");
             return;
         }
         out.frameCount = std::max<std::int64_t>(1, std::llround(frames));
+    }
+
+    // Every vertex must stay within maxWorldExtent of the origin in every
+    // frame. Rotations keep lengths, so a bound over the hierarchy's scales
+    // and offsets holds for the whole animation: an object's world transform
+    // maps a point within r of its origin to within reach + scale·r.
+    void checkWorldExtent() {
+        struct Reach {
+            double scale = 1, offset = 0;
+        };
+        std::vector<Reach> reach(scene_.objects.size());
+        for (const std::size_t i : scene_.evaluationOrder) {
+            const Object& o = scene_.objects[i];
+            const Reach parent = o.parent ? reach[*o.parent] : Reach{};
+            const double scale = std::max({std::abs(o.scale.x), std::abs(o.scale.y), std::abs(o.scale.z)});
+            reach[i].scale = parent.scale * scale;
+            reach[i].offset = parent.offset + parent.scale * (glm::length(o.position + o.pivot) + scale * glm::length(o.pivot));
+            double meshRadius = 0;
+            if (o.mesh)
+                for (const glm::dvec3& corner : {o.mesh->bounds.min, o.mesh->bounds.max}) meshRadius = std::max(meshRadius, glm::length(corner));
+            const double extent = reach[i].offset + reach[i].scale * meshRadius;
+            if (!(extent <= Limits::maxWorldExtent) || !(reach[i].scale <= Limits::maxWorldExtent)) {
+                std::ostringstream n;
+                n.precision(3);
+                n << extent;
+                context_.diagnostics.error(objectWhere_[i], objectPath_[i],
+                                           "with its parents' scales and positions, \"" + printable(o.name) +
+                                               "\" reaches " + n.str() + " units from the origin; versor draws scenes within 1e+12");
+                return;
+            }
+        }
     }
 
     LoadContext& context_;
@@ -467,6 +535,15 @@ private:
     std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
     std::map<std::string, std::size_t> names_;
     std::vector<ParentReference> parents_;
+    struct SpinSpeed {
+        std::size_t object;
+        SourceLocation where;
+        std::string path;
+    };
+    std::vector<SpinSpeed> spinSpeeds_;
+    LengthSource lengthSetBy_;
+    std::vector<SourceLocation> objectWhere_;  ///< each object's table, for messages about it as a whole
+    std::vector<std::string> objectPath_;
     std::size_t triangles_ = 0;
     bool reportedTriangles_ = false;
 };

@@ -1,5 +1,6 @@
 #include "rotation_forms.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -13,14 +14,18 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180;
 
 std::optional<Quatd> checkedUnit(const TableReader& table, std::string_view key, const Quatd& q) {
-    const double n = norm(q);
+    // The norm of [1e200, 1e200, 0, 0] overflows, so scale first: the
+    // largest component becomes ±1 and the direction is kept exactly.
+    const double largest = std::max({std::abs(q.w()), std::abs(q.x()), std::abs(q.y()), std::abs(q.z())});
+    const Quatd scaled = largest > 0 ? Quatd::fromWxyz(q.w() / largest, q.x() / largest, q.y() / largest, q.z() / largest) : q;
+    const double n = largest * norm(scaled);
     if (!isFinite(q) || !(n >= 1e-9)) {
         table.error(key, "a rotation quaternion needs a norm of at least 1e-9, found " + std::to_string(n));
         return std::nullopt;
     }
     if (std::abs(n - 1) > 1e-3)
         table.warning(key, "quaternion has norm " + std::to_string(n) + ", not 1; versor normalizes it");
-    return *normalized(q);
+    return *normalized(scaled);
 }
 }  // namespace
 
@@ -55,14 +60,10 @@ std::optional<WrittenRotation> readRotation(const TableReader& table) {
     if (form == "axis") {
         if (!table.has("axis")) table.missing("axis", "the rotation axis [x, y, z] that goes with angle");
         if (!table.has("angle")) table.missing("angle", "the rotation angle in degrees that goes with axis");
-        const auto axis = table.vec3("axis");
+        const auto axis = table.direction("axis", "a rotation axis");
         const auto angle = table.number("angle");
         if (!axis || !angle) return std::nullopt;
-        if (!(glm::length(*axis) > 1e-12)) {
-            table.error("axis", "a rotation axis must not be zero");
-            return std::nullopt;
-        }
-        result.axis = glm::normalize(*axis);
+        result.axis = *axis;
         result.angle = *angle * kDegree;
         result.rotation = fromAxisAngle(*result.axis, Radians<double>(result.angle));
         return result;

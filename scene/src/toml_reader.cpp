@@ -1,9 +1,12 @@
 #include "toml_reader.hpp"
 
 #include "versor/scene/file_access.hpp"
+#include "versor/scene/loader.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include <glm/geometric.hpp>
 #include <sstream>
 
 namespace versor::scene::detail {
@@ -209,6 +212,32 @@ std::optional<Vec3> TableReader::vec3(std::string_view key) const {
     const auto v = numbers(key, {3});
     if (!v) return std::nullopt;
     return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<Vec3> unitVector(const Vec3& v) {
+    const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(largest > 0) || !std::isfinite(largest)) return std::nullopt;
+    const Vec3 scaled = v / largest;  // largest component ±1: its length cannot overflow
+    return scaled / glm::length(scaled);
+}
+
+std::optional<Vec3> TableReader::point(std::string_view key) const {
+    const auto v = vec3(key);
+    if (!v) return std::nullopt;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs((*v)[i]) > Limits::maxCoordinate) {
+            error(key, "coordinates lie within ±" + numberText(Limits::maxCoordinate) + ", found " + numberText((*v)[i]));
+            return std::nullopt;
+        }
+    return v;
+}
+
+std::optional<Vec3> TableReader::direction(std::string_view key, std::string_view what) const {
+    const auto v = vec3(key);
+    if (!v) return std::nullopt;
+    const auto unit = unitVector(*v);
+    if (!unit) error(key, std::string(what) + " must not be zero");
+    return unit;
 }
 
 const toml::table* TableReader::subtable(std::string_view key) const {

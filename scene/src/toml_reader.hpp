@@ -57,6 +57,12 @@ public:
     /// One of `choices`.
     std::optional<std::string> choice(std::string_view key, const std::vector<std::string>& choices) const;
     std::optional<Vec3> vec3(std::string_view key) const;
+    /// A position: three numbers each within ±Limits::maxCoordinate.
+    std::optional<Vec3> point(std::string_view key) const;
+    /// A direction of any non-zero length, returned as a unit vector
+    /// (normalized without overflow, so [1e200, 1e200, 0] is fine).
+    /// `what` names it in the error for a zero vector.
+    std::optional<Vec3> direction(std::string_view key, std::string_view what) const;
     /// An array of exactly `count` numbers (one of `counts`).
     std::optional<std::vector<double>> numbers(std::string_view key, std::initializer_list<std::size_t> counts) const;
     const toml::table* subtable(std::string_view key) const;
@@ -66,6 +72,10 @@ private:
     const toml::table& table_;
     std::string path_;
 };
+
+/// `v` scaled to unit length without overflow or underflow; empty for a
+/// zero or non-finite vector.
+std::optional<Vec3> unitVector(const Vec3& v);
 
 /// Numbers of an array node, each a finite number; errors name the element.
 std::optional<std::vector<double>> readNumbers(LoadContext& context, const toml::node& node, const std::string& path,

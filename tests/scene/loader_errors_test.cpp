@@ -156,7 +156,7 @@ TEST_CASE("limits guard the machine") {
     CHECK(onlyError("[output]\nsize = [100000, 10]\n").find("from 1 to 16384") != std::string::npos);
     CHECK(onlyError("[output]\nsize = [16384, 16384]\n").find("at most 67108864 pixels") != std::string::npos);
     CHECK(onlyError("[output]\nframes = 2000000\n").find("expected a whole number from 1 to 1000000") != std::string::npos);
-    CHECK(onlyError("[output]\nduration = 100000\nfps = 1000\n").find("the animation would have 100000001 frames") != std::string::npos);
+    CHECK(onlyError("[output]\nduration = 100000\nfps = 1000\n").find("test.toml:2:12: error: output.duration: [output] duration makes the animation 100000001 frames long at 1000 fps; at most 1000000") != std::string::npos);
     CHECK(onlyError("[output]\nsamples = 32\n").find("expected a whole number from 1 to 16") != std::string::npos);
     std::string many;
     for (int i = 0; i <= 10000; ++i) many += "[[object]]\nname = \"o" + std::to_string(i) + "\"\nmesh = \"cube\"\n";
@@ -227,4 +227,52 @@ TEST_CASE("TOML nested deeper than the limit is refused before parsing, at the p
     const auto multiLine = versor::scene::loadSceneText(
         "[output]\nbackground = '''\n" + deepKey(100) + " = {{{{\n'''\n", "test.toml", ".");
     CHECK(messages(multiLine).find("nest more than") == std::string::npos);
+}
+
+TEST_CASE("an animation too long names the key that sets its length, with one rule for every spin speed") {
+    const std::string spin = std::string(kCube) + "spin = { axis = [0, 1, 0], speed = ";
+    // A spin of 1e-300 degrees a second once overflowed the frame count into one frame.
+    for (const char* speed : {"1e-3", "1e-300", "-1e-300"}) {
+        CAPTURE(speed);
+        const std::string message = onlyError(spin + speed + " }\n");
+        CHECK(message.find("test.toml:4:") == 0);
+        CHECK(message.find("object[0].spin.speed: one turn of the slowest spin makes the animation ") != std::string::npos);
+        CHECK(message.find("at most 1000000 are allowed") != std::string::npos);
+    }
+    // A length given in [output] renders part of the turn.
+    CHECK(versor::scene::loadSceneText(spin + "1e-300 }\n[output]\nframes = 10\n", "test.toml", ".").scene);
+    const std::string key = onlyError(std::string(kCube) + "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                                      "[[object.keys]]\ntime = 1e8\nwxyz = [0, 1, 0, 0]\n");
+    CHECK(key.find("object[0].keys[1]: the last key's time makes the animation 3000000001 frames long") != std::string::npos);
+}
+
+TEST_CASE("huge finite vectors are normalized without overflow or refused at load, never infinite at render time") {
+    // Directions of any finite length are fine: they are scaled before normalizing.
+    const auto ok = versor::scene::loadSceneText(
+        std::string(kCube) + "spin = { axis = [1e200, 1e200, 0], speed = 90 }\n[[object]]\nname = \"k\"\nmesh = \"cube\"\n"
+        "rotation = { axis = [1e300, 0, 1e300], angle = 90 }\n[[object]]\nname = \"q\"\nmesh = \"cube\"\n"
+        "rotation = { wxyz = [1e200, 1e200, 0, 0] }\n[[light]]\ndirection = [1e300, -1e300, 0]\n"
+        "[camera]\nup = [0, 1e308, 0]\n",
+        "test.toml", ".");
+    INFO(messages(ok));
+    REQUIRE(ok.scene);
+    const auto& objects = ok.scene->objects;
+    CHECK(objects[0].track.spin->axis.x == doctest::Approx(std::sqrt(0.5)));
+    CHECK(objects[1].track.rotation.w() == doctest::Approx(std::sqrt(0.5)));
+    CHECK(objects[2].track.rotation.w() == doctest::Approx(std::sqrt(0.5)));
+    CHECK(objects[2].track.rotation.x() == doctest::Approx(std::sqrt(0.5)));
+    CHECK(ok.scene->lights[0].direction.y == doctest::Approx(-std::sqrt(0.5)));
+    CHECK(ok.scene->camera->up.y == 1.0);
+    // Positions and scales are bounded, each at its own line.
+    CHECK(onlyError(std::string(kCube) + "position = [1e200, 0, 0]\n").find("test.toml:4:12: error: object[0].position: coordinates lie within ±1000000000, found 1e+200") == 0);
+    CHECK(onlyError(std::string(kCube) + "pivot = [0, 1e10, 0]\n").find("object[0].pivot: coordinates lie within") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "scale = 1e300\n").find("object[0].scale: scale factors lie within 1e-06 to 1e+06") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "scale = [1, 1e-300, 1]\n").find("object[0].scale: scale factors lie within") != std::string::npos);
+    CHECK(onlyError("[camera]\nposition = [0, 0, 1e300]\n").find("camera.position: coordinates lie within") != std::string::npos);
+    // Within bounds one by one, a chain of parents can still reach too far: the object where it does is named.
+    std::string chain = "[[object]]\nname = \"o0\"\nmesh = \"cube\"\nscale = 1e6\n";
+    for (int i = 1; i < 4; ++i)
+        chain += "[[object]]\nname = \"o" + std::to_string(i) + "\"\nmesh = \"cube\"\nscale = 1e6\nparent = \"o" +
+                 std::to_string(i - 1) + "\"\n";
+    CHECK(onlyError(chain).find("test.toml:5:1: error: object[1]: with its parents' scales and positions, \"o1\" reaches 1.73e+12 units") == 0);
 }

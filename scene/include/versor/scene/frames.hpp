@@ -18,7 +18,8 @@ std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& er
 
 /// The number of frames for a duration: round(D·fps) when the animation
 /// loops without a seam (so the first frame is not drawn twice), otherwise
-/// round(D·fps) + 1 so the last pose is drawn.
-std::int64_t frameCountForDuration(double duration, double fps, bool seamlessLoop);
+/// round(D·fps) + 1 so the last pose is drawn. A double, so that a length
+/// beyond any integer (a spin of 1e-300 °/s) can be compared with the limit.
+double frameCountForDuration(double duration, double fps, bool seamlessLoop);
 
 }  // namespace versor::scene

@@ -23,6 +23,14 @@ struct Limits {
     static constexpr std::size_t maxLights = 64;
     static constexpr std::size_t maxKeysPerObject = 100'000;
     static constexpr std::size_t maxTriangles = 20'000'000;    ///< the whole scene
+    /// Positions, pivots and camera points, per component.
+    static constexpr double maxCoordinate = 1e9;
+    /// An object's scale factors lie within [1/maxScale, maxScale] in size.
+    static constexpr double maxScale = 1e6;
+    /// How far from the origin any vertex may reach in world space, with
+    /// every parent's scale and position applied (float32 holds it, and
+    /// derived quantities such as the camera's distance stay finite).
+    static constexpr double maxWorldExtent = 1e12;
     static constexpr int maxSubdivisions = 8;                  ///< icosphere: 1,310,720 triangles
     static constexpr int maxSegments = 4096;
     /// Levels of tables, dotted keys, arrays and inline tables in the TOML
