@@ -253,6 +253,31 @@ bool isBuiltinMesh(const std::string& name) {
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+std::size_t builtinTriangleCount(const std::string& name, const BuiltinParameters& p) {
+    const auto segments = std::size_t(p.segments), rings = std::size_t(p.rings);
+    const std::size_t arrowSegments = std::size_t(std::max(8, p.segments / 2));
+    if (name == "cube") return 12;
+    if (name == "sphere") return segments * (2 * rings - 2);  // one triangle a segment at each pole
+    if (name == "icosphere") return std::size_t(20) << (2 * p.subdivisions);
+    if (name == "torus") return 2 * segments * rings;
+    if (name == "cylinder") return 4 * segments;  // side quad and two caps
+    if (name == "cone") return 2 * segments;      // side and base
+    if (name == "plane") return 2;
+    if (name == "arrow") return 6 * arrowSegments;  // shaft (cylinder) and head (cone)
+    if (name == "axes") return 18 * arrowSegments;
+    throw std::invalid_argument("builtinTriangleCount(): no built-in mesh named \"" + name + "\"");
+}
+
+BuiltinParameters relevantParameters(const std::string& name, const BuiltinParameters& p) {
+    BuiltinParameters out;
+    if (name == "icosphere") out.subdivisions = p.subdivisions;
+    if (name == "sphere" || name == "torus") out.segments = p.segments, out.rings = p.rings;
+    if (name == "torus") out.minorRadius = p.minorRadius;
+    if (name == "cylinder" || name == "cone") out.segments = p.segments;
+    if (name == "arrow" || name == "axes") out.segments = std::max(8, p.segments / 2) * 2;  // what arrow() uses
+    return out;
+}
+
 Mesh makeBuiltinMesh(const std::string& name, const BuiltinParameters& p) {
     Mesh mesh = makeShape(name, p);
     mesh.closed = name != "plane";

@@ -210,8 +210,12 @@ private:
         std::string cacheKey = name;
         std::filesystem::path file;
         if (builtin) {
+            // Keyed by what shapes it alone, so a cube with segments = 7 is the one cube.
+            parameters = relevantParameters(name, parameters);
             cacheKey += "/" + std::to_string(parameters.subdivisions) + "/" + std::to_string(parameters.segments) + "/" +
                         std::to_string(parameters.rings) + "/" + std::to_string(parameters.minorRadius);
+            // Counted before it is generated: thirty large spheres must not be made to learn they are too many.
+            if (!withinBudget(t, builtinTriangleCount(name, parameters))) return nullptr;
         } else {
             std::string error;
             const auto resolved = policy_.resolve(base_, name, error);
@@ -224,7 +228,8 @@ private:
             file = *resolved;
             cacheKey = file.string();
         }
-        if (const auto it = meshes_.find(cacheKey); it != meshes_.end()) return countTriangles(t, it->second);
+        if (const auto it = meshes_.find(cacheKey); it != meshes_.end())
+            return builtin || withinBudget(t, it->second->triangleCount()) ? it->second : nullptr;
         std::shared_ptr<const Mesh> mesh;
         if (builtin) {
             mesh = std::make_shared<const Mesh>(makeBuiltinMesh(name, parameters));
@@ -236,18 +241,23 @@ private:
                 return nullptr;
             }
             mesh = std::make_shared<const Mesh>(std::move(*read));
+            if (!withinBudget(t, mesh->triangleCount())) return nullptr;
         }
         meshes_.emplace(cacheKey, mesh);
-        return countTriangles(t, mesh);
+        return mesh;
     }
 
-    std::shared_ptr<const Mesh> countTriangles(const TableReader& t, std::shared_ptr<const Mesh> mesh) {
-        triangles_ += mesh->triangleCount();
-        if (triangles_ > Limits::maxTriangles && !reportedTriangles_) {
+    // Adds an object's triangles to the scene's count; false (reported once)
+    // when the scene goes past Limits::maxTriangles.
+    bool withinBudget(const TableReader& t, std::size_t triangles) {
+        triangles_ += triangles;
+        if (triangles_ <= Limits::maxTriangles) return true;
+        if (!reportedTriangles_) {
             reportedTriangles_ = true;
-            t.error("mesh", "the scene has more than " + std::to_string(Limits::maxTriangles) + " triangles");
+            t.error("mesh", "the scene has more than " + std::to_string(Limits::maxTriangles) + " triangles (" +
+                                std::to_string(triangles_) + " with this object's " + std::to_string(triangles) + ")");
         }
-        return mesh;
+        return false;
     }
 
     static std::string joinBuiltins() {

@@ -2,6 +2,7 @@ add_executable(scene_tests
   animation_test.cpp
   example_scenes_test.cpp
   loader_errors_test.cpp
+  mesh_budget_test.cpp
   mesh_test.cpp)
 target_link_libraries(scene_tests PRIVATE versor::scene versor_test_main versor::compile_options)
 target_include_directories(scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -57,6 +57,12 @@ bool isBuiltinMesh(const std::string& name);
 /// arrow runs from the origin to (1, 0, 0); axes are three unit arrows
 /// coloured red (X), green (Y) and blue (Z).
 Mesh makeBuiltinMesh(const std::string& name, const BuiltinParameters& parameters = {});
+/// The triangles makeBuiltinMesh(name, parameters) will have, computed
+/// without generating them.
+std::size_t builtinTriangleCount(const std::string& name, const BuiltinParameters& parameters);
+/// `parameters` with those that do not shape `name` reset to their defaults,
+/// so equal shapes compare equal.
+BuiltinParameters relevantParameters(const std::string& name, const BuiltinParameters& parameters);
 
 /// Reads the mesh file at `path` (already resolved by `policy`); any file it
 /// names in turn (a glTF's buffers) must be allowed by `policy` too.
