@@ -17,6 +17,7 @@ Command addCheckCommand(CLI::App& app) {
         std::string scene, golden, frames, report, update, pattern = "frame_####.png";
         int jobs = 0;
         regression::ToleranceOverrides tolerances;
+        SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("check", "Render frames and compare them with golden images");
@@ -29,8 +30,9 @@ Command addCheckCommand(CLI::App& app) {
     cmd->add_option("--pattern", o->pattern, "File names of the frames")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "Encoder threads (default: all cores)")->check(CLI::Range(1, 256));
     addToleranceOptions(*cmd, o->tolerances);
+    addSceneInputOptions(*cmd, o->input);
     return [o]() {
-        const auto scene = loadSceneReporting(o->scene);
+        const auto scene = loadSceneReporting(o->scene, o->input);
         if (!scene) return int(kBadInput);
         regression::CheckRequest request;
         request.goldenDirectory = o->golden;
@@ -54,10 +56,9 @@ Command addCheckCommand(CLI::App& app) {
         request.render.jobs = o->jobs > 0 ? o->jobs : int(std::max(1u, std::thread::hardware_concurrency()));
         request.render.software = std::string("versor ") + VERSOR_VERSION;
         if (!o->frames.empty()) {
-            const auto range = scene::parseFrameRange(o->frames, error);
-            if (!range || range->last >= scene->output.frameCount) {
-                std::cerr << "versor check: --frames: "
-                          << (range ? "the scene has frames 0 to " + std::to_string(scene->output.frameCount - 1) : error) << "\n";
+            const auto range = scene::selectFrames(o->frames, scene->output.frameCount, error);
+            if (!range) {
+                std::cerr << "versor check: --frames: " << error << "\n";
                 return int(kBadInput);
             }
             request.frames = render::framesOf(*range);

@@ -1,5 +1,7 @@
 // versor: the command line. Each subcommand lives in its own file.
+#include <exception>
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 
@@ -8,6 +10,8 @@ int main(int argc, char** argv) {
     CLI::App app{"versor: headless renderer for rotation animations"};
     app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
     app.require_subcommand(0, 1);
+    app.footer("Exit status: 0 success; 1 images differ (check, diff); 2 bad input (a scene, an option, an image);\n"
+               "3 a failure of the system (GL, the image library, the disk); 130 interrupted.");
     std::vector<std::pair<CLI::App*, Command>> commands;
     // Each factory adds one subcommand to the app: the newest one is its.
     const auto add = [&](Command (*factory)(CLI::App&)) {
@@ -26,8 +30,20 @@ int main(int argc, char** argv) {
         const int status = app.exit(e);
         return status == 0 ? kSuccess : kBadInput;
     }
-    for (auto& [subcommand, run] : commands)
-        if (subcommand->parsed()) return run();
+    const char* name = "versor";
+    try {
+        for (auto& [subcommand, run] : commands)
+            if (subcommand->parsed()) {
+                name = subcommand->get_name().c_str();
+                return run();
+            }
+    } catch (const std::bad_alloc&) {
+        std::cerr << "versor " << name << ": error: out of memory; the scene or image asks for more than this machine has\n";
+        return kSystemFailure;
+    } catch (const std::exception& e) {
+        std::cerr << "versor " << name << ": error: " << e.what() << "\n";
+        return kSystemFailure;
+    }
     std::cout << app.help();
     return kSuccess;
 }

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -17,6 +18,8 @@
 #include "scene_input.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
+#include "versor/scene/file_access.hpp"
+#include "versor/scene/frames.hpp"
 
 namespace versor::cli {
 
@@ -25,10 +28,10 @@ std::atomic<bool> gStop{false};
 extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
-    std::string scene, output, frames, size, pattern = "frame_####.png", pngFilter = "none";
-    std::int64_t frame = -1;
+    std::string scene, output, frames, frame, size, pattern = "frame_####.png", pngFilter = "none";
     int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
     bool demo = false, resume = false, quiet = false, timings = false;
+    SceneInputOptions input;
 };
 
 render::PngFilter parsePngFilter(const std::string& name) {
@@ -42,14 +45,20 @@ int badInput(const std::string& message) {
     return kBadInput;
 }
 
-std::optional<std::pair<int, int>> parseSize(const std::string& text) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return std::nullopt;
-    if (w < 1 || h < 1 || w > scene::Limits::maxSide || h > scene::Limits::maxSide ||
-        std::int64_t(w) * h > scene::Limits::maxPixels)
-        return std::nullopt;
-    return std::pair{w, h};
+// WIDTHxHEIGHT, each side parsed whole: sscanf's %d wrapped 4294967328 to 32.
+std::optional<std::pair<int, int>> parseSize(std::string_view text) {
+    const auto x = text.find_first_of("xX");
+    if (x == std::string_view::npos) return std::nullopt;
+    const auto side = [](std::string_view digits) -> std::optional<int> {
+        int value = 0;
+        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+        if (value < 1 || value > scene::Limits::maxSide) return std::nullopt;
+        return value;
+    };
+    const auto w = side(text.substr(0, x)), h = side(text.substr(x + 1));
+    if (!w || !h || std::int64_t(*w) * *h > scene::Limits::maxPixels) return std::nullopt;
+    return std::pair{*w, *h};
 }
 
 /// Creates the folder and proves it takes files, so a bad -o fails before any drawing.
@@ -86,7 +95,7 @@ int run(const Options& o) {
         loaded = std::move(result.scene);
         if (loaded) loaded->name = "demo";
     } else {
-        loaded = loadSceneReporting(o.scene);
+        loaded = loadSceneReporting(o.scene, o.input);
     }
     if (!loaded) return kBadInput;
     scene::Scene& s = *loaded;
@@ -96,7 +105,7 @@ int run(const Options& o) {
     request.size = {s.output.width, s.output.height, s.output.samples};
     if (!o.size.empty()) {
         const auto size = parseSize(o.size);
-        if (!size) return badInput("--size: expected WIDTHxHEIGHT in pixels, each 1 to 16384 and at most 8192·8192 in all, found \"" + o.size + "\"");
+        if (!size) return badInput("--size: expected WIDTHxHEIGHT in pixels, each 1 to 16384 and at most 8192·8192 in all, found \"" + scene::printable(o.size, 40) + "\"");
         request.size.width = size->first, request.size.height = size->second;
     }
     if (o.samples) request.size.samples = o.samples;
@@ -106,19 +115,12 @@ int run(const Options& o) {
     if (!render::canWriteFormat(pattern->extension()))
         return badInput("--pattern: no image writer for \"" + pattern->extension() + "\" files");
     request.pattern = *pattern;
-    const scene::FrameRange all{0, s.output.frameCount - 1};
-    scene::FrameRange range = all;
-    if (!o.frames.empty() && o.frame >= 0) return badInput("give --frames or --frame, not both");
-    if (!o.frames.empty()) {
-        const auto parsed = scene::parseFrameRange(o.frames, error);
-        if (!parsed) return badInput("--frames: " + error);
-        range = *parsed;
-    }
-    if (o.frame >= 0) range = {o.frame, o.frame};
-    if (range.last > all.last)
-        return badInput("the scene has frames 0 to " + std::to_string(all.last) + "; asked for " +
-                        std::to_string(range.first) + " to " + std::to_string(range.last));
-    request.frames = render::framesOf(range);
+    if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
+    if (!o.frame.empty() && o.frame.find('-') != std::string::npos)
+        return badInput("--frame: expected one frame number from 0, found \"" + scene::printable(o.frame, 40) + "\"");
+    const auto range = scene::selectFrames(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
+    if (!range) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
+    request.frames = render::framesOf(*range);
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
     request.encode.pngCompression = o.pngCompression;
@@ -160,7 +162,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_flag("--demo", o->demo, "Render the built-in demo scene (to out/demo/)");
     cmd->add_option("-o,--output", o->output, "Output folder (default: out/<scene name>/)");
     cmd->add_option("--frames", o->frames, "Inclusive frame range A-B");
-    cmd->add_option("--frame", o->frame, "One frame")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--frame", o->frame, "One frame N");
     cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT, overriding the scene");
     cmd->add_option("--samples", o->samples, "Anti-aliasing samples per pixel, overriding the scene")->check(CLI::Range(1, 16));
     cmd->add_option("--pattern", o->pattern, "File names; # runs become the zero-padded frame number")->capture_default_str();
@@ -172,6 +174,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
     cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline");
+    addSceneInputOptions(*cmd, o->input);
     return [o]() { return run(*o); };
 }
 

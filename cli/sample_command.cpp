@@ -42,25 +42,24 @@ void appendCsvString(std::string& out, const std::string& s) {
 Command addSampleCommand(CLI::App& app) {
     struct Options {
         std::string path, frames, format = "jsonl";
+        SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("sample", "Print every object's evaluated rotation and world matrix per frame");
     cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
     cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
     cmd->add_option("--format", o->format, "Output format")->check(CLI::IsMember({"jsonl", "csv"}));
+    addSceneInputOptions(*cmd, o->input);
     return [o]() {
-        const auto scene = loadSceneReporting(o->path);
+        const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
-        scene::FrameRange range{0, scene->output.frameCount - 1};
-        if (!o->frames.empty()) {
-            std::string error;
-            const auto parsed = scene::parseFrameRange(o->frames, error);
-            if (!parsed) {
-                std::cerr << "versor sample: --frames: " << error << "\n";
-                return int(kBadInput);
-            }
-            range = *parsed;
+        std::string error;
+        const auto selected = scene::selectFrames(o->frames, scene->output.frameCount, error);
+        if (!selected) {
+            std::cerr << "versor sample: --frames: " << error << "\n";
+            return int(kBadInput);
         }
+        const scene::FrameRange range = *selected;
         const bool csv = o->format == "csv";
         std::string line;
         if (csv) {

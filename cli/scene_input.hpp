@@ -2,13 +2,22 @@
 // Loading the scene a command was given, with its messages on stderr.
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "versor/scene/loader.hpp"
 
 namespace versor::cli {
 
+/// Options every command that reads a scene takes.
+struct SceneInputOptions {
+    std::vector<std::string> allowRead;  ///< --allow-read DIR, repeatable
+};
+void addSceneInputOptions(CLI::App& command, SceneInputOptions& options);
+
 /// Loads `path` and prints every error and warning to stderr. Empty when the
 /// scene has errors (the command then exits with kBadInput).
-std::optional<scene::Scene> loadSceneReporting(const std::string& path);
+std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options);
 
 }  // namespace versor::cli

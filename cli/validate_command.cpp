@@ -69,11 +69,16 @@ void printSummary(const scene::Scene& s) {
 }  // namespace
 
 Command addValidateCommand(CLI::App& app) {
-    auto path = std::make_shared<std::string>();
+    struct Options {
+        std::string path;
+        SceneInputOptions input;
+    };
+    auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("validate", "Check a scene file and summarize it");
-    cmd->add_option("scene", *path, "Scene file (TOML)")->required();
-    return [path]() {
-        const auto scene = loadSceneReporting(*path);
+    cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
+    addSceneInputOptions(*cmd, o->input);
+    return [o]() {
+        const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
         printSummary(*scene);
         return int(kSuccess);

@@ -16,16 +16,24 @@ std::string format(const Diagnostic& d) {
 }
 
 void Diagnostics::error(SourceLocation where, std::string path, std::string message) {
-    items_.push_back({Severity::Error, std::move(where), std::move(path), std::move(message)});
     ++errorCount_;
+    add({Severity::Error, std::move(where), std::move(path), std::move(message)});
 }
 
 void Diagnostics::warning(SourceLocation where, std::string path, std::string message) {
-    items_.push_back({Severity::Warning, std::move(where), std::move(path), std::move(message)});
+    add({Severity::Warning, std::move(where), std::move(path), std::move(message)});
+}
+
+void Diagnostics::add(Diagnostic d) {
+    if (items_.size() < kMaxKept) items_.push_back(std::move(d));
+    else ++dropped_;
 }
 
 void Diagnostics::print(std::ostream& out) const {
     for (const Diagnostic& d : items_) out << format(d) << '\n';
+    if (dropped_ > 0)
+        out << (items_.back().where.file.empty() ? "<scene>" : items_.back().where.file) << ": " << dropped_
+            << " more errors and warnings not shown\n";
 }
 
 }  // namespace versor::scene

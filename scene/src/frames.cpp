@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "versor/scene/file_access.hpp"
+
 namespace versor::scene {
 
 namespace {
@@ -21,11 +23,24 @@ std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& er
                         ? parseWhole(text, range.first) && (range.last = range.first, true)
                         : parseWhole(text.substr(0, dash), range.first) && parseWhole(text.substr(dash + 1), range.last);
     if (!ok) {
-        error = "expected a frame number N or an inclusive range A-B of frame numbers, found \"" + std::string(text) + "\"";
+        error = "expected a frame number N or an inclusive range A-B of frame numbers, found \"" + printable(text, 40) + "\"";
         return std::nullopt;
     }
     if (range.last < range.first) {
-        error = "the range " + std::string(text) + " ends before it starts";
+        error = "the range " + printable(text, 40) + " ends before it starts";
+        return std::nullopt;
+    }
+    return range;
+}
+
+std::optional<FrameRange> selectFrames(std::string_view text, std::int64_t frameCount, std::string& error) {
+    const FrameRange all{0, frameCount - 1};
+    if (text.empty()) return all;
+    const auto range = parseFrameRange(text, error);
+    if (!range) return std::nullopt;
+    if (range->last > all.last) {
+        error = "the scene has frames 0 to " + std::to_string(all.last) + "; asked for " + std::to_string(range->first) +
+                (range->count() > 1 ? " to " + std::to_string(range->last) : "");
         return std::nullopt;
     }
     return range;

@@ -42,6 +42,17 @@ std::optional<std::vector<double>> parseHexColor(const std::string& text, bool a
     return out;
 }
 
+// The scene's name, which is also its default output folder under out/: one
+// plain path component. "...toml" has the stem "..", which would write into
+// the current folder; leading dots and control characters are dropped.
+std::string outputNameFor(const std::string& file) {
+    std::string name = std::filesystem::path(file).stem().string();
+    name.erase(0, name.find_first_not_of('.'));
+    std::string clean;
+    for (const char c : name) clean += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '_' : c;
+    return clean.empty() ? "scene" : clean;
+}
+
 class Loader {
 public:
     Loader(LoadContext& context, std::string baseDirectory, const ReadPolicy& policy)
@@ -586,7 +597,7 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     auto scene = loader.load(root);
     if (scene) {
         scene->file = file;
-        scene->name = std::filesystem::path(file).stem().string();
+        scene->name = outputNameFor(file);
         result.scene = std::move(scene);
     }
     return result;

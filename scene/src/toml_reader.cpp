@@ -64,9 +64,16 @@ std::string describe(const toml::node& node) {
 }
 
 std::optional<std::string> closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+    // Edit distance is quadratic: typos are short, so long words and long
+    // lists get no suggestion rather than seconds of work.
+    constexpr std::size_t kLongest = 64, kMostCandidates = 1000;
+    if (word.size() > kLongest || candidates.size() > kMostCandidates) return std::nullopt;
     std::optional<std::string> best;
     std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
     for (const std::string& c : candidates) {
+        if (c.size() > kLongest) continue;
+        // The distance is at least the difference in length.
+        if ((c.size() > word.size() ? c.size() - word.size() : word.size() - c.size()) >= bestDistance) continue;
         const std::size_t d = editDistance(word, c);
         if (d < bestDistance) bestDistance = d, best = c;
     }

@@ -24,7 +24,8 @@ struct LoadContext {
 SourceLocation locate(const LoadContext& context, const toml::source_region& region);
 /// "the string \"abc\"", "the integer 3", "an array of 2 values", ...
 std::string describe(const toml::node& node);
-/// The closest of `candidates` to `word` when it is close enough to be a typo.
+/// The closest of `candidates` to `word` when it is close enough to be a typo;
+/// nothing for words over 64 characters or lists over 1000 names (bounded work).
 std::optional<std::string> closestMatch(std::string_view word, const std::vector<std::string>& candidates);
 
 class TableReader {

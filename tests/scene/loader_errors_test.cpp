@@ -1,5 +1,7 @@
 // Bad input: every error names file:line:column, the key path, what was
 // found and what was expected.
+#include <sstream>
+
 #include "scene_test_support.hpp"
 
 using versor::test::loadText;
@@ -275,4 +277,26 @@ TEST_CASE("huge finite vectors are normalized without overflow or refused at loa
         chain += "[[object]]\nname = \"o" + std::to_string(i) + "\"\nmesh = \"cube\"\nscale = 1e6\nparent = \"o" +
                  std::to_string(i - 1) + "\"\n";
     CHECK(onlyError(chain).find("test.toml:5:1: error: object[1]: with its parents' scales and positions, \"o1\" reaches 1.73e+12 units") == 0);
+}
+
+TEST_CASE("suggestions are bounded work, and a file's messages are bounded in number") {
+    // Two 100k-character names once took 22 s of edit distance.
+    const std::string longName(100000, 'a');
+    const auto r = versor::scene::loadSceneText("[[object]]\nname = \"" + longName + "\"\nmesh = \"cube\"\n[[object]]\nname = \"b\"\n"
+                                                "mesh = \"cube\"\nparent = \"" + longName + "b\"\n",
+                                                "test.toml", ".");
+    CHECK_FALSE(r.scene);
+    CHECK(messages(r).find("no object is named") != std::string::npos);
+    CHECK(messages(r).find("did you mean") == std::string::npos);
+    // Short typos are still suggested.
+    CHECK(onlyError(std::string(kCube) + "[[object]]\nname = \"b\"\nmesh = \"cube\"\nparent = \"cueb\"\n")
+              .find("did you mean \"cube\"?") != std::string::npos);
+    std::string many;
+    for (int i = 0; i < 3000; ++i) many += "unknown" + std::to_string(i) + " = 1\n";
+    const auto flood = versor::scene::loadSceneText(many, "test.toml", ".");
+    CHECK(flood.diagnostics.errorCount() == 3000);
+    CHECK(flood.diagnostics.all().size() == versor::scene::Diagnostics::kMaxKept);
+    std::ostringstream printed;
+    flood.diagnostics.print(printed);
+    CHECK(printed.str().find("test.toml: 2000 more errors and warnings not shown") != std::string::npos);
 }

@@ -34,6 +34,10 @@ public:
     void error(SourceLocation where, std::string path, std::string message);
     void warning(SourceLocation where, std::string path, std::string message);
 
+    /// Messages kept; past this a file's further messages are only counted,
+    /// so a hostile file cannot make the list grow without bound.
+    static constexpr std::size_t kMaxKept = 1000;
+
     bool hasErrors() const { return errorCount_ > 0; }
     std::size_t errorCount() const { return errorCount_; }
     const std::vector<Diagnostic>& all() const { return items_; }
@@ -41,8 +45,11 @@ public:
     void print(std::ostream& out) const;
 
 private:
+    void add(Diagnostic d);
+
     std::vector<Diagnostic> items_;
     std::size_t errorCount_ = 0;
+    std::size_t dropped_ = 0;
 };
 
 }  // namespace versor::scene

@@ -16,6 +16,11 @@ struct FrameRange {
 /// Parses "A-B" (inclusive) or "N"; on failure `error` says what was expected.
 std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& error);
 
+/// The frames of a scene with `frameCount` frames that `text` selects ("A-B"
+/// or "N"; empty text selects them all). Empty, with `error` saying what the
+/// scene has, for a range outside it.
+std::optional<FrameRange> selectFrames(std::string_view text, std::int64_t frameCount, std::string& error);
+
 /// The number of frames for a duration: round(D·fps) when the animation
 /// loops without a seam (so the first frame is not drawn twice), otherwise
 /// round(D·fps) + 1 so the last pose is drawn. A double, so that a length

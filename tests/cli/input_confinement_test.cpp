@@ -1,0 +1,107 @@
+// A scene is untrusted: it reads only under its own folder (or --allow-read),
+// only regular files of bounded size, and writes only where it was pointed.
+#include <doctest/doctest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "run_command.hpp"
+
+namespace fs = std::filesystem;
+using versor::test::runVersor;
+using versor::test::scratchDirectory;
+using versor::test::writeFile;
+
+namespace {
+const std::string kTetrahedron = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+std::string sceneWithMesh(const std::string& mesh) {
+    return "[[object]]\nname = \"m\"\nmesh = \"" + mesh + "\"\n";
+}
+}  // namespace
+
+TEST_CASE("a mesh outside the scene's folder is refused unless --allow-read names its folder") {
+    const auto dir = scratchDirectory("confine-mesh");
+    fs::create_directories(dir / "scenes");
+    fs::create_directories(dir / "assets");
+    writeFile(dir / "assets" / "t.obj", kTetrahedron);
+    writeFile(dir / "scenes" / "up.toml", sceneWithMesh("../assets/t.obj"));
+    writeFile(dir / "scenes" / "absolute.toml", sceneWithMesh((dir / "assets" / "t.obj").string()));
+    for (const char* scene : {"up.toml", "absolute.toml"}) {
+        CAPTURE(scene);
+        const auto refused = runVersor("validate " + (dir / "scenes" / scene).string());
+        CHECK(refused.status == 2);
+        CHECK(refused.err.find(":3:8: error: object[0].mesh: ") != std::string::npos);
+        CHECK(refused.err.find("outside the folders this scene may read") != std::string::npos);
+        CHECK(refused.err.find("--allow-read") != std::string::npos);
+        const auto allowed = runVersor("validate " + (dir / "scenes" / scene).string() + " --allow-read " + (dir / "assets").string());
+        CHECK(allowed.status == 0);
+    }
+    // Inside the scene's own folder, relative paths work as before.
+    writeFile(dir / "scenes" / "t.obj", kTetrahedron);
+    writeFile(dir / "scenes" / "here.toml", sceneWithMesh("t.obj"));
+    CHECK(runVersor("validate " + (dir / "scenes" / "here.toml").string()).status == 0);
+    // --allow-read of a folder that does not exist is bad input.
+    const auto missing = runVersor("validate " + (dir / "scenes" / "here.toml").string() + " --allow-read " + (dir / "nope").string());
+    CHECK(missing.status == 2);
+    CHECK(missing.err.find("cannot allow reading from") != std::string::npos);
+}
+
+TEST_CASE("a symlink inside the scene's folder that leads outside it is refused, and its bytes are never quoted") {
+    const auto dir = scratchDirectory("confine-symlink");
+    fs::create_directories(dir / "scene");
+    writeFile(dir / "secret.txt", "TOKEN=hunter2\n");
+    fs::create_symlink(dir / "secret.txt", dir / "scene" / "mesh.obj");
+    writeFile(dir / "scene" / "s.toml", sceneWithMesh("mesh.obj"));
+    const auto r = runVersor("validate " + (dir / "scene" / "s.toml").string());
+    CHECK(r.status == 2);
+    CHECK(r.err.find("outside the folders this scene may read") != std::string::npos);
+    CHECK(r.err.find("TOKEN") == std::string::npos);
+    CHECK(r.err.find("hunter2") == std::string::npos);
+}
+
+TEST_CASE("a folder, a device or a pipe given as the scene is bad input, read without waiting") {
+    const auto dir = scratchDirectory("scene-not-a-file");
+    const auto folder = runVersor("validate " + dir.string());
+    CHECK(folder.status == 2);
+    CHECK(folder.err.find("is a folder, not a file") != std::string::npos);
+    CHECK(runVersor("render " + dir.string() + " -o " + (dir / "out").string()).status == 2);
+    CHECK_FALSE(fs::exists(dir / "out"));
+    const auto device = runVersor("validate /dev/zero");
+    CHECK(device.status == 2);
+    CHECK(device.err.find("/dev/zero is not a regular file") != std::string::npos);
+    REQUIRE(::mkfifo((dir / "pipe.toml").c_str(), 0600) == 0);
+    const auto pipe = runVersor("validate " + (dir / "pipe.toml").string());
+    CHECK(pipe.status == 2);
+    CHECK(pipe.err.find("is not a regular file") != std::string::npos);
+}
+
+TEST_CASE("the default output folder is one plain folder under out/, whatever the scene is called") {
+    const auto dir = scratchDirectory("scene-names");
+    const std::string scene = "[output]\nsize = [16, 16]\n[[object]]\nname = \"c\"\nmesh = \"cube\"\n";
+    for (const auto& [file, folder] : {std::pair{"...toml", "scene"}, {"..toml", "scene"}, {".hidden.toml", "hidden"}}) {
+        CAPTURE(file);
+        writeFile(dir / file, scene);
+        const auto r = runVersor("render " + std::string(file) + " -q", "cd " + dir.string() + " &&");
+        CHECK(r.status == 0);
+        CHECK(fs::exists(dir / "out" / folder / "frame_0000.png"));
+    }
+    CHECK_FALSE(fs::exists(dir / "frame_0000.png"));
+    CHECK_FALSE(fs::exists(dir / "out" / "frame_0000.png"));
+}
+
+TEST_CASE("sizes and frame numbers that overflow are refused, with short messages") {
+    const auto dir = scratchDirectory("overflowing-options");
+    const auto size = runVersor("render --demo --size 4294967328x32 -o " + dir.string());
+    CHECK(size.status == 2);
+    CHECK(size.err.find("--size: expected WIDTHxHEIGHT") != std::string::npos);
+    CHECK(runVersor("render --demo --size 32x32x -o " + dir.string()).status == 2);
+    const auto negative = runVersor("render --demo --frame -1 -o " + dir.string());
+    CHECK(negative.status == 2);
+    CHECK(negative.err.find("--frame: expected one frame number from 0, found \"-1\"") != std::string::npos);
+    CHECK(negative.err.size() < 200);
+    CHECK(fs::is_empty(dir));
+    const auto sample = runVersor("sample " + std::string(VERSOR_SCENES_DIR) + "/demo.toml --frames 0-99999999999");
+    CHECK(sample.status == 2);
+    CHECK(sample.err.find("the scene has frames 0 to 134; asked for 0 to 99999999999") != std::string::npos);
+    CHECK(sample.out.empty());
+}
