@@ -590,7 +590,7 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     try {
         root = toml::parse(text, file);
     } catch (const toml::parse_error& e) {
-        result.diagnostics.error(locate(context, e.source()), "", "not valid TOML: " + std::string(e.description()));
+        result.diagnostics.error(locate(context, e.source()), "", "not valid TOML: " + printable(e.description(), 300));
         return result;
     }
     Loader loader(context, baseDirectory, policy);
