@@ -6,6 +6,8 @@
 
 #include "commands.hpp"
 #include "scene_input.hpp"
+#include "versor/scene/animation.hpp"
+#include "versor/scene/file_access.hpp"
 
 namespace versor::cli {
 
@@ -28,42 +30,94 @@ const char* loopName(scene::LoopMode m) {
     return "?";
 }
 
-void printSummary(const scene::Scene& s) {
+constexpr double kDeg = 180 / std::numbers::pi;
+// Segments listed in full up to this many; longer tracks show their first
+// and last few and the statistics (--verbose lists all).
+constexpr std::size_t kCompactSegments = 8, kEndSegments = 3;
+
+// The largest step between consecutive keys and the fastest angular speed.
+struct MotionStatistics {
+    double largestDegrees = 0, fastestDegreesPerSecond = 0;
+    std::size_t largestAt = 0, fastestAt = 0;
+    void add(std::size_t segment, double degrees, double seconds) {
+        if (degrees > largestDegrees) largestDegrees = degrees, largestAt = segment;
+        const double speed = degrees / seconds;
+        if (speed > fastestDegreesPerSecond) fastestDegreesPerSecond = speed, fastestAt = segment;
+    }
+};
+
+void printSegment(const scene::RotationTrack& t, std::size_t k) {
+    const scene::Key& a = t.keys[k];
+    const scene::Segment& seg = t.segments[k];
+    const double angle = std::abs(seg.angle) * kDeg;
+    // The axis the motion turns about counter-clockwise, rounding noise removed.
+    scene::Vec3 axis = seg.angle < 0 ? -seg.axis : seg.axis;
+    for (int c = 0; c < 3; ++c) axis[c] = std::abs(axis[c]) < 1e-12 ? 0.0 : axis[c];
+    std::printf("    segment %zu: %.3f s to %.3f s, %s, ease %s, %g° about (%.4g, %.4g, %.4g)", k, a.time,
+                t.keys[k + 1].time, interpName(a.interp), a.ease.describe().c_str(), angle, axis.x, axis.y, axis.z);
+    const double turns = std::floor(angle / 360 + 1e-9);
+    if (turns >= 1) std::printf(", %g whole turn%s", turns, turns == 1 ? "" : "s");
+    std::printf("\n");
+}
+
+void printKeys(const scene::RotationTrack& t, bool verbose) {
+    const std::size_t n = t.segments.size();
+    MotionStatistics stats;
+    for (std::size_t k = 0; k < n; ++k) {
+        stats.add(k, std::abs(t.segments[k].angle) * kDeg, t.keys[k + 1].time - t.keys[k].time);
+        if (verbose || n <= kCompactSegments || k < kEndSegments || k >= n - kEndSegments) printSegment(t, k);
+        else if (k == kEndSegments) std::printf("    ... %zu more segments (--verbose lists them) ...\n", n - 2 * kEndSegments);
+    }
+    if (n > kCompactSegments)
+        std::printf("    largest step %g° (segment %zu), fastest %g°/s (segment %zu)\n", stats.largestDegrees, stats.largestAt,
+                    stats.fastestDegreesPerSecond, stats.fastestAt);
+}
+
+void printSamples(const scene::SampledRotations& samples, bool verbose) {
+    const auto& times = samples.times;
+    const auto& q = samples.rotations;
+    MotionStatistics stats;
+    for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+        const double degrees = scene::pathDegrees(q[k], q[k + 1]);
+        stats.add(k, degrees, times[k + 1] - times[k]);
+        if (verbose)
+            std::printf("    segment %zu: %.6f s to %.6f s, %g°\n", k, times[k], times[k + 1], degrees);
+    }
+    std::printf("    largest step %g° (segment %zu), fastest %g°/s (segment %zu), %zu hemisphere flip%s corrected\n",
+                stats.largestDegrees, stats.largestAt, stats.fastestDegreesPerSecond, stats.fastestAt, samples.signFlips,
+                samples.signFlips == 1 ? "" : "s");
+}
+
+void printSummary(const scene::Scene& s, bool verbose) {
     const scene::Output& out = s.output;
-    std::printf("%s: ok\n", s.file.c_str());
+    std::printf("%s: ok\n", scene::printable(s.file).c_str());
     std::printf("  output: %dx%d, %g fps, %lld frames (0 to %lld, t = 0 to %.3f s), %d samples%s\n", out.width,
                 out.height, out.fps, static_cast<long long>(out.frameCount), static_cast<long long>(out.frameCount - 1),
                 out.timeOfFrame(out.frameCount - 1), out.samples, out.transparent() ? ", transparent background" : "");
     std::printf("  camera: %s\n", s.camera ? "given" : "framed automatically");
     std::printf("  lights: %zu%s\n", s.lights.size(), s.lights.empty() ? " (the default rig)" : "");
     std::printf("  objects: %zu\n", s.objects.size());
-    constexpr double deg = 180 / std::numbers::pi;
     for (const scene::Object& o : s.objects) {
-        std::printf("  object \"%s\": mesh %s, %zu triangles", o.name.c_str(), o.meshName.c_str(),
-                    o.mesh ? o.mesh->triangleCount() : std::size_t(0));
-        if (o.parent) std::printf(", parent \"%s\"", s.objects[*o.parent].name.c_str());
+        if (o.mesh)
+            std::printf("  object \"%s\": mesh %s, %zu triangles", scene::printable(o.name).c_str(),
+                        scene::printable(o.meshName).c_str(), o.mesh->triangleCount());
+        else
+            std::printf("  object \"%s\": group (no mesh)", scene::printable(o.name).c_str());
+        if (o.parent) std::printf(", parent \"%s\"", scene::printable(s.objects[*o.parent].name).c_str());
         const scene::RotationTrack& t = o.track;
         if (t.spin)
-            std::printf(", spin %g°/s about (%g, %g, %g)\n", t.spin->speed * deg, t.spin->axis.x, t.spin->axis.y,
+            std::printf(", spin %g°/s about (%g, %g, %g)\n", t.spin->speed * kDeg, t.spin->axis.x, t.spin->axis.y,
                         t.spin->axis.z);
+        else if (t.samples && t.samples->times.size() > 1)
+            std::printf(", %zu samples from %s, %.6g s to %.6g s, %s, loop %s\n", t.samples->times.size(),
+                        scene::printable(t.samples->file).c_str(), t.samples->times.front(), t.samples->times.back(),
+                        interpName(t.samples->interp), loopName(t.loop));
         else if (t.keys.size() > 1)
             std::printf(", %zu keys, loop %s\n", t.keys.size(), loopName(t.loop));
         else
             std::printf(", static\n");
-        for (std::size_t k = 0; k < t.segments.size(); ++k) {
-            const scene::Key& a = t.keys[k];
-            const scene::Segment& seg = t.segments[k];
-            const double angle = std::abs(seg.angle) * deg;
-            // The axis the motion turns about counter-clockwise, rounding noise removed.
-            scene::Vec3 axis = seg.angle < 0 ? -seg.axis : seg.axis;
-            for (int c = 0; c < 3; ++c) axis[c] = std::abs(axis[c]) < 1e-12 ? 0.0 : axis[c];
-            std::printf("    segment %zu: %.3f s to %.3f s, %s, ease %s, %g° about (%.4g, %.4g, %.4g)", k, a.time,
-                        t.keys[k + 1].time, interpName(a.interp), a.ease.describe().c_str(), angle, axis.x, axis.y,
-                        axis.z);
-            const double turns = std::floor(angle / 360 + 1e-9);
-            if (turns >= 1) std::printf(", %g whole turn%s", turns, turns == 1 ? "" : "s");
-            std::printf("\n");
-        }
+        if (t.samples && t.samples->times.size() > 1) printSamples(*t.samples, verbose);
+        else printKeys(t, verbose);
     }
 }
 }  // namespace
@@ -71,16 +125,18 @@ void printSummary(const scene::Scene& s) {
 Command addValidateCommand(CLI::App& app) {
     struct Options {
         std::string path;
+        bool verbose = false;
         SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("validate", "Check a scene file and summarize it");
     cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
+    cmd->add_flag("-v,--verbose", o->verbose, "List every segment, however many");
     addSceneInputOptions(*cmd, o->input);
     return [o]() {
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
-        printSummary(*scene);
+        printSummary(*scene, o->verbose);
         return int(kSuccess);
     };
 }

@@ -41,18 +41,47 @@ Quatd evaluateSegment(const RotationTrack& track, std::size_t k, double t) {
     }
     return a.rotation;
 }
+
+// Sampled keys (a data file): a linear segment follows the arc between the
+// samples as stored (the loader has put them on one hemisphere unless the
+// scene keeps their signs); a cubic one takes Catmull-Rom velocities from
+// the neighbouring samples, computed here rather than stored.
+Quatd evaluateSample(const SampledRotations& samples, std::size_t k, double t) {
+    const auto& times = samples.times;
+    const auto& q = samples.rotations;
+    const double dt = times[k + 1] - times[k];
+    const double s = (t - times[k]) / dt;
+    switch (samples.interp) {
+        case Interpolation::Step: return q[k];
+        case Interpolation::Linear: return slerpDirect(q[k], q[k + 1], s);
+        case Interpolation::Cubic: {
+            const std::size_t last = times.size() - 1;
+            const auto velocity = [&](std::size_t i) {
+                if (i == 0) return arcVelocity(q[0], q[1], times[1] - times[0]);
+                if (i == last) return arcVelocity(q[last - 1], q[last], times[last] - times[last - 1]);
+                return catmullRomVelocity(q[i - 1], q[i], q[i + 1], times[i] - times[i - 1], times[i + 1] - times[i]);
+            };
+            return cubicSegment(q[k], velocity(k), q[k + 1], velocity(k + 1), dt, s);
+        }
+    }
+    return q[k];
+}
 }  // namespace
 
 Quatd evaluateRotation(const RotationTrack& track, double t) {
     if (track.spin) return fromAxisAngle(track.spin->axis, Radians<double>(track.spin->speed * t));
-    if (track.keys.empty()) return track.rotation;
-    const double t0 = track.keys.front().time, tn = track.keys.back().time;
-    if (track.keys.size() == 1 || t <= t0) return track.keys.front().rotation;
+    const std::size_t n = track.keyCount();
+    if (n == 0) return track.rotation;
+    const SampledRotations* samples = track.samples.get();
+    const auto timeAt = [&](std::size_t k) { return samples ? samples->times[k] : track.keys[k].time; };
+    const auto rotationAt = [&](std::size_t k) -> const Quatd& { return samples ? samples->rotations[k] : track.keys[k].rotation; };
+    const double t0 = timeAt(0), tn = timeAt(n - 1);
+    if (n == 1 || t <= t0) return rotationAt(0);
     const double length = tn - t0;
     Quatd carried;  // net rotation of the cycles already played (loop = continue)
     if (t > tn) {
         switch (track.loop) {
-            case LoopMode::Hold: return track.keys.back().rotation;
+            case LoopMode::Hold: return rotationAt(n - 1);
             case LoopMode::Repeat: t = t0 + std::fmod(t - t0, length); break;
             case LoopMode::PingPong: {
                 const double phase = std::fmod(t - t0, 2 * length);
@@ -63,19 +92,29 @@ Quatd evaluateRotation(const RotationTrack& track, double t) {
                 const double cycles = std::floor((t - t0) / length);
                 t = t0 + ((t - t0) - cycles * length);
                 if (t >= tn) t = t0;  // rounding put it at the seam, which is cycle + 1 at t0
-                const Quatd net = track.keys.back().rotation * conjugate(track.keys.front().rotation);
+                const Quatd net = rotationAt(n - 1) * conjugate(rotationAt(0));
                 carried = *normalized(pow(net, cycles));
                 break;
             }
         }
     }
-    // The segment k with t_k <= t < t_{k+1}.
-    const auto after = std::upper_bound(track.keys.begin(), track.keys.end(), t,
-                                        [](double time, const Key& key) { return time < key.time; });
-    const std::size_t k = std::size_t(after - track.keys.begin()) - 1;
-    if (k + 1 >= track.keys.size()) return carried * track.keys.back().rotation;
-    if (t == track.keys[k].time) return carried * track.keys[k].rotation;
-    return carried * evaluateSegment(track, k, t);
+    // The segment k with t_k <= t < t_{k+1}: O(log n), for logs of millions of samples too.
+    std::size_t k;
+    if (samples) {
+        k = std::size_t(std::upper_bound(samples->times.begin(), samples->times.end(), t) - samples->times.begin()) - 1;
+    } else {
+        const auto after = std::upper_bound(track.keys.begin(), track.keys.end(), t,
+                                            [](double time, const Key& key) { return time < key.time; });
+        k = std::size_t(after - track.keys.begin()) - 1;
+    }
+    if (k + 1 >= n) return carried * rotationAt(n - 1);
+    if (t == timeAt(k)) return carried * rotationAt(k);
+    return carried * (samples ? evaluateSample(*samples, k, t) : evaluateSegment(track, k, t));
+}
+
+double pathDegrees(const Quatd& a, const Quatd& b) {
+    const Quatd d = a - b, sum = a + b;
+    return 4 * std::atan2(std::sqrt(dot(d, d)), std::sqrt(dot(sum, sum))) * 180 / kPi;
 }
 
 glm::dmat4 localTransform(const Object& object, const Quatd& rotation) {

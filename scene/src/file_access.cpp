@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <limits>
 
 namespace versor::scene {
 
@@ -68,51 +69,74 @@ std::optional<fs::path> ReadPolicy::resolve(const fs::path& base, const std::str
     return canonical;
 }
 
-std::optional<std::string> readWholeFile(const fs::path& path, std::size_t maxBytes, std::string& error) {
+namespace {
+// Opens `path` for reading if it is a regular file: O_NONBLOCK so opening a
+// FIFO cannot wait for a writer, O_NOFOLLOW so a symlink planted after
+// resolve() is refused rather than followed. -1 with `error` set otherwise.
+int openRegularFile(const fs::path& path, std::size_t maxBytes, std::string& error, std::uint64_t* size = nullptr) {
     const std::string shown = printable(path.string());
-    // O_NONBLOCK: opening a FIFO must not wait for a writer; O_NOFOLLOW: a
-    // symlink planted after resolve() is refused rather than followed.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK | O_NOFOLLOW);
     if (fd < 0) {
         error = "cannot open " + shown + ": " + std::strerror(errno);
-        return std::nullopt;
+        return -1;
     }
-    struct Closer {
-        int fd;
-        ~Closer() { ::close(fd); }
-    } closer{fd};
     struct stat info {};
-    if (::fstat(fd, &info) != 0) {
-        error = "cannot read " + shown + ": " + std::strerror(errno);
-        return std::nullopt;
+    if (::fstat(fd, &info) != 0) error = "cannot read " + shown + ": " + std::strerror(errno);
+    else if (S_ISDIR(info.st_mode)) error = shown + " is a folder, not a file";
+    else if (!S_ISREG(info.st_mode)) error = shown + " is not a regular file (a device, pipe or socket)";
+    else if (std::uint64_t(info.st_size) > maxBytes)
+        error = shown + " has " + std::to_string(info.st_size) + " bytes; at most " + std::to_string(maxBytes) + " are read";
+    else {
+        if (size) *size = std::uint64_t(info.st_size);
+        return fd;
     }
-    if (S_ISDIR(info.st_mode)) {
-        error = shown + " is a folder, not a file";
-        return std::nullopt;
+    ::close(fd);
+    return -1;
+}
+
+long readSome(int fd, char* buffer, std::size_t size, const fs::path& path, std::string& error) {
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, size);
+        if (n >= 0) return long(n);
+        if (errno == EINTR) continue;
+        error = "cannot read " + printable(path.string()) + ": " + std::strerror(errno);
+        return -1;
     }
-    if (!S_ISREG(info.st_mode)) {
-        error = shown + " is not a regular file (a device, pipe or socket)";
-        return std::nullopt;
-    }
-    if (std::uint64_t(info.st_size) > maxBytes) {
-        error = shown + " has " + std::to_string(info.st_size) + " bytes; at most " + std::to_string(maxBytes) +
-                " are read";
-        return std::nullopt;
-    }
-    std::string bytes(std::size_t(info.st_size), '\0');
+}
+}  // namespace
+
+std::optional<std::string> readWholeFile(const fs::path& path, std::size_t maxBytes, std::string& error) {
+    std::uint64_t size = 0;
+    const int fd = openRegularFile(path, maxBytes, error, &size);
+    if (fd < 0) return std::nullopt;
+    std::string bytes(std::size_t(size), '\0');
     std::size_t done = 0;
     while (done < bytes.size()) {
-        const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
+        const long n = readSome(fd, bytes.data() + done, bytes.size() - done, path, error);
         if (n < 0) {
-            error = "cannot read " + shown + ": " + std::strerror(errno);
+            ::close(fd);
             return std::nullopt;
         }
         if (n == 0) break;  // the file shrank while it was read
         done += std::size_t(n);
     }
+    ::close(fd);
     bytes.resize(done);
     return bytes;
+}
+
+std::optional<InputFile> InputFile::open(const fs::path& path, std::string& error) {
+    const int fd = openRegularFile(path, std::numeric_limits<std::size_t>::max(), error);
+    if (fd < 0) return std::nullopt;
+    return InputFile(fd, path);
+}
+
+InputFile::~InputFile() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+long InputFile::read(char* buffer, std::size_t size, std::string& error) {
+    return readSome(fd_, buffer, size, path_, error);
 }
 
 std::string printable(std::string_view text, std::size_t maxLength) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "rotation_forms.hpp"
+#include "key_file.hpp"
 #include "toml_nesting.hpp"
 #include "toml_reader.hpp"
 #include "versor/scene/file_access.hpp"
@@ -195,10 +196,7 @@ private:
 
     std::shared_ptr<const Mesh> loadMesh(const TableReader& t, std::string& written) {
         const toml::node* n = t.node("mesh");
-        if (!n) {
-            t.missing("mesh", "a built-in mesh (" + joinBuiltins() + ") or a mesh file path");
-            return nullptr;
-        }
+        if (!n) return nullptr;  // a group: a transform for its children, drawing nothing
         BuiltinParameters parameters;
         std::string name;
         if (n->is_table()) {
@@ -329,6 +327,7 @@ private:
             if (p->is_string()) {
                 if (p->as_string()->get() != "center") t.error("pivot", "expected [x, y, z] or \"center\", found " + describe(*p));
                 else if (object.mesh) object.pivot = object.mesh->bounds.center();
+                else if (!t.has("mesh")) t.error("pivot", "an object without a mesh has no centre; give the pivot as [x, y, z]");
             } else if (const auto v = t.point("pivot")) {
                 object.pivot = *v;
             }
@@ -357,7 +356,8 @@ private:
             if (axis && speed) object.track.spin = Spin{*axis, *speed * kDegree};
             if (speed) spinSpeeds_.push_back({index, s.where("speed"), s.pathOf("speed")});
         }
-        if (t.has("keys")) loadKeys(t, object, interp, ease);
+        if (const toml::node* k = t.node("keys"); k && k->is_table()) loadKeyFile(t, object, interp);
+        else if (k) loadKeys(t, object, interp, ease);
         for (std::string_view key : {"loop", "interp", "ease"})
             if (t.has(key) && !t.has("keys")) t.warning(key, "only applies to keys; this object has none");
         scene_.objects.push_back(std::move(object));
@@ -410,6 +410,126 @@ private:
         }
         if (ok) prepareTrack(object.track, context_.diagnostics);
         else object.track.keys.clear();
+    }
+
+    // keys = { file = "imu.csv", time = "t", wxyz = ["qw", "qx", "qy", "qz"], ... }
+    void loadKeyFile(const TableReader& object, Object& target, Interpolation interp) {
+        const TableReader t(context_, *object.node("keys")->as_table(), object.pathOf("keys"),
+                            {"file", "format", "time", "time_unit", "rate", "wxyz", "xyzw", "euler", "order", "convention",
+                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "range"});
+        KeyFileSpec spec;
+        spec.interp = interp;
+        bool ok = true;
+        const auto fail = [&](std::string_view key, const std::string& message) {
+            t.error(key, message);
+            ok = false;
+        };
+        const auto file = t.string("file");
+        if (!t.has("file")) t.missing("file", "the data file's path, relative to the scene");
+        if (!file) ok = false;
+        // The format follows the extension unless given.
+        std::string format = "csv";
+        if (file) {
+            std::string extension = std::filesystem::path(*file).extension().string();
+            std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+            if (extension == ".tsv" || extension == ".tab") format = "tsv";
+            else if (extension == ".jsonl" || extension == ".ndjson") format = "jsonl";
+        }
+        if (const auto f = t.choice("format", {"csv", "tsv", "jsonl"})) format = *f;
+        else if (t.has("format")) ok = false;
+        spec.format = format == "tsv" ? KeyFileFormat::Tsv : format == "jsonl" ? KeyFileFormat::JsonLines : KeyFileFormat::Csv;
+
+        if (t.has("time") == t.has("rate")) fail(t.has("time") ? "rate" : "time", "give a time column (time = \"t\") or a sample rate (rate = 100, in Hz), one of them");
+        if (const auto c = t.string("time")) spec.timeColumn = *c;
+        if (const auto r = t.number("rate", 0, 1e9, true)) spec.rate = *r;
+        else if (t.has("rate")) ok = false;
+        if (const auto u = t.choice("time_unit", {"s", "ms", "us", "ns"}))
+            spec.unitsPerSecond = *u == "ms" ? 1e3 : *u == "us" ? 1e6 : *u == "ns" ? 1e9 : 1;
+        else if (t.has("time_unit")) ok = false;
+        if (t.has("time_unit") && t.has("rate")) t.warning("time_unit", "only applies to a time column");
+
+        std::vector<std::string_view> forms;
+        for (std::string_view form : {"wxyz", "xyzw", "euler", "axis"})
+            if (t.has(form)) forms.push_back(form);
+        if (forms.size() != 1) {
+            fail(forms.empty() ? "wxyz" : forms[1], forms.empty() ? "name the rotation's columns: wxyz = [4 names], xyzw = [4 names], "
+                                                                   "euler = [3 names] with order, or axis = [3 names] with angle = \"name\""
+                                                                 : "give one rotation form; found both " + std::string(forms[0]) + " and " + std::string(forms[1]));
+        } else {
+            const std::string_view form = forms[0];
+            spec.form = form == "wxyz" ? KeyColumns::Wxyz : form == "xyzw" ? KeyColumns::Xyzw : form == "euler" ? KeyColumns::Euler : KeyColumns::AxisAngle;
+            const std::size_t count = form == "wxyz" || form == "xyzw" ? 4 : 3;
+            if (const auto names = columnNames(t, form, count)) spec.columns = *names;
+            else ok = false;
+            if (form == "axis") {
+                if (const auto a = t.string("angle")) spec.columns.push_back(*a);
+                else if (!t.has("angle")) fail("angle", "missing; expected the name of the angle's column, which goes with axis");
+                else ok = false;
+            } else if (t.has("angle")) {
+                fail("angle", "only applies with axis");
+            }
+            if (form == "euler") {
+                if (!t.has("order")) fail("order", "missing; expected the Euler sequence of the columns, e.g. order = \"ZYX\"");
+                else if (const auto text = t.string("order")) {
+                    if (const auto order = parseEulerOrder(*text)) spec.order = *order;
+                    else fail("order", "expected one of the 12 Euler sequences in upper case (XYZ ... ZYZ), with convention = \"intrinsic\" or \"extrinsic\"; found " + describe(*t.node("order")));
+                }
+                if (const auto c = t.choice("convention", {"intrinsic", "extrinsic"})) spec.convention = *parseEulerConvention(*c);
+                else if (t.has("convention")) ok = false;
+            } else {
+                for (std::string_view key : {"order", "convention"})
+                    if (t.has(key)) fail(key, "only applies with euler");
+            }
+            if (const auto u = t.choice("unit", {"deg", "rad"})) spec.radiansPerUnit = *u == "rad" ? 1.0 : kDegree;
+            else if (t.has("unit")) ok = false;
+            if (t.has("unit") && form != "euler" && form != "axis") t.warning("unit", "only applies to angles (euler or axis + angle)");
+        }
+        if (const auto s = t.choice("signs", {"shortest", "as-given"})) spec.keepSigns = *s == "as-given";
+        else if (t.has("signs")) ok = false;
+        if (const auto i = interpolation(t)) spec.interp = *i;
+        if (const auto o = t.number("time_offset", -1e12, 1e12)) spec.timeOffset = *o;
+        if (const auto s = t.number("time_scale", 0, 1e6, true)) spec.timeScale = *s;
+        else if (t.has("time_scale")) ok = false;
+        if (const auto r = t.numbers("range", {2})) {
+            if (!((*r)[0] < (*r)[1])) fail("range", "expected [start, end] in the log's seconds with start before end");
+            else spec.range = std::array<double, 2>{(*r)[0], (*r)[1]};
+        }
+        if (object.has("ease")) object.warning("ease", "keys from a file are not eased");
+        if (!ok) return;
+
+        std::string error;
+        const auto resolved = policy_.resolve(base_, *file, error);
+        if (!resolved) {
+            t.error("file", "cannot use the data file: " + error);
+            return;
+        }
+        const SourceLocation at = t.where("file");
+        const KeyFileReport report{context_.diagnostics, printable(*file),
+                                   t.pathOf("file") + " (" + at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ")"};
+        auto samples = readKeyFile(*resolved, spec, report);
+        if (!samples) return;
+        samples->file = *file;
+        target.track.samples = std::make_shared<const SampledRotations>(std::move(*samples));
+        dataFiles_[scene_.objects.size()] = {at, t.pathOf("file"), "the data file's last sample time"};
+    }
+
+    std::optional<std::vector<std::string>> columnNames(const TableReader& t, std::string_view key, std::size_t count) {
+        const toml::array* array = t.node(key)->as_array();
+        if (!array || array->size() != count) {
+            t.error(key, "expected an array of " + std::to_string(count) + " column names, found " + describe(*t.node(key)));
+            return std::nullopt;
+        }
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < count; ++i) {
+            const toml::node& n = *array->get(i);
+            if (!n.is_string() || n.as_string()->get().empty()) {
+                context_.diagnostics.error(locate(context_, n.source()), t.pathOf(key) + "[" + std::to_string(i) + "]",
+                                           "expected a column name, found " + describe(n));
+                return std::nullopt;
+            }
+            names.push_back(n.as_string()->get());
+        }
+        return names;
     }
 
     struct ParentReference {
@@ -482,6 +602,10 @@ private:
             if (!o.track.keys.empty() && o.track.keys.back().time > lastKey) {
                 lastKey = o.track.keys.back().time;
                 lastKeySource = {o.track.keys.back().where, o.track.keys.back().path, "the last key's time"};
+            }
+            if (o.track.samples && o.track.samples->times.back() > lastKey) {
+                lastKey = o.track.samples->times.back();
+                lastKeySource = dataFiles_.at(i);
             }
             if (o.track.spin && o.track.spin->speed != 0) {
                 const double turn = 2 * std::numbers::pi / std::abs(o.track.spin->speed);
@@ -563,6 +687,7 @@ private:
     };
     std::vector<SpinSpeed> spinSpeeds_;
     LengthSource lengthSetBy_;
+    std::map<std::size_t, LengthSource> dataFiles_;  ///< by object index
     std::vector<SourceLocation> objectWhere_;  ///< each object's table, for messages about it as a whole
     std::vector<std::string> objectPath_;
     std::size_t triangles_ = 0;

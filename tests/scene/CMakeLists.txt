@@ -3,10 +3,12 @@ add_executable(scene_tests
   example_scenes_test.cpp
   loader_errors_test.cpp
   mesh_budget_test.cpp
+  key_file_test.cpp
   mesh_test.cpp)
 target_link_libraries(scene_tests PRIVATE versor::scene versor_test_main versor::compile_options)
 target_include_directories(scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(scene_tests PRIVATE
   VERSOR_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-  VERSOR_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  VERSOR_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 doctest_discover_tests(scene_tests TEST_PREFIX "scene/")

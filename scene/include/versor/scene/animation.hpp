@@ -33,6 +33,10 @@ struct ObjectState {
 /// `states`' storage, so a render loop allocates nothing per frame.
 void evaluateScene(const Scene& scene, double t, std::vector<ObjectState>& states);
 
+/// The angle in degrees turned along the arc from a to b as interpolation
+/// follows it (as given, so more than 180° when dot(a, b) < 0).
+double pathDegrees(const Quatd& a, const Quatd& b);
+
 /// Computes a track's segments (axis and angle of each) and the velocities
 /// cubic segments need, after its keys are loaded. Reports what the keys
 /// cannot mean: a 180° segment (ambiguous: warning), turns or multi-turn

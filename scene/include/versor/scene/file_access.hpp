@@ -48,6 +48,28 @@ inline constexpr std::size_t kMaxAssetFileBytes = 1024u << 20; ///< a mesh, buff
 /// `error` saying why (never quoting the file's bytes), on failure.
 std::optional<std::string> readWholeFile(const std::filesystem::path& path, std::size_t maxBytes, std::string& error);
 
+/// A regular file opened for reading in pieces, for inputs too large to
+/// hold whole (a data file of millions of rows). Opened with the same
+/// checks as readWholeFile, without the size limit.
+class InputFile {
+public:
+    /// Empty, with `error` saying why, when `path` is not a regular file
+    /// that can be opened.
+    static std::optional<InputFile> open(const std::filesystem::path& path, std::string& error);
+    InputFile(InputFile&& other) noexcept : fd_(other.fd_), path_(std::move(other.path_)) { other.fd_ = -1; }
+    InputFile& operator=(InputFile&&) = delete;
+    ~InputFile();
+
+    /// Reads up to `size` bytes into `buffer`: the count read, 0 at the end
+    /// of the file, or -1 with `error` set.
+    long read(char* buffer, std::size_t size, std::string& error);
+
+private:
+    InputFile(int fd, std::filesystem::path path) : fd_(fd), path_(std::move(path)) {}
+    int fd_ = -1;
+    std::filesystem::path path_;
+};
+
 /// Text safe to print in a message or a report: control characters and
 /// terminal escapes become \xNN, and at most `maxLength` bytes are kept.
 std::string printable(std::string_view text, std::size_t maxLength = 200);

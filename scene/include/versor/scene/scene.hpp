@@ -80,25 +80,41 @@ struct Spin {
     double speed = 0;    ///< radians per second
 };
 
-/// How an object's rotation q(t) varies with time: keys, a spin, or constant.
+/// Rotations sampled at given times, as an attitude log holds them: keys
+/// read from a data file. Kept as two flat arrays (40 bytes a sample, no
+/// per-sample heap object), so an hour of a 1 kHz log fits in 144 MB and a
+/// time is found by binary search.
+struct SampledRotations {
+    std::vector<double> times;     ///< seconds in the scene, strictly increasing
+    std::vector<Quatd> rotations;  ///< unit; consecutive ones on one hemisphere unless the scene keeps the signs
+    Interpolation interp = Interpolation::Linear;
+    std::string file;              ///< the data file as the scene names it
+    std::size_t signFlips = 0;     ///< samples negated to take the shorter path
+};
+
+/// How an object's rotation q(t) varies with time: keys, sampled keys from
+/// a file, a spin, or constant.
 struct RotationTrack {
     std::vector<Key> keys;        ///< times strictly increasing; empty when static or spinning
+    std::shared_ptr<const SampledRotations> samples;  ///< keys from a data file, instead of `keys`
     std::vector<Segment> segments;  ///< keys.size() - 1 of them
     std::vector<Vec3> velocities;   ///< body angular velocity at each key, for cubic segments
     std::optional<Spin> spin;
     Quatd rotation;               ///< the constant rotation when there are no keys and no spin
     LoopMode loop = LoopMode::Hold;
 
-    bool animated() const { return keys.size() > 1 || spin.has_value(); }
+    /// The number of keys, written or sampled.
+    std::size_t keyCount() const { return samples ? samples->times.size() : keys.size(); }
+    bool animated() const { return keyCount() > 1 || spin.has_value(); }
     /// Repeats forever without a seam: spins, and key tracks that repeat or continue.
     bool endless() const {
-        return spin.has_value() || (keys.size() > 1 && (loop == LoopMode::Repeat || loop == LoopMode::Continue));
+        return spin.has_value() || (keyCount() > 1 && (loop == LoopMode::Repeat || loop == LoopMode::Continue));
     }
 };
 
 struct Object {
     std::string name;
-    std::shared_ptr<const Mesh> mesh;
+    std::shared_ptr<const Mesh> mesh;  ///< none for a group: a transform its children follow
     std::string meshName;         ///< as written: a built-in's name or a file path
     Vec3 color{0.8, 0.8, 0.8};
     Vec3 position{0, 0, 0};

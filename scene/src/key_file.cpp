@@ -1,0 +1,352 @@
+#include "key_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <fast_float/fast_float.h>
+#include <simdjson.h>
+
+#include "versor/quat/rotation.hpp"
+#include "versor/scene/file_access.hpp"
+
+namespace versor::scene::detail {
+
+namespace {
+constexpr std::size_t kMaxErrors = 20;  // a broken file of a million rows says so twenty times, not a million
+
+bool parseNumber(std::string_view text, double& value) {
+    while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // fast_float, like from_chars, takes no '+'
+    if (text.empty()) return false;
+    const auto [end, ec] = fast_float::from_chars(text.data(), text.data() + text.size(), value);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+std::string numberText(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.9g", v);
+    return buffer;
+}
+
+// One row's cells as numbers, in the order the parser asks for them.
+struct Cell {
+    std::string_view text;
+    std::uint32_t column = 0;  // 1-based byte column, 0 when not found
+};
+
+class Parser {
+public:
+    Parser(const KeyFileSpec& spec, const KeyFileReport& report) : spec_(spec), report_(report) {
+        if (!spec.timeColumn.empty()) names_.push_back(spec.timeColumn);
+        names_.insert(names_.end(), spec.columns.begin(), spec.columns.end());
+        samples_.interp = spec.interp;
+    }
+
+    // False once parsing should stop (too many errors, or a fatal one).
+    bool line(std::string_view text, std::uint32_t number) {
+        if (number == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
+        if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+        if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+            return fatal(number, std::uint32_t(nul + 1), "a NUL byte: this is not a text file");
+        const auto first = text.find_first_not_of(" \t");
+        if (first == std::string_view::npos || text[first] == '#') return true;  // blank lines and comments
+        if (spec_.format == KeyFileFormat::JsonLines) return jsonRow(text, number);
+        if (!headerSeen_) return header(text, number);
+        return delimitedRow(text, number);
+    }
+
+    void tooLong(std::uint32_t number) {
+        fatal(number, 0, "the line is longer than " + std::to_string(kMaxDataLineBytes) + " bytes");
+    }
+
+    std::optional<SampledRotations> finish(std::uint32_t lines) {
+        if (errors_ == 0 && !stopped_) {
+            if (spec_.format != KeyFileFormat::JsonLines && !headerSeen_)
+                error(lines, 0, "the file is empty; expected a header row naming the columns, then one row a sample");
+            else if (samples_.times.empty())
+                error(lines, 0, spec_.range ? "no row lies in the range given" : "the file has no data rows");
+        }
+        if (errors_ > 0) return std::nullopt;
+        samples_.times.shrink_to_fit();
+        samples_.rotations.shrink_to_fit();
+        return std::move(samples_);
+    }
+
+    bool stopped() const { return stopped_; }
+
+private:
+    bool header(std::string_view text, std::uint32_t number) {
+        headerSeen_ = true;
+        std::vector<std::string> found;
+        forEachField(text, [&](std::string_view field, std::uint32_t) {
+            found.emplace_back(field);
+            return true;
+        });
+        indices_.clear();
+        for (const std::string& name : names_) {
+            const auto it = std::find(found.begin(), found.end(), name);
+            if (it == found.end()) {
+                std::string list;
+                for (std::size_t i = 0; i < found.size() && i < 12; ++i) list += (i ? ", " : "") + printable(found[i], 40);
+                if (found.size() > 12) list += ", ...";
+                error(number, 0, "no column is named \"" + printable(name, 40) + "\"; the header names " + list);
+                continue;
+            }
+            indices_.push_back(std::size_t(it - found.begin()));
+        }
+        if (errors_ > 0) stopped_ = true;
+        return !stopped_;
+    }
+
+    // Calls visit(field, column) for each field, unquoting "..." fields.
+    template <class Visit>
+    void forEachField(std::string_view text, Visit visit) const {
+        const char delimiter = spec_.format == KeyFileFormat::Tsv ? '\t' : ',';
+        std::size_t i = 0;
+        while (true) {
+            std::size_t start = i, end;
+            while (start < text.size() && text[start] == ' ') ++start;
+            std::string_view field;
+            if (start < text.size() && text[start] == '"') {
+                end = text.find('"', start + 1);
+                if (end == std::string_view::npos) end = text.size();
+                field = text.substr(start + 1, end - start - 1);
+                end = text.find(delimiter, end);
+                if (end == std::string_view::npos) end = text.size();
+            } else {
+                end = text.find(delimiter, i);
+                if (end == std::string_view::npos) end = text.size();
+                field = text.substr(start, end - start);
+                while (!field.empty() && (field.back() == ' ' || field.back() == '\t')) field.remove_suffix(1);
+            }
+            if (!visit(field, std::uint32_t(start + 1))) return;
+            if (end >= text.size()) return;
+            i = end + 1;
+        }
+    }
+
+    bool delimitedRow(std::string_view text, std::uint32_t number) {
+        cells_.assign(names_.size(), Cell{});
+        const std::size_t needed = indices_.empty() ? 0 : *std::max_element(indices_.begin(), indices_.end()) + 1;
+        std::size_t index = 0;
+        forEachField(text, [&](std::string_view field, std::uint32_t column) {
+            for (std::size_t k = 0; k < indices_.size(); ++k)
+                if (indices_[k] == index) cells_[k] = {field, column};
+            return ++index < needed;
+        });
+        values_.assign(names_.size(), 0.0);
+        for (std::size_t k = 0; k < names_.size(); ++k) {
+            if (cells_[k].column == 0) {
+                error(number, std::uint32_t(text.size() + 1),
+                      "the row has " + std::to_string(index) + " cells; column \"" + printable(names_[k], 40) + "\" is missing");
+                return errors_ < kMaxErrors;
+            }
+            if (!parseNumber(cells_[k].text, values_[k])) {
+                error(number, cells_[k].column, "column \"" + printable(names_[k], 40) + "\": expected a number");
+                return errors_ < kMaxErrors;
+            }
+        }
+        return sample(number, [&](std::size_t k) { return cells_[k].column; });
+    }
+
+    bool jsonRow(std::string_view text, std::uint32_t number) {
+        // simdjson reads past the end of its input: give it a padded copy.
+        padded_.assign(text.data(), text.size());
+        padded_.resize(text.size() + simdjson::SIMDJSON_PADDING, '\0');
+        values_.assign(names_.size(), 0.0);
+        simdjson::ondemand::document document;
+        if (json_.iterate(padded_.data(), text.size(), padded_.size()).get(document) != simdjson::SUCCESS) {
+            error(number, 1, "expected a JSON object on each line");
+            return errors_ < kMaxErrors;
+        }
+        simdjson::ondemand::object object;
+        if (document.get_object().get(object) != simdjson::SUCCESS) {
+            error(number, 1, "expected a JSON object on each line");
+            return errors_ < kMaxErrors;
+        }
+        for (std::size_t k = 0; k < names_.size(); ++k) {
+            simdjson::ondemand::value value;
+            const auto found = object.find_field_unordered(names_[k]).get(value);
+            if (found == simdjson::NO_SUCH_FIELD) {
+                error(number, 1, "the object has no field \"" + printable(names_[k], 40) + "\"");
+                return errors_ < kMaxErrors;
+            }
+            if (found != simdjson::SUCCESS || value.get_double().get(values_[k]) != simdjson::SUCCESS) {
+                error(number, 1, "field \"" + printable(names_[k], 40) + "\": expected a number");
+                return errors_ < kMaxErrors;
+            }
+        }
+        return sample(number, [](std::size_t) { return std::uint32_t(1); });
+    }
+
+    // values_ hold this row's numbers (time first when there is a time column).
+    template <class ColumnOf>
+    bool sample(std::uint32_t number, ColumnOf columnOf) {
+        for (std::size_t k = 0; k < names_.size(); ++k)
+            if (!std::isfinite(values_[k])) {
+                error(number, columnOf(k), "column \"" + printable(names_[k], 40) + "\": expected a finite number");
+                return errors_ < kMaxErrors;
+            }
+        const std::size_t first = spec_.timeColumn.empty() ? 0 : 1;
+        const double logTime = first ? values_[0] / spec_.unitsPerSecond : double(rows_) / spec_.rate;
+        ++rows_;
+        if (spec_.range && (logTime < (*spec_.range)[0] || logTime > (*spec_.range)[1])) return true;
+        if (hasPrevious_ && !(logTime > previousTime_)) {
+            error(number, columnOf(0),
+                  "time " + numberText(logTime) + " s is not after the previous row's " + numberText(previousTime_) +
+                      " s (line " + std::to_string(previousLine_) + "); times must strictly increase");
+            return errors_ < kMaxErrors;
+        }
+        const double* v = values_.data() + first;
+        std::optional<Quatd> q;
+        switch (spec_.form) {
+            case KeyColumns::Wxyz: q = unit(Quatd::fromWxyz(v[0], v[1], v[2], v[3])); break;
+            case KeyColumns::Xyzw: q = unit(Quatd::fromXyzw(v[0], v[1], v[2], v[3])); break;
+            case KeyColumns::Euler:
+                q = fromEuler<double>({Radians<double>(v[0] * spec_.radiansPerUnit), Radians<double>(v[1] * spec_.radiansPerUnit),
+                                       Radians<double>(v[2] * spec_.radiansPerUnit)},
+                                      spec_.order, spec_.convention);
+                break;
+            case KeyColumns::AxisAngle: {
+                const double largest = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+                if (largest > 0) {
+                    Vec3 axis(v[0] / largest, v[1] / largest, v[2] / largest);
+                    axis /= glm::length(axis);
+                    q = fromAxisAngle(axis, Radians<double>(v[3] * spec_.radiansPerUnit));
+                }
+                break;
+            }
+        }
+        if (!q) {
+            error(number, columnOf(first),
+                  spec_.form == KeyColumns::AxisAngle ? "the rotation axis is zero" : "the quaternion is zero");
+            return errors_ < kMaxErrors;
+        }
+        if (!spec_.keepSigns && !samples_.rotations.empty() && dot(samples_.rotations.back(), *q) < 0) {
+            *q = -*q;
+            ++samples_.signFlips;
+        }
+        if (samples_.times.size() >= kMaxSamplesPerFile)
+            return fatal(number, 0, "more than " + std::to_string(kMaxSamplesPerFile) + " samples in one file");
+        samples_.times.push_back(logTime * spec_.timeScale + spec_.timeOffset);
+        samples_.rotations.push_back(*q);
+        hasPrevious_ = true;
+        previousTime_ = logTime;
+        previousLine_ = number;
+        return true;
+    }
+
+    // A unit quaternion from any non-zero finite one, scaled first so huge
+    // components cannot overflow the norm.
+    static std::optional<Quatd> unit(const Quatd& q) {
+        const double largest = std::max({std::abs(q.w()), std::abs(q.x()), std::abs(q.y()), std::abs(q.z())});
+        if (!(largest > 0)) return std::nullopt;
+        return normalized(Quatd::fromWxyz(q.w() / largest, q.x() / largest, q.y() / largest, q.z() / largest));
+    }
+
+    void error(std::uint32_t line, std::uint32_t column, std::string message) {
+        ++errors_;
+        if (errors_ == kMaxErrors) message += "; stopped reading after " + std::to_string(kMaxErrors) + " errors";
+        report_.diagnostics.error({report_.file, line, column}, report_.keyPath, std::move(message));
+    }
+
+    bool fatal(std::uint32_t line, std::uint32_t column, std::string message) {
+        error(line, column, std::move(message));
+        stopped_ = true;
+        return false;
+    }
+
+    const KeyFileSpec& spec_;
+    const KeyFileReport& report_;
+    std::vector<std::string> names_;   // the time column (if any), then the rotation's
+    std::vector<std::size_t> indices_; // where each of names_ is in a delimited row
+    std::vector<Cell> cells_;
+    std::vector<double> values_;
+    std::string padded_;
+    simdjson::ondemand::parser json_;
+    SampledRotations samples_;
+    bool headerSeen_ = false, stopped_ = false, hasPrevious_ = false;
+    std::size_t errors_ = 0, rows_ = 0;
+    double previousTime_ = 0;
+    std::uint32_t previousLine_ = 0;
+};
+
+// Splits a stream of bytes into lines for the parser, holding at most one
+// partial line between pieces.
+class LineSplitter {
+public:
+    explicit LineSplitter(Parser& parser) : parser_(parser) {}
+
+    // False once the parser has stopped.
+    bool feed(std::string_view piece) {
+        while (!piece.empty()) {
+            const auto newline = piece.find('\n');
+            const std::string_view part = piece.substr(0, newline);
+            if (partial_.size() + part.size() > kMaxDataLineBytes) {
+                parser_.tooLong(number_ + 1);
+                return false;
+            }
+            if (newline == std::string_view::npos) {
+                partial_.append(part);
+                return true;
+            }
+            ++number_;
+            bool go;
+            if (partial_.empty()) {
+                go = parser_.line(part, number_);
+            } else {
+                partial_.append(part);
+                go = parser_.line(partial_, number_);
+                partial_.clear();
+            }
+            if (!go) return false;
+            piece.remove_prefix(newline + 1);
+        }
+        return true;
+    }
+
+    // The last line, when the file does not end with a newline; the count of lines.
+    std::uint32_t end() {
+        if (!partial_.empty() && !parser_.stopped()) parser_.line(partial_, ++number_);
+        return number_;
+    }
+
+private:
+    Parser& parser_;
+    std::string partial_;
+    std::uint32_t number_ = 0;
+};
+}  // namespace
+
+std::optional<SampledRotations> readKeyFile(const std::filesystem::path& path, const KeyFileSpec& spec,
+                                            const KeyFileReport& report) {
+    std::string error;
+    auto file = InputFile::open(path, error);
+    if (!file) {
+        report.diagnostics.error({report.file, 0, 0}, report.keyPath, error);
+        return std::nullopt;
+    }
+    Parser parser(spec, report);
+    LineSplitter lines(parser);
+    std::vector<char> buffer(1 << 20);
+    for (;;) {
+        const long n = file->read(buffer.data(), buffer.size(), error);
+        if (n < 0) {
+            report.diagnostics.error({report.file, 0, 0}, report.keyPath, error);
+            return std::nullopt;
+        }
+        if (n == 0 || !lines.feed({buffer.data(), std::size_t(n)})) break;
+    }
+    return parser.finish(lines.end());
+}
+
+std::optional<SampledRotations> parseKeyText(std::string_view bytes, const KeyFileSpec& spec, const KeyFileReport& report) {
+    Parser parser(spec, report);
+    LineSplitter lines(parser);
+    lines.feed(bytes);
+    return parser.finish(lines.end());
+}
+
+}  // namespace versor::scene::detail
