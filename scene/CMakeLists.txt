@@ -1,6 +1,7 @@
 # versor::scene — scene files (TOML), meshes, and the evaluation of animation.
 find_package(tomlplusplus REQUIRED)
 find_package(assimp REQUIRED)
+find_package(simdjson REQUIRED)
 
 set(toml tomlplusplus::tomlplusplus)
 if(VERSOR_FUZZ)
@@ -26,9 +27,11 @@ versor_add_library(scene
     src/easing.cpp
     src/file_access.cpp
     src/frames.cpp
+    src/key_file.cpp
     src/loader.cpp
     src/mesh_file.cpp
     src/rotation_forms.cpp
+    src/toml_nesting.cpp
     src/toml_reader.cpp
   PUBLIC versor::quat glm::glm
-  PRIVATE ${toml} assimp::assimp)
+  PRIVATE ${toml} assimp::assimp simdjson::simdjson)

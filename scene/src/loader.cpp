@@ -5,11 +5,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <numbers>
 #include <sstream>
 
 #include "rotation_forms.hpp"
+#include "key_file.hpp"
+#include "toml_nesting.hpp"
 #include "toml_reader.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/quat/rotation.hpp"
@@ -40,6 +43,17 @@ std::optional<std::vector<double>> parseHexColor(const std::string& text, bool a
     return out;
 }
 
+// The scene's name, which is also its default output folder under out/: one
+// plain path component. "...toml" has the stem "..", which would write into
+// the current folder; leading dots and control characters are dropped.
+std::string outputNameFor(const std::string& file) {
+    std::string name = std::filesystem::path(file).stem().string();
+    name.erase(0, name.find_first_not_of('.'));
+    std::string clean;
+    for (const char c : name) clean += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '_' : c;
+    return clean.empty() ? "scene" : clean;
+}
+
 class Loader {
 public:
     Loader(LoadContext& context, std::string baseDirectory, const ReadPolicy& policy)
@@ -60,6 +74,7 @@ public:
                       "keys", "loop", "interp", "ease", "shading"});
         resolveParents();
         resolveFrameCount();
+        if (!context_.diagnostics.hasErrors()) checkWorldExtent();
         if (context_.diagnostics.hasErrors()) return std::nullopt;
         return std::move(scene_);
     }
@@ -77,8 +92,9 @@ private:
             parent.error(key, "expected an array of tables ([[" + std::string(key) + "]]), found " + describe(*n));
             return;
         }
-        if (key == "object" && array->size() > Limits::maxObjects) {
-            parent.error(key, "at most " + std::to_string(Limits::maxObjects) + " objects in a scene, found " +
+        const std::size_t limit = key == "object" ? Limits::maxObjects : key == "light" ? Limits::maxLights : array->size();
+        if (array->size() > limit) {
+            parent.error(key, "at most " + std::to_string(limit) + " " + std::string(key) + "s in a scene, found " +
                                   std::to_string(array->size()));
             return;
         }
@@ -120,7 +136,10 @@ private:
         if (const auto fps = t.number("fps", 0, Limits::maxFps, true)) out.fps = *fps;
         if (t.has("frames") && t.has("duration")) t.error("duration", "give frames or duration, not both");
         if (const auto frames = t.integer("frames", 1, Limits::maxFrames)) framesGiven_ = *frames;
-        if (const auto duration = t.number("duration", 0, 1e7, true)) durationGiven_ = *duration;
+        if (const auto duration = t.number("duration", 0, 1e7, true)) {
+            durationGiven_ = *duration;
+            lengthSetBy_ = {t.where("duration"), t.pathOf("duration"), "[output] duration"};
+        }
         if (const auto samples = t.integer("samples", 1, Limits::maxSamples)) {
             if ((*samples & (*samples - 1)) != 0) t.error("samples", "expected 1, 2, 4, 8 or 16 samples, found " + std::to_string(*samples));
             else out.samples = int(*samples);
@@ -141,9 +160,9 @@ private:
 
     void loadCamera(const TableReader& t) {
         Camera camera;
-        if (const auto v = t.vec3("position")) camera.position = *v;
-        if (const auto v = t.vec3("target")) camera.target = *v;
-        if (const auto v = t.vec3("up")) camera.up = *v;
+        if (const auto v = t.point("position")) camera.position = *v;
+        if (const auto v = t.point("target")) camera.target = *v;
+        if (const auto v = t.direction("up", "the up vector")) camera.up = *v;
         if (const auto fov = t.number("fov", 0, 180, true)) {
             if (*fov >= 180) t.error("fov", "the vertical field of view must be below 180 degrees");
             else camera.fovDegrees = *fov;
@@ -155,8 +174,7 @@ private:
             t.warning("height", "only applies with projection = \"orthographic\"");
         const Vec3 view = camera.target - camera.position;
         if (glm::length(view) < 1e-12) t.error("target", "the camera's target is its position; there is no view direction");
-        else if (glm::length(camera.up) < 1e-12) t.error("up", "the up vector must not be zero");
-        else if (glm::length(glm::cross(glm::normalize(view), glm::normalize(camera.up))) < 1e-9)
+        else if (glm::length(glm::cross(glm::normalize(view), camera.up)) < 1e-9)
             t.warning("up", "up is parallel to the view direction; versor picks another up vector");
         scene_.camera = camera;
     }
@@ -165,10 +183,7 @@ private:
         Light light;
         if (const auto type = t.choice("type", {"directional", "ambient"}))
             light.type = *type == "ambient" ? LightType::Ambient : LightType::Directional;
-        if (const auto d = t.vec3("direction")) {
-            if (glm::length(*d) < 1e-12) t.error("direction", "a light direction must not be zero");
-            light.direction = *d;
-        }
+        if (const auto d = t.direction("direction", "a light direction")) light.direction = *d;
         if (light.type == LightType::Ambient && t.has("direction")) t.warning("direction", "an ambient light has no direction");
         if (const auto c = t.numbers("color", {3})) {
             for (double v : *c)
@@ -181,10 +196,7 @@ private:
 
     std::shared_ptr<const Mesh> loadMesh(const TableReader& t, std::string& written) {
         const toml::node* n = t.node("mesh");
-        if (!n) {
-            t.missing("mesh", "a built-in mesh (" + joinBuiltins() + ") or a mesh file path");
-            return nullptr;
-        }
+        if (!n) return nullptr;  // a group: a transform for its children, drawing nothing
         BuiltinParameters parameters;
         std::string name;
         if (n->is_table()) {
@@ -207,8 +219,12 @@ private:
         std::string cacheKey = name;
         std::filesystem::path file;
         if (builtin) {
+            // Keyed by what shapes it alone, so a cube with segments = 7 is the one cube.
+            parameters = relevantParameters(name, parameters);
             cacheKey += "/" + std::to_string(parameters.subdivisions) + "/" + std::to_string(parameters.segments) + "/" +
                         std::to_string(parameters.rings) + "/" + std::to_string(parameters.minorRadius);
+            // Counted before it is generated: thirty large spheres must not be made to learn they are too many.
+            if (!withinBudget(t, builtinTriangleCount(name, parameters))) return nullptr;
         } else {
             std::string error;
             const auto resolved = policy_.resolve(base_, name, error);
@@ -221,7 +237,8 @@ private:
             file = *resolved;
             cacheKey = file.string();
         }
-        if (const auto it = meshes_.find(cacheKey); it != meshes_.end()) return countTriangles(t, it->second);
+        if (const auto it = meshes_.find(cacheKey); it != meshes_.end())
+            return builtin || withinBudget(t, it->second->triangleCount()) ? it->second : nullptr;
         std::shared_ptr<const Mesh> mesh;
         if (builtin) {
             mesh = std::make_shared<const Mesh>(makeBuiltinMesh(name, parameters));
@@ -233,18 +250,23 @@ private:
                 return nullptr;
             }
             mesh = std::make_shared<const Mesh>(std::move(*read));
+            if (!withinBudget(t, mesh->triangleCount())) return nullptr;
         }
         meshes_.emplace(cacheKey, mesh);
-        return countTriangles(t, mesh);
+        return mesh;
     }
 
-    std::shared_ptr<const Mesh> countTriangles(const TableReader& t, std::shared_ptr<const Mesh> mesh) {
-        triangles_ += mesh->triangleCount();
-        if (triangles_ > Limits::maxTriangles && !reportedTriangles_) {
+    // Adds an object's triangles to the scene's count; false (reported once)
+    // when the scene goes past Limits::maxTriangles.
+    bool withinBudget(const TableReader& t, std::size_t triangles) {
+        triangles_ += triangles;
+        if (triangles_ <= Limits::maxTriangles) return true;
+        if (!reportedTriangles_) {
             reportedTriangles_ = true;
-            t.error("mesh", "the scene has more than " + std::to_string(Limits::maxTriangles) + " triangles");
+            t.error("mesh", "the scene has more than " + std::to_string(Limits::maxTriangles) + " triangles (" +
+                                std::to_string(triangles_) + " with this object's " + std::to_string(triangles) + ")");
         }
-        return mesh;
+        return false;
     }
 
     static std::string joinBuiltins() {
@@ -271,6 +293,8 @@ private:
     void loadObject(const TableReader& t) {
         Object object;
         const std::size_t index = scene_.objects.size();
+        objectWhere_.push_back(t.where());
+        objectPath_.push_back(t.path());
         if (!t.has("name")) t.missing("name", "a name for the object, unique in the scene");
         if (const auto name = t.string("name")) {
             if (name->empty()) t.error("name", "an object's name must not be empty");
@@ -281,21 +305,30 @@ private:
         }
         object.mesh = loadMesh(t, object.meshName);
         if (const auto c = color(t, "color", false)) object.color = Vec3((*c)[0], (*c)[1], (*c)[2]);
-        if (const auto p = t.vec3("position")) object.position = *p;
+        if (const auto p = t.point("position")) object.position = *p;
         if (const toml::node* s = t.node("scale")) {
             if (s->is_number()) {
                 if (const auto v = t.number("scale")) object.scale = Vec3(*v);
             } else if (const auto v = t.vec3("scale")) {
                 object.scale = *v;
             }
-            if (object.scale.x == 0 || object.scale.y == 0 || object.scale.z == 0)
+            if (object.scale.x == 0 || object.scale.y == 0 || object.scale.z == 0) {
                 t.error("scale", "a scale of 0 flattens the object to nothing");
+                object.scale = Vec3(1);
+            }
+            for (int i = 0; i < 3; ++i)
+                if (std::abs(object.scale[i]) > Limits::maxScale || std::abs(object.scale[i]) < 1 / Limits::maxScale) {
+                    t.error("scale", "scale factors lie within 1e-06 to 1e+06 in size, found " + std::to_string(object.scale[i]));
+                    object.scale = Vec3(1);
+                    break;
+                }
         }
         if (const toml::node* p = t.node("pivot")) {
             if (p->is_string()) {
                 if (p->as_string()->get() != "center") t.error("pivot", "expected [x, y, z] or \"center\", found " + describe(*p));
                 else if (object.mesh) object.pivot = object.mesh->bounds.center();
-            } else if (const auto v = t.vec3("pivot")) {
+                else if (!t.has("mesh")) t.error("pivot", "an object without a mesh has no centre; give the pivot as [x, y, z]");
+            } else if (const auto v = t.point("pivot")) {
                 object.pivot = *v;
             }
         }
@@ -318,12 +351,13 @@ private:
             const TableReader s(context_, *spin, t.pathOf("spin"), {"axis", "speed"});
             if (!s.has("axis")) s.missing("axis", "the spin axis [x, y, z]");
             if (!s.has("speed")) s.missing("speed", "the spin speed in degrees per second");
-            const auto axis = s.vec3("axis");
+            const auto axis = s.direction("axis", "a spin axis");
             const auto speed = s.number("speed");
-            if (axis && glm::length(*axis) < 1e-12) s.error("axis", "a spin axis must not be zero");
-            else if (axis && speed) object.track.spin = Spin{glm::normalize(*axis), *speed * kDegree};
+            if (axis && speed) object.track.spin = Spin{*axis, *speed * kDegree};
+            if (speed) spinSpeeds_.push_back({index, s.where("speed"), s.pathOf("speed")});
         }
-        if (t.has("keys")) loadKeys(t, object, interp, ease);
+        if (const toml::node* k = t.node("keys"); k && k->is_table()) loadKeyFile(t, object, interp);
+        else if (k) loadKeys(t, object, interp, ease);
         for (std::string_view key : {"loop", "interp", "ease"})
             if (t.has(key) && !t.has("keys")) t.warning(key, "only applies to keys; this object has none");
         scene_.objects.push_back(std::move(object));
@@ -378,6 +412,126 @@ private:
         else object.track.keys.clear();
     }
 
+    // keys = { file = "imu.csv", time = "t", wxyz = ["qw", "qx", "qy", "qz"], ... }
+    void loadKeyFile(const TableReader& object, Object& target, Interpolation interp) {
+        const TableReader t(context_, *object.node("keys")->as_table(), object.pathOf("keys"),
+                            {"file", "format", "time", "time_unit", "rate", "wxyz", "xyzw", "euler", "order", "convention",
+                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "range"});
+        KeyFileSpec spec;
+        spec.interp = interp;
+        bool ok = true;
+        const auto fail = [&](std::string_view key, const std::string& message) {
+            t.error(key, message);
+            ok = false;
+        };
+        const auto file = t.string("file");
+        if (!t.has("file")) t.missing("file", "the data file's path, relative to the scene");
+        if (!file) ok = false;
+        // The format follows the extension unless given.
+        std::string format = "csv";
+        if (file) {
+            std::string extension = std::filesystem::path(*file).extension().string();
+            std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+            if (extension == ".tsv" || extension == ".tab") format = "tsv";
+            else if (extension == ".jsonl" || extension == ".ndjson") format = "jsonl";
+        }
+        if (const auto f = t.choice("format", {"csv", "tsv", "jsonl"})) format = *f;
+        else if (t.has("format")) ok = false;
+        spec.format = format == "tsv" ? KeyFileFormat::Tsv : format == "jsonl" ? KeyFileFormat::JsonLines : KeyFileFormat::Csv;
+
+        if (t.has("time") == t.has("rate")) fail(t.has("time") ? "rate" : "time", "give a time column (time = \"t\") or a sample rate (rate = 100, in Hz), one of them");
+        if (const auto c = t.string("time")) spec.timeColumn = *c;
+        if (const auto r = t.number("rate", 0, 1e9, true)) spec.rate = *r;
+        else if (t.has("rate")) ok = false;
+        if (const auto u = t.choice("time_unit", {"s", "ms", "us", "ns"}))
+            spec.unitsPerSecond = *u == "ms" ? 1e3 : *u == "us" ? 1e6 : *u == "ns" ? 1e9 : 1;
+        else if (t.has("time_unit")) ok = false;
+        if (t.has("time_unit") && t.has("rate")) t.warning("time_unit", "only applies to a time column");
+
+        std::vector<std::string_view> forms;
+        for (std::string_view form : {"wxyz", "xyzw", "euler", "axis"})
+            if (t.has(form)) forms.push_back(form);
+        if (forms.size() != 1) {
+            fail(forms.empty() ? "wxyz" : forms[1], forms.empty() ? "name the rotation's columns: wxyz = [4 names], xyzw = [4 names], "
+                                                                   "euler = [3 names] with order, or axis = [3 names] with angle = \"name\""
+                                                                 : "give one rotation form; found both " + std::string(forms[0]) + " and " + std::string(forms[1]));
+        } else {
+            const std::string_view form = forms[0];
+            spec.form = form == "wxyz" ? KeyColumns::Wxyz : form == "xyzw" ? KeyColumns::Xyzw : form == "euler" ? KeyColumns::Euler : KeyColumns::AxisAngle;
+            const std::size_t count = form == "wxyz" || form == "xyzw" ? 4 : 3;
+            if (const auto names = columnNames(t, form, count)) spec.columns = *names;
+            else ok = false;
+            if (form == "axis") {
+                if (const auto a = t.string("angle")) spec.columns.push_back(*a);
+                else if (!t.has("angle")) fail("angle", "missing; expected the name of the angle's column, which goes with axis");
+                else ok = false;
+            } else if (t.has("angle")) {
+                fail("angle", "only applies with axis");
+            }
+            if (form == "euler") {
+                if (!t.has("order")) fail("order", "missing; expected the Euler sequence of the columns, e.g. order = \"ZYX\"");
+                else if (const auto text = t.string("order")) {
+                    if (const auto order = parseEulerOrder(*text)) spec.order = *order;
+                    else fail("order", "expected one of the 12 Euler sequences in upper case (XYZ ... ZYZ), with convention = \"intrinsic\" or \"extrinsic\"; found " + describe(*t.node("order")));
+                }
+                if (const auto c = t.choice("convention", {"intrinsic", "extrinsic"})) spec.convention = *parseEulerConvention(*c);
+                else if (t.has("convention")) ok = false;
+            } else {
+                for (std::string_view key : {"order", "convention"})
+                    if (t.has(key)) fail(key, "only applies with euler");
+            }
+            if (const auto u = t.choice("unit", {"deg", "rad"})) spec.radiansPerUnit = *u == "rad" ? 1.0 : kDegree;
+            else if (t.has("unit")) ok = false;
+            if (t.has("unit") && form != "euler" && form != "axis") t.warning("unit", "only applies to angles (euler or axis + angle)");
+        }
+        if (const auto s = t.choice("signs", {"shortest", "as-given"})) spec.keepSigns = *s == "as-given";
+        else if (t.has("signs")) ok = false;
+        if (const auto i = interpolation(t)) spec.interp = *i;
+        if (const auto o = t.number("time_offset", -1e12, 1e12)) spec.timeOffset = *o;
+        if (const auto s = t.number("time_scale", 0, 1e6, true)) spec.timeScale = *s;
+        else if (t.has("time_scale")) ok = false;
+        if (const auto r = t.numbers("range", {2})) {
+            if (!((*r)[0] < (*r)[1])) fail("range", "expected [start, end] in the log's seconds with start before end");
+            else spec.range = std::array<double, 2>{(*r)[0], (*r)[1]};
+        }
+        if (object.has("ease")) object.warning("ease", "keys from a file are not eased");
+        if (!ok) return;
+
+        std::string error;
+        const auto resolved = policy_.resolve(base_, *file, error);
+        if (!resolved) {
+            t.error("file", "cannot use the data file: " + error);
+            return;
+        }
+        const SourceLocation at = t.where("file");
+        const KeyFileReport report{context_.diagnostics, printable(*file),
+                                   t.pathOf("file") + " (" + at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ")"};
+        auto samples = readKeyFile(*resolved, spec, report);
+        if (!samples) return;
+        samples->file = *file;
+        target.track.samples = std::make_shared<const SampledRotations>(std::move(*samples));
+        dataFiles_[scene_.objects.size()] = {at, t.pathOf("file"), "the data file's last sample time"};
+    }
+
+    std::optional<std::vector<std::string>> columnNames(const TableReader& t, std::string_view key, std::size_t count) {
+        const toml::array* array = t.node(key)->as_array();
+        if (!array || array->size() != count) {
+            t.error(key, "expected an array of " + std::to_string(count) + " column names, found " + describe(*t.node(key)));
+            return std::nullopt;
+        }
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < count; ++i) {
+            const toml::node& n = *array->get(i);
+            if (!n.is_string() || n.as_string()->get().empty()) {
+                context_.diagnostics.error(locate(context_, n.source()), t.pathOf(key) + "[" + std::to_string(i) + "]",
+                                           "expected a column name, found " + describe(n));
+                return std::nullopt;
+            }
+            names.push_back(n.as_string()->get());
+        }
+        return names;
+    }
+
     struct ParentReference {
         std::size_t child;
         std::string name;
@@ -429,31 +583,92 @@ private:
         }
     }
 
+    // Where the animation's length comes from, for the message when it is too long.
+    struct LengthSource {
+        SourceLocation where;
+        std::string path, what;
+    };
+
     void resolveFrameCount() {
         Output& out = scene_.output;
         bool anyAnimated = false, allEndless = true;
         double lastKey = 0, slowestTurn = 0;
-        for (const Object& o : scene_.objects) {
+        LengthSource lastKeySource, slowestSpinSource;
+        for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+            const Object& o = scene_.objects[i];
             if (!o.track.animated()) continue;
             anyAnimated = true;
             allEndless = allEndless && o.track.endless();
-            if (!o.track.keys.empty()) lastKey = std::max(lastKey, o.track.keys.back().time);
-            if (o.track.spin && o.track.spin->speed != 0)
-                slowestTurn = std::max(slowestTurn, 2 * std::numbers::pi / std::abs(o.track.spin->speed));
+            if (!o.track.keys.empty() && o.track.keys.back().time > lastKey) {
+                lastKey = o.track.keys.back().time;
+                lastKeySource = {o.track.keys.back().where, o.track.keys.back().path, "the last key's time"};
+            }
+            if (o.track.samples && o.track.samples->times.back() > lastKey) {
+                lastKey = o.track.samples->times.back();
+                lastKeySource = dataFiles_.at(i);
+            }
+            if (o.track.spin && o.track.spin->speed != 0) {
+                const double turn = 2 * std::numbers::pi / std::abs(o.track.spin->speed);
+                if (turn > slowestTurn) {
+                    slowestTurn = turn;
+                    for (const SpinSpeed& sp : spinSpeeds_)
+                        if (sp.object == i) slowestSpinSource = {sp.where, sp.path, "one turn of the slowest spin"};
+                }
+            }
         }
         const bool seamless = anyAnimated && allEndless;
+        // A spin of 1e-300 degrees a second asks for more frames than any
+        // integer holds; it meets the same limit as one of 1e-3.
         double frames = 1;
+        LengthSource source;
+        const auto count = [&](double duration, bool loops) { return frameCountForDuration(duration, out.fps, loops); };
         if (framesGiven_) frames = double(*framesGiven_);
-        else if (durationGiven_) frames = double(frameCountForDuration(*durationGiven_, out.fps, seamless));
-        else if (lastKey > 0) frames = double(frameCountForDuration(lastKey, out.fps, seamless));
-        else if (slowestTurn > 0) frames = double(frameCountForDuration(slowestTurn, out.fps, true));
-        if (frames > double(Limits::maxFrames)) {
-            context_.diagnostics.error({context_.file, 0, 0}, "output",
-                                       "the animation would have " + std::to_string(std::llround(frames)) +
-                                           " frames; at most " + std::to_string(Limits::maxFrames) + " are allowed");
+        else if (durationGiven_) frames = count(*durationGiven_, seamless), source = lengthSetBy_;
+        else if (lastKey > 0) frames = count(lastKey, seamless), source = lastKeySource;
+        else if (slowestTurn > 0) frames = count(slowestTurn, true), source = slowestSpinSource;
+        if (!(frames <= double(Limits::maxFrames))) {
+            std::ostringstream n;
+            if (frames < 1e15) n << std::llround(frames);
+            else n << std::setprecision(3) << frames;
+            context_.diagnostics.error(source.where, source.path,
+                                       source.what + " makes the animation " + n.str() + " frames long at " +
+                                           std::to_string(std::llround(out.fps)) + " fps; at most " +
+                                           std::to_string(Limits::maxFrames) +
+                                           " are allowed (set [output] frames or duration to render part of it)");
             return;
         }
         out.frameCount = std::max<std::int64_t>(1, std::llround(frames));
+    }
+
+    // Every vertex must stay within maxWorldExtent of the origin in every
+    // frame. Rotations keep lengths, so a bound over the hierarchy's scales
+    // and offsets holds for the whole animation: an object's world transform
+    // maps a point within r of its origin to within reach + scale·r.
+    void checkWorldExtent() {
+        struct Reach {
+            double scale = 1, offset = 0;
+        };
+        std::vector<Reach> reach(scene_.objects.size());
+        for (const std::size_t i : scene_.evaluationOrder) {
+            const Object& o = scene_.objects[i];
+            const Reach parent = o.parent ? reach[*o.parent] : Reach{};
+            const double scale = std::max({std::abs(o.scale.x), std::abs(o.scale.y), std::abs(o.scale.z)});
+            reach[i].scale = parent.scale * scale;
+            reach[i].offset = parent.offset + parent.scale * (glm::length(o.position + o.pivot) + scale * glm::length(o.pivot));
+            double meshRadius = 0;
+            if (o.mesh)
+                for (const glm::dvec3& corner : {o.mesh->bounds.min, o.mesh->bounds.max}) meshRadius = std::max(meshRadius, glm::length(corner));
+            const double extent = reach[i].offset + reach[i].scale * meshRadius;
+            if (!(extent <= Limits::maxWorldExtent) || !(reach[i].scale <= Limits::maxWorldExtent)) {
+                std::ostringstream n;
+                n.precision(3);
+                n << extent;
+                context_.diagnostics.error(objectWhere_[i], objectPath_[i],
+                                           "with its parents' scales and positions, \"" + printable(o.name) +
+                                               "\" reaches " + n.str() + " units from the origin; versor draws scenes within 1e+12");
+                return;
+            }
+        }
     }
 
     LoadContext& context_;
@@ -465,6 +680,16 @@ private:
     std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
     std::map<std::string, std::size_t> names_;
     std::vector<ParentReference> parents_;
+    struct SpinSpeed {
+        std::size_t object;
+        SourceLocation where;
+        std::string path;
+    };
+    std::vector<SpinSpeed> spinSpeeds_;
+    LengthSource lengthSetBy_;
+    std::map<std::size_t, LengthSource> dataFiles_;  ///< by object index
+    std::vector<SourceLocation> objectWhere_;  ///< each object's table, for messages about it as a whole
+    std::vector<std::string> objectPath_;
     std::size_t triangles_ = 0;
     bool reportedTriangles_ = false;
 };
@@ -480,18 +705,24 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     // The scene's own folder; a folder that does not exist simply allows nothing.
     (void)policy.allow(baseDirectory);
     if (result.diagnostics.hasErrors()) return result;
+    if (const auto deep = findDeepNesting(text, Limits::maxNesting)) {
+        result.diagnostics.error({file, deep->line, deep->column}, "",
+                                 "tables, keys and arrays nest more than " + std::to_string(Limits::maxNesting) +
+                                     " levels deep here; a scene needs at most 6");
+        return result;
+    }
     toml::table root;
     try {
         root = toml::parse(text, file);
     } catch (const toml::parse_error& e) {
-        result.diagnostics.error(locate(context, e.source()), "", "not valid TOML: " + std::string(e.description()));
+        result.diagnostics.error(locate(context, e.source()), "", "not valid TOML: " + printable(e.description(), 300));
         return result;
     }
     Loader loader(context, baseDirectory, policy);
     auto scene = loader.load(root);
     if (scene) {
         scene->file = file;
-        scene->name = std::filesystem::path(file).stem().string();
+        scene->name = outputNameFor(file);
         result.scene = std::move(scene);
     }
     return result;

@@ -1,7 +1,12 @@
 #include "toml_reader.hpp"
 
+#include "versor/scene/file_access.hpp"
+#include "versor/scene/loader.hpp"
+
 #include <algorithm>
 #include <cmath>
+
+#include <glm/geometric.hpp>
 #include <sstream>
 
 namespace versor::scene::detail {
@@ -45,7 +50,7 @@ SourceLocation locate(const LoadContext& context, const toml::source_region& reg
 
 std::string describe(const toml::node& node) {
     switch (node.type()) {
-        case toml::node_type::string: return "the string \"" + node.as_string()->get() + "\"";
+        case toml::node_type::string: return "the string \"" + printable(node.as_string()->get()) + "\"";
         case toml::node_type::integer: return "the integer " + std::to_string(node.as_integer()->get());
         case toml::node_type::floating_point: return "the number " + numberText(node.as_floating_point()->get());
         case toml::node_type::boolean: return node.as_boolean()->get() ? "true" : "false";
@@ -59,9 +64,16 @@ std::string describe(const toml::node& node) {
 }
 
 std::optional<std::string> closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+    // Edit distance is quadratic: typos are short, so long words and long
+    // lists get no suggestion rather than seconds of work.
+    constexpr std::size_t kLongest = 64, kMostCandidates = 1000;
+    if (word.size() > kLongest || candidates.size() > kMostCandidates) return std::nullopt;
     std::optional<std::string> best;
     std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
     for (const std::string& c : candidates) {
+        if (c.size() > kLongest) continue;
+        // The distance is at least the difference in length.
+        if ((c.size() > word.size() ? c.size() - word.size() : word.size() - c.size()) >= bestDistance) continue;
         const std::size_t d = editDistance(word, c);
         if (d < bestDistance) bestDistance = d, best = c;
     }
@@ -207,6 +219,32 @@ std::optional<Vec3> TableReader::vec3(std::string_view key) const {
     const auto v = numbers(key, {3});
     if (!v) return std::nullopt;
     return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<Vec3> unitVector(const Vec3& v) {
+    const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(largest > 0) || !std::isfinite(largest)) return std::nullopt;
+    const Vec3 scaled = v / largest;  // largest component ±1: its length cannot overflow
+    return scaled / glm::length(scaled);
+}
+
+std::optional<Vec3> TableReader::point(std::string_view key) const {
+    const auto v = vec3(key);
+    if (!v) return std::nullopt;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs((*v)[i]) > Limits::maxCoordinate) {
+            error(key, "coordinates lie within ±" + numberText(Limits::maxCoordinate) + ", found " + numberText((*v)[i]));
+            return std::nullopt;
+        }
+    return v;
+}
+
+std::optional<Vec3> TableReader::direction(std::string_view key, std::string_view what) const {
+    const auto v = vec3(key);
+    if (!v) return std::nullopt;
+    const auto unit = unitVector(*v);
+    if (!unit) error(key, std::string(what) + " must not be zero");
+    return unit;
 }
 
 const toml::table* TableReader::subtable(std::string_view key) const {
