@@ -45,6 +45,7 @@ update-goldens: build
 bench: build
 	@$(BUILD)/bin/render_bench --versor $(BUILD)/bin/versor --workloads bench/workloads
 	@$(BUILD)/bin/quat_bench
+	@$(BUILD)/bin/key_file_bench
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

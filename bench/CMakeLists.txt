@@ -7,3 +7,7 @@ target_link_libraries(quat_bench PRIVATE versor::quat benchmark::benchmark verso
 find_package(CLI11 REQUIRED)
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE versor::render CLI11::CLI11 PkgConfig::OIIO Threads::Threads versor::compile_options)
+
+# Loading attitude logs through the scene loader.
+add_executable(key_file_bench key_file_bench.cpp)
+target_link_libraries(key_file_bench PRIVATE versor::scene versor::compile_options)

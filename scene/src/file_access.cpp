@@ -126,9 +126,10 @@ std::optional<std::string> readWholeFile(const fs::path& path, std::size_t maxBy
 }
 
 std::optional<InputFile> InputFile::open(const fs::path& path, std::string& error) {
-    const int fd = openRegularFile(path, std::numeric_limits<std::size_t>::max(), error);
+    std::uint64_t size = 0;
+    const int fd = openRegularFile(path, std::numeric_limits<std::size_t>::max(), error, &size);
     if (fd < 0) return std::nullopt;
-    return InputFile(fd, path);
+    return InputFile(fd, path, size);
 }
 
 InputFile::~InputFile() {

@@ -69,12 +69,27 @@ public:
                 error(lines, 0, spec_.range ? "no row lies in the range given" : "the file has no data rows");
         }
         if (errors_ > 0) return std::nullopt;
-        samples_.times.shrink_to_fit();
-        samples_.rotations.shrink_to_fit();
+        // Only a reservation far off is worth a copy to give back.
+        if (samples_.times.capacity() > samples_.times.size() + samples_.times.size() / 8) {
+            samples_.times.shrink_to_fit();
+            samples_.rotations.shrink_to_fit();
+        }
         return std::move(samples_);
     }
 
     bool stopped() const { return stopped_; }
+
+    // Reserves room for the samples a file of `bytes` will hold, judged
+    // from the rows read so far, so the arrays are not regrown (and copied)
+    // twenty times over a million rows.
+    void expectBytes(std::uint64_t bytes, std::uint64_t readSoFar) {
+        const std::size_t have = samples_.times.size();
+        if (have == 0 || readSoFar == 0) return;
+        const double estimate = double(bytes) / double(readSoFar) * double(have) * 1.02 + 16;
+        const auto rows = std::size_t(std::min(estimate, double(kMaxSamplesPerFile)));
+        samples_.times.reserve(rows);
+        samples_.rotations.reserve(rows);
+    }
 
 private:
     bool header(std::string_view text, std::uint32_t number) {
@@ -238,12 +253,15 @@ private:
         return true;
     }
 
-    // A unit quaternion from any non-zero finite one, scaled first so huge
-    // components cannot overflow the norm.
+    // A unit quaternion from any non-zero finite one. Scaled first so huge
+    // components cannot overflow, which also lets a plain square root do
+    // (norm()'s hypot cost a tenth of the load time).
     static std::optional<Quatd> unit(const Quatd& q) {
         const double largest = std::max({std::abs(q.w()), std::abs(q.x()), std::abs(q.y()), std::abs(q.z())});
         if (!(largest > 0)) return std::nullopt;
-        return normalized(Quatd::fromWxyz(q.w() / largest, q.x() / largest, q.y() / largest, q.z() / largest));
+        const Quatd scaled = Quatd::fromWxyz(q.w() / largest, q.x() / largest, q.y() / largest, q.z() / largest);
+        const double inverse = 1 / std::sqrt(dot(scaled, scaled));
+        return Quatd::fromWxyz(scaled.w() * inverse, scaled.x() * inverse, scaled.y() * inverse, scaled.z() * inverse);
     }
 
     void error(std::uint32_t line, std::uint32_t column, std::string message) {
@@ -331,13 +349,16 @@ std::optional<SampledRotations> readKeyFile(const std::filesystem::path& path, c
     Parser parser(spec, report);
     LineSplitter lines(parser);
     std::vector<char> buffer(1 << 20);
-    for (;;) {
+    std::uint64_t read = 0;
+    for (bool first = true;; first = false) {
         const long n = file->read(buffer.data(), buffer.size(), error);
         if (n < 0) {
             report.diagnostics.error({report.file, 0, 0}, report.keyPath, error);
             return std::nullopt;
         }
+        read += std::uint64_t(n);
         if (n == 0 || !lines.feed({buffer.data(), std::size_t(n)})) break;
+        if (first) parser.expectBytes(file->size(), read);
     }
     return parser.finish(lines.end());
 }

@@ -8,6 +8,7 @@
 // size and refuse anything that is not a regular file (folders, devices,
 // FIFOs), so /dev/zero or a named pipe can neither exhaust memory nor hang.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -56,17 +57,20 @@ public:
     /// Empty, with `error` saying why, when `path` is not a regular file
     /// that can be opened.
     static std::optional<InputFile> open(const std::filesystem::path& path, std::string& error);
-    InputFile(InputFile&& other) noexcept : fd_(other.fd_), path_(std::move(other.path_)) { other.fd_ = -1; }
+    InputFile(InputFile&& other) noexcept : fd_(other.fd_), size_(other.size_), path_(std::move(other.path_)) { other.fd_ = -1; }
     InputFile& operator=(InputFile&&) = delete;
     ~InputFile();
 
     /// Reads up to `size` bytes into `buffer`: the count read, 0 at the end
     /// of the file, or -1 with `error` set.
     long read(char* buffer, std::size_t size, std::string& error);
+    /// The file's size when it was opened.
+    std::uint64_t size() const { return size_; }
 
 private:
-    InputFile(int fd, std::filesystem::path path) : fd_(fd), path_(std::move(path)) {}
+    InputFile(int fd, std::filesystem::path path, std::uint64_t size) : fd_(fd), size_(size), path_(std::move(path)) {}
     int fd_ = -1;
+    std::uint64_t size_ = 0;
     std::filesystem::path path_;
 };
 
