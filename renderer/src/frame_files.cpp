@@ -61,6 +61,29 @@ int pngFilterFlags(PngFilter filter) {
     return 0x08;
 }
 
+namespace {
+// How a format holds alpha. OpenImageIO hands its writers premultiplied colour
+// unless the spec's "oiio:UnassociatedAlpha" says otherwise, and then PNG's,
+// TGA's and JPEG-2000's writers divide by alpha themselves (PNG stores straight
+// colour by definition), TIFF's records which kind it holds, and the others
+// store what they are given. versor's frames hold straight colour
+// (FrameRenderer::read divides it out), so they are handed over as such, except
+// to OpenEXR, whose colour is premultiplied by definition (OpenEXR's
+// "Technical Introduction", "Premultiplied vs. un-premultiplied colour").
+bool holdsPremultipliedColour(const OIIO::ImageOutput& out) { return std::string(out.format_name()) == "openexr"; }
+
+// Straight colour multiplied by alpha again, rounded: the exact inverse of
+// FrameRenderer's division, so an EXR gets the colour the GL drew.
+std::vector<std::uint8_t> premultiplied(const Image& image) {
+    std::vector<std::uint8_t> out(image.pixels);
+    for (std::size_t i = 0; i < out.size(); i += Image::kStride) {
+        const unsigned a = out[i + 3];
+        for (std::size_t c = 0; c < 3; ++c) out[i + c] = std::uint8_t((out[i + c] * a + 127) / 255);
+    }
+    return out;
+}
+}  // namespace
+
 bool canWriteFormat(const std::string& extension) {
     return bool(OIIO::ImageOutput::create("probe" + extension));
 }
@@ -74,7 +97,17 @@ std::optional<std::string> writeFrame(const std::string& path, const Image& imag
     auto out = OIIO::ImageOutput::create(path);  // the format follows the final name
     if (!out) return "no image writer for " + path + ": " + OIIO::geterror();
     OIIO::ImageSpec spec(image.width, image.height, image.fileChannels(), OIIO::TypeDesc::UINT8);
-    if (image.alpha) spec.alpha_channel = 3;
+    std::vector<std::uint8_t> multiplied;
+    const std::uint8_t* pixels = image.pixels.data();
+    if (image.alpha) {
+        spec.alpha_channel = 3;
+        if (holdsPremultipliedColour(*out)) {
+            multiplied = premultiplied(image);
+            pixels = multiplied.data();
+        } else {
+            spec.attribute("oiio:UnassociatedAlpha", 1);
+        }
+    }
     for (const auto& [key, value] : metadata.text) spec.attribute(key, value);
     spec.attribute("png:compressionLevel", options.pngCompression);
     spec.attribute("png:filter", pngFilterFlags(options.pngFilter));
@@ -86,7 +119,7 @@ std::optional<std::string> writeFrame(const std::string& path, const Image& imag
     // Rows are bottom-up in memory: a negative row stride writes them
     // top-down; a pixel stride of 4 bytes skips alpha in opaque frames.
     const auto rowBytes = OIIO::stride_t(image.rowBytes());
-    const std::uint8_t* topRow = image.pixels.data() + std::size_t(image.height - 1) * image.rowBytes();
+    const std::uint8_t* topRow = pixels + std::size_t(image.height - 1) * image.rowBytes();
     const bool written = out->write_image(OIIO::TypeDesc::UINT8, topRow, Image::kStride, -rowBytes);
     const bool closed = out->close();
     if (!written || !closed) {

@@ -12,7 +12,10 @@ struct Image {
     int width = 0;
     int height = 0;
     bool alpha = false;                ///< written as RGBA (transparent background) or RGB
-    std::vector<std::uint8_t> pixels;  ///< RGBA, bottom-up rows, tightly packed
+    /// RGBA, bottom-up rows, tightly packed. Colour is straight (not
+    /// multiplied by alpha): the colour of what covers the pixel, with its
+    /// coverage in alpha, as PNG stores it.
+    std::vector<std::uint8_t> pixels;
 
     static constexpr int kStride = 4;  ///< bytes a pixel in memory
     int fileChannels() const { return alpha ? 4 : 3; }
