@@ -1,13 +1,10 @@
 // versor render SCENE | --demo: the main job.
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -17,6 +14,7 @@
 #include "scene_input.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
+#include "versor/render/safe_files.hpp"
 
 namespace versor::cli {
 
@@ -50,20 +48,6 @@ std::optional<std::pair<int, int>> parseSize(const std::string& text) {
         std::int64_t(w) * h > scene::Limits::maxPixels)
         return std::nullopt;
     return std::pair{w, h};
-}
-
-/// Creates the folder and proves it takes files, so a bad -o fails before any drawing.
-std::optional<std::string> prepareDirectory(const std::filesystem::path& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) return "cannot create the output folder " + dir.string() + ": " + ec.message();
-    const std::filesystem::path probe = dir / (".versor-write-test-" + std::to_string(::getpid()));
-    {
-        std::ofstream out(probe);
-        if (!(out << "x") || !(out.flush())) return "cannot write into the output folder " + dir.string();
-    }
-    std::filesystem::remove(probe, ec);
-    return std::nullopt;
 }
 
 void printTimings(const render::RenderReport& r) {
@@ -103,8 +87,8 @@ int run(const Options& o) {
     std::string error;
     const auto pattern = render::FramePattern::parse(o.pattern, error);
     if (!pattern) return badInput("--pattern: " + error);
-    if (!render::canWriteFormat(pattern->extension()))
-        return badInput("--pattern: no image writer for \"" + pattern->extension() + "\" files");
+    if (const auto problem = render::writerProblem(pattern->extension(), s.output.transparent()))
+        return badInput("--pattern: " + *problem);
     request.pattern = *pattern;
     const scene::FrameRange all{0, s.output.frameCount - 1};
     scene::FrameRange range = all;
@@ -124,13 +108,16 @@ int run(const Options& o) {
     request.encode.pngCompression = o.pngCompression;
     request.encode.pngFilter = parsePngFilter(o.pngFilter);
     request.outputDirectory = o.output.empty() ? (std::filesystem::path("out") / s.name).string() : o.output;
-    if (auto problem = prepareDirectory(request.outputDirectory)) {
-        std::cerr << "versor render: error: " << *problem << "\n";
+    // A bad -o fails before any drawing.
+    if (const auto problem = render::prepareOutputFolder(request.outputDirectory, "output folder")) {
+        if (problem->badPath) return badInput(problem->message);
+        std::cerr << "versor render: error: " << problem->message << "\n";
         return kSystemFailure;
     }
 
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
+    std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
     ProgressPrinter progress(o.quiet);
     try {
         const render::RenderReport report = render::renderSequence(

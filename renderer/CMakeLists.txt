@@ -11,5 +11,6 @@ versor_add_library(render
     src/frame_renderer.cpp
     src/osmesa_context.cpp
     src/render_job.cpp
+    src/safe_files.cpp
   PUBLIC versor::scene
   PRIVATE PkgConfig::OSMESA PkgConfig::OIIO Threads::Threads)

@@ -1,12 +1,15 @@
 #include "versor/render/frame_files.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
-#include <unistd.h>
+#include <string_view>
+
+#include "versor/render/safe_files.hpp"
+#include "versor/scene/file_access.hpp"
 
 namespace versor::render {
 
@@ -84,18 +87,27 @@ std::vector<std::uint8_t> premultiplied(const Image& image) {
 }
 }  // namespace
 
-bool canWriteFormat(const std::string& extension) {
-    return bool(OIIO::ImageOutput::create("probe" + extension));
+std::optional<std::string> writerProblem(const std::string& extension, bool alpha) {
+    const std::string files = "\"" + scene::printable(extension) + "\" files";
+    const auto out = OIIO::ImageOutput::create("probe" + extension);
+    if (!out) {
+        OIIO::geterror();  // "could not find a format writer": said better below
+        return "no image writer for " + files;
+    }
+    if (!out->supports("ioproxy"))
+        return "OpenImageIO's writer for " + files + " cannot encode into memory, which versor needs to check every write";
+    if (alpha && !out->supports("alpha"))
+        return files + " cannot hold alpha, which the scene's transparent background needs (PNG can)";
+    return std::nullopt;
 }
 
-std::optional<std::string> writeFrame(const std::string& path, const Image& image, const FrameMetadata& metadata,
-                                      const EncodeOptions& options) {
-    const std::filesystem::path target(path);
-    // Hidden, unique per process and file, in the same folder so rename is atomic.
-    const std::filesystem::path temporary =
-        target.parent_path() / ("." + target.filename().string() + ".versor-" + std::to_string(::getpid()) + ".tmp");
-    auto out = OIIO::ImageOutput::create(path);  // the format follows the final name
-    if (!out) return "no image writer for " + path + ": " + OIIO::geterror();
+std::optional<std::string> writeImageFile(const std::string& path, const Image& image, const FrameMetadata& metadata,
+                                          const EncodeOptions& options) {
+    const std::string shown = scene::printable(path, 4096);
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);  // outlives `out`, which writes into it
+    auto out = OIIO::ImageOutput::create(path, &memory);  // the format follows the final name
+    if (!out) return "no image writer for " + shown + " that encodes into memory: " + scene::printable(OIIO::geterror());
     OIIO::ImageSpec spec(image.width, image.height, image.fileChannels(), OIIO::TypeDesc::UINT8);
     std::vector<std::uint8_t> multiplied;
     const std::uint8_t* pixels = image.pixels.data();
@@ -111,29 +123,18 @@ std::optional<std::string> writeFrame(const std::string& path, const Image& imag
     for (const auto& [key, value] : metadata.text) spec.attribute(key, value);
     spec.attribute("png:compressionLevel", options.pngCompression);
     spec.attribute("png:filter", pngFilterFlags(options.pngFilter));
-    if (!out->open(temporary.string(), spec)) {
-        const std::string error = out->geterror();
-        std::filesystem::remove(temporary);
-        return "cannot write " + path + ": " + error;
-    }
     // Rows are bottom-up in memory: a negative row stride writes them
     // top-down; a pixel stride of 4 bytes skips alpha in opaque frames.
     const auto rowBytes = OIIO::stride_t(image.rowBytes());
     const std::uint8_t* topRow = pixels + std::size_t(image.height - 1) * image.rowBytes();
-    const bool written = out->write_image(OIIO::TypeDesc::UINT8, topRow, Image::kStride, -rowBytes);
+    const bool encoded = out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, topRow, Image::kStride, -rowBytes);
     const bool closed = out->close();
-    if (!written || !closed) {
-        const std::string error = out->geterror();
-        std::filesystem::remove(temporary);
-        return "cannot write " + path + ": " + (error.empty() ? "the encoder failed" : error);
+    if (!encoded || !closed) {
+        const std::string error = scene::printable(out->geterror());
+        return "cannot encode " + shown + ": " + (error.empty() ? "the encoder failed and gave no reason" : error);
     }
-    std::error_code ec;
-    std::filesystem::rename(temporary, target, ec);
-    if (ec) {
-        std::filesystem::remove(temporary);
-        return "cannot move the finished frame into place as " + path + ": " + ec.message();
-    }
-    return std::nullopt;
+    out.reset();
+    return replaceFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 bool isCompleteFrame(const std::string& path, int width, int height, int channels) {

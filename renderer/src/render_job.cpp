@@ -53,6 +53,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                             const std::atomic<bool>& stop) {
     const auto start = Clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    if (const auto problem = writerProblem(request.pattern.extension(), scene.output.transparent()))
+        throw UnsupportedRequest(*problem);
     const auto context = createOffscreenContext();
     FrameRenderer renderer(scene, request.size, context->info());
     const int channels = renderer.alpha() ? 4 : 3;
@@ -90,11 +92,16 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             FrameMetadata metadata;
             while (auto pending = toEncode.pop()) {
                 if (!failed) {
-                    metadata.text = common.text;
-                    metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
-                    metadata.text.emplace_back("versor:time", timeText(pending->time));
                     const auto encodeStart = Clock::now();
-                    auto message = writeFrame(pathOf(pending->frame), pending->image, metadata, request.encode);
+                    std::optional<std::string> message;
+                    try {
+                        metadata.text = common.text;
+                        metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
+                        metadata.text.emplace_back("versor:time", timeText(pending->time));
+                        message = writeImageFile(pathOf(pending->frame), pending->image, metadata, request.encode);
+                    } catch (const std::exception& e) {  // out of memory: an exception must not end the thread
+                        message = std::string("cannot write ") + pathOf(pending->frame) + ": " + e.what();
+                    }
                     encodeSeconds += std::chrono::duration<double>(Clock::now() - encodeStart).count();
                     if (message) {
                         std::lock_guard lock(errorMutex);

@@ -1,13 +1,21 @@
 // Frame files as other programs see them: alpha that composites to what the
-// GL drew, in every format that holds alpha.
+// GL drew, in every format that holds alpha; and files that are whole or
+// absent, written only where they were asked for.
 #include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "render_test_support.hpp"
+#include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
+#include "versor/render/safe_files.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -43,6 +51,25 @@ std::string renderFrame(const std::string& sceneText, const fs::path& dir, const
     r.software = "versor test";
     render::renderSequence(s, r, {}, kNeverStop);
     return (dir / r.pattern.fileName(1)).string();
+}
+
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+/// A file outside the folder under test that nothing may write to.
+fs::path victim(const fs::path& dir, const std::string& name) {
+    const fs::path path = dir / name;
+    std::ofstream(path) << "not versor's to write";
+    return path;
 }
 
 struct Pixels {
@@ -114,4 +141,115 @@ TEST_CASE("every format that holds alpha, read premultiplied, gives the frame re
         CHECK(edges > 40);
         CHECK(largest <= 1.0f);
     }
+}
+
+TEST_CASE("symlinks planted at the temporary names versor once used are never followed") {
+    // versor named its temporary files after the frame and its process id,
+    // and its output-folder probe after the process id alone: a symlink
+    // planted at either name had versor overwrite the file it pointed to.
+    const fs::path dir = freshDirectory("planted-temporaries");
+    const fs::path out = dir / "out";
+    fs::create_directories(out);
+    const std::string pid = std::to_string(::getpid());
+    const fs::path frameTarget = victim(dir, "frame-victim"), probeTarget = victim(dir, "probe-victim");
+    fs::create_symlink(frameTarget, out / (".frame_0001.png.versor-" + pid + ".tmp"));
+    fs::create_symlink(probeTarget, out / (".versor-write-test-" + pid));
+    CHECK_FALSE(render::prepareOutputFolder(out, "output folder"));
+    const std::string frame = renderFrame(cubeOn("[0, 0, 0]"), out, "frame_####.png");
+    CHECK(bytesOf(frameTarget) == "not versor's to write");
+    CHECK(bytesOf(probeTarget) == "not versor's to write");
+    CHECK(fs::is_regular_file(fs::symlink_status(frame)));
+}
+
+TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the symlink's target alone") {
+    const fs::path dir = freshDirectory("replace-symlink");
+    const fs::path target = victim(dir, "target");
+    fs::create_directories(dir / "folder");
+    fs::create_symlink(target, dir / "folder" / "file.png");
+    REQUIRE_FALSE(render::replaceFile(dir / "folder" / "file.png", "new bytes"));
+    CHECK(bytesOf(target) == "not versor's to write");
+    CHECK(fs::is_regular_file(fs::symlink_status(dir / "folder" / "file.png")));
+    CHECK(bytesOf(dir / "folder" / "file.png") == "new bytes");
+    CHECK(listing(dir / "folder") == std::vector<std::string>{"file.png"});  // no temporary left behind
+    // The permissions are what the umask leaves of 0666, as for any new file.
+    const ::mode_t mask = ::umask(0);
+    ::umask(mask);
+    CHECK((fs::status(dir / "folder" / "file.png").permissions() & fs::perms::all) == (fs::perms(0666 & ~mask) & fs::perms::all));
+}
+
+TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder and no temporary file") {
+    const fs::path dir = freshDirectory("replace-folder");
+    fs::create_directories(dir / "frame.png" / "inside");
+    const auto error = render::replaceFile(dir / "frame.png", "bytes");
+    REQUIRE(error);
+    CHECK(error->find("frame.png: ") != std::string::npos);
+    CHECK(error->find("directory") != std::string::npos);  // the system's reason: "Is a directory"
+    CHECK(fs::is_directory(dir / "frame.png" / "inside"));
+    CHECK(listing(dir) == std::vector<std::string>{"frame.png"});
+    // A folder that does not exist names the path and the reason too.
+    const auto missing = render::replaceFile(dir / "no-such" / "frame.png", "bytes");
+    REQUIRE(missing);
+    CHECK(missing->find("cannot write ") == 0);
+    CHECK(missing->find("No such file or directory") != std::string::npos);
+}
+
+TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cannot be made a failure of the system") {
+    const fs::path dir = freshDirectory("prepare-folder");
+    std::ofstream(dir / "a-file") << "x";
+    const auto file = render::prepareOutputFolder(dir / "a-file", "output folder");
+    REQUIRE(file);
+    CHECK(file->badPath);
+    CHECK(file->message == "the output folder " + (dir / "a-file").string() + " is a file, not a folder");
+    fs::create_symlink(dir / "nothing", dir / "dangling");
+    const auto dangling = render::prepareOutputFolder(dir / "dangling", "golden folder");
+    REQUIRE(dangling);
+    CHECK(dangling->badPath);
+    CHECK(dangling->message.find("the golden folder") == 0);
+    const auto under = render::prepareOutputFolder(dir / "a-file" / "frames", "output folder");
+    REQUIRE(under);
+    CHECK_FALSE(under->badPath);
+    CHECK(under->message.find("cannot create the output folder") == 0);
+    CHECK(under->message.find("Not a directory") != std::string::npos);
+    CHECK_FALSE(render::prepareOutputFolder(dir / "new" / "deeper", "output folder"));
+    CHECK(fs::is_directory(dir / "new" / "deeper"));
+    CHECK(listing(dir / "new" / "deeper").empty());  // the probe is gone
+}
+
+TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMPDIR when it is unusable") {
+    std::string error;
+    const auto a = render::makeScratchFolder("versor-test", error), b = render::makeScratchFolder("versor-test", error);
+    REQUIRE(a);
+    REQUIRE(b);
+    CHECK(*a != *b);
+    CHECK((fs::status(*a).permissions() & fs::perms::all) == fs::perms::owner_all);
+    fs::remove(*a);
+    fs::remove(*b);
+    const char* saved = std::getenv("TMPDIR");
+    const std::string previous = saved ? saved : "";
+    ::setenv("TMPDIR", "/nonexistent/versor-tmp", 1);
+    const auto none = render::makeScratchFolder("versor-test", error);
+    if (saved) ::setenv("TMPDIR", previous.c_str(), 1);
+    else ::unsetenv("TMPDIR");
+    CHECK_FALSE(none);
+    CHECK(error.find("TMPDIR=/nonexistent/versor-tmp is unusable") != std::string::npos);
+}
+
+TEST_CASE("the writer check says why a format will not do") {
+    CHECK_FALSE(render::writerProblem(".png", true));
+    CHECK_FALSE(render::writerProblem(".jpg", false));
+    CHECK(render::writerProblem(".xyz", false) == "no image writer for \".xyz\" files");
+    CHECK(render::writerProblem(".jpg", true)->find("cannot hold alpha") != std::string::npos);
+    CHECK(render::writerProblem(".fits", false)->find("cannot encode into memory") != std::string::npos);
+    // renderSequence refuses such a request before it draws.
+    const auto s = test::parseScene(cubeOn("[0, 0, 0, 0]"));
+    render::RenderRequest r;
+    const fs::path dir = freshDirectory("writer-check");
+    r.outputDirectory = dir.string();
+    std::string error;
+    r.pattern = *render::FramePattern::parse("f_#.jpg", error);
+    r.frames = {0};
+    r.size = {64, 48, 1};
+    CHECK_THROWS_WITH_AS(render::renderSequence(s, r, {}, kNeverStop), doctest::Contains("cannot hold alpha"),
+                         render::UnsupportedRequest);
+    CHECK(listing(dir).empty());
 }

@@ -1,8 +1,9 @@
 #pragma once
 // Frame files: names from a pattern, and writing and checking images through
-// OpenImageIO. A frame is written to a hidden temporary file in the same
-// folder and renamed into place, so a reader never sees a partial frame and
-// an interrupted render leaves only whole files behind.
+// OpenImageIO. OpenImageIO encodes a frame into memory; versor writes the
+// bytes itself through replaceFile (safe_files.hpp), so every failure of the
+// disk is its own to report, a reader never sees a partial frame and an
+// interrupted render leaves only whole files behind.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -46,13 +47,16 @@ struct EncodeOptions {
 /// The "png:filter" value OpenImageIO passes to libpng's png_set_filter.
 int pngFilterFlags(PngFilter filter);
 
-/// True when OpenImageIO has a writer for files named like `extension`.
-bool canWriteFormat(const std::string& extension);
+/// Why versor cannot write files named like `extension` (".png"), or nothing
+/// when it can: OpenImageIO has no writer for them, its writer cannot encode
+/// into memory, or, for frames with `alpha`, the format cannot hold alpha.
+std::optional<std::string> writerProblem(const std::string& extension, bool alpha);
 
-/// Writes `image` (bottom-up rows) to `path` through a temporary file and a
-/// rename. Returns an error message, or nothing on success.
-std::optional<std::string> writeFrame(const std::string& path, const Image& image, const FrameMetadata& metadata,
-                                      const EncodeOptions& options);
+/// Encodes `image` (bottom-up rows) in the format `path`'s extension names
+/// and writes it there with replaceFile. Returns an error message naming
+/// `path`, or nothing on success.
+[[nodiscard]] std::optional<std::string> writeImageFile(const std::string& path, const Image& image,
+                                                        const FrameMetadata& metadata, const EncodeOptions& options);
 
 /// True when `path` holds a whole image of this size and channel count.
 bool isCompleteFrame(const std::string& path, int width, int height, int channels);

@@ -56,14 +56,16 @@ struct RenderReport {
     bool interrupted = false;
 };
 
-/// Renders the request. Calls `onProgress` from the drawing thread after
-/// each frame is handed to the encoders. Stops early, keeping every finished
-/// frame, when `stop` becomes true. Throws RenderError (with the frame
-/// number) when the GL or the writer fails, UnsupportedRequest when the GL
-/// cannot honour the request.
 /// Every frame of an inclusive range.
 std::vector<std::int64_t> framesOf(const scene::FrameRange& range);
 
+/// Renders the request into its output folder, which must exist. Calls
+/// `onProgress` from the drawing thread after each frame is handed to the
+/// encoders. Stops early, keeping every finished frame, when `stop` becomes
+/// true. Throws RenderError (with the frame number and the system's reason)
+/// when the GL or a write fails, after which every file under a frame's name
+/// is whole; UnsupportedRequest when the GL or the pattern's format cannot
+/// honour the request.
 RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& request,
                             const std::function<void(const RenderProgress&)>& onProgress,
                             const std::atomic<bool>& stop);

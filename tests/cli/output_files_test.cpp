@@ -1,0 +1,115 @@
+// What versor leaves on disk when the disk, the folder or the format is not
+// what it hoped for: whole files or none, and only where it was pointed.
+#include <doctest/doctest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <fstream>
+#include <iterator>
+#include <map>
+
+#include "run_command.hpp"
+#include "tiny_disk.hpp"
+
+using versor::test::runVersor;
+using versor::test::scratchDirectory;
+namespace fs = std::filesystem;
+
+namespace {
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// True when `path` decodes whole as a `width`x`height` image.
+bool isWholeImage(const fs::path& path, int width, int height) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) {
+        OIIO::geterror();
+        return false;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    std::vector<unsigned char> pixels(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
+    const bool read = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+    if (!read) in->geterror();
+    return read && spec.width == width && spec.height == height;
+}
+
+/// Every name in `dir` with its bytes.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = bytesOf(e.path());
+    return files;
+}
+
+bool hasTemporaryFiles(const fs::path& dir) {
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().rfind(".versor-", 0) == 0) return true;
+    return false;
+}
+
+// 160x120 demo frames, unfiltered and uncompressed: about 58 KB each, so a
+// 200 KiB disk takes three of them.
+const std::string kLargeFrames = "render --demo --png-compression 0 -q ";
+}  // namespace
+
+TEST_CASE("a render onto a full disk fails naming the frame, and every file under a frame's name is whole") {
+    const fs::path dir = scratchDirectory("full-disk-render");
+    const versor::test::TinyDisk disk(dir / "disk", 200);
+    REQUIRE_MESSAGE(disk.mounted(), disk.error());
+    const fs::path out = dir / "disk" / "frames";
+    const auto r = runVersor(kLargeFrames + "--size 160x120 --frames 0-19 -o " + out.string());
+    CHECK(r.status == 3);
+    CHECK(r.err.find("versor render: error: frame ") == 0);
+    CHECK(r.err.find("No space left on device") != std::string::npos);
+    const auto written = contents(out);
+    CHECK(written.size() >= 1);
+    CHECK(written.size() < 20);
+    for (const auto& [name, bytes] : written) {
+        CAPTURE(name);
+        CHECK(isWholeImage(out / name, 160, 120));
+    }
+    CHECK_FALSE(hasTemporaryFiles(out));
+
+    // Again, onto the disk that is now full: the frames already there stay whole and unchanged.
+    const auto again = runVersor(kLargeFrames + "--frames 0-19 --size 170x120 -o " + out.string());
+    CHECK(again.status == 3);
+    CHECK(again.err.find("No space left on device") != std::string::npos);
+    CHECK(contents(out) == written);
+}
+
+TEST_CASE("a file size limit fails the write with the reason instead of killing versor") {
+    const fs::path dir = scratchDirectory("file-size-limit");
+    // ulimit -f counts 512-byte blocks in /bin/sh: at most 20 KB a file.
+    const auto r = runVersor(kLargeFrames + "--size 160x120 --frames 0-3 -o " + (dir / "frames").string(), "ulimit -f 40;");
+    CHECK(r.status == 3);
+    CHECK(r.err.find("versor render: error: frame 0: cannot write ") == 0);
+    CHECK(r.err.find("File too large") != std::string::npos);
+    CHECK(fs::is_empty(dir / "frames"));
+}
+
+TEST_CASE("a symlink at a frame's name is replaced by the frame, and what it points to is left alone") {
+    const fs::path dir = scratchDirectory("render-symlink-frame");
+    fs::create_directories(dir / "frames");
+    std::ofstream(dir / "victim") << "not versor's to write";
+    fs::create_symlink(dir / "victim", dir / "frames" / "frame_0000.png");
+    const auto r = runVersor("render --demo --frame 0 --size 64x48 -q -o " + (dir / "frames").string());
+    CHECK(r.status == 0);
+    CHECK(bytesOf(dir / "victim") == "not versor's to write");
+    CHECK(fs::is_regular_file(fs::symlink_status(dir / "frames" / "frame_0000.png")));
+    CHECK(isWholeImage(dir / "frames" / "frame_0000.png", 64, 48));
+}
+
+TEST_CASE("an output folder that is a file, and a format that cannot hold alpha, are bad input, exit 2") {
+    const fs::path dir = scratchDirectory("render-bad-output");
+    versor::test::writeFile(dir / "a-file", "x");
+    const auto file = runVersor("render --demo --frame 0 -o " + (dir / "a-file").string());
+    CHECK(file.status == 2);
+    CHECK(file.err == "versor render: the output folder " + (dir / "a-file").string() + " is a file, not a folder\n");
+    versor::test::writeFile(dir / "clear.toml",
+                            "[output]\nsize = [32, 32]\nbackground = [0, 0, 0, 0]\n[[object]]\nname = \"c\"\nmesh = \"cube\"\n");
+    const auto jpeg = runVersor("render " + (dir / "clear.toml").string() + " --pattern f_#.jpg -o " + (dir / "out").string());
+    CHECK(jpeg.status == 2);
+    CHECK(jpeg.err.find("versor render: --pattern: \".jpg\" files cannot hold alpha") == 0);
+    CHECK_FALSE(fs::exists(dir / "out"));
+}
