@@ -9,8 +9,10 @@ versor_add_library(render
     src/camera_rig.cpp
     src/frame_files.cpp
     src/frame_renderer.cpp
+    src/image_file.cpp
     src/osmesa_context.cpp
     src/render_job.cpp
     src/safe_files.cpp
+    src/stderr_capture.cpp
   PUBLIC versor::scene
   PRIVATE PkgConfig::OSMESA PkgConfig::OIIO Threads::Threads)

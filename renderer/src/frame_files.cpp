@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "versor/render/image_file.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
 
@@ -138,20 +139,11 @@ std::optional<std::string> writeImageFile(const std::string& path, const Image& 
 }
 
 bool isCompleteFrame(const std::string& path, int width, int height, int channels) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return false;
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        OIIO::geterror();  // clear it: a bad file is simply not complete
-        return false;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width != width || spec.height != height || spec.nchannels != channels) return false;
-    std::vector<std::uint8_t> pixels(std::size_t(width) * std::size_t(height) * std::size_t(channels));
-    const bool ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data());
-    in->close();
-    if (!ok) in->geterror();
-    return ok;
+    // A symlink or anything not a regular file under a frame's name is not
+    // a frame: it is drawn again, and the rename replaces it.
+    std::string error;
+    const auto image = readImageFile(path, FinalSymlink::Refuse, ImageContent::Verify, error);
+    return image && image->width == width && image->height == height && image->channels == channels;
 }
 
 }  // namespace versor::render

@@ -113,3 +113,28 @@ TEST_CASE("an output folder that is a file, and a format that cannot hold alpha,
     CHECK(jpeg.err.find("versor render: --pattern: \".jpg\" files cannot hold alpha") == 0);
     CHECK_FALSE(fs::exists(dir / "out"));
 }
+
+TEST_CASE("--resume over damaged frames redraws them and prints nothing of libpng's") {
+    const fs::path dir = scratchDirectory("resume-damaged");
+    const std::string render = "render --demo --frames 0-3 --size 64x48 -o " + (dir / "frames").string();
+    REQUIRE(runVersor(render + " -q").status == 0);
+    const std::string whole = bytesOf(dir / "frames" / "frame_0001.png");
+    // Cut short inside a text chunk, and inside the pixels: libpng itself
+    // printed "libpng error: ..." for each when versor asked whether they were whole.
+    std::ofstream(dir / "frames" / "frame_0001.png", std::ios::binary | std::ios::trunc) << whole.substr(0, 300);
+    std::ofstream(dir / "frames" / "frame_0002.png", std::ios::binary | std::ios::trunc) << whole.substr(0, whole.size() - 40);
+    std::ofstream(dir / "victim") << "not versor's to write";
+    fs::remove(dir / "frames" / "frame_0003.png");
+    fs::create_symlink(dir / "victim", dir / "frames" / "frame_0003.png");
+    const auto r = runVersor(render + " --resume");
+    CHECK(r.status == 0);
+    CHECK(r.err == "");
+    CHECK(r.out.find("versor render: 3 frames in ") == 0);
+    CHECK(r.out.find(", 1 already there") != std::string::npos);
+    for (const char* name : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"}) {
+        CAPTURE(name);
+        CHECK(fs::is_regular_file(fs::symlink_status(dir / "frames" / name)));
+        CHECK(isWholeImage(dir / "frames" / name, 64, 48));
+    }
+    CHECK(bytesOf(dir / "victim") == "not versor's to write");
+}

@@ -14,6 +14,7 @@
 
 #include "render_test_support.hpp"
 #include "versor/render/render_error.hpp"
+#include "versor/render/image_file.hpp"
 #include "versor/render/render_job.hpp"
 #include "versor/render/safe_files.hpp"
 
@@ -70,6 +71,16 @@ fs::path victim(const fs::path& dir, const std::string& name) {
     const fs::path path = dir / name;
     std::ofstream(path) << "not versor's to write";
     return path;
+}
+
+// The CRC-32 of PNG chunks (ISO 3309, as the PNG specification gives it).
+std::uint32_t crc32(std::string_view bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (const char b : bytes) {
+        c ^= static_cast<unsigned char>(b);
+        for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xffffffffu;
 }
 
 struct Pixels {
@@ -252,4 +263,67 @@ TEST_CASE("the writer check says why a format will not do") {
     CHECK_THROWS_WITH_AS(render::renderSequence(s, r, {}, kNeverStop), doctest::Contains("cannot hold alpha"),
                          render::UnsupportedRequest);
     CHECK(listing(dir).empty());
+}
+
+TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alpha") {
+    const fs::path dir = freshDirectory("read-image");
+    const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
+    std::string error;
+    const auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    REQUIRE_MESSAGE(image, error);
+    CHECK(image->width == 64);
+    CHECK(image->height == 48);
+    CHECK(image->channels == 4);
+    CHECK(image->alphaChannel == 3);
+    CHECK(image->straightAlpha);
+    CHECK(image->textValue("Software") == "versor test");
+    CHECK(image->textValue("versor:frame") == "1");
+    const Pixels stored = readPixels(path, true);
+    REQUIRE(image->pixels.size() == stored.values.size());
+    for (std::size_t i = 0; i < stored.values.size(); ++i) CHECK_MESSAGE(image->pixels[i] * 255 == doctest::Approx(stored.values[i]), i);
+    const auto header = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Header, error);
+    REQUIRE(header);
+    CHECK(header->pixels.empty());
+    CHECK(header->width == 64);
+}
+
+TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misnamed ones, with a reason each") {
+    const fs::path dir = freshDirectory("read-image-errors");
+    const std::string path = renderFrame(cubeOn("[0, 0, 0]"), dir, "frame_####.png");
+    std::string error;
+    using render::FinalSymlink;
+    using render::ImageContent;
+    fs::create_symlink(path, dir / "link.png");
+    CHECK_FALSE(render::readImageFile((dir / "link.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    CHECK(error == (dir / "link.png").string() + " is a symlink; versor reads only the file itself there");
+    CHECK(render::readImageFile((dir / "link.png").string(), FinalSymlink::Follow, ImageContent::Verify, error));
+    CHECK(render::isCompleteFrame(path, 64, 48, 3));
+    CHECK_FALSE(render::isCompleteFrame((dir / "link.png").string(), 64, 48, 3));
+
+    const std::string whole = bytesOf(path);
+    std::ofstream(dir / "cut.png", std::ios::binary) << whole.substr(0, whole.size() - 40);
+    CHECK_FALSE(render::readImageFile((dir / "cut.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    CHECK(error.find("cannot read " + (dir / "cut.png").string() + ": ") == 0);
+    CHECK(error.size() > ("cannot read " + (dir / "cut.png").string() + ": ").size());  // and a reason
+    CHECK_FALSE(render::isCompleteFrame((dir / "cut.png").string(), 64, 48, 3));
+
+    std::ofstream(dir / "frame.tif", std::ios::binary) << whole;  // a PNG named as a TIFF
+    CHECK_FALSE(render::readImageFile((dir / "frame.tif").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    CHECK(error.find("cannot read " + (dir / "frame.tif").string() + ": ") == 0);
+    std::ofstream(dir / "frame", std::ios::binary) << whole;
+    CHECK_FALSE(render::readImageFile((dir / "frame").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    CHECK(error.find("without a file extension") != std::string::npos);
+    fs::create_directories(dir / "folder.png");
+    CHECK_FALSE(render::readImageFile((dir / "folder.png").string(), FinalSymlink::Follow, ImageContent::Header, error));
+    CHECK(error.find("is a folder") != std::string::npos);
+
+    // A header that claims more pixels than any frame is refused before anything is allocated.
+    std::string huge = whole;
+    huge.replace(16, 8, std::string("\x00\x00\x80\x00\x00\x00\x80\x00", 8));  // IHDR: 32768 x 32768
+    const std::uint32_t crc = crc32(std::string_view(huge).substr(12, 17));     // over "IHDR" and its 13 bytes
+    for (int i = 0; i < 4; ++i) huge[std::size_t(29 + i)] = char((crc >> (24 - 8 * i)) & 0xff);
+    std::ofstream(dir / "huge.png", std::ios::binary) << huge;
+    CHECK_FALSE(render::readImageFile((dir / "huge.png").string(), FinalSymlink::Refuse, ImageContent::Pixels, error));
+    CHECK(error == "cannot read " + (dir / "huge.png").string() +
+                       ": it claims 32768x32768 pixels of 3 channels; versor reads at most 67108864 pixels of 1 to 4 channels");
 }

@@ -58,7 +58,9 @@ std::optional<std::string> writerProblem(const std::string& extension, bool alph
 [[nodiscard]] std::optional<std::string> writeImageFile(const std::string& path, const Image& image,
                                                         const FrameMetadata& metadata, const EncodeOptions& options);
 
-/// True when `path` holds a whole image of this size and channel count.
+/// True when `path` is a regular file (not a symlink) that decodes whole as
+/// an image of this size and channel count. A damaged file is simply not
+/// whole: nothing is printed.
 bool isCompleteFrame(const std::string& path, int width, int height, int channels);
 
 }  // namespace versor::render
