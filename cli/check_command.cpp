@@ -1,5 +1,7 @@
 // versor check SCENE --golden DIR: render the frames that have goldens and
 // compare them; update goldens; write a report.
+#include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -49,6 +51,10 @@ Command addCheckCommand(CLI::App& app) {
             std::cerr << "versor check: --pattern: " << error << "\n";
             return int(kBadInput);
         }
+        if (const auto problem = render::writerProblem(pattern->extension(), scene->output.transparent())) {
+            std::cerr << "versor check: --pattern: " << *problem << "\n";
+            return int(kBadInput);
+        }
         request.render.pattern = *pattern;
         request.render.size = {scene->output.width, scene->output.height, scene->output.samples};
         request.render.jobs = o->jobs > 0 ? o->jobs : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -62,11 +68,13 @@ Command addCheckCommand(CLI::App& app) {
             }
             request.frames = render::framesOf(*range);
         }
+        std::error_code ec;
         if (request.frames.empty() && request.update == regression::UpdateMode::None &&
-            !std::filesystem::is_directory(o->golden)) {
+            !std::filesystem::is_directory(o->golden, ec)) {
             std::cerr << "versor check: --golden " << o->golden << ": no such folder (use --update missing to make goldens)\n";
             return int(kBadInput);
         }
+        std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
         try {
             const regression::CheckOutcome outcome = regression::runCheck(*scene, request);
             if (outcome.frames.empty()) {
@@ -99,6 +107,9 @@ Command addCheckCommand(CLI::App& app) {
             std::cerr << "versor check: " << e.what() << "\n";
             return int(kBadInput);
         } catch (const render::RenderError& e) {
+            std::cerr << "versor check: error: " << e.what() << "\n";
+            return int(kSystemFailure);
+        } catch (const std::exception& e) {  // out of memory, or a failure nobody foresaw: still a message, not an abort
             std::cerr << "versor check: error: " << e.what() << "\n";
             return int(kSystemFailure);
         }

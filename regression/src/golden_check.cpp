@@ -1,13 +1,13 @@
 #include "versor/regression/golden_check.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
-#include <unistd.h>
 
+#include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
+#include "versor/render/safe_files.hpp"
+#include "versor/scene/file_access.hpp"
 
 namespace versor::regression {
 
@@ -18,18 +18,16 @@ std::string Environment::describe() const {
     return orUnknown(software) + ", " + orUnknown(glRenderer) + ", GL " + orUnknown(glVersion);
 }
 
+Environment environmentOf(const render::ImageFile& image) {
+    // Text from a file: made printable before it reaches a terminal or a report.
+    return {scene::printable(image.textValue("Software")), scene::printable(image.textValue("versor:gl_renderer")),
+            scene::printable(image.textValue("versor:gl_version"))};
+}
+
 Environment environmentOf(const std::string& imagePath) {
-    Environment e;
-    auto in = OIIO::ImageInput::open(imagePath);
-    if (!in) {
-        OIIO::geterror();
-        return e;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    e.software = spec.get_string_attribute("Software");
-    e.glRenderer = spec.get_string_attribute("versor:gl_renderer");
-    e.glVersion = spec.get_string_attribute("versor:gl_version");
-    return e;
+    std::string error;
+    const auto image = render::readImageFile(imagePath, render::FinalSymlink::Refuse, render::ImageContent::Header, error);
+    return image ? environmentOf(*image) : Environment{};
 }
 
 bool CheckOutcome::allPassed() const {
@@ -55,22 +53,67 @@ std::vector<std::int64_t> sampleFrames(std::int64_t n) {
     return frames;
 }
 
+namespace {
+std::string shown(const fs::path& p) { return scene::printable(p.string(), 4096); }
+
+[[noreturn]] void raise(const render::FolderProblem& problem) {
+    if (problem.badPath) throw render::UnsupportedRequest(problem.message);
+    throw render::RenderError(problem.message);
+}
+
+void prepare(const fs::path& folder, std::string_view role) {
+    if (const auto problem = render::prepareOutputFolder(folder, role)) raise(*problem);
+}
+
+// Whether anything (a file, a symlink, a folder) has the name `path`.
+bool present(const fs::path& path) {
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(path, ec);
+    if (status.type() == fs::file_type::not_found) return false;
+    if (ec) throw render::RenderError("cannot look for " + shown(path) + ": " + ec.message());
+    return true;
+}
+
+render::ImageFile readFrame(const fs::path& path) {
+    std::string error;
+    auto image = render::readImageFile(path.string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    if (!image) throw render::RenderError("cannot read back the frame just rendered: " + error);
+    return std::move(*image);
+}
+}  // namespace
+
 CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     const fs::path goldens(request.goldenDirectory);
     const render::FramePattern& pattern = request.render.pattern;
     std::vector<std::int64_t> frames = request.frames;
     if (frames.empty()) {
         for (std::int64_t f = 0; f < scene.output.frameCount; ++f)
-            if (fs::exists(goldens / pattern.fileName(f))) frames.push_back(f);
+            if (present(goldens / pattern.fileName(f))) frames.push_back(f);
         if (frames.empty() && request.update != UpdateMode::None) frames = sampleFrames(scene.output.frameCount);
     }
 
-    // Render into the report (so it can show the frames) or a scratch folder.
+    // Every folder that will be written is ready before anything is drawn.
+    // Frames are rendered into the report (so it can show them) or a private
+    // scratch folder.
+    if (request.update != UpdateMode::None) prepare(goldens, "golden folder");
     const bool scratch = request.reportDirectory.empty();
-    const fs::path actualDir = scratch ? fs::temp_directory_path() / ("versor-check-" + std::to_string(::getpid()))
-                                       : fs::path(request.reportDirectory) / "actual";
-    fs::remove_all(actualDir);
-    fs::create_directories(actualDir);
+    fs::path actualDir, diffDir;
+    if (scratch) {
+        std::string error;
+        const auto folder = render::makeScratchFolder("versor-check", error);
+        if (!folder) throw render::RenderError("cannot make a scratch folder for the frames: " + error);
+        actualDir = *folder;
+    } else {
+        const fs::path report(request.reportDirectory);
+        prepare(report, "report folder");
+        actualDir = report / "actual";
+        diffDir = report / "diff";
+        std::error_code ec;
+        fs::remove_all(actualDir, ec);  // the frames of an earlier report (a symlink there goes, not its target)
+        if (ec) throw render::RenderError("cannot clear " + shown(actualDir) + ": " + ec.message());
+        prepare(actualDir, "report folder");
+        prepare(diffDir, "report folder");
+    }
     struct Cleanup {
         fs::path dir;
         bool active;
@@ -92,32 +135,46 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         outcome.environment = {request.render.software, report.glRenderer, report.glVersion};
     }
 
-    if (request.update != UpdateMode::None) fs::create_directories(goldens);
-    if (!request.reportDirectory.empty()) fs::create_directories(fs::path(request.reportDirectory) / "diff");
     for (const std::int64_t f : frames) {
         FrameCheck check;
         check.frame = f;
         check.fileName = pattern.fileName(f);
         check.goldenPath = (goldens / check.fileName).string();
         check.actualPath = (actualDir / check.fileName).string();
-        check.goldenMissing = !fs::exists(check.goldenPath);
+        check.goldenMissing = !present(check.goldenPath);
         if (!check.goldenMissing) {
-            check.comparison = compareFiles(check.goldenPath, check.actualPath, request.tolerances);
-            check.goldenEnvironment = environmentOf(check.goldenPath);
-            const bool comparable = check.comparison.verdict == Verdict::Pass || check.comparison.verdict == Verdict::Fail;
-            if (!request.reportDirectory.empty() && comparable) {
-                const fs::path diff = (fs::path(request.reportDirectory) / "diff" / check.fileName).replace_extension(".png");
-                if (!writeDifferenceImage(check.goldenPath, check.actualPath, diff.string()))
+            // A golden is read only as the file in the golden folder: a symlink
+            // there fails the check (and --update changed replaces it).
+            std::string error;
+            const auto golden =
+                render::readImageFile(check.goldenPath, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+            if (!golden) {
+                check.comparison.verdict = Verdict::Unreadable;
+                check.comparison.message = "the golden: " + error;
+            } else {
+                const render::ImageFile actual = readFrame(check.actualPath);
+                check.comparison = compareImages(*golden, actual, request.tolerances);
+                check.goldenEnvironment = environmentOf(*golden);
+                const bool comparable = check.comparison.verdict == Verdict::Pass || check.comparison.verdict == Verdict::Fail;
+                if (!scratch && comparable) {
+                    const fs::path diff = (diffDir / check.fileName).replace_extension(".png");
+                    if (const auto problem = writeDifferenceImage(*golden, actual, diff.string()))
+                        throw render::RenderError(*problem);
                     check.diffPath = diff.string();
+                }
             }
         }
         const bool write = request.update == UpdateMode::All ||
                            (request.update == UpdateMode::Missing && check.goldenMissing) ||
                            (request.update == UpdateMode::Changed && !check.passed());  // a missing golden fails too
         if (write) {
-            std::error_code ec;
-            fs::copy_file(check.actualPath, check.goldenPath, fs::copy_options::overwrite_existing, ec);
-            if (ec) throw render::RenderError("cannot write the golden " + check.goldenPath + ": " + ec.message());
+            // The frame's bytes, through a new file in the golden folder and a
+            // rename: never through whatever has the golden's name.
+            std::string error;
+            const auto bytes = scene::readWholeFile(check.actualPath, render::kMaxImageFileBytes, error);
+            if (!bytes) throw render::RenderError("cannot read back the frame just rendered: " + error);
+            if (const auto problem = render::replaceFile(check.goldenPath, *bytes))
+                throw render::RenderError("cannot write the golden: " + *problem);
             check.updated = true;
             outcome.written.push_back(check.goldenPath);
         }

@@ -3,48 +3,59 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "number_text.hpp"
+#include "versor/render/frame_files.hpp"
+#include "versor/scene/file_access.hpp"
 
 namespace versor::regression {
 
 namespace {
-bool readInto(OIIO::ImageBuf& image, const std::string& path, std::string& error) {
-    image.reset(path);
-    if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-        error = "cannot read " + path + ": " + image.geterror();
-        return false;
-    }
-    return true;
+namespace IBA = OIIO::ImageBufAlgo;
+
+// An ImageBuf over an ImageFile's pixels (no copy; OpenImageIO only reads them).
+OIIO::ImageBuf wrap(const render::ImageFile& f) {
+    OIIO::ImageSpec spec(f.width, f.height, f.channels, OIIO::TypeDesc::FLOAT);
+    spec.alpha_channel = f.alphaChannel;
+    return OIIO::ImageBuf(spec, const_cast<float*>(f.pixels.data()));
 }
 
+// The image as it looks over black: straight colour multiplied by alpha;
+// premultiplied and opaque images as they are.
+OIIO::ImageBuf seenOverBlack(const render::ImageFile& f) {
+    OIIO::ImageBuf stored = wrap(f);
+    if (!f.straightAlpha) return stored;
+    return IBA::premult(stored);
+}
+
+std::optional<render::ImageFile> readUserImage(const std::string& path, std::string& error) {
+    return render::readImageFile(path, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+}
 }  // namespace
 
-Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& t) {
+Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& t) {
     Comparison c;
-    OIIO::ImageBuf a, b;
-    if (!readInto(a, reference, c.message) || !readInto(b, actual, c.message)) return c;
-    const OIIO::ImageSpec &sa = a.spec(), &sb = b.spec();
-    c.width = sa.width, c.height = sa.height, c.channels = sa.nchannels;
-    if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels) {
+    c.width = reference.width, c.height = reference.height, c.channels = reference.channels;
+    if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels) {
         c.verdict = Verdict::Mismatch;
-        c.message = "the images are not comparable: " + std::to_string(sa.width) + "x" + std::to_string(sa.height) + " with " +
-                    std::to_string(sa.nchannels) + " channels against " + std::to_string(sb.width) + "x" +
-                    std::to_string(sb.height) + " with " + std::to_string(sb.nchannels);
+        c.message = "the images are not comparable: " + std::to_string(reference.width) + "x" + std::to_string(reference.height) +
+                    " with " + std::to_string(reference.channels) + " channels against " + std::to_string(actual.width) + "x" +
+                    std::to_string(actual.height) + " with " + std::to_string(actual.channels);
         return c;
     }
-    if (OIIO::ImageBufAlgo::computePixelHashSHA1(a) == OIIO::ImageBufAlgo::computePixelHashSHA1(b)) {
+    if (reference.pixels == actual.pixels) {
         c.verdict = Verdict::Exact;
         return c;
     }
-    const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, float(t.fail), float(t.fail));
+    const OIIO::ImageBuf a = seenOverBlack(reference), b = seenOverBlack(actual);
+    const IBA::CompareResults r = IBA::compare(a, b, float(t.fail), float(t.fail));
     c.maxError = r.maxerror;
     c.meanError = r.meanerror;
     c.maxX = r.maxx, c.maxY = r.maxy, c.maxChannel = r.maxc;
     c.differing = std::int64_t(r.nfail);
-    c.differingPercent = 100.0 * double(r.nfail) / (double(sa.width) * double(sa.height));
+    c.differingPercent = 100.0 * double(r.nfail) / (double(reference.width) * double(reference.height));
     std::string why;
     const auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
     if (c.differingPercent > t.failPercent)
@@ -57,13 +68,21 @@ Comparison compareFiles(const std::string& reference, const std::string& actual,
     return c;
 }
 
-std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
+Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& t) {
+    Comparison c;
+    const auto a = readUserImage(reference, c.message);
+    if (!a) return c;
+    const auto b = readUserImage(actual, c.message);
+    if (!b) return c;
+    return compareImages(*a, *b, t);
+}
+
+std::optional<std::string> writeDifferenceImage(const render::ImageFile& reference, const render::ImageFile& actual,
                                                 const std::string& output, double gain) {
-    namespace IBA = OIIO::ImageBufAlgo;
-    OIIO::ImageBuf a, b;
-    std::string error;
-    if (!readInto(a, reference, error) || !readInto(b, actual, error)) return error;
-    const OIIO::ROI rgb(0, a.spec().width, 0, a.spec().height, 0, 1, 0, std::min(3, a.spec().nchannels));
+    if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels)
+        return "cannot write " + scene::printable(output, 4096) + ": the images are not the same size";
+    const OIIO::ImageBuf a = seenOverBlack(reference), b = seenOverBlack(actual);
+    const OIIO::ROI rgb(0, reference.width, 0, reference.height, 0, 1, 0, std::min(3, reference.channels));
     // One channel each: the largest channel error, and the reference's
     // brightest channel dimmed to a third so the red stands out on any colour.
     const OIIO::ImageBuf diff = IBA::maxchan(IBA::absdiff(a, b, rgb));
@@ -71,8 +90,27 @@ std::optional<std::string> writeDifferenceImage(const std::string& reference, co
     const OIIO::ImageBuf red = IBA::add(grey, IBA::mul(diff, float(gain)));
     const OIIO::ImageBuf rgbOut = IBA::channel_append(IBA::channel_append(red, grey), grey);
     const OIIO::ImageBuf clamped = IBA::clamp(rgbOut, 0.0f, 1.0f);
-    if (!clamped.write(output, OIIO::TypeDesc::UINT8)) return "cannot write " + output + ": " + clamped.geterror();
-    return std::nullopt;
+    // Into versor's frame layout (bottom-up RGBA rows), so it is written as frames are.
+    render::Image picture;
+    picture.width = reference.width;
+    picture.height = reference.height;
+    picture.pixels.assign(picture.byteCount(), 255);
+    const auto rowBytes = OIIO::stride_t(picture.rowBytes());
+    std::uint8_t* topRow = picture.pixels.data() + std::size_t(picture.height - 1) * picture.rowBytes();
+    if (!clamped.get_pixels(OIIO::ROI(0, picture.width, 0, picture.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, topRow,
+                            render::Image::kStride, -rowBytes))
+        return "cannot make the difference image " + scene::printable(output, 4096) + ": " + scene::printable(clamped.geterror());
+    return render::writeImageFile(output, picture, {}, {});
+}
+
+std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
+                                                const std::string& output, double gain) {
+    std::string error;
+    const auto a = readUserImage(reference, error);
+    if (!a) return error;
+    const auto b = readUserImage(actual, error);
+    if (!b) return error;
+    return writeDifferenceImage(*a, *b, output, gain);
 }
 
 std::string describe(const Comparison& c, const Tolerances& t) {

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "number_text.hpp"
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
+
+#include "number_text.hpp"
+#include "versor/render/image_file.hpp"
+#include "versor/render/safe_files.hpp"
+#include "versor/scene/file_access.hpp"
 
 namespace versor::regression {
 
@@ -42,12 +44,12 @@ std::string base64(const std::string& bytes) {
     return out;
 }
 
-/// The file as a data: URI, so the page needs nothing beside it.
+/// The file as a data: URI, so the page needs nothing beside it; "" when it
+/// cannot be read as a regular file (a symlink is not followed out of the folder).
 std::string dataUri(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return "";
-    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    return "data:image/png;base64," + base64(bytes);
+    std::string error;
+    const auto bytes = scene::readWholeFile(path, render::kMaxImageFileBytes, error);
+    return bytes ? "data:image/png;base64," + base64(*bytes) : "";
 }
 
 std::string statusOf(const FrameCheck& f) {
@@ -104,7 +106,7 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(directory, ec);
-    if (ec) return "cannot create the report folder " + directory + ": " + ec.message();
+    if (ec) return "cannot create the report folder " + scene::printable(directory, 4096) + ": " + ec.message();
 
     std::size_t exact = 0, pass = 0, fail = 0;
     const FrameCheck* firstFailure = nullptr;
@@ -149,7 +151,9 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
              << escape(f.fileName) << ")<span class=\"badge " << cssClass(f) << "\">" << statusOf(f) << "</span></h2>\n";
         html << "<p class=\"figures\">" << escape(f.goldenMissing ? "no golden to compare with" : describe(f.comparison, t))
              << "</p>\n<div class=\"images\">";
-        const std::string golden = f.goldenMissing ? "" : dataUri(f.goldenPath), actual = dataUri(f.actualPath);
+        // A golden that is no image is not embedded: the page shows images only.
+        const bool showGolden = !f.goldenMissing && f.comparison.verdict != Verdict::Unreadable;
+        const std::string golden = showGolden ? dataUri(f.goldenPath) : "", actual = dataUri(f.actualPath);
         if (!golden.empty()) html << "<figure><img alt=\"golden\" src=\"" << golden << "\"><figcaption>golden</figcaption></figure>";
         html << "<figure><img alt=\"actual\" src=\"" << actual << "\"><figcaption>actual</figcaption></figure>";
         if (!f.diffPath.empty())
@@ -165,12 +169,8 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     html << "<script>" << kScript << "</script>\n</body></html>\n";
 
     const fs::path dir(directory);
-    std::ofstream page(dir / "index.html");
-    page << html.str();
-    std::ofstream junit(dir / "junit.xml");
-    junit << junitXml(sceneName, outcome, t);
-    if (!page || !junit) return "cannot write the report into " + directory;
-    return std::nullopt;
+    if (auto problem = render::replaceFile(dir / "index.html", html.str())) return problem;
+    return render::replaceFile(dir / "junit.xml", junitXml(sceneName, outcome, t));
 }
 
 std::string junitXml(const std::string& sceneName, const CheckOutcome& outcome, const Tolerances& t) {

@@ -46,7 +46,7 @@ std::optional<std::string> readBytes(const std::string& path, FinalSymlink symli
     }
     const fs::path real = fs::canonical(path, ec);
     if (ec) {
-        error = "cannot open " + scene::printable(path, kShownPathBytes) + ": " + ec.message();
+        error = "cannot read " + scene::printable(path, kShownPathBytes) + ": " + ec.message();
         return std::nullopt;
     }
     return scene::readWholeFile(real, kMaxImageFileBytes, error);

@@ -50,6 +50,8 @@ bool hasTemporaryFiles(const fs::path& dir) {
 
 // 160x120 demo frames, unfiltered and uncompressed: about 58 KB each, so a
 // 200 KiB disk takes three of them.
+const std::string kScenesDir = VERSOR_SCENES_DIR;
+
 const std::string kLargeFrames = "render --demo --png-compression 0 -q ";
 }  // namespace
 
@@ -137,4 +139,48 @@ TEST_CASE("--resume over damaged frames redraws them and prints nothing of libpn
         CHECK(isWholeImage(dir / "frames" / name, 64, 48));
     }
     CHECK(bytesOf(dir / "victim") == "not versor's to write");
+}
+
+TEST_CASE("check --update onto a full disk fails naming the golden, and leaves no partial golden") {
+    const fs::path dir = scratchDirectory("full-disk-goldens");
+    const versor::test::TinyDisk disk(dir / "disk", 120);
+    REQUIRE_MESSAGE(disk.mounted(), disk.error());
+    // Four uncompressed 160x120 goldens (BMP, 58 KB each) do not fit in 120 KiB.
+    versor::test::writeFile(dir / "big.toml",
+                            "[output]\nsize = [160, 120]\nframes = 8\nsamples = 1\n[check]\n[[object]]\nname = \"c\"\n"
+                            "mesh = \"cube\"\nspin = { axis = [0, 1, 0], speed = 90 }\n");
+    const fs::path golden = dir / "disk" / "golden";
+    const auto r = runVersor("check " + (dir / "big.toml").string() + " --golden " + golden.string() +
+                             " --update missing --pattern frame_#.bmp");
+    CHECK(r.status == 3);
+    CHECK(r.err.find("versor check: error: cannot write the golden: cannot write " + golden.string() + "/frame_") == 0);
+    CHECK(r.err.find("No space left on device") != std::string::npos);
+    const auto written = contents(golden);
+    CHECK(written.size() < 4);
+    for (const auto& [name, bytes] : written) {
+        CAPTURE(name);
+        CHECK(isWholeImage(golden / name, 160, 120));
+    }
+    CHECK_FALSE(hasTemporaryFiles(golden));
+}
+
+TEST_CASE("check: a report or golden folder that is a file is bad input, an unusable TMPDIR a failure of the system") {
+    const fs::path dir = scratchDirectory("check-bad-folders");
+    versor::test::writeFile(dir / "a-file", "x");
+    const std::string check = "check " + kScenesDir + "/essay-rotation.toml --frames 0-0 ";
+    const auto report = runVersor(check + "--golden " + (dir / "golden").string() + " --update missing --report " + (dir / "a-file").string());
+    CHECK(report.status == 2);
+    CHECK(report.err == "versor check: the report folder " + (dir / "a-file").string() + " is a file, not a folder\n");
+    const auto golden = runVersor(check + "--golden " + (dir / "a-file").string() + " --update missing");
+    CHECK(golden.status == 2);
+    CHECK(golden.err == "versor check: the golden folder " + (dir / "a-file").string() + " is a file, not a folder\n");
+    CHECK(bytesOf(dir / "a-file") == "x");
+    REQUIRE(runVersor(check + "--golden " + (dir / "golden").string() + " --update missing").status == 0);
+    const auto tmp = runVersor(check + "--golden " + (dir / "golden").string(), "TMPDIR=" + (dir / "no-such").string());
+    CHECK(tmp.status == 3);
+    CHECK(tmp.err == "versor check: error: cannot make a scratch folder for the frames: the temporary folder TMPDIR=" +
+                         (dir / "no-such").string() + " is unusable: No such file or directory\n");
+    const auto tmpFile = runVersor(check + "--golden " + (dir / "golden").string(), "TMPDIR=" + (dir / "a-file").string());
+    CHECK(tmpFile.status == 3);
+    CHECK(tmpFile.err.find("is unusable: Not a directory") != std::string::npos);
 }

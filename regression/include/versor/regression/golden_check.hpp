@@ -24,7 +24,10 @@ struct Environment {
     std::string describe() const;
 };
 
-/// The environment recorded in an image file's metadata (empty fields when absent).
+/// The environment recorded in an image's metadata (empty fields when
+/// absent), made printable: it comes from a file.
+Environment environmentOf(const render::ImageFile& image);
+/// The same for the image file `imagePath` (not a symlink).
 Environment environmentOf(const std::string& imagePath);
 
 struct CheckRequest {
@@ -61,8 +64,12 @@ struct CheckOutcome {
 /// the first, the last and two between, which show the motion.
 std::vector<std::int64_t> sampleFrames(std::int64_t frameCount);
 
-/// Runs the check. Throws render::RenderError / UnsupportedRequest like
-/// render::renderSequence.
+/// Runs the check. Prepares every folder it writes (goldens with --update,
+/// the report) before drawing; a scratch folder for the frames comes from
+/// render::makeScratchFolder. Goldens are written through
+/// render::replaceFile. Throws render::UnsupportedRequest when a folder is
+/// a file or the GL cannot honour the request (bad input), RenderError when
+/// the system fails, with the path and the reason.
 CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request);
 
 }  // namespace versor::regression

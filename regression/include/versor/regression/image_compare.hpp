@@ -1,16 +1,23 @@
 #pragma once
 // Comparing two images with OpenImageIO (ImageBufAlgo::compare), and the
 // picture of their difference.
+//
+// "Exact" means the same stored pixels. Errors are measured on the images as
+// they look over black: straight colour (PNG) is multiplied by alpha first,
+// so an edge pixel of alpha 1/255, whose straight colour 8 bits cannot pin
+// down, moves the measure by at most 1/255 and not by its whole colour;
+// alpha itself is compared as a channel.
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "versor/regression/tolerances.hpp"
+#include "versor/render/image_file.hpp"
 
 namespace versor::regression {
 
 enum class Verdict {
-    Exact,     ///< the same pixels (equal SHA-1 of the pixel data)
+    Exact,     ///< the same stored pixels
     Pass,      ///< within the tolerances
     Fail,      ///< outside them
     Mismatch,  ///< different sizes or channel counts: not comparable
@@ -28,14 +35,22 @@ struct Comparison {
     bool passed() const { return verdict == Verdict::Exact || verdict == Verdict::Pass; }
 };
 
-/// Compares `actual` with `reference` (both files).
+/// Compares two images read with render::ImageContent::Pixels.
+Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& tolerances);
+
+/// Compares `actual` with `reference`, files a user named (symlinks followed).
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& tolerances);
 
-/// Writes the difference of two same-sized images: the reference dimmed to a
-/// third, with each pixel's largest channel error amplified ×`gain` added in
-/// red. Returns an error message, or nothing.
-std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
-                                                const std::string& output, double gain = 8);
+/// Writes the difference of two same-sized images to `output` (through
+/// render::writeImageFile): the reference dimmed to a third, with each
+/// pixel's largest channel error amplified ×`gain` added in red. Returns an
+/// error message, or nothing.
+[[nodiscard]] std::optional<std::string> writeDifferenceImage(const render::ImageFile& reference,
+                                                              const render::ImageFile& actual, const std::string& output,
+                                                              double gain = 8);
+/// The same for files a user named.
+[[nodiscard]] std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
+                                                              const std::string& output, double gain = 8);
 
 /// One line for a person: "exact", "pass: ...", "FAIL: ...".
 std::string describe(const Comparison& c, const Tolerances& tolerances);

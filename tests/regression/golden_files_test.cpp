@@ -1,0 +1,179 @@
+// Goldens and reports on disk: written only by rename inside their own
+// folders, read only as the files there, and transparent goldens compared
+// as they look.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "render_test_support.hpp"
+#include "versor/regression/golden_check.hpp"
+#include "versor/regression/image_compare.hpp"
+#include "versor/regression/report.hpp"
+#include "versor/render/render_error.hpp"
+
+using namespace versor;
+using namespace versor::regression;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path freshDirectory(const std::string& name) {
+    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string cubeScene(double degrees) {
+    return std::string("[output]\nsize = [48, 36]\nfps = 10\nframes = 4\nsamples = 4\n"
+                       "[camera]\nposition = [3, 2.5, 4]\ntarget = [0, 0, 0]\n"
+                       "[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.8, 0.5, 0.3]\n"
+                       "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
+                       "[[object.keys]]\ntime = 0.3\naxis = [0, 1, 0]\nangle = ") +
+           std::to_string(degrees) + "\n";
+}
+
+CheckRequest checkRequest(const fs::path& golden, UpdateMode update = UpdateMode::None) {
+    CheckRequest r;
+    r.goldenDirectory = golden.string();
+    r.update = update;
+    std::string error;
+    r.render.pattern = *render::FramePattern::parse("frame_####.png", error);
+    r.render.size = {48, 36, 4};
+    r.render.jobs = 2;
+    r.render.software = "versor test";
+    return r;
+}
+
+/// 200 characters of base64 from the middle of `bytes`, where two PNGs of
+/// different pictures differ, to look for a file embedded in a report.
+std::string base64Middle(const std::string& bytes) {
+    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i + 2 < bytes.size(); i += 3) {
+        const std::uint32_t v = (std::uint32_t(static_cast<unsigned char>(bytes[i])) << 16) |
+                                (std::uint32_t(static_cast<unsigned char>(bytes[i + 1])) << 8) |
+                                std::uint32_t(static_cast<unsigned char>(bytes[i + 2]));
+        for (int k = 0; k < 4; ++k) out += kAlphabet[(v >> (18 - 6 * k)) & 63];
+    }
+    return out.substr(out.size() / 8 * 4, 200);
+}
+}  // namespace
+
+TEST_CASE("--update changed replaces a golden that is a symlink, and leaves what it points to alone") {
+    const fs::path dir = freshDirectory("golden-symlink");
+    const fs::path golden = dir / "golden";
+    REQUIRE(runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing)).written.size() == 4);
+    // Outside the golden folder, an image a symlink in it points to.
+    runCheck(test::parseScene(cubeScene(75)), checkRequest(dir / "elsewhere", UpdateMode::Missing));
+    const fs::path outside = dir / "elsewhere" / "frame_0001.png";
+    const std::string before = bytesOf(outside);
+    fs::remove(golden / "frame_0001.png");
+    fs::create_symlink(outside, golden / "frame_0001.png");
+
+    const CheckOutcome checked = runCheck(test::parseScene(cubeScene(60)), checkRequest(golden));
+    REQUIRE(checked.frames.size() == 4);
+    CHECK(checked.frames[1].comparison.verdict == Verdict::Unreadable);  // read only as the file itself
+    CHECK(checked.frames[1].comparison.message.find("is a symlink") != std::string::npos);
+
+    const CheckOutcome changed = runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Changed));
+    CHECK(changed.written == std::vector<std::string>{(golden / "frame_0001.png").string()});
+    CHECK(bytesOf(outside) == before);
+    CHECK(fs::is_regular_file(fs::symlink_status(golden / "frame_0001.png")));
+    CHECK(runCheck(test::parseScene(cubeScene(60)), checkRequest(golden)).allPassed());
+    CHECK(listing(golden) == std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"});
+}
+
+TEST_CASE("a golden folder that is a symlink gets its goldens by rename inside the folder it names") {
+    const fs::path dir = freshDirectory("golden-folder-symlink");
+    fs::create_directories(dir / "real");
+    fs::create_directory_symlink(dir / "real", dir / "golden");
+    REQUIRE(runCheck(test::parseScene(cubeScene(60)), checkRequest(dir / "golden", UpdateMode::Missing)).written.size() == 4);
+    CHECK(listing(dir / "real") == std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"});
+    for (const auto& name : listing(dir / "real")) CHECK(fs::is_regular_file(fs::symlink_status(dir / "real" / name)));
+    CHECK(fs::is_symlink(fs::symlink_status(dir / "golden")));
+    CHECK(runCheck(test::parseScene(cubeScene(60)), checkRequest(dir / "golden")).allPassed());
+}
+
+TEST_CASE("a golden folder or report folder that is a file is bad input, before anything is drawn") {
+    const fs::path dir = freshDirectory("golden-folder-file");
+    std::ofstream(dir / "a-file") << "x";
+    const auto scene = test::parseScene(cubeScene(60));
+    CHECK_THROWS_WITH_AS(runCheck(scene, checkRequest(dir / "a-file", UpdateMode::Missing)),
+                         doctest::Contains("the golden folder"), render::UnsupportedRequest);
+    auto request = checkRequest(dir / "golden", UpdateMode::Missing);
+    request.reportDirectory = (dir / "a-file").string();
+    CHECK_THROWS_WITH_AS(runCheck(scene, request), doctest::Contains("is a file, not a folder"), render::UnsupportedRequest);
+    CHECK(bytesOf(dir / "a-file") == "x");
+}
+
+TEST_CASE("the report replaces symlinks planted at its file names and embeds no golden that is a symlink") {
+    const fs::path dir = freshDirectory("report-symlinks");
+    const fs::path golden = dir / "golden", report = dir / "report";
+    runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing));
+    runCheck(test::parseScene(cubeScene(75)), checkRequest(dir / "elsewhere", UpdateMode::Missing));
+    const fs::path outside = dir / "elsewhere" / "frame_0002.png";
+    fs::remove(golden / "frame_0002.png");
+    fs::create_symlink(outside, golden / "frame_0002.png");
+    fs::create_directories(report);
+    std::ofstream(dir / "victim") << "not versor's to write";
+    fs::create_symlink(dir / "victim", report / "index.html");
+    fs::create_symlink(dir / "victim", report / "junit.xml");
+
+    auto request = checkRequest(golden);
+    request.reportDirectory = report.string();
+    const CheckOutcome outcome = runCheck(test::parseScene(cubeScene(60)), request);
+    REQUIRE_FALSE(writeReports(report.string(), "cube", outcome, request.tolerances));
+    CHECK(bytesOf(dir / "victim") == "not versor's to write");
+    CHECK(fs::is_regular_file(fs::symlink_status(report / "index.html")));
+    CHECK(fs::is_regular_file(fs::symlink_status(report / "junit.xml")));
+    const std::string html = bytesOf(report / "index.html");
+    CHECK(html.find("<section id=\"frame-2\" class=\"fail\">") != std::string::npos);
+    CHECK(html.find(base64Middle(bytesOf(outside))) == std::string::npos);  // the file outside is not in the page
+    CHECK(html.find(base64Middle(bytesOf(golden / "frame_0001.png"))) != std::string::npos);
+}
+
+TEST_CASE("transparent images compare as they look over black: exact only for the same stored pixels") {
+    const fs::path dir = freshDirectory("compare-alpha");
+    // Straight RGBA as PNG holds it: a half-covered edge pixel and a fully transparent one.
+    const auto write = [&](const std::string& name, float hiddenRed) {
+        OIIO::ImageSpec spec(8, 8, 4, OIIO::TypeDesc::FLOAT);
+        spec.alpha_channel = 3;
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+        OIIO::ImageBuf image(spec);
+        const float opaque[4] = {0.8f, 0.5f, 0.3f, 1.0f};
+        OIIO::ImageBufAlgo::fill(image, opaque);
+        const float edge[4] = {0.8f, 0.5f, 0.3f, 0.5f}, hidden[4] = {hiddenRed, 0.0f, 0.0f, 0.0f};
+        image.setpixel(3, 3, edge, 4);
+        image.setpixel(5, 5, hidden, 4);
+        REQUIRE(image.write((dir / name).string(), OIIO::TypeDesc::UINT8));
+        return (dir / name).string();
+    };
+    const std::string a = write("a.png", 0.0f), b = write("b.png", 1.0f), again = write("again.png", 0.0f);
+    CHECK(compareFiles(a, again, {}).verdict == Verdict::Exact);
+    // Colour under alpha 0 is stored but cannot be seen: not exact, and no error.
+    const Comparison hidden = compareFiles(a, b, {});
+    CHECK(hidden.verdict == Verdict::Pass);
+    CHECK(hidden.maxError == 0);
+    std::string error;
+    const auto image = render::readImageFile(a, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+    REQUIRE(image);
+    CHECK(image->straightAlpha);
+    CHECK(image->pixels[(3 * 8 + 3) * 4] == doctest::Approx(0.8).epsilon(0.01));  // as stored, not multiplied by alpha
+}
