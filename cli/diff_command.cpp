@@ -20,11 +20,13 @@ Command addDiffCommand(CLI::App& app) {
     cmd->add_option("-o,--output", o->output, "Write a difference image here");
     addToleranceOptions(*cmd, o->tolerances);
     return [o]() {
-        for (const std::string& path : {o->reference, o->actual})
-            if (!std::filesystem::exists(path)) {
+        for (const std::string& path : {o->reference, o->actual}) {
+            std::error_code ec;
+            if (std::filesystem::symlink_status(path, ec).type() == std::filesystem::file_type::not_found) {
                 std::cerr << "versor diff: " << path << ": no such file\n";
                 return int(kBadInput);
             }
+        }
         const regression::Tolerances t = o->tolerances.over({});
         const regression::Comparison c = regression::compareFiles(o->reference, o->actual, t);
         if (c.verdict == regression::Verdict::Unreadable) {

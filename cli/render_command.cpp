@@ -136,6 +136,10 @@ int run(const Options& o) {
         progress.abandon();
         std::cerr << "versor render: error: " << e.what() << "\n";
         return kSystemFailure;
+    } catch (const std::exception& e) {  // out of memory, or a failure nobody foresaw: a message, not an abort
+        progress.abandon();
+        std::cerr << "versor render: error: " << e.what() << "\n";
+        return kSystemFailure;
     }
 }
 }  // namespace

@@ -11,25 +11,38 @@
 #include "versor/render/image_file.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
+#include "versor/scene/loader.hpp"
 
 namespace versor::render {
 
+namespace {
+constexpr std::size_t kMaxFileNameBytes = 255;
+}  // namespace
+
 std::optional<FramePattern> FramePattern::parse(const std::string& pattern, std::string& error) {
     if (pattern.find('#') == std::string::npos) {
-        error = "the pattern \"" + pattern + "\" has no # for the frame number (e.g. frame_####.png)";
+        error = "the pattern \"" + scene::printable(pattern) + "\" has no # for the frame number (e.g. frame_####.png)";
         return std::nullopt;
     }
     if (pattern.find('/') != std::string::npos) {
-        error = "the pattern \"" + pattern + "\" names a folder; give the folder with -o and a file name here";
+        error = "the pattern \"" + scene::printable(pattern) + "\" names a folder; give the folder with -o and a file name here";
         return std::nullopt;
     }
     const auto dot = pattern.rfind('.');
     if (dot == std::string::npos || dot + 1 == pattern.size() || pattern.find('#', dot) != std::string::npos) {
-        error = "the pattern \"" + pattern + "\" has no file extension to choose the image format (e.g. .png)";
+        error = "the pattern \"" + scene::printable(pattern) + "\" has no file extension to choose the image format (e.g. .png)";
         return std::nullopt;
     }
     FramePattern p;
     p.pattern_ = pattern;
+    // Every name must fit in a directory entry (NAME_MAX, 255 bytes on
+    // Linux file systems); the last frame a scene may have makes the longest.
+    const std::size_t longest = p.fileName(scene::Limits::maxFrames - 1).size();
+    if (longest > kMaxFileNameBytes) {
+        error = "the pattern \"" + scene::printable(pattern) + "\" makes file names of up to " + std::to_string(longest) +
+                " bytes; a file name may have at most " + std::to_string(kMaxFileNameBytes);
+        return std::nullopt;
+    }
     p.extension_ = pattern.substr(dot);
     std::transform(p.extension_.begin(), p.extension_.end(), p.extension_.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });

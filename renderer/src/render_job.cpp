@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "bounded_queue.hpp"
@@ -87,39 +88,44 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     std::string error;
 
     std::vector<std::thread> encoders;
-    for (int j = 0; j < jobs; ++j)
-        encoders.emplace_back([&] {
-            FrameMetadata metadata;
-            while (auto pending = toEncode.pop()) {
-                if (!failed) {
-                    const auto encodeStart = Clock::now();
-                    std::optional<std::string> message;
-                    try {
-                        metadata.text = common.text;
-                        metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
-                        metadata.text.emplace_back("versor:time", timeText(pending->time));
-                        message = writeImageFile(pathOf(pending->frame), pending->image, metadata, request.encode);
-                    } catch (const std::exception& e) {  // out of memory: an exception must not end the thread
-                        message = std::string("cannot write ") + pathOf(pending->frame) + ": " + e.what();
-                    }
-                    encodeSeconds += std::chrono::duration<double>(Clock::now() - encodeStart).count();
-                    if (message) {
-                        std::lock_guard lock(errorMutex);
-                        if (!failed.exchange(true)) error = "frame " + std::to_string(pending->frame) + ": " + *message;
-                    } else {
-                        double expected = -1;
-                        firstFrame.compare_exchange_strong(expected, elapsed());
-                        ++written;
-                    }
+    const auto encode = [&] {
+        FrameMetadata metadata;
+        while (auto pending = toEncode.pop()) {
+            if (!failed) {
+                const auto encodeStart = Clock::now();
+                std::optional<std::string> message;
+                try {
+                    metadata.text = common.text;
+                    metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
+                    metadata.text.emplace_back("versor:time", timeText(pending->time));
+                    message = writeImageFile(pathOf(pending->frame), pending->image, metadata, request.encode);
+                } catch (const std::exception& e) {  // out of memory: an exception must not end the thread
+                    message = std::string("cannot write ") + pathOf(pending->frame) + ": " + e.what();
                 }
-                freeBuffers.push(std::move(pending->image));
+                encodeSeconds += std::chrono::duration<double>(Clock::now() - encodeStart).count();
+                if (message) {
+                    std::lock_guard lock(errorMutex);
+                    if (!failed.exchange(true)) error = "frame " + std::to_string(pending->frame) + ": " + *message;
+                } else {
+                    double expected = -1;
+                    firstFrame.compare_exchange_strong(expected, elapsed());
+                    ++written;
+                }
             }
-        });
+            freeBuffers.push(std::move(pending->image));
+        }
+    };
 
     const auto finish = [&] {
         toEncode.close();
         for (std::thread& t : encoders) t.join();
     };
+    try {
+        for (int j = 0; j < jobs; ++j) encoders.emplace_back(encode);
+    } catch (const std::system_error& e) {  // the system has no thread to give: join those started
+        finish();
+        throw RenderError(std::string("cannot start an encoder thread: ") + e.what());
+    }
     try {
         std::vector<scene::ObjectState> states;
         // Frames drawn whose pixels the GL is still copying out, oldest first.

@@ -184,3 +184,17 @@ TEST_CASE("check: a report or golden folder that is a file is bad input, an unus
     CHECK(tmpFile.status == 3);
     CHECK(tmpFile.err.find("is unusable: Not a directory") != std::string::npos);
 }
+
+TEST_CASE("a pattern whose names are too long for a file name is bad input for render and check, exit 2") {
+    const fs::path dir = scratchDirectory("long-pattern");
+    const std::string pattern = std::string(300, 'f') + "_#.png";
+    const auto render = runVersor("render --demo --frame 0 --size 32x24 --pattern " + pattern + " -o " + dir.string());
+    CHECK(render.status == 2);
+    CHECK(render.err.find("versor render: --pattern: the pattern \"fff") == 0);
+    CHECK(render.err.find("a file name may have at most 255") != std::string::npos);
+    const auto check = runVersor("check " + kScenesDir + "/essay-rotation.toml --golden " + (dir / "golden").string() +
+                                 " --update missing --pattern " + pattern);
+    CHECK(check.status == 2);
+    CHECK(check.err.find("a file name may have at most 255") != std::string::npos);
+    CHECK(fs::is_empty(dir));
+}

@@ -65,6 +65,18 @@ TEST_CASE("frame patterns: # runs become zero-padded frame numbers") {
     CHECK_FALSE(render::FramePattern::parse("frame_#", error));
 }
 
+TEST_CASE("frame patterns whose names could be longer than a file name may be are refused") {
+    std::string error;
+    // The last frame a scene may have, 999999, makes the longest name: 244 + 1 + 6 + 4 = 255 bytes.
+    const std::string longest = std::string(244, 'f') + "_#.png";
+    const auto fits = render::FramePattern::parse(longest, error);
+    REQUIRE(fits);
+    CHECK(fits->fileName(999999).size() == 255);
+    CHECK_FALSE(render::FramePattern::parse("f" + longest, error));
+    CHECK(error.find("makes file names of up to 256 bytes; a file name may have at most 255") != std::string::npos);
+    CHECK_FALSE(render::FramePattern::parse(std::string(10, 'f') + std::string(250, '#') + ".png", error));
+}
+
 TEST_CASE("a sequence renders every frame, whole, with no temporary files left") {
     const auto s = test::parseScene(kSpinningCube);
     const fs::path dir = freshDirectory("sequence");

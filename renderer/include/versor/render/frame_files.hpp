@@ -19,7 +19,8 @@ namespace versor::render {
 class FramePattern {
 public:
     /// Empty, with `error` set, for a pattern without '#', with a path
-    /// separator, or without an extension.
+    /// separator, without an extension, or whose names can be longer than a
+    /// file name may be (255 bytes).
     static std::optional<FramePattern> parse(const std::string& pattern, std::string& error);
     std::string fileName(std::int64_t frame) const;
     /// The lower-case extension with its dot, e.g. ".png".
