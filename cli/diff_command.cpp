@@ -1,12 +1,29 @@
 // versor diff A B: compare two images.
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "tolerance_options.hpp"
 #include "versor/regression/image_compare.hpp"
+#include "versor/render/frame_files.hpp"
 
 namespace versor::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+// Why `-o path` cannot be written, found before any work, or nothing.
+std::optional<std::string> outputProblem(const std::string& path) {
+    const std::string extension = fs::path(path).extension().string();
+    if (extension.size() < 2) return "has no file extension to choose the image format (e.g. .png)";
+    if (auto problem = render::writerProblem(extension, false)) return problem;
+    const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) return "the folder " + folder.string() + " does not exist";
+    return std::nullopt;
+}
+}  // namespace
 
 Command addDiffCommand(CLI::App& app) {
     struct Options {
@@ -22,24 +39,39 @@ Command addDiffCommand(CLI::App& app) {
     return [o]() {
         for (const std::string& path : {o->reference, o->actual}) {
             std::error_code ec;
-            if (std::filesystem::symlink_status(path, ec).type() == std::filesystem::file_type::not_found) {
+            if (fs::symlink_status(path, ec).type() == fs::file_type::not_found) {
                 std::cerr << "versor diff: " << path << ": no such file\n";
                 return int(kBadInput);
             }
         }
-        const regression::Tolerances t = o->tolerances.over({});
-        const regression::Comparison c = regression::compareFiles(o->reference, o->actual, t);
-        if (c.verdict == regression::Verdict::Unreadable) {
-            std::cerr << "versor diff: " << c.message << "\n";
+        if (!o->output.empty())
+            if (const auto problem = outputProblem(o->output)) {
+                std::cerr << "versor diff: -o " << o->output << ": " << *problem << "\n";
+                return int(kBadInput);
+            }
+        std::string error;
+        const auto reference = render::readImageFile(o->reference, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+        const auto actual =
+            reference ? render::readImageFile(o->actual, render::FinalSymlink::Follow, render::ImageContent::Pixels, error)
+                      : std::nullopt;
+        if (!reference || !actual) {
+            std::cerr << "versor diff: " << error << "\n";
             return int(kBadInput);
         }
+        const regression::Tolerances t = o->tolerances.over({});
+        const regression::Comparison c = regression::compareImages(*reference, *actual, t);
         std::cout << o->actual << ": " << regression::describe(c, t) << "\n";
-        if (!o->output.empty() && c.verdict != regression::Verdict::Mismatch) {
-            if (auto error = regression::writeDifferenceImage(o->reference, o->actual, o->output)) {
-                std::cerr << "versor diff: error: " << *error << "\n";
-                return int(kSystemFailure);
+        if (!o->output.empty()) {
+            if (c.verdict == regression::Verdict::Mismatch) {
+                std::cout << "no difference image: the images are not comparable\n";
+            } else {
+                std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
+                if (auto problem = regression::writeDifferenceImage(*reference, *actual, o->output)) {
+                    std::cerr << "versor diff: error: " << *problem << "\n";
+                    return int(kSystemFailure);
+                }
+                std::cout << "difference image: " << o->output << "\n";
             }
-            std::cout << "difference image: " << o->output << "\n";
         }
         return c.passed() ? int(kSuccess) : int(kDiffer);
     };

@@ -35,9 +35,26 @@ std::optional<render::ImageFile> readUserImage(const std::string& path, std::str
 }
 }  // namespace
 
+std::optional<std::string> Tolerances::problem() const {
+    const struct {
+        const char* name;
+        double value, high;
+    } limits[] = {{"fail", fail, 1}, {"fail_percent", failPercent, 100}, {"hard_fail", hardFail, 1}, {"mean_fail", meanFail, 1}};
+    for (const auto& l : limits)
+        if (!(l.value >= 0 && l.value <= l.high))  // false for NaN
+            return std::string("the tolerance ") + l.name + " is " + detail::significant(l.value, 4) + ", not a number from 0 to " +
+                   detail::significant(l.high, 4);
+    return std::nullopt;
+}
+
 Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& t) {
     Comparison c;
     c.width = reference.width, c.height = reference.height, c.channels = reference.channels;
+    if (auto problem = t.problem()) {
+        c.verdict = Verdict::Fail;  // no judgement, so no pass
+        c.message = *problem;
+        return c;
+    }
     if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels) {
         c.verdict = Verdict::Mismatch;
         c.message = "the images are not comparable: " + std::to_string(reference.width) + "x" + std::to_string(reference.height) +
@@ -49,6 +66,17 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
         c.verdict = Verdict::Exact;
         return c;
     }
+    // OpenImageIO's compare skips NaN errors (NaN is never above a maximum):
+    // an image holding values that are not finite numbers cannot be measured.
+    for (const auto& [image, name] : {std::pair{&reference, "reference"}, std::pair{&actual, "actual"}}) {
+        const auto count = std::count_if(image->pixels.begin(), image->pixels.end(), [](float v) { return !std::isfinite(v); });
+        if (count) {
+            c.verdict = Verdict::Fail;
+            c.message = std::string("the ") + name + " image holds " + std::to_string(count) +
+                        " values that are not finite numbers (NaN or infinity), which no tolerance can measure";
+            return c;
+        }
+    }
     const OIIO::ImageBuf a = seenOverBlack(reference), b = seenOverBlack(actual);
     const IBA::CompareResults r = IBA::compare(a, b, float(t.fail), float(t.fail));
     c.maxError = r.maxerror;
@@ -58,11 +86,13 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
     c.differingPercent = 100.0 * double(r.nfail) / (double(reference.width) * double(reference.height));
     std::string why;
     const auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
-    if (c.differingPercent > t.failPercent)
+    // Within only when provably so: a NaN on either side fails.
+    const auto exceeds = [](double value, double limit) { return !(value <= limit); };
+    if (exceeds(c.differingPercent, t.failPercent))
         add(detail::significant(c.differingPercent, 3) + "%" + " of pixels differ by more than " + detail::significant(t.fail, 4) +
             " (at most " + detail::significant(t.failPercent, 3) + "%" + " may)");
-    if (c.maxError > t.hardFail) add("a pixel differs by " + detail::significant(c.maxError, 4) + ", above the hard limit " + detail::significant(t.hardFail, 4));
-    if (c.meanError > t.meanFail) add("the mean error " + detail::significant(c.meanError, 3) + " is above " + detail::significant(t.meanFail, 3));
+    if (exceeds(c.maxError, t.hardFail)) add("a pixel differs by " + detail::significant(c.maxError, 4) + ", above the hard limit " + detail::significant(t.hardFail, 4));
+    if (exceeds(c.meanError, t.meanFail)) add("the mean error " + detail::significant(c.meanError, 3) + " is above " + detail::significant(t.meanFail, 3));
     c.verdict = why.empty() ? Verdict::Pass : Verdict::Fail;
     c.message = why;
     return c;

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "versor/render/image_file.hpp"
+#include "library_text.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/loader.hpp"
@@ -121,7 +122,7 @@ std::optional<std::string> writeImageFile(const std::string& path, const Image& 
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);  // outlives `out`, which writes into it
     auto out = OIIO::ImageOutput::create(path, &memory);  // the format follows the final name
-    if (!out) return "no image writer for " + shown + " that encodes into memory: " + scene::printable(OIIO::geterror());
+    if (!out) return "no image writer for " + shown + " that encodes into memory: " + detail::libraryText(OIIO::geterror());
     OIIO::ImageSpec spec(image.width, image.height, image.fileChannels(), OIIO::TypeDesc::UINT8);
     std::vector<std::uint8_t> multiplied;
     const std::uint8_t* pixels = image.pixels.data();
@@ -144,7 +145,7 @@ std::optional<std::string> writeImageFile(const std::string& path, const Image& 
     const bool encoded = out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, topRow, Image::kStride, -rowBytes);
     const bool closed = out->close();
     if (!encoded || !closed) {
-        const std::string error = scene::printable(out->geterror());
+        const std::string error = detail::libraryText(out->geterror());
         return "cannot encode " + shown + ": " + (error.empty() ? "the encoder failed and gave no reason" : error);
     }
     out.reset();

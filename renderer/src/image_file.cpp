@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "library_text.hpp"
 #include "stderr_capture.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/loader.hpp"
@@ -80,8 +81,8 @@ std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink sym
         return std::nullopt;
     }
     const auto failed = [&](const char* otherwise) {
-        std::string reason = scene::printable(in->geterror());
-        if (reason.empty()) reason = scene::printable(firstLine(printed.finish()));
+        std::string reason = detail::libraryText(in->geterror());
+        if (reason.empty()) reason = detail::libraryText(firstLine(printed.finish()));
         if (reason.empty()) reason = otherwise;
         error = "cannot read " + shown + ": " + reason;
         return std::nullopt;

@@ -130,6 +130,46 @@ TEST_CASE("diff: exit 0 for a match, 1 for a difference, 2 for a missing file") 
     CHECK(missing.err.find("no such file") != std::string::npos);
 }
 
+TEST_CASE("diff: tolerances that are not finite numbers in range are bad input, for check too") {
+    const auto dir = scratchDirectory("diff-nan");
+    REQUIRE(runVersor("render --demo --frames 0-1 --size 64x48 -q -o " + dir.string()).status == 0);
+    const std::string pair = (dir / "frame_0000.png").string() + " " + (dir / "frame_0001.png").string();
+    for (const char* option : {"--fail", "--fail-percent", "--hard-fail", "--mean-fail"})
+        for (const char* value : {"nan", "NaN", "inf", "-1", "1e999"}) {
+            CAPTURE(option);
+            CAPTURE(value);
+            const auto r = runVersor("diff " + pair + " " + option + " " + value);
+            CHECK(r.status == 2);
+            CHECK(r.err.find(std::string(option) + ": expected a number from 0 to ") == 0);
+        }
+    const auto check = runVersor("check " + kScenes + "/essay-rotation.toml --golden " + dir.string() + " --fail nan");
+    CHECK(check.status == 2);
+    CHECK(check.err.find("--fail: expected a number from 0 to 1, found \"nan\"") == 0);
+}
+
+TEST_CASE("diff -o: a format nobody writes or a folder that does not exist is bad input before comparing") {
+    const auto dir = scratchDirectory("diff-output");
+    REQUIRE(runVersor("render --demo --frames 0-1 --size 64x48 -q -o " + dir.string()).status == 0);
+    const std::string pair = (dir / "frame_0000.png").string() + " " + (dir / "frame_0001.png").string();
+    const auto xyz = runVersor("diff " + pair + " -o " + (dir / "d.xyz").string());
+    CHECK(xyz.status == 2);
+    CHECK(xyz.err == "versor diff: -o " + (dir / "d.xyz").string() + ": no image writer for \".xyz\" files\n");
+    CHECK(xyz.out.empty());  // refused before any comparison
+    const auto folder = runVersor("diff " + pair + " -o " + (dir / "no-such" / "d.png").string());
+    CHECK(folder.status == 2);
+    CHECK(folder.err.find("the folder " + (dir / "no-such").string() + " does not exist") != std::string::npos);
+    const auto bare = runVersor("diff " + pair + " -o " + (dir / "d").string());
+    CHECK(bare.status == 2);
+    CHECK(bare.err.find("has no file extension") != std::string::npos);
+    // A symlink at -o is replaced by the difference image; what it points to is left alone.
+    versor::test::writeFile(dir / "victim", "not versor's to write");
+    fs::create_symlink(dir / "victim", dir / "d.png");
+    CHECK(runVersor("diff " + pair + " -o " + (dir / "d.png").string()).status == 1);
+    CHECK(bytesOf(dir / "victim") == "not versor's to write");
+    CHECK(fs::is_regular_file(fs::symlink_status(dir / "d.png")));
+    CHECK_FALSE(fs::exists(dir / "d.xyz"));
+}
+
 TEST_CASE("check: makes goldens, passes against them, fails with a report when the scene moves") {
     const auto dir = scratchDirectory("check-cli");
     const std::string scene = kScenes + "/essay-rotation.toml";

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "render_test_support.hpp"
 #include "versor/regression/golden_check.hpp"
@@ -107,6 +108,40 @@ TEST_CASE("each tolerance can fail on its own") {
     Tolerances looseMean = defaults;
     looseMean.meanFail = 0.02;
     CHECK(compareFiles(base, all, looseMean).verdict == Verdict::Pass);
+}
+
+TEST_CASE("a tolerance that is not a number in its range fails every comparison, exact ones too") {
+    const fs::path dir = freshDirectory("compare-nan-tolerance");
+    const auto a = writeImage(dir / "a.png", nothing), b = writeImage(dir / "b.png", shiftPixels(64 * 64, 0.4f));
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (double Tolerances::*field : {&Tolerances::fail, &Tolerances::failPercent, &Tolerances::hardFail, &Tolerances::meanFail}) {
+        for (double bad : {nan, -0.5, std::numeric_limits<double>::infinity()}) {
+            Tolerances t;
+            t.*field = bad;
+            CAPTURE(bad);
+            REQUIRE(t.problem());
+            const Comparison different = compareFiles(a, b, t), same = compareFiles(a, a, t);
+            CHECK(different.verdict == Verdict::Fail);
+            CHECK(same.verdict == Verdict::Fail);
+            CHECK(different.message.find("the tolerance ") == 0);
+        }
+    }
+    CHECK_FALSE(Tolerances{}.problem());
+}
+
+TEST_CASE("an image holding NaN fails however loose the tolerances") {
+    const fs::path dir = freshDirectory("compare-nan-pixels");
+    OIIO::ImageBuf image(OIIO::ImageSpec(16, 16, 3, OIIO::TypeDesc::FLOAT));
+    const float grey[3] = {0.5f, 0.5f, 0.5f};
+    OIIO::ImageBufAlgo::fill(image, grey);
+    REQUIRE(image.write((dir / "a.exr").string(), OIIO::TypeDesc::HALF));
+    const float nan[3] = {std::numeric_limits<float>::quiet_NaN(), 0.5f, 0.5f};
+    image.setpixel(3, 4, nan, 3);
+    REQUIRE(image.write((dir / "b.exr").string(), OIIO::TypeDesc::HALF));
+    const Tolerances loose{1, 100, 1, 1};
+    const Comparison c = compareFiles((dir / "a.exr").string(), (dir / "b.exr").string(), loose);
+    CHECK(c.verdict == Verdict::Fail);
+    CHECK(c.message == "the actual image holds 1 values that are not finite numbers (NaN or infinity), which no tolerance can measure");
 }
 
 TEST_CASE("different sizes or channel counts are a failure with their own message") {

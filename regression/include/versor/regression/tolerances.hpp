@@ -20,6 +20,10 @@ struct Tolerances {
     double hardFail = 0.25;
     /// The mean error over every channel of every pixel may not exceed this.
     double meanFail = 0.001;
+
+    /// Why these cannot judge a comparison (a value that is not a number in
+    /// its range: NaN would pass everything), or nothing.
+    std::optional<std::string> problem() const;
 };
 
 /// Overrides given somewhere (a scene's [check] table, the command line);
