@@ -4,6 +4,7 @@
 #include <atomic>
 #include <filesystem>
 
+#include "visible_text.hpp"
 #include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/safe_files.hpp"
@@ -19,9 +20,10 @@ std::string Environment::describe() const {
 }
 
 Environment environmentOf(const render::ImageFile& image) {
-    // Text from a file: made printable before it reaches a terminal or a report.
-    return {scene::printable(image.textValue("Software")), scene::printable(image.textValue("versor:gl_renderer")),
-            scene::printable(image.textValue("versor:gl_version"))};
+    // Text from a file, shown on terminals and in reports: at most 200 bytes
+    // of it (scene::printable), every byte that is not a printable character visible as \xNN.
+    const auto shown = [&](std::string_view name) { return detail::visible(scene::printable(image.textValue(name))); };
+    return {shown("Software"), shown("versor:gl_renderer"), shown("versor:gl_version")};
 }
 
 Environment environmentOf(const std::string& imagePath) {

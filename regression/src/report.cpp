@@ -7,8 +7,10 @@
 
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 
 #include "number_text.hpp"
+#include "visible_text.hpp"
 #include "versor/render/image_file.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
@@ -16,9 +18,12 @@
 namespace versor::regression {
 
 namespace {
-std::string escape(const std::string& s) {
+// Text for HTML and XML 1.0, wherever it came from (a golden's metadata, a
+// scene's name, a path): made visible (visible_text.hpp), then markup
+// characters as entities.
+std::string escape(std::string_view s) {
     std::string out;
-    for (const char c : s) {
+    for (const char c : detail::visible(s)) {
         switch (c) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;

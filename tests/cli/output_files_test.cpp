@@ -2,6 +2,7 @@
 // what it hoped for: whole files or none, and only where it was pointed.
 #include <doctest/doctest.h>
 
+#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 
 #include <fstream>
@@ -197,4 +198,28 @@ TEST_CASE("a pattern whose names are too long for a file name is bad input for r
     CHECK(check.status == 2);
     CHECK(check.err.find("a file name may have at most 255") != std::string::npos);
     CHECK(fs::is_empty(dir));
+}
+
+TEST_CASE("check prints a golden's metadata without its control characters") {
+    const fs::path dir = scratchDirectory("check-hostile-metadata");
+    const std::string scene = kScenesDir + "/essay-rotation.toml";
+    REQUIRE(runVersor("check " + scene + " --frames 60-60 --golden " + (dir / "other").string() + " --update missing").status == 0);
+    // The golden of a scene turned by a degree, claiming an environment with a terminal escape in it.
+    std::ifstream in(scene);
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    text.replace(text.find("euler = [45, 90, -45]"), 21, "euler = [46, 90, -45]");
+    versor::test::writeFile(dir / "moved.toml", text);
+    REQUIRE(runVersor("check " + (dir / "moved.toml").string() + " --frames 60-60 --golden " + (dir / "golden").string() +
+                      " --update missing").status == 0);
+    OIIO::ImageBuf image((dir / "golden" / "frame_0060.png").string());
+    REQUIRE(image.read());
+    image.specmod().attribute("versor:gl_renderer", "llvmpipe \x1b[2J\x1b]0;title\x07\xc2\x9b" "1m");
+    REQUIRE(image.write((dir / "golden" / "frame_0061.png").string()));
+    fs::rename(dir / "golden" / "frame_0061.png", dir / "golden" / "frame_0060.png");
+    const auto r = runVersor("check " + scene + " --golden " + (dir / "golden").string());
+    CHECK(r.status == 1);
+    CHECK(r.out.find("note: the goldens were made in another environment (") != std::string::npos);
+    CHECK(r.out.find("llvmpipe \\x1b[2J\\x1b]0;title\\x07\\xc2\\x9b1m") != std::string::npos);
+    CHECK(r.out.find('\x1b') == std::string::npos);
+    CHECK(r.out.find("\xc2\x9b") == std::string::npos);
 }

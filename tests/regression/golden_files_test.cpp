@@ -61,6 +61,41 @@ CheckRequest checkRequest(const fs::path& golden, UpdateMode update = UpdateMode
     return r;
 }
 
+/// True when `text` is UTF-8 (strictly: no overlong forms, no surrogates)
+/// of characters XML 1.0 allows (its Char production); `bad` is the offset
+/// of the first that is not.
+bool isXmlText(const std::string& text, std::size_t& bad) {
+    for (std::size_t i = 0; i < text.size();) {
+        bad = i;
+        const auto b = static_cast<unsigned char>(text[i]);
+        std::size_t n = b < 0x80 ? 1 : (b & 0xe0) == 0xc0 ? 2 : (b & 0xf0) == 0xe0 ? 3 : (b & 0xf8) == 0xf0 ? 4 : 0;
+        if (n == 0 || i + n > text.size()) return false;
+        char32_t c = n == 1 ? b : n == 2 ? b & 0x1f : n == 3 ? b & 0x0f : b & 0x07;
+        for (std::size_t k = 1; k < n; ++k) {
+            const auto next = static_cast<unsigned char>(text[i + k]);
+            if ((next & 0xc0) != 0x80) return false;
+            c = (c << 6) | (next & 0x3f);
+        }
+        const char32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (c < smallest[n]) return false;  // overlong
+        const bool allowed = c == 0x9 || c == 0xa || c == 0xd || (c >= 0x20 && c <= 0xd7ff) || (c >= 0xe000 && c <= 0xfffd) ||
+                             (c >= 0x10000 && c <= 0x10ffff);
+        if (!allowed) return false;
+        i += n;
+    }
+    return true;
+}
+
+/// C0 controls but newline, DEL, and C1 controls as UTF-8 (U+0080 to U+009F).
+bool hasControlBytes(const std::string& text) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto b = static_cast<unsigned char>(text[i]);
+        if ((b < 0x20 && b != '\n') || b == 0x7f) return true;
+        if (b == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) <= 0x9f) return true;
+    }
+    return false;
+}
+
 /// 200 characters of base64 from the middle of `bytes`, where two PNGs of
 /// different pictures differ, to look for a file embedded in a report.
 std::string base64Middle(const std::string& bytes) {
@@ -176,4 +211,47 @@ TEST_CASE("transparent images compare as they look over black: exact only for th
     REQUIRE(image);
     CHECK(image->straightAlpha);
     CHECK(image->pixels[(3 * 8 + 3) * 4] == doctest::Approx(0.8).epsilon(0.01));  // as stored, not multiplied by alpha
+}
+
+TEST_CASE("metadata from a golden reaches the terminal, the HTML and the JUnit XML only as printable, valid text") {
+    const fs::path dir = freshDirectory("hostile-metadata");
+    const fs::path golden = dir / "golden", report = dir / "report";
+    runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing));
+    // Frame 1's golden: another rotation, and metadata with a terminal escape, C0 and C1 controls,
+    // bytes that are not UTF-8, a character XML forbids, and markup.
+    runCheck(test::parseScene(cubeScene(64)), checkRequest(dir / "other", UpdateMode::Missing));
+    const std::string hostile = "Mesa \x1b]0;owned\x07\x1b[2J\x01\x02 \xff\xfe \xc2\x9b" "31m \xef\xbf\xbe </failure><script>alert(1)</script> \xe2\x9c\x93";
+    OIIO::ImageBuf image((dir / "other" / "frame_0001.png").string());
+    REQUIRE(image.read());
+    image.specmod().attribute("versor:gl_version", hostile);
+    image.specmod().attribute("Software", std::string(5000, 'v') + "\x1b[0m");
+    REQUIRE(image.write((golden / "frame_0001.png").string()));
+    REQUIRE(environmentOf((golden / "frame_0001.png").string()).glVersion.find("\\x1b]0;owned") != std::string::npos);
+
+    auto request = checkRequest(golden);
+    request.reportDirectory = report.string();
+    const CheckOutcome outcome = runCheck(test::parseScene(cubeScene(60)), request);
+    REQUIRE_FALSE(outcome.frames[1].passed());
+    const auto note = outcome.environmentNote();
+    REQUIRE(note);
+    std::size_t bad = 0;
+    CHECK_FALSE(hasControlBytes(*note));  // what versor check prints on the terminal
+    CHECK_MESSAGE(isXmlText(*note, bad), "at byte " << bad);
+    CHECK(note->find("\\x1b[2J\\x01\\x02 \\xff\\xfe \\xc2\\x9b31m \\xef\\xbf\\xbe") != std::string::npos);
+    CHECK(note->find("\xe2\x9c\x93") != std::string::npos);
+    CHECK(note->size() < 1000);  // and not 5000 bytes of it
+    REQUIRE_FALSE(writeReports(report.string(), "cube \x01\xff<b>", outcome, request.tolerances));
+
+    for (const char* name : {"junit.xml", "index.html"}) {
+        CAPTURE(name);
+        const std::string text = bytesOf(report / name);
+        CHECK_MESSAGE(isXmlText(text, bad), "at byte " << bad << ": " << text.substr(bad > 20 ? bad - 20 : 0, 60));
+        CHECK_FALSE(hasControlBytes(text));
+        CHECK(text.find("<script>alert") == std::string::npos);
+        CHECK(text.find("&lt;/failure&gt;&lt;script&gt;") != std::string::npos);
+        CHECK(text.find("\xe2\x9c\x93") != std::string::npos);  // valid UTF-8 stays as it was
+        CHECK(text.find("cube \\x01\\xff&lt;b&gt;") != std::string::npos);
+    }
+    const std::string junit = bytesOf(report / "junit.xml");
+    CHECK(junit.find("<testsuite name=\"cube \\x01\\xff&lt;b&gt;\" tests=\"4\" failures=\"1\">") != std::string::npos);
 }
