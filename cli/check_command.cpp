@@ -71,7 +71,9 @@ Command addCheckCommand(CLI::App& app) {
         std::error_code ec;
         if (request.frames.empty() && request.update == regression::UpdateMode::None &&
             !std::filesystem::is_directory(o->golden, ec)) {
-            std::cerr << "versor check: --golden " << o->golden << ": no such folder (use --update missing to make goldens)\n";
+            std::cerr << "versor check: --golden " << o->golden
+                      << (std::filesystem::exists(o->golden, ec) ? ": a file, not a folder\n"
+                                                                 : ": no such folder (use --update missing to make goldens)\n");
             return int(kBadInput);
         }
         std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported

@@ -175,6 +175,9 @@ TEST_CASE("check: a report or golden folder that is a file is bad input, an unus
     const auto golden = runVersor(check + "--golden " + (dir / "a-file").string() + " --update missing");
     CHECK(golden.status == 2);
     CHECK(golden.err == "versor check: the golden folder " + (dir / "a-file").string() + " is a file, not a folder\n");
+    const auto compare = runVersor("check " + kScenesDir + "/essay-rotation.toml --golden " + (dir / "a-file").string());
+    CHECK(compare.status == 2);
+    CHECK(compare.err == "versor check: --golden " + (dir / "a-file").string() + ": a file, not a folder\n");
     CHECK(bytesOf(dir / "a-file") == "x");
     REQUIRE(runVersor(check + "--golden " + (dir / "golden").string() + " --update missing").status == 0);
     const auto tmp = runVersor(check + "--golden " + (dir / "golden").string(), "TMPDIR=" + (dir / "no-such").string());
