@@ -86,7 +86,9 @@ TEST_CASE("a file size limit fails the write with the reason instead of killing 
     // ulimit -f counts 512-byte blocks in /bin/sh: at most 20 KB a file.
     const auto r = runVersor(kLargeFrames + "--size 160x120 --frames 0-3 -o " + (dir / "frames").string(), "ulimit -f 40;");
     CHECK(r.status == 3);
-    CHECK(r.err.find("versor render: error: frame 0: cannot write ") == 0);
+    // Every frame is too large; which encoder thread fails first varies.
+    CHECK(r.err.find("versor render: error: frame ") == 0);
+    CHECK(r.err.find(": cannot write " + (dir / "frames").string() + "/frame_000") != std::string::npos);
     CHECK(r.err.find("File too large") != std::string::npos);
     CHECK(fs::is_empty(dir / "frames"));
 }
