@@ -1,6 +1,4 @@
 // versor render SCENE | --demo: the main job.
-#include <unistd.h>
-
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -8,7 +6,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -18,6 +15,7 @@
 #include "scene_input.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
+#include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/frames.hpp"
 
@@ -61,20 +59,6 @@ std::optional<std::pair<int, int>> parseSize(std::string_view text) {
     return std::pair{*w, *h};
 }
 
-/// Creates the folder and proves it takes files, so a bad -o fails before any drawing.
-std::optional<std::string> prepareDirectory(const std::filesystem::path& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) return "cannot create the output folder " + dir.string() + ": " + ec.message();
-    const std::filesystem::path probe = dir / (".versor-write-test-" + std::to_string(::getpid()));
-    {
-        std::ofstream out(probe);
-        if (!(out << "x") || !(out.flush())) return "cannot write into the output folder " + dir.string();
-    }
-    std::filesystem::remove(probe, ec);
-    return std::nullopt;
-}
-
 void printTimings(const render::RenderReport& r) {
     const render::StageTimes& t = r.stages;
     const double n = double(std::max<std::int64_t>(r.progress.written, 1));
@@ -112,8 +96,8 @@ int run(const Options& o) {
     std::string error;
     const auto pattern = render::FramePattern::parse(o.pattern, error);
     if (!pattern) return badInput("--pattern: " + error);
-    if (!render::canWriteFormat(pattern->extension()))
-        return badInput("--pattern: no image writer for \"" + pattern->extension() + "\" files");
+    if (const auto problem = render::writerProblem(pattern->extension(), s.output.transparent()))
+        return badInput("--pattern: " + *problem);
     request.pattern = *pattern;
     if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
     if (!o.frame.empty() && o.frame.find('-') != std::string::npos)
@@ -126,13 +110,16 @@ int run(const Options& o) {
     request.encode.pngCompression = o.pngCompression;
     request.encode.pngFilter = parsePngFilter(o.pngFilter);
     request.outputDirectory = o.output.empty() ? (std::filesystem::path("out") / s.name).string() : o.output;
-    if (auto problem = prepareDirectory(request.outputDirectory)) {
-        std::cerr << "versor render: error: " << *problem << "\n";
+    // A bad -o fails before any drawing.
+    if (const auto problem = render::prepareOutputFolder(request.outputDirectory, "output folder")) {
+        if (problem->badPath) return badInput(problem->message);
+        std::cerr << "versor render: error: " << problem->message << "\n";
         return kSystemFailure;
     }
 
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
+    std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
     ProgressPrinter progress(o.quiet);
     try {
         const render::RenderReport report = render::renderSequence(
@@ -148,6 +135,10 @@ int run(const Options& o) {
         progress.abandon();
         return badInput(e.what());
     } catch (const render::RenderError& e) {
+        progress.abandon();
+        std::cerr << "versor render: error: " << e.what() << "\n";
+        return kSystemFailure;
+    } catch (const std::exception& e) {  // out of memory, or a failure nobody foresaw: a message, not an abort
         progress.abandon();
         std::cerr << "versor render: error: " << e.what() << "\n";
         return kSystemFailure;

@@ -1,0 +1,329 @@
+// Frame files as other programs see them: alpha that composites to what the
+// GL drew, in every format that holds alpha; and files that are whole or
+// absent, written only where they were asked for.
+#include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "render_test_support.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/render/image_file.hpp"
+#include "versor/render/render_job.hpp"
+#include "versor/render/safe_files.hpp"
+
+using namespace versor;
+namespace fs = std::filesystem;
+
+namespace {
+const std::atomic<bool> kNeverStop{false};
+
+fs::path freshDirectory(const std::string& name) {
+    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// A cube of colour (47, 118, 178) in sRGB, turned so every edge is diagonal,
+// with 4x multisampling: its edge pixels are partly covered.
+std::string cubeOn(const std::string& background) {
+    return "[output]\nsize = [64, 48]\nfps = 10\nframes = 2\nsamples = 4\nbackground = " + background +
+           "\n[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.1843, 0.4627, 0.698]\n"
+           "rotation = { euler = [30, 40, 10], order = \"XYZ\" }\n";
+}
+
+/// Renders frame 1 of `sceneText` into `dir` as `pattern` and returns the file's path.
+std::string renderFrame(const std::string& sceneText, const fs::path& dir, const std::string& pattern) {
+    const auto s = test::parseScene(sceneText);
+    fs::create_directories(dir);
+    render::RenderRequest r;
+    r.outputDirectory = dir.string();
+    std::string error;
+    r.pattern = *render::FramePattern::parse(pattern, error);
+    r.frames = {1};
+    r.size = {s.output.width, s.output.height, s.output.samples};
+    r.software = "versor test";
+    render::renderSequence(s, r, {}, kNeverStop);
+    return (dir / r.pattern.fileName(1)).string();
+}
+
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+/// A file outside the folder under test that nothing may write to.
+fs::path victim(const fs::path& dir, const std::string& name) {
+    const fs::path path = dir / name;
+    std::ofstream(path) << "not versor's to write";
+    return path;
+}
+
+// The CRC-32 of PNG chunks (ISO 3309, as the PNG specification gives it).
+std::uint32_t crc32(std::string_view bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (const char b : bytes) {
+        c ^= static_cast<unsigned char>(b);
+        for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xffffffffu;
+}
+
+struct Pixels {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> values;  ///< top row first, 0..255
+    float at(int x, int y, int c) const { return values[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)]; }
+};
+
+/// The file's pixels; `asStored` keeps alpha as the file holds it, otherwise
+/// OpenImageIO premultiplies colour by alpha as it reads.
+Pixels readPixels(const std::string& path, bool asStored) {
+    OIIO::ImageSpec config;
+    if (asStored) config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
+    REQUIRE_MESSAGE(in, OIIO::geterror());
+    Pixels p{in->spec().width, in->spec().height, in->spec().nchannels, {}};
+    p.values.resize(std::size_t(p.width) * std::size_t(p.height) * std::size_t(p.channels));
+    REQUIRE(in->read_image(0, 0, 0, p.channels, OIIO::TypeDesc::FLOAT, p.values.data()));
+    for (float& v : p.values) v *= 255;
+    return p;
+}
+}  // namespace
+
+TEST_CASE("a transparent PNG's straight colour composited over black is the frame rendered on black, edges included") {
+    const fs::path dir = freshDirectory("alpha-png");
+    const Pixels clear = readPixels(renderFrame(cubeOn("[0, 0, 0, 0]"), dir / "clear", "frame_####.png"), true);
+    const Pixels black = readPixels(renderFrame(cubeOn("[0, 0, 0]"), dir / "black", "frame_####.png"), true);
+    REQUIRE(clear.channels == 4);
+    REQUIRE(black.channels == 3);
+    REQUIRE(clear.width == black.width);
+    REQUIRE(clear.height == black.height);
+    int edges = 0, wrong = 0;
+    std::ostringstream worst;
+    for (int y = 0; y < clear.height; ++y)
+        for (int x = 0; x < clear.width; ++x) {
+            const float a = clear.at(x, y, 3);
+            if (a > 0 && a < 255) ++edges;
+            for (int c = 0; c < 3; ++c) {
+                // Straight colour over black: colour × alpha, in whole levels.
+                const float over = std::round(clear.at(x, y, c) * a / 255);
+                if (std::abs(over - black.at(x, y, c)) > 1) {
+                    if (!wrong++)
+                        worst << "pixel (" << x << ", " << y << ") channel " << c << ": file holds " << clear.at(x, y, c)
+                              << " at alpha " << a << ", which over black is " << over << "; on black it is " << black.at(x, y, c);
+                }
+            }
+        }
+    INFO(worst.str());
+    CHECK(edges > 40);  // the cube's outline, partly covered: the pixels this is about
+    CHECK(wrong == 0);
+}
+
+TEST_CASE("every format that holds alpha, read premultiplied, gives the frame rendered on black") {
+    const fs::path dir = freshDirectory("alpha-formats");
+    const Pixels black = readPixels(renderFrame(cubeOn("[0, 0, 0]"), dir / "black", "frame_####.png"), false);
+    for (const char* extension : {"png", "tif", "tga", "exr"}) {
+        CAPTURE(extension);
+        const Pixels clear =
+            readPixels(renderFrame(cubeOn("[0, 0, 0, 0]"), dir / extension, std::string("f_#.") + extension), false);
+        REQUIRE(clear.channels == 4);
+        float largest = 0;
+        int edges = 0;
+        for (int y = 0; y < clear.height; ++y)
+            for (int x = 0; x < clear.width; ++x) {
+                const float a = clear.at(x, y, 3);
+                edges += a > 0.5f && a < 254.5f ? 1 : 0;
+                for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(clear.at(x, y, c) - black.at(x, y, c)));
+            }
+        CHECK(edges > 40);
+        CHECK(largest <= 1.0f);
+    }
+}
+
+TEST_CASE("symlinks planted at the temporary names versor once used are never followed") {
+    // versor named its temporary files after the frame and its process id,
+    // and its output-folder probe after the process id alone: a symlink
+    // planted at either name had versor overwrite the file it pointed to.
+    const fs::path dir = freshDirectory("planted-temporaries");
+    const fs::path out = dir / "out";
+    fs::create_directories(out);
+    const std::string pid = std::to_string(::getpid());
+    const fs::path frameTarget = victim(dir, "frame-victim"), probeTarget = victim(dir, "probe-victim");
+    fs::create_symlink(frameTarget, out / (".frame_0001.png.versor-" + pid + ".tmp"));
+    fs::create_symlink(probeTarget, out / (".versor-write-test-" + pid));
+    CHECK_FALSE(render::prepareOutputFolder(out, "output folder"));
+    const std::string frame = renderFrame(cubeOn("[0, 0, 0]"), out, "frame_####.png");
+    CHECK(bytesOf(frameTarget) == "not versor's to write");
+    CHECK(bytesOf(probeTarget) == "not versor's to write");
+    CHECK(fs::is_regular_file(fs::symlink_status(frame)));
+}
+
+TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the symlink's target alone") {
+    const fs::path dir = freshDirectory("replace-symlink");
+    const fs::path target = victim(dir, "target");
+    fs::create_directories(dir / "folder");
+    fs::create_symlink(target, dir / "folder" / "file.png");
+    REQUIRE_FALSE(render::replaceFile(dir / "folder" / "file.png", "new bytes"));
+    CHECK(bytesOf(target) == "not versor's to write");
+    CHECK(fs::is_regular_file(fs::symlink_status(dir / "folder" / "file.png")));
+    CHECK(bytesOf(dir / "folder" / "file.png") == "new bytes");
+    CHECK(listing(dir / "folder") == std::vector<std::string>{"file.png"});  // no temporary left behind
+    // The permissions are what the umask leaves of 0666, as for any new file.
+    const ::mode_t mask = ::umask(0);
+    ::umask(mask);
+    CHECK((fs::status(dir / "folder" / "file.png").permissions() & fs::perms::all) == (fs::perms(0666 & ~mask) & fs::perms::all));
+}
+
+TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder and no temporary file") {
+    const fs::path dir = freshDirectory("replace-folder");
+    fs::create_directories(dir / "frame.png" / "inside");
+    const auto error = render::replaceFile(dir / "frame.png", "bytes");
+    REQUIRE(error);
+    CHECK(error->find("frame.png: ") != std::string::npos);
+    CHECK(error->find("directory") != std::string::npos);  // the system's reason: "Is a directory"
+    CHECK(fs::is_directory(dir / "frame.png" / "inside"));
+    CHECK(listing(dir) == std::vector<std::string>{"frame.png"});
+    // A folder that does not exist names the path and the reason too.
+    const auto missing = render::replaceFile(dir / "no-such" / "frame.png", "bytes");
+    REQUIRE(missing);
+    CHECK(missing->find("cannot write ") == 0);
+    CHECK(missing->find("No such file or directory") != std::string::npos);
+}
+
+TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cannot be made a failure of the system") {
+    const fs::path dir = freshDirectory("prepare-folder");
+    std::ofstream(dir / "a-file") << "x";
+    const auto file = render::prepareOutputFolder(dir / "a-file", "output folder");
+    REQUIRE(file);
+    CHECK(file->badPath);
+    CHECK(file->message == "the output folder " + (dir / "a-file").string() + " is a file, not a folder");
+    fs::create_symlink(dir / "nothing", dir / "dangling");
+    const auto dangling = render::prepareOutputFolder(dir / "dangling", "golden folder");
+    REQUIRE(dangling);
+    CHECK(dangling->badPath);
+    CHECK(dangling->message.find("the golden folder") == 0);
+    const auto under = render::prepareOutputFolder(dir / "a-file" / "frames", "output folder");
+    REQUIRE(under);
+    CHECK_FALSE(under->badPath);
+    CHECK(under->message.find("cannot create the output folder") == 0);
+    CHECK(under->message.find("Not a directory") != std::string::npos);
+    CHECK_FALSE(render::prepareOutputFolder(dir / "new" / "deeper", "output folder"));
+    CHECK(fs::is_directory(dir / "new" / "deeper"));
+    CHECK(listing(dir / "new" / "deeper").empty());  // the probe is gone
+}
+
+TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMPDIR when it is unusable") {
+    std::string error;
+    const auto a = render::makeScratchFolder("versor-test", error), b = render::makeScratchFolder("versor-test", error);
+    REQUIRE(a);
+    REQUIRE(b);
+    CHECK(*a != *b);
+    CHECK((fs::status(*a).permissions() & fs::perms::all) == fs::perms::owner_all);
+    fs::remove(*a);
+    fs::remove(*b);
+    const char* saved = std::getenv("TMPDIR");
+    const std::string previous = saved ? saved : "";
+    ::setenv("TMPDIR", "/nonexistent/versor-tmp", 1);
+    const auto none = render::makeScratchFolder("versor-test", error);
+    if (saved) ::setenv("TMPDIR", previous.c_str(), 1);
+    else ::unsetenv("TMPDIR");
+    CHECK_FALSE(none);
+    CHECK(error.find("TMPDIR=/nonexistent/versor-tmp is unusable") != std::string::npos);
+}
+
+TEST_CASE("the writer check says why a format will not do") {
+    CHECK_FALSE(render::writerProblem(".png", true));
+    CHECK_FALSE(render::writerProblem(".jpg", false));
+    CHECK(render::writerProblem(".xyz", false) == "no image writer for \".xyz\" files");
+    CHECK(render::writerProblem(".jpg", true)->find("cannot hold alpha") != std::string::npos);
+    CHECK(render::writerProblem(".fits", false)->find("cannot encode into memory") != std::string::npos);
+    // renderSequence refuses such a request before it draws.
+    const auto s = test::parseScene(cubeOn("[0, 0, 0, 0]"));
+    render::RenderRequest r;
+    const fs::path dir = freshDirectory("writer-check");
+    r.outputDirectory = dir.string();
+    std::string error;
+    r.pattern = *render::FramePattern::parse("f_#.jpg", error);
+    r.frames = {0};
+    r.size = {64, 48, 1};
+    CHECK_THROWS_WITH_AS(render::renderSequence(s, r, {}, kNeverStop), doctest::Contains("cannot hold alpha"),
+                         render::UnsupportedRequest);
+    CHECK(listing(dir).empty());
+}
+
+TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alpha") {
+    const fs::path dir = freshDirectory("read-image");
+    const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
+    std::string error;
+    const auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    REQUIRE_MESSAGE(image, error);
+    CHECK(image->width == 64);
+    CHECK(image->height == 48);
+    CHECK(image->channels == 4);
+    CHECK(image->alphaChannel == 3);
+    CHECK(image->straightAlpha);
+    CHECK(image->textValue("Software") == "versor test");
+    CHECK(image->textValue("versor:frame") == "1");
+    const Pixels stored = readPixels(path, true);
+    REQUIRE(image->pixels.size() == stored.values.size());
+    for (std::size_t i = 0; i < stored.values.size(); ++i) CHECK_MESSAGE(image->pixels[i] * 255 == doctest::Approx(stored.values[i]), i);
+    const auto header = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Header, error);
+    REQUIRE(header);
+    CHECK(header->pixels.empty());
+    CHECK(header->width == 64);
+}
+
+TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misnamed ones, with a reason each") {
+    const fs::path dir = freshDirectory("read-image-errors");
+    const std::string path = renderFrame(cubeOn("[0, 0, 0]"), dir, "frame_####.png");
+    std::string error;
+    using render::FinalSymlink;
+    using render::ImageContent;
+    fs::create_symlink(path, dir / "link.png");
+    CHECK_FALSE(render::readImageFile((dir / "link.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    CHECK(error == (dir / "link.png").string() + " is a symlink; versor reads only the file itself there");
+    CHECK(render::readImageFile((dir / "link.png").string(), FinalSymlink::Follow, ImageContent::Verify, error));
+    CHECK(render::isCompleteFrame(path, 64, 48, 3));
+    CHECK_FALSE(render::isCompleteFrame((dir / "link.png").string(), 64, 48, 3));
+
+    const std::string whole = bytesOf(path);
+    std::ofstream(dir / "cut.png", std::ios::binary) << whole.substr(0, whole.size() - 40);
+    CHECK_FALSE(render::readImageFile((dir / "cut.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    CHECK(error.find("cannot read " + (dir / "cut.png").string() + ": ") == 0);
+    CHECK(error.size() > ("cannot read " + (dir / "cut.png").string() + ": ").size());  // and a reason
+    CHECK_FALSE(render::isCompleteFrame((dir / "cut.png").string(), 64, 48, 3));
+
+    std::ofstream(dir / "frame.tif", std::ios::binary) << whole;  // a PNG named as a TIFF
+    CHECK_FALSE(render::readImageFile((dir / "frame.tif").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    CHECK(error.find("cannot read " + (dir / "frame.tif").string() + ": ") == 0);
+    std::ofstream(dir / "frame", std::ios::binary) << whole;
+    CHECK_FALSE(render::readImageFile((dir / "frame").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    CHECK(error.find("without a file extension") != std::string::npos);
+    fs::create_directories(dir / "folder.png");
+    CHECK_FALSE(render::readImageFile((dir / "folder.png").string(), FinalSymlink::Follow, ImageContent::Header, error));
+    CHECK(error.find("is a folder") != std::string::npos);
+
+    // A header that claims more pixels than any frame is refused before anything is allocated.
+    std::string huge = whole;
+    huge.replace(16, 8, std::string("\x00\x00\x80\x00\x00\x00\x80\x00", 8));  // IHDR: 32768 x 32768
+    const std::uint32_t crc = crc32(std::string_view(huge).substr(12, 17));     // over "IHDR" and its 13 bytes
+    for (int i = 0; i < 4; ++i) huge[std::size_t(29 + i)] = char((crc >> (24 - 8 * i)) & 0xff);
+    std::ofstream(dir / "huge.png", std::ios::binary) << huge;
+    CHECK_FALSE(render::readImageFile((dir / "huge.png").string(), FinalSymlink::Refuse, ImageContent::Pixels, error));
+    CHECK(error == "cannot read " + (dir / "huge.png").string() +
+                       ": it claims 32768x32768 pixels of 3 channels; versor reads at most 67108864 pixels of 1 to 4 channels");
+}
