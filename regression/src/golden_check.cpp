@@ -4,7 +4,6 @@
 #include <atomic>
 #include <filesystem>
 
-#include "visible_text.hpp"
 #include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/safe_files.hpp"
@@ -22,7 +21,7 @@ std::string Environment::describe() const {
 Environment environmentOf(const render::ImageFile& image) {
     // Text from a file, shown on terminals and in reports: at most 200 bytes
     // of it (scene::printable), every byte that is not a printable character visible as \xNN.
-    const auto shown = [&](std::string_view name) { return detail::visible(scene::printable(image.textValue(name))); };
+    const auto shown = [&](std::string_view name) { return scene::printable(image.textValue(name)); };
     return {shown("Software"), shown("versor:gl_renderer"), shown("versor:gl_version")};
 }
 

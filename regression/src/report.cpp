@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "number_text.hpp"
-#include "visible_text.hpp"
+#include "versor/scene/file_access.hpp"
 #include "versor/render/image_file.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
@@ -19,11 +19,11 @@ namespace versor::regression {
 
 namespace {
 // Text for HTML and XML 1.0, wherever it came from (a golden's metadata, a
-// scene's name, a path): made visible (visible_text.hpp), then markup
+// scene's name, a path): made visible (scene::printable), then markup
 // characters as entities.
 std::string escape(std::string_view s) {
     std::string out;
-    for (const char c : detail::visible(s)) {
+    for (const char c : scene::printable(s, std::string_view::npos)) {
         switch (c) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;

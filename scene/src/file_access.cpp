@@ -141,18 +141,49 @@ long InputFile::read(char* buffer, std::size_t size, std::string& error) {
 }
 
 std::string printable(std::string_view text, std::size_t maxLength) {
+    // Every byte that is not part of a printable character of valid UTF-8
+    // (RFC 3629: no overlong forms, nothing above U+10FFFF) becomes \xNN:
+    // C0 controls (newlines too), DEL, C1 controls (U+0080 to U+009F, which
+    // terminals may obey as escapes), surrogates, U+FFFE and U+FFFF (which
+    // XML 1.0 allows nowhere, not even as a character reference), and bytes
+    // that are not UTF-8. The result is safe on a terminal, and in HTML and
+    // XML once markup characters are escaped.
+    static constexpr char kDigits[] = "0123456789abcdef";
     std::string out;
+    const auto hex = [&](unsigned char b) {
+        out += "\\x";
+        out += kDigits[b >> 4];
+        out += kDigits[b & 15];
+    };
     const std::size_t n = std::min(text.size(), maxLength);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        if (c < 0x20 || c == 0x7f) {
-            static const char* digits = "0123456789abcdef";
-            out += "\\x";
-            out += digits[c >> 4];
-            out += digits[c & 15];
-        } else {
-            out += char(c);
+    for (std::size_t i = 0; i < n;) {
+        const auto lead = static_cast<unsigned char>(text[i]);
+        if (lead < 0x80) {
+            if (lead < 0x20 || lead == 0x7f) hex(lead);
+            else out += char(lead);
+            ++i;
+            continue;
         }
+        const std::size_t length = lead >= 0xc2 && lead <= 0xdf   ? 2
+                                   : lead >= 0xe0 && lead <= 0xef ? 3
+                                   : lead >= 0xf0 && lead <= 0xf4 ? 4
+                                                                  : 0;
+        char32_t code = length == 2 ? lead & 0x1f : length == 3 ? lead & 0x0f : lead & 0x07;
+        bool valid = length != 0 && i + length <= n;
+        for (std::size_t k = 1; valid && k < length; ++k) {
+            const auto next = static_cast<unsigned char>(text[i + k]);
+            valid = (next & 0xc0) == 0x80;
+            code = (code << 6) | (next & 0x3f);
+        }
+        valid = valid && !(length == 3 && code < 0x800) && !(length == 4 && (code < 0x10000 || code > 0x10ffff)) &&
+                !(code >= 0xd800 && code <= 0xdfff) && code != 0xfffe && code != 0xffff && !(code >= 0x80 && code <= 0x9f);
+        if (!valid) {
+            hex(lead);  // this byte alone; the next is looked at afresh
+            ++i;
+            continue;
+        }
+        out.append(text.substr(i, length));
+        i += length;
     }
     if (text.size() > maxLength) out += "...";
     return out;

@@ -300,3 +300,15 @@ TEST_CASE("suggestions are bounded work, and a file's messages are bounded in nu
     flood.diagnostics.print(printed);
     CHECK(printed.str().find("test.toml: 2000 more errors and warnings not shown") != std::string::npos);
 }
+
+TEST_CASE("printable shows only visible UTF-8: controls, C1 escapes, stray bytes and noncharacters become hex") {
+    using versor::scene::printable;
+    CHECK(printable("plain text, é and ✓") == "plain text, é and ✓");
+    CHECK(printable("\x1b[31mred\n") == "\\x1b[31mred\\x0a");
+    CHECK(printable("\xc2\x85") == "\\xc2\\x85");              // U+0085, a C1 control
+    CHECK(printable("\xff\xfe ok") == "\\xff\\xfe ok");        // not UTF-8
+    CHECK(printable("\xc0\xaf") == "\\xc0\\xaf");              // an overlong '/'
+    CHECK(printable("\xef\xbf\xbe") == "\\xef\\xbf\\xbe");     // U+FFFE
+    CHECK(printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");     // a surrogate
+    CHECK(printable(std::string(300, 'a'), 10) == "aaaaaaaaaa...");
+}

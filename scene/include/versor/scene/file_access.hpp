@@ -74,8 +74,10 @@ private:
     std::filesystem::path path_;
 };
 
-/// Text safe to print in a message or a report: control characters and
-/// terminal escapes become \xNN, and at most `maxLength` bytes are kept.
+/// Text from a file made safe to print on a terminal, and in HTML or XML
+/// once markup is escaped: anything but printable characters of valid UTF-8
+/// (controls, C1 escapes, U+FFFE/U+FFFF, stray bytes) becomes \xNN, and at
+/// most `maxLength` bytes are kept ("..." marks a cut).
 std::string printable(std::string_view text, std::size_t maxLength = 200);
 
 }  // namespace versor::scene
