@@ -52,23 +52,37 @@ std::optional<std::string> readBytes(const std::string& path, FinalSymlink symli
     }
     return scene::readWholeFile(real, kMaxImageFileBytes, error);
 }
+
+// The extension of `path` in lower case, without its dot, which names the
+// reader; empty, with `error` set, when there is none.
+std::string readerExtension(const std::string& path, std::string& error) {
+    std::string extension = fs::path(path).extension().string();
+    if (extension.size() < 2) {
+        error = "cannot read " + scene::printable(path, kShownPathBytes) + ": without a file extension its image format is unknown";
+        return "";
+    }
+    extension.erase(0, 1);
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return extension;
+}
 }  // namespace
 
 std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content,
                                        std::string& error) {
-    const std::string shown = scene::printable(path, kShownPathBytes);
-    std::string extension = fs::path(path).extension().string();
-    if (extension.size() < 2) {
-        error = "cannot read " + shown + ": without a file extension its image format is unknown";
-        return std::nullopt;
-    }
-    extension.erase(0, 1);
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (readerExtension(path, error).empty()) return std::nullopt;
     const std::optional<std::string> bytes = readBytes(path, symlinks, error);
     if (!bytes) return std::nullopt;
+    return decodeImageFile(*bytes, path, content, error);
+}
+
+std::optional<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content,
+                                         std::string& error) {
+    const std::string shown = scene::printable(path, kShownPathBytes);
+    const std::string extension = readerExtension(path, error);
+    if (extension.empty()) return std::nullopt;
 
     detail::StderrCapture printed;
-    OIIO::Filesystem::IOMemReader memory(bytes->data(), bytes->size());  // outlives `in`, which reads from it
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());  // outlives `in`, which reads from it
     const auto in = OIIO::ImageInput::create(extension);
     if (!in) {
         OIIO::geterror();

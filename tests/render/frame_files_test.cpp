@@ -327,3 +327,23 @@ TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misname
     CHECK(error == "cannot read " + (dir / "huge.png").string() +
                        ": it claims 32768x32768 pixels of 3 channels; versor reads at most 67108864 pixels of 1 to 4 channels");
 }
+
+TEST_CASE("decodeImageFile decodes bytes in memory as readImageFile decodes their file") {
+    const fs::path dir = freshDirectory("decode-image");
+    const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
+    std::string error;
+    const auto fromFile = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    REQUIRE_MESSAGE(fromFile, error);
+    const std::string bytes = bytesOf(path);
+    const auto fromBytes = render::decodeImageFile(bytes, "golden.png", render::ImageContent::Pixels, error);
+    REQUIRE_MESSAGE(fromBytes, error);
+    CHECK(fromBytes->width == fromFile->width);
+    CHECK(fromBytes->channels == fromFile->channels);
+    CHECK(fromBytes->pixels == fromFile->pixels);
+    CHECK(fromBytes->text == fromFile->text);
+
+    CHECK_FALSE(render::decodeImageFile(bytes.substr(0, 60), "golden.png", render::ImageContent::Pixels, error));
+    CHECK(error.find("cannot read golden.png: ") == 0);
+    CHECK_FALSE(render::decodeImageFile(bytes, "golden", render::ImageContent::Header, error));
+    CHECK(error.find("without a file extension") != std::string::npos);
+}

@@ -56,4 +56,10 @@ inline constexpr std::size_t kMaxImageFileBytes = std::size_t(1) << 30;
 std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content,
                                        std::string& error);
 
+/// Decodes the bytes of an image file already in memory, as readImageFile
+/// does once it has read them: `path` names the image in messages and its
+/// extension picks the reader. For callers that hold the bytes (fuzz targets).
+std::optional<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content,
+                                         std::string& error);
+
 }  // namespace versor::render
