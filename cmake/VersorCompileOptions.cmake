@@ -33,5 +33,7 @@ if(VERSOR_FUZZ)
   target_compile_options(versor_compile_options INTERFACE
     -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
     -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/sanitizer-ignorelist.txt)
+  # libFuzzer's convention for code that must behave differently when fuzzed.
+  target_compile_definitions(versor_compile_options INTERFACE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
   target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
 endif()

@@ -16,6 +16,11 @@ constexpr std::size_t kMaxCapturedBytes = 4096;
 }  // namespace
 
 StderrCapture::StderrCapture() : lock_(gStderrMutex) {
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+    // The fuzzing build captures nothing: a sanitizer's report, or
+    // libFuzzer's, made while a decoder runs must reach the real stderr.
+    return;
+#endif
     std::fflush(stderr);
     std::cerr.flush();
     capture_ = ::memfd_create("versor-stderr", MFD_CLOEXEC);
