@@ -34,7 +34,7 @@ function(versor_add_fuzzer name source)
 endfunction()
 
 versor_add_fuzzer(scene_loader scene_loader.cpp versor::scene versor::render)
-versor_add_fuzzer(golden_image golden_image.cpp versor::regression)
+versor_add_fuzzer(golden_image golden_image.cpp versor::regression versor::render)
 versor_add_fuzzer(key_file key_file.cpp versor::scene)
 # parseKeyText is the loader's own, declared beside it.
 target_include_directories(fuzz_key_file PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)

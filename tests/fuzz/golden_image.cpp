@@ -1,45 +1,30 @@
 // Fuzz target: a golden image, as `versor check` reads one from a pull
-// request's golden folder and compares it with a rendered frame. The input is
-// the golden's bytes under a .png name (OpenImageIO picks the reader by the
-// extension and tries the others when that one fails, as for a file); the
-// frame is a fixed 16x16 RGB image, the size of some seeds, so inputs of its
-// size and channels reach the comparison of pixels.
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imageio.h>
-
+// request's golden folder: its header for the environment it records, then
+// its pixels, compared with a frame of the same size whose pixels differ a
+// little (so every input that decodes reaches the comparison). The input is
+// the golden file's bytes under a .png name; the extension picks the reader.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
-#include <span>
-#include <vector>
+#include <string>
+#include <string_view>
 
 #include "versor/regression/image_compare.hpp"
-
-namespace {
-std::vector<unsigned char> frame;
-}
-
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    // One thread: the machine's cores run the fuzzer, and findings reproduce.
-    OIIO::attribute("threads", 1);
-    OIIO::ImageBuf image(OIIO::ImageSpec(16, 16, 3, OIIO::TypeDesc::UINT8));
-    for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 16; ++x) {
-            const float pixel[3] = {float(x) / 15, float(y) / 15, 0.5f};
-            image.setpixel(x, y, pixel);
-        }
-    OIIO::Filesystem::IOVecOutput bytes(frame);
-    image.set_write_ioproxy(&bytes);
-    if (!image.write("frame.png")) std::abort();
-    return 0;
-}
+#include "versor/render/image_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    namespace render = versor::render;
     namespace regression = versor::regression;
+    const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+    std::string error;
+    if (const auto header = render::decodeImageFile(bytes, "golden.png", render::ImageContent::Header, error))
+        (void)header->textValue("versor:gl_renderer");
+    const auto golden = render::decodeImageFile(bytes, "golden.png", render::ImageContent::Pixels, error);
+    if (!golden) return 0;
+
+    render::ImageFile frame = *golden;
+    for (std::size_t i = 0; i < frame.pixels.size(); i += 7) frame.pixels[i] += 1.0f / 255;
     const regression::Tolerances tolerances;
-    const regression::Comparison c =
-        regression::compareImageBytes(std::span(data, size), "golden.png", frame, "frame.png", tolerances);
+    const regression::Comparison c = regression::compareImages(*golden, frame, tolerances);
     (void)regression::describe(c, tolerances);
     return 0;
 }
