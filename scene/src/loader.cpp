@@ -227,7 +227,7 @@ private:
             mesh = std::make_shared<const Mesh>(makeBuiltinMesh(name, parameters));
         } else {
             std::string error;
-            auto read = readMeshFile(file, policy_, error);
+            auto read = readMeshFile(file, policy_, Limits::maxTriangles - std::min(triangles_, Limits::maxTriangles), error);
             if (!read) {
                 t.error("mesh", "cannot use mesh file " + printable(name) + ": " + error);
                 return nullptr;

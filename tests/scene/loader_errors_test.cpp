@@ -137,7 +137,7 @@ TEST_CASE("mesh files that are missing, empty or not finite are scene errors at 
     for (const auto& v : ok.scene->objects[0].mesh->vertices) CHECK(glm::length(v.normal) == doctest::Approx(1.0));
 }
 
-TEST_CASE("STL, PLY and glTF mesh files load through Assimp, with normals computed when missing") {
+TEST_CASE("STL, PLY and glTF mesh files load through the narrow readers, with normals computed when missing") {
     const std::string dir = VERSOR_TEST_DATA_DIR;
     for (const auto& [file, triangles] : {std::pair{"triangle.stl", 1}, {"square.ply", 2}, {"triangle.gltf", 1}}) {
         CAPTURE(file);
