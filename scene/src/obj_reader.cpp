@@ -58,10 +58,11 @@ struct LatestReference {
     }
 };
 
-std::vector<std::string_view> splitWords(std::string_view line) {
+// The first `limit` words of a line (space or tab separated).
+std::vector<std::string_view> splitWords(std::string_view line, std::size_t limit) {
     std::vector<std::string_view> out;
     std::size_t i = 0;
-    while (i < line.size()) {
+    while (i < line.size() && out.size() < limit) {
         while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
         const std::size_t start = i;
         while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
@@ -70,12 +71,40 @@ std::vector<std::string_view> splitWords(std::string_view line) {
     return out;
 }
 
+// Before tinyobjloader runs: the triangles of every `f` line (corners − 2),
+// counted lexically, must fit the budget. tinyobjloader holds a face's
+// corners in memory before it calls back, so a file with one face of a
+// billion corners is refused here, at that line, instead of there.
+bool checkFaceBudget(std::string_view bytes, const MeshSource& source, std::size_t maxTriangles, std::string& error) {
+    std::size_t triangles = 0, line = 1;
+    for (std::size_t start = 0; start < bytes.size(); ++line) {
+        std::size_t end = start;
+        while (end < bytes.size() && bytes[end] != '\n' && bytes[end] != '\r') ++end;
+        std::size_t i = start;
+        while (i < end && (bytes[i] == ' ' || bytes[i] == '\t')) ++i;
+        if (i + 1 < end && bytes[i] == 'f' && (bytes[i + 1] == ' ' || bytes[i + 1] == '\t')) {
+            std::size_t corners = 0;
+            for (std::size_t k = i + 1; k < end; ++k)
+                if (bytes[k] != ' ' && bytes[k] != '\t' && (bytes[k - 1] == ' ' || bytes[k - 1] == '\t')) ++corners;
+            if (corners >= 3 && !withinBudget(triangles, corners - 2, maxTriangles)) {
+                error = at(source, line, tooManyTriangles(maxTriangles));
+                return false;
+            }
+            if (corners >= 3) triangles += corners - 2;
+        }
+        // One line end: "\r\n", or a lone "\n" or "\r" (as tinyobjloader reads them).
+        start = end < bytes.size() && bytes[end] == '\r' && end + 1 < bytes.size() && bytes[end + 1] == '\n' ? end + 2 : end + 1;
+    }
+    return true;
+}
+
 class ObjReader {
 public:
     ObjReader(std::string_view bytes, const MeshSource& source, std::size_t maxTriangles)
         : bytes_(bytes), source_(source), maxTriangles_(maxTriangles), buffer_(bytes) {}
 
     bool read(Mesh& mesh, std::string& error) {
+        if (!checkFaceBudget(bytes_, source_, maxTriangles_, error)) return false;
         tinyobj::callback_t callbacks;
         callbacks.vertex_cb = [](void* self, double x, double y, double z, double) {
             static_cast<ObjReader*>(self)->vertex(x, y, z);
@@ -121,9 +150,9 @@ private:
         return bytes_.substr(start, end - start);
     }
 
-    // The words after the keyword (`v`, `f`) that starts the line.
-    std::vector<std::string_view> arguments() {
-        std::vector<std::string_view> words = splitWords(currentLine());
+    // The words after the keyword (`v`, `f`) that starts the line, at most `limit`.
+    std::vector<std::string_view> arguments(std::size_t limit) {
+        std::vector<std::string_view> words = splitWords(currentLine(), limit == SIZE_MAX ? limit : limit + 1);
         if (!words.empty()) words.erase(words.begin());
         return words;
     }
@@ -136,7 +165,7 @@ private:
 
     void vertex(double x, double y, double z) {
         if (!error_.empty()) return;
-        const std::vector<std::string_view> words = arguments();
+        const std::vector<std::string_view> words = arguments(3);  // x y z; a w or colours after them are not read
         const std::size_t index = positions_.size();
         if (words.size() < 3) return fail("vertex " + std::to_string(index) + ": expected three coordinates x y z");
         glm::vec3 p;
@@ -164,7 +193,8 @@ private:
 
     void face(const tinyobj::index_t* indices, int count) {
         if (!error_.empty()) return;
-        const std::vector<std::string_view> words = arguments();
+        // As many words as tinyobjloader found corners (checkFaceBudget bounded them), and one more if there is one.
+        const std::vector<std::string_view> words = arguments(count < 0 ? 0 : std::size_t(count) + 1);
         const std::size_t number = faces_++;
         if (count < 0 || words.size() != std::size_t(count))
             return fail("face " + std::to_string(number) + ": expected corners v, v/vt, v//vn or v/vt/vn");

@@ -108,9 +108,14 @@ TEST_CASE("OBJ: the triangle budget stops a file at the face that would exceed i
     const std::string quads = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 1 2 3 4\n";
     CHECK(obj(quads, 4).mesh);
     CHECK(obj(quads, 3).error == "cube.obj:6: the file has more than 3 triangles, the most this mesh may have");
+    CHECK(obj(quads, 0).error == "cube.obj:5: the file has more than 0 triangles, the most this mesh may have");
+    // One face of a million corners is refused before tinyobjloader holds its corners.
+    std::string huge = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
+    for (int k = 0; k < 1'000'000; ++k) huge += k % 2 ? " 2" : " 3";
+    CHECK(obj(huge + "\n", 1000).error == "cube.obj:4: the file has more than 1000 triangles, the most this mesh may have");
     // Vertices beyond three per allowed triangle are refused as they are read.
-    CHECK(obj(quads, 1).error == "cube.obj:4: the file has more than 3 vertices, three for each triangle this mesh may have");
-    CHECK(obj(quads, 0).error == "cube.obj:1: the file has more than 0 vertices, three for each triangle this mesh may have");
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\n", 1).error ==
+          "cube.obj:4: the file has more than 3 vertices, three for each triangle this mesh may have");
 }
 
 TEST_CASE("OBJ: mtllib never opens the material file") {
