@@ -411,6 +411,9 @@ private:
                 }
                 std::size_t count = 0;
                 if (!listCount(input, property, "face", f, count)) return false;
+                // Before the list is read, so a huge polygon takes no memory.
+                if (count >= 3 && !withinBudget(mesh_.triangleCount(), count - 2, maxTriangles_))
+                    return failAt(input, tooManyTriangles(maxTriangles_));
                 polygon.resize(count);
                 for (std::size_t k = 0; k < count; ++k) {
                     double index = 0;
@@ -422,8 +425,6 @@ private:
                     polygon[k] = std::uint32_t(index);
                 }
                 if (count < 3) continue;  // a point or an edge: nothing to draw
-                if (!withinBudget(mesh_.triangleCount(), count - 2, maxTriangles_))
-                    return failAt(input, tooManyTriangles(maxTriangles_));
                 for (std::size_t k = 1; k + 1 < count; ++k)
                     mesh_.indices.insert(mesh_.indices.end(), {polygon[0], polygon[k], polygon[k + 1]});
             }
