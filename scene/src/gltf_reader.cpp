@@ -577,7 +577,9 @@ private:
             return true;
         };
 
-        mesh_.indices.reserve(mesh_.indices.size() + 3 * triangles);
+        // No reserve() here: it allocates exactly what it is asked for, so
+        // one per primitive would copy the whole mesh for each of many small
+        // instances; insert() grows geometrically.
         for (std::size_t t = 0; t < triangles; ++t) {
             // The corners of triangle t (glTF 2.0, "Meshes", topology types).
             std::size_t c[3];
