@@ -118,9 +118,10 @@ TEST_CASE("no error message quotes the file: a secret planted in each format nev
 }
 
 TEST_CASE("the loader gives each mesh file what is left of the scene's triangle limit") {
-    // Fifteen level-8 icospheres (cached: built once) use 19,660,800 of the
-    // 20,000,000 triangles, leaving 339,200 for the file: one PLY polygon of
-    // n + 2 corners is n triangles.
+    // Fifteen objects share one file of 1,310,720 triangles (read once,
+    // counted fifteen times): 19,660,800 of the 20,000,000 triangles, leaving
+    // 339,200 for the last file. One PLY polygon of n + 2 corners is n
+    // triangles.
     const versor::test::ScratchFolder folder("mesh-budget");
     const auto polygon = [&](std::uint32_t triangles) {
         Bytes b;
@@ -130,13 +131,13 @@ TEST_CASE("the loader gives each mesh file what is left of the scene's triangle 
         for (std::uint32_t k = 0; k < triangles + 2; ++k) b.u32(k % 3);
         return b.str();
     };
+    folder.write("shared.ply", polygon(1'310'720));
     folder.write("fits.ply", polygon(339'200));
     folder.write("exceeds.ply", polygon(339'201));
-    std::string spheres;
-    for (int i = 0; i < 15; ++i)
-        spheres += "[[object]]\nname = \"s" + std::to_string(i) + "\"\nmesh = { shape = \"icosphere\", subdivisions = 8 }\n";
+    std::string shared;
+    for (int i = 0; i < 15; ++i) shared += "[[object]]\nname = \"s" + std::to_string(i) + "\"\nmesh = \"shared.ply\"\n";
     const auto load = [&](const std::string& file) {
-        return loadSceneText(spheres + "[[object]]\nname = \"f\"\nmesh = \"" + file + "\"\n", "test.toml", folder.path().string());
+        return loadSceneText(shared + "[[object]]\nname = \"f\"\nmesh = \"" + file + "\"\n", "test.toml", folder.path().string());
     };
     const auto fits = load("fits.ply");
     INFO(versor::test::messages(fits));
