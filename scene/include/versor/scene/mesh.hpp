@@ -6,7 +6,9 @@
 // readers check every count against the bytes that are left before they
 // allocate, every index against the vertex count, and every position for
 // being finite; they stop at a triangle budget; and their messages name the
-// file, the line (text formats) and the element, never quoting the file.
+// file, the line (text formats) and the element, never quoting the file (but
+// for the name of an unsupported required glTF extension, when it is an
+// identifier).
 #include <array>
 #include <cstdint>
 #include <filesystem>
