@@ -377,6 +377,17 @@ private:
         return false;
     }
 
+    // What an accessor is for ("mesh 0 primitive 1 POSITION"), made into
+    // text only for a message: a file may have millions of primitives.
+    struct Use {
+        std::size_t mesh, primitive;
+        const char* attribute;  ///< null: the primitive itself
+        std::string text() const {
+            return "mesh " + std::to_string(mesh) + " primitive " + std::to_string(primitive) +
+                   (attribute ? " " + std::string(attribute) : "");
+        }
+    };
+
     // --- Nodes -------------------------------------------------------------
 
     bool collectInstances(std::vector<Instance>& out) {
@@ -425,12 +436,12 @@ private:
 
     // A node's matrix, or T·R·S (glTF 2.0, "Transformations").
     bool localMatrix(const tinygltf::Node& node, std::size_t index, glm::dmat4& out) {
-        const std::string which = "node " + std::to_string(index) + ": ";
+        const auto which = [&] { return "node " + std::to_string(index) + ": "; };  // built only for a message
         const auto finite = [](const std::vector<double>& v) {
             return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
         };
         if (!node.matrix.empty()) {
-            if (node.matrix.size() != 16 || !finite(node.matrix)) return fail(which + "matrix must be 16 finite numbers");
+            if (node.matrix.size() != 16 || !finite(node.matrix)) return fail(which() + "matrix must be 16 finite numbers");
             for (int c = 0; c < 4; ++c)
                 for (int r = 0; r < 4; ++r) out[c][r] = node.matrix[std::size_t(4 * c + r)];  // column-major
             return true;
@@ -438,18 +449,18 @@ private:
         glm::dvec3 t(0), s(1);
         glm::dmat3 rotation(1);
         if (!node.translation.empty()) {
-            if (node.translation.size() != 3 || !finite(node.translation)) return fail(which + "translation must be 3 finite numbers");
+            if (node.translation.size() != 3 || !finite(node.translation)) return fail(which() + "translation must be 3 finite numbers");
             t = {node.translation[0], node.translation[1], node.translation[2]};
         }
         if (!node.scale.empty()) {
-            if (node.scale.size() != 3 || !finite(node.scale)) return fail(which + "scale must be 3 finite numbers");
+            if (node.scale.size() != 3 || !finite(node.scale)) return fail(which() + "scale must be 3 finite numbers");
             s = {node.scale[0], node.scale[1], node.scale[2]};
         }
         if (!node.rotation.empty()) {
             const auto& q = node.rotation;  // x, y, z, w
             const std::optional<Quatd> unit =
                 q.size() == 4 ? normalized(Quatd::fromXyzw(q[0], q[1], q[2], q[3])) : std::nullopt;
-            if (!unit) return fail(which + "rotation must be a quaternion x, y, z, w of non-zero finite length");
+            if (!unit) return fail(which() + "rotation must be a quaternion x, y, z, w of non-zero finite length");
             rotation = toMatrix3(*unit);
         }
         out = glm::dmat4(1);
@@ -461,37 +472,37 @@ private:
     // --- Accessors -----------------------------------------------------------
 
     // Accessor `index`, of `components` components, checked against its
-    // bufferView and buffer. `what` names it in messages.
-    bool accessor(int index, int components, const std::string& what, AccessorData& out) {
-        if (index < 0 || std::size_t(index) >= model_.accessors.size()) return fail(what + " names an accessor that does not exist");
+    // bufferView and buffer; `use` says what it is for, in messages.
+    bool accessor(int index, int components, const Use& use, AccessorData& out) {
+        if (index < 0 || std::size_t(index) >= model_.accessors.size()) return fail(use.text() + " names an accessor that does not exist");
         const tinygltf::Accessor& a = model_.accessors[std::size_t(index)];
-        const std::string name = what + " (accessor " + std::to_string(index) + ")";
-        if (a.sparse.isSparse) return fail(name + " is sparse, which versor does not support");
+        const auto name = [&] { return use.text() + " (accessor " + std::to_string(index) + ")"; };  // only for a message
+        if (a.sparse.isSparse) return fail(name() + " is sparse, which versor does not support");
         const int expected = components == 1 ? TINYGLTF_TYPE_SCALAR : components == 3 ? TINYGLTF_TYPE_VEC3 : -1;
-        if (a.type != expected) return fail(name + " must be " + (components == 1 ? "SCALAR" : "VEC3"));
+        if (a.type != expected) return fail(name() + " must be " + (components == 1 ? "SCALAR" : "VEC3"));
         out = {};
         out.size = componentSize(a.componentType);
-        if (out.size == 0) return fail(name + " has a componentType glTF 2.0 does not define");
+        if (out.size == 0) return fail(name() + " has a componentType glTF 2.0 does not define");
         out.componentType = a.componentType;
         out.components = components;
         out.normalized = a.normalized;
         out.count = a.count;
         if (a.bufferView < 0) return true;  // all zeros (glTF 2.0, "Accessors")
-        if (std::size_t(a.bufferView) >= model_.bufferViews.size()) return fail(name + " names a bufferView that does not exist");
+        if (std::size_t(a.bufferView) >= model_.bufferViews.size()) return fail(name() + " names a bufferView that does not exist");
         const tinygltf::BufferView& view = model_.bufferViews[std::size_t(a.bufferView)];
         if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size())
-            return fail(name + ": its bufferView names a buffer that does not exist");
+            return fail(name() + ": its bufferView names a buffer that does not exist");
         const std::vector<unsigned char>& data = model_.buffers[std::size_t(view.buffer)].data;
         if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-            return fail(name + ": its bufferView runs past the end of its buffer");
+            return fail(name() + ": its bufferView runs past the end of its buffer");
         const std::size_t element = out.size * std::size_t(components);
         out.stride = view.byteStride != 0 ? view.byteStride : element;
-        if (out.stride < element) return fail(name + ": its bufferView's byteStride is smaller than an element");
+        if (out.stride < element) return fail(name() + ": its bufferView's byteStride is smaller than an element");
         if (out.count > 0) {
             // byteOffset + (count − 1)·stride + element ≤ byteLength, without overflow.
             if (a.byteOffset > view.byteLength || element > view.byteLength - a.byteOffset ||
                 out.count - 1 > (view.byteLength - a.byteOffset - element) / out.stride)
-                return fail(name + " runs past the end of its bufferView");
+                return fail(name() + " runs past the end of its bufferView");
         }
         out.base = data.data() + view.byteOffset + a.byteOffset;
         return true;
@@ -501,30 +512,30 @@ private:
 
     bool addPrimitive(std::size_t meshIndex, std::size_t primitiveIndex, const glm::dmat4& world) {
         const tinygltf::Primitive& primitive = model_.meshes[meshIndex].primitives[primitiveIndex];
-        const std::string name = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(primitiveIndex);
+        const auto name = [&] { return Use{meshIndex, primitiveIndex, nullptr}.text(); };  // only for a message
         const int mode = primitive.mode;
         if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
             mode == TINYGLTF_MODE_LINE_STRIP)
             return true;  // nothing to shade
         if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
-            return fail(name + " has a mode glTF 2.0 does not define");
+            return fail(name() + " has a mode glTF 2.0 does not define");
         const auto position = primitive.attributes.find("POSITION");
         if (position == primitive.attributes.end()) return true;  // glTF: skip a primitive without positions
         AccessorData positions, normals, indices;
-        if (!accessor(position->second, 3, name + " POSITION", positions)) return false;
+        if (!accessor(position->second, 3, Use{meshIndex, primitiveIndex, "POSITION"}, positions)) return false;
         const auto normal = primitive.attributes.find("NORMAL");
         const bool haveNormals = normal != primitive.attributes.end();
         if (haveNormals) {
-            if (!accessor(normal->second, 3, name + " NORMAL", normals)) return false;
-            if (normals.count != positions.count) return fail(name + ": NORMAL and POSITION have different counts");
+            if (!accessor(normal->second, 3, Use{meshIndex, primitiveIndex, "NORMAL"}, normals)) return false;
+            if (normals.count != positions.count) return fail(name() + ": NORMAL and POSITION have different counts");
         }
         const bool indexed = primitive.indices >= 0;
         if (indexed) {
-            if (!accessor(primitive.indices, 1, name + " indices", indices)) return false;
+            if (!accessor(primitive.indices, 1, Use{meshIndex, primitiveIndex, "indices"}, indices)) return false;
             if (indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
                 indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
                 indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-                return fail(name + " indices must be unsigned bytes, shorts or ints");
+                return fail(name() + " indices must be unsigned bytes, shorts or ints");
         }
         const std::size_t corners = indexed ? indices.count : positions.count;
         const std::size_t triangles = mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners >= 3 ? corners - 2 : 0;
@@ -543,7 +554,7 @@ private:
 
         const glm::dmat3 linear(world);
         const double determinant = glm::determinant(linear);
-        const bool normalsTransform = std::isfinite(determinant) && determinant != 0;
+        const bool normalsTransform = haveNormals && std::isfinite(determinant) && determinant != 0;
         const glm::dmat3 normalMatrix = normalsTransform ? glm::transpose(glm::inverse(linear)) : glm::dmat3(1);
         // A mirroring transform turns counter-clockwise into clockwise (glTF 2.0, "Transformations").
         const bool flip = determinant < 0;
@@ -551,7 +562,7 @@ private:
         const auto vertexFor = [&](std::size_t corner, std::uint32_t& out) {
             const std::size_t v = indexed ? indices.index(corner) : corner;
             if (v >= positions.count)
-                return fail(name + ": index " + std::to_string(corner) + " is past the " + std::to_string(positions.count) +
+                return fail(name() + ": index " + std::to_string(corner) + " is past the " + std::to_string(positions.count) +
                             " vertices of POSITION");
             std::uint32_t* slot = dense ? &denseMap[v] : &sparseMap.try_emplace(v, kUnseen).first->second;
             if (*slot != kUnseen) {
@@ -560,13 +571,13 @@ private:
             }
             const glm::dvec3 local(positions.value(v, 0), positions.value(v, 1), positions.value(v, 2));
             if (!std::isfinite(local.x) || !std::isfinite(local.y) || !std::isfinite(local.z))
-                return fail(name + ": POSITION vertex " + std::to_string(v) + " is not finite");
+                return fail(name() + ": POSITION vertex " + std::to_string(v) + " is not finite");
             const glm::dvec3 placed = glm::dvec3(world * glm::dvec4(local, 1));
             Vertex vertex{glm::vec3(0), glm::vec3(0), glm::vec3(1)};
             for (int axis = 0; axis < 3; ++axis)
                 if (!toFiniteFloat(placed[axis], vertex.position[axis]))
-                    return fail(name + ": POSITION vertex " + std::to_string(v) + " is not finite once its node's transform is applied");
-            if (haveNormals && normalsTransform) {
+                    return fail(name() + ": POSITION vertex " + std::to_string(v) + " is not finite once its node's transform is applied");
+            if (normalsTransform) {
                 const glm::dvec3 n = normalMatrix * glm::dvec3(normals.value(v, 0), normals.value(v, 1), normals.value(v, 2));
                 // Not finite, or out of a float's range: left zero, computed later.
                 for (int axis = 0; axis < 3; ++axis)

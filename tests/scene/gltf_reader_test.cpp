@@ -262,10 +262,10 @@ TEST_CASE("glTF: many instances of a small mesh take time in proportion to their
     INFO(r.error);
     REQUIRE(r.mesh);
     CHECK(r.mesh->triangleCount() == 300'000);
-    // A few seconds at most under sanitizers; growing the mesh by an exact
-    // reservation per instance (quadratic: it copies the mesh each time)
-    // took over twenty seconds even in a release build.
-    CHECK(seconds < 15.0);
+    // About a second in a release build and eight in the unoptimized
+    // sanitizer build; growing the mesh by an exact reservation per instance
+    // (quadratic: it copies the mesh each time) took 72 s in a release build.
+    CHECK(seconds < 25.0);
 }
 
 TEST_CASE("glTF: a buffer uri that leads outside the allowed folder is refused") {
