@@ -260,6 +260,7 @@ private:
 
 // What each property of the vertex element means to versor.
 enum class Role { Skip, X, Y, Z, NormalX, NormalY, NormalZ, Red, Green, Blue };
+constexpr int kRoleCount = int(Role::Blue) + 1;
 
 Role roleOf(std::string_view name) {
     static constexpr std::pair<std::string_view, Role> kRoles[] = {
@@ -302,7 +303,7 @@ private:
         if (!vertexElement_) return fail(header_.dataLine - 1, "the header declares no vertex element");
         const Element& v = *vertexElement_;
         roles_.assign(v.properties.size(), Role::Skip);
-        int count[10] = {};
+        int count[kRoleCount] = {};
         for (std::size_t i = 0; i < v.properties.size(); ++i) {
             const Role role = roleOf(v.properties[i].name);
             if (role == Role::Skip) continue;
