@@ -246,7 +246,7 @@ private:
             std::string error;
             auto read = readMeshFile(file, policy_, Limits::maxTriangles - std::min(triangles_, Limits::maxTriangles), error);
             if (!read) {
-                t.error("mesh", "cannot use mesh file " + printable(name) + ": " + error);
+                t.error("mesh", "cannot use the mesh file: " + error);  // the reader's message names the file
                 return nullptr;
             }
             mesh = std::make_shared<const Mesh>(std::move(*read));

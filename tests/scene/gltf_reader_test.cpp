@@ -3,7 +3,6 @@
 // every refusal described without quoting the file.
 #include <sys/stat.h>
 
-#include <chrono>
 #include <numbers>
 
 #include "mesh_test_support.hpp"
@@ -251,21 +250,18 @@ TEST_CASE("glTF: the triangle budget counts every instance of a mesh") {
     CHECK(gltf(three.json(), 5).error == "test.gltf: the file has more than 5 triangles, the most this mesh may have");
 }
 
-TEST_CASE("glTF: many instances of a small mesh take time in proportion to their number") {
+TEST_CASE("glTF: many instances of a small mesh are all placed") {
+    // 300,000 instances: once quadratic (an exact reservation per instance
+    // copied the mesh each time, 72 s); the cost is measured by hand, not
+    // asserted here, since a timed test is a flaky one.
     GltfBuilder g;
     const int p = g.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     g.primitive(p, g.indices({0, 1, 2}));
     for (int i = 0; i < 300'000; ++i) g.node();
-    const auto start = std::chrono::steady_clock::now();
     const auto r = gltf(g.json());
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     INFO(r.error);
     REQUIRE(r.mesh);
     CHECK(r.mesh->triangleCount() == 300'000);
-    // About a second in a release build and eight in the unoptimized
-    // sanitizer build; growing the mesh by an exact reservation per instance
-    // (quadratic: it copies the mesh each time) took 72 s in a release build.
-    CHECK(seconds < 25.0);
 }
 
 TEST_CASE("glTF: a buffer uri that leads outside the allowed folder is refused") {

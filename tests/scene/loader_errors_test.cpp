@@ -129,8 +129,8 @@ TEST_CASE("mesh files that are missing, empty or not finite are scene errors at 
         return messages(r);
     };
     CHECK(meshError("missing.obj").find("test.toml:3:8: error: object[0].mesh: no built-in mesh named \"missing.obj\", and as a mesh file: cannot open") == 0);
-    CHECK(meshError("empty.obj").find("test.toml:3:8: error: object[0].mesh: cannot use mesh file") == 0);
-    CHECK(meshError("nonfinite.obj").find("object[0].mesh: cannot use mesh file") != std::string::npos);
+    CHECK(meshError("empty.obj").find("test.toml:3:8: error: object[0].mesh: cannot use the mesh file: ") == 0);
+    CHECK(meshError("nonfinite.obj").find("object[0].mesh: cannot use the mesh file: ") != std::string::npos);
     CHECK(meshError("cueb").find("did you mean \"cube\"?") != std::string::npos);
     const auto ok = versor::scene::loadSceneText("[[object]]\nname = \"m\"\nmesh = \"tetrahedron.obj\"\n", "test.toml", dir);
     INFO(messages(ok));

@@ -145,7 +145,7 @@ TEST_CASE("the loader gives each mesh file what is left of the scene's triangle 
     const auto exceeds = load("exceeds.ply");
     CHECK_FALSE(exceeds.scene);
     CHECK_CONTAINS(versor::test::messages(exceeds),
-                   "object[15].mesh: cannot use mesh file exceeds.ply: exceeds.ply: the file has more than 339200 triangles");
+                   "object[15].mesh: cannot use the mesh file: exceeds.ply: the file has more than 339200 triangles");
 }
 
 TEST_CASE("truncated and garbled fixtures of every format are refused or read, never crash") {

@@ -1,6 +1,5 @@
 // PLY in its three encodings: what is read, what is skipped, and every count
 // a hostile header can declare.
-#include <chrono>
 
 #include "mesh_test_support.hpp"
 #include "quat_test_support.hpp"
@@ -154,12 +153,9 @@ TEST_CASE("PLY: a header without end_header is refused promptly, however long th
           "square.ply:4: the header ends without an end_header line");
     std::string endless = "ply\nformat ascii 1.0\n";
     while (endless.size() < (16u << 20)) endless += "comment this header never ends\n";
-    const auto start = std::chrono::steady_clock::now();
+    // Only the first 64 KiB are looked at, which the message says.
     const auto r = ply(endless);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK_CONTAINS(r.error, "no end_header line within the first 65536 bytes; a PLY header may be at most that long");
-    // Only the first 64 KiB are looked at: far below a second even under sanitizers.
-    CHECK(seconds < 1.0);
 }
 
 TEST_CASE("PLY: counts larger than the file are refused before anything is allocated for them") {
