@@ -244,9 +244,9 @@ private:
             mesh = std::make_shared<const Mesh>(makeBuiltinMesh(name, parameters));
         } else {
             std::string error;
-            auto read = readMeshFile(file, policy_, error);
+            auto read = readMeshFile(file, policy_, Limits::maxTriangles - std::min(triangles_, Limits::maxTriangles), error);
             if (!read) {
-                t.error("mesh", "cannot use mesh file " + printable(name) + ": " + error);
+                t.error("mesh", "cannot use the mesh file: " + error);  // the reader's message names the file
                 return nullptr;
             }
             mesh = std::make_shared<const Mesh>(std::move(*read));
