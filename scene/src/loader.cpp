@@ -705,10 +705,12 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     // The scene's own folder; a folder that does not exist simply allows nothing.
     (void)policy.allow(baseDirectory);
     if (result.diagnostics.hasErrors()) return result;
-    if (const auto deep = findDeepNesting(text, Limits::maxNesting)) {
-        result.diagnostics.error({file, deep->line, deep->column}, "",
-                                 "tables, keys and arrays nest more than " + std::to_string(Limits::maxNesting) +
-                                     " levels deep here; a scene needs at most 6");
+    if (const auto problem = findTextProblem(text, Limits::maxNesting)) {
+        result.diagnostics.error({file, problem->where.line, problem->where.column}, "",
+                                 problem->tooDeep ? "tables, keys and arrays nest more than " + std::to_string(Limits::maxNesting) +
+                                                        " levels deep here; a scene needs at most 6"
+                                                  : "not valid TOML: a non-ASCII character outside a string or comment (keys "
+                                                    "that are not plain ASCII must be quoted)");
         return result;
     }
     toml::table root;

@@ -7,10 +7,13 @@ namespace versor::scene::detail {
 namespace {
 class Scanner {
 public:
-    Scanner(std::string_view text, std::size_t maxDepth) : text_(text), max_(maxDepth) {}
+    Scanner(std::string_view text, std::size_t maxDepth) : text_(text), max_(maxDepth) {
+        if (text_.substr(0, 3) == "\xEF\xBB\xBF") i_ = 3;  // a UTF-8 byte order mark, which TOML allows
+    }
 
-    std::optional<TextPosition> run() {
+    std::optional<TextProblem> run() {
         while (i_ < text_.size()) {
+            if (static_cast<unsigned char>(text_[i_]) >= 0x80) return TextProblem{position_, false};
             if (lineStart_ && brackets_.empty()) {
                 skipBlanks();
                 if (i_ < text_.size() && text_[i_] == '[') {
@@ -72,7 +75,7 @@ private:
 
     bool tooDeep(std::size_t depth) {
         if (depth <= max_) return false;
-        found_ = position_;
+        found_ = TextProblem{position_, true};
         return true;
     }
 
@@ -84,6 +87,10 @@ private:
             if (text_[i_] == '"' || text_[i_] == '\'') {
                 skipString();
                 continue;
+            }
+            if (static_cast<unsigned char>(text_[i_]) >= 0x80) {
+                found_ = TextProblem{position_, false};
+                return true;
             }
             if (text_[i_] == '.' && ++parts > max_) return tooDeep(parts);
             advance();
@@ -120,14 +127,14 @@ private:
     std::size_t max_;
     std::size_t i_ = 0;
     TextPosition position_;
-    std::optional<TextPosition> found_;
+    std::optional<TextProblem> found_;
     std::vector<char> brackets_;  // open arrays '[' and inline tables '{'
     bool lineStart_ = true, keyMode_ = false;
     std::size_t keyParts_ = 1, headerParts_ = 0;
 };
 }  // namespace
 
-std::optional<TextPosition> findDeepNesting(std::string_view text, std::size_t maxDepth) {
+std::optional<TextProblem> findTextProblem(std::string_view text, std::size_t maxDepth) {
     return Scanner(text, maxDepth).run();
 }
 

@@ -6,6 +6,10 @@
 // measures how deep tables, dotted keys, arrays and inline tables nest, in
 // one pass with no recursion and no allocation beyond a small stack, and
 // finds the first place that goes deeper than a scene ever needs.
+//
+// It also finds non-ASCII bytes outside strings and comments, which TOML
+// never allows there: toml++ 3.3.0 reaches __builtin_unreachable() (undefined
+// behaviour) on some of them, e.g. "a° = 1" (its issues #190 and #295).
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -16,10 +20,16 @@ struct TextPosition {
     std::uint32_t line = 1, column = 1;
 };
 
-/// The position of the first key or bracket nested deeper than `maxDepth`
-/// levels, counting every table-header part, dotted-key part, array and
-/// inline table; empty when none is. Malformed TOML is scanned without
-/// failing: the parser reports it afterwards.
-std::optional<TextPosition> findDeepNesting(std::string_view text, std::size_t maxDepth);
+struct TextProblem {
+    TextPosition where;
+    bool tooDeep = false;  ///< else a non-ASCII byte outside strings and comments
+};
+
+/// The first key or bracket nested deeper than `maxDepth` levels (counting
+/// every table-header part, dotted-key part, array and inline table), or
+/// the first non-ASCII byte outside strings and comments; empty when there
+/// is neither. Malformed TOML is otherwise scanned without failing: the
+/// parser reports it afterwards.
+std::optional<TextProblem> findTextProblem(std::string_view text, std::size_t maxDepth);
 
 }  // namespace versor::scene::detail

@@ -312,3 +312,16 @@ TEST_CASE("printable shows only visible UTF-8: controls, C1 escapes, stray bytes
     CHECK(printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");     // a surrogate
     CHECK(printable(std::string(300, 'a'), 10) == "aaaaaaaaaa...");
 }
+
+TEST_CASE("non-ASCII characters outside strings and comments are refused before the parser sees them") {
+    // toml++ 3.3.0 reaches __builtin_unreachable() on "a° = 1": undefined behaviour, not an error.
+    CHECK(onlyError("a\xc2\xb0 = 1\n") == "test.toml:1:2: error: not valid TOML: a non-ASCII character outside a string or comment "
+                                          "(keys that are not plain ASCII must be quoted)\n");
+    CHECK(onlyError("[output]\nfps = \xe2\x80\x83" "30\n").find("test.toml:2:7: ") == 0);
+    CHECK(onlyError("[t\xc3\xa9]\n").find("test.toml:1:3: ") == 0);
+    // In strings and comments, and as a byte order mark, they are fine.
+    const auto ok = versor::scene::loadSceneText("\xEF\xBB\xBF# caf\xc3\xa9 \xc2\xb0\n[[object]]\nname = \"w\xc3\xbcrfel \xc2\xb0\"\nmesh = \"cube\"\n"
+                                                 "\"\xc3\xa9\" = 1\n",
+                                                 "test.toml", ".");
+    CHECK(messages(ok).find("non-ASCII") == std::string::npos);
+}
