@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <filesystem>
+#include <set>
 
 #include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
@@ -37,7 +39,7 @@ bool CheckOutcome::allPassed() const {
 
 std::optional<std::string> CheckOutcome::environmentNote() const {
     for (const FrameCheck& f : frames) {
-        if (f.passed() || f.updated || f.goldenMissing) continue;
+        if (f.passed() || f.updated || f.goldenMissing || f.comparison.verdict == Verdict::Unreadable) continue;
         if (f.goldenEnvironment == environment)
             return "the goldens were made in this same environment (" + environment.describe() +
                    "): what changed is the scene or how versor draws it";
@@ -80,6 +82,33 @@ render::ImageFile readFrame(const fs::path& path) {
     auto image = render::readImageFile(path.string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
     if (!image) throw render::RenderError("cannot read back the frame just rendered: " + error);
     return std::move(*image);
+}
+// Files with the pattern's extension in the golden folder that no frame of
+// the scene has as its name. Other files (a README) are left alone.
+void findObsolete(const fs::path& goldens, const scene::Scene& scene, const render::FramePattern& pattern, bool remove,
+                  CheckOutcome& outcome) {
+    std::error_code ec;
+    if (!fs::is_directory(goldens, ec)) return;
+    std::set<fs::path> candidates;
+    for (fs::directory_iterator it(goldens, ec), end; !ec && it != end; it.increment(ec)) {
+        std::string ext = it->path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        std::error_code typeError;
+        if (ext == pattern.extension() && !it->is_directory(typeError)) candidates.insert(it->path().filename());
+    }
+    // Each frame's name crosses one off: a sequence is walked once, and no
+    // further than there are files left to explain.
+    for (std::int64_t f = 0; f < scene.output.frameCount && !candidates.empty(); ++f) candidates.erase(pattern.fileName(f));
+    std::vector<fs::path> found;
+    for (const fs::path& name : candidates) found.push_back(goldens / name);
+    if (ec) throw render::RenderError("cannot list the golden folder " + shown(goldens) + ": " + ec.message());
+    std::sort(found.begin(), found.end());
+    for (const fs::path& p : found) {
+        outcome.obsolete.push_back(shown(p));
+        if (!remove) continue;
+        if (!fs::remove(p, ec) && ec) throw render::RenderError("cannot remove the obsolete golden " + shown(p) + ": " + ec.message());
+        outcome.removed.push_back(shown(p));
+    }
 }
 }  // namespace
 
@@ -181,6 +210,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         }
         outcome.frames.push_back(std::move(check));
     }
+    findObsolete(goldens, scene, pattern, request.update == UpdateMode::All, outcome);
     return outcome;
 }
 

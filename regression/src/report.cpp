@@ -93,9 +93,23 @@ figure { margin: 0; } figcaption { font-size: 12px; color: #555; text-align: cen
 figure img { display: block; max-width: 290px; border: 1px solid #ccc; image-rendering: pixelated; }
 .stack { position: relative; } .stack img.top { position: absolute; left: 0; top: 0; }
 .controls { display: flex; gap: 8px; align-items: center; justify-content: center; margin-top: 4px; }
+table.suite { border-collapse: collapse; background: #fff; margin: 0 0 12px; }
+table.suite th, table.suite td { border: 1px solid #d5d8de; padding: 4px 10px; text-align: left; }
+table.suite td.num { text-align: right; font-family: ui-monospace, monospace; }
+table.suite tr.fail td:first-child { border-left: 4px solid #d93b3b; } table.suite tr.pass td:first-child { border-left: 4px solid #2e9e5b; }
+.scene { margin: 28px 0 0; } .scene > h2 { font-size: 18px; margin: 0 0 6px; }
+.problem { background: #fde8e8; border-left: 4px solid #d93b3b; padding: 8px 12px; font-family: ui-monospace, monospace; white-space: pre-wrap; }
+body.failures-only .passing, body.failures-only section.exact, body.failures-only section.pass,
+body.failures-only section.updated { display: none; }
 )css";
 
 constexpr const char* kScript = R"js(
+const only = document.getElementById('failures-only');
+if (only) {
+  const apply = () => document.body.classList.toggle('failures-only', only.checked);
+  only.addEventListener('change', apply);
+  apply();
+}
 for (const flip of document.querySelectorAll('.flip')) {
   const top = flip.querySelector('img.top'), slider = flip.querySelector('input'), label = flip.querySelector('.which');
   const show = v => { top.style.opacity = v / 100; label.textContent = v >= 50 ? 'actual' : 'golden'; };
@@ -106,13 +120,68 @@ for (const flip of document.querySelectorAll('.flip')) {
 )js";
 }  // namespace
 
-std::optional<std::string> writeReports(const std::string& directory, const std::string& sceneName,
-                                        const CheckOutcome& outcome, const Tolerances& t) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::create_directories(directory, ec);
-    if (ec) return "cannot create the report folder " + scene::printable(directory, 4096) + ": " + ec.message();
+std::size_t SceneCheck::failing() const {
+    std::size_t n = 0;
+    for (const FrameCheck& f : outcome.frames) n += (f.passed() || f.updated) ? 0 : 1;
+    return n;
+}
 
+const FrameCheck* SceneCheck::worstFailure() const {
+    const FrameCheck* worst = nullptr;
+    for (const FrameCheck& f : outcome.frames) {
+        if (f.passed() || f.updated) continue;
+        // Frames that could not be compared (no golden, another size) come first: nothing about them is known.
+        const auto rank = [](const FrameCheck& c) {
+            return c.goldenMissing || c.comparison.verdict != Verdict::Fail ? 2.0 : c.comparison.maxError;
+        };
+        if (!worst || rank(f) > rank(*worst)) worst = &f;
+    }
+    return worst;
+}
+
+namespace {
+double worstMax(const SceneCheck& s) {
+    double m = 0;
+    for (const FrameCheck& f : s.outcome.frames) m = std::max(m, f.comparison.maxError);
+    return m;
+}
+double worstMean(const SceneCheck& s) {
+    double m = 0;
+    for (const FrameCheck& f : s.outcome.frames) m = std::max(m, f.comparison.meanError);
+    return m;
+}
+double worstPercent(const SceneCheck& s) {
+    double m = 0;
+    for (const FrameCheck& f : s.outcome.frames) m = std::max(m, f.comparison.differingPercent);
+    return m;
+}
+
+/// The scenes in the order a reader wants them: those that could not be
+/// checked, then failing ones, then passing ones; each group in suite order.
+std::vector<const SceneCheck*> failuresFirst(const std::vector<SceneCheck>& scenes) {
+    std::vector<const SceneCheck*> order;
+    for (const SceneCheck& s : scenes) order.push_back(&s);
+    std::stable_sort(order.begin(), order.end(), [](const SceneCheck* a, const SceneCheck* b) {
+        const auto group = [](const SceneCheck* s) { return !s->problem.empty() ? 0 : s->failing() ? 1 : 2; };
+        return group(a) < group(b);
+    });
+    return order;
+}
+
+std::string frameMessage(const FrameCheck& f, const Tolerances& t) {
+    return f.goldenMissing ? "no golden " + f.goldenPath : describe(f.comparison, t);
+}
+
+void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t index, bool alone) {
+    const CheckOutcome& outcome = scene.outcome;
+    const Tolerances& t = scene.tolerances;
+    const std::string id = "scene-" + std::to_string(index);
+    html << "<div class=\"scene" << (scene.passed() ? " passing" : "") << "\" id=\"" << id << "\"><h2>" << escape(scene.name)
+         << " <span class=\"figures\">" << escape(scene.file) << "</span></h2>\n";
+    if (!scene.problem.empty()) {
+        html << "<p class=\"problem\">" << escape(scene.problem) << "</p></div>\n";
+        return;
+    }
     std::size_t exact = 0, pass = 0, fail = 0;
     const FrameCheck* firstFailure = nullptr;
     for (const FrameCheck& f : outcome.frames) {
@@ -122,24 +191,27 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
             if (!firstFailure) firstFailure = &f;
         }
     }
-
-    std::ostringstream html;
-    html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>versor check: " << escape(sceneName)
-         << "</title><style>" << kStyle << "</style></head><body>\n";
-    html << "<h1>versor check: " << escape(sceneName) << "</h1>\n<p class=\"summary\">" << outcome.frames.size()
-         << " frames compared: " << exact << " exact, " << pass << " within tolerance, " << fail << " failing. Tolerances: fail "
-         << detail::significant(t.fail, 4) << ", fail-percent " << detail::significant(t.failPercent, 3) << "%, hard-fail "
-         << detail::significant(t.hardFail, 4) << ", mean-fail " << detail::significant(t.meanFail, 3) << ". This run: "
-         << escape(outcome.environment.describe()) << ".</p>\n";
+    html << "<p class=\"summary\">" << outcome.frames.size() << " frames compared: " << exact << " exact, " << pass
+         << " within tolerance, " << fail << " failing. Tolerances: fail " << detail::significant(t.fail, 4)
+         << ", fail-percent " << detail::significant(t.failPercent, 3) << "%, hard-fail " << detail::significant(t.hardFail, 4)
+         << ", mean-fail " << detail::significant(t.meanFail, 3) << ". This run: " << escape(outcome.environment.describe())
+         << ".</p>\n";
     if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << escape(*note) << "</p>\n";
+    if (!outcome.obsolete.empty()) {
+        html << "<p class=\"note\">Obsolete goldens (no frame of the scene uses them; <code>--update all</code> removes them):";
+        for (const std::string& o : outcome.obsolete) html << " <code>" << escape(o) << "</code>";
+        html << "</p>\n";
+    }
     // The error strip spans the whole sequence: each checked frame is a bar at
     // its place in time, as tall as its largest error is near the hard limit.
     html << "<div class=\"strip\" title=\"largest error per frame, over the whole sequence\">";
     const double length = double(std::max<std::int64_t>(outcome.sequenceLength, 1));
+    // A report of one scene keeps the anchors it always had: #frame-N.
+    const auto anchor = [&](const FrameCheck& f) { return (alone ? "" : id + "-") + "frame-" + std::to_string(f.frame); };
     for (const FrameCheck& f : outcome.frames) {
         const double failed = f.passed() || f.updated ? 0 : 1;
         const double h = std::max(failed * 60, std::min(100.0, 6 + 94 * f.comparison.maxError / t.hardFail));
-        html << "<a href=\"#frame-" << f.frame << "\" class=\"" << cssClass(f) << (&f == firstFailure ? " first" : "")
+        html << "<a href=\"#" << anchor(f) << "\" class=\"" << cssClass(f) << (&f == firstFailure ? " first" : "")
              << "\" style=\"left:" << detail::significant(100 * double(f.frame) / length, 4) << "%;width:"
              << detail::significant(100 / length, 4) << "%;height:" << std::to_string(int(std::lround(h)))
              << "%\" title=\"frame " << f.frame << ": " << statusOf(f)
@@ -148,12 +220,13 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     html << "</div>\n<p class=\"legend\">The strip is the whole sequence, frame 0 at the left and frame "
          << outcome.sequenceLength - 1 << " at the right; each checked frame is a bar, as tall as its largest error "
             "(full height at the hard limit). Green: exact or within tolerance; red: failing";
-    if (firstFailure) html << "; the first failing frame, <a href=\"#frame-" << firstFailure->frame << "\">frame " << firstFailure->frame << "</a>, is outlined";
+    if (firstFailure) html << "; the first failing frame, <a href=\"#" << anchor(*firstFailure) << "\">frame " << firstFailure->frame << "</a>, is outlined";
     html << ".</p>\n";
 
     for (const FrameCheck& f : outcome.frames) {
-        html << "<section id=\"frame-" << f.frame << "\" class=\"" << cssClass(f) << "\"><h2>frame " << f.frame << " ("
-             << escape(f.fileName) << ")<span class=\"badge " << cssClass(f) << "\">" << statusOf(f) << "</span></h2>\n";
+        html << "<section id=\"" << anchor(f) << "\" class=\"" << cssClass(f) << "\"><h2>frame "
+             << f.frame << " (" << escape(f.fileName) << ")<span class=\"badge " << cssClass(f) << "\">" << statusOf(f)
+             << "</span></h2>\n";
         html << "<p class=\"figures\">" << escape(f.goldenMissing ? "no golden to compare with" : describe(f.comparison, t))
              << "</p>\n<div class=\"images\">";
         // A golden that is no image is not embedded: the page shows images only.
@@ -171,34 +244,148 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
                     "<button type=\"button\">flip</button></div><figcaption>showing <span class=\"which\">actual</span></figcaption></figure>";
         html << "</div></section>\n";
     }
+    html << "</div>\n";
+}
+
+std::vector<SceneCheck> suiteOfOne(const std::string& sceneName, const CheckOutcome& outcome, const Tolerances& t) {
+    SceneCheck s;
+    s.name = sceneName;
+    s.outcome = outcome;
+    s.tolerances = t;
+    return {std::move(s)};
+}
+}  // namespace
+
+std::optional<std::string> writeReports(const std::string& directory, const std::vector<SceneCheck>& scenes) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(directory, ec);
+    if (ec) return "cannot create the report folder " + scene::printable(directory, 4096) + ": " + ec.message();
+
+    const std::string title = scenes.size() == 1 ? "versor check: " + scenes.front().name : "versor check: a suite of " + std::to_string(scenes.size()) + " scenes";
+    std::size_t frames = 0, failing = 0, failingScenes = 0;
+    for (const SceneCheck& s : scenes) {
+        frames += s.outcome.frames.size();
+        failing += s.failing();
+        failingScenes += s.passed() ? 0 : 1;
+    }
+    std::ostringstream html;
+    html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << escape(title) << "</title><style>"
+         << kStyle << "</style></head><body>\n<h1>" << escape(title) << "</h1>\n<p class=\"summary\">" << scenes.size()
+         << (scenes.size() == 1 ? " scene, " : " scenes, ") << failingScenes << " failing; " << frames << " frames checked, "
+         << failing << " failing.</p>\n";
+    html << "<table class=\"suite\"><tr><th>scene</th><th>frames checked</th><th>failing</th><th>worst max error</th>"
+            "<th>worst mean error</th><th>worst % differing</th></tr>\n";
+    const std::vector<const SceneCheck*> order = failuresFirst(scenes);
+    const auto indexOf = [&](const SceneCheck* s) { return std::size_t(s - scenes.data()); };
+    for (const SceneCheck* s : order) {
+        html << "<tr class=\"" << (s->passed() ? "pass passing" : "fail") << "\"><td><a href=\"#scene-" << indexOf(s) << "\">"
+             << escape(s->name) << "</a></td>";
+        if (!s->problem.empty()) {
+            html << "<td colspan=\"5\">not checked: " << escape(s->problem) << "</td></tr>\n";
+            continue;
+        }
+        html << "<td class=\"num\">" << s->outcome.frames.size() << "</td><td class=\"num\">" << s->failing()
+             << "</td><td class=\"num\">" << detail::significant(worstMax(*s), 4) << "</td><td class=\"num\">"
+             << detail::significant(worstMean(*s), 3) << "</td><td class=\"num\">" << detail::significant(worstPercent(*s), 3)
+             << "%</td></tr>\n";
+    }
+    html << "</table>\n<p><label><input type=\"checkbox\" id=\"failures-only\""
+         << (failingScenes ? " checked" : "") << "> failures only</label></p>\n";
+    for (const SceneCheck* s : order) writeScene(html, *s, indexOf(s), scenes.size() == 1);
     html << "<script>" << kScript << "</script>\n</body></html>\n";
 
     const fs::path dir(directory);
     if (auto problem = render::replaceFile(dir / "index.html", html.str())) return problem;
-    return render::replaceFile(dir / "junit.xml", junitXml(sceneName, outcome, t));
+    return render::replaceFile(dir / "junit.xml", junitXml(scenes));
+}
+
+std::optional<std::string> writeReports(const std::string& directory, const std::string& sceneName,
+                                        const CheckOutcome& outcome, const Tolerances& t) {
+    return writeReports(directory, suiteOfOne(sceneName, outcome, t));
+}
+
+std::string junitXml(const std::vector<SceneCheck>& scenes) {
+    std::size_t tests = 0, failures = 0, errors = 0;
+    for (const SceneCheck& s : scenes) {
+        tests += s.problem.empty() ? s.outcome.frames.size() : 0;
+        failures += s.failing();
+        errors += s.problem.empty() ? 0 : 1;
+    }
+    std::ostringstream xml;
+    xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"versor check\" tests=\"" << tests
+        << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n";
+    for (const SceneCheck& s : scenes) {
+        const std::string name = escape(s.name);
+        if (!s.problem.empty()) {
+            // A scene that could not be checked is one testcase in error.
+            xml << "  <testsuite name=\"" << name << "\" tests=\"1\" failures=\"0\" errors=\"1\">\n    <testcase classname=\"versor.check."
+                << name << "\" name=\"load\">\n      <error message=\"" << escape(s.problem) << "\">" << escape(s.problem)
+                << "</error>\n    </testcase>\n  </testsuite>\n";
+            continue;
+        }
+        xml << "  <testsuite name=\"" << name << "\" tests=\"" << s.outcome.frames.size() << "\" failures=\"" << s.failing()
+            << "\">\n";
+        const auto note = s.outcome.environmentNote();
+        for (const FrameCheck& f : s.outcome.frames) {
+            xml << "    <testcase classname=\"versor.check." << name << "\" name=\"frame " << f.frame << " ("
+                << escape(f.fileName) << ")\"";
+            if (f.passed() || f.updated) {
+                xml << "/>\n";
+                continue;
+            }
+            const std::string message = frameMessage(f, s.tolerances);
+            xml << ">\n      <failure message=\"" << escape(message) << "\">" << escape(message);
+            if (note) xml << "\n" << escape(*note);
+            xml << "</failure>\n    </testcase>\n";
+        }
+        xml << "  </testsuite>\n";
+    }
+    xml << "</testsuites>\n";
+    return xml.str();
 }
 
 std::string junitXml(const std::string& sceneName, const CheckOutcome& outcome, const Tolerances& t) {
-    std::size_t failures = 0;
-    for (const FrameCheck& f : outcome.frames) failures += (f.passed() || f.updated) ? 0 : 1;
-    std::ostringstream xml;
-    xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"versor check\" tests=\"" << outcome.frames.size()
-        << "\" failures=\"" << failures << "\">\n  <testsuite name=\"" << escape(sceneName) << "\" tests=\""
-        << outcome.frames.size() << "\" failures=\"" << failures << "\">\n";
-    for (const FrameCheck& f : outcome.frames) {
-        xml << "    <testcase classname=\"versor.check." << escape(sceneName) << "\" name=\"frame " << f.frame << " ("
-            << escape(f.fileName) << ")\"";
-        if (f.passed() || f.updated) {
-            xml << "/>\n";
+    return junitXml(suiteOfOne(sceneName, outcome, t));
+}
+
+std::string markdownSummary(const std::vector<SceneCheck>& scenes) {
+    // Table cells hold text from files (names, messages): printable, and no '|' or markup.
+    const auto cell = [](std::string_view s) {
+        std::string out;
+        for (const char c : scene::printable(s, 400)) {
+            if (c == '|') out += "\\|";
+            else if (c == '<') out += "&lt;";
+            else if (c == '>') out += "&gt;";
+            else if (c == '`' || c == '*' || c == '_' || c == '[' || c == ']') (out += '\\') += c;
+            else out += c;
+        }
+        return out;
+    };
+    std::size_t frames = 0, failing = 0, failingScenes = 0;
+    for (const SceneCheck& s : scenes) {
+        frames += s.outcome.frames.size();
+        failing += s.failing();
+        failingScenes += s.passed() ? 0 : 1;
+    }
+    std::ostringstream md;
+    md << "## versor check: " << (failingScenes ? "FAIL" : "pass") << "\n\n" << scenes.size()
+       << (scenes.size() == 1 ? " scene, " : " scenes, ") << failingScenes << " failing; " << frames << " frames checked, "
+       << failing << " failing.\n\n| scene | frames checked | failing | worst max error | worst mean error | worst frame |\n"
+       << "|---|---:|---:|---:|---:|---|\n";
+    for (const SceneCheck* s : failuresFirst(scenes)) {
+        md << "| " << (s->passed() ? "" : "❌ ") << cell(s->name) << " | ";
+        if (!s->problem.empty()) {
+            md << "– | – | – | – | not checked: " << cell(s->problem) << " |\n";
             continue;
         }
-        const std::string message = f.goldenMissing ? "no golden " + f.goldenPath : describe(f.comparison, t);
-        xml << ">\n      <failure message=\"" << escape(message) << "\">" << escape(message);
-        if (const auto note = outcome.environmentNote()) xml << "\n" << escape(*note);
-        xml << "</failure>\n    </testcase>\n";
+        md << s->outcome.frames.size() << " | " << s->failing() << " | " << detail::significant(worstMax(*s), 4) << " | "
+           << detail::significant(worstMean(*s), 3) << " | ";
+        if (const FrameCheck* w = s->worstFailure()) md << "frame " << w->frame << ": " << cell(frameMessage(*w, s->tolerances));
+        md << " |\n";
     }
-    xml << "  </testsuite>\n</testsuites>\n";
-    return xml.str();
+    md << "\n";
+    return md.str();
 }
 
 }  // namespace versor::regression

@@ -56,7 +56,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
     if (const auto problem = writerProblem(request.pattern.extension(), scene.output.transparent()))
         throw UnsupportedRequest(*problem);
-    const auto context = createOffscreenContext();
+    std::unique_ptr<GlContext> ownContext;
+    GlContext* context = request.context;
+    if (context) context->makeCurrent();
+    else context = (ownContext = createOffscreenContext()).get();
     FrameRenderer renderer(scene, request.size, context->info());
     const int channels = renderer.alpha() ? 4 : 3;
 

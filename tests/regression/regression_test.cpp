@@ -279,3 +279,63 @@ TEST_CASE("the report is one self-contained page with every frame, and JUnit XML
     CHECK(junit.find("<testcase classname=\"versor.check.cube\" name=\"frame 0 (frame_0000.png)\"/>") != std::string::npos);
     CHECK(junit.find("<failure message=\"FAIL: ") != std::string::npos);
 }
+
+namespace {
+/// A scene of a suite whose frames pass or fail with the given largest errors (0: exact).
+SceneCheck sceneWithErrors(const std::string& name, std::vector<double> maxErrors) {
+    SceneCheck s;
+    s.name = name;
+    s.file = "scenes/" + name + ".toml";
+    s.outcome.sequenceLength = std::int64_t(maxErrors.size());
+    for (std::size_t i = 0; i < maxErrors.size(); ++i) {
+        FrameCheck f;
+        f.frame = std::int64_t(i);
+        f.fileName = "frame_000" + std::to_string(i) + ".png";
+        f.comparison.maxError = maxErrors[i];
+        f.comparison.meanError = maxErrors[i] / 10;
+        f.comparison.verdict = maxErrors[i] == 0 ? Verdict::Exact : maxErrors[i] < 0.1 ? Verdict::Pass : Verdict::Fail;
+        s.outcome.frames.push_back(f);
+    }
+    return s;
+}
+}  // namespace
+
+TEST_CASE("a suite's report has a summary table with failures first, a failures-only toggle, and a JUnit testsuite per scene") {
+    const fs::path report = freshDirectory("suite-report");
+    std::vector<SceneCheck> suite = {sceneWithErrors("alpha", {0, 0.05}), sceneWithErrors("beta", {0, 0.5, 0.25}),
+                                     sceneWithErrors("gamma", {0})};
+    SceneCheck broken;
+    broken.name = "delta";
+    broken.file = "scenes/delta.toml";
+    broken.problem = "scenes/delta.toml:3:1: error: output.size: expected two numbers";
+    suite.push_back(broken);
+    REQUIRE_FALSE(writeReports(report.string(), suite));
+    const std::string html = text(report / "index.html");
+    CHECK(html.find("<title>versor check: a suite of 4 scenes</title>") != std::string::npos);
+    CHECK(html.find("4 scenes, 2 failing; 6 frames checked, 2 failing.") != std::string::npos);
+    // Table rows and scene sections: the scene that was not checked, the failing one, then the passing ones in order.
+    const auto row = [&](const std::string& name) { return html.find("\">" + name + "</a></td>"); };
+    CHECK(row("delta") < row("beta"));
+    CHECK(row("beta") < row("alpha"));
+    CHECK(row("alpha") < row("gamma"));
+    CHECK(html.find("<td class=\"num\">3</td><td class=\"num\">2</td><td class=\"num\">0.5</td>") != std::string::npos);
+    CHECK(html.find("not checked: scenes/delta.toml:3:1: error: output.size") != std::string::npos);
+    CHECK(html.find("id=\"scene-3\"") < html.find("id=\"scene-1\""));
+    CHECK(html.find("id=\"scene-1\"") < html.find("id=\"scene-0\""));
+    CHECK(html.find("id=\"failures-only\" checked") != std::string::npos);
+    CHECK(html.find("body.failures-only .passing") != std::string::npos);
+    CHECK(html.find("<div class=\"scene passing\" id=\"scene-2\">") != std::string::npos);
+    CHECK(html.find("<section id=\"scene-1-frame-1\" class=\"fail\">") != std::string::npos);
+
+    const std::string junit = text(report / "junit.xml");
+    CHECK(junit.find("<testsuites name=\"versor check\" tests=\"6\" failures=\"2\" errors=\"1\">") != std::string::npos);
+    CHECK(junit.find("<testsuite name=\"alpha\" tests=\"2\" failures=\"0\">") != std::string::npos);
+    CHECK(junit.find("<testsuite name=\"beta\" tests=\"3\" failures=\"2\">") != std::string::npos);
+    CHECK(junit.find("<testcase classname=\"versor.check.beta\" name=\"frame 1 (frame_0001.png)\">") != std::string::npos);
+    CHECK(junit.find("<failure message=\"FAIL: ") != std::string::npos);
+    CHECK(junit.find("<error message=\"scenes/delta.toml:3:1: error: output.size") != std::string::npos);
+
+    const std::string md = markdownSummary(suite);
+    CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | frame 1: FAIL") != std::string::npos);
+    CHECK(md.find("| gamma | 1 | 0 | 0 | 0 |  |") != std::string::npos);
+}

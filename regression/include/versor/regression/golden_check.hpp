@@ -55,6 +55,11 @@ struct CheckOutcome {
     std::int64_t sequenceLength = 0;  ///< frames in the scene, for placing the checked ones
     Environment environment;          ///< of this run
     std::vector<std::string> written; ///< goldens written by --update
+    /// Files in the golden folder that no frame of the scene uses (a frame
+    /// removed from the scene, a renamed pattern), sorted; `--update all`
+    /// removes them (they are then listed in `removed` too).
+    std::vector<std::string> obsolete;
+    std::vector<std::string> removed;
     bool allPassed() const;
     /// For a failing run: whether the goldens were made elsewhere, in words.
     std::optional<std::string> environmentNote() const;

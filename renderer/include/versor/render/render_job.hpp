@@ -13,6 +13,7 @@
 
 #include "versor/render/frame_files.hpp"
 #include "versor/render/frame_renderer.hpp"
+#include "versor/render/gl_context.hpp"
 #include "versor/scene/frames.hpp"
 #include "versor/scene/scene.hpp"
 
@@ -29,6 +30,9 @@ struct RenderRequest {
     bool resume = false;       ///< skip frames whose file is already whole
     EncodeOptions encode;
     std::string software;      ///< "versor 0.1.0", written into each file
+    /// A context to draw with, made current on the drawing thread, so that a
+    /// suite of scenes pays for one context; null: one is made for this call.
+    GlContext* context = nullptr;
 };
 
 struct RenderProgress {
