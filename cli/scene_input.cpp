@@ -1,5 +1,6 @@
 #include "scene_input.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 namespace versor::cli {
@@ -10,12 +11,19 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options) {
         ->type_name("DIR");
 }
 
-std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options) {
+std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
+                                               std::string* firstError) {
     scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead});
     result.diagnostics.print(std::cerr);
     if (!result.scene) {
         const std::size_t n = result.diagnostics.errorCount();
         std::cerr << path << ": " << n << (n == 1 ? " error" : " errors") << "\n";
+        if (firstError) {
+            const auto& all = result.diagnostics.all();
+            const auto first = std::find_if(all.begin(), all.end(),
+                                            [](const scene::Diagnostic& d) { return d.severity == scene::Severity::Error; });
+            *firstError = first != all.end() ? scene::format(*first) : path + ": " + std::to_string(n) + " errors";
+        }
     }
     return std::move(result.scene);
 }

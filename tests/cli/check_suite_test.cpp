@@ -1,0 +1,209 @@
+// versor check over a suite of scenes: goldens under a root, scenes that
+// fail to load, damaged goldens, sharding, obsolete goldens, quiet output
+// and the summaries for CI.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include "run_command.hpp"
+
+using versor::test::runVersor;
+using versor::test::scratchDirectory;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kScenes = VERSOR_SCENES_DIR;
+const std::string kGoldenRoot = std::string(VERSOR_SCENES_DIR) + "/../tests/golden";
+
+std::string textOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Whether `text` holds `part`; on failure doctest prints both.
+struct Contains {
+    std::string text, part;
+    explicit operator bool() const { return text.find(part) != std::string::npos; }
+};
+std::ostream& operator<<(std::ostream& out, const Contains& c) { return out << "\"" << c.part << "\" in:\n" << c.text; }
+Contains contains(const std::string& text, const std::string& part) { return {text, part}; }
+
+
+const std::string kBrokenScene = "[output]\nsize = [64, 48]\nframes = 4\n\n[[object]]\nmesh = \"no-such-mesh\"\n";
+}  // namespace
+
+TEST_CASE("check: several scenes, a folder or a glob in one run, with the goldens of each under the golden root") {
+    const auto dir = scratchDirectory("check-suite");
+    const std::string two = kScenes + "/demo.toml " + kScenes + "/hierarchy.toml";
+    const auto made = runVersor("check " + two + " --golden-root " + (dir / "root").string() + " --update missing");
+    CHECK(made.status == 0);
+    CHECK(fs::exists(dir / "root" / "demo" / "frame_0000.png"));
+    CHECK(fs::exists(dir / "root" / "hierarchy" / "frame_0000.png"));
+    const auto again = runVersor("check " + two + " --golden-root " + (dir / "root").string());
+    CHECK(again.status == 0);
+    CHECK(contains(again.out, "demo frame 0: exact"));
+    CHECK(contains(again.out, "hierarchy frame 60: exact"));
+    CHECK(contains(again.out, "versor check: 8 of 8 frames pass, 2 of 2 scenes pass\n"));
+
+    fs::create_directories(dir / "suite");
+    fs::copy_file(kScenes + "/demo.toml", dir / "suite" / "demo.toml");
+    fs::copy_file(kScenes + "/hierarchy.toml", dir / "suite" / "hierarchy.toml");
+    const auto folder = runVersor("check " + (dir / "suite").string() + " --golden-root " + (dir / "root").string());
+    CHECK(folder.status == 0);
+    CHECK(contains(folder.out, "2 of 2 scenes pass"));
+    const auto glob = runVersor("check '" + (dir / "suite").string() + "/*.toml' --golden-root " + (dir / "root").string());
+    CHECK(glob.status == 0);
+    CHECK(contains(glob.out, "2 of 2 scenes pass"));
+    // The folder's scenes in sorted order.
+    CHECK(folder.out.find("demo frame 0") < folder.out.find("hierarchy frame 0"));
+
+    const auto golden = runVersor("check " + two + " --golden " + (dir / "root" / "demo").string());
+    CHECK(golden.status == 2);
+    CHECK(contains(golden.err, "--golden is the folder of one scene, and 2 were given"));
+    const auto neither = runVersor("check " + two);
+    CHECK(neither.status == 2);
+    CHECK(contains(neither.err, "give either --golden DIR"));
+    CHECK(runVersor("check " + (dir / "root").string() + " --golden-root " + (dir / "root").string()).status == 2);
+}
+
+TEST_CASE("check: a scene that fails to load among good ones is reported with file:line, the others are checked, exit 2") {
+    const auto dir = scratchDirectory("check-suite-bad-scene");
+    versor::test::writeFile(dir / "broken.toml", kBrokenScene);
+    const auto r = runVersor("check " + kScenes + "/demo.toml " + (dir / "broken.toml").string() + " " + kScenes +
+                             "/turntable.toml --golden-root " + kGoldenRoot + " --report " + (dir / "report").string());
+    CHECK(r.status == 2);
+    CHECK(contains(r.out, "demo frame 134: exact"));
+    CHECK(contains(r.out, "turntable frame 119: exact"));
+    CHECK(contains(r.out, "scene broken: NOT CHECKED: " + (dir / "broken.toml").string() + ":5:1: error: "));
+    CHECK(contains(r.out, "8 of 8 frames pass, 2 of 3 scenes pass"));
+    const std::string junit = textOf(dir / "report" / "junit.xml");
+    CHECK(contains(junit, "<testsuite name=\"broken\" tests=\"1\" failures=\"0\" errors=\"1\">"));
+    CHECK(contains(junit, "<testsuite name=\"turntable\" tests=\"4\" failures=\"0\">"));
+    const std::string html = textOf(dir / "report" / "index.html");
+    CHECK(contains(html, "not checked: " + (dir / "broken.toml").string() + ":5:1: error: "));
+}
+
+TEST_CASE("check: a truncated golden, one of another size and one that is no image fail their own frames, the others pass") {
+    const auto dir = scratchDirectory("check-suite-damaged");
+    fs::copy(kGoldenRoot + "/demo", dir / "demo");
+    const std::string truncated = textOf(dir / "demo" / "frame_0045.png").substr(0, 300);
+    versor::test::writeFile(dir / "demo" / "frame_0045.png", truncated);
+    versor::test::writeFile(dir / "demo" / "frame_0090.png", "not an image\n");
+    fs::remove(dir / "demo" / "frame_0134.png");
+    fs::copy_file(kGoldenRoot + "/hierarchy/frame_0000.png", dir / "demo" / "frame_0134.png");  // 480x360, not 640x480
+    const auto r = runVersor("check " + kScenes + "/demo.toml --golden " + (dir / "demo").string() + " --report " +
+                             (dir / "report").string());
+    CHECK(r.status == 1);
+    CHECK(contains(r.out, "frame 0: exact"));
+    CHECK(contains(r.out, "frame 45: FAIL: the golden: cannot read " + (dir / "demo" / "frame_0045.png").string()));
+    CHECK(contains(r.out, "frame 90: FAIL: the golden: cannot read " + (dir / "demo" / "frame_0090.png").string()));
+    CHECK(contains(r.out, "frame 134: FAIL"));
+    CHECK(contains(r.out, "480x360"));
+    CHECK(contains(r.out, "versor check: 1 of 4 frames pass\n"));
+}
+
+TEST_CASE("check: -q prints only the failures and the final line") {
+    const auto dir = scratchDirectory("check-suite-quiet");
+    fs::create_directories(dir / "root");
+    fs::copy(kGoldenRoot + "/demo", dir / "root" / "demo");
+    fs::copy(kGoldenRoot + "/hierarchy", dir / "root" / "hierarchy");
+    versor::test::writeFile(dir / "root" / "demo" / "frame_0045.png", "not an image\n");
+    const auto r = runVersor("check " + kScenes + "/demo.toml " + kScenes + "/hierarchy.toml --golden-root " +
+                             (dir / "root").string() + " -q");
+    CHECK(r.status == 1);
+    CHECK(r.out == "demo frame 45: FAIL: the golden: cannot read " + (dir / "root" / "demo" / "frame_0045.png").string() +
+                       ": Not a PNG file\nversor check: 7 of 8 frames pass, 1 of 2 scenes pass\n");
+    const auto passing = runVersor("check " + kScenes + "/hierarchy.toml --golden-root " + kGoldenRoot + " --quiet");
+    CHECK(passing.status == 0);
+    CHECK(passing.out == "versor check: 4 of 4 frames pass, 1 of 1 scenes pass\n");
+}
+
+TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates failing scenes, --summary writes it anywhere") {
+    const auto dir = scratchDirectory("check-suite-github");
+    fs::create_directories(dir / "root");
+    fs::copy(kGoldenRoot + "/demo", dir / "root" / "demo");
+    fs::copy(kGoldenRoot + "/hierarchy", dir / "root" / "hierarchy");
+    versor::test::writeFile(dir / "root" / "demo" / "frame_0090.png", "not an image\n");
+    versor::test::writeFile(dir / "broken.toml", kBrokenScene);
+    versor::test::writeFile(dir / "step.md", "earlier step\n");
+    const std::string args = "check " + kScenes + "/hierarchy.toml " + kScenes + "/demo.toml " + (dir / "broken.toml").string() +
+                             " --golden-root " + (dir / "root").string();
+    const auto r = runVersor(args, "GITHUB_ACTIONS=true GITHUB_STEP_SUMMARY=" + (dir / "step.md").string());
+    CHECK(r.status == 2);
+    CHECK(contains(r.out, "::error file=" + kScenes + "/demo.toml,line=1,title=versor check demo::1 of 4 frames fail; worst, frame 90"));
+    CHECK(contains(r.out, "::error file=" + (dir / "broken.toml").string() + ",line=1,title=versor check broken::not checked"));
+    CHECK_FALSE(contains(r.out, "file=" + kScenes + "/hierarchy.toml"));
+    const std::string step = textOf(dir / "step.md");
+    CHECK(step.rfind("earlier step\n## versor check: FAIL\n", 0) == 0);
+    CHECK(contains(step, "| scene | frames checked | failing | worst max error | worst mean error | worst frame |"));
+    // Failures first: the scene that did not load, the failing one, then the passing one.
+    CHECK(step.find("| ❌ broken |") < step.find("| ❌ demo | 4 | 1 |"));
+    CHECK(step.find("| ❌ demo | 4 | 1 |") < step.find("| hierarchy | 4 | 0 |"));
+    CHECK(contains(step, "frame 90: FAIL: the golden"));
+
+    // Outside GitHub Actions: no annotations, nothing appended; --summary writes the same Markdown.
+    const auto plain = runVersor(args + " --summary " + (dir / "summary.md").string(), "GITHUB_ACTIONS= GITHUB_STEP_SUMMARY=" + (dir / "step.md").string());
+    CHECK(plain.status == 2);
+    CHECK_FALSE(contains(plain.out, "::error"));
+    CHECK(textOf(dir / "step.md") == step);
+    CHECK(textOf(dir / "summary.md") == step.substr(std::string("earlier step\n").size()));
+}
+
+TEST_CASE("check --shard K/N checks contiguous chunks of the scenes, and shards that do not exist are bad input") {
+    // The five example scenes, sorted: demo essay-rotation hierarchy turntable two-turns.
+    const auto shard = [](const std::string& s) {
+        return runVersor("check " + kScenes + " --golden-root " + kGoldenRoot + " --shard " + s);
+    };
+    const auto first = shard("0/2"), second = shard("1/2");
+    CHECK(first.status == 0);
+    CHECK(second.status == 0);
+    CHECK(contains(first.out, "shard 0/2: 3 scenes\n"));
+    CHECK(contains(first.out, "demo frame 0:"));
+    CHECK(contains(first.out, "essay-rotation frame 0:"));
+    CHECK(contains(first.out, "hierarchy frame 0:"));
+    CHECK_FALSE(contains(first.out, "turntable"));
+    CHECK(contains(second.out, "shard 1/2: 2 scenes\n"));
+    CHECK(contains(second.out, "turntable frame 0:"));
+    CHECK(contains(second.out, "two-turns frame 0:"));
+    CHECK_FALSE(contains(second.out, "demo"));
+    const auto last = shard("4/5");
+    CHECK(contains(last.out, "shard 4/5: 1 scene\n"));
+    CHECK(contains(last.out, "two-turns frame 0:"));
+    for (const char* bad : {"4/4", "1/0", "x", "1", "-1/2", "1/2/3"}) {
+        CAPTURE(bad);
+        const auto r = shard(bad);
+        CHECK(r.status == 2);
+        CHECK(contains(r.err, "--shard"));
+    }
+}
+
+TEST_CASE("check lists obsolete goldens, --update all removes them, --update missing or changed never does") {
+    const auto dir = scratchDirectory("check-suite-obsolete");
+    fs::copy(kGoldenRoot + "/hierarchy", dir / "hierarchy");
+    fs::copy_file(dir / "hierarchy" / "frame_0000.png", dir / "hierarchy" / "frame_9999.png");  // past the scene's last frame
+    fs::copy_file(dir / "hierarchy" / "frame_0000.png", dir / "hierarchy" / "old-name.png");
+    versor::test::writeFile(dir / "hierarchy" / "README", "not a golden\n");
+    const std::string args = "check " + kScenes + "/hierarchy.toml --golden " + (dir / "hierarchy").string();
+    const auto listed = runVersor(args + " --report " + (dir / "report").string());
+    CHECK(listed.status == 0);
+    CHECK(contains(listed.out, "obsolete golden (no frame uses it; --update all removes it): " + (dir / "hierarchy" / "frame_9999.png").string()));
+    CHECK(contains(listed.out, (dir / "hierarchy" / "old-name.png").string()));
+    CHECK_FALSE(contains(listed.out, "README"));
+    CHECK(contains(textOf(dir / "report" / "index.html"), "Obsolete goldens"));
+    for (const char* mode : {"missing", "changed"}) {
+        CAPTURE(mode);
+        CHECK(runVersor(args + " --update " + mode).status == 0);
+        CHECK(fs::exists(dir / "hierarchy" / "frame_9999.png"));
+        CHECK(fs::exists(dir / "hierarchy" / "old-name.png"));
+    }
+    const auto all = runVersor(args + " --update all");
+    CHECK(all.status == 0);
+    CHECK(contains(all.out, "removed obsolete golden " + (dir / "hierarchy" / "frame_9999.png").string()));
+    CHECK_FALSE(fs::exists(dir / "hierarchy" / "frame_9999.png"));
+    CHECK_FALSE(fs::exists(dir / "hierarchy" / "old-name.png"));
+    CHECK(fs::exists(dir / "hierarchy" / "README"));
+    CHECK(fs::exists(dir / "hierarchy" / "frame_0060.png"));
+    CHECK_FALSE(contains(runVersor(args).out, "obsolete"));
+}
