@@ -182,7 +182,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
                 check.comparison.verdict = Verdict::Unreadable;
                 check.comparison.message = "the golden: " + error;
             } else {
-                const render::ImageFile actual = readFrame(check.actualPath);
+                const render::ImageFile actual = withIgnoredRegions(readFrame(check.actualPath), *golden, request.ignore);
                 check.comparison = compareImages(*golden, actual, request.tolerances);
                 check.goldenEnvironment = environmentOf(*golden);
                 const bool comparable = check.comparison.verdict == Verdict::Pass || check.comparison.verdict == Verdict::Fail;

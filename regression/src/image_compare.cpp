@@ -98,6 +98,24 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
     return c;
 }
 
+render::ImageFile withIgnoredRegions(render::ImageFile actual, const render::ImageFile& reference,
+                                     const std::vector<scene::PixelRect>& ignore) {
+    if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels ||
+        reference.pixels.size() != actual.pixels.size())
+        return actual;
+    const std::int64_t w = actual.width, h = actual.height, n = actual.channels;
+    for (const scene::PixelRect& r : ignore) {
+        const std::int64_t x0 = std::clamp<std::int64_t>(r.x, 0, w), x1 = std::clamp<std::int64_t>(r.x + r.width, 0, w);
+        const std::int64_t y0 = std::clamp<std::int64_t>(r.y, 0, h), y1 = std::clamp<std::int64_t>(r.y + r.height, 0, h);
+        for (std::int64_t y = y0; y < y1; ++y) {
+            const std::size_t begin = std::size_t((y * w + x0) * n), end = std::size_t((y * w + x1) * n);
+            std::copy(reference.pixels.begin() + std::ptrdiff_t(begin), reference.pixels.begin() + std::ptrdiff_t(end),
+                      actual.pixels.begin() + std::ptrdiff_t(begin));
+        }
+    }
+    return actual;
+}
+
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& t) {
     Comparison c;
     const auto a = readUserImage(reference, c.message);

@@ -62,7 +62,7 @@ public:
     std::optional<Scene> load(const toml::table& root) {
         const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
         if (const toml::table* t = top.subtable("check")) loadCheck(TableReader(context_, *t, "check",
-            {"fail", "fail_percent", "hard_fail", "mean_fail"}));
+            {"fail", "fail_percent", "hard_fail", "mean_fail", "ignore"}));
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
@@ -156,6 +156,44 @@ private:
         c.failPercent = t.number("fail_percent", 0, 100);
         c.hardFail = t.number("hard_fail", 0, 1);
         c.meanFail = t.number("mean_fail", 0, 1);
+        if (const toml::node* n = t.node("ignore")) loadIgnore(t, *n);
+    }
+
+    // ignore = [[x, y, width, height], ...]: whole pixels, each rectangle
+    // within the largest frame versor draws.
+    void loadIgnore(const TableReader& t, const toml::node& n) {
+        const toml::array* array = n.as_array();
+        if (!array) {
+            t.error("ignore", "expected an array of rectangles [[x, y, width, height], ...], found " + describe(n));
+            return;
+        }
+        constexpr std::size_t kMaxRects = 1000;
+        if (array->size() > kMaxRects) {
+            t.error("ignore", "at most " + std::to_string(kMaxRects) + " rectangles, found " + std::to_string(array->size()));
+            return;
+        }
+        constexpr double kMaxPixels = 1 << 20;
+        for (std::size_t i = 0; i < array->size(); ++i) {
+            const toml::node& element = *array->get(i);
+            const std::string path = t.pathOf(indexed("ignore", i));
+            const auto v = readNumbers(context_, element, path, {4});
+            if (!v) continue;
+            const SourceLocation where = locate(context_, element.source());
+            const auto whole = [](double x) { return x == std::floor(x); };
+            if (!std::all_of(v->begin(), v->end(), whole)) {
+                context_.diagnostics.error(where, path, "expected whole pixels [x, y, width, height]");
+                continue;
+            }
+            if ((*v)[0] < 0 || (*v)[1] < 0 || (*v)[0] > kMaxPixels || (*v)[1] > kMaxPixels) {
+                context_.diagnostics.error(where, path, "x and y are pixels from the top left, 0 to 1048576");
+                continue;
+            }
+            if ((*v)[2] < 1 || (*v)[3] < 1 || (*v)[2] > kMaxPixels || (*v)[3] > kMaxPixels) {
+                context_.diagnostics.error(where, path, "width and height must be 1 to 1048576 pixels");
+                continue;
+            }
+            scene_.check.ignore.push_back({std::int64_t((*v)[0]), std::int64_t((*v)[1]), std::int64_t((*v)[2]), std::int64_t((*v)[3])});
+        }
     }
 
     void loadCamera(const TableReader& t) {

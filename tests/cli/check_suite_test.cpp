@@ -3,6 +3,9 @@
 // and the summaries for CI.
 #include <doctest/doctest.h>
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
 #include <algorithm>
 #include <fstream>
 #include <iterator>
@@ -206,4 +209,37 @@ TEST_CASE("check lists obsolete goldens, --update all removes them, --update mis
     CHECK(fs::exists(dir / "hierarchy" / "README"));
     CHECK(fs::exists(dir / "hierarchy" / "frame_0060.png"));
     CHECK_FALSE(contains(runVersor(args).out, "obsolete"));
+}
+
+TEST_CASE("check: pixels in the scene's [check] ignore rectangles are not compared") {
+    const auto dir = scratchDirectory("check-suite-ignore");
+    fs::create_directories(dir / "golden");
+    fs::copy_file(kGoldenRoot + "/hierarchy/frame_0000.png", dir / "golden" / "frame_0000.png");
+    {
+        // A white box over the golden at x 10..39, y 20..49, as if a clock had changed.
+        OIIO::ImageBuf golden((dir / "golden" / "frame_0000.png").string());
+        REQUIRE(golden.read(0, 0, true));
+        const float white[4] = {1, 1, 1, 1};
+        REQUIRE(OIIO::ImageBufAlgo::fill(golden, white, OIIO::ROI(10, 40, 20, 50)));
+        REQUIRE(golden.write((dir / "golden" / "boxed.png").string()));
+        fs::rename(dir / "golden" / "boxed.png", dir / "golden" / "frame_0000.png");
+    }
+    const std::string scene = textOf(kScenes + "/hierarchy.toml");
+    versor::test::writeFile(dir / "plain.toml", scene);
+    versor::test::writeFile(dir / "masked.toml", scene + "\n[check]\nignore = [[10, 20, 30, 30]]\n");
+    versor::test::writeFile(dir / "too-small.toml", scene + "\n[check]\nignore = [[10, 20, 30, 29]]\n");
+    const auto check = [&](const std::string& name) {
+        return runVersor("check " + (dir / name).string() + " --golden " + (dir / "golden").string());
+    };
+    const auto plain = check("plain.toml");
+    CHECK(plain.status == 1);
+    CHECK(contains(plain.out, "frame 0: FAIL"));
+    const auto masked = check("masked.toml");
+    CHECK(masked.status == 0);
+    CHECK(contains(masked.out, "frame 0: exact"));
+    CHECK(check("too-small.toml").status == 1);  // one row of the box left in view
+    versor::test::writeFile(dir / "bad.toml", scene + "\n[check]\nignore = [[10, 20, 30]]\n");
+    const auto bad = check("bad.toml");
+    CHECK(bad.status == 2);
+    CHECK(contains(bad.err, "check.ignore[0]: expected an array of 4 numbers"));
 }

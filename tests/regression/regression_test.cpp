@@ -339,3 +339,24 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
     CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | frame 1: FAIL") != std::string::npos);
     CHECK(md.find("| gamma | 1 | 0 | 0 | 0 |  |") != std::string::npos);
 }
+
+TEST_CASE("pixels inside an ignore rectangle are not compared, and those outside still are") {
+    const fs::path dir = freshDirectory("compare-ignore");
+    const auto read = [](const std::string& path) {
+        std::string error;
+        auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+        REQUIRE_MESSAGE(image, error);
+        return std::move(*image);
+    };
+    const render::ImageFile base = read(writeImage(dir / "base.png", nothing));
+    const render::ImageFile moved = read(writeImage(dir / "moved.png", shiftPixels(3, 0.5f)));  // (0,0) to (2,0)
+    CHECK(compareImages(base, moved, {}).verdict == Verdict::Fail);
+    CHECK(compareImages(base, withIgnoredRegions(moved, base, {{0, 0, 3, 1}}), {}).verdict == Verdict::Exact);
+    // Partly outside the frame: clipped.
+    CHECK(compareImages(base, withIgnoredRegions(moved, base, {{-5, -5, 8, 6}}), {}).verdict == Verdict::Exact);
+    // Two of the three pixels masked: the third still fails.
+    const Comparison partly = compareImages(base, withIgnoredRegions(moved, base, {{0, 0, 2, 1}, {10, 10, 5, 5}}), {});
+    CHECK(partly.verdict == Verdict::Fail);
+    CHECK(partly.maxX == 2);
+    CHECK(compareImages(base, withIgnoredRegions(moved, base, {{3, 0, 60, 60}}), {}).verdict == Verdict::Fail);
+}

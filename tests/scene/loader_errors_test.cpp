@@ -312,3 +312,23 @@ TEST_CASE("printable shows only visible UTF-8: controls, C1 escapes, stray bytes
     CHECK(printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");     // a surrogate
     CHECK(printable(std::string(300, 'a'), 10) == "aaaaaaaaaa...");
 }
+
+TEST_CASE("check.ignore takes rectangles of whole pixels, and each bad one is an error at its place") {
+    const auto good = loadText(std::string(kCube) + "[check]\nignore = [[1, 2, 3, 4], [0, 0, 640, 16]]\n");
+    REQUIRE(good.scene);
+    REQUIRE(good.scene->check.ignore.size() == 2);
+    CHECK(good.scene->check.ignore[0] == versor::scene::PixelRect{1, 2, 3, 4});
+    CHECK(good.scene->check.ignore[1] == versor::scene::PixelRect{0, 0, 640, 16});
+    CHECK(loadText(kCube).scene->check.ignore.empty());
+
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = 3\n") ==
+          "test.toml:5:10: error: check.ignore: expected an array of rectangles [[x, y, width, height], ...], found the integer 3\n");
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[1, 2, 3]]\n") ==
+          "test.toml:5:11: error: check.ignore[0]: expected an array of 4 numbers, found an array of 3 values\n");
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[0, 0, 4, 4], [0.5, 0, 1, 1]]\n") ==
+          "test.toml:5:25: error: check.ignore[1]: expected whole pixels [x, y, width, height]\n");
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[-1, 0, 1, 1]]\n").find("check.ignore[0]: x and y are pixels") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1]]\n").find("check.ignore[0]: width and height must be") != std::string::npos);
+    // Every bad rectangle of the list, in one pass.
+    CHECK(loadText(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1], [1e300, 0, 1, 1], [0, 0, 1, 1]]\n").diagnostics.errorCount() == 2);
+}

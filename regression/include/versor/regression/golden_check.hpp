@@ -36,6 +36,7 @@ struct CheckRequest {
     std::string reportDirectory;       ///< empty: no report
     UpdateMode update = UpdateMode::None;
     Tolerances tolerances;
+    std::vector<scene::PixelRect> ignore;  ///< regions not compared ([check] ignore)
     render::RenderRequest render;      ///< pattern, size, jobs, software; frames and folder are set here
 };
 

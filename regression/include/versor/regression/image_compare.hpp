@@ -10,8 +10,10 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "versor/regression/tolerances.hpp"
+#include "versor/scene/scene.hpp"
 #include "versor/render/image_file.hpp"
 
 namespace versor::regression {
@@ -37,6 +39,12 @@ struct Comparison {
 
 /// Compares two images read with render::ImageContent::Pixels.
 Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& tolerances);
+
+/// `actual` with its pixels inside `ignore` (clipped to the image) replaced
+/// by the reference's, so that neither the comparison nor the difference
+/// image sees them; `actual` unchanged when the images differ in size.
+render::ImageFile withIgnoredRegions(render::ImageFile actual, const render::ImageFile& reference,
+                                     const std::vector<scene::PixelRect>& ignore);
 
 /// Compares `actual` with `reference`, files a user named (symlinks followed).
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& tolerances);

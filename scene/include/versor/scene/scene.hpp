@@ -128,8 +128,17 @@ struct Object {
 
 /// A scene's own tolerances for `versor check` (its [check] table); unset
 /// values keep versor's defaults.
+/// A rectangle of pixels, from the top left of the frame.
+struct PixelRect {
+    std::int64_t x = 0, y = 0, width = 0, height = 0;
+    bool operator==(const PixelRect&) const = default;
+};
+
 struct CheckSettings {
     std::optional<double> fail, failPercent, hardFail, meanFail;
+    /// Regions whose pixels `versor check` does not compare (a clock, a
+    /// watermark); the parts outside the frame are ignored.
+    std::vector<PixelRect> ignore;
 };
 
 struct Scene {
