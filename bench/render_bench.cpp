@@ -1,6 +1,7 @@
 // versor's render benchmark: whole-process figures for each workload beside
-// the cost floor of writing the same frames as PNG with OpenImageIO alone.
-// Prints a table; never fails on time.
+// the cost floor of writing the same frames as PNG with OpenImageIO alone,
+// and a suite workload: 20 small scenes checked against their goldens in one
+// `versor check` run. Prints a table; never fails on time.
 //
 //   render_bench [--versor build/bin/versor] [--workloads bench/workloads]
 //                [--runs 5] [--jobs N] [--png-compression L]
@@ -118,6 +119,29 @@ double encodeFloor(const std::vector<Frame>& frames, const fs::path& dir, int jo
     return seconds(start);
 }
 
+// The suite workload: 20 scenes of 4 frames at 320x240, each a cube turning
+// about its own axis, written into `dir`.
+void writeSuiteScenes(const fs::path& dir) {
+    fs::create_directories(dir);
+    for (int i = 0; i < 20; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "suite-%02d.toml", i);
+        FILE* f = std::fopen((dir / name).c_str(), "w");
+        if (!f) {
+            std::fprintf(stderr, "render_bench: cannot write %s\n", (dir / name).c_str());
+            std::exit(1);
+        }
+        std::fprintf(f,
+                     "[output]\nsize = [320, 240]\nfps = 30\nframes = 4\nsamples = 4\n\n"
+                     "[camera]\nposition = [4, 3, 5]\ntarget = [0, 0, 0]\nfov = 40\n\n"
+                     "[[object]]\nname = \"cube\"\nmesh = \"cube\"\ncolor = [0.85, 0.55, 0.25]\n\n"
+                     "[[object.keys]]\ntime = 0\naxis = [1, %d, 0.5]\nangle = 0\n\n"
+                     "[[object.keys]]\ntime = 0.1\naxis = [1, %d, 0.5]\nangle = %d\n",
+                     i + 1, i + 1, 10 + 4 * i);
+        std::fclose(f);
+    }
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
@@ -180,6 +204,21 @@ int main(int argc, char** argv) {
     }
     std::printf("  100 frames: %.1f MiB, 1000 frames: %.1f MiB, ratio %.3f\n", peaks[0] / 1024.0, peaks[1] / 1024.0,
                 double(peaks[1]) / double(peaks[0]));
+
+    // Many small scenes in one process: the cost of a suite is its frames,
+    // not 20 process start-ups and 20 GL contexts.
+    const fs::path suite = scratch / "suite", goldens = scratch / "suite-goldens";
+    writeSuiteScenes(suite);
+    std::vector<std::string> check = {"check", suite.string(), "--golden-root", goldens.string(), "-q"};
+    std::vector<std::string> make = check;
+    make.insert(make.end(), {"--update", "missing"});
+    runVersor(versor, make, scratch / "none");
+    std::vector<double> suiteWalls;
+    for (int r = 0; r < runs; ++r) suiteWalls.push_back(runVersor(versor, check, scratch / "none").seconds);
+    const auto [suiteLo, suiteHi] = std::minmax_element(suiteWalls.begin(), suiteWalls.end());
+    std::printf("\nsuite: 20 scenes of 4 frames at 320x240 checked in one versor check run\n"
+                "  wall %.3f s (median of %d, spread %.3f s)\n",
+                median(suiteWalls), runs, *suiteHi - *suiteLo);
     fs::remove_all(scratch);
     return 0;
 }
