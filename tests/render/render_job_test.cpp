@@ -153,3 +153,47 @@ TEST_CASE("a failing writer names the frame and leaves the frames before it whol
         CHECK(render::isCompleteFrame((dir / n).string(), 48, 32, 3));
     for (const auto& n : listing(dir)) CHECK(n.find(".tmp") == std::string::npos);
 }
+
+namespace {
+// A real context that counts how often it is made current.
+class CountingContext : public render::GlContext {
+public:
+    CountingContext() : real_(render::createOffscreenContext()) { info_ = real_->info(); }
+    void makeCurrent() override {
+        ++calls;
+        real_->makeCurrent();
+    }
+    int calls = 0;
+
+private:
+    std::unique_ptr<render::GlContext> real_;
+};
+}  // namespace
+
+TEST_CASE("sequences drawn with one given context, scene after scene, match those drawn with their own") {
+    const auto cube = test::parseScene(kSpinningCube);
+    std::string wide = kSpinningCube;
+    wide.replace(wide.find("[48, 32]"), 8, "[64, 20]");
+    const auto other = test::parseScene(wide);
+    const fs::path ownCube = freshDirectory("own-cube"), ownOther = freshDirectory("own-other");
+    render::renderSequence(cube, requestFor(cube, ownCube, 2), {}, kNeverStop);
+    render::renderSequence(other, requestFor(other, ownOther, 2), {}, kNeverStop);
+
+    CountingContext shared;
+    const fs::path sharedCube = freshDirectory("shared-cube"), sharedOther = freshDirectory("shared-other"),
+                   again = freshDirectory("shared-cube-again");
+    int expected = 0;
+    for (const auto& [s, dir] : {std::pair{&cube, sharedCube}, std::pair{&other, sharedOther}, std::pair{&cube, again}}) {
+        auto request = requestFor(*s, dir, 2);
+        request.context = &shared;
+        const auto report = render::renderSequence(*s, request, {}, kNeverStop);
+        CHECK(report.glRenderer == shared.info().renderer);
+        CHECK(shared.calls > expected);  // made current for this sequence
+        expected = shared.calls;
+    }
+    for (const auto& n : listing(ownCube)) {
+        CHECK(bytesOf(ownCube / n) == bytesOf(sharedCube / n));
+        CHECK(bytesOf(ownCube / n) == bytesOf(again / n));
+    }
+    for (const auto& n : listing(ownOther)) CHECK(bytesOf(ownOther / n) == bytesOf(sharedOther / n));
+}
