@@ -6,6 +6,7 @@
 //   render_bench [--versor build/bin/versor] [--workloads bench/workloads]
 //                [--runs 5] [--jobs N] [--png-compression L]
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,6 +43,8 @@ Run runVersor(const std::string& versor, const std::vector<std::string>& args, c
     const auto start = Clock::now();
     const pid_t pid = fork();
     if (pid == 0) {
+        // versor's own lines (check's summary) would break up the table.
+        if (const int null = open("/dev/null", O_WRONLY); null >= 0) dup2(null, STDOUT_FILENO);
         execv(versor.c_str(), argv.data());
         _exit(127);
     }
