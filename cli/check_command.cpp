@@ -192,10 +192,11 @@ Command addCheckCommand(CLI::App& app) {
                 worse(code);
                 results.push_back(std::move(result));
             };
-            std::string loadError;
+            scene::Diagnostic loadError;
             const auto scene = loadSceneReporting(path, o->input, &loadError);
             if (!scene) {
-                notChecked(loadError, kBadInput, true);
+                result.line = std::max<std::uint32_t>(1, loadError.where.line);
+                notChecked(scene::format(loadError), kBadInput, true);
                 continue;
             }
             if (!names.insert(scene->name).second) {
@@ -332,7 +333,7 @@ Command addCheckCommand(CLI::App& app) {
                         message += "; worst, frame " + std::to_string(w->frame) + ": " +
                                    (w->goldenMissing ? "no golden" : regression::describe(w->comparison, r.tolerances));
                 }
-                std::cout << "::error file=" << property(r.file) << ",line=1,title=versor check " << property(r.name)
+                std::cout << "::error file=" << property(r.file) << ",line=" << r.line << ",title=versor check " << property(r.name)
                           << "::" << data(message) << "\n";
             }
         }

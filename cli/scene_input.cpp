@@ -12,7 +12,7 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options) {
 }
 
 std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
-                                               std::string* firstError) {
+                                               scene::Diagnostic* firstError) {
     scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead});
     result.diagnostics.print(std::cerr);
     if (!result.scene) {
@@ -22,7 +22,12 @@ std::optional<scene::Scene> loadSceneReporting(const std::string& path, const Sc
             const auto& all = result.diagnostics.all();
             const auto first = std::find_if(all.begin(), all.end(),
                                             [](const scene::Diagnostic& d) { return d.severity == scene::Severity::Error; });
-            *firstError = first != all.end() ? scene::format(*first) : path + ": " + std::to_string(n) + " errors";
+            if (first != all.end()) {
+                *firstError = *first;
+            } else {  // every message was dropped past the limit: only the count is known
+                firstError->where.file = path;
+                firstError->message = std::to_string(n) + " errors";
+            }
         }
     }
     return std::move(result.scene);

@@ -18,8 +18,8 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options);
 
 /// Loads `path` and prints every error and warning to stderr. Empty when the
 /// scene has errors (the command then exits with kBadInput); `firstError`,
-/// when given, then receives the first error as file:line:column: message.
+/// when given, then receives the first error.
 std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
-                                               std::string* firstError = nullptr);
+                                               scene::Diagnostic* firstError = nullptr);
 
 }  // namespace versor::cli

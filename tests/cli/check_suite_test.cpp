@@ -136,7 +136,7 @@ TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates fail
     const auto r = runVersor(args, "GITHUB_ACTIONS=true GITHUB_STEP_SUMMARY=" + (dir / "step.md").string());
     CHECK(r.status == 2);
     CHECK(contains(r.out, "::error file=" + kScenes + "/demo.toml,line=1,title=versor check demo::1 of 4 frames fail; worst, frame 90"));
-    CHECK(contains(r.out, "::error file=" + (dir / "broken.toml").string() + ",line=1,title=versor check broken::not checked"));
+    CHECK(contains(r.out, "::error file=" + (dir / "broken.toml").string() + ",line=5,title=versor check broken::not checked"));
     CHECK_FALSE(contains(r.out, "file=" + kScenes + "/hierarchy.toml"));
     const std::string step = textOf(dir / "step.md");
     CHECK(step.rfind("earlier step\n## versor check: FAIL\n", 0) == 0);

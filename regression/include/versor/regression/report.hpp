@@ -3,6 +3,7 @@
 // no external scripts: images are embedded), JUnit XML for CI systems and a
 // Markdown summary for CI job pages. One report covers a whole suite of
 // scenes; a check of one scene is a suite of one.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ struct SceneCheck {
     std::string name;     ///< the scene's name (the file's stem)
     std::string file;     ///< the scene file as it was given
     std::string problem;  ///< non-empty: the scene was not checked (it failed to load, ...), in words
+    std::uint32_t line = 1;  ///< where in the file the problem is (for CI annotations)
     CheckOutcome outcome;
     Tolerances tolerances;
     /// Frames that fail (not counting those whose golden was just written).
