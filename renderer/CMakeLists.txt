@@ -10,6 +10,7 @@ versor_add_library(render
     src/frame_files.cpp
     src/frame_renderer.cpp
     src/image_file.cpp
+    src/png_structure.cpp
     src/osmesa_context.cpp
     src/render_job.cpp
     src/safe_files.cpp

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "library_text.hpp"
+#include "png_structure.hpp"
 #include "stderr_capture.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/loader.hpp"
@@ -81,6 +82,11 @@ std::optional<ImageFile> decodeImageFile(std::string_view bytes, const std::stri
     const std::string extension = readerExtension(path, error);
     if (extension.empty()) return std::nullopt;
 
+    if (extension == "png")
+        if (const auto problem = detail::pngStructureProblem(bytes)) {
+            error = "cannot read " + shown + ": " + *problem;
+            return std::nullopt;
+        }
     detail::StderrCapture printed;
     OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());  // outlives `in`, which reads from it
     const auto in = OIIO::ImageInput::create(extension);
