@@ -745,10 +745,14 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     if (result.diagnostics.hasErrors()) return result;
     if (const auto problem = findTextProblem(text, Limits::maxNesting)) {
         result.diagnostics.error({file, problem->where.line, problem->where.column}, "",
-                                 problem->tooDeep ? "tables, keys and arrays nest more than " + std::to_string(Limits::maxNesting) +
-                                                        " levels deep here; a scene needs at most 6"
-                                                  : "not valid TOML: a non-ASCII character outside a string or comment (keys "
-                                                    "that are not plain ASCII must be quoted)");
+                                 problem->kind == TextProblem::TooDeep
+                                     ? "tables, keys and arrays nest more than " + std::to_string(Limits::maxNesting) +
+                                           " levels deep here; a scene needs at most 6"
+                                 : problem->kind == TextProblem::NonAsciiOutsideString
+                                     ? "not valid TOML: a non-ASCII character outside a string or comment (keys that "
+                                       "are not plain ASCII must be quoted)"
+                                     : "a non-ASCII character right after a line-ending backslash in a multi-line "
+                                       "string; versor's TOML parser cannot read it there (put a plain character first)");
         return result;
     }
     toml::table root;

@@ -13,7 +13,7 @@ public:
 
     std::optional<TextProblem> run() {
         while (i_ < text_.size()) {
-            if (static_cast<unsigned char>(text_[i_]) >= 0x80) return TextProblem{position_, false};
+            if (static_cast<unsigned char>(text_[i_]) >= 0x80) return TextProblem{position_, TextProblem::NonAsciiOutsideString};
             if (lineStart_ && brackets_.empty()) {
                 skipBlanks();
                 if (i_ < text_.size() && text_[i_] == '[') {
@@ -37,6 +37,7 @@ public:
             }
             if (c == '"' || c == '\'') {
                 skipString();
+                if (found_) return found_;
                 continue;
             }
             if (keyMode_) {
@@ -75,7 +76,7 @@ private:
 
     bool tooDeep(std::size_t depth) {
         if (depth <= max_) return false;
-        found_ = TextProblem{position_, true};
+        found_ = TextProblem{position_, TextProblem::TooDeep};
         return true;
     }
 
@@ -86,10 +87,11 @@ private:
         while (i_ < text_.size() && text_[i_] != ']' && text_[i_] != '\n') {
             if (text_[i_] == '"' || text_[i_] == '\'') {
                 skipString();
+                if (found_) return true;
                 continue;
             }
             if (static_cast<unsigned char>(text_[i_]) >= 0x80) {
-                found_ = TextProblem{position_, false};
+                found_ = TextProblem{position_, TextProblem::NonAsciiOutsideString};
                 return true;
             }
             if (text_[i_] == '.' && ++parts > max_) return tooDeep(parts);
@@ -101,6 +103,22 @@ private:
         return false;
     }
 
+    // At a backslash in a multi-line basic string: when it ends its line,
+    // toml++ trims the whitespace that follows and tests the first other
+    // character with a function that reaches __builtin_unreachable() for
+    // some non-ASCII ones. True (with found_ set) when that character is not
+    // ASCII; the rare valid file it refuses is better than undefined behaviour.
+    bool lineEndingBackslash() {
+        std::size_t j = i_ + 1;
+        while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t' || text_[j] == '\r')) ++j;
+        if (j >= text_.size() || text_[j] != '\n') return false;
+        while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t' || text_[j] == '\r' || text_[j] == '\n')) ++j;
+        if (j >= text_.size() || static_cast<unsigned char>(text_[j]) < 0x80) return false;
+        while (i_ < j) advance();
+        found_ = TextProblem{position_, TextProblem::NonAsciiAfterLineEndingBackslash};
+        return true;
+    }
+
     // Basic and literal strings, single- and multi-line; a string left open
     // runs to the end of its line (or of the text, when multi-line).
     void skipString() {
@@ -110,6 +128,7 @@ private:
         while (i_ < text_.size()) {
             const char c = text_[i_];
             if (c == '\\' && quote == '"' && i_ + 1 < text_.size()) {
+                if (multiLine && lineEndingBackslash()) return;
                 advance();
                 advance();
                 continue;
