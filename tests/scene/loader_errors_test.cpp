@@ -312,3 +312,36 @@ TEST_CASE("printable shows only visible UTF-8: controls, C1 escapes, stray bytes
     CHECK(printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");     // a surrogate
     CHECK(printable(std::string(300, 'a'), 10) == "aaaaaaaaaa...");
 }
+
+TEST_CASE("non-ASCII characters outside strings and comments are refused before the parser sees them") {
+    // toml++ 3.3.0 reaches __builtin_unreachable() on "a° = 1": undefined behaviour, not an error.
+    CHECK(onlyError("a\xc2\xb0 = 1\n") == "test.toml:1:2: error: not valid TOML: a non-ASCII character outside a string or comment "
+                                          "(keys that are not plain ASCII must be quoted)\n");
+    CHECK(onlyError("[output]\nfps = \xe2\x80\x83" "30\n").find("test.toml:2:7: ") == 0);
+    CHECK(onlyError("[t\xc3\xa9]\n").find("test.toml:1:3: ") == 0);
+    // In strings and comments, and as a byte order mark, they are fine.
+    const auto ok = versor::scene::loadSceneText("\xEF\xBB\xBF# caf\xc3\xa9 \xc2\xb0\n[[object]]\nname = \"w\xc3\xbcrfel \xc2\xb0\"\nmesh = \"cube\"\n"
+                                                 "\"\xc3\xa9\" = 1\n",
+                                                 "test.toml", ".");
+    CHECK(messages(ok).find("non-ASCII") == std::string::npos);
+}
+
+TEST_CASE("check.ignore takes rectangles of whole pixels, and each bad one is an error at its place") {
+    const auto good = loadText(std::string(kCube) + "[check]\nignore = [[1, 2, 3, 4], [0, 0, 640, 16]]\n");
+    REQUIRE(good.scene);
+    REQUIRE(good.scene->check.ignore.size() == 2);
+    CHECK(good.scene->check.ignore[0] == versor::scene::PixelRect{1, 2, 3, 4});
+    CHECK(good.scene->check.ignore[1] == versor::scene::PixelRect{0, 0, 640, 16});
+    CHECK(loadText(kCube).scene->check.ignore.empty());
+
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = 3\n") ==
+          "test.toml:5:10: error: check.ignore: expected an array of rectangles [[x, y, width, height], ...], found the integer 3\n");
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[1, 2, 3]]\n") ==
+          "test.toml:5:11: error: check.ignore[0]: expected an array of 4 numbers, found an array of 3 values\n");
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[0, 0, 4, 4], [0.5, 0, 1, 1]]\n") ==
+          "test.toml:5:25: error: check.ignore[1]: expected whole pixels [x, y, width, height]\n");
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[-1, 0, 1, 1]]\n").find("check.ignore[0]: x and y are pixels") != std::string::npos);
+    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1]]\n").find("check.ignore[0]: width and height must be") != std::string::npos);
+    // Every bad rectangle of the list, in one pass.
+    CHECK(loadText(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1], [1e300, 0, 1, 1], [0, 0, 1, 1]]\n").diagnostics.errorCount() == 2);
+}
