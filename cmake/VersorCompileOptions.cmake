@@ -28,11 +28,9 @@ if(VERSOR_FUZZ)
     message(FATAL_ERROR "VERSOR_FUZZ needs clang's libFuzzer: configure a fresh build folder with CC=clang-15 CXX=clang++-15")
   endif()
   # Every library gets libFuzzer's coverage instrumentation but not its main();
-  # the targets in tests/fuzz link -fsanitize=fuzzer themselves. The ignore
-  # list names the checks left out and why.
+  # the targets in tests/fuzz link -fsanitize=fuzzer themselves.
   target_compile_options(versor_compile_options INTERFACE
-    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/sanitizer-ignorelist.txt)
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # libFuzzer's convention for code that must behave differently when fuzzed.
   target_compile_definitions(versor_compile_options INTERFACE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
   target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
