@@ -35,7 +35,7 @@ public:
                 while (i_ < text_.size() && text_[i_] != '\n') advance();
                 continue;
             }
-            if (c == '"' || c == '\'') {
+            if ((c == '"' || c == '\'') && startsString()) {
                 skipString();
                 if (found_) return found_;
                 continue;
@@ -64,6 +64,17 @@ public:
     }
 
 private:
+    // A quote opens a string only where a token may begin, as the parser
+    // sees it: in "z=6'é" the quote ends the number badly and é is outside
+    // any string (the parser then tests it as whitespace).
+    bool startsString() const {
+        if (i_ == 0) return true;
+        switch (text_[i_ - 1]) {
+            case ' ': case '\t': case '\n': case '\r': case '=': case '[': case '{': case ',': case '.': return true;
+            default: return false;
+        }
+    }
+
     void advance() {
         if (text_[i_] == '\n') ++position_.line, position_.column = 1;
         else ++position_.column;
@@ -85,7 +96,7 @@ private:
         advance();
         std::size_t parts = 1;
         while (i_ < text_.size() && text_[i_] != ']' && text_[i_] != '\n') {
-            if (text_[i_] == '"' || text_[i_] == '\'') {
+            if ((text_[i_] == '"' || text_[i_] == '\'') && startsString()) {
                 skipString();
                 if (found_) return true;
                 continue;

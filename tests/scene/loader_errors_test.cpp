@@ -358,3 +358,11 @@ TEST_CASE("a non-ASCII character right after a line-ending backslash in a multi-
         CHECK(messages(versor::scene::loadSceneText(text, "test.toml", ".")).find("non-ASCII") == std::string::npos);
     }
 }
+
+TEST_CASE("a quote that cannot open a string does not hide what follows it from the non-ASCII check") {
+    // The fuzzers' find: "z=6'é" reaches toml++'s __builtin_unreachable() at the é.
+    CHECK(onlyError("z=6'\xc3\xa9").find("test.toml:1:5: error: not valid TOML: a non-ASCII character outside a string") == 0);
+    CHECK(onlyError("a'\xc3\xa9' = 1\n").find("test.toml:1:3: ") == 0);
+    // Where a token begins, it opens one as before.
+    CHECK(messages(versor::scene::loadSceneText("[output]\nbackground='\xc3\xa9'\n", "test.toml", ".")).find("non-ASCII") == std::string::npos);
+}
