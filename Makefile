@@ -48,9 +48,10 @@ fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
 fuzz: fuzz-build
 	@scripts/fuzz --keep-going $(FUZZ_BUILD) $(FUZZ_SECONDS) $(TARGETS)
 
-# CI: every regression input once, then each target for a minute.
+# CI: every regression input once, then each target for a fixed count of
+# executions from a fixed seed (tests/fuzz/ci-runs.txt), about 30 s each.
 fuzz-ci: fuzz-build
-	@scripts/fuzz --regressions $(FUZZ_BUILD) 60
+	@scripts/fuzz --regressions --fixed-runs $(FUZZ_BUILD) 60
 
 # Rewrites the goldens of every scene in scenes/ that changed (or are new)
 # and lists the files it wrote; review them with `git diff --stat tests/golden`.
