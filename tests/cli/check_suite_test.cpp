@@ -117,7 +117,7 @@ TEST_CASE("check: -q prints only the failures and the final line") {
                              (dir / "root").string() + " -q");
     CHECK(r.status == 1);
     CHECK(r.out == "demo frame 45: FAIL: the golden: cannot read " + (dir / "root" / "demo" / "frame_0045.png").string() +
-                       ": Not a PNG file\nversor check: 7 of 8 frames pass, 1 of 2 scenes pass\n");
+                       ": it does not begin with the PNG signature\nversor check: 7 of 8 frames pass, 1 of 2 scenes pass\n");
     const auto passing = runVersor("check " + kScenes + "/hierarchy.toml --golden-root " + kGoldenRoot + " --quiet");
     CHECK(passing.status == 0);
     CHECK(passing.out == "versor check: 4 of 4 frames pass, 1 of 1 scenes pass\n");
