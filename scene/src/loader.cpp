@@ -751,8 +751,8 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
                                  : problem->kind == TextProblem::NonAsciiOutsideString
                                      ? "not valid TOML: a non-ASCII character outside a string or comment (keys that "
                                        "are not plain ASCII must be quoted)"
-                                     : "a non-ASCII character right after a line-ending backslash in a multi-line "
-                                       "string; versor's TOML parser cannot read it there (put a plain character first)");
+                                     : "a non-ASCII character right after a backslash in a string; versor's TOML "
+                                       "parser cannot read it there (put a plain character first)");
         return result;
     }
     toml::table root;

@@ -114,19 +114,21 @@ private:
         return false;
     }
 
-    // At a backslash in a multi-line basic string: when it ends its line,
-    // toml++ trims the whitespace that follows and tests the first other
-    // character with a function that reaches __builtin_unreachable() for
-    // some non-ASCII ones. True (with found_ set) when that character is not
-    // ASCII; the rare valid file it refuses is better than undefined behaviour.
-    bool lineEndingBackslash() {
+    // At a backslash in a basic string: toml++ 3.3.0 tests the character
+    // after it (past spaces and tabs, and for a line-ending backslash past
+    // the whitespace and newlines it trims) with a function that reaches
+    // __builtin_unreachable() for some non-ASCII characters. True (with
+    // found_ set) when that character is not ASCII; no valid escape begins
+    // with one, and the rare valid file that puts one right after a
+    // line-ending backslash is better refused than undefined behaviour.
+    bool nonAsciiAfterBackslash() {
         std::size_t j = i_ + 1;
         while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t' || text_[j] == '\r')) ++j;
-        if (j >= text_.size() || text_[j] != '\n') return false;
-        while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t' || text_[j] == '\r' || text_[j] == '\n')) ++j;
+        if (j < text_.size() && text_[j] == '\n')
+            while (j < text_.size() && (text_[j] == ' ' || text_[j] == '\t' || text_[j] == '\r' || text_[j] == '\n')) ++j;
         if (j >= text_.size() || static_cast<unsigned char>(text_[j]) < 0x80) return false;
         while (i_ < j) advance();
-        found_ = TextProblem{position_, TextProblem::NonAsciiAfterLineEndingBackslash};
+        found_ = TextProblem{position_, TextProblem::NonAsciiAfterBackslash};
         return true;
     }
 
@@ -139,7 +141,7 @@ private:
         while (i_ < text_.size()) {
             const char c = text_[i_];
             if (c == '\\' && quote == '"' && i_ + 1 < text_.size()) {
-                if (multiLine && lineEndingBackslash()) return;
+                if (nonAsciiAfterBackslash()) return;
                 advance();
                 advance();
                 continue;

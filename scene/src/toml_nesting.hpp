@@ -25,17 +25,17 @@ struct TextProblem {
     enum Kind {
         TooDeep,
         NonAsciiOutsideString,
-        /// In a multi-line basic string, the first character after a
-        /// line-ending backslash and the whitespace it trims; toml++ 3.3.0
-        /// tests it with the same unreachable-reaching function.
-        NonAsciiAfterLineEndingBackslash,
+        /// In a basic string, the first character after a backslash (and
+        /// the whitespace a line-ending one trims); toml++ 3.3.0 tests it
+        /// with the same unreachable-reaching function.
+        NonAsciiAfterBackslash,
     } kind = TooDeep;
 };
 
 /// The first key or bracket nested deeper than `maxDepth` levels (counting
 /// every table-header part, dotted-key part, array and inline table), or
 /// the first non-ASCII byte outside strings and comments (or right after a
-/// line-ending backslash in a multi-line string); empty when there
+/// backslash in a string); empty when there
 /// is neither. Malformed TOML is otherwise scanned without failing: the
 /// parser reports it afterwards.
 std::optional<TextProblem> findTextProblem(std::string_view text, std::size_t maxDepth);

@@ -346,11 +346,13 @@ TEST_CASE("check.ignore takes rectangles of whole pixels, and each bad one is an
     CHECK(loadText(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1], [1e300, 0, 1, 1], [0, 0, 1, 1]]\n").diagnostics.errorCount() == 2);
 }
 
-TEST_CASE("a non-ASCII character right after a line-ending backslash in a multi-line string is refused") {
-    // The fuzzers' find: toml++ 3.3.0 reaches __builtin_unreachable() on it too.
+TEST_CASE("a non-ASCII character right after a backslash in a string is refused") {
+    // The fuzzers' finds: toml++ 3.3.0 reaches __builtin_unreachable() on these too.
     CHECK(onlyError("s = \"\"\"\\\n\xc2\xa7\"\"\"\n") ==
-          "test.toml:2:1: error: a non-ASCII character right after a line-ending backslash in a multi-line string; "
+          "test.toml:2:1: error: a non-ASCII character right after a backslash in a string; "
           "versor's TOML parser cannot read it there (put a plain character first)\n");
+    CHECK(onlyError("\"\"\"\\\xc2\xbd").find("test.toml:1:5: error: a non-ASCII character right after a backslash") == 0);
+    CHECK(onlyError("s = \"\\ \xc2\xbd\"\n").find("test.toml:1:8: ") == 0);
     CHECK(onlyError("s = \"\"\"\\  \n   \n  \xc3\xa9\"\"\"\n").find("test.toml:3:3: ") == 0);
     // Elsewhere in the string, and after an escaped backslash, it is fine.
     for (const char* text : {"[output]\nbackground = \"\"\"x\\\n a\xc2\xa7\"\"\"\n", "[output]\nbackground = \"\"\"\xc2\xa7 \\\\\"\"\"\n"}) {
