@@ -205,8 +205,10 @@ TEST_CASE("bad data files name the data file's line and column and the scene key
           std::string::npos);
     CHECK(errorFor("").find("the file is empty") != std::string::npos);
     CHECK(errorFor("t,w,x,y,z\n").find("the file has no data rows") != std::string::npos);
-    CHECK(errorFor(std::string("t,w,x,y,z\n0,1,0,0,0\n\x7f" "ELF\0\0\0", 32)).find("bad.csv:3:5: ") == 0);
-    CHECK(errorFor(std::string("t,w,x,y,z\n0,1,0,0,0\n\x7f" "ELF\0\0\0", 32)).find("this is not a text file") != std::string::npos);
+    static const char binary[] = "t,w,x,y,z\n0,1,0,0,0\n\x7f" "ELF\0\0\0";  // NULs in a line: not text
+    const std::string notText(binary, sizeof binary - 1);
+    CHECK(errorFor(notText).find("bad.csv:3:5: ") == 0);
+    CHECK(errorFor(notText).find("this is not a text file") != std::string::npos);
     CHECK(errorFor("t,w,x,y,z\n" + std::string(70000, '1') + "\n").find("longer than 65536 bytes") != std::string::npos);
     // A million bad rows are reported twenty times, not a million.
     std::string many = "t,w,x,y,z\n";
