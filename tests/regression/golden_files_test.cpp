@@ -1,6 +1,7 @@
 // Goldens and reports on disk: written only by rename inside their own
 // folders, read only as the files there, and transparent goldens compared
 // as they look.
+#include "test_files.hpp"
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -20,24 +21,15 @@ using namespace versor;
 using namespace versor::regression;
 namespace fs = std::filesystem;
 
+using versor::test::bytesOf;
+using versor::test::listing;
+
 namespace {
 fs::path freshDirectory(const std::string& name) {
     const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
-}
-
-std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> listing(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
 }
 
 std::string cubeScene(double degrees) {

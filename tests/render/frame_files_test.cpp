@@ -1,6 +1,7 @@
 // Frame files as other programs see them: alpha that composites to what the
 // GL drew, in every format that holds alpha; and files that are whole or
 // absent, written only where they were asked for.
+#include "test_files.hpp"
 #include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -20,6 +21,9 @@
 
 using namespace versor;
 namespace fs = std::filesystem;
+
+using versor::test::bytesOf;
+using versor::test::listing;
 
 namespace {
 const std::atomic<bool> kNeverStop{false};
@@ -52,18 +56,6 @@ std::string renderFrame(const std::string& sceneText, const fs::path& dir, const
     r.software = "versor test";
     render::renderSequence(s, r, {}, kNeverStop);
     return (dir / r.pattern.fileName(1)).string();
-}
-
-std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> listing(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
 }
 
 /// A file outside the folder under test that nothing may write to.

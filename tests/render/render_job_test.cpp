@@ -1,4 +1,5 @@
 // Rendering sequences to files: atomic frames, resume, determinism, metadata.
+#include "test_files.hpp"
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
@@ -11,6 +12,9 @@
 
 using namespace versor;
 namespace fs = std::filesystem;
+
+using versor::test::bytesOf;
+using versor::test::listing;
 
 namespace {
 const char* kSpinningCube =
@@ -34,18 +38,6 @@ render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int
     r.jobs = jobs;
     r.software = "versor test";
     return r;
-}
-
-std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> listing(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
 }
 
 const std::atomic<bool> kNeverStop{false};
