@@ -213,7 +213,7 @@ Command addCheckCommand(CLI::App& app) {
             const regression::ToleranceOverrides fromScene{c.fail, c.failPercent, c.hardFail, c.meanFail};
             request.tolerances = o->tolerances.over(fromScene.over({}));
             result.tolerances = request.tolerances;
-            request.ignore = c.ignore;
+            request.pixels = c;
             if (const auto problem = render::writerProblem(pattern->extension(), scene->output.transparent())) {
                 notChecked("--pattern: " + *problem, kBadInput);
                 continue;

@@ -3,6 +3,7 @@ versor_add_library(regression
   SOURCES
     src/golden_check.cpp
     src/image_compare.cpp
+    src/pixel_partition.cpp
     src/report.cpp
   PUBLIC versor::render versor::scene
   PRIVATE PkgConfig::OIIO)

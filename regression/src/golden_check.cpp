@@ -153,6 +153,9 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         }
     } cleanup{actualDir, scratch};
 
+    // Masks are read (and their size checked) before anything is drawn: a bad one is bad input.
+    const MaskImages masks = readMasks(request.pixels, request.render.size.width, request.render.size.height);
+
     render::RenderRequest renderRequest = request.render;
     renderRequest.frames = frames;
     renderRequest.outputDirectory = actualDir.string();
@@ -182,13 +185,15 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
                 check.comparison.verdict = Verdict::Unreadable;
                 check.comparison.message = "the golden: " + error;
             } else {
-                const render::ImageFile actual = withIgnoredRegions(readFrame(check.actualPath), *golden, request.ignore);
-                check.comparison = compareImages(*golden, actual, request.tolerances);
+                const render::ImageFile actual = readFrame(check.actualPath);
+                const PixelPartition partition =
+                    partitionFor(request.pixels, request.tolerances, f, actual.width, actual.height, masks);
+                check.comparison = compareImages(*golden, actual, partition);
                 check.goldenEnvironment = environmentOf(*golden);
                 const bool comparable = check.comparison.verdict == Verdict::Pass || check.comparison.verdict == Verdict::Fail;
                 if (!scratch && comparable) {
                     const fs::path diff = (diffDir / check.fileName).replace_extension(".png");
-                    if (const auto problem = writeDifferenceImage(*golden, actual, diff.string()))
+                    if (const auto problem = writeDifferenceImage(*golden, actual, diff.string(), &partition))
                         throw render::RenderError(*problem);
                     check.diffPath = diff.string();
                 }

@@ -1,8 +1,5 @@
 #include "versor/regression/image_compare.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -13,26 +10,28 @@
 namespace versor::regression {
 
 namespace {
-namespace IBA = OIIO::ImageBufAlgo;
-
-// An ImageBuf over an ImageFile's pixels (no copy; OpenImageIO only reads them).
-OIIO::ImageBuf wrap(const render::ImageFile& f) {
-    OIIO::ImageSpec spec(f.width, f.height, f.channels, OIIO::TypeDesc::FLOAT);
-    spec.alpha_channel = f.alphaChannel;
-    return OIIO::ImageBuf(spec, const_cast<float*>(f.pixels.data()));
-}
-
-// The image as it looks over black: straight colour multiplied by alpha;
-// premultiplied and opaque images as they are.
-OIIO::ImageBuf seenOverBlack(const render::ImageFile& f) {
-    OIIO::ImageBuf stored = wrap(f);
-    if (!f.straightAlpha) return stored;
-    return IBA::premult(stored);
-}
+// Channel `c` of pixel `p` as the image looks over black: straight colour
+// multiplied by alpha; premultiplied and opaque images as they are.
+struct OverBlack {
+    const render::ImageFile& image;
+    float at(std::size_t p, int c) const {
+        const float* px = image.pixels.data() + p * std::size_t(image.channels);
+        const bool scale = image.straightAlpha && image.alphaChannel >= 0 && c != image.alphaChannel;
+        return scale ? px[c] * px[image.alphaChannel] : px[c];
+    }
+};
 
 std::optional<render::ImageFile> readUserImage(const std::string& path, std::string& error) {
     return render::readImageFile(path, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
 }
+
+// What one part of a partition measured.
+struct PartFigures {
+    std::int64_t pixels = 0, differing = 0;
+    double sum = 0, max = 0;
+    std::size_t maxPixel = 0;
+    int maxChannel = 0;
+};
 }  // namespace
 
 std::optional<std::string> Tolerances::problem() const {
@@ -48,12 +47,18 @@ std::optional<std::string> Tolerances::problem() const {
 }
 
 Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& t) {
+    return compareImages(reference, actual, PixelPartition::whole(t));
+}
+
+Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const PixelPartition& partition) {
     Comparison c;
     c.width = reference.width, c.height = reference.height, c.channels = reference.channels;
-    if (auto problem = t.problem()) {
-        c.verdict = Verdict::Fail;  // no judgement, so no pass
-        c.message = *problem;
-        return c;
+    for (const JudgedPart& part : partition.parts) {
+        if (auto problem = part.tolerances.problem()) {
+            c.verdict = Verdict::Fail;  // no judgement, so no pass
+            c.message = (part.name.empty() ? "" : part.name + ": ") + *problem;
+            return c;
+        }
     }
     if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels) {
         c.verdict = Verdict::Mismatch;
@@ -62,12 +67,16 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
                     std::to_string(actual.height) + " with " + std::to_string(actual.channels);
         return c;
     }
-    if (reference.pixels == actual.pixels) {
-        c.verdict = Verdict::Exact;
+    const std::size_t pixelCount = std::size_t(reference.width) * std::size_t(reference.height);
+    const std::size_t n = std::size_t(reference.channels);
+    if (partition.parts.empty() || (!partition.partOf.empty() && partition.partOf.size() != pixelCount) ||
+        reference.pixels.size() != pixelCount * n || actual.pixels.size() != pixelCount * n) {
+        c.verdict = Verdict::Fail;
+        c.message = "the pixels to compare do not match the images' size";
         return c;
     }
-    // OpenImageIO's compare skips NaN errors (NaN is never above a maximum):
-    // an image holding values that are not finite numbers cannot be measured.
+    // NaN is never above a limit: an image holding values that are not
+    // finite numbers cannot be measured, wherever they are.
     for (const auto& [image, name] : {std::pair{&reference, "reference"}, std::pair{&actual, "actual"}}) {
         const auto count = std::count_if(image->pixels.begin(), image->pixels.end(), [](float v) { return !std::isfinite(v); });
         if (count) {
@@ -77,43 +86,67 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
             return c;
         }
     }
-    const OIIO::ImageBuf a = seenOverBlack(reference), b = seenOverBlack(actual);
-    const IBA::CompareResults r = IBA::compare(a, b, float(t.fail), float(t.fail));
-    c.maxError = r.maxerror;
-    c.meanError = r.meanerror;
-    c.maxX = r.maxx, c.maxY = r.maxy, c.maxChannel = r.maxc;
-    c.differing = std::int64_t(r.nfail);
-    c.differingPercent = 100.0 * double(r.nfail) / (double(reference.width) * double(reference.height));
+    std::vector<PartFigures> figures(partition.parts.size());
+    bool storedSame = true;
+    const OverBlack a{reference}, b{actual};
+    for (std::size_t p = 0; p < pixelCount; ++p) {
+        const std::uint16_t label = partition.at(p);
+        if (label == PixelPartition::kIgnored || label >= figures.size()) {
+            ++c.ignored;
+            continue;
+        }
+        PartFigures& f = figures[label];
+        const double failAbove = partition.parts[label].tolerances.fail;
+        ++f.pixels;
+        bool differs = false;
+        for (int ch = 0; ch < int(n); ++ch) {
+            const std::size_t i = p * n + std::size_t(ch);
+            storedSame = storedSame && reference.pixels[i] == actual.pixels[i];
+            const double e = std::fabs(double(a.at(p, ch)) - double(b.at(p, ch)));
+            f.sum += e;
+            if (e > f.max) f.max = e, f.maxPixel = p, f.maxChannel = ch;
+            differs = differs || e > failAbove;
+        }
+        f.differing += differs;
+    }
+    if (storedSame) {
+        c.verdict = Verdict::Exact;
+        return c;
+    }
     std::string why;
-    const auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
-    // Within only when provably so: a NaN on either side fails.
-    const auto exceeds = [](double value, double limit) { return !(value <= limit); };
-    if (exceeds(c.differingPercent, t.failPercent))
-        add(detail::significant(c.differingPercent, 3) + "%" + " of pixels differ by more than " + detail::significant(t.fail, 4) +
-            " (at most " + detail::significant(t.failPercent, 3) + "%" + " may)");
-    if (exceeds(c.maxError, t.hardFail)) add("a pixel differs by " + detail::significant(c.maxError, 4) + ", above the hard limit " + detail::significant(t.hardFail, 4));
-    if (exceeds(c.meanError, t.meanFail)) add("the mean error " + detail::significant(c.meanError, 3) + " is above " + detail::significant(t.meanFail, 3));
+    std::int64_t compared = 0;
+    double sum = 0;
+    for (std::size_t k = 0; k < figures.size(); ++k) {
+        const PartFigures& f = figures[k];
+        const Tolerances& t = partition.parts[k].tolerances;
+        compared += f.pixels;
+        sum += f.sum;
+        c.differing += f.differing;
+        if (f.max > c.maxError) {
+            c.maxError = f.max;
+            c.maxX = int(f.maxPixel % std::size_t(reference.width)), c.maxY = int(f.maxPixel / std::size_t(reference.width));
+            c.maxChannel = f.maxChannel;
+        }
+        if (f.pixels == 0) continue;
+        const double percent = 100.0 * double(f.differing) / double(f.pixels);
+        const double mean = f.sum / (double(f.pixels) * double(n));
+        const std::string in = partition.parts[k].name.empty() ? "" : " in " + partition.parts[k].name;
+        const auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
+        // Within only when provably so: a NaN on either side fails.
+        const auto exceeds = [](double value, double limit) { return !(value <= limit); };
+        if (exceeds(percent, t.failPercent))
+            add(detail::significant(percent, 3) + "%" + " of pixels" + in + " differ by more than " + detail::significant(t.fail, 4) +
+                " (at most " + detail::significant(t.failPercent, 3) + "%" + " may)");
+        if (exceeds(f.max, t.hardFail))
+            add("a pixel" + in + " differs by " + detail::significant(f.max, 4) + ", above the hard limit " + detail::significant(t.hardFail, 4));
+        if (exceeds(mean, t.meanFail))
+            add("the mean error" + in + " " + detail::significant(mean, 3) + " is above " + detail::significant(t.meanFail, 3));
+    }
+    c.meanError = compared ? sum / (double(compared) * double(n)) : 0;
+    c.differingPercent = compared ? 100.0 * double(c.differing) / double(compared) : 0;
     c.verdict = why.empty() ? Verdict::Pass : Verdict::Fail;
     c.message = why;
     return c;
-}
-
-render::ImageFile withIgnoredRegions(render::ImageFile actual, const render::ImageFile& reference,
-                                     const std::vector<scene::PixelRect>& ignore) {
-    if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels ||
-        reference.pixels.size() != actual.pixels.size())
-        return actual;
-    const std::int64_t w = actual.width, h = actual.height, n = actual.channels;
-    for (const scene::PixelRect& r : ignore) {
-        const std::int64_t x0 = std::clamp<std::int64_t>(r.x, 0, w), x1 = std::clamp<std::int64_t>(r.x + r.width, 0, w);
-        const std::int64_t y0 = std::clamp<std::int64_t>(r.y, 0, h), y1 = std::clamp<std::int64_t>(r.y + r.height, 0, h);
-        for (std::int64_t y = y0; y < y1; ++y) {
-            const std::size_t begin = std::size_t((y * w + x0) * n), end = std::size_t((y * w + x1) * n);
-            std::copy(reference.pixels.begin() + std::ptrdiff_t(begin), reference.pixels.begin() + std::ptrdiff_t(end),
-                      actual.pixels.begin() + std::ptrdiff_t(begin));
-        }
-    }
-    return actual;
 }
 
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& t) {
@@ -125,40 +158,69 @@ Comparison compareFiles(const std::string& reference, const std::string& actual,
     return compareImages(*a, *b, t);
 }
 
+std::array<float, 3> differenceColour(double error) {
+    // Saturated hues only: the grey copy beneath them has none.
+    static constexpr std::array<std::array<float, 4>, 4> kStops = {{
+        {0.0f, 0.36f, 0.12f, 0.72f},   // violet: one level
+        {0.4f, 0.86f, 0.10f, 0.60f},   // magenta
+        {0.7f, 1.00f, 0.45f, 0.00f},   // orange
+        {1.0f, 1.00f, 0.95f, 0.10f},   // yellow: kDifferenceScaleTop and above
+    }};
+    const double levels = std::max(1.0, error * 255);
+    const float t = float(std::clamp(std::log(levels) / std::log(kDifferenceScaleTop * 255), 0.0, 1.0));
+    std::size_t k = 1;
+    while (k + 1 < kStops.size() && t > kStops[k][0]) ++k;
+    const auto& lo = kStops[k - 1];
+    const auto& hi = kStops[k];
+    const float u = (t - lo[0]) / (hi[0] - lo[0]);
+    return {lo[1] + u * (hi[1] - lo[1]), lo[2] + u * (hi[2] - lo[2]), lo[3] + u * (hi[3] - lo[3])};
+}
+
 std::optional<std::string> writeDifferenceImage(const render::ImageFile& reference, const render::ImageFile& actual,
-                                                const std::string& output, double gain) {
+                                                const std::string& output, const PixelPartition* partition) {
     if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels)
         return "cannot write " + scene::printable(output, 4096) + ": the images are not the same size";
-    const OIIO::ImageBuf a = seenOverBlack(reference), b = seenOverBlack(actual);
-    const OIIO::ROI rgb(0, reference.width, 0, reference.height, 0, 1, 0, std::min(3, reference.channels));
-    // One channel each: the largest channel error, and the reference's
-    // brightest channel dimmed to a third so the red stands out on any colour.
-    const OIIO::ImageBuf diff = IBA::maxchan(IBA::absdiff(a, b, rgb));
-    const OIIO::ImageBuf grey = IBA::mul(IBA::maxchan(a, rgb), 0.33f);
-    const OIIO::ImageBuf red = IBA::add(grey, IBA::mul(diff, float(gain)));
-    const OIIO::ImageBuf rgbOut = IBA::channel_append(IBA::channel_append(red, grey), grey);
-    const OIIO::ImageBuf clamped = IBA::clamp(rgbOut, 0.0f, 1.0f);
-    // Into versor's frame layout (bottom-up RGBA rows), so it is written as frames are.
+    const std::size_t w = std::size_t(reference.width), h = std::size_t(reference.height);
+    if (partition && !partition->partOf.empty() && partition->partOf.size() != w * h)
+        return "cannot write " + scene::printable(output, 4096) + ": the pixels to compare do not match the images' size";
+    const OverBlack a{reference}, b{actual};
     render::Image picture;
     picture.width = reference.width;
     picture.height = reference.height;
     picture.pixels.assign(picture.byteCount(), 255);
-    const auto rowBytes = OIIO::stride_t(picture.rowBytes());
-    std::uint8_t* topRow = picture.pixels.data() + std::size_t(picture.height - 1) * picture.rowBytes();
-    if (!clamped.get_pixels(OIIO::ROI(0, picture.width, 0, picture.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, topRow,
-                            render::Image::kStride, -rowBytes))
-        return "cannot make the difference image " + scene::printable(output, 4096) + ": " + scene::printable(clamped.geterror());
+    const auto byte = [](float v) { return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
+    for (std::size_t y = 0; y < h; ++y) {
+        // versor's frame layout is bottom-up RGBA rows.
+        std::uint8_t* row = picture.pixels.data() + (h - 1 - y) * picture.rowBytes();
+        for (std::size_t x = 0; x < w; ++x) {
+            const std::size_t p = y * w + x;
+            float brightest = 0, error = 0;
+            for (int ch = 0; ch < reference.channels; ++ch) {
+                if (ch < 3 && ch != reference.alphaChannel) brightest = std::max(brightest, a.at(p, ch));
+                error = std::max(error, std::fabs(a.at(p, ch) - b.at(p, ch)));
+            }
+            // The reference in grey, dimmed so that the brightest difference colour stands out on white.
+            const float grey = 0.15f + 0.45f * std::clamp(brightest, 0.0f, 1.0f);
+            std::array<float, 3> rgb = {grey, grey, grey};
+            if (partition && partition->at(p) == PixelPartition::kIgnored) {
+                if ((x + y) / 4 % 2 == 0) rgb = {0.25f, 0.75f, 0.80f};  // cyan stripes: not compared
+            } else if (error > 0) {
+                rgb = differenceColour(error);
+            }
+            for (int ch = 0; ch < 3; ++ch) row[x * 4 + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
+        }
+    }
     return render::writeImageFile(output, picture, {}, {});
 }
 
 std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
-                                                const std::string& output, double gain) {
+                                                const std::string& output) {
     std::string error;
     const auto a = readUserImage(reference, error);
     if (!a) return error;
     const auto b = readUserImage(actual, error);
     if (!b) return error;
-    return writeDifferenceImage(*a, *b, output, gain);
+    return writeDifferenceImage(*a, *b, output);
 }
 
 std::string describe(const Comparison& c, const Tolerances& t) {

@@ -62,7 +62,7 @@ public:
     std::optional<Scene> load(const toml::table& root) {
         const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
         if (const toml::table* t = top.subtable("check")) loadCheck(TableReader(context_, *t, "check",
-            {"fail", "fail_percent", "hard_fail", "mean_fail", "ignore"}));
+            {"fail", "fail_percent", "hard_fail", "mean_fail", "ignore", "ignore_mask", "region"}));
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
@@ -74,6 +74,7 @@ public:
                       "keys", "loop", "interp", "ease", "shading"});
         resolveParents();
         resolveFrameCount();
+        warnOfRegionsPastTheEnd();
         if (!context_.diagnostics.hasErrors()) checkWorldExtent();
         if (context_.diagnostics.hasErrors()) return std::nullopt;
         return std::move(scene_);
@@ -92,7 +93,10 @@ private:
             parent.error(key, "expected an array of tables ([[" + std::string(key) + "]]), found " + describe(*n));
             return;
         }
-        const std::size_t limit = key == "object" ? Limits::maxObjects : key == "light" ? Limits::maxLights : array->size();
+        const std::size_t limit = key == "object"   ? Limits::maxObjects
+                                  : key == "light"  ? Limits::maxLights
+                                  : key == "region" ? Limits::maxCheckRegions
+                                                    : array->size();
         if (array->size() > limit) {
             parent.error(key, "at most " + std::to_string(limit) + " " + std::string(key) + "s in a scene, found " +
                                   std::to_string(array->size()));
@@ -157,6 +161,68 @@ private:
         c.hardFail = t.number("hard_fail", 0, 1);
         c.meanFail = t.number("mean_fail", 0, 1);
         if (const toml::node* n = t.node("ignore")) loadIgnore(t, *n);
+        if (const auto mask = maskFile(t, "mask image", "ignore_mask")) {
+            c.ignoreMask = *mask;
+            c.ignoreMaskSource = {t.where("ignore_mask"), t.pathOf("ignore_mask")};
+        }
+        forEachTable(t, "region", [&](const TableReader& r) { loadRegion(r); },
+                     {"rect", "mask", "frames", "ignore", "fail", "fail_percent", "hard_fail", "mean_fail"});
+    }
+
+    // [[check.region]]: a part of the frame (a rectangle, a mask, or all of
+    // it) on some frames (or all), judged by its own tolerances or ignored.
+    void loadRegion(const TableReader& t) {
+        CheckRegion r;
+        r.source = {t.where(), t.path()};
+        if (const toml::node* n = t.node("rect")) r.rect = pixelRect(*n, t.pathOf("rect"));
+        if (const auto mask = maskFile(t, "mask image", "mask")) {
+            r.mask = *mask;
+            r.maskSource = {t.where("mask"), t.pathOf("mask")};
+        }
+        if (t.has("rect") && t.has("mask")) t.error("mask", "give a region a rect or a mask, not both");
+        if (const toml::node* n = t.node("frames")) {
+            if (const auto* i = n->as_integer()) {
+                if (i->get() < 0 || i->get() >= Limits::maxFrames) t.error("frames", "expected a frame number from 0, found " + describe(*n));
+                else r.firstFrame = r.lastFrame = i->get();
+            } else if (const auto* text = n->as_string()) {
+                std::string error;
+                if (const auto range = parseFrameRange(text->get(), error)) r.firstFrame = range->first, r.lastFrame = range->last;
+                else t.error("frames", error);
+            } else {
+                t.error("frames", "expected a frame number or a range \"A-B\", found " + describe(*n));
+            }
+        }
+        r.ignore = t.boolean("ignore").value_or(false);
+        r.fail = t.number("fail", 0, 1);
+        r.failPercent = t.number("fail_percent", 0, 100);
+        r.hardFail = t.number("hard_fail", 0, 1);
+        r.meanFail = t.number("mean_fail", 0, 1);
+        if (r.ignore)
+            for (const char* key : {"fail", "fail_percent", "hard_fail", "mean_fail"})
+                if (t.has(key)) t.warning(key, "has no effect in a region with ignore = true");
+        scene_.check.regions.push_back(std::move(r));
+    }
+
+    void warnOfRegionsPastTheEnd() {
+        for (const CheckRegion& r : scene_.check.regions)
+            if (r.firstFrame && *r.firstFrame >= scene_.output.frameCount)
+                context_.diagnostics.warning(r.source.where, r.source.path + ".frames",
+                                             "applies to no frame: the scene has frames 0 to " +
+                                                 std::to_string(scene_.output.frameCount - 1));
+    }
+
+    // A mask image named by `key`, resolved as mesh files are (within the
+    // folders the scene may read); it is decoded when frames are compared.
+    std::optional<std::string> maskFile(const TableReader& t, std::string_view what, std::string_view key) {
+        const auto name = t.string(key);
+        if (!name) return std::nullopt;
+        std::string error;
+        const auto resolved = policy_.resolve(base_, *name, error);
+        if (!resolved) {
+            t.error(key, std::string(what) + ": " + error);
+            return std::nullopt;
+        }
+        return resolved->string();
     }
 
     // ignore = [[x, y, width, height], ...]: whole pixels, each rectangle
@@ -167,33 +233,34 @@ private:
             t.error("ignore", "expected an array of rectangles [[x, y, width, height], ...], found " + describe(n));
             return;
         }
-        constexpr std::size_t kMaxRects = 1000;
-        if (array->size() > kMaxRects) {
-            t.error("ignore", "at most " + std::to_string(kMaxRects) + " rectangles, found " + std::to_string(array->size()));
+        if (array->size() > Limits::maxCheckRegions) {
+            t.error("ignore", "at most " + std::to_string(Limits::maxCheckRegions) + " rectangles, found " + std::to_string(array->size()));
             return;
         }
+        for (std::size_t i = 0; i < array->size(); ++i)
+            if (const auto rect = pixelRect(*array->get(i), t.pathOf(indexed("ignore", i)))) scene_.check.ignore.push_back(*rect);
+    }
+
+    // [x, y, width, height] in whole pixels from the top left.
+    std::optional<PixelRect> pixelRect(const toml::node& element, const std::string& path) {
+        const auto v = readNumbers(context_, element, path, {4});
+        if (!v) return std::nullopt;
+        const SourceLocation where = locate(context_, element.source());
+        const auto whole = [](double x) { return x == std::floor(x); };
         constexpr double kMaxPixels = 1 << 20;
-        for (std::size_t i = 0; i < array->size(); ++i) {
-            const toml::node& element = *array->get(i);
-            const std::string path = t.pathOf(indexed("ignore", i));
-            const auto v = readNumbers(context_, element, path, {4});
-            if (!v) continue;
-            const SourceLocation where = locate(context_, element.source());
-            const auto whole = [](double x) { return x == std::floor(x); };
-            if (!std::all_of(v->begin(), v->end(), whole)) {
-                context_.diagnostics.error(where, path, "expected whole pixels [x, y, width, height]");
-                continue;
-            }
-            if ((*v)[0] < 0 || (*v)[1] < 0 || (*v)[0] > kMaxPixels || (*v)[1] > kMaxPixels) {
-                context_.diagnostics.error(where, path, "x and y are pixels from the top left, 0 to 1048576");
-                continue;
-            }
-            if ((*v)[2] < 1 || (*v)[3] < 1 || (*v)[2] > kMaxPixels || (*v)[3] > kMaxPixels) {
-                context_.diagnostics.error(where, path, "width and height must be 1 to 1048576 pixels");
-                continue;
-            }
-            scene_.check.ignore.push_back({std::int64_t((*v)[0]), std::int64_t((*v)[1]), std::int64_t((*v)[2]), std::int64_t((*v)[3])});
+        if (!std::all_of(v->begin(), v->end(), whole)) {
+            context_.diagnostics.error(where, path, "expected whole pixels [x, y, width, height]");
+            return std::nullopt;
         }
+        if ((*v)[0] < 0 || (*v)[1] < 0 || (*v)[0] > kMaxPixels || (*v)[1] > kMaxPixels) {
+            context_.diagnostics.error(where, path, "x and y are pixels from the top left, 0 to 1048576");
+            return std::nullopt;
+        }
+        if ((*v)[2] < 1 || (*v)[3] < 1 || (*v)[2] > kMaxPixels || (*v)[3] > kMaxPixels) {
+            context_.diagnostics.error(where, path, "width and height must be 1 to 1048576 pixels");
+            return std::nullopt;
+        }
+        return PixelRect{std::int64_t((*v)[0]), std::int64_t((*v)[1]), std::int64_t((*v)[2]), std::int64_t((*v)[3])};
     }
 
     void loadCamera(const TableReader& t) {

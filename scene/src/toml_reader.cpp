@@ -172,6 +172,16 @@ std::optional<std::string> TableReader::string(std::string_view key) const {
     return n->as_string()->get();
 }
 
+std::optional<bool> TableReader::boolean(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (!n->is_boolean()) {
+        error(key, "expected true or false, found " + describe(*n));
+        return std::nullopt;
+    }
+    return n->as_boolean()->get();
+}
+
 std::optional<std::string> TableReader::choice(std::string_view key, const std::vector<std::string>& choices) const {
     const auto s = string(key);
     if (!s) return std::nullopt;

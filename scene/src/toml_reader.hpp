@@ -55,6 +55,7 @@ public:
     std::optional<double> number(std::string_view key, double lo, double hi, bool openLow = false) const;
     std::optional<std::int64_t> integer(std::string_view key, std::int64_t lo, std::int64_t hi) const;
     std::optional<std::string> string(std::string_view key) const;
+    std::optional<bool> boolean(std::string_view key) const;
     /// One of `choices`.
     std::optional<std::string> choice(std::string_view key, const std::vector<std::string>& choices) const;
     std::optional<Vec3> vec3(std::string_view key) const;

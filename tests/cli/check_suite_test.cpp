@@ -238,6 +238,43 @@ TEST_CASE("check: pixels in the scene's check.ignore rectangles are not compared
     CHECK(masked.status == 0);
     CHECK(contains(masked.out, "frame 0: exact"));
     CHECK(check("too-small.toml").status == 1);  // one row of the box left in view
+    // The same box as a region with tolerances loose enough for it; as a
+    // mask image; and a mask of another size, which is bad input at its line.
+    versor::test::writeFile(dir / "region.toml", scene + "\n[[check.region]]\nrect = [10, 20, 30, 30]\nfail_percent = 100\n"
+                                                         "hard_fail = 1\nmean_fail = 1\n");
+    const auto region = check("region.toml");
+    CHECK(region.status == 0);
+    CHECK(contains(region.out, "frame 0: pass"));
+    versor::test::writeFile(dir / "strict-region.toml", scene + "\n[[check.region]]\nrect = [10, 20, 30, 30]\nfail_percent = 100\n");
+    const auto strict = check("strict-region.toml");
+    CHECK(strict.status == 1);
+    CHECK(contains(strict.out, "in check.region[0] (" + (dir / "strict-region.toml").string()));
+    const OIIO::ImageSpec spec = OIIO::ImageBuf((dir / "golden" / "frame_0000.png").string()).spec();
+    const auto writeMask = [&](const fs::path& path, int width) {
+        OIIO::ImageBuf mask(OIIO::ImageSpec(width, spec.height, 1, OIIO::TypeDesc::UINT8));
+        const float white[1] = {1};
+        REQUIRE(OIIO::ImageBufAlgo::fill(mask, white, OIIO::ROI(10, 40, 20, 50)));
+        REQUIRE(mask.write(path.string()));
+    };
+    writeMask(dir / "box.png", spec.width);
+    writeMask(dir / "narrow.png", spec.width / 2);
+    versor::test::writeFile(dir / "mask.toml", scene + "\n[check]\nignore_mask = \"box.png\"\n");
+    const auto mask = check("mask.toml");
+    CHECK(mask.status == 0);
+    CHECK(contains(mask.out, "frame 0: exact"));
+    const std::string narrowScene = scene + "\n[check]\nignore_mask = \"narrow.png\"\n";
+    versor::test::writeFile(dir / "narrow.toml", narrowScene);
+    const auto narrow = check("narrow.toml");
+    CHECK(narrow.status == 2);
+    const auto line = std::count(narrowScene.begin(), narrowScene.end(), '\n');
+    CHECK(contains(narrow.err, (dir / "narrow.toml").string() + ":" + std::to_string(line) +
+                                   ":15: error: check.ignore_mask: the mask image is " + std::to_string(spec.width / 2) + "x"));
+    // A failing frame has its difference image in the report.
+    const auto report = runVersor("check " + (dir / "plain.toml").string() + " --golden " + (dir / "golden").string() +
+                                  " --report " + (dir / "report").string());
+    CHECK(report.status == 1);
+    CHECK(fs::exists(dir / "report" / "diff" / "frame_0000.png"));
+
     versor::test::writeFile(dir / "bad.toml", scene + "\n[check]\nignore = [[10, 20, 30]]\n");
     const auto bad = check("bad.toml");
     CHECK(bad.status == 2);

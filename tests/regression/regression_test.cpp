@@ -14,6 +14,7 @@
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/report.hpp"
+#include "versor/render/render_error.hpp"
 
 using namespace versor;
 using namespace versor::regression;
@@ -51,6 +52,45 @@ auto shiftPixels(int count, float delta) {
         }
     };
 }
+
+render::ImageFile readPixels(const std::string& path) {
+    std::string error;
+    auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    REQUIRE_MESSAGE(image, error);
+    return std::move(*image);
+}
+
+scene::CheckSettings ignoring(std::vector<scene::PixelRect> rects) {
+    scene::CheckSettings s;
+    s.ignore = std::move(rects);
+    return s;
+}
+
+Comparison compareWith(const render::ImageFile& a, const render::ImageFile& b, const scene::CheckSettings& s,
+                       std::int64_t frame = 0, const MaskImages& masks = {}) {
+    return compareImages(a, b, partitionFor(s, {}, frame, a.width, a.height, masks));
+}
+
+scene::CheckSource sourceAt(std::uint32_t line, std::uint32_t column, std::string path) {
+    scene::CheckSource source;
+    source.where.file = "scene.toml";
+    source.where.line = line;
+    source.where.column = column;
+    source.path = std::move(path);
+    return source;
+}
+
+scene::CheckRegion region(std::optional<scene::PixelRect> rect, double failPercent) {
+    scene::CheckRegion r;
+    r.source = sourceAt(12, 1, "check.region[0]");
+    r.rect = rect;
+    r.failPercent = failPercent;
+    r.meanFail = 0.05;  // 8 pixels off by 0.1 in a row of 64: a mean of 0.0125
+    return r;
+}
+
+/// Pixels (x, 0) for x below `count` moved by `delta`: a horizontal run in the top row.
+auto shiftRow(int count, float delta) { return shiftPixels(count, delta); }
 
 std::string text(const fs::path& p) {
     std::ifstream in(p);
@@ -159,18 +199,53 @@ TEST_CASE("different sizes or channel counts are a failure with their own messag
     CHECK(missing.message.find("cannot read") == 0);
 }
 
-TEST_CASE("the difference image marks what moved in red on the dimmed reference") {
+TEST_CASE("the difference image is a heat map over a grey copy, with ignored pixels striped") {
     const fs::path dir = freshDirectory("compare-diffimage");
-    const auto base = writeImage(dir / "base.png", nothing), one = writeImage(dir / "one.png", shiftPixels(1, 0.1f));
+    // A red reference: the scene's own colour must not look like a difference.
+    const auto red = [](OIIO::ImageBuf& image) {
+        const float c[3] = {0.9f, 0.1f, 0.1f};
+        OIIO::ImageBufAlgo::fill(image, c);
+    };
+    const auto base = writeImage(dir / "base.png", red);
+    const auto one = writeImage(dir / "one.png", [&](OIIO::ImageBuf& image) {
+        red(image);
+        const float small[3] = {0.9f + 1.0f / 255, 0.1f, 0.1f}, large[3] = {0.1f, 0.1f, 0.1f};
+        image.setpixel(0, 0, small, 3);
+        image.setpixel(1, 0, large, 3);
+    });
     REQUIRE_FALSE(writeDifferenceImage(base, one, (dir / "diff.png").string()));
     OIIO::ImageBuf diff((dir / "diff.png").string());
-    float moved[3], still[3];
-    diff.getpixel(0, 0, moved, 3);
+    float faint[3], gross[3], still[3];
+    diff.getpixel(0, 0, faint, 3);
+    diff.getpixel(1, 0, gross, 3);
     diff.getpixel(10, 10, still, 3);
-    CHECK(still[0] == doctest::Approx(0.5 * 0.33).epsilon(0.02));  // dimmed grey
-    CHECK(still[1] == doctest::Approx(still[0]).epsilon(0.02));
-    CHECK(moved[0] > still[0] + 0.5);                                // 0.1 × 8 added in red
-    CHECK(moved[1] == doctest::Approx(still[1]).epsilon(0.02));
+    // Unchanged pixels: grey, of the reference's brightest channel dimmed.
+    CHECK(still[0] == doctest::Approx(0.15 + 0.45 * 0.9).epsilon(0.02));
+    CHECK(still[1] == doctest::Approx(still[0]).epsilon(0.01));
+    CHECK(still[2] == doctest::Approx(still[0]).epsilon(0.01));
+    // One level: the scale's first colour; 0.8: its last. Both far from grey.
+    const auto near = [](const float* got, std::array<float, 3> want) {
+        for (int c = 0; c < 3; ++c)
+            if (std::fabs(got[c] - want[std::size_t(c)]) > 2.5f / 255) return false;
+        return true;
+    };
+    CHECK(near(faint, differenceColour(1.0 / 255)));
+    CHECK(near(gross, differenceColour(0.8)));
+    CHECK(differenceColour(0.8) == differenceColour(kDifferenceScaleTop));
+    CHECK(differenceColour(1.0 / 255)[2] > differenceColour(1.0 / 255)[1] + 0.4f);  // violet, not grey
+    CHECK(differenceColour(kDifferenceScaleTop)[0] > differenceColour(kDifferenceScaleTop)[2] + 0.5f);  // yellow
+
+    // Pixels the partition ignores are striped cyan and grey, and their difference is not shown.
+    scene::CheckSettings s = ignoring({{0, 0, 2, 8}});
+    const render::ImageFile a = readPixels(base), b = readPixels(one);
+    const PixelPartition p = partitionFor(s, {}, 0, 64, 64, {});
+    REQUIRE_FALSE(writeDifferenceImage(a, b, (dir / "masked.png").string(), &p));
+    OIIO::ImageBuf masked((dir / "masked.png").string());
+    float stripe[3], between[3];
+    masked.getpixel(1, 0, stripe, 3);
+    masked.getpixel(1, 4, between, 3);
+    CHECK(stripe[2] > stripe[0] + 0.4f);  // cyan
+    CHECK(between[0] == doctest::Approx(still[0]).epsilon(0.02));
 }
 
 namespace {
@@ -340,23 +415,120 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
     CHECK(md.find("| gamma | 1 | 0 | 0 | 0 |  |") != std::string::npos);
 }
 
+
 TEST_CASE("pixels inside an ignore rectangle are not compared, and those outside still are") {
     const fs::path dir = freshDirectory("compare-ignore");
-    const auto read = [](const std::string& path) {
-        std::string error;
-        auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
-        REQUIRE_MESSAGE(image, error);
-        return std::move(*image);
-    };
-    const render::ImageFile base = read(writeImage(dir / "base.png", nothing));
-    const render::ImageFile moved = read(writeImage(dir / "moved.png", shiftPixels(3, 0.5f)));  // (0,0) to (2,0)
-    CHECK(compareImages(base, moved, {}).verdict == Verdict::Fail);
-    CHECK(compareImages(base, withIgnoredRegions(moved, base, {{0, 0, 3, 1}}), {}).verdict == Verdict::Exact);
+    const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
+    const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftPixels(3, 0.5f)));  // (0,0) to (2,0)
+    CHECK(compareImages(base, moved, Tolerances{}).verdict == Verdict::Fail);
+    const Comparison all = compareWith(base, moved, ignoring({{0, 0, 3, 1}}));
+    CHECK(all.verdict == Verdict::Exact);
+    CHECK(all.ignored == 3);
     // Partly outside the frame: clipped.
-    CHECK(compareImages(base, withIgnoredRegions(moved, base, {{-5, -5, 8, 6}}), {}).verdict == Verdict::Exact);
-    // Two of the three pixels masked: the third still fails.
-    const Comparison partly = compareImages(base, withIgnoredRegions(moved, base, {{0, 0, 2, 1}, {10, 10, 5, 5}}), {});
+    CHECK(compareWith(base, moved, ignoring({{-5, -5, 8, 6}})).verdict == Verdict::Exact);
+    // Two of the three pixels left out: the third still fails.
+    const Comparison partly = compareWith(base, moved, ignoring({{0, 0, 2, 1}, {10, 10, 5, 5}}));
     CHECK(partly.verdict == Verdict::Fail);
     CHECK(partly.maxX == 2);
-    CHECK(compareImages(base, withIgnoredRegions(moved, base, {{3, 0, 60, 60}}), {}).verdict == Verdict::Fail);
+    CHECK(partly.ignored == 2 + 25);
+    CHECK(compareWith(base, moved, ignoring({{3, 0, 60, 60}})).verdict == Verdict::Fail);
+}
+
+TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the frame by the scene's") {
+    const fs::path dir = freshDirectory("compare-regions");
+    const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
+    // 8 pixels of the top row off by 0.1: 0.2% of the frame, above the default 0.05%.
+    const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
+    CHECK(compareImages(base, moved, Tolerances{}).verdict == Verdict::Fail);
+
+    // A region over the top row that allows 20% of its 64 pixels (8 are 12.5%).
+    scene::CheckSettings loose;
+    loose.regions.push_back(region(scene::PixelRect{0, 0, 64, 1}, 20));
+    const Comparison pass = compareWith(base, moved, loose);
+    CHECK(pass.verdict == Verdict::Pass);
+    CHECK(pass.differing == 8);
+    CHECK(pass.ignored == 0);
+
+    // The same region allowing 10%: it fails, and the message names it.
+    scene::CheckSettings tight;
+    tight.regions.push_back(region(scene::PixelRect{0, 0, 64, 1}, 10));
+    const Comparison fail = compareWith(base, moved, tight);
+    CHECK(fail.verdict == Verdict::Fail);
+    CHECK(fail.message.find("12.5% of pixels in check.region[0] (scene.toml:12) differ") == 0);
+
+    // A loose region elsewhere leaves the top row to the scene's tolerances.
+    scene::CheckSettings elsewhere;
+    elsewhere.regions.push_back(region(scene::PixelRect{0, 10, 64, 10}, 100));
+    const Comparison still = compareWith(base, moved, elsewhere);
+    CHECK(still.verdict == Verdict::Fail);
+    CHECK(still.message.find(" in ") == std::string::npos);
+
+    // Where regions overlap the later one judges: a tight region after the loose one.
+    scene::CheckSettings overlapping = loose;
+    overlapping.regions.push_back(region(scene::PixelRect{0, 0, 4, 1}, 0));
+    CHECK(compareWith(base, moved, overlapping).verdict == Verdict::Fail);
+
+    // A region on some frames only.
+    scene::CheckSettings later = loose;
+    later.regions[0].firstFrame = 5;
+    later.regions[0].lastFrame = 9;
+    CHECK(compareWith(base, moved, later, 4).verdict == Verdict::Fail);
+    CHECK(compareWith(base, moved, later, 5).verdict == Verdict::Pass);
+    CHECK(compareWith(base, moved, later, 9).verdict == Verdict::Pass);
+    CHECK(compareWith(base, moved, later, 10).verdict == Verdict::Fail);
+
+    // A region of the whole frame (no rect, no mask) on one frame: per-frame tolerances.
+    scene::CheckSettings frameThree;
+    frameThree.regions.push_back(region(std::nullopt, 1));
+    frameThree.regions[0].firstFrame = frameThree.regions[0].lastFrame = 3;
+    CHECK(compareWith(base, moved, frameThree, 3).verdict == Verdict::Pass);
+    CHECK(compareWith(base, moved, frameThree, 2).verdict == Verdict::Fail);
+
+    // ignore = true leaves its pixels out; the scene's ignore wins over any region.
+    scene::CheckSettings skip;
+    skip.regions.push_back(region(scene::PixelRect{0, 0, 8, 1}, 0));
+    skip.regions[0].ignore = true;
+    CHECK(compareWith(base, moved, skip).verdict == Verdict::Exact);
+    scene::CheckSettings ignoredWins = tight;
+    ignoredWins.ignore = {{0, 0, 8, 1}};
+    CHECK(compareWith(base, moved, ignoredWins).verdict == Verdict::Exact);
+}
+
+TEST_CASE("a mask image selects its light pixels, and one of another size is refused with the scene's line") {
+    const fs::path dir = freshDirectory("compare-masks");
+    const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
+    const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
+    // White over the first 8 pixels of the top row, black elsewhere.
+    const std::string maskPath = writeImage(dir / "mask.png", [](OIIO::ImageBuf& image) {
+        const float black[3] = {0, 0, 0}, white[3] = {1, 1, 1};
+        OIIO::ImageBufAlgo::fill(image, black);
+        OIIO::ImageBufAlgo::fill(image, white, OIIO::ROI(0, 8, 0, 1));
+    });
+    scene::CheckSettings s;
+    s.ignoreMask = maskPath;
+    s.ignoreMaskSource = sourceAt(7, 15, "check.ignore_mask");
+    const MaskImages masks = readMasks(s, 64, 64);
+    REQUIRE(masks.count(maskPath) == 1);
+    CHECK(std::count(masks.at(maskPath).selected.begin(), masks.at(maskPath).selected.end(), 1) == 8);
+    const Comparison c = compareWith(base, moved, s, 0, masks);
+    CHECK(c.verdict == Verdict::Exact);
+    CHECK(c.ignored == 8);
+
+    // The same mask as a region's, with tolerances that pass only because of it.
+    scene::CheckSettings r;
+    r.regions.push_back(region(std::nullopt, 100));
+    r.regions[0].mask = maskPath;
+    r.regions[0].meanFail = 0.2;  // every pixel of the mask is off by 0.1
+    r.regions[0].maskSource = sourceAt(9, 8, "check.region[0].mask");
+    CHECK(compareWith(base, moved, r, 0, readMasks(r, 64, 64)).verdict == Verdict::Pass);
+
+    try {
+        readMasks(s, 32, 64);
+        FAIL("a mask of another size was accepted");
+    } catch (const render::UnsupportedRequest& e) {
+        CHECK(std::string(e.what()) ==
+              "scene.toml:7:15: error: check.ignore_mask: the mask image is 64x64, and a mask must be the frames' size, 32x64");
+    }
+    s.ignoreMask = (dir / "absent.png").string();
+    CHECK_THROWS_AS(readMasks(s, 64, 64), render::UnsupportedRequest);
 }

@@ -346,6 +346,62 @@ TEST_CASE("check.ignore takes rectangles of whole pixels, and each bad one is an
     CHECK(loadText(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1], [1e300, 0, 1, 1], [0, 0, 1, 1]]\n").diagnostics.errorCount() == 2);
 }
 
+TEST_CASE("check.region tables give parts of the frame their own tolerances, on some frames, and masks are resolved") {
+    const std::string dir = VERSOR_TEST_DATA_DIR;
+    const auto load = [&](const std::string& check) {
+        return versor::scene::loadSceneText(std::string(kCube) + "[output]\nframes = 10\n" + check, "test.toml", dir);
+    };
+    const auto good = load("[check]\nignore_mask = \"square.ply\"\n"
+                           "[[check.region]]\nrect = [0, 0, 64, 8]\nfail_percent = 5\nmean_fail = 0.01\n"
+                           "[[check.region]]\nmask = \"triangle.stl\"\nframes = \"2-4\"\nhard_fail = 0.5\n"
+                           "[[check.region]]\nframes = 7\nignore = true\n");
+    INFO(messages(good));
+    REQUIRE(good.scene);
+    const auto& c = good.scene->check;
+    CHECK(c.ignoreMask == std::filesystem::canonical(dir + "/square.ply").string());
+    CHECK(c.ignoreMaskSource.path == "check.ignore_mask");
+    CHECK(c.ignoreMaskSource.where.line == 7);
+    REQUIRE(c.regions.size() == 3);
+    CHECK(c.regions[0].rect == versor::scene::PixelRect{0, 0, 64, 8});
+    CHECK(c.regions[0].failPercent == 5.0);
+    CHECK(c.regions[0].meanFail == 0.01);
+    CHECK_FALSE(c.regions[0].fail);
+    CHECK(c.regions[0].source.path == "check.region[0]");
+    CHECK(c.regions[0].appliesTo(0));
+    CHECK(c.regions[0].appliesTo(9));
+    CHECK(c.regions[1].mask == std::filesystem::canonical(dir + "/triangle.stl").string());
+    CHECK(c.regions[1].maskSource.path == "check.region[1].mask");
+    CHECK_FALSE(c.regions[1].appliesTo(1));
+    CHECK(c.regions[1].appliesTo(2));
+    CHECK(c.regions[1].appliesTo(4));
+    CHECK_FALSE(c.regions[1].appliesTo(5));
+    CHECK(c.regions[2].ignore);
+    CHECK(c.regions[2].appliesTo(7));
+    CHECK_FALSE(c.regions[2].appliesTo(6));
+
+    const auto error = [&](const std::string& check) {
+        const auto r = load(check);
+        CHECK_FALSE(r.scene);
+        return messages(r);
+    };
+    CHECK(error("[check]\nignore_mask = \"absent.png\"\n").find("test.toml:7:15: error: check.ignore_mask: mask image: ") == 0);
+    CHECK(error("[check]\nignore_mask = \"../../CMakeLists.txt\"\n").find("check.ignore_mask: mask image: ") != std::string::npos);
+    CHECK(error("[[check.region]]\nrect = [0, 0, 4, 4]\nmask = \"square.ply\"\n") ==
+          "test.toml:8:8: error: check.region[0].mask: give a region a rect or a mask, not both\n");
+    CHECK(error("[[check.region]]\nrect = [0, 0, 0, 4]\n").find("check.region[0].rect: width and height must be") != std::string::npos);
+    CHECK(error("[[check.region]]\nframes = \"4-2\"\n").find("test.toml:7:10: error: check.region[0].frames: ") == 0);
+    CHECK(error("[[check.region]]\nframes = 1.5\n").find("expected a frame number or a range \"A-B\", found") != std::string::npos);
+    CHECK(error("[[check.region]]\nfail_percent = 101\n").find("check.region[0].fail_percent: ") != std::string::npos);
+    CHECK(error("[[check.region]]\nignore = 1\n").find("check.region[0].ignore: expected true or false") != std::string::npos);
+    CHECK(error("[[check.region]]\nfial = 0.1\n").find("did you mean \"fail\"?") != std::string::npos);
+    // A region for frames the scene does not have is a warning, not silence.
+    const auto past = load("[[check.region]]\nframes = \"12-20\"\nfail = 0.1\n");
+    REQUIRE(past.scene);
+    CHECK(messages(past).find("test.toml:6:1: warning: check.region[0].frames: applies to no frame: the scene has frames 0 to 9") == 0);
+    CHECK(messages(load("[[check.region]]\nignore = true\nfail = 0.1\n")).find("warning: check.region[0].fail: has no effect") !=
+          std::string::npos);
+}
+
 TEST_CASE("a non-ASCII character right after a backslash in a string is refused") {
     // The fuzzers' finds: toml++ 3.3.0 reaches __builtin_unreachable() on these too.
     CHECK(onlyError("s = \"\"\"\\\n\xc2\xa7\"\"\"\n") ==

@@ -36,7 +36,10 @@ struct CheckRequest {
     std::string reportDirectory;       ///< empty: no report
     UpdateMode update = UpdateMode::None;
     Tolerances tolerances;
-    std::vector<scene::PixelRect> ignore;  ///< regions not compared ([check] ignore)
+    /// Which pixels are compared, and the regions' own tolerances: the
+    /// scene's [check] (its tolerance fields are not read here; `tolerances`
+    /// holds them, layered with the defaults and the command line).
+    scene::CheckSettings pixels;
     render::RenderRequest render;      ///< pattern, size, jobs, software; frames and folder are set here
 };
 

@@ -7,11 +7,13 @@
 // so an edge pixel of alpha 1/255, whose straight colour 8 bits cannot pin
 // down, moves the measure by at most 1/255 and not by its whole colour;
 // alpha itself is compared as a channel.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "versor/regression/pixel_partition.hpp"
 #include "versor/regression/tolerances.hpp"
 #include "versor/scene/scene.hpp"
 #include "versor/render/image_file.hpp"
@@ -32,33 +34,45 @@ struct Comparison {
     int width = 0, height = 0, channels = 0;
     double maxError = 0, meanError = 0;
     int maxX = 0, maxY = 0, maxChannel = 0;  ///< where the largest error is (from the top left)
-    std::int64_t differing = 0;              ///< pixels with an error above Tolerances::fail
-    double differingPercent = 0;
+    std::int64_t differing = 0;              ///< pixels with an error above their part's Tolerances::fail
+    double differingPercent = 0;             ///< of the pixels compared
+    std::int64_t ignored = 0;                ///< pixels left out by the scene's ignore rectangles, masks and regions
     bool passed() const { return verdict == Verdict::Exact || verdict == Verdict::Pass; }
 };
 
-/// Compares two images read with render::ImageContent::Pixels.
+/// Compares two images read with render::ImageContent::Pixels, every pixel
+/// by `tolerances`.
 Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& tolerances);
 
-/// `actual` with its pixels inside `ignore` (clipped to the image) replaced
-/// by the reference's, so that neither the comparison nor the difference
-/// image sees them; `actual` unchanged when the images differ in size.
-render::ImageFile withIgnoredRegions(render::ImageFile actual, const render::ImageFile& reference,
-                                     const std::vector<scene::PixelRect>& ignore);
+/// The same with each part of `partition` judged by its own tolerances, and
+/// its ignored pixels not compared; the images pass when every part does.
+/// A partition of another size than the images (other than a whole one)
+/// fails the comparison.
+Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const PixelPartition& partition);
 
 /// Compares `actual` with `reference`, files a user named (symlinks followed).
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& tolerances);
 
 /// Writes the difference of two same-sized images to `output` (through
-/// render::writeImageFile): the reference dimmed to a third, with each
-/// pixel's largest channel error amplified ×`gain` added in red. Returns an
-/// error message, or nothing.
+/// render::writeImageFile) as a heat map over a grey copy of the reference:
+/// pixels that are the same show the reference in grey, each differing pixel
+/// the colour of its largest channel error on differenceColour's scale, and
+/// pixels the partition ignores (when given) grey and cyan stripes. No
+/// colour of the scene can be mistaken for a difference. Returns an error
+/// message, or nothing.
 [[nodiscard]] std::optional<std::string> writeDifferenceImage(const render::ImageFile& reference,
                                                               const render::ImageFile& actual, const std::string& output,
-                                                              double gain = 8);
+                                                              const PixelPartition* partition = nullptr);
 /// The same for files a user named.
 [[nodiscard]] std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
-                                                              const std::string& output, double gain = 8);
+                                                              const std::string& output);
+
+/// The difference image's colour for a largest channel error `error` > 0:
+/// violet at one 8-bit level, through magenta and orange, to yellow at
+/// kDifferenceScaleTop and above (logarithmic, so a level's difference and
+/// a gross one are both seen). RGB in 0..1.
+std::array<float, 3> differenceColour(double error);
+inline constexpr double kDifferenceScaleTop = 64.0 / 255;
 
 /// One line for a person: "exact", "pass: ...", "FAIL: ...".
 std::string describe(const Comparison& c, const Tolerances& tolerances);

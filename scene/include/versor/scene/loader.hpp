@@ -21,6 +21,9 @@ struct Limits {
     static constexpr std::size_t maxObjects = 10'000;
     /// [[light]] tables; each directional light is one loop pass per fragment.
     static constexpr std::size_t maxLights = 64;
+    /// [check] ignore rectangles, and [[check.region]] tables: each is a
+    /// pass over a frame's pixels.
+    static constexpr std::size_t maxCheckRegions = 1000;
     static constexpr std::size_t maxKeysPerObject = 100'000;
     static constexpr std::size_t maxTriangles = 20'000'000;    ///< the whole scene
     /// Positions, pivots and camera points, per component.

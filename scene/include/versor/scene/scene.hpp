@@ -126,19 +126,48 @@ struct Object {
     RotationTrack track;
 };
 
-/// A scene's own tolerances for `versor check` (its [check] table); unset
-/// values keep versor's defaults.
 /// A rectangle of pixels, from the top left of the frame.
 struct PixelRect {
     std::int64_t x = 0, y = 0, width = 0, height = 0;
     bool operator==(const PixelRect&) const = default;
 };
 
+/// Where a [check] setting was written, for messages at check time (a mask
+/// of the wrong size is found only when the frames are drawn).
+struct CheckSource {
+    SourceLocation where;
+    std::string path;  ///< "check.region[1].mask"
+};
+
+/// A part of the frame `versor check` judges with its own tolerances, or
+/// leaves out ([[check.region]]). Its pixels are those of `rect`, or of
+/// `mask`'s light pixels, or every pixel when neither is given; on the frames
+/// of `frames`, or every frame.
+struct CheckRegion {
+    CheckSource source;                 ///< the [[check.region]] table
+    std::optional<PixelRect> rect;
+    std::string mask;                   ///< a mask image, resolved; empty: none
+    CheckSource maskSource;
+    std::optional<std::int64_t> firstFrame, lastFrame;  ///< inclusive; none: every frame
+    bool ignore = false;                ///< not compared at all
+    std::optional<double> fail, failPercent, hardFail, meanFail;  ///< unset: the scene's
+    bool appliesTo(std::int64_t frame) const {
+        return (!firstFrame || frame >= *firstFrame) && (!lastFrame || frame <= *lastFrame);
+    }
+};
+
+/// A scene's own tolerances for `versor check` (its [check] table); unset
+/// values keep versor's defaults.
 struct CheckSettings {
     std::optional<double> fail, failPercent, hardFail, meanFail;
     /// Regions whose pixels `versor check` does not compare (a clock, a
     /// watermark); the parts outside the frame are ignored.
     std::vector<PixelRect> ignore;
+    /// A mask image (resolved) whose light pixels are not compared; empty: none.
+    std::string ignoreMask;
+    CheckSource ignoreMaskSource;
+    /// In file order; where regions overlap, the later one judges the pixel.
+    std::vector<CheckRegion> regions;
 };
 
 struct Scene {
