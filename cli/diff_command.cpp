@@ -34,7 +34,8 @@ Command addDiffCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("diff", "Compare two images; exit 0 when they match within the tolerances");
     cmd->add_option("reference", o->reference, "The reference (golden) image")->required();
     cmd->add_option("actual", o->actual, "The image to compare with it")->required();
-    cmd->add_option("-o,--output", o->output, "Write a difference image here");
+    cmd->add_option("-o,--output", o->output,
+                    "Write a difference image here: a heat map of the errors (violet 1 level, yellow 64+) over the reference in grey");
     addToleranceOptions(*cmd, o->tolerances);
     return [o]() {
         for (const std::string& path : {o->reference, o->actual}) {

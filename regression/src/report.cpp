@@ -90,7 +90,26 @@ section.fail { border-color: #d93b3b; } section h2 { font-size: 16px; margin: 0 
 .figures { font-family: ui-monospace, monospace; font-size: 12px; color: #333; }
 .images { display: flex; flex-wrap: wrap; gap: 12px; }
 figure { margin: 0; } figcaption { font-size: 12px; color: #555; text-align: center; }
-figure img { display: block; max-width: 290px; border: 1px solid #ccc; image-rendering: pixelated; }
+figure img { display: block; max-width: 320px; border: 1px solid #ccc; image-rendering: pixelated; cursor: zoom-in; }
+.heat { display: flex; align-items: center; gap: 10px; font-size: 12px; color: #555; margin: 4px 0 0; flex-wrap: wrap; }
+.heat .scale { display: block; position: relative; width: 240px; height: 12px; border: 1px solid #999; }
+.heat .ticks { display: block; position: relative; width: 240px; height: 14px; }
+.heat .ticks span { position: absolute; transform: translateX(-50%); font-family: ui-monospace, monospace; font-size: 10px; }
+.heat .limit { position: absolute; top: -3px; bottom: -3px; width: 2px; background: #1d2026; }
+.swatch { display: inline-block; width: 14px; height: 12px; border: 1px solid #999; vertical-align: middle; }
+.swatch.ignored { background: repeating-linear-gradient(45deg, #40bfcc 0 3px, #555 3px 6px); }
+.swatch.same { background: #7a7a7a; }
+details.passing-images > summary { cursor: pointer; font-size: 12px; color: #555; }
+#viewer { position: fixed; inset: 0; background: #16181c; z-index: 10; display: flex; flex-direction: column; }
+#viewer[hidden] { display: none; }
+#viewer .bar { display: flex; gap: 8px; align-items: center; padding: 8px 12px; color: #eee; font-size: 13px; flex-wrap: wrap; }
+#viewer .bar button { background: #3a3f48; color: #eee; border: 1px solid #555; border-radius: 4px; padding: 2px 10px; cursor: pointer; }
+#viewer .bar button.on { background: #6b7bd6; border-color: #6b7bd6; }
+#viewer .bar .where { font-family: ui-monospace, monospace; min-width: 14ch; }
+#viewer .bar .hint { color: #aaa; margin-left: auto; }
+#viewer .pane { flex: 1; overflow: hidden; position: relative; cursor: grab; }
+#viewer .pane.dragging { cursor: grabbing; }
+#viewer .pane img { position: absolute; left: 0; top: 0; transform-origin: 0 0; image-rendering: pixelated; max-width: none; border: 0; }
 .stack { position: relative; } .stack img.top { position: absolute; left: 0; top: 0; }
 .controls { display: flex; gap: 8px; align-items: center; justify-content: center; margin-top: 4px; }
 table.suite { border-collapse: collapse; background: #fff; margin: 0 0 12px; }
@@ -117,7 +136,139 @@ for (const flip of document.querySelectorAll('.flip')) {
   flip.querySelector('button').addEventListener('click', () => { slider.value = slider.value >= 50 ? 0 : 100; show(slider.value); });
   show(slider.value);
 }
+// The viewer: any image at full size, zoomed (wheel, + and -) around the
+// cursor and panned by dragging; the golden, actual and difference of a
+// frame switch in place (g, a, d) at the same zoom, so a change shows as a flicker.
+const viewer = document.getElementById('viewer');
+if (viewer) {
+  const pane = viewer.querySelector('.pane'), big = pane.querySelector('img'), tabs = viewer.querySelector('.tabs');
+  const zoomLabel = viewer.querySelector('.zoom'), where = viewer.querySelector('.where');
+  let scale = 1, x = 0, y = 0, images = [], drag = null;
+  const place = () => {
+    big.style.transform = `translate(${x}px, ${y}px) scale(${scale})`;
+    zoomLabel.textContent = Math.round(scale * 100) + '%';
+  };
+  const fit = () => {
+    const r = pane.getBoundingClientRect();
+    scale = Math.min(r.width / big.naturalWidth, r.height / big.naturalHeight, 8);
+    if (!(scale > 0)) scale = 1;
+    x = (r.width - big.naturalWidth * scale) / 2;
+    y = (r.height - big.naturalHeight * scale) / 2;
+    place();
+  };
+  const zoomAt = (factor, cx, cy) => {
+    const s = Math.min(64, Math.max(0.05, scale * factor));
+    x = cx - (cx - x) * s / scale;
+    y = cy - (cy - y) * s / scale;
+    scale = s;
+    place();
+  };
+  const actualSize = () => { const r = pane.getBoundingClientRect(); zoomAt(1 / scale, r.width / 2, r.height / 2); };
+  const show = i => {
+    big.src = images[i].src;
+    [...tabs.children].forEach((b, k) => b.classList.toggle('on', k === i));
+  };
+  const open = img => {
+    const section = img.closest('section');
+    images = section ? [...section.querySelectorAll('.images figure:not(.flip) img')] : [img];
+    if (!images.length) images = [img];
+    tabs.replaceChildren(...images.map((im, k) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = im.alt;
+      b.addEventListener('click', () => show(k));
+      return b;
+    }));
+    viewer.querySelector('.title').textContent = section ? section.querySelector('h2').firstChild.textContent : '';
+    viewer.hidden = false;
+    const i = Math.max(0, images.findIndex(im => im.alt === img.alt));
+    big.onload = () => { big.onload = null; fit(); };
+    show(i);
+    if (big.complete && big.naturalWidth) { big.onload = null; fit(); }
+  };
+  const close = () => { viewer.hidden = true; };
+  for (const img of document.querySelectorAll('figure img')) img.addEventListener('click', () => open(img));
+  viewer.querySelector('.close').addEventListener('click', close);
+  viewer.querySelector('.fit').addEventListener('click', fit);
+  viewer.querySelector('.one').addEventListener('click', actualSize);
+  viewer.querySelector('.in').addEventListener('click', () => { const r = pane.getBoundingClientRect(); zoomAt(2, r.width / 2, r.height / 2); });
+  viewer.querySelector('.out').addEventListener('click', () => { const r = pane.getBoundingClientRect(); zoomAt(0.5, r.width / 2, r.height / 2); });
+  pane.addEventListener('wheel', e => {
+    e.preventDefault();
+    const r = pane.getBoundingClientRect();
+    zoomAt(e.deltaY < 0 ? 1.25 : 0.8, e.clientX - r.left, e.clientY - r.top);
+  }, { passive: false });
+  pane.addEventListener('pointerdown', e => {
+    drag = { px: e.clientX, py: e.clientY, x, y };
+    pane.setPointerCapture(e.pointerId);
+    pane.classList.add('dragging');
+  });
+  pane.addEventListener('pointermove', e => {
+    const r = pane.getBoundingClientRect();
+    const px = Math.floor((e.clientX - r.left - x) / scale), py = Math.floor((e.clientY - r.top - y) / scale);
+    where.textContent = px >= 0 && py >= 0 && px < big.naturalWidth && py < big.naturalHeight ? `pixel ${px}, ${py}` : '';
+    if (!drag) return;
+    x = drag.x + e.clientX - drag.px;
+    y = drag.y + e.clientY - drag.py;
+    place();
+  });
+  const endDrag = () => { drag = null; pane.classList.remove('dragging'); };
+  pane.addEventListener('pointerup', endDrag);
+  pane.addEventListener('pointercancel', endDrag);
+  document.addEventListener('keydown', e => {
+    if (viewer.hidden) return;
+    const k = e.key.toLowerCase();
+    if (k === 'escape') close();
+    else if (k === '+' || k === '=') viewer.querySelector('.in').click();
+    else if (k === '-') viewer.querySelector('.out').click();
+    else if (k === '0') fit();
+    else if (k === '1') actualSize();
+    else {
+      const i = images.findIndex(im => im.alt[0] === k);
+      if (i >= 0) show(i);
+    }
+  });
+}
 )js";
+
+constexpr const char* kViewer = R"html(<div id="viewer" hidden><div class="bar"><strong class="title"></strong><span class="tabs"></span>
+<button type="button" class="fit">fit</button><button type="button" class="one">1:1</button><button type="button" class="in">+</button><button type="button" class="out">&minus;</button>
+<span class="zoom"></span><span class="where"></span><span class="hint">wheel or +/&minus;: zoom &middot; drag: pan &middot; g, a, d: golden, actual, difference &middot; 0: fit &middot; 1: 1:1 &middot; Esc: close</span>
+<button type="button" class="close" title="close (Esc)">&times;</button></div><div class="pane"><img alt=""></div></div>
+)html";
+
+// The colour scale of the difference images, drawn from differenceColour so
+// the legend and the pictures cannot disagree, with the scene's `fail`
+// threshold marked on it.
+std::string heatLegend(const Tolerances& t) {
+    const double top = std::log(kDifferenceScaleTop * 255);
+    const auto at = [&](double levels) { return 100 * std::clamp(std::log(levels) / top, 0.0, 1.0); };
+    std::string gradient = "linear-gradient(to right";
+    for (int i = 0; i <= 16; ++i) {
+        const double levels = std::exp(top * i / 16);
+        const auto c = differenceColour(levels / 255);
+        char stop[64];
+        std::snprintf(stop, sizeof stop, ", rgb(%d,%d,%d) %.2f%%", int(std::lround(c[0] * 255)), int(std::lround(c[1] * 255)),
+                      int(std::lround(c[2] * 255)), at(levels));
+        gradient += stop;
+    }
+    gradient += ")";
+    std::ostringstream out;
+    out << "<div class=\"heat\"><span>difference of a pixel's channels, in 8-bit levels:</span><span><span class=\"scale\" "
+           "style=\"background:"
+        << gradient << "\">";
+    if (t.fail * 255 >= 1)
+        out << "<span class=\"limit\" style=\"left:" << detail::significant(at(t.fail * 255), 4) << "%\" title=\"fail: "
+            << detail::significant(t.fail, 4) << "\"></span>";
+    out << "</span><span class=\"ticks\">";
+    for (const int levels : {1, 4, 16, 64})
+        out << "<span style=\"left:" << detail::significant(at(levels), 4) << "%\">" << levels << (levels == 64 ? "+" : "") << "</span>";
+    out << "</span></span><span><span class=\"swatch same\"></span> the same (the golden in grey)</span>"
+           "<span><span class=\"swatch ignored\"></span> not compared (ignore, masks)</span>"
+           "<span>the bar on the scale: this scene's <code>fail</code>, "
+        << detail::significant(t.fail * 255, 3) << " levels</span></div>\n";
+    return out.str();
+}
 }  // namespace
 
 std::size_t SceneCheck::failing() const {
@@ -222,6 +373,8 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
             "(full height at the hard limit). Green: exact or within tolerance; red: failing";
     if (firstFailure) html << "; the first failing frame, <a href=\"#" << anchor(*firstFailure) << "\">frame " << firstFailure->frame << "</a>, is outlined";
     html << ".</p>\n";
+    if (std::any_of(outcome.frames.begin(), outcome.frames.end(), [](const FrameCheck& f) { return !f.diffPath.empty(); }))
+        html << heatLegend(t);
 
     for (const FrameCheck& f : outcome.frames) {
         html << "<section id=\"" << anchor(f) << "\" class=\"" << cssClass(f) << "\"><h2>frame "
@@ -229,6 +382,9 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
              << "</span></h2>\n";
         html << "<p class=\"figures\">" << escape(f.goldenMissing ? "no golden to compare with" : describe(f.comparison, t))
              << "</p>\n<div class=\"images\">";
+        // A passing frame keeps its images a click away: the page is about what failed.
+        const bool fold = f.passed() || f.updated;
+        if (fold) html << "<details class=\"passing-images\"><summary>images</summary><div class=\"images\">";
         // A golden that is no image is not embedded: the page shows images only.
         const bool showGolden = !f.goldenMissing && f.comparison.verdict != Verdict::Unreadable;
         const std::string golden = showGolden ? dataUri(f.goldenPath) : "", actual = dataUri(f.actualPath);
@@ -236,13 +392,15 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         html << "<figure><img alt=\"actual\" src=\"" << actual << "\"><figcaption>actual</figcaption></figure>";
         if (!f.diffPath.empty())
             html << "<figure><img alt=\"difference\" src=\"" << dataUri(f.diffPath)
-                 << "\"><figcaption>difference, ×8 in red on the dimmed golden</figcaption></figure>";
+                 << "\"><figcaption>difference (the scale below)</figcaption></figure>";
         if (!golden.empty())
             html << "<figure class=\"flip\"><div class=\"stack\"><img alt=\"golden\" src=\"" << golden
                  << "\"><img class=\"top\" alt=\"actual\" src=\"" << actual
                  << "\"></div><div class=\"controls\">golden<input type=\"range\" min=\"0\" max=\"100\" value=\"100\">actual"
                     "<button type=\"button\">flip</button></div><figcaption>showing <span class=\"which\">actual</span></figcaption></figure>";
-        html << "</div></section>\n";
+        if (fold) html << "</div></details>";
+        html << "</div>";
+        html << "</section>\n";
     }
     html << "</div>\n";
 }
@@ -293,7 +451,7 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     html << "</table>\n<p><label><input type=\"checkbox\" id=\"failures-only\""
          << (failingScenes ? " checked" : "") << "> failures only</label></p>\n";
     for (const SceneCheck* s : order) writeScene(html, *s, indexOf(s), scenes.size() == 1);
-    html << "<script>" << kScript << "</script>\n</body></html>\n";
+    html << kViewer << "<script>" << kScript << "</script>\n</body></html>\n";
 
     const fs::path dir(directory);
     if (auto problem = render::replaceFile(dir / "index.html", html.str())) return problem;

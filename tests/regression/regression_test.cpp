@@ -349,6 +349,23 @@ TEST_CASE("the report is one self-contained page with every frame, and JUnit XML
     CHECK(html.find("type=\"range\"") != std::string::npos);                   // the golden/actual slider
     CHECK(html.find("class=\"fail first\"") != std::string::npos);             // first failure outlined in the strip
     CHECK(fs::exists(report / "diff" / "frame_0001.png"));
+    // Every image opens full size in the viewer, which zooms and pans.
+    CHECK(html.find("<div id=\"viewer\" hidden>") != std::string::npos);
+    CHECK(html.find("addEventListener('wheel'") != std::string::npos);
+    CHECK(html.find("pointermove") != std::string::npos);
+    // The passing frame's images are folded away; the failing frames' are not.
+    const std::size_t exactFrame = html.find("<section id=\"frame-0\""), failingFrame = html.find("<section id=\"frame-1\"");
+    REQUIRE(failingFrame != std::string::npos);
+    CHECK(html.substr(exactFrame, failingFrame - exactFrame).find("<details class=\"passing-images\">") != std::string::npos);
+    CHECK(html.substr(failingFrame, html.find("</section>", failingFrame) - failingFrame).find("<details") == std::string::npos);
+    // The legend's scale is the difference image's own: its ends are differenceColour's.
+    const auto rgb = [](std::array<float, 3> c) {
+        return "rgb(" + std::to_string(std::lround(c[0] * 255)) + "," + std::to_string(std::lround(c[1] * 255)) + "," +
+               std::to_string(std::lround(c[2] * 255)) + ")";
+    };
+    CHECK(html.find(rgb(differenceColour(1.0 / 255)) + " 0.00%") != std::string::npos);
+    CHECK(html.find(rgb(differenceColour(kDifferenceScaleTop)) + " 100.00%") != std::string::npos);
+    CHECK(html.find("class=\"swatch ignored\"") != std::string::npos);
     const std::string junit = text(report / "junit.xml");
     CHECK(junit.find("<testsuite name=\"cube\" tests=\"4\" failures=\"3\">") != std::string::npos);
     CHECK(junit.find("<testcase classname=\"versor.check.cube\" name=\"frame 0 (frame_0000.png)\"/>") != std::string::npos);
