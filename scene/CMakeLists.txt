@@ -33,6 +33,7 @@ versor_add_library(scene
     src/easing.cpp
     src/file_access.cpp
     src/frames.cpp
+    src/gltf_document.cpp
     src/gltf_reader.cpp
     src/key_file.cpp
     src/loader.cpp

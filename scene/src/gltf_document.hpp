@@ -1,0 +1,85 @@
+#pragma once
+// A glTF 2.0 document loaded safely, and its accessors read with every
+// bound checked: what the glTF mesh reader and the glTF scene importer share.
+// Only the glTF sources include this header (tinygltf's is large).
+#include <tiny_gltf.h>
+
+#include <bit>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "mesh_readers.hpp"
+
+namespace versor::scene::detail {
+
+/// Parses `bytes` (a GLB container when `binary`, else glTF JSON) into
+/// `model`. The container and the JSON's shape are checked before tinygltf
+/// sees them; buffers and images named by uri are read only through
+/// `source.policy`; images are never decoded; the version must be 2.x and
+/// every required extension one versor honours. False, with `error` naming
+/// the file (never quoting it), otherwise.
+bool loadGltfDocument(std::string_view bytes, bool binary, const MeshSource& source, tinygltf::Model& model,
+                      std::string& error);
+
+/// "the file requires ..." is decided by this: required extensions versor
+/// honours (see gltf_document.cpp).
+bool extensionSupported(std::string_view name);
+
+inline std::uint32_t loadLittleU32(const unsigned char* p) {
+    return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
+
+/// The bytes of one size of glTF component, or 0 for a type glTF 2.0 does not define.
+std::size_t componentSize(int componentType);
+
+struct AccessorData {
+    const unsigned char* base = nullptr;  ///< null: no bufferView, every value is 0
+    std::size_t count = 0, stride = 0, size = 0;
+    int componentType = 0, components = 0;
+    bool normalized = false;
+
+    std::uint32_t bits(std::size_t element, int c) const {
+        const unsigned char* p = base + element * stride + std::size_t(c) * size;
+        switch (size) {
+            case 1: return p[0];
+            case 2: return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8;
+            default: return loadLittleU32(p);
+        }
+    }
+
+    // Component `c` of `element` as a number; integer types are scaled to
+    // -1..1 or 0..1 when normalized (glTF 2.0, "Animations": the decoding of
+    // normalized integers).
+    double value(std::size_t element, int c) const {
+        if (!base) return 0;
+        const std::uint32_t b = bits(element, c);
+        switch (componentType) {
+            case TINYGLTF_COMPONENT_TYPE_FLOAT: return double(std::bit_cast<float>(b));
+            case TINYGLTF_COMPONENT_TYPE_BYTE: {
+                const double v = double(std::int8_t(std::uint8_t(b)));
+                return normalized ? std::max(v / 127.0, -1.0) : v;
+            }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? b / 255.0 : double(b);
+            case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                const double v = double(std::int16_t(std::uint16_t(b)));
+                return normalized ? std::max(v / 32767.0, -1.0) : v;
+            }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return normalized ? b / 65535.0 : double(b);
+            default: return double(b);  // UNSIGNED_INT
+        }
+    }
+
+    std::uint32_t index(std::size_t element) const { return base ? bits(element, 0) : 0; }
+};
+
+/// Accessor `index` of `components` components (1: SCALAR, 3: VEC3, 4:
+/// VEC4), checked to lie within its bufferView and buffer. `use` names what
+/// it is for ("mesh 0 primitive 1 POSITION"), built only for a message.
+/// The message, or nothing when `out` is ready.
+std::optional<std::string> checkAccessor(const tinygltf::Model& model, int index, int components,
+                                         const std::function<std::string()>& use, AccessorData& out);
+
+}  // namespace versor::scene::detail

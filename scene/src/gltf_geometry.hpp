@@ -1,0 +1,22 @@
+#pragma once
+// The glTF geometry reader's parts the glTF scene importer reuses.
+#include <cstddef>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+
+#include "gltf_document.hpp"
+
+namespace versor::scene::detail {
+
+/// Appends every triangle primitive of mesh `meshIndex` of `model` to
+/// `mesh`, in the mesh's own coordinates (points and lines skipped), within
+/// `maxTriangles` for the whole of `mesh`. False with `error` set otherwise.
+bool appendGltfMesh(const tinygltf::Model& model, std::size_t meshIndex, const MeshSource& source, std::size_t maxTriangles,
+                    Mesh& mesh, std::string& error);
+
+/// Node `nodeIndex`'s local matrix: its `matrix`, or T·R·S, each checked finite.
+bool gltfLocalMatrix(const tinygltf::Model& model, std::size_t nodeIndex, const MeshSource& source, glm::dmat4& out,
+                     std::string& error);
+
+}  // namespace versor::scene::detail
