@@ -9,11 +9,14 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options) {
     command.add_option("--allow-read", options.allowRead,
                        "A folder the scene may read files from, besides its own (repeatable); see docs/security.md")
         ->type_name("DIR");
+    command.add_option("--animation", options.animation,
+                       "For a glTF asset given as the scene: the animation to play, by name or index (default: the first)")
+        ->type_name("NAME|INDEX");
 }
 
 std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
                                                scene::Diagnostic* firstError) {
-    scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead});
+    scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead, options.animation});
     result.diagnostics.print(std::cerr);
     if (!result.scene) {
         const std::size_t n = result.diagnostics.errorCount();

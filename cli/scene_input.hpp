@@ -13,6 +13,7 @@ namespace versor::cli {
 /// Options every command that reads a scene takes.
 struct SceneInputOptions {
     std::vector<std::string> allowRead;  ///< --allow-read DIR, repeatable
+    std::string animation;               ///< --animation NAME|INDEX, for a glTF asset
 };
 void addSceneInputOptions(CLI::App& command, SceneInputOptions& options);
 

@@ -88,6 +88,36 @@ void printSamples(const scene::SampledRotations& samples, bool verbose) {
                 samples.signFlips == 1 ? "" : "s");
 }
 
+const char* curveInterpName(scene::CurveInterpolation i) {
+    switch (i) {
+        case scene::CurveInterpolation::Step: return "STEP";
+        case scene::CurveInterpolation::Linear: return "LINEAR";
+        case scene::CurveInterpolation::CubicSpline: return "CUBICSPLINE";
+    }
+    return "?";
+}
+
+// A glTF channel: which one, what it moves, how, and over which times.
+template <class Value>
+void printCurve(const scene::Curve<Value>& c, const char* property) {
+    std::printf("    %s: %s, %s, %zu key%s, %.6g s to %.6g s\n", scene::printable(c.channel).c_str(), property,
+                curveInterpName(c.interp), c.keyCount(), c.keyCount() == 1 ? "" : "s", c.times.front(), c.times.back());
+}
+
+void printCurveRotation(const scene::QuatCurve& c, bool verbose) {
+    printCurve(c, "rotation");
+    MotionStatistics stats;
+    for (std::size_t k = 0; k + 1 < c.keyCount(); ++k) {
+        // The angle glTF's LINEAR slerp turns: along the shorter arc.
+        const double degrees = std::min(scene::pathDegrees(c.value(k), c.value(k + 1)), scene::pathDegrees(c.value(k), -c.value(k + 1)));
+        stats.add(k, degrees, c.times[k + 1] - c.times[k]);
+        if (verbose) std::printf("      segment %zu: %.6f s to %.6f s, %g°\n", k, c.times[k], c.times[k + 1], degrees);
+    }
+    if (c.keyCount() > 1)
+        std::printf("      largest step %g° (segment %zu), fastest %g°/s (segment %zu)\n", stats.largestDegrees, stats.largestAt,
+                    stats.fastestDegreesPerSecond, stats.fastestAt);
+}
+
 void printSummary(const scene::Scene& s, bool verbose) {
     const scene::Output& out = s.output;
     std::printf("%s: ok\n", scene::printable(s.file).c_str());
@@ -105,6 +135,13 @@ void printSummary(const scene::Scene& s, bool verbose) {
             std::printf("  object \"%s\": group (no mesh)", scene::printable(o.name).c_str());
         if (o.parent) std::printf(", parent \"%s\"", scene::printable(s.objects[*o.parent].name).c_str());
         const scene::RotationTrack& t = o.track;
+        if (t.curve || o.translationCurve || o.scaleCurve) {
+            std::printf(", glTF channels\n");
+            if (o.translationCurve) printCurve(*o.translationCurve, "translation");
+            if (t.curve) printCurveRotation(*t.curve, verbose);
+            if (o.scaleCurve) printCurve(*o.scaleCurve, "scale");
+            continue;
+        }
         if (t.spin)
             std::printf(", spin %g°/s about (%g, %g, %g)\n", t.spin->speed * kDeg, t.spin->axis.x, t.spin->axis.y,
                         t.spin->axis.z);

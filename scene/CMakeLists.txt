@@ -35,6 +35,7 @@ versor_add_library(scene
     src/frames.cpp
     src/gltf_document.cpp
     src/gltf_reader.cpp
+    src/gltf_scene.cpp
     src/key_file.cpp
     src/loader.cpp
     src/mesh_file.cpp

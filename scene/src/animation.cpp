@@ -68,7 +68,82 @@ Quatd evaluateSample(const SampledRotations& samples, std::size_t k, double t) {
 }
 }  // namespace
 
+namespace {
+// The segment k of a curve with t_k <= t < t_(k+1), and where t lies in it
+// (0..1); `at` is set when t is on or outside the keys and key `k` holds.
+template <class Value>
+struct CurvePlace {
+    std::size_t k = 0;
+    double s = 0, dt = 0;
+    bool at = true;
+};
+
+template <class Value>
+CurvePlace<Value> placeOn(const Curve<Value>& curve, double t) {
+    const auto& times = curve.times;
+    const std::size_t n = times.size();
+    if (n <= 1 || !(t > times.front())) return {};  // NaN holds the first key too
+    if (t >= times.back()) return {n - 1};
+    const std::size_t k = std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    if (t == times[k]) return {k};
+    const double dt = times[k + 1] - times[k];
+    return {k, (t - times[k]) / dt, dt, false};
+}
+
+// The cubic Hermite basis at s (glTF 2.0, Appendix C).
+struct Hermite {
+    double p0, m0, p1, m1;
+    explicit Hermite(double s) {
+        const double s2 = s * s, s3 = s2 * s;
+        p0 = 2 * s3 - 3 * s2 + 1;
+        m0 = s3 - 2 * s2 + s;
+        p1 = -2 * s3 + 3 * s2;
+        m1 = s3 - s2;
+    }
+};
+}  // namespace
+
+Vec3 evaluateCurve(const Vec3Curve& curve, double t) {
+    const CurvePlace<Vec3> p = placeOn(curve, t);
+    if (p.at) return curve.value(p.k);
+    const std::size_t k = p.k;
+    switch (curve.interp) {
+        case CurveInterpolation::Step: return curve.values[k];
+        case CurveInterpolation::Linear: return curve.values[k] + p.s * (curve.values[k + 1] - curve.values[k]);
+        case CurveInterpolation::CubicSpline: {
+            const Hermite h(p.s);
+            const auto& v = curve.values;  // a_k, v_k, b_k at 3k, 3k+1, 3k+2
+            return h.p0 * v[3 * k + 1] + h.m0 * p.dt * v[3 * k + 2] + h.p1 * v[3 * k + 4] + h.m1 * p.dt * v[3 * k + 3];
+        }
+    }
+    return curve.value(k);
+}
+
+Quatd evaluateCurve(const QuatCurve& curve, double t) {
+    const CurvePlace<Quatd> p = placeOn(curve, t);
+    if (p.at) return curve.value(p.k);
+    const std::size_t k = p.k;
+    switch (curve.interp) {
+        case CurveInterpolation::Step: return curve.values[k];
+        case CurveInterpolation::Linear: {
+            const Quatd& a = curve.values[k];
+            const Quatd& b = curve.values[k + 1];
+            return slerpDirect(a, dot(a, b) < 0 ? -b : b, p.s);
+        }
+        case CurveInterpolation::CubicSpline: {
+            const Hermite h(p.s);
+            const auto& v = curve.values;
+            const Quatd q = h.p0 * v[3 * k + 1] + (h.m0 * p.dt) * v[3 * k + 2] + h.p1 * v[3 * k + 4] + (h.m1 * p.dt) * v[3 * k + 3];
+            // A spline through unit keys leaves the sphere between them; a
+            // zero sum (tangents that cancel the keys) holds the key before.
+            return normalized(q).value_or(curve.value(k));
+        }
+    }
+    return curve.value(k);
+}
+
 Quatd evaluateRotation(const RotationTrack& track, double t) {
+    if (track.curve) return evaluateCurve(*track.curve, t);
     if (track.spin) return fromAxisAngle(track.spin->axis, Radians<double>(track.spin->speed * t));
     const std::size_t n = track.keyCount();
     if (n == 0) return track.rotation;
@@ -117,10 +192,18 @@ double pathDegrees(const Quatd& a, const Quatd& b) {
     return 4 * std::atan2(std::sqrt(dot(d, d)), std::sqrt(dot(sum, sum))) * 180 / kPi;
 }
 
-glm::dmat4 localTransform(const Object& object, const Quatd& rotation) {
-    glm::dmat4 m = glm::translate(glm::dmat4(1.0), object.position + object.pivot);
+glm::dmat4 localTransform(const Object& object, const Quatd& rotation, double t) {
+    if (object.matrix) {
+        glm::dmat4 m;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m[c][r] = (*object.matrix)[std::size_t(4 * c + r)];
+        return m;
+    }
+    const Vec3 position = object.translationCurve ? evaluateCurve(*object.translationCurve, t) : object.position;
+    const Vec3 scale = object.scaleCurve ? evaluateCurve(*object.scaleCurve, t) : object.scale;
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), position + object.pivot);
     m = m * toMatrix4(rotation) * toMatrix4(object.orient);
-    m = glm::scale(m, object.scale);
+    m = glm::scale(m, scale);
     return glm::translate(m, -object.pivot);
 }
 
@@ -130,7 +213,7 @@ void evaluateScene(const Scene& scene, double t, std::vector<ObjectState>& state
         const Object& object = scene.objects[i];
         ObjectState& state = states[i];
         state.rotation = evaluateRotation(object.track, t);
-        const glm::dmat4 local = localTransform(object, state.rotation);
+        const glm::dmat4 local = localTransform(object, state.rotation, t);
         state.world = object.parent ? states[*object.parent].world * local : local;
     }
 }

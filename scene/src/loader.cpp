@@ -2,6 +2,7 @@
 #include "versor/scene/loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "key_file.hpp"
 #include "toml_nesting.hpp"
 #include "toml_reader.hpp"
+#include "scene_files.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
@@ -46,13 +48,17 @@ std::optional<std::vector<double>> parseHexColor(const std::string& text, bool a
 // The scene's name, which is also its default output folder under out/: one
 // plain path component. "...toml" has the stem "..", which would write into
 // the current folder; leading dots and control characters are dropped.
-std::string outputNameFor(const std::string& file) {
+}  // namespace
+
+std::string detail::outputNameFor(const std::string& file) {
     std::string name = std::filesystem::path(file).stem().string();
     name.erase(0, name.find_first_not_of('.'));
     std::string clean;
     for (const char c : name) clean += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '_' : c;
     return clean.empty() ? "scene" : clean;
 }
+
+namespace {
 
 class Loader {
 public:
@@ -833,7 +839,7 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     auto scene = loader.load(root);
     if (scene) {
         scene->file = file;
-        scene->name = outputNameFor(file);
+        scene->name = detail::outputNameFor(file);
         result.scene = std::move(scene);
     }
     return result;
@@ -846,14 +852,18 @@ LoadResult loadSceneFile(const std::string& path, const LoadOptions& options) {
     std::error_code ec;
     const std::filesystem::path canonical = std::filesystem::canonical(path, ec);
     std::optional<std::string> text;
+    std::string extension = std::filesystem::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const bool gltf = extension == ".gltf" || extension == ".glb";
     if (ec) error = "cannot open the scene file: " + ec.message();
-    else text = readWholeFile(canonical, kMaxSceneFileBytes, error);
+    else text = readWholeFile(canonical, gltf ? kMaxAssetFileBytes : kMaxSceneFileBytes, error);
     if (!text) {
         LoadResult result;
         result.diagnostics.error({path, 0, 0}, "", error);
         return result;
     }
     const std::string parent = std::filesystem::path(path).parent_path().string();
+    if (gltf) return detail::loadGltfScene(*text, extension == ".glb", path, parent.empty() ? "." : parent, options);
     return loadSceneText(*text, path, parent.empty() ? "." : parent, options);
 }
 

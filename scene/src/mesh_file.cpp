@@ -112,8 +112,10 @@ void makeNormalsUnit(Mesh& mesh) {
     }
 }
 
+}  // namespace
+
 // The checks every reader's output passes; `error` names the vertex or triangle.
-bool finishMesh(Mesh& mesh, const MeshSource& source, std::size_t maxTriangles, std::string& error) {
+bool detail::finishMesh(Mesh& mesh, const MeshSource& source, std::size_t maxTriangles, std::string& error) {
     if (mesh.indices.size() % 3 != 0) {
         error = at(source, "the reader left a partial triangle");  // a broken reader, never the file
         return false;
@@ -148,6 +150,8 @@ bool finishMesh(Mesh& mesh, const MeshSource& source, std::size_t maxTriangles, 
     mesh.computeBounds();
     return true;
 }
+
+namespace {
 
 std::string lowercase(std::string text) {
     for (char& c : text)

@@ -32,6 +32,10 @@ bool readPly(std::string_view bytes, const MeshSource& source, std::size_t maxTr
 bool readGltf(std::string_view bytes, bool binary, const MeshSource& source, std::size_t maxTriangles,
               Mesh& mesh, std::string& error);
 
+/// The checks every reader's output passes (indices in range, positions
+/// finite, normals unit, bounds), done once for all readers.
+bool finishMesh(Mesh& mesh, const MeshSource& source, std::size_t maxTriangles, std::string& error);
+
 // --- Messages ----------------------------------------------------------------
 
 /// "cube.obj: what" or, with a line (counted from 1), "cube.obj:12: what".

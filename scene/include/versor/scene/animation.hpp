@@ -21,8 +21,20 @@ namespace versor::scene {
 /// at a key's time.
 Quatd evaluateRotation(const RotationTrack& track, double t);
 
-/// T(position) · T(pivot) · R(q) · R(orient) · S(scale) · T(−pivot)
-glm::dmat4 localTransform(const Object& object, const Quatd& rotation);
+/// A glTF channel's value at time t (glTF 2.0, "Animations"): STEP holds
+/// v_k, LINEAR lerps, CUBICSPLINE is the Hermite spline through the values
+/// with the tangents scaled by t_(k+1) − t_k.
+Vec3 evaluateCurve(const Vec3Curve& curve, double t);
+/// The same for rotations: LINEAR is the slerp along the shorter arc
+/// (v_(k+1) negated when dot(v_k, v_(k+1)) < 0; at exactly 0, not), exact
+/// at every angle; CUBICSPLINE is the Hermite spline of the four components,
+/// normalized.
+Quatd evaluateCurve(const QuatCurve& curve, double t);
+
+/// T(position) · T(pivot) · R(q) · R(orient) · S(scale) · T(−pivot), with
+/// position and scale from their glTF curves at time t when the object has
+/// them; a glTF node's fixed matrix as it is.
+glm::dmat4 localTransform(const Object& object, const Quatd& rotation, double t);
 
 struct ObjectState {
     Quatd rotation;    ///< q(t), the animated rotation

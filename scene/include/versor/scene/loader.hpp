@@ -51,10 +51,14 @@ struct LoadOptions {
     /// Folders whose files the scene may read, beside its own folder
     /// (`--allow-read`).
     std::vector<std::string> allowRead;
+    /// For a glTF asset given as the scene: the animation to play, by name
+    /// or index (`--animation`); empty: the first.
+    std::string animation;
 };
 
-/// Loads and validates a scene file. Mesh paths are relative to its folder,
-/// and only files under that folder (or `options.allowRead`) may be read.
+/// Loads and validates a scene file: TOML, or a glTF 2.0 asset (.gltf,
+/// .glb) played as a scene. Mesh paths are relative to its folder, and only
+/// files under that folder (or `options.allowRead`) may be read.
 LoadResult loadSceneFile(const std::string& path, const LoadOptions& options = {});
 
 /// Loads a scene from text; `file` names it in messages and `baseDirectory`

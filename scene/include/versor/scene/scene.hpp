@@ -92,11 +92,30 @@ struct SampledRotations {
     std::size_t signFlips = 0;     ///< samples negated to take the shorter path
 };
 
+/// A glTF animation channel's keys (glTF 2.0, "Animations"): times, and per
+/// key one value, or three for CUBICSPLINE (in-tangent, value, out-tangent).
+/// Before the first key the first value holds, after the last the last;
+/// exactly at a key time, that key's value.
+enum class CurveInterpolation { Step, Linear, CubicSpline };
+template <class Value>
+struct Curve {
+    std::vector<double> times;  ///< seconds, strictly increasing
+    std::vector<Value> values;
+    CurveInterpolation interp = CurveInterpolation::Linear;
+    std::string channel;        ///< "animations[0].channels[2]", for messages
+    std::size_t keyCount() const { return times.size(); }
+    /// Key k's value (the middle of its three for a cubic spline).
+    const Value& value(std::size_t k) const { return interp == CurveInterpolation::CubicSpline ? values[3 * k + 1] : values[k]; }
+};
+using Vec3Curve = Curve<Vec3>;
+using QuatCurve = Curve<Quatd>;  ///< unit values; tangents as the file has them
+
 /// How an object's rotation q(t) varies with time: keys, sampled keys from
-/// a file, a spin, or constant.
+/// a file, a glTF channel, a spin, or constant.
 struct RotationTrack {
     std::vector<Key> keys;        ///< times strictly increasing; empty when static or spinning
     std::shared_ptr<const SampledRotations> samples;  ///< keys from a data file, instead of `keys`
+    std::shared_ptr<const QuatCurve> curve;           ///< a glTF rotation channel, instead of `keys`
     std::vector<Segment> segments;  ///< keys.size() - 1 of them
     std::vector<Vec3> velocities;   ///< body angular velocity at each key, for cubic segments
     std::optional<Spin> spin;
@@ -104,7 +123,7 @@ struct RotationTrack {
     LoopMode loop = LoopMode::Hold;
 
     /// The number of keys, written or sampled.
-    std::size_t keyCount() const { return samples ? samples->times.size() : keys.size(); }
+    std::size_t keyCount() const { return samples ? samples->times.size() : curve ? curve->keyCount() : keys.size(); }
     bool animated() const { return keyCount() > 1 || spin.has_value(); }
     /// Repeats forever without a seam: spins, and key tracks that repeat or continue.
     bool endless() const {
@@ -120,6 +139,12 @@ struct Object {
     Vec3 position{0, 0, 0};
     Vec3 scale{1, 1, 1};
     Vec3 pivot{0, 0, 0};          ///< in the object's own (mesh) coordinates
+    /// glTF channels that move `position` and `scale` over time (a glTF node
+    /// has no pivot and no orient); null: the constant values above.
+    std::shared_ptr<const Vec3Curve> translationCurve, scaleCurve;
+    /// A glTF node's fixed `matrix` (column-major), which replaces the whole
+    /// local transform; such a node is never animated.
+    std::optional<std::array<double, 16>> matrix;
     Quatd orient;                 ///< fixed rotation applied to the mesh before the animated one
     std::optional<std::size_t> parent;  ///< index into Scene::objects
     Shading shading = Shading::Smooth;

@@ -1,0 +1,432 @@
+// A glTF 2.0 asset as a versor scene: its node tree as objects (parents,
+// translation, rotation, scale or a fixed matrix), each node's mesh in the
+// node's own coordinates, and one animation's channels as glTF curves,
+// played exactly as the spec says (animation.hpp, evaluateCurve). The camera
+// and lights are versor's automatic ones, the output its defaults, and the
+// length the animation's last key time.
+//
+// Every message names the glTF's JSON path of the fault
+// ("animations[0].samplers[1].input: ..."), never the file's bytes.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <glm/mat4x4.hpp>
+
+#include "gltf_document.hpp"
+#include "gltf_geometry.hpp"
+#include "mesh_readers.hpp"
+#include "scene_files.hpp"
+#include "versor/scene/file_access.hpp"
+#include "versor/scene/frames.hpp"
+
+namespace versor::scene::detail {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A channel may hold at most this many keys (as a TOML object may).
+constexpr std::size_t kMaxChannelKeys = Limits::maxKeysPerObject;
+
+class GltfScene {
+public:
+    GltfScene(const tinygltf::Model& model, const MeshSource& source, const std::string& file, const LoadOptions& options,
+              Diagnostics& diagnostics)
+        : model_(model), source_(source), file_(file), options_(options), diagnostics_(diagnostics) {}
+
+    std::optional<Scene> build() {
+        if (!collectNodes()) return std::nullopt;
+        if (!loadAnimation()) return std::nullopt;
+        if (!checkWorldExtent()) return std::nullopt;
+        if (diagnostics_.hasErrors()) return std::nullopt;
+        scene_.evaluationOrder.resize(scene_.objects.size());
+        for (std::size_t i = 0; i < scene_.objects.size(); ++i) scene_.evaluationOrder[i] = i;  // parents come first
+        const double frames = length_ > 0 ? frameCountForDuration(length_, scene_.output.fps, false) : 1;
+        if (!(frames <= double(Limits::maxFrames))) {
+            error(animationPath_, "the animation lasts " + std::to_string(length_) + " s, more than " +
+                                      std::to_string(Limits::maxFrames) + " frames at " +
+                                      std::to_string(std::llround(scene_.output.fps)) + " fps");
+            return std::nullopt;
+        }
+        scene_.output.frameCount = std::max<std::int64_t>(1, std::llround(frames));
+        return std::move(scene_);
+    }
+
+private:
+    bool error(const std::string& path, std::string message) {
+        diagnostics_.error({file_, 0, 0}, path, std::move(message));
+        return false;
+    }
+    void warning(const std::string& path, std::string message) { diagnostics_.warning({file_, 0, 0}, path, std::move(message)); }
+    // A reader's message names the file first ("anim.gltf: ..."): the diagnostic names it already.
+    std::string withoutFileName(const std::string& message) const {
+        const std::string prefix = printable(source_.name) + ": ";
+        return message.starts_with(prefix) ? message.substr(prefix.size()) : message;
+    }
+
+    // --- Nodes ---------------------------------------------------------------
+
+    bool collectNodes() {
+        const std::size_t nodeCount = model_.nodes.size();
+        std::vector<int> roots;
+        if (!model_.scenes.empty()) {
+            const int chosen = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+            if (std::size_t(chosen) >= model_.scenes.size()) return error("scene", "the default scene does not exist");
+            roots = model_.scenes[std::size_t(chosen)].nodes;
+        } else {
+            std::vector<char> child(nodeCount, 0);
+            for (const tinygltf::Node& n : model_.nodes)
+                for (const int c : n.children)
+                    if (c >= 0 && std::size_t(c) < nodeCount) child[std::size_t(c)] = 1;
+            for (std::size_t i = 0; i < nodeCount; ++i)
+                if (!child[i]) roots.push_back(int(i));
+            if (roots.empty() && nodeCount > 0) return error("nodes", "every node is another's child, so they form a cycle and no tree");
+        }
+        if (nodeCount > Limits::maxObjects)
+            return error("nodes", "at most " + std::to_string(Limits::maxObjects) + " nodes, found " + std::to_string(nodeCount));
+        objectOfNode_.assign(nodeCount, kNone);
+        // Depth first without recursion, parents before children, each node
+        // at most once (glTF nodes form trees: a node reached twice is an error).
+        std::vector<std::pair<int, std::size_t>> stack;
+        for (auto r = roots.rbegin(); r != roots.rend(); ++r) stack.emplace_back(*r, kNone);
+        while (!stack.empty()) {
+            const auto [index, parent] = stack.back();
+            stack.pop_back();
+            if (index < 0 || std::size_t(index) >= nodeCount)
+                return error("nodes", "a scene or node names node " + std::to_string(index) + ", which does not exist");
+            if (objectOfNode_[std::size_t(index)] != kNone)
+                return error(nodePath(std::size_t(index)), "reached twice: glTF nodes must form trees, each with one parent");
+            if (!addNode(std::size_t(index), parent)) return false;
+            const std::size_t object = objectOfNode_[std::size_t(index)];
+            const tinygltf::Node& node = model_.nodes[std::size_t(index)];
+            for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) stack.emplace_back(*c, object);
+        }
+        return true;
+    }
+
+    static std::string nodePath(std::size_t i) { return "nodes[" + std::to_string(i) + "]"; }
+
+    bool addNode(std::size_t index, std::size_t parent) {
+        const tinygltf::Node& node = model_.nodes[index];
+        Object object;
+        object.name = node.name.empty() ? "node_" + std::to_string(index) : printable(node.name, 200);
+        if (parent != kNone) object.parent = parent;
+        std::string problem;
+        glm::dmat4 local(1);
+        if (!gltfLocalMatrix(model_, index, source_, local, problem)) return error(nodePath(index), withoutFileName(problem));
+        if (!node.matrix.empty()) {
+            std::array<double, 16> m{};
+            for (std::size_t i = 0; i < 16; ++i) m[i] = node.matrix[i];
+            object.matrix = m;
+        } else {
+            if (!node.translation.empty()) object.position = {node.translation[0], node.translation[1], node.translation[2]};
+            if (!node.scale.empty()) object.scale = {node.scale[0], node.scale[1], node.scale[2]};
+            if (!node.rotation.empty())
+                object.track.rotation =
+                    *normalized(Quatd::fromXyzw(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3]));
+        }
+        if (!withinLimits(nodePath(index), object.position, object.scale)) return false;
+        if (node.mesh >= 0) {
+            if (std::size_t(node.mesh) >= model_.meshes.size())
+                return error(nodePath(index) + ".mesh", "names mesh " + std::to_string(node.mesh) + ", which does not exist");
+            object.mesh = meshOf(std::size_t(node.mesh), nodePath(index));
+            if (diagnostics_.hasErrors()) return false;
+            object.meshName = "meshes[" + std::to_string(node.mesh) + "]";
+            object.color = baseColor(std::size_t(node.mesh));
+        }
+        if (node.skin >= 0) warning(nodePath(index) + ".skin", "skinning is not drawn: the mesh is drawn in its bind pose");
+        objectOfNode_[index] = scene_.objects.size();
+        scene_.objects.push_back(std::move(object));
+        return true;
+    }
+
+    bool withinLimits(const std::string& path, const Vec3& position, const Vec3& scale) {
+        for (int a = 0; a < 3; ++a) {
+            if (!(std::abs(position[a]) <= Limits::maxCoordinate))
+                return error(path, "a translation beyond " + std::to_string(std::llround(Limits::maxCoordinate)) + " units");
+            if (!(std::abs(scale[a]) <= Limits::maxScale)) return error(path, "a scale beyond 1e6");
+        }
+        return true;
+    }
+
+    // Each glTF mesh is read once, however many nodes draw it; every
+    // instance counts against the scene's triangle budget.
+    std::shared_ptr<const Mesh> meshOf(std::size_t meshIndex, const std::string& nodePathText) {
+        auto it = meshes_.find(meshIndex);
+        if (it == meshes_.end()) {
+            Mesh mesh;
+            std::string problem;
+            const std::size_t left = Limits::maxTriangles - std::min(triangles_, Limits::maxTriangles);
+            if (!appendGltfMesh(model_, meshIndex, source_, left, mesh, problem) ||
+                (!mesh.indices.empty() && !finishMesh(mesh, source_, left, problem))) {
+                error("meshes[" + std::to_string(meshIndex) + "]", withoutFileName(problem));
+                return nullptr;
+            }
+            it = meshes_.emplace(meshIndex, mesh.indices.empty() ? nullptr : std::make_shared<const Mesh>(std::move(mesh))).first;
+        }
+        if (it->second) {
+            triangles_ += it->second->triangleCount();
+            if (triangles_ > Limits::maxTriangles) {
+                error(nodePathText, "the scene's nodes draw more than " + std::to_string(Limits::maxTriangles) + " triangles");
+                return nullptr;
+            }
+        }
+        return it->second;
+    }
+
+    // The mesh's colour: its first primitive's material's baseColorFactor
+    // (versor shades an object in one colour; textures are not read).
+    Vec3 baseColor(std::size_t meshIndex) const {
+        const tinygltf::Mesh& mesh = model_.meshes[meshIndex];
+        if (mesh.primitives.empty()) return {0.8, 0.8, 0.8};
+        const int material = mesh.primitives.front().material;
+        if (material < 0 || std::size_t(material) >= model_.materials.size()) return {0.8, 0.8, 0.8};
+        const std::vector<double>& f = model_.materials[std::size_t(material)].pbrMetallicRoughness.baseColorFactor;
+        if (f.size() < 3 || !std::all_of(f.begin(), f.begin() + 3, [](double v) { return v >= 0 && v <= 1; })) return {0.8, 0.8, 0.8};
+        return {f[0], f[1], f[2]};
+    }
+
+    // --- The animation ---------------------------------------------------------
+
+    bool loadAnimation() {
+        if (model_.animations.empty()) {
+            if (!options_.animation.empty()) return error("animations", "the file has no animations, so none named " + printable(options_.animation));
+            return true;
+        }
+        std::size_t chosen = 0;
+        if (!options_.animation.empty()) {
+            const auto byName = std::find_if(model_.animations.begin(), model_.animations.end(),
+                                             [&](const tinygltf::Animation& a) { return a.name == options_.animation; });
+            std::size_t index = 0;
+            const bool isIndex = std::all_of(options_.animation.begin(), options_.animation.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+                                 options_.animation.size() <= 9;
+            if (byName != model_.animations.end()) chosen = std::size_t(byName - model_.animations.begin());
+            else if (isIndex && (index = std::stoul(options_.animation)) < model_.animations.size()) chosen = index;
+            else return error("animations", "no animation named or numbered " + printable(options_.animation) + "; the file has " +
+                                                animationNames());
+        }
+        animationPath_ = "animations[" + std::to_string(chosen) + "]";
+        const tinygltf::Animation& animation = model_.animations[chosen];
+        std::map<std::pair<std::size_t, std::string>, std::string> targeted;  // node and path: the channel that animates it
+        for (std::size_t c = 0; c < animation.channels.size(); ++c)
+            if (!loadChannel(animation, c, targeted)) return false;
+        return true;
+    }
+
+    std::string animationNames() const {
+        std::string out;
+        for (std::size_t i = 0; i < model_.animations.size() && i < 20; ++i)
+            out += (i ? ", " : "") + std::to_string(i) +
+                   (model_.animations[i].name.empty() ? "" : " (\"" + printable(model_.animations[i].name, 60) + "\")");
+        return out;
+    }
+
+    bool loadChannel(const tinygltf::Animation& animation, std::size_t c,
+                     std::map<std::pair<std::size_t, std::string>, std::string>& targeted) {
+        const tinygltf::AnimationChannel& channel = animation.channels[c];
+        const std::string path = animationPath_ + ".channels[" + std::to_string(c) + "]";
+        const std::string& property = channel.target_path;
+        if (channel.target_node < 0) return true;  // no node: an extension's target, which versor does not play
+        if (std::size_t(channel.target_node) >= model_.nodes.size())
+            return error(path + ".target.node", "names node " + std::to_string(channel.target_node) + ", which does not exist");
+        const std::size_t nodeIndex = std::size_t(channel.target_node);
+        if (property == "weights") {
+            warning(path, "morph target weights are not drawn: the meshes keep their base shape");
+            return true;
+        }
+        if (property != "translation" && property != "rotation" && property != "scale")
+            return error(path + ".target.path", "expected \"translation\", \"rotation\", \"scale\" or \"weights\"");
+        if (!targeted.emplace(std::pair{nodeIndex, property}, path).second)
+            return error(path, "animates the " + property + " of node " + std::to_string(nodeIndex) + " as " +
+                                   targeted[{nodeIndex, property}] + " does; a node's property has one channel");
+        const std::size_t object = objectOfNode_[nodeIndex];
+        if (object == kNone) return true;  // a node outside the scene drawn: nothing moves
+        if (!model_.nodes[nodeIndex].matrix.empty())
+            return error(path, "animates node " + std::to_string(nodeIndex) + ", which has a matrix; glTF animates only nodes given by translation, rotation and scale");
+        if (channel.sampler < 0 || std::size_t(channel.sampler) >= animation.samplers.size())
+            return error(path + ".sampler", "names a sampler that does not exist");
+        const std::string samplerPath = animationPath_ + ".samplers[" + std::to_string(channel.sampler) + "]";
+        const tinygltf::AnimationSampler& sampler = animation.samplers[std::size_t(channel.sampler)];
+
+        CurveInterpolation interp;
+        if (sampler.interpolation == "STEP") interp = CurveInterpolation::Step;
+        else if (sampler.interpolation == "LINEAR" || sampler.interpolation.empty()) interp = CurveInterpolation::Linear;
+        else if (sampler.interpolation == "CUBICSPLINE") interp = CurveInterpolation::CubicSpline;
+        else return error(samplerPath + ".interpolation", "expected \"STEP\", \"LINEAR\" or \"CUBICSPLINE\"");
+
+        std::vector<double> times;
+        if (!readTimes(sampler.input, samplerPath + ".input", times)) return false;
+        const std::size_t perKey = interp == CurveInterpolation::CubicSpline ? 3 : 1;
+        const int components = property == "rotation" ? 4 : 3;
+        AccessorData out;
+        if (const auto problem = checkAccessor(model_, sampler.output, components, [&] { return samplerPath + ".output"; }, out))
+            return error(samplerPath + ".output", stripUse(*problem, samplerPath + ".output"));
+        if (out.count != times.size() * perKey)
+            return error(samplerPath + ".output", "holds " + std::to_string(out.count) + " values for " + std::to_string(times.size()) +
+                                                      " key times; " + sampler.interpolation + " needs " +
+                                                      std::to_string(times.size() * perKey));
+        if (property == "rotation" && out.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !out.normalized)
+            return error(samplerPath + ".output", "rotations must be floats or normalized integers");
+        length_ = std::max(length_, times.back());
+        Object& target = scene_.objects[object];
+        if (property == "rotation") {
+            auto curve = std::make_shared<QuatCurve>();
+            curve->times = std::move(times);
+            curve->interp = interp;
+            curve->channel = path;
+            curve->values.resize(out.count);
+            for (std::size_t i = 0; i < out.count; ++i) {
+                const Quatd q = Quatd::fromXyzw(out.value(i, 0), out.value(i, 1), out.value(i, 2), out.value(i, 3));
+                const bool tangent = perKey == 3 && i % 3 != 1;
+                if (!std::isfinite(q.w()) || !std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z()))
+                    return error(samplerPath + ".output", "value " + std::to_string(i) + " is not finite");
+                if (tangent) {
+                    curve->values[i] = q;
+                    continue;
+                }
+                // Quantized keys sit slightly off the unit sphere: normalized before they are interpolated.
+                const auto unit = normalized(q);
+                if (!unit) return error(samplerPath + ".output", "key " + std::to_string(i / perKey) + " is the zero quaternion, which is no rotation");
+                curve->values[i] = *unit;
+            }
+            target.track.curve = std::move(curve);
+            return true;
+        }
+        auto curve = std::make_shared<Vec3Curve>();
+        curve->times = std::move(times);
+        curve->interp = interp;
+        curve->channel = path;
+        curve->values.resize(out.count);
+        for (std::size_t i = 0; i < out.count; ++i) {
+            const Vec3 v{out.value(i, 0), out.value(i, 1), out.value(i, 2)};
+            if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+                return error(samplerPath + ".output", "value " + std::to_string(i) + " is not finite");
+            curve->values[i] = v;
+        }
+        for (std::size_t k = 0; k < curve->keyCount(); ++k) {
+            const Vec3& v = curve->value(k);
+            if (!withinLimits(samplerPath + ".output", property == "translation" ? v : Vec3{0, 0, 0},
+                              property == "scale" ? v : Vec3{1, 1, 1}))
+                return false;
+        }
+        (property == "translation" ? target.translationCurve : target.scaleCurve) = std::move(curve);
+        return true;
+    }
+
+    // checkAccessor names the use first; the diagnostic's path does already.
+    static std::string stripUse(const std::string& problem, const std::string& use) {
+        if (!problem.starts_with(use)) return problem;
+        std::string rest = problem.substr(use.size());
+        if (rest.starts_with(": ")) rest = rest.substr(2);
+        else if (rest.starts_with(" ")) rest = rest.substr(1);
+        return rest;
+    }
+
+    bool readTimes(int accessor, const std::string& path, std::vector<double>& times) {
+        AccessorData in;
+        if (const auto problem = checkAccessor(model_, accessor, 1, [&] { return path; }, in)) return error(path, stripUse(*problem, path));
+        if (in.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) return error(path, "key times must be floats");
+        if (in.count == 0) return error(path, "has no key times");
+        if (in.count > kMaxChannelKeys)
+            return error(path, "at most " + std::to_string(kMaxChannelKeys) + " keys a channel, found " + std::to_string(in.count));
+        times.resize(in.count);
+        for (std::size_t i = 0; i < in.count; ++i) {
+            times[i] = in.value(i, 0);
+            if (!std::isfinite(times[i]) || times[i] < 0)
+                return error(path, "key time " + std::to_string(i) + " is not a finite number of seconds from 0");
+            if (i > 0 && !(times[i] > times[i - 1]))
+                return error(path, "key times must increase strictly; time " + std::to_string(i) + " does not");
+        }
+        return true;
+    }
+
+    // Every vertex stays within maxWorldExtent of the origin at every time:
+    // bounded from each node's largest translation and scale over its keys
+    // (a cubic spline's overshoot included), as the TOML loader bounds its objects.
+    bool checkWorldExtent() {
+        struct Reach {
+            double scale = 1, offset = 0;
+        };
+        const auto largest = [](const Vec3Curve* curve, const Vec3& fixed) {
+            double m = std::max({std::abs(fixed.x), std::abs(fixed.y), std::abs(fixed.z)}) * std::sqrt(3.0);
+            if (!curve) return m;
+            double span = 0;
+            for (std::size_t k = 0; k + 1 < curve->keyCount(); ++k) span = std::max(span, curve->times[k + 1] - curve->times[k]);
+            for (std::size_t i = 0; i < curve->values.size(); ++i) {
+                const bool tangent = curve->interp == CurveInterpolation::CubicSpline && i % 3 != 1;
+                m = std::max(m, glm::length(curve->values[i]) * (tangent ? span : 1.0));
+            }
+            return m;
+        };
+        std::vector<Reach> reach(scene_.objects.size());
+        for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+            const Object& o = scene_.objects[i];
+            const Reach parent = o.parent ? reach[*o.parent] : Reach{};
+            double scale = largest(o.scaleCurve.get(), o.scale), offset = largest(o.translationCurve.get(), o.position);
+            if (o.matrix) {
+                // Column-major: the first three columns map lengths (each stretched by at most
+                // the sum of their entries' sizes), the fourth is the offset.
+                const auto& m = *o.matrix;
+                scale = 0;
+                for (std::size_t k = 0; k < 12; ++k) scale += std::abs(m[k]);
+                offset = glm::length(glm::dvec3(m[12], m[13], m[14]));
+            }
+            reach[i] = {parent.scale * scale, parent.offset + parent.scale * offset};
+            double meshRadius = 0;
+            if (o.mesh)
+                for (const glm::dvec3& corner : {o.mesh->bounds.min, o.mesh->bounds.max}) meshRadius = std::max(meshRadius, glm::length(corner));
+            const double extent = reach[i].offset + reach[i].scale * meshRadius;
+            if (!(extent <= Limits::maxWorldExtent))
+                return error(o.matrix || !o.translationCurve ? "nodes" : o.translationCurve->channel,
+                             "with its parents' transforms, \"" + o.name + "\" may reach beyond 1e+12 units from the origin; versor draws scenes within that");
+        }
+        return true;
+    }
+
+    static constexpr std::size_t kNone = std::size_t(-1);
+    const tinygltf::Model& model_;
+    const MeshSource& source_;
+    const std::string& file_;
+    const LoadOptions& options_;
+    Diagnostics& diagnostics_;
+    Scene scene_;
+    std::vector<std::size_t> objectOfNode_;
+    std::map<std::size_t, std::shared_ptr<const Mesh>> meshes_;
+    std::size_t triangles_ = 0;
+    double length_ = 0;
+    std::string animationPath_ = "animations";
+};
+}  // namespace
+
+LoadResult loadGltfScene(std::string_view bytes, bool binary, const std::string& file, const std::string& baseDirectory,
+                         const LoadOptions& options) {
+    LoadResult result;
+    ReadPolicy policy;
+    for (const std::string& folder : options.allowRead)
+        if (auto problem = policy.allow(folder)) result.diagnostics.error({file, 0, 0}, "", *problem);
+    (void)policy.allow(baseDirectory);
+    if (result.diagnostics.hasErrors()) return result;
+    const MeshSource source{.name = fs::path(file).filename().string(), .folder = baseDirectory, .policy = &policy};
+    try {
+        tinygltf::Model model;
+        std::string error;
+        if (!loadGltfDocument(bytes, binary, source, model, error)) {
+            const std::string prefix = printable(source.name) + ": ";
+            result.diagnostics.error({file, 0, 0}, "", error.starts_with(prefix) ? error.substr(prefix.size()) : error);
+            return result;
+        }
+        auto scene = GltfScene(model, source, file, options, result.diagnostics).build();
+        if (scene) {
+            scene->file = file;
+            scene->name = outputNameFor(file);
+            result.scene = std::move(scene);
+        }
+    } catch (const std::bad_alloc&) {
+        result.diagnostics.error({file, 0, 0}, "", "not enough memory to read it");
+    }
+    return result;
+}
+
+}  // namespace versor::scene::detail

@@ -1,0 +1,261 @@
+// A glTF asset as the scene: its nodes become objects and one animation's
+// channels play exactly as glTF 2.0 says. Every expected value is a closed
+// form written here.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "gltf_fixture.hpp"
+#include "scene_test_support.hpp"
+#include "versor/quat/rotation.hpp"
+#include "versor/scene/animation.hpp"
+#include "versor/scene/loader.hpp"
+
+using namespace versor;
+using versor::Quatd;
+using scene::Vec3;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+scene::LoadResult loadAsset(const std::string& name, const std::string& json, const std::string& animation = "") {
+    const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-scene";
+    fs::create_directories(dir);
+    const fs::path file = dir / name;
+    std::ofstream(file, std::ios::binary) << json;
+    scene::LoadOptions options;
+    options.animation = animation;
+    return scene::loadSceneFile(file.string(), options);
+}
+
+scene::Scene sceneOf(const std::string& json, const std::string& animation = "") {
+    auto r = loadAsset("asset.gltf", json, animation);
+    INFO(test::messages(r));
+    REQUIRE(r.scene);
+    return std::move(*r.scene);
+}
+
+std::string errorOf(const std::string& json) {
+    auto r = loadAsset("bad.gltf", json);
+    CHECK_FALSE(r.scene);
+    return test::messages(r);
+}
+
+/// q for `degrees` about the unit `axis`, in closed form.
+Quatd about(Vec3 axis, double degrees) {
+    const double h = degrees * kPi / 360;
+    return Quatd::fromWxyz(std::cos(h), std::sin(h) * axis.x, std::sin(h) * axis.y, std::sin(h) * axis.z);
+}
+
+void checkNear(const Quatd& got, const Quatd& want, double tolerance = 1e-7) {
+    INFO("got (" << got.w() << ", " << got.x() << ", " << got.y() << ", " << got.z() << "), want (" << want.w() << ", " << want.x()
+                 << ", " << want.y() << ", " << want.z() << ")");
+    CHECK(std::abs(got.w() - want.w()) <= tolerance);
+    CHECK(std::abs(got.x() - want.x()) <= tolerance);
+    CHECK(std::abs(got.y() - want.y()) <= tolerance);
+    CHECK(std::abs(got.z() - want.z()) <= tolerance);
+}
+
+void checkNear(const Vec3& got, const Vec3& want, double tolerance = 1e-6) {
+    INFO("got (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x << ", " << want.y << ", " << want.z << ")");
+    CHECK(glm::length(got - want) <= tolerance);
+}
+
+/// xyzw floats of a quaternion, as glTF stores them.
+std::vector<float> xyzw(std::initializer_list<Quatd> qs) {
+    std::vector<float> out;
+    for (const Quatd& q : qs) out.insert(out.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
+    return out;
+}
+
+std::string sampler(int input, int output, const std::string& interpolation) {
+    return "{\"input\":" + std::to_string(input) + ",\"output\":" + std::to_string(output) + ",\"interpolation\":\"" +
+           interpolation + "\"}";
+}
+std::string channel(int sampler, int node, const std::string& path) {
+    return "{\"sampler\":" + std::to_string(sampler) + ",\"target\":{\"node\":" + std::to_string(node) + ",\"path\":\"" + path + "\"}}";
+}
+}  // namespace
+
+TEST_CASE("glTF: nodes become objects, and a LINEAR rotation channel is the slerp along the shorter arc") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1, 2}, "SCALAR");
+    // 0°, 90° about y, then 180°+ stored negated: the shorter arc from 90° is
+    // towards 180° whatever the sign, and at t = 1.5 is 135°.
+    const Quatd k2 = about({0, 1, 0}, 180);
+    const int rotations = f.floats(xyzw({about({0, 1, 0}, 0), about({0, 1, 0}, 90), -k2}), "VEC4");
+    const std::string json = f.json("{\"name\":\"arm\",\"mesh\":" + std::to_string(mesh) + ",\"translation\":[1,2,3]}",
+                                    "{\"samplers\":[" + sampler(times, rotations, "LINEAR") + "],\"channels\":[" +
+                                        channel(0, 0, "rotation") + "]}");
+    const scene::Scene s = sceneOf(json);
+    REQUIRE(s.objects.size() == 1);
+    const scene::Object& arm = s.objects[0];
+    CHECK(arm.name == "arm");
+    REQUIRE(arm.mesh);
+    CHECK(arm.mesh->triangleCount() == 1);
+    CHECK(arm.position == Vec3{1, 2, 3});
+    CHECK(s.output.frameCount == 61);  // 2 s at 30 fps, both ends drawn
+    checkNear(scene::evaluateRotation(arm.track, 0.5), about({0, 1, 0}, 45));
+    // Exactly at a key time, that key (float-rounded as stored).
+    checkNear(scene::evaluateRotation(arm.track, 1.0), about({0, 1, 0}, 90), 1e-7);
+    checkNear(scene::evaluateRotation(arm.track, 1.5), about({0, 1, 0}, 135));
+    // Before the first key the first value, after the last the last.
+    checkNear(scene::evaluateRotation(arm.track, -1), Quatd::fromWxyz(1, 0, 0, 0));
+    checkNear(scene::evaluateRotation(arm.track, 9), -k2);
+    std::vector<scene::ObjectState> states;
+    scene::evaluateScene(s, 0.5, states);
+    const glm::dvec3 tip = glm::dvec3(states[0].world * glm::dvec4(1, 0, 0, 1));
+    checkNear(Vec3{tip.x, tip.y, tip.z}, Vec3{1 + std::cos(kPi / 4), 2, 3 - std::sin(kPi / 4)});
+}
+
+TEST_CASE("glTF: STEP holds each key until the next, and translation and scale channels move the node") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1}, "SCALAR");
+    const int moves = f.floats({0, 0, 0, 1, 2, 3}, "VEC3");
+    const int sizes = f.floats({1, 1, 1, 3, 3, 3}, "VEC3");
+    const std::string json = f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                    "{\"samplers\":[" + sampler(times, moves, "STEP") + "," + sampler(times, sizes, "LINEAR") +
+                                        "],\"channels\":[" + channel(0, 0, "translation") + "," + channel(1, 0, "scale") + "]}");
+    const scene::Scene s = sceneOf(json);
+    const scene::Object& o = s.objects[0];
+    CHECK(o.name == "node_0");
+    REQUIRE(o.translationCurve);
+    REQUIRE(o.scaleCurve);
+    checkNear(scene::evaluateCurve(*o.translationCurve, 0.999), Vec3{0, 0, 0});
+    checkNear(scene::evaluateCurve(*o.translationCurve, 1.0), Vec3{1, 2, 3});
+    checkNear(scene::evaluateCurve(*o.scaleCurve, 0.25), Vec3{1.5, 1.5, 1.5});
+    std::vector<scene::ObjectState> states;
+    scene::evaluateScene(s, 0.5, states);
+    const glm::dvec3 p = glm::dvec3(states[0].world * glm::dvec4(1, 1, 0, 1));
+    checkNear(Vec3{p.x, p.y, p.z}, Vec3{2, 2, 0});  // scaled by 2, not yet moved
+}
+
+TEST_CASE("glTF: a CUBICSPLINE channel is the Hermite spline with tangents scaled by the key interval") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 2}, "SCALAR");
+    // Per key: in-tangent, value, out-tangent. x goes 0 -> 1 over 2 s leaving
+    // key 0 at slope 1 and arriving at slope 0.
+    const int values = f.floats({0, 0, 0, 0, 0, 0, 1, 0, 0, /**/ 0, 0, 0, 1, 0, 0, 0, 0, 0}, "VEC3");
+    const std::string json = f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                    "{\"samplers\":[" + sampler(times, values, "CUBICSPLINE") + "],\"channels\":[" +
+                                        channel(0, 0, "translation") + "]}");
+    const scene::Scene s = sceneOf(json);
+    const auto& curve = *s.objects[0].translationCurve;
+    for (const double t : {0.0, 0.3, 1.0, 1.7, 2.0}) {
+        const double u = t / 2;
+        // p(s) = (-2s³ + 3s²)·1 + (s³ - 2s² + s)·dt·1, dt = 2
+        const double x = (-2 * u * u * u + 3 * u * u) + (u * u * u - 2 * u * u + u) * 2;
+        checkNear(scene::evaluateCurve(curve, t), Vec3{x, 0, 0}, 1e-12);
+    }
+}
+
+TEST_CASE("glTF: normalized SHORT and BYTE rotation keys decode as the spec says, -32768 and -128 included") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1}, "SCALAR");
+    // xyzw: identity, then 180° about x written as x = -32768 (decodes to -1, not -1.00003).
+    const int shortKeys = f.shorts({0, 0, 0, 32767, -32768, 0, 0, 0}, "VEC4");
+    const int byteKeys = f.bytes({0, 0, 0, 127, -128, 0, 0, 0}, "VEC4");
+    const std::string json = f.json(
+        "{\"mesh\":" + std::to_string(mesh) + "},{\"mesh\":" + std::to_string(mesh) + "}",
+        "{\"samplers\":[" + sampler(times, shortKeys, "STEP") + "," + sampler(times, byteKeys, "LINEAR") + "],\"channels\":[" +
+            channel(0, 0, "rotation") + "," + channel(1, 1, "rotation") + "]}");
+    const scene::Scene s = sceneOf(json);
+    for (const scene::Object& o : s.objects) {
+        REQUIRE(o.track.curve);
+        CHECK(o.track.curve->values[0] == Quatd::fromWxyz(1, 0, 0, 0));
+        CHECK(o.track.curve->values[1] == Quatd::fromWxyz(0, -1, 0, 0));
+    }
+    // The LINEAR one at t = 0.5: identity to 180° about x (the sign of x does
+    // not change the rotation; the arc is 90° about -x).
+    checkNear(scene::evaluateRotation(s.objects[1].track, 0.5), about({-1, 0, 0}, 90));
+}
+
+TEST_CASE("glTF: a hierarchy's world matrices compose parent and child, and --animation picks one of several") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1}, "SCALAR");
+    const int spin = f.floats(xyzw({about({0, 0, 1}, 0), about({0, 0, 1}, 90)}), "VEC4");
+    const int lift = f.floats({0, 0, 0, 0, 5, 0}, "VEC3");
+    const std::string nodes = "{\"name\":\"base\",\"children\":[1],\"translation\":[10,0,0]},"
+                              "{\"name\":\"tip\",\"mesh\":" + std::to_string(mesh) + ",\"translation\":[1,0,0]}";
+    const std::string animations = "{\"name\":\"spin\",\"samplers\":[" + sampler(times, spin, "LINEAR") + "],\"channels\":[" +
+                                   channel(0, 0, "rotation") + "]},{\"name\":\"lift\",\"samplers\":[" +
+                                   sampler(times, lift, "LINEAR") + "],\"channels\":[" + channel(0, 1, "translation") + "]}";
+    const std::string json = f.json(nodes, animations, "{\"nodes\":[0]}");
+    std::vector<scene::ObjectState> states;
+
+    const scene::Scene spinning = sceneOf(json);
+    REQUIRE(spinning.objects.size() == 2);
+    CHECK(spinning.objects[1].parent == std::size_t(0));
+    scene::evaluateScene(spinning, 1, states);
+    glm::dvec3 p = glm::dvec3(states[1].world * glm::dvec4(0, 0, 0, 1));
+    checkNear(Vec3{p.x, p.y, p.z}, Vec3{10, 1, 0});  // the tip's offset turned 90° about z
+
+    for (const std::string pick : {"lift", "1"}) {
+        const scene::Scene lifting = sceneOf(json, pick);
+        scene::evaluateScene(lifting, 0.5, states);
+        p = glm::dvec3(states[1].world * glm::dvec4(0, 0, 0, 1));
+        checkNear(Vec3{p.x, p.y, p.z}, Vec3{10, 2.5, 0});  // the channel replaces the node's translation
+    }
+    CHECK(test::messages(loadAsset("a.gltf", json, "jump")).find("no animation named or numbered jump; the file has 0 (\"spin\"), 1 (\"lift\")") !=
+          std::string::npos);
+}
+
+TEST_CASE("glTF: a malformed animation is an error naming the JSON path of the fault") {
+    const auto build = [](std::vector<float> timeValues, std::vector<float> rotationValues, const std::string& interpolation,
+                          const std::string& extraNodes = "", const std::string& node0 = "") {
+        test::GltfFixture f;
+        const int mesh = f.triangleMesh();
+        const int times = f.floats(timeValues, "SCALAR");
+        const int rotations = f.floats(rotationValues, "VEC4");
+        return f.json((node0.empty() ? "{\"mesh\":" + std::to_string(mesh) + "}" : node0) + extraNodes,
+                      "{\"samplers\":[" + sampler(times, rotations, interpolation) + "],\"channels\":[" +
+                          channel(0, 0, "rotation") + "]}");
+    };
+    const std::vector<float> two = {0, 0, 0, 1, 0, 0, 0, 1};
+    CHECK(errorOf(build({0, 0}, two, "LINEAR")).find("error: animations[0].samplers[0].input: key times must increase strictly; time 1 does not") !=
+          std::string::npos);
+    CHECK(errorOf(build({0, NAN}, two, "LINEAR")).find("animations[0].samplers[0].input: key time 1 is not a finite number") !=
+          std::string::npos);
+    CHECK(errorOf(build({0, 1, 2}, two, "LINEAR")).find("animations[0].samplers[0].output: holds 2 values for 3 key times; LINEAR needs 3") !=
+          std::string::npos);
+    CHECK(errorOf(build({0, 1}, two, "CUBICSPLINE")).find("CUBICSPLINE needs 6") != std::string::npos);
+    CHECK(errorOf(build({0, 1}, {0, 0, 0, 1, 0, 0, 0, 0}, "LINEAR")).find("animations[0].samplers[0].output: key 1 is the zero quaternion") !=
+          std::string::npos);
+    CHECK(errorOf(build({0, 1}, {0, 0, 0, 1, 0, INFINITY, 0, 1}, "LINEAR")).find("value 1 is not finite") != std::string::npos);
+    CHECK(errorOf(build({0, 1}, two, "SMOOTH")).find("animations[0].samplers[0].interpolation: expected \"STEP\", \"LINEAR\" or \"CUBICSPLINE\"") !=
+          std::string::npos);
+    CHECK(errorOf(build({0, 1}, two, "LINEAR", "", "{\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}"))
+              .find("animations[0].channels[0]: animates node 0, which has a matrix") != std::string::npos);
+    // A node with two parents, and a cycle.
+    CHECK(errorOf(build({0, 1}, two, "LINEAR", ",{\"children\":[2]},{}", "{\"children\":[2]}")).find("nodes[2]: reached twice") !=
+          std::string::npos);
+    CHECK(errorOf(build({0, 1}, two, "LINEAR", ",{\"children\":[0]}", "{\"children\":[1]}")).find("nodes: every node is another's child") !=
+          std::string::npos);
+}
+
+TEST_CASE("glTF: morph target weights and skins are named as not drawn, and an asset without animation is one frame") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1}, "SCALAR");
+    const int weights = f.floats({0, 1}, "SCALAR");
+    const auto r = loadAsset("morph.gltf", f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                                  "{\"samplers\":[" + sampler(times, weights, "LINEAR") + "],\"channels\":[" +
+                                                      channel(0, 0, "weights") + "]}"));
+    REQUIRE(r.scene);
+    CHECK(test::messages(r).find("warning: animations[0].channels[0]: morph target weights are not drawn") != std::string::npos);
+
+    test::GltfFixture still;
+    const int m = still.triangleMesh();
+    const scene::Scene s = sceneOf(still.json("{\"mesh\":" + std::to_string(m) + ",\"rotation\":[0,0,0.7071068,0.7071068]}", ""));
+    CHECK(s.output.frameCount == 1);
+    checkNear(scene::evaluateRotation(s.objects[0].track, 0), about({0, 0, 1}, 90), 1e-7);
+}
