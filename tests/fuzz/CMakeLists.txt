@@ -41,5 +41,8 @@ versor_add_fuzzer(mesh_stl mesh_stl.cpp versor::scene)
 versor_add_fuzzer(mesh_ply mesh_ply.cpp versor::scene)
 versor_add_fuzzer(mesh_gltf mesh_gltf.cpp versor::scene)
 versor_add_fuzzer(mesh_glb mesh_glb.cpp versor::scene)
+versor_add_fuzzer(gltf_scene gltf_scene.cpp versor::scene)
+# loadGltfScene is the loader's own, declared in its sources.
+target_include_directories(fuzz_gltf_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
 # parseKeyText is the loader's own, declared beside it.
 target_include_directories(fuzz_key_file PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)

@@ -1,0 +1,38 @@
+// Fuzz target: a glTF asset's bytes given as the scene itself (`versor render
+// anim.gltf`): the node tree, the meshes and an animation's channels. A scene
+// it returns must keep the loader's promises: every object's world matrix
+// finite at any time (before, between and after the keys), and its parents
+// before it. A broken promise traps.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "scene_files.hpp"
+#include "versor/scene/animation.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace versor::scene;
+    const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+    const bool binary = bytes.starts_with("glTF");
+    // No folder to read from: a buffer may only be a data: URI or the GLB's own.
+    const LoadResult r = detail::loadGltfScene(bytes, binary, "fuzz.gltf", "/nonexistent", {});
+    if (!r.scene) {
+        if (!r.diagnostics.hasErrors()) __builtin_trap();  // a failure always says why
+        return 0;
+    }
+    const Scene& s = *r.scene;
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+        if (s.objects[i].parent && *s.objects[i].parent >= i) __builtin_trap();
+    std::vector<ObjectState> states;
+    const double last = s.output.timeOfFrame(s.output.frameCount - 1);
+    for (const double t : {-1.0, 0.0, last / 3, last / 2, last, last + 1}) {
+        evaluateScene(s, t, states);
+        for (const ObjectState& state : states)
+            for (int c = 0; c < 4; ++c)
+                for (int row = 0; row < 4; ++row)
+                    if (!std::isfinite(state.world[c][row])) __builtin_trap();
+    }
+    return 0;
+}
