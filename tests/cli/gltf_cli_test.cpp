@@ -1,0 +1,88 @@
+// A glTF asset given to the commands as the scene itself.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include "gltf_fixture.hpp"
+#include "run_command.hpp"
+
+using versor::test::runVersor;
+using versor::test::scratchDirectory;
+namespace fs = std::filesystem;
+
+namespace {
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A PNG's pixels, 8 bits a channel (empty when it cannot be read).
+std::vector<unsigned char> pixelsOf(const fs::path& p) {
+    OIIO::ImageBuf image(p.string());
+    if (!image.read(0, 0, true, OIIO::TypeDesc::UINT8)) return {};
+    const OIIO::ImageSpec& spec = image.spec();
+    std::vector<unsigned char> out(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
+    if (!image.get_pixels(image.roi(), OIIO::TypeDesc::UINT8, out.data())) return {};
+    return out;
+}
+
+/// One triangle turning 90° about z over a second (LINEAR, two keys).
+std::string turningTriangle() {
+    versor::test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1}, "SCALAR");
+    const float s = float(std::sin(std::numbers::pi / 4)), c = float(std::cos(std::numbers::pi / 4));
+    const int keys = f.floats({0, 0, 0, 1, 0, 0, s, c}, "VEC4");
+    return f.json("{\"name\":\"blade\",\"mesh\":" + std::to_string(mesh) + "}",
+                  "{\"samplers\":[{\"input\":" + std::to_string(times) + ",\"output\":" + std::to_string(keys) +
+                      "}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"rotation\"}}]}");
+}
+}  // namespace
+
+TEST_CASE("glTF: an animated asset renders as the same motion written as TOML keys, byte for byte") {
+    const auto dir = scratchDirectory("gltf-render");
+    versor::test::writeFile(dir / "blade.gltf", turningTriangle());
+    // The same mesh (the glTF's geometry) and the same keys in a TOML scene.
+    versor::test::writeFile(dir / "blade.toml",
+                            "[[object]]\nname = \"blade\"\nmesh = \"blade.gltf\"\n"
+                            "keys = [{ time = 0, axis = [0, 0, 1], angle = 0 }, { time = 1, axis = [0, 0, 1], angle = 90 }]\n");
+    const auto validate = runVersor("validate " + (dir / "blade.gltf").string());
+    CHECK(validate.status == 0);
+    CHECK(validate.out.find("31 frames") != std::string::npos);
+    CHECK(validate.out.find("animations[0].channels[0]: rotation, LINEAR, 2 keys, 0 s to 1 s") != std::string::npos);
+    const std::string frames = " --frames 0-30 --size 96x72 -q";
+    REQUIRE(runVersor("render " + (dir / "blade.gltf").string() + " -o " + (dir / "from-gltf").string() + frames).status == 0);
+    REQUIRE(runVersor("render " + (dir / "blade.toml").string() + " -o " + (dir / "from-toml").string() + frames).status == 0);
+    for (const char* name : {"frame_0000.png", "frame_0007.png", "frame_0015.png", "frame_0030.png"}) {
+        CAPTURE(name);
+        const auto a = pixelsOf(dir / "from-gltf" / name), b = pixelsOf(dir / "from-toml" / name);
+        REQUIRE(a.size() == 96u * 72 * 3);  // opaque background: RGB
+        CHECK(a == b);  // the pixels; the files' metadata may name the scene
+        // Not a blank frame: the triangle covers some pixels.
+        std::size_t lit = 0;
+        for (std::size_t i = 0; i < a.size(); i += 3) lit += a[i] > 100;
+        CHECK(lit > 50);
+    }
+    // And the frames move: the first and the last differ.
+    CHECK(bytesOf(dir / "from-gltf" / "frame_0000.png") != bytesOf(dir / "from-gltf" / "frame_0030.png"));
+}
+
+TEST_CASE("glTF: a bad asset or an unknown --animation is bad input naming the fault") {
+    const auto dir = scratchDirectory("gltf-errors");
+    versor::test::writeFile(dir / "blade.gltf", turningTriangle());
+    const auto unknown = runVersor("render " + (dir / "blade.gltf").string() + " --animation wave -o " + (dir / "out").string());
+    CHECK(unknown.status == 2);
+    CHECK(unknown.err.find("error: animations: no animation named or numbered wave; the file has 0") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out" / "frame_0000.png"));
+    versor::test::writeFile(dir / "broken.gltf", "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[{\"children\":[0]}]}");
+    const auto broken = runVersor("validate " + (dir / "broken.gltf").string());
+    CHECK(broken.status == 2);
+    CHECK(broken.err.find("broken.gltf: error: nodes: every node is another's child") != std::string::npos);
+    versor::test::writeFile(dir / "notjson.glb", "glTF but not really");
+    CHECK(runVersor("validate " + (dir / "notjson.glb").string()).status == 2);
+}
