@@ -287,12 +287,67 @@ std::size_t componentSize(int componentType) {
 }
 
 // An accessor's elements, checked to lie within its bufferView and buffer.
+namespace {
+// The bytes of bufferView `index`, checked to lie within its buffer; the
+// message (to follow the accessor's name) otherwise.
+std::optional<std::string> viewBytes(const tinygltf::Model& model, int index, const std::vector<unsigned char>*& data) {
+    if (index < 0 || std::size_t(index) >= model.bufferViews.size()) return std::string(" names a bufferView that does not exist");
+    const tinygltf::BufferView& view = model.bufferViews[std::size_t(index)];
+    if (view.buffer < 0 || std::size_t(view.buffer) >= model.buffers.size())
+        return std::string(": its bufferView names a buffer that does not exist");
+    data = &model.buffers[std::size_t(view.buffer)].data;
+    if (view.byteOffset > data->size() || view.byteLength > data->size() - view.byteOffset)
+        return std::string(": its bufferView runs past the end of its buffer");
+    return std::nullopt;
+}
+
+// `bytes` bytes from `offset` into bufferView `index`, checked: their start.
+std::optional<std::string> span(const tinygltf::Model& model, int index, std::size_t offset, std::size_t count,
+                                std::size_t each, const unsigned char*& out) {
+    const std::vector<unsigned char>* data = nullptr;
+    if (auto problem = viewBytes(model, index, data)) return "its sparse part" + *problem;
+    const tinygltf::BufferView& view = model.bufferViews[std::size_t(index)];
+    if (offset > view.byteLength || count > (view.byteLength - offset) / each)
+        return std::string("its sparse part runs past the end of its bufferView");
+    out = data->data() + view.byteOffset + offset;
+    return std::nullopt;
+}
+
+// A sparse accessor's indices and values (glTF 2.0, "Sparse Accessors"):
+// at most `count` of them, indices of an unsigned type, strictly increasing
+// and below the accessor's count, each range within its bufferView.
+std::optional<std::string> checkSparse(const tinygltf::Model& model, const tinygltf::Accessor& a, std::size_t element,
+                                       AccessorData& out) {
+    const auto& sparse = a.sparse;
+    if (sparse.count < 1 || std::size_t(sparse.count) > a.count)
+        return "its sparse count must be 1 to the accessor's count, " + std::to_string(a.count);
+    const int type = sparse.indices.componentType;
+    if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        return std::string("its sparse indices must be unsigned bytes, shorts or ints");
+    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) return std::string("its sparse byteOffset is negative");
+    out.sparseCount = std::size_t(sparse.count);
+    out.sparseIndexSize = componentSize(type);
+    if (auto problem = span(model, sparse.indices.bufferView, std::size_t(sparse.indices.byteOffset), out.sparseCount,
+                            out.sparseIndexSize, out.sparseIndices))
+        return problem;
+    if (auto problem = span(model, sparse.values.bufferView, std::size_t(sparse.values.byteOffset), out.sparseCount, element,
+                            out.sparseValues))
+        return problem;
+    for (std::size_t i = 0; i < out.sparseCount; ++i) {
+        const std::uint32_t index = out.sparseIndex(i);
+        if (index >= a.count) return "its sparse index " + std::to_string(i) + " is past the accessor's " + std::to_string(a.count) + " elements";
+        if (i > 0 && index <= out.sparseIndex(i - 1)) return "its sparse indices must increase strictly; index " + std::to_string(i) + " does not";
+    }
+    return std::nullopt;
+}
+}  // namespace
+
 std::optional<std::string> checkAccessor(const tinygltf::Model& model, int index, int components,
                                         const std::function<std::string()>& use, AccessorData& out) {
     if (index < 0 || std::size_t(index) >= model.accessors.size()) return use() + " names an accessor that does not exist";
     const tinygltf::Accessor& a = model.accessors[std::size_t(index)];
     const auto name = [&] { return use() + " (accessor " + std::to_string(index) + ")"; };  // only for a message
-    if (a.sparse.isSparse) return name() + " is sparse, which versor does not support";
     const int expected = components == 1   ? TINYGLTF_TYPE_SCALAR
                          : components == 3 ? TINYGLTF_TYPE_VEC3
                          : components == 4 ? TINYGLTF_TYPE_VEC4
@@ -305,15 +360,13 @@ std::optional<std::string> checkAccessor(const tinygltf::Model& model, int index
     out.components = components;
     out.normalized = a.normalized;
     out.count = a.count;
-    if (a.bufferView < 0) return std::nullopt;  // all zeros (glTF 2.0, "Accessors")
-    if (std::size_t(a.bufferView) >= model.bufferViews.size()) return name() + " names a bufferView that does not exist";
-    const tinygltf::BufferView& view = model.bufferViews[std::size_t(a.bufferView)];
-    if (view.buffer < 0 || std::size_t(view.buffer) >= model.buffers.size())
-        return name() + ": its bufferView names a buffer that does not exist";
-    const std::vector<unsigned char>& data = model.buffers[std::size_t(view.buffer)].data;
-    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-        return name() + ": its bufferView runs past the end of its buffer";
     const std::size_t element = out.size * std::size_t(components);
+    if (a.sparse.isSparse)
+        if (auto problem = checkSparse(model, a, element, out)) return name() + ": " + *problem;
+    if (a.bufferView < 0) return std::nullopt;  // all zeros (glTF 2.0, "Accessors"), but for sparse values
+    const std::vector<unsigned char>* data = nullptr;
+    if (auto problem = viewBytes(model, a.bufferView, data)) return name() + *problem;
+    const tinygltf::BufferView& view = model.bufferViews[std::size_t(a.bufferView)];
     out.stride = view.byteStride != 0 ? view.byteStride : element;
     if (out.stride < element) return name() + ": its bufferView's byteStride is smaller than an element";
     if (out.count > 0) {
@@ -322,7 +375,7 @@ std::optional<std::string> checkAccessor(const tinygltf::Model& model, int index
             out.count - 1 > (view.byteLength - a.byteOffset - element) / out.stride)
             return name() + " runs past the end of its bufferView";
     }
-    out.base = data.data() + view.byteOffset + a.byteOffset;
+    out.base = data->data() + view.byteOffset + a.byteOffset;
     return std::nullopt;
 }
 

@@ -11,9 +11,10 @@ namespace versor::scene::detail {
 
 /// Appends every triangle primitive of mesh `meshIndex` of `model` to
 /// `mesh`, in the mesh's own coordinates (points and lines skipped), within
-/// `maxTriangles` for the whole of `mesh`. False with `error` set otherwise.
+/// `maxTriangles` for the whole of `mesh`, checking each accessor once for
+/// all meshes through `accessors`. False with `error` set otherwise.
 bool appendGltfMesh(const tinygltf::Model& model, std::size_t meshIndex, const MeshSource& source, std::size_t maxTriangles,
-                    Mesh& mesh, std::string& error);
+                    Mesh& mesh, std::string& error, CheckedAccessors& accessors);
 
 /// Node `nodeIndex`'s local matrix: its `matrix`, or T·R·S, each checked finite.
 bool gltfLocalMatrix(const tinygltf::Model& model, std::size_t nodeIndex, const MeshSource& source, glm::dmat4& out,

@@ -29,8 +29,8 @@ constexpr std::size_t kMaxPrimitiveInstances = 4'000'000;
 class GltfGeometry {
 public:
     GltfGeometry(const tinygltf::Model& model, const MeshSource& source, std::size_t maxTriangles, Mesh& mesh,
-                 std::string& error)
-        : model_(model), source_(source), maxTriangles_(maxTriangles), mesh_(mesh), error_(error) {}
+                 std::string& error, CheckedAccessors& accessors)
+        : model_(model), source_(source), maxTriangles_(maxTriangles), mesh_(mesh), error_(error), accessors_(accessors) {}
 
     bool build() {
         std::vector<Instance> instances;
@@ -167,7 +167,7 @@ private:
     // --- Accessors -----------------------------------------------------------
 
     bool accessor(int index, int components, const Use& use, AccessorData& out) {
-        if (const auto problem = checkAccessor(model_, index, components, [&] { return use.text(); }, out)) return fail(*problem);
+        if (const auto problem = accessors_.get(index, components, [&] { return use.text(); }, out)) return fail(*problem);
         return true;
     }
 
@@ -275,6 +275,7 @@ private:
     Mesh& mesh_;
     std::string& error_;
     std::size_t primitiveInstances_ = 0;
+    CheckedAccessors& accessors_;
 };
 
 }  // namespace
@@ -283,18 +284,20 @@ bool readGltf(std::string_view bytes, bool binary, const MeshSource& source, std
               std::string& error) {
     tinygltf::Model model;
     if (!loadGltfDocument(bytes, binary, source, model, error)) return false;
-    return GltfGeometry(model, source, maxTriangles, mesh, error).build();
+    CheckedAccessors accessors(model);
+    return GltfGeometry(model, source, maxTriangles, mesh, error, accessors).build();
 }
 
 bool appendGltfMesh(const tinygltf::Model& model, std::size_t meshIndex, const MeshSource& source, std::size_t maxTriangles,
-                    Mesh& mesh, std::string& error) {
-    return GltfGeometry(model, source, maxTriangles, mesh, error).addMesh(meshIndex);
+                    Mesh& mesh, std::string& error, CheckedAccessors& accessors) {
+    return GltfGeometry(model, source, maxTriangles, mesh, error, accessors).addMesh(meshIndex);
 }
 
 bool gltfLocalMatrix(const tinygltf::Model& model, std::size_t nodeIndex, const MeshSource& source, glm::dmat4& out,
                      std::string& error) {
     Mesh unused;
-    return GltfGeometry(model, source, 0, unused, error).nodeMatrix(nodeIndex, out);
+    CheckedAccessors accessors(model);
+    return GltfGeometry(model, source, 0, unused, error, accessors).nodeMatrix(nodeIndex, out);
 }
 
 }  // namespace versor::scene::detail

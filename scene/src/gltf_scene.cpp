@@ -159,7 +159,7 @@ private:
             Mesh mesh;
             std::string problem;
             const std::size_t left = Limits::maxTriangles - std::min(triangles_, Limits::maxTriangles);
-            if (!appendGltfMesh(model_, meshIndex, source_, left, mesh, problem) ||
+            if (!appendGltfMesh(model_, meshIndex, source_, left, mesh, problem, accessors_) ||
                 (!mesh.indices.empty() && !finishMesh(mesh, source_, left, problem))) {
                 error("meshes[" + std::to_string(meshIndex) + "]", withoutFileName(problem));
                 return nullptr;
@@ -261,7 +261,7 @@ private:
         const std::size_t perKey = interp == CurveInterpolation::CubicSpline ? 3 : 1;
         const int components = property == "rotation" ? 4 : 3;
         AccessorData out;
-        if (const auto problem = checkAccessor(model_, sampler.output, components, [&] { return samplerPath + ".output"; }, out))
+        if (const auto problem = accessors_.get(sampler.output, components, [&] { return samplerPath + ".output"; }, out))
             return error(samplerPath + ".output", stripUse(*problem, samplerPath + ".output"));
         if (out.count != times.size() * perKey)
             return error(samplerPath + ".output", "holds " + std::to_string(out.count) + " values for " + std::to_string(times.size()) +
@@ -326,7 +326,7 @@ private:
 
     bool readTimes(int accessor, const std::string& path, std::vector<double>& times) {
         AccessorData in;
-        if (const auto problem = checkAccessor(model_, accessor, 1, [&] { return path; }, in)) return error(path, stripUse(*problem, path));
+        if (const auto problem = accessors_.get(accessor, 1, [&] { return path; }, in)) return error(path, stripUse(*problem, path));
         if (in.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) return error(path, "key times must be floats");
         if (in.count == 0) return error(path, "has no key times");
         if (in.count > kMaxChannelKeys)
@@ -396,6 +396,7 @@ private:
     std::map<std::size_t, std::shared_ptr<const Mesh>> meshes_;
     std::size_t triangles_ = 0;
     double length_ = 0;
+    CheckedAccessors accessors_{model_};
     std::string animationPath_ = "animations";
 };
 }  // namespace

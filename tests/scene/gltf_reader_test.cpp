@@ -364,7 +364,12 @@ TEST_CASE("glTF: accessors and bufferViews must lie within their buffer") {
     g = square();
     g.accessors[1] = "{\"bufferView\": 1, \"componentType\": 5123, \"count\": 6, \"type\": \"SCALAR\", "
                      "\"sparse\": {\"count\": 1, \"indices\": {\"bufferView\": 1, \"componentType\": 5123}, \"values\": {\"bufferView\": 1}}}";
-    CHECK(gltf(g.json()).error == "test.gltf: mesh 0 primitive 0 indices (accessor 1) is sparse, which versor does not support");
+    // Sparse: index 0 replaced by the first index (itself), so the same square; a count past the accessor's is an error.
+    CHECK(gltf(g.json()).mesh);
+    g.accessors[1] = "{\"bufferView\": 1, \"componentType\": 5123, \"count\": 6, \"type\": \"SCALAR\", "
+                     "\"sparse\": {\"count\": 7, \"indices\": {\"bufferView\": 1, \"componentType\": 5123}, \"values\": {\"bufferView\": 1}}}";
+    CHECK(gltf(g.json()).error ==
+          "test.gltf: mesh 0 primitive 0 indices (accessor 1): its sparse count must be 1 to the accessor's count, 6");
     // An interleaved bufferView with a stride: read element by element.
     GltfBuilder interleaved;
     for (const glm::vec3& p : kSquare) interleaved.bin.vec3(p.x, p.y, p.z).f32(7);  // a fourth float each

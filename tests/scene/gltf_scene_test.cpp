@@ -178,6 +178,42 @@ TEST_CASE("glTF: normalized SHORT and BYTE rotation keys decode as the spec says
     checkNear(scene::evaluateRotation(s.objects[1].track, 0.5), about({-1, 0, 0}, 90));
 }
 
+TEST_CASE("glTF: sparse accessors substitute their values, over a bufferView or over zeros") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1, 2}, "SCALAR");
+    const Quatd id = about({0, 1, 0}, 0);
+    const int dense = f.floats(xyzw({id, id, id}), "VEC4");
+    const Quatd turned = about({0, 1, 0}, 90);
+    const int rotations = f.sparseFloats(3, "VEC4", dense, {1}, xyzw({turned}));
+    const int moves = f.sparseFloats(3, "VEC3", -1, {0, 2}, {1, 0, 0, 0, 0, 7});
+    const std::string json = f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                    "{\"samplers\":[" + sampler(times, rotations, "LINEAR") + "," + sampler(times, moves, "LINEAR") +
+                                        "],\"channels\":[" + channel(0, 0, "rotation") + "," + channel(1, 0, "translation") + "]}");
+    const scene::Scene s = sceneOf(json);
+    const scene::Object& o = s.objects[0];
+    checkNear(o.track.curve->values[0], id);
+    checkNear(o.track.curve->values[1], turned, 1e-7);
+    checkNear(o.track.curve->values[2], id);
+    checkNear(o.translationCurve->values[0], Vec3{1, 0, 0});
+    checkNear(o.translationCurve->values[1], Vec3{0, 0, 0});  // not substituted: zero
+    checkNear(o.translationCurve->values[2], Vec3{0, 0, 7});
+
+    // Indices that do not increase, or point past the accessor, are errors at the channel's sampler.
+    test::GltfFixture g;
+    const int m = g.triangleMesh();
+    const int t = g.floats({0, 1, 2}, "SCALAR");
+    const int unordered = g.sparseFloats(3, "VEC3", -1, {2, 1}, {1, 0, 0, 0, 1, 0});
+    const int past = g.sparseFloats(3, "VEC3", -1, {3}, {1, 0, 0});
+    const auto bad = [&](int accessor) {
+        return errorOf(g.json("{\"mesh\":" + std::to_string(m) + "}",
+                              "{\"samplers\":[" + sampler(t, accessor, "LINEAR") + "],\"channels\":[" + channel(0, 0, "translation") + "]}"));
+    };
+    CHECK(bad(unordered).find("animations[0].samplers[0].output: (accessor " + std::to_string(unordered) +
+                              "): its sparse indices must increase strictly; index 1 does not") != std::string::npos);
+    CHECK(bad(past).find("its sparse index 0 is past the accessor's 3 elements") != std::string::npos);
+}
+
 TEST_CASE("glTF: a hierarchy's world matrices compose parent and child, and --animation picks one of several") {
     test::GltfFixture f;
     const int mesh = f.triangleMesh();

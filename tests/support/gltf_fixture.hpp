@@ -38,6 +38,21 @@ public:
     int bytes(const std::vector<std::int8_t>& values, const std::string& type, bool normalized = true) {
         return add(values.data(), values.size(), 5120, values.size() / std::size_t(componentsOf(type)), type, normalized, "");
     }
+    /// A sparse float accessor of `count` elements: over the elements of
+    /// accessor `base` (or zeros when base < 0), `values` at `at` (unsigned
+    /// shorts, as written: not checked here, so tests can break them).
+    int sparseFloats(std::size_t count, const std::string& type, int base, const std::vector<std::uint16_t>& at,
+                     const std::vector<float>& values) {
+        const int indexView = rawView(at.data(), at.size() * 2), valueView = rawView(values.data(), values.size() * 4);
+        std::string json = "{";
+        if (base >= 0) json += "\"bufferView\":" + std::to_string(viewOf_[std::size_t(base)]) + ",";
+        json += "\"componentType\":5126,\"count\":" + std::to_string(count) + ",\"type\":\"" + type +
+                "\",\"sparse\":{\"count\":" + std::to_string(at.size()) + ",\"indices\":{\"bufferView\":" +
+                std::to_string(indexView) + ",\"componentType\":5123},\"values\":{\"bufferView\":" + std::to_string(valueView) + "}}}";
+        accessors_.push_back(json);
+        viewOf_.push_back(-1);
+        return int(accessors_.size()) - 1;
+    }
     int indices(const std::vector<std::uint16_t>& values) {
         return add(values.data(), values.size() * 2, 5123, values.size(), "SCALAR", false, "");
     }
@@ -87,13 +102,18 @@ private:
         }
         return out;
     }
-    int add(const void* data, std::size_t size, int componentType, std::size_t count, const std::string& type, bool normalized,
-            const std::string& extra) {
+    int rawView(const void* data, std::size_t size) {
         while (bin_.size() % 4) bin_.push_back(0);  // every accessor aligned to its component size
         const std::size_t offset = bin_.size();
         bin_.resize(offset + size);
         std::memcpy(bin_.data() + offset, data, size);
         views_.push_back("{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(size) + "}");
+        return int(views_.size()) - 1;
+    }
+    int add(const void* data, std::size_t size, int componentType, std::size_t count, const std::string& type, bool normalized,
+            const std::string& extra) {
+        rawView(data, size);
+        viewOf_.push_back(int(views_.size()) - 1);
         accessors_.push_back("{\"bufferView\":" + std::to_string(views_.size() - 1) + ",\"componentType\":" +
                              std::to_string(componentType) + (normalized ? ",\"normalized\":true" : "") +
                              ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"" + extra + "}");
@@ -102,6 +122,7 @@ private:
 
     std::vector<unsigned char> bin_;
     std::vector<std::string> views_, accessors_, meshes_;
+    std::vector<int> viewOf_;  ///< each accessor's bufferView, -1 for sparse ones
 };
 
 }  // namespace versor::test
