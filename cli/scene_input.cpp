@@ -12,11 +12,15 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options) {
     command.add_option("--animation", options.animation,
                        "For a glTF asset given as the scene: the animation to play, by name or index (default: the first)")
         ->type_name("NAME|INDEX");
+    command.add_option("--camera", options.camera,
+                       "For a glTF asset given as the scene: the camera to look through, by name or index, or auto "
+                       "(default: its first camera, else automatic framing)")
+        ->type_name("NAME|INDEX|auto");
 }
 
 std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
                                                scene::Diagnostic* firstError) {
-    scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead, options.animation});
+    scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead, options.animation, options.camera});
     result.diagnostics.print(std::cerr);
     if (!result.scene) {
         const std::size_t n = result.diagnostics.errorCount();

@@ -14,6 +14,7 @@ namespace versor::cli {
 struct SceneInputOptions {
     std::vector<std::string> allowRead;  ///< --allow-read DIR, repeatable
     std::string animation;               ///< --animation NAME|INDEX, for a glTF asset
+    std::string camera;                  ///< --camera NAME|INDEX|auto, for a glTF asset
 };
 void addSceneInputOptions(CLI::App& command, SceneInputOptions& options);
 

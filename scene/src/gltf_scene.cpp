@@ -1,9 +1,9 @@
 // A glTF 2.0 asset as a versor scene: its node tree as objects (parents,
 // translation, rotation, scale or a fixed matrix), each node's mesh in the
-// node's own coordinates, and one animation's channels as glTF curves,
-// played exactly as the spec says (animation.hpp, evaluateCurve). The camera
-// and lights are versor's automatic ones, the output its defaults, and the
-// length the animation's last key time.
+// node's own coordinates, one animation's channels as glTF curves, played
+// exactly as the spec says (animation.hpp, evaluateCurve), and a camera node
+// to look through. The lights are versor's default rig, the output its
+// defaults, and the length the animation's last key time.
 //
 // Every message names the glTF's JSON path of the fault
 // ("animations[0].samplers[1].input: ..."), never the file's bytes.
@@ -12,12 +12,14 @@
 #include <filesystem>
 #include <map>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "gltf_document.hpp"
 #include "gltf_geometry.hpp"
 #include "mesh_readers.hpp"
 #include "scene_files.hpp"
+#include "versor/scene/animation.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/frames.hpp"
 
@@ -43,6 +45,7 @@ public:
         if (diagnostics_.hasErrors()) return std::nullopt;
         scene_.evaluationOrder.resize(scene_.objects.size());
         for (std::size_t i = 0; i < scene_.objects.size(); ++i) scene_.evaluationOrder[i] = i;  // parents come first
+        if (!chooseCamera()) return std::nullopt;
         const double frames = length_ > 0 ? frameCountForDuration(length_, scene_.output.fps, false) : 1;
         if (!(frames <= double(Limits::maxFrames))) {
             error(animationPath_, "the animation lasts " + std::to_string(length_) + " s, more than " +
@@ -136,6 +139,7 @@ private:
             object.meshName = "meshes[" + std::to_string(node.mesh) + "]";
             object.color = baseColor(std::size_t(node.mesh));
         }
+        if (node.camera >= 0) cameraNodes_.push_back(index);
         if (node.skin >= 0) warning(nodePath(index) + ".skin", "skinning is not drawn: the mesh is drawn in its bind pose");
         objectOfNode_[index] = scene_.objects.size();
         scene_.objects.push_back(std::move(object));
@@ -186,6 +190,69 @@ private:
         const std::vector<double>& f = model_.materials[std::size_t(material)].pbrMetallicRoughness.baseColorFactor;
         if (f.size() < 3 || !std::all_of(f.begin(), f.begin() + 3, [](double v) { return v >= 0 && v <= 1; })) return {0.8, 0.8, 0.8};
         return {f[0], f[1], f[2]};
+    }
+
+    // --- The camera ------------------------------------------------------------
+
+    // The camera node to look through: the one `--camera` names (a camera's
+    // name, its node's name, or an index into `cameras`), else the first in
+    // the node tree; none with "auto" or when the asset has none.
+    bool chooseCamera() {
+        const std::string& wanted = options_.camera;
+        if (wanted == "auto") return true;
+        std::optional<std::size_t> node;
+        for (const std::size_t n : cameraNodes_) {
+            const int camera = model_.nodes[n].camera;
+            if (std::size_t(camera) >= model_.cameras.size())
+                return error(nodePath(n) + ".camera", "names camera " + std::to_string(camera) + ", which does not exist");
+            const bool named = wanted.empty() || model_.nodes[n].name == wanted || model_.cameras[std::size_t(camera)].name == wanted ||
+                               wanted == std::to_string(camera);
+            if (named && !node) node = n;
+        }
+        if (!node) {
+            if (wanted.empty()) return true;
+            std::string have;
+            for (std::size_t i = 0; i < model_.cameras.size() && i < 20; ++i)
+                have += (i ? ", " : "") + std::to_string(i) +
+                        (model_.cameras[i].name.empty() ? "" : " (\"" + printable(model_.cameras[i].name, 60) + "\")");
+            return error("cameras", "no camera in the scene's nodes is named or numbered " + printable(wanted) +
+                                        (have.empty() ? "; the file has none" : "; the file has " + have) + " (or use --camera auto)");
+        }
+        const std::size_t n = *node;
+        const std::size_t cameraIndex = std::size_t(model_.nodes[n].camera);
+        const tinygltf::Camera& c = model_.cameras[cameraIndex];
+        const std::string path = "cameras[" + std::to_string(cameraIndex) + "]";
+        Camera camera;
+        if (c.type == "perspective") {
+            const double yfov = c.perspective.yfov * 180 / 3.14159265358979323846;
+            if (!(yfov > 0 && yfov < 180)) return error(path + ".perspective.yfov", "expected a vertical field of view above 0 and below pi");
+            camera.fovDegrees = yfov;
+        } else if (c.type == "orthographic") {
+            if (!(std::abs(c.orthographic.ymag) > 0 && std::abs(c.orthographic.ymag) <= Limits::maxCoordinate))
+                return error(path + ".orthographic.ymag", "expected a half height above 0");
+            camera.projection = Projection::Orthographic;
+            camera.height = 2 * std::abs(c.orthographic.ymag);
+        } else {
+            return error(path + ".type", "expected \"perspective\" or \"orthographic\"");
+        }
+        // The node's pose at t = 0: glTF cameras look down their -z with +y up.
+        std::vector<ObjectState> states;
+        evaluateScene(scene_, 0, states);
+        const glm::dmat4& world = states[objectOfNode_[n]].world;
+        const glm::dvec3 position(world[3]);
+        const glm::dvec3 forward = -glm::dvec3(world[2]), up = glm::dvec3(world[1]);
+        if (!(glm::length(forward) > 1e-12) || !(glm::length(glm::cross(glm::normalize(forward), up)) > 1e-9))
+            return error(nodePath(n), "the camera's node transform leaves it no view direction or no up");
+        camera.position = position;
+        camera.target = position + glm::normalize(forward);
+        camera.up = glm::normalize(up);
+        scene_.camera = camera;
+        const Object& o = scene_.objects[objectOfNode_[n]];
+        bool moving = o.track.curve || o.translationCurve || o.scaleCurve;
+        for (std::size_t p = o.parent ? *o.parent : kNone; p != kNone && !moving; p = scene_.objects[p].parent.value_or(kNone))
+            moving = scene_.objects[p].track.curve || scene_.objects[p].translationCurve || scene_.objects[p].scaleCurve;
+        if (moving) warning(nodePath(n), "the camera is animated; versor looks through it as it is at t = 0");
+        return true;
     }
 
     // --- The animation ---------------------------------------------------------
@@ -393,6 +460,7 @@ private:
     Diagnostics& diagnostics_;
     Scene scene_;
     std::vector<std::size_t> objectOfNode_;
+    std::vector<std::size_t> cameraNodes_;  ///< nodes with a camera, in tree order
     std::map<std::size_t, std::shared_ptr<const Mesh>> meshes_;
     std::size_t triangles_ = 0;
     double length_ = 0;

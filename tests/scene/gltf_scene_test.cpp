@@ -15,6 +15,13 @@
 #include "versor/scene/loader.hpp"
 
 using namespace versor;
+
+namespace {
+std::string withCameras(const std::string& json, const std::string& cameras) {
+    // The fixture writes no cameras; they go in before the closing brace.
+    return json.substr(0, json.size() - 1) + ",\"cameras\":[" + cameras + "]}";
+}
+}  // namespace
 using versor::Quatd;
 using scene::Vec3;
 namespace fs = std::filesystem;
@@ -294,4 +301,51 @@ TEST_CASE("glTF: morph target weights and skins are named as not drawn, and an a
     const scene::Scene s = sceneOf(still.json("{\"mesh\":" + std::to_string(m) + ",\"rotation\":[0,0,0.7071068,0.7071068]}", ""));
     CHECK(s.output.frameCount == 1);
     checkNear(scene::evaluateRotation(s.objects[0].track, 0), about({0, 0, 1}, 90), 1e-7);
+}
+
+TEST_CASE("glTF: the asset's camera is looked through, and --camera picks one or none") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    // A camera 10 units up +z under a parent turned 90° about y: it sits at
+    // (10, 0, 0) looking down -x. Another, orthographic, named "top".
+    const Quatd quarter = about({0, 1, 0}, 90);
+    const std::string nodes =
+        "{\"mesh\":" + std::to_string(mesh) + "},"
+        "{\"name\":\"rig\",\"rotation\":[" + std::to_string(quarter.x()) + "," + std::to_string(quarter.y()) + "," +
+        std::to_string(quarter.z()) + "," + std::to_string(quarter.w()) + "],\"children\":[2]},"
+        "{\"name\":\"eye\",\"camera\":0,\"translation\":[0,0,10]},"
+        "{\"name\":\"above\",\"camera\":1,\"translation\":[0,5,0],\"rotation\":[-0.70710678,0,0,0.70710678]}";
+    const std::string json = withCameras(f.json(nodes, "", "{\"nodes\":[0,1,3]}"),
+                                         "{\"type\":\"perspective\",\"perspective\":{\"yfov\":0.5,\"znear\":0.1}},"
+                                         "{\"name\":\"top\",\"type\":\"orthographic\",\"orthographic\":{\"xmag\":2,\"ymag\":1.5,\"znear\":0.1,\"zfar\":100}}");
+    const scene::Scene s = sceneOf(json);
+    REQUIRE(s.camera);
+    checkNear(s.camera->position, Vec3{10, 0, 0}, 1e-5);
+    checkNear(s.camera->target, Vec3{9, 0, 0}, 1e-5);
+    checkNear(s.camera->up, Vec3{0, 1, 0}, 1e-6);
+    CHECK(s.camera->fovDegrees == doctest::Approx(0.5 * 180 / kPi));
+    CHECK(s.camera->projection == scene::Projection::Perspective);
+
+    scene::LoadOptions pick;
+    for (const std::string name : {"top", "above", "1"}) {
+        pick.camera = name;
+        const fs::path file = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-scene" / "cameras.gltf";
+        std::ofstream(file, std::ios::binary) << json;
+        const auto r = scene::loadSceneFile(file.string(), pick);
+        REQUIRE(r.scene);
+        REQUIRE(r.scene->camera);
+        CHECK(r.scene->camera->projection == scene::Projection::Orthographic);
+        CHECK(r.scene->camera->height == doctest::Approx(3));
+        checkNear(r.scene->camera->position, Vec3{0, 5, 0}, 1e-6);
+        checkNear(r.scene->camera->target, Vec3{0, 4, 0}, 1e-6);  // turned -90° about x: looking down
+        checkNear(r.scene->camera->up, Vec3{0, 0, -1}, 1e-6);
+    }
+    pick.camera = "auto";
+    const fs::path file = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-scene" / "cameras.gltf";
+    CHECK_FALSE(scene::loadSceneFile(file.string(), pick).scene->camera);
+    pick.camera = "side";
+    const auto none = scene::loadSceneFile(file.string(), pick);
+    CHECK_FALSE(none.scene);
+    CHECK(test::messages(none).find("cameras: no camera in the scene's nodes is named or numbered side; the file has 0, 1 (\"top\")") !=
+          std::string::npos);
 }

@@ -54,6 +54,10 @@ struct LoadOptions {
     /// For a glTF asset given as the scene: the animation to play, by name
     /// or index (`--animation`); empty: the first.
     std::string animation;
+    /// For a glTF asset given as the scene: the camera to look through, by
+    /// its name, its node's name or its index (`--camera`); "auto": versor's
+    /// automatic framing; empty: the first camera in the node tree, if any.
+    std::string camera;
 };
 
 /// Loads and validates a scene file: TOML, or a glTF 2.0 asset (.gltf,
