@@ -9,6 +9,7 @@ configure_file(demo_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp @ONL
 add_executable(versor
   check_command.cpp
   diff_command.cpp
+  export_command.cpp
   main.cpp
   progress_printer.cpp
   render_command.cpp

@@ -34,6 +34,7 @@ versor_add_library(scene
     src/file_access.cpp
     src/frames.cpp
     src/gltf_document.cpp
+    src/gltf_export.cpp
     src/gltf_reader.cpp
     src/gltf_scene.cpp
     src/key_file.cpp

@@ -29,3 +29,10 @@ foreach(scene ${example_scenes})
     COMMAND versor check ${scene} --golden ${PROJECT_SOURCE_DIR}/tests/golden/${name}
             --report ${CMAKE_CURRENT_BINARY_DIR}/golden-reports/${name})
 endforeach()
+
+# `versor export` writes glTF every viewer accepts: each example scene's
+# export, binary and JSON, passes the Khronos glTF validator with no error.
+add_test(NAME gltf/exports-pass-the-khronos-validator
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate-exports $<TARGET_FILE:versor> ${PROJECT_SOURCE_DIR}/scenes
+          ${CMAKE_CURRENT_BINARY_DIR}/gltf-validator)
+set_tests_properties(gltf/exports-pass-the-khronos-validator PROPERTIES TIMEOUT 300)

@@ -71,6 +71,31 @@ private:
 
     // --- Nodes ---------------------------------------------------------------
 
+    // An asset versor exported keeps its frame rate and size in the scene's
+    // extras ({"versor": {"fps": F, "size": [W, H]}}); values out of versor's
+    // range are ignored with a warning, as another tool may have written them.
+    void readOutputExtras(const tinygltf::Value& extras, const std::string& path) {
+        if (!extras.IsObject() || !extras.Has("versor")) return;
+        const tinygltf::Value& v = extras.Get("versor");
+        if (!v.IsObject()) return;
+        if (v.Has("fps")) {
+            const tinygltf::Value& fps = v.Get("fps");
+            if (fps.IsNumber() && fps.GetNumberAsDouble() > 0 && fps.GetNumberAsDouble() <= Limits::maxFps)
+                scene_.output.fps = fps.GetNumberAsDouble();
+            else warning(path + ".extras.versor.fps", "expected frames a second above 0 and at most 1000; ignored");
+        }
+        if (v.Has("size")) {
+            const tinygltf::Value& size = v.Get("size");
+            const auto side = [&](int i) {
+                return size.IsArray() && size.ArrayLen() == 2 && size.Get(i).IsInt() ? size.Get(i).GetNumberAsInt() : 0;
+            };
+            const int w = side(0), h = side(1);
+            if (w >= 1 && h >= 1 && w <= Limits::maxSide && h <= Limits::maxSide && std::int64_t(w) * h <= Limits::maxPixels)
+                scene_.output.width = w, scene_.output.height = h;
+            else warning(path + ".extras.versor.size", "expected [width, height] in pixels versor can draw; ignored");
+        }
+    }
+
     bool collectNodes() {
         const std::size_t nodeCount = model_.nodes.size();
         std::vector<int> roots;
@@ -78,6 +103,7 @@ private:
             const int chosen = model_.defaultScene >= 0 ? model_.defaultScene : 0;
             if (std::size_t(chosen) >= model_.scenes.size()) return error("scene", "the default scene does not exist");
             roots = model_.scenes[std::size_t(chosen)].nodes;
+            readOutputExtras(model_.scenes[std::size_t(chosen)].extras, "scenes[" + std::to_string(chosen) + "]");
         } else {
             std::vector<char> child(nodeCount, 0);
             for (const tinygltf::Node& n : model_.nodes)
@@ -189,7 +215,9 @@ private:
         if (material < 0 || std::size_t(material) >= model_.materials.size()) return {0.8, 0.8, 0.8};
         const std::vector<double>& f = model_.materials[std::size_t(material)].pbrMetallicRoughness.baseColorFactor;
         if (f.size() < 3 || !std::all_of(f.begin(), f.begin() + 3, [](double v) { return v >= 0 && v <= 1; })) return {0.8, 0.8, 0.8};
-        return {f[0], f[1], f[2]};
+        // glTF's factors are linear; versor's colours are sRGB, as scene files write them.
+        const auto srgb = [](double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+        return {srgb(f[0]), srgb(f[1]), srgb(f[2])};
     }
 
     // --- The camera ------------------------------------------------------------

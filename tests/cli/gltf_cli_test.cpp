@@ -86,3 +86,23 @@ TEST_CASE("glTF: a bad asset or an unknown --animation is bad input naming the f
     versor::test::writeFile(dir / "notjson.glb", "glTF but not really");
     CHECK(runVersor("validate " + (dir / "notjson.glb").string()).status == 2);
 }
+
+TEST_CASE("export: a scene written as glTF renders as the scene does, and a wrong file name is bad input") {
+    const auto dir = scratchDirectory("gltf-export");
+    const std::string scene = std::string(VERSOR_SCENES_DIR) + "/hierarchy.toml";
+    const auto exported = runVersor("export " + scene + " -o " + (dir / "hierarchy.glb").string());
+    CHECK(exported.status == 0);
+    CHECK(exported.out.find("versor export: 2 objects, 61 frames, to ") == 0);
+    REQUIRE(runVersor("render " + scene + " --frames 0-60 -q -o " + (dir / "toml").string()).status == 0);
+    REQUIRE(runVersor("render " + (dir / "hierarchy.glb").string() + " --frames 0-60 -q -o " + (dir / "glb").string()).status == 0);
+    for (const char* name : {"frame_0000.png", "frame_0030.png", "frame_0060.png"}) {
+        CAPTURE(name);
+        // The same frame size and rate come back from the asset; within versor's default tolerances.
+        const auto same = runVersor("diff " + (dir / "toml" / name).string() + " " + (dir / "glb" / name).string());
+        CHECK(same.status == 0);
+    }
+    const auto wrong = runVersor("export " + scene + " -o " + (dir / "hierarchy.obj").string());
+    CHECK(wrong.status == 2);
+    CHECK(wrong.err.find("expected a file name ending in .glb or .gltf") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "hierarchy.obj"));
+}

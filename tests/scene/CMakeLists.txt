@@ -2,6 +2,7 @@ add_executable(scene_tests
   animation_test.cpp
   example_scenes_test.cpp
   gltf_reader_test.cpp
+  gltf_export_test.cpp
   gltf_scene_test.cpp
   loader_errors_test.cpp
   key_file_test.cpp

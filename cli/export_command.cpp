@@ -1,0 +1,52 @@
+// versor export SCENE -o FILE.glb|FILE.gltf: the scene as a glTF 2.0 asset
+// that any glTF viewer plays as versor renders it (docs/gltf.md, "Export").
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "scene_input.hpp"
+#include "versor/render/safe_files.hpp"
+#include "versor/scene/file_access.hpp"
+#include "versor/scene/gltf_export.hpp"
+
+namespace versor::cli {
+
+Command addExportCommand(CLI::App& app) {
+    struct Options {
+        std::string path, output;
+        SceneInputOptions input;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("export", "Write a scene as a glTF 2.0 asset, its animation baked one key a frame");
+    cmd->add_option("scene", o->path, "Scene file (TOML, or a glTF asset)")->required();
+    cmd->add_option("-o,--output", o->output, "The glTF file to write: .glb (binary) or .gltf (JSON, one file)")->required();
+    addSceneInputOptions(*cmd, o->input);
+    return [o]() -> int {
+        std::string extension = std::filesystem::path(o->output).extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (extension != ".glb" && extension != ".gltf") {
+            std::cerr << "versor export: -o " << scene::printable(o->output, 4096) << ": expected a file name ending in .glb or .gltf\n";
+            return kBadInput;
+        }
+        const auto scene = loadSceneReporting(o->path, o->input);
+        if (!scene) return kBadInput;
+        std::string bytes;
+        if (const auto problem = scene::exportGltf(*scene, extension == ".glb", bytes)) {
+            std::cerr << "versor export: error: " << *problem << "\n";
+            return kSystemFailure;
+        }
+        // Through a new file and a rename: a failure never leaves half an asset under the name.
+        if (const auto problem = render::replaceFile(o->output, bytes)) {
+            std::cerr << "versor export: error: " << *problem << "\n";
+            return kSystemFailure;
+        }
+        std::cout << "versor export: " << scene->objects.size() << (scene->objects.size() == 1 ? " object, " : " objects, ")
+                  << scene->output.frameCount << (scene->output.frameCount == 1 ? " frame" : " frames") << ", to "
+                  << scene::printable(o->output, 4096) << "\n";
+        return kSuccess;
+    };
+}
+
+}  // namespace versor::cli

@@ -1,0 +1,19 @@
+#pragma once
+// Any versor scene as a glTF 2.0 asset, so that every glTF viewer plays what
+// versor renders (docs/gltf.md, "Export").
+#include <optional>
+#include <string>
+
+#include "versor/scene/scene.hpp"
+
+namespace versor::scene {
+
+/// The scene as glTF: a node per object (named as the object, with its
+/// parent), its mesh with the object's colour, the scene's camera when it
+/// sets one, and the whole animation baked as one LINEAR key per frame for
+/// every channel that moves. At a frame's time the asset's world matrices are
+/// versor's to float32 rounding. `binary`: a GLB container, else glTF JSON
+/// with its buffer as a data: URI. Sets `bytes`, or returns why it cannot.
+std::optional<std::string> exportGltf(const Scene& scene, bool binary, std::string& bytes);
+
+}  // namespace versor::scene
