@@ -43,6 +43,7 @@ public:
                 if (!addPrimitive(std::size_t(instance.mesh), p, instance.world)) return false;
             }
         }
+        finishColors();
         return true;
     }
 
@@ -52,6 +53,7 @@ public:
         const tinygltf::Mesh& mesh = model_.meshes[meshIndex];
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
             if (!addPrimitive(meshIndex, p, glm::dmat4(1))) return false;
+        finishColors();
         return true;
     }
 
@@ -66,6 +68,26 @@ private:
         int mesh;
         glm::dmat4 world;
     };
+
+    // The material's baseColorFactor (linear RGB); white without a usable one.
+    glm::dvec3 baseColorFactor(int material) const {
+        if (material < 0 || std::size_t(material) >= model_.materials.size()) return glm::dvec3(1);
+        const std::vector<double>& f = model_.materials[std::size_t(material)].pbrMetallicRoughness.baseColorFactor;
+        if (f.size() < 3 || !std::all_of(f.begin(), f.begin() + 3, [](double v) { return v >= 0 && v <= 1; })) return glm::dvec3(1);
+        return {f[0], f[1], f[2]};
+    }
+
+    // versor's vertex colours are sRGB, as its scene files' colours are.
+    static double srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; }
+
+    // Primitives of more than one colour, or with COLOR_0, make a mesh of
+    // vertex colours; primitives of one colour leave the object's colour to
+    // the scene.
+    void noteColor(const glm::dvec3& factor) {
+        if (!firstColor_) firstColor_ = factor;
+        else if (*firstColor_ != factor) vertexColors_ = true;
+    }
+    void finishColors() { mesh_.hasVertexColors = mesh_.hasVertexColors || vertexColors_; }
 
     bool fail(const std::string& what) {
         error_ = at(source_, what);
@@ -192,6 +214,23 @@ private:
             if (!accessor(normal->second, 3, Use{meshIndex, primitiveIndex, "NORMAL"}, normals)) return false;
             if (normals.count != positions.count) return fail(name() + ": NORMAL and POSITION have different counts");
         }
+        // The primitive's colour: its material's baseColorFactor times COLOR_0
+        // (glTF 2.0, "Metallic-Roughness Material"), both linear.
+        const glm::dvec3 factor = baseColorFactor(primitive.material);
+        noteColor(factor);
+        AccessorData colors;
+        const auto color0 = primitive.attributes.find("COLOR_0");
+        const bool haveColors = color0 != primitive.attributes.end();
+        if (haveColors) {
+            const int index = color0->second;
+            const bool rgba = index >= 0 && std::size_t(index) < model_.accessors.size() &&
+                              model_.accessors[std::size_t(index)].type == TINYGLTF_TYPE_VEC4;
+            if (!accessor(index, rgba ? 4 : 3, Use{meshIndex, primitiveIndex, "COLOR_0"}, colors)) return false;
+            if (colors.count != positions.count) return fail(name() + ": COLOR_0 and POSITION have different counts");
+            if (colors.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !colors.normalized)
+                return fail(name() + ": COLOR_0 must be floats or normalized unsigned bytes or shorts");
+            vertexColors_ = true;
+        }
         const bool indexed = primitive.indices >= 0;
         if (indexed) {
             if (!accessor(primitive.indices, 1, Use{meshIndex, primitiveIndex, "indices"}, indices)) return false;
@@ -237,6 +276,10 @@ private:
                 return fail(name() + ": POSITION vertex " + std::to_string(v) + " is not finite");
             const glm::dvec3 placed = glm::dvec3(world * glm::dvec4(local, 1));
             Vertex vertex{glm::vec3(0), glm::vec3(0), glm::vec3(1)};
+            for (int c = 0; c < 3; ++c) {
+                const double shade = factor[c] * (haveColors ? colors.value(v, c) : 1.0);
+                vertex.color[c] = float(srgb(std::isfinite(shade) ? std::clamp(shade, 0.0, 1.0) : 0.0));
+            }
             for (int axis = 0; axis < 3; ++axis)
                 if (!toFiniteFloat(placed[axis], vertex.position[axis]))
                     return fail(name() + ": POSITION vertex " + std::to_string(v) + " is not finite once its node's transform is applied");
@@ -276,6 +319,8 @@ private:
     std::string& error_;
     std::size_t primitiveInstances_ = 0;
     CheckedAccessors& accessors_;
+    std::optional<glm::dvec3> firstColor_;
+    bool vertexColors_ = false;
 };
 
 }  // namespace

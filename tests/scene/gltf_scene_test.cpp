@@ -349,3 +349,37 @@ TEST_CASE("glTF: the asset's camera is looked through, and --camera picks one or
     CHECK(test::messages(none).find("cameras: no camera in the scene's nodes is named or numbered side; the file has 0, 1 (\"top\")") !=
           std::string::npos);
 }
+
+TEST_CASE("glTF: primitives of different materials, and COLOR_0, become vertex colours in sRGB") {
+    test::GltfFixture f;
+    const int left = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+    const int right = f.floats({2, 0, 0, 3, 0, 0, 2, 1, 0}, "VEC3", true);
+    const int color0 = f.floats({1, 1, 1, 0.5f, 0.5f, 0.5f, 0, 0, 0}, "VEC3");
+    f.materials = "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[1,0,0,1]}},{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.2,0.2,1,1]}}";
+    const int mesh = f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(left) + "},\"material\":0},"
+                            "{\"attributes\":{\"POSITION\":" + std::to_string(right) + ",\"COLOR_0\":" + std::to_string(color0) +
+                            "},\"material\":1}]}");
+    const scene::Scene s = sceneOf(f.json("{\"mesh\":" + std::to_string(mesh) + "}", ""));
+    const scene::Mesh& m = *s.objects[0].mesh;
+    REQUIRE(m.hasVertexColors);
+    const auto srgb = [](double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+    const auto colorAt = [&](float x, float y) {
+        for (const scene::Vertex& v : m.vertices)
+            if (v.position.x == x && v.position.y == y) return Vec3{v.color.x, v.color.y, v.color.z};
+        FAIL("no vertex at (" << x << ", " << y << ")");
+        return Vec3{};
+    };
+    checkNear(colorAt(0, 0), Vec3{1, 0, 0});
+    checkNear(colorAt(2, 0), Vec3{srgb(0.2), srgb(0.2), 1});             // COLOR_0 white times the factor
+    checkNear(colorAt(3, 0), Vec3{srgb(0.1), srgb(0.1), srgb(0.5)});     // COLOR_0 0.5 times the factor
+    checkNear(colorAt(2, 1), Vec3{0, 0, 0});
+
+    // One material for the whole mesh: no vertex colours, the object takes its colour.
+    test::GltfFixture one;
+    const int p = one.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+    one.materials = "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.25,1,1]}}";
+    const int single = one.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(p) + "},\"material\":0}]}");
+    const scene::Scene plain = sceneOf(one.json("{\"mesh\":" + std::to_string(single) + "}", ""));
+    CHECK_FALSE(plain.objects[0].mesh->hasVertexColors);
+    checkNear(plain.objects[0].color, Vec3{srgb(0.5), srgb(0.25), 1});
+}

@@ -64,6 +64,14 @@ public:
         return int(meshes_.size()) - 1;
     }
 
+    /// A mesh written by the test (its primitives' JSON); its index.
+    int mesh(const std::string& json) {
+        meshes_.push_back(json);
+        return int(meshes_.size()) - 1;
+    }
+    /// The contents of the file's "materials" array.
+    std::string materials;
+
     /// The whole file: `nodes`, `animations` and `scenes` are JSON arrays'
     /// contents as the test writes them.
     std::string json(const std::string& nodes, const std::string& animations, const std::string& scenes = "") const {
@@ -71,6 +79,7 @@ public:
         if (!scenes.empty()) out += "\"scene\":0,\"scenes\":[" + scenes + "],";
         out += "\"nodes\":[" + nodes + "],";
         out += "\"meshes\":[" + join(meshes_) + "],";
+        if (!materials.empty()) out += "\"materials\":[" + materials + "],";
         if (!animations.empty()) out += "\"animations\":[" + animations + "],";
         out += "\"accessors\":[" + join(accessors_) + "],";
         out += "\"bufferViews\":[" + join(views_) + "],";
