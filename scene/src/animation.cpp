@@ -104,7 +104,7 @@ struct Hermite {
 }  // namespace
 
 Vec3 evaluateCurve(const Vec3Curve& curve, double t) {
-    const CurvePlace<Vec3> p = placeOn(curve, t);
+    const CurvePlace<Vec3> p = placeOn(curve, curve.curveTime(t));
     if (p.at) return curve.value(p.k);
     const std::size_t k = p.k;
     switch (curve.interp) {
@@ -120,7 +120,7 @@ Vec3 evaluateCurve(const Vec3Curve& curve, double t) {
 }
 
 Quatd evaluateCurve(const QuatCurve& curve, double t) {
-    const CurvePlace<Quatd> p = placeOn(curve, t);
+    const CurvePlace<Quatd> p = placeOn(curve, curve.curveTime(t));
     if (p.at) return curve.value(p.k);
     const std::size_t k = p.k;
     switch (curve.interp) {
@@ -205,6 +205,33 @@ glm::dmat4 localTransform(const Object& object, const Quatd& rotation, double t)
     m = m * toMatrix4(rotation) * toMatrix4(object.orient);
     m = glm::scale(m, scale);
     return glm::translate(m, -object.pivot);
+}
+
+LocalReach localReach(const Object& o) {
+    // The largest length among a curve's values (tangents, which a cubic
+    // spline scales by its key interval, counted at the longest interval:
+    // the Hermite basis keeps the curve within values + tangent·dt).
+    const auto largest = [](const Vec3Curve* curve, const Vec3& fixed) {
+        if (!curve) return glm::length(fixed);
+        double span = 0, m = 0;
+        for (std::size_t k = 0; k + 1 < curve->keyCount(); ++k) span = std::max(span, curve->times[k + 1] - curve->times[k]);
+        for (std::size_t i = 0; i < curve->values.size(); ++i) {
+            const bool tangent = curve->interp == CurveInterpolation::CubicSpline && i % 3 != 1;
+            m = std::max(m, glm::length(curve->values[i]) * (tangent ? span : 1.0));
+        }
+        return m;
+    };
+    if (o.matrix) {
+        // Column-major: the first three columns stretch a length at most by the sum of their entries' sizes.
+        const auto& m = *o.matrix;
+        double stretch = 0;
+        for (std::size_t k = 0; k < 12; ++k) stretch += std::abs(m[k]);
+        return {stretch, glm::length(Vec3(m[12], m[13], m[14]))};
+    }
+    const double scale = o.scaleCurve ? largest(o.scaleCurve.get(), o.scale)
+                                      : std::max({std::abs(o.scale.x), std::abs(o.scale.y), std::abs(o.scale.z)});
+    const double translation = largest(o.translationCurve.get(), o.position + o.pivot);
+    return {scale, translation + scale * glm::length(o.pivot)};
 }
 
 void evaluateScene(const Scene& scene, double t, std::vector<ObjectState>& states) {

@@ -437,38 +437,16 @@ private:
         return true;
     }
 
-    // Every vertex stays within maxWorldExtent of the origin at every time:
+    // Every vertex stays within maxWorldExtent of the origin at every time,
     // bounded from each node's largest translation and scale over its keys
-    // (a cubic spline's overshoot included), as the TOML loader bounds its objects.
+    // (animation.hpp, localReach), as the TOML loader bounds its objects.
     bool checkWorldExtent() {
-        struct Reach {
-            double scale = 1, offset = 0;
-        };
-        const auto largest = [](const Vec3Curve* curve, const Vec3& fixed) {
-            double m = std::max({std::abs(fixed.x), std::abs(fixed.y), std::abs(fixed.z)}) * std::sqrt(3.0);
-            if (!curve) return m;
-            double span = 0;
-            for (std::size_t k = 0; k + 1 < curve->keyCount(); ++k) span = std::max(span, curve->times[k + 1] - curve->times[k]);
-            for (std::size_t i = 0; i < curve->values.size(); ++i) {
-                const bool tangent = curve->interp == CurveInterpolation::CubicSpline && i % 3 != 1;
-                m = std::max(m, glm::length(curve->values[i]) * (tangent ? span : 1.0));
-            }
-            return m;
-        };
-        std::vector<Reach> reach(scene_.objects.size());
+        std::vector<LocalReach> reach(scene_.objects.size());
         for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
             const Object& o = scene_.objects[i];
-            const Reach parent = o.parent ? reach[*o.parent] : Reach{};
-            double scale = largest(o.scaleCurve.get(), o.scale), offset = largest(o.translationCurve.get(), o.position);
-            if (o.matrix) {
-                // Column-major: the first three columns map lengths (each stretched by at most
-                // the sum of their entries' sizes), the fourth is the offset.
-                const auto& m = *o.matrix;
-                scale = 0;
-                for (std::size_t k = 0; k < 12; ++k) scale += std::abs(m[k]);
-                offset = glm::length(glm::dvec3(m[12], m[13], m[14]));
-            }
-            reach[i] = {parent.scale * scale, parent.offset + parent.scale * offset};
+            const LocalReach parent = o.parent ? reach[*o.parent] : LocalReach{};
+            const LocalReach local = localReach(o);
+            reach[i] = {parent.scale * local.scale, parent.offset + parent.scale * local.offset};
             double meshRadius = 0;
             if (o.mesh)
                 for (const glm::dvec3& corner : {o.mesh->bounds.min, o.mesh->bounds.max}) meshRadius = std::max(meshRadius, glm::length(corner));

@@ -763,9 +763,9 @@ private:
         for (const std::size_t i : scene_.evaluationOrder) {
             const Object& o = scene_.objects[i];
             const Reach parent = o.parent ? reach[*o.parent] : Reach{};
-            const double scale = std::max({std::abs(o.scale.x), std::abs(o.scale.y), std::abs(o.scale.z)});
-            reach[i].scale = parent.scale * scale;
-            reach[i].offset = parent.offset + parent.scale * (glm::length(o.position + o.pivot) + scale * glm::length(o.pivot));
+            const LocalReach local = localReach(o);
+            reach[i].scale = parent.scale * local.scale;
+            reach[i].offset = parent.offset + parent.scale * local.offset;
             double meshRadius = 0;
             if (o.mesh)
                 for (const glm::dvec3& corner : {o.mesh->bounds.min, o.mesh->bounds.max}) meshRadius = std::max(meshRadius, glm::length(corner));

@@ -36,6 +36,15 @@ Quatd evaluateCurve(const QuatCurve& curve, double t);
 /// them; a glTF node's fixed matrix as it is.
 glm::dmat4 localTransform(const Object& object, const Quatd& rotation, double t);
 
+/// Bounds on an object's local transform over all time: it maps a point
+/// within r of the object's origin to within offset + scale·r of its
+/// parent's origin (rotations keep lengths; curves are bounded by their
+/// values and tangents).
+struct LocalReach {
+    double scale = 1, offset = 0;
+};
+LocalReach localReach(const Object& object);
+
 struct ObjectState {
     Quatd rotation;    ///< q(t), the animated rotation
     glm::dmat4 world;  ///< the full transform, parents included

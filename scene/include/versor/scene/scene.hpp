@@ -103,7 +103,12 @@ struct Curve {
     std::vector<Value> values;
     CurveInterpolation interp = CurveInterpolation::Linear;
     std::string channel;        ///< "animations[0].channels[2]", for messages
+    /// When the asset is placed in a TOML scene: the scene time of the
+    /// curve's time 0, and the curve's seconds per scene second.
+    double start = 0, speed = 1;
     std::size_t keyCount() const { return times.size(); }
+    double curveTime(double sceneTime) const { return (sceneTime - start) * speed; }
+    double sceneTime(double curveTimeValue) const { return start + curveTimeValue / speed; }
     /// Key k's value (the middle of its three for a cubic spline).
     const Value& value(std::size_t k) const { return interp == CurveInterpolation::CubicSpline ? values[3 * k + 1] : values[k]; }
 };
