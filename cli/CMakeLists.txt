@@ -7,6 +7,7 @@ file(READ ${demo_source} VERSOR_DEMO_SCENE)
 configure_file(demo_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp @ONLY)
 
 add_executable(versor
+  backend_option.cpp
   check_command.cpp
   diff_command.cpp
   main.cpp

@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "backend_option.hpp"
 #include "commands.hpp"
 #include "scene_input.hpp"
 #include "tolerance_options.hpp"
@@ -102,7 +103,7 @@ std::optional<std::string> appendToFile(const std::string& path, const std::stri
 Command addCheckCommand(CLI::App& app) {
     struct Options {
         std::vector<std::string> scenes;
-        std::string golden, goldenRoot, frames, report, update, shard, summary, pattern = "frame_####.png";
+        std::string golden, goldenRoot, frames, report, update, shard, summary, pattern = "frame_####.png", backend;
         int jobs = 0;
         bool quiet = false;
         regression::ToleranceOverrides tolerances;
@@ -124,6 +125,7 @@ Command addCheckCommand(CLI::App& app) {
     cmd->add_option("--pattern", o->pattern, "File names of the frames")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "Encoder threads (default: all cores)")->check(CLI::Range(1, 256));
     cmd->add_flag("-q,--quiet", o->quiet, "Print only failures and the final line");
+    addBackendOption(*cmd, o->backend);
     addToleranceOptions(*cmd, o->tolerances);
     addSceneInputOptions(*cmd, o->input);
     return [o]() {
@@ -156,6 +158,11 @@ Command addCheckCommand(CLI::App& app) {
         const auto pattern = render::FramePattern::parse(o->pattern, error);
         if (!pattern) {
             std::cerr << "versor check: --pattern: " << error << "\n";
+            return int(kBadInput);
+        }
+        const auto backend = chooseBackend(o->backend, error);
+        if (!backend) {
+            std::cerr << "versor check: " << error << "\n";
             return int(kBadInput);
         }
         const regression::UpdateMode update = o->update == "missing" ? regression::UpdateMode::Missing
@@ -239,7 +246,7 @@ Command addCheckCommand(CLI::App& app) {
                 continue;
             }
             try {
-                if (!context) context = render::createOffscreenContext();
+                if (!context) context = render::createOffscreenContext(*backend);
                 request.render.context = context.get();
                 result.outcome = regression::runCheck(*scene, request);
             } catch (const render::UnsupportedRequest& e) {

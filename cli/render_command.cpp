@@ -9,6 +9,7 @@
 #include <iostream>
 #include <thread>
 
+#include "backend_option.hpp"
 #include "commands.hpp"
 #include "demo_scene.hpp"
 #include "progress_printer.hpp"
@@ -26,7 +27,7 @@ std::atomic<bool> gStop{false};
 extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
-    std::string scene, output, frames, frame, size, pattern = "frame_####.png", pngFilter = "none";
+    std::string scene, output, frames, frame, size, pattern = "frame_####.png", pngFilter = "none", backend;
     int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
     bool demo = false, resume = false, quiet = false, timings = false;
     SceneInputOptions input;
@@ -65,9 +66,10 @@ void printTimings(const render::RenderReport& r) {
     std::printf("stage timings, milliseconds a frame (drawing thread, then encoders):\n"
                 "  evaluate %.3f  draw %.3f  read back %.3f  waiting for a free buffer %.3f\n"
                 "  encode and write %.3f (summed over encoder threads)\n"
-                "first frame on disk %.3f s after the render started\n",
+                "first frame on disk %.3f s after the render started\n"
+                "GL backend %s: %s\n",
                 1e3 * t.evaluate / n, 1e3 * t.draw / n, 1e3 * t.read / n, 1e3 * t.waitForBuffer / n, 1e3 * t.encode / n,
-                r.firstFrameSeconds);
+                r.firstFrameSeconds, r.glBackend.c_str(), r.glRenderer.c_str());
 }
 
 int run(const Options& o) {
@@ -107,6 +109,9 @@ int run(const Options& o) {
     request.frames = render::framesOf(*range);
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
+    const auto backend = chooseBackend(o.backend, error);
+    if (!backend) return badInput(error);
+    request.backend = *backend;
     request.encode.pngCompression = o.pngCompression;
     request.encode.pngFilter = parsePngFilter(o.pngFilter);
     request.outputDirectory = o.output.empty() ? (std::filesystem::path("out") / s.name).string() : o.output;
@@ -164,7 +169,8 @@ Command addRenderCommand(CLI::App& app) {
         ->check(CLI::IsMember({"none", "sub", "up", "average", "paeth", "adaptive"}))->capture_default_str();
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
-    cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline");
+    cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline and the GL backend");
+    addBackendOption(*cmd, o->backend);
     addSceneInputOptions(*cmd, o->input);
     return [o]() { return run(*o); };
 }

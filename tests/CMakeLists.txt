@@ -23,9 +23,12 @@ add_subdirectory(regression)
 # tests/golden/<scene>/, through `versor check`, the path users take.
 # `make update-goldens` rewrites the goldens that changed.
 file(GLOB example_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.toml)
-foreach(scene ${example_scenes})
-  get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME golden/${name}
-    COMMAND versor check ${scene} --golden ${PROJECT_SOURCE_DIR}/tests/golden/${name}
-            --report ${CMAKE_CURRENT_BINARY_DIR}/golden-reports/${name})
+# Each on every GL backend the build has: golden/egl/<scene>, golden/osmesa/<scene>.
+foreach(backend ${VERSOR_GL_BACKENDS})
+  foreach(scene ${example_scenes})
+    get_filename_component(name ${scene} NAME_WE)
+    add_test(NAME golden/${backend}/${name}
+      COMMAND versor check ${scene} --backend ${backend} --golden ${PROJECT_SOURCE_DIR}/tests/golden/${name}
+              --report ${CMAKE_CURRENT_BINARY_DIR}/golden-reports/${backend}/${name})
+  endforeach()
 endforeach()

@@ -1,130 +1,58 @@
+// The renderer proper: a scene's meshes and shaders on the GL, one frame
+// drawn per call. GL objects live in owning handles (gl_objects.hpp) and
+// frames leave through the read-back ring (readback_ring.hpp).
 #include "versor/render/frame_renderer.hpp"
 
 #include <algorithm>
-#include <cstring>
-#include <stdexcept>
 #include <cmath>
+#include <cstddef>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "gl.hpp"
-#include "versor/scene/loader.hpp"
+#include "gl_objects.hpp"
+#include "readback_ring.hpp"
 #include "shaders.hpp"
 #include "versor/render/render_error.hpp"
+#include "versor/scene/loader.hpp"
 
 namespace versor::render {
 
-void gl::check(const char* what) {
-    const GLenum error = glGetError();
-    if (error != GL_NO_ERROR) throw RenderError(std::string("OpenGL error ") + std::to_string(error) + " in " + what);
-}
+static_assert(FrameRenderer::kFramesInFlight == ReadbackRing::kSlots);
 
 namespace {
 
-// Throws with the GL's log when a shader or program object failed its step.
-template <class GetParameter, class GetLog, class Delete>
-void requireStatus(GLuint object, GLenum status, GetParameter getParameter, GetLog getLog, Delete destroy,
-                   const char* what) {
-    GLint ok = 0;
-    getParameter(object, status, &ok);
-    if (ok) return;
-    char log[2048] = {};
-    getLog(object, GLsizei(sizeof log), nullptr, log);
-    destroy(object);
-    throw RenderError(std::string("the GL could not ") + what + ": " + log);
-}
-
-GLuint compile(GLenum stage, const char* source) {
-    const GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, 1, &source, nullptr);
-    glCompileShader(shader);
-    requireStatus(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
-                  "compile versor's shader");
-    return shader;
-}
-
-GLuint link(const char* vertexSource, const char* fragmentSource) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertexSource), fs = compile(GL_FRAGMENT_SHADER, fragmentSource);
-    const GLuint program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glLinkProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    requireStatus(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram,
-                  "link versor's shaders");
-    return program;
-}
-
 struct GpuMesh {
-    GLuint vao = 0, vbo = 0, ibo = 0;
+    GlVertexArray vao;
+    GlBuffer vbo, ibo;
     GLsizei indexCount = 0;
 };
 
-// GL 3.3-style bind-to-edit calls throughout: libOSMesa exports the entry
-// points up to GL 3.x statically, but not the 4.5 direct-state-access ones.
-GpuMesh upload(const scene::Mesh& mesh) {
+GpuMesh upload(const GlFunctions& gl, const scene::Mesh& mesh) {
     GpuMesh g;
-    glGenVertexArrays(1, &g.vao);
-    glBindVertexArray(g.vao);
-    glGenBuffers(1, &g.vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(scene::Vertex)), mesh.vertices.data(),
-                 GL_STATIC_DRAW);
-    glGenBuffers(1, &g.ibo);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
-                 GL_STATIC_DRAW);
+    g.vao = GlVertexArray(gl);
+    gl.BindVertexArray(g.vao.id());
+    g.vbo = GlBuffer(gl);
+    gl.BindBuffer(GL_ARRAY_BUFFER, g.vbo.id());
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(scene::Vertex)), mesh.vertices.data(),
+                  GL_STATIC_DRAW);
+    g.ibo = GlBuffer(gl);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo.id());
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
+                  GL_STATIC_DRAW);
     const std::size_t offsets[3] = {offsetof(scene::Vertex, position), offsetof(scene::Vertex, normal),
                                     offsetof(scene::Vertex, color)};
     for (GLuint a = 0; a < 3; ++a) {
-        glEnableVertexAttribArray(a);
-        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(scene::Vertex), reinterpret_cast<const void*>(offsets[a]));
+        gl.EnableVertexAttribArray(a);
+        gl.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(scene::Vertex), reinterpret_cast<const void*>(offsets[a]));
     }
-    glBindVertexArray(0);
+    gl.BindVertexArray(0);
     g.indexCount = GLsizei(mesh.indices.size());
     return g;
-}
-
-struct Framebuffer {
-    GLuint fbo = 0, color = 0, colorTexture = 0, depth = 0;
-};
-
-GLuint makeRenderbuffer(GLenum format, int width, int height, int samples) {
-    GLuint rb = 0;
-    glGenRenderbuffers(1, &rb);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, format, width, height);
-    return rb;
-}
-
-// The colour of a multisampled framebuffer is a texture, so the resolve pass
-// can read its samples; a single-sampled one is a renderbuffer.
-Framebuffer makeFramebuffer(int width, int height, int samples, bool withDepth) {
-    Framebuffer f;
-    glGenFramebuffers(1, &f.fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
-    if (samples > 1) {
-        glGenTextures(1, &f.colorTexture);
-        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, f.colorTexture);
-        glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, width, height, GL_TRUE);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, f.colorTexture, 0);
-    } else {
-        f.color = makeRenderbuffer(GL_RGBA8, width, height, 1);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.color);
-    }
-    if (withDepth) {
-        f.depth = makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, samples);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f.depth);
-    }
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw RenderError("the GL could not make a " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer with " +
-                          std::to_string(samples) + " samples (status " + std::to_string(status) + ")");
-    return f;
 }
 
 // The sRGB transfer function, inverted: colours in scene files are sRGB.
@@ -135,50 +63,58 @@ glm::vec3 toLinear(const glm::dvec3& c) {
     return out;
 }
 
-void destroy(Framebuffer& f) {
-    glDeleteFramebuffers(1, &f.fbo);
-    if (f.color) glDeleteRenderbuffers(1, &f.color);
-    if (f.colorTexture) glDeleteTextures(1, &f.colorTexture);
-    if (f.depth) glDeleteRenderbuffers(1, &f.depth);
+// The multisample resolve pass: one triangle averaging the samples of the
+// drawn texture into a single-sampled target.
+struct Resolve {
+    RenderTarget target;
+    GlProgram program;
+    GlVertexArray emptyVao;  // core profile draws need a bound VAO, even an empty one
+};
+
+void unpremultiply(Image& image) {
+    std::uint8_t* p = image.pixels.data();
+    for (std::size_t i = 0, n = image.byteCount(); i < n; i += 4) {
+        const unsigned a = p[i + 3];
+        if (a == 255) continue;
+        for (std::size_t c = 0; c < 3; ++c) p[i + c] = a ? std::uint8_t(std::min(255u, (p[i + c] * 255u + a / 2) / a)) : 0;
+    }
 }
 }  // namespace
 
 struct FrameRenderer::Impl {
+    // Members in the order they are made: if set-up throws, those already
+    // made are deleted in reverse, with the context still current.
+    const GlFunctions& gl;
     const scene::Scene& scene;
     FrameSize size;
-    GLuint program = 0;
-    GLuint resolveProgram = 0, emptyVao = 0;  // the multisample resolve pass
-    std::map<const scene::Mesh*, GpuMesh> meshes;
-    Framebuffer draw, resolve;  // resolve is unused (fbo 0) without multisampling
+    bool transparent = false;
     View view;
     Lighting lighting;
     std::vector<glm::vec3> albedo;  ///< each object's colour in linear light
-    // Frames on their way out: a ring of pixel buffers, each with its fence.
-    GLuint pixelBuffers[FrameRenderer::kFramesInFlight] = {};
-    GLsync fences[FrameRenderer::kFramesInFlight] = {};
-    int oldest = 0, waiting = 0;
-    bool transparent = false;
+    ReadbackRing readback;
+    GlProgram program;
+    std::map<const scene::Mesh*, GpuMesh> meshes;
+    RenderTarget draw;
+    std::optional<Resolve> resolve;  ///< with multisampling only
     struct Uniforms {
         GLint model, viewProjection, normalMatrix, albedo, useVertexColor, flat, orthographic, eye, forward, towardLight,
             radiance, ambient;
     } u{};
 
-    Impl(const scene::Scene& s, const FrameSize& fs, const GlContextInfo& gl) : scene(s), size(fs) {
-        if (size.samples > gl.maxSamples)
-            throw UnsupportedRequest(std::to_string(size.samples) + " samples asked for, but this OpenGL (" + gl.renderer +
-                                     ") offers at most " + std::to_string(gl.maxSamples) + " per pixel");
-        if (size.width > gl.maxRenderbufferSize || size.height > gl.maxRenderbufferSize)
+    static const FrameSize& checked(const FrameSize& size, const GlContextInfo& info) {
+        if (size.samples > info.maxSamples)
+            throw UnsupportedRequest(std::to_string(size.samples) + " samples asked for, but this OpenGL (" + info.renderer +
+                                     ") offers at most " + std::to_string(info.maxSamples) + " per pixel");
+        if (size.width > info.maxRenderbufferSize || size.height > info.maxRenderbufferSize)
             throw UnsupportedRequest("a " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                                      " frame is larger than this OpenGL's largest buffer (" +
-                                     std::to_string(gl.maxRenderbufferSize) + " pixels a side)");
-        transparent = s.output.transparent();
-        glGenBuffers(FrameRenderer::kFramesInFlight, pixelBuffers);
-        for (GLuint buffer : pixelBuffers) {
-            glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
-            glBufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(std::size_t(size.width) * std::size_t(size.height) * 4), nullptr,
-                         GL_STREAM_READ);
-        }
-        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+                                     std::to_string(info.maxRenderbufferSize) + " pixels a side)");
+        return size;
+    }
+
+    Impl(const scene::Scene& s, const FrameSize& fs, const GlContext& context)
+        : gl(context.gl()), scene(s), size(checked(fs, context.info())), transparent(s.output.transparent()),
+          readback(gl, size.width, size.height) {
         const double aspect = double(size.width) / double(size.height);
         view = makeView(s, animationBounds(s), aspect);
         lighting = makeLighting(s, view);
@@ -186,68 +122,53 @@ struct FrameRenderer::Impl {
         // has a uniform slot for each.
         if (lighting.directional.size() > scene::Limits::maxLights)
             throw std::logic_error("FrameRenderer: more directional lights than scene::Limits::maxLights");
-        program = link(shaders::kVertex, shaders::fragment(int(lighting.directional.size())).c_str());
-        const auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
+        program = linkProgram(gl, shaders::kVertex, shaders::fragment(int(lighting.directional.size())).c_str());
+        const auto loc = [&](const char* name) { return gl.GetUniformLocation(program.id(), name); };
         u = {loc("uModel"), loc("uViewProjection"), loc("uNormalMatrix"), loc("uAlbedo"), loc("uUseVertexColor"),
              loc("uFlat"), loc("uOrthographic"), loc("uEye"), loc("uForward"), loc("uTowardLight"), loc("uRadiance"),
              loc("uAmbient")};
         for (const scene::Object& o : s.objects) albedo.push_back(toLinear(o.color));
         for (const scene::Object& o : s.objects)
-            if (o.mesh && !meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(*o.mesh));
-        draw = makeFramebuffer(size.width, size.height, size.samples, true);
+            if (o.mesh && !meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(gl, *o.mesh));
+        draw = makeRenderTarget(gl, size.width, size.height, size.samples, true);
         if (size.samples > 1) {
-            resolve = makeFramebuffer(size.width, size.height, 1, false);
-            resolveProgram = link(shaders::kResolveVertex, shaders::resolveFragment(size.samples).c_str());
-            glUseProgram(resolveProgram);
-            glUniform1i(glGetUniformLocation(resolveProgram, "uFrame"), 0);
-            glGenVertexArrays(1, &emptyVao);  // core profile draws need a bound VAO, even an empty one
+            Resolve r;
+            r.target = makeRenderTarget(gl, size.width, size.height, 1, false);
+            r.program = linkProgram(gl, shaders::kResolveVertex, shaders::resolveFragment(size.samples).c_str());
+            gl.UseProgram(r.program.id());
+            gl.Uniform1i(gl.GetUniformLocation(r.program.id(), "uFrame"), 0);
+            r.emptyVao = GlVertexArray(gl);
+            resolve = std::move(r);
         }
 
         // Everything that does not change between frames is set once.
-        glUseProgram(program);
+        gl.UseProgram(program.id());
         const glm::mat4 viewProjection(view.projection * view.view);
-        glUniformMatrix4fv(u.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
-        glUniform1i(u.orthographic, view.orthographic ? 1 : 0);
-        glUniform3fv(u.eye, 1, glm::value_ptr(glm::vec3(view.eye)));
-        glUniform3fv(u.forward, 1, glm::value_ptr(glm::vec3(view.forward)));
+        gl.UniformMatrix4fv(u.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
+        gl.Uniform1i(u.orthographic, view.orthographic ? 1 : 0);
+        gl.Uniform3fv(u.eye, 1, glm::value_ptr(glm::vec3(view.eye)));
+        gl.Uniform3fv(u.forward, 1, glm::value_ptr(glm::vec3(view.forward)));
         for (std::size_t i = 0; i < lighting.directional.size(); ++i) {
-            glUniform3fv(u.towardLight + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].towardLight)));
-            glUniform3fv(u.radiance + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].radiance)));
+            gl.Uniform3fv(u.towardLight + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].towardLight)));
+            gl.Uniform3fv(u.radiance + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].radiance)));
         }
-        glUniform3fv(u.ambient, 1, glm::value_ptr(glm::vec3(lighting.ambient)));
-        glViewport(0, 0, size.width, size.height);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        gl::check("setting up the renderer");
-    }
-
-    ~Impl() {
-        for (auto& [mesh, g] : meshes) {
-            glDeleteVertexArrays(1, &g.vao);
-            glDeleteBuffers(1, &g.vbo);
-            glDeleteBuffers(1, &g.ibo);
-        }
-        for (GLsync fence : fences)
-            if (fence) glDeleteSync(fence);
-        glDeleteBuffers(FrameRenderer::kFramesInFlight, pixelBuffers);
-        destroy(draw);
-        if (resolve.fbo) {
-            destroy(resolve);
-            glDeleteProgram(resolveProgram);
-            glDeleteVertexArrays(1, &emptyVao);
-        }
-        glDeleteProgram(program);
+        gl.Uniform3fv(u.ambient, 1, glm::value_ptr(glm::vec3(lighting.ambient)));
+        gl.Viewport(0, 0, size.width, size.height);
+        gl.Enable(GL_DEPTH_TEST);
+        gl.DepthFunc(GL_LESS);
+        gl.check("setting up the renderer");
     }
 
     void drawFrame(const std::vector<scene::ObjectState>& states) {
-        glBindFramebuffer(GL_FRAMEBUFFER, draw.fbo);
+        if (readback.waiting() >= kFramesInFlight)
+            throw std::logic_error("FrameRenderer::draw(): every pixel buffer holds an unread frame");
+        gl.BindFramebuffer(GL_FRAMEBUFFER, draw.fbo.id());
         const auto& bg = scene.output.background;
         // Premultiplied: edge samples then average correctly against a
         // transparent background; read() divides alpha back out.
-        glClearColor(float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3]));
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glUseProgram(program);
+        gl.ClearColor(float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3]));
+        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        gl.UseProgram(program.id());
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const scene::Object& object = scene.objects[i];
             if (!object.mesh) continue;
@@ -256,84 +177,48 @@ struct FrameRenderer::Impl {
             const glm::mat3 normalMatrix(glm::inverseTranspose(glm::dmat3(world)));
             // A mirroring transform reverses the winding; keep "front" the outside.
             const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
-            glFrontFace(mirrored ? GL_CW : GL_CCW);
-            if (object.mesh->closed) glEnable(GL_CULL_FACE);
-            else glDisable(GL_CULL_FACE);
-            glUniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(model));
-            glUniformMatrix3fv(u.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
-            glUniform3fv(u.albedo, 1, glm::value_ptr(albedo[i]));
-            glUniform1i(u.useVertexColor, object.mesh->hasVertexColors ? 1 : 0);
-            glUniform1i(u.flat, object.shading == scene::Shading::Flat ? 1 : 0);
+            gl.FrontFace(mirrored ? GL_CW : GL_CCW);
+            if (object.mesh->closed) gl.Enable(GL_CULL_FACE);
+            else gl.Disable(GL_CULL_FACE);
+            gl.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(model));
+            gl.UniformMatrix3fv(u.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+            gl.Uniform3fv(u.albedo, 1, glm::value_ptr(albedo[i]));
+            gl.Uniform1i(u.useVertexColor, object.mesh->hasVertexColors ? 1 : 0);
+            gl.Uniform1i(u.flat, object.shading == scene::Shading::Flat ? 1 : 0);
             const GpuMesh& g = meshes.at(object.mesh.get());
-            glBindVertexArray(g.vao);
-            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+            gl.BindVertexArray(g.vao.id());
+            gl.DrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
         }
-        if (size.samples > 1) {
-            glBindFramebuffer(GL_FRAMEBUFFER, resolve.fbo);
-            glDisable(GL_DEPTH_TEST);
-            glDisable(GL_CULL_FACE);
-            glUseProgram(resolveProgram);
-            glActiveTexture(GL_TEXTURE0);
-            glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, draw.colorTexture);
-            glBindVertexArray(emptyVao);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-            glEnable(GL_DEPTH_TEST);
+        GLuint finished = draw.fbo.id();
+        if (resolve) {
+            gl.BindFramebuffer(GL_FRAMEBUFFER, resolve->target.fbo.id());
+            gl.Disable(GL_DEPTH_TEST);
+            gl.Disable(GL_CULL_FACE);
+            gl.UseProgram(resolve->program.id());
+            gl.ActiveTexture(GL_TEXTURE0);
+            gl.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, draw.colorTexture.id());
+            gl.BindVertexArray(resolve->emptyVao.id());
+            gl.DrawArrays(GL_TRIANGLES, 0, 3);
+            gl.Enable(GL_DEPTH_TEST);
+            finished = resolve->target.fbo.id();
         }
-        startRead();
-        gl::check("drawing a frame");
-    }
-
-    // Starts the copy of the finished frame into the next pixel buffer and
-    // fences it, so read() waits only for that copy.
-    void startRead() {
-        if (waiting >= FrameRenderer::kFramesInFlight)
-            throw std::logic_error("FrameRenderer::draw(): every pixel buffer holds an unread frame");
-        const int slot = (oldest + waiting) % FrameRenderer::kFramesInFlight;
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, size.samples > 1 ? resolve.fbo : draw.fbo);
-        glBindBuffer(GL_PIXEL_PACK_BUFFER, pixelBuffers[slot]);
-        glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-        fences[slot] = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-        glFlush();
-        ++waiting;
-        gl::check("starting to read a frame back");
+        gl.check("drawing a frame");
+        readback.start(finished);
     }
 
     void readFrame(Image& image) {
-        if (waiting == 0) throw std::logic_error("FrameRenderer::read(): no frame has been drawn");
-        const int slot = oldest;
+        if (readback.waiting() == 0) throw std::logic_error("FrameRenderer::read(): no frame has been drawn");
         image.width = size.width;
         image.height = size.height;
         image.alpha = transparent;
         image.pixels.resize(image.byteCount());
-        const GLenum waited = glClientWaitSync(fences[slot], GL_SYNC_FLUSH_COMMANDS_BIT, ~GLuint64(0));
-        glDeleteSync(fences[slot]);
-        fences[slot] = nullptr;
-        if (waited == GL_WAIT_FAILED) throw RenderError("the GL failed while finishing a frame");
-        glBindBuffer(GL_PIXEL_PACK_BUFFER, pixelBuffers[slot]);
-        const void* mapped = glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(image.byteCount()), GL_MAP_READ_BIT);
-        if (!mapped) throw RenderError("the GL could not map a frame's pixel buffer");
-        std::memcpy(image.pixels.data(), mapped, image.byteCount());
-        glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
-        glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-        oldest = (oldest + 1) % FrameRenderer::kFramesInFlight;
-        --waiting;
-        gl::check("reading a frame back");
+        readback.finish(image.pixels.data());
         if (transparent) unpremultiply(image);
-    }
-
-    static void unpremultiply(Image& image) {
-        std::uint8_t* p = image.pixels.data();
-        for (std::size_t i = 0, n = image.byteCount(); i < n; i += 4) {
-            const unsigned a = p[i + 3];
-            if (a == 255) continue;
-            for (int c = 0; c < 3; ++c) p[i + std::size_t(c)] = a ? std::uint8_t(std::min(255u, (p[i + std::size_t(c)] * 255u + a / 2) / a)) : 0;
-        }
     }
 };
 
-FrameRenderer::FrameRenderer(const scene::Scene& scene, const FrameSize& size, const GlContextInfo& gl)
-    : impl_(std::make_unique<Impl>(scene, size, gl)) {}
+FrameRenderer::FrameRenderer(const scene::Scene& scene, const FrameSize& size, const GlContext& context)
+    : impl_(std::make_unique<Impl>(scene, size, context)) {}
 FrameRenderer::~FrameRenderer() = default;
 void FrameRenderer::draw(const std::vector<scene::ObjectState>& states) { impl_->drawFrame(states); }
 void FrameRenderer::read(Image& image) { impl_->readFrame(image); }

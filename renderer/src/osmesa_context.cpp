@@ -1,16 +1,18 @@
 // The OSMesa backend: a GL 4.5 core context rendered by llvmpipe in this
 // process. versor draws into its own framebuffer objects, so the buffer
 // OSMesa is given is only there to make the context current.
+// gl.hpp first: <GL/osmesa.h> brings <GL/gl.h>, whose GL 1.1 block would
+// otherwise hide the pointer typedefs <GL/glcorearb.h> has for it.
+#include "gl.hpp"
+
 #include <GL/osmesa.h>
 
 #include <array>
-#include <vector>
 
-#include "gl.hpp"
-#include "versor/render/gl_context.hpp"
+#include "gl_backends.hpp"
 #include "versor/render/render_error.hpp"
 
-namespace versor::render {
+namespace versor::render::backends {
 
 namespace {
 class OsmesaContext final : public GlContext {
@@ -22,32 +24,17 @@ public:
         context_ = OSMesaCreateContextAttribs(attributes, nullptr);
         if (!context_)
             throw RenderError("OSMesa could not create an OpenGL 4.5 core context (OSMesaCreateContextAttribs failed); "
-                              "is Mesa's libOSMesa (llvmpipe) installed?");
+                              "is Mesa's libOSMesa (Debian: libosmesa6) installed?");
         try {
             makeCurrent();
+            functions_ = loadGlFunctions(OSMesaGetProcAddress, "OSMesaGetProcAddress");
+            describe(functions_, "osmesa");
         } catch (...) {
-            OSMesaDestroyContext(context_);
+            release();
             throw;
         }
-        const auto text = [](GLenum name) {
-            const auto* s = reinterpret_cast<const char*>(glGetString(name));
-            return std::string(s ? s : "");
-        };
-        info_.backend = "osmesa";
-        info_.renderer = text(GL_RENDERER);
-        info_.version = text(GL_VERSION);
-        glGetIntegerv(GL_MAX_SAMPLES, &info_.maxSamples);
-        glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info_.maxRenderbufferSize);
-        if (info_.renderer.empty())
-            throw RenderError("the OSMesa context answers no GL_RENDERER: versor is linked against a GL library "
-                              "that is not OSMesa's");
     }
-    ~OsmesaContext() override {
-        // Release the context from the thread before destroying it; Mesa
-        // frees a current context's drawable only when it is unbound.
-        if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-        OSMesaDestroyContext(context_);
-    }
+    ~OsmesaContext() override { release(); }
 
     void makeCurrent() override {
         if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide))
@@ -55,12 +42,20 @@ public:
     }
 
 private:
+    void release() {
+        // Release the context from the thread before destroying it; Mesa
+        // frees a current context's drawable only when it is unbound.
+        if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+        OSMesaDestroyContext(context_);
+    }
+
     static constexpr int kSide = 16;
     OSMesaContext context_ = nullptr;
     std::array<unsigned char, kSide * kSide * 4> buffer_{};
+    GlFunctions functions_;
 };
 }  // namespace
 
-std::unique_ptr<GlContext> createOffscreenContext() { return std::make_unique<OsmesaContext>(); }
+std::unique_ptr<GlContext> openOsmesa() { return std::make_unique<OsmesaContext>(); }
 
-}  // namespace versor::render
+}  // namespace versor::render::backends

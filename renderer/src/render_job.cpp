@@ -59,11 +59,12 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     std::unique_ptr<GlContext> ownContext;
     GlContext* context = request.context;
     if (context) context->makeCurrent();
-    else context = (ownContext = createOffscreenContext()).get();
-    FrameRenderer renderer(scene, request.size, context->info());
+    else context = (ownContext = createOffscreenContext(request.backend)).get();
+    FrameRenderer renderer(scene, request.size, *context);
     const int channels = renderer.alpha() ? 4 : 3;
 
     RenderReport report;
+    report.glBackend = context->info().backend;
     report.glRenderer = context->info().renderer;
     report.glVersion = context->info().version;
     report.progress.total = std::int64_t(request.frames.size());
@@ -74,6 +75,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     FrameMetadata common;
     common.text = {{"Software", request.software},
                    {"versor:scene", scene.file},
+                   {"versor:gl_backend", context->info().backend},
                    {"versor:gl_renderer", context->info().renderer},
                    {"versor:gl_version", context->info().version}};
 

@@ -3,4 +3,8 @@ target_link_libraries(render_tests PRIVATE versor::render versor::scene PkgConfi
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   VERSOR_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
-doctest_discover_tests(render_tests TEST_PREFIX "render/")
+# Every render test on each GL backend this build has: render/egl/...,
+# render/osmesa/...
+foreach(backend ${VERSOR_GL_BACKENDS})
+  doctest_discover_tests(render_tests TEST_PREFIX "render/${backend}/" EXTRA_ARGS --versor-backend=${backend})
+endforeach()

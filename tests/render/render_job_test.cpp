@@ -37,6 +37,7 @@ render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int
     r.size = {s.output.width, s.output.height, s.output.samples};
     r.jobs = jobs;
     r.software = "versor test";
+    r.backend = test::backend();
     return r;
 }
 
@@ -82,7 +83,7 @@ TEST_CASE("a sequence renders every frame, whole, with no temporary files left")
     for (const auto& n : names) CHECK(render::isCompleteFrame((dir / n).string(), 48, 32, 3));
 }
 
-TEST_CASE("each PNG carries the scene, frame, time, versor version and GL renderer") {
+TEST_CASE("each PNG carries the scene, frame, time, versor version, GL backend and renderer") {
     const auto s = test::parseScene(kSpinningCube);
     const fs::path dir = freshDirectory("metadata");
     auto request = requestFor(s, dir, 1);
@@ -96,6 +97,7 @@ TEST_CASE("each PNG carries the scene, frame, time, versor version and GL render
     CHECK(spec.get_string_attribute("versor:time") == "0.5");
     CHECK(spec.get_string_attribute("Software") == "versor test");
     CHECK(spec.get_string_attribute("versor:gl_renderer") == test::context().info().renderer);
+    CHECK(spec.get_string_attribute("versor:gl_backend") == test::context().info().backend);
     CHECK(spec.get_string_attribute("versor:gl_version").find("Mesa") != std::string::npos);
 }
 
@@ -150,7 +152,10 @@ namespace {
 // A real context that counts how often it is made current.
 class CountingContext : public render::GlContext {
 public:
-    CountingContext() : real_(render::createOffscreenContext()) { info_ = real_->info(); }
+    CountingContext() : real_(render::createOffscreenContext(test::backend())) {
+        info_ = real_->info();
+        gl_ = &real_->gl();
+    }
     void makeCurrent() override {
         ++calls;
         real_->makeCurrent();

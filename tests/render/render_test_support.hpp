@@ -1,6 +1,8 @@
 #pragma once
 // Rendering small frames in the test process and reading their pixels.
+#include <cstdlib>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <doctest/doctest.h>
@@ -12,10 +14,20 @@
 
 namespace versor::test {
 
+/// The backend these tests draw with: VERSOR_BACKEND, which CTest sets to
+/// each backend the build has in turn (tests/render/CMakeLists.txt).
+inline render::Backend backend() {
+    const char* name = std::getenv("VERSOR_BACKEND");
+    if (!name || !*name) return render::Backend::Auto;
+    const auto b = render::parseBackend(name);
+    if (!b) throw std::invalid_argument(std::string("VERSOR_BACKEND=") + name + ": expected " + render::kBackendNames);
+    return *b;
+}
+
 /// One context for the whole test process, as versor itself uses one per
 /// run; made current on each use, since renderSequence makes its own.
 inline render::GlContext& context() {
-    static const std::unique_ptr<render::GlContext> c = render::createOffscreenContext();
+    static const std::unique_ptr<render::GlContext> c = render::createOffscreenContext(backend());
     c->makeCurrent();
     return *c;
 }
@@ -31,7 +43,7 @@ inline scene::Scene parseScene(const std::string& text) {
 
 inline render::Image renderImage(const scene::Scene& s, double time = 0, int samplesOverride = 0) {
     render::FrameSize size{s.output.width, s.output.height, samplesOverride ? samplesOverride : s.output.samples};
-    render::FrameRenderer renderer(s, size, context().info());
+    render::FrameRenderer renderer(s, size, context());
     std::vector<scene::ObjectState> states;
     scene::evaluateScene(s, time, states);
     renderer.draw(states);

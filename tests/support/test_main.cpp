@@ -1,8 +1,10 @@
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "random_seed.hpp"
 
@@ -30,3 +32,16 @@ struct ReseedPerTestCase : doctest::IReporter {
 }  // namespace
 
 DOCTEST_REGISTER_LISTENER("reseed", 1, ReseedPerTestCase);
+
+// --versor-backend=NAME sets VERSOR_BACKEND for the tests and every versor
+// they start: CTest runs the render tests once per GL backend with it
+// (an argument rather than an environment property, because doctest's test
+// discovery tells the runs apart by their arguments). doctest ignores it.
+int main(int argc, char** argv) {
+    constexpr std::string_view option = "--versor-backend=";
+    for (int i = 1; i < argc; ++i)
+        if (const std::string_view a = argv[i]; a.starts_with(option))
+            ::setenv("VERSOR_BACKEND", std::string(a.substr(option.size())).c_str(), 1);
+    doctest::Context context(argc, argv);
+    return context.run();
+}

@@ -19,9 +19,10 @@ struct FrameSize {
 
 class FrameRenderer {
 public:
-    /// Needs a current context. Throws UnsupportedRequest when the GL cannot
+    /// Draws with `context`'s GL, which must be current on the calling thread
+    /// and outlive the renderer. Throws UnsupportedRequest when the GL cannot
     /// give `size` (too many samples, too large) and RenderError on GL failure.
-    FrameRenderer(const scene::Scene& scene, const FrameSize& size, const GlContextInfo& gl);
+    FrameRenderer(const scene::Scene& scene, const FrameSize& size, const GlContext& context);
     ~FrameRenderer();
     FrameRenderer(const FrameRenderer&) = delete;
     FrameRenderer& operator=(const FrameRenderer&) = delete;

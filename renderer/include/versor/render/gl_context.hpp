@@ -1,25 +1,43 @@
 #pragma once
 // An OpenGL 4.5 core context with no window: the one seam between versor's
-// drawing code and the platform. The drawing code calls gl* functions
-// directly and renders into its own framebuffer objects, so it needs nothing
-// from a backend but a current context.
+// drawing code and the platform. The drawing code calls GL through the
+// context's own table of entry points (loaded with the backend's
+// GetProcAddress) and renders into its own framebuffer objects, so it needs
+// nothing else from a backend.
 //
-// Backends: OSMesa (Mesa's llvmpipe, in process, no display) now. Mesa 25.1
-// removed OSMesa; EGL with EGL_MESA_platform_surfaceless is its successor and
-// also reaches GPUs. An EGL backend is one more implementation of GlContext
-// (eglGetPlatformDisplay, eglCreateContext with EGL_NO_SURFACE) linked with
-// libEGL and libOpenGL, which export the same gl* symbols libOSMesa does.
+// Backends, each built when its library is found (renderer/CMakeLists.txt):
+// - EGL on a device (EGL_EXT_platform_device): a GPU with no display.
+// - EGL surfaceless (EGL_MESA_platform_surfaceless): Mesa's llvmpipe here.
+// - OSMesa: llvmpipe in process; Mesa 25.1 and later no longer ship it.
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace versor::render {
 
+struct GlFunctions;  // renderer/src/gl.hpp
+
+/// Which backend to start. Auto: a hardware EGL device, else EGL
+/// surfaceless, else OSMesa. Egl: the EGL ones only, in that order.
+enum class Backend { Auto, Egl, Osmesa };
+
+/// "auto", "egl", "osmesa"; nothing for any other text.
+std::optional<Backend> parseBackend(std::string_view name);
+/// "auto, egl or osmesa": for messages about a bad name.
+inline constexpr const char* kBackendNames = "auto, egl or osmesa";
+/// Which backends this build of versor has, e.g. "egl, osmesa".
+std::string builtBackends();
+
 struct GlContextInfo {
-    std::string backend;   ///< "osmesa"
+    std::string backend;   ///< "egl-device", "egl-surfaceless" or "osmesa"
+    std::string device;    ///< the EGL device's DRM file, e.g. "/dev/dri/renderD128"; empty otherwise
     std::string renderer;  ///< GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string version;   ///< GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
     int maxSamples = 1;    ///< GL_MAX_SAMPLES
     int maxRenderbufferSize = 0;
+    /// "egl-surfaceless (llvmpipe (LLVM 15.0.6, 256 bits))": what ran, for people.
+    std::string summary() const;
 };
 
 class GlContext {
@@ -28,16 +46,23 @@ public:
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;
     const GlContextInfo& info() const { return info_; }
+    /// This context's GL entry points; valid while the context lives.
+    const GlFunctions& gl() const { return *gl_; }
     /// Makes this the calling thread's current context (creation already does).
     virtual void makeCurrent() = 0;
 
 protected:
     GlContext() = default;
+    /// Fills info_ from the current context, whose entry points are `gl`
+    /// (owned by the derived class). Throws RenderError if it answers nothing.
+    void describe(const GlFunctions& gl, std::string backend, std::string device = {});
     GlContextInfo info_;
+    const GlFunctions* gl_ = nullptr;
 };
 
-/// Creates and makes current a GL 4.5 core context on the best available
-/// backend. Throws RenderError with the backend's message when none works.
-std::unique_ptr<GlContext> createOffscreenContext();
+/// Creates and makes current a GL 4.5 core context on `backend`. Throws
+/// RenderError naming each backend tried, why it failed (EGL's error code)
+/// and what to install.
+std::unique_ptr<GlContext> createOffscreenContext(Backend backend = Backend::Auto);
 
 }  // namespace versor::render

@@ -33,6 +33,7 @@ struct RenderRequest {
     /// A context to draw with, made current on the drawing thread, so that a
     /// suite of scenes pays for one context; null: one is made for this call.
     GlContext* context = nullptr;
+    Backend backend = Backend::Auto;  ///< the backend to start when `context` is null
 };
 
 struct RenderProgress {
@@ -54,6 +55,7 @@ struct StageTimes {
 struct RenderReport {
     RenderProgress progress;
     double firstFrameSeconds = -1;  ///< when the first file was on disk; -1 if none
+    std::string glBackend;   ///< GlContextInfo::backend: "egl-surfaceless", "osmesa", ...
     std::string glRenderer;  ///< GL_RENDERER
     std::string glVersion;   ///< GL_VERSION, which names the Mesa release
     StageTimes stages;

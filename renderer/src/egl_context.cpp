@@ -1,0 +1,233 @@
+// The EGL backend: a GL 4.5 core context with no surface, on a GPU through
+// EGL's device platform or on Mesa's surfaceless platform (llvmpipe when
+// there is no GPU). versor draws into its own framebuffer objects, so the
+// context never needs a surface (EGL_KHR_surfaceless_context).
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <string_view>
+#include <vector>
+
+#include "gl.hpp"
+#include "gl_backends.hpp"
+#include "versor/render/render_error.hpp"
+
+namespace versor::render::backends {
+
+namespace {
+constexpr const char* kInstall =
+    "install Mesa's EGL driver (Debian: libegl1 libegl-mesa0; a GPU vendor's EGL works too), "
+    "or choose --backend osmesa";
+
+std::string errorName(EGLint error) {
+    switch (error) {
+        case EGL_SUCCESS: return "EGL_SUCCESS";
+        case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
+        case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
+        case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
+        case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
+        case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
+        case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
+        case EGL_BAD_CURRENT_SURFACE: return "EGL_BAD_CURRENT_SURFACE";
+        case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
+        case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
+        case EGL_BAD_NATIVE_PIXMAP: return "EGL_BAD_NATIVE_PIXMAP";
+        case EGL_BAD_NATIVE_WINDOW: return "EGL_BAD_NATIVE_WINDOW";
+        case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
+        case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
+        case EGL_CONTEXT_LOST: return "EGL_CONTEXT_LOST";
+        default: return "EGL error " + std::to_string(error);
+    }
+}
+
+/// Whether the space-separated `list` (null: empty) names `extension`.
+bool hasExtension(const char* list, std::string_view extension) {
+    if (!list) return false;
+    for (std::string_view rest(list); !rest.empty();) {
+        const auto space = rest.find(' ');
+        if (rest.substr(0, space) == extension) return true;
+        if (space == std::string_view::npos) break;
+        rest.remove_prefix(space + 1);
+    }
+    return false;
+}
+
+const char* clientExtensions() {
+    const char* list = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    eglGetError();  // EGL_BAD_DISPLAY before EGL 1.5 client extensions: nothing to report
+    return list;
+}
+
+// "<what> failed with EGL_BAD_...", with the reason libEGL found no driver
+// at all when that is why.
+std::string failure(const std::string& platform, const char* call) {
+    std::string message = platform + ": " + call + " failed with " + errorName(eglGetError());
+    if (!hasExtension(clientExtensions(), "EGL_EXT_platform_base"))
+        message += " (libEGL found no EGL driver: glvnd lists them in /usr/share/glvnd/egl_vendor.d)";
+    return message + "; " + kInstall;
+}
+
+// eglInitialize on a display is not counted (one eglTerminate ends it for
+// every user in the process), so versor counts its own contexts on each.
+std::mutex gDisplayMutex;
+std::map<EGLDisplay, int> gDisplayUsers;
+
+void useDisplay(EGLDisplay display, const std::string& platform) {
+    std::lock_guard lock(gDisplayMutex);
+    int& users = gDisplayUsers[display];
+    if (users == 0) {
+        EGLint major = 0, minor = 0;
+        if (!eglInitialize(display, &major, &minor)) {
+            gDisplayUsers.erase(display);
+            throw RenderError(failure(platform, "eglInitialize"));
+        }
+    }
+    ++users;
+}
+
+void releaseDisplay(EGLDisplay display) {
+    std::lock_guard lock(gDisplayMutex);
+    const auto it = gDisplayUsers.find(display);
+    if (it == gDisplayUsers.end() || --it->second > 0) return;
+    gDisplayUsers.erase(it);
+    eglTerminate(display);
+}
+
+class EglContext final : public GlContext {
+public:
+    /// `platform` names the display in messages ("EGL surfaceless").
+    EglContext(EGLDisplay display, const std::string& platform, std::string backend, std::string device)
+        : display_(display) {
+        useDisplay(display_, platform);
+        try {
+            create(platform);
+            makeCurrent();
+            functions_ = loadGlFunctions(eglGetProcAddress, "eglGetProcAddress");
+            describe(functions_, std::move(backend), std::move(device));
+        } catch (...) {
+            release();
+            throw;
+        }
+    }
+    ~EglContext() override { release(); }
+
+    void makeCurrent() override {
+        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+            throw RenderError("EGL could not make its context current: eglMakeCurrent failed with " +
+                              errorName(eglGetError()));
+    }
+
+private:
+    void create(const std::string& platform) {
+        const char* extensions = eglQueryString(display_, EGL_EXTENSIONS);
+        if (!hasExtension(extensions, "EGL_KHR_surfaceless_context"))
+            throw RenderError(platform + ": the display lacks EGL_KHR_surfaceless_context, which versor's "
+                              "framebuffer-only drawing needs; " + kInstall);
+        if (!eglBindAPI(EGL_OPENGL_API)) throw RenderError(failure(platform, "eglBindAPI(EGL_OPENGL_API)"));
+        EGLConfig config = EGL_NO_CONFIG_KHR;
+        if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
+            const EGLint wanted[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+            EGLint count = 0;
+            if (!eglChooseConfig(display_, wanted, &config, 1, &count)) throw RenderError(failure(platform, "eglChooseConfig"));
+            if (count == 0)
+                throw RenderError(platform + ": no EGL config renders desktop OpenGL (eglChooseConfig found none); " + kInstall);
+        }
+        const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+        context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attributes);
+        if (context_ == EGL_NO_CONTEXT)
+            throw RenderError(failure(platform, "eglCreateContext (OpenGL 4.5 core profile)"));
+    }
+
+    void release() {
+        if (context_ != EGL_NO_CONTEXT) {
+            if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            eglDestroyContext(display_, context_);
+            context_ = EGL_NO_CONTEXT;
+        }
+        releaseDisplay(display_);
+        // The thread's EGL state goes with its last context.
+        if (eglGetCurrentContext() == EGL_NO_CONTEXT) eglReleaseThread();
+    }
+
+    EGLDisplay display_;
+    EGLContext context_ = EGL_NO_CONTEXT;
+    GlFunctions functions_;
+};
+
+bool isSoftwareRenderer(const std::string& renderer) {
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "lavapipe"})
+        if (renderer.find(name) != std::string::npos) return true;
+    return false;
+}
+}  // namespace
+
+// A device is taken for a GPU unless Mesa marks it as its software device
+// (EGL_MESA_device_software: llvmpipe, listed even on machines with no GPU)
+// or its context turns out to be a software renderer; software is left to
+// the surfaceless platform, which reaches the same llvmpipe.
+std::unique_ptr<GlContext> openEglDevice(std::string& why) {
+    const char* client = clientExtensions();
+    if (!hasExtension(client, "EGL_EXT_device_enumeration") || !hasExtension(client, "EGL_EXT_platform_device")) {
+        why = "libEGL cannot list devices (no EGL_EXT_device_enumeration and EGL_EXT_platform_device)";
+        return nullptr;
+    }
+    const auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    const auto queryString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    if (!queryDevices || !queryString) {
+        why = "libEGL gives no eglQueryDevicesEXT or eglQueryDeviceStringEXT";
+        return nullptr;
+    }
+    EGLint count = 0;
+    if (!queryDevices(0, nullptr, &count)) {
+        why = "eglQueryDevicesEXT failed with " + errorName(eglGetError());
+        return nullptr;
+    }
+    std::vector<EGLDeviceEXT> devices(std::size_t(std::max(count, 0)));
+    if (count > 0 && !queryDevices(count, devices.data(), &count)) {
+        why = "eglQueryDevicesEXT failed with " + errorName(eglGetError());
+        return nullptr;
+    }
+    devices.resize(std::size_t(std::max(count, 0)));
+    std::string skipped;
+    const auto skip = [&](const std::string& reason) { skipped += (skipped.empty() ? "" : ", ") + reason; };
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        const std::string index = "device " + std::to_string(i);
+        const char* extensions = queryString(devices[i], EGL_EXTENSIONS);
+        if (hasExtension(extensions, "EGL_MESA_device_software")) {
+            skip(index + " is Mesa's software renderer");
+            continue;
+        }
+        const char* file = hasExtension(extensions, "EGL_EXT_device_drm") ? queryString(devices[i], EGL_DRM_DEVICE_FILE_EXT) : nullptr;
+        const std::string drm = file ? file : "";
+        const std::string platform = "EGL device " + (drm.empty() ? std::to_string(i) : drm);
+        const EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+        if (display == EGL_NO_DISPLAY) {
+            skip(failure(platform, "eglGetPlatformDisplay"));
+            continue;
+        }
+        try {
+            auto context = std::make_unique<EglContext>(display, platform, "egl-device", drm);
+            if (!isSoftwareRenderer(context->info().renderer)) return context;
+            skip(index + " renders in software (" + context->info().renderer + ")");
+        } catch (const RenderError& e) {
+            skip(e.what());
+        }
+    }
+    why = devices.empty() ? "EGL lists no device" : "no hardware device (" + skipped + ")";
+    return nullptr;
+}
+
+std::unique_ptr<GlContext> openEglSurfaceless() {
+    const std::string platform = "EGL surfaceless";
+    // Asked for even when the client extensions do not list it, so that a
+    // missing platform is reported with EGL's own error code.
+    const EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display == EGL_NO_DISPLAY) throw RenderError(failure(platform, "eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA)"));
+    return std::make_unique<EglContext>(display, platform, "egl-surfaceless", "");
+}
+
+}  // namespace versor::render::backends

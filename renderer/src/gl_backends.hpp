@@ -1,0 +1,25 @@
+#pragma once
+// The backends behind createOffscreenContext, each in its own file and each
+// built only when its library was found (VERSOR_HAVE_EGL, VERSOR_HAVE_OSMESA).
+#include <memory>
+#include <string>
+
+#include "versor/render/gl_context.hpp"
+
+namespace versor::render::backends {
+
+#if VERSOR_HAVE_EGL
+/// A context on the first hardware EGL device, or null with `why` saying
+/// why there is none (no device, only software ones). Throws RenderError
+/// when a hardware device is there but fails to start.
+std::unique_ptr<GlContext> openEglDevice(std::string& why);
+/// A context on EGL's surfaceless platform. Throws RenderError.
+std::unique_ptr<GlContext> openEglSurfaceless();
+#endif
+
+#if VERSOR_HAVE_OSMESA
+/// A context on OSMesa. Throws RenderError.
+std::unique_ptr<GlContext> openOsmesa();
+#endif
+
+}  // namespace versor::render::backends

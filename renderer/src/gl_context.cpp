@@ -1,0 +1,95 @@
+// Choosing a backend, and what every context says about itself.
+#include "versor/render/gl_context.hpp"
+
+#include "gl.hpp"
+#include "gl_backends.hpp"
+#include "versor/render/render_error.hpp"
+
+namespace versor::render {
+
+std::optional<Backend> parseBackend(std::string_view name) {
+    if (name == "auto") return Backend::Auto;
+    if (name == "egl") return Backend::Egl;
+    if (name == "osmesa") return Backend::Osmesa;
+    return std::nullopt;
+}
+
+std::string builtBackends() {
+    std::string names;
+#if VERSOR_HAVE_EGL
+    names += "egl";
+#endif
+#if VERSOR_HAVE_OSMESA
+    names += names.empty() ? "osmesa" : ", osmesa";
+#endif
+    return names;
+}
+
+std::string GlContextInfo::summary() const {
+    return backend + (device.empty() ? "" : " " + device) + " (" + renderer + ")";
+}
+
+void GlContext::describe(const GlFunctions& gl, std::string backend, std::string device) {
+    gl_ = &gl;
+    const auto text = [&](GLenum name) {
+        const auto* s = reinterpret_cast<const char*>(gl.GetString(name));
+        return std::string(s ? s : "");
+    };
+    info_.backend = std::move(backend);
+    info_.device = std::move(device);
+    info_.renderer = text(GL_RENDERER);
+    info_.version = text(GL_VERSION);
+    gl.GetIntegerv(GL_MAX_SAMPLES, &info_.maxSamples);
+    gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info_.maxRenderbufferSize);
+    if (info_.renderer.empty())
+        throw RenderError("the " + info_.backend + " context is current but answers no GL_RENDERER");
+}
+
+namespace {
+[[maybe_unused]] std::string notBuilt(const char* backend, const char* library) {
+    return std::string("this versor was built without the ") + backend + " backend (" + library +
+           " was not found when it was configured; it has: " + builtBackends() + ")";
+}
+}  // namespace
+
+// Auto prefers a GPU, then Mesa's EGL, then OSMesa: EGL is the path Mesa
+// keeps (OSMesa is gone from 25.1), and on llvmpipe both draw the same
+// pixels (tests/cli/backends_agree_test.cpp). A software EGL device (Mesa
+// lists llvmpipe as one, with EGL_MESA_device_software) is not taken for a
+// GPU: the surfaceless platform reaches the same driver more directly.
+std::unique_ptr<GlContext> createOffscreenContext(Backend backend) {
+    std::string tried;  // each backend tried, and why it did not start
+    const auto note = [&](const std::string& why) { tried += (tried.empty() ? "" : "; ") + why; };
+    if (backend == Backend::Auto || backend == Backend::Egl) {
+#if VERSOR_HAVE_EGL
+        std::string noDevice;
+        try {
+            if (auto device = backends::openEglDevice(noDevice)) return device;
+            note("EGL device: " + noDevice);
+        } catch (const RenderError& e) {
+            note(e.what());
+        }
+        try {
+            return backends::openEglSurfaceless();
+        } catch (const RenderError& e) {
+            if (backend == Backend::Egl) throw RenderError(tried + "; " + e.what());
+            note(e.what());
+        }
+#else
+        if (backend == Backend::Egl) throw RenderError(notBuilt("EGL", "libEGL (Debian: libegl-dev)"));
+#endif
+    }
+#if VERSOR_HAVE_OSMESA
+    try {
+        return backends::openOsmesa();
+    } catch (const RenderError& e) {
+        if (tried.empty()) throw;
+        throw RenderError(tried + "; " + e.what());
+    }
+#else
+    if (backend == Backend::Osmesa) throw RenderError(notBuilt("OSMesa", "libOSMesa (Debian: libosmesa6-dev)"));
+    throw RenderError(tried);
+#endif
+}
+
+}  // namespace versor::render

@@ -1,0 +1,57 @@
+#include "readback_ring.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+#include "versor/render/render_error.hpp"
+
+namespace versor::render {
+
+ReadbackRing::ReadbackRing(const GlFunctions& gl, int width, int height)
+    : gl_(gl), width_(width), height_(height), bytes_(std::size_t(width) * std::size_t(height) * 4) {
+    for (GlBuffer& buffer : buffers_) {
+        buffer = GlBuffer(gl);
+        gl.BindBuffer(GL_PIXEL_PACK_BUFFER, buffer.id());
+        gl.BufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(bytes_), nullptr, GL_STREAM_READ);
+    }
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.check("making the read-back buffers");
+}
+
+void ReadbackRing::start(GLuint framebuffer) {
+    if (waiting_ >= kSlots) throw std::logic_error("ReadbackRing::start(): every pixel buffer holds an unread frame");
+    const int slot = (oldest_ + waiting_) % kSlots;
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, buffers_[std::size_t(slot)].id());
+    // Rows come out bottom-up, as GL numbers them, whichever backend made
+    // the context: versor only ever reads its own framebuffer objects.
+    gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    fences_[std::size_t(slot)] = GlFence(gl_, gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+    gl_.Flush();
+    ++waiting_;
+    gl_.check("starting to read a frame back");
+}
+
+void ReadbackRing::finish(std::uint8_t* pixels) {
+    if (waiting_ == 0) throw std::logic_error("ReadbackRing::finish(): no frame has been drawn");
+    const auto slot = std::size_t(oldest_);
+    const GLenum waited = gl_.ClientWaitSync(fences_[slot].get(), GL_SYNC_FLUSH_COMMANDS_BIT, ~GLuint64(0));
+    fences_[slot].reset();
+    oldest_ = (oldest_ + 1) % kSlots;
+    --waiting_;
+    if (waited == GL_WAIT_FAILED) throw RenderError("the GL failed while finishing a frame");
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, buffers_[slot].id());
+    const void* mapped = gl_.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes_), GL_MAP_READ_BIT);
+    if (!mapped) {
+        gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        throw RenderError("the GL could not map a frame's pixel buffer");
+    }
+    std::memcpy(pixels, mapped, bytes_);
+    gl_.UnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    gl_.check("reading a frame back");
+}
+
+}  // namespace versor::render
