@@ -19,8 +19,11 @@ namespace versor::render::backends {
 
 namespace {
 constexpr const char* kInstall =
-    "install Mesa's EGL driver (Debian: libegl1 libegl-mesa0; a GPU vendor's EGL works too), "
-    "or choose --backend osmesa";
+    "install Mesa's EGL driver (Debian: libegl1 libegl-mesa0 libgl1-mesa-dri; a GPU vendor's EGL works too)"
+#if VERSOR_HAVE_OSMESA
+    ", or choose --backend osmesa"
+#endif
+    ;
 
 std::string errorName(EGLint error) {
     switch (error) {

@@ -1,9 +1,25 @@
-add_executable(cli_tests cli_test.cpp check_suite_test.cpp output_files_test.cpp render_cli_test.cpp input_confinement_test.cpp data_keys_cli_test.cpp)
+add_executable(cli_tests cli_test.cpp check_suite_test.cpp output_files_test.cpp render_cli_test.cpp input_confinement_test.cpp data_keys_cli_test.cpp
+  backend_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE PkgConfig::OIIO versor_test_main versor::compile_options)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(cli_tests versor)
 target_compile_definitions(cli_tests PRIVATE
   VERSOR_BINARY="$<TARGET_FILE:versor>"
   VERSOR_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-  VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  VERSOR_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+# Which GL backends the versor under test has (renderer/CMakeLists.txt).
+set(have_egl 0)
+set(have_osmesa 0)
+if("egl" IN_LIST VERSOR_GL_BACKENDS)
+  set(have_egl 1)
+endif()
+if("osmesa" IN_LIST VERSOR_GL_BACKENDS)
+  set(have_osmesa 1)
+endif()
+target_compile_definitions(cli_tests PRIVATE VERSOR_TEST_HAVE_EGL=${have_egl} VERSOR_TEST_HAVE_OSMESA=${have_osmesa})
+# The two backends compared pixel for pixel, when there are two.
+if(have_egl AND have_osmesa)
+  target_sources(cli_tests PRIVATE backends_agree_test.cpp)
+endif()
 doctest_discover_tests(cli_tests TEST_PREFIX "cli/")

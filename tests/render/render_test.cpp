@@ -1,6 +1,7 @@
 // What rendered pictures must show, on small frames with an exact camera.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "render_test_support.hpp"
@@ -176,4 +177,20 @@ TEST_CASE("more samples than the GL offers is a clear error") {
 TEST_CASE("the same frame rendered twice is identical") {
     const auto s = parseScene(rotatedCube(33));
     CHECK(renderImage(s).pixels == renderImage(s).pixels);
+}
+
+TEST_CASE("the tests draw on the backend CTest asked for, a GL 4.5 core context or later") {
+    const versor::render::GlContextInfo& info = context().info();
+    switch (backend()) {
+        case versor::render::Backend::Osmesa: CHECK(info.backend == "osmesa"); break;
+        case versor::render::Backend::Egl: CHECK((info.backend == "egl-device" || info.backend == "egl-surfaceless")); break;
+        case versor::render::Backend::Auto:
+            CHECK((info.backend == "egl-device" || info.backend == "egl-surfaceless" || info.backend == "osmesa"));
+            break;
+    }
+    if (info.backend != "egl-device") CHECK(info.device.empty());  // only a device has a DRM file to name
+    int major = 0, minor = 0;
+    REQUIRE(std::sscanf(info.version.c_str(), "%d.%d", &major, &minor) == 2);
+    CHECK(major * 10 + minor >= 45);
+    CHECK_FALSE(info.renderer.empty());
 }

@@ -1,0 +1,102 @@
+// --backend and VERSOR_BACKEND from the command line: every backend this
+// build has draws and says so, unknown names and an EGL that cannot start
+// are refused with the documented exit codes.
+#include <doctest/doctest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <string>
+#include <vector>
+
+#include "run_command.hpp"
+
+using versor::test::runVersor;
+using versor::test::scratchDirectory;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kScenes = VERSOR_SCENES_DIR;
+
+std::vector<std::string> builtBackends() {
+    std::vector<std::string> names;
+    if (VERSOR_TEST_HAVE_EGL) names.emplace_back("egl");
+    if (VERSOR_TEST_HAVE_OSMESA) names.emplace_back("osmesa");
+    return names;
+}
+
+std::string metadata(const fs::path& png, const char* key) {
+    auto in = OIIO::ImageInput::open(png.string());
+    REQUIRE(in);
+    return in->spec().get_string_attribute(key);
+}
+}  // namespace
+
+TEST_CASE("each backend the build has renders, and the PNG and --timings name it") {
+    for (const std::string& backend : builtBackends()) {
+        INFO("backend " << backend);
+        const auto dir = scratchDirectory("backend-" + backend);
+        const auto r = runVersor("render --demo --frame 7 --size 64x48 --timings -o " + dir.string() + " --backend " + backend);
+        REQUIRE(r.status == 0);
+        const std::string ran = metadata(dir / "frame_0007.png", "versor:gl_backend");
+        // egl runs as egl-device on a GPU and egl-surfaceless on Mesa's llvmpipe.
+        CHECK(ran.rfind(backend, 0) == 0);
+        CHECK(r.out.find("GL backend " + ran + ": ") != std::string::npos);
+    }
+}
+
+TEST_CASE("the backend option wins over VERSOR_BACKEND, which is the default") {
+    const auto dir = scratchDirectory("backend-env");
+    const std::string args = "render --demo --frame 0 --size 32x24 -q -o " + dir.string();
+    CHECK(runVersor(args + " --backend auto", "VERSOR_BACKEND=nonsense").status == 0);
+    const auto chosen = builtBackends().back();
+    REQUIRE(runVersor(args, "VERSOR_BACKEND=" + chosen).status == 0);
+    CHECK(metadata(dir / "frame_0000.png", "versor:gl_backend").rfind(chosen, 0) == 0);
+}
+
+TEST_CASE("an unknown backend is bad input, exit 2, naming the accepted values") {
+    const auto dir = scratchDirectory("backend-unknown");
+    for (const std::string& command : {"render --demo --frame 0 -o " + dir.string(),
+                                      "check " + kScenes + "/demo.toml --golden " + dir.string()}) {
+        INFO(command);
+        const auto option = runVersor(command + " --backend vulkan");
+        CHECK(option.status == 2);
+        CHECK(option.err.find("--backend: unknown backend \"vulkan\"; expected auto, egl or osmesa") != std::string::npos);
+        const auto environment = runVersor(command, "VERSOR_BACKEND=gles");
+        CHECK(environment.status == 2);
+        CHECK(environment.err.find("VERSOR_BACKEND: unknown backend \"gles\"; expected auto, egl or osmesa") != std::string::npos);
+    }
+    CHECK(fs::is_empty(dir));
+}
+
+#if VERSOR_TEST_HAVE_EGL
+// glvnd's libEGL reads its drivers from the vendor files this variable
+// names; pointing it at no file leaves libEGL with no driver at all, as on
+// a machine without libegl-mesa0.
+TEST_CASE("--backend egl where EGL cannot start is a system failure, exit 3, with EGL's error and what to install") {
+    const auto dir = scratchDirectory("backend-no-egl");
+    const std::string noDriver = "__EGL_VENDOR_LIBRARY_FILENAMES=" + (dir / "no-such-vendor.json").string();
+    const auto render = runVersor("render --demo --frame 0 -q --backend egl -o " + dir.string(), noDriver);
+    CHECK(render.status == 3);
+    CHECK(render.err.find("failed with EGL_BAD_") != std::string::npos);
+    CHECK(render.err.find("install Mesa's EGL driver (Debian: libegl1 libegl-mesa0") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "frame_0000.png"));
+    const auto check = runVersor("check " + kScenes + "/demo.toml --backend egl --golden " VERSOR_GOLDEN_DIR "/demo", noDriver);
+    CHECK(check.status == 3);
+    CHECK(check.err.find("failed with EGL_BAD_") != std::string::npos);
+#if VERSOR_TEST_HAVE_OSMESA
+    // auto goes on to OSMesa.
+    const auto fallback = runVersor("render --demo --frame 0 -q -o " + dir.string(), noDriver);
+    CHECK(fallback.status == 0);
+    CHECK(metadata(dir / "frame_0000.png", "versor:gl_backend") == "osmesa");
+#endif
+}
+#endif
+
+#if !VERSOR_TEST_HAVE_OSMESA
+TEST_CASE("--backend osmesa in a build without OSMesa is a system failure, exit 3, naming what it has") {
+    const auto dir = scratchDirectory("backend-no-osmesa");
+    const auto r = runVersor("render --demo --frame 0 -q --backend osmesa -o " + dir.string());
+    CHECK(r.status == 3);
+    CHECK(r.err.find("built without the OSMesa backend") != std::string::npos);
+}
+#endif
