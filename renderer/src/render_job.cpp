@@ -143,7 +143,11 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
         };
         const auto handOver = [&] {
             t0 = Clock::now();
-            renderer.read(drawn.front().image);
+            try {
+                renderer.read(drawn.front().image);
+            } catch (const RenderError& e) {  // the GL failed (a lost GPU): say which frame it was finishing
+                throw RenderError("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
+            }
             lap(report.stages.read);
             toEncode.push(std::move(drawn.front()));
             drawn.pop_front();
@@ -165,7 +169,11 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             lap(report.stages.evaluate);
             // Draw this frame before reading the previous one, so the GL
             // finishes that one while this one is being set up.
-            renderer.draw(states);
+            try {
+                renderer.draw(states);
+            } catch (const RenderError& e) {
+                throw RenderError("frame " + std::to_string(f) + ": " + e.what());
+            }
             lap(report.stages.draw);
             drawn.push_back({f, time, std::move(*buffer)});
             if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();

@@ -1,6 +1,6 @@
 #pragma once
 // The two ways a render fails. RenderError is a failure of the system
-// (OSMesa, OpenGL, OpenImageIO, the disk): exit status 3. UnsupportedRequest
+// (the GL backend, OpenGL, OpenImageIO, the disk): exit status 3. UnsupportedRequest
 // is input the machine cannot honour (more samples than the GL offers, a
 // frame larger than its buffers, an image format nobody writes): exit 2.
 #include <stdexcept>
