@@ -6,8 +6,6 @@
 #include <EGL/eglext.h>
 
 #include <algorithm>
-#include <map>
-#include <mutex>
 #include <string_view>
 #include <vector>
 
@@ -73,30 +71,14 @@ std::string failure(const std::string& platform, const char* call) {
     return message + "; " + kInstall;
 }
 
-// eglInitialize on a display is not counted (one eglTerminate ends it for
-// every user in the process), so versor counts its own contexts on each.
-std::mutex gDisplayMutex;
-std::map<EGLDisplay, int> gDisplayUsers;
-
-void useDisplay(EGLDisplay display, const std::string& platform) {
-    std::lock_guard lock(gDisplayMutex);
-    int& users = gDisplayUsers[display];
-    if (users == 0) {
-        EGLint major = 0, minor = 0;
-        if (!eglInitialize(display, &major, &minor)) {
-            gDisplayUsers.erase(display);
-            throw RenderError(failure(platform, "eglInitialize"));
-        }
-    }
-    ++users;
-}
-
-void releaseDisplay(EGLDisplay display) {
-    std::lock_guard lock(gDisplayMutex);
-    const auto it = gDisplayUsers.find(display);
-    if (it == gDisplayUsers.end() || --it->second > 0) return;
-    gDisplayUsers.erase(it);
-    eglTerminate(display);
+// A display stays initialized for the rest of the process: eglInitialize
+// of an initialized display does nothing, so every context may call it,
+// while eglTerminate would end the display for any other context on it and
+// unload Mesa's driver, whose allocations would then leak (LeakSanitizer
+// reports them) and whose next load costs the driver's start-up again.
+void initializeDisplay(EGLDisplay display, const std::string& platform) {
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(display, &major, &minor)) throw RenderError(failure(platform, "eglInitialize"));
 }
 
 class EglContext final : public GlContext {
@@ -104,7 +86,7 @@ public:
     /// `platform` names the display in messages ("EGL surfaceless").
     EglContext(EGLDisplay display, const std::string& platform, std::string backend, std::string device)
         : display_(display) {
-        useDisplay(display_, platform);
+        initializeDisplay(display_, platform);
         try {
             create(platform);
             makeCurrent();
@@ -151,7 +133,6 @@ private:
             eglDestroyContext(display_, context_);
             context_ = EGL_NO_CONTEXT;
         }
-        releaseDisplay(display_);
         // The thread's EGL state goes with its last context.
         if (eglGetCurrentContext() == EGL_NO_CONTEXT) eglReleaseThread();
     }

@@ -54,6 +54,7 @@ std::string renderFrame(const std::string& sceneText, const fs::path& dir, const
     r.frames = {1};
     r.size = {s.output.width, s.output.height, s.output.samples};
     r.software = "versor test";
+    r.backend = test::backend();
     render::renderSequence(s, r, {}, kNeverStop);
     return (dir / r.pattern.fileName(1)).string();
 }
@@ -252,6 +253,7 @@ TEST_CASE("the writer check says why a format will not do") {
     r.pattern = *render::FramePattern::parse("f_#.jpg", error);
     r.frames = {0};
     r.size = {64, 48, 1};
+    r.backend = test::backend();
     CHECK_THROWS_WITH_AS(render::renderSequence(s, r, {}, kNeverStop), doctest::Contains("cannot hold alpha"),
                          render::UnsupportedRequest);
     CHECK(listing(dir).empty());
