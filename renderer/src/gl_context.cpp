@@ -59,7 +59,7 @@ namespace {
 // GPU: the surfaceless platform reaches the same driver more directly.
 std::unique_ptr<GlContext> createOffscreenContext(Backend backend) {
     std::string tried;  // each backend tried, and why it did not start
-    const auto note = [&](const std::string& why) { tried += (tried.empty() ? "" : "; ") + why; };
+    [[maybe_unused]] const auto note = [&](const std::string& why) { tried += (tried.empty() ? "" : "; ") + why; };
     if (backend == Backend::Auto || backend == Backend::Egl) {
 #if VERSOR_HAVE_EGL
         std::string noDevice;

@@ -100,3 +100,13 @@ TEST_CASE("--backend osmesa in a build without OSMesa is a system failure, exit 
     CHECK(r.err.find("built without the OSMesa backend") != std::string::npos);
 }
 #endif
+
+#if !VERSOR_TEST_HAVE_EGL
+TEST_CASE("--backend egl in a build without EGL is a system failure, exit 3, naming what it has") {
+    const auto dir = scratchDirectory("backend-no-egl-built");
+    const auto r = runVersor("render --demo --frame 0 -q --backend egl -o " + dir.string());
+    CHECK(r.status == 3);
+    CHECK(r.err.find("built without the EGL backend") != std::string::npos);
+    CHECK(r.err.find("it has: osmesa") != std::string::npos);
+}
+#endif
