@@ -9,9 +9,9 @@
 namespace versor::render::backends {
 
 #if VERSOR_HAVE_EGL
-/// A context on the first hardware EGL device, or null with `why` saying
-/// why there is none (no device, only software ones). Throws RenderError
-/// when a hardware device is there but fails to start.
+/// A context on the first hardware EGL device that starts, or null with
+/// `why` saying why there is none: no device, only software ones, or each
+/// hardware one's failure (with EGL's error code).
 std::unique_ptr<GlContext> openEglDevice(std::string& why);
 /// A context on EGL's surfaceless platform. Throws RenderError.
 std::unique_ptr<GlContext> openEglSurfaceless();
