@@ -38,6 +38,18 @@ public:
               Diagnostics& diagnostics)
         : model_(model), source_(source), file_(file), options_(options), diagnostics_(diagnostics) {}
 
+    /// The asset's objects alone (parents before children, each root without
+    /// a parent) and its animation's length in scene seconds, to place in a
+    /// TOML scene: curves start at `start` and play at `speed`, and the
+    /// triangles drawn stay within `maxTriangles`.
+    std::optional<GltfObjects> objects(double start, double speed, std::size_t maxTriangles) {
+        start_ = start;
+        speed_ = speed;
+        maxTriangles_ = maxTriangles;
+        if (!collectNodes() || !loadAnimation() || diagnostics_.hasErrors()) return std::nullopt;
+        return GltfObjects{std::move(scene_.objects), length_ > 0 ? start + length_ / speed : 0, triangles_};
+    }
+
     std::optional<Scene> build() {
         if (!collectNodes()) return std::nullopt;
         if (!loadAnimation()) return std::nullopt;
@@ -188,7 +200,7 @@ private:
         if (it == meshes_.end()) {
             Mesh mesh;
             std::string problem;
-            const std::size_t left = Limits::maxTriangles - std::min(triangles_, Limits::maxTriangles);
+            const std::size_t left = maxTriangles_ - std::min(triangles_, maxTriangles_);
             if (!appendGltfMesh(model_, meshIndex, source_, left, mesh, problem, accessors_) ||
                 (!mesh.indices.empty() && !finishMesh(mesh, source_, left, problem))) {
                 error("meshes[" + std::to_string(meshIndex) + "]", withoutFileName(problem));
@@ -198,8 +210,8 @@ private:
         }
         if (it->second) {
             triangles_ += it->second->triangleCount();
-            if (triangles_ > Limits::maxTriangles) {
-                error(nodePathText, "the scene's nodes draw more than " + std::to_string(Limits::maxTriangles) + " triangles");
+            if (triangles_ > maxTriangles_) {
+                error(nodePathText, "the scene's nodes draw more than " + std::to_string(maxTriangles_) + " triangles");
                 return nullptr;
             }
         }
@@ -371,6 +383,10 @@ private:
             curve->times = std::move(times);
             curve->interp = interp;
             curve->channel = path;
+        curve->start = start_;
+        curve->speed = speed_;
+            curve->start = start_;
+            curve->speed = speed_;
             curve->values.resize(out.count);
             for (std::size_t i = 0; i < out.count; ++i) {
                 const Quatd q = Quatd::fromXyzw(out.value(i, 0), out.value(i, 1), out.value(i, 2), out.value(i, 3));
@@ -393,6 +409,8 @@ private:
         curve->times = std::move(times);
         curve->interp = interp;
         curve->channel = path;
+        curve->start = start_;
+        curve->speed = speed_;
         curve->values.resize(out.count);
         for (std::size_t i = 0; i < out.count; ++i) {
             const Vec3 v{out.value(i, 0), out.value(i, 1), out.value(i, 2)};
@@ -470,10 +488,33 @@ private:
     std::map<std::size_t, std::shared_ptr<const Mesh>> meshes_;
     std::size_t triangles_ = 0;
     double length_ = 0;
+    double start_ = 0, speed_ = 1;
+    std::size_t maxTriangles_ = Limits::maxTriangles;
     CheckedAccessors accessors_{model_};
     std::string animationPath_ = "animations";
 };
 }  // namespace
+
+std::optional<GltfObjects> importGltfObjects(std::string_view bytes, bool binary, const MeshSource& source,
+                                             const std::string& animation, double start, double speed, std::size_t maxTriangles,
+                                             Diagnostics& diagnostics) {
+    const std::string file = source.name;
+    try {
+        tinygltf::Model model;
+        std::string error;
+        if (!loadGltfDocument(bytes, binary, source, model, error)) {
+            const std::string prefix = printable(source.name) + ": ";
+            diagnostics.error({file, 0, 0}, "", error.starts_with(prefix) ? error.substr(prefix.size()) : error);
+            return std::nullopt;
+        }
+        LoadOptions options;
+        options.animation = animation;
+        return GltfScene(model, source, file, options, diagnostics).objects(start, speed, maxTriangles);
+    } catch (const std::bad_alloc&) {
+        diagnostics.error({file, 0, 0}, "", "not enough memory to read it");
+        return std::nullopt;
+    }
+}
 
 LoadResult loadGltfScene(std::string_view bytes, bool binary, const std::string& file, const std::string& baseDirectory,
                          const LoadOptions& options) {

@@ -76,8 +76,8 @@ public:
         forEachTable(top, "light", [&](const TableReader& t) { loadLight(t); },
                      {"type", "direction", "color", "intensity"});
         forEachTable(top, "object", [&](const TableReader& t) { loadObject(t); },
-                     {"name", "mesh", "color", "position", "scale", "pivot", "parent", "orient", "rotation", "spin",
-                      "keys", "loop", "interp", "ease", "shading"});
+                     {"name", "mesh", "asset", "animation", "time_offset", "speed", "color", "position", "scale", "pivot",
+                      "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading"});
         resolveParents();
         resolveFrameCount();
         warnOfRegionsPastTheEnd();
@@ -471,7 +471,70 @@ private:
         else if (k) loadKeys(t, object, interp, ease);
         for (std::string_view key : {"loop", "interp", "ease"})
             if (t.has(key) && !t.has("keys")) t.warning(key, "only applies to keys; this object has none");
+        if (t.has("asset") && t.has("mesh")) t.error("asset", "give an object a mesh or an asset, not both");
+        for (std::string_view key : {"animation", "time_offset", "speed"})
+            if (t.has(key) && !t.has("asset")) t.warning(key, "only applies to an asset; this object has none");
         scene_.objects.push_back(std::move(object));
+        if (t.has("asset") && !t.has("mesh")) placeAsset(t, index);
+    }
+
+    // asset = "robot.glb": the glTF asset's node tree as this object's
+    // children, named "<object>/<node>", its animation (`animation`, else the
+    // first) starting at `time_offset` seconds and played at `speed`.
+    void placeAsset(const TableReader& t, std::size_t group) {
+        const auto written = t.string("asset");
+        const double start = t.number("time_offset", -1e9, 1e9).value_or(0);
+        const double speed = t.number("speed", 0, 1e6, true).value_or(1);
+        const std::string animation = t.string("animation").value_or("");
+        if (!written) return;
+        std::string error;
+        const auto file = policy_.resolve(base_, *written, error);
+        if (!file) {
+            t.error("asset", "the glTF asset: " + error);
+            return;
+        }
+        std::string extension = file->extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (extension != ".gltf" && extension != ".glb") {
+            t.error("asset", "expected a glTF asset, a .gltf or .glb file (a mesh of another format goes in `mesh`)");
+            return;
+        }
+        const auto bytes = readWholeFile(*file, kMaxAssetFileBytes, error);
+        if (!bytes) {
+            t.error("asset", error);
+            return;
+        }
+        Diagnostics inner;
+        const MeshSource source{.name = file->filename().string(), .folder = file->parent_path(), .policy = &policy_};
+        auto imported = detail::importGltfObjects(*bytes, extension == ".glb", source, animation, start, speed,
+                                                  Limits::maxTriangles - std::min(triangles_, Limits::maxTriangles), inner);
+        // The asset's messages at the scene's line, each with the asset's own JSON path.
+        for (const Diagnostic& d : inner.all()) {
+            const std::string message = printable(*written) + ": " + (d.path.empty() ? "" : d.path + ": ") + d.message;
+            if (d.severity == Severity::Error) t.error("asset", message);
+            else t.warning("asset", message);
+        }
+        if (!imported) return;
+        triangles_ += imported->triangles;
+        if (scene_.objects.size() + imported->objects.size() > Limits::maxObjects) {
+            t.error("asset", "its " + std::to_string(imported->objects.size()) + " nodes would make the scene more than " +
+                                 std::to_string(Limits::maxObjects) + " objects");
+            return;
+        }
+        const std::size_t base = scene_.objects.size();
+        const std::string prefix = scene_.objects[group].name + "/";
+        for (Object& o : imported->objects) {
+            o.name = prefix + o.name;
+            o.parent = o.parent ? base + *o.parent : group;
+            names_.emplace(o.name, scene_.objects.size());  // the first of equal names can be a parent
+            objectWhere_.push_back(t.where("asset"));
+            objectPath_.push_back(t.pathOf("asset"));
+            scene_.objects.push_back(std::move(o));
+        }
+        if (imported->end > assetEnd_) {
+            assetEnd_ = imported->end;
+            assetEndSource_ = {t.where("asset"), t.pathOf("asset"), "the asset's last key"};
+        }
     }
 
     void loadKeys(const TableReader& t, Object& object, Interpolation interp, const Easing& ease) {
@@ -727,6 +790,11 @@ private:
                 }
             }
         }
+        if (assetEnd_ > 0) {  // a glTF animation plays once
+            anyAnimated = true;
+            allEndless = false;
+            if (assetEnd_ > lastKey) lastKey = assetEnd_, lastKeySource = assetEndSource_;
+        }
         const bool seamless = anyAnimated && allEndless;
         // A spin of 1e-300 degrees a second asks for more frames than any
         // integer holds; it meets the same limit as one of 1e-3.
@@ -803,6 +871,8 @@ private:
     std::vector<std::string> objectPath_;
     std::size_t triangles_ = 0;
     bool reportedTriangles_ = false;
+    double assetEnd_ = 0;  ///< the scene time of the last key of any placed asset
+    LengthSource assetEndSource_;
 };
 }  // namespace
 

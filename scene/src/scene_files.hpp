@@ -2,6 +2,10 @@
 // What the TOML loader and the glTF scene importer share.
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "versor/scene/mesh.hpp"
+#include "versor/scene/scene.hpp"
 
 #include "versor/scene/loader.hpp"
 
@@ -16,5 +20,21 @@ std::string outputNameFor(const std::string& file);
 /// `baseDirectory` is where its uris are resolved, and the folder it may read.
 LoadResult loadGltfScene(std::string_view bytes, bool binary, const std::string& file, const std::string& baseDirectory,
                          const LoadOptions& options);
+
+/// A glTF asset's objects, to place in a TOML scene.
+struct GltfObjects {
+    std::vector<Object> objects;  ///< parents before children; roots have no parent
+    double end = 0;               ///< the scene time of the animation's last key; 0 when still
+    std::size_t triangles = 0;    ///< drawn by its objects
+};
+
+/// Imports the asset `bytes` names (a GLB when `binary`) as objects, with
+/// animation `animation` (a name or index; empty: the first) starting at
+/// scene time `start` and playing at `speed`; the files it names are read
+/// through `source.policy`. Errors and warnings go to `diagnostics`, at the
+/// asset's file (`source.name`) with their JSON paths.
+std::optional<GltfObjects> importGltfObjects(std::string_view bytes, bool binary, const MeshSource& source,
+                                             const std::string& animation, double start, double speed, std::size_t maxTriangles,
+                                             Diagnostics& diagnostics);
 
 }  // namespace versor::scene::detail

@@ -383,3 +383,49 @@ TEST_CASE("glTF: primitives of different materials, and COLOR_0, become vertex c
     CHECK_FALSE(plain.objects[0].mesh->hasVertexColors);
     checkNear(plain.objects[0].color, Vec3{srgb(0.5), srgb(0.25), 1});
 }
+
+TEST_CASE("glTF: a TOML scene places an asset as an object's children, its animation offset and sped up") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1}, "SCALAR");
+    const int keys = f.floats(xyzw({about({0, 0, 1}, 0), about({0, 0, 1}, 90)}), "VEC4");
+    const std::string json = f.json("{\"name\":\"blade\",\"mesh\":" + std::to_string(mesh) + "}",
+                                    "{\"samplers\":[" + sampler(times, keys, "LINEAR") + "],\"channels\":[" + channel(0, 0, "rotation") + "]}");
+    const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-placed";
+    fs::create_directories(dir);
+    std::ofstream(dir / "fan.gltf", std::ios::binary) << json;
+    const auto load = [&](const std::string& text) { return scene::loadSceneText(text, "scene.toml", dir.string()); };
+
+    const auto placed = load("[[object]]\nname = \"fan\"\nasset = \"fan.gltf\"\nposition = [5, 0, 0]\ntime_offset = 0.5\nspeed = 2\n"
+                             "[[object]]\nname = \"tag\"\nmesh = \"cube\"\nparent = \"fan/blade\"\n");
+    INFO(test::messages(placed));
+    REQUIRE(placed.scene);
+    const scene::Scene& s = *placed.scene;
+    REQUIRE(s.objects.size() == 3);
+    CHECK(s.objects[1].name == "fan/blade");
+    CHECK(s.objects[1].parent == std::size_t(0));
+    CHECK(s.objects[2].parent == std::size_t(1));  // a TOML object can hang from an asset's node
+    // The curve's time 1 is the scene's 0.5 + 1/2: 31 frames at 30 fps.
+    CHECK(s.output.frameCount == 31);
+    checkNear(scene::evaluateRotation(s.objects[1].track, 0.25), about({0, 0, 1}, 0));   // before its start
+    checkNear(scene::evaluateRotation(s.objects[1].track, 0.75), about({0, 0, 1}, 45));  // curve time 0.5
+    checkNear(scene::evaluateRotation(s.objects[1].track, 1.0), about({0, 0, 1}, 90), 1e-7);
+    std::vector<scene::ObjectState> states;
+    scene::evaluateScene(s, 1.0, states);
+    const glm::dvec3 tip = glm::dvec3(states[1].world * glm::dvec4(1, 0, 0, 1));
+    checkNear(Vec3{tip.x, tip.y, tip.z}, Vec3{5, 1, 0}, 1e-6);
+
+    const auto errors = [&](const std::string& text) {
+        const auto r = load(text);
+        CHECK_FALSE(r.scene);
+        return test::messages(r);
+    };
+    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nmesh = \"cube\"\n").find("scene.toml:3:9: error: object[0].asset: give an object a mesh or an asset, not both") !=
+          std::string::npos);
+    std::ofstream(dir / "box.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"box.obj\"\n").find("object[0].asset: expected a glTF asset") != std::string::npos);
+    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nanimation = \"spin\"\n")
+              .find("scene.toml:3:9: error: object[0].asset: fan.gltf: animations: no animation named or numbered spin") != std::string::npos);
+    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nspeed = 0\n").find("object[0].speed: ") != std::string::npos);
+    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"../outside.gltf\"\n").find("object[0].asset: the glTF asset: ") != std::string::npos);
+}
