@@ -429,3 +429,17 @@ TEST_CASE("glTF: a TOML scene places an asset as an object's children, its anima
     CHECK(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nspeed = 0\n").find("object[0].speed: ") != std::string::npos);
     CHECK(errors("[[object]]\nname = \"x\"\nasset = \"../outside.gltf\"\n").find("object[0].asset: the glTF asset: ") != std::string::npos);
 }
+
+TEST_CASE("glTF: a LINEAR step of exactly 180 degrees (dot = 0) turns the way the stored keys say, without negation") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1}, "SCALAR");
+    // Identity, then 180° about +z stored as (0, 0, 1, 0): their dot is exactly 0.
+    const int plus = f.floats({0, 0, 0, 1, 0, 0, 1, 0}, "VEC4");
+    const int minus = f.floats({0, 0, 0, 1, 0, 0, -1, 0}, "VEC4");
+    const scene::Scene s = sceneOf(f.json("{\"mesh\":" + std::to_string(mesh) + "},{\"mesh\":" + std::to_string(mesh) + "}",
+                                          "{\"samplers\":[" + sampler(times, plus, "LINEAR") + "," + sampler(times, minus, "LINEAR") +
+                                              "],\"channels\":[" + channel(0, 0, "rotation") + "," + channel(1, 1, "rotation") + "]}"));
+    checkNear(scene::evaluateRotation(s.objects[0].track, 0.5), about({0, 0, 1}, 90));
+    checkNear(scene::evaluateRotation(s.objects[1].track, 0.5), about({0, 0, -1}, 90));
+}
