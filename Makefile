@@ -66,6 +66,7 @@ bench: build
 	@$(BUILD)/bin/render_bench --versor $(BUILD)/bin/versor --workloads bench/workloads
 	@$(BUILD)/bin/quat_bench
 	@$(BUILD)/bin/key_file_bench
+	@$(BUILD)/bin/gltf_bench
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

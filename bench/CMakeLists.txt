@@ -11,3 +11,7 @@ target_link_libraries(render_bench PRIVATE versor::render CLI11::CLI11 PkgConfig
 # Loading attitude logs through the scene loader.
 add_executable(key_file_bench key_file_bench.cpp)
 target_link_libraries(key_file_bench PRIVATE versor::scene versor::compile_options)
+
+# glTF assets as scenes: import and sampling.
+add_executable(gltf_bench gltf_bench.cpp)
+target_link_libraries(gltf_bench PRIVATE versor::scene versor::compile_options)
