@@ -291,6 +291,19 @@ const FrameCheck* SceneCheck::worstFailure() const {
 }
 
 namespace {
+// Whether any frame of the scene was measured: frames with no golden, an
+// unreadable one or one of another size have no figures, and a scene of only
+// such frames shows "–", not a 0 that reads as a perfect match.
+bool measured(const SceneCheck& s) {
+    return std::any_of(s.outcome.frames.begin(), s.outcome.frames.end(), [](const FrameCheck& f) {
+        return !f.goldenMissing && (f.comparison.verdict == Verdict::Exact || f.comparison.verdict == Verdict::Pass ||
+                                    f.comparison.verdict == Verdict::Fail);
+    });
+}
+std::string figure(const SceneCheck& s, double value, int digits, const char* unit = "") {
+    return measured(s) ? detail::significant(value, digits) + unit : "–";
+}
+
 double worstMax(const SceneCheck& s) {
     double m = 0;
     for (const FrameCheck& f : s.outcome.frames) m = std::max(m, f.comparison.maxError);
@@ -444,9 +457,9 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
             continue;
         }
         html << "<td class=\"num\">" << s->outcome.frames.size() << "</td><td class=\"num\">" << s->failing()
-             << "</td><td class=\"num\">" << detail::significant(worstMax(*s), 4) << "</td><td class=\"num\">"
-             << detail::significant(worstMean(*s), 3) << "</td><td class=\"num\">" << detail::significant(worstPercent(*s), 3)
-             << "%</td></tr>\n";
+             << "</td><td class=\"num\">" << figure(*s, worstMax(*s), 4) << "</td><td class=\"num\">"
+             << figure(*s, worstMean(*s), 3) << "</td><td class=\"num\">" << figure(*s, worstPercent(*s), 3, "%")
+             << "</td></tr>\n";
     }
     html << "</table>\n<p><label><input type=\"checkbox\" id=\"failures-only\""
          << (failingScenes ? " checked" : "") << "> failures only</label></p>\n";
@@ -537,8 +550,8 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes) {
             md << "– | – | – | – | not checked: " << cell(s->problem) << " |\n";
             continue;
         }
-        md << s->outcome.frames.size() << " | " << s->failing() << " | " << detail::significant(worstMax(*s), 4) << " | "
-           << detail::significant(worstMean(*s), 3) << " | ";
+        md << s->outcome.frames.size() << " | " << s->failing() << " | " << figure(*s, worstMax(*s), 4) << " | "
+           << figure(*s, worstMean(*s), 3) << " | ";
         if (const FrameCheck* w = s->worstFailure()) md << "frame " << w->frame << ": " << cell(frameMessage(*w, s->tolerances));
         md << " |\n";
     }

@@ -430,6 +430,12 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
     const std::string md = markdownSummary(suite);
     CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | frame 1: FAIL") != std::string::npos);
     CHECK(md.find("| gamma | 1 | 0 | 0 | 0 |  |") != std::string::npos);
+    // A scene whose only frame could not be compared has no figures: a dash, not a 0 that reads as exact.
+    SceneCheck unreadable = sceneWithErrors("delta", {0});
+    unreadable.outcome.frames[0].comparison.verdict = Verdict::Unreadable;
+    unreadable.outcome.frames[0].comparison.message = "the golden: not a PNG";
+    const std::string dash = markdownSummary({unreadable});
+    CHECK(dash.find("| ❌ delta | 1 | 1 | – | – | frame 0: FAIL: the golden: not a PNG |") != std::string::npos);
 }
 
 
