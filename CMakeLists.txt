@@ -29,6 +29,7 @@ add_subdirectory(quat)
 add_subdirectory(scene)
 add_subdirectory(renderer)
 add_subdirectory(regression)
+add_subdirectory(pictures)
 
 # A fuzzing build (VERSOR_FUZZ, docs/fuzzing.md) builds the libraries and the
 # fuzz targets only; the command line, the doctest suites and the benchmarks

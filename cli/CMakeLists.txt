@@ -10,6 +10,8 @@ add_executable(versor
   check_command.cpp
   diff_command.cpp
   main.cpp
+  output_file.cpp
+  plot_command.cpp
   progress_printer.cpp
   render_command.cpp
   sample_command.cpp
@@ -17,5 +19,5 @@ add_executable(versor
   validate_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)
 target_include_directories(versor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(versor PRIVATE versor::regression versor::render versor::scene versor::quat CLI11::CLI11 versor::compile_options)
+target_link_libraries(versor PRIVATE versor::pictures versor::regression versor::render versor::scene versor::quat CLI11::CLI11 versor::compile_options)
 target_compile_definitions(versor PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")

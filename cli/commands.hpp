@@ -20,5 +20,6 @@ Command addSampleCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addDiffCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
+Command addPlotCommand(CLI::App& app);
 
 }  // namespace versor::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     add(addSampleCommand);
     add(addCheckCommand);
     add(addDiffCommand);
+    add(addPlotCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,13 @@
+# versor::pictures — pictures made from a scene for people to look at: plots
+# of its rotations (SVG, or PNG drawn by OpenImageIO) and contact sheets.
+# Plots need no GL; contact sheets of a scene draw its frames through
+# versor::render.
+versor_add_library(pictures
+  SOURCES
+    src/font.cpp
+    src/raster_drawing.cpp
+    src/rotation_plot.cpp
+    src/rotation_series.cpp
+    src/svg_writer.cpp
+  PUBLIC versor::render versor::scene
+  PRIVATE PkgConfig::OIIO)

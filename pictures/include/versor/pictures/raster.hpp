@@ -1,0 +1,19 @@
+#pragma once
+// Drawing a Drawing into pixels with OpenImageIO's ImageBufAlgo (lines,
+// boxes, FreeType text), so a plot can be a PNG without an SVG rasterizer
+// among versor's dependencies. Shapes are drawn at twice the size and
+// filtered down, which anti-aliases ImageBufAlgo's one-pixel lines.
+#include <optional>
+#include <string>
+
+#include "versor/pictures/drawing.hpp"
+#include "versor/render/image.hpp"
+
+namespace versor::pictures {
+
+/// The drawing as an opaque image (render::Image's bottom-up rows, ready
+/// for render::writeImageFile). Empty, with `error` saying why, when the
+/// image library fails (a font it cannot read).
+std::optional<render::Image> rasterize(const Drawing& drawing, const std::string& fontPath, std::string& error);
+
+}  // namespace versor::pictures

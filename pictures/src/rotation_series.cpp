@@ -1,0 +1,142 @@
+#include "versor/pictures/rotation_series.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "versor/scene/animation.hpp"
+
+namespace versor::pictures {
+
+namespace {
+std::string interpolationName(scene::Interpolation interp) {
+    switch (interp) {
+        case scene::Interpolation::Step: return "step";
+        case scene::Interpolation::Linear: return "linear";
+        case scene::Interpolation::Cubic: return "cubic";
+    }
+    return "linear";
+}
+
+std::string loopName(scene::LoopMode loop) {
+    switch (loop) {
+        case scene::LoopMode::Hold: return "hold";
+        case scene::LoopMode::Repeat: return "repeat";
+        case scene::LoopMode::PingPong: return "pingpong";
+        case scene::LoopMode::Continue: return "continue";
+    }
+    return "hold";
+}
+
+// The rotation between a and b the shorter way (q and −q are one rotation), in degrees.
+double shorterDegrees(const Quatd& a, const Quatd& b) {
+    return dot(a, b) < 0 ? scene::pathDegrees(a, -b) : scene::pathDegrees(a, b);
+}
+
+std::string describeMotion(const scene::RotationTrack& track) {
+    if (track.spin) {
+        const auto& s = *track.spin;
+        char buffer[160];
+        std::snprintf(buffer, sizeof buffer, "spin %g deg/s about (%g, %g, %g)", s.speed * 180 / std::numbers::pi, s.axis.x,
+                      s.axis.y, s.axis.z);
+        return buffer;
+    }
+    const std::size_t n = track.keyCount();
+    if (n == 0) return "static";
+    std::string text = std::to_string(n) + (n == 1 ? " key" : " keys");
+    if (track.samples) text += " from " + track.samples->file + ", " + interpolationName(track.samples->interp);
+    if (n > 1) text += ", loop " + loopName(track.loop);
+    return text;
+}
+}  // namespace
+
+std::vector<double> plotTimes(const scene::Scene& scene, std::size_t maxSamples) {
+    const std::int64_t frames = scene.output.frameCount;
+    std::vector<double> times;
+    if (frames <= 1) return {0.0, scene.output.timeOfFrame(1)};
+    const std::int64_t n = std::min<std::int64_t>(frames, std::int64_t(std::max<std::size_t>(maxSamples, 2)));
+    times.reserve(std::size_t(n));
+    for (std::int64_t i = 0; i < n; ++i) times.push_back(scene.output.timeOfFrame(n == frames ? i : i * (frames - 1) / (n - 1)));
+    return times;
+}
+
+RotationSeries sampleRotation(const scene::Scene& scene, std::size_t index, const std::vector<double>& times,
+                              std::size_t maxKeys) {
+    const scene::Object& object = scene.objects.at(index);
+    const scene::RotationTrack& track = object.track;
+    RotationSeries s;
+    s.object = object.name;
+    s.motion = describeMotion(track);
+    s.times = times;
+    const std::size_t n = times.size();
+    s.rotations.reserve(n);
+    for (double t : times) s.rotations.push_back(scene::evaluateRotation(track, t));
+
+    // The first key's rotation is where "angle from the first key" counts from.
+    const std::size_t keys = track.keyCount();
+    const double firstTime = keys ? (track.samples ? track.samples->times.front() : track.keys.front().time) : 0.0;
+    const Quatd reference = scene::evaluateRotation(track, firstTime);
+    s.angleDegrees.reserve(n);
+    for (const Quatd& q : s.rotations) s.angleDegrees.push_back(shorterDegrees(reference, q));
+
+    // Steps between samples, then jumps and flips.
+    std::vector<double> step(n, 0.0);  // step[i]: from sample i−1 to i
+    for (std::size_t i = 1; i < n; ++i) step[i] = shorterDegrees(s.rotations[i - 1], s.rotations[i]);
+    std::vector<bool> jump(n, false);
+    for (std::size_t i = 1; i < n; ++i) {
+        const double before = i > 1 ? step[i - 1] : 0.0, after = i + 1 < n ? step[i + 1] : 0.0;
+        jump[i] = step[i] > kJumpDegrees && step[i] > kJumpRatio * std::max(before, after);
+        if (dot(s.rotations[i - 1], s.rotations[i]) < 0) s.events.push_back({SeriesEvent::Kind::Flip, i, step[i]});
+        if (jump[i]) s.events.push_back({SeriesEvent::Kind::Jump, i, step[i]});
+    }
+    // Speed at a sample: the mean rate of the steps on either side that are not jumps.
+    s.speedDegrees.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        double angle = 0, time = 0;
+        for (std::size_t j : {i, i + 1}) {
+            if (j == 0 || j >= n || jump[j]) continue;
+            angle += step[j];
+            time += times[j] - times[j - 1];
+        }
+        s.speedDegrees[i] = time > 0 ? angle / time : 0.0;
+    }
+
+    s.keyCount = keys;
+    if (keys == 0 || n == 0) return s;
+    const double t0 = times.front(), t1 = times.back();
+    const auto keyTime = [&](std::size_t k) { return track.samples ? track.samples->times[k] : track.keys[k].time; };
+    const auto segmentName = [&](std::size_t k) {
+        if (track.samples) return interpolationName(track.samples->interp);
+        const scene::Key& key = track.keys[k];
+        std::string name = interpolationName(key.interp);
+        if (key.interp != scene::Interpolation::Step && key.ease.kind() != scene::Easing::Kind::Linear)
+            name += ", " + key.ease.describe();
+        if (key.turns != 0) name += ", " + std::to_string(key.turns) + (std::abs(key.turns) == 1 ? " turn" : " turns");
+        return name;
+    };
+    // A looping track plays its keys again after the last: each cycle's keys
+    // are marked where they play (backwards in every other pingpong cycle).
+    const double first = keyTime(0), length = keyTime(keys - 1) - first;
+    const bool loops = keys > 1 && track.loop != scene::LoopMode::Hold && length > 0;
+    const double cycles = loops ? std::max(0.0, std::ceil((t1 - first) / length)) : 1.0;
+    if (double(keys) * cycles > double(maxKeys)) return s;
+    for (double c = 0; c < cycles; ++c) {
+        const bool backwards = track.loop == scene::LoopMode::PingPong && std::fmod(c, 2.0) == 1.0;
+        const double base = first + c * length;
+        const auto playedAt = [&](std::size_t k) { return base + (backwards ? keyTime(keys - 1) - keyTime(k) : keyTime(k) - first); };
+        for (std::size_t j = c == 0 ? 0 : 1; j < keys; ++j) {  // a cycle's first key is the last one's end
+            const std::size_t k = backwards ? keys - 1 - j : j;
+            const double t = playedAt(k);
+            if (t >= t0 && t <= t1) s.keyTimes.push_back(t);
+        }
+        for (std::size_t j = 0; j + 1 < keys; ++j) {
+            const std::size_t k = backwards ? keys - 2 - j : j;  // the segment from key k to k + 1
+            const double from = backwards ? playedAt(k + 1) : playedAt(k), to = backwards ? playedAt(k) : playedAt(k + 1);
+            if (to > t0 && from < t1) s.segments.push_back({std::max(from, t0), std::min(to, t1), segmentName(k)});
+        }
+    }
+    return s;
+}
+
+}  // namespace versor::pictures

@@ -1,0 +1,278 @@
+// versor plot: the SVG read back element by element (curves with one point a
+// sample inside their boxes, keys where their times are, flips and jumps
+// where the rotation has them), the PNG drawn from the same layout, and bad
+// input refused before anything is written.
+#include <doctest/doctest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "run_command.hpp"
+#include "svg_reading.hpp"
+#include "test_files.hpp"
+
+using namespace versor::test;
+namespace fs = std::filesystem;
+
+namespace {
+// 31 frames at 30 fps: samples at 0, 1/30, ..., 1 s.
+// "flip": its second key is written on the other hemisphere (−q for 90°
+// about Y), so q(t) reaches +q just before 0.5 s and is −q at 0.5 s.
+// "stepper": a step segment jumps 90° at 0.5 s.
+const char* kScene = R"(
+[output]
+size = [64, 48]
+fps = 30
+frames = 31
+
+[[object]]
+name = "flip"
+mesh = "cube"
+
+[[object.keys]]
+time = 0.0
+wxyz = [1, 0, 0, 0]
+
+[[object.keys]]
+time = 0.5
+wxyz = [-0.7071067811865476, 0, -0.7071067811865476, 0]
+
+[[object.keys]]
+time = 1.0
+wxyz = [-0.5, 0, -0.8660254037844386, 0]
+
+[[object]]
+name = "stepper"
+mesh = "cube"
+interp = "step"
+
+[[object.keys]]
+time = 0.0
+axis = [0, 1, 0]
+angle = 0
+
+[[object.keys]]
+time = 0.5
+axis = [0, 1, 0]
+angle = 90
+
+[[object]]
+name = "a<b&\"c\""
+mesh = "cube"
+)";
+
+struct Plot {
+    CommandResult result;
+    std::string svg;
+    std::vector<SvgElement> elements;
+};
+
+Plot plot(const std::string& name, const std::string& extraArguments = "") {
+    const fs::path dir = scratchDirectory("plot-" + name);
+    writeFile(dir / "scene.toml", kScene);
+    Plot p;
+    p.result = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "plot.svg").string() + " " + extraArguments);
+    p.svg = bytesOf(dir / "plot.svg");
+    p.elements = readSvg(p.svg);
+    return p;
+}
+
+std::vector<SvgElement> select(const std::vector<SvgElement>& all, const std::string& object, const std::string& cls) {
+    std::vector<SvgElement> out;
+    for (const SvgElement& e : all)
+        if (e.object == object && e.hasClass(cls)) out.push_back(e);
+    return out;
+}
+
+double boxValue(const SvgElement& e, const char* name) { return std::stod(e.box.at(name)); }
+double panelValue(const SvgElement& e, const char* name) { return std::stod(e.panel.at(std::string("data-") + name)); }
+// The x a time has in the element's panel.
+double xOfTime(const SvgElement& e, double t) {
+    return boxValue(e, "x") + (t - panelValue(e, "t0")) / (panelValue(e, "t1") - panelValue(e, "t0")) * boxValue(e, "width");
+}
+double yOfValue(const SvgElement& e, double v) {
+    const double lo = panelValue(e, "min"), hi = panelValue(e, "max");
+    return boxValue(e, "y") + boxValue(e, "height") - (v - lo) / (hi - lo) * boxValue(e, "height");
+}
+}  // namespace
+
+TEST_CASE("plot: every curve has one point a sample, inside its panel's box") {
+    const Plot p = plot("curves");
+    REQUIRE(p.result.status == 0);
+    CHECK(p.result.err.empty());
+    CHECK(p.svg.rfind("<?xml", 0) == 0);
+    CHECK(p.svg.size() > 1000);
+    CHECK(p.svg.substr(p.svg.size() - 7) == "</svg>\n");
+    int curves = 0;
+    for (const std::string object : {"flip", "stepper"})
+        for (const std::string series : {"w", "x", "y", "z", "angle", "speed"}) {
+            CAPTURE(object);
+            CAPTURE(series);
+            const auto found = select(p.elements, object, series);
+            REQUIRE(found.size() == 1);
+            const SvgElement& line = found[0];
+            CHECK(line.tag == "polyline");
+            const auto points = pointsOf(line);
+            CHECK(points.size() == 31);
+            const double x0 = boxValue(line, "x"), y0 = boxValue(line, "y");
+            const double x1 = x0 + boxValue(line, "width"), y1 = y0 + boxValue(line, "height");
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                CHECK(points[i].first >= x0 - 0.01);
+                CHECK(points[i].first <= x1 + 0.01);
+                CHECK(points[i].second >= y0 - 0.01);
+                CHECK(points[i].second <= y1 + 0.01);
+                CHECK(points[i].first == doctest::Approx(xOfTime(line, double(i) / 30)).epsilon(1e-4));
+            }
+            ++curves;
+        }
+    CHECK(curves == 12);
+    // The values: w starts at 1 (the box's top) and is −cos 45° at the flipped key.
+    const SvgElement w = select(p.elements, "flip", "w").at(0);
+    CHECK(pointsOf(w)[0].second == doctest::Approx(boxValue(w, "y")).epsilon(1e-6));
+    CHECK(pointsOf(w)[15].second == doctest::Approx(yOfValue(w, -0.7071067811865476)).epsilon(1e-4));
+    CHECK(pointsOf(w)[14].second == doctest::Approx(yOfValue(w, std::cos(14.0 / 15 * std::acos(-1.0) / 4))).epsilon(1e-4));
+    // The stepper holds 0 until 0.5 s, then is 90° from its first key.
+    const SvgElement angle = select(p.elements, "stepper", "angle").at(0);
+    CHECK(pointsOf(angle)[14].second == doctest::Approx(yOfValue(angle, 0)).epsilon(1e-6));
+    CHECK(pointsOf(angle)[15].second == doctest::Approx(yOfValue(angle, 90)).epsilon(1e-4));
+}
+
+TEST_CASE("plot: key markers stand at the key times in every panel, with each segment's interpolation named") {
+    const Plot p = plot("keys");
+    REQUIRE(p.result.status == 0);
+    const auto keys = select(p.elements, "flip", "key");
+    CHECK(keys.size() == 9);  // three keys in three panels
+    std::set<std::string> times, panels;
+    for (const SvgElement& k : keys) {
+        times.insert(k["data-time"]);
+        panels.insert(k.panel.at("data-panel"));
+        CHECK(k.number("x1") == doctest::Approx(xOfTime(k, std::stod(k["data-time"]))).epsilon(1e-4));
+        CHECK(k.number("x1") == k.number("x2"));
+        CHECK(k.number("y1") == doctest::Approx(boxValue(k, "y")));
+        CHECK(k.number("y2") == doctest::Approx(boxValue(k, "y") + boxValue(k, "height")));
+    }
+    CHECK(times == std::set<std::string>{"0", "0.5", "1"});
+    CHECK(panels == std::set<std::string>{"quaternion", "angle", "speed"});
+    const auto segments = select(p.elements, "flip", "segment");
+    REQUIRE(segments.size() == 2);
+    for (const auto& s : segments) CHECK(s.text == "linear");
+    CHECK(segments[0].number("x") == doctest::Approx(xOfTime(segments[0], 0.25)).epsilon(1e-4));
+    const auto steps = select(p.elements, "stepper", "segment");
+    REQUIRE(steps.size() == 1);
+    CHECK(steps[0].text == "step");
+    CHECK(select(p.elements, "a&lt;b&amp;&quot;c&quot;", "key").empty());  // a static object has no keys
+}
+
+TEST_CASE("plot: a hemisphere flip and a jump are marked where they happen, and nothing else is") {
+    const Plot p = plot("events");
+    REQUIRE(p.result.status == 0);
+    const auto flips = select(p.elements, "flip", "flip");
+    REQUIRE(flips.size() == 3);  // one line in each panel
+    for (const auto& f : flips) {
+        CHECK(f["data-time"] == "0.5");
+        // Between the samples at 14/30 s and 15/30 s.
+        CHECK(f.number("x1") == doctest::Approx((xOfTime(f, 14.0 / 30) + xOfTime(f, 0.5)) / 2).epsilon(1e-4));
+        // The rotation itself moved one frame's step, 90° in 15 frames: the jump is the sign's alone.
+        CHECK(std::stod(f["data-degrees"]) == doctest::Approx(6).epsilon(1e-9));
+    }
+    CHECK(select(p.elements, "flip", "jump").empty());
+    const auto jumps = select(p.elements, "stepper", "jump");
+    REQUIRE(jumps.size() == 3);
+    for (const auto& j : jumps) {
+        CHECK(j["data-time"] == "0.5");
+        CHECK(std::stod(j["data-degrees"]) == doctest::Approx(90).epsilon(1e-9));
+    }
+    CHECK(select(p.elements, "stepper", "flip").empty());
+    // The speed leaves the jump out: the stepper never moves otherwise.
+    for (const auto& pt : pointsOf(select(p.elements, "stepper", "speed").at(0)))
+        CHECK(pt.second == doctest::Approx(boxValue(select(p.elements, "stepper", "speed").at(0), "y") +
+                                           boxValue(select(p.elements, "stepper", "speed").at(0), "height")));
+    // The flipping object's speed is steady on both sides of its flip: 90° in 0.5 s, then 30° in 0.5 s.
+    const SvgElement speed = select(p.elements, "flip", "speed").at(0);
+    CHECK(pointsOf(speed)[5].second == doctest::Approx(yOfValue(speed, 180)).epsilon(1e-4));
+    CHECK(pointsOf(speed)[25].second == doctest::Approx(yOfValue(speed, 60)).epsilon(1e-4));
+}
+
+TEST_CASE("plot: names are escaped for XML, --objects picks objects, and the same scene gives the same bytes") {
+    const Plot p = plot("names");
+    REQUIRE(p.result.status == 0);
+    CHECK(p.svg.find("data-name=\"a&lt;b&amp;&quot;c&quot;\"") != std::string::npos);
+    CHECK(p.svg.find("a<b") == std::string::npos);
+    CHECK(p.svg == plot("names-again").svg);
+    const Plot one = plot("one", "--objects stepper");
+    REQUIRE(one.result.status == 0);
+    std::set<std::string> objects;
+    for (const auto& e : one.elements)
+        if (e.tag == "g" && e["class"] == "object") objects.insert(e["data-name"]);
+    CHECK(objects == std::set<std::string>{"stepper"});
+}
+
+TEST_CASE("plot: bad input is refused with exit 2 before any file is written") {
+    const fs::path dir = scratchDirectory("plot-bad");
+    writeFile(dir / "scene.toml", kScene);
+    const std::string scene = (dir / "scene.toml").string();
+    const auto unknown = runVersor("plot " + scene + " -o " + (dir / "p.svg").string() + " --objects flip,nobody");
+    CHECK(unknown.status == 2);
+    CHECK(unknown.err.find("no object named \"nobody\"") != std::string::npos);
+    CHECK(unknown.err.find("\"stepper\"") != std::string::npos);
+    const auto gif = runVersor("plot " + scene + " -o " + (dir / "p.gif").string());
+    CHECK(gif.status == 2);
+    CHECK(gif.err.find("expected a file name ending in .svg or .png, found \".gif\"") != std::string::npos);
+    const auto folder = runVersor("plot " + scene + " -o " + (dir / "missing" / "p.svg").string());
+    CHECK(folder.status == 2);
+    CHECK(folder.err.find("does not exist") != std::string::npos);
+    writeFile(dir / "broken.toml", "[output]\nfps = \"fast\"\n");
+    const auto broken = runVersor("plot " + (dir / "broken.toml").string() + " -o " + (dir / "p.svg").string());
+    CHECK(broken.status == 2);
+    CHECK(broken.err.find("broken.toml:2:7: error: output.fps") != std::string::npos);
+    CHECK(listing(dir) == std::vector<std::string>{"broken.toml", "scene.toml"});
+}
+
+TEST_CASE("plot: a PNG shows the SVG's layout, and a missing font is an error naming the package") {
+    const Plot p = plot("png-layout");
+    REQUIRE(p.result.status == 0);
+    const fs::path dir = scratchDirectory("plot-png");
+    writeFile(dir / "scene.toml", kScene);
+    const auto r = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "plot.png").string());
+    REQUIRE(r.status == 0);
+    auto in = OIIO::ImageInput::open((dir / "plot.png").string());
+    REQUIRE(in);
+    const OIIO::ImageSpec spec = in->spec();
+    const auto root = attributesOf(p.svg.substr(p.svg.find("<svg"), 300));
+    CHECK(spec.width == std::stoi(root.at("width")));
+    CHECK(spec.height == std::stoi(root.at("height")));
+    std::vector<unsigned char> pixels(std::size_t(spec.width) * std::size_t(spec.height) * 3);
+    REQUIRE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels.data()));
+    const auto at = [&](double x, double y) {
+        const std::size_t i = (std::size_t(y) * std::size_t(spec.width) + std::size_t(x)) * 3;
+        return std::array<int, 3>{pixels[i], pixels[i + 1], pixels[i + 2]};
+    };
+    // The flip's line in the quaternion panel, crimson, away from the curves that cross it.
+    const SvgElement flip = select(p.elements, "flip", "flip").at(0);
+    bool crimson = false;
+    for (double y = flip.number("y1") + 5; y < flip.number("y2") - 5; y += 1) {
+        const auto c = at(flip.number("x1"), y);
+        crimson = crimson || (c[0] > 150 && c[1] < 80 && c[2] < 120);
+    }
+    CHECK(crimson);
+    // A box's outline is dark where the SVG puts it, and its inside light.
+    const SvgElement w = select(p.elements, "flip", "w").at(0);
+    const double bx = boxValue(w, "x"), by = boxValue(w, "y"), bh = boxValue(w, "height");
+    CHECK(at(bx, by + bh / 3)[0] < 120);
+    CHECK(at(bx + 3, by + 3)[0] > 230);
+    // Text drew something in the title row (the object's name).
+    int ink = 0;
+    for (double x = bx; x < bx + 40; ++x)
+        for (double y = 12; y < 30; ++y) ink += at(x, y)[0] < 128;
+    CHECK(ink > 10);
+
+    const auto noFont = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "other.png").string(),
+                                  "VERSOR_FONT=" + (dir / "no-such-font.ttf").string());
+    CHECK(noFont.status == 3);
+    CHECK(noFont.err.find("no-such-font.ttf") != std::string::npos);
+    CHECK(noFont.err.find("fonts-dejavu-core") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "other.png"));
+}
