@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -10,7 +12,41 @@
 
 namespace versor::render {
 
+namespace {
+// The largest factor by which `m` stretches any vector: the square root of
+// the largest eigenvalue of mᵀm, in closed form (the trigonometric solution
+// of a symmetric 3x3 eigenproblem), so a non-uniform scale under a rotated
+// parent is bounded exactly.
+double largestStretch(const glm::dmat3& m) {
+    const glm::dmat3 a = glm::transpose(m) * m;
+    const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+    const double q = (a[0][0] + a[1][1] + a[2][2]) / 3;
+    if (off <= 1e-300 * q * q) return std::sqrt(std::max({a[0][0], a[1][1], a[2][2], 0.0}));
+    const double p2 = (a[0][0] - q) * (a[0][0] - q) + (a[1][1] - q) * (a[1][1] - q) + (a[2][2] - q) * (a[2][2] - q) + 2 * off;
+    const double p = std::sqrt(p2 / 6);
+    const glm::dmat3 b = (a - q * glm::dmat3(1.0)) / p;
+    const double r = std::clamp(glm::determinant(b) / 2, -1.0, 1.0);
+    const double largest = q + 2 * p * std::cos(std::acos(r) / 3);
+    return std::sqrt(std::max(largest, 0.0));
+}
+
+// A mesh's own bounding sphere: about its box's centre, as far as its farthest vertex.
+BoundingSphere meshSphere(const scene::Mesh& mesh) {
+    BoundingSphere sphere{mesh.bounds.center(), 0.0};
+    for (const scene::Vertex& v : mesh.vertices)
+        sphere.radius = std::max(sphere.radius, glm::length(glm::dvec3(v.position) - sphere.center));
+    return sphere;
+}
+}  // namespace
+
 BoundingSphere animationBounds(const scene::Scene& scene) {
+    std::vector<BoundingSphere> own(scene.objects.size());
+    for (std::size_t o = 0; o < scene.objects.size(); ++o)
+        if (scene.objects[o].mesh) own[o] = meshSphere(*scene.objects[o].mesh);
+    // Every mesh's sphere carried to the world at every sampled frame; then
+    // one sphere about the middle of their extent that holds them all. A
+    // single object turning about its own centre gives back its own sphere.
+    std::vector<BoundingSphere> placed;
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
     std::vector<scene::ObjectState> states;
     const std::int64_t frames = scene.output.frameCount;
@@ -20,33 +56,38 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
         scene::evaluateScene(scene, scene.output.timeOfFrame(frame), states);
         for (std::size_t o = 0; o < scene.objects.size(); ++o) {
             if (!scene.objects[o].mesh) continue;
-            const scene::Bounds& b = scene.objects[o].mesh->bounds;
-            for (int corner = 0; corner < 8; ++corner) {
-                const glm::dvec3 local(corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y,
-                                       corner & 4 ? b.max.z : b.min.z);
-                const glm::dvec3 world(states[o].world * glm::dvec4(local, 1.0));
-                lo = glm::min(lo, world);
-                hi = glm::max(hi, world);
-            }
+            const glm::dvec3 centre(states[o].world * glm::dvec4(own[o].center, 1.0));
+            const double radius = own[o].radius * largestStretch(glm::dmat3(states[o].world));
+            placed.push_back({centre, radius});
+            lo = glm::min(lo, centre - radius);
+            hi = glm::max(hi, centre + radius);
         }
     }
-    if (lo.x > hi.x) return {};  // nothing to bound
-    return {(lo + hi) * 0.5, std::max(glm::length(hi - lo) * 0.5, 1e-6)};
+    if (placed.empty()) return {};  // nothing to bound
+    BoundingSphere all{(lo + hi) * 0.5, 0.0};
+    for (const BoundingSphere& b : placed) all.radius = std::max(all.radius, glm::length(b.center - all.center) + b.radius);
+    all.radius = std::max(all.radius, 1e-6);
+    return all;
 }
 
 View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double aspect) {
     scene::Camera camera;
-    if (scene.camera) {
-        camera = *scene.camera;
-    } else {
-        // Three-quarter view: from the right, above and in front, looking at the centre,
-        // far enough that the bounding sphere fits the narrower field of view.
+    camera.automatic = true;
+    if (scene.camera) camera = *scene.camera;
+    if (camera.automatic) {
+        // Three-quarter view: from the right, above and in front, looking at the centre.
+        // The bounding sphere's outline spans `fit` of the frame's shorter side:
+        // perspective sees the sphere under the half angle α with
+        // tan α = fit · tan(half the narrower field of view), so it stands at r / sin α.
         const double fov = glm::radians(camera.fovDegrees);
-        const double narrow = aspect >= 1 ? fov : 2 * std::atan(std::tan(fov / 2) * aspect);
-        const double distance = bounds.radius / std::sin(narrow / 2) * 1.05;
+        const double halfNarrow = std::atan(std::tan(fov / 2) * std::min(aspect, 1.0));
+        const double alpha = std::atan(camera.fit * std::tan(halfNarrow));
+        const double distance = bounds.radius / std::sin(alpha);
         camera.target = bounds.center;
         camera.position = bounds.center + distance * glm::normalize(glm::dvec3(1.0, 0.75, 1.35));
         camera.up = {0, 1, 0};
+        // Orthographic: the sphere's radius is `fit` of half the shorter side.
+        camera.height = 2 * bounds.radius / camera.fit / std::min(aspect, 1.0);
     }
     View v;
     v.eye = camera.position;

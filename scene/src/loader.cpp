@@ -66,7 +66,7 @@ public:
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
-            {"position", "target", "up", "fov", "projection", "height"}));
+            {"position", "target", "up", "fov", "projection", "height", "fit"}));
         forEachTable(top, "light", [&](const TableReader& t) { loadLight(t); },
                      {"type", "direction", "color", "intensity"});
         forEachTable(top, "object", [&](const TableReader& t) { loadObject(t); },
@@ -198,6 +198,15 @@ private:
 
     void loadCamera(const TableReader& t) {
         Camera camera;
+        camera.automatic = t.has("fit");
+        if (camera.automatic) {
+            if (const auto fit = t.number("fit", 0, 1, true)) camera.fit = *fit;
+            // versor places an automatic camera itself, so nothing that places it may be written too.
+            for (const char* key : {"position", "target", "up", "height"})
+                if (t.has(key))
+                    t.error(key, std::string(key) +
+                                     " places the camera, but fit asks versor to frame the scene; write one or the other");
+        }
         if (const auto v = t.point("position")) camera.position = *v;
         if (const auto v = t.point("target")) camera.target = *v;
         if (const auto v = t.direction("up", "the up vector")) camera.up = *v;
@@ -210,10 +219,16 @@ private:
         if (const auto h = t.number("height", 0, 1e9, true)) camera.height = *h;
         if (t.has("height") && camera.projection != Projection::Orthographic)
             t.warning("height", "only applies with projection = \"orthographic\"");
+        if (camera.automatic && camera.projection == Projection::Orthographic && t.has("fov"))
+            t.warning("fov", "only applies with projection = \"perspective\"");
         const Vec3 view = camera.target - camera.position;
-        if (glm::length(view) < 1e-12) t.error("target", "the camera's target is its position; there is no view direction");
-        else if (glm::length(glm::cross(glm::normalize(view), camera.up)) < 1e-9)
+        if (camera.automatic) {
+            // placed when the bounds are known
+        } else if (glm::length(view) < 1e-12) {
+            t.error("target", "the camera's target is its position; there is no view direction");
+        } else if (glm::length(glm::cross(glm::normalize(view), camera.up)) < 1e-9) {
             t.warning("up", "up is parallel to the view direction; versor picks another up vector");
+        }
         scene_.camera = camera;
     }
 

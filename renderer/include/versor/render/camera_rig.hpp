@@ -16,7 +16,9 @@ struct BoundingSphere {
 };
 
 /// Bounds every object at every frame (at most 512 evenly spaced frames of
-/// a longer animation, which is plenty to frame it).
+/// a longer animation, which is plenty to frame it): each mesh's own sphere
+/// (about its box's centre, out to its farthest vertex) carried by its world
+/// transform, then one sphere that holds them all.
 BoundingSphere animationBounds(const scene::Scene& scene);
 
 struct View {
@@ -27,9 +29,11 @@ struct View {
     bool orthographic = false;
 };
 
-/// The scene's camera, or, when it has none, a three-quarter view from above
-/// and to the right that fits the animation's bounds. Near and far planes
-/// hug the bounds, for depth precision.
+/// The scene's camera, or, when it is automatic (no [camera], or [camera]
+/// with `fit`), a three-quarter view from above and to the right in which
+/// the bounds' sphere spans `fit` of the frame's shorter side, in
+/// perspective or orthographic projection. Near and far planes hug the
+/// bounds, for depth precision.
 View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double aspect);
 
 struct DirectionalLight {

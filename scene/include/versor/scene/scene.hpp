@@ -32,6 +32,12 @@ struct Output {
 enum class Projection { Perspective, Orthographic };
 
 struct Camera {
+    /// Framed by versor (`fit` written, or no [camera] table): the position,
+    /// target and up below are then computed from the animation's bounds.
+    bool automatic = false;
+    /// The share of the frame's shorter side the animation's bounding sphere
+    /// spans when framed automatically (0 < fit <= 1).
+    double fit = 0.9;
     Vec3 position{4, 3, 5};
     Vec3 target{0, 0, 0};
     Vec3 up{0, 1, 0};
@@ -145,7 +151,7 @@ struct Scene {
     std::string file;  ///< where it was loaded from ("<demo>" for the built-in)
     std::string name;  ///< the file's stem, used for the default output folder
     Output output;
-    std::optional<Camera> camera;  ///< none: framed automatically
+    std::optional<Camera> camera;  ///< none: framed automatically, as Camera{.automatic = true}
     std::vector<Light> lights;     ///< empty: the default rig
     CheckSettings check;
     std::vector<Object> objects;   ///< in file order
