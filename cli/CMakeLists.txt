@@ -15,6 +15,7 @@ add_executable(versor
   progress_printer.cpp
   render_command.cpp
   sample_command.cpp
+  sheet_command.cpp
   scene_input.cpp
   validate_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)

@@ -21,5 +21,6 @@ Command addRenderCommand(CLI::App& app);
 Command addDiffCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
 Command addPlotCommand(CLI::App& app);
+Command addSheetCommand(CLI::App& app);
 
 }  // namespace versor::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     add(addCheckCommand);
     add(addDiffCommand);
     add(addPlotCommand);
+    add(addSheetCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -23,6 +23,8 @@
 namespace versor::cli {
 
 namespace {
+// One file, so the smallest encoding is worth its time (frames use a fast one, docs/performance.md).
+constexpr render::EncodeOptions kOnePicture{9, render::PngFilter::Adaptive};
 // One page holds this many objects; more are chosen with --objects.
 constexpr std::size_t kMaxPlottedObjects = 64;
 }  // namespace
@@ -98,7 +100,7 @@ Command addPlotCommand(CLI::App& app) {
             const auto image = pictures::rasterize(drawing, font, error);
             if (!image) failure = error;
             else
-                failure = render::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, {});
+                failure = render::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture);
         } else {
             failure = render::replaceFile(o->output, pictures::toSvg(drawing));
         }

@@ -4,10 +4,12 @@
 # versor::render.
 versor_add_library(pictures
   SOURCES
+    src/contact_sheet.cpp
     src/font.cpp
     src/raster_drawing.cpp
     src/rotation_plot.cpp
     src/rotation_series.cpp
+    src/sheet_frames.cpp
     src/svg_writer.cpp
   PUBLIC versor::render versor::scene
   PRIVATE PkgConfig::OIIO)

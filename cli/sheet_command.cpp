@@ -1,0 +1,120 @@
+// versor sheet DIR|SCENE -o sheet.png: a contact sheet of frames, from a
+// folder of rendered frames or drawn from a scene in memory.
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "output_file.hpp"
+#include "scene_input.hpp"
+#include "versor/pictures/contact_sheet.hpp"
+#include "versor/pictures/font.hpp"
+#include "versor/pictures/sheet_frames.hpp"
+#include "versor/render/frame_files.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/scene/file_access.hpp"
+
+namespace versor::cli {
+
+namespace {
+// One file, so the smallest encoding is worth its time (frames use a fast one, docs/performance.md).
+constexpr render::EncodeOptions kOnePicture{9, render::PngFilter::Adaptive};
+namespace fs = std::filesystem;
+
+int badInput(const std::string& message) {
+    std::cerr << "versor sheet: " << message << "\n";
+    return kBadInput;
+}
+}  // namespace
+
+Command addSheetCommand(CLI::App& app) {
+    struct Options {
+        std::string input, output, grid = "6x4", frames;
+        SceneInputOptions scene;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("sheet", "Tile frames in a contact sheet (PNG), each with its frame number and time");
+    cmd->add_option("input", o->input, "A folder of rendered frames, or a scene file (TOML) to render")->required();
+    cmd->add_option("-o,--output", o->output, "The sheet: a .png file")->required();
+    cmd->add_option("--grid", o->grid, "COLUMNSxROWS (default 6x4); more frames than cells are spread evenly over them");
+    cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
+    addSceneInputOptions(*cmd, o->scene);
+    return [o]() {
+        if (const auto problem = outputFileProblem(o->output, {".png"}))
+            return badInput("-o " + scene::printable(o->output, 4096) + ": " + *problem);
+        std::string error;
+        const auto grid = pictures::parseGrid(o->grid, error);
+        if (!grid) return badInput("--grid: " + error);
+        const std::size_t cells = std::size_t(grid->first) * std::size_t(grid->second);
+        const auto font = pictures::findFont(error);
+        if (!font) {
+            std::cerr << "versor sheet: error: " << error << "\n";
+            return int(kSystemFailure);
+        }
+
+        std::vector<pictures::SheetTile> tiles;
+        std::error_code ec;
+        if (fs::is_directory(o->input, ec)) {
+            std::optional<scene::FrameRange> range;
+            if (!o->frames.empty()) {
+                range = scene::parseFrameRange(o->frames, error);
+                if (!range) return badInput("--frames: " + error);
+            }
+            const auto files = pictures::listFrameFiles(o->input, range, error);
+            if (!files) {
+                std::cerr << "versor sheet: error: " << error << "\n";
+                return int(kSystemFailure);
+            }
+            if (files->empty())
+                return badInput(scene::printable(o->input, 4096) + ": no image files" +
+                                (range ? " with a frame number in " + o->frames : std::string()) +
+                                " (.png, .tif, .exr, .jpg, .tga, .webp)");
+            for (const std::size_t i : pictures::pickEvenly(files->size(), cells)) {
+                auto tile = pictures::readFrameFile((*files)[i], error);
+                if (!tile) return badInput(error);
+                if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height))
+                    return badInput(scene::printable((*files)[i].path.string(), 4096) + " is " + std::to_string(tile->image.width) +
+                                    "x" + std::to_string(tile->image.height) + ", but the first frame on the sheet is " +
+                                    std::to_string(tiles[0].image.width) + "x" + std::to_string(tiles[0].image.height) +
+                                    "; a sheet's frames have one size");
+                tiles.push_back(std::move(*tile));
+            }
+        } else {
+            const auto scene = loadSceneReporting(o->input, o->scene);
+            if (!scene) return int(kBadInput);
+            const auto selected = scene::selectFrames(o->frames, scene->output.frameCount, error);
+            if (!selected) return badInput("--frames: " + error);
+            std::vector<std::int64_t> frames;
+            for (const std::size_t i : pictures::pickEvenly(std::size_t(selected->count()), cells))
+                frames.push_back(selected->first + std::int64_t(i));
+            try {
+                tiles = pictures::renderFrames(*scene, frames);
+            } catch (const render::UnsupportedRequest& e) {
+                return badInput(e.what());
+            } catch (const render::RenderError& e) {
+                std::cerr << "versor sheet: error: " << e.what() << "\n";
+                return int(kSystemFailure);
+            }
+        }
+
+        const auto sheet = pictures::makeSheet(tiles, grid->first, *font, error);
+        if (!sheet) {
+            std::cerr << "versor sheet: error: " << error << "\n";
+            return int(kSystemFailure);
+        }
+        std::string frameList;
+        for (const auto& t : tiles) frameList += (frameList.empty() ? "" : ",") + (t.frame ? std::to_string(*t.frame) : t.name);
+        const render::FrameMetadata metadata{{{"Software", std::string("versor ") + VERSOR_VERSION},
+                                              {"versor:sheet", sheet->layout.describe()},
+                                              {"versor:frames", frameList}}};
+        if (const auto failure = render::writeImageFile(o->output, sheet->image, metadata, kOnePicture)) {
+            std::cerr << "versor sheet: error: " << *failure << "\n";
+            return int(kSystemFailure);
+        }
+        std::cout << o->output << ": " << tiles.size() << (tiles.size() == 1 ? " frame" : " frames") << ", "
+                  << sheet->layout.columns << "x" << sheet->layout.rows << ", tiles " << sheet->layout.tileWidth << "x"
+                  << sheet->layout.tileHeight << "\n";
+        return int(kSuccess);
+    };
+}
+
+}  // namespace versor::cli

@@ -1,0 +1,39 @@
+#pragma once
+// Where a contact sheet's frames come from: image files in a folder (a
+// render's output), or a scene drawn in memory.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "versor/pictures/contact_sheet.hpp"
+#include "versor/scene/frames.hpp"
+#include "versor/scene/scene.hpp"
+
+namespace versor::pictures {
+
+/// An image file of a folder, with the frame number its name ends in.
+struct FrameFile {
+    std::filesystem::path path;
+    std::optional<std::int64_t> frame;  ///< the last run of digits in its name, when it has one
+};
+
+/// The regular files of `folder` whose extension names an image format
+/// versor reads (.png, .tif, .tiff, .exr, .jpg, .jpeg, .tga, .webp), by
+/// frame number and then by name; within `range` when one is given (files
+/// without a number then left out). Empty, with `error`, when the folder
+/// cannot be listed.
+std::optional<std::vector<FrameFile>> listFrameFiles(const std::filesystem::path& folder,
+                                                     const std::optional<scene::FrameRange>& range, std::string& error);
+
+/// Decodes a frame file as a tile, its time from the `versor:time` versor
+/// writes into frames. Empty, with `error` naming the file, when it is not
+/// an image.
+std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error);
+
+/// Draws `frames` of `scene` with a GL context of its own. Throws
+/// render::UnsupportedRequest and render::RenderError as FrameRenderer does.
+std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames);
+
+}  // namespace versor::pictures
