@@ -62,15 +62,17 @@ Command addPlotCommand(CLI::App& app) {
 
         std::vector<std::size_t> chosen;
         if (o->objects.empty()) {
-            for (std::size_t i = 0; i < scene->objects.size(); ++i) chosen.push_back(i);
+            for (std::size_t i = 0; i < scene->objects.size(); ++i)
+                if (!scene->objects[i].overlayOf) chosen.push_back(i);  // an overlay's rotation is its object's
         } else {
             std::set<std::size_t> seen;
             for (const std::string& name : o->objects) {
                 std::size_t i = 0;
-                while (i < scene->objects.size() && scene->objects[i].name != name) ++i;
+                while (i < scene->objects.size() && (scene->objects[i].name != name || scene->objects[i].overlayOf)) ++i;
                 if (i == scene->objects.size()) {
                     std::string names;
-                    for (const auto& object : scene->objects) names += (names.empty() ? "\"" : ", \"") + scene::printable(object.name) + "\"";
+                    for (const auto& object : scene->objects)
+                        if (!object.overlayOf) names += (names.empty() ? "\"" : ", \"") + scene::printable(object.name) + "\"";
                     std::cerr << "versor plot: --objects: " << o->path << " has no object named \"" << scene::printable(name)
                               << "\"; its objects are " << (names.empty() ? "none" : names) << "\n";
                     return int(kBadInput);

@@ -73,6 +73,7 @@ Command addSampleCommand(CLI::App& app) {
             const double time = scene->output.timeOfFrame(f);
             scene::evaluateScene(*scene, time, states);
             for (std::size_t i = 0; i < scene->objects.size(); ++i) {
+                if (scene->objects[i].overlayOf) continue;  // an overlay's rotation is its object's
                 const Quatd& q = states[i].rotation;
                 const double* m = &states[i].world[0][0];  // column-major
                 line.clear();

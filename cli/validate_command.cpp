@@ -1,4 +1,5 @@
 // versor validate SCENE: load, report, summarize.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -94,16 +95,19 @@ void printSummary(const scene::Scene& s, bool verbose) {
     std::printf("  output: %dx%d, %g fps, %lld frames (0 to %lld, t = 0 to %.3f s), %d samples%s\n", out.width,
                 out.height, out.fps, static_cast<long long>(out.frameCount), static_cast<long long>(out.frameCount - 1),
                 out.timeOfFrame(out.frameCount - 1), out.samples, out.transparent() ? ", transparent background" : "");
-    std::printf("  camera: %s\n", s.camera ? "given" : "framed automatically");
+    std::printf("  camera: %s\n", s.camera && !s.camera->automatic ? "given" : "framed automatically");
     std::printf("  lights: %zu%s\n", s.lights.size(), s.lights.empty() ? " (the default rig)" : "");
-    std::printf("  objects: %zu\n", s.objects.size());
+    const auto own = std::count_if(s.objects.begin(), s.objects.end(), [](const scene::Object& o) { return !o.overlayOf; });
+    std::printf("  objects: %zu\n", std::size_t(own));
     for (const scene::Object& o : s.objects) {
+        if (o.overlayOf) continue;  // drawn with its object, listed as its `show`
         if (o.mesh)
             std::printf("  object \"%s\": mesh %s, %zu triangles", scene::printable(o.name).c_str(),
                         scene::printable(o.meshName).c_str(), o.mesh->triangleCount());
         else
             std::printf("  object \"%s\": group (no mesh)", scene::printable(o.name).c_str());
         if (o.parent) std::printf(", parent \"%s\"", scene::printable(s.objects[*o.parent].name).c_str());
+        if (o.showAxes) std::printf(", shows its axes");
         const scene::RotationTrack& t = o.track;
         if (t.spin)
             std::printf(", spin %g°/s about (%g, %g, %g)\n", t.spin->speed * kDeg, t.spin->axis.x, t.spin->axis.y,

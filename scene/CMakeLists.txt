@@ -39,6 +39,7 @@ versor_add_library(scene
     src/mesh_file.cpp
     src/mesh_text.cpp
     src/obj_reader.cpp
+    src/overlays.cpp
     src/ply_reader.cpp
     src/rotation_forms.cpp
     src/stl_reader.cpp

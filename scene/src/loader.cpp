@@ -12,6 +12,7 @@
 
 #include "rotation_forms.hpp"
 #include "key_file.hpp"
+#include "overlays.hpp"
 #include "toml_nesting.hpp"
 #include "toml_reader.hpp"
 #include "versor/scene/file_access.hpp"
@@ -71,11 +72,12 @@ public:
                      {"type", "direction", "color", "intensity"});
         forEachTable(top, "object", [&](const TableReader& t) { loadObject(t); },
                      {"name", "mesh", "color", "position", "scale", "pivot", "parent", "orient", "rotation", "spin",
-                      "keys", "loop", "interp", "ease", "shading"});
+                      "keys", "loop", "interp", "ease", "shading", "show"});
         resolveParents();
         resolveFrameCount();
         if (!context_.diagnostics.hasErrors()) checkWorldExtent();
         if (context_.diagnostics.hasErrors()) return std::nullopt;
+        addOverlayObjects(scene_);
         return std::move(scene_);
     }
 
@@ -413,7 +415,34 @@ private:
         else if (k) loadKeys(t, object, interp, ease);
         for (std::string_view key : {"loop", "interp", "ease"})
             if (t.has(key) && !t.has("keys")) t.warning(key, "only applies to keys; this object has none");
+        if (t.has("show")) loadShow(t, object);
         scene_.objects.push_back(std::move(object));
+    }
+
+    // show = ["axes"]: the overlays drawn with the object (overlays.hpp).
+    void loadShow(const TableReader& t, Object& object) {
+        const toml::array* list = t.node("show")->as_array();
+        if (!list) {
+            t.error("show", "expected a list of overlay names such as [\"axes\"], found " + describe(*t.node("show")));
+            return;
+        }
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            const toml::node& item = *list->get(i);
+            const std::string path = t.pathOf("show") + "[" + std::to_string(i) + "]";
+            const SourceLocation where = locate(context_, item.source());
+            const auto* name = item.as_string();
+            if (!name) {
+                context_.diagnostics.error(where, path, "expected the name of an overlay, \"axes\", found " + describe(item));
+            } else if (name->get() == "axes") {
+                if (!object.showAxes && withinBudget(t, builtinTriangleCount("axes", {}))) object.showAxes = true;
+            } else if (isPlannedOverlay(name->get())) {
+                context_.diagnostics.error(where, path, "the overlay \"" + name->get() +
+                                                            "\" is not drawn by this versor yet; it draws \"axes\"");
+            } else {
+                context_.diagnostics.error(where, path, "unknown overlay \"" + printable(name->get()) +
+                                                            "\"; expected \"axes\"");
+            }
+        }
     }
 
     void loadKeys(const TableReader& t, Object& object, Interpolation interp, const Easing& ease) {

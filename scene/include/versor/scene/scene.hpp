@@ -130,6 +130,13 @@ struct Object {
     std::optional<std::size_t> parent;  ///< index into Scene::objects
     Shading shading = Shading::Smooth;
     RotationTrack track;
+    /// `show = ["axes"]`: drawn with its rotation's frame as red, green and
+    /// blue arrows (an overlay object after the scene's own).
+    bool showAxes = false;
+    /// Set on an overlay: the index of the object it shows. Overlays are
+    /// drawn like any object but are not the scene's: listings, samples and
+    /// plots leave them out.
+    std::optional<std::size_t> overlayOf;
 };
 
 /// A scene's own tolerances for `versor check` (its [check] table); unset
