@@ -25,8 +25,10 @@ namespace versor::cli {
 namespace {
 // One file, so the smallest encoding is worth its time (frames use a fast one, docs/performance.md).
 constexpr render::EncodeOptions kOnePicture{9, render::PngFilter::Adaptive};
-// One page holds this many objects; more are chosen with --objects.
+// One page holds this many objects; more are chosen with --objects. A PNG
+// is drawn at twice its size in memory first, so it holds fewer.
 constexpr std::size_t kMaxPlottedObjects = 64;
+constexpr std::size_t kMaxPlottedObjectsPng = 16;
 }  // namespace
 
 Command addPlotCommand(CLI::App& app) {
@@ -84,9 +86,10 @@ Command addPlotCommand(CLI::App& app) {
             std::cerr << "versor plot: " << o->path << " has no objects to plot\n";
             return int(kBadInput);
         }
-        if (chosen.size() > kMaxPlottedObjects) {
-            std::cerr << "versor plot: " << o->path << " has " << chosen.size() << " objects; one plot holds at most "
-                      << kMaxPlottedObjects << ": choose some with --objects\n";
+        const std::size_t most = png ? kMaxPlottedObjectsPng : kMaxPlottedObjects;
+        if (chosen.size() > most) {
+            std::cerr << "versor plot: " << o->path << " has " << chosen.size() << " objects to plot; one "
+                      << (png ? "PNG" : "SVG") << " holds at most " << most << ": choose some with --objects\n";
             return int(kBadInput);
         }
 

@@ -83,7 +83,8 @@ struct Painter {
 
 std::optional<render::Image> rasterize(const Drawing& drawing, const std::string& fontPath, std::string& error) {
     error.clear();
-    OIIO::ImageBuf big(OIIO::ImageSpec(drawing.width * kScale, drawing.height * kScale, 3, OIIO::TypeDesc::FLOAT));
+    // Eight bits a channel: a tall page of plots at twice its size stays within a few hundred megabytes.
+    OIIO::ImageBuf big(OIIO::ImageSpec(drawing.width * kScale, drawing.height * kScale, 3, OIIO::TypeDesc::UINT8));
     IBA::fill(big, rgb(drawing.background));
     Painter painter{big, fontPath, error};
     for (const Shape& s : drawing.shapes) std::visit(painter, s);

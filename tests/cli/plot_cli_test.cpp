@@ -228,7 +228,14 @@ TEST_CASE("plot: bad input is refused with exit 2 before any file is written") {
     const auto broken = runVersor("plot " + (dir / "broken.toml").string() + " -o " + (dir / "p.svg").string());
     CHECK(broken.status == 2);
     CHECK(broken.err.find("broken.toml:2:7: error: output.fps") != std::string::npos);
-    CHECK(listing(dir) == std::vector<std::string>{"broken.toml", "scene.toml"});
+    std::string many;
+    for (int i = 0; i < 17; ++i) many += "[[object]]\nname = \"o" + std::to_string(i) + "\"\nmesh = \"cube\"\n";
+    writeFile(dir / "many.toml", many);
+    const auto tooMany = runVersor("plot " + (dir / "many.toml").string() + " -o " + (dir / "p.png").string());
+    CHECK(tooMany.status == 2);
+    CHECK(tooMany.err.find("17 objects to plot; one PNG holds at most 16: choose some with --objects") != std::string::npos);
+    CHECK(listing(dir) == std::vector<std::string>{"broken.toml", "many.toml", "scene.toml"});
+    CHECK(runVersor("plot " + (dir / "many.toml").string() + " -o " + (dir / "p.svg").string()).status == 0);  // an SVG holds 64
 }
 
 TEST_CASE("plot: a PNG shows the SVG's layout, and a missing font is an error naming the package") {
