@@ -18,6 +18,7 @@ add_subdirectory(scene)
 add_subdirectory(cli)
 add_subdirectory(render)
 add_subdirectory(regression)
+add_subdirectory(pictures)
 
 # versor's own golden tests: every example scene against its goldens in
 # tests/golden/<scene>/, through `versor check`, the path users take.
