@@ -14,6 +14,7 @@ add_executable(versor
   plot_command.cpp
   progress_printer.cpp
   render_command.cpp
+  report_sheet.cpp
   sample_command.cpp
   sheet_command.cpp
   scene_input.cpp

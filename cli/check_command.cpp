@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "report_sheet.hpp"
 #include "scene_input.hpp"
 #include "tolerance_options.hpp"
 #include "versor/regression/golden_check.hpp"
@@ -274,6 +275,10 @@ Command addCheckCommand(CLI::App& app) {
             if (result.failing()) {
                 if (const auto note = outcome.environmentNote()) std::cout << prefix << "note: " << *note << "\n";
                 worse(kDiffer);
+                if (!request.reportDirectory.empty()) {
+                    if (auto sheet = writeReportSheet(outcome, request.reportDirectory, error)) result.sheetPath = std::move(*sheet);
+                    else std::cerr << "versor check: " << prefix << "no contact sheet in the report: " << error << "\n";
+                }
             }
             results.push_back(std::move(result));
         }

@@ -91,6 +91,7 @@ section.fail { border-color: #d93b3b; } section h2 { font-size: 16px; margin: 0 
 .images { display: flex; flex-wrap: wrap; gap: 12px; }
 figure { margin: 0; } figcaption { font-size: 12px; color: #555; text-align: center; }
 figure img { display: block; max-width: 290px; border: 1px solid #ccc; image-rendering: pixelated; }
+figure.sheet img { max-width: 100%; image-rendering: auto; }
 .stack { position: relative; } .stack img.top { position: absolute; left: 0; top: 0; }
 .controls { display: flex; gap: 8px; align-items: center; justify-content: center; margin-top: 4px; }
 table.suite { border-collapse: collapse; background: #fff; margin: 0 0 12px; }
@@ -182,6 +183,10 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         html << "<p class=\"problem\">" << escape(scene.problem) << "</p></div>\n";
         return;
     }
+    // A failing scene opens with its checked frames at a glance, before the figures.
+    if (!scene.passed() && !scene.sheetPath.empty())
+        html << "<figure class=\"sheet\"><img alt=\"contact sheet of the checked frames\" src=\"" << dataUri(scene.sheetPath)
+             << "\"><figcaption>this run's checked frames</figcaption></figure>\n";
     std::size_t exact = 0, pass = 0, fail = 0;
     const FrameCheck* firstFailure = nullptr;
     for (const FrameCheck& f : outcome.frames) {

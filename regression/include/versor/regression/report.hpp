@@ -20,6 +20,9 @@ struct SceneCheck {
     std::uint32_t line = 1;  ///< where in the file the problem is (for CI annotations)
     CheckOutcome outcome;
     Tolerances tolerances;
+    /// A contact sheet of this run's checked frames, shown first in the HTML
+    /// report when the scene fails; empty: none.
+    std::string sheetPath;
     /// Frames that fail (not counting those whose golden was just written).
     std::size_t failing() const;
     bool passed() const { return problem.empty() && failing() == 0; }

@@ -1,0 +1,44 @@
+#include "report_sheet.hpp"
+
+#include <filesystem>
+
+#include "versor/pictures/contact_sheet.hpp"
+#include "versor/pictures/font.hpp"
+#include "versor/pictures/sheet_frames.hpp"
+#include "versor/render/frame_files.hpp"
+
+namespace versor::cli {
+
+namespace {
+constexpr int kColumns = 6;
+// Most checks compare a handful of frames; a sheet of more would be too small to read.
+constexpr std::size_t kMostTiles = 24;
+}  // namespace
+
+std::optional<std::string> writeReportSheet(const regression::CheckOutcome& outcome, const std::string& directory,
+                                            std::string& error) {
+    const auto font = pictures::findFont(error);
+    if (!font) return std::nullopt;
+    std::vector<pictures::SheetTile> tiles;
+    for (const std::size_t i : pictures::pickEvenly(outcome.frames.size(), kMostTiles)) {
+        const regression::FrameCheck& f = outcome.frames[i];
+        auto tile = pictures::readFrameFile({f.actualPath, f.frame}, error);
+        if (!tile) return std::nullopt;
+        if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height)) {
+            error = "the checked frames differ in size";
+            return std::nullopt;
+        }
+        tiles.push_back(std::move(*tile));
+    }
+    const auto sheet = pictures::makeSheet(tiles, kColumns, *font, error);
+    if (!sheet) return std::nullopt;
+    const std::string path = (std::filesystem::path(directory) / "sheet.png").string();
+    if (auto failure = render::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
+                                              {9, render::PngFilter::Adaptive})) {
+        error = *failure;
+        return std::nullopt;
+    }
+    return path;
+}
+
+}  // namespace versor::cli
