@@ -29,7 +29,6 @@ add_subdirectory(quat)
 add_subdirectory(scene)
 add_subdirectory(renderer)
 add_subdirectory(regression)
-add_subdirectory(pictures)
 
 # A fuzzing build (VERSOR_FUZZ, docs/fuzzing.md) builds the libraries and the
 # fuzz targets only; the command line, the doctest suites and the benchmarks
@@ -40,6 +39,8 @@ if(VERSOR_FUZZ)
   return()
 endif()
 
+# Pictures for people (plots, contact sheets) serve the command line only.
+add_subdirectory(pictures)
 add_subdirectory(cli)
 if(VERSOR_BUILD_TESTS)
   enable_testing()
