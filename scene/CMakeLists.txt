@@ -33,7 +33,9 @@ versor_add_library(scene
     src/easing.cpp
     src/file_access.cpp
     src/frames.cpp
+    src/gltf_document.cpp
     src/gltf_reader.cpp
+    src/gltf_scene.cpp
     src/key_file.cpp
     src/loader.cpp
     src/mesh_file.cpp

@@ -21,6 +21,9 @@ struct Limits {
     static constexpr std::size_t maxObjects = 10'000;
     /// [[light]] tables; each directional light is one loop pass per fragment.
     static constexpr std::size_t maxLights = 64;
+    /// [check] ignore rectangles, and [[check.region]] tables: each is a
+    /// pass over a frame's pixels.
+    static constexpr std::size_t maxCheckRegions = 1000;
     static constexpr std::size_t maxKeysPerObject = 100'000;
     static constexpr std::size_t maxTriangles = 20'000'000;    ///< the whole scene
     /// Positions, pivots and camera points, per component.
@@ -48,10 +51,18 @@ struct LoadOptions {
     /// Folders whose files the scene may read, beside its own folder
     /// (`--allow-read`).
     std::vector<std::string> allowRead;
+    /// For a glTF asset given as the scene: the animation to play, by name
+    /// or index (`--animation`); empty: the first.
+    std::string animation;
+    /// For a glTF asset given as the scene: the camera to look through, by
+    /// its name, its node's name or its index (`--camera`); "auto": versor's
+    /// automatic framing; empty: the first camera in the node tree, if any.
+    std::string camera;
 };
 
-/// Loads and validates a scene file. Mesh paths are relative to its folder,
-/// and only files under that folder (or `options.allowRead`) may be read.
+/// Loads and validates a scene file: TOML, or a glTF 2.0 asset (.gltf,
+/// .glb) played as a scene. Mesh paths are relative to its folder, and only
+/// files under that folder (or `options.allowRead`) may be read.
 LoadResult loadSceneFile(const std::string& path, const LoadOptions& options = {});
 
 /// Loads a scene from text; `file` names it in messages and `baseDirectory`

@@ -98,11 +98,30 @@ struct SampledRotations {
     std::size_t signFlips = 0;     ///< samples negated to take the shorter path
 };
 
+/// A glTF animation channel's keys (glTF 2.0, "Animations"): times, and per
+/// key one value, or three for CUBICSPLINE (in-tangent, value, out-tangent).
+/// Before the first key the first value holds, after the last the last;
+/// exactly at a key time, that key's value.
+enum class CurveInterpolation { Step, Linear, CubicSpline };
+template <class Value>
+struct Curve {
+    std::vector<double> times;  ///< seconds, strictly increasing
+    std::vector<Value> values;
+    CurveInterpolation interp = CurveInterpolation::Linear;
+    std::string channel;        ///< "animations[0].channels[2]", for messages
+    std::size_t keyCount() const { return times.size(); }
+    /// Key k's value (the middle of its three for a cubic spline).
+    const Value& value(std::size_t k) const { return interp == CurveInterpolation::CubicSpline ? values[3 * k + 1] : values[k]; }
+};
+using Vec3Curve = Curve<Vec3>;
+using QuatCurve = Curve<Quatd>;  ///< unit values; tangents as the file has them
+
 /// How an object's rotation q(t) varies with time: keys, sampled keys from
-/// a file, a spin, or constant.
+/// a file, a glTF channel, a spin, or constant.
 struct RotationTrack {
     std::vector<Key> keys;        ///< times strictly increasing; empty when static or spinning
     std::shared_ptr<const SampledRotations> samples;  ///< keys from a data file, instead of `keys`
+    std::shared_ptr<const QuatCurve> curve;           ///< a glTF rotation channel, instead of `keys`
     std::vector<Segment> segments;  ///< keys.size() - 1 of them
     std::vector<Vec3> velocities;   ///< body angular velocity at each key, for cubic segments
     std::optional<Spin> spin;
@@ -110,7 +129,7 @@ struct RotationTrack {
     LoopMode loop = LoopMode::Hold;
 
     /// The number of keys, written or sampled.
-    std::size_t keyCount() const { return samples ? samples->times.size() : keys.size(); }
+    std::size_t keyCount() const { return samples ? samples->times.size() : curve ? curve->keyCount() : keys.size(); }
     bool animated() const { return keyCount() > 1 || spin.has_value(); }
     /// Repeats forever without a seam: spins, and key tracks that repeat or continue.
     bool endless() const {
@@ -126,6 +145,12 @@ struct Object {
     Vec3 position{0, 0, 0};
     Vec3 scale{1, 1, 1};
     Vec3 pivot{0, 0, 0};          ///< in the object's own (mesh) coordinates
+    /// glTF channels that move `position` and `scale` over time (a glTF node
+    /// has no pivot and no orient); null: the constant values above.
+    std::shared_ptr<const Vec3Curve> translationCurve, scaleCurve;
+    /// A glTF node's fixed `matrix` (column-major), which replaces the whole
+    /// local transform; such a node is never animated.
+    std::optional<std::array<double, 16>> matrix;
     Quatd orient;                 ///< fixed rotation applied to the mesh before the animated one
     std::optional<std::size_t> parent;  ///< index into Scene::objects
     Shading shading = Shading::Smooth;
@@ -139,19 +164,48 @@ struct Object {
     std::optional<std::size_t> overlayOf;
 };
 
-/// A scene's own tolerances for `versor check` (its [check] table); unset
-/// values keep versor's defaults.
 /// A rectangle of pixels, from the top left of the frame.
 struct PixelRect {
     std::int64_t x = 0, y = 0, width = 0, height = 0;
     bool operator==(const PixelRect&) const = default;
 };
 
+/// Where a [check] setting was written, for messages at check time (a mask
+/// of the wrong size is found only when the frames are drawn).
+struct CheckSource {
+    SourceLocation where;
+    std::string path;  ///< "check.region[1].mask"
+};
+
+/// A part of the frame `versor check` judges with its own tolerances, or
+/// leaves out ([[check.region]]). Its pixels are those of `rect`, or of
+/// `mask`'s light pixels, or every pixel when neither is given; on the frames
+/// of `frames`, or every frame.
+struct CheckRegion {
+    CheckSource source;                 ///< the [[check.region]] table
+    std::optional<PixelRect> rect;
+    std::string mask;                   ///< a mask image, resolved; empty: none
+    CheckSource maskSource;
+    std::optional<std::int64_t> firstFrame, lastFrame;  ///< inclusive; none: every frame
+    bool ignore = false;                ///< not compared at all
+    std::optional<double> fail, failPercent, hardFail, meanFail;  ///< unset: the scene's
+    bool appliesTo(std::int64_t frame) const {
+        return (!firstFrame || frame >= *firstFrame) && (!lastFrame || frame <= *lastFrame);
+    }
+};
+
+/// A scene's own tolerances for `versor check` (its [check] table); unset
+/// values keep versor's defaults.
 struct CheckSettings {
     std::optional<double> fail, failPercent, hardFail, meanFail;
     /// Regions whose pixels `versor check` does not compare (a clock, a
     /// watermark); the parts outside the frame are ignored.
     std::vector<PixelRect> ignore;
+    /// A mask image (resolved) whose light pixels are not compared; empty: none.
+    std::string ignoreMask;
+    CheckSource ignoreMaskSource;
+    /// In file order; where regions overlap, the later one judges the pixel.
+    std::vector<CheckRegion> regions;
 };
 
 struct Scene {
