@@ -19,6 +19,22 @@ std::string interpolationName(scene::Interpolation interp) {
     return "linear";
 }
 
+std::string curveName(scene::CurveInterpolation interp) {
+    switch (interp) {
+        case scene::CurveInterpolation::Step: return "step";
+        case scene::CurveInterpolation::Linear: return "linear";
+        case scene::CurveInterpolation::CubicSpline: return "cubic spline";
+    }
+    return "linear";
+}
+
+// A key's time, whichever kind of keys the track has (written, a data file's, a glTF channel's).
+double keyTimeOf(const scene::RotationTrack& track, std::size_t k) {
+    if (track.samples) return track.samples->times[k];
+    if (track.curve) return track.curve->times[k];
+    return track.keys[k].time;
+}
+
 std::string loopName(scene::LoopMode loop) {
     switch (loop) {
         case scene::LoopMode::Hold: return "hold";
@@ -46,6 +62,7 @@ std::string describeMotion(const scene::RotationTrack& track) {
     if (n == 0) return "static";
     std::string text = std::to_string(n) + (n == 1 ? " key" : " keys");
     if (track.samples) text += " from " + track.samples->file + ", " + interpolationName(track.samples->interp);
+    if (track.curve) text += " from glTF " + track.curve->channel + ", " + curveName(track.curve->interp);
     if (n > 1) text += ", loop " + loopName(track.loop);
     return text;
 }
@@ -75,7 +92,7 @@ RotationSeries sampleRotation(const scene::Scene& scene, std::size_t index, cons
 
     // The first key's rotation is where "angle from the first key" counts from.
     const std::size_t keys = track.keyCount();
-    const double firstTime = keys ? (track.samples ? track.samples->times.front() : track.keys.front().time) : 0.0;
+    const double firstTime = keys ? keyTimeOf(track, 0) : 0.0;
     const Quatd reference = scene::evaluateRotation(track, firstTime);
     s.angleDegrees.reserve(n);
     for (const Quatd& q : s.rotations) s.angleDegrees.push_back(shorterDegrees(reference, q));
@@ -105,9 +122,10 @@ RotationSeries sampleRotation(const scene::Scene& scene, std::size_t index, cons
     s.keyCount = keys;
     if (keys == 0 || n == 0) return s;
     const double t0 = times.front(), t1 = times.back();
-    const auto keyTime = [&](std::size_t k) { return track.samples ? track.samples->times[k] : track.keys[k].time; };
+    const auto keyTime = [&](std::size_t k) { return keyTimeOf(track, k); };
     const auto segmentName = [&](std::size_t k) {
         if (track.samples) return interpolationName(track.samples->interp);
+        if (track.curve) return curveName(track.curve->interp);
         const scene::Key& key = track.keys[k];
         std::string name = interpolationName(key.interp);
         if (key.interp != scene::Interpolation::Step && key.ease.kind() != scene::Easing::Kind::Linear)

@@ -283,3 +283,23 @@ TEST_CASE("plot: a PNG shows the SVG's layout, and a missing font is an error na
     CHECK(noFont.err.find("fonts-dejavu-core") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "other.png"));
 }
+
+TEST_CASE("plot: a glTF asset's rotation channel is plotted with its keys and interpolation") {
+    const fs::path dir = scratchDirectory("plot-gltf");
+    const std::string asset = std::string(VERSOR_SCENES_DIR) + "/../tests/fuzz/corpus/gltf_scene/two-animations.gltf";
+    const auto r = runVersor("plot " + asset + " -o " + (dir / "plot.svg").string() + " --objects base");
+    REQUIRE(r.status == 0);
+    const std::string svg = bytesOf(dir / "plot.svg");
+    const auto elements = readSvg(svg);
+    CHECK(svg.find("2 keys from glTF animations[0].channels[0], linear") != std::string::npos);
+    const auto keys = select(elements, "base", "key");
+    REQUIRE(keys.size() == 6);  // two keys in three panels
+    CHECK(keys[0]["data-time"] == "0");
+    CHECK(keys[1]["data-time"] == "1");
+    const auto segments = select(elements, "base", "segment");
+    REQUIRE(segments.size() == 1);
+    CHECK(segments[0].text == "linear");
+    // 90° about Z over its second: the angle climbs to 90 at the end.
+    const SvgElement angle = select(elements, "base", "angle").at(0);
+    CHECK(pointsOf(angle).back().second == doctest::Approx(yOfValue(angle, 90)).epsilon(1e-4));
+}
