@@ -22,5 +22,6 @@ Command addDiffCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
 Command addPlotCommand(CLI::App& app);
 Command addSheetCommand(CLI::App& app);
+Command addExportCommand(CLI::App& app);
 
 }  // namespace versor::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     add(addDiffCommand);
     add(addPlotCommand);
     add(addSheetCommand);
+    add(addExportCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -98,7 +98,7 @@ std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error
 
 std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames) {
     const auto context = render::createOffscreenContext();
-    render::FrameRenderer renderer(scene, {scene.output.width, scene.output.height, scene.output.samples}, context->info());
+    render::FrameRenderer renderer(scene, {scene.output.width, scene.output.height, scene.output.samples}, *context);
     std::vector<SheetTile> tiles;
     std::vector<scene::ObjectState> states;
     for (const std::int64_t frame : frames) {

@@ -59,11 +59,12 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     std::unique_ptr<GlContext> ownContext;
     GlContext* context = request.context;
     if (context) context->makeCurrent();
-    else context = (ownContext = createOffscreenContext()).get();
-    FrameRenderer renderer(scene, request.size, context->info());
+    else context = (ownContext = createOffscreenContext(request.backend)).get();
+    FrameRenderer renderer(scene, request.size, *context);
     const int channels = renderer.alpha() ? 4 : 3;
 
     RenderReport report;
+    report.glBackend = context->info().backend;
     report.glRenderer = context->info().renderer;
     report.glVersion = context->info().version;
     report.progress.total = std::int64_t(request.frames.size());
@@ -74,6 +75,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     FrameMetadata common;
     common.text = {{"Software", request.software},
                    {"versor:scene", scene.file},
+                   {"versor:gl_backend", context->info().backend},
                    {"versor:gl_renderer", context->info().renderer},
                    {"versor:gl_version", context->info().version}};
 
@@ -141,7 +143,11 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
         };
         const auto handOver = [&] {
             t0 = Clock::now();
-            renderer.read(drawn.front().image);
+            try {
+                renderer.read(drawn.front().image);
+            } catch (const RenderError& e) {  // the GL failed (a lost GPU): say which frame it was finishing
+                throw RenderError("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
+            }
             lap(report.stages.read);
             toEncode.push(std::move(drawn.front()));
             drawn.pop_front();
@@ -163,7 +169,11 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             lap(report.stages.evaluate);
             // Draw this frame before reading the previous one, so the GL
             // finishes that one while this one is being set up.
-            renderer.draw(states);
+            try {
+                renderer.draw(states);
+            } catch (const RenderError& e) {
+                throw RenderError("frame " + std::to_string(f) + ": " + e.what());
+            }
             lap(report.stages.draw);
             drawn.push_back({f, time, std::move(*buffer)});
             if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
