@@ -39,6 +39,8 @@ if(VERSOR_FUZZ)
   return()
 endif()
 
+# Pictures for people (plots, contact sheets) serve the command line only.
+add_subdirectory(pictures)
 add_subdirectory(cli)
 if(VERSOR_BUILD_TESTS)
   enable_testing()

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     add(addSampleCommand);
     add(addCheckCommand);
     add(addDiffCommand);
+    add(addPlotCommand);
+    add(addSheetCommand);
     add(addExportCommand);
     try {
         app.parse(argc, argv);

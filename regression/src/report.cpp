@@ -91,6 +91,7 @@ section.fail { border-color: #d93b3b; } section h2 { font-size: 16px; margin: 0 
 .images { display: flex; flex-wrap: wrap; gap: 12px; }
 figure { margin: 0; } figcaption { font-size: 12px; color: #555; text-align: center; }
 figure img { display: block; max-width: 320px; border: 1px solid #ccc; image-rendering: pixelated; cursor: zoom-in; }
+figure.sheet img { max-width: 100%; image-rendering: auto; }
 .heat { display: flex; align-items: center; gap: 10px; font-size: 12px; color: #555; margin: 4px 0 0; flex-wrap: wrap; }
 .heat .scale { display: block; position: relative; width: 240px; height: 12px; border: 1px solid #999; }
 .heat .ticks { display: block; position: relative; width: 240px; height: 14px; }
@@ -346,6 +347,10 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         html << "<p class=\"problem\">" << escape(scene.problem) << "</p></div>\n";
         return;
     }
+    // A failing scene opens with its checked frames at a glance, before the figures.
+    if (!scene.passed() && !scene.sheetPath.empty())
+        html << "<figure class=\"sheet\"><img alt=\"contact sheet of the checked frames\" src=\"" << dataUri(scene.sheetPath)
+             << "\"><figcaption>this run's checked frames</figcaption></figure>\n";
     std::size_t exact = 0, pass = 0, fail = 0;
     const FrameCheck* firstFailure = nullptr;
     for (const FrameCheck& f : outcome.frames) {

@@ -13,6 +13,7 @@
 
 #include "rotation_forms.hpp"
 #include "key_file.hpp"
+#include "overlays.hpp"
 #include "toml_nesting.hpp"
 #include "toml_reader.hpp"
 #include "scene_files.hpp"
@@ -72,17 +73,18 @@ public:
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
-            {"position", "target", "up", "fov", "projection", "height"}));
+            {"position", "target", "up", "fov", "projection", "height", "fit"}));
         forEachTable(top, "light", [&](const TableReader& t) { loadLight(t); },
                      {"type", "direction", "color", "intensity"});
         forEachTable(top, "object", [&](const TableReader& t) { loadObject(t); },
                      {"name", "mesh", "asset", "animation", "time_offset", "speed", "color", "position", "scale", "pivot",
-                      "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading"});
+                      "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show"});
         resolveParents();
         resolveFrameCount();
         warnOfRegionsPastTheEnd();
         if (!context_.diagnostics.hasErrors()) checkWorldExtent();
         if (context_.diagnostics.hasErrors()) return std::nullopt;
+        addOverlayObjects(scene_);
         return std::move(scene_);
     }
 
@@ -271,6 +273,15 @@ private:
 
     void loadCamera(const TableReader& t) {
         Camera camera;
+        camera.automatic = t.has("fit");
+        if (camera.automatic) {
+            if (const auto fit = t.number("fit", 0, 1, true)) camera.fit = *fit;
+            // versor places an automatic camera itself, so nothing that places it may be written too.
+            for (const char* key : {"position", "target", "up", "height"})
+                if (t.has(key))
+                    t.error(key, std::string(key) +
+                                     " places the camera, but fit asks versor to frame the scene; write one or the other");
+        }
         if (const auto v = t.point("position")) camera.position = *v;
         if (const auto v = t.point("target")) camera.target = *v;
         if (const auto v = t.direction("up", "the up vector")) camera.up = *v;
@@ -283,10 +294,16 @@ private:
         if (const auto h = t.number("height", 0, 1e9, true)) camera.height = *h;
         if (t.has("height") && camera.projection != Projection::Orthographic)
             t.warning("height", "only applies with projection = \"orthographic\"");
+        if (camera.automatic && camera.projection == Projection::Orthographic && t.has("fov"))
+            t.warning("fov", "only applies with projection = \"perspective\"");
         const Vec3 view = camera.target - camera.position;
-        if (glm::length(view) < 1e-12) t.error("target", "the camera's target is its position; there is no view direction");
-        else if (glm::length(glm::cross(glm::normalize(view), camera.up)) < 1e-9)
+        if (camera.automatic) {
+            // placed when the bounds are known
+        } else if (glm::length(view) < 1e-12) {
+            t.error("target", "the camera's target is its position; there is no view direction");
+        } else if (glm::length(glm::cross(glm::normalize(view), camera.up)) < 1e-9) {
             t.warning("up", "up is parallel to the view direction; versor picks another up vector");
+        }
         scene_.camera = camera;
     }
 
@@ -474,6 +491,7 @@ private:
         if (t.has("asset") && t.has("mesh")) t.error("asset", "give an object a mesh or an asset, not both");
         for (std::string_view key : {"animation", "time_offset", "speed"})
             if (t.has(key) && !t.has("asset")) t.warning(key, "only applies to an asset; this object has none");
+        if (t.has("show")) loadShow(t, object);
         scene_.objects.push_back(std::move(object));
         if (t.has("asset") && !t.has("mesh")) placeAsset(t, index);
     }
@@ -534,6 +552,32 @@ private:
         if (imported->end > assetEnd_) {
             assetEnd_ = imported->end;
             assetEndSource_ = {t.where("asset"), t.pathOf("asset"), "the asset's last key"};
+        }
+    }
+
+    // show = ["axes"]: the overlays drawn with the object (overlays.hpp).
+    void loadShow(const TableReader& t, Object& object) {
+        const toml::array* list = t.node("show")->as_array();
+        if (!list) {
+            t.error("show", "expected a list of overlay names such as [\"axes\"], found " + describe(*t.node("show")));
+            return;
+        }
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            const toml::node& item = *list->get(i);
+            const std::string path = t.pathOf("show") + "[" + std::to_string(i) + "]";
+            const SourceLocation where = locate(context_, item.source());
+            const auto* name = item.as_string();
+            if (!name) {
+                context_.diagnostics.error(where, path, "expected the name of an overlay, \"axes\", found " + describe(item));
+            } else if (name->get() == "axes") {
+                if (!object.showAxes && withinBudget(t, builtinTriangleCount("axes", {}))) object.showAxes = true;
+            } else if (isPlannedOverlay(name->get())) {
+                context_.diagnostics.error(where, path, "the overlay \"" + name->get() +
+                                                            "\" is not drawn by this versor yet; it draws \"axes\"");
+            } else {
+                context_.diagnostics.error(where, path, "unknown overlay \"" + printable(name->get()) +
+                                                            "\"; expected \"axes\"");
+            }
         }
     }
 
