@@ -246,6 +246,18 @@ std::string describeFailure(const std::string& err, const tinygltf::Model& model
 
 }  // namespace
 
+std::vector<int> parentlessNodes(const tinygltf::Model& model) {
+    const std::size_t nodeCount = model.nodes.size();
+    std::vector<char> child(nodeCount, 0);
+    for (const tinygltf::Node& n : model.nodes)
+        for (const int c : n.children)
+            if (c >= 0 && std::size_t(c) < nodeCount) child[std::size_t(c)] = 1;
+    std::vector<int> roots;
+    for (std::size_t i = 0; i < nodeCount; ++i)
+        if (!child[i]) roots.push_back(int(i));
+    return roots;
+}
+
 // --- Extensions -----------------------------------------------------------------
 
 // Required extensions versor honours: KHR_mesh_quantization (positions and

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mesh_readers.hpp"
 
@@ -24,6 +25,9 @@ namespace versor::scene::detail {
 /// the file (never quoting it), otherwise.
 bool loadGltfDocument(std::string_view bytes, bool binary, const MeshSource& source, tinygltf::Model& model,
                       std::string& error);
+
+/// The roots of a document with no `scene`: every node that is no node's child.
+std::vector<int> parentlessNodes(const tinygltf::Model& model);
 
 /// "the file requires ..." is decided by this: required extensions versor
 /// honours (see gltf_document.cpp).

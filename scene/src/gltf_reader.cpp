@@ -115,13 +115,7 @@ private:
             if (std::size_t(chosen) >= model_.scenes.size()) return fail("the default scene does not exist");
             roots = model_.scenes[std::size_t(chosen)].nodes;
         } else {
-            // No scene: every node that is no node's child.
-            std::vector<char> child(nodeCount, 0);
-            for (const tinygltf::Node& n : model_.nodes)
-                for (const int c : n.children)
-                    if (c >= 0 && std::size_t(c) < nodeCount) child[std::size_t(c)] = 1;
-            for (std::size_t i = 0; i < nodeCount; ++i)
-                if (!child[i]) roots.push_back(int(i));
+            roots = parentlessNodes(model_);  // no scene: every node that is no node's child
         }
         // Depth first without recursion (a chain of nodes can be as long as
         // the file allows); each node at most once, so the hierarchy is a

@@ -117,12 +117,7 @@ private:
             roots = model_.scenes[std::size_t(chosen)].nodes;
             readOutputExtras(model_.scenes[std::size_t(chosen)].extras, "scenes[" + std::to_string(chosen) + "]");
         } else {
-            std::vector<char> child(nodeCount, 0);
-            for (const tinygltf::Node& n : model_.nodes)
-                for (const int c : n.children)
-                    if (c >= 0 && std::size_t(c) < nodeCount) child[std::size_t(c)] = 1;
-            for (std::size_t i = 0; i < nodeCount; ++i)
-                if (!child[i]) roots.push_back(int(i));
+            roots = parentlessNodes(model_);
             if (roots.empty() && nodeCount > 0) return error("nodes", "every node is another's child, so they form a cycle and no tree");
         }
         if (nodeCount > Limits::maxObjects)

@@ -10,17 +10,14 @@
 
 #include "gltf_fixture.hpp"
 #include "run_command.hpp"
+#include "test_files.hpp"
 
+using versor::test::bytesOf;
 using versor::test::runVersor;
 using versor::test::scratchDirectory;
 namespace fs = std::filesystem;
 
 namespace {
-std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 /// A PNG's pixels, 8 bits a channel (empty when it cannot be read).
 std::vector<unsigned char> pixelsOf(const fs::path& p) {
     OIIO::ImageBuf image(p.string());
