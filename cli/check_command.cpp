@@ -176,6 +176,17 @@ Command addCheckCommand(CLI::App& app) {
                 std::cerr << "versor check: " << (problem->badPath ? "" : "error: ") << problem->message << "\n";
                 return int(problem->badPath ? kBadInput : kSystemFailure);
             }
+        if (suite && !o->report.empty()) {
+            // The report shows this run: the frames of scenes an earlier run
+            // checked into the same folder go (a symlink there goes, not its target).
+            std::error_code ec;
+            fs::remove_all(fs::path(o->report) / "scenes", ec);
+            if (ec) {
+                std::cerr << "versor check: error: cannot clear " << shown((fs::path(o->report) / "scenes").string()) << ": "
+                          << ec.message() << "\n";
+                return int(kSystemFailure);
+            }
+        }
         std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
 
         // One context for every scene, made when the first scene is drawn.

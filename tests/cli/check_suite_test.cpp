@@ -281,3 +281,15 @@ TEST_CASE("check: pixels in the scene's check.ignore rectangles are not compared
     CHECK(bad.status == 2);
     CHECK(contains(bad.err, "check.ignore[0]: expected an array of 4 numbers"));
 }
+
+TEST_CASE("check: a suite's report holds this run's scenes only, not an earlier run's") {
+    const auto dir = scratchDirectory("check-suite-report-again");
+    const std::string two = kScenes + "/demo.toml " + kScenes + "/hierarchy.toml";
+    const std::string report = " --report " + (dir / "report").string();
+    REQUIRE(runVersor("check " + two + " --golden-root " + kGoldenRoot + report).status == 0);
+    CHECK(fs::exists(dir / "report" / "scenes" / "demo" / "actual"));
+    CHECK(fs::exists(dir / "report" / "scenes" / "hierarchy" / "actual"));
+    REQUIRE(runVersor("check " + kScenes + "/demo.toml --golden-root " + kGoldenRoot + report).status == 0);
+    CHECK(fs::exists(dir / "report" / "scenes" / "demo" / "actual"));
+    CHECK_FALSE(fs::exists(dir / "report" / "scenes" / "hierarchy"));
+}
