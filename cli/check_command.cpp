@@ -19,6 +19,7 @@
 #include "versor/render/render_error.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
+#include "versor/scene/frames.hpp"
 
 namespace versor::cli {
 
@@ -65,24 +66,10 @@ std::optional<std::vector<std::string>> expandScenes(const std::vector<std::stri
     return scenes;
 }
 
-/// "K/N" with 0 <= K < N.
-std::optional<std::pair<std::size_t, std::size_t>> parseShard(const std::string& text) {
-    const auto slash = text.find('/');
-    if (slash == std::string::npos) return std::nullopt;
-    const auto number = [](const std::string& s) -> std::optional<std::size_t> {
-        if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-        return std::size_t(std::stoul(s));
-    };
-    const auto k = number(text.substr(0, slash)), n = number(text.substr(slash + 1));
-    if (!k || !n || *n == 0 || *k >= *n) return std::nullopt;
-    return std::pair{*k, *n};
-}
-
-/// Shard K of N: contiguous chunks whose sizes differ by at most one.
-std::vector<std::string> shardOf(const std::vector<std::string>& scenes, std::size_t k, std::size_t n) {
-    const std::size_t base = scenes.size() / n, extra = scenes.size() % n;
-    const std::size_t begin = k * base + std::min(k, extra), size = base + (k < extra ? 1 : 0);
-    return {scenes.begin() + std::ptrdiff_t(begin), scenes.begin() + std::ptrdiff_t(begin + size)};
+/// Shard `shard` of the scenes of a suite.
+std::vector<std::string> shardOf(const std::vector<std::string>& scenes, scene::Shard shard) {
+    const auto [begin, end] = scene::shardBounds(scenes.size(), shard);
+    return {scenes.begin() + std::ptrdiff_t(begin), scenes.begin() + std::ptrdiff_t(end)};
 }
 
 /// Appends `text` to the file at `path` through render::replaceFile: what was
@@ -113,14 +100,14 @@ Command addCheckCommand(CLI::App& app) {
     cmd->add_option("scenes", o->scenes, "Scene files (TOML), folders of them (their *.toml files) or globs")->required();
     cmd->add_option("--golden", o->golden, "Folder of golden frames (for exactly one scene)");
     cmd->add_option("--golden-root", o->goldenRoot, "Folder of golden folders: those of scene S are in ROOT/S");
-    cmd->add_option("--frames", o->frames, "Frames to check, A-B (default: those that have goldens)");
+    cmd->add_option("--frames", o->frames, "Frames to check: N, A-B, A-B:STEP or a list of them (default: those that have goldens)");
     cmd->add_option("--report", o->report, "Write one HTML report and one JUnit XML for all scenes into this folder");
     cmd->add_option("--summary", o->summary, "Write a Markdown summary of the check into this file");
     cmd->add_option("--update", o->update,
                     "Write goldens: missing (new ones only), changed (failing ones) or all (every checked frame; "
                     "obsolete goldens are removed)")
         ->check(CLI::IsMember({"missing", "changed", "all"}));
-    cmd->add_option("--shard", o->shard, "Check only part K/N of the scenes (K from 0), for N machines");
+    cmd->add_option("--shard", o->shard, "Check only part K/N (K from 0), for N machines: of the scenes, or of one scene's frames");
     cmd->add_option("--pattern", o->pattern, "File names of the frames")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "Encoder threads (default: all cores)")->check(CLI::Range(1, 256));
     cmd->add_flag("-q,--quiet", o->quiet, "Print only failures and the final line");
@@ -143,15 +130,21 @@ Command addCheckCommand(CLI::App& app) {
                       << " were given: use --golden-root ROOT for ROOT/<scene>/\n";
             return int(kBadInput);
         }
+        // With several scenes a shard takes some of them; with one, some of its frames.
+        std::optional<scene::Shard> frameShard;
         if (!o->shard.empty()) {
-            const auto shard = parseShard(o->shard);
+            const auto shard = scene::parseShard(o->shard, error);
             if (!shard) {
-                std::cerr << "versor check: --shard " << shown(o->shard) << ": expected K/N with 0 <= K < N, e.g. 0/4\n";
+                std::cerr << "versor check: --shard: " << error << "\n";
                 return int(kBadInput);
             }
-            if (scenes.size() > 1) scenes = shardOf(scenes, shard->first, shard->second);
-            if (!o->quiet)
-                std::cout << "shard " << o->shard << ": " << scenes.size() << (scenes.size() == 1 ? " scene\n" : " scenes\n");
+            if (scenes.size() > 1) {
+                scenes = shardOf(scenes, *shard);
+                if (!o->quiet)
+                    std::cout << "shard " << o->shard << ": " << scenes.size() << (scenes.size() == 1 ? " scene\n" : " scenes\n");
+            } else {
+                frameShard = *shard;
+            }
         }
         const auto pattern = render::FramePattern::parse(o->pattern, error);
         if (!pattern) {
@@ -223,13 +216,14 @@ Command addCheckCommand(CLI::App& app) {
             request.render.jobs = o->jobs > 0 ? o->jobs : int(std::max(1u, std::thread::hardware_concurrency()));
             request.render.software = std::string("versor ") + VERSOR_VERSION;
             if (!o->frames.empty()) {
-                const auto range = scene::selectFrames(o->frames, scene->output.frameCount, error);
-                if (!range) {
+                auto frames = scene::selectFrameList(o->frames, scene->output.frameCount, error);
+                if (!frames) {
                     notChecked("--frames: " + error, kBadInput);
                     continue;
                 }
-                request.frames = render::framesOf(*range);
+                request.frames = std::move(*frames);
             }
+            if (frameShard) request.shard = *frameShard;
             std::error_code ec;
             if (request.frames.empty() && update == regression::UpdateMode::None && !fs::is_directory(goldens, ec)) {
                 notChecked((suite ? "golden folder " : "--golden ") + shown(goldens) +

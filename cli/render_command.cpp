@@ -26,7 +26,7 @@ std::atomic<bool> gStop{false};
 extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
-    std::string scene, output, frames, frame, size, pattern = "frame_####.png", pngFilter = "none";
+    std::string scene, output, frames, frame, shard, size, pattern = "frame_####.png", pngFilter = "none";
     int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
     bool demo = false, resume = false, quiet = false, timings = false;
     SceneInputOptions input;
@@ -100,11 +100,17 @@ int run(const Options& o) {
         return badInput("--pattern: " + *problem);
     request.pattern = *pattern;
     if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
-    if (!o.frame.empty() && o.frame.find('-') != std::string::npos)
+    if (!o.frame.empty() && o.frame.find_first_of("-,:") != std::string::npos)
         return badInput("--frame: expected one frame number from 0, found \"" + scene::printable(o.frame, 40) + "\"");
-    const auto range = scene::selectFrames(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
-    if (!range) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
-    request.frames = render::framesOf(*range);
+    auto frames = scene::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
+    if (!frames) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
+    if (!o.shard.empty()) {
+        const auto shard = scene::parseShard(o.shard, error);
+        if (!shard) return badInput("--shard: " + error);
+        const auto [begin, end] = scene::shardBounds(frames->size(), *shard);
+        frames = std::vector<std::int64_t>(frames->begin() + std::ptrdiff_t(begin), frames->begin() + std::ptrdiff_t(end));
+    }
+    request.frames = std::move(*frames);
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
     request.encode.pngCompression = o.pngCompression;
@@ -152,7 +158,8 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("scene", o->scene, "Scene file (TOML)");
     cmd->add_flag("--demo", o->demo, "Render the built-in demo scene (to out/demo/)");
     cmd->add_option("-o,--output", o->output, "Output folder (default: out/<scene name>/)");
-    cmd->add_option("--frames", o->frames, "Inclusive frame range A-B");
+    cmd->add_option("--frames", o->frames, "Frames: N, A-B (inclusive), A-B:STEP, or a list of them, e.g. 3,7-9");
+    cmd->add_option("--shard", o->shard, "Render only part K/N of the frames (K from 0), for N machines");
     cmd->add_option("--frame", o->frame, "One frame N");
     cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT, overriding the scene");
     cmd->add_option("--samples", o->samples, "Anti-aliasing samples per pixel, overriding the scene")->check(CLI::Range(1, 16));

@@ -121,6 +121,8 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
             if (present(goldens / pattern.fileName(f))) frames.push_back(f);
         if (frames.empty() && request.update != UpdateMode::None) frames = sampleFrames(scene.output.frameCount);
     }
+    const auto [first, end] = scene::shardBounds(frames.size(), request.shard);
+    frames = std::vector<std::int64_t>(frames.begin() + std::ptrdiff_t(first), frames.begin() + std::ptrdiff_t(end));
 
     // Every folder that will be written is ready before anything is drawn.
     // Frames are rendered into the report (so it can show them) or a private

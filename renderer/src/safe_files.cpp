@@ -4,6 +4,7 @@
 #include <sys/random.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -37,17 +38,42 @@ std::string randomName() {
     return text;
 }
 
+// This host's name, reduced to characters safe in a file name. Shards of one
+// render on several hosts share an output folder; the host, the process and
+// the final name in each temporary name say whose a leftover file is.
+const std::string& hostName() {
+    static const std::string name = [] {
+        char buffer[256] = {};
+        std::string out;
+        if (::gethostname(buffer, sizeof buffer - 1) == 0)
+            for (const char* c = buffer; *c && *c != '.' && out.size() < 64; ++c)  // the short name: the domain adds length
+                if (std::isalnum(static_cast<unsigned char>(*c)) || *c == '-' || *c == '_') out += *c;
+        return out.empty() ? std::string("host") : out;
+    }();
+    return name;
+}
+}  // namespace
+
+std::string temporaryNamePrefix(const std::string& finalName) {
+    constexpr std::size_t kNameBytes = 96;  // with the rest, well within a file name's 255 bytes
+    return ".versor-" + finalName.substr(0, kNameBytes) + "." + hostName() + "." + std::to_string(::getpid()) + ".";
+}
+
+namespace {
 struct NewFile {
     int fd = -1;
     fs::path path;
 };
 
 // A new, empty file in `folder` that no other process could have made or
-// redirected; `error` is the system's reason when there is none.
-std::optional<NewFile> createNewFile(const fs::path& folder, std::string& error) {
+// redirected; `error` is the system's reason when there is none. Its name
+// holds `finalName` (cut to fit), the host, the process id and 64 random bits:
+// unique across the hosts sharing a folder, and unpredictable.
+std::optional<NewFile> createNewFile(const fs::path& folder, const std::string& finalName, std::string& error) {
     constexpr int kAttempts = 16;
+    const std::string prefix = temporaryNamePrefix(finalName);
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
-        const fs::path path = folder / (".versor-" + randomName() + ".tmp");
+        const fs::path path = folder / (prefix + randomName() + ".tmp");
         const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | O_NOCTTY, 0666);
         if (fd >= 0) return NewFile{fd, path};
         if (errno != EEXIST) {
@@ -83,7 +109,7 @@ int writeAndClose(const NewFile& file, std::string_view bytes) {
 std::optional<std::string> replaceFile(const fs::path& path, std::string_view bytes) {
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
     std::string error;
-    const std::optional<NewFile> file = createNewFile(folder, error);
+    const std::optional<NewFile> file = createNewFile(folder, path.filename().string(), error);
     if (!file) return "cannot write " + shown(path) + ": " + error;
     if (const int e = writeAndClose(*file, bytes)) {
         ::unlink(file->path.c_str());
@@ -110,7 +136,7 @@ std::optional<FolderProblem> prepareOutputFolder(const fs::path& folder, std::st
     fs::create_directories(folder, ec);
     if (ec) return FolderProblem{"cannot create the " + named + ": " + ec.message(), false};
     std::string error;
-    const std::optional<NewFile> probe = createNewFile(folder, error);
+    const std::optional<NewFile> probe = createNewFile(folder, "probe", error);
     if (!probe) return FolderProblem{"cannot write into the " + named + ": " + error, false};
     const int e = writeAndClose(*probe, "x");
     ::unlink(probe->path.c_str());

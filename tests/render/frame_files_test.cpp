@@ -339,3 +339,15 @@ TEST_CASE("decodeImageFile decodes bytes in memory as readImageFile decodes thei
     CHECK_FALSE(render::decodeImageFile(bytes, "golden", render::ImageContent::Header, error));
     CHECK(error.find("without a file extension") != std::string::npos);
 }
+
+TEST_CASE("temporary names hold the final name, the host and the process, so shards on several hosts never share one") {
+    char host[256] = {};
+    REQUIRE(::gethostname(host, sizeof host - 1) == 0);
+    std::string shortHost(host);
+    shortHost = shortHost.substr(0, shortHost.find('.'));
+    const std::string prefix = render::temporaryNamePrefix("frame_0042.png");
+    CHECK(prefix.rfind(".versor-frame_0042.png.", 0) == 0);
+    CHECK(prefix.find("." + shortHost + ".") != std::string::npos);
+    CHECK(prefix.find("." + std::to_string(::getpid()) + ".") != std::string::npos);
+    CHECK(render::temporaryNamePrefix(std::string(300, 'x')).size() < 200);  // a long name is cut to fit a file name
+}

@@ -1,6 +1,7 @@
 add_executable(scene_tests
   animation_test.cpp
   example_scenes_test.cpp
+  frames_test.cpp
   gltf_reader_test.cpp
   loader_errors_test.cpp
   key_file_test.cpp

@@ -8,6 +8,7 @@
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/tolerances.hpp"
 #include "versor/render/render_job.hpp"
+#include "versor/scene/frames.hpp"
 #include "versor/scene/scene.hpp"
 
 namespace versor::regression {
@@ -33,6 +34,7 @@ Environment environmentOf(const std::string& imagePath);
 struct CheckRequest {
     std::string goldenDirectory;
     std::vector<std::int64_t> frames;  ///< empty: the frames that have goldens
+    scene::Shard shard;                ///< the part of those frames to check (--shard with one scene)
     std::string reportDirectory;       ///< empty: no report
     UpdateMode update = UpdateMode::None;
     Tolerances tolerances;

@@ -5,9 +5,10 @@
 // Every file versor writes (frames, goldens, difference images, reports) is
 // written whole into a new file in its destination folder and then renamed
 // over the final name. The new file is created exclusively (O_CREAT|O_EXCL|
-// O_NOFOLLOW) under a name of 64 random bits, so nothing planted in the folder
-// can redirect it, and a name taken by another process or another host
-// sharing the folder is simply skipped. Every write and the close are checked,
+// O_NOFOLLOW) under a name of the final name, the host name, the process id
+// and 64 random bits, so nothing planted in the folder can redirect it, the
+// shards of one render on several hosts never share a temporary name, and a
+// name taken anyway is simply skipped. Every write and the close are checked,
 // a full disk included, before the rename; rename() replaces whatever has the
 // final name, a symlink included, and never writes through it. An existing
 // file is never opened for writing, so a failure leaves it as it was.
@@ -26,6 +27,10 @@ namespace versor::render {
 /// Writes `bytes` as the file `path`, as above. Returns an error message
 /// naming `path` with the system's reason, or nothing on success.
 [[nodiscard]] std::optional<std::string> replaceFile(const std::filesystem::path& path, std::string_view bytes);
+
+/// The start of the temporary names replaceFile uses for `finalName`:
+/// ".versor-<final name>.<host>.<pid>."; 64 random bits and ".tmp" follow.
+std::string temporaryNamePrefix(const std::string& finalName);
 
 /// Why a folder cannot take files.
 struct FolderProblem {

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace versor::scene {
 
@@ -20,6 +22,32 @@ std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& er
 /// or "N"; empty text selects them all). Empty, with `error` saying what the
 /// scene has, for a range outside it.
 std::optional<FrameRange> selectFrames(std::string_view text, std::int64_t frameCount, std::string& error);
+
+/// The frames of a scene with `frameCount` frames that `text` selects, as
+/// `render --frames` and `check --frames` take them: comma-separated items,
+/// each "N", "A-B" (inclusive) or "A-B:STEP" (A, A+STEP, ... up to B), the
+/// forms render farms hand out. The result is sorted, each frame once; empty
+/// text selects every frame. Empty, with `error` saying what was expected or
+/// what the scene has, for bad text or a frame outside the scene.
+std::optional<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount, std::string& error);
+
+/// `frames` (sorted, each once) written as selectFrameList reads them, runs
+/// of consecutive frames as ranges: "3,7-9". Empty for no frames.
+std::string frameListText(const std::vector<std::int64_t>& frames);
+
+/// Part K of N of a job split between machines (`--shard K/N`, K from 0).
+struct Shard {
+    std::size_t index = 0, count = 1;
+};
+
+/// "K/N" with 0 <= K < N (N at most a million); empty, with `error` saying
+/// what was expected, otherwise.
+std::optional<Shard> parseShard(std::string_view text, std::string& error);
+
+/// The half-open range [begin, end) of `items` things that shard `shard`
+/// takes: contiguous chunks in order, whose sizes differ by at most one, and
+/// together every item exactly once.
+std::pair<std::size_t, std::size_t> shardBounds(std::size_t items, Shard shard);
 
 /// The number of frames for a duration: round(D·fps) when the animation
 /// loops without a seam (so the first frame is not drawn twice), otherwise
