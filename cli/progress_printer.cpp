@@ -46,6 +46,18 @@ void ProgressPrinter::finish(const render::RenderReport& report, const std::stri
     std::printf("versor render: %lld frames in %.2f s (%.1f frames/s)", static_cast<long long>(p.written), p.seconds,
                 rate(p));
     if (p.skipped) std::printf(", %lld already there", static_cast<long long>(p.skipped));
+    // Frames --resume found but could not keep, and why: "3 re-rendered: scene changed".
+    std::int64_t redrawn = 0;
+    for (const auto& [why, count] : report.redrawn) redrawn += count;
+    if (redrawn) {
+        std::printf(", %lld re-rendered:", static_cast<long long>(redrawn));
+        const char* separator = " ";
+        for (const auto& [why, count] : report.redrawn) {
+            if (report.redrawn.size() == 1) std::printf(" %s", why.c_str());
+            else std::printf("%s%lld %s", separator, static_cast<long long>(count), why.c_str());
+            separator = ", ";
+        }
+    }
     std::printf(", to %s/\n", directory.c_str());
 }
 

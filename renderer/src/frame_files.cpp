@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "versor/render/content_hash.hpp"
 #include "versor/render/image_file.hpp"
 #include "library_text.hpp"
 #include "versor/render/safe_files.hpp"
@@ -117,7 +118,7 @@ std::optional<std::string> writerProblem(const std::string& extension, bool alph
 }
 
 std::optional<std::string> writeImageFile(const std::string& path, const Image& image, const FrameMetadata& metadata,
-                                          const EncodeOptions& options) {
+                                          const EncodeOptions& options, WrittenFile* written) {
     const std::string shown = scene::printable(path, 4096);
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);  // outlives `out`, which writes into it
@@ -149,7 +150,9 @@ std::optional<std::string> writeImageFile(const std::string& path, const Image& 
         return "cannot encode " + shown + ": " + (error.empty() ? "the encoder failed and gave no reason" : error);
     }
     out.reset();
-    return replaceFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    const std::string_view file(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (written) *written = {file.size(), hashBytes(file)};
+    return replaceFile(path, file);
 }
 
 bool isCompleteFrame(const std::string& path, int width, int height, int channels) {

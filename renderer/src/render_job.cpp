@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "bounded_queue.hpp"
+#include "versor/render/frame_inspection.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/scene/animation.hpp"
 
@@ -70,12 +71,20 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const std::filesystem::path directory(request.outputDirectory);
     const auto pathOf = [&](std::int64_t f) { return (directory / request.pattern.fileName(f)).string(); };
 
+    std::string stampError;
+    const PixelOptions pixelOptions{request.size.width, request.size.height, request.size.samples, request.pattern.extension()};
+    const auto stamp = makeStamp(scene, pixelOptions, request.software, context->info(), stampError);
+    if (!stamp) throw RenderError(stampError);
+    report.stamp = *stamp;
+
     // Metadata common to every frame; the frame's own entries are appended per frame.
     FrameMetadata common;
     common.text = {{"Software", request.software},
                    {"versor:scene", scene.file},
                    {"versor:gl_renderer", context->info().renderer},
-                   {"versor:gl_version", context->info().version}};
+                   {"versor:gl_version", context->info().version},
+                   {kStampAttribute, stamp->text()}};
+    std::mutex filesMutex;
 
     const int jobs = std::max(1, request.jobs);
     const std::size_t buffers = buffersInFlight(request.size, jobs);
@@ -101,7 +110,12 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                     metadata.text = common.text;
                     metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
                     metadata.text.emplace_back("versor:time", timeText(pending->time));
-                    message = writeImageFile(pathOf(pending->frame), pending->image, metadata, request.encode);
+                    WrittenFile file;
+                    message = writeImageFile(pathOf(pending->frame), pending->image, metadata, request.encode, &file);
+                    if (!message) {
+                        std::lock_guard lock(filesMutex);
+                        report.files.push_back({pending->frame, request.pattern.fileName(pending->frame), file.bytes, file.hash});
+                    }
                 } catch (const std::exception& e) {  // out of memory: an exception must not end the thread
                     message = std::string("cannot write ") + pathOf(pending->frame) + ": " + e.what();
                 }
@@ -151,9 +165,16 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
         };
         for (const std::int64_t f : request.frames) {
             if (stop || failed) break;
-            if (request.resume && isCompleteFrame(pathOf(f), request.size.width, request.size.height, channels)) {
-                ++report.progress.skipped;
-                continue;
+            if (request.resume) {
+                const FrameOnDisk disk = inspectFrame(pathOf(f));
+                const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height, channels);
+                if (!mismatch) {
+                    ++report.progress.skipped;
+                    std::lock_guard lock(filesMutex);
+                    report.files.push_back({f, request.pattern.fileName(f), disk.bytes, disk.hash});
+                    continue;
+                }
+                if (disk.exists) ++report.redrawn[*mismatch];
             }
             t0 = Clock::now();
             std::optional<Image> buffer = freeBuffers.pop();
@@ -180,6 +201,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     report.progress.seconds = elapsed();
     report.firstFrameSeconds = firstFrame;
     report.stages.encode = encodeSeconds;
+    std::sort(report.files.begin(), report.files.end(),
+              [](const FrameRecord& a, const FrameRecord& b) { return a.frame < b.frame; });
     return report;
 }
 

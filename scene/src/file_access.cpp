@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <limits>
@@ -66,6 +67,7 @@ std::optional<fs::path> ReadPolicy::resolve(const fs::path& base, const std::str
                 "); pass --allow-read DIR to allow another folder";
         return std::nullopt;
     }
+    if (std::find(resolved_.begin(), resolved_.end(), canonical) == resolved_.end()) resolved_.push_back(canonical);
     return canonical;
 }
 

@@ -767,6 +767,8 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     if (scene) {
         scene->file = file;
         scene->name = outputNameFor(file);
+        scene->source = std::string(text);
+        scene->inputFiles = policy.resolvedFiles();
         result.scene = std::move(scene);
     }
     return result;

@@ -53,11 +53,18 @@ int pngFilterFlags(PngFilter filter);
 /// into memory, or, for frames with `alpha`, the format cannot hold alpha.
 std::optional<std::string> writerProblem(const std::string& extension, bool alpha);
 
+/// What was written: the file's size and the hash of its bytes (hashBytes).
+struct WrittenFile {
+    std::uint64_t bytes = 0;
+    std::string hash;
+};
+
 /// Encodes `image` (bottom-up rows) in the format `path`'s extension names
 /// and writes it there with replaceFile. Returns an error message naming
-/// `path`, or nothing on success.
+/// `path`, or nothing on success, when `written` (if given) describes the file.
 [[nodiscard]] std::optional<std::string> writeImageFile(const std::string& path, const Image& image,
-                                                        const FrameMetadata& metadata, const EncodeOptions& options);
+                                                        const FrameMetadata& metadata, const EncodeOptions& options,
+                                                        WrittenFile* written = nullptr);
 
 /// True when `path` is a regular file (not a symlink) that decodes whole as
 /// an image of this size and channel count. A damaged file is simply not

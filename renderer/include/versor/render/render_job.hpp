@@ -8,12 +8,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "versor/render/frame_files.hpp"
 #include "versor/render/frame_renderer.hpp"
 #include "versor/render/gl_context.hpp"
+#include "versor/render/render_stamp.hpp"
 #include "versor/scene/frames.hpp"
 #include "versor/scene/scene.hpp"
 
@@ -27,7 +29,7 @@ struct RenderRequest {
     std::vector<std::int64_t> frames;
     FrameSize size;
     int jobs = 1;              ///< encoder threads
-    bool resume = false;       ///< skip frames whose file is already whole
+    bool resume = false;       ///< skip frames whose file is whole and carries this render's stamp
     EncodeOptions encode;
     std::string software;      ///< "versor 0.1.0", written into each file
     /// A context to draw with, made current on the drawing thread, so that a
@@ -51,8 +53,21 @@ struct StageTimes {
     double encode = 0;         ///< encoding and writing files, all encoder threads together
 };
 
+/// A frame file on disk after a render: drawn by it, or kept by --resume.
+struct FrameRecord {
+    std::int64_t frame = 0;
+    std::string fileName;
+    std::uint64_t bytes = 0;
+    std::string hash;  ///< hashBytes of the file
+};
+
 struct RenderReport {
     RenderProgress progress;
+    RenderStamp stamp;              ///< of this render, in every frame it wrote
+    /// Frames --resume found on disk and drew again, by why ("scene
+    /// changed", "damaged"): frames that were missing are not counted.
+    std::map<std::string, std::int64_t> redrawn;
+    std::vector<FrameRecord> files; ///< every frame written or kept, by frame number
     double firstFrameSeconds = -1;  ///< when the first file was on disk; -1 if none
     std::string glRenderer;  ///< GL_RENDERER
     std::string glVersion;   ///< GL_VERSION, which names the Mesa release

@@ -27,15 +27,21 @@ public:
     /// Resolves `written`, a path as a file wrote it, relative to `base` (the
     /// folder of the file that names it), following every symlink. Empty,
     /// with `error` saying why, when the file does not exist or lies outside
-    /// the allowed folders.
+    /// the allowed folders. Every file resolved is recorded (resolvedFiles).
     std::optional<std::filesystem::path> resolve(const std::filesystem::path& base, const std::string& written,
                                                  std::string& error) const;
+    /// The canonical paths resolve() has returned, each once, in the order
+    /// first resolved. Every file a scene reads passes through resolve(), so
+    /// this is the list of what a render depends on beside the scene's text.
+    const std::vector<std::filesystem::path>& resolvedFiles() const { return resolved_; }
     /// True when the canonical path `path` lies under an allowed folder.
     bool allows(const std::filesystem::path& canonicalPath) const;
     const std::vector<std::filesystem::path>& roots() const { return roots_; }
 
 private:
     std::vector<std::filesystem::path> roots_;  ///< canonical
+    // A record kept by a lookup, hence mutable; a policy serves one load, on one thread.
+    mutable std::vector<std::filesystem::path> resolved_;
 };
 
 /// The most a single input file may hold; larger files are refused before

@@ -4,6 +4,7 @@
 // evaluation and the renderer read it. Nothing here knows about TOML.
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -144,6 +145,11 @@ struct CheckSettings {
 struct Scene {
     std::string file;  ///< where it was loaded from ("<demo>" for the built-in)
     std::string name;  ///< the file's stem, used for the default output folder
+    /// The scene's text and the canonical paths of every file it read while
+    /// loading (meshes, glTF buffers, data files of keys), in the order first
+    /// read: what a frame depends on besides versor, for the render stamp.
+    std::string source;
+    std::vector<std::filesystem::path> inputFiles;
     Output output;
     std::optional<Camera> camera;  ///< none: framed automatically
     std::vector<Light> lights;     ///< empty: the default rig

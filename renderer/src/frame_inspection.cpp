@@ -1,0 +1,57 @@
+#include "versor/render/frame_inspection.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+#include "versor/render/content_hash.hpp"
+#include "versor/render/image_file.hpp"
+#include "versor/scene/file_access.hpp"
+
+namespace versor::render {
+
+namespace fs = std::filesystem;
+
+FrameOnDisk inspectFrame(const std::string& path) {
+    FrameOnDisk disk;
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(path, ec);
+    disk.exists = !ec && fs::exists(status);
+    if (!disk.exists) {
+        disk.problem = scene::printable(path, 4096) + " is missing";
+        return disk;
+    }
+    if (fs::is_symlink(status)) {
+        disk.problem = scene::printable(path, 4096) + " is a symlink, not a frame";
+        return disk;
+    }
+    std::string error;
+    const auto bytes = scene::readWholeFile(path, kMaxImageFileBytes, error);
+    if (!bytes) {
+        disk.problem = error;
+        return disk;
+    }
+    disk.bytes = bytes->size();
+    disk.hash = hashBytes(*bytes);
+    const auto image = decodeImageFile(*bytes, path, ImageContent::Verify, error);
+    if (!image) {
+        disk.problem = error;
+        return disk;
+    }
+    disk.width = image->width;
+    disk.height = image->height;
+    disk.channels = image->channels;
+    disk.stamp = RenderStamp::parse(image->textValue(kStampAttribute));
+    disk.frameAttribute = image->textValue("versor:frame");
+    return disk;
+}
+
+std::optional<std::string> frameMismatch(const FrameOnDisk& disk, std::int64_t frame, const RenderStamp& expected,
+                                         int width, int height, int channels) {
+    if (!disk.whole()) return std::string(disk.exists ? "damaged" : "missing");
+    if (auto stale = staleReason(expected, disk.stamp)) return stale;
+    if (disk.frameAttribute != std::to_string(frame)) return std::string("another frame's file");
+    if (disk.width != width || disk.height != height || disk.channels != channels) return std::string("damaged");
+    return std::nullopt;
+}
+
+}  // namespace versor::render
