@@ -13,6 +13,7 @@
 #include "demo_scene.hpp"
 #include "progress_printer.hpp"
 #include "scene_input.hpp"
+#include "versor/render/manifest.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
 #include "versor/render/safe_files.hpp"
@@ -102,15 +103,16 @@ int run(const Options& o) {
     if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
     if (!o.frame.empty() && o.frame.find_first_of("-,:") != std::string::npos)
         return badInput("--frame: expected one frame number from 0, found \"" + scene::printable(o.frame, 40) + "\"");
-    auto frames = scene::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
-    if (!frames) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
+    const auto sequence = scene::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
+    if (!sequence) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
+    scene::Shard shard;
     if (!o.shard.empty()) {
-        const auto shard = scene::parseShard(o.shard, error);
-        if (!shard) return badInput("--shard: " + error);
-        const auto [begin, end] = scene::shardBounds(frames->size(), *shard);
-        frames = std::vector<std::int64_t>(frames->begin() + std::ptrdiff_t(begin), frames->begin() + std::ptrdiff_t(end));
+        const auto parsed = scene::parseShard(o.shard, error);
+        if (!parsed) return badInput("--shard: " + error);
+        shard = *parsed;
     }
-    request.frames = std::move(*frames);
+    const auto [begin, end] = scene::shardBounds(sequence->size(), shard);
+    request.frames.assign(sequence->begin() + std::ptrdiff_t(begin), sequence->begin() + std::ptrdiff_t(end));
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
     request.encode.pngCompression = o.pngCompression;
@@ -130,6 +132,15 @@ int run(const Options& o) {
     try {
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
+        // The manifest lists what is on disk, an interrupted run's frames too.
+        const render::Manifest manifest{o.demo ? std::string("<demo>") : o.scene, report.stamp.text(),
+                                        {request.size.width, request.size.height, request.size.samples, pattern->extension()},
+                                        report.channels, o.pattern, shard, *sequence, request.frames, report.files};
+        if (const auto problem = render::writeManifest(request.outputDirectory, manifest)) {
+            progress.abandon();
+            std::cerr << "versor render: error: the manifest: " << *problem << "\n";
+            return kSystemFailure;
+        }
         progress.finish(report, request.outputDirectory);
         if (o.timings) printTimings(report);
         if (report.interrupted) {

@@ -30,6 +30,11 @@ std::optional<FramePattern> FramePattern::parse(const std::string& pattern, std:
         error = "the pattern \"" + scene::printable(pattern) + "\" names a folder; give the folder with -o and a file name here";
         return std::nullopt;
     }
+    if (scene::printable(pattern, pattern.size()) != pattern) {
+        error = "the pattern \"" + scene::printable(pattern) + "\" holds a control character or bytes that are not UTF-8; "
+                "frame names are written into the manifest, which is UTF-8 text";
+        return std::nullopt;
+    }
     const auto dot = pattern.rfind('.');
     if (dot == std::string::npos || dot + 1 == pattern.size() || pattern.find('#', dot) != std::string::npos) {
         error = "the pattern \"" + scene::printable(pattern) + "\" has no file extension to choose the image format (e.g. .png)";

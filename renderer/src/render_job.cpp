@@ -68,6 +68,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     report.glRenderer = context->info().renderer;
     report.glVersion = context->info().version;
     report.progress.total = std::int64_t(request.frames.size());
+    report.channels = channels;
     const std::filesystem::path directory(request.outputDirectory);
     const auto pathOf = [&](std::int64_t f) { return (directory / request.pattern.fileName(f)).string(); };
 

@@ -7,6 +7,8 @@
 
 #include "run_command.hpp"
 #include "test_files.hpp"
+#include "versor/render/content_hash.hpp"
+#include "versor/render/manifest.hpp"
 
 using versor::test::bytesOf;
 using versor::test::runVersor;
@@ -57,6 +59,23 @@ TEST_CASE("shards of a render into one folder make the frames of a one-process r
     CHECK(perShard[1] == std::set<std::string>{"frame_0008.png", "frame_0010.png", "frame_0012.png", "frame_0014.png"});
     CHECK(perShard[2] == std::set<std::string>{"frame_0016.png", "frame_0018.png", "frame_0020.png"});
     for (const auto& e : fs::directory_iterator(shared)) CHECK(e.path().filename().string().rfind(".versor-", 0) != 0);
+
+    // One manifest a shard, each listing its own frames with their sizes and hashes.
+    for (std::size_t k = 0; k < 3; ++k) {
+        std::string error;
+        const auto m = versor::render::readManifest(shared / ("versor-manifest-" + std::to_string(k) + "-of-3.json"), error);
+        REQUIRE_MESSAGE(m, error);
+        CHECK(m->shard.index == k);
+        CHECK(m->sequence.size() == 11);
+        CHECK(m->frames.size() == perShard[k].size());
+        REQUIRE(m->files.size() == perShard[k].size());
+        for (const auto& f : m->files) {
+            CAPTURE(f.fileName);
+            CHECK(perShard[k].count(f.fileName) == 1);
+            CHECK(f.bytes == bytesOf(shared / f.fileName).size());
+            CHECK(f.hash == versor::render::hashBytes(bytesOf(shared / f.fileName)));
+        }
+    }
 }
 
 TEST_CASE("without --frames the shards together make every frame of the scene exactly once") {

@@ -351,3 +351,11 @@ TEST_CASE("temporary names hold the final name, the host and the process, so sha
     CHECK(prefix.find("." + std::to_string(::getpid()) + ".") != std::string::npos);
     CHECK(render::temporaryNamePrefix(std::string(300, 'x')).size() < 200);  // a long name is cut to fit a file name
 }
+
+TEST_CASE("a pattern with control characters or bytes that are not UTF-8 is refused: its names go into the manifest") {
+    std::string error;
+    CHECK_FALSE(render::FramePattern::parse("frame_\x01####.png", error));
+    CHECK(error.find("control character or bytes that are not UTF-8") != std::string::npos);
+    CHECK_FALSE(render::FramePattern::parse("frame_\xff####.png", error));
+    CHECK(render::FramePattern::parse("kader_\xc3\xa9####.png", error));  // é, in UTF-8
+}

@@ -64,6 +64,7 @@ struct FrameRecord {
 struct RenderReport {
     RenderProgress progress;
     RenderStamp stamp;              ///< of this render, in every frame it wrote
+    int channels = 3;               ///< of every frame: 3, or 4 for a transparent background
     /// Frames --resume found on disk and drew again, by why ("scene
     /// changed", "damaged"): frames that were missing are not counted.
     std::map<std::string, std::int64_t> redrawn;

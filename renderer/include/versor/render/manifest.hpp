@@ -1,0 +1,58 @@
+#pragma once
+// The manifest a render leaves in its output folder: what the folder should
+// hold and how to know it does.
+//
+// One small JSON file per shard (`versor-manifest-K-of-N.json`, written
+// through replaceFile, so it is whole or absent) records the render's stamp,
+// the options that shaped its pixels, the frames of the whole render and of
+// this shard, and for every frame on disk its file name, size and the hash of
+// its bytes. `versor verify` reads them all. A manifest is read as hostile
+// input: bounded in size and nesting, every field checked, and a problem named
+// by file, line and column (syntax) or file and field (a wrong value).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "versor/render/render_job.hpp"
+#include "versor/render/render_stamp.hpp"
+#include "versor/scene/frames.hpp"
+
+namespace versor::render {
+
+struct Manifest {
+    std::string scene;        ///< the scene file as the command named it, for people
+    std::string stamp;        ///< RenderStamp::text() of the render
+    PixelOptions options;
+    int channels = 3;         ///< 3, or 4 for a transparent background
+    std::string pattern;      ///< the frames' file names, "frame_####.png"
+    scene::Shard shard;
+    std::vector<std::int64_t> sequence;  ///< every frame of the render, all shards together
+    std::vector<std::int64_t> frames;    ///< this shard's part of the sequence
+    std::vector<FrameRecord> files;      ///< this shard's frames on disk, by frame number
+};
+
+/// The most a manifest may hold: a million frames of about 120 bytes each, twice over.
+inline constexpr std::size_t kMaxManifestBytes = 256u << 20;
+
+/// "versor-manifest-K-of-N.json".
+std::string manifestFileName(scene::Shard shard);
+/// True for names manifestFileName makes, which is how verify finds them.
+bool isManifestFileName(const std::string& name);
+
+/// The manifest as JSON text.
+std::string manifestText(const Manifest& manifest);
+
+/// Writes `manifest` into `folder` under its shard's name, through
+/// replaceFile. An error message naming the file, or nothing.
+[[nodiscard]] std::optional<std::string> writeManifest(const std::filesystem::path& folder, const Manifest& manifest);
+
+/// Reads the manifest at `path` (a regular file, not a symlink). Empty, with
+/// `error` saying where and what was expected ("path:3:14: ..." for bad JSON,
+/// "path: files[2].hash: ..." for a wrong value), when it is not one.
+std::optional<Manifest> readManifest(const std::filesystem::path& path, std::string& error);
+/// The same for text already in memory; `path` names it in messages.
+std::optional<Manifest> parseManifest(std::string_view text, const std::string& path, std::string& error);
+
+}  // namespace versor::render

@@ -1,0 +1,113 @@
+// Manifests: written whole, read back, and refused with a clear message
+// when they are not what versor writes.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_files.hpp"
+#include "versor/render/content_hash.hpp"
+#include "versor/render/manifest.hpp"
+
+using namespace versor;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path freshDirectory(const std::string& name) {
+    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+render::Manifest sample() {
+    render::Manifest m;
+    m.scene = "scenes/demo.toml";
+    render::RenderStamp stamp{render::hashBytes("a"), render::hashBytes("b"), render::hashBytes("c"), render::hashBytes("d"),
+                              render::hashBytes("e")};
+    m.stamp = stamp.text();
+    m.options = {64, 48, 4, ".png"};
+    m.pattern = "frame_####.png";
+    m.shard = {1, 3};
+    m.sequence = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+    m.frames = {3, 4, 5};
+    m.files = {{3, "frame_0003.png", 120, render::hashBytes("3")}, {5, "frame_0005.png", 130, render::hashBytes("5")}};
+    return m;
+}
+
+std::string errorOf(const std::string& text) {
+    std::string error;
+    CHECK_FALSE(render::parseManifest(text, "m.json", error));
+    return error;
+}
+
+// The sample's text with the first `from` replaced by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+    std::string text = render::manifestText(sample());
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+}
+}  // namespace
+
+TEST_CASE("a manifest is written under its shard's name and reads back as written") {
+    const fs::path dir = freshDirectory("manifest-roundtrip");
+    REQUIRE_FALSE(render::writeManifest(dir, sample()));
+    CHECK(versor::test::listing(dir) == std::vector<std::string>{"versor-manifest-1-of-3.json"});
+    std::string error;
+    const auto m = render::readManifest(dir / "versor-manifest-1-of-3.json", error);
+    REQUIRE_MESSAGE(m, error);
+    const render::Manifest s = sample();
+    CHECK(m->stamp == s.stamp);
+    CHECK(m->options.text() == s.options.text());
+    CHECK(m->sequence == s.sequence);
+    CHECK(m->frames == s.frames);
+    CHECK(m->shard.index == 1);
+    CHECK(m->shard.count == 3);
+    REQUIRE(m->files.size() == 2);
+    CHECK(m->files[1].fileName == "frame_0005.png");
+    CHECK(m->files[1].bytes == 130);
+    CHECK(m->files[1].hash == s.files[1].hash);
+    CHECK(render::manifestText(*m) == render::manifestText(s));
+}
+
+TEST_CASE("manifest names are recognised, and nothing else") {
+    CHECK(render::isManifestFileName(render::manifestFileName({0, 1})));
+    CHECK(render::isManifestFileName("versor-manifest-12-of-40.json"));
+    for (const char* other : {"versor-manifest-1-of-3.json.tmp", "versor-manifest-01-of-3.json", "manifest.json",
+                              ".versor-versor-manifest-1-of-3.json.host.1.abc.tmp", "versor-manifest-x-of-3.json"})
+        CHECK_FALSE(render::isManifestFileName(other));
+}
+
+TEST_CASE("JSON that is cut short or broken is refused with its line and column") {
+    const std::string text = render::manifestText(sample());
+    const std::string cut = errorOf(text.substr(0, text.size() / 2));
+    CHECK(cut.rfind("m.json:", 0) == 0);
+    CHECK(cut.find(": not a versor manifest: ") != std::string::npos);
+    // A comma missing at the end of line 4: the column is the last character read, the end of the next key.
+    const std::string broken = errorOf("{\n  \"versor_manifest\": 1,\n  \"scene\": \"s.toml\",\n  \"stamp\": \"x\"\n  \"options\": {}\n}\n");
+    CAPTURE(broken);
+    CHECK(broken.rfind("m.json:5:11: not a versor manifest: syntax error", 0) == 0);
+    CHECK(errorOf("").rfind("m.json:1:1: ", 0) == 0);
+    CHECK(errorOf("{\"scene\": \"\xff\"}").find("m.json:1:") == 0);  // not UTF-8
+}
+
+TEST_CASE("values that are not what versor writes are refused, naming the field") {
+    CHECK(errorOf("[1, 2]") == "m.json: expected a JSON object, found an array");
+    CHECK(errorOf(edited("\"versor_manifest\": 1", "\"versor_manifest\": 2")).find("versor_manifest: this versor reads manifests of format 1") != std::string::npos);
+    CHECK(errorOf(edited("\"versor_manifest\": 1,", "")).find("missing field \"versor_manifest\"") != std::string::npos);
+    CHECK(errorOf(edited("\"stamp\": \"versor-stamp/1", "\"stamp\": \"versor-stamp/2")).find("m.json: stamp: expected a render stamp") == 0);
+    CHECK(errorOf(edited("\"width\":64", "\"width\":0")).find("m.json: options.width: expected 1 to 16384, found 0") == 0);
+    CHECK(errorOf(edited("\"width\":64", "\"width\":\"64\"")).find("options.width: expected a whole number, found a string") != std::string::npos);
+    CHECK(errorOf(edited("\"index\":1", "\"index\":3")).find("shard.index: expected 0 to 2") != std::string::npos);
+    CHECK(errorOf(edited("\"frames\": \"3-5\"", "\"frames\": \"3-x\"")).find("m.json: frames: expected a frame list") == 0);
+    CHECK(errorOf(edited("\"frame\":5", "\"frame\":8")).find("files[1].frame: a frame not in the manifest's frames") != std::string::npos);
+    CHECK(errorOf(edited("\"file\":\"frame_0005.png\"", "\"file\":\"../../etc/passwd\"")).find("files[1].file: expected frame_0005.png") != std::string::npos);
+    CHECK(errorOf(edited("\"hash\":\"", "\"hash\":\"zz")).find("files[0].hash: expected 32 lower-case hex digits") != std::string::npos);
+    CHECK(errorOf(edited("\"bytes\":120", "\"bytes\":-1")).find("files[0].bytes: expected 1 to") != std::string::npos);
+}
+
+TEST_CASE("a deeply nested document is refused while it is parsed") {
+    const std::string deep = "{\"scene\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    CHECK(errorOf(deep).find("nested more than 8 levels deep") != std::string::npos);
+}
