@@ -15,6 +15,7 @@ add_executable(versor
   sample_command.cpp
   scene_input.cpp
   validate_command.cpp
+  verify_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)
 target_include_directories(versor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(versor PRIVATE versor::regression versor::render versor::scene versor::quat CLI11::CLI11 versor::compile_options)

@@ -133,9 +133,12 @@ int run(const Options& o) {
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         // The manifest lists what is on disk, an interrupted run's frames too.
-        const render::Manifest manifest{o.demo ? std::string("<demo>") : o.scene, report.stamp.text(),
-                                        {request.size.width, request.size.height, request.size.samples, pattern->extension()},
-                                        report.channels, o.pattern, shard, *sequence, request.frames, report.files};
+        render::Manifest manifest{o.demo ? std::string("<demo>") : o.scene, report.stamp.text(),
+                                  {request.size.width, request.size.height, request.size.samples, pattern->extension()},
+                                  report.channels, o.pattern, shard, *sequence, request.frames, report.files};
+        std::string ignored;  // an earlier manifest that cannot be read is simply replaced
+        const auto path = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
+        if (const auto earlier = render::readManifest(path, ignored)) render::mergeEarlier(*earlier, manifest);
         if (const auto problem = render::writeManifest(request.outputDirectory, manifest)) {
             progress.abandon();
             std::cerr << "versor render: error: the manifest: " << *problem << "\n";

@@ -165,6 +165,27 @@ std::string manifestText(const Manifest& m) {
     return text;
 }
 
+void mergeEarlier(const Manifest& earlier, Manifest& now) {
+    if (earlier.stamp != now.stamp || earlier.pattern != now.pattern || earlier.options.text() != now.options.text() ||
+        earlier.channels != now.channels)
+        return;
+    const auto unite = [](std::vector<std::int64_t>& into, const std::vector<std::int64_t>& from) {
+        into.insert(into.end(), from.begin(), from.end());
+        std::sort(into.begin(), into.end());
+        into.erase(std::unique(into.begin(), into.end()), into.end());
+    };
+    unite(now.sequence, earlier.sequence);
+    unite(now.frames, earlier.frames);
+    // This run's record of a frame wins; the earlier one stands for the frames it did not touch.
+    std::vector<FrameRecord> files = now.files;
+    for (const FrameRecord& r : earlier.files)
+        if (!std::binary_search(now.files.begin(), now.files.end(), r,
+                                [](const FrameRecord& a, const FrameRecord& b) { return a.frame < b.frame; }))
+            files.push_back(r);
+    std::sort(files.begin(), files.end(), [](const FrameRecord& a, const FrameRecord& b) { return a.frame < b.frame; });
+    now.files = std::move(files);
+}
+
 std::optional<std::string> writeManifest(const std::filesystem::path& folder, const Manifest& manifest) {
     return replaceFile(folder / manifestFileName(manifest.shard), manifestText(manifest));
 }

@@ -44,6 +44,12 @@ bool isManifestFileName(const std::string& name);
 /// The manifest as JSON text.
 std::string manifestText(const Manifest& manifest);
 
+/// Folds an `earlier` manifest of the same shard name into `now` when both
+/// are of the same render (stamp, options and pattern): a run that redraws a
+/// few frames (`--frames 3,7-9`) keeps the record of the others. Otherwise
+/// `now` stays as it is and replaces the earlier one.
+void mergeEarlier(const Manifest& earlier, Manifest& now);
+
 /// Writes `manifest` into `folder` under its shard's name, through
 /// replaceFile. An error message naming the file, or nothing.
 [[nodiscard]] std::optional<std::string> writeManifest(const std::filesystem::path& folder, const Manifest& manifest);

@@ -1,0 +1,211 @@
+// versor verify DIR [--scene SCENE] [--frames ...]: is a sequence on disk
+// whole? Reads every manifest in the folder, then checks each expected frame:
+// it exists, decodes, has the manifest's size, its bytes match the manifest's
+// hash and its stamp the manifest's, and (with --scene) the stamp is the one
+// the scene would be drawn with now.
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include "commands.hpp"
+#include "scene_input.hpp"
+#include "versor/render/frame_inspection.hpp"
+#include "versor/render/manifest.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/scene/file_access.hpp"
+#include "versor/scene/loader.hpp"
+
+namespace versor::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Options {
+    std::string folder, scene, frames;
+    int jobs = 0;
+    bool quiet = false;
+    SceneInputOptions input;
+};
+
+std::string shown(const std::string& s) { return scene::printable(s, 4096); }
+
+int badInput(const std::string& message) {
+    std::cerr << "versor verify: " << message << "\n";
+    return kBadInput;
+}
+
+enum class Finding { Whole, Missing, Corrupt, Stale };
+
+struct FrameFinding {
+    Finding finding = Finding::Whole;
+    std::string detail;
+};
+
+// One manifest's entry for a frame.
+struct Entry {
+    std::size_t manifest = 0;
+    const render::FrameRecord* record = nullptr;
+};
+
+// The stamp held by most recorded frames: without --scene, the render the folder
+// is of, against which frames from any other render are stale.
+std::string commonStamp(const std::vector<render::Manifest>& manifests) {
+    std::map<std::string, std::size_t> votes;
+    for (const render::Manifest& m : manifests) votes[m.stamp] += m.files.size() + 1;
+    return std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+}
+
+int run(const Options& o) {
+    std::error_code ec;
+    if (!fs::is_directory(o.folder, ec)) return badInput(shown(o.folder) + ": " + (fs::exists(o.folder, ec) ? "not a folder" : "no such folder"));
+
+    // Every manifest, in name order.
+    std::vector<std::string> names;
+    for (fs::directory_iterator it(o.folder, ec), end; !ec && it != end; it.increment(ec))
+        if (render::isManifestFileName(it->path().filename().string())) names.push_back(it->path().filename().string());
+    if (ec) {
+        std::cerr << "versor verify: error: cannot list " << shown(o.folder) << ": " << ec.message() << "\n";
+        return kSystemFailure;
+    }
+    std::sort(names.begin(), names.end());
+    if (names.empty())
+        return badInput(shown(o.folder) + " holds no manifest (versor-manifest-K-of-N.json): nothing says what it should hold; "
+                        "versor render writes one per shard");
+    std::vector<render::Manifest> manifests;
+    for (const std::string& name : names) {
+        std::string error;
+        auto m = render::readManifest(fs::path(o.folder) / name, error);
+        if (!m) return badInput(error);
+        if (!manifests.empty() && m->pattern != manifests.front().pattern)
+            return badInput(shown(name) + " names frames " + shown(m->pattern) + ", " + shown(names.front()) + " " +
+                            shown(manifests.front().pattern) + ": one folder, one sequence");
+        manifests.push_back(std::move(*m));
+    }
+    std::string error;
+    const auto pattern = render::FramePattern::parse(manifests.front().pattern, error);
+    if (!pattern) return badInput(shown(names.front()) + ": pattern: " + error);
+
+    // With --scene, the stamp each manifest's options would get from the scene now.
+    std::optional<scene::Scene> scene;
+    std::vector<render::RenderStamp> current;
+    if (!o.scene.empty()) {
+        scene = loadSceneReporting(o.scene, o.input);
+        if (!scene) return kBadInput;
+        try {
+            const auto context = render::createOffscreenContext();
+            for (const render::Manifest& m : manifests) {
+                const auto stamp = render::makeStamp(*scene, m.options, std::string("versor ") + VERSOR_VERSION, context->info(), error);
+                if (!stamp) return badInput(error);
+                current.push_back(*stamp);
+            }
+        } catch (const render::RenderError& e) {
+            std::cerr << "versor verify: error: " << e.what() << "\n";
+            return kSystemFailure;
+        }
+    }
+
+    // The frames expected: --frames, or every frame of the renders the manifests record.
+    std::vector<std::int64_t> expected;
+    if (!o.frames.empty()) {
+        const auto frames = scene::selectFrameList(o.frames, scene ? scene->output.frameCount : scene::Limits::maxFrames, error);
+        if (!frames) return badInput("--frames: " + error);
+        expected = *frames;
+    } else {
+        for (const render::Manifest& m : manifests) expected.insert(expected.end(), m.sequence.begin(), m.sequence.end());
+        std::sort(expected.begin(), expected.end());
+        expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    }
+    std::map<std::int64_t, std::vector<Entry>> entries;
+    for (std::size_t i = 0; i < manifests.size(); ++i)
+        for (const render::FrameRecord& r : manifests[i].files) entries[r.frame].push_back({i, &r});
+    const std::string reference = commonStamp(manifests);
+
+    const auto check = [&](std::int64_t f) -> FrameFinding {
+        const std::string name = pattern->fileName(f);
+        const render::FrameOnDisk disk = render::inspectFrame((fs::path(o.folder) / name).string());
+        if (!disk.exists) return {Finding::Missing, name + " is missing"};
+        if (!disk.whole()) return {Finding::Corrupt, disk.problem};
+        const auto it = entries.find(f);
+        if (it == entries.end())
+            return {Finding::Missing, name + " is in no manifest (its run failed or its shard's manifest is gone)"};
+        const Entry* match = nullptr;
+        for (const Entry& e : it->second)
+            if (e.record->hash == disk.hash && e.record->bytes == disk.bytes) match = &e;
+        if (!match) {
+            const render::FrameRecord& recorded = *it->second.back().record;
+            return {Finding::Corrupt, name + " is not the file its manifest records: " +
+                                          (disk.bytes != recorded.bytes ? std::to_string(disk.bytes) + " bytes, recorded " + std::to_string(recorded.bytes)
+                                                                        : std::string("the same size, another hash"))};
+        }
+        const render::Manifest& m = manifests[match->manifest];
+        if (disk.width != m.options.width || disk.height != m.options.height || disk.channels != m.channels)
+            return {Finding::Corrupt, name + " is " + std::to_string(disk.width) + "x" + std::to_string(disk.height) + ", the manifest says " +
+                                          std::to_string(m.options.width) + "x" + std::to_string(m.options.height)};
+        if (!disk.stamp || disk.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
+        if (disk.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
+        if (scene) {
+            if (const auto why = render::staleReason(current[match->manifest], disk.stamp)) return {Finding::Stale, *why};
+        } else if (m.stamp != reference) {
+            return {Finding::Stale, "from another render than the rest of the folder"};
+        }
+        return {};
+    };
+
+    // Frames are checked on every core: reading and hashing is bound by the disk, decoding by the CPU.
+    std::vector<FrameFinding> findings(expected.size());
+    const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> workers;
+    for (unsigned j = 0; j < std::min<std::size_t>(jobs, std::max<std::size_t>(expected.size(), 1)); ++j)
+        workers.emplace_back([&] {
+            for (std::size_t i; (i = next++) < expected.size();) findings[i] = check(expected[i]);
+        });
+    for (std::thread& t : workers) t.join();
+
+    std::vector<std::int64_t> rerun;
+    std::map<std::string, std::size_t> counts;  // "missing", "corrupt", "stale: scene changed"
+    constexpr std::size_t kShown = 20;
+    std::size_t shownLines = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const FrameFinding& f = findings[i];
+        if (f.finding == Finding::Whole) continue;
+        rerun.push_back(expected[i]);
+        const char* kind = f.finding == Finding::Missing ? "missing" : f.finding == Finding::Corrupt ? "corrupt" : "stale";
+        ++counts[f.finding == Finding::Stale ? std::string("stale: ") + f.detail : std::string(kind)];
+        if (shownLines++ < kShown) std::cout << "frame " << expected[i] << ": " << kind << ": " << shown(f.detail) << "\n";
+    }
+    if (shownLines > kShown) std::cout << "... and " << shownLines - kShown << " more\n";
+    if (rerun.empty()) {
+        std::cout << "versor verify: " << expected.size() << " of " << expected.size() << " frames whole in " << shown(o.folder)
+                  << " (" << manifests.size() << (manifests.size() == 1 ? " manifest" : " manifests") << ")\n";
+        return kSuccess;
+    }
+    std::cout << "versor verify: " << expected.size() - rerun.size() << " of " << expected.size() << " frames whole;";
+    for (const auto& [what, n] : counts) std::cout << " " << n << " " << what << ";";
+    const render::Manifest& m = manifests.front();
+    const std::string sceneArgument = !o.scene.empty() ? shown(o.scene) : m.scene == "<demo>" ? "--demo" : shown(m.scene);
+    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << shown(o.folder)
+              << " --size " << m.options.width << "x" << m.options.height << " --samples " << m.options.samples
+              << " --pattern " << shown(m.pattern) << " --resume --frames " << scene::frameListText(rerun) << "\n";
+    return kDiffer;
+}
+}  // namespace
+
+Command addVerifyCommand(CLI::App& app) {
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("verify", "Check that a rendered sequence is whole: every frame there, matching its manifest");
+    cmd->add_option("folder", o->folder, "The output folder of a render (with its versor-manifest-*.json)")->required();
+    cmd->add_option("--scene", o->scene, "Also check every frame is what this scene would draw now (its stamp)");
+    cmd->add_option("--frames", o->frames, "The frames expected: N, A-B, A-B:STEP or a list (default: those the manifests record)");
+    cmd->add_option("--jobs", o->jobs, "Threads reading frames (default: all cores)")->check(CLI::Range(1, 256));
+    addSceneInputOptions(*cmd, o->input);
+    cmd->footer("Exit status: 0 every expected frame is whole; 1 frames are missing, corrupt or stale (listed, with a\n"
+                "--frames list to draw them again); 2 bad input (no manifest, a damaged manifest, a bad scene or option);\n"
+                "3 a failure of the system.");
+    return [o]() { return run(*o); };
+}
+
+}  // namespace versor::cli

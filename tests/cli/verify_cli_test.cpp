@@ -1,0 +1,154 @@
+// versor verify: a folder of frames is whole (0), or the frames that are
+// missing, corrupt or stale are listed ready to draw again (1); a folder
+// that cannot be verified is bad input (2).
+#include <doctest/doctest.h>
+
+#include "run_command.hpp"
+#include "test_files.hpp"
+
+using versor::test::bytesOf;
+using versor::test::runVersor;
+using versor::test::scratchDirectory;
+using versor::test::writeFile;
+namespace fs = std::filesystem;
+
+namespace {
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string sceneText(const std::string& color) {
+    return "[output]\nsize = [32, 24]\nfps = 10\nframes = 12\nsamples = 1\n"
+           "[[object]]\nname = \"cube\"\nmesh = \"cube\"\ncolor = " + color + "\nspin = { axis = [0, 1, 0], speed = 45 }\n";
+}
+
+// A scene rendered in three shards into dir/out.
+struct Rendered {
+    fs::path dir, scene, out;
+};
+Rendered renderInShards(const std::string& name) {
+    Rendered r{scratchDirectory(name), {}, {}};
+    r.scene = r.dir / "s.toml";
+    r.out = r.dir / "out";
+    writeFile(r.scene, sceneText("[0.8, 0.2, 0.2]"));
+    for (int k = 0; k < 3; ++k)
+        REQUIRE(runVersor("render " + r.scene.string() + " -q -o " + r.out.string() + " --shard " + std::to_string(k) + "/3").status == 0);
+    return r;
+}
+
+// The arguments of the "to draw them again: versor render ..." line.
+std::string rerunArguments(const std::string& out) {
+    const std::string marker = "to draw them again: versor ";
+    const auto at = out.find(marker);
+    REQUIRE(at != std::string::npos);
+    const auto end = out.find('\n', at);
+    return out.substr(at + marker.size(), end - at - marker.size());
+}
+}  // namespace
+
+TEST_CASE("verify: the shards of a render together are whole, exit 0, with or without the scene") {
+    const Rendered r = renderInShards("verify-whole");
+    const auto plain = runVersor("verify " + r.out.string());
+    CHECK(plain.status == 0);
+    CHECK(contains(plain.out, "versor verify: 12 of 12 frames whole in " + r.out.string() + " (3 manifests)"));
+    const auto withScene = runVersor("verify " + r.out.string() + " --scene " + r.scene.string());
+    CHECK(withScene.status == 0);
+    CHECK(contains(withScene.out, "12 of 12 frames whole"));
+    CHECK(runVersor("verify " + r.out.string() + " --frames 0-11:2").status == 0);
+}
+
+TEST_CASE("verify: a truncated frame and a deleted one are listed as a --frames list, exit 1, and that list repairs them") {
+    const Rendered r = renderInShards("verify-damaged");
+    const std::string whole = bytesOf(r.out / "frame_0005.png");
+    writeFile(r.out / "frame_0005.png", whole.substr(0, whole.size() - 30));
+    fs::remove(r.out / "frame_0009.png");
+    fs::copy_file(r.out / "frame_0001.png", r.out / "frame_0002.png", fs::copy_options::overwrite_existing);
+    const auto v = runVersor("verify " + r.out.string());
+    CHECK(v.status == 1);
+    CHECK(contains(v.out, "frame 2: corrupt: frame_0002.png is not the file its manifest records"));
+    CHECK(contains(v.out, "frame 5: corrupt: cannot read "));
+    CHECK(contains(v.out, "frame 9: missing: frame_0009.png is missing"));
+    CHECK(contains(v.out, "versor verify: 9 of 12 frames whole; 2 corrupt; 1 missing;"));
+    const std::string again = rerunArguments(v.out);
+    CHECK(contains(again, " --frames 2,5,9"));
+    // The line is a command that works: it redraws those frames, and the folder is whole again.
+    const auto repair = runVersor(again + " -q");
+    CHECK(repair.status == 0);
+    CHECK(bytesOf(r.out / "frame_0005.png") == whole);
+    const auto after = runVersor("verify " + r.out.string() + " --scene " + r.scene.string());
+    CHECK(after.status == 0);
+    CHECK(contains(after.out, "12 of 12 frames whole"));
+}
+
+TEST_CASE("verify: a shard whose manifest is gone leaves its frames unaccounted for") {
+    const Rendered r = renderInShards("verify-lost-manifest");
+    fs::remove(r.out / "versor-manifest-2-of-3.json");
+    const auto v = runVersor("verify " + r.out.string());
+    CHECK(v.status == 1);
+    CHECK(contains(v.out, "frame 8: missing: frame_0008.png is in no manifest"));
+    CHECK(contains(v.out, "--frames 8-11"));
+}
+
+TEST_CASE("verify --scene: after the scene is edited under the same name every frame is stale, exit 1") {
+    const Rendered r = renderInShards("verify-stale");
+    writeFile(r.scene, sceneText("[0.2, 0.8, 0.2]"));
+    const auto v = runVersor("verify " + r.out.string() + " --scene " + r.scene.string());
+    CHECK(v.status == 1);
+    CHECK(contains(v.out, "frame 0: stale: scene changed"));
+    CHECK(contains(v.out, "versor verify: 0 of 12 frames whole; 12 stale: scene changed;"));
+    CHECK(contains(v.out, " --resume --frames 0-11\n"));
+    // Without the scene the folder is still one whole render.
+    CHECK(runVersor("verify " + r.out.string()).status == 0);
+    // --resume draws them all again, and the folder matches the scene once more.
+    const auto again = runVersor(rerunArguments(v.out));
+    CHECK(contains(again.out, "12 re-rendered: scene changed"));
+    CHECK(runVersor("verify " + r.out.string() + " --scene " + r.scene.string()).status == 0);
+}
+
+TEST_CASE("verify: frames of another render in the folder are stale even without the scene") {
+    const Rendered r = renderInShards("verify-mixed");
+    writeFile(r.scene, sceneText("[0.2, 0.8, 0.2]"));
+    REQUIRE(runVersor("render " + r.scene.string() + " -q -o " + r.out.string() + " --shard 2/3").status == 0);
+    const auto v = runVersor("verify " + r.out.string());
+    CHECK(v.status == 1);
+    CHECK(contains(v.out, "frame 8: stale: from another render than the rest of the folder"));
+    CHECK(contains(v.out, "--frames 8-11"));
+}
+
+TEST_CASE("verify: a damaged manifest, no manifest or a bad option is bad input, exit 2, naming the file, line and column") {
+    const Rendered r = renderInShards("verify-bad-input");
+    const fs::path manifest = r.out / "versor-manifest-1-of-3.json";
+    const std::string text = bytesOf(manifest);
+    writeFile(manifest, text.substr(0, text.find("\"files\"")));
+    const auto cut = runVersor("verify " + r.out.string());
+    CHECK(cut.status == 2);
+    CHECK(contains(cut.err, "versor verify: " + manifest.string() + ":"));
+    CHECK(contains(cut.err, ": not a versor manifest: syntax error"));
+    writeFile(manifest, "{\n  \"versor_manifest\": 1,\n  \"scene\": 7\n}\n");
+    const auto wrong = runVersor("verify " + r.out.string());
+    CHECK(wrong.status == 2);
+    CHECK(contains(wrong.err, manifest.string() + ": scene: expected a string, found a number"));
+
+    const auto empty = scratchDirectory("verify-no-manifest");
+    const auto none = runVersor("verify " + empty.string());
+    CHECK(none.status == 2);
+    CHECK(contains(none.err, "holds no manifest"));
+    CHECK(runVersor("verify " + (empty / "nowhere").string()).status == 2);
+    fs::remove(manifest);
+    const auto frames = runVersor("verify " + r.out.string() + " --frames 0-9:0");
+    CHECK(frames.status == 2);
+    CHECK(contains(frames.err, "--frames: expected a step of 1 or more"));
+    const auto outside = runVersor("verify " + r.out.string() + " --scene " + r.scene.string() + " --frames 0-12");
+    CHECK(outside.status == 2);
+    CHECK(contains(outside.err, "the scene has frames 0 to 11"));
+}
+
+TEST_CASE("redrawing a few frames of an unsharded render keeps the manifest's record of the others") {
+    const auto dir = scratchDirectory("verify-merge");
+    writeFile(dir / "s.toml", sceneText("[0.8, 0.2, 0.2]"));
+    const std::string render = "render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string();
+    REQUIRE(runVersor(render).status == 0);
+    fs::remove(dir / "out" / "frame_0004.png");
+    REQUIRE(runVersor(render + " --frames 4").status == 0);
+    const auto v = runVersor("verify " + (dir / "out").string());
+    CHECK(v.status == 0);
+    CHECK(contains(v.out, "12 of 12 frames whole"));
+}
