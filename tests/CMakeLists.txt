@@ -29,3 +29,13 @@ foreach(scene ${example_scenes})
     COMMAND versor check ${scene} --golden ${PROJECT_SOURCE_DIR}/tests/golden/${name}
             --report ${CMAKE_CURRENT_BINARY_DIR}/golden-reports/${name})
 endforeach()
+
+# Slurm, for real: a one-node cluster in a scratch folder runs an array job of
+# four shards, then versor verify and a comparison with a one-process render
+# (tests/slurm/slurm_array_test.sh). It needs root and installs Slurm when it
+# is missing; when it cannot, it fails and says why rather than skip.
+add_test(NAME slurm/array-job-of-four-shards
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array_test.sh $<TARGET_FILE:versor>
+          ${PROJECT_SOURCE_DIR}/scenes/two-turns.toml ${PROJECT_SOURCE_DIR}/deploy/slurm/versor-render.sbatch
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm-scratch)
+set_tests_properties(slurm/array-job-of-four-shards PROPERTIES LABELS slurm TIMEOUT 300)
