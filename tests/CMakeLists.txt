@@ -39,3 +39,11 @@ add_test(NAME slurm/array-job-of-four-shards
           ${PROJECT_SOURCE_DIR}/scenes/two-turns.toml ${PROJECT_SOURCE_DIR}/deploy/slurm/versor-render.sbatch
           ${CMAKE_CURRENT_BINARY_DIR}/slurm-scratch)
 set_tests_properties(slurm/array-job-of-four-shards PROPERTIES LABELS slurm TIMEOUT 300)
+
+# Kubernetes, without a cluster: the Indexed Job's command read from
+# deploy/kubernetes/versor-render-job.yaml and run for every index, then verified.
+add_test(NAME kubernetes/indexed-job-command-per-index
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes/indexed_job_test.py $<TARGET_FILE:versor>
+          ${PROJECT_SOURCE_DIR}/deploy/kubernetes/versor-render-job.yaml ${PROJECT_SOURCE_DIR}/scenes/two-turns.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/kubernetes-scratch)
+set_tests_properties(kubernetes/indexed-job-command-per-index PROPERTIES LABELS kubernetes TIMEOUT 120)
