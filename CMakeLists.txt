@@ -40,6 +40,7 @@ if(VERSOR_FUZZ)
 endif()
 
 add_subdirectory(cli)
+include(VersorInstall)
 if(VERSOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -47,3 +47,10 @@ add_test(NAME kubernetes/indexed-job-command-per-index
           ${PROJECT_SOURCE_DIR}/deploy/kubernetes/versor-render-job.yaml ${PROJECT_SOURCE_DIR}/scenes/two-turns.toml
           ${CMAKE_CURRENT_BINARY_DIR}/kubernetes-scratch)
 set_tests_properties(kubernetes/indexed-job-command-per-index PROPERTIES LABELS kubernetes TIMEOUT 120)
+
+# The installed package: cmake --install into a scratch prefix, then a project
+# of its own finds versor there with find_package(versor) and links every library.
+add_test(NAME package/find-package-from-a-staged-install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/find_package_test.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/package/downstream ${CMAKE_CURRENT_BINARY_DIR}/package-scratch)
+set_tests_properties(package/find-package-from-a-staged-install PROPERTIES LABELS package TIMEOUT 300)

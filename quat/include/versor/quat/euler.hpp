@@ -13,7 +13,9 @@
 // rotations are about the same axis and only their sum (or difference) is
 // defined. versor then sets the third angle, as the sequence is written, to 0
 // and gives the whole rotation to the first. This holds at both poles.
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -32,16 +34,46 @@ inline constexpr std::array<EulerOrder, 12> kAllEulerOrders = {
     EulerOrder::XYZ, EulerOrder::XZY, EulerOrder::YXZ, EulerOrder::YZX, EulerOrder::ZXY, EulerOrder::ZYX,
     EulerOrder::XYX, EulerOrder::XZX, EulerOrder::YXY, EulerOrder::YZY, EulerOrder::ZXZ, EulerOrder::ZYZ};
 
+namespace detail {
+inline constexpr std::array<std::string_view, 12> kEulerOrderNames = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+                                                                      "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+
+inline bool equalsIgnoringCase(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::toupper(static_cast<unsigned char>(x)) == std::toupper(static_cast<unsigned char>(y));
+           });
+}
+}  // namespace detail
+
 /// "XYZ", "ZXZ", ... (upper case).
-std::string_view name(EulerOrder order);
-std::string_view name(EulerConvention convention);
+inline std::string_view name(EulerOrder order) { return detail::kEulerOrderNames[static_cast<std::size_t>(order)]; }
+inline std::string_view name(EulerConvention convention) {
+    return convention == EulerConvention::Intrinsic ? "intrinsic" : "extrinsic";
+}
+
 /// Parses a sequence name written in upper case ("ZYX"); empty for anything
-/// else, lower or mixed case included (whose meaning differs between tools).
-std::optional<EulerOrder> parseEulerOrder(std::string_view text);
+/// else, lower or mixed case included (whose meaning differs between tools:
+/// scipy reads "zyx" as extrinsic and "ZYX" as intrinsic, others read both as
+/// intrinsic, so a lower-case name has no one meaning to guess).
+inline std::optional<EulerOrder> parseEulerOrder(std::string_view text) {
+    for (std::size_t i = 0; i < detail::kEulerOrderNames.size(); ++i)
+        if (text == detail::kEulerOrderNames[i]) return static_cast<EulerOrder>(i);
+    return std::nullopt;
+}
+
 /// The sequence a name spells in any case, for messages that name the
 /// correct spelling of "zyx".
-std::optional<EulerOrder> parseEulerOrderIgnoringCase(std::string_view text);
-std::optional<EulerConvention> parseEulerConvention(std::string_view text);
+inline std::optional<EulerOrder> parseEulerOrderIgnoringCase(std::string_view text) {
+    for (std::size_t i = 0; i < detail::kEulerOrderNames.size(); ++i)
+        if (detail::equalsIgnoringCase(text, detail::kEulerOrderNames[i])) return static_cast<EulerOrder>(i);
+    return std::nullopt;
+}
+
+inline std::optional<EulerConvention> parseEulerConvention(std::string_view text) {
+    if (detail::equalsIgnoringCase(text, "intrinsic")) return EulerConvention::Intrinsic;
+    if (detail::equalsIgnoringCase(text, "extrinsic")) return EulerConvention::Extrinsic;
+    return std::nullopt;
+}
 
 /// The three axes of a sequence as indices 0 = X, 1 = Y, 2 = Z.
 constexpr std::array<int, 3> axes(EulerOrder order) {

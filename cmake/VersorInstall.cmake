@@ -1,0 +1,23 @@
+# cmake --install: the versor command, the libraries with their headers, and a
+# CMake package so another project can find_package(versor) and link
+# versor::quat (header-only), versor::scene, versor::render and
+# versor::regression. The libraries are static and position-independent;
+# versorConfig.cmake finds the Debian packages they link.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(VERSOR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/versor)
+install(TARGETS versor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS versor_quat versor_scene versor_render versor_regression EXPORT versorTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(component quat scene renderer regression)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(EXPORT versorTargets NAMESPACE versor:: DESTINATION ${VERSOR_CMAKE_DIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/versorConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/versorConfig.cmake INSTALL_DESTINATION ${VERSOR_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/versorConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/versorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/versorConfigVersion.cmake
+  DESTINATION ${VERSOR_CMAKE_DIR})
