@@ -41,6 +41,7 @@ endif()
 
 add_subdirectory(cli)
 include(VersorInstall)
+include(VersorPackage)
 if(VERSOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -8,7 +8,7 @@ FUZZ_SECONDS ?= 600
 JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON
 
-.PHONY: all deps build demo test sanitize fuzz-build fuzz fuzz-ci bench update-goldens clean
+.PHONY: all deps build demo deb test sanitize fuzz-build fuzz fuzz-ci bench update-goldens clean
 
 all: build
 
@@ -23,6 +23,10 @@ build: deps $(BUILD)/CMakeCache.txt
 
 demo: build
 	@$(BUILD)/bin/versor render --demo -o out/demo
+
+# versor_<version>_amd64.deb in $(BUILD)/ (CPack; cmake/VersorPackage.cmake).
+deb: build
+	@cd $(BUILD) && cpack -G DEB | tail -1
 
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -54,3 +54,10 @@ add_test(NAME package/find-package-from-a-staged-install
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/find_package_test.sh ${CMAKE_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/package/downstream ${CMAKE_CURRENT_BINARY_DIR}/package-scratch)
 set_tests_properties(package/find-package-from-a-staged-install PROPERTIES LABELS package TIMEOUT 300)
+
+# The .deb: CPack builds it, its Depends come from the real shared libraries,
+# and the package unpacked into a scratch root runs.
+add_test(NAME package/deb-unpacked-into-a-scratch-root-runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION}
+          ${CMAKE_CURRENT_BINARY_DIR}/deb-scratch)
+set_tests_properties(package/deb-unpacked-into-a-scratch-root-runs PROPERTIES LABELS package TIMEOUT 300)

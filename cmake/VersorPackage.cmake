@@ -1,0 +1,16 @@
+# CPack: `make deb` builds versor_<version>_amd64.deb, everything cmake
+# --install puts in place under /usr. Its Depends come from the shared
+# libraries the versor binary really links (dpkg-shlibdeps), not from a list
+# kept by hand; a project building against the headers and libraries needs
+# the -dev packages of scripts/deps.txt as well.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME versor)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VENDOR "versor")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "versor maintainers <versor@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
