@@ -125,12 +125,20 @@ int run(const Options& o) {
 
     const auto check = [&](std::int64_t f) -> FrameFinding {
         const std::string name = pattern->fileName(f);
-        const render::FrameOnDisk disk = render::inspectFrame((fs::path(o.folder) / name).string());
-        if (!disk.exists) return {Finding::Missing, name + " is missing"};
-        if (!disk.whole()) return {Finding::Corrupt, disk.problem};
+        const fs::path path = fs::path(o.folder) / name;
+        std::error_code statError;
+        if (!fs::exists(fs::symlink_status(path, statError))) return {Finding::Missing, name + " is missing"};
         const auto it = entries.find(f);
         if (it == entries.end())
             return {Finding::Missing, name + " is in no manifest (its run failed or its shard's manifest is gone)"};
+        // A file of a size no manifest records is not read: memory stays bounded
+        // by what the manifests say, whatever else the folder holds.
+        const std::uintmax_t size = fs::is_regular_file(fs::symlink_status(path, statError)) ? fs::file_size(path, statError) : 0;
+        if (std::none_of(it->second.begin(), it->second.end(), [&](const Entry& e) { return e.record->bytes == size; }))
+            return {Finding::Corrupt, name + " is not the file its manifest records: " + std::to_string(size) + " bytes, recorded " +
+                                          std::to_string(it->second.back().record->bytes)};
+        const render::FrameOnDisk disk = render::inspectFrame(path.string());
+        if (!disk.whole()) return {Finding::Corrupt, disk.problem};
         const Entry* match = nullptr;
         for (const Entry& e : it->second)
             if (e.record->hash == disk.hash && e.record->bytes == disk.bytes) match = &e;

@@ -61,14 +61,21 @@ TEST_CASE("verify: a truncated frame and a deleted one are listed as a --frames 
     writeFile(r.out / "frame_0005.png", whole.substr(0, whole.size() - 30));
     fs::remove(r.out / "frame_0009.png");
     fs::copy_file(r.out / "frame_0001.png", r.out / "frame_0002.png", fs::copy_options::overwrite_existing);
+    std::string flipped = bytesOf(r.out / "frame_0007.png");  // the same size, a damaged pixel chunk
+    const auto pixels = flipped.find("IDAT");
+    REQUIRE(pixels != std::string::npos);
+    flipped[pixels + 8] = char(flipped[pixels + 8] ^ 0x5a);
+    writeFile(r.out / "frame_0007.png", flipped);
     const auto v = runVersor("verify " + r.out.string());
     CHECK(v.status == 1);
     CHECK(contains(v.out, "frame 2: corrupt: frame_0002.png is not the file its manifest records"));
-    CHECK(contains(v.out, "frame 5: corrupt: cannot read "));
+    CHECK(contains(v.out, "frame 5: corrupt: frame_0005.png is not the file its manifest records: " +
+                              std::to_string(whole.size() - 30) + " bytes, recorded " + std::to_string(whole.size())));
+    CHECK(contains(v.out, "frame 7: corrupt: cannot read "));
     CHECK(contains(v.out, "frame 9: missing: frame_0009.png is missing"));
-    CHECK(contains(v.out, "versor verify: 9 of 12 frames whole; 2 corrupt; 1 missing;"));
+    CHECK(contains(v.out, "versor verify: 8 of 12 frames whole; 3 corrupt; 1 missing;"));
     const std::string again = rerunArguments(v.out);
-    CHECK(contains(again, " --frames 2,5,9"));
+    CHECK(contains(again, " --frames 2,5,7,9"));
     // The line is a command that works: it redraws those frames, and the folder is whole again.
     const auto repair = runVersor(again + " -q");
     CHECK(repair.status == 0);
