@@ -209,6 +209,12 @@ std::optional<Manifest> parseManifest(std::string_view text, const std::string& 
         error = shown + ":" + std::to_string(line) + ":" + std::to_string(column) + ": not a versor manifest: " +
                 scene::printable(what, 300);
         return std::nullopt;
+    } catch (const Json::exception& e) {  // a number beyond a double (1e999): the parser names it, not where
+        std::string what = e.what();
+        const auto bracket = what.find("] ");
+        what = bracket == std::string::npos ? what : what.substr(bracket + 2);
+        error = shown + ": not a versor manifest: " + scene::printable(what, 300);
+        return std::nullopt;
     } catch (const WrongValue& w) {
         error = shown + ": not a versor manifest: " + w.what;
         return std::nullopt;

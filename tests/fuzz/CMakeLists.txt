@@ -43,3 +43,4 @@ versor_add_fuzzer(mesh_gltf mesh_gltf.cpp versor::scene)
 versor_add_fuzzer(mesh_glb mesh_glb.cpp versor::scene)
 # parseKeyText is the loader's own, declared beside it.
 target_include_directories(fuzz_key_file PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
+versor_add_fuzzer(manifest manifest.cpp versor::render)

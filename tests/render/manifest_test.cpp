@@ -90,6 +90,8 @@ TEST_CASE("JSON that is cut short or broken is refused with its line and column"
     CHECK(broken.rfind("m.json:5:11: not a versor manifest: syntax error", 0) == 0);
     CHECK(errorOf("").rfind("m.json:1:1: ", 0) == 0);
     CHECK(errorOf("{\"scene\": \"\xff\"}").find("m.json:1:") == 0);  // not UTF-8
+    // A number beyond a double: the parser throws another kind of exception (found by the fuzzer).
+    CHECK(errorOf("{\"versor_manifest\": 29e369381}").find("m.json: not a versor manifest: number overflow parsing '29e369381'") == 0);
 }
 
 TEST_CASE("values that are not what versor writes are refused, naming the field") {
