@@ -50,9 +50,14 @@ set_tests_properties(kubernetes/indexed-job-command-per-index PROPERTIES LABELS 
 
 # The installed package: cmake --install into a scratch prefix, then a project
 # of its own finds versor there with find_package(versor) and links every library.
+# Libraries built with the sanitizers need them in the program that links them.
+set(downstream_flags "")
+if(VERSOR_SANITIZE)
+  set(downstream_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME package/find-package-from-a-staged-install
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/find_package_test.sh ${CMAKE_BINARY_DIR}
-          ${CMAKE_CURRENT_SOURCE_DIR}/package/downstream ${CMAKE_CURRENT_BINARY_DIR}/package-scratch)
+          ${CMAKE_CURRENT_SOURCE_DIR}/package/downstream ${CMAKE_CURRENT_BINARY_DIR}/package-scratch "${downstream_flags}")
 set_tests_properties(package/find-package-from-a-staged-install PROPERTIES LABELS package TIMEOUT 300)
 
 # The .deb: CPack builds it, its Depends come from the real shared libraries,
