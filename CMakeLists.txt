@@ -42,6 +42,8 @@ endif()
 # Pictures for people (plots, contact sheets) serve the command line only.
 add_subdirectory(pictures)
 add_subdirectory(cli)
+include(VersorInstall)
+include(VersorPackage)
 if(VERSOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -14,6 +14,7 @@
 #include "demo_scene.hpp"
 #include "progress_printer.hpp"
 #include "scene_input.hpp"
+#include "versor/render/manifest.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
 #include "versor/render/safe_files.hpp"
@@ -27,7 +28,7 @@ std::atomic<bool> gStop{false};
 extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
-    std::string scene, output, frames, frame, size, pattern = "frame_####.png", pngFilter = "none", backend;
+    std::string scene, output, frames, frame, shard, size, pattern = "frame_####.png", pngFilter = "none", backend;
     int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
     bool demo = false, resume = false, quiet = false, timings = false;
     SceneInputOptions input;
@@ -102,11 +103,18 @@ int run(const Options& o) {
         return badInput("--pattern: " + *problem);
     request.pattern = *pattern;
     if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
-    if (!o.frame.empty() && o.frame.find('-') != std::string::npos)
+    if (!o.frame.empty() && o.frame.find_first_of("-,:") != std::string::npos)
         return badInput("--frame: expected one frame number from 0, found \"" + scene::printable(o.frame, 40) + "\"");
-    const auto range = scene::selectFrames(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
-    if (!range) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
-    request.frames = render::framesOf(*range);
+    const auto sequence = scene::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
+    if (!sequence) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
+    scene::Shard shard;
+    if (!o.shard.empty()) {
+        const auto parsed = scene::parseShard(o.shard, error);
+        if (!parsed) return badInput("--shard: " + error);
+        shard = *parsed;
+    }
+    const auto [begin, end] = scene::shardBounds(sequence->size(), shard);
+    request.frames.assign(sequence->begin() + std::ptrdiff_t(begin), sequence->begin() + std::ptrdiff_t(end));
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
     const auto backend = chooseBackend(o.backend, error);
@@ -129,6 +137,18 @@ int run(const Options& o) {
     try {
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
+        // The manifest lists what is on disk, an interrupted run's frames too.
+        render::Manifest manifest{o.demo ? std::string("<demo>") : o.scene, report.stamp.text(),
+                                  {request.size.width, request.size.height, request.size.samples, pattern->extension()},
+                                  report.channels, o.pattern, shard, *sequence, request.frames, report.files};
+        std::string ignored;  // an earlier manifest that cannot be read is simply replaced
+        const auto path = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
+        if (const auto earlier = render::readManifest(path, ignored)) render::mergeEarlier(*earlier, manifest);
+        if (const auto problem = render::writeManifest(request.outputDirectory, manifest)) {
+            progress.abandon();
+            std::cerr << "versor render: error: the manifest: " << *problem << "\n";
+            return kSystemFailure;
+        }
         progress.finish(report, request.outputDirectory);
         if (o.timings) printTimings(report);
         if (report.interrupted) {
@@ -157,7 +177,8 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("scene", o->scene, "Scene file (TOML)");
     cmd->add_flag("--demo", o->demo, "Render the built-in demo scene (to out/demo/)");
     cmd->add_option("-o,--output", o->output, "Output folder (default: out/<scene name>/)");
-    cmd->add_option("--frames", o->frames, "Inclusive frame range A-B");
+    cmd->add_option("--frames", o->frames, "Frames: N, A-B (inclusive), A-B:STEP, or a list of them, e.g. 3,7-9");
+    cmd->add_option("--shard", o->shard, "Render only part K/N of the frames (K from 0), for N machines");
     cmd->add_option("--frame", o->frame, "One frame N");
     cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT, overriding the scene");
     cmd->add_option("--samples", o->samples, "Anti-aliasing samples per pixel, overriding the scene")->check(CLI::Range(1, 16));

@@ -48,10 +48,15 @@ if("osmesa" IN_LIST gl_backends)
   list(APPEND backend_sources src/osmesa_context.cpp)
   set(have_osmesa 1)
 endif()
+find_package(nlohmann_json REQUIRED)  # writing and reading manifests
+# xxHash for render stamps and manifests (content_hash.hpp says why this hash).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 versor_add_library(render
   SOURCES
     src/camera_rig.cpp
+    src/content_hash.cpp
+    src/frame_inspection.cpp
     src/frame_files.cpp
     src/frame_renderer.cpp
     src/gl_context.cpp
@@ -60,12 +65,14 @@ versor_add_library(render
     src/image_file.cpp
     src/png_structure.cpp
     src/readback_ring.cpp
+    src/render_stamp.cpp
+    src/manifest.cpp
     src/render_job.cpp
     src/safe_files.cpp
     src/stderr_capture.cpp
     ${backend_sources}
   PUBLIC versor::scene
-  PRIVATE ${gl_backend_targets} PkgConfig::OIIO Threads::Threads)
+  PRIVATE ${gl_backend_targets} PkgConfig::OIIO PkgConfig::XXHASH nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(versor_render PRIVATE ${VERSOR_GLCOREARB_DIR})
 target_compile_definitions(versor_render PRIVATE
   VERSOR_HAVE_EGL=${have_egl} VERSOR_HAVE_OSMESA=${have_osmesa})

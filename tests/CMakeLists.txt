@@ -40,3 +40,40 @@ add_test(NAME gltf/exports-pass-the-khronos-validator
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate-exports $<TARGET_FILE:versor> ${PROJECT_SOURCE_DIR}/scenes
           ${CMAKE_CURRENT_BINARY_DIR}/gltf-validator)
 set_tests_properties(gltf/exports-pass-the-khronos-validator PROPERTIES TIMEOUT 300)
+
+# Slurm, for real: a one-node cluster in a scratch folder runs an array job of
+# four shards, then versor verify and a comparison with a one-process render
+# (tests/slurm/slurm_array_test.sh). It needs root and installs Slurm when it
+# is missing; when it cannot, it fails and says why rather than skip.
+add_test(NAME slurm/array-job-of-four-shards
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array_test.sh $<TARGET_FILE:versor>
+          ${PROJECT_SOURCE_DIR}/scenes/two-turns.toml ${PROJECT_SOURCE_DIR}/deploy/slurm/versor-render.sbatch
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm-scratch)
+set_tests_properties(slurm/array-job-of-four-shards PROPERTIES LABELS slurm TIMEOUT 300)
+
+# Kubernetes, without a cluster: the Indexed Job's command read from
+# deploy/kubernetes/versor-render-job.yaml and run for every index, then verified.
+add_test(NAME kubernetes/indexed-job-command-per-index
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes/indexed_job_test.py $<TARGET_FILE:versor>
+          ${PROJECT_SOURCE_DIR}/deploy/kubernetes/versor-render-job.yaml ${PROJECT_SOURCE_DIR}/scenes/two-turns.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/kubernetes-scratch)
+set_tests_properties(kubernetes/indexed-job-command-per-index PROPERTIES LABELS kubernetes TIMEOUT 120)
+
+# The installed package: cmake --install into a scratch prefix, then a project
+# of its own finds versor there with find_package(versor) and links every library.
+# Libraries built with the sanitizers need them in the program that links them.
+set(downstream_flags "")
+if(VERSOR_SANITIZE)
+  set(downstream_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME package/find-package-from-a-staged-install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/find_package_test.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/package/downstream ${CMAKE_CURRENT_BINARY_DIR}/package-scratch "${downstream_flags}")
+set_tests_properties(package/find-package-from-a-staged-install PROPERTIES LABELS package TIMEOUT 300)
+
+# The .deb: CPack builds it, its Depends come from the real shared libraries,
+# and the package unpacked into a scratch root runs.
+add_test(NAME package/deb-unpacked-into-a-scratch-root-runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION}
+          ${CMAKE_CURRENT_BINARY_DIR}/deb-scratch)
+set_tests_properties(package/deb-unpacked-into-a-scratch-root-runs PROPERTIES LABELS package TIMEOUT 300)

@@ -532,6 +532,9 @@ LoadResult loadGltfScene(std::string_view bytes, bool binary, const std::string&
         if (scene) {
             scene->file = file;
             scene->name = outputNameFor(file);
+            // What the render stamp hashes: the asset's bytes, and every file its uris named.
+            scene->source = std::string(bytes);
+            scene->inputFiles = policy.resolvedFiles();
             result.scene = std::move(scene);
         }
     } catch (const std::bad_alloc&) {

@@ -46,7 +46,8 @@ TEST_CASE("OSMesa and EGL draw every frame of every example scene with the same 
         REQUIRE(runVersor("render " + scene.string() + " -q --backend osmesa -o " + osmesa.string()).status == 0);
         REQUIRE(runVersor("render " + scene.string() + " -q --backend egl -o " + egl.string()).status == 0);
         std::vector<fs::path> frames;
-        for (const auto& entry : fs::directory_iterator(osmesa)) frames.push_back(entry.path().filename());
+        for (const auto& entry : fs::directory_iterator(osmesa))  // the frames, not the run's manifest
+            if (entry.path().extension() == ".png") frames.push_back(entry.path().filename());
         std::sort(frames.begin(), frames.end());
         REQUIRE_FALSE(frames.empty());
         std::size_t differing = 0;

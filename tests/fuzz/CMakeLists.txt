@@ -46,3 +46,4 @@ versor_add_fuzzer(gltf_scene gltf_scene.cpp versor::scene)
 target_include_directories(fuzz_gltf_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
 # parseKeyText is the loader's own, declared beside it.
 target_include_directories(fuzz_key_file PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
+versor_add_fuzzer(manifest manifest.cpp versor::render)
