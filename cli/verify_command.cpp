@@ -5,10 +5,13 @@
 // the scene would be drawn with now.
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <string_view>
 #include <thread>
+
 
 #include "commands.hpp"
 #include "scene_input.hpp"
@@ -31,6 +34,19 @@ struct Options {
 };
 
 std::string shown(const std::string& s) { return scene::printable(s, 4096); }
+
+// `s` as one word of a POSIX shell command: as it is when every character is
+// plain, else in single quotes (a quote inside as '\''), so the repair
+// command can be pasted as printed whatever the paths hold.
+std::string shellWord(const std::string& s) {
+    const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
+        return std::isalnum(c) || std::string_view("_-./:=+,@%").find(char(c)) != std::string_view::npos;
+    });
+    if (plain) return s;
+    std::string out = "'";
+    for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
 
 int badInput(const std::string& message) {
     std::cerr << "versor verify: " << message << "\n";
@@ -194,10 +210,11 @@ int run(const Options& o) {
     std::cout << "versor verify: " << expected.size() - rerun.size() << " of " << expected.size() << " frames whole;";
     for (const auto& [what, n] : counts) std::cout << " " << n << " " << what << ";";
     const render::Manifest& m = manifests.front();
-    const std::string sceneArgument = !o.scene.empty() ? shown(o.scene) : m.scene == "<demo>" ? "--demo" : shown(m.scene);
-    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << shown(o.folder)
+    const std::string sceneArgument =
+        !o.scene.empty() ? shellWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : shellWord(shown(m.scene));
+    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << shellWord(shown(o.folder))
               << " --size " << m.options.width << "x" << m.options.height << " --samples " << m.options.samples
-              << " --pattern " << shown(m.pattern) << " --resume --frames " << scene::frameListText(rerun) << "\n";
+              << " --pattern " << shellWord(shown(m.pattern)) << " --resume --frames " << scene::frameListText(rerun) << "\n";
     return kDiffer;
 }
 }  // namespace

@@ -159,3 +159,18 @@ TEST_CASE("redrawing a few frames of an unsharded render keeps the manifest's re
     CHECK(v.status == 0);
     CHECK(contains(v.out, "12 of 12 frames whole"));
 }
+
+TEST_CASE("verify: the repair command quotes paths that hold spaces and quotes, and runs as printed") {
+    const auto dir = scratchDirectory("verify-quoted");
+    const fs::path scene = dir / "it's a scene.toml", out = dir / "out dir";
+    writeFile(scene, sceneText("[0.8, 0.2, 0.2]"));
+    REQUIRE(runVersor("render '" + scene.string().replace(scene.string().find("it's"), 4, "it'\\''s") + "' -q -o '" + out.string() + "'").status == 0);
+    fs::remove(out / "frame_0003.png");
+    const auto v = runVersor("verify '" + out.string() + "'");
+    CHECK(v.status == 1);
+    const std::string again = rerunArguments(v.out);
+    CHECK(contains(again, "-o '" + out.string() + "'"));
+    CHECK(contains(again, "'\\''s a scene.toml'"));
+    REQUIRE(runVersor(again).status == 0);
+    CHECK(runVersor("verify '" + out.string() + "'").status == 0);
+}
