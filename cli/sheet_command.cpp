@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "backend_option.hpp"
 #include "commands.hpp"
 #include "output_file.hpp"
 #include "scene_input.hpp"
@@ -28,7 +29,7 @@ int badInput(const std::string& message) {
 
 Command addSheetCommand(CLI::App& app) {
     struct Options {
-        std::string input, output, grid = "6x4", frames;
+        std::string input, output, grid = "6x4", frames, backend;
         SceneInputOptions scene;
     };
     auto o = std::make_shared<Options>();
@@ -38,10 +39,13 @@ Command addSheetCommand(CLI::App& app) {
     cmd->add_option("--grid", o->grid, "COLUMNSxROWS (default 6x4); more frames than cells are spread evenly over them");
     cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
     addSceneInputOptions(*cmd, o->scene);
+    addBackendOption(*cmd, o->backend);
     return [o]() {
         if (const auto problem = outputFileProblem(o->output, {".png"}))
             return badInput("-o " + scene::printable(o->output, 4096) + ": " + *problem);
         std::string error;
+        const auto backend = chooseBackend(o->backend, error);
+        if (!backend) return badInput(error);
         const auto grid = pictures::parseGrid(o->grid, error);
         if (!grid) return badInput("--grid: " + error);
         const std::size_t cells = std::size_t(grid->first) * std::size_t(grid->second);
@@ -87,7 +91,7 @@ Command addSheetCommand(CLI::App& app) {
             for (const std::size_t i : pictures::pickEvenly(std::size_t(selected->count()), cells))
                 frames.push_back(selected->first + std::int64_t(i));
             try {
-                tiles = pictures::renderFrames(*scene, frames);
+                tiles = pictures::renderFrames(*scene, frames, *backend);
             } catch (const render::UnsupportedRequest& e) {
                 return badInput(e.what());
             } catch (const render::RenderError& e) {

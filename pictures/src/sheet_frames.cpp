@@ -96,8 +96,8 @@ std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error
     return tile;
 }
 
-std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames) {
-    const auto context = render::createOffscreenContext();
+std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames, render::Backend backend) {
+    const auto context = render::createOffscreenContext(backend);
     render::FrameRenderer renderer(scene, {scene.output.width, scene.output.height, scene.output.samples}, *context);
     std::vector<SheetTile> tiles;
     std::vector<scene::ObjectState> states;

@@ -3,6 +3,8 @@
 // under it; and bad input refused before a sheet is written.
 #include <doctest/doctest.h>
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <map>
@@ -188,6 +190,23 @@ TEST_CASE("sheet: a bad grid, output, folder or font is refused and no sheet is 
     CHECK(font.status == 3);
     CHECK(font.err.find("gone.ttf") != std::string::npos);
     CHECK(font.err.find("fonts-dejavu-core") != std::string::npos);
+    const auto backend = runVersor("sheet " + scene + out + " --backend vulkan");
+    CHECK(backend.status == 2);
+    CHECK(backend.err.find("unknown backend \"vulkan\"; expected auto, egl or osmesa") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "s.png"));
     CHECK_FALSE(fs::exists(dir / "s.jpg"));
+}
+
+TEST_CASE("sheet of a scene draws the same sheet on either GL backend") {
+    const fs::path dir = scratchDirectory("sheet-backends");
+    writeFile(dir / "cube.toml", kSpinningCube);
+    const std::string scene = (dir / "cube.toml").string();
+    REQUIRE(runVersor("sheet " + scene + " --grid 2x2 --backend osmesa -o " + (dir / "osmesa.png").string()).status == 0);
+    REQUIRE(runVersor("sheet " + scene + " --grid 2x2 --backend egl -o " + (dir / "egl.png").string()).status == 0);
+    OIIO::ImageBuf a((dir / "osmesa.png").string()), b((dir / "egl.png").string());
+    REQUIRE(a.read(0, 0, true, OIIO::TypeDesc::UINT8));
+    REQUIRE(b.read(0, 0, true, OIIO::TypeDesc::UINT8));
+    const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f);
+    CHECK(r.nfail == 0);
+    CHECK(r.maxerror == 0.0);
 }

@@ -9,6 +9,7 @@
 
 #include "versor/pictures/contact_sheet.hpp"
 #include "versor/scene/frames.hpp"
+#include "versor/render/gl_context.hpp"
 #include "versor/scene/scene.hpp"
 
 namespace versor::pictures {
@@ -34,6 +35,7 @@ std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error
 
 /// Draws `frames` of `scene` with a GL context of its own. Throws
 /// render::UnsupportedRequest and render::RenderError as FrameRenderer does.
-std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames);
+std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames,
+                                    render::Backend backend = render::Backend::Auto);
 
 }  // namespace versor::pictures
