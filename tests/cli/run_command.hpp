@@ -8,6 +8,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "test_files.hpp"  // scratchDirectory
+
 namespace versor::test {
 
 struct CommandResult {
@@ -37,13 +39,6 @@ inline CommandResult runVersor(const std::string& arguments, const std::string& 
     return result;
 }
 
-/// A fresh, empty directory under the build tree for one test's files.
-inline std::filesystem::path scratchDirectory(const std::string& name) {
-    const std::filesystem::path dir = std::filesystem::path(VERSOR_TEST_OUTPUT_DIR) / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
 
 inline void writeFile(const std::filesystem::path& path, const std::string& text) {
     std::ofstream(path) << text;

@@ -25,12 +25,7 @@ using versor::test::bytesOf;
 using versor::test::listing;
 
 namespace {
-fs::path freshDirectory(const std::string& name) {
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using versor::test::scratchDirectory;
 
 std::string cubeScene(double degrees) {
     return std::string("[output]\nsize = [48, 36]\nfps = 10\nframes = 4\nsamples = 4\n"
@@ -104,7 +99,7 @@ std::string base64Middle(const std::string& bytes) {
 }  // namespace
 
 TEST_CASE("--update changed replaces a golden that is a symlink, and leaves what it points to alone") {
-    const fs::path dir = freshDirectory("golden-symlink");
+    const fs::path dir = scratchDirectory("golden-symlink");
     const fs::path golden = dir / "golden";
     REQUIRE(runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing)).written.size() == 4);
     // Outside the golden folder, an image a symlink in it points to.
@@ -128,7 +123,7 @@ TEST_CASE("--update changed replaces a golden that is a symlink, and leaves what
 }
 
 TEST_CASE("a golden folder that is a symlink gets its goldens by rename inside the folder it names") {
-    const fs::path dir = freshDirectory("golden-folder-symlink");
+    const fs::path dir = scratchDirectory("golden-folder-symlink");
     fs::create_directories(dir / "real");
     fs::create_directory_symlink(dir / "real", dir / "golden");
     REQUIRE(runCheck(test::parseScene(cubeScene(60)), checkRequest(dir / "golden", UpdateMode::Missing)).written.size() == 4);
@@ -139,7 +134,7 @@ TEST_CASE("a golden folder that is a symlink gets its goldens by rename inside t
 }
 
 TEST_CASE("a golden folder or report folder that is a file is bad input, before anything is drawn") {
-    const fs::path dir = freshDirectory("golden-folder-file");
+    const fs::path dir = scratchDirectory("golden-folder-file");
     std::ofstream(dir / "a-file") << "x";
     const auto scene = test::parseScene(cubeScene(60));
     CHECK_THROWS_WITH_AS(runCheck(scene, checkRequest(dir / "a-file", UpdateMode::Missing)),
@@ -151,7 +146,7 @@ TEST_CASE("a golden folder or report folder that is a file is bad input, before 
 }
 
 TEST_CASE("the report replaces symlinks planted at its file names and embeds no golden that is a symlink") {
-    const fs::path dir = freshDirectory("report-symlinks");
+    const fs::path dir = scratchDirectory("report-symlinks");
     const fs::path golden = dir / "golden", report = dir / "report";
     runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing));
     runCheck(test::parseScene(cubeScene(75)), checkRequest(dir / "elsewhere", UpdateMode::Missing));
@@ -177,7 +172,7 @@ TEST_CASE("the report replaces symlinks planted at its file names and embeds no 
 }
 
 TEST_CASE("transparent images compare as they look over black: exact only for the same stored pixels") {
-    const fs::path dir = freshDirectory("compare-alpha");
+    const fs::path dir = scratchDirectory("compare-alpha");
     // Straight RGBA as PNG holds it: a half-covered edge pixel and a fully transparent one.
     const auto write = [&](const std::string& name, float hiddenRed) {
         OIIO::ImageSpec spec(8, 8, 4, OIIO::TypeDesc::FLOAT);
@@ -206,7 +201,7 @@ TEST_CASE("transparent images compare as they look over black: exact only for th
 }
 
 TEST_CASE("metadata from a golden reaches the terminal, the HTML and the JUnit XML only as printable, valid text") {
-    const fs::path dir = freshDirectory("hostile-metadata");
+    const fs::path dir = scratchDirectory("hostile-metadata");
     const fs::path golden = dir / "golden", report = dir / "report";
     runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing));
     // Frame 1's golden: another rotation, and metadata with a terminal escape, C0 and C1 controls,

@@ -15,18 +15,14 @@
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/render/render_error.hpp"
+#include "test_files.hpp"
 
 using namespace versor;
 using namespace versor::regression;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshDirectory(const std::string& name) {
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using versor::test::scratchDirectory;
 
 /// A 64x64 RGB image of grey 0.5, changed by `edit`, written as 8-bit PNG.
 template <class Edit>
@@ -99,7 +95,7 @@ std::string text(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("identical pixels are an exact match, found by hash first") {
-    const fs::path dir = freshDirectory("compare-exact");
+    const fs::path dir = scratchDirectory("compare-exact");
     const auto a = writeImage(dir / "a.png", nothing), b = writeImage(dir / "b.png", nothing);
     const Comparison c = compareFiles(a, b, {});
     CHECK(c.verdict == Verdict::Exact);
@@ -107,7 +103,7 @@ TEST_CASE("identical pixels are an exact match, found by hash first") {
 }
 
 TEST_CASE("each tolerance can fail on its own") {
-    const fs::path dir = freshDirectory("compare-tolerances");
+    const fs::path dir = scratchDirectory("compare-tolerances");
     const auto base = writeImage(dir / "base.png", nothing);
     const Tolerances defaults;
 
@@ -151,7 +147,7 @@ TEST_CASE("each tolerance can fail on its own") {
 }
 
 TEST_CASE("a tolerance that is not a number in its range fails every comparison, exact ones too") {
-    const fs::path dir = freshDirectory("compare-nan-tolerance");
+    const fs::path dir = scratchDirectory("compare-nan-tolerance");
     const auto a = writeImage(dir / "a.png", nothing), b = writeImage(dir / "b.png", shiftPixels(64 * 64, 0.4f));
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (double Tolerances::*field : {&Tolerances::fail, &Tolerances::failPercent, &Tolerances::hardFail, &Tolerances::meanFail}) {
@@ -170,7 +166,7 @@ TEST_CASE("a tolerance that is not a number in its range fails every comparison,
 }
 
 TEST_CASE("an image holding NaN fails however loose the tolerances") {
-    const fs::path dir = freshDirectory("compare-nan-pixels");
+    const fs::path dir = scratchDirectory("compare-nan-pixels");
     OIIO::ImageBuf image(OIIO::ImageSpec(16, 16, 3, OIIO::TypeDesc::FLOAT));
     const float grey[3] = {0.5f, 0.5f, 0.5f};
     OIIO::ImageBufAlgo::fill(image, grey);
@@ -185,7 +181,7 @@ TEST_CASE("an image holding NaN fails however loose the tolerances") {
 }
 
 TEST_CASE("different sizes or channel counts are a failure with their own message") {
-    const fs::path dir = freshDirectory("compare-mismatch");
+    const fs::path dir = scratchDirectory("compare-mismatch");
     const auto base = writeImage(dir / "base.png", nothing);
     const Comparison size = compareFiles(base, writeImage(dir / "wide.png", nothing, 80), {});
     CHECK(size.verdict == Verdict::Mismatch);
@@ -200,7 +196,7 @@ TEST_CASE("different sizes or channel counts are a failure with their own messag
 }
 
 TEST_CASE("the difference image is a heat map over a grey copy, with ignored pixels striped") {
-    const fs::path dir = freshDirectory("compare-diffimage");
+    const fs::path dir = scratchDirectory("compare-diffimage");
     // A red reference: the scene's own colour must not look like a difference.
     const auto red = [](OIIO::ImageBuf& image) {
         const float c[3] = {0.9f, 0.1f, 0.1f};
@@ -272,7 +268,7 @@ CheckRequest checkRequest(const fs::path& golden, UpdateMode update = UpdateMode
 }  // namespace
 
 TEST_CASE("a golden rendered with a rotation off by one degree fails, and the same frame re-rendered passes exactly") {
-    const fs::path golden = freshDirectory("check-golden");
+    const fs::path golden = scratchDirectory("check-golden");
     const auto scene = test::parseScene(cubeScene(60));
     const CheckOutcome made = runCheck(scene, checkRequest(golden, UpdateMode::Missing));
     REQUIRE(made.written.size() == 4);  // frames 0, 1, 2, 3 (sampleFrames of 4)
@@ -295,7 +291,7 @@ TEST_CASE("a golden rendered with a rotation off by one degree fails, and the sa
 }
 
 TEST_CASE("update modes: missing writes new goldens only, changed the failing ones, all every frame") {
-    const fs::path golden = freshDirectory("check-update");
+    const fs::path golden = scratchDirectory("check-update");
     const auto scene = test::parseScene(cubeScene(60));
     CHECK(runCheck(scene, checkRequest(golden, UpdateMode::Missing)).written.size() == 4);
     CHECK(runCheck(scene, checkRequest(golden, UpdateMode::Missing)).written.empty());
@@ -313,11 +309,11 @@ TEST_CASE("update modes: missing writes new goldens only, changed the failing on
 }
 
 TEST_CASE("goldens from another environment are named as such when they fail") {
-    const fs::path golden = freshDirectory("check-environment");
+    const fs::path golden = scratchDirectory("check-environment");
     const auto scene = test::parseScene(cubeScene(60));
     runCheck(scene, checkRequest(golden, UpdateMode::Missing));
     // Rewrite frame 1 as if made by another Mesa, and with the rotation of another scene.
-    const fs::path other = freshDirectory("check-environment-other");
+    const fs::path other = scratchDirectory("check-environment-other");
     const auto moved = test::parseScene(cubeScene(64));
     auto request = checkRequest(other, UpdateMode::Missing);
     runCheck(moved, request);
@@ -334,7 +330,7 @@ TEST_CASE("goldens from another environment are named as such when they fail") {
 }
 
 TEST_CASE("the report is one self-contained page with every frame, and JUnit XML for CI") {
-    const fs::path golden = freshDirectory("report-golden"), report = freshDirectory("report-out");
+    const fs::path golden = scratchDirectory("report-golden"), report = scratchDirectory("report-out");
     runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing));
     auto request = checkRequest(golden);
     request.reportDirectory = report.string();
@@ -393,7 +389,7 @@ SceneCheck sceneWithErrors(const std::string& name, std::vector<double> maxError
 }  // namespace
 
 TEST_CASE("a suite's report has a summary table with failures first, a failures-only toggle, and a JUnit testsuite per scene") {
-    const fs::path report = freshDirectory("suite-report");
+    const fs::path report = scratchDirectory("suite-report");
     std::vector<SceneCheck> suite = {sceneWithErrors("alpha", {0, 0.05}), sceneWithErrors("beta", {0, 0.5, 0.25}),
                                      sceneWithErrors("gamma", {0})};
     SceneCheck broken;
@@ -440,7 +436,7 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
 
 
 TEST_CASE("pixels inside an ignore rectangle are not compared, and those outside still are") {
-    const fs::path dir = freshDirectory("compare-ignore");
+    const fs::path dir = scratchDirectory("compare-ignore");
     const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
     const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftPixels(3, 0.5f)));  // (0,0) to (2,0)
     CHECK(compareImages(base, moved, Tolerances{}).verdict == Verdict::Fail);
@@ -458,7 +454,7 @@ TEST_CASE("pixels inside an ignore rectangle are not compared, and those outside
 }
 
 TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the frame by the scene's") {
-    const fs::path dir = freshDirectory("compare-regions");
+    const fs::path dir = scratchDirectory("compare-regions");
     const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
     // 8 pixels of the top row off by 0.1: 0.2% of the frame, above the default 0.05%.
     const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
@@ -518,7 +514,7 @@ TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the
 }
 
 TEST_CASE("a mask image selects its light pixels, and one of another size is refused with the scene's line") {
-    const fs::path dir = freshDirectory("compare-masks");
+    const fs::path dir = scratchDirectory("compare-masks");
     const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
     const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
     // White over the first 8 pixels of the top row, black elsewhere.

@@ -28,12 +28,7 @@ using versor::test::listing;
 namespace {
 const std::atomic<bool> kNeverStop{false};
 
-fs::path freshDirectory(const std::string& name) {
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using versor::test::scratchDirectory;
 
 // A cube of colour (47, 118, 178) in sRGB, turned so every edge is diagonal,
 // with 4x multisampling: its edge pixels are partly covered.
@@ -98,7 +93,7 @@ Pixels readPixels(const std::string& path, bool asStored) {
 }  // namespace
 
 TEST_CASE("a transparent PNG's straight colour composited over black is the frame rendered on black, edges included") {
-    const fs::path dir = freshDirectory("alpha-png");
+    const fs::path dir = scratchDirectory("alpha-png");
     const Pixels clear = readPixels(renderFrame(cubeOn("[0, 0, 0, 0]"), dir / "clear", "frame_####.png"), true);
     const Pixels black = readPixels(renderFrame(cubeOn("[0, 0, 0]"), dir / "black", "frame_####.png"), true);
     REQUIRE(clear.channels == 4);
@@ -127,7 +122,7 @@ TEST_CASE("a transparent PNG's straight colour composited over black is the fram
 }
 
 TEST_CASE("every format that holds alpha, read premultiplied, gives the frame rendered on black") {
-    const fs::path dir = freshDirectory("alpha-formats");
+    const fs::path dir = scratchDirectory("alpha-formats");
     const Pixels black = readPixels(renderFrame(cubeOn("[0, 0, 0]"), dir / "black", "frame_####.png"), false);
     for (const char* extension : {"png", "tif", "tga", "exr"}) {
         CAPTURE(extension);
@@ -151,7 +146,7 @@ TEST_CASE("symlinks planted at the temporary names versor once used are never fo
     // versor named its temporary files after the frame and its process id,
     // and its output-folder probe after the process id alone: a symlink
     // planted at either name had versor overwrite the file it pointed to.
-    const fs::path dir = freshDirectory("planted-temporaries");
+    const fs::path dir = scratchDirectory("planted-temporaries");
     const fs::path out = dir / "out";
     fs::create_directories(out);
     const std::string pid = std::to_string(::getpid());
@@ -166,7 +161,7 @@ TEST_CASE("symlinks planted at the temporary names versor once used are never fo
 }
 
 TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the symlink's target alone") {
-    const fs::path dir = freshDirectory("replace-symlink");
+    const fs::path dir = scratchDirectory("replace-symlink");
     const fs::path target = victim(dir, "target");
     fs::create_directories(dir / "folder");
     fs::create_symlink(target, dir / "folder" / "file.png");
@@ -182,7 +177,7 @@ TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the syml
 }
 
 TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder and no temporary file") {
-    const fs::path dir = freshDirectory("replace-folder");
+    const fs::path dir = scratchDirectory("replace-folder");
     fs::create_directories(dir / "frame.png" / "inside");
     const auto error = render::replaceFile(dir / "frame.png", "bytes");
     REQUIRE(error);
@@ -198,7 +193,7 @@ TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder
 }
 
 TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cannot be made a failure of the system") {
-    const fs::path dir = freshDirectory("prepare-folder");
+    const fs::path dir = scratchDirectory("prepare-folder");
     std::ofstream(dir / "a-file") << "x";
     const auto file = render::prepareOutputFolder(dir / "a-file", "output folder");
     REQUIRE(file);
@@ -247,7 +242,7 @@ TEST_CASE("the writer check says why a format will not do") {
     // renderSequence refuses such a request before it draws.
     const auto s = test::parseScene(cubeOn("[0, 0, 0, 0]"));
     render::RenderRequest r;
-    const fs::path dir = freshDirectory("writer-check");
+    const fs::path dir = scratchDirectory("writer-check");
     r.outputDirectory = dir.string();
     std::string error;
     r.pattern = *render::FramePattern::parse("f_#.jpg", error);
@@ -260,7 +255,7 @@ TEST_CASE("the writer check says why a format will not do") {
 }
 
 TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alpha") {
-    const fs::path dir = freshDirectory("read-image");
+    const fs::path dir = scratchDirectory("read-image");
     const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
     std::string error;
     const auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
@@ -282,7 +277,7 @@ TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alph
 }
 
 TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misnamed ones, with a reason each") {
-    const fs::path dir = freshDirectory("read-image-errors");
+    const fs::path dir = scratchDirectory("read-image-errors");
     const std::string path = renderFrame(cubeOn("[0, 0, 0]"), dir, "frame_####.png");
     std::string error;
     using render::FinalSymlink;
@@ -323,7 +318,7 @@ TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misname
 }
 
 TEST_CASE("decodeImageFile decodes bytes in memory as readImageFile decodes their file") {
-    const fs::path dir = freshDirectory("decode-image");
+    const fs::path dir = scratchDirectory("decode-image");
     const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
     std::string error;
     const auto fromFile = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);

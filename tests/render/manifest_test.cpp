@@ -13,12 +13,7 @@ using namespace versor;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshDirectory(const std::string& name) {
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using versor::test::scratchDirectory;
 
 render::Manifest sample() {
     render::Manifest m;
@@ -51,7 +46,7 @@ std::string edited(const std::string& from, const std::string& to) {
 }  // namespace
 
 TEST_CASE("a manifest is written under its shard's name and reads back as written") {
-    const fs::path dir = freshDirectory("manifest-roundtrip");
+    const fs::path dir = scratchDirectory("manifest-roundtrip");
     REQUIRE_FALSE(render::writeManifest(dir, sample()));
     CHECK(versor::test::listing(dir) == std::vector<std::string>{"versor-manifest-1-of-3.json"});
     std::string error;

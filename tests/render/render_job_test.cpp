@@ -21,12 +21,7 @@ const char* kSpinningCube =
     "[output]\nsize = [48, 32]\nfps = 10\nframes = 12\nsamples = 4\n"
     "[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.8, 0.4, 0.2]\nspin = { axis = [1, 1, 0], speed = 90 }\n";
 
-fs::path freshDirectory(const std::string& name) {
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using versor::test::scratchDirectory;
 
 render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int jobs) {
     render::RenderRequest r;
@@ -72,7 +67,7 @@ TEST_CASE("frame patterns whose names could be longer than a file name may be ar
 
 TEST_CASE("a sequence renders every frame, whole, with no temporary files left") {
     const auto s = test::parseScene(kSpinningCube);
-    const fs::path dir = freshDirectory("sequence");
+    const fs::path dir = scratchDirectory("sequence");
     const auto report = render::renderSequence(s, requestFor(s, dir, 2), {}, kNeverStop);
     CHECK(report.progress.written == 12);
     CHECK_FALSE(report.interrupted);
@@ -85,7 +80,7 @@ TEST_CASE("a sequence renders every frame, whole, with no temporary files left")
 
 TEST_CASE("each PNG carries the scene, frame, time, versor version, GL backend and renderer") {
     const auto s = test::parseScene(kSpinningCube);
-    const fs::path dir = freshDirectory("metadata");
+    const fs::path dir = scratchDirectory("metadata");
     auto request = requestFor(s, dir, 1);
     request.frames = {5};
     render::renderSequence(s, request, {}, kNeverStop);
@@ -103,7 +98,7 @@ TEST_CASE("each PNG carries the scene, frame, time, versor version, GL backend a
 
 TEST_CASE("the same frames with one or several encoder threads are identical byte for byte") {
     const auto s = test::parseScene(kSpinningCube);
-    const fs::path one = freshDirectory("jobs1"), three = freshDirectory("jobs3");
+    const fs::path one = scratchDirectory("jobs1"), three = scratchDirectory("jobs3");
     render::renderSequence(s, requestFor(s, one, 1), {}, kNeverStop);
     render::renderSequence(s, requestFor(s, three, 3), {}, kNeverStop);
     for (const auto& n : listing(one)) CHECK(bytesOf(one / n) == bytesOf(three / n));
@@ -111,7 +106,7 @@ TEST_CASE("the same frames with one or several encoder threads are identical byt
 
 TEST_CASE("--resume after an interrupted run gives the same files as an uninterrupted run") {
     const auto s = test::parseScene(kSpinningCube);
-    const fs::path whole = freshDirectory("resume-whole"), resumed = freshDirectory("resume-interrupted");
+    const fs::path whole = scratchDirectory("resume-whole"), resumed = scratchDirectory("resume-interrupted");
     render::renderSequence(s, requestFor(s, whole, 2), {}, kNeverStop);
 
     // Interrupt after five frames have been handed to the encoders.
@@ -137,7 +132,7 @@ TEST_CASE("--resume after an interrupted run gives the same files as an uninterr
 
 TEST_CASE("a failing writer names the frame and leaves the frames before it whole") {
     const auto s = test::parseScene(kSpinningCube);
-    const fs::path dir = freshDirectory("failing");
+    const fs::path dir = scratchDirectory("failing");
     // A folder where frame 3's file should go makes its rename fail.
     fs::create_directories(dir / "frame_0003.png" / "blocker");
     auto request = requestFor(s, dir, 1);
@@ -172,13 +167,13 @@ TEST_CASE("sequences drawn with one given context, scene after scene, match thos
     std::string wide = kSpinningCube;
     wide.replace(wide.find("[48, 32]"), 8, "[64, 20]");
     const auto other = test::parseScene(wide);
-    const fs::path ownCube = freshDirectory("own-cube"), ownOther = freshDirectory("own-other");
+    const fs::path ownCube = scratchDirectory("own-cube"), ownOther = scratchDirectory("own-other");
     render::renderSequence(cube, requestFor(cube, ownCube, 2), {}, kNeverStop);
     render::renderSequence(other, requestFor(other, ownOther, 2), {}, kNeverStop);
 
     CountingContext shared;
-    const fs::path sharedCube = freshDirectory("shared-cube"), sharedOther = freshDirectory("shared-other"),
-                   again = freshDirectory("shared-cube-again");
+    const fs::path sharedCube = scratchDirectory("shared-cube"), sharedOther = scratchDirectory("shared-other"),
+                   again = scratchDirectory("shared-cube-again");
     int expected = 0;
     for (const auto& [s, dir] : {std::pair{&cube, sharedCube}, std::pair{&other, sharedOther}, std::pair{&cube, again}}) {
         auto request = requestFor(*s, dir, 2);

@@ -7,17 +7,13 @@
 #include "render_test_support.hpp"
 #include "versor/render/content_hash.hpp"
 #include "versor/render/render_stamp.hpp"
+#include "test_files.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshDirectory(const std::string& name) {
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using versor::test::scratchDirectory;
 
 scene::Scene loadFile(const fs::path& path) {
     auto r = scene::loadSceneFile(path.string());
@@ -52,7 +48,7 @@ TEST_CASE("content hashes are 32 hex digits, the same fed whole or in pieces, an
 }
 
 TEST_CASE("a stamp reads back from its text, and malformed text is no stamp") {
-    const fs::path dir = freshDirectory("stamp-text");
+    const fs::path dir = scratchDirectory("stamp-text");
     std::ofstream(dir / "s.toml") << "[[object]]\nname = \"o1\"\nmesh = \"cube\"\n";
     const render::RenderStamp stamp = stampOf(loadFile(dir / "s.toml"));
     const std::string text = stamp.text();
@@ -69,7 +65,7 @@ TEST_CASE("a stamp reads back from its text, and malformed text is no stamp") {
 }
 
 TEST_CASE("each input of the stamp changes its own part, and the mismatch says which") {
-    const fs::path dir = freshDirectory("stamp-parts");
+    const fs::path dir = scratchDirectory("stamp-parts");
     std::ofstream(dir / "mesh.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     std::ofstream(dir / "s.toml") << "[[object]]\nname = \"o2\"\nmesh = \"mesh.obj\"\n";
     const scene::Scene s = loadFile(dir / "s.toml");
@@ -105,7 +101,7 @@ TEST_CASE("each input of the stamp changes its own part, and the mismatch says w
 }
 
 TEST_CASE("the files a scene reads are recorded: meshes and data files of keys, each once") {
-    const fs::path dir = freshDirectory("stamp-inputs");
+    const fs::path dir = scratchDirectory("stamp-inputs");
     std::ofstream(dir / "mesh.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     std::ofstream(dir / "log.csv") << "t,w,x,y,z\n0,1,0,0,0\n1,0,1,0,0\n";
     std::ofstream(dir / "s.toml") << "[[object]]\nname = \"o5\"\nmesh = \"mesh.obj\"\n[[object]]\nname = \"o6\"\nmesh = \"mesh.obj\"\n"
