@@ -165,10 +165,14 @@ Quatd evaluateRotation(const RotationTrack& track, double t) {
             }
             case LoopMode::Continue: {
                 const double cycles = std::floor((t - t0) / length);
+                // Keys so close together (1e-320 s apart) that a time holds more
+                // cycles than a double counts: no cycle can be placed, so the
+                // last key holds rather than a rotation made of infinities.
+                if (!std::isfinite(cycles)) return rotationAt(n - 1);
                 t = t0 + ((t - t0) - cycles * length);
-                if (t >= tn) t = t0;  // rounding put it at the seam, which is cycle + 1 at t0
+                if (t >= tn || !(t >= t0)) t = t0;  // rounding put it at the seam, which is cycle + 1 at t0
                 const Quatd net = rotationAt(n - 1) * conjugate(rotationAt(0));
-                carried = *normalized(pow(net, cycles));
+                carried = normalized(pow(net, cycles)).value_or(Quatd());
                 break;
             }
         }

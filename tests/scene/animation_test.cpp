@@ -258,3 +258,21 @@ TEST_CASE("the essay's example scene: q = 1/2 + 1/2 i + 1/2 j - 1/2 k maps (1,1,
     CHECK(test::close(states[cube].rotation, Quatd::fromWxyz(0.5, 0.5, 0.5, -0.5), 1e-15));
     CHECK(test::close(V(states[cube].world * glm::dvec4(1, 1, 1, 1)), V(1, -1, -1), 1e-14));
 }
+
+TEST_CASE("loop = continue over keys too close together to count their cycles holds the last key, finite") {
+    // Two samples 1e-320 s apart: at t = 0.1 that is 1e319 cycles, beyond a double.
+    auto samples = std::make_shared<scene::SampledRotations>();
+    samples->times = {0, 1e-320};
+    samples->rotations = {Quatd(), fromAxisAngle(V(0, 0, 1), 90.0_deg)};
+    scene::RotationTrack track;
+    track.samples = samples;
+    track.loop = scene::LoopMode::Continue;
+    const Quatd q = scene::evaluateRotation(track, 0.1);
+    CHECK(q == samples->rotations[1]);
+    for (const scene::LoopMode loop : {scene::LoopMode::Repeat, scene::LoopMode::PingPong}) {
+        track.loop = loop;
+        const Quatd r = scene::evaluateRotation(track, 0.1);
+        CHECK(std::isfinite(r.w()));
+        CHECK(std::abs(norm(r) - 1) < 1e-12);
+    }
+}
