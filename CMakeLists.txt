@@ -16,6 +16,7 @@ option(VERSOR_BUILD_TESTS "Build versor's tests" ${VERSOR_TOP_LEVEL})
 option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${VERSOR_TOP_LEVEL})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)  # the plugin folder is the same in the build tree as installed
 include(VersorCompileOptions)
 include(VersorLibrary)
 
@@ -28,6 +29,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
 add_subdirectory(quat)
 add_subdirectory(scene)
 add_subdirectory(renderer)
+add_subdirectory(imaging)
 add_subdirectory(regression)
 
 # A fuzzing build (VERSOR_FUZZ, docs/fuzzing.md) builds the libraries and the

@@ -67,6 +67,7 @@ update-goldens: build
 	@git status --short tests/golden 2>/dev/null || true
 
 bench: build
+	@$(BUILD)/bin/startup_bench --versor $(BUILD)/bin/versor --scenes scenes --workloads bench/workloads
 	@$(BUILD)/bin/render_bench --versor $(BUILD)/bin/versor --workloads bench/workloads
 	@$(BUILD)/bin/quat_bench
 	@$(BUILD)/bin/key_file_bench

@@ -15,3 +15,9 @@ target_link_libraries(key_file_bench PRIVATE versor::scene versor::compile_optio
 # glTF assets as scenes: import and sampling.
 add_executable(gltf_bench gltf_bench.cpp)
 target_link_libraries(gltf_bench PRIVATE versor::scene versor::compile_options)
+
+# Start-up: each command as a whole process, and dlopen of the heavy libraries alone.
+add_executable(startup_bench startup_bench.cpp)
+target_link_libraries(startup_bench PRIVATE CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS} versor::compile_options)
+file(RELATIVE_PATH plugin_from_bindir /${CMAKE_INSTALL_BINDIR} /${VERSOR_IMAGE_PLUGIN_DIR}/versor-imaging.so)
+target_compile_definitions(startup_bench PRIVATE VERSOR_IMAGE_PLUGIN_FROM_BINDIR="${plugin_from_bindir}")

@@ -24,5 +24,12 @@ add_executable(versor
   verify_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)
 target_include_directories(versor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(versor PRIVATE versor::pictures versor::regression versor::render versor::scene versor::quat CLI11::CLI11 versor::compile_options)
+target_link_libraries(versor PRIVATE versor::pictures versor::regression versor::render versor::scene versor::quat
+  versor_imaging_loader CLI11::CLI11 versor::compile_options)
+# The command links neither OpenImageIO nor a GL library, so `--version`,
+# `validate`, `sample` and `export` start in milliseconds: image functions
+# come from versor-imaging.so (imaging/), GL from libEGL or libOSMesa opened
+# when a context is made (renderer/src/gl_library.hpp).
+set_target_properties(versor PROPERTIES VERSOR_IMAGE_PLUGIN ON)
+add_dependencies(versor versor_imaging_plugin)
 target_compile_definitions(versor PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")

@@ -16,6 +16,7 @@
 #include "report_sheet.hpp"
 #include "scene_input.hpp"
 #include "tolerance_options.hpp"
+#include "versor/imaging/image_library.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/render/render_error.hpp"
@@ -226,10 +227,8 @@ Command addCheckCommand(CLI::App& app) {
             request.tolerances = o->tolerances.over(fromScene.over({}));
             result.tolerances = request.tolerances;
             request.pixels = c;
-            if (const auto problem = render::writerProblem(pattern->extension(), scene->output.transparent())) {
-                notChecked("--pattern: " + *problem, kBadInput);
-                continue;
-            }
+            // Whether --pattern's format can be written is asked by the render,
+            // once the GL has started (render::UnsupportedFormat).
             request.render.pattern = *pattern;
             request.render.size = {scene->output.width, scene->output.height, scene->output.samples};
             request.render.jobs = o->jobs > 0 ? o->jobs : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -254,7 +253,14 @@ Command addCheckCommand(CLI::App& app) {
             try {
                 if (!context) context = render::createOffscreenContext(*backend);
                 request.render.context = context.get();
+                // OpenImageIO loads on its own thread while the shaders compile
+                // and the first frames are drawn; after the GL's libraries,
+                // which glibc's loader would otherwise open only after it.
+                imaging::startLoadingImageLibrary();
                 result.outcome = regression::runCheck(*scene, request);
+            } catch (const render::UnsupportedFormat& e) {
+                notChecked(std::string("--pattern: ") + e.what(), kBadInput);
+                continue;
             } catch (const render::UnsupportedRequest& e) {
                 notChecked(e.what(), kBadInput);
                 continue;

@@ -14,6 +14,7 @@
 #include "demo_scene.hpp"
 #include "progress_printer.hpp"
 #include "scene_input.hpp"
+#include "versor/imaging/image_library.hpp"
 #include "versor/render/manifest.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
@@ -99,8 +100,9 @@ int run(const Options& o) {
     std::string error;
     const auto pattern = render::FramePattern::parse(o.pattern, error);
     if (!pattern) return badInput("--pattern: " + error);
-    if (const auto problem = render::writerProblem(pattern->extension(), s.output.transparent()))
-        return badInput("--pattern: " + *problem);
+    // Whether the pattern's format can be written is asked by renderSequence
+    // once the GL has started (render::UnsupportedFormat): the image library
+    // it needs loads meanwhile.
     request.pattern = *pattern;
     if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
     if (!o.frame.empty() && o.frame.find_first_of("-,:") != std::string::npos)
@@ -123,7 +125,13 @@ int run(const Options& o) {
     request.encode.pngCompression = o.pngCompression;
     request.encode.pngFilter = parsePngFilter(o.pngFilter);
     request.outputDirectory = o.output.empty() ? (std::filesystem::path("out") / s.name).string() : o.output;
-    // A bad -o fails before any drawing.
+    // A bad -o fails before any drawing. The folders made for it are removed
+    // again when the pattern's format turns out not to be writable.
+    std::filesystem::path firstMade = request.outputDirectory;
+    std::error_code ec;
+    for (std::filesystem::path p = firstMade; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path())
+        if (p.has_relative_path()) firstMade = p;
+    if (std::filesystem::exists(firstMade, ec)) firstMade.clear();
     if (const auto problem = render::prepareOutputFolder(request.outputDirectory, "output folder")) {
         if (problem->badPath) return badInput(problem->message);
         std::cerr << "versor render: error: " << problem->message << "\n";
@@ -134,7 +142,15 @@ int run(const Options& o) {
     std::signal(SIGTERM, requestStop);
     std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
     ProgressPrinter progress(o.quiet);
+    std::unique_ptr<render::GlContext> context;
     try {
+        // The GL's libraries first, then OpenImageIO's on a thread of its
+        // own while the shaders compile and the first frames are drawn:
+        // glibc's dynamic loader opens one library at a time, so loading
+        // both at once would only hold the GL back (docs/performance.md).
+        context = render::createOffscreenContext(request.backend);
+        request.context = context.get();
+        imaging::startLoadingImageLibrary();
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         // The manifest lists what is on disk, an interrupted run's frames too.
@@ -156,6 +172,13 @@ int run(const Options& o) {
             return kInterrupted;
         }
         return kSuccess;
+    } catch (const render::UnsupportedFormat& e) {
+        progress.abandon();
+        // Only empty folders go: nothing was written there.
+        if (!firstMade.empty())
+            for (std::filesystem::path p = request.outputDirectory; std::filesystem::remove(p, ec) && p != firstMade;)
+                p = p.parent_path();
+        return badInput(std::string("--pattern: ") + e.what());
     } catch (const render::UnsupportedRequest& e) {
         progress.abandon();
         return badInput(e.what());

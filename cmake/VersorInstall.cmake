@@ -1,17 +1,20 @@
-# cmake --install: the versor command, the libraries with their headers, and a
-# CMake package so another project can find_package(versor) and link
-# versor::quat (header-only), versor::scene, versor::render and
-# versor::regression. The libraries are static and position-independent;
+# cmake --install: the versor command with its image plugin, the libraries
+# with their headers, and a CMake package so another project can
+# find_package(versor) and link versor::quat (header-only), versor::scene,
+# versor::render and versor::regression (versor::imaging comes with
+# versor::render). The libraries are static and position-independent;
 # versorConfig.cmake finds the Debian packages they link.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(VERSOR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/versor)
 install(TARGETS versor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS versor_quat versor_scene versor_render versor_regression EXPORT versorTargets
+# Where the command looks for it: ../${CMAKE_INSTALL_LIBDIR}/versor/ from its own folder.
+install(TARGETS versor_imaging_plugin LIBRARY DESTINATION ${VERSOR_IMAGE_PLUGIN_DIR})
+install(TARGETS versor_quat versor_scene versor_render versor_imaging versor_regression EXPORT versorTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(component quat scene renderer regression)
+foreach(component quat scene renderer imaging pictures regression)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(EXPORT versorTargets NAMESPACE versor:: DESTINATION ${VERSOR_CMAKE_DIR})

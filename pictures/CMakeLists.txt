@@ -1,5 +1,5 @@
 # versor::pictures — pictures made from a scene for people to look at: plots
-# of its rotations (SVG, or PNG drawn by OpenImageIO) and contact sheets.
+# of its rotations (SVG, or PNG drawn through versor::imaging) and contact sheets.
 # Plots need no GL; contact sheets of a scene draw its frames through
 # versor::render.
 versor_add_library(pictures
@@ -11,5 +11,4 @@ versor_add_library(pictures
     src/rotation_series.cpp
     src/sheet_frames.cpp
     src/svg_writer.cpp
-  PUBLIC versor::render versor::scene
-  PRIVATE PkgConfig::OIIO)
+  PUBLIC versor::render versor::scene)

@@ -5,5 +5,4 @@ versor_add_library(regression
     src/image_compare.cpp
     src/pixel_partition.cpp
     src/report.cpp
-  PUBLIC versor::render versor::scene
-  PRIVATE PkgConfig::OIIO)
+  PUBLIC versor::render versor::scene)

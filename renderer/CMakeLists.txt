@@ -1,26 +1,29 @@
-# versor::render — OpenGL frames on an offscreen context, written by OpenImageIO.
+# versor::render — OpenGL frames on an offscreen context, written through
+# versor::imaging (OpenImageIO).
 find_package(Threads REQUIRED)
 
 # GL backends. Each is built when its library is found, so a system with
 # only one of them builds (Mesa 25.1 and later have no OSMesa). versor links
-# no gl* symbol from either: GL entry points come from the backend's
-# GetProcAddress (src/gl.hpp), and only <GL/glcorearb.h>'s types are needed.
+# neither: the backend's library is opened with dlopen when a context is made
+# (src/gl_library.hpp), so commands that draw nothing never load it, and GL
+# entry points come from the backend's GetProcAddress (src/gl.hpp). Only the
+# headers are needed to build.
 option(VERSOR_WITH_EGL "Build the EGL backend (device and surfaceless platforms) if libEGL is found" ON)
 option(VERSOR_WITH_OSMESA "Build the OSMesa backend if libOSMesa is found" ON)
 set(gl_backends "")
-set(gl_backend_targets "")
+set(gl_backend_includes "")
 if(VERSOR_WITH_EGL)
   pkg_check_modules(EGL IMPORTED_TARGET egl)
   if(EGL_FOUND)
     list(APPEND gl_backends egl)
-    list(APPEND gl_backend_targets PkgConfig::EGL)
+    list(APPEND gl_backend_includes ${EGL_INCLUDE_DIRS})
   endif()
 endif()
 if(VERSOR_WITH_OSMESA)
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
   if(OSMESA_FOUND)
     list(APPEND gl_backends osmesa)
-    list(APPEND gl_backend_targets PkgConfig::OSMESA)
+    list(APPEND gl_backend_includes ${OSMESA_INCLUDE_DIRS})
   endif()
 endif()
 if(NOT gl_backends)
@@ -61,18 +64,22 @@ versor_add_library(render
     src/frame_renderer.cpp
     src/gl_context.cpp
     src/gl_functions.cpp
+    src/gl_library.cpp
     src/gl_objects.cpp
     src/image_file.cpp
-    src/png_structure.cpp
     src/readback_ring.cpp
     src/render_stamp.cpp
     src/manifest.cpp
     src/render_job.cpp
     src/safe_files.cpp
-    src/stderr_capture.cpp
     ${backend_sources}
   PUBLIC versor::scene
-  PRIVATE ${gl_backend_targets} PkgConfig::OIIO PkgConfig::XXHASH nlohmann_json::nlohmann_json Threads::Threads)
-target_include_directories(versor_render PRIVATE ${VERSOR_GLCOREARB_DIR})
+  PRIVATE PkgConfig::XXHASH nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+target_include_directories(versor_render PRIVATE ${VERSOR_GLCOREARB_DIR} ${gl_backend_includes})
+# The image functions: linked in (versor::imaging), except into a program
+# that sets the target property VERSOR_IMAGE_PLUGIN (the versor command),
+# which loads them from its plugin instead (imaging/CMakeLists.txt).
+target_link_libraries(versor_render PUBLIC $<$<NOT:$<BOOL:$<TARGET_PROPERTY:VERSOR_IMAGE_PLUGIN>>>:versor::imaging>)
+target_include_directories(versor_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/imaging/include>)
 target_compile_definitions(versor_render PRIVATE
   VERSOR_HAVE_EGL=${have_egl} VERSOR_HAVE_OSMESA=${have_osmesa})

@@ -1,21 +1,18 @@
 #include "versor/pictures/contact_sheet.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstdio>
 
+#include "versor/imaging/image_library.hpp"
 #include "versor/scene/file_access.hpp"
 
 namespace versor::pictures {
 
 namespace {
-namespace IBA = OIIO::ImageBufAlgo;
-
 constexpr std::uint8_t kSheet[3] = {43, 45, 49};  // a neutral dark grey between tiles
-constexpr float kLabel[3] = {0.9f, 0.9f, 0.9f};
+constexpr std::array<float, 3> kLabel = {0.9f, 0.9f, 0.9f};
 constexpr int kFontSize = 12;
 
 // A tile: k×k blocks of the frame averaged (rounded), after its alpha is laid over the sheet.
@@ -44,8 +41,8 @@ std::string seconds(double t) {
 }
 
 int textWidth(const std::string& text, const std::string& font) {
-    const OIIO::ROI r = IBA::text_size(text, kFontSize, font);
-    return r.defined() ? r.width() : int(text.size()) * kFontSize;
+    const int width = imaging::imageLibrary().textWidth(text, kFontSize, font);
+    return width >= 0 ? width : int(text.size()) * kFontSize;
 }
 }  // namespace
 
@@ -116,29 +113,30 @@ std::optional<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns,
     Sheet sheet;
     SheetLayout& l = sheet.layout;
     l = layoutSheet(int(tiles.size()), columns, tiles.front().image.width, tiles.front().image.height);
-    OIIO::ImageBuf buffer(OIIO::ImageSpec(l.width, l.height, 3, OIIO::TypeDesc::UINT8));
-    const float sheetColour[3] = {kSheet[0] / 255.0f, kSheet[1] / 255.0f, kSheet[2] / 255.0f};
-    IBA::fill(buffer, sheetColour);
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const int x = l.tileX(int(i)), y = l.tileY(int(i));
-        const std::vector<std::uint8_t> tile = downscaled(tiles[i].image, l);
-        buffer.set_pixels(OIIO::ROI(x, x + l.tileWidth, y, y + l.tileHeight, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, tile.data());
-        const std::string label = tileLabel(tiles[i], l.tileWidth, font);
-        if (!IBA::render_text(buffer, x + l.tileWidth / 2, y + l.tileHeight + 15, label, kFontSize, font, kLabel,
-                              IBA::TextAlignX::Center)) {
-            error = "cannot draw text with the font " + scene::printable(font, 4096) + ": " +
-                    scene::printable(buffer.geterror(), 1000);
-            return std::nullopt;
-        }
-    }
     render::Image& image = sheet.image;
     image.width = l.width;
     image.height = l.height;
     image.alpha = false;
     image.pixels.assign(image.byteCount(), 255);
-    const auto rowBytes = OIIO::stride_t(image.rowBytes());
-    buffer.get_pixels(OIIO::ROI(0, l.width, 0, l.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
-                      image.pixels.data() + (l.height - 1) * rowBytes, 4, -rowBytes);
+    for (std::size_t p = 0; p < image.pixels.size(); p += render::Image::kStride)
+        std::copy(kSheet, kSheet + 3, image.pixels.begin() + std::ptrdiff_t(p));
+    std::vector<imaging::Label> labels;
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        const int x = l.tileX(int(i)), y = l.tileY(int(i));
+        const std::vector<std::uint8_t> tile = downscaled(tiles[i].image, l);
+        for (int row = 0; row < l.tileHeight; ++row) {
+            std::uint8_t* to = image.pixels.data() + std::size_t(l.height - 1 - (y + row)) * image.rowBytes() +
+                               std::size_t(x) * render::Image::kStride;
+            const std::uint8_t* from = tile.data() + std::size_t(row) * std::size_t(l.tileWidth) * 3;
+            for (int column = 0; column < l.tileWidth; ++column, to += render::Image::kStride, from += 3)
+                std::copy(from, from + 3, to);
+        }
+        labels.push_back({x + l.tileWidth / 2, y + l.tileHeight + 15, tileLabel(tiles[i], l.tileWidth, font)});
+    }
+    if (auto problem = imaging::imageLibrary().drawLabels(image, labels, kFontSize, kLabel, font)) {
+        error = std::move(*problem);
+        return std::nullopt;
+    }
     return sheet;
 }
 

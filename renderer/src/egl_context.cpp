@@ -11,6 +11,7 @@
 
 #include "gl.hpp"
 #include "gl_backends.hpp"
+#include "gl_library.hpp"
 #include "versor/render/render_error.hpp"
 
 namespace versor::render::backends {
@@ -22,6 +23,45 @@ constexpr const char* kInstall =
     ", or choose --backend osmesa"
 #endif
     ;
+
+constexpr const char* kLibrary = "libEGL.so.1";
+
+// The EGL calls versor makes, from libEGL opened on first use (gl_library.hpp).
+struct EglApi {
+    decltype(&eglQueryString) QueryString = nullptr;
+    decltype(&eglGetError) GetError = nullptr;
+    decltype(&eglInitialize) Initialize = nullptr;
+    decltype(&eglBindAPI) BindAPI = nullptr;
+    decltype(&eglChooseConfig) ChooseConfig = nullptr;
+    decltype(&eglCreateContext) CreateContext = nullptr;
+    decltype(&eglMakeCurrent) MakeCurrent = nullptr;
+    decltype(&eglGetCurrentContext) GetCurrentContext = nullptr;
+    decltype(&eglDestroyContext) DestroyContext = nullptr;
+    decltype(&eglReleaseThread) ReleaseThread = nullptr;
+    decltype(&eglGetProcAddress) GetProcAddress = nullptr;
+    decltype(&eglGetPlatformDisplay) GetPlatformDisplay = nullptr;
+};
+
+const EglApi& egl() {
+    static const EglApi loaded = [] {
+        void* library = detail::openGlLibrary(kLibrary, "libegl1 (with libegl-mesa0 and libgl1-mesa-dri for llvmpipe)");
+        EglApi api;
+        api.QueryString = detail::librarySymbol<decltype(&eglQueryString)>(library, kLibrary, "eglQueryString");
+        api.GetError = detail::librarySymbol<decltype(&eglGetError)>(library, kLibrary, "eglGetError");
+        api.Initialize = detail::librarySymbol<decltype(&eglInitialize)>(library, kLibrary, "eglInitialize");
+        api.BindAPI = detail::librarySymbol<decltype(&eglBindAPI)>(library, kLibrary, "eglBindAPI");
+        api.ChooseConfig = detail::librarySymbol<decltype(&eglChooseConfig)>(library, kLibrary, "eglChooseConfig");
+        api.CreateContext = detail::librarySymbol<decltype(&eglCreateContext)>(library, kLibrary, "eglCreateContext");
+        api.MakeCurrent = detail::librarySymbol<decltype(&eglMakeCurrent)>(library, kLibrary, "eglMakeCurrent");
+        api.GetCurrentContext = detail::librarySymbol<decltype(&eglGetCurrentContext)>(library, kLibrary, "eglGetCurrentContext");
+        api.DestroyContext = detail::librarySymbol<decltype(&eglDestroyContext)>(library, kLibrary, "eglDestroyContext");
+        api.ReleaseThread = detail::librarySymbol<decltype(&eglReleaseThread)>(library, kLibrary, "eglReleaseThread");
+        api.GetProcAddress = detail::librarySymbol<decltype(&eglGetProcAddress)>(library, kLibrary, "eglGetProcAddress");
+        api.GetPlatformDisplay = detail::librarySymbol<decltype(&eglGetPlatformDisplay)>(library, kLibrary, "eglGetPlatformDisplay");
+        return api;
+    }();
+    return loaded;
+}
 
 std::string errorName(EGLint error) {
     switch (error) {
@@ -57,15 +97,15 @@ bool hasExtension(const char* list, std::string_view extension) {
 }
 
 const char* clientExtensions() {
-    const char* list = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    eglGetError();  // EGL_BAD_DISPLAY before EGL 1.5 client extensions: nothing to report
+    const char* list = egl().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    egl().GetError();  // EGL_BAD_DISPLAY before EGL 1.5 client extensions: nothing to report
     return list;
 }
 
 // "<what> failed with EGL_BAD_...", with the reason libEGL found no driver
 // at all when that is why.
 std::string failure(const std::string& platform, const char* call) {
-    std::string message = platform + ": " + call + " failed with " + errorName(eglGetError());
+    std::string message = platform + ": " + call + " failed with " + errorName(egl().GetError());
     if (!hasExtension(clientExtensions(), "EGL_EXT_platform_base"))
         message += " (libEGL found no EGL driver: glvnd lists them in /usr/share/glvnd/egl_vendor.d)";
     return message + "; " + kInstall;
@@ -78,7 +118,7 @@ std::string failure(const std::string& platform, const char* call) {
 // reports them) and whose next load costs the driver's start-up again.
 void initializeDisplay(EGLDisplay display, const std::string& platform) {
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(display, &major, &minor)) throw RenderError(failure(platform, "eglInitialize"));
+    if (!egl().Initialize(display, &major, &minor)) throw RenderError(failure(platform, "eglInitialize"));
 }
 
 class EglContext final : public GlContext {
@@ -90,7 +130,7 @@ public:
         try {
             create(platform);
             makeCurrent();
-            functions_ = loadGlFunctions(eglGetProcAddress, "eglGetProcAddress");
+            functions_ = loadGlFunctions(egl().GetProcAddress, "eglGetProcAddress");
             describe(functions_, std::move(backend), std::move(device));
         } catch (...) {
             release();
@@ -100,41 +140,41 @@ public:
     ~EglContext() override { release(); }
 
     void makeCurrent() override {
-        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+        if (!egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
             throw RenderError("EGL could not make its context current: eglMakeCurrent failed with " +
-                              errorName(eglGetError()));
+                              errorName(egl().GetError()));
     }
 
 private:
     void create(const std::string& platform) {
-        const char* extensions = eglQueryString(display_, EGL_EXTENSIONS);
+        const char* extensions = egl().QueryString(display_, EGL_EXTENSIONS);
         if (!hasExtension(extensions, "EGL_KHR_surfaceless_context"))
             throw RenderError(platform + ": the display lacks EGL_KHR_surfaceless_context, which versor's "
                               "framebuffer-only drawing needs; " + kInstall);
-        if (!eglBindAPI(EGL_OPENGL_API)) throw RenderError(failure(platform, "eglBindAPI(EGL_OPENGL_API)"));
+        if (!egl().BindAPI(EGL_OPENGL_API)) throw RenderError(failure(platform, "egl().BindAPI(EGL_OPENGL_API)"));
         EGLConfig config = EGL_NO_CONFIG_KHR;
         if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
             const EGLint wanted[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
             EGLint count = 0;
-            if (!eglChooseConfig(display_, wanted, &config, 1, &count)) throw RenderError(failure(platform, "eglChooseConfig"));
+            if (!egl().ChooseConfig(display_, wanted, &config, 1, &count)) throw RenderError(failure(platform, "eglChooseConfig"));
             if (count == 0)
                 throw RenderError(platform + ": no EGL config renders desktop OpenGL (eglChooseConfig found none); " + kInstall);
         }
         const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-        context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attributes);
+        context_ = egl().CreateContext(display_, config, EGL_NO_CONTEXT, attributes);
         if (context_ == EGL_NO_CONTEXT)
             throw RenderError(failure(platform, "eglCreateContext (OpenGL 4.5 core profile)"));
     }
 
     void release() {
         if (context_ != EGL_NO_CONTEXT) {
-            if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-            eglDestroyContext(display_, context_);
+            if (egl().GetCurrentContext() == context_) egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            egl().DestroyContext(display_, context_);
             context_ = EGL_NO_CONTEXT;
         }
         // The thread's EGL state goes with its last context.
-        if (eglGetCurrentContext() == EGL_NO_CONTEXT) eglReleaseThread();
+        if (egl().GetCurrentContext() == EGL_NO_CONTEXT) egl().ReleaseThread();
     }
 
     EGLDisplay display_;
@@ -159,20 +199,20 @@ std::unique_ptr<GlContext> openEglDevice(std::string& why) {
         why = "libEGL cannot list devices (no EGL_EXT_device_enumeration and EGL_EXT_platform_device)";
         return nullptr;
     }
-    const auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    const auto queryString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    const auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(egl().GetProcAddress("eglQueryDevicesEXT"));
+    const auto queryString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(egl().GetProcAddress("eglQueryDeviceStringEXT"));
     if (!queryDevices || !queryString) {
         why = "libEGL gives no eglQueryDevicesEXT or eglQueryDeviceStringEXT";
         return nullptr;
     }
     EGLint count = 0;
     if (!queryDevices(0, nullptr, &count)) {
-        why = "eglQueryDevicesEXT failed with " + errorName(eglGetError());
+        why = "eglQueryDevicesEXT failed with " + errorName(egl().GetError());
         return nullptr;
     }
     std::vector<EGLDeviceEXT> devices(std::size_t(std::max(count, 0)));
     if (count > 0 && !queryDevices(count, devices.data(), &count)) {
-        why = "eglQueryDevicesEXT failed with " + errorName(eglGetError());
+        why = "eglQueryDevicesEXT failed with " + errorName(egl().GetError());
         return nullptr;
     }
     devices.resize(std::size_t(std::max(count, 0)));
@@ -188,7 +228,7 @@ std::unique_ptr<GlContext> openEglDevice(std::string& why) {
         const char* file = hasExtension(extensions, "EGL_EXT_device_drm") ? queryString(devices[i], EGL_DRM_DEVICE_FILE_EXT) : nullptr;
         const std::string drm = file ? file : "";
         const std::string platform = "EGL device " + (drm.empty() ? std::to_string(i) : drm);
-        const EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+        const EGLDisplay display = egl().GetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
         if (display == EGL_NO_DISPLAY) {
             skip(failure(platform, "eglGetPlatformDisplay"));
             continue;
@@ -209,8 +249,8 @@ std::unique_ptr<GlContext> openEglSurfaceless() {
     const std::string platform = "EGL surfaceless";
     // Asked for even when the client extensions do not list it, so that a
     // missing platform is reported with EGL's own error code.
-    const EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display == EGL_NO_DISPLAY) throw RenderError(failure(platform, "eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA)"));
+    const EGLDisplay display = egl().GetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display == EGL_NO_DISPLAY) throw RenderError(failure(platform, "egl().GetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA)"));
     return std::make_unique<EglContext>(display, platform, "egl-surfaceless", "");
 }
 

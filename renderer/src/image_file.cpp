@@ -1,17 +1,12 @@
 #include "versor/render/image_file.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 
-#include "library_text.hpp"
-#include "png_structure.hpp"
-#include "stderr_capture.hpp"
+#include "versor/imaging/image_library.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/loader.hpp"
 
@@ -27,15 +22,6 @@ std::string ImageFile::textValue(std::string_view name) const {
 
 namespace {
 constexpr std::size_t kShownPathBytes = 4096;
-
-// The first line of what a decoder printed, without its library's prefix.
-std::string firstLine(std::string printed) {
-    const auto end = printed.find('\n');
-    if (end != std::string::npos) printed.resize(end);
-    for (const char* prefix : {"libpng error: ", "libpng warning: "})
-        if (printed.rfind(prefix, 0) == 0) printed.erase(0, std::string_view(prefix).size());
-    return printed;
-}
 
 std::optional<std::string> readBytes(const std::string& path, FinalSymlink symlinks, std::string& error) {
     std::error_code ec;
@@ -78,69 +64,7 @@ std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink sym
 
 std::optional<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content,
                                          std::string& error) {
-    const std::string shown = scene::printable(path, kShownPathBytes);
-    const std::string extension = readerExtension(path, error);
-    if (extension.empty()) return std::nullopt;
-
-    if (extension == "png")
-        if (const auto problem = detail::pngStructureProblem(bytes)) {
-            error = "cannot read " + shown + ": " + *problem;
-            return std::nullopt;
-        }
-    detail::StderrCapture printed;
-    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());  // outlives `in`, which reads from it
-    const auto in = OIIO::ImageInput::create(extension);
-    if (!in) {
-        OIIO::geterror();
-        error = "cannot read " + shown + ": no image reader for \"." + scene::printable(extension) + "\" files";
-        return std::nullopt;
-    }
-    if (!in->supports("ioproxy") || !in->set_ioproxy(&memory)) {
-        error = "cannot read " + shown + ": OpenImageIO's reader for \"." + scene::printable(extension) +
-                "\" files cannot decode from memory";
-        return std::nullopt;
-    }
-    const auto failed = [&](const char* otherwise) {
-        std::string reason = detail::libraryText(in->geterror());
-        if (reason.empty()) reason = detail::libraryText(firstLine(printed.finish()));
-        if (reason.empty()) reason = otherwise;
-        error = "cannot read " + shown + ": " + reason;
-        return std::nullopt;
-    };
-    OIIO::ImageSpec config, spec;
-    config.attribute("oiio:UnassociatedAlpha", 1);  // colour as stored, never multiplied by alpha on the way in
-    if (!in->open(path, spec, config)) return failed("not a readable image");
-    // The header's word is not taken for what to allocate: a few bytes can
-    // claim any size. Images as large as versor's largest frame are read.
-    constexpr int kMaxChannels = 4;
-    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.nchannels > kMaxChannels ||
-        std::int64_t(spec.width) * spec.height > scene::Limits::maxPixels) {
-        error = "cannot read " + shown + ": it claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                " pixels of " + std::to_string(spec.nchannels) + " channels; versor reads at most " +
-                std::to_string(scene::Limits::maxPixels) + " pixels of 1 to 4 channels";
-        return std::nullopt;
-    }
-
-    ImageFile image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.channels = spec.nchannels;
-    image.alphaChannel = spec.alpha_channel;
-    image.straightAlpha = spec.alpha_channel >= 0 && spec.get_int_attribute("oiio:UnassociatedAlpha") == 1;
-    for (const OIIO::ParamValue& p : spec.extra_attribs)
-        if (p.type() == OIIO::TypeDesc::STRING) image.text.emplace_back(p.name().string(), p.get_string());
-    const std::size_t values = std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels);
-    if (content == ImageContent::Pixels) {
-        image.pixels.resize(values);
-        if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
-            return failed("its pixels cannot be decoded");
-    } else if (content == ImageContent::Verify) {
-        std::vector<unsigned char> scratch(values);
-        if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, scratch.data()))
-            return failed("its pixels cannot be decoded");
-    }
-    in->close();
-    return image;
+    return imaging::imageLibrary().decode(bytes, path, content, error);
 }
 
 }  // namespace versor::render

@@ -10,24 +10,50 @@
 #include <array>
 
 #include "gl_backends.hpp"
+#include "gl_library.hpp"
 #include "versor/render/render_error.hpp"
 
 namespace versor::render::backends {
 
 namespace {
+constexpr const char* kLibrary = "libOSMesa.so.8";
+
+// The OSMesa calls versor makes, from libOSMesa opened on first use (gl_library.hpp).
+struct OsmesaApi {
+    decltype(&OSMesaCreateContextAttribs) CreateContextAttribs = nullptr;
+    decltype(&OSMesaMakeCurrent) MakeCurrent = nullptr;
+    decltype(&OSMesaGetProcAddress) GetProcAddress = nullptr;
+    decltype(&OSMesaGetCurrentContext) GetCurrentContext = nullptr;
+    decltype(&OSMesaDestroyContext) DestroyContext = nullptr;
+};
+
+const OsmesaApi& osmesa() {
+    static const OsmesaApi loaded = [] {
+        void* library = detail::openGlLibrary(kLibrary, "libosmesa6");
+        OsmesaApi api;
+        api.CreateContextAttribs = detail::librarySymbol<decltype(&OSMesaCreateContextAttribs)>(library, kLibrary, "OSMesaCreateContextAttribs");
+        api.MakeCurrent = detail::librarySymbol<decltype(&OSMesaMakeCurrent)>(library, kLibrary, "OSMesaMakeCurrent");
+        api.GetProcAddress = detail::librarySymbol<decltype(&OSMesaGetProcAddress)>(library, kLibrary, "OSMesaGetProcAddress");
+        api.GetCurrentContext = detail::librarySymbol<decltype(&OSMesaGetCurrentContext)>(library, kLibrary, "OSMesaGetCurrentContext");
+        api.DestroyContext = detail::librarySymbol<decltype(&OSMesaDestroyContext)>(library, kLibrary, "OSMesaDestroyContext");
+        return api;
+    }();
+    return loaded;
+}
+
 class OsmesaContext final : public GlContext {
 public:
     OsmesaContext() {
         const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                                   OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                   OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-        context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+        context_ = osmesa().CreateContextAttribs(attributes, nullptr);
         if (!context_)
             throw RenderError("OSMesa could not create an OpenGL 4.5 core context (OSMesaCreateContextAttribs failed); "
                               "is Mesa's libOSMesa (Debian: libosmesa6) installed?");
         try {
             makeCurrent();
-            functions_ = loadGlFunctions(OSMesaGetProcAddress, "OSMesaGetProcAddress");
+            functions_ = loadGlFunctions(osmesa().GetProcAddress, "OSMesaGetProcAddress");
             describe(functions_, "osmesa");
         } catch (...) {
             release();
@@ -37,7 +63,7 @@ public:
     ~OsmesaContext() override { release(); }
 
     void makeCurrent() override {
-        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide))
+        if (!osmesa().MakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide))
             throw RenderError("OSMesa could not make its context current (OSMesaMakeCurrent failed)");
     }
 
@@ -45,8 +71,8 @@ private:
     void release() {
         // Release the context from the thread before destroying it; Mesa
         // frees a current context's drawable only when it is unbound.
-        if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-        OSMesaDestroyContext(context_);
+        if (osmesa().GetCurrentContext() == context_) osmesa().MakeCurrent(nullptr, nullptr, 0, 0, 0);
+        osmesa().DestroyContext(context_);
     }
 
     static constexpr int kSide = 16;

@@ -55,13 +55,15 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                             const std::atomic<bool>& stop) {
     const auto start = Clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-    if (const auto problem = writerProblem(request.pattern.extension(), scene.output.transparent()))
-        throw UnsupportedRequest(*problem);
     std::unique_ptr<GlContext> ownContext;
     GlContext* context = request.context;
     if (context) context->makeCurrent();
     else context = (ownContext = createOffscreenContext(request.backend)).get();
     FrameRenderer renderer(scene, request.size, *context);
+    // Asked once the GL has started: the answer may wait for the image
+    // library to load (imaging/image_library.hpp), which the GL's start-up overlaps.
+    if (const auto problem = writerProblem(request.pattern.extension(), scene.output.transparent()))
+        throw UnsupportedFormat(*problem);
     const int channels = renderer.alpha() ? 4 : 3;
 
     RenderReport report;

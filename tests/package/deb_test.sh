@@ -1,6 +1,7 @@
 #!/bin/bash
 # The .deb: CPack builds versor_<version>_amd64.deb from this build, its
-# Depends name the shared libraries versor links, and the package unpacked
+# Depends name the shared libraries versor and its image plugin link and the GL
+# libraries it opens, and the package unpacked
 # into a scratch root runs: `versor --version`, then a frame rendered.
 # usage: deb_test.sh BUILD_DIR VERSION SCRATCH
 set -euo pipefail
@@ -13,10 +14,11 @@ deb="$scratch/versor_${version}_amd64.deb"
 [ -f "$deb" ] || fail "no $deb: $(ls "$scratch")"
 depends=$(dpkg-deb -f "$deb" Depends)
 for library in libosmesa6 libopenimageio2.4 libxxhash0 libc6; do
-    case ", $depends," in *", $library "*) ;; *) fail "Depends lacks $library: $depends" ;; esac
+    case ", $depends," in *", $library "* | *", $library,"*) ;; *) fail "Depends lacks $library: $depends" ;; esac
 done
 contents=$(dpkg-deb -c "$deb")
 grep -q '\./usr/lib/cmake/versor/versorConfig.cmake$' <<<"$contents" || fail "the package lacks the CMake package"
+grep -q '\./usr/lib/versor/versor-imaging.so$' <<<"$contents" || fail "the package lacks the image plugin"
 dpkg -x "$deb" "$scratch/root"
 "$scratch/root/usr/bin/versor" --version | grep -qx "versor $version" || fail "the unpacked versor does not say its version"
 "$scratch/root/usr/bin/versor" render --demo --frame 0 --size 32x24 -q -o "$scratch/frames" || fail "the unpacked versor cannot render"

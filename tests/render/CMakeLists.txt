@@ -3,7 +3,8 @@ add_executable(render_tests render_test.cpp framing_test.cpp overlay_test.cpp re
 target_link_libraries(render_tests PRIVATE versor::render versor::scene PkgConfig::OIIO versor_test_main versor::compile_options)
 # renderer/src for gl.hpp: gl_failure_test injects GL failures through the
 # context's table of entry points.
-target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/src)
+target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/src
+  ${PROJECT_SOURCE_DIR}/imaging/src)
 target_compile_definitions(render_tests PRIVATE VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   VERSOR_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 # Every render test on each GL backend this build has: render/egl/...,

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gl.hpp"  // renderer/src: the table a context hands the renderer
+#include "gl_library.hpp"
 #include "render_test_support.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
@@ -161,4 +162,19 @@ TEST_CASE("a GL that fails while finishing a frame fails the render naming that 
         CHECK(render::isCompleteFrame((dir / name).string(), 64, 64, 3));
     CHECK_FALSE(fs::exists(dir / "frame_0003.png"));
     checkAllDeleted();
+}
+
+TEST_CASE("a GL library that cannot be opened, or lacks a call, fails naming the file and the Debian package") {
+    std::string message;
+    try {
+        render::detail::openGlLibrary("libversor-test-no-such-gl.so.1", "libversor-test-gl1");
+    } catch (const render::RenderError& e) {
+        message = e.what();
+    }
+    CHECK(message.find("cannot load libversor-test-no-such-gl.so.1: ") == 0);
+    CHECK(message.find("install the Debian package libversor-test-gl1") != std::string::npos);
+    void* c = render::detail::openGlLibrary("libc.so.6", "libc6");
+    CHECK(render::detail::glLibrarySymbol(c, "libc.so.6", "malloc") != nullptr);
+    CHECK_THROWS_WITH_AS(render::detail::glLibrarySymbol(c, "libc.so.6", "eglVersorTestMissing"),
+                         doctest::Contains("libc.so.6 has no eglVersorTestMissing"), render::RenderError);
 }

@@ -46,7 +46,17 @@ struct EncodeOptions {
 };
 
 /// The "png:filter" value OpenImageIO passes to libpng's png_set_filter.
-int pngFilterFlags(PngFilter filter);
+inline int pngFilterFlags(PngFilter filter) {
+    switch (filter) {  // PNG_FILTER_NONE ... PNG_ALL_FILTERS in png.h
+        case PngFilter::None: return 0x08;
+        case PngFilter::Sub: return 0x10;
+        case PngFilter::Up: return 0x20;
+        case PngFilter::Average: return 0x40;
+        case PngFilter::Paeth: return 0x80;
+        case PngFilter::Adaptive: return 0xF8;
+    }
+    return 0x08;
+}
 
 /// Why versor cannot write files named like `extension` (".png"), or nothing
 /// when it can: OpenImageIO has no writer for them, its writer cannot encode

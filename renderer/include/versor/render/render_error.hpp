@@ -17,4 +17,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The request's frame pattern names a format that cannot be written (with alpha).
+class UnsupportedFormat : public UnsupportedRequest {
+public:
+    using UnsupportedRequest::UnsupportedRequest;
+};
+
 }  // namespace versor::render
