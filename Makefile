@@ -8,7 +8,7 @@ FUZZ_SECONDS ?= 600
 JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON
 
-.PHONY: all deps build demo deb test sanitize fuzz-build fuzz fuzz-ci bench update-goldens clean
+.PHONY: all deps build demo deb test sanitize fuzz-build fuzz fuzz-ci bench bench-peers update-goldens clean
 
 all: build
 
@@ -71,6 +71,14 @@ bench: build
 	@$(BUILD)/bin/quat_bench
 	@$(BUILD)/bin/key_file_bench
 	@$(BUILD)/bin/gltf_bench
+
+# versor beside VTK 9.1 on W1 and W2 (bench/peers/compare.py; docs/performance.md), in
+# alternating whole-process runs. PEER_ROUNDS rounds a workload.
+PEER_ROUNDS ?= 5
+bench-peers: build
+	@scripts/install-deps bench/peers/deps.txt
+	@xvfb-run -a -s "-screen 0 1920x1080x24" /usr/bin/python3 bench/peers/compare.py $(BUILD)/bin/versor $(PEER_ROUNDS) \
+	  bench/workloads/w1-icosphere-20k.toml bench/workloads/w1-icosphere-82k.toml bench/workloads/w2-cube.toml
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
