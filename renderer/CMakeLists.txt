@@ -58,6 +58,8 @@ versor_add_library(render
     src/content_hash.cpp
     src/frame_inspection.cpp
     src/frame_files.cpp
+    src/frame_file_sink.cpp
+    src/frame_pipeline.cpp
     src/frame_renderer.cpp
     src/gl_context.cpp
     src/gl_functions.cpp

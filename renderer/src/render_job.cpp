@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <deque>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <mutex>
-#include <system_error>
-#include <thread>
 
-#include "bounded_queue.hpp"
+#include "frame_file_sink.hpp"
+#include "frame_pipeline.hpp"
 #include "versor/render/frame_inspection.hpp"
+#include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/scene/animation.hpp"
 
@@ -19,27 +17,32 @@ namespace versor::render {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-struct PendingFrame {
-    std::int64_t frame = 0;
-    double time = 0;
-    Image image;
-};
-
-// Frames in flight: enough to keep every encoder busy while the drawing
-// thread works ahead, capped so large frames never hold more than ~512 MiB.
-// Frames in flight: one per encoder, the ones the GL is finishing, and one
-// more so the drawing thread can work ahead; capped so large frames never
-// hold more than ~512 MiB.
+// Frames in flight: one per encoder, the ones the GL is finishing, one more
+// so the drawing thread can work ahead, and one held back for each sink that
+// needs order; capped so large frames never hold more than ~512 MiB.
 std::size_t buffersInFlight(const FrameSize& size, int jobs) {
     const double frameBytes = double(size.width) * size.height * Image::kStride;
     const auto byMemory = std::size_t(std::max(double(FrameRenderer::kFramesInFlight + 1), (512.0 * 1024 * 1024) / frameBytes));
     return std::min<std::size_t>(std::size_t(jobs) + FrameRenderer::kFramesInFlight + 1, byMemory);
 }
 
-std::string timeText(double t) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", t);
-    return buffer;
+// A frame file an earlier run left, back into a buffer, for sinks that show
+// every frame (a preview of a resumed render). Empty when it cannot be read.
+bool loadEarlierFrame(const std::string& path, int channels, Image& image, std::string& error) {
+    const auto file = readImageFile(path, FinalSymlink::Refuse, ImageContent::Pixels, error);
+    if (!file) return false;
+    image.width = file->width;
+    image.height = file->height;
+    image.alpha = channels == 4;
+    image.pixels.assign(image.byteCount(), 255);
+    const int c = file->channels;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            auto* out = image.pixels.data() + std::size_t(image.height - 1 - y) * image.rowBytes() + std::size_t(x) * Image::kStride;
+            const float* in = file->pixels.data() + (std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * std::size_t(c);
+            for (int k = 0; k < std::min(c, 4); ++k) out[k] = std::uint8_t(std::clamp(in[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+        }
+    return true;
 }
 }  // namespace
 
@@ -79,7 +82,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     if (!stamp) throw RenderError(stampError);
     report.stamp = *stamp;
 
-    // Metadata common to every frame; the frame's own entries are appended per frame.
+    // Metadata common to every frame; the file sink appends the frame's own.
     FrameMetadata common;
     common.text = {{"Software", request.software},
                    {"versor:scene", scene.file},
@@ -87,133 +90,94 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                    {"versor:gl_renderer", context->info().renderer},
                    {"versor:gl_version", context->info().version},
                    {kStampAttribute, stamp->text()}};
-    std::mutex filesMutex;
+    detail::FrameFileSink files(request.outputDirectory, request.pattern, common, request.encode, start);
+    std::vector<FrameSink*> sinks{&files};
+    sinks.insert(sinks.end(), request.sinks.begin(), request.sinks.end());
 
     const int jobs = std::max(1, request.jobs);
-    const std::size_t buffers = buffersInFlight(request.size, jobs);
-    detail::BoundedQueue<PendingFrame> toEncode(buffers);
-    detail::BoundedQueue<Image> freeBuffers(buffers);
-    for (std::size_t i = 0; i < buffers; ++i) freeBuffers.push(Image{});
+    detail::FramePipeline pipeline(sinks, jobs, buffersInFlight(request.size, jobs) + request.sinks.size());
+    const bool showEarlierFrames = pipeline.wantsEarlierFrames();
 
-    std::atomic<std::int64_t> written{0};
-    std::atomic<double> encodeSeconds{0};
-    std::atomic<bool> failed{false};
-    std::atomic<double> firstFrame{-1};
-    std::mutex errorMutex;
-    std::string error;
-
-    std::vector<std::thread> encoders;
-    const auto encode = [&] {
-        FrameMetadata metadata;
-        while (auto pending = toEncode.pop()) {
-            if (!failed) {
-                const auto encodeStart = Clock::now();
-                std::optional<std::string> message;
-                try {
-                    metadata.text = common.text;
-                    metadata.text.emplace_back("versor:frame", std::to_string(pending->frame));
-                    metadata.text.emplace_back("versor:time", timeText(pending->time));
-                    WrittenFile file;
-                    message = writeImageFile(pathOf(pending->frame), pending->image, metadata, request.encode, &file);
-                    if (!message) {
-                        std::lock_guard lock(filesMutex);
-                        report.files.push_back({pending->frame, request.pattern.fileName(pending->frame), file.bytes, file.hash});
-                    }
-                } catch (const std::exception& e) {  // out of memory: an exception must not end the thread
-                    message = std::string("cannot write ") + pathOf(pending->frame) + ": " + e.what();
-                }
-                encodeSeconds += std::chrono::duration<double>(Clock::now() - encodeStart).count();
-                if (message) {
-                    std::lock_guard lock(errorMutex);
-                    if (!failed.exchange(true)) error = "frame " + std::to_string(pending->frame) + ": " + *message;
-                } else {
-                    double expected = -1;
-                    firstFrame.compare_exchange_strong(expected, elapsed());
-                    ++written;
-                }
-            }
-            freeBuffers.push(std::move(pending->image));
-        }
+    std::int64_t submitted = 0;  // the next frame's SinkFrame::order
+    std::vector<scene::ObjectState> states;
+    // Frames drawn whose pixels the GL is still copying out, oldest first.
+    std::deque<detail::DrawnFrame> drawn;
+    auto t0 = Clock::now();
+    const auto lap = [&t0](double& stage) {
+        const auto now = Clock::now();
+        stage += std::chrono::duration<double>(now - t0).count();
+        t0 = now;
     };
-
-    const auto finish = [&] {
-        toEncode.close();
-        for (std::thread& t : encoders) t.join();
+    const auto progressed = [&] {
+        report.progress.written = files.written();
+        report.progress.seconds = elapsed();
+        if (onProgress) onProgress(report.progress);
     };
-    try {
-        for (int j = 0; j < jobs; ++j) encoders.emplace_back(encode);
-    } catch (const std::system_error& e) {  // the system has no thread to give: join those started
-        finish();
-        throw RenderError(std::string("cannot start an encoder thread: ") + e.what());
-    }
-    try {
-        std::vector<scene::ObjectState> states;
-        // Frames drawn whose pixels the GL is still copying out, oldest first.
-        std::deque<PendingFrame> drawn;
-        auto t0 = Clock::now();
-        const auto lap = [&t0](double& stage) {
-            const auto now = Clock::now();
-            stage += std::chrono::duration<double>(now - t0).count();
-            t0 = now;
-        };
-        const auto handOver = [&] {
-            t0 = Clock::now();
-            try {
-                renderer.read(drawn.front().image);
-            } catch (const RenderError& e) {  // the GL failed (a lost GPU): say which frame it was finishing
-                throw RenderError("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
-            }
-            lap(report.stages.read);
-            toEncode.push(std::move(drawn.front()));
-            drawn.pop_front();
-            report.progress.written = written;
-            report.progress.seconds = elapsed();
-            if (onProgress) onProgress(report.progress);
-        };
-        for (const std::int64_t f : request.frames) {
-            if (stop || failed) break;
-            if (request.resume) {
-                const FrameOnDisk disk = inspectFrame(pathOf(f));
-                const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height, channels);
-                if (!mismatch) {
-                    ++report.progress.skipped;
-                    std::lock_guard lock(filesMutex);
-                    report.files.push_back({f, request.pattern.fileName(f), disk.bytes, disk.hash});
-                    continue;
-                }
-                if (disk.exists) ++report.redrawn[*mismatch];
-            }
-            t0 = Clock::now();
-            std::optional<Image> buffer = freeBuffers.pop();
-            lap(report.stages.waitForBuffer);
-            const double time = scene.output.timeOfFrame(f);
-            scene::evaluateScene(scene, time, states);
-            lap(report.stages.evaluate);
-            // Draw this frame before reading the previous one, so the GL
-            // finishes that one while this one is being set up.
-            try {
-                renderer.draw(states);
-            } catch (const RenderError& e) {
-                throw RenderError("frame " + std::to_string(f) + ": " + e.what());
-            }
-            lap(report.stages.draw);
-            drawn.push_back({f, time, std::move(*buffer)});
-            if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
+    const auto handOver = [&] {
+        t0 = Clock::now();
+        try {
+            renderer.read(drawn.front().image);
+        } catch (const RenderError& e) {  // the GL failed (a lost GPU): say which frame it was finishing
+            throw RenderError("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
         }
-        while (!drawn.empty()) handOver();
-    } catch (...) {
-        finish();  // the encoders finish the frames they hold before the error travels on
-        throw;
+        lap(report.stages.read);
+        pipeline.submit(std::move(drawn.front()));
+        drawn.pop_front();
+        progressed();
+    };
+    bool drewAll = true;
+    for (const std::int64_t f : request.frames) {
+        if (stop || pipeline.failed()) {
+            drewAll = false;
+            break;
+        }
+        const double time = scene.output.timeOfFrame(f);
+        if (request.resume) {
+            const FrameOnDisk disk = inspectFrame(pathOf(f));
+            const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height, channels);
+            if (!mismatch) {
+                ++report.progress.skipped;
+                files.keep({f, request.pattern.fileName(f), disk.bytes, disk.hash});
+                if (showEarlierFrames) {
+                    // Frames before it go first, so a sink that needs order gets them in order.
+                    while (!drawn.empty()) handOver();
+                    Image image = pipeline.takeBuffer();
+                    std::string error;
+                    if (!loadEarlierFrame(pathOf(f), channels, image, error))
+                        throw RenderError("frame " + std::to_string(f) + ": " + error);
+                    pipeline.submit({f, submitted++, time, true, std::move(image)});
+                }
+                continue;
+            }
+            if (disk.exists) ++report.redrawn[*mismatch];
+        }
+        t0 = Clock::now();
+        Image buffer = pipeline.takeBuffer();
+        lap(report.stages.waitForBuffer);
+        scene::evaluateScene(scene, time, states);
+        lap(report.stages.evaluate);
+        // Draw this frame before reading the previous one, so the GL
+        // finishes that one while this one is being set up.
+        try {
+            renderer.draw(states);
+        } catch (const RenderError& e) {
+            throw RenderError("frame " + std::to_string(f) + ": " + e.what());
+        }
+        lap(report.stages.draw);
+        drawn.push_back({f, submitted++, time, false, std::move(buffer)});
+        if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
     }
-    finish();
-    if (failed) throw RenderError(error);
-    report.interrupted = stop && written + report.progress.skipped < report.progress.total;
-    report.progress.written = written;
+    while (!drawn.empty()) handOver();
+    // An exception above leaves through the pipeline's destructor, which lets
+    // the encoders finish the frames they hold; sinks that write one file of
+    // every frame then publish nothing.
+    if (const auto error = pipeline.finish(drewAll)) throw RenderError(*error);
+    report.progress.written = files.written();
+    report.interrupted = stop && report.progress.written + report.progress.skipped < report.progress.total;
     report.progress.seconds = elapsed();
-    report.firstFrameSeconds = firstFrame;
-    report.stages.encode = encodeSeconds;
-    std::sort(report.files.begin(), report.files.end(),
-              [](const FrameRecord& a, const FrameRecord& b) { return a.frame < b.frame; });
+    report.firstFrameSeconds = files.firstFileSeconds();
+    report.stages.encode = pipeline.sinkSeconds();
+    report.files = files.records();
     return report;
 }
 

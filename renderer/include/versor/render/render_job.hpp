@@ -1,10 +1,12 @@
 #pragma once
-// Rendering a sequence of frames to files.
+// Rendering a sequence of frames to files, and to any other frame sinks.
 //
 // One thread owns the GL context and draws; `jobs` encoder threads turn
-// frames into files. Frames travel between them through a bounded queue of
-// reused pixel buffers, so drawing and encoding overlap, every core works,
-// and memory stays the same however many frames there are.
+// frames into files, and a sink that needs the frames in order (a preview
+// video) gets them in order on a thread of its own. Frames travel between
+// them through a bounded set of reused pixel buffers, so drawing and
+// encoding overlap, every core works, and memory stays the same however
+// many frames there are.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -14,6 +16,7 @@
 
 #include "versor/render/frame_files.hpp"
 #include "versor/render/frame_renderer.hpp"
+#include "versor/render/frame_sink.hpp"
 #include "versor/render/gl_context.hpp"
 #include "versor/render/render_stamp.hpp"
 #include "versor/scene/frames.hpp"
@@ -36,6 +39,10 @@ struct RenderRequest {
     /// suite of scenes pays for one context; null: one is made for this call.
     GlContext* context = nullptr;
     Backend backend = Backend::Auto;  ///< the backend to start when `context` is null
+    /// Where every frame goes besides its file (a preview): each sink sees
+    /// every frame of `frames`, kept frames of a resumed run too if it
+    /// wants them, and is finished before renderSequence returns or throws.
+    std::vector<FrameSink*> sinks;
 };
 
 struct RenderProgress {
@@ -84,7 +91,7 @@ std::vector<std::int64_t> framesOf(const scene::FrameRange& range);
 /// Renders the request into its output folder, which must exist. Calls
 /// `onProgress` from the drawing thread after each frame is handed to the
 /// encoders. Stops early, keeping every finished frame, when `stop` becomes
-/// true. Throws RenderError (with the frame number and the system's reason)
+/// true. A sink's error stops the render like a failed write. Throws RenderError (with the frame number and the system's reason)
 /// when the GL or a write fails, after which every file under a frame's name
 /// is whole; UnsupportedRequest when the GL or the pattern's format cannot
 /// honour the request.

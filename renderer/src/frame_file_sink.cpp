@@ -1,0 +1,56 @@
+#include "frame_file_sink.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+namespace versor::render::detail {
+
+namespace {
+// Every digit a double needs to read back the same.
+std::string timeText(double t) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", t);
+    return buffer;
+}
+}  // namespace
+
+FrameFileSink::FrameFileSink(std::string directory, FramePattern pattern, FrameMetadata common, EncodeOptions encode,
+                             std::chrono::steady_clock::time_point start)
+    : directory_(std::move(directory)), pattern_(std::move(pattern)), common_(std::move(common)), encode_(encode),
+      start_(start) {}
+
+std::optional<std::string> FrameFileSink::consume(const SinkFrame& frame) {
+    FrameMetadata metadata = common_;
+    metadata.text.emplace_back("versor:frame", std::to_string(frame.frame));
+    metadata.text.emplace_back("versor:time", timeText(frame.time));
+    const std::string path = (std::filesystem::path(directory_) / pattern_.fileName(frame.frame)).string();
+    WrittenFile file;
+    std::optional<std::string> message;
+    try {
+        message = writeImageFile(path, frame.image, metadata, encode_, &file);
+    } catch (const std::exception& e) {  // out of memory
+        message = "cannot write " + path + ": " + e.what();
+    }
+    if (message) return message;
+    keep({frame.frame, pattern_.fileName(frame.frame), file.bytes, file.hash});
+    double expected = -1;
+    firstFile_.compare_exchange_strong(
+        expected, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    ++written_;
+    return std::nullopt;
+}
+
+void FrameFileSink::keep(FrameRecord record) {
+    std::lock_guard lock(recordsMutex_);
+    records_.push_back(std::move(record));
+}
+
+std::vector<FrameRecord> FrameFileSink::records() const {
+    std::lock_guard lock(recordsMutex_);
+    std::vector<FrameRecord> sorted = records_;
+    std::sort(sorted.begin(), sorted.end(), [](const FrameRecord& a, const FrameRecord& b) { return a.frame < b.frame; });
+    return sorted;
+}
+
+}  // namespace versor::render::detail
