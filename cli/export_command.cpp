@@ -32,6 +32,10 @@ Command addExportCommand(CLI::App& app) {
         }
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return kBadInput;
+        if (const auto refusal = scene::exportRefusal(*scene)) {
+            std::cerr << "versor export: " << scene::printable(o->path, 4096) << ": error: " << *refusal << "\n";
+            return kBadInput;
+        }
         std::string bytes;
         if (const auto problem = scene::exportGltf(*scene, extension == ".glb", bytes)) {
             std::cerr << "versor export: error: " << *problem << "\n";

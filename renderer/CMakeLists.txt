@@ -63,6 +63,7 @@ versor_add_library(render
     src/gl_functions.cpp
     src/gl_objects.cpp
     src/image_file.cpp
+    src/texture_images.cpp
     src/png_structure.cpp
     src/readback_ring.cpp
     src/render_stamp.cpp

@@ -37,12 +37,39 @@ BoundingSphere meshSphere(const scene::Mesh& mesh) {
         sphere.radius = std::max(sphere.radius, glm::length(glm::dvec3(v.position) - sphere.center));
     return sphere;
 }
+
+// A skinned mesh's spheres, one per joint, in that joint's space: about the
+// vertices the joint moves, each carried by its inverse bind matrix. A
+// skinned vertex is a weighted mean of those carried points placed by their
+// joints, so it lies within the spheres placed in the world (glTF 2.0, "Skins").
+std::vector<BoundingSphere> jointSpheres(const scene::Mesh& mesh, const scene::Skin& skin) {
+    const std::size_t n = skin.joints.size();
+    std::vector<glm::dvec3> lo(n, glm::dvec3(std::numeric_limits<double>::max())), hi(n, glm::dvec3(std::numeric_limits<double>::lowest()));
+    const auto each = [&](const auto& visit) {
+        for (std::size_t v = 0; v < mesh.vertices.size() && v < mesh.skin.size(); ++v)
+            for (std::size_t c = 0; c < 4; ++c)
+                if (mesh.skin[v].weights[c] > 0 && mesh.skin[v].joints[c] < n) {
+                    const std::size_t j = mesh.skin[v].joints[c];
+                    visit(j, glm::dvec3(skin.inverseBind[j] * glm::dvec4(glm::dvec3(mesh.vertices[v].position), 1.0)));
+                }
+    };
+    each([&](std::size_t j, const glm::dvec3& p) { lo[j] = glm::min(lo[j], p), hi[j] = glm::max(hi[j], p); });
+    std::vector<BoundingSphere> spheres(n, BoundingSphere{glm::dvec3(0), -1.0});  // radius < 0: the joint moves no vertex
+    for (std::size_t j = 0; j < n; ++j)
+        if (lo[j].x <= hi[j].x) spheres[j] = {(lo[j] + hi[j]) * 0.5, 0.0};
+    each([&](std::size_t j, const glm::dvec3& p) { spheres[j].radius = std::max(spheres[j].radius, glm::length(p - spheres[j].center)); });
+    return spheres;
+}
 }  // namespace
 
 BoundingSphere animationBounds(const scene::Scene& scene) {
     std::vector<BoundingSphere> own(scene.objects.size());
-    for (std::size_t o = 0; o < scene.objects.size(); ++o)
-        if (scene.objects[o].mesh) own[o] = meshSphere(*scene.objects[o].mesh);
+    std::vector<std::vector<BoundingSphere>> joints(scene.objects.size());
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+        if (!scene.objects[o].mesh) continue;
+        if (scene.objects[o].skin) joints[o] = jointSpheres(*scene.objects[o].mesh, *scene.objects[o].skin);
+        else own[o] = meshSphere(*scene.objects[o].mesh);
+    }
     // Every mesh's sphere carried to the world at every sampled frame; then
     // one sphere about the middle of their extent that holds them all. A
     // single object turning about its own centre gives back its own sphere.
@@ -56,6 +83,18 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
         scene::evaluateScene(scene, scene.output.timeOfFrame(frame), states);
         for (std::size_t o = 0; o < scene.objects.size(); ++o) {
             if (!scene.objects[o].mesh) continue;
+            if (const auto& skin = scene.objects[o].skin) {
+                for (std::size_t j = 0; j < joints[o].size(); ++j) {
+                    if (joints[o][j].radius < 0) continue;
+                    const glm::dmat4& world = states[skin->joints[j]].world;
+                    const glm::dvec3 centre(world * glm::dvec4(joints[o][j].center, 1.0));
+                    const double radius = joints[o][j].radius * largestStretch(glm::dmat3(world));
+                    placed.push_back({centre, radius});
+                    lo = glm::min(lo, centre - radius);
+                    hi = glm::max(hi, centre + radius);
+                }
+                continue;
+            }
             const glm::dvec3 centre(states[o].world * glm::dvec4(own[o].center, 1.0));
             const double radius = own[o].radius * largestStretch(glm::dmat3(states[o].world));
             placed.push_back({centre, radius});

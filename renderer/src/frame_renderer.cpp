@@ -17,6 +17,7 @@
 #include "gl_objects.hpp"
 #include "readback_ring.hpp"
 #include "shaders.hpp"
+#include "texture_images.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/scene/loader.hpp"
 
@@ -28,7 +29,7 @@ namespace {
 
 struct GpuMesh {
     GlVertexArray vao;
-    GlBuffer vbo, ibo;
+    GlBuffer vbo, ibo, texcoords, skin;
     GLsizei indexCount = 0;
 };
 
@@ -50,9 +51,51 @@ GpuMesh upload(const GlFunctions& gl, const scene::Mesh& mesh) {
         gl.EnableVertexAttribArray(a);
         gl.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(scene::Vertex), reinterpret_cast<const void*>(offsets[a]));
     }
+    // glTF parts: texcoords (location 3), joints and weights (4 and 5), in buffers of their own.
+    if (!mesh.texcoords.empty()) {
+        g.texcoords = GlBuffer(gl);
+        gl.BindBuffer(GL_ARRAY_BUFFER, g.texcoords.id());
+        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.texcoords.size() * sizeof(mesh.texcoords[0])), mesh.texcoords.data(),
+                      GL_STATIC_DRAW);
+        gl.EnableVertexAttribArray(3);
+        gl.VertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(mesh.texcoords[0]), nullptr);
+    }
+    if (!mesh.skin.empty()) {
+        g.skin = GlBuffer(gl);
+        gl.BindBuffer(GL_ARRAY_BUFFER, g.skin.id());
+        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.skin.size() * sizeof(scene::VertexSkin)), mesh.skin.data(), GL_STATIC_DRAW);
+        gl.EnableVertexAttribArray(4);
+        gl.VertexAttribIPointer(4, 4, GL_UNSIGNED_SHORT, sizeof(scene::VertexSkin),
+                                reinterpret_cast<const void*>(offsetof(scene::VertexSkin, joints)));
+        gl.EnableVertexAttribArray(5);
+        gl.VertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, sizeof(scene::VertexSkin),
+                               reinterpret_cast<const void*>(offsetof(scene::VertexSkin, weights)));
+    }
     gl.BindVertexArray(0);
     g.indexCount = GLsizei(mesh.indices.size());
     return g;
+}
+
+// A base colour image on the GL with its sampler's settings: sRGB-encoded
+// texels, decoded to linear light by the GL when sampled; mipmaps made when
+// the minification filter uses them.
+GlTexture uploadTexture(const GlFunctions& gl, const scene::TextureImage& image, const scene::TextureSampler& sampler) {
+    const TexturePixels pixels = decodeTextureImage(image);
+    GlTexture texture(gl);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, texture.id());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Rows top first: texture coordinate v = 0 is the image's top row, as glTF's is.
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, pixels.width, pixels.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  pixels.rgba.data());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, sampler.wrapS);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, sampler.wrapT);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, sampler.magFilter);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, sampler.minFilter);
+    if (sampler.minFilter != GL_NEAREST && sampler.minFilter != GL_LINEAR) gl.GenerateMipmap(GL_TEXTURE_2D);
+    gl.ActiveTexture(GL_TEXTURE0);
+    return texture;
 }
 
 // The sRGB transfer function, inverted: colours in scene files are sRGB.
@@ -92,14 +135,22 @@ struct FrameRenderer::Impl {
     Lighting lighting;
     std::vector<glm::vec3> albedo;  ///< each object's colour in linear light
     ReadbackRing readback;
-    GlProgram program;
-    std::map<const scene::Mesh*, GpuMesh> meshes;
-    RenderTarget draw;
-    std::optional<Resolve> resolve;  ///< with multisampling only
     struct Uniforms {
         GLint model, viewProjection, normalMatrix, albedo, useVertexColor, flat, orthographic, eye, forward, towardLight,
             radiance, ambient;
-    } u{};
+        // The materials variant's own (-1 in the plain program).
+        GLint skinned, hasTexture, alpha, alphaMode, alphaCutoff, unlit;
+    };
+    /// The plain program draws meshes without parts or skin, exactly as
+    /// before glTF materials; the materials program draws glTF parts.
+    GlProgram program, materialProgram;
+    Uniforms u{}, mu{};
+    std::map<const scene::Mesh*, GpuMesh> meshes;
+    std::map<std::pair<const scene::TextureImage*, scene::TextureSampler>, GlTexture> textures;
+    GlBuffer joints;  ///< the Joints uniform block: one skinned object's matrices at a time
+    std::vector<glm::mat4> jointMatrices;
+    RenderTarget draw;
+    std::optional<Resolve> resolve;  ///< with multisampling only
 
     static const FrameSize& checked(const FrameSize& size, const GlContextInfo& info) {
         if (size.samples > info.maxSamples)
@@ -112,6 +163,32 @@ struct FrameRenderer::Impl {
         return size;
     }
 
+    // glTF meshes of a scene have parts (a skin comes only with them).
+    static bool drawnWithMaterials(const scene::Object& o) { return o.mesh && !o.mesh->parts.empty(); }
+
+    Uniforms locate(const GlProgram& p) {
+        const auto loc = [&](const char* name) { return gl.GetUniformLocation(p.id(), name); };
+        return {loc("uModel"), loc("uViewProjection"), loc("uNormalMatrix"), loc("uAlbedo"), loc("uUseVertexColor"),
+                loc("uFlat"), loc("uOrthographic"), loc("uEye"), loc("uForward"), loc("uTowardLight"), loc("uRadiance"),
+                loc("uAmbient"), loc("uSkinned"), loc("uHasTexture"), loc("uAlpha"), loc("uAlphaMode"), loc("uAlphaCutoff"),
+                loc("uUnlit")};
+    }
+
+    // Everything that does not change between frames, set once per program.
+    void setConstants(const GlProgram& p, const Uniforms& v) {
+        gl.UseProgram(p.id());
+        const glm::mat4 viewProjection(view.projection * view.view);
+        gl.UniformMatrix4fv(v.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
+        gl.Uniform1i(v.orthographic, view.orthographic ? 1 : 0);
+        gl.Uniform3fv(v.eye, 1, glm::value_ptr(glm::vec3(view.eye)));
+        gl.Uniform3fv(v.forward, 1, glm::value_ptr(glm::vec3(view.forward)));
+        for (std::size_t i = 0; i < lighting.directional.size(); ++i) {
+            gl.Uniform3fv(v.towardLight + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].towardLight)));
+            gl.Uniform3fv(v.radiance + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].radiance)));
+        }
+        gl.Uniform3fv(v.ambient, 1, glm::value_ptr(glm::vec3(lighting.ambient)));
+    }
+
     Impl(const scene::Scene& s, const FrameSize& fs, const GlContext& context)
         : gl(context.gl()), scene(s), size(checked(fs, context.info())), transparent(s.output.transparent()),
           readback(gl, size.width, size.height) {
@@ -122,14 +199,27 @@ struct FrameRenderer::Impl {
         // has a uniform slot for each.
         if (lighting.directional.size() > scene::Limits::maxLights)
             throw std::logic_error("FrameRenderer: more directional lights than scene::Limits::maxLights");
-        program = linkProgram(gl, shaders::kVertex, shaders::fragment(int(lighting.directional.size())).c_str());
-        const auto loc = [&](const char* name) { return gl.GetUniformLocation(program.id(), name); };
-        u = {loc("uModel"), loc("uViewProjection"), loc("uNormalMatrix"), loc("uAlbedo"), loc("uUseVertexColor"),
-             loc("uFlat"), loc("uOrthographic"), loc("uEye"), loc("uForward"), loc("uTowardLight"), loc("uRadiance"),
-             loc("uAmbient")};
+        const int lights = int(lighting.directional.size());
+        constexpr int kJoints = int(scene::Limits::maxJoints);
+        program = linkProgram(gl, shaders::vertex(false, kJoints).c_str(), shaders::fragment(lights).c_str());
+        u = locate(program);
+        const bool materials = std::any_of(s.objects.begin(), s.objects.end(), drawnWithMaterials);
+        if (materials) {
+            materialProgram = linkProgram(gl, shaders::vertex(true, kJoints).c_str(), shaders::fragment(lights, true).c_str());
+            mu = locate(materialProgram);
+            joints = GlBuffer(gl);
+            gl.BindBuffer(GL_UNIFORM_BUFFER, joints.id());
+            gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(kJoints * sizeof(glm::mat4)), nullptr, GL_DYNAMIC_DRAW);
+            gl.BindBufferBase(GL_UNIFORM_BUFFER, 0, joints.id());
+        }
         for (const scene::Object& o : s.objects) albedo.push_back(toLinear(o.color));
-        for (const scene::Object& o : s.objects)
-            if (o.mesh && !meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(gl, *o.mesh));
+        for (const scene::Object& o : s.objects) {
+            if (!o.mesh) continue;
+            if (!meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(gl, *o.mesh));
+            for (const scene::MeshPart& part : o.mesh->parts)
+                if (part.texture && !textures.count({part.texture.get(), part.sampler}))
+                    textures.emplace(std::pair{part.texture.get(), part.sampler}, uploadTexture(gl, *part.texture, part.sampler));
+        }
         draw = makeRenderTarget(gl, size.width, size.height, size.samples, true);
         if (size.samples > 1) {
             Resolve r;
@@ -141,22 +231,65 @@ struct FrameRenderer::Impl {
             resolve = std::move(r);
         }
 
-        // Everything that does not change between frames is set once.
-        gl.UseProgram(program.id());
-        const glm::mat4 viewProjection(view.projection * view.view);
-        gl.UniformMatrix4fv(u.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
-        gl.Uniform1i(u.orthographic, view.orthographic ? 1 : 0);
-        gl.Uniform3fv(u.eye, 1, glm::value_ptr(glm::vec3(view.eye)));
-        gl.Uniform3fv(u.forward, 1, glm::value_ptr(glm::vec3(view.forward)));
-        for (std::size_t i = 0; i < lighting.directional.size(); ++i) {
-            gl.Uniform3fv(u.towardLight + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].towardLight)));
-            gl.Uniform3fv(u.radiance + GLint(i), 1, glm::value_ptr(glm::vec3(lighting.directional[i].radiance)));
-        }
-        gl.Uniform3fv(u.ambient, 1, glm::value_ptr(glm::vec3(lighting.ambient)));
+        setConstants(program, u);
+        if (materials) setConstants(materialProgram, mu);
         gl.Viewport(0, 0, size.width, size.height);
         gl.Enable(GL_DEPTH_TEST);
         gl.DepthFunc(GL_LESS);
         gl.check("setting up the renderer");
+    }
+
+    // The object's transform and colour uniforms, in the program in use.
+    void setObject(const Uniforms& v, std::size_t i, const std::vector<scene::ObjectState>& states) {
+        const scene::Object& object = scene.objects[i];
+        const glm::dmat4& world = states[i].world;
+        const glm::mat4 model(world);
+        const glm::mat3 normalMatrix(glm::inverseTranspose(glm::dmat3(world)));
+        // A mirroring transform reverses the winding; keep "front" the outside.
+        const bool mirrored = !object.skin && glm::determinant(glm::dmat3(world)) < 0;
+        gl.FrontFace(mirrored ? GL_CW : GL_CCW);
+        gl.UniformMatrix4fv(v.model, 1, GL_FALSE, glm::value_ptr(model));
+        gl.UniformMatrix3fv(v.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+        gl.Uniform3fv(v.albedo, 1, glm::value_ptr(albedo[i]));
+        gl.Uniform1i(v.useVertexColor, object.mesh->hasVertexColors ? 1 : 0);
+        gl.Uniform1i(v.flat, object.shading == scene::Shading::Flat ? 1 : 0);
+    }
+
+    // A skinned object's joint matrices, world(joint) · inverseBind, into the uniform block.
+    void setSkin(const scene::Object& object, const std::vector<scene::ObjectState>& states) {
+        gl.Uniform1i(mu.skinned, object.skin ? 1 : 0);
+        if (!object.skin) return;
+        const scene::Skin& skin = *object.skin;
+        jointMatrices.resize(skin.joints.size());
+        for (std::size_t j = 0; j < skin.joints.size(); ++j)
+            jointMatrices[j] = glm::mat4(states[skin.joints[j]].world * skin.inverseBind[j]);
+        gl.BindBuffer(GL_UNIFORM_BUFFER, joints.id());
+        gl.BufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(jointMatrices.size() * sizeof(glm::mat4)), jointMatrices.data());
+    }
+
+    void drawPart(const scene::MeshPart& part) {
+        if (part.doubleSided) gl.Disable(GL_CULL_FACE);
+        else gl.Enable(GL_CULL_FACE);
+        gl.Uniform1f(mu.alpha, part.alpha);
+        gl.Uniform1i(mu.alphaMode, part.alphaMode == scene::AlphaMode::Opaque ? 0 : part.alphaMode == scene::AlphaMode::Mask ? 1 : 2);
+        gl.Uniform1f(mu.alphaCutoff, part.alphaCutoff);
+        gl.Uniform1i(mu.unlit, part.unlit ? 1 : 0);
+        gl.Uniform1i(mu.hasTexture, part.texture ? 1 : 0);
+        if (part.texture) {
+            gl.ActiveTexture(GL_TEXTURE1);
+            gl.BindTexture(GL_TEXTURE_2D, textures.at({part.texture.get(), part.sampler}).id());
+            gl.ActiveTexture(GL_TEXTURE0);
+        }
+        gl.DrawElements(GL_TRIANGLES, GLsizei(part.indexCount), GL_UNSIGNED_INT,
+                        reinterpret_cast<const void*>(part.firstIndex * sizeof(std::uint32_t)));
+    }
+
+    // How far along the view an object's mesh centre is, to order blended parts.
+    double viewDepth(std::size_t i, const std::vector<scene::ObjectState>& states) const {
+        const scene::Object& o = scene.objects[i];
+        const glm::dmat4& world = o.skin ? states[o.skin->joints.front()].world : states[i].world;
+        const glm::dvec3 centre(world * glm::dvec4(o.skin ? glm::dvec3(0) : o.mesh->bounds.center(), 1.0));
+        return glm::dot(centre - view.eye, view.forward);
     }
 
     void drawFrame(const std::vector<scene::ObjectState>& states) {
@@ -168,26 +301,56 @@ struct FrameRenderer::Impl {
         // transparent background; read() divides alpha back out.
         gl.ClearColor(float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3]));
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        gl.UseProgram(program.id());
+        // Opaque and masked parts first, in object order; blended parts
+        // after them (glTF 2.0, "Alpha Coverage"), back to front by object.
+        std::vector<std::pair<double, std::size_t>> blended;
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const scene::Object& object = scene.objects[i];
             if (!object.mesh) continue;
-            const glm::dmat4& world = states[i].world;
-            const glm::mat4 model(world);
-            const glm::mat3 normalMatrix(glm::inverseTranspose(glm::dmat3(world)));
-            // A mirroring transform reverses the winding; keep "front" the outside.
-            const bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
-            gl.FrontFace(mirrored ? GL_CW : GL_CCW);
-            if (object.mesh->closed) gl.Enable(GL_CULL_FACE);
-            else gl.Disable(GL_CULL_FACE);
-            gl.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(model));
-            gl.UniformMatrix3fv(u.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
-            gl.Uniform3fv(u.albedo, 1, glm::value_ptr(albedo[i]));
-            gl.Uniform1i(u.useVertexColor, object.mesh->hasVertexColors ? 1 : 0);
-            gl.Uniform1i(u.flat, object.shading == scene::Shading::Flat ? 1 : 0);
             const GpuMesh& g = meshes.at(object.mesh.get());
-            gl.BindVertexArray(g.vao.id());
-            gl.DrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+            if (!drawnWithMaterials(object)) {
+                gl.UseProgram(program.id());
+                setObject(u, i, states);
+                if (object.mesh->closed) gl.Enable(GL_CULL_FACE);
+                else gl.Disable(GL_CULL_FACE);
+                gl.BindVertexArray(g.vao.id());
+                gl.DrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+                continue;
+            }
+            bool blends = false, setUp = false;
+            for (const scene::MeshPart& part : object.mesh->parts) {
+                if (part.alphaMode == scene::AlphaMode::Blend) {
+                    blends = true;
+                    continue;
+                }
+                if (!setUp) {
+                    gl.UseProgram(materialProgram.id());
+                    setObject(mu, i, states);
+                    setSkin(object, states);
+                    gl.BindVertexArray(g.vao.id());
+                    setUp = true;
+                }
+                drawPart(part);
+            }
+            if (blends) blended.emplace_back(viewDepth(i, states), i);
+        }
+        if (!blended.empty()) {
+            std::stable_sort(blended.begin(), blended.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+            gl.UseProgram(materialProgram.id());
+            gl.Enable(GL_BLEND);
+            gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            gl.DepthMask(GL_FALSE);
+            for (const auto& [depth, i] : blended) {
+                const scene::Object& object = scene.objects[i];
+                setObject(mu, i, states);
+                setSkin(object, states);
+                const GpuMesh& g = meshes.at(object.mesh.get());
+                gl.BindVertexArray(g.vao.id());
+                for (const scene::MeshPart& part : object.mesh->parts)
+                    if (part.alphaMode == scene::AlphaMode::Blend) drawPart(part);
+            }
+            gl.DepthMask(GL_TRUE);
+            gl.Disable(GL_BLEND);
         }
         GLuint finished = draw.fbo.id();
         if (resolve) {

@@ -75,7 +75,18 @@ namespace versor::render {
     X(PFNGLFLUSHPROC, Flush)                                             \
     X(PFNGLFENCESYNCPROC, FenceSync)                                     \
     X(PFNGLCLIENTWAITSYNCPROC, ClientWaitSync)                           \
-    X(PFNGLDELETESYNCPROC, DeleteSync)
+    X(PFNGLDELETESYNCPROC, DeleteSync)                                   \
+    X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)               \
+    X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                             \
+    X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                           \
+    X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)               \
+    X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)                 \
+    X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                   \
+    X(PFNGLTEXPARAMETERIPROC, TexParameteri)                             \
+    X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                           \
+    X(PFNGLBLENDFUNCPROC, BlendFunc)                                     \
+    X(PFNGLDEPTHMASKPROC, DepthMask)                                     \
+    X(PFNGLUNIFORM1FPROC, Uniform1f)
 
 /// One context's GL: call `gl.Clear(...)` where GL code says `glClear(...)`.
 struct GlFunctions {

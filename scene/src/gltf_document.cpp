@@ -12,7 +12,8 @@
 // - Every other file it would read (a buffer's or an image's uri) goes
 //   through the callbacks below, which resolve it with the scene's
 //   ReadPolicy and read it with readWholeFile; a uri leading outside the
-//   allowed folders is an error. Images are never decoded.
+//   allowed folders is an error. Images are never decoded (their bytes are
+//   kept for the renderer).
 // - Its messages can quote the file (names, uris, the JSON around a syntax
 //   error), so none is shown: each failure is described here instead.
 // - Every accessor is checked here against its bufferView and buffer, every
@@ -200,8 +201,12 @@ bool readFile(std::vector<unsigned char>* out, std::string*, const std::string& 
 
 bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 
-// Images are not drawn: their bytes are accepted and never decoded.
-bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+// Images are never decoded here: their encoded bytes are kept as they are
+// (in Image::image, width and height left unknown), for the renderer to
+// decode when it draws (material.hpp, TextureImage).
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                      int size, void*) {
+    if (bytes && size > 0) image->image.assign(bytes, bytes + size);
     return true;
 }
 
@@ -360,11 +365,15 @@ std::optional<std::string> checkAccessor(const tinygltf::Model& model, int index
     if (index < 0 || std::size_t(index) >= model.accessors.size()) return use() + " names an accessor that does not exist";
     const tinygltf::Accessor& a = model.accessors[std::size_t(index)];
     const auto name = [&] { return use() + " (accessor " + std::to_string(index) + ")"; };  // only for a message
-    const int expected = components == 1   ? TINYGLTF_TYPE_SCALAR
-                         : components == 3 ? TINYGLTF_TYPE_VEC3
-                         : components == 4 ? TINYGLTF_TYPE_VEC4
-                                           : -1;
-    if (a.type != expected) return name() + " must be " + (components == 1 ? "SCALAR" : components == 3 ? "VEC3" : "VEC4");
+    const int expected = components == 1    ? TINYGLTF_TYPE_SCALAR
+                         : components == 2  ? TINYGLTF_TYPE_VEC2
+                         : components == 3  ? TINYGLTF_TYPE_VEC3
+                         : components == 4  ? TINYGLTF_TYPE_VEC4
+                         : components == 16 ? TINYGLTF_TYPE_MAT4
+                                            : -1;
+    if (a.type != expected)
+        return name() + " must be " +
+               (components == 1 ? "SCALAR" : components == 2 ? "VEC2" : components == 3 ? "VEC3" : components == 4 ? "VEC4" : "MAT4");
     out = {};
     out.size = componentSize(a.componentType);
     if (out.size == 0) return name() + " has a componentType glTF 2.0 does not define";
@@ -415,7 +424,7 @@ bool loadGltfDocument(std::string_view bytes, bool binary, const MeshSource& sou
     files.budget = kMaxAssetFileBytes > bytes.size() ? kMaxAssetFileBytes - bytes.size() : 0;
 
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(&ignoreImage, nullptr);
+    loader.SetImageLoader(&keepEncodedImage, nullptr);
     loader.SetFsCallbacks({.FileExists = &fileExists,
                            .ExpandFilePath = &expandFilePath,
                            .ReadWholeFile = &readFile,

@@ -107,8 +107,8 @@ struct AccessorData {
     }
 };
 
-/// Accessor `index` of `components` components (1: SCALAR, 3: VEC3, 4:
-/// VEC4), checked to lie within its bufferView and buffer. `use` names what
+/// Accessor `index` of `components` components (1: SCALAR, 2: VEC2, 3:
+/// VEC3, 4: VEC4, 16: MAT4, whose float matrices need no column padding), checked to lie within its bufferView and buffer. `use` names what
 /// it is for ("mesh 0 primitive 1 POSITION"), built only for a message.
 /// The message, or nothing when `out` is ready.
 std::optional<std::string> checkAccessor(const tinygltf::Model& model, int index, int components,

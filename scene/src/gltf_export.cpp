@@ -140,7 +140,8 @@ private:
         material.pbrMetallicRoughness.baseColorFactor = {linear(o.color.x), linear(o.color.y), linear(o.color.z), 1};
         material.pbrMetallicRoughness.metallicFactor = 0;  // versor shades matte
         material.pbrMetallicRoughness.roughnessFactor = 1;
-        material.doubleSided = !o.mesh->closed;           // versor culls back faces of closed meshes only
+        // versor culls the back faces of closed meshes, and of a glTF part whose material is single-sided.
+        material.doubleSided = o.mesh->parts.empty() ? !o.mesh->closed : o.mesh->parts.front().doubleSided;
         model_.materials.push_back(material);
         tinygltf::Primitive p;
         p.attributes["POSITION"] = g.position;
@@ -278,6 +279,23 @@ private:
 };
 
 }  // namespace
+
+std::optional<std::string> exportRefusal(const Scene& scene) {
+    for (const Object& o : scene.objects) {
+        if (o.overlayOf || !o.mesh) continue;
+        const std::string which = "\"" + o.name + "\"";
+        if (o.skin) return which + " is skinned (" + o.skin->path + "); versor export does not write skins";
+        for (const MeshPart& part : o.mesh->parts) {
+            if (part.texture) return which + " has a base colour texture; versor export does not write textures";
+            if (part.alphaMode != AlphaMode::Opaque || part.alpha < 1)
+                return which + " has a material that is not opaque; versor export writes opaque materials only";
+            if (part.unlit) return which + " has an unlit material (KHR_materials_unlit); versor export writes lit ones only";
+            if (part.doubleSided != o.mesh->parts.front().doubleSided)
+                return which + " has single- and double-sided parts; versor export writes one material a mesh";
+        }
+    }
+    return std::nullopt;
+}
 
 std::optional<std::string> exportGltf(const Scene& scene, bool binary, std::string& bytes) {
     try {

@@ -29,8 +29,9 @@ constexpr std::size_t kMaxPrimitiveInstances = 4'000'000;
 class GltfGeometry {
 public:
     GltfGeometry(const tinygltf::Model& model, const MeshSource& source, std::size_t maxTriangles, Mesh& mesh,
-                 std::string& error, CheckedAccessors& accessors)
-        : model_(model), source_(source), maxTriangles_(maxTriangles), mesh_(mesh), error_(error), accessors_(accessors) {}
+                 std::string& error, CheckedAccessors& accessors, GltfImages* images = nullptr)
+        : model_(model), source_(source), maxTriangles_(maxTriangles), mesh_(mesh), error_(error), accessors_(accessors),
+          images_(images) {}
 
     bool build() {
         std::vector<Instance> instances;
@@ -54,6 +55,9 @@ public:
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
             if (!addPrimitive(meshIndex, p, glm::dmat4(1))) return false;
         finishColors();
+        if (!mesh_.skin.empty() && mesh_.skin.size() != mesh_.vertices.size())
+            return fail("mesh " + std::to_string(meshIndex) + ": some primitives have JOINTS_0 and WEIGHTS_0 and others not; a skinned mesh's primitives must all have them");
+        if (!mesh_.texcoords.empty()) mesh_.texcoords.resize(mesh_.vertices.size(), {0.0f, 0.0f});
         return true;
     }
 
@@ -187,6 +191,131 @@ private:
         return true;
     }
 
+    // --- Materials, textures and skins (a scene's meshes only) ---------------
+
+    static bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+
+    // The image `index` as the scene keeps it: its encoded bytes, read once
+    // for every material that samples it.
+    std::shared_ptr<const TextureImage> image(int index, const std::string& use) {
+        const std::string path = "images[" + std::to_string(index) + "]";
+        if (index < 0 || std::size_t(index) >= model_.images.size()) {
+            fail(use + " names image " + std::to_string(index) + ", which does not exist");
+            return nullptr;
+        }
+        if (const auto it = images_->find(index); it != images_->end()) return it->second;
+        const tinygltf::Image& img = model_.images[std::size_t(index)];
+        if (img.image.empty()) {
+            fail(path + ": no image bytes could be read (" +
+                 (img.bufferView >= 0 ? std::string("its bufferView is empty")
+                  : img.uri.starts_with("data:") ? std::string("its data: URI is not base64")
+                                                 : std::string("the file its uri names does not exist or is empty")) + ")");
+            return nullptr;
+        }
+        auto out = std::make_shared<TextureImage>();
+        out->path = path;
+        out->file = img.bufferView >= 0 || img.uri.empty() || img.uri.starts_with("data:")
+                        ? printable(source_.name)
+                        : printable((source_.folder / img.uri).lexically_normal().string());
+        out->mimeType = printable(img.mimeType, 40);
+        out->bytes = img.image;
+        images_->emplace(index, out);
+        return out;
+    }
+
+    // glTF sampler values are OpenGL's enums; any other is an error.
+    bool readSampler(int index, TextureSampler& out) {
+        if (index < 0) return true;  // glTF: repeat, filtering up to the viewer (versor: linear, mipmapped)
+        const std::string path = "samplers[" + std::to_string(index) + "]";
+        if (std::size_t(index) >= model_.samplers.size()) return fail("a texture names " + path + ", which does not exist");
+        const tinygltf::Sampler& s = model_.samplers[std::size_t(index)];
+        const auto wrap = [&](int v, int& slot, const char* key) {
+            if (v != 33071 && v != 33648 && v != 10497)
+                return fail(path + "." + key + ": expected 33071 (CLAMP_TO_EDGE), 33648 (MIRRORED_REPEAT) or 10497 (REPEAT)");
+            slot = v;
+            return true;
+        };
+        if (!wrap(s.wrapS, out.wrapS, "wrapS") || !wrap(s.wrapT, out.wrapT, "wrapT")) return false;
+        if (s.magFilter != -1) {
+            if (s.magFilter != 9728 && s.magFilter != 9729) return fail(path + ".magFilter: expected 9728 (NEAREST) or 9729 (LINEAR)");
+            out.magFilter = s.magFilter;
+        }
+        if (s.minFilter != -1) {
+            if (s.minFilter != 9728 && s.minFilter != 9729 && (s.minFilter < 9984 || s.minFilter > 9987))
+                return fail(path + ".minFilter: expected 9728, 9729 or 9984 to 9987 (the MIPMAP filters)");
+            out.minFilter = s.minFilter;
+        }
+        return true;
+    }
+
+    // A primitive's material as a part, and which texcoord set (with its
+    // KHR_texture_transform) its base colour texture samples.
+    struct TextureUse {
+        int texCoord = -1;  ///< -1: no texture
+        glm::dmat3 transform{1};
+    };
+    bool readMaterial(int index, MeshPart& part, TextureUse& use) {
+        if (index < 0) return true;  // glTF's default material: opaque, single-sided, white
+        const std::string path = "materials[" + std::to_string(index) + "]";
+        if (std::size_t(index) >= model_.materials.size()) return fail("a primitive names " + path + ", which does not exist");
+        const tinygltf::Material& m = model_.materials[std::size_t(index)];
+        const std::vector<double>& f = m.pbrMetallicRoughness.baseColorFactor;
+        if (f.size() == 4 && finiteIn(f[3], 0, 1)) part.alpha = float(f[3]);
+        if (m.alphaMode == "OPAQUE" || m.alphaMode.empty()) part.alphaMode = AlphaMode::Opaque;
+        else if (m.alphaMode == "MASK") part.alphaMode = AlphaMode::Mask;
+        else if (m.alphaMode == "BLEND") part.alphaMode = AlphaMode::Blend;
+        else return fail(path + ".alphaMode: expected \"OPAQUE\", \"MASK\" or \"BLEND\"");
+        if (!finiteIn(m.alphaCutoff, 0, 1e9)) return fail(path + ".alphaCutoff: expected a number of at least 0");
+        part.alphaCutoff = float(m.alphaCutoff);
+        part.doubleSided = m.doubleSided;
+        part.unlit = m.extensions.count("KHR_materials_unlit") > 0;
+        const tinygltf::TextureInfo& info = m.pbrMetallicRoughness.baseColorTexture;
+        if (info.index < 0) return true;
+        const std::string texturePath = "textures[" + std::to_string(info.index) + "]";
+        if (std::size_t(info.index) >= model_.textures.size())
+            return fail(path + ".pbrMetallicRoughness.baseColorTexture names " + texturePath + ", which does not exist");
+        const tinygltf::Texture& texture = model_.textures[std::size_t(info.index)];
+        if (texture.source < 0) return fail(texturePath + " has no source image versor can read (only PNG and JPEG)");
+        part.texture = image(texture.source, texturePath);
+        if (!part.texture || !readSampler(texture.sampler, part.sampler)) return false;
+        use.texCoord = info.texCoord;
+        // KHR_texture_transform: uv' = T(offset) · R(rotation) · S(scale) · uv,
+        // R turning (u, v) to (u cos r − v sin r, u sin r + v cos r); its
+        // texCoord replaces the textureInfo's.
+        if (const auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
+            const tinygltf::Value& t = ext->second;
+            const std::string where = path + ".pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform";
+            const auto pair = [&](const char* key, glm::dvec2& out) {
+                if (!t.Has(key)) return true;
+                const tinygltf::Value& v = t.Get(key);
+                if (!v.IsArray() || v.ArrayLen() != 2 || !v.Get(0).IsNumber() || !v.Get(1).IsNumber() ||
+                    !finiteIn(v.Get(0).GetNumberAsDouble(), -1e6, 1e6) || !finiteIn(v.Get(1).GetNumberAsDouble(), -1e6, 1e6))
+                    return fail(where + "." + key + ": expected two numbers within 1e6");
+                out = {v.Get(0).GetNumberAsDouble(), v.Get(1).GetNumberAsDouble()};
+                return true;
+            };
+            glm::dvec2 offset(0), scale(1);
+            double rotation = 0;
+            if (!pair("offset", offset) || !pair("scale", scale)) return false;
+            if (t.Has("rotation")) {
+                const tinygltf::Value& r = t.Get("rotation");
+                if (!r.IsNumber() || !finiteIn(r.GetNumberAsDouble(), -1e6, 1e6)) return fail(where + ".rotation: expected radians");
+                rotation = r.GetNumberAsDouble();
+            }
+            if (t.Has("texCoord")) {
+                const tinygltf::Value& c = t.Get("texCoord");
+                if (!c.IsInt() || c.GetNumberAsInt() < 0) return fail(where + ".texCoord: expected a texcoord set, 0 or more");
+                use.texCoord = c.GetNumberAsInt();
+            }
+            const double cr = std::cos(rotation), sr = std::sin(rotation);
+            // Column-major: columns (sx cos, sx sin), (−sy sin, sy cos), (ox, oy).
+            use.transform = glm::dmat3(glm::dvec3(scale.x * cr, scale.x * sr, 0), glm::dvec3(-scale.y * sr, scale.y * cr, 0),
+                                       glm::dvec3(offset, 1));
+        }
+        if (use.texCoord < 0 || use.texCoord > 7) return fail(path + ": its base colour texture's texCoord must be 0 to 7");
+        return true;
+    }
+
     // --- Primitives ----------------------------------------------------------
 
     bool addPrimitive(std::size_t meshIndex, std::size_t primitiveIndex, const glm::dmat4& world) {
@@ -233,6 +362,50 @@ private:
                 indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
                 return fail(name() + " indices must be unsigned bytes, shorts or ints");
         }
+        // A scene's mesh also carries the primitive's material, texcoords and skin.
+        MeshPart part;
+        TextureUse textureUse;
+        AccessorData texcoords, joints, weights;
+        bool skinned = false;
+        if (images_) {
+            if (!readMaterial(primitive.material, part, textureUse)) return false;
+            if (textureUse.texCoord >= 0) {
+                const std::string attribute = "TEXCOORD_" + std::to_string(textureUse.texCoord);
+                const auto found = primitive.attributes.find(attribute);
+                if (found == primitive.attributes.end())
+                    return fail(name() + ": its material's base colour texture samples " + attribute + ", which it does not have");
+                if (!accessor(found->second, 2, Use{meshIndex, primitiveIndex, "TEXCOORD"}, texcoords)) return false;
+                if (texcoords.count != positions.count) return fail(name() + ": " + attribute + " and POSITION have different counts");
+                if (texcoords.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !texcoords.normalized)
+                    return fail(name() + ": " + attribute + " must be floats or normalized integers");
+            }
+            const auto j = primitive.attributes.find("JOINTS_0"), w = primitive.attributes.find("WEIGHTS_0");
+            if ((j == primitive.attributes.end()) != (w == primitive.attributes.end()))
+                return fail(name() + ": JOINTS_0 and WEIGHTS_0 must be given together");
+            if (primitive.attributes.count("JOINTS_1") || primitive.attributes.count("WEIGHTS_1"))
+                return fail(name() + ": more than four joints a vertex (JOINTS_1, WEIGHTS_1); versor skins with four");
+            skinned = j != primitive.attributes.end();
+            if (skinned) {
+                if (!accessor(j->second, 4, Use{meshIndex, primitiveIndex, "JOINTS_0"}, joints)) return false;
+                if (!accessor(w->second, 4, Use{meshIndex, primitiveIndex, "WEIGHTS_0"}, weights)) return false;
+                if ((joints.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                     joints.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) || joints.normalized)
+                    return fail(name() + ": JOINTS_0 must be unsigned bytes or shorts, not normalized");
+                if (weights.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+                    !(weights.normalized && (weights.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                             weights.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)))
+                    return fail(name() + ": WEIGHTS_0 must be floats or normalized unsigned bytes or shorts");
+                if (joints.count != positions.count || weights.count != positions.count)
+                    return fail(name() + ": JOINTS_0, WEIGHTS_0 and POSITION have different counts");
+                if (mesh_.skin.size() != mesh_.vertices.size())
+                    return fail(name() + ": some primitives have JOINTS_0 and WEIGHTS_0 and others not; a skinned mesh's primitives must all have them");
+            } else if (!mesh_.skin.empty()) {
+                return fail(name() + ": some primitives have JOINTS_0 and WEIGHTS_0 and others not; a skinned mesh's primitives must all have them");
+            }
+            if (textureUse.texCoord >= 0) mesh_.texcoords.resize(mesh_.vertices.size(), {0.0f, 0.0f});
+        }
+        part.firstIndex = mesh_.indices.size();
+
         const std::size_t corners = indexed ? indices.count : positions.count;
         const std::size_t triangles = mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners >= 3 ? corners - 2 : 0;
         if (triangles == 0) return true;
@@ -283,6 +456,37 @@ private:
                 for (int axis = 0; axis < 3; ++axis)
                     if (!toFiniteFloat(n[axis], vertex.normal[axis])) vertex.normal = glm::vec3(0);
             }
+            if (textureUse.texCoord >= 0) {
+                const glm::dvec3 uv = textureUse.transform * glm::dvec3(texcoords.value(v, 0), texcoords.value(v, 1), 1);
+                std::array<float, 2> at{0.0f, 0.0f};
+                if (!toFiniteFloat(uv.x, at[0]) || !toFiniteFloat(uv.y, at[1]))
+                    return fail(name() + ": TEXCOORD vertex " + std::to_string(v) + " is not finite");
+                mesh_.texcoords.resize(mesh_.vertices.size(), {0.0f, 0.0f});
+                mesh_.texcoords.push_back(at);
+            }
+            if (skinned) {
+                // Weights normalized to sum 1 (glTF 2.0, "Skinned Mesh
+                // Attributes"); a vertex whose weights are all 0 follows no
+                // joint, which no picture can show.
+                VertexSkin s;
+                double sum = 0;
+                for (int c = 0; c < 4; ++c) {
+                    const double weight = weights.value(v, c);
+                    if (!(weight >= 0 && weight <= 1e6))
+                        return fail(name() + ": WEIGHTS_0 vertex " + std::to_string(v) + " has a weight that is negative or not finite");
+                    sum += weight;
+                }
+                if (!(sum > 0)) return fail(name() + ": WEIGHTS_0 vertex " + std::to_string(v) + " has no weight above 0");
+                for (int c = 0; c < 4; ++c) {
+                    s.weights[std::size_t(c)] = float(weights.value(v, c) / sum);
+                    const double index = joints.value(v, c);
+                    // A joint of weight 0 may be any index: it is not used.
+                    const std::uint16_t j = s.weights[std::size_t(c)] > 0 ? std::uint16_t(index) : 0;
+                    if (s.weights[std::size_t(c)] > 0) mesh_.maxJoint = std::max(mesh_.maxJoint, j);
+                    s.joints[std::size_t(c)] = j;
+                }
+                mesh_.skin.push_back(s);
+            }
             *slot = out = std::uint32_t(mesh_.vertices.size());
             mesh_.vertices.push_back(vertex);
             return true;
@@ -303,6 +507,10 @@ private:
             if (flip) std::swap(v[1], v[2]);
             mesh_.indices.insert(mesh_.indices.end(), {v[0], v[1], v[2]});
         }
+        if (images_) {
+            part.indexCount = mesh_.indices.size() - part.firstIndex;
+            mesh_.parts.push_back(std::move(part));
+        }
         return true;
     }
 
@@ -313,6 +521,7 @@ private:
     std::string& error_;
     std::size_t primitiveInstances_ = 0;
     CheckedAccessors& accessors_;
+    GltfImages* images_;  ///< set for a scene's meshes: parts, texcoords and skins are read
     std::optional<glm::dvec3> firstColor_;
     bool vertexColors_ = false;
 };
@@ -328,8 +537,8 @@ bool readGltf(std::string_view bytes, bool binary, const MeshSource& source, std
 }
 
 bool appendGltfMesh(const tinygltf::Model& model, std::size_t meshIndex, const MeshSource& source, std::size_t maxTriangles,
-                    Mesh& mesh, std::string& error, CheckedAccessors& accessors) {
-    return GltfGeometry(model, source, maxTriangles, mesh, error, accessors).addMesh(meshIndex);
+                    Mesh& mesh, std::string& error, CheckedAccessors& accessors, GltfImages& images) {
+    return GltfGeometry(model, source, maxTriangles, mesh, error, accessors, &images).addMesh(meshIndex);
 }
 
 bool gltfLocalMatrix(const tinygltf::Model& model, std::size_t nodeIndex, const MeshSource& source, glm::dmat4& out,

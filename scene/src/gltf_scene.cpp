@@ -139,6 +139,72 @@ private:
             const tinygltf::Node& node = model_.nodes[std::size_t(index)];
             for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) stack.emplace_back(*c, object);
         }
+        for (const std::size_t n : skinnedNodes_)
+            if (!attachSkin(n)) return false;
+        return true;
+    }
+
+    // --- Skins -------------------------------------------------------------------
+
+    // Node `n`'s skin (glTF 2.0, "Skins"), once every node is an object: its
+    // joints as objects, its inverse bind matrices (the identity when the
+    // file gives none), and a check that the mesh names only joints it has.
+    bool attachSkin(std::size_t n) {
+        const tinygltf::Node& node = model_.nodes[n];
+        const std::string path = "skins[" + std::to_string(node.skin) + "]";
+        if (std::size_t(node.skin) >= model_.skins.size())
+            return error(nodePath(n) + ".skin", "names skin " + std::to_string(node.skin) + ", which does not exist");
+        Object& object = scene_.objects[objectOfNode_[n]];
+        if (!object.mesh) {
+            if (node.mesh < 0) warning(nodePath(n) + ".skin", "the node has a skin but no mesh; the skin is not used");
+            return true;
+        }
+        if (object.mesh->skin.empty()) {
+            warning(nodePath(n) + ".skin", "its mesh has no JOINTS_0 and WEIGHTS_0, so it is drawn as a mesh without a skin");
+            return true;
+        }
+        auto& shared = skins_[std::size_t(node.skin)];
+        if (!shared) {
+            const tinygltf::Skin& skin = model_.skins[std::size_t(node.skin)];
+            if (skin.joints.empty()) return error(path + ".joints", "a skin needs at least one joint");
+            if (skin.joints.size() > Limits::maxJoints)
+                return error(path + ".joints", "has " + std::to_string(skin.joints.size()) + " joints; versor skins with at most " +
+                                                   std::to_string(Limits::maxJoints) + " joints a skin");
+            auto out = std::make_shared<Skin>();
+            out->path = path;
+            for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+                const int joint = skin.joints[j];
+                if (joint < 0 || std::size_t(joint) >= model_.nodes.size())
+                    return error(path + ".joints[" + std::to_string(j) + "]", "names node " + std::to_string(joint) + ", which does not exist");
+                if (objectOfNode_[std::size_t(joint)] == kNone)
+                    return error(path + ".joints[" + std::to_string(j) + "]",
+                                 "names node " + std::to_string(joint) + ", which is not in the scene drawn");
+                out->joints.push_back(objectOfNode_[std::size_t(joint)]);
+            }
+            out->inverseBind.assign(skin.joints.size(), glm::dmat4(1));
+            if (skin.inverseBindMatrices >= 0) {
+                const std::string where = path + ".inverseBindMatrices";
+                AccessorData m;
+                if (const auto problem = accessors_.get(skin.inverseBindMatrices, 16, [&] { return where; }, m))
+                    return error(where, stripUse(*problem, where));
+                if (m.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) return error(where, "inverse bind matrices must be floats");
+                if (m.count < skin.joints.size())
+                    return error(where, "holds " + std::to_string(m.count) + " matrices for " + std::to_string(skin.joints.size()) + " joints");
+                for (std::size_t j = 0; j < skin.joints.size(); ++j)
+                    for (int c = 0; c < 4; ++c)
+                        for (int r = 0; r < 4; ++r) {
+                            const double v = m.value(j, 4 * c + r);  // column-major, as every glTF matrix
+                            if (!(std::abs(v) <= Limits::maxCoordinate))
+                                return error(where, "matrix " + std::to_string(j) + " has a value that is not finite or beyond 1e9");
+                            out->inverseBind[j][c][r] = v;
+                        }
+            }
+            shared = std::move(out);
+        }
+        if (object.mesh->maxJoint >= shared->joints.size())
+            return error(nodePath(n) + ".skin", "its mesh (" + object.meshName + ") names joint " + std::to_string(object.mesh->maxJoint) +
+                                                    " of " + path + ", which has " + std::to_string(shared->joints.size()));
+        object.skin = shared;
         return true;
     }
 
@@ -173,7 +239,7 @@ private:
             object.color = baseColor(std::size_t(node.mesh));
         }
         if (node.camera >= 0) cameraNodes_.push_back(index);
-        if (node.skin >= 0) warning(nodePath(index) + ".skin", "skinning is not drawn: the mesh is drawn in its bind pose");
+        if (node.skin >= 0) skinnedNodes_.push_back(index);
         objectOfNode_[index] = scene_.objects.size();
         scene_.objects.push_back(std::move(object));
         return true;
@@ -196,7 +262,7 @@ private:
             Mesh mesh;
             std::string problem;
             const std::size_t left = maxTriangles_ - std::min(triangles_, maxTriangles_);
-            if (!appendGltfMesh(model_, meshIndex, source_, left, mesh, problem, accessors_) ||
+            if (!appendGltfMesh(model_, meshIndex, source_, left, mesh, problem, accessors_, images_) ||
                 (!mesh.indices.empty() && !finishMesh(mesh, source_, left, problem))) {
                 error("meshes[" + std::to_string(meshIndex) + "]", withoutFileName(problem));
                 return nullptr;
@@ -480,6 +546,9 @@ private:
     Scene scene_;
     std::vector<std::size_t> objectOfNode_;
     std::vector<std::size_t> cameraNodes_;  ///< nodes with a camera, in tree order
+    std::vector<std::size_t> skinnedNodes_;  ///< nodes with a skin, in tree order
+    std::map<std::size_t, std::shared_ptr<const Skin>> skins_;  ///< each skin made once
+    GltfImages images_;
     std::map<std::size_t, std::shared_ptr<const Mesh>> meshes_;
     std::size_t triangles_ = 0;
     double length_ = 0;

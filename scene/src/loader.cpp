@@ -544,6 +544,11 @@ private:
         for (Object& o : imported->objects) {
             o.name = prefix + o.name;
             o.parent = o.parent ? base + *o.parent : group;
+            if (o.skin) {  // its joints, numbered within the asset, are now the scene's objects from `base`
+                auto skin = std::make_shared<Skin>(*o.skin);
+                for (std::size_t& j : skin->joints) j += base;
+                o.skin = std::move(skin);
+            }
             names_.emplace(o.name, scene_.objects.size());  // the first of equal names can be a parent
             objectWhere_.push_back(t.where("asset"));
             objectPath_.push_back(t.pathOf("asset"));

@@ -14,6 +14,11 @@ namespace versor::scene {
 /// every channel that moves. At a frame's time the asset's world matrices are
 /// versor's to float32 rounding. `binary`: a GLB container, else glTF JSON
 /// with its buffer as a data: URI. Sets `bytes`, or returns why it cannot.
+/// Why the scene cannot be exported faithfully, or nothing: versor exports
+/// no skins, textures, transparent or unlit materials (an asset with them
+/// would play differently elsewhere), so such a scene is refused whole.
+std::optional<std::string> exportRefusal(const Scene& scene);
+
 std::optional<std::string> exportGltf(const Scene& scene, bool binary, std::string& bytes);
 
 }  // namespace versor::scene

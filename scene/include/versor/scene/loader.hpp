@@ -26,6 +26,11 @@ struct Limits {
     static constexpr std::size_t maxCheckRegions = 1000;
     static constexpr std::size_t maxKeysPerObject = 100'000;
     static constexpr std::size_t maxTriangles = 20'000'000;    ///< the whole scene
+    /// Joints of one glTF skin: the renderer keeps their matrices in a
+    /// uniform block, and 256 matrices fill the 16 KiB every OpenGL offers.
+    static constexpr std::size_t maxJoints = 256;
+    /// A glTF texture's decoded pixels, width × height (each side at most 8192).
+    static constexpr int maxTextureSide = 8192;
     /// Positions, pivots and camera points, per component.
     static constexpr double maxCoordinate = 1e9;
     /// An object's scale factors lie within [1/maxScale, maxScale] in size.

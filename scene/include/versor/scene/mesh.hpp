@@ -20,6 +20,7 @@
 #include <glm/vec3.hpp>
 
 #include "versor/scene/file_access.hpp"
+#include "versor/scene/material.hpp"
 
 namespace versor::scene {
 
@@ -42,6 +43,16 @@ struct Mesh {
     /// Encloses a volume, so its back faces are never seen and can be culled.
     bool closed = false;
     Bounds bounds;
+    /// glTF meshes read as a scene's: one part per primitive, with its
+    /// material. Empty: one opaque part of every triangle, culled when `closed`.
+    std::vector<MeshPart> parts;
+    /// Per vertex when a part has a texture: the coordinates it samples
+    /// (glTF's, (0, 0) at the image's top left).
+    std::vector<std::array<float, 2>> texcoords;
+    /// Per vertex when the mesh is skinned (glTF JOINTS_0 / WEIGHTS_0).
+    std::vector<VertexSkin> skin;
+    /// The largest joint index `skin` names (a skin must have more joints).
+    std::uint16_t maxJoint = 0;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     /// Recomputes bounds from the vertices.

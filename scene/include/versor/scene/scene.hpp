@@ -161,6 +161,9 @@ struct Object {
     std::optional<std::size_t> parent;  ///< index into Scene::objects
     Shading shading = Shading::Smooth;
     RotationTrack track;
+    /// A glTF skin its mesh follows: the mesh is drawn by its joints, and
+    /// this object's own transform is not applied to it.
+    std::shared_ptr<const Skin> skin;
     /// `show = ["axes"]`: drawn with its rotation's frame as red, green and
     /// blue arrows (an overlay object after the scene's own).
     bool showAxes = false;
