@@ -285,7 +285,7 @@ TEST_CASE("glTF: a malformed animation is an error naming the JSON path of the f
           std::string::npos);
 }
 
-TEST_CASE("glTF: morph target weights and skins are named as not drawn, and an asset without animation is one frame") {
+TEST_CASE("glTF: morph target weights are named as not drawn, and an asset without animation is one frame") {
     test::GltfFixture f;
     const int mesh = f.triangleMesh();
     const int times = f.floats({0, 1}, "SCALAR");

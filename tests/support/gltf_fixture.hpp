@@ -53,6 +53,15 @@ public:
         viewOf_.push_back(-1);
         return int(accessors_.size()) - 1;
     }
+    /// Unsigned bytes and shorts (joints; with `normalized`, weights and colours).
+    int ubytes(const std::vector<std::uint8_t>& values, const std::string& type, bool normalized = false) {
+        return add(values.data(), values.size(), 5121, values.size() / std::size_t(componentsOf(type)), type, normalized, "");
+    }
+    int ushorts(const std::vector<std::uint16_t>& values, const std::string& type, bool normalized = false) {
+        return add(values.data(), values.size() * 2, 5123, values.size() / std::size_t(componentsOf(type)), type, normalized, "");
+    }
+    /// A bufferView of raw bytes (an embedded image); its index.
+    int view(const std::vector<unsigned char>& bytes) { return rawView(bytes.data(), bytes.size()); }
     int indices(const std::vector<std::uint16_t>& values) {
         return add(values.data(), values.size() * 2, 5123, values.size(), "SCALAR", false, "");
     }
@@ -71,6 +80,8 @@ public:
     }
     /// The contents of the file's "materials" array.
     std::string materials;
+    /// More top-level members, written as they are ("\"skins\":[...],\"images\":[...]").
+    std::string topLevel;
 
     /// The whole file: `nodes`, `animations` and `scenes` are JSON arrays'
     /// contents as the test writes them.
@@ -80,6 +91,7 @@ public:
         out += "\"nodes\":[" + nodes + "],";
         out += "\"meshes\":[" + join(meshes_) + "],";
         if (!materials.empty()) out += "\"materials\":[" + materials + "],";
+        if (!topLevel.empty()) out += topLevel + ",";
         if (!animations.empty()) out += "\"animations\":[" + animations + "],";
         out += "\"accessors\":[" + join(accessors_) + "],";
         out += "\"bufferViews\":[" + join(views_) + "],";
@@ -88,18 +100,6 @@ public:
         return out;
     }
 
-private:
-    static int componentsOf(const std::string& type) { return type == "SCALAR" ? 1 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 2; }
-    static std::string number(float v) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.9g", double(v));
-        return text;
-    }
-    static std::string join(const std::vector<std::string>& parts) {
-        std::string out;
-        for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "," : "") + parts[i];
-        return out;
-    }
     static std::string base64(const std::vector<unsigned char>& bytes) {
         static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
         std::string out;
@@ -109,6 +109,21 @@ private:
             for (std::size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? bytes[i + k] : 0u);
             for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 63] : '=';
         }
+        return out;
+    }
+
+private:
+    static int componentsOf(const std::string& type) {
+        return type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : type == "MAT4" ? 16 : 2;
+    }
+    static std::string number(float v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.9g", double(v));
+        return text;
+    }
+    static std::string join(const std::vector<std::string>& parts) {
+        std::string out;
+        for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "," : "") + parts[i];
         return out;
     }
     int rawView(const void* data, std::size_t size) {
