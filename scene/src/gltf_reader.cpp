@@ -376,8 +376,8 @@ private:
                     return fail(name() + ": its material's base colour texture samples " + attribute + ", which it does not have");
                 if (!accessor(found->second, 2, Use{meshIndex, primitiveIndex, "TEXCOORD"}, texcoords)) return false;
                 if (texcoords.count != positions.count) return fail(name() + ": " + attribute + " and POSITION have different counts");
-                if (texcoords.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !texcoords.normalized)
-                    return fail(name() + ": " + attribute + " must be floats or normalized integers");
+                // Any component type: KHR_mesh_quantization allows integers, normalized or
+                // not (a texture transform then scales them), and value() decodes each.
             }
             const auto j = primitive.attributes.find("JOINTS_0"), w = primitive.attributes.find("WEIGHTS_0");
             if ((j == primitive.attributes.end()) != (w == primitive.attributes.end()))

@@ -1,8 +1,10 @@
 // Fuzz target: a glTF asset's bytes given as the scene itself (`versor render
 // anim.gltf`): the node tree, the meshes and an animation's channels. A scene
 // it returns must keep the loader's promises: every object's world matrix
-// finite at any time (before, between and after the keys), and its parents
-// before it. A broken promise traps.
+// finite at any time (before, between and after the keys), its parents
+// before it, a skin's joints objects of the scene with a matrix each, every
+// skinned vertex's weights summing to 1 over joints the skin has, and every
+// part's triangles and texcoords within the mesh. A broken promise traps.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -25,6 +27,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Scene& s = *r.scene;
     for (std::size_t i = 0; i < s.objects.size(); ++i)
         if (s.objects[i].parent && *s.objects[i].parent >= i) __builtin_trap();
+    for (const Object& o : s.objects) {
+        if (!o.mesh) continue;
+        const Mesh& m = *o.mesh;
+        if (!m.texcoords.empty() && m.texcoords.size() != m.vertices.size()) __builtin_trap();
+        for (const MeshPart& part : m.parts) {
+            if (part.firstIndex % 3 || part.indexCount % 3 || part.firstIndex + part.indexCount > m.indices.size()) __builtin_trap();
+            if (part.texture && (part.texture->bytes.empty() || m.texcoords.empty())) __builtin_trap();
+        }
+        if (!o.skin) continue;
+        if (m.skin.size() != m.vertices.size() || o.skin->inverseBind.size() != o.skin->joints.size()) __builtin_trap();
+        if (o.skin->joints.empty() || o.skin->joints.size() > Limits::maxJoints || m.maxJoint >= o.skin->joints.size()) __builtin_trap();
+        for (const std::size_t j : o.skin->joints)
+            if (j >= s.objects.size()) __builtin_trap();
+        for (const VertexSkin& v : m.skin) {
+            float sum = 0;
+            for (std::size_t c = 0; c < 4; ++c) {
+                if (!(v.weights[c] >= 0) || (v.weights[c] > 0 && v.joints[c] >= o.skin->joints.size())) __builtin_trap();
+                sum += v.weights[c];
+            }
+            if (!(std::abs(sum - 1) < 1e-4f)) __builtin_trap();
+        }
+    }
     std::vector<ObjectState> states;
     const double last = s.output.timeOfFrame(s.output.frameCount - 1);
     for (const double t : {-1.0, 0.0, last / 3, last / 2, last, last + 1}) {

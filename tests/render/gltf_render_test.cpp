@@ -237,6 +237,22 @@ TEST_CASE("glTF texture: a checker's squares where the texcoords put them, from 
     }
 }
 
+TEST_CASE("glTF texture: quantized positions and texcoords (KHR_mesh_quantization) draw the same squares") {
+    const std::vector<unsigned char> bytes = png(4, 4, checker());
+    GltfFixture f;
+    // Positions as plain shorts, texcoords as normalized unsigned bytes (255 is 1).
+    const int position = f.shorts({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3", false);
+    const int uv = f.ubytes({0, 255, 255, 255, 255, 0, 0, 0}, "VEC2", true);
+    const int indices = f.indices({0, 1, 2, 0, 2, 3});
+    f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
+           "},\"indices\":" + std::to_string(indices) + ",\"material\":0}]}");
+    f.materials = unlitTextured();
+    f.topLevel = "\"extensionsUsed\":[\"KHR_mesh_quantization\"],\"extensionsRequired\":[\"KHR_mesh_quantization\"],"
+                 "\"textures\":[{\"source\":0,\"sampler\":0}],\"samplers\":[" + kNearest + "],\"images\":[{\"uri\":\"data:image/png;base64," +
+                 GltfFixture::base64(bytes) + "\"}]";
+    checkChecker(renderImage(placed("gltf-quantized", f.json("{\"mesh\":0}", ""))));
+}
+
 TEST_CASE("glTF texture: KHR_texture_transform's offset shifts the squares, and REPEAT wraps them") {
     const std::vector<unsigned char> bytes = png(4, 4, checker());
     GltfFixture f;
