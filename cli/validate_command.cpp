@@ -139,11 +139,12 @@ void printSummary(const scene::Scene& s, bool verbose) {
         if (o.parent) std::printf(", parent \"%s\"", scene::printable(s.objects[*o.parent].name).c_str());
         if (o.showAxes) std::printf(", shows its axes");
         const scene::RotationTrack& t = o.track;
-        if (t.curve || o.translationCurve || o.scaleCurve) {
+        if (t.curve || o.translationCurve || o.scaleCurve || o.weightsCurve) {
             std::printf(", glTF channels\n");
             if (o.translationCurve) printCurve(*o.translationCurve, "translation");
             if (t.curve) printCurveRotation(*t.curve, verbose);
             if (o.scaleCurve) printCurve(*o.scaleCurve, "scale");
+            if (o.weightsCurve) printCurve(*o.weightsCurve, "weights");
             continue;
         }
         if (t.spin)

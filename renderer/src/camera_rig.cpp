@@ -65,10 +65,16 @@ std::vector<BoundingSphere> jointSpheres(const scene::Mesh& mesh, const scene::S
 BoundingSphere animationBounds(const scene::Scene& scene) {
     std::vector<BoundingSphere> own(scene.objects.size());
     std::vector<std::vector<BoundingSphere>> joints(scene.objects.size());
+    std::vector<std::vector<double>> longestDisplacement(scene.objects.size());
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         if (!scene.objects[o].mesh) continue;
         if (scene.objects[o].skin) joints[o] = jointSpheres(*scene.objects[o].mesh, *scene.objects[o].skin);
         else own[o] = meshSphere(*scene.objects[o].mesh);
+        for (const scene::MorphTarget& t : scene.objects[o].mesh->morphTargets) {
+            double longest = 0;
+            for (const auto& d : t.positions) longest = std::max(longest, std::hypot(double(d[0]), double(d[1]), double(d[2])));
+            longestDisplacement[o].push_back(longest);
+        }
     }
     // Every mesh's sphere carried to the world at every sampled frame; then
     // one sphere about the middle of their extent that holds them all. A
@@ -83,12 +89,17 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
         scene::evaluateScene(scene, scene.output.timeOfFrame(frame), states);
         for (std::size_t o = 0; o < scene.objects.size(); ++o) {
             if (!scene.objects[o].mesh) continue;
+            // Morph targets move vertices by at most Σ |wᵢ| · (targetᵢ's longest displacement).
+            double morphReach = 0;
+            const auto& targets = scene.objects[o].mesh->morphTargets;
+            for (std::size_t t = 0; t < targets.size() && t < states[o].morphWeights.size(); ++t)
+                morphReach += std::abs(states[o].morphWeights[t]) * longestDisplacement[o][t];
             if (const auto& skin = scene.objects[o].skin) {
                 for (std::size_t j = 0; j < joints[o].size(); ++j) {
                     if (joints[o][j].radius < 0) continue;
                     const glm::dmat4& world = states[skin->joints[j]].world;
                     const glm::dvec3 centre(world * glm::dvec4(joints[o][j].center, 1.0));
-                    const double radius = joints[o][j].radius * largestStretch(glm::dmat3(world));
+                    const double radius = (joints[o][j].radius + morphReach) * largestStretch(glm::dmat3(world));
                     placed.push_back({centre, radius});
                     lo = glm::min(lo, centre - radius);
                     hi = glm::max(hi, centre + radius);
@@ -96,7 +107,7 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
                 continue;
             }
             const glm::dvec3 centre(states[o].world * glm::dvec4(own[o].center, 1.0));
-            const double radius = own[o].radius * largestStretch(glm::dmat3(states[o].world));
+            const double radius = (own[o].radius + morphReach) * largestStretch(glm::dmat3(states[o].world));
             placed.push_back({centre, radius});
             lo = glm::min(lo, centre - radius);
             hi = glm::max(hi, centre + radius);

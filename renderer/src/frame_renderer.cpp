@@ -34,13 +34,14 @@ struct GpuMesh {
 };
 
 GpuMesh upload(const GlFunctions& gl, const scene::Mesh& mesh) {
+    // Morphed meshes are rewritten every frame (FrameRenderer::Impl::morph).
+    const GLenum usage = mesh.morphTargets.empty() ? GL_STATIC_DRAW : GL_STREAM_DRAW;
     GpuMesh g;
     g.vao = GlVertexArray(gl);
     gl.BindVertexArray(g.vao.id());
     g.vbo = GlBuffer(gl);
     gl.BindBuffer(GL_ARRAY_BUFFER, g.vbo.id());
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(scene::Vertex)), mesh.vertices.data(),
-                  GL_STATIC_DRAW);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(scene::Vertex)), mesh.vertices.data(), usage);
     g.ibo = GlBuffer(gl);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo.id());
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
@@ -146,6 +147,10 @@ struct FrameRenderer::Impl {
     GlProgram program, materialProgram;
     Uniforms u{}, mu{};
     std::map<const scene::Mesh*, GpuMesh> meshes;
+    /// Objects whose mesh has morph targets: each its own copy, rewritten
+    /// every frame from its weights.
+    std::map<std::size_t, GpuMesh> morphed;
+    std::vector<scene::Vertex> morphScratch;
     std::map<std::pair<const scene::TextureImage*, scene::TextureSampler>, GlTexture> textures;
     GlBuffer joints;  ///< the Joints uniform block: one skinned object's matrices at a time
     std::vector<glm::mat4> jointMatrices;
@@ -213,9 +218,11 @@ struct FrameRenderer::Impl {
             gl.BindBufferBase(GL_UNIFORM_BUFFER, 0, joints.id());
         }
         for (const scene::Object& o : s.objects) albedo.push_back(toLinear(o.color));
-        for (const scene::Object& o : s.objects) {
+        for (std::size_t i = 0; i < s.objects.size(); ++i) {
+            const scene::Object& o = s.objects[i];
             if (!o.mesh) continue;
-            if (!meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(gl, *o.mesh));
+            if (!o.mesh->morphTargets.empty()) morphed.emplace(i, upload(gl, *o.mesh));
+            else if (!meshes.count(o.mesh.get())) meshes.emplace(o.mesh.get(), upload(gl, *o.mesh));
             for (const scene::MeshPart& part : o.mesh->parts)
                 if (part.texture && !textures.count({part.texture.get(), part.sampler}))
                     textures.emplace(std::pair{part.texture.get(), part.sampler}, uploadTexture(gl, *part.texture, part.sampler));
@@ -284,6 +291,32 @@ struct FrameRenderer::Impl {
                         reinterpret_cast<const void*>(part.firstIndex * sizeof(std::uint32_t)));
     }
 
+    // The object's mesh on the GL; a morphed one first displaced by its
+    // targets at this frame's weights (glTF 2.0, "Morph Targets": position
+    // + Σ wᵢ · targetᵢ, the same for normals, before any skinning).
+    const GpuMesh& gpuMesh(std::size_t i, const std::vector<scene::ObjectState>& states) {
+        const scene::Object& o = scene.objects[i];
+        const auto m = morphed.find(i);
+        if (m == morphed.end()) return meshes.at(o.mesh.get());
+        const scene::Mesh& mesh = *o.mesh;
+        morphScratch = mesh.vertices;
+        const std::vector<double>& weights = states[i].morphWeights;
+        for (std::size_t t = 0; t < mesh.morphTargets.size() && t < weights.size(); ++t) {
+            const float w = float(weights[t]);
+            if (w == 0) continue;
+            const scene::MorphTarget& target = mesh.morphTargets[t];
+            for (std::size_t v = 0; v < morphScratch.size(); ++v) {
+                for (int c = 0; c < 3; ++c) {
+                    morphScratch[v].position[c] += w * target.positions[v][std::size_t(c)];
+                    morphScratch[v].normal[c] += w * target.normals[v][std::size_t(c)];
+                }
+            }
+        }
+        gl.BindBuffer(GL_ARRAY_BUFFER, m->second.vbo.id());
+        gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(morphScratch.size() * sizeof(scene::Vertex)), morphScratch.data());
+        return m->second;
+    }
+
     // How far along the view an object's mesh centre is, to order blended parts.
     double viewDepth(std::size_t i, const std::vector<scene::ObjectState>& states) const {
         const scene::Object& o = scene.objects[i];
@@ -307,7 +340,7 @@ struct FrameRenderer::Impl {
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const scene::Object& object = scene.objects[i];
             if (!object.mesh) continue;
-            const GpuMesh& g = meshes.at(object.mesh.get());
+            const GpuMesh& g = gpuMesh(i, states);
             if (!drawnWithMaterials(object)) {
                 gl.UseProgram(program.id());
                 setObject(u, i, states);
@@ -344,7 +377,7 @@ struct FrameRenderer::Impl {
                 const scene::Object& object = scene.objects[i];
                 setObject(mu, i, states);
                 setSkin(object, states);
-                const GpuMesh& g = meshes.at(object.mesh.get());
+                const GpuMesh& g = morphed.count(i) ? morphed.at(i) : meshes.at(object.mesh.get());  // morphed already
                 gl.BindVertexArray(g.vao.id());
                 for (const scene::MeshPart& part : object.mesh->parts)
                     if (part.alphaMode == scene::AlphaMode::Blend) drawPart(part);

@@ -119,6 +119,26 @@ Vec3 evaluateCurve(const Vec3Curve& curve, double t) {
     return curve.value(k);
 }
 
+void evaluateWeights(const WeightsCurve& curve, double t, std::vector<double>& out) {
+    const std::size_t w = curve.width;
+    const std::size_t slots = curve.interp == CurveInterpolation::CubicSpline ? 3 : 1;
+    out.resize(w);
+    const CurvePlace<double> p = placeOn(curve, curve.curveTime(t));
+    // Value i of key k's slot (0 in-tangent, 1 value, 2 out-tangent for a cubic spline).
+    const auto at = [&](std::size_t k, std::size_t slot, std::size_t i) { return curve.values[(k * slots + slot) * w + i]; };
+    const std::size_t valueSlot = slots == 3 ? 1 : 0;
+    for (std::size_t i = 0; i < w; ++i) {
+        if (p.at || curve.interp == CurveInterpolation::Step) {
+            out[i] = at(p.k, valueSlot, i);
+        } else if (curve.interp == CurveInterpolation::Linear) {
+            out[i] = at(p.k, 0, i) + p.s * (at(p.k + 1, 0, i) - at(p.k, 0, i));
+        } else {
+            const Hermite h(p.s);
+            out[i] = h.p0 * at(p.k, 1, i) + h.m0 * p.dt * at(p.k, 2, i) + h.p1 * at(p.k + 1, 1, i) + h.m1 * p.dt * at(p.k + 1, 0, i);
+        }
+    }
+}
+
 Quatd evaluateCurve(const QuatCurve& curve, double t) {
     const CurvePlace<Quatd> p = placeOn(curve, curve.curveTime(t));
     if (p.at) return curve.value(p.k);
@@ -246,6 +266,8 @@ void evaluateScene(const Scene& scene, double t, std::vector<ObjectState>& state
         state.rotation = evaluateRotation(object.track, t);
         const glm::dmat4 local = localTransform(object, state.rotation, t);
         state.world = object.parent ? states[*object.parent].world * local : local;
+        if (object.weightsCurve) evaluateWeights(*object.weightsCurve, t, state.morphWeights);
+        else state.morphWeights.assign(object.morphWeights.begin(), object.morphWeights.end());
     }
 }
 

@@ -285,6 +285,7 @@ std::optional<std::string> exportRefusal(const Scene& scene) {
         if (o.overlayOf || !o.mesh) continue;
         const std::string which = "\"" + o.name + "\"";
         if (o.skin) return which + " is skinned (" + o.skin->path + "); versor export does not write skins";
+        if (!o.mesh->morphTargets.empty()) return which + " has morph targets; versor export does not write morph targets";
         for (const MeshPart& part : o.mesh->parts) {
             if (part.texture) return which + " has a base colour texture; versor export does not write textures";
             if (part.alphaMode != AlphaMode::Opaque || part.alpha < 1)

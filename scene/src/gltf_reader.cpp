@@ -23,6 +23,12 @@ namespace versor::scene::detail {
 
 namespace {
 
+/// Morph targets of one mesh: each costs 24 bytes a vertex and a pass over
+/// the vertices every frame.
+constexpr std::size_t kMaxMorphTargets = 64;
+/// Morph target displacements (targets × vertices) in one mesh: 24 bytes each.
+constexpr std::size_t kMaxMorphValues = 8'000'000;
+
 /// Pairs of a node's mesh and one of its primitives, triangles or not.
 constexpr std::size_t kMaxPrimitiveInstances = 4'000'000;
 
@@ -316,6 +322,36 @@ private:
         return true;
     }
 
+    // A primitive's morph targets (glTF 2.0, "Morph Targets"): POSITION and
+    // NORMAL displacements, as many targets as the mesh's other primitives.
+    bool readTargets(const tinygltf::Primitive& primitive, std::size_t meshIndex, std::size_t primitiveIndex, std::size_t vertices,
+                     std::vector<AccessorData>& positions, std::vector<AccessorData>& normals) {
+        const auto name = [&] { return Use{meshIndex, primitiveIndex, nullptr}.text(); };
+        const std::size_t n = primitive.targets.size();
+        if (n > kMaxMorphTargets)
+            return fail(name() + ": " + std::to_string(n) + " morph targets; versor draws at most " + std::to_string(kMaxMorphTargets));
+        if (n > 0 && n * (mesh_.vertices.size() + vertices) > kMaxMorphValues)
+            return fail(name() + ": its morph targets would hold more than " + std::to_string(kMaxMorphValues) +
+                        " displacements (targets times vertices) in the mesh");
+        if (mesh_.vertices.empty() && mesh_.morphTargets.empty()) mesh_.morphTargets.resize(n);
+        if (n != mesh_.morphTargets.size())
+            return fail(name() + ": has " + std::to_string(n) + " morph targets where the mesh's first primitive has " +
+                        std::to_string(mesh_.morphTargets.size()) + "; glTF requires the same number in every primitive");
+        positions.assign(n, AccessorData{});
+        normals.assign(n, AccessorData{});
+        for (std::size_t t = 0; t < n; ++t) {
+            for (const auto& [attribute, index] : primitive.targets[t]) {
+                if (attribute != "POSITION" && attribute != "NORMAL") continue;  // TANGENT and others: not drawn
+                AccessorData& out = attribute == "POSITION" ? positions[t] : normals[t];
+                if (!accessor(index, 3, Use{meshIndex, primitiveIndex, attribute == "POSITION" ? "morph target POSITION" : "morph target NORMAL"}, out))
+                    return false;
+                if (out.count != vertices) return fail(name() + ": morph target " + std::to_string(t) + " " + attribute + " and POSITION have different counts");
+                if (out.count == 0) out.count = 1;  // never: POSITION has vertices; keeps "0 means none" unambiguous
+            }
+        }
+        return true;
+    }
+
     // --- Primitives ----------------------------------------------------------
 
     bool addPrimitive(std::size_t meshIndex, std::size_t primitiveIndex, const glm::dmat4& world) {
@@ -366,6 +402,7 @@ private:
         MeshPart part;
         TextureUse textureUse;
         AccessorData texcoords, joints, weights;
+        std::vector<AccessorData> targetPositions, targetNormals;  ///< per morph target; count 0: none
         bool skinned = false;
         if (images_) {
             if (!readMaterial(primitive.material, part, textureUse)) return false;
@@ -403,6 +440,7 @@ private:
                 return fail(name() + ": some primitives have JOINTS_0 and WEIGHTS_0 and others not; a skinned mesh's primitives must all have them");
             }
             if (textureUse.texCoord >= 0) mesh_.texcoords.resize(mesh_.vertices.size(), {0.0f, 0.0f});
+            if (!readTargets(primitive, meshIndex, primitiveIndex, positions.count, targetPositions, targetNormals)) return false;
         }
         part.firstIndex = mesh_.indices.size();
 
@@ -486,6 +524,18 @@ private:
                     s.joints[std::size_t(c)] = j;
                 }
                 mesh_.skin.push_back(s);
+            }
+            for (std::size_t t = 0; t < targetPositions.size(); ++t) {
+                MorphTarget& target = mesh_.morphTargets[t];
+                std::array<float, 3> d{0, 0, 0}, n{0, 0, 0};
+                for (int c = 0; c < 3; ++c) {
+                    if (targetPositions[t].count > 0 && !toFiniteFloat(targetPositions[t].value(v, c), d[std::size_t(c)]))
+                        return fail(name() + ": morph target " + std::to_string(t) + " POSITION vertex " + std::to_string(v) + " is not finite");
+                    if (targetNormals[t].count > 0 && !toFiniteFloat(targetNormals[t].value(v, c), n[std::size_t(c)]))
+                        return fail(name() + ": morph target " + std::to_string(t) + " NORMAL vertex " + std::to_string(v) + " is not finite");
+                }
+                target.positions.push_back(d);
+                target.normals.push_back(n);
             }
             *slot = out = std::uint32_t(mesh_.vertices.size());
             mesh_.vertices.push_back(vertex);

@@ -31,6 +31,9 @@ namespace fs = std::filesystem;
 
 /// A channel may hold at most this many keys (as a TOML object may).
 constexpr std::size_t kMaxChannelKeys = Limits::maxKeysPerObject;
+/// Morph target weights (and their tangents) are at most this in size, so
+/// displaced vertices stay within versor's extent bound.
+constexpr double kMaxWeight = 1e3;
 
 class GltfScene {
 public:
@@ -237,6 +240,15 @@ private:
             if (diagnostics_.hasErrors()) return false;
             object.meshName = "meshes[" + std::to_string(node.mesh) + "]";
             object.color = baseColor(std::size_t(node.mesh));
+            // Morph target weights: the node's, else the mesh's, else 0 (glTF 2.0, "Morph Targets").
+            const std::size_t targets = object.mesh ? object.mesh->morphTargets.size() : 0;
+            const std::vector<double>& given = !node.weights.empty() ? node.weights : model_.meshes[std::size_t(node.mesh)].weights;
+            const std::string from = !node.weights.empty() ? nodePath(index) + ".weights" : object.meshName + ".weights";
+            if (!given.empty() && given.size() != targets)
+                return error(from, "holds " + std::to_string(given.size()) + " weights for " + std::to_string(targets) + " morph targets");
+            for (const double w : given)
+                if (!(std::abs(w) <= kMaxWeight)) return error(from, "a weight that is not finite or beyond 1e3");
+            if (targets > 0) object.morphWeights = given.empty() ? std::vector<double>(targets, 0.0) : given;
         }
         if (node.camera >= 0) cameraNodes_.push_back(index);
         if (node.skin >= 0) skinnedNodes_.push_back(index);
@@ -400,10 +412,7 @@ private:
         if (std::size_t(channel.target_node) >= model_.nodes.size())
             return error(path + ".target.node", "names node " + std::to_string(channel.target_node) + ", which does not exist");
         const std::size_t nodeIndex = std::size_t(channel.target_node);
-        if (property == "weights") {
-            warning(path, "morph target weights are not drawn: the meshes keep their base shape");
-            return true;
-        }
+        if (property == "weights") return loadWeightsChannel(animation, channel, path, nodeIndex, targeted);
         if (property != "translation" && property != "rotation" && property != "scale")
             return error(path + ".target.path", "expected \"translation\", \"rotation\", \"scale\" or \"weights\"");
         if (!targeted.emplace(std::pair{nodeIndex, property}, path).second)
@@ -489,6 +498,52 @@ private:
         return true;
     }
 
+    // A `weights` channel: per key one weight per morph target of the node's
+    // mesh (three sets for CUBICSPLINE), played like any channel.
+    bool loadWeightsChannel(const tinygltf::Animation& animation, const tinygltf::AnimationChannel& channel, const std::string& path,
+                            std::size_t nodeIndex, std::map<std::pair<std::size_t, std::string>, std::string>& targeted) {
+        if (!targeted.emplace(std::pair{nodeIndex, std::string("weights")}, path).second)
+            return error(path, "animates the weights of node " + std::to_string(nodeIndex) + " as " + targeted[{nodeIndex, "weights"}] +
+                                   " does; a node's property has one channel");
+        const std::size_t object = objectOfNode_[nodeIndex];
+        if (object == kNone) return true;
+        Object& target = scene_.objects[object];
+        const std::size_t width = target.morphWeights.size();
+        if (width == 0) return error(path, "animates the weights of node " + std::to_string(nodeIndex) + ", whose mesh has no morph targets");
+        if (channel.sampler < 0 || std::size_t(channel.sampler) >= animation.samplers.size())
+            return error(path + ".sampler", "names a sampler that does not exist");
+        const std::string samplerPath = animationPath_ + ".samplers[" + std::to_string(channel.sampler) + "]";
+        const tinygltf::AnimationSampler& sampler = animation.samplers[std::size_t(channel.sampler)];
+        auto curve = std::make_shared<WeightsCurve>();
+        if (sampler.interpolation == "STEP") curve->interp = CurveInterpolation::Step;
+        else if (sampler.interpolation == "LINEAR" || sampler.interpolation.empty()) curve->interp = CurveInterpolation::Linear;
+        else if (sampler.interpolation == "CUBICSPLINE") curve->interp = CurveInterpolation::CubicSpline;
+        else return error(samplerPath + ".interpolation", "expected \"STEP\", \"LINEAR\" or \"CUBICSPLINE\"");
+        if (!readTimes(sampler.input, samplerPath + ".input", curve->times)) return false;
+        const std::size_t perKey = (curve->interp == CurveInterpolation::CubicSpline ? 3 : 1) * width;
+        AccessorData out;
+        if (const auto problem = accessors_.get(sampler.output, 1, [&] { return samplerPath + ".output"; }, out))
+            return error(samplerPath + ".output", stripUse(*problem, samplerPath + ".output"));
+        if (out.count != curve->times.size() * perKey)
+            return error(samplerPath + ".output", "holds " + std::to_string(out.count) + " weights for " + std::to_string(curve->times.size()) +
+                                                      " key times of " + std::to_string(width) + " morph targets; " +
+                                                      (sampler.interpolation.empty() ? std::string("LINEAR") : sampler.interpolation) +
+                                                      " needs " + std::to_string(curve->times.size() * perKey));
+        curve->values.resize(out.count);
+        for (std::size_t i = 0; i < out.count; ++i) {
+            curve->values[i] = out.value(i, 0);
+            if (!(std::abs(curve->values[i]) <= kMaxWeight))
+                return error(samplerPath + ".output", "weight " + std::to_string(i) + " is not finite or beyond 1e3");
+        }
+        curve->width = width;
+        curve->channel = path;
+        curve->start = start_;
+        curve->speed = speed_;
+        length_ = std::max(length_, curve->times.back());
+        target.weightsCurve = std::move(curve);
+        return true;
+    }
+
     // checkAccessor names the use first; the diagnostic's path does already.
     static std::string stripUse(const std::string& problem, const std::string& use) {
         if (!problem.starts_with(use)) return problem;
@@ -527,8 +582,16 @@ private:
             const LocalReach local = localReach(o);
             reach[i] = {parent.scale * local.scale, parent.offset + parent.scale * local.offset};
             double meshRadius = 0;
-            if (o.mesh)
+            if (o.mesh) {
                 for (const glm::dvec3& corner : {o.mesh->bounds.min, o.mesh->bounds.max}) meshRadius = std::max(meshRadius, glm::length(corner));
+                // Each morph target adds at most its longest displacement times
+                // 2·kMaxWeight (a cubic spline can overshoot its keys).
+                for (const MorphTarget& t : o.mesh->morphTargets) {
+                    double longest = 0;
+                    for (const auto& d : t.positions) longest = std::max(longest, std::hypot(double(d[0]), double(d[1]), double(d[2])));
+                    meshRadius += 2 * kMaxWeight * longest;
+                }
+            }
             const double extent = reach[i].offset + reach[i].scale * meshRadius;
             if (!(extent <= Limits::maxWorldExtent))
                 return error(o.matrix || !o.translationCurve ? "nodes" : o.translationCurve->channel,

@@ -348,3 +348,26 @@ TEST_CASE("glTF materials: a single-sided square seen from behind is culled, a d
         CHECK(objectAt(renderImage(placed("gltf-sides", f.json("{\"mesh\":0}", ""))), 0, 0) == doubleSided);
     }
 }
+
+TEST_CASE("glTF morph targets: the weights channel moves the square's top edge up by its target") {
+    GltfFixture f;
+    // A square from (−1, −1) to (1, 0); its target lifts the top edge by 1.
+    const int position = f.floats({-1, -1, 0, 1, -1, 0, 1, 0, 0, -1, 0, 0}, "VEC3", true);
+    const int lift = f.floats({0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0}, "VEC3");
+    const int indices = f.indices({0, 1, 2, 0, 2, 3});
+    f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + "},\"indices\":" + std::to_string(indices) +
+           ",\"targets\":[{\"POSITION\":" + std::to_string(lift) + "}],\"material\":0}]}");
+    f.materials = "{\"doubleSided\":true}";
+    const int times = f.floats({0, 1}, "SCALAR");
+    const int weights = f.floats({0, 1}, "SCALAR");
+    const std::string asset = f.json("{\"mesh\":0}", "{\"samplers\":[{\"input\":" + std::to_string(times) + ",\"output\":" +
+                                                         std::to_string(weights) + "}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"weights\"}}]}");
+    const scene::Scene s = placed("gltf-morph", asset);
+    const Image base = renderImage(s, 0), half = renderImage(s, 0.5), full = renderImage(s, 1);
+    for (const Image* image : {&base, &half, &full}) CHECK(objectAt(*image, 0, -0.5));
+    CHECK_FALSE(objectAt(base, 0, 0.3));
+    CHECK(objectAt(half, 0, 0.3));       // the top edge at 0.5
+    CHECK_FALSE(objectAt(half, 0, 0.7));
+    CHECK(objectAt(full, 0, 0.9));       // at 1
+    CHECK_FALSE(objectAt(full, 0, 1.2));
+}

@@ -285,16 +285,56 @@ TEST_CASE("glTF: a malformed animation is an error naming the JSON path of the f
           std::string::npos);
 }
 
-TEST_CASE("glTF: morph target weights are named as not drawn, and an asset without animation is one frame") {
+TEST_CASE("glTF: morph target weights play STEP, LINEAR and CUBICSPLINE, default to the mesh's, and an asset without animation is one frame") {
+    // A triangle with two morph targets; the weights channel's values are
+    // checked against closed forms at times between and on the keys.
+    const auto build = [](const std::string& interpolation, const std::vector<float>& values, const std::string& meshWeights) {
+        test::GltfFixture f;
+        const int position = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+        const int up = f.floats({0, 0, 0, 0, 0, 0, 0, 1, 0}, "VEC3");
+        const int right = f.floats({0, 0, 0, 1, 0, 0, 0, 0, 0}, "VEC3");
+        f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + "},\"targets\":[{\"POSITION\":" +
+               std::to_string(up) + "},{\"POSITION\":" + std::to_string(right) + "}]}]" + meshWeights + "}");
+        const int times = f.floats({0, 2}, "SCALAR");
+        const int weights = f.floats(values, "SCALAR");
+        return f.json("{\"mesh\":0}", "{\"samplers\":[" + sampler(times, weights, interpolation) + "],\"channels\":[" +
+                                         channel(0, 0, "weights") + "]}");
+    };
+    std::vector<scene::ObjectState> states;
+    const auto weightsAt = [&](const scene::Scene& s, double t) {
+        scene::evaluateScene(s, t, states);
+        return states[0].morphWeights;
+    };
+    // Keys: (0, 1) at t = 0 and (1, 0.5) at t = 2.
+    const scene::Scene linear = sceneOf(build("LINEAR", {0, 1, 1, 0.5f}, ""));
+    CHECK(linear.objects[0].mesh->morphTargets.size() == 2);
+    CHECK(weightsAt(linear, 0.5)[0] == doctest::Approx(0.25));
+    CHECK(weightsAt(linear, 0.5)[1] == doctest::Approx(0.875));
+    CHECK(weightsAt(linear, 3)[1] == doctest::Approx(0.5));
+    const scene::Scene step = sceneOf(build("STEP", {0, 1, 1, 0.5f}, ""));
+    CHECK(weightsAt(step, 1.99)[0] == 0);
+    CHECK(weightsAt(step, 2)[0] == 1);
+    // CUBICSPLINE: per key in-tangents, values, out-tangents, two weights each.
+    // Weight 0 from 0 to 1 with out-tangent 0.5 and in-tangent 0 (scaled by the
+    // 2 s interval): at s = 1/2 the Hermite basis gives 0.5 + (1/8)·2·0.5 = 0.625.
+    const scene::Scene cubic = sceneOf(build("CUBICSPLINE", {0, 0, 0, 1, 0.5f, 0, 0, 0, 1, 0.5f, 0, 0}, ""));
+    CHECK(weightsAt(cubic, 1)[0] == doctest::Approx(0.625));
+    CHECK(weightsAt(cubic, 1)[1] == doctest::Approx(0.75));
+    // Without a channel: the mesh's default weights.
     test::GltfFixture f;
-    const int mesh = f.triangleMesh();
-    const int times = f.floats({0, 1}, "SCALAR");
-    const int weights = f.floats({0, 1}, "SCALAR");
-    const auto r = loadAsset("morph.gltf", f.json("{\"mesh\":" + std::to_string(mesh) + "}",
-                                                  "{\"samplers\":[" + sampler(times, weights, "LINEAR") + "],\"channels\":[" +
-                                                      channel(0, 0, "weights") + "]}"));
-    REQUIRE(r.scene);
-    CHECK(test::messages(r).find("warning: animations[0].channels[0]: morph target weights are not drawn") != std::string::npos);
+    const int position = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+    const int up = f.floats({0, 0, 0, 0, 0, 0, 0, 1, 0}, "VEC3");
+    f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + "},\"targets\":[{\"POSITION\":" +
+           std::to_string(up) + "}]}],\"weights\":[0.75]}");
+    CHECK(weightsAt(sceneOf(f.json("{\"mesh\":0}", "")), 0) == std::vector<double>{0.75});
+    // A weights channel on a mesh without morph targets is an error.
+    test::GltfFixture g;
+    const int mesh = g.triangleMesh();
+    const int times = g.floats({0, 1}, "SCALAR");
+    const int weights = g.floats({0, 1}, "SCALAR");
+    CHECK(errorOf(g.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                         "{\"samplers\":[" + sampler(times, weights, "LINEAR") + "],\"channels\":[" + channel(0, 0, "weights") + "]}"))
+              .find("animations[0].channels[0]: animates the weights of node 0, whose mesh has no morph targets") != std::string::npos);
 
     test::GltfFixture still;
     const int m = still.triangleMesh();

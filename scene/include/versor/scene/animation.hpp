@@ -48,7 +48,13 @@ LocalReach localReach(const Object& object);
 struct ObjectState {
     Quatd rotation;    ///< q(t), the animated rotation
     glm::dmat4 world;  ///< the full transform, parents included
+    /// The morph target weights at t; empty unless the object's mesh has morph targets.
+    std::vector<double> morphWeights;
 };
+
+/// A `weights` channel at scene time t into `out` (curve.width values):
+/// STEP, LINEAR or CUBICSPLINE per weight, as evaluateCurve for vectors.
+void evaluateWeights(const WeightsCurve& curve, double t, std::vector<double>& out);
 
 /// Every object's state at time t, in the order of scene.objects. Reuses
 /// `states`' storage, so a render loop allocates nothing per frame.

@@ -62,6 +62,13 @@ struct VertexSkin {
     std::array<float, 4> weights{1, 0, 0, 0};
 };
 
+/// A glTF morph target (glTF 2.0, "Morph Targets"): per vertex of the mesh,
+/// what it adds to the position and the normal at weight 1.
+struct MorphTarget {
+    std::vector<std::array<float, 3>> positions;  ///< one per vertex
+    std::vector<std::array<float, 3>> normals;    ///< one per vertex, or empty: no NORMAL target
+};
+
 /// A glTF skin (glTF 2.0, "Skins"): a skinned vertex is drawn at
 /// Σ wᵢ · world(jointᵢ) · inverseBindᵢ · v, and the skinned object's own
 /// transform is not applied.

@@ -51,6 +51,9 @@ struct Mesh {
     std::vector<std::array<float, 2>> texcoords;
     /// Per vertex when the mesh is skinned (glTF JOINTS_0 / WEIGHTS_0).
     std::vector<VertexSkin> skin;
+    /// glTF morph targets, the vertex positions (and normals) they displace,
+    /// each by the object's weight for it (applied before skinning).
+    std::vector<MorphTarget> morphTargets;
     /// The largest joint index `skin` names (a skin must have more joints).
     std::uint16_t maxJoint = 0;
 

@@ -108,6 +108,9 @@ template <class Value>
 struct Curve {
     std::vector<double> times;  ///< seconds, strictly increasing
     std::vector<Value> values;
+    /// Values per key (per slot of a cubic spline's three): 1, or for a
+    /// `weights` channel one per morph target.
+    std::size_t width = 1;
     CurveInterpolation interp = CurveInterpolation::Linear;
     std::string channel;        ///< "animations[0].channels[2]", for messages
     /// When the asset is placed in a TOML scene: the scene time of the
@@ -121,6 +124,7 @@ struct Curve {
 };
 using Vec3Curve = Curve<Vec3>;
 using QuatCurve = Curve<Quatd>;  ///< unit values; tangents as the file has them
+using WeightsCurve = Curve<double>;  ///< `width` morph target weights a key
 
 /// How an object's rotation q(t) varies with time: keys, sampled keys from
 /// a file, a glTF channel, a spin, or constant.
@@ -164,6 +168,10 @@ struct Object {
     /// A glTF skin its mesh follows: the mesh is drawn by its joints, and
     /// this object's own transform is not applied to it.
     std::shared_ptr<const Skin> skin;
+    /// Its mesh's morph target weights (glTF: the node's `weights`, else the
+    /// mesh's, else 0), and a `weights` channel that moves them.
+    std::vector<double> morphWeights;
+    std::shared_ptr<const WeightsCurve> weightsCurve;
     /// `show = ["axes"]`: drawn with its rotation's frame as red, green and
     /// blue arrows (an overlay object after the scene's own).
     bool showAxes = false;
