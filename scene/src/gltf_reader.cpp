@@ -346,7 +346,6 @@ private:
                 if (!accessor(index, 3, Use{meshIndex, primitiveIndex, attribute == "POSITION" ? "morph target POSITION" : "morph target NORMAL"}, out))
                     return false;
                 if (out.count != vertices) return fail(name() + ": morph target " + std::to_string(t) + " " + attribute + " and POSITION have different counts");
-                if (out.count == 0) out.count = 1;  // never: POSITION has vertices; keeps "0 means none" unambiguous
             }
         }
         return true;
@@ -402,7 +401,9 @@ private:
         MeshPart part;
         TextureUse textureUse;
         AccessorData texcoords, joints, weights;
-        std::vector<AccessorData> targetPositions, targetNormals;  ///< per morph target; count 0: none
+        /// Per morph target; count 0: the target has no such attribute (a
+        /// vertex is read only when POSITION has some, so the counts are then above 0).
+        std::vector<AccessorData> targetPositions, targetNormals;
         bool skinned = false;
         if (images_) {
             if (!readMaterial(primitive.material, part, textureUse)) return false;

@@ -155,19 +155,22 @@ TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates fail
 }
 
 TEST_CASE("check --shard K/N checks contiguous chunks of the scenes, and shards that do not exist are bad input") {
-    // The six example scenes, sorted: axes-overlay demo essay-rotation hierarchy turntable two-turns.
+    // The nine example scenes, sorted: axes-overlay demo essay-rotation gltf-alpha gltf-skinned-arm |
+    // gltf-textured-cube hierarchy turntable two-turns.
     const auto shard = [](const std::string& s) {
         return runVersor("check " + kScenes + " --golden-root " + kGoldenRoot + " --shard " + s);
     };
     const auto first = shard("0/2"), second = shard("1/2");
     CHECK(first.status == 0);
     CHECK(second.status == 0);
-    CHECK(contains(first.out, "shard 0/2: 3 scenes\n"));
+    CHECK(contains(first.out, "shard 0/2: 5 scenes\n"));
     CHECK(contains(first.out, "axes-overlay frame 0:"));
     CHECK(contains(first.out, "demo frame 0:"));
     CHECK(contains(first.out, "essay-rotation frame 0:"));
+    CHECK(contains(first.out, "gltf-skinned-arm frame 0:"));
     CHECK_FALSE(contains(first.out, "hierarchy"));
-    CHECK(contains(second.out, "shard 1/2: 3 scenes\n"));
+    CHECK(contains(second.out, "shard 1/2: 4 scenes\n"));
+    CHECK(contains(second.out, "gltf-textured-cube frame 0:"));
     CHECK(contains(second.out, "hierarchy frame 0:"));
     CHECK(contains(second.out, "turntable frame 0:"));
     CHECK(contains(second.out, "two-turns frame 0:"));
