@@ -69,6 +69,7 @@ versor_add_library(render
     src/gl_library.cpp
     src/gl_objects.cpp
     src/image_file.cpp
+    src/texture_images.cpp
     src/readback_ring.cpp
     src/render_stamp.cpp
     src/manifest.cpp

@@ -1,0 +1,81 @@
+// Decoding glTF base colour images, from memory, through the image library
+// (render::decodeImageFile: in the versor command, the OpenImageIO plugin).
+//
+// The bytes are hostile: the format is chosen by their signature (never by
+// a mime type or a file name the asset writes), the decoder checks a PNG's
+// structure before decoding it, and the header's size is bounded here
+// before anything is allocated for the pixels.
+#include "texture_images.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "versor/render/image_file.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/scene/loader.hpp"
+
+namespace versor::render {
+
+namespace {
+
+// The name the decoder sees: its extension picks the reader.
+const char* decoderNameOf(const std::vector<unsigned char>& b) {
+    if (b.size() >= 8 && std::memcmp(b.data(), "\x89PNG\r\n\x1a\n", 8) == 0) return "texture.png";
+    if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return "texture.jpg";
+    return nullptr;
+}
+
+// What the decoder said, without its "cannot read texture.png: " prefix,
+// which names the decoder's made-up file rather than the asset's image.
+std::string reasonOf(const std::string& error, const std::string& name) {
+    const std::string prefix = "cannot read " + name + ": ";
+    return error.rfind(prefix, 0) == 0 ? error.substr(prefix.size()) : error;
+}
+
+}  // namespace
+
+TexturePixels decodeTextureImage(const scene::TextureImage& image) {
+    const auto fail = [&](const std::string& why) -> TexturePixels {
+        throw UnsupportedRequest(image.file + ": " + image.path + ": " + why);
+    };
+    const char* name = decoderNameOf(image.bytes);
+    if (!name) return fail("not a PNG or JPEG image, the formats versor decodes for textures");
+    const std::string_view bytes(reinterpret_cast<const char*>(image.bytes.data()), image.bytes.size());
+
+    // The header first: a texture is bounded by its own limit, smaller per
+    // side than the frames the generic decoder allows.
+    std::string error;
+    const auto header = decodeImageFile(bytes, name, ImageContent::Header, error);
+    if (!header) return fail(reasonOf(error, name));
+    constexpr int kMaxSide = scene::Limits::maxTextureSide;
+    if (header->width > kMaxSide || header->height > kMaxSide)
+        return fail("it claims " + std::to_string(header->width) + "x" + std::to_string(header->height) +
+                    " pixels; versor decodes textures of at most " + std::to_string(kMaxSide) + " pixels a side");
+    const auto decoded = decodeImageFile(bytes, name, ImageContent::Pixels, error);
+    if (!decoded) return fail(reasonOf(error, name));
+
+    TexturePixels out;
+    out.width = decoded->width;
+    out.height = decoded->height;
+    const std::size_t pixels = std::size_t(out.width) * std::size_t(out.height);
+    const std::size_t channels = std::size_t(decoded->channels);
+    out.rgba.resize(pixels * 4);
+    // Back to 8 bits: an 8-bit value v decodes to v/255 and returns exactly.
+    const auto byte = [](float v) { return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const float* s = decoded->pixels.data() + i * channels;
+        std::uint8_t* d = out.rgba.data() + i * 4;
+        switch (channels) {
+            case 1: d[0] = d[1] = d[2] = byte(s[0]), d[3] = 255; break;              // grey
+            case 2: d[0] = d[1] = d[2] = byte(s[0]), d[3] = byte(s[1]); break;       // grey, alpha
+            case 3: d[0] = byte(s[0]), d[1] = byte(s[1]), d[2] = byte(s[2]), d[3] = 255; break;
+            default: for (int c = 0; c < 4; ++c) d[c] = byte(s[c]); break;
+        }
+    }
+    return out;
+}
+
+}  // namespace versor::render
