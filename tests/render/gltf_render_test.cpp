@@ -297,6 +297,21 @@ TEST_CASE("glTF texture: an image that does not decode is an error naming the im
         CAPTURE(what);
         CHECK(what.find("asset.gltf: images[0]: ") != std::string::npos);
     }
+    // A real PNG wider than versor decodes: refused from its header, before its pixels.
+    GltfFixture wide;
+    const std::string tooWide = texturedSquare(wide, unlitTextured(),
+                                               "{\"uri\":\"data:image/png;base64," +
+                                                   GltfFixture::base64(png(8193, 1, std::vector<std::uint8_t>(8193 * 4, 255))) + "\"}",
+                                               kNearest);
+    try {
+        renderImage(placed("gltf-texture-wide", tooWide));
+        FAIL("a texture wider than 8192 pixels was drawn");
+    } catch (const render::UnsupportedRequest& e) {
+        const std::string what = e.what();
+        CAPTURE(what);
+        CHECK(what.find("images[0]: it claims 8193x1 pixels of 4 channels; versor decodes textures of at most 8192 pixels a side") !=
+              std::string::npos);
+    }
     GltfFixture g;
     CHECK(loadError("gltf-texture-missing", texturedSquare(g, unlitTextured(), "{\"uri\":\"missing.png\"}", kNearest))
               .find("images[0]: no image bytes could be read") != std::string::npos);
