@@ -386,3 +386,71 @@ TEST_CASE("glTF morph targets: the weights channel moves the square's top edge u
     CHECK(objectAt(full, 0, 0.9));       // at 1
     CHECK_FALSE(objectAt(full, 0, 1.2));
 }
+
+TEST_CASE("glTF texture: the sampler's wrap modes repeat, mirror or clamp texcoords beyond 0 to 1") {
+    // A 4x1 image of four colours; the square's u runs 0 to 2, so its right
+    // half samples u in 1..2: the image again (REPEAT), reversed
+    // (MIRRORED_REPEAT) or its last column (CLAMP_TO_EDGE).
+    const std::vector<std::uint8_t> strip = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
+    const Rgba colours[4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 0, 255}};
+    const std::vector<unsigned char> bytes = png(4, 1, strip);
+    for (const int wrap : {10497, 33648, 33071}) {
+        CAPTURE(wrap);
+        GltfFixture f;
+        const int position = f.floats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3", true);
+        const int uv = f.floats({0, 1, 2, 1, 2, 0, 0, 0}, "VEC2");
+        const int indices = f.indices({0, 1, 2, 0, 2, 3});
+        f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
+               "},\"indices\":" + std::to_string(indices) + ",\"material\":0}]}");
+        f.materials = unlitTextured();
+        f.topLevel = "\"textures\":[{\"source\":0,\"sampler\":0}],\"samplers\":[{\"magFilter\":9728,\"minFilter\":9728,\"wrapS\":" +
+                     std::to_string(wrap) + "}],\"images\":[{\"uri\":\"data:image/png;base64," + GltfFixture::base64(bytes) + "\"}]";
+        const Image image = renderImage(placed("gltf-wrap", f.json("{\"mesh\":0}", "")));
+        for (int texel = 0; texel < 8; ++texel) {
+            CAPTURE(texel);
+            const double x = -1 + 0.25 * texel + 0.125;  // the middle of texel-wide column `texel` (u = texel / 4 + 1/8)
+            const int expected = texel < 4 ? texel : wrap == 10497 ? texel - 4 : wrap == 33648 ? 7 - texel : 3;
+            CHECK(pixel(image, px(x), py(0)) == colours[expected]);
+        }
+    }
+}
+
+TEST_CASE("glTF texture: a mipmapped minification filter averages a fine checker, NEAREST does not") {
+    // A 64x64 checker of single-texel red and blue squares, repeated 8 times
+    // across the 32-pixel square: 16 texels a pixel. With mipmaps every
+    // pixel is a mix of red and blue; without, each is one texel's colour.
+    std::vector<std::uint8_t> fine;
+    for (int row = 0; row < 64; ++row)
+        for (int column = 0; column < 64; ++column) {
+            const bool red = (row + column) % 2 == 0;
+            fine.insert(fine.end(), {std::uint8_t(red ? 255 : 0), 0, std::uint8_t(red ? 0 : 255), 255});
+        }
+    const std::vector<unsigned char> bytes = png(64, 64, fine);
+    for (const int minFilter : {9984, 9728}) {  // NEAREST_MIPMAP_NEAREST, NEAREST
+        CAPTURE(minFilter);
+        GltfFixture f;
+        const int position = f.floats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3", true);
+        const int uv = f.floats({0, 8, 8, 8, 8, 0, 0, 0}, "VEC2");
+        const int indices = f.indices({0, 1, 2, 0, 2, 3});
+        f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
+               "},\"indices\":" + std::to_string(indices) + ",\"material\":0}]}");
+        f.materials = unlitTextured();
+        f.topLevel = "\"textures\":[{\"source\":0,\"sampler\":0}],\"samplers\":[{\"magFilter\":9728,\"minFilter\":" +
+                     std::to_string(minFilter) + "}],\"images\":[{\"uri\":\"data:image/png;base64," + GltfFixture::base64(bytes) + "\"}]";
+        const Image image = renderImage(placed("gltf-mipmap", f.json("{\"mesh\":0}", "")));
+        int mixed = 0, pure = 0;
+        for (int y = py(0.9); y <= py(-0.9); ++y)
+            for (int x = px(-0.9); x <= px(0.9); ++x) {
+                const Rgba p = pixel(image, x, y);
+                if (p.r > 60 && p.r < 220 && p.b > 60 && p.b < 220) ++mixed;
+                if ((p.r == 255 && p.b == 0) || (p.r == 0 && p.b == 255)) ++pure;
+            }
+        if (minFilter == 9984) {
+            CHECK(mixed > 700);
+            CHECK(pure == 0);
+        } else {
+            CHECK(mixed == 0);
+            CHECK(pure > 700);
+        }
+    }
+}
