@@ -309,8 +309,8 @@ TEST_CASE("glTF texture: an image that does not decode is an error naming the im
     } catch (const render::UnsupportedRequest& e) {
         const std::string what = e.what();
         CAPTURE(what);
-        CHECK(what.find("images[0]: it claims 8193x1 pixels of 4 channels; versor decodes textures of at most 8192 pixels a side") !=
-              std::string::npos);
+        CHECK(what.find("asset.gltf: images[0]: it claims 8193x1 pixels") != std::string::npos);
+        CHECK(what.find("versor decodes textures of at most 8192 pixels a side") != std::string::npos);
     }
     GltfFixture g;
     CHECK(loadError("gltf-texture-missing", texturedSquare(g, unlitTextured(), "{\"uri\":\"missing.png\"}", kNearest))
