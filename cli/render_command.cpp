@@ -12,8 +12,10 @@
 #include "backend_option.hpp"
 #include "commands.hpp"
 #include "demo_scene.hpp"
+#include "output_file.hpp"
 #include "progress_printer.hpp"
 #include "scene_input.hpp"
+#include "versor/pictures/preview.hpp"
 #include "versor/render/manifest.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
@@ -28,7 +30,7 @@ std::atomic<bool> gStop{false};
 extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
-    std::string scene, output, frames, frame, shard, size, pattern = "frame_####.png", pngFilter = "none", backend;
+    std::string scene, output, frames, frame, shard, size, pattern = "frame_####.png", pngFilter = "none", backend, preview;
     int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
     bool demo = false, resume = false, quiet = false, timings = false;
     SceneInputOptions input;
@@ -130,6 +132,29 @@ int run(const Options& o) {
         return kSystemFailure;
     }
 
+    // The preview: a name something can write, and its encoder there, before any frame is drawn.
+    std::unique_ptr<render::FrameSink> previewSink;
+    std::optional<pictures::PreviewFormat> previewFormat;
+    if (!o.preview.empty()) {
+        previewFormat = pictures::previewFormatOf(o.preview);
+        if (!previewFormat)
+            return badInput("--preview: expected a file name ending in " + pictures::previewExtensions() + ", found \"" +
+                            scene::printable(o.preview, 200) + "\"");
+        if (const auto problem = outputFileProblem(o.preview, {".gif", ".webp", ".apng", ".mp4", ".webm"}))
+            return badInput("--preview " + scene::printable(o.preview, 200) + ": " + *problem);
+        if (const auto problem = pictures::previewEncoderProblem(*previewFormat)) {
+            std::cerr << "versor render: error: --preview " << scene::printable(o.preview, 200) << ": " << *problem << "\n";
+            return kSystemFailure;
+        }
+        try {
+            previewSink = pictures::makePreviewSink({o.preview, *previewFormat, s.output.fps, request.size.width, request.size.height});
+        } catch (const render::RenderError& e) {
+            std::cerr << "versor render: error: " << e.what() << "\n";
+            return kSystemFailure;
+        }
+        request.sinks.push_back(previewSink.get());
+    }
+
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
@@ -150,6 +175,8 @@ int run(const Options& o) {
             return kSystemFailure;
         }
         progress.finish(report, request.outputDirectory);
+        if (previewSink && !report.interrupted && !o.quiet)
+            std::printf("preview %s: %s\n", o.preview.c_str(), pictures::previewTiming(*previewFormat, s.output.fps).c_str());
         if (o.timings) printTimings(report);
         if (report.interrupted) {
             std::cerr << "versor render: interrupted; the frames on disk are whole. Run again with --resume to finish.\n";
@@ -188,6 +215,8 @@ Command addRenderCommand(CLI::App& app) {
         ->check(CLI::Range(0, 9))->capture_default_str();
     cmd->add_option("--png-filter", o->pngFilter, "PNG row filter: none, sub, up, average, paeth or adaptive")
         ->check(CLI::IsMember({"none", "sub", "up", "average", "paeth", "adaptive"}))->capture_default_str();
+    cmd->add_option("--preview", o->preview,
+                    "Also write the frames as one animated FILE: .gif, .webp, .apng, .mp4 or .webm (the last three need ffmpeg)");
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
     cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline and the GL backend");

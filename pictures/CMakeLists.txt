@@ -1,15 +1,22 @@
 # versor::pictures — pictures made from a scene for people to look at: plots
-# of its rotations (SVG, or PNG drawn by OpenImageIO) and contact sheets.
+# of its rotations (SVG, or PNG drawn by OpenImageIO), contact sheets, and
+# animated previews of a render (GIF, WebP, APNG, MP4, WebM).
 # Plots need no GL; contact sheets of a scene draw its frames through
 # versor::render.
+# Animated WebP previews: libwebp's WebPAnimEncoder (libwebpmux, which
+# OpenImageIO already loads, so linking it costs versor's start nothing).
+pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux libwebp)
 versor_add_library(pictures
   SOURCES
     src/contact_sheet.cpp
+    src/ffmpeg_program.cpp
     src/font.cpp
+    src/preview_format.cpp
+    src/preview_sinks.cpp
     src/raster_drawing.cpp
     src/rotation_plot.cpp
     src/rotation_series.cpp
     src/sheet_frames.cpp
     src/svg_writer.cpp
   PUBLIC versor::render versor::scene
-  PRIVATE PkgConfig::OIIO)
+  PRIVATE PkgConfig::OIIO PkgConfig::WEBPMUX)

@@ -123,6 +123,25 @@ std::optional<std::string> replaceFile(const fs::path& path, std::string_view by
     return std::nullopt;
 }
 
+std::optional<TemporaryFile> createTemporaryFile(const fs::path& path, std::string& error) {
+    const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    const std::optional<NewFile> file = createNewFile(folder, path.filename().string(), error);
+    if (!file) {
+        error = "cannot write " + shown(path) + ": " + error;
+        return std::nullopt;
+    }
+    return TemporaryFile{file->fd, file->path};
+}
+
+std::optional<std::string> publishTemporaryFile(const fs::path& temporary, const fs::path& path) {
+    if (::rename(temporary.c_str(), path.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(temporary.c_str());
+        return "cannot put the finished file in place as " + shown(path) + ": " + reason(e);
+    }
+    return std::nullopt;
+}
+
 std::optional<FolderProblem> prepareOutputFolder(const fs::path& folder, std::string_view role) {
     const std::string named = std::string(role) + " " + shown(folder);
     std::error_code ec;

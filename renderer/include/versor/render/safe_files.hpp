@@ -32,6 +32,23 @@ namespace versor::render {
 /// ".versor-<final name>.<host>.<pid>."; 64 random bits and ".tmp" follow.
 std::string temporaryNamePrefix(const std::string& finalName);
 
+/// A new empty file made as replaceFile makes its temporary file, open for
+/// writing (O_CLOEXEC), for writers that cannot hand over their bytes at
+/// once (a preview an encoder writes as it goes).
+struct TemporaryFile {
+    int fd = -1;
+    std::filesystem::path path;
+};
+
+/// A temporary file beside `path` (in its folder, named for it). Empty, with
+/// `error` naming `path` and the system's reason, when there is none.
+std::optional<TemporaryFile> createTemporaryFile(const std::filesystem::path& path, std::string& error);
+
+/// Renames a finished temporary file over `path`; removes it and returns
+/// the reason when that fails.
+[[nodiscard]] std::optional<std::string> publishTemporaryFile(const std::filesystem::path& temporary,
+                                                              const std::filesystem::path& path);
+
 /// Why a folder cannot take files.
 struct FolderProblem {
     std::string message;

@@ -1,0 +1,59 @@
+#pragma once
+// Previews: one animated file of a render's frames (GIF, WebP, APNG, MP4,
+// WebM), made alongside the frame files in the same run, as a frame sink
+// (versor/render/frame_sink.hpp) that takes the frames in order.
+//
+// - .gif:  OpenImageIO's GIF writer (a palette per frame, dithered).
+// - .webp: libwebp's WebPAnimEncoder (lossy, quality 90).
+// - .apng, .mp4 (H.264, yuv420p), .webm (VP9, yuv420p): the `ffmpeg`
+//   program (Debian package ffmpeg), fed raw frames through a socket.
+//
+// The preview is written to a temporary file beside it and renamed over
+// its name only when every frame is in: it is whole or absent. Transparent
+// frames are laid over white (a video has no alpha). Sizes are padded to
+// even numbers for the yuv420p videos by repeating the last column and row:
+// nothing of the frame is cropped.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "versor/render/frame_sink.hpp"
+
+namespace versor::pictures {
+
+enum class PreviewFormat { Gif, WebP, Apng, Mp4, WebM };
+
+/// The extensions --preview takes, for messages: ".gif, .webp, .apng, .mp4 or .webm".
+std::string previewExtensions();
+
+/// The format `path`'s extension (any case) names; empty when none does.
+std::optional<PreviewFormat> previewFormatOf(const std::string& path);
+
+/// Why this machine cannot write `format`, naming what to install (the
+/// Debian package), or nothing when it can. For ffmpeg's formats it looks
+/// for the program (VERSOR_FFMPEG, else `ffmpeg` on PATH) and asks it for
+/// the encoder; cheap enough to run before any frame is drawn.
+std::optional<std::string> previewEncoderProblem(PreviewFormat format);
+
+/// How the frame rate is kept: GIF delays are whole hundredths of a second,
+/// so 30 fps is written as 3/100 s a frame and plays at 33.3 fps. A
+/// sentence for the user, e.g. "30 fps, written as 3/100 s a frame (plays at 33.3 fps)".
+std::string previewTiming(PreviewFormat format, double fps);
+
+/// The GIF delay, in hundredths of a second, versor writes for `fps`: the
+/// nearest whole number, at least 2 (browsers play 0 and 1 as 10).
+int gifDelayHundredths(double fps);
+
+struct PreviewRequest {
+    std::string path;   ///< the preview file; its folder must exist
+    PreviewFormat format = PreviewFormat::Gif;
+    double fps = 30;
+    int width = 0, height = 0;  ///< of every frame
+};
+
+/// A sink that writes the preview. Throws render::RenderError when the
+/// encoder cannot be started (the temporary file cannot be made, ffmpeg
+/// cannot run).
+std::unique_ptr<render::FrameSink> makePreviewSink(const PreviewRequest& request);
+
+}  // namespace versor::pictures

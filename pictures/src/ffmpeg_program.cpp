@@ -1,0 +1,202 @@
+#include "ffmpeg_program.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "versor/scene/file_access.hpp"
+
+extern char** environ;
+
+namespace versor::pictures::detail {
+
+namespace {
+constexpr const char* kPackage = "the Debian package ffmpeg";
+
+std::string reason(int e) { return std::strerror(e); }
+
+// The last lines of what ffmpeg printed, for a message.
+std::string tailOf(int fd) {
+    if (fd < 0) return "";
+    std::string text;
+    char buffer[4096];
+    ::lseek(fd, 0, SEEK_SET);
+    for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) {
+        text.append(buffer, std::size_t(n));
+        if (text.size() > 8192) text.erase(0, text.size() - 8192);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    const auto cut = text.size() > 600 ? text.rfind('\n', text.size() - 600) : std::string::npos;
+    if (cut != std::string::npos) text = text.substr(cut + 1);
+    return scene::printable(text, 800);
+}
+
+int scratchFile() {
+    char name[] = "/tmp/versor-ffmpeg-XXXXXX";
+    const int fd = ::mkstemp(name);
+    if (fd >= 0) ::unlink(name);
+    return fd;
+}
+}  // namespace
+
+std::string ffmpegEncoderFor(PreviewFormat format) {
+    switch (format) {
+        case PreviewFormat::Mp4: return "libx264";
+        case PreviewFormat::WebM: return "libvpx-vp9";
+        case PreviewFormat::Apng: return "apng";
+        default: return "";
+    }
+}
+
+std::optional<std::string> findFfmpeg() {
+    if (const char* named = std::getenv("VERSOR_FFMPEG"); named && *named) {
+        if (::access(named, X_OK) == 0) return std::string(named);
+        return std::nullopt;
+    }
+    const char* path = std::getenv("PATH");
+    std::stringstream folders(path ? path : "/usr/bin:/bin");
+    for (std::string folder; std::getline(folders, folder, ':');) {
+        if (folder.empty()) continue;
+        const std::string candidate = folder + "/ffmpeg";
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> ffmpegEncoderProblem(const std::string& encoder) {
+    const auto program = findFfmpeg();
+    if (!program) {
+        const char* named = std::getenv("VERSOR_FFMPEG");
+        if (named && *named) return "VERSOR_FFMPEG names " + scene::printable(named, 400) + ", which is not a program that can run";
+        return "this preview is encoded by the ffmpeg program, which is not on PATH: install " + std::string(kPackage);
+    }
+    // `ffmpeg -encoders` lists one encoder a line: " V....D libx264   libx264 H.264 ...".
+    std::string error;
+    auto process = startFfmpeg(*program, {"-hide_banner", "-loglevel", "error", "-encoders"}, -1, error);
+    if (!process) return error;
+    // Its list went to the error file too (startFfmpeg sends both there).
+    ::close(process->input);
+    process->input = -1;
+    int status = 0;
+    while (::waitpid(process->pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    std::string listing;
+    ::lseek(process->errorFd, 0, SEEK_SET);
+    char buffer[8192];
+    for (ssize_t n; (n = ::read(process->errorFd, buffer, sizeof buffer)) > 0 && listing.size() < (1 << 20);)
+        listing.append(buffer, std::size_t(n));
+    ::close(process->errorFd);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return *program + " -encoders failed; is it ffmpeg? (install " + kPackage + ")";
+    if (listing.find(" " + encoder + " ") == std::string::npos)
+        return *program + " has no " + encoder + " encoder; install " + kPackage + " (Debian's is built with it)";
+    return std::nullopt;
+}
+
+std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::vector<std::string>& arguments,
+                                         int outputFd, std::string& error) {
+    int sockets[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
+        error = "cannot make a socket for ffmpeg: " + reason(errno);
+        return std::nullopt;
+    }
+    FfmpegProcess process;
+    process.input = sockets[0];
+    process.errorFd = scratchFile();
+    if (process.errorFd < 0) {
+        error = "cannot make a scratch file for ffmpeg's messages: " + reason(errno);
+        ::close(sockets[0]);
+        ::close(sockets[1]);
+        return std::nullopt;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawnattr_t attributes;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawnattr_init(&attributes);
+    posix_spawn_file_actions_adddup2(&actions, sockets[1], 0);
+    posix_spawn_file_actions_adddup2(&actions, process.errorFd, 1);
+    posix_spawn_file_actions_adddup2(&actions, process.errorFd, 2);
+    if (outputFd >= 0) posix_spawn_file_actions_adddup2(&actions, outputFd, 3);
+    posix_spawnattr_setpgroup(&attributes, 0);
+    // SIGPIPE and the others versor ignores stay ignored in the child only if
+    // asked: give ffmpeg the default handlers.
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGPIPE);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    sigaddset(&defaults, SIGXFSZ);
+    posix_spawnattr_setsigdefault(&attributes, &defaults);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+    std::vector<std::string> argv{program};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    std::vector<char*> pointers;
+    for (std::string& a : argv) pointers.push_back(a.data());
+    pointers.push_back(nullptr);
+    const int e = ::posix_spawn(&process.pid, program.c_str(), &actions, &attributes, pointers.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+    ::close(sockets[1]);
+    if (e != 0) {
+        error = "cannot run " + scene::printable(program, 400) + ": " + reason(e) + " (install " + kPackage + ")";
+        ::close(process.input);
+        ::close(process.errorFd);
+        return std::nullopt;
+    }
+    return process;
+}
+
+bool sendAll(int fd, const void* bytes, std::size_t size) {
+    const auto* p = static_cast<const char*>(bytes);
+    while (size > 0) {
+        const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n;
+        size -= std::size_t(n);
+    }
+    return true;
+}
+
+std::optional<std::string> finishFfmpeg(FfmpegProcess& process) {
+    if (process.input >= 0) ::close(process.input);
+    process.input = -1;
+    int status = 0;
+    while (::waitpid(process.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    process.pid = -1;
+    std::optional<std::string> problem;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        const std::string how = WIFEXITED(status) ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                                                  : "was stopped by signal " + std::to_string(WTERMSIG(status));
+        const std::string said = tailOf(process.errorFd);
+        problem = "ffmpeg " + how + (said.empty() ? std::string() : ": " + said);
+    }
+    ::close(process.errorFd);
+    process.errorFd = -1;
+    return problem;
+}
+
+void killFfmpeg(FfmpegProcess& process) {
+    if (process.pid > 0) {
+        ::kill(process.pid, SIGKILL);
+        int status = 0;
+        while (::waitpid(process.pid, &status, 0) < 0 && errno == EINTR) {
+        }
+    }
+    if (process.input >= 0) ::close(process.input);
+    if (process.errorFd >= 0) ::close(process.errorFd);
+    process = {};
+}
+
+}  // namespace versor::pictures::detail

@@ -1,0 +1,247 @@
+// The preview sinks: GIF through OpenImageIO, WebP through libwebp's
+// animation encoder, APNG/MP4/WebM through the ffmpeg program. Each writes a
+// temporary file beside the preview and renames it into place only when
+// every frame is in (render::publishTemporaryFile).
+#include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <unistd.h>
+#include <webp/encode.h>
+#include <webp/mux.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "ffmpeg_program.hpp"
+#include "preview_pixels.hpp"
+#include "versor/pictures/preview.hpp"
+#include "versor/render/render_error.hpp"
+#include "versor/render/safe_files.hpp"
+
+namespace versor::pictures {
+
+namespace {
+namespace fs = std::filesystem;
+
+std::string fpsText(double fps) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", fps);
+    return text;
+}
+
+render::TemporaryFile temporaryBeside(const std::string& path) {
+    std::string error;
+    auto file = render::createTemporaryFile(path, error);
+    if (!file) throw render::RenderError("--preview: " + error);
+    return *file;
+}
+
+// OpenImageIO's GIF writer: each frame a subimage appended to the file.
+// Its delay is int(100 / FramesPerSecond), truncated, from the attribute
+// read as a float; versor gives the rational 100/delay, for which that is
+// the delay it chose (gifDelayHundredths).
+class GifPreview final : public render::FrameSink {
+public:
+    explicit GifPreview(const PreviewRequest& r) : request_(r), temporary_(temporaryBeside(r.path)) {
+        ::close(temporary_.fd);  // OpenImageIO opens the file by its name
+        temporary_.fd = -1;
+    }
+    ~GifPreview() override { discard(); }
+    bool needsOrder() const override { return true; }
+    bool wantsEarlierFrames() const override { return true; }
+
+    std::optional<std::string> consume(const render::SinkFrame& frame) override {
+        OIIO::ImageSpec spec(request_.width, request_.height, 3, OIIO::TypeDesc::UINT8);
+        const int rational[2] = {100, gifDelayHundredths(request_.fps)};
+        spec.attribute("FramesPerSecond", OIIO::TypeRational, rational);
+        spec.attribute("oiio:LoopCount", 0);  // loop for ever
+        if (!out_) {
+            out_ = OIIO::ImageOutput::create("gif");
+            if (!out_) return "OpenImageIO has no GIF writer: " + OIIO::geterror();
+            if (!out_->open(temporary_.path.string(), spec)) return "cannot write the GIF: " + out_->geterror();
+        } else if (!out_->open(temporary_.path.string(), spec, OIIO::ImageOutput::AppendSubimage)) {
+            return "cannot write the GIF: " + out_->geterror();
+        }
+        detail::previewPixels(frame.image, 3, request_.width, request_.height, pixels_);
+        if (!out_->write_image(OIIO::TypeDesc::UINT8, pixels_.data())) return "cannot write the GIF: " + out_->geterror();
+        return std::nullopt;
+    }
+
+    std::optional<std::string> finish(bool complete) override {
+        if (!complete || !out_) {
+            discard();
+            return std::nullopt;
+        }
+        const bool closed = out_->close();
+        const std::string error = closed ? "" : out_->geterror();
+        out_.reset();
+        if (!closed) {
+            discard();
+            return "cannot write the GIF " + request_.path + ": " + error;
+        }
+        auto problem = render::publishTemporaryFile(temporary_.path, request_.path);
+        temporary_.path.clear();
+        return problem;
+    }
+
+private:
+    void discard() {
+        if (out_) out_->close();
+        out_.reset();
+        if (!temporary_.path.empty()) ::unlink(temporary_.path.c_str());
+        temporary_.path.clear();
+    }
+    PreviewRequest request_;
+    render::TemporaryFile temporary_;
+    std::unique_ptr<OIIO::ImageOutput> out_;
+    std::vector<std::uint8_t> pixels_;
+};
+
+// libwebp's WebPAnimEncoder: frames are encoded as they come (only the
+// compressed frames stay in memory), the file assembled at the end.
+class WebpPreview final : public render::FrameSink {
+public:
+    explicit WebpPreview(const PreviewRequest& r) : request_(r) {
+        WebPAnimEncoderOptions options;
+        if (!WebPAnimEncoderOptionsInit(&options)) throw render::RenderError("--preview: libwebp's animation encoder does not match its header");
+        options.anim_params.loop_count = 0;
+        encoder_ = WebPAnimEncoderNew(r.width, r.height, &options);
+        if (!encoder_) throw render::RenderError("--preview: libwebp cannot start an animation of this size");
+        if (!WebPConfigInit(&config_)) throw render::RenderError("--preview: libwebp's encoder does not match its header");
+        config_.quality = 90;
+        config_.method = 2;  // a quick search: a preview is for looking at, not archiving
+    }
+    ~WebpPreview() override {
+        if (encoder_) WebPAnimEncoderDelete(encoder_);
+    }
+    bool needsOrder() const override { return true; }
+    bool wantsEarlierFrames() const override { return true; }
+
+    std::optional<std::string> consume(const render::SinkFrame& frame) override {
+        detail::previewPixels(frame.image, 4, request_.width, request_.height, pixels_);
+        WebPPicture picture;
+        if (!WebPPictureInit(&picture)) return std::string("libwebp's picture does not match its header");
+        picture.use_argb = 1;
+        picture.width = request_.width;
+        picture.height = request_.height;
+        const bool imported = WebPPictureImportRGBA(&picture, pixels_.data(), request_.width * 4);
+        const bool added = imported && WebPAnimEncoderAdd(encoder_, &picture, timestampOf(frames_), &config_);
+        WebPPictureFree(&picture);
+        if (!added) return "libwebp cannot encode the frame: " + std::string(WebPAnimEncoderGetError(encoder_));
+        ++frames_;
+        return std::nullopt;
+    }
+
+    std::optional<std::string> finish(bool complete) override {
+        if (!complete) return std::nullopt;
+        WebPData data;
+        WebPDataInit(&data);
+        // A last null frame gives the last real frame its duration.
+        if (!WebPAnimEncoderAdd(encoder_, nullptr, timestampOf(frames_), nullptr) ||
+            !WebPAnimEncoderAssemble(encoder_, &data)) {
+            WebPDataClear(&data);
+            return "libwebp cannot assemble the animation: " + std::string(WebPAnimEncoderGetError(encoder_));
+        }
+        auto problem = render::replaceFile(request_.path, {reinterpret_cast<const char*>(data.bytes), data.size});
+        WebPDataClear(&data);
+        return problem;
+    }
+
+private:
+    // Frame k starts at round(1000 k / fps) ms, so rounding never accumulates.
+    int timestampOf(std::int64_t k) const { return int(std::llround(1000.0 * double(k) / request_.fps)); }
+    PreviewRequest request_;
+    WebPAnimEncoder* encoder_ = nullptr;
+    WebPConfig config_{};
+    std::vector<std::uint8_t> pixels_;
+    std::int64_t frames_ = 0;
+};
+
+// The ffmpeg program, fed raw RGB frames, top row first, through a socket;
+// it writes the file through fd 3, the temporary file versor made.
+class FfmpegPreview final : public render::FrameSink {
+public:
+    explicit FfmpegPreview(const PreviewRequest& r) : request_(r), temporary_(temporaryBeside(r.path)) {
+        const bool yuv420 = r.format == PreviewFormat::Mp4 || r.format == PreviewFormat::WebM;
+        // yuv420p keeps one colour sample per 2x2 pixels: even sides, padded, never cropped.
+        width_ = yuv420 ? r.width + (r.width & 1) : r.width;
+        height_ = yuv420 ? r.height + (r.height & 1) : r.height;
+        std::vector<std::string> args{"-hide_banner", "-loglevel", "error", "-nostats", "-y",
+                                      "-f", "rawvideo", "-pix_fmt", "rgb24",
+                                      "-video_size", std::to_string(width_) + "x" + std::to_string(height_),
+                                      "-framerate", fpsText(r.fps), "-i", "pipe:0", "-an"};
+        switch (r.format) {
+            case PreviewFormat::Mp4:
+                args.insert(args.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-preset", "veryfast", "-crf", "18",
+                                         "-movflags", "+faststart", "-f", "mp4"});
+                break;
+            case PreviewFormat::WebM:
+                args.insert(args.end(), {"-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-b:v", "0", "-crf", "30",
+                                         "-deadline", "realtime", "-cpu-used", "8", "-row-mt", "1", "-f", "webm"});
+                break;
+            default:
+                args.insert(args.end(), {"-c:v", "apng", "-pix_fmt", "rgb24", "-plays", "0", "-f", "apng"});
+                break;
+        }
+        args.push_back("/dev/fd/3");
+        const auto program = detail::findFfmpeg();
+        std::string error = "the ffmpeg program is not on PATH: install the Debian package ffmpeg";
+        std::optional<detail::FfmpegProcess> process;
+        if (program) process = detail::startFfmpeg(*program, args, temporary_.fd, error);
+        ::close(temporary_.fd);
+        temporary_.fd = -1;
+        if (!process) {
+            ::unlink(temporary_.path.c_str());
+            throw render::RenderError("--preview: " + error);
+        }
+        process_ = *process;
+    }
+    ~FfmpegPreview() override { discard(); }
+    bool needsOrder() const override { return true; }
+    bool wantsEarlierFrames() const override { return true; }
+
+    std::optional<std::string> consume(const render::SinkFrame& frame) override {
+        detail::previewPixels(frame.image, 3, width_, height_, pixels_);
+        if (detail::sendAll(process_.input, pixels_.data(), pixels_.size())) return std::nullopt;
+        const auto problem = detail::finishFfmpeg(process_);
+        discard();
+        return "ffmpeg stopped taking frames" + (problem ? ": " + *problem : std::string());
+    }
+
+    std::optional<std::string> finish(bool complete) override {
+        if (!complete || process_.pid < 0) {
+            discard();
+            return std::nullopt;
+        }
+        if (auto problem = detail::finishFfmpeg(process_)) {
+            discard();
+            return "cannot write " + request_.path + ": " + *problem;
+        }
+        auto problem = render::publishTemporaryFile(temporary_.path, request_.path);
+        temporary_.path.clear();
+        return problem;
+    }
+
+private:
+    void discard() {
+        detail::killFfmpeg(process_);
+        if (!temporary_.path.empty()) ::unlink(temporary_.path.c_str());
+        temporary_.path.clear();
+    }
+    PreviewRequest request_;
+    render::TemporaryFile temporary_;
+    detail::FfmpegProcess process_;
+    int width_ = 0, height_ = 0;
+    std::vector<std::uint8_t> pixels_;
+};
+}  // namespace
+
+std::unique_ptr<render::FrameSink> makePreviewSink(const PreviewRequest& request) {
+    switch (request.format) {
+        case PreviewFormat::Gif: return std::make_unique<GifPreview>(request);
+        case PreviewFormat::WebP: return std::make_unique<WebpPreview>(request);
+        default: return std::make_unique<FfmpegPreview>(request);
+    }
+}
+
+}  // namespace versor::pictures
