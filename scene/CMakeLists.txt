@@ -42,6 +42,7 @@ versor_add_library(scene
     src/mesh_file.cpp
     src/mesh_text.cpp
     src/obj_reader.cpp
+    src/overlay_geometry.cpp
     src/overlays.cpp
     src/ply_reader.cpp
     src/rotation_forms.cpp

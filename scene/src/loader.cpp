@@ -78,7 +78,7 @@ public:
                      {"type", "direction", "color", "intensity"});
         forEachTable(top, "object", [&](const TableReader& t) { loadObject(t); },
                      {"name", "mesh", "asset", "animation", "time_offset", "speed", "color", "position", "scale", "pivot",
-                      "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show"});
+                      "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show", "trail"});
         resolveParents();
         resolveFrameCount();
         warnOfRegionsPastTheEnd();
@@ -492,6 +492,12 @@ private:
         for (std::string_view key : {"animation", "time_offset", "speed"})
             if (t.has(key) && !t.has("asset")) t.warning(key, "only applies to an asset; this object has none");
         if (t.has("show")) loadShow(t, object);
+        if (const toml::table* trail = t.subtable("trail")) {
+            const TableReader tr(context_, *trail, t.pathOf("trail"), {"point"});
+            if (!tr.has("point")) tr.missing("point", "the traced point [x, y, z], in the mesh's coordinates");
+            else if (const auto p = tr.point("point")) object.trailPoint = *p;
+            if (!object.showTrail) t.warning("trail", "only applies with show = [\"trail\"]");
+        }
         scene_.objects.push_back(std::move(object));
         if (t.has("asset") && !t.has("mesh")) placeAsset(t, index);
     }
@@ -555,11 +561,12 @@ private:
         }
     }
 
-    // show = ["axes"]: the overlays drawn with the object (overlays.hpp).
+    // show = ["axes", "axis", "trail", "ghosts"]: the overlays drawn with the object (overlays.hpp).
     void loadShow(const TableReader& t, Object& object) {
+        static constexpr const char* kAllowed = "\"axes\", \"axis\", \"trail\" or \"ghosts\"";
         const toml::array* list = t.node("show")->as_array();
         if (!list) {
-            t.error("show", "expected a list of overlay names such as [\"axes\"], found " + describe(*t.node("show")));
+            t.error("show", std::string("expected a list of overlay names such as [\"axes\", \"trail\"], found ") + describe(*t.node("show")));
             return;
         }
         for (std::size_t i = 0; i < list->size(); ++i) {
@@ -568,15 +575,17 @@ private:
             const SourceLocation where = locate(context_, item.source());
             const auto* name = item.as_string();
             if (!name) {
-                context_.diagnostics.error(where, path, "expected the name of an overlay, \"axes\", found " + describe(item));
+                context_.diagnostics.error(where, path, std::string("expected the name of an overlay, ") + kAllowed + ", found " + describe(item));
             } else if (name->get() == "axes") {
                 if (!object.showAxes && withinBudget(t, builtinTriangleCount("axes", {}))) object.showAxes = true;
-            } else if (isPlannedOverlay(name->get())) {
-                context_.diagnostics.error(where, path, "the overlay \"" + name->get() +
-                                                            "\" is not drawn by this versor yet; it draws \"axes\"");
+            } else if (name->get() == "axis") {
+                object.showAxis = true;
+            } else if (name->get() == "trail") {
+                object.showTrail = true;
+            } else if (name->get() == "ghosts") {
+                object.showGhosts = true;
             } else {
-                context_.diagnostics.error(where, path, "unknown overlay \"" + printable(name->get()) +
-                                                            "\"; expected \"axes\"");
+                context_.diagnostics.error(where, path, "unknown overlay \"" + printable(name->get()) + "\"; expected " + kAllowed);
             }
         }
     }

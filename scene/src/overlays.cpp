@@ -2,12 +2,327 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
+#include "overlay_geometry.hpp"
+#include "versor/quat/rotation.hpp"
+#include "versor/scene/animation.hpp"
+
 namespace versor::scene {
 
-bool isPlannedOverlay(std::string_view name) { return name == "axis" || name == "trail" || name == "ghosts"; }
+namespace {
+using detail::OverlayMeshBuilder;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The overlays' colours (sRGB), chosen apart from the axes' red, green and blue.
+const Vec3 kAxisColor{1.0, 0.3, 0.85};    // magenta: the rotation axis
+const Vec3 kArcColor{0.1, 0.85, 1.0};     // cyan: the arc swept so far
+const Vec3 kTrailColor{1.0, 0.85, 0.1};   // yellow: the traced point's path
+const Vec3 kMarkerColor{1.0, 0.45, 0.05}; // orange: where the point is now
+
+constexpr std::size_t kMaxTrailSamples = 2000;
+constexpr std::size_t kMaxGhosts = 12;
+constexpr std::size_t kMaxGhostEdges = 1024;
+constexpr std::size_t kMaxAxisSegments = 64;
+constexpr std::size_t kMaxSpinTurns = 200;
+constexpr double kArcPieceRadians = 7.5 * std::numbers::pi / 180;
+constexpr int kArcPieces = 48;  // a whole turn
+
+// The farthest a point of the object's scaled mesh lies from its pivot, in
+// its parent's units; 1 for a group.
+double reachOf(const Object& object) { return axesOverlayLength(object) / 1.5; }
+
+// A step curve of scale 1 during each span [on, off) and 0 outside: how an
+// overlay object appears and goes. Spans are sorted and apart.
+std::shared_ptr<const Vec3Curve> visibleDuring(const std::vector<std::pair<double, double>>& spans) {
+    auto curve = std::make_shared<Vec3Curve>();
+    curve->interp = CurveInterpolation::Step;
+    curve->channel = "overlay visibility";
+    const auto add = [&](double t, double v) {
+        if (!curve->times.empty() && t <= curve->times.back()) {  // a span starting where the last ended: one span
+            curve->times.pop_back();
+            curve->values.pop_back();
+            return;
+        }
+        curve->times.push_back(t);
+        curve->values.emplace_back(v);
+    };
+    const bool fromStart = spans.front().first == -kInfinity;
+    const double firstOn = fromStart ? (spans.front().second < kInfinity ? spans.front().second : 0.0) : spans.front().first;
+    add(std::min(-1.0, firstOn - 1.0), fromStart ? 1.0 : 0.0);  // before the first key the first value holds
+    for (const auto& [on, off] : spans) {
+        if (on > -kInfinity) add(on, 1.0);
+        if (off < kInfinity) add(off, 0.0);
+    }
+    return curve;
+}
+
+// An overlay object drawn in the frame of `shown`'s parent, from a mesh made there.
+Object parentFrameOverlay(const Object& shown, std::size_t index, const std::string& what, Mesh mesh) {
+    Object overlay;
+    overlay.name = shown.name + " (" + what + ")";
+    overlay.mesh = std::make_shared<const Mesh>(std::move(mesh));
+    overlay.meshName = what;
+    overlay.parent = shown.parent;
+    overlay.overlayOf = index;
+    return overlay;
+}
+
+// An overlay that moves with `shown` itself (its transform, track and curves).
+Object followingOverlay(const Object& shown, std::size_t index, const std::string& what, Mesh mesh) {
+    Object overlay = shown;
+    overlay.name = shown.name + " (" + what + ")";
+    overlay.mesh = std::make_shared<const Mesh>(std::move(mesh));
+    overlay.meshName = what;
+    overlay.showAxes = overlay.showAxis = overlay.showTrail = overlay.showGhosts = false;
+    overlay.overlayOf = index;
+    return overlay;
+}
+
+// The times the frames show, at most kMaxTrailSamples of them spread evenly.
+std::vector<double> sampleTimes(const Scene& scene) {
+    const std::int64_t frames = std::max<std::int64_t>(scene.output.frameCount, 1);
+    const std::int64_t n = std::min<std::int64_t>(frames, std::int64_t(kMaxTrailSamples));
+    std::vector<double> times;
+    for (std::int64_t i = 0; i < n; ++i)
+        times.push_back(scene.output.timeOfFrame(n == 1 ? 0 : (i * (frames - 1)) / (n - 1)));
+    return times;
+}
+
+Vec3 traced(const Object& o, const Vec3& point, double t) {
+    const glm::dvec4 p = localTransform(o, evaluateRotation(o.track, t), t) * glm::dvec4(point, 1.0);
+    return Vec3(p);
+}
+
+// The key poses of a track, at most kMaxGhosts of them spread evenly: its
+// keys, a data file's samples, a glTF channel's keys, or a spin's quarter turns.
+std::vector<std::pair<double, Quatd>> keyPoses(const RotationTrack& track) {
+    std::vector<std::pair<double, Quatd>> all;
+    if (track.curve)
+        for (std::size_t k = 0; k < track.curve->keyCount(); ++k)
+            all.emplace_back(track.curve->sceneTime(track.curve->times[k]), track.curve->value(k));
+    else if (track.samples)
+        for (std::size_t k = 0; k < track.samples->times.size(); ++k) all.emplace_back(track.samples->times[k], track.samples->rotations[k]);
+    else if (track.spin && track.spin->speed != 0)
+        for (int k = 0; k < 4; ++k) {
+            const double t = (k * std::numbers::pi / 2) / std::abs(track.spin->speed);
+            all.emplace_back(t, evaluateRotation(track, t));
+        }
+    else
+        for (const Key& key : track.keys) all.emplace_back(key.time, key.rotation);
+    if (all.size() <= kMaxGhosts) return all;
+    std::vector<std::pair<double, Quatd>> chosen;
+    for (std::size_t i = 0; i < kMaxGhosts; ++i) chosen.push_back(all[i * (all.size() - 1) / (kMaxGhosts - 1)]);
+    return chosen;
+}
+
+Vec3 defaultTrailPoint(const Object& o) {
+    if (!o.mesh) return o.pivot + Vec3(1, 0, 0);
+    const Bounds& b = o.mesh->bounds;
+    Vec3 best = b.max;
+    double farthest = -1;
+    for (int c = 7; c >= 0; --c) {  // of equally far corners, the one toward +x, +y, +z
+        const Vec3 corner(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z);
+        const double d = glm::length(corner - o.pivot);
+        if (d > farthest + 1e-12) farthest = d, best = corner;
+    }
+    return best;
+}
+
+void addTrail(Scene& scene, std::size_t i) {
+    const Object shown = scene.objects[i];
+    const double reach = reachOf(shown);
+    const Vec3 point = shown.trailPoint.value_or(defaultTrailPoint(shown));
+    std::vector<Vec3> path;
+    for (const double t : sampleTimes(scene)) path.push_back(traced(shown, point, t));
+    OverlayMeshBuilder trail(kTrailColor);
+    trail.tube(path, 0.03 * reach);
+    Mesh trailMesh = trail.finish();
+    if (!trailMesh.indices.empty()) scene.objects.push_back(parentFrameOverlay(shown, i, "trail", std::move(trailMesh)));
+    // The marker is in the object's own coordinates, so it moves with it; its
+    // radius is divided by the object's scale to stay round-ish and the same size.
+    const double scale = std::max({std::abs(shown.scale.x), std::abs(shown.scale.y), std::abs(shown.scale.z), 1e-12});
+    OverlayMeshBuilder marker(kMarkerColor);
+    marker.sphere(point, 0.08 * reach / scale);
+    scene.objects.push_back(followingOverlay(shown, i, "trail marker", marker.finish()));
+}
+
+void addGhosts(Scene& scene, std::size_t i, std::shared_ptr<const Mesh>& wireframeOf) {
+    const Object shown = scene.objects[i];
+    if (!shown.mesh) return;
+    const auto poses = keyPoses(shown.track);
+    if (poses.empty()) return;
+    const double reach = reachOf(shown);
+    const double scale = std::max({std::abs(shown.scale.x), std::abs(shown.scale.y), std::abs(shown.scale.z), 1e-12});
+    if (!wireframeOf) {
+        OverlayMeshBuilder wire(Vec3(1.0));
+        for (const auto& [a, b] : detail::featureEdges(*shown.mesh, kMaxGhostEdges)) wire.tube({a, b}, 0.015 * reach / scale, 4);
+        Mesh mesh = wire.finish();
+        mesh.hasVertexColors = false;  // the ghost's own colour
+        wireframeOf = std::make_shared<const Mesh>(std::move(mesh));
+    }
+    // Faint: the object's colour taken most of the way to the background.
+    const auto& bg = scene.output.background;
+    const Vec3 faint = 0.45 * shown.color + 0.55 * Vec3(bg[0], bg[1], bg[2]);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        Object ghost = shown;
+        ghost.name = shown.name + " (ghost " + std::to_string(k) + ")";
+        ghost.mesh = wireframeOf;
+        ghost.meshName = "ghost";
+        ghost.color = faint;
+        ghost.showAxes = ghost.showAxis = ghost.showTrail = ghost.showGhosts = false;
+        ghost.track = RotationTrack{};
+        ghost.track.rotation = poses[k].second;
+        // The whole pose at the key: its position and scale too.
+        if (shown.translationCurve) ghost.position = evaluateCurve(*shown.translationCurve, poses[k].first);
+        if (shown.scaleCurve) ghost.scale = evaluateCurve(*shown.scaleCurve, poses[k].first);
+        ghost.translationCurve.reset();
+        ghost.scaleCurve.reset();
+        ghost.overlayOf = i;
+        scene.objects.push_back(std::move(ghost));
+    }
+}
+
+struct Motion {
+    double start = 0, end = 0;  ///< the span this axis is shown; ±infinity at the ends
+    Quatd from;                 ///< the rotation at the span's start
+    Vec3 axis{0};               ///< in the parent's frame; zero when the span does not turn
+    /// Swept angles at sample times within the span (unwrapped, in radians).
+    std::vector<std::pair<double, double>> swept;
+};
+
+// The rotation axis of each key segment, in the parent's frame: the axis
+// of q_(k+1) q̄_k. At most kMaxAxisSegments segments, between keys chosen
+// evenly when there are more.
+std::vector<Motion> keyMotions(const Scene& scene, const Object& o) {
+    std::vector<std::pair<double, Quatd>> keys;
+    const RotationTrack& track = o.track;
+    if (track.curve)
+        for (std::size_t k = 0; k < track.curve->keyCount(); ++k)
+            keys.emplace_back(track.curve->sceneTime(track.curve->times[k]), track.curve->value(k));
+    else if (track.samples)
+        for (std::size_t k = 0; k < track.samples->times.size(); ++k) keys.emplace_back(track.samples->times[k], track.samples->rotations[k]);
+    else
+        for (const Key& key : track.keys) keys.emplace_back(key.time, key.rotation);
+    if (keys.size() < 2) return {};
+    if (keys.size() > kMaxAxisSegments + 1) {
+        std::vector<std::pair<double, Quatd>> chosen;
+        for (std::size_t i = 0; i <= kMaxAxisSegments; ++i) chosen.push_back(keys[i * (keys.size() - 1) / kMaxAxisSegments]);
+        keys = std::move(chosen);
+    }
+    const std::vector<double> times = sampleTimes(scene);
+    std::vector<Motion> motions;
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+        Motion m;
+        m.start = k == 0 ? -kInfinity : keys[k].first;
+        m.end = k + 2 == keys.size() ? kInfinity : keys[k + 1].first;
+        m.from = keys[k].second;
+        const Quatd relative = keys[k + 1].second * conjugate(keys[k].second);
+        const double sine = glm::length(relative.vector());
+        if (sine > 1e-9) m.axis = relative.vector() / sine;
+        const double segmentStart = keys[k].first;
+        double last = 0;
+        for (const double t : times) {
+            if (t < segmentStart || t >= m.end) continue;
+            const Quatd r = evaluateRotation(track, t) * conjugate(m.from);
+            double angle = 2 * std::atan2(glm::dot(r.vector(), m.axis), r.w());
+            while (angle - last > std::numbers::pi) angle -= 2 * std::numbers::pi;  // unwrapped: turns beyond 180° count
+            while (angle - last < -std::numbers::pi) angle += 2 * std::numbers::pi;
+            m.swept.emplace_back(t, angle);
+            last = angle;
+        }
+        // A segment that turns the long way (written angles, turns) goes negative about the short axis.
+        if (!m.swept.empty() && m.swept.back().second < 0) {
+            m.axis = -m.axis;
+            for (auto& s : m.swept) s.second = -s.second;
+        }
+        motions.push_back(std::move(m));
+    }
+    return motions;
+}
+
+// A spin turns about one axis for ever: its turns are the segments whose
+// arcs are drawn (at most kMaxSpinTurns over the scene's length; a faster
+// spin shows its axis only).
+std::vector<Motion> spinMotions(const Scene& scene, const Spin& spin, bool& arcs) {
+    Motion m;
+    m.start = -kInfinity;
+    m.end = kInfinity;
+    m.axis = spin.speed < 0 ? -spin.axis : spin.axis;
+    const double speed = std::abs(spin.speed);
+    const double duration = double(scene.output.frameCount) / scene.output.fps;
+    arcs = speed > 0 && duration * speed / (2 * std::numbers::pi) <= double(kMaxSpinTurns);
+    return {m};
+}
+
+void addArcPieces(Scene& scene, std::size_t i, const Object& shown, const Vec3& centre, const Vec3& axis,
+                  const Vec3& startDirection, double radius, const std::vector<std::vector<std::pair<double, double>>>& spans) {
+    Vec3 u = startDirection - axis * glm::dot(startDirection, axis);
+    Vec3 v;
+    if (glm::length(u) < 1e-9) detail::perpendiculars(axis, u, v);
+    u = glm::normalize(u);
+    v = glm::cross(axis, u);
+    for (int j = 0; j < kArcPieces; ++j) {
+        if (spans[std::size_t(j)].empty()) continue;
+        std::vector<Vec3> points;
+        for (int s = 0; s <= 3; ++s) {
+            const double a = (j + s / 3.0) * kArcPieceRadians;
+            points.push_back(centre + radius * (std::cos(a) * u + std::sin(a) * v));
+        }
+        OverlayMeshBuilder piece(kArcColor);
+        piece.tube(points, 0.03 * reachOf(shown));
+        Object o = parentFrameOverlay(shown, i, "arc", piece.finish());
+        o.scaleCurve = visibleDuring(spans[std::size_t(j)]);
+        scene.objects.push_back(std::move(o));
+    }
+}
+
+void addAxis(Scene& scene, std::size_t i) {
+    const Object shown = scene.objects[i];
+    const double reach = reachOf(shown);
+    const Vec3 centre = shown.position + shown.pivot;  // where the rotation turns about, in the parent's frame
+    const Vec3 point = shown.trailPoint.value_or(defaultTrailPoint(shown));
+    bool arcs = true;
+    const std::vector<Motion> motions = shown.track.spin ? spinMotions(scene, *shown.track.spin, arcs) : keyMotions(scene, shown);
+    for (const Motion& m : motions) {
+        if (glm::length(m.axis) == 0) continue;  // a segment between equal keys turns about nothing
+        OverlayMeshBuilder line(kAxisColor);
+        line.tube({centre - 1.45 * reach * m.axis, centre + 1.3 * reach * m.axis}, 0.03 * reach);
+        // The head shows the axis's direction: the rotation turns counter-clockwise seen from it.
+        line.cone(centre + 1.3 * reach * m.axis, centre + 1.6 * reach * m.axis, 0.08 * reach);
+        Object o = parentFrameOverlay(shown, i, "axis", line.finish());
+        if (motions.size() > 1) o.scaleCurve = visibleDuring({{m.start, m.end}});
+        scene.objects.push_back(std::move(o));
+        if (!arcs) continue;
+
+        // Arc piece j (7.5° each) shows from the first frame whose swept
+        // angle has passed its end until the segment ends (a spin: each turn).
+        std::vector<std::vector<std::pair<double, double>>> spans(kArcPieces);
+        Vec3 start;
+        if (shown.track.spin) {
+            const double speed = std::abs(shown.track.spin->speed);
+            const double turn = 2 * std::numbers::pi / speed;
+            const double duration = double(scene.output.frameCount) / scene.output.fps;
+            for (int n = 0; n * turn < duration + turn; ++n)
+                for (int j = 0; j < kArcPieces; ++j)
+                    spans[std::size_t(j)].emplace_back(n * turn + (j + 1) * kArcPieceRadians / speed, (n + 1) * turn);
+            start = traced(shown, point, 0) - centre;
+        } else {
+            for (int j = 0; j < kArcPieces; ++j) {
+                const double end = (j + 1) * kArcPieceRadians;
+                const auto reached = std::find_if(m.swept.begin(), m.swept.end(), [&](const auto& s) { return s.second >= end - 1e-9; });
+                if (reached != m.swept.end()) spans[std::size_t(j)].emplace_back(reached->first, m.end);
+            }
+            const double segmentStart = m.swept.empty() ? 0.0 : m.swept.front().first;
+            start = traced(shown, point, segmentStart) - centre;
+        }
+        addArcPieces(scene, i, shown, centre, m.axis, start, 1.25 * reach, spans);
+    }
+}
+}  // namespace
 
 double axesOverlayLength(const Object& object) {
     const double scale = std::max({std::abs(object.scale.x), std::abs(object.scale.y), std::abs(object.scale.z)});
@@ -23,20 +338,27 @@ void addOverlayObjects(Scene& scene) {
     std::shared_ptr<const Mesh> axes;
     const std::size_t n = scene.objects.size();
     for (std::size_t i = 0; i < n; ++i) {
-        if (!scene.objects[i].showAxes) continue;
-        if (!axes) axes = std::make_shared<const Mesh>(makeBuiltinMesh("axes"));
-        const Object& shown = scene.objects[i];
-        Object overlay;
-        overlay.name = shown.name + " (axes)";
-        overlay.mesh = axes;
-        overlay.meshName = "axes";
-        overlay.position = shown.position + shown.pivot;  // where its rotation turns about
-        overlay.scale = Vec3(axesOverlayLength(shown));
-        overlay.parent = shown.parent;
-        overlay.track = shown.track;  // the same q(t); a data file's samples are shared, not copied
-        overlay.overlayOf = i;
-        scene.objects.push_back(std::move(overlay));
-        scene.evaluationOrder.push_back(scene.objects.size() - 1);  // its parent is an object before it
+        const std::size_t before = scene.objects.size();
+        if (scene.objects[i].showAxes) {
+            if (!axes) axes = std::make_shared<const Mesh>(makeBuiltinMesh("axes"));
+            const Object& shown = scene.objects[i];
+            Object overlay;
+            overlay.name = shown.name + " (axes)";
+            overlay.mesh = axes;
+            overlay.meshName = "axes";
+            overlay.position = shown.position + shown.pivot;  // where its rotation turns about
+            overlay.scale = Vec3(axesOverlayLength(shown));
+            overlay.parent = shown.parent;
+            overlay.track = shown.track;  // the same q(t); a data file's samples are shared, not copied
+            overlay.overlayOf = i;
+            scene.objects.push_back(std::move(overlay));
+        }
+        if (scene.objects[i].showAxis) addAxis(scene, i);
+        if (scene.objects[i].showTrail) addTrail(scene, i);
+        std::shared_ptr<const Mesh> wireframe;
+        if (scene.objects[i].showGhosts) addGhosts(scene, i, wireframe);
+        // Every overlay's parent is an object before it.
+        for (std::size_t k = before; k < scene.objects.size(); ++k) scene.evaluationOrder.push_back(k);
     }
 }
 

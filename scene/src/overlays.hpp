@@ -8,16 +8,21 @@
 
 namespace versor::scene {
 
-/// Overlay names the issue tracker plans that versor does not draw yet
-/// ("axis", "trail", "ghosts"), so the loader can say so rather than call
-/// them unknown.
-bool isPlannedOverlay(std::string_view name);
-
-/// For every object with `show = ["axes"]`, appends an overlay object: the
-/// built-in `axes` gizmo placed at the object's pivot and turned by its
-/// rotation q(t) (not its fixed `orient`, not its scale), 1.5 times the
-/// radius of the object's scaled mesh long (1.5 units for a group), as a
-/// child of the object's parent. Extends scene.evaluationOrder to match.
+/// For every object with `show`, appends its overlay objects, each marked
+/// with overlayOf, and extends scene.evaluationOrder to match:
+/// - "axes": the built-in `axes` gizmo placed at the object's pivot and
+///   turned by its rotation q(t) (not its fixed `orient`, not its scale),
+///   1.5 times the radius of the object's scaled mesh long (1.5 units for a
+///   group), as a child of the object's parent.
+/// - "axis": per key segment (or the spin) the axis of q_(k+1) q̄_k through
+///   the pivot, in the parent's frame, shown while its segment plays, and
+///   the arc it has swept so far in 7.5° pieces that appear as the frames
+///   pass them (a step scale curve of 0 and 1 on each).
+/// - "trail": the path of the traced point over the frames' times (at most
+///   2000 samples), and a marker that moves with the object.
+/// - "ghosts": wireframe copies (the mesh's feature edges) at up to 12 key
+///   poses, in a colour most of the way to the background.
+/// The overlays are ordinary triangles, drawn in the same pass as the scene.
 void addOverlayObjects(Scene& scene);
 
 /// How long the axes overlay of `object` is, in its parent's units.

@@ -72,15 +72,15 @@ TEST_CASE("the axes overlay follows q of t, ignores orient, and is hidden inside
     CHECK(count(end, 50, 32, 3, reddish) == 0);
 }
 
-TEST_CASE("show takes overlay names: an unknown one, a planned one and a non-list are errors at their place") {
+TEST_CASE("show takes overlay names: an unknown one and a non-list are errors at their place") {
     const auto errorOf = [](const std::string& show) {
         auto r = versor::scene::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = " + show + "\n", "o.toml", ".");
         CHECK_FALSE(r.scene);
         REQUIRE(r.diagnostics.errorCount() == 1);
         return versor::scene::format(r.diagnostics.all()[0]);
     };
-    CHECK(errorOf("[\"axes\", \"trails\"]").find("o.toml:4:17: error: object[0].show[1]: unknown overlay \"trails\"; expected \"axes\"") == 0);
-    CHECK(errorOf("[\"trail\"]").find("o.toml:4:9: error: object[0].show[0]: the overlay \"trail\" is not drawn by this versor yet") == 0);
+    CHECK(errorOf("[\"axes\", \"trails\"]").find("o.toml:4:17: error: object[0].show[1]: unknown overlay \"trails\"; "
+                                            "expected \"axes\", \"axis\", \"trail\" or \"ghosts\"") == 0);
     CHECK(errorOf("\"axes\"").find("o.toml:4:8: error: object[0].show: expected a list of overlay names") == 0);
     CHECK(errorOf("[3]").find("o.toml:4:9: error: object[0].show[0]: expected the name of an overlay") == 0);
     auto good = versor::scene::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"axes\"]\n", "o.toml", ".");

@@ -164,6 +164,16 @@ struct Object {
     /// `show = ["axes"]`: drawn with its rotation's frame as red, green and
     /// blue arrows (an overlay object after the scene's own).
     bool showAxes = false;
+    /// `show = ["axis"]`: the rotation axis of the current key segment (or
+    /// of the spin) through the pivot, with the arc swept so far.
+    bool showAxis = false;
+    /// `show = ["trail"]`: the path `trailPoint` traces, and where it is now.
+    bool showTrail = false;
+    /// `trail = { point = [x, y, z] }`, in the mesh's coordinates; none: the
+    /// corner of the mesh's bounds farthest from the pivot.
+    std::optional<Vec3> trailPoint;
+    /// `show = ["ghosts"]`: faint copies of the object at its key poses.
+    bool showGhosts = false;
     /// Set on an overlay: the index of the object it shows. Overlays are
     /// drawn like any object but are not the scene's: listings, samples and
     /// plots leave them out.

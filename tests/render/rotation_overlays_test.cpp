@@ -1,0 +1,150 @@
+// show = ["axis", "trail", "ghosts"]: each overlay found where the geometry
+// puts it, in a 128x128 orthographic front view (32 pixels a unit, world
+// (x, y) at pixel (64 + 32x - 0.5, 64 - 32y - 0.5)), and absent without
+// `show`; bad input at its place.
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "render_test_support.hpp"
+
+using namespace versor::test;
+using versor::render::Image;
+
+namespace {
+// Black, so no colour of the overlays is the background's.
+const char* kFront =
+    "[output]\nsize = [128, 128]\nsamples = 4\nfps = 10\nduration = 4\nbackground = [0, 0, 0]\n"
+    "[camera]\nprojection = \"orthographic\"\nheight = 4\nposition = [0, 0, 10]\ntarget = [0, 0, 0]\nup = [0, 1, 0]\n";
+
+bool yellow(Rgba p) { return p.r > 90 && p.g > 0.7 * p.r && p.b < 0.45 * p.g; }
+bool orange(Rgba p) { return p.r > 90 && p.g < 0.65 * p.r && p.g > 0.2 * p.r && p.b < 0.25 * p.r; }
+bool magenta(Rgba p) { return p.r > 90 && p.b > 0.6 * p.r && p.g < 0.5 * p.r; }
+bool cyan(Rgba p) { return p.b > 90 && p.g > 0.6 * p.b && p.r < 0.4 * p.b; }
+bool lit(Rgba p) { return p.r + p.g + p.b > 30; }
+
+int pixelX(double x) { return int(std::lround(64 + 32 * x - 0.5)); }
+int pixelY(double y) { return int(std::lround(64 - 32 * y - 0.5)); }
+
+int near(const Image& image, double x, double y, int r, const std::function<bool(Rgba)>& test) {
+    int n = 0;
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            const int px = pixelX(x) + dx, py = pixelY(y) + dy;
+            if (px >= 0 && px < 128 && py >= 0 && py < 128) n += test(pixel(image, px, py)) ? 1 : 0;
+        }
+    return n;
+}
+int everywhere(const Image& image, const std::function<bool(Rgba)>& test) { return near(image, 0, 0, 64, test); }
+
+// A grey cube 1 unit across (the built-in cube is 2, scale 0.5) at the origin.
+std::string cube(const std::string& show, const std::string& motion) {
+    return std::string(kFront) + "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.5\ncolor = [0.6, 0.6, 0.6]\n" + show + motion;
+}
+}  // namespace
+
+TEST_CASE("the trail follows the cube's corner about the spin axis, with the marker where it is now") {
+    // 90° a second about Z: the default point, the corner (1, 1, 1) of the mesh, is at (0.5, 0.5, 0.5)
+    // and goes round a circle of radius √0.5 in the plane z = 0.5, in front of the cube's face.
+    const std::string spin = "spin = { axis = [0, 0, 1], speed = 90 }\n";
+    const auto s = parseScene(cube("show = [\"trail\"]\n", spin));
+    const Image image = renderImage(s, 1.0);  // the corner has turned 90°: at (-0.5, 0.5)
+    const double r = std::sqrt(0.5);
+    for (const double degrees : {0.0, 100.0, 200.0, 300.0}) {  // the path is there all round
+        CAPTURE(degrees);
+        const double a = (45 + degrees) * std::numbers::pi / 180;
+        CHECK(near(image, r * std::cos(a), r * std::sin(a), 1, yellow) > 0);
+    }
+    CHECK(near(image, -0.5, 0.5, 1, orange) > 3);  // the marker, on the corner now
+    CHECK(near(image, 0.5, 0.5, 1, orange) == 0);   // and not where it started
+    CHECK(near(image, 0, 0, 3, yellow) == 0);        // the middle of the face has no path
+    const Image plain = renderImage(parseScene(cube("", spin)), 1.0);
+    CHECK(everywhere(plain, yellow) == 0);
+    CHECK(everywhere(plain, orange) == 0);
+}
+
+TEST_CASE("the trail point can be chosen, in the mesh's coordinates") {
+    // The centre of the +X face, (1, 0, 0) in the mesh, at (0.5, 0) in the world: at t = 1 it is at (0, 0.5).
+    const auto s = parseScene(cube("show = [\"trail\"]\ntrail = { point = [1, 0, 0] }\n", "spin = { axis = [0, 0, 1], speed = 90 }\n"));
+    const Image image = renderImage(s, 1.0);
+    CHECK(near(image, 0, 0.52, 1, orange) > 1);  // half of it above the top face, seen edge on
+    CHECK(near(image, -0.5, 0.5, 1, orange) == 0);  // not the corner
+}
+
+TEST_CASE("the axis overlay lies along the segment's axis, and the arc grows with the angle swept") {
+    // 0° to 90° about X in one second. The axis runs left to right through the pivot; the arc, 1.25
+    // times the cube's reach (√0.75) from the pivot, turns in the YZ plane, so it is seen edge on as a
+    // vertical line at x = 0, from y = ρ cos 45° down as the angle grows, in front of the cube.
+    const std::string keys = "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                             "[[object.keys]]\ntime = 1\naxis = [1, 0, 0]\nangle = 90\n";
+    const auto s = parseScene(cube("show = [\"axis\"]\n", keys));
+    const Image half = renderImage(s, 0.5), end = renderImage(s, 1.0);
+    const double reach = std::sqrt(0.75), rho = 1.25 * reach;
+    CHECK(near(half, 0.8, 0, 1, magenta) > 2);   // the axis out to the right of the cube
+    CHECK(near(half, -0.8, 0, 1, magenta) > 2);  // and to the left
+    CHECK(near(half, 0, 0.8, 2, magenta) == 0);  // not up
+    // Swept 45°: the arc from 45° to 90° past the start direction (0, 1, 1): y from ρ cos 45° to 0.
+    CHECK(near(half, 0, rho * std::cos(std::numbers::pi / 4) - 0.1, 1, cyan) > 0);
+    CHECK(near(half, 0, 0.25, 1, cyan) > 0);
+    CHECK(near(half, 0, -0.4, 1, cyan) == 0);  // not yet
+    // Swept 90°: down to y = −ρ cos 45°.
+    CHECK(near(end, 0, -0.4, 1, cyan) > 0);
+    CHECK(near(end, 0, 0.25, 1, cyan) > 0);
+    const Image plain = renderImage(parseScene(cube("", keys)), 0.5);
+    CHECK(everywhere(plain, magenta) == 0);
+    CHECK(everywhere(plain, cyan) == 0);
+}
+
+TEST_CASE("the axis overlay shows the current segment's axis only") {
+    // 90° about X, then 90° about the world's Y (q2 = R(Y, 90°)·q1).
+    const std::string keys = "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                             "[[object.keys]]\ntime = 1\naxis = [1, 0, 0]\nangle = 90\n"
+                             "[[object.keys]]\ntime = 2\nwxyz = [0.5, 0.5, 0.5, -0.5]\n";
+    const auto s = parseScene(cube("show = [\"axis\"]\n", keys));
+    const Image first = renderImage(s, 0.5), second = renderImage(s, 1.5);
+    CHECK(near(first, 0.8, 0, 1, magenta) > 2);
+    CHECK(near(first, 0, 0.8, 1, magenta) == 0);
+    CHECK(near(second, 0, 0.8, 1, magenta) > 2);  // now vertical
+    CHECK(near(second, 0.8, 0, 1, magenta) == 0);
+}
+
+TEST_CASE("ghosts are faint wireframes of the key poses") {
+    // 0° to 45° about Z: at t = 1 the cube is a diamond; the first key's square pokes out at its
+    // corners (±0.5, ±0.5), and at t = 0 the second key's diamond pokes out at (±0.707, 0).
+    const std::string keys = "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                             "[[object.keys]]\ntime = 1\naxis = [0, 0, 1]\nangle = 45\n";
+    const auto s = parseScene(cube("show = [\"ghosts\"]\n", keys));
+    const Image end = renderImage(s, 1.0), start = renderImage(s, 0.0);
+    CHECK(near(end, 0.45, 0.45, 1, lit) > 0);
+    CHECK(near(end, -0.45, -0.45, 1, lit) > 0);
+    CHECK(near(start, 0.66, 0, 1, lit) > 0);
+    CHECK(near(start, 0, -0.66, 1, lit) > 0);
+    // Faint: darker than the cube's own face.
+    const Rgba face = pixel(end, 64, 64);
+    int brightest = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const Rgba p = pixel(end, pixelX(0.47) + dx, pixelY(0.47) + dy);
+            brightest = std::max(brightest, p.r + p.g + p.b);
+        }
+    CHECK(brightest < face.r + face.g + face.b);
+    // Inside a ghost's square, away from its edges, the background stays.
+    CHECK(near(start, 0.3, 0.3, 0, lit) == 1);  // the cube itself
+    const Image plain = renderImage(parseScene(cube("", keys)), 1.0);
+    CHECK(near(plain, 0.45, 0.45, 1, lit) == 0);
+    CHECK(near(plain, -0.45, -0.45, 1, lit) == 0);
+}
+
+TEST_CASE("a trail point that is not three numbers is an error at its place") {
+    const auto errorOf = [](const std::string& trail) {
+        auto r = versor::scene::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"trail\"]\ntrail = " + trail + "\n",
+                                              "o.toml", ".");
+        CHECK_FALSE(r.scene);
+        REQUIRE(r.diagnostics.errorCount() >= 1);
+        return versor::scene::format(r.diagnostics.all()[0]);
+    };
+    CHECK(errorOf("{ point = [1, 2] }").find("o.toml:5:19: error: object[0].trail.point:") == 0);
+    CHECK(errorOf("{ point = [1, 2] }").find("3 numbers") != std::string::npos);
+    CHECK(errorOf("{ point = \"corner\" }").find("o.toml:5:19: error: object[0].trail.point:") == 0);
+    CHECK(errorOf("{ pont = [1, 2, 3] }").find("o.toml:5:11: error: object[0].trail.pont:") == 0);
+}
