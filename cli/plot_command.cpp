@@ -34,14 +34,19 @@ constexpr std::size_t kMaxPlottedObjectsPng = 16;
 Command addPlotCommand(CLI::App& app) {
     struct Options {
         std::string path, output;
-        std::vector<std::string> objects;
+        std::vector<std::string> objects, exactNames;
         SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("plot", "Plot every object's quaternion, angle and angular speed over time (SVG or PNG)");
     cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
     cmd->add_option("-o,--output", o->output, "The plot: a .svg or .png file")->required();
-    cmd->add_option("--objects", o->objects, "Only these objects, by name (comma-separated; default: all)")->delimiter(',');
+    cmd->add_option("--objects", o->objects, "Only these objects, by name (comma-separated, repeatable; default: all)")
+        ->delimiter(',')->allow_extra_args(false);
+    // A name with a comma in it ("arm, left") cannot be told from two names
+    // in a list: --object takes one name whole, commas and all.
+    cmd->add_option("--object", o->exactNames, "Only this object, its whole name as given, commas kept (repeatable)")
+        ->allow_extra_args(false);
     addSceneInputOptions(*cmd, o->input);
     return [o]() {
         if (const auto problem = outputFileProblem(o->output, {".svg", ".png"})) {
@@ -63,6 +68,7 @@ Command addPlotCommand(CLI::App& app) {
         if (!scene) return int(kBadInput);
 
         std::vector<std::size_t> chosen;
+        o->objects.insert(o->objects.end(), o->exactNames.begin(), o->exactNames.end());
         if (o->objects.empty()) {
             for (std::size_t i = 0; i < scene->objects.size(); ++i)
                 if (!scene->objects[i].overlayOf) chosen.push_back(i);  // an overlay's rotation is its object's

@@ -303,3 +303,27 @@ TEST_CASE("plot: a glTF asset's rotation channel is plotted with its keys and in
     const SvgElement angle = select(elements, "base", "angle").at(0);
     CHECK(pointsOf(angle).back().second == doctest::Approx(yOfValue(angle, 90)).epsilon(1e-4));
 }
+
+TEST_CASE("plot: --object takes a name with commas whole, and mixes with --objects") {
+    const fs::path dir = scratchDirectory("plot-commas");
+    writeFile(dir / "scene.toml", "[output]\nframes = 10\n"
+                                  "[[object]]\nname = \"arm, left\"\nmesh = \"cube\"\nspin = { axis = [0, 0, 1], speed = 90 }\n"
+                                  "[[object]]\nname = \"arm\"\nmesh = \"cube\"\n"
+                                  "[[object]]\nname = \"base\"\nmesh = \"cube\"\n");
+    const auto namesIn = [&](const std::string& options) {
+        const auto r = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "p.svg").string() + " " + options);
+        INFO(r.err);
+        REQUIRE(r.status == 0);
+        std::set<std::string> names;
+        for (const auto& e : readSvg(bytesOf(dir / "p.svg")))
+            if (e.tag == "g" && e["class"] == "object") names.insert(e["data-name"]);
+        return names;
+    };
+    CHECK(namesIn("--object 'arm, left'") == std::set<std::string>{"arm, left"});
+    CHECK(namesIn("--object 'arm, left' --objects base") == std::set<std::string>{"arm, left", "base"});
+    CHECK(namesIn("--objects arm --objects base") == std::set<std::string>{"arm", "base"});
+    // In a comma list the same name is two names, " left" among them, which the scene has not.
+    const auto split = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "p.svg").string() + " --objects 'arm, left'");
+    CHECK(split.status == 2);
+    CHECK(split.err.find("no object named \" left\"") != std::string::npos);
+}
