@@ -280,13 +280,112 @@ void addArcPieces(Scene& scene, std::size_t i, const Object& shown, const Vec3& 
     }
 }
 
-void addAxis(Scene& scene, std::size_t i) {
+// The seven segments of a digit in a cell 1 wide and 2 tall (a to g, as
+// on a display), and which of them each digit lights.
+constexpr double kSegments[7][4] = {{0, 2, 1, 2}, {1, 2, 1, 1}, {1, 1, 1, 0}, {0, 0, 1, 0},
+                                    {0, 1, 0, 0}, {0, 2, 0, 1}, {0, 1, 1, 1}};
+constexpr const char* kLit[10] = {"abcdef", "bc", "abdeg", "abcdg", "bcfg", "acdfg", "acdefg", "abc", "abcdefg", "abcdfg"};
+
+// Where the angle label stands and which way it faces: in the plane at
+// right angles to the view, upright with the camera, above the pivot.
+struct LabelFrame {
+    Vec3 origin, right, up;
+    double cell = 0;  ///< a digit's width
+};
+
+LabelFrame labelFrame(const Scene& scene, const Object& shown, const glm::dmat4& parentWorld, double reach) {
+    const Vec3 centre = shown.position + shown.pivot;
+    const Vec3 worldCentre = Vec3(parentWorld * glm::dvec4(centre, 1.0));
+    Vec3 toward{1.0, 0.75, 1.35}, up{0, 1, 0};  // the automatic camera's direction (camera_rig.cpp)
+    if (scene.camera && !scene.camera->automatic) {
+        toward = scene.camera->position - worldCentre;
+        up = scene.camera->up;
+    }
+    toward = glm::normalize(toward);
+    Vec3 right = glm::cross(up, toward);
+    if (glm::length(right) < 1e-9) {
+        Vec3 v;
+        detail::perpendiculars(toward, right, v);
+    }
+    right = glm::normalize(right);
+    up = glm::cross(toward, right);
+    // Into the parent's frame, as it stands at time 0.
+    const glm::dmat3 toParent = glm::inverse(glm::dmat3(parentWorld));
+    LabelFrame f;
+    f.right = glm::normalize(toParent * right);
+    f.up = glm::normalize(toParent * up);
+    f.cell = 0.22 * reach;
+    f.origin = centre + 1.75 * reach * f.up - 2.2 * f.cell * f.right;
+    return f;
+}
+
+// The angle swept in the current segment, in whole degrees, as digit
+// objects: one per place (hundreds, tens, ones) and value, each shown while
+// the label has that digit there, and a degree sign shown throughout.
+void addAngleLabel(Scene& scene, std::size_t i, const Object& shown, const LabelFrame& f,
+                   const std::vector<std::pair<double, int>>& degrees) {
+    if (degrees.empty()) return;
+    const double width = f.cell * 0.72, height = width * 2, thickness = 0.08 * f.cell;
+    const auto cellOrigin = [&](int place) { return f.origin + double(place) * f.cell * f.right; };
+    for (int place = 0; place < 3; ++place)
+        for (int digit = 0; digit < 10; ++digit) {
+            std::vector<std::pair<double, double>> spans;
+            for (std::size_t k = 0; k < degrees.size(); ++k) {
+                const std::string text = std::to_string(degrees[k].second);
+                const int first = 3 - int(text.size());
+                const bool shows = place >= first && text[std::size_t(place - first)] - '0' == digit;
+                if (!shows) continue;
+                const double until = k + 1 < degrees.size() ? degrees[k + 1].first : kInfinity;
+                if (!spans.empty() && spans.back().second == degrees[k].first) spans.back().second = until;
+                else spans.emplace_back(degrees[k].first, until);
+            }
+            if (spans.empty()) continue;
+            OverlayMeshBuilder glyph(kAxisColor);
+            for (const char c : std::string(kLit[digit])) {
+                const double* seg = kSegments[c - 'a'];
+                const Vec3 o = cellOrigin(place);
+                glyph.tube({o + seg[0] * width * f.right + seg[1] * (height / 2) * f.up,
+                            o + seg[2] * width * f.right + seg[3] * (height / 2) * f.up}, thickness, 4);
+            }
+            Object label = parentFrameOverlay(shown, i, "angle label", glyph.finish());
+            label.scaleCurve = visibleDuring(spans);
+            scene.objects.push_back(std::move(label));
+        }
+    OverlayMeshBuilder sign(kAxisColor);
+    std::vector<Vec3> ring;
+    const Vec3 c = cellOrigin(3) + 0.25 * width * f.right + (height - 0.2 * width) * f.up;
+    for (int k = 0; k <= 12; ++k) {
+        const double a = 2 * std::numbers::pi * k / 12;
+        ring.push_back(c + 0.2 * width * (std::cos(a) * f.right + std::sin(a) * f.up));
+    }
+    sign.tube(ring, thickness, 4);
+    scene.objects.push_back(parentFrameOverlay(shown, i, "angle label", sign.finish()));
+}
+
+void addAxis(Scene& scene, std::size_t i, const glm::dmat4& parentWorld) {
     const Object shown = scene.objects[i];
     const double reach = reachOf(shown);
     const Vec3 centre = shown.position + shown.pivot;  // where the rotation turns about, in the parent's frame
     const Vec3 point = shown.trailPoint.value_or(defaultTrailPoint(shown));
     bool arcs = true;
     const std::vector<Motion> motions = shown.track.spin ? spinMotions(scene, *shown.track.spin, arcs) : keyMotions(scene, shown);
+    // The label's value at each sample time: the current segment's swept
+    // angle (a spin: within the current turn), 0 before the first key.
+    std::vector<std::pair<double, int>> degrees;
+    const auto whole = [](double radians) { return int(std::clamp(std::lround(radians * 180 / std::numbers::pi), 0L, 999L)); };
+    if (shown.track.spin) {
+        const double speed = std::abs(shown.track.spin->speed);
+        for (const double t : sampleTimes(scene)) degrees.emplace_back(t, whole(std::fmod(speed * std::max(t, 0.0), 2 * std::numbers::pi)));
+    } else {
+        for (const double t : sampleTimes(scene)) {
+            int value = 0;
+            for (const Motion& m : motions)
+                for (const auto& [when, angle] : m.swept)
+                    if (when == t) value = whole(angle);
+            degrees.emplace_back(t, value);
+        }
+    }
+    if (!motions.empty()) addAngleLabel(scene, i, shown, labelFrame(scene, shown, parentWorld, reach), degrees);
     for (const Motion& m : motions) {
         if (glm::length(m.axis) == 0) continue;  // a segment between equal keys turns about nothing
         OverlayMeshBuilder line(kAxisColor);
@@ -337,6 +436,12 @@ double axesOverlayLength(const Object& object) {
 void addOverlayObjects(Scene& scene) {
     std::shared_ptr<const Mesh> axes;
     const std::size_t n = scene.objects.size();
+    // Where each object's parent stands at time 0: the angle label is turned
+    // to face the camera from there.
+    std::vector<ObjectState> states;
+    bool anyAxis = false;
+    for (const Object& o : scene.objects) anyAxis = anyAxis || o.showAxis;
+    if (anyAxis) evaluateScene(scene, 0.0, states);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t before = scene.objects.size();
         if (scene.objects[i].showAxes) {
@@ -353,7 +458,10 @@ void addOverlayObjects(Scene& scene) {
             overlay.overlayOf = i;
             scene.objects.push_back(std::move(overlay));
         }
-        if (scene.objects[i].showAxis) addAxis(scene, i);
+        if (scene.objects[i].showAxis) {
+            const auto parent = scene.objects[i].parent;
+            addAxis(scene, i, parent ? states[*parent].world : glm::dmat4(1.0));
+        }
         if (scene.objects[i].showTrail) addTrail(scene, i);
         std::shared_ptr<const Mesh> wireframe;
         if (scene.objects[i].showGhosts) addGhosts(scene, i, wireframe);

@@ -19,7 +19,7 @@ const char* kFront =
 
 bool yellow(Rgba p) { return p.r > 90 && p.g > 0.7 * p.r && p.b < 0.45 * p.g; }
 bool orange(Rgba p) { return p.r > 90 && p.g < 0.65 * p.r && p.g > 0.2 * p.r && p.b < 0.25 * p.r; }
-bool magenta(Rgba p) { return p.r > 90 && p.b > 0.6 * p.r && p.g < 0.5 * p.r; }
+bool magenta(Rgba p) { return p.r > 60 && p.b > 0.6 * p.r && p.g < 0.5 * p.r; }  // lit from the side, a thin stroke is dim
 bool cyan(Rgba p) { return p.b > 90 && p.g > 0.6 * p.b && p.r < 0.4 * p.b; }
 bool lit(Rgba p) { return p.r + p.g + p.b > 30; }
 
@@ -93,6 +93,37 @@ TEST_CASE("the axis overlay lies along the segment's axis, and the arc grows wit
     const Image plain = renderImage(parseScene(cube("", keys)), 0.5);
     CHECK(everywhere(plain, magenta) == 0);
     CHECK(everywhere(plain, cyan) == 0);
+}
+
+TEST_CASE("the axis overlay's label shows the angle swept, in seven-segment digits facing the camera") {
+    // The camera looks down -Z with Y up, so the label stands in the XY plane: its cells are 0.22
+    // reach wide, the first 2.2 cells left of the pivot, 1.75 reach above it; each digit 0.72 cell
+    // wide and twice as tall. "45" fills the second and third cells, "90" too.
+    const std::string keys = "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                             "[[object.keys]]\ntime = 1\naxis = [1, 0, 0]\nangle = 90\n";
+    const auto s = parseScene(cube("show = [\"axis\"]\n", keys));
+    const double reach = std::sqrt(0.75), cell = 0.22 * reach, width = 0.72 * cell;
+    const double left = -2.2 * cell, bottom = 1.75 * reach;
+    // The middle of segment a (top), b (upper right), f (upper left) and g (middle) of cell `place`.
+    // Present: within a pixel of the middle (strokes are a pixel wide); absent: not at the middle.
+    const auto at = [&](const Image& image, int place, char segment, int r = 1) {
+        const double x0 = left + place * cell;
+        const double x = segment == 'a' || segment == 'g' ? x0 + width / 2 : segment == 'b' ? x0 + width : x0;
+        const double y = segment == 'a' ? bottom + 2 * width : segment == 'g' ? bottom + width : bottom + 1.5 * width;
+        return near(image, x, y, r, magenta) > 0;
+    };
+    const Image half = renderImage(s, 0.5), end = renderImage(s, 1.0);
+    // 45: a "4" (no top, an upper left) and a "5" (a top, no upper right).
+    CHECK_FALSE(at(half, 1, 'a', 0));
+    CHECK(at(half, 1, 'f'));
+    CHECK(at(half, 2, 'a'));
+    CHECK_FALSE(at(half, 2, 'b', 0));
+    // 90: a "9" (a top and a middle) and a "0" (a top, no middle).
+    CHECK(at(end, 1, 'a'));
+    CHECK(at(end, 1, 'g'));
+    CHECK(at(end, 2, 'a'));
+    CHECK_FALSE(at(end, 2, 'g', 0));
+    CHECK_FALSE(at(end, 0, 'a', 0));  // no hundreds
 }
 
 TEST_CASE("the axis overlay shows the current segment's axis only") {
