@@ -138,6 +138,9 @@ void printSummary(const scene::Scene& s, bool verbose) {
             std::printf("  object \"%s\": group (no mesh)", scene::printable(o.name).c_str());
         if (o.parent) std::printf(", parent \"%s\"", scene::printable(s.objects[*o.parent].name).c_str());
         if (o.showAxes) std::printf(", shows its axes");
+        if (o.showAxis) std::printf(", shows its rotation axis");
+        if (o.showTrail) std::printf(", shows its trail");
+        if (o.showGhosts) std::printf(", shows its key poses");
         const scene::RotationTrack& t = o.track;
         if (t.curve || o.translationCurve || o.scaleCurve) {
             std::printf(", glTF channels\n");
