@@ -143,6 +143,11 @@ std::vector<std::pair<Vec3, Vec3>> featureEdges(const Mesh& mesh, std::size_t ma
     std::vector<std::pair<Vec3, Vec3>> out;
     for (const auto& [key, f] : edges)
         if (f.sharp || f.faces == 1) out.emplace_back(positions[key.first], positions[key.second]);
+    // A smooth closed mesh (a sphere, a torus) has no such edge: its wireframe is every edge.
+    if (out.size() < 12) {
+        out.clear();
+        for (const auto& [key, f] : edges) out.emplace_back(positions[key.first], positions[key.second]);
+    }
     if (out.size() > maxEdges) {
         std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
             return glm::length(a.second - a.first) > glm::length(b.second - b.first);

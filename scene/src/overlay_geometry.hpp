@@ -30,8 +30,9 @@ private:
 };
 
 /// The edges of `mesh` where its faces meet at more than 30 degrees, or
-/// that belong to one face only: what a wireframe needs to show its shape.
-/// At most `maxEdges`, the longest kept.
+/// that belong to one face only: what a wireframe needs to show its shape;
+/// every edge for a smooth mesh with fewer than 12 of them (a sphere, a
+/// torus). At most `maxEdges`, the longest kept.
 std::vector<std::pair<Vec3, Vec3>> featureEdges(const Mesh& mesh, std::size_t maxEdges);
 
 /// Two unit vectors that make a right-handed frame with the unit `axis`.

@@ -155,23 +155,26 @@ TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates fail
 }
 
 TEST_CASE("check --shard K/N checks contiguous chunks of the scenes, and shards that do not exist are bad input") {
-    // The six example scenes, sorted: axes-overlay demo essay-rotation hierarchy turntable two-turns.
+    // The seven example scenes, sorted: axes-overlay demo essay-rotation hierarchy rotation-overlays
+    // turntable two-turns; two shards of them hold 4 and 3.
     const auto shard = [](const std::string& s) {
         return runVersor("check " + kScenes + " --golden-root " + kGoldenRoot + " --shard " + s);
     };
     const auto first = shard("0/2"), second = shard("1/2");
     CHECK(first.status == 0);
     CHECK(second.status == 0);
-    CHECK(contains(first.out, "shard 0/2: 3 scenes\n"));
+    CHECK(contains(first.out, "shard 0/2: 4 scenes\n"));
     CHECK(contains(first.out, "axes-overlay frame 0:"));
     CHECK(contains(first.out, "demo frame 0:"));
     CHECK(contains(first.out, "essay-rotation frame 0:"));
-    CHECK_FALSE(contains(first.out, "hierarchy"));
+    CHECK(contains(first.out, "hierarchy frame 0:"));
+    CHECK_FALSE(contains(first.out, "rotation-overlays"));
     CHECK(contains(second.out, "shard 1/2: 3 scenes\n"));
-    CHECK(contains(second.out, "hierarchy frame 0:"));
+    CHECK(contains(second.out, "rotation-overlays frame 0:"));
     CHECK(contains(second.out, "turntable frame 0:"));
     CHECK(contains(second.out, "two-turns frame 0:"));
     CHECK_FALSE(contains(second.out, "demo"));
+    CHECK_FALSE(contains(second.out, "hierarchy"));
     const auto last = shard("4/5");
     CHECK(contains(last.out, "shard 4/5: 1 scene\n"));
     CHECK(contains(last.out, "two-turns frame 0:"));
