@@ -10,9 +10,11 @@
 // a sink needs order, feeds those sinks frame after frame by SinkFrame::order,
 // holding back frames that arrive before the ones they follow.
 //
-// Deadlock-free as long as the drawing side can submit every frame it holds
-// without first taking another buffer: a frame held back waits only for
-// frames already submitted or held by the drawing side.
+// takeBuffer() and submit() may be called from several drawing threads at
+// once (one per context). Deadlock-free as long as the drawing side can
+// submit every frame it holds without first taking another buffer: a frame
+// held back waits only for frames already submitted or held by the drawing
+// side.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
