@@ -11,6 +11,7 @@
 #   <build or prefix>/${CMAKE_INSTALL_LIBDIR}/versor/.
 find_package(Threads REQUIRED)
 set(image_functions
+  src/gif_writing.cpp
   src/image_decoding.cpp
   src/image_encoding.cpp
   src/linked_functions.cpp

@@ -15,5 +15,8 @@ std::optional<render::Image> rasterize(const pictures::Drawing& drawing, const s
 int textWidth(const std::string& text, int size, const std::string& font);
 std::optional<std::string> drawLabels(render::Image& image, const std::vector<Label>& labels, int size,
                                       const std::array<float, 3>& colour, const std::string& font);
+GifWriter* openGif(const std::string& path, int width, int height, int delayHundredths, std::string& error);
+std::optional<std::string> appendGifFrame(GifWriter* gif, const std::uint8_t* rgb);
+std::optional<std::string> closeGif(GifWriter* gif);
 
 }  // namespace versor::imaging::detail

@@ -3,8 +3,9 @@
 namespace versor::imaging {
 
 const ImageLibrary& linkedImageLibrary() {
-    static const ImageLibrary table{detail::writerProblem, detail::encode,    detail::decode,
-                                    detail::rasterize,     detail::textWidth, detail::drawLabels};
+    static const ImageLibrary table{detail::writerProblem, detail::encode,         detail::decode,
+                                    detail::rasterize,     detail::textWidth,      detail::drawLabels,
+                                    detail::openGif,       detail::appendGifFrame, detail::closeGif};
     return table;
 }
 

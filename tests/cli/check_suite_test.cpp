@@ -7,6 +7,8 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 #include <fstream>
 #include <iterator>
 
@@ -155,29 +157,36 @@ TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates fail
 }
 
 TEST_CASE("check --shard K/N checks contiguous chunks of the scenes, and shards that do not exist are bad input") {
-    // The nine example scenes, sorted: axes-overlay demo essay-rotation gltf-alpha gltf-skinned-arm |
-    // gltf-textured-cube hierarchy turntable two-turns.
+    // The example scenes in the order check takes them (sorted by name);
+    // shard k of N holds a contiguous chunk, the first n % N chunks one
+    // scene larger than the rest.
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(kScenes))
+        if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
+    std::sort(names.begin(), names.end());
+    REQUIRE(names.size() >= 5);
     const auto shard = [](const std::string& s) {
         return runVersor("check " + kScenes + " --golden-root " + kGoldenRoot + " --shard " + s);
     };
-    const auto first = shard("0/2"), second = shard("1/2");
-    CHECK(first.status == 0);
-    CHECK(second.status == 0);
-    CHECK(contains(first.out, "shard 0/2: 5 scenes\n"));
-    CHECK(contains(first.out, "axes-overlay frame 0:"));
-    CHECK(contains(first.out, "demo frame 0:"));
-    CHECK(contains(first.out, "essay-rotation frame 0:"));
-    CHECK(contains(first.out, "gltf-skinned-arm frame 0:"));
-    CHECK_FALSE(contains(first.out, "hierarchy"));
-    CHECK(contains(second.out, "shard 1/2: 4 scenes\n"));
-    CHECK(contains(second.out, "gltf-textured-cube frame 0:"));
-    CHECK(contains(second.out, "hierarchy frame 0:"));
-    CHECK(contains(second.out, "turntable frame 0:"));
-    CHECK(contains(second.out, "two-turns frame 0:"));
-    CHECK_FALSE(contains(second.out, "demo"));
-    const auto last = shard("4/5");
-    CHECK(contains(last.out, "shard 4/5: 1 scene\n"));
-    CHECK(contains(last.out, "two-turns frame 0:"));
+    for (const std::size_t count : {std::size_t(2), std::size_t(5)}) {
+        std::size_t first = 0;
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::size_t size = names.size() / count + (k < names.size() % count ? 1 : 0);
+            const std::string which = std::to_string(k) + "/" + std::to_string(count);
+            CAPTURE(which);
+            const auto r = shard(which);
+            CHECK(r.status == 0);
+            CHECK(contains(r.out, "shard " + which + ": " + std::to_string(size) + (size == 1 ? " scene\n" : " scenes\n")));
+            for (std::size_t i = 0; i < names.size(); ++i) {
+                CAPTURE(names[i]);
+                // "NAME frame 0:" starts a line of the scene's first frame.
+                const bool held = contains(r.out, "\n" + names[i] + " frame 0:") || r.out.rfind(names[i] + " frame 0:", 0) == 0;
+                CHECK(held == (i >= first && i < first + size));
+            }
+            first += size;
+        }
+        CHECK(first == names.size());
+    }
     for (const char* bad : {"4/4", "1/0", "x", "1", "-1/2", "1/2/3"}) {
         CAPTURE(bad);
         const auto r = shard(bad);

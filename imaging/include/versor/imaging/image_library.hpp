@@ -39,6 +39,9 @@ struct Label {
     std::string text;
 };
 
+/// An animated GIF being written (gif_writing.cpp); only the library sees inside.
+struct GifWriter;
+
 struct ImageLibrary {
     /// Why files named like `extension` cannot be written (with alpha), or nothing.
     std::optional<std::string> (*writerProblem)(const std::string& extension, bool alpha);
@@ -59,6 +62,14 @@ struct ImageLibrary {
     /// an error naming the font, or nothing.
     std::optional<std::string> (*drawLabels)(render::Image& image, const std::vector<Label>& labels, int size,
                                              const std::array<float, 3>& colour, const std::string& font);
+    /// A GIF of `width`x`height` frames shown `delayHundredths`/100 s each, to
+    /// be written to `path`, looping for ever; null, with `error`, when there
+    /// is no GIF writer. closeGif frees it, whatever happened in between.
+    GifWriter* (*openGif)(const std::string& path, int width, int height, int delayHundredths, std::string& error);
+    /// One more frame, `width`x`height` RGB bytes, top row first.
+    std::optional<std::string> (*appendGifFrame)(GifWriter* gif, const std::uint8_t* rgb);
+    /// Finishes the file (when any frame was written) and frees `gif`.
+    std::optional<std::string> (*closeGif)(GifWriter* gif);
 };
 
 /// The table. In the versor command the first call waits for the plugin to
