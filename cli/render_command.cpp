@@ -30,7 +30,7 @@ extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
     std::string scene, output, frames, frame, shard, size, pattern = "frame_####.png", pngFilter = "none", backend;
-    int samples = 0, jobs = 0, pngCompression = render::EncodeOptions{}.pngCompression;
+    int samples = 0, jobs = 0, contexts = 0, pngCompression = render::EncodeOptions{}.pngCompression;
     bool demo = false, resume = false, quiet = false, timings = false;
     SceneInputOptions input;
 };
@@ -65,13 +65,16 @@ std::optional<std::pair<int, int>> parseSize(std::string_view text) {
 void printTimings(const render::RenderReport& r) {
     const render::StageTimes& t = r.stages;
     const double n = double(std::max<std::int64_t>(r.progress.written, 1));
-    std::printf("stage timings, milliseconds a frame (drawing thread, then encoders):\n"
+    std::string perContext;
+    for (const std::int64_t frames : r.framesPerContext) perContext += " " + std::to_string(frames);
+    std::printf("stage timings, milliseconds a frame (summed over the drawing threads, then the encoders):\n"
                 "  evaluate %.3f  draw %.3f  read back %.3f  waiting for a free buffer %.3f\n"
                 "  encode and write %.3f (summed over encoder threads)\n"
                 "first frame on disk %.3f s after the render started\n"
-                "GL backend %s: %s\n",
+                "GL backend %s: %s\n"
+                "GL contexts %zu, frames drawn by each:%s\n",
                 1e3 * t.evaluate / n, 1e3 * t.draw / n, 1e3 * t.read / n, 1e3 * t.waitForBuffer / n, 1e3 * t.encode / n,
-                r.firstFrameSeconds, r.glBackend.c_str(), r.glRenderer.c_str());
+                r.firstFrameSeconds, r.glBackend.c_str(), r.glRenderer.c_str(), r.framesPerContext.size(), perContext.c_str());
 }
 
 int run(const Options& o) {
@@ -119,6 +122,7 @@ int run(const Options& o) {
     request.frames.assign(sequence->begin() + std::ptrdiff_t(begin), sequence->begin() + std::ptrdiff_t(end));
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
+    request.contexts = o.contexts > 0 ? o.contexts : std::thread::hardware_concurrency() >= 2 ? 2 : 1;
     const auto backend = chooseBackend(o.backend, error);
     if (!backend) return badInput(error);
     request.backend = *backend;
@@ -211,6 +215,9 @@ Command addRenderCommand(CLI::App& app) {
         ->check(CLI::Range(0, 9))->capture_default_str();
     cmd->add_option("--png-filter", o->pngFilter, "PNG row filter: none, sub, up, average, paeth or adaptive")
         ->check(CLI::IsMember({"none", "sub", "up", "average", "paeth", "adaptive"}))->capture_default_str();
+    cmd->add_option("--gl-contexts", o->contexts,
+                    "GL contexts drawing at once, each on its own thread (default: 2 on a machine with 2 or more cores)")
+        ->check(CLI::Range(1, 8));
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
     cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline and the GL backend");

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <deque>
 #include <chrono>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <thread>
 
 #include "frame_file_sink.hpp"
 #include "frame_pipeline.hpp"
@@ -16,6 +19,8 @@ namespace versor::render {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+
+constexpr int kMaxContexts = 8;
 
 // Frames in flight: one per encoder, the ones the GL is finishing, one more
 // so the drawing thread can work ahead, and one held back for each sink that
@@ -96,80 +101,166 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     std::vector<FrameSink*> sinks{&files};
     sinks.insert(sinks.end(), request.sinks.begin(), request.sinks.end());
 
+    // Contexts beyond the first draw only for sinks that take frames in any
+    // order: an ordered sink holding frames back for one that another
+    // context has yet to draw could take every buffer (frame_pipeline.hpp).
+    const bool anyOrder = std::none_of(sinks.begin(), sinks.end(),
+                                       [](const FrameSink* s) { return s->needsOrder() || s->wantsEarlierFrames(); });
     const int jobs = std::max(1, request.jobs);
-    detail::FramePipeline pipeline(sinks, jobs, buffersInFlight(request.size, jobs) + request.sinks.size());
+    const int contexts = anyOrder ? std::clamp(request.contexts, 1, kMaxContexts) : 1;
+    detail::FramePipeline pipeline(sinks, jobs,
+                                   buffersInFlight(request.size, jobs) + request.sinks.size() +
+                                       std::size_t(contexts - 1) * FrameRenderer::kFramesInFlight);
     const bool showEarlierFrames = pipeline.wantsEarlierFrames();
 
-    std::int64_t submitted = 0;  // the next frame's SinkFrame::order
-    std::vector<scene::ObjectState> states;
-    // Frames drawn whose pixels the GL is still copying out, oldest first.
-    std::deque<detail::DrawnFrame> drawn;
-    auto t0 = Clock::now();
-    const auto lap = [&t0](double& stage) {
-        const auto now = Clock::now();
-        stage += std::chrono::duration<double>(now - t0).count();
-        t0 = now;
-    };
+    // Each context takes the next frame of the request; frames reach the
+    // sinks in the order they finish, each with its place in the request
+    // (`order`, dense: one context never submits out of order with a
+    // single context, and several only feed sinks that take any order).
+    std::atomic<std::size_t> nextFrame{0};
+    std::atomic<std::int64_t> submitted{0};  // the next frame's SinkFrame::order
+    std::atomic<bool> abandon{false};        // another context failed
+    std::mutex shared;                       // the report's counters, progress, kept files
     const auto progressed = [&] {
+        const std::lock_guard lock(shared);
         report.progress.written = files.written();
         report.progress.seconds = elapsed();
         if (onProgress) onProgress(report.progress);
     };
-    const auto handOver = [&] {
-        t0 = Clock::now();
-        try {
-            renderer.read(drawn.front().image);
-        } catch (const RenderError& e) {  // the GL failed (a lost GPU): say which frame it was finishing
-            throw RenderError("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
-        }
-        lap(report.stages.read);
-        pipeline.submit(std::move(drawn.front()));
-        drawn.pop_front();
-        progressed();
-    };
-    bool drewAll = true;
-    for (const std::int64_t f : request.frames) {
-        if (stop || pipeline.failed()) {
-            drewAll = false;
-            break;
-        }
-        const double time = scene.output.timeOfFrame(f);
-        if (request.resume) {
-            const FrameOnDisk disk = inspectFrame(pathOf(f));
-            const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height, channels);
-            if (!mismatch) {
-                ++report.progress.skipped;
-                files.keep({f, request.pattern.fileName(f), disk.bytes, disk.hash});
-                if (showEarlierFrames) {
-                    // Frames before it go first, so a sink that needs order gets them in order.
-                    while (!drawn.empty()) handOver();
-                    Image image = pipeline.takeBuffer();
-                    std::string error;
-                    if (!loadEarlierFrame(pathOf(f), channels, image, error))
-                        throw RenderError("frame " + std::to_string(f) + ": " + error);
-                    pipeline.submit({f, submitted++, time, true, std::move(image)});
-                }
-                continue;
+    // One context's drawing loop; returns whether it drew every frame it took.
+    const auto drawFrames = [&](FrameRenderer& drawer, StageTimes& stages, std::int64_t& count) {
+        std::vector<scene::ObjectState> states;
+        // Frames drawn whose pixels the GL is still copying out, oldest first.
+        std::deque<detail::DrawnFrame> drawn;
+        auto t0 = Clock::now();
+        const auto lap = [&t0](double& stage) {
+            const auto now = Clock::now();
+            stage += std::chrono::duration<double>(now - t0).count();
+            t0 = now;
+        };
+        const auto handOver = [&] {
+            t0 = Clock::now();
+            try {
+                drawer.read(drawn.front().image);
+            } catch (const RenderError& e) {  // the GL failed (a lost GPU): say which frame it was finishing
+                throw RenderError("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
             }
-            if (disk.exists) ++report.redrawn[*mismatch];
+            lap(stages.read);
+            pipeline.submit(std::move(drawn.front()));
+            drawn.pop_front();
+            ++count;
+            progressed();
+        };
+        for (std::size_t i; (i = nextFrame++) < request.frames.size();) {
+            const std::int64_t f = request.frames[i];
+            if (stop || pipeline.failed() || abandon) {
+                // Another context may have drawn every frame after this one.
+                while (!drawn.empty()) handOver();
+                return false;
+            }
+            const double time = scene.output.timeOfFrame(f);
+            if (request.resume) {
+                const FrameOnDisk disk = inspectFrame(pathOf(f));
+                const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height, channels);
+                if (!mismatch) {
+                    {
+                        const std::lock_guard lock(shared);
+                        ++report.progress.skipped;
+                        files.keep({f, request.pattern.fileName(f), disk.bytes, disk.hash});
+                    }
+                    if (showEarlierFrames) {
+                        // Frames before it go first, so a sink that needs order gets them in order.
+                        while (!drawn.empty()) handOver();
+                        Image image = pipeline.takeBuffer();
+                        std::string error;
+                        if (!loadEarlierFrame(pathOf(f), channels, image, error))
+                            throw RenderError("frame " + std::to_string(f) + ": " + error);
+                        pipeline.submit({f, submitted++, time, true, std::move(image)});
+                    }
+                    continue;
+                }
+                if (disk.exists) {
+                    const std::lock_guard lock(shared);
+                    ++report.redrawn[*mismatch];
+                }
+            }
+            t0 = Clock::now();
+            Image buffer = pipeline.takeBuffer();
+            lap(stages.waitForBuffer);
+            scene::evaluateScene(scene, time, states);
+            lap(stages.evaluate);
+            // Draw this frame before reading the previous one, so the GL
+            // finishes that one while this one is being set up.
+            try {
+                drawer.draw(states);
+            } catch (const RenderError& e) {
+                throw RenderError("frame " + std::to_string(f) + ": " + e.what());
+            }
+            lap(stages.draw);
+            drawn.push_back({f, submitted++, time, false, std::move(buffer)});
+            if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
         }
-        t0 = Clock::now();
-        Image buffer = pipeline.takeBuffer();
-        lap(report.stages.waitForBuffer);
-        scene::evaluateScene(scene, time, states);
-        lap(report.stages.evaluate);
-        // Draw this frame before reading the previous one, so the GL
-        // finishes that one while this one is being set up.
-        try {
-            renderer.draw(states);
-        } catch (const RenderError& e) {
-            throw RenderError("frame " + std::to_string(f) + ": " + e.what());
-        }
-        lap(report.stages.draw);
-        drawn.push_back({f, submitted++, time, false, std::move(buffer)});
-        if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
+        while (!drawn.empty()) handOver();
+        return true;
+    };
+
+    // The other contexts, each made, used and released on its own thread.
+    // One that cannot start leaves its frames to the others; one that fails
+    // while drawing fails the render, naming its frame.
+    struct Helper {
+        std::thread thread;
+        StageTimes stages;
+        bool started = false;
+        std::int64_t frames = 0;
+        bool drewAll = true;
+        std::exception_ptr failure;
+    };
+    std::vector<Helper> helpers(std::size_t(contexts - 1));
+    const Backend helperBackend = context->info().backend == "osmesa" ? Backend::Osmesa : Backend::Egl;
+    const auto joinHelpers = [&] {
+        for (Helper& h : helpers)
+            if (h.thread.joinable()) h.thread.join();
+    };
+    try {
+        for (Helper& h : helpers)
+            h.thread = std::thread([&, &helper = h] {
+                std::unique_ptr<GlContext> own;
+                std::unique_ptr<FrameRenderer> other;
+                try {
+                    own = createOffscreenContext(helperBackend);
+                    other = std::make_unique<FrameRenderer>(scene, request.size, *own);
+                } catch (const std::exception&) {
+                    return;  // drawn by the other contexts instead
+                }
+                helper.started = true;
+                try {
+                    helper.drewAll = drawFrames(*other, helper.stages, helper.frames);
+                } catch (...) {
+                    helper.failure = std::current_exception();
+                    abandon = true;
+                }
+            });
+    } catch (const std::system_error&) {  // no thread to be had: the first context draws alone
     }
-    while (!drawn.empty()) handOver();
+    bool drewAll = true;
+    report.framesPerContext.push_back(0);
+    try {
+        drewAll = drawFrames(renderer, report.stages, report.framesPerContext.front());
+    } catch (...) {
+        abandon = true;
+        joinHelpers();
+        throw;
+    }
+    joinHelpers();
+    for (Helper& h : helpers) {
+        if (h.failure) std::rethrow_exception(h.failure);
+        drewAll = drewAll && h.drewAll;
+        if (h.started) report.framesPerContext.push_back(h.frames);
+        report.stages.evaluate += h.stages.evaluate;
+        report.stages.draw += h.stages.draw;
+        report.stages.read += h.stages.read;
+        report.stages.waitForBuffer += h.stages.waitForBuffer;
+    }
     // An exception above leaves through the pipeline's destructor, which lets
     // the encoders finish the frames they hold; sinks that write one file of
     // every frame then publish nothing.

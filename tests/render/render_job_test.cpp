@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "render_test_support.hpp"
+#include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
 
@@ -188,4 +189,44 @@ TEST_CASE("sequences drawn with one given context, scene after scene, match thos
         CHECK(bytesOf(ownCube / n) == bytesOf(again / n));
     }
     for (const auto& n : listing(ownOther)) CHECK(bytesOf(ownOther / n) == bytesOf(sharedOther / n));
+}
+
+TEST_CASE("two GL contexts drawing at once give every frame the pixels one context gives") {
+    // Large and multisampled enough that the second context, which starts
+    // while the first draws, gets frames of its own to draw.
+    const scene::Scene s = test::parseScene(
+        "[output]\nsize = [640, 360]\nfps = 30\nframes = 40\nsamples = 4\n"
+        "[[object]]\nname = \"c\"\nmesh = \"icosphere\"\ncolor = [0.8, 0.4, 0.2]\nspin = { axis = [1, 1, 0], speed = 90 }\n"
+        "[[object]]\nname = \"d\"\nmesh = \"cube\"\nposition = [1.2, 0, 0]\ncolor = [0.2, 0.5, 0.9]\nspin = { axis = [0, 1, 0], speed = 45 }\n");
+    const fs::path one = scratchDirectory("contexts-one"), two = scratchDirectory("contexts-two");
+    render::RenderRequest r1 = requestFor(s, one, 2);
+    r1.contexts = 1;
+    const render::RenderReport single = render::renderSequence(s, r1, {}, kNeverStop);
+    CHECK(single.framesPerContext == std::vector<std::int64_t>{40});
+    render::RenderRequest r2 = requestFor(s, two, 2);
+    r2.contexts = 2;
+    const render::RenderReport both = render::renderSequence(s, r2, {}, kNeverStop);
+    REQUIRE(both.framesPerContext.size() == 2);
+    CHECK(both.framesPerContext[0] + both.framesPerContext[1] == 40);
+    CHECK(both.framesPerContext[1] > 0);  // the second context really drew
+    CHECK(both.files.size() == 40);
+    CHECK(listing(two) == listing(one));
+    for (int f = 0; f < 40; ++f) {
+        const std::string name = r1.pattern.fileName(f);
+        std::string error;
+        const auto a = render::readImageFile((one / name).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+        const auto b = render::readImageFile((two / name).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+        REQUIRE(a);
+        REQUIRE(b);
+        INFO("frame " << f);
+        CHECK(a->width == 640);
+        CHECK(a->pixels == b->pixels);
+    }
+    // Not a blank sequence: the objects turn, so frames differ from one another.
+    std::string error;
+    const auto first = render::readImageFile((one / r1.pattern.fileName(0)).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    const auto later = render::readImageFile((one / r1.pattern.fileName(20)).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    REQUIRE(first);
+    REQUIRE(later);
+    CHECK(first->pixels != later->pixels);
 }

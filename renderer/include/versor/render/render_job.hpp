@@ -39,6 +39,13 @@ struct RenderRequest {
     /// suite of scenes pays for one context; null: one is made for this call.
     GlContext* context = nullptr;
     Backend backend = Backend::Auto;  ///< the backend to start when `context` is null
+    /// GL contexts drawing at once, each on a thread of its own with frames
+    /// in flight: on llvmpipe one context leaves a third of two cores idle
+    /// while its threads wait on each other within a frame (docs/performance.md).
+    /// Every context draws the same pixels; the extra ones are made on the
+    /// backend of the first. Used only when no sink needs frames in order and
+    /// none wants a resumed run's frames (a preview draws with one).
+    int contexts = 1;
     /// Where every frame goes besides its file (a preview): each sink sees
     /// every frame of `frames`, kept frames of a resumed run too if it
     /// wants them, and is finished before renderSequence returns or throws.
@@ -82,6 +89,9 @@ struct RenderReport {
     std::string glRenderer;  ///< GL_RENDERER
     std::string glVersion;   ///< GL_VERSION, which names the Mesa release
     StageTimes stages;
+    /// Frames each GL context drew, the request's context first; one entry
+    /// per context that started (RenderRequest::contexts).
+    std::vector<std::int64_t> framesPerContext;
     bool interrupted = false;
 };
 
