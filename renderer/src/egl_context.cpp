@@ -160,9 +160,19 @@ private:
             if (count == 0)
                 throw RenderError(platform + ": no EGL config renders desktop OpenGL (eglChooseConfig found none); " + kInstall);
         }
+        // With reset notification where the driver offers it, so a GPU that
+        // is reset or removed mid-render is reported by
+        // glGetGraphicsResetStatus (GlFunctions::check); without, where not.
+        const EGLint robust[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                 EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY, EGL_LOSE_CONTEXT_ON_RESET, EGL_NONE};
         const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-        context_ = egl().CreateContext(display_, config, EGL_NO_CONTEXT, attributes);
+        context_ = egl().CreateContext(display_, config, EGL_NO_CONTEXT, robust);
+        if (context_ == EGL_NO_CONTEXT) {
+            egl().GetError();  // EGL_BAD_ATTRIBUTE or EGL_BAD_MATCH: no reset notification here
+            context_ = egl().CreateContext(display_, config, EGL_NO_CONTEXT, attributes);
+        }
         if (context_ == EGL_NO_CONTEXT)
             throw RenderError(failure(platform, "eglCreateContext (OpenGL 4.5 core profile)"));
     }

@@ -15,6 +15,7 @@ namespace versor::render {
 // X(pointer type, name without the "gl" prefix)
 #define VERSOR_GL_FUNCTIONS(X)                                           \
     X(PFNGLGETERRORPROC, GetError)                                       \
+    X(PFNGLGETGRAPHICSRESETSTATUSPROC, GetGraphicsResetStatus)           \
     X(PFNGLGETSTRINGPROC, GetString)                                     \
     X(PFNGLGETINTEGERVPROC, GetIntegerv)                                 \
     X(PFNGLCREATESHADERPROC, CreateShader)                               \

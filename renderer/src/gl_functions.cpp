@@ -24,8 +24,29 @@ GlFunctions loadGlFunctions(GlProcLoader load, const char* backend) {
     return gl;
 }
 
+namespace {
+const char* resetName(GLenum status) {
+    switch (status) {
+        case GL_GUILTY_CONTEXT_RESET: return "GL_GUILTY_CONTEXT_RESET";
+        case GL_INNOCENT_CONTEXT_RESET: return "GL_INNOCENT_CONTEXT_RESET";
+        case GL_UNKNOWN_CONTEXT_RESET: return "GL_UNKNOWN_CONTEXT_RESET";
+        default: return nullptr;
+    }
+}
+}  // namespace
+
+// A context whose GPU was reset or went away answers GL_CONTEXT_LOST to
+// every call, and, when it was made with reset notification (EGL does that
+// where the driver offers it, egl_context.cpp), glGetGraphicsResetStatus says
+// so: either way the render stops here, and the caller names the frame.
 void GlFunctions::check(const char* what) const {
+    const GLenum reset = GetGraphicsResetStatus();
+    if (const char* name = resetName(reset))
+        throw RenderError(std::string("the GL context was lost in ") + what + " (glGetGraphicsResetStatus: " + name +
+                          "): the GPU was reset or removed");
     const GLenum error = GetError();
+    if (error == GL_CONTEXT_LOST)
+        throw RenderError(std::string("the GL context was lost in ") + what + " (GL_CONTEXT_LOST): the GPU was reset or removed");
     if (error != GL_NO_ERROR) throw RenderError(std::string("OpenGL error ") + std::to_string(error) + " in " + what);
 }
 

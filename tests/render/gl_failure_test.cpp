@@ -25,6 +25,7 @@ render::GlFunctions gReal;
 Count gBuffers, gVertexArrays, gFramebuffers, gRenderbuffers, gTextures, gShaders, gPrograms, gFences;
 int gCompleteFramebuffers = -1;  ///< framebuffer checks that pass before they fail; -1: never fail
 int gWaits = -1;                 ///< fence waits that succeed before they fail; -1: never fail
+int gResetChecks = -1;           ///< reset-status queries that answer "no reset" before a reset; -1: never
 
 void made(Count& c, int n) { c.made += n, c.live += n; }
 void deleted(Count& c, GLsizei n, const GLuint* ids) {
@@ -59,6 +60,12 @@ GLenum APIENTRY failingClientWaitSync(GLsync sync, GLbitfield flags, GLuint64 ti
     return gWaits-- > 0 ? waited : GL_WAIT_FAILED;
 }
 
+GLenum APIENTRY resettingGetGraphicsResetStatus() {
+    const GLenum status = gReal.GetGraphicsResetStatus();
+    if (gResetChecks < 0) return status;
+    return gResetChecks-- > 0 ? status : GL_UNKNOWN_CONTEXT_RESET;
+}
+
 /// The test process's context, seen through a table that counts GL
 /// objects and fails where told.
 class InstrumentedContext final : public render::GlContext {
@@ -67,7 +74,7 @@ public:
         gReal = real_.gl();
         for (Count* c : {&gBuffers, &gVertexArrays, &gFramebuffers, &gRenderbuffers, &gTextures, &gShaders, &gPrograms, &gFences})
             *c = {};
-        gCompleteFramebuffers = gWaits = -1;
+        gCompleteFramebuffers = gWaits = gResetChecks = -1;
         functions_ = gReal;
         functions_.GenBuffers = countedGenBuffers, functions_.DeleteBuffers = countedDeleteBuffers;
         functions_.GenVertexArrays = countedGenVertexArrays, functions_.DeleteVertexArrays = countedDeleteVertexArrays;
@@ -79,6 +86,7 @@ public:
         functions_.FenceSync = countedFenceSync, functions_.DeleteSync = countedDeleteSync;
         functions_.CheckFramebufferStatus = failingCheckFramebufferStatus;
         functions_.ClientWaitSync = failingClientWaitSync;
+        functions_.GetGraphicsResetStatus = resettingGetGraphicsResetStatus;
         info_ = real_.info();
         gl_ = &functions_;
     }
@@ -161,6 +169,47 @@ TEST_CASE("a GL that fails while finishing a frame fails the render naming that 
     for (const char* name : {"frame_0000.png", "frame_0001.png", "frame_0002.png"})
         CHECK(render::isCompleteFrame((dir / name).string(), 64, 64, 3));
     CHECK_FALSE(fs::exists(dir / "frame_0003.png"));
+    checkAllDeleted();
+}
+
+TEST_CASE("a GL context reset mid-render fails the render naming the frame and the reset, the frames before it whole") {
+    const scene::Scene s = test::parseScene(multisampledCube("fps = 8\nframes = 8\n"));
+    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / "reset-gl";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    InstrumentedContext context;
+    gResetChecks = 12;  // set-up and the first frames see no reset; then the GPU is reset
+    render::RenderRequest request;
+    request.outputDirectory = dir.string();
+    std::string error;
+    request.pattern = *render::FramePattern::parse("frame_####.png", error);
+    request.frames = render::framesOf({0, 7});
+    request.size = {s.output.width, s.output.height, s.output.samples};
+    request.jobs = 2;
+    request.context = &context;
+    const std::atomic<bool> never{false};
+    std::string message;
+    try {
+        (void)render::renderSequence(s, request, {}, never);
+    } catch (const render::RenderError& e) {
+        message = e.what();
+    }
+    INFO(message);
+    REQUIRE(message.rfind("frame ", 0) == 0);
+    CHECK(message.find("the GL context was lost") != std::string::npos);
+    CHECK(message.find("GL_UNKNOWN_CONTEXT_RESET") != std::string::npos);
+    const int failed = std::stoi(message.substr(6));
+    CHECK(failed > 0);
+    CHECK(failed < 8);
+    // The frame drawn before the failing one may still have been in the
+    // GL's hands (kFramesInFlight); every file that is there is whole.
+    for (int f = 0; f + 1 < failed; ++f) CHECK(render::isCompleteFrame((dir / request.pattern.fileName(f)).string(), 64, 64, 3));
+    for (int f = failed; f < 8; ++f) CHECK_FALSE(fs::exists(dir / request.pattern.fileName(f)));
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        INFO(entry.path());
+        CHECK(entry.path().filename().string().rfind("frame_", 0) == 0);  // no temporary file left behind
+        CHECK(render::isCompleteFrame(entry.path().string(), 64, 64, 3));
+    }
     checkAllDeleted();
 }
 
