@@ -21,6 +21,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr int kMaxContexts = 8;
+constexpr std::size_t kFramesPerContext = 8;
 
 // Frames in flight: one per encoder, the ones the GL is finishing, one more
 // so the drawing thread can work ahead, and one held back for each sink that
@@ -107,7 +108,11 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const bool anyOrder = std::none_of(sinks.begin(), sinks.end(),
                                        [](const FrameSink* s) { return s->needsOrder() || s->wantsEarlierFrames(); });
     const int jobs = std::max(1, request.jobs);
-    const int contexts = anyOrder ? std::clamp(request.contexts, 1, kMaxContexts) : 1;
+    // Another context costs its start-up (a context and the shaders
+    // compiled, about as long as drawing a few frames on llvmpipe), so each
+    // is started only for a share of at least kFramesPerContext frames.
+    const int worthIt = int(std::max<std::size_t>(1, request.frames.size() / kFramesPerContext));
+    const int contexts = anyOrder ? std::clamp(std::min(request.contexts, worthIt), 1, kMaxContexts) : 1;
     detail::FramePipeline pipeline(sinks, jobs,
                                    buffersInFlight(request.size, jobs) + request.sinks.size() +
                                        std::size_t(contexts - 1) * FrameRenderer::kFramesInFlight);
@@ -228,6 +233,9 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                 std::unique_ptr<FrameRenderer> other;
                 try {
                     own = createOffscreenContext(helperBackend);
+                    // Only the same renderer draws the same pixels (not llvmpipe beside a GPU).
+                    if (own->info().backend != context->info().backend || own->info().renderer != context->info().renderer)
+                        return;
                     other = std::make_unique<FrameRenderer>(scene, request.size, *own);
                 } catch (const std::exception&) {
                     return;  // drawn by the other contexts instead
