@@ -31,5 +31,8 @@ target_link_libraries(versor PRIVATE versor::pictures versor::regression versor:
 # come from versor-imaging.so (imaging/), GL from libEGL or libOSMesa opened
 # when a context is made (renderer/src/gl_library.hpp).
 set_target_properties(versor PROPERTIES VERSOR_IMAGE_PLUGIN ON)
+if(VERSOR_SANITIZE)
+  target_sources(versor PRIVATE sanitizer_defaults.cpp)
+endif()
 add_dependencies(versor versor_imaging_plugin)
 target_compile_definitions(versor PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")
