@@ -20,56 +20,18 @@
 #include <thread>
 #include <vector>
 
-#include "versor/render/frame_files.hpp"  // versor's PNG settings, so the floor uses the same
+#include "versor/render/frame_files.hpp"
+#include "whole_process.hpp"  // versor's PNG settings, so the floor uses the same
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-struct Run {
-    double seconds = 0, firstFrame = -1;
-    long peakKiB = 0;
-};
-
-double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+double seconds(Clock::time_point from) { return versor::bench::secondsSince(from); }
 
 // Runs versor as its own process, watching for the first frame to land.
-Run runVersor(const std::string& versor, const std::vector<std::string>& args, const fs::path& firstFile) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(versor.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    Run run;
-    const auto start = Clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        // versor's own lines (check's summary) would break up the table.
-        if (const int null = open("/dev/null", O_WRONLY); null >= 0) dup2(null, STDOUT_FILENO);
-        execv(versor.c_str(), argv.data());
-        _exit(127);
-    }
-    std::atomic<bool> done{false};
-    std::thread watcher([&] {
-        while (!done) {
-            if (fs::exists(firstFile)) {
-                run.firstFrame = seconds(start);
-                return;
-            }
-            std::this_thread::sleep_for(std::chrono::microseconds(500));
-        }
-    });
-    int status = 0;
-    rusage usage{};
-    wait4(pid, &status, 0, &usage);
-    run.seconds = seconds(start);
-    done = true;
-    watcher.join();
-    run.peakKiB = usage.ru_maxrss;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::fprintf(stderr, "render_bench: %s failed (status %d)\n", versor.c_str(), status);
-        std::exit(1);
-    }
-    return run;
+versor::bench::ProcessRun runVersor(const std::string& versor, const std::vector<std::string>& args, const fs::path& firstFile) {
+    return versor::bench::runWholeProcess("render_bench", versor, args, firstFile);
 }
 
 struct Frame {
@@ -180,9 +142,9 @@ int main(int argc, char** argv) {
             fs::remove_all(out);
             std::vector<std::string> args = {"render", scene.string(), "-o", out.string()};
             args.insert(args.end(), common.begin(), common.end());
-            const Run run = runVersor(versor, args, out / "frame_0000.png");
+            const auto run = runVersor(versor, args, out / "frame_0000.png");
             walls.push_back(run.seconds);
-            firsts.push_back(run.firstFrame);
+            firsts.push_back(run.firstFile);
             peak = std::max(peak, run.peakKiB);
         }
         std::size_t bytes = 0;

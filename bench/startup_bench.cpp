@@ -23,53 +23,17 @@
 #include <thread>
 #include <vector>
 
+#include "whole_process.hpp"
+
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-double seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+double seconds(Clock::time_point from) { return versor::bench::secondsSince(from); }
 
-struct Run {
-    double seconds = 0, firstFile = -1;
-    long peakKiB = 0;
-};
-
-// `binary args...` as its own process, stdout to /dev/null, watching for
-// `watch` (if given) to appear.
+using Run = versor::bench::ProcessRun;
 Run runProcess(const std::string& binary, const std::vector<std::string>& args, const fs::path& watch) {
-    std::vector<char*> argv{const_cast<char*>(binary.c_str())};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    Run run;
-    const auto start = Clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        if (const int null = open("/dev/null", O_WRONLY); null >= 0) dup2(null, STDOUT_FILENO);
-        execv(binary.c_str(), argv.data());
-        _exit(127);
-    }
-    std::atomic<bool> done{false};
-    std::thread watcher([&] {
-        while (!done && !watch.empty()) {
-            if (fs::exists(watch)) {
-                run.firstFile = seconds(start);
-                return;
-            }
-            std::this_thread::sleep_for(std::chrono::microseconds(250));
-        }
-    });
-    int status = 0;
-    rusage usage{};
-    wait4(pid, &status, 0, &usage);
-    run.seconds = seconds(start);
-    done = true;
-    watcher.join();
-    run.peakKiB = usage.ru_maxrss;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::fprintf(stderr, "startup_bench: %s %s failed (status %d)\n", binary.c_str(), args.empty() ? "" : args[0].c_str(), status);
-        std::exit(1);
-    }
-    return run;
+    return versor::bench::runWholeProcess("startup_bench", binary, args, watch);
 }
 
 double median(std::vector<double> v) {
