@@ -203,10 +203,13 @@ bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned ch
 
 // Images are never decoded here: their encoded bytes are kept as they are
 // (in Image::image, width and height left unknown), for the renderer to
-// decode when it draws (material.hpp, TextureImage).
+// decode when it draws (material.hpp, TextureImage). An image in a
+// bufferView is not copied here: tinygltf hands over the view's range
+// without checking it lies inside its buffer, so the scene reads those
+// bytes itself, after checking (gltf_reader.cpp, imageBytes).
 bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
                       int size, void*) {
-    if (bytes && size > 0) image->image.assign(bytes, bytes + size);
+    if (image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
     return true;
 }
 

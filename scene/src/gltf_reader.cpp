@@ -7,6 +7,7 @@
 // is trusted with: gltf_document.cpp.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <unordered_map>
 
@@ -211,7 +212,16 @@ private:
         }
         if (const auto it = images_->find(index); it != images_->end()) return it->second;
         const tinygltf::Image& img = model_.images[std::size_t(index)];
-        if (img.image.empty()) {
+        std::vector<unsigned char> bytes;
+        if (img.bufferView >= 0) {
+            if (const auto problem = imageBytes(img.bufferView, bytes)) {
+                fail(path + ": " + *problem);
+                return nullptr;
+            }
+        } else {
+            bytes = img.image;
+        }
+        if (bytes.empty()) {
             fail(path + ": no image bytes could be read (" +
                  (img.bufferView >= 0 ? std::string("its bufferView is empty")
                   : img.uri.starts_with("data:") ? std::string("its data: URI is not base64")
@@ -224,9 +234,24 @@ private:
                         ? printable(source_.name)
                         : printable((source_.folder / img.uri).lexically_normal().string());
         out->mimeType = printable(img.mimeType, 40);
-        out->bytes = img.image;
+        out->bytes = std::move(bytes);
         images_->emplace(index, out);
         return out;
+    }
+
+    // The bytes of bufferView `view` for an image, checked to lie inside its
+    // buffer; why not, or nothing.
+    std::optional<std::string> imageBytes(int view, std::vector<unsigned char>& out) const {
+        const std::string name = "bufferViews[" + std::to_string(view) + "]";
+        if (std::size_t(view) >= model_.bufferViews.size()) return "its bufferView " + std::to_string(view) + " does not exist";
+        const tinygltf::BufferView& v = model_.bufferViews[std::size_t(view)];
+        if (v.buffer < 0 || std::size_t(v.buffer) >= model_.buffers.size()) return name + " names a buffer that does not exist";
+        const std::vector<unsigned char>& data = model_.buffers[std::size_t(v.buffer)].data;
+        if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset)
+            return name + ": byteOffset " + std::to_string(v.byteOffset) + " + byteLength " + std::to_string(v.byteLength) +
+                   " lies past the end of its buffer (" + std::to_string(data.size()) + " bytes)";
+        out.assign(data.begin() + std::ptrdiff_t(v.byteOffset), data.begin() + std::ptrdiff_t(v.byteOffset + v.byteLength));
+        return std::nullopt;
     }
 
     // glTF sampler values are OpenGL's enums; any other is an error.
