@@ -2,6 +2,7 @@
 // channels play exactly as glTF 2.0 says. Every expected value is a closed
 // form written here.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -30,7 +31,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 scene::LoadResult loadAsset(const std::string& name, const std::string& json, const std::string& animation = "") {
-    const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-scene";
+    // A folder of this process's own: CTest runs each test case as its own
+    // process, side by side, and they all write asset.gltf.
+    const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / ("gltf-scene-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const fs::path file = dir / name;
     std::ofstream(file, std::ios::binary) << json;
