@@ -1,6 +1,7 @@
 // versor scenes written as glTF and read back as scenes: at every frame's
 // time the asset's world matrices are the scene's, to float32 rounding.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,7 +26,8 @@ scene::Scene roundTrip(const scene::Scene& s, bool binary) {
     std::string bytes;
     const auto problem = scene::exportGltf(s, binary, bytes);
     REQUIRE_MESSAGE(!problem, problem.value_or(""));
-    const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-export";
+    // A folder of this process's own: CTest runs the cases side by side.
+    const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / ("gltf-export-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const fs::path file = dir / (s.name + (binary ? ".glb" : ".gltf"));
     std::ofstream(file, std::ios::binary) << bytes;

@@ -30,12 +30,16 @@ namespace fs = std::filesystem;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-scene::LoadResult loadAsset(const std::string& name, const std::string& json, const std::string& animation = "") {
-    // A folder of this process's own: CTest runs each test case as its own
-    // process, side by side, and they all write asset.gltf.
+// A folder of this process's own: CTest runs each test case as its own
+// process, side by side, and they all write asset.gltf.
+fs::path assetFolder() {
     const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / ("gltf-scene-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const fs::path file = dir / name;
+    return dir;
+}
+
+scene::LoadResult loadAsset(const std::string& name, const std::string& json, const std::string& animation = "") {
+    const fs::path file = assetFolder() / name;
     std::ofstream(file, std::ios::binary) << json;
     scene::LoadOptions options;
     options.animation = animation;
@@ -372,7 +376,7 @@ TEST_CASE("glTF: the asset's camera is looked through, and --camera picks one or
     scene::LoadOptions pick;
     for (const std::string name : {"top", "above", "1"}) {
         pick.camera = name;
-        const fs::path file = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-scene" / "cameras.gltf";
+        const fs::path file = assetFolder() / "cameras.gltf";
         std::ofstream(file, std::ios::binary) << json;
         const auto r = scene::loadSceneFile(file.string(), pick);
         REQUIRE(r.scene);
@@ -384,7 +388,7 @@ TEST_CASE("glTF: the asset's camera is looked through, and --camera picks one or
         checkNear(r.scene->camera->up, Vec3{0, 0, -1}, 1e-6);
     }
     pick.camera = "auto";
-    const fs::path file = fs::path(VERSOR_TEST_SCRATCH_DIR) / "gltf-scene" / "cameras.gltf";
+    const fs::path file = assetFolder() / "cameras.gltf";
     CHECK_FALSE(scene::loadSceneFile(file.string(), pick).scene->camera);
     pick.camera = "side";
     const auto none = scene::loadSceneFile(file.string(), pick);
