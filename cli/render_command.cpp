@@ -124,7 +124,11 @@ int run(const Options& o) {
     request.frames.assign(sequence->begin() + std::ptrdiff_t(begin), sequence->begin() + std::ptrdiff_t(end));
     request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
     request.resume = o.resume;
-    request.contexts = o.contexts > 0 ? o.contexts : std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+    // A second context pays where llvmpipe leaves cores idle. Measured on 2
+    // cores (docs/performance.md, "Two GL contexts"), one context already
+    // keeps them ~177% busy: a second saved 3.5% of W1's time for 20% more
+    // memory, and made W2 slower; so it is the default only from 4 cores.
+    request.contexts = o.contexts > 0 ? o.contexts : std::thread::hardware_concurrency() >= 4 ? 2 : 1;
     const auto backend = chooseBackend(o.backend, error);
     if (!backend) return badInput(error);
     request.backend = *backend;
@@ -245,7 +249,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--preview", o->preview,
                     "Also write the frames as one animated FILE: .gif, .webp, .apng, .mp4 or .webm (the last three need ffmpeg)");
     cmd->add_option("--gl-contexts", o->contexts,
-                    "GL contexts drawing at once, each on its own thread (default: 2 on a machine with 2 or more cores)")
+                    "GL contexts drawing at once, each on its own thread (default: 2 on a machine with 4 or more cores, else 1)")
         ->check(CLI::Range(1, 8));
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
