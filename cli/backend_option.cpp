@@ -8,8 +8,9 @@ namespace versor::cli {
 
 void addBackendOption(CLI::App& command, std::string& backend) {
     command.add_option("--backend", backend,
-                       std::string("GL backend: auto (a GPU through EGL, else EGL surfaceless, else OSMesa), egl or "
-                                   "osmesa; default $VERSOR_BACKEND, else auto. This build has: ") +
+                       std::string("GL backend: auto (a GPU through EGL, else EGL surfaceless, else OSMesa), egl, "
+                                   "egl-device (a GPU or a failure) or osmesa; default $VERSOR_BACKEND, else auto. "
+                                   "This build has: ") +
                            render::builtBackends());
 }
 

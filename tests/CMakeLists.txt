@@ -11,6 +11,16 @@ foreach(source ${test_sources})
   endif()
 endforeach()
 
+# The GL backends the render and golden tests run on: each the build has,
+# and with EGL its device platform too, on Mesa's software device where
+# there is no GPU (VERSOR_EGL_SOFTWARE_DEVICE=1, renderer/.../gl_context.hpp),
+# so the device path's own code is drawn with on every run.
+set(VERSOR_TEST_GL_BACKENDS ${VERSOR_GL_BACKENDS})
+if("egl" IN_LIST VERSOR_GL_BACKENDS)
+  list(APPEND VERSOR_TEST_GL_BACKENDS egl-device)
+endif()
+set(VERSOR_TEST_DEVICE_ENVIRONMENT VERSOR_EGL_SOFTWARE_DEVICE=1)
+
 # One executable per component; every TEST_CASE becomes its own CTest test.
 add_subdirectory(support)
 add_subdirectory(quat)
@@ -24,13 +34,16 @@ add_subdirectory(pictures)
 # tests/golden/<scene>/, through `versor check`, the path users take.
 # `make update-goldens` rewrites the goldens that changed.
 file(GLOB example_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.toml)
-# Each on every GL backend the build has: golden/egl/<scene>, golden/osmesa/<scene>.
-foreach(backend ${VERSOR_GL_BACKENDS})
+# Each on every GL backend: golden/egl/<scene>, golden/egl-device/<scene>, golden/osmesa/<scene>.
+foreach(backend ${VERSOR_TEST_GL_BACKENDS})
   foreach(scene ${example_scenes})
     get_filename_component(name ${scene} NAME_WE)
     add_test(NAME golden/${backend}/${name}
       COMMAND versor check ${scene} --backend ${backend} --golden ${PROJECT_SOURCE_DIR}/tests/golden/${name}
               --report ${CMAKE_CURRENT_BINARY_DIR}/golden-reports/${backend}/${name})
+    if(backend STREQUAL "egl-device")
+      set_tests_properties(golden/${backend}/${name} PROPERTIES ENVIRONMENT ${VERSOR_TEST_DEVICE_ENVIRONMENT})
+    endif()
   endforeach()
 endforeach()
 

@@ -6,6 +6,7 @@
 #include <EGL/eglext.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <string_view>
 #include <vector>
 
@@ -202,7 +203,8 @@ bool isSoftwareRenderer(const std::string& renderer) {
 // A device is taken for a GPU unless Mesa marks it as its software device
 // (EGL_MESA_device_software: llvmpipe, listed even on machines with no GPU)
 // or its context turns out to be a software renderer; software is left to
-// the surfaceless platform, which reaches the same llvmpipe.
+// the surfaceless platform, which reaches the same llvmpipe, unless
+// VERSOR_EGL_SOFTWARE_DEVICE=1 asks for it here, after every hardware device.
 std::unique_ptr<GlContext> openEglDevice(std::string& why) {
     const char* client = clientExtensions();
     if (!hasExtension(client, "EGL_EXT_device_enumeration") || !hasExtension(client, "EGL_EXT_platform_device")) {
@@ -226,30 +228,45 @@ std::unique_ptr<GlContext> openEglDevice(std::string& why) {
         return nullptr;
     }
     devices.resize(std::size_t(std::max(count, 0)));
+    const char* allow = std::getenv(kSoftwareDeviceVariable);
+    const bool softwareAllowed = allow && std::string_view(allow) == "1";
     std::string skipped;
     const auto skip = [&](const std::string& reason) { skipped += (skipped.empty() ? "" : ", ") + reason; };
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-        const std::string index = "device " + std::to_string(i);
+    // Starts device i; null (and a reason in `skipped`) when it does not
+    // start, or renders in software where `software` is not wanted.
+    const auto open = [&](std::size_t i, bool software) -> std::unique_ptr<GlContext> {
         const char* extensions = queryString(devices[i], EGL_EXTENSIONS);
-        if (hasExtension(extensions, "EGL_MESA_device_software")) {
-            skip(index + " is Mesa's software renderer");
-            continue;
-        }
         const char* file = hasExtension(extensions, "EGL_EXT_device_drm") ? queryString(devices[i], EGL_DRM_DEVICE_FILE_EXT) : nullptr;
         const std::string drm = file ? file : "";
         const std::string platform = "EGL device " + (drm.empty() ? std::to_string(i) : drm);
         const EGLDisplay display = egl().GetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
         if (display == EGL_NO_DISPLAY) {
             skip(failure(platform, "eglGetPlatformDisplay"));
-            continue;
+            return nullptr;
         }
         try {
             auto context = std::make_unique<EglContext>(display, platform, "egl-device", drm);
-            if (!isSoftwareRenderer(context->info().renderer)) return context;
-            skip(index + " renders in software (" + context->info().renderer + ")");
+            if (software || !isSoftwareRenderer(context->info().renderer)) return context;
+            skip("device " + std::to_string(i) + " renders in software (" + context->info().renderer + ")");
         } catch (const RenderError& e) {
             skip(e.what());
         }
+        return nullptr;
+    };
+    std::vector<std::size_t> softwareDevices;
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        if (hasExtension(queryString(devices[i], EGL_EXTENSIONS), "EGL_MESA_device_software")) {
+            softwareDevices.push_back(i);
+            continue;
+        }
+        if (auto context = open(i, false)) return context;
+    }
+    for (const std::size_t i : softwareDevices) {
+        if (!softwareAllowed) {
+            skip("device " + std::to_string(i) + " is Mesa's software renderer, which " + kSoftwareDeviceVariable + "=1 takes");
+            continue;
+        }
+        if (auto context = open(i, true)) return context;
     }
     why = devices.empty() ? "EGL lists no device" : "no hardware device (" + skipped + ")";
     return nullptr;

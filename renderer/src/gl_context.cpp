@@ -10,6 +10,7 @@ namespace versor::render {
 std::optional<Backend> parseBackend(std::string_view name) {
     if (name == "auto") return Backend::Auto;
     if (name == "egl") return Backend::Egl;
+    if (name == "egl-device") return Backend::EglDevice;
     if (name == "osmesa") return Backend::Osmesa;
     return std::nullopt;
 }
@@ -58,6 +59,16 @@ namespace {
 // lists llvmpipe as one, with EGL_MESA_device_software) is not taken for a
 // GPU: the surfaceless platform reaches the same driver more directly.
 std::unique_ptr<GlContext> createOffscreenContext(Backend backend) {
+    if (backend == Backend::EglDevice) {
+#if VERSOR_HAVE_EGL
+        std::string noDevice;
+        if (auto device = backends::openEglDevice(noDevice)) return device;
+        throw RenderError("EGL device: " + noDevice + "; --backend egl-device needs a GPU with its EGL driver (" +
+                          "--backend egl or auto fall back to software)");
+#else
+        throw RenderError(notBuilt("EGL", "libEGL (Debian: libegl-dev)"));
+#endif
+    }
     std::string tried;  // each backend tried, and why it did not start
     [[maybe_unused]] const auto note = [&](const std::string& why) { tried += (tried.empty() ? "" : "; ") + why; };
     if (backend == Backend::Auto || backend == Backend::Egl) {

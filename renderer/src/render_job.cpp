@@ -221,7 +221,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
         std::exception_ptr failure;
     };
     std::vector<Helper> helpers(std::size_t(contexts - 1));
-    const Backend helperBackend = context->info().backend == "osmesa" ? Backend::Osmesa : Backend::Egl;
+    const std::string& firstBackend = context->info().backend;
+    const Backend helperBackend = firstBackend == "osmesa"       ? Backend::Osmesa
+                                  : firstBackend == "egl-device" ? Backend::EglDevice
+                                                                 : Backend::Egl;
     const auto joinHelpers = [&] {
         for (Helper& h : helpers)
             if (h.thread.joinable()) h.thread.join();

@@ -22,8 +22,9 @@ if("osmesa" IN_LIST VERSOR_GL_BACKENDS)
   set(have_osmesa 1)
 endif()
 target_compile_definitions(cli_tests PRIVATE VERSOR_TEST_HAVE_EGL=${have_egl} VERSOR_TEST_HAVE_OSMESA=${have_osmesa})
-# The two backends compared pixel for pixel, when there are two.
-if(have_egl AND have_osmesa)
+# The backends compared pixel for pixel: EGL's two platforms, and OSMesa
+# against EGL when the build has both.
+if(have_egl)
   target_sources(cli_tests PRIVATE backends_agree_test.cpp)
 endif()
 doctest_discover_tests(cli_tests TEST_PREFIX "cli/")

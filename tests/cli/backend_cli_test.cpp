@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "run_command.hpp"
 
 using versor::test::runVersor;
@@ -60,10 +62,10 @@ TEST_CASE("an unknown backend is bad input, exit 2, naming the accepted values")
         INFO(command);
         const auto option = runVersor(command + " --backend vulkan");
         CHECK(option.status == 2);
-        CHECK(option.err.find("--backend: unknown backend \"vulkan\"; expected auto, egl or osmesa") != std::string::npos);
+        CHECK(option.err.find("--backend: unknown backend \"vulkan\"; expected auto, egl, egl-device or osmesa") != std::string::npos);
         const auto environment = runVersor(command, "VERSOR_BACKEND=gles");
         CHECK(environment.status == 2);
-        CHECK(environment.err.find("VERSOR_BACKEND: unknown backend \"gles\"; expected auto, egl or osmesa") != std::string::npos);
+        CHECK(environment.err.find("VERSOR_BACKEND: unknown backend \"gles\"; expected auto, egl, egl-device or osmesa") != std::string::npos);
     }
     CHECK(fs::is_empty(dir));
 }
@@ -89,6 +91,47 @@ TEST_CASE("--backend egl where EGL cannot start is a system failure, exit 3, wit
     CHECK(fallback.status == 0);
     CHECK(metadata(dir / "frame_0000.png", "versor:gl_backend") == "osmesa");
 #endif
+}
+#endif
+
+#if VERSOR_TEST_HAVE_EGL
+// Whichever the machine has: a GPU draws, or the render fails saying why;
+// llvmpipe never stands in for the GPU that was asked for.
+TEST_CASE("--backend egl-device draws on a hardware device or fails, exit 3, naming why, never on software in its place") {
+    const auto dir = scratchDirectory("backend-device-" + std::to_string(::getpid()));
+    const auto r = runVersor("render --demo --frame 2 --size 64x48 --timings --backend egl-device -o " + dir.string());
+    INFO(r.err);
+    if (r.status == 0) {
+        CHECK(metadata(dir / "frame_0002.png", "versor:gl_backend") == "egl-device");
+        const std::string renderer = metadata(dir / "frame_0002.png", "versor:gl_renderer");
+        for (const char* software : {"llvmpipe", "softpipe", "swrast"}) CHECK(renderer.find(software) == std::string::npos);
+    } else {
+        CHECK(r.status == 3);
+        CHECK(r.err.find("EGL device: ") != std::string::npos);
+        CHECK(r.err.find("--backend egl-device needs a GPU with its EGL driver") != std::string::npos);
+        CHECK_FALSE(fs::exists(dir / "frame_0002.png"));
+        const auto check = runVersor("check " + kScenes + "/demo.toml --backend egl-device --golden " VERSOR_GOLDEN_DIR "/demo");
+        CHECK(check.status == 3);
+        CHECK(check.err.find("EGL device: ") != std::string::npos);
+    }
+}
+
+TEST_CASE("VERSOR_EGL_SOFTWARE_DEVICE=1 lets the device platform draw on Mesa's software device, after any GPU") {
+    const auto dir = scratchDirectory("backend-software-device-" + std::to_string(::getpid()));
+    const std::string software = "VERSOR_EGL_SOFTWARE_DEVICE=1";
+    for (const char* backend : {"egl-device", "egl", "auto"}) {
+        INFO("backend " << backend);
+        const auto r = runVersor(std::string("render --demo --frame 2 --size 64x48 --timings --backend ") + backend + " -o " + dir.string(), software);
+        REQUIRE(r.status == 0);
+        CHECK(metadata(dir / "frame_0002.png", "versor:gl_backend") == "egl-device");
+        CHECK(r.out.find("GL backend egl-device") != std::string::npos);
+    }
+    // Any other value leaves software to the surfaceless platform, as without it.
+    const auto r = runVersor("render --demo --frame 2 --size 64x48 -q --backend egl -o " + dir.string(), "VERSOR_EGL_SOFTWARE_DEVICE=yes");
+    REQUIRE(r.status == 0);
+    const std::string renderer = metadata(dir / "frame_0002.png", "versor:gl_renderer");
+    if (renderer.find("llvmpipe") != std::string::npos)
+        CHECK(metadata(dir / "frame_0002.png", "versor:gl_backend") == "egl-surfaceless");
 }
 #endif
 

@@ -1,6 +1,7 @@
-// On llvmpipe, OSMesa and EGL surfaceless run the same driver: every frame
-// of every example scene must come out the same pixel for pixel. Built
-// only when the build has both backends (tests/cli/CMakeLists.txt).
+// On llvmpipe, OSMesa, EGL surfaceless and EGL's device platform (on Mesa's
+// software device) run the same driver: every frame of every example scene
+// must come out the same pixel for pixel. Built only when the build has EGL
+// (tests/cli/CMakeLists.txt); the OSMesa case only when it has OSMesa too.
 #include <doctest/doctest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -10,7 +11,10 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "run_command.hpp"
+#include "versor/render/gl_context.hpp"
 
 using versor::test::runVersor;
 using versor::test::scratchDirectory;
@@ -31,9 +35,11 @@ Pixels decode(const fs::path& png) {
     REQUIRE(in->read_image(0, 0, 0, p.channels, OIIO::TypeDesc::UINT8, p.data.data()));
     return p;
 }
-}  // namespace
 
-TEST_CASE("OSMesa and EGL draw every frame of every example scene with the same pixels") {
+// Renders every example scene with versor options `a` and `b` (each with
+// its environment) and requires the same pixels in every frame.
+void requireSamePixels(const std::string& a, const std::string& environmentA, const std::string& b,
+                       const std::string& environmentB) {
     std::vector<fs::path> scenes;
     for (const auto& entry : fs::directory_iterator(VERSOR_SCENES_DIR))
         if (entry.path().extension() == ".toml") scenes.push_back(entry.path());
@@ -42,11 +48,12 @@ TEST_CASE("OSMesa and EGL draw every frame of every example scene with the same 
     for (const fs::path& scene : scenes) {
         const std::string name = scene.stem().string();
         INFO("scene " << name);
-        const auto osmesa = scratchDirectory("agree-osmesa-" + name), egl = scratchDirectory("agree-egl-" + name);
-        REQUIRE(runVersor("render " + scene.string() + " -q --backend osmesa -o " + osmesa.string()).status == 0);
-        REQUIRE(runVersor("render " + scene.string() + " -q --backend egl -o " + egl.string()).status == 0);
+        const auto dirA = scratchDirectory("agree-a-" + std::to_string(::getpid()) + "-" + name);
+        const auto dirB = scratchDirectory("agree-b-" + std::to_string(::getpid()) + "-" + name);
+        REQUIRE(runVersor("render " + scene.string() + " -q " + a + " -o " + dirA.string(), environmentA).status == 0);
+        REQUIRE(runVersor("render " + scene.string() + " -q " + b + " -o " + dirB.string(), environmentB).status == 0);
         std::vector<fs::path> frames;
-        for (const auto& entry : fs::directory_iterator(osmesa))  // the frames, not the run's manifest
+        for (const auto& entry : fs::directory_iterator(dirA))  // the frames, not the run's manifest
             if (entry.path().extension() == ".png") frames.push_back(entry.path().filename());
         std::sort(frames.begin(), frames.end());
         REQUIRE_FALSE(frames.empty());
@@ -54,19 +61,41 @@ TEST_CASE("OSMesa and EGL draw every frame of every example scene with the same 
         int largest = 0;
         for (const fs::path& frame : frames) {
             INFO("frame " << frame.string());
-            const Pixels a = decode(osmesa / frame), b = decode(egl / frame);
-            REQUIRE(a.width == b.width);
-            REQUIRE(a.height == b.height);
-            REQUIRE(a.channels == b.channels);
-            for (std::size_t i = 0; i < a.data.size(); ++i)
-                if (a.data[i] != b.data[i]) {
+            const Pixels pa = decode(dirA / frame), pb = decode(dirB / frame);
+            REQUIRE(pa.width == pb.width);
+            REQUIRE(pa.height == pb.height);
+            REQUIRE(pa.channels == pb.channels);
+            for (std::size_t i = 0; i < pa.data.size(); ++i)
+                if (pa.data[i] != pb.data[i]) {
                     ++differing;
-                    largest = std::max(largest, std::abs(int(a.data[i]) - int(b.data[i])));
+                    largest = std::max(largest, std::abs(int(pa.data[i]) - int(pb.data[i])));
                 }
         }
         INFO(frames.size() << " frames, " << differing << " channel values differ, by at most " << largest);
         CHECK(differing == 0);
-        fs::remove_all(osmesa);
-        fs::remove_all(egl);
+        fs::remove_all(dirA);
+        fs::remove_all(dirB);
     }
+}
+
+std::string backendOf(const fs::path& png) {
+    auto in = OIIO::ImageInput::open(png.string());
+    REQUIRE(in);
+    return in->spec().get_string_attribute("versor:gl_backend");
+}
+}  // namespace
+
+#if VERSOR_TEST_HAVE_OSMESA
+TEST_CASE("OSMesa and EGL draw every frame of every example scene with the same pixels") {
+    requireSamePixels("--backend osmesa", "", "--backend egl", "");
+}
+#endif
+
+TEST_CASE("EGL's device platform on Mesa's software device draws every frame of every example scene as its surfaceless platform does") {
+    const std::string software = std::string(versor::render::kSoftwareDeviceVariable) + "=1";
+    // The device platform is what ran, not a fallback.
+    const auto probe = scratchDirectory("agree-probe-" + std::to_string(::getpid()));
+    REQUIRE(runVersor("render --demo --frame 0 --size 32x24 -q --backend egl-device -o " + probe.string(), software).status == 0);
+    CHECK(backendOf(probe / "frame_0000.png") == "egl-device");
+    requireSamePixels("--backend egl-device", software, "--backend egl", "");
 }

@@ -192,7 +192,7 @@ TEST_CASE("sheet: a bad grid, output, folder or font is refused and no sheet is 
     CHECK(font.err.find("fonts-dejavu-core") != std::string::npos);
     const auto backend = runVersor("sheet " + scene + out + " --backend vulkan");
     CHECK(backend.status == 2);
-    CHECK(backend.err.find("unknown backend \"vulkan\"; expected auto, egl or osmesa") != std::string::npos);
+    CHECK(backend.err.find("unknown backend \"vulkan\"; expected auto, egl, egl-device or osmesa") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "s.png"));
     CHECK_FALSE(fs::exists(dir / "s.jpg"));
 }

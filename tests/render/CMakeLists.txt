@@ -8,8 +8,13 @@ target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PR
   ${PROJECT_SOURCE_DIR}/imaging/src)
 target_compile_definitions(render_tests PRIVATE VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   VERSOR_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
-# Every render test on each GL backend this build has: render/egl/...,
-# render/osmesa/...
-foreach(backend ${VERSOR_GL_BACKENDS})
-  doctest_discover_tests(render_tests TEST_PREFIX "render/${backend}/" EXTRA_ARGS --versor-backend=${backend})
+# Every render test on each GL backend (tests/CMakeLists.txt): render/egl/...,
+# render/egl-device/..., render/osmesa/...
+foreach(backend ${VERSOR_TEST_GL_BACKENDS})
+  if(backend STREQUAL "egl-device")
+    doctest_discover_tests(render_tests TEST_PREFIX "render/${backend}/" EXTRA_ARGS --versor-backend=${backend}
+      PROPERTIES ENVIRONMENT ${VERSOR_TEST_DEVICE_ENVIRONMENT})
+  else()
+    doctest_discover_tests(render_tests TEST_PREFIX "render/${backend}/" EXTRA_ARGS --versor-backend=${backend})
+  endif()
 endforeach()

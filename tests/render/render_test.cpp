@@ -184,6 +184,7 @@ TEST_CASE("the tests draw on the backend CTest asked for, a GL 4.5 core context 
     switch (backend()) {
         case versor::render::Backend::Osmesa: CHECK(info.backend == "osmesa"); break;
         case versor::render::Backend::Egl: CHECK((info.backend == "egl-device" || info.backend == "egl-surfaceless")); break;
+        case versor::render::Backend::EglDevice: CHECK(info.backend == "egl-device"); break;
         case versor::render::Backend::Auto:
             CHECK((info.backend == "egl-device" || info.backend == "egl-surfaceless" || info.backend == "osmesa"));
             break;
