@@ -3,12 +3,13 @@
 # machine `make demo` and `make test` are the whole set-up.
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
+EGL_BUILD  ?= build-egl-only
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 600
 JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON
 
-.PHONY: all deps build demo deb test sanitize fuzz-build fuzz fuzz-ci bench bench-peers update-goldens clean
+.PHONY: all deps build demo deb test test-egl-only sanitize fuzz-build fuzz fuzz-ci bench bench-peers update-goldens clean
 
 all: build
 
@@ -30,6 +31,13 @@ deb: build
 
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# A build with EGL alone, as on Mesa 25.1 and later, which ship no OSMesa:
+# it must configure, build, and pass every test there is for it.
+test-egl-only: deps
+	@cmake -S . -B $(EGL_BUILD) $(CMAKE_FLAGS) -DVERSOR_WITH_OSMESA=OFF -DVERSOR_BUILD_BENCH=OFF >/dev/null
+	@cmake --build $(EGL_BUILD) -j $(JOBS)
+	@ctest --test-dir $(EGL_BUILD) --output-on-failure -j $(JOBS)
 
 sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVERSOR_WERROR=ON -DVERSOR_SANITIZE=ON \
@@ -82,4 +90,4 @@ bench-peers: build
 	  bench/workloads/w1-icosphere-20k.toml bench/workloads/w1-icosphere-82k.toml bench/workloads/w2-cube.toml
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(EGL_BUILD) $(FUZZ_BUILD)
