@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using render::ImageContent;
 using render::ImageFile;
 
-constexpr std::size_t kShownPathBytes = 4096;
+constexpr std::size_t kShownPathBytes = render::kShownImagePathBytes;
 
 // The first line of what a decoder printed, without its library's prefix.
 std::string firstLine(std::string printed) {
@@ -33,23 +33,11 @@ std::string firstLine(std::string printed) {
     return printed;
 }
 
-// The extension of `path` in lower case, without its dot, which names the
-// reader; empty, with `error` set, when there is none.
-std::string readerExtension(const std::string& path, std::string& error) {
-    std::string extension = fs::path(path).extension().string();
-    if (extension.size() < 2) {
-        error = "cannot read " + scene::printable(path, kShownPathBytes) + ": without a file extension its image format is unknown";
-        return "";
-    }
-    extension.erase(0, 1);
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return extension;
-}
 }  // namespace
 
 std::optional<ImageFile> decode(std::string_view bytes, const std::string& path, ImageContent content, std::string& error) {
     const std::string shown = scene::printable(path, kShownPathBytes);
-    const std::string extension = readerExtension(path, error);
+    const std::string extension = render::readerExtension(path, error);
     if (extension.empty()) return std::nullopt;
 
     if (extension == "png")

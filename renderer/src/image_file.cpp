@@ -21,7 +21,7 @@ std::string ImageFile::textValue(std::string_view name) const {
 }
 
 namespace {
-constexpr std::size_t kShownPathBytes = 4096;
+constexpr std::size_t kShownPathBytes = kShownImagePathBytes;
 
 std::optional<std::string> readBytes(const std::string& path, FinalSymlink symlinks, std::string& error) {
     std::error_code ec;
@@ -40,18 +40,6 @@ std::optional<std::string> readBytes(const std::string& path, FinalSymlink symli
     return scene::readWholeFile(real, kMaxImageFileBytes, error);
 }
 
-// The extension of `path` in lower case, without its dot, which names the
-// reader; empty, with `error` set, when there is none.
-std::string readerExtension(const std::string& path, std::string& error) {
-    std::string extension = fs::path(path).extension().string();
-    if (extension.size() < 2) {
-        error = "cannot read " + scene::printable(path, kShownPathBytes) + ": without a file extension its image format is unknown";
-        return "";
-    }
-    extension.erase(0, 1);
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return extension;
-}
 }  // namespace
 
 std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content,

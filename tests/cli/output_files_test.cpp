@@ -12,15 +12,12 @@
 #include "run_command.hpp"
 #include "tiny_disk.hpp"
 
+using versor::test::bytesOf;
 using versor::test::runVersor;
 using versor::test::scratchDirectory;
 namespace fs = std::filesystem;
 
 namespace {
-std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 /// True when `path` decodes whole as a `width`x`height` image.
 bool isWholeImage(const fs::path& path, int width, int height) {

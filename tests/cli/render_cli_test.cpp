@@ -9,15 +9,12 @@
 
 #include "run_command.hpp"
 
+using versor::test::bytesOf;
 using versor::test::runVersor;
 using versor::test::scratchDirectory;
 namespace fs = std::filesystem;
 
 namespace {
-std::string bytesOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 const std::string kScenes = VERSOR_SCENES_DIR;
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "cube_check.hpp"
 #include "render_test_support.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/image_compare.hpp"
@@ -27,25 +28,10 @@ using versor::test::listing;
 namespace {
 using versor::test::scratchDirectory;
 
-std::string cubeScene(double degrees) {
-    return std::string("[output]\nsize = [48, 36]\nfps = 10\nframes = 4\nsamples = 4\n"
-                       "[camera]\nposition = [3, 2.5, 4]\ntarget = [0, 0, 0]\n"
-                       "[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.8, 0.5, 0.3]\n"
-                       "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
-                       "[[object.keys]]\ntime = 0.3\naxis = [0, 1, 0]\nangle = ") +
-           std::to_string(degrees) + "\n";
-}
-
+constexpr int kCubeWidth = 48, kCubeHeight = 36;
+std::string cubeScene(double degrees) { return test::cubeScene(degrees, kCubeWidth, kCubeHeight); }
 CheckRequest checkRequest(const fs::path& golden, UpdateMode update = UpdateMode::None) {
-    CheckRequest r;
-    r.goldenDirectory = golden.string();
-    r.update = update;
-    std::string error;
-    r.render.pattern = *render::FramePattern::parse("frame_####.png", error);
-    r.render.size = {48, 36, 4};
-    r.render.jobs = 2;
-    r.render.software = "versor test";
-    return r;
+    return test::cubeCheckRequest(golden, kCubeWidth, kCubeHeight, update);
 }
 
 /// True when `text` is UTF-8 (strictly: no overlong forms, no surrogates)

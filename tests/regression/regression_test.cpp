@@ -10,6 +10,7 @@
 #include <iterator>
 #include <limits>
 
+#include "cube_check.hpp"
 #include "render_test_support.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/image_compare.hpp"
@@ -245,25 +246,10 @@ TEST_CASE("the difference image is a heat map over a grey copy, with ignored pix
 }
 
 namespace {
-std::string cubeScene(double degrees) {
-    // A fixed camera: an automatic one would follow each scene's bounds.
-    return std::string("[output]\nsize = [96, 72]\nfps = 10\nframes = 4\nsamples = 4\n"
-                       "[camera]\nposition = [3, 2.5, 4]\ntarget = [0, 0, 0]\n"
-                       "[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.8, 0.5, 0.3]\n"
-                       "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
-                       "[[object.keys]]\ntime = 0.3\naxis = [0, 1, 0]\nangle = ") +
-           std::to_string(degrees) + "\n";
-}
+constexpr int kCubeWidth = 96, kCubeHeight = 72;
+std::string cubeScene(double degrees) { return test::cubeScene(degrees, kCubeWidth, kCubeHeight); }
 CheckRequest checkRequest(const fs::path& golden, UpdateMode update = UpdateMode::None) {
-    CheckRequest r;
-    r.goldenDirectory = golden.string();
-    r.update = update;
-    std::string error;
-    r.render.pattern = *render::FramePattern::parse("frame_####.png", error);
-    r.render.size = {96, 72, 4};
-    r.render.jobs = 2;
-    r.render.software = "versor test";
-    return r;
+    return test::cubeCheckRequest(golden, kCubeWidth, kCubeHeight, update);
 }
 }  // namespace
 

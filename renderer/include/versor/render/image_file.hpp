@@ -9,12 +9,17 @@
 // (libpng prints "libpng error: ..." on every damaged PNG) is captured: a
 // damaged file costs one message in versor's words and nothing on the
 // terminal. Pixels are as stored: alpha is never multiplied in or out.
+#include <algorithm>
+#include <cctype>
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "versor/scene/file_access.hpp"
 
 namespace versor::render {
 
@@ -50,6 +55,24 @@ struct ImageFile {
 /// The most an image file may hold: four times the largest frame versor
 /// makes, stored uncompressed (8192·8192 RGBA pixels are 256 MiB).
 inline constexpr std::size_t kMaxImageFileBytes = std::size_t(1) << 30;
+
+/// How much of a path messages about image files show (scene::printable).
+inline constexpr std::size_t kShownImagePathBytes = 4096;
+
+/// The extension of `path` in lower case, without its dot: it names the
+/// reader. Empty, with `error` set, when there is none. Inline, because both
+/// this library and the image plugin (which links no versor::render) use it.
+inline std::string readerExtension(const std::string& path, std::string& error) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    if (extension.size() < 2) {
+        error = "cannot read " + scene::printable(path, kShownImagePathBytes) +
+                ": without a file extension its image format is unknown";
+        return "";
+    }
+    extension.erase(0, 1);
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return extension;
+}
 
 /// Reads `path`. Empty, with `error` saying why in a sentence that names the
 /// path (and never quotes the file's bytes), when it cannot.
