@@ -387,6 +387,25 @@ TEST_CASE("glTF morph targets: the weights channel moves the square's top edge u
     CHECK_FALSE(objectAt(full, 0, 1.2));
 }
 
+namespace {
+// The unit square facing the camera, unlit, textured with the PNG `bytes`
+// through the glTF sampler `sampler` (its JSON object), at texcoords `uv`
+// for its corners (-1,-1), (1,-1), (1,1), (-1,1); drawn as scene `name`.
+Image texturedSquare(const std::string& name, const std::vector<float>& uv, const std::vector<unsigned char>& bytes,
+                     const std::string& sampler) {
+    GltfFixture f;
+    const int position = f.floats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3", true);
+    const int texcoords = f.floats(uv, "VEC2");
+    const int indices = f.indices({0, 1, 2, 0, 2, 3});
+    f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + ",\"TEXCOORD_0\":" +
+           std::to_string(texcoords) + "},\"indices\":" + std::to_string(indices) + ",\"material\":0}]}");
+    f.materials = unlitTextured();
+    f.topLevel = "\"textures\":[{\"source\":0,\"sampler\":0}],\"samplers\":[" + sampler +
+                 "],\"images\":[{\"uri\":\"data:image/png;base64," + GltfFixture::base64(bytes) + "\"}]";
+    return renderImage(placed(name, f.json("{\"mesh\":0}", "")));
+}
+}  // namespace
+
 TEST_CASE("glTF texture: the sampler's wrap modes repeat, mirror or clamp texcoords beyond 0 to 1") {
     // A 4x1 image of four colours; the square's u runs 0 to 2, so its right
     // half samples u in 1..2: the image again (REPEAT), reversed
@@ -396,16 +415,8 @@ TEST_CASE("glTF texture: the sampler's wrap modes repeat, mirror or clamp texcoo
     const std::vector<unsigned char> bytes = png(4, 1, strip);
     for (const int wrap : {10497, 33648, 33071}) {
         CAPTURE(wrap);
-        GltfFixture f;
-        const int position = f.floats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3", true);
-        const int uv = f.floats({0, 1, 2, 1, 2, 0, 0, 0}, "VEC2");
-        const int indices = f.indices({0, 1, 2, 0, 2, 3});
-        f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
-               "},\"indices\":" + std::to_string(indices) + ",\"material\":0}]}");
-        f.materials = unlitTextured();
-        f.topLevel = "\"textures\":[{\"source\":0,\"sampler\":0}],\"samplers\":[{\"magFilter\":9728,\"minFilter\":9728,\"wrapS\":" +
-                     std::to_string(wrap) + "}],\"images\":[{\"uri\":\"data:image/png;base64," + GltfFixture::base64(bytes) + "\"}]";
-        const Image image = renderImage(placed("gltf-wrap", f.json("{\"mesh\":0}", "")));
+        const Image image = texturedSquare("gltf-wrap", {0, 1, 2, 1, 2, 0, 0, 0}, bytes,
+                                           "{\"magFilter\":9728,\"minFilter\":9728,\"wrapS\":" + std::to_string(wrap) + "}");
         for (int texel = 0; texel < 8; ++texel) {
             CAPTURE(texel);
             const double x = -1 + 0.25 * texel + 0.125;  // the middle of texel-wide column `texel` (u = texel / 4 + 1/8)
@@ -428,16 +439,8 @@ TEST_CASE("glTF texture: a mipmapped minification filter averages a fine checker
     const std::vector<unsigned char> bytes = png(64, 64, fine);
     for (const int minFilter : {9984, 9728}) {  // NEAREST_MIPMAP_NEAREST, NEAREST
         CAPTURE(minFilter);
-        GltfFixture f;
-        const int position = f.floats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3", true);
-        const int uv = f.floats({0, 8, 8, 8, 8, 0, 0, 0}, "VEC2");
-        const int indices = f.indices({0, 1, 2, 0, 2, 3});
-        f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
-               "},\"indices\":" + std::to_string(indices) + ",\"material\":0}]}");
-        f.materials = unlitTextured();
-        f.topLevel = "\"textures\":[{\"source\":0,\"sampler\":0}],\"samplers\":[{\"magFilter\":9728,\"minFilter\":" +
-                     std::to_string(minFilter) + "}],\"images\":[{\"uri\":\"data:image/png;base64," + GltfFixture::base64(bytes) + "\"}]";
-        const Image image = renderImage(placed("gltf-mipmap", f.json("{\"mesh\":0}", "")));
+        const Image image = texturedSquare("gltf-mipmap", {0, 8, 8, 8, 8, 0, 0, 0}, bytes,
+                                           "{\"magFilter\":9728,\"minFilter\":" + std::to_string(minFilter) + "}");
         int mixed = 0, pure = 0;
         for (int y = py(0.9); y <= py(-0.9); ++y)
             for (int x = px(-0.9); x <= px(0.9); ++x) {
