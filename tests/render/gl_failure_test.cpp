@@ -9,6 +9,7 @@
 #include "gl.hpp"  // renderer/src: the table a context hands the renderer
 #include "gl_library.hpp"
 #include "render_test_support.hpp"
+#include "test_files.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
 
@@ -150,9 +151,7 @@ TEST_CASE("a renderer deletes every GL object it made, when it goes and when its
 
 TEST_CASE("a GL that fails while finishing a frame fails the render naming that frame, the frames before it whole") {
     const scene::Scene s = test::parseScene(multisampledCube("fps = 8\nframes = 8\n"));
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / "lost-gl";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = test::scratchDirectory("lost-gl");
     InstrumentedContext context;
     gWaits = 3;  // frames 0, 1 and 2 come back; the GL is gone while finishing frame 3
     render::RenderRequest request;
@@ -174,9 +173,7 @@ TEST_CASE("a GL that fails while finishing a frame fails the render naming that 
 
 TEST_CASE("a GL context reset mid-render fails the render naming the frame and the reset, the frames before it whole") {
     const scene::Scene s = test::parseScene(multisampledCube("fps = 8\nframes = 8\n"));
-    const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / "reset-gl";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = test::scratchDirectory("reset-gl");
     InstrumentedContext context;
     gResetChecks = 12;  // set-up and the first frames see no reset; then the GPU is reset
     render::RenderRequest request;
