@@ -88,5 +88,5 @@ set_tests_properties(package/find-package-from-a-staged-install PROPERTIES LABEL
 # and the package unpacked into a scratch root runs.
 add_test(NAME package/deb-unpacked-into-a-scratch-root-runs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION}
-          ${CMAKE_CURRENT_BINARY_DIR}/deb-scratch)
+          ${CMAKE_CURRENT_BINARY_DIR}/deb-scratch "${VERSOR_GL_BACKENDS}")
 set_tests_properties(package/deb-unpacked-into-a-scratch-root-runs PROPERTIES LABELS package TIMEOUT 300)

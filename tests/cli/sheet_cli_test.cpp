@@ -197,6 +197,7 @@ TEST_CASE("sheet: a bad grid, output, folder or font is refused and no sheet is 
     CHECK_FALSE(fs::exists(dir / "s.jpg"));
 }
 
+#if VERSOR_TEST_HAVE_EGL && VERSOR_TEST_HAVE_OSMESA
 TEST_CASE("sheet of a scene draws the same sheet on either GL backend") {
     const fs::path dir = scratchDirectory("sheet-backends");
     writeFile(dir / "cube.toml", kSpinningCube);
@@ -210,3 +211,4 @@ TEST_CASE("sheet of a scene draws the same sheet on either GL backend") {
     CHECK(r.nfail == 0);
     CHECK(r.maxerror == 0.0);
 }
+#endif

@@ -3,9 +3,12 @@
 # Depends name the shared libraries versor and its image plugin link and the GL
 # libraries it opens, and the package unpacked
 # into a scratch root runs: `versor --version`, then a frame rendered.
-# usage: deb_test.sh BUILD_DIR VERSION SCRATCH
+# BACKENDS is the build's GL backends ("egl;osmesa", "egl", ...): the package
+# depends on each one's libraries and on no other's (a build for Mesa 25.1
+# and later, with EGL alone, must not ask for an OSMesa that is gone).
+# usage: deb_test.sh BUILD_DIR VERSION SCRATCH BACKENDS
 set -euo pipefail
-build=$1 version=$2 scratch=$3
+build=$1 version=$2 scratch=$3 backends=";$4;"
 fail() { echo "deb test: FAILED: $*" >&2; exit 1; }
 rm -rf "$scratch"
 mkdir -p "$scratch"
@@ -13,9 +16,12 @@ cpack -G DEB --config "$build/CPackConfig.cmake" -B "$scratch" >"$scratch/cpack.
 deb="$scratch/versor_${version}_amd64.deb"
 [ -f "$deb" ] || fail "no $deb: $(ls "$scratch")"
 depends=$(dpkg-deb -f "$deb" Depends)
-for library in libosmesa6 libopenimageio2.4 libxxhash0 libc6; do
-    case ", $depends," in *", $library "* | *", $library,"*) ;; *) fail "Depends lacks $library: $depends" ;; esac
-done
+has() { case ", $depends," in *", $1 "* | *", $1,"*) return 0 ;; *) return 1 ;; esac; }
+wanted=(libopenimageio2.4 libxxhash0 libc6) unwanted=()
+case "$backends" in *";egl;"*) wanted+=(libegl1 libegl-mesa0 libgl1-mesa-dri) ;; *) unwanted+=(libegl1) ;; esac
+case "$backends" in *";osmesa;"*) wanted+=(libosmesa6) ;; *) unwanted+=(libosmesa6) ;; esac
+for library in "${wanted[@]}"; do has "$library" || fail "Depends lacks $library: $depends"; done
+for library in "${unwanted[@]}"; do ! has "$library" || fail "Depends names $library, a backend this build lacks: $depends"; done
 contents=$(dpkg-deb -c "$deb")
 grep -q '\./usr/lib/cmake/versor/versorConfig.cmake$' <<<"$contents" || fail "the package lacks the CMake package"
 grep -q '\./usr/lib/versor/versor-imaging.so$' <<<"$contents" || fail "the package lacks the image plugin"
