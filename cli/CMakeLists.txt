@@ -20,6 +20,7 @@ add_executable(versor
   sample_command.cpp
   sheet_command.cpp
   scene_input.cpp
+  usable_cores.cpp
   validate_command.cpp
   verify_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)

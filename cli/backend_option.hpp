@@ -1,5 +1,5 @@
 #pragma once
-// --backend auto|egl|osmesa, shared by the commands that draw (render,
+// --backend auto|egl|egl-device|osmesa, shared by the commands that draw (render,
 // check). VERSOR_BACKEND gives a default for every run; the option wins.
 #include <CLI/CLI.hpp>
 #include <optional>

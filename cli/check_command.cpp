@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "backend_option.hpp"
+#include "usable_cores.hpp"
 #include "commands.hpp"
 #include "report_sheet.hpp"
 #include "scene_input.hpp"
@@ -112,7 +113,7 @@ Command addCheckCommand(CLI::App& app) {
         ->check(CLI::IsMember({"missing", "changed", "all"}));
     cmd->add_option("--shard", o->shard, "Check only part K/N (K from 0), for N machines: of the scenes, or of one scene's frames");
     cmd->add_option("--pattern", o->pattern, "File names of the frames")->capture_default_str();
-    cmd->add_option("--jobs", o->jobs, "Encoder threads (default: all cores)")->check(CLI::Range(1, 256));
+    cmd->add_option("--jobs", o->jobs, "Encoder threads (default: the cores this process may use, affinity and CPU quota counted)")->check(CLI::Range(1, 256));
     cmd->add_flag("-q,--quiet", o->quiet, "Print only failures and the final line");
     addBackendOption(*cmd, o->backend);
     addToleranceOptions(*cmd, o->tolerances);
@@ -231,7 +232,7 @@ Command addCheckCommand(CLI::App& app) {
             // once the GL has started (render::UnsupportedFormat).
             request.render.pattern = *pattern;
             request.render.size = {scene->output.width, scene->output.height, scene->output.samples};
-            request.render.jobs = o->jobs > 0 ? o->jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+            request.render.jobs = o->jobs > 0 ? o->jobs : int(usableCores());
             request.render.software = std::string("versor ") + VERSOR_VERSION;
             if (!o->frames.empty()) {
                 auto frames = scene::selectFrameList(o->frames, scene->output.frameCount, error);
@@ -251,7 +252,10 @@ Command addCheckCommand(CLI::App& app) {
                 continue;
             }
             try {
-                if (!context) context = render::createOffscreenContext(*backend);
+                if (!context) {
+                    limitLlvmpipeThreads();
+                    context = render::createOffscreenContext(*backend);
+                }
                 request.render.context = context.get();
                 // OpenImageIO loads on its own thread while the shaders compile
                 // and the first frames are drawn; after the GL's libraries,

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "backend_option.hpp"
+#include "usable_cores.hpp"
 #include "commands.hpp"
 #include "demo_scene.hpp"
 #include "output_file.hpp"
@@ -64,7 +65,7 @@ std::optional<std::pair<int, int>> parseSize(std::string_view text) {
     return std::pair{*w, *h};
 }
 
-void printTimings(const render::RenderReport& r) {
+void printTimings(const render::RenderReport& r, int encoderThreads) {
     const render::StageTimes& t = r.stages;
     const double n = double(std::max<std::int64_t>(r.progress.written, 1));
     std::string perContext;
@@ -74,9 +75,10 @@ void printTimings(const render::RenderReport& r) {
                 "  encode and write %.3f (summed over encoder threads)\n"
                 "first frame on disk %.3f s after the render started\n"
                 "GL backend %s: %s\n"
-                "GL contexts %zu, frames drawn by each:%s\n",
+                "GL contexts %zu, frames drawn by each:%s; encoder threads %d\n",
                 1e3 * t.evaluate / n, 1e3 * t.draw / n, 1e3 * t.read / n, 1e3 * t.waitForBuffer / n, 1e3 * t.encode / n,
-                r.firstFrameSeconds, r.glBackend.c_str(), r.glRenderer.c_str(), r.framesPerContext.size(), perContext.c_str());
+                r.firstFrameSeconds, r.glBackend.c_str(), r.glRenderer.c_str(), r.framesPerContext.size(), perContext.c_str(),
+                encoderThreads);
 }
 
 int run(const Options& o) {
@@ -122,13 +124,13 @@ int run(const Options& o) {
     }
     const auto [begin, end] = scene::shardBounds(sequence->size(), shard);
     request.frames.assign(sequence->begin() + std::ptrdiff_t(begin), sequence->begin() + std::ptrdiff_t(end));
-    request.jobs = o.jobs > 0 ? o.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+    request.jobs = o.jobs > 0 ? o.jobs : int(usableCores());
     request.resume = o.resume;
     // A second context pays where llvmpipe leaves cores idle. Measured on 2
     // cores (docs/performance.md, "Two GL contexts"), one context already
-    // keeps them ~177% busy: a second saved 3.5% of W1's time for 20% more
+    // keeps them ~175% busy: a second saved ~4% of W1's time for 20% more
     // memory, and made W2 slower; so it is the default only from 4 cores.
-    request.contexts = o.contexts > 0 ? o.contexts : std::thread::hardware_concurrency() >= 4 ? 2 : 1;
+    request.contexts = o.contexts > 0 ? o.contexts : usableCores() >= 4 ? 2 : 1;
     const auto backend = chooseBackend(o.backend, error);
     if (!backend) return badInput(error);
     request.backend = *backend;
@@ -181,6 +183,7 @@ int run(const Options& o) {
         // own while the shaders compile and the first frames are drawn:
         // glibc's dynamic loader opens one library at a time, so loading
         // both at once would only hold the GL back (docs/performance.md).
+        limitLlvmpipeThreads();
         context = render::createOffscreenContext(request.backend);
         request.context = context.get();
         imaging::startLoadingImageLibrary();
@@ -201,7 +204,7 @@ int run(const Options& o) {
         progress.finish(report, request.outputDirectory);
         if (previewSink && !report.interrupted && !o.quiet)
             std::printf("preview %s: %s\n", o.preview.c_str(), pictures::previewTiming(*previewFormat, s.output.fps).c_str());
-        if (o.timings) printTimings(report);
+        if (o.timings) printTimings(report, request.jobs);
         if (report.interrupted) {
             std::cerr << "versor render: interrupted; the frames on disk are whole. Run again with --resume to finish.\n";
             return kInterrupted;
@@ -241,7 +244,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT, overriding the scene");
     cmd->add_option("--samples", o->samples, "Anti-aliasing samples per pixel, overriding the scene")->check(CLI::Range(1, 16));
     cmd->add_option("--pattern", o->pattern, "File names; # runs become the zero-padded frame number")->capture_default_str();
-    cmd->add_option("--jobs", o->jobs, "Encoder threads (default: all cores)")->check(CLI::Range(1, 256));
+    cmd->add_option("--jobs", o->jobs, "Encoder threads (default: the cores this process may use, affinity and CPU quota counted)")->check(CLI::Range(1, 256));
     cmd->add_option("--png-compression", o->pngCompression, "PNG zlib level, 0 (fastest) to 9 (smallest)")
         ->check(CLI::Range(0, 9))->capture_default_str();
     cmd->add_option("--png-filter", o->pngFilter, "PNG row filter: none, sub, up, average, paeth or adaptive")

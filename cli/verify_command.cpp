@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "scene_input.hpp"
+#include "usable_cores.hpp"
 #include "versor/render/frame_inspection.hpp"
 #include "versor/render/manifest.hpp"
 #include "versor/render/render_error.hpp"
@@ -178,9 +179,9 @@ int run(const Options& o) {
         return {};
     };
 
-    // Frames are checked on every core: reading and hashing is bound by the disk, decoding by the CPU.
+    // Frames are checked on every usable core: reading and hashing is bound by the disk, decoding by the CPU.
     std::vector<FrameFinding> findings(expected.size());
-    const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
+    const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : usableCores();
     std::atomic<std::size_t> next{0};
     std::vector<std::thread> workers;
     for (unsigned j = 0; j < std::min<std::size_t>(jobs, std::max<std::size_t>(expected.size(), 1)); ++j)
@@ -225,7 +226,7 @@ Command addVerifyCommand(CLI::App& app) {
     cmd->add_option("folder", o->folder, "The output folder of a render (with its versor-manifest-*.json)")->required();
     cmd->add_option("--scene", o->scene, "Also check every frame is what this scene would draw now (its stamp)");
     cmd->add_option("--frames", o->frames, "The frames expected: N, A-B, A-B:STEP or a list (default: those the manifests record)");
-    cmd->add_option("--jobs", o->jobs, "Threads reading frames (default: all cores)")->check(CLI::Range(1, 256));
+    cmd->add_option("--jobs", o->jobs, "Threads reading frames (default: the cores this process may use, affinity and CPU quota counted)")->check(CLI::Range(1, 256));
     addSceneInputOptions(*cmd, o->input);
     cmd->footer("Exit status: 0 every expected frame is whole; 1 frames are missing, corrupt or stale (listed, with a\n"
                 "--frames list to draw them again); 2 bad input (no manifest, a damaged manifest, a bad scene or option);\n"

@@ -203,8 +203,9 @@ bool isSoftwareRenderer(const std::string& renderer) {
 // A device is taken for a GPU unless Mesa marks it as its software device
 // (EGL_MESA_device_software: llvmpipe, listed even on machines with no GPU)
 // or its context turns out to be a software renderer; software is left to
-// the surfaceless platform, which reaches the same llvmpipe, unless
-// VERSOR_EGL_SOFTWARE_DEVICE=1 asks for it here, after every hardware device.
+// the surfaceless platform, which reaches the same llvmpipe. With
+// VERSOR_EGL_SOFTWARE_DEVICE=1 it is the other way round: the software
+// device is the only one taken (gl_context.hpp, kSoftwareDeviceVariable).
 std::unique_ptr<GlContext> openEglDevice(std::string& why) {
     const char* client = clientExtensions();
     if (!hasExtension(client, "EGL_EXT_device_enumeration") || !hasExtension(client, "EGL_EXT_platform_device")) {
@@ -228,8 +229,8 @@ std::unique_ptr<GlContext> openEglDevice(std::string& why) {
         return nullptr;
     }
     devices.resize(std::size_t(std::max(count, 0)));
-    const char* allow = std::getenv(kSoftwareDeviceVariable);
-    const bool softwareAllowed = allow && std::string_view(allow) == "1";
+    const char* variable = std::getenv(kSoftwareDeviceVariable);
+    const bool softwareOnly = variable && std::string_view(variable) == "1";
     std::string skipped;
     const auto skip = [&](const std::string& reason) { skipped += (skipped.empty() ? "" : ", ") + reason; };
     // Starts device i; null (and a reason in `skipped`) when it does not
@@ -253,22 +254,17 @@ std::unique_ptr<GlContext> openEglDevice(std::string& why) {
         }
         return nullptr;
     };
-    std::vector<std::size_t> softwareDevices;
     for (std::size_t i = 0; i < devices.size(); ++i) {
-        if (hasExtension(queryString(devices[i], EGL_EXTENSIONS), "EGL_MESA_device_software")) {
-            softwareDevices.push_back(i);
+        const bool software = hasExtension(queryString(devices[i], EGL_EXTENSIONS), "EGL_MESA_device_software");
+        if (software != softwareOnly) {
+            skip("device " + std::to_string(i) + (software ? " is Mesa's software renderer" : " is not Mesa's software renderer, the only device " +
+                                                             std::string(kSoftwareDeviceVariable) + "=1 takes"));
             continue;
         }
-        if (auto context = open(i, false)) return context;
+        if (auto context = open(i, software)) return context;
     }
-    for (const std::size_t i : softwareDevices) {
-        if (!softwareAllowed) {
-            skip("device " + std::to_string(i) + " is Mesa's software renderer, which " + kSoftwareDeviceVariable + "=1 takes");
-            continue;
-        }
-        if (auto context = open(i, true)) return context;
-    }
-    why = devices.empty() ? "EGL lists no device" : "no hardware device (" + skipped + ")";
+    if (devices.empty()) why = "EGL lists no device";
+    else why = std::string(softwareOnly ? "Mesa's software device did not start" : "no hardware device") + " (" + skipped + ")";
     return nullptr;
 }
 

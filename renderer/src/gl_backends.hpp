@@ -11,7 +11,8 @@ namespace versor::render::backends {
 #if VERSOR_HAVE_EGL
 /// A context on the first hardware EGL device that starts, or null with
 /// `why` saying why there is none: no device, only software ones, or each
-/// hardware one's failure (with EGL's error code).
+/// hardware one's failure (with EGL's error code). With
+/// kSoftwareDeviceVariable set to 1, Mesa's software device instead, alone.
 std::unique_ptr<GlContext> openEglDevice(std::string& why);
 /// A context on EGL's surfaceless platform. Throws RenderError.
 std::unique_ptr<GlContext> openEglSurfaceless();

@@ -1,6 +1,8 @@
 // Choosing a backend, and what every context says about itself.
 #include "versor/render/gl_context.hpp"
 
+#include <cstdlib>
+
 #include "gl.hpp"
 #include "gl_backends.hpp"
 #include "versor/render/render_error.hpp"
@@ -57,12 +59,15 @@ namespace {
 // keeps (OSMesa is gone from 25.1), and on llvmpipe both draw the same
 // pixels (tests/cli/backends_agree_test.cpp). A software EGL device (Mesa
 // lists llvmpipe as one, with EGL_MESA_device_software) is not taken for a
-// GPU: the surfaceless platform reaches the same driver more directly.
+// GPU: the surfaceless platform reaches the same driver more directly (unless
+// kSoftwareDeviceVariable asks for that device alone, for the tests).
 std::unique_ptr<GlContext> createOffscreenContext(Backend backend) {
     if (backend == Backend::EglDevice) {
 #if VERSOR_HAVE_EGL
         std::string noDevice;
         if (auto device = backends::openEglDevice(noDevice)) return device;
+        const char* variable = std::getenv(kSoftwareDeviceVariable);
+        if (variable && std::string_view(variable) == "1") throw RenderError("EGL device: " + noDevice);
         throw RenderError("EGL device: " + noDevice + "; --backend egl-device needs a GPU with its EGL driver (" +
                           "--backend egl or auto fall back to software)");
 #else

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "run_command.hpp"
 
 using versor::test::runVersor;
@@ -98,8 +96,9 @@ TEST_CASE("--backend egl where EGL cannot start is a system failure, exit 3, wit
 // Whichever the machine has: a GPU draws, or the render fails saying why;
 // llvmpipe never stands in for the GPU that was asked for.
 TEST_CASE("--backend egl-device draws on a hardware device or fails, exit 3, naming why, never on software in its place") {
-    const auto dir = scratchDirectory("backend-device-" + std::to_string(::getpid()));
-    const auto r = runVersor("render --demo --frame 2 --size 64x48 --timings --backend egl-device -o " + dir.string());
+    const auto dir = scratchDirectory("backend-device");
+    const std::string hardwareOnly = "VERSOR_EGL_SOFTWARE_DEVICE=";  // whatever the caller's environment says
+    const auto r = runVersor("render --demo --frame 2 --size 64x48 --timings --backend egl-device -o " + dir.string(), hardwareOnly);
     INFO(r.err);
     if (r.status == 0) {
         CHECK(metadata(dir / "frame_0002.png", "versor:gl_backend") == "egl-device");
@@ -110,23 +109,25 @@ TEST_CASE("--backend egl-device draws on a hardware device or fails, exit 3, nam
         CHECK(r.err.find("EGL device: ") != std::string::npos);
         CHECK(r.err.find("--backend egl-device needs a GPU with its EGL driver") != std::string::npos);
         CHECK_FALSE(fs::exists(dir / "frame_0002.png"));
-        const auto check = runVersor("check " + kScenes + "/demo.toml --backend egl-device --golden " VERSOR_GOLDEN_DIR "/demo");
+        const auto check = runVersor("check " + kScenes + "/demo.toml --backend egl-device --golden " VERSOR_GOLDEN_DIR "/demo", hardwareOnly);
         CHECK(check.status == 3);
         CHECK(check.err.find("EGL device: ") != std::string::npos);
     }
 }
 
-TEST_CASE("VERSOR_EGL_SOFTWARE_DEVICE=1 lets the device platform draw on Mesa's software device, after any GPU") {
-    const auto dir = scratchDirectory("backend-software-device-" + std::to_string(::getpid()));
-    const std::string software = "VERSOR_EGL_SOFTWARE_DEVICE=1";
+TEST_CASE("VERSOR_EGL_SOFTWARE_DEVICE=1 makes the device platform take Mesa's software device, and no other") {
+    const auto dir = scratchDirectory("backend-software-device");
     for (const char* backend : {"egl-device", "egl", "auto"}) {
         INFO("backend " << backend);
-        const auto r = runVersor(std::string("render --demo --frame 2 --size 64x48 --timings --backend ") + backend + " -o " + dir.string(), software);
+        const auto r = runVersor(std::string("render --demo --frame 2 --size 64x48 --timings --backend ") + backend + " -o " + dir.string(),
+                                 "VERSOR_EGL_SOFTWARE_DEVICE=1");
         REQUIRE(r.status == 0);
         CHECK(metadata(dir / "frame_0002.png", "versor:gl_backend") == "egl-device");
+        const std::string renderer = metadata(dir / "frame_0002.png", "versor:gl_renderer");
+        CHECK((renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos));
         CHECK(r.out.find("GL backend egl-device") != std::string::npos);
     }
-    // Any other value leaves software to the surfaceless platform, as without it.
+    // Any other value is as if it were unset: software is left to the surfaceless platform.
     const auto r = runVersor("render --demo --frame 2 --size 64x48 -q --backend egl -o " + dir.string(), "VERSOR_EGL_SOFTWARE_DEVICE=yes");
     REQUIRE(r.status == 0);
     const std::string renderer = metadata(dir / "frame_0002.png", "versor:gl_renderer");

@@ -11,8 +11,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "run_command.hpp"
 #include "versor/render/gl_context.hpp"
 
@@ -38,7 +36,8 @@ Pixels decode(const fs::path& png) {
 
 // Renders every example scene with versor options `a` and `b` (each with
 // its environment) and requires the same pixels in every frame.
-void requireSamePixels(const std::string& a, const std::string& environmentA, const std::string& b,
+// `label` keeps each case's scratch folders apart.
+void requireSamePixels(const std::string& label, const std::string& a, const std::string& environmentA, const std::string& b,
                        const std::string& environmentB) {
     std::vector<fs::path> scenes;
     for (const auto& entry : fs::directory_iterator(VERSOR_SCENES_DIR))
@@ -48,8 +47,8 @@ void requireSamePixels(const std::string& a, const std::string& environmentA, co
     for (const fs::path& scene : scenes) {
         const std::string name = scene.stem().string();
         INFO("scene " << name);
-        const auto dirA = scratchDirectory("agree-a-" + std::to_string(::getpid()) + "-" + name);
-        const auto dirB = scratchDirectory("agree-b-" + std::to_string(::getpid()) + "-" + name);
+        const auto dirA = scratchDirectory("agree-a-" + label + "-" + name);
+        const auto dirB = scratchDirectory("agree-b-" + label + "-" + name);
         REQUIRE(runVersor("render " + scene.string() + " -q " + a + " -o " + dirA.string(), environmentA).status == 0);
         REQUIRE(runVersor("render " + scene.string() + " -q " + b + " -o " + dirB.string(), environmentB).status == 0);
         std::vector<fs::path> frames;
@@ -87,15 +86,19 @@ std::string backendOf(const fs::path& png) {
 
 #if VERSOR_TEST_HAVE_OSMESA
 TEST_CASE("OSMesa and EGL draw every frame of every example scene with the same pixels") {
-    requireSamePixels("--backend osmesa", "", "--backend egl", "");
+    requireSamePixels("osmesa", "--backend osmesa", "", "--backend egl", "");
 }
 #endif
 
 TEST_CASE("EGL's device platform on Mesa's software device draws every frame of every example scene as its surfaceless platform does") {
     const std::string software = std::string(versor::render::kSoftwareDeviceVariable) + "=1";
-    // The device platform is what ran, not a fallback.
-    const auto probe = scratchDirectory("agree-probe-" + std::to_string(::getpid()));
-    REQUIRE(runVersor("render --demo --frame 0 --size 32x24 -q --backend egl-device -o " + probe.string(), software).status == 0);
-    CHECK(backendOf(probe / "frame_0000.png") == "egl-device");
-    requireSamePixels("--backend egl-device", software, "--backend egl", "");
+    const std::string unset = std::string(versor::render::kSoftwareDeviceVariable) + "=";
+    // What each side ran: the device platform, and llvmpipe on the surfaceless platform.
+    const auto probe = scratchDirectory("agree-probe");
+    REQUIRE(runVersor("render --demo --frame 0 --size 32x24 -q --backend egl-device -o " + (probe / "device").string(), software).status == 0);
+    CHECK(backendOf(probe / "device" / "frame_0000.png") == "egl-device");
+    REQUIRE(runVersor("render --demo --frame 0 --size 32x24 -q --backend egl -o " + (probe / "surfaceless").string(), unset).status == 0);
+    INFO("the comparison is of llvmpipe through each platform; --backend egl found a GPU here");
+    REQUIRE(backendOf(probe / "surfaceless" / "frame_0000.png") == "egl-surfaceless");
+    requireSamePixels("device", "--backend egl-device", software, "--backend egl", unset);
 }

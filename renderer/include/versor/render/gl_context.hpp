@@ -21,18 +21,20 @@ struct GlFunctions;  // renderer/src/gl.hpp
 /// Which backend to start. Auto: a hardware EGL device, else EGL
 /// surfaceless, else OSMesa. Egl: the EGL ones only, in that order.
 /// EglDevice: a hardware EGL device or a failure, never software in its
-/// place, unless VERSOR_EGL_SOFTWARE_DEVICE=1 lets Mesa's software device
-/// count as one (kSoftwareDeviceVariable).
+/// place (but see kSoftwareDeviceVariable).
 enum class Backend { Auto, Egl, EglDevice, Osmesa };
 
 /// "auto", "egl", "egl-device", "osmesa"; nothing for any other text.
 std::optional<Backend> parseBackend(std::string_view name);
 /// "auto, egl, egl-device or osmesa": for messages about a bad name.
 inline constexpr const char* kBackendNames = "auto, egl, egl-device or osmesa";
-/// Set to 1, Mesa's software rasterizer, which EGL lists as a device
-/// (EGL_MESA_device_software), is taken as one after every hardware device:
-/// so the device platform's code runs, and is tested, on machines without a
-/// GPU. Otherwise versor leaves software to the surfaceless platform.
+/// Set to 1, EGL's device platform takes Mesa's software rasterizer, which
+/// EGL lists as a device (EGL_MESA_device_software), and no other device:
+/// so the device platform's code runs, and is tested, with llvmpipe's
+/// pixels on any machine, with a GPU or without. For every backend that
+/// tries the device platform (auto, egl, egl-device). Otherwise versor
+/// passes the software device over and leaves software to the surfaceless
+/// platform.
 inline constexpr const char* kSoftwareDeviceVariable = "VERSOR_EGL_SOFTWARE_DEVICE";
 /// Which backends this build of versor has, e.g. "egl, osmesa".
 std::string builtBackends();
