@@ -119,8 +119,10 @@ unsigned usableCores() {
 void limitLlvmpipeThreads() {
     const CoreLimits limits = readCoreLimits();
     const unsigned cores = usableCores(limits);
+    // One core: 0, llvmpipe drawing on the calling thread, as it does by
+    // itself when its mask has one CPU.
     if (cores < limits.affinity && !std::getenv("LP_NUM_THREADS"))
-        ::setenv("LP_NUM_THREADS", std::to_string(cores).c_str(), 0);
+        ::setenv("LP_NUM_THREADS", std::to_string(cores > 1 ? cores : 0).c_str(), 0);
 }
 
 }  // namespace versor::cli
