@@ -252,7 +252,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--preview", o->preview,
                     "Also write the frames as one animated FILE: .gif, .webp, .apng, .mp4 or .webm (the last three need ffmpeg)");
     cmd->add_option("--gl-contexts", o->contexts,
-                    "GL contexts drawing at once, each on its own thread (default: 2 on a machine with 4 or more cores, else 1)")
+                    "GL contexts drawing at once, each on its own thread (default: 2 where 4 or more cores may be used, else 1)")
         ->check(CLI::Range(1, 8));
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");

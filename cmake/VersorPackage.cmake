@@ -23,4 +23,9 @@ if("osmesa" IN_LIST VERSOR_GL_BACKENDS)
 endif()
 list(JOIN gl_depends ", " CPACK_DEBIAN_PACKAGE_DEPENDS)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# CPack (and `make install`) would otherwise build the whole tree first, the
+# .deb test included: run beside the other tests of a tree that is out of
+# date, that relinks bin/versor while they execute it (exit 126, "text file
+# busy"). Installing and packaging take what was built; build first.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)
 include(CPack)
