@@ -9,14 +9,13 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
-#include <thread>
 
 #include "backend_option.hpp"
-#include "usable_cores.hpp"
 #include "commands.hpp"
 #include "report_sheet.hpp"
 #include "scene_input.hpp"
 #include "tolerance_options.hpp"
+#include "usable_cores.hpp"
 #include "versor/imaging/image_library.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/report.hpp"

@@ -7,15 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "backend_option.hpp"
-#include "usable_cores.hpp"
 #include "commands.hpp"
 #include "demo_scene.hpp"
 #include "output_file.hpp"
 #include "progress_printer.hpp"
 #include "scene_input.hpp"
+#include "usable_cores.hpp"
 #include "versor/imaging/image_library.hpp"
 #include "versor/pictures/preview.hpp"
 #include "versor/render/manifest.hpp"

@@ -233,35 +233,31 @@ std::unique_ptr<GlContext> openEglDevice(std::string& why) {
     const bool softwareOnly = variable && std::string_view(variable) == "1";
     std::string skipped;
     const auto skip = [&](const std::string& reason) { skipped += (skipped.empty() ? "" : ", ") + reason; };
-    // Starts device i; null (and a reason in `skipped`) when it does not
-    // start, or renders in software where `software` is not wanted.
-    const auto open = [&](std::size_t i, bool software) -> std::unique_ptr<GlContext> {
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        const std::string index = "device " + std::to_string(i);
         const char* extensions = queryString(devices[i], EGL_EXTENSIONS);
+        const bool software = hasExtension(extensions, "EGL_MESA_device_software");
+        if (software != softwareOnly) {
+            skip(index + (software ? " is Mesa's software renderer"
+                                   : " is not Mesa's software renderer, the only device " + std::string(kSoftwareDeviceVariable) +
+                                         "=1 takes"));
+            continue;
+        }
         const char* file = hasExtension(extensions, "EGL_EXT_device_drm") ? queryString(devices[i], EGL_DRM_DEVICE_FILE_EXT) : nullptr;
         const std::string drm = file ? file : "";
         const std::string platform = "EGL device " + (drm.empty() ? std::to_string(i) : drm);
         const EGLDisplay display = egl().GetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
         if (display == EGL_NO_DISPLAY) {
             skip(failure(platform, "eglGetPlatformDisplay"));
-            return nullptr;
+            continue;
         }
         try {
             auto context = std::make_unique<EglContext>(display, platform, "egl-device", drm);
             if (software || !isSoftwareRenderer(context->info().renderer)) return context;
-            skip("device " + std::to_string(i) + " renders in software (" + context->info().renderer + ")");
+            skip(index + " renders in software (" + context->info().renderer + ")");
         } catch (const RenderError& e) {
             skip(e.what());
         }
-        return nullptr;
-    };
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-        const bool software = hasExtension(queryString(devices[i], EGL_EXTENSIONS), "EGL_MESA_device_software");
-        if (software != softwareOnly) {
-            skip("device " + std::to_string(i) + (software ? " is Mesa's software renderer" : " is not Mesa's software renderer, the only device " +
-                                                             std::string(kSoftwareDeviceVariable) + "=1 takes"));
-            continue;
-        }
-        if (auto context = open(i, software)) return context;
     }
     if (devices.empty()) why = "EGL lists no device";
     else why = std::string(softwareOnly ? "Mesa's software device did not start" : "no hardware device") + " (" + skipped + ")";
