@@ -149,11 +149,9 @@ TEST_CASE("a renderer deletes every GL object it made, when it goes and when its
     }
 }
 
-TEST_CASE("a GL that fails while finishing a frame fails the render naming that frame, the frames before it whole") {
-    const scene::Scene s = test::parseScene(multisampledCube("fps = 8\nframes = 8\n"));
-    const fs::path dir = test::scratchDirectory("lost-gl");
-    InstrumentedContext context;
-    gWaits = 3;  // frames 0, 1 and 2 come back; the GL is gone while finishing frame 3
+namespace {
+// A request for frames 0-7 of `s` into `dir`, drawn on `context`.
+render::RenderRequest eightFrames(const scene::Scene& s, const fs::path& dir, render::GlContext& context) {
     render::RenderRequest request;
     request.outputDirectory = dir.string();
     std::string error;
@@ -162,6 +160,16 @@ TEST_CASE("a GL that fails while finishing a frame fails the render naming that 
     request.size = {s.output.width, s.output.height, s.output.samples};
     request.jobs = 2;
     request.context = &context;
+    return request;
+}
+}  // namespace
+
+TEST_CASE("a GL that fails while finishing a frame fails the render naming that frame, the frames before it whole") {
+    const scene::Scene s = test::parseScene(multisampledCube("fps = 8\nframes = 8\n"));
+    const fs::path dir = test::scratchDirectory("lost-gl");
+    InstrumentedContext context;
+    gWaits = 3;  // frames 0, 1 and 2 come back; the GL is gone while finishing frame 3
+    const render::RenderRequest request = eightFrames(s, dir, context);
     const std::atomic<bool> never{false};
     CHECK_THROWS_WITH_AS(render::renderSequence(s, request, {}, never),
                          "frame 3: the GL failed while finishing a frame", render::RenderError);
@@ -176,14 +184,7 @@ TEST_CASE("a GL context reset mid-render fails the render naming the frame and t
     const fs::path dir = test::scratchDirectory("reset-gl");
     InstrumentedContext context;
     gResetChecks = 12;  // set-up and the first frames see no reset; then the GPU is reset
-    render::RenderRequest request;
-    request.outputDirectory = dir.string();
-    std::string error;
-    request.pattern = *render::FramePattern::parse("frame_####.png", error);
-    request.frames = render::framesOf({0, 7});
-    request.size = {s.output.width, s.output.height, s.output.samples};
-    request.jobs = 2;
-    request.context = &context;
+    const render::RenderRequest request = eightFrames(s, dir, context);
     const std::atomic<bool> never{false};
     std::string message;
     try {
