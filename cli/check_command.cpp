@@ -17,10 +17,13 @@
 #include "tolerance_options.hpp"
 #include "usable_cores.hpp"
 #include "versor/imaging/image_library.hpp"
+#include "shell_word.hpp"
 #include "versor/regression/golden_check.hpp"
+#include "versor/regression/golden_manifest.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/safe_files.hpp"
+#include "versor/scene/check_policy.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/frames.hpp"
 
@@ -31,42 +34,95 @@ namespace fs = std::filesystem;
 
 std::string shown(const std::string& s) { return scene::printable(s, 4096); }
 
-/// The scene files named by the arguments: a folder gives its *.toml files,
-/// a glob its matches, both sorted; anything else is taken as a file. Empty,
-/// with `error` set, when a folder holds no scene or a glob matches nothing.
-std::optional<std::vector<std::string>> expandScenes(const std::vector<std::string>& arguments, std::string& error) {
+/// Whether `path` names a file of a scene format versor reads (TOML, glTF,
+/// GLB), whatever the case of its extension.
+bool isSceneFile(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".toml" || ext == ".gltf" || ext == ".glb";
+}
+
+struct Suite {
     std::vector<std::string> scenes;
+    /// versor listed the scenes itself (a folder or a glob was given), so the
+    /// suite is the whole of it and a golden folder without a scene is obsolete.
+    bool enumerated = false;
+};
+
+/// The scene files named by the arguments: a folder gives its scene files
+/// (every format versor reads, any case), a glob its matches (folders among
+/// them skipped with a note), both sorted; anything else is taken as a file.
+/// Empty, with `error` set, when a folder holds no scene or a glob matches nothing.
+std::optional<Suite> expandScenes(const std::vector<std::string>& arguments, std::string& error) {
+    Suite suite;
     for (const std::string& a : arguments) {
         std::error_code ec;
         if (fs::is_directory(a, ec)) {
             std::vector<std::string> found;
-            for (fs::directory_iterator it(a, ec), end; !ec && it != end; it.increment(ec))
-                if (it->path().extension() == ".toml") found.push_back(it->path().string());
+            for (fs::directory_iterator it(a, ec), end; !ec && it != end; it.increment(ec)) {
+                std::error_code typeError;
+                if (isSceneFile(it->path()) && !it->is_directory(typeError)) found.push_back(it->path().string());
+            }
             if (ec) {
                 error = shown(a) + ": cannot list the folder: " + ec.message();
                 return std::nullopt;
             }
             if (found.empty()) {
-                error = shown(a) + ": a folder with no scene (*.toml) in it";
+                error = shown(a) + ": a folder with no scene (*.toml, *.gltf, *.glb) in it";
                 return std::nullopt;
             }
             std::sort(found.begin(), found.end());
-            scenes.insert(scenes.end(), found.begin(), found.end());
+            suite.scenes.insert(suite.scenes.end(), found.begin(), found.end());
+            suite.enumerated = true;
         } else if (a.find_first_of("*?[") != std::string::npos && !fs::exists(a, ec)) {
             glob_t matches{};
             const int status = ::glob(a.c_str(), 0, nullptr, &matches);  // glob sorts its matches
+            std::size_t taken = 0;
             if (status == 0)
-                for (std::size_t i = 0; i < matches.gl_pathc; ++i) scenes.emplace_back(matches.gl_pathv[i]);
+                for (std::size_t i = 0; i < matches.gl_pathc; ++i) {
+                    std::error_code typeError;
+                    if (fs::is_directory(matches.gl_pathv[i], typeError)) {
+                        std::cout << "note: " << shown(matches.gl_pathv[i]) << " matches " << shown(a) << " but is a folder: skipped\n";
+                        continue;
+                    }
+                    suite.scenes.emplace_back(matches.gl_pathv[i]);
+                    ++taken;
+                }
             globfree(&matches);
-            if (status != 0) {
+            if (status != 0 || taken == 0) {
                 error = shown(a) + ": no scene matches the pattern";
                 return std::nullopt;
             }
+            suite.enumerated = true;
         } else {
-            scenes.push_back(a);
+            suite.scenes.push_back(a);
         }
     }
-    return scenes;
+    return suite;
+}
+
+/// Golden folders under `root` (folders holding a golden manifest or files
+/// with the pattern's extension) whose name is no scene's of the suite.
+std::vector<std::string> goldenFoldersWithoutScene(const fs::path& root, const std::set<std::string>& sceneNames,
+                                                   const std::string& extension) {
+    std::vector<std::string> orphans;
+    std::error_code ec;
+    for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+        std::error_code typeError;
+        if (!it->is_directory(typeError) || it->is_symlink(typeError)) continue;
+        const std::string name = it->path().filename().string();
+        if (sceneNames.count(name)) continue;
+        bool goldens = false;
+        std::error_code inner;
+        for (fs::directory_iterator g(it->path(), inner), gend; !inner && g != gend && !goldens; g.increment(inner)) {
+            std::string ext = g->path().extension().string();
+            std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+            goldens = ext == extension || g->path().filename() == regression::kGoldenManifestName;
+        }
+        if (goldens) orphans.push_back(it->path().string());
+    }
+    std::sort(orphans.begin(), orphans.end());
+    return orphans;
 }
 
 /// Shard `shard` of the scenes of a suite.
@@ -92,24 +148,37 @@ std::optional<std::string> appendToFile(const std::string& path, const std::stri
 Command addCheckCommand(CLI::App& app) {
     struct Options {
         std::vector<std::string> scenes;
-        std::string golden, goldenRoot, frames, report, update, shard, summary, pattern = "frame_####.png", backend;
+        std::string golden, goldenRoot, frames, report, update, shard, summary, pattern = "frame_####.png", backend, policy;
         int jobs = 0;
-        bool quiet = false;
+        bool quiet = false, allowObsolete = false;
+        std::optional<double> maxIgnored;
         regression::ToleranceOverrides tolerances;
         SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("check", "Render frames and compare them with golden images");
-    cmd->add_option("scenes", o->scenes, "Scene files (TOML), folders of them (their *.toml files) or globs")->required();
+    cmd->add_option("scenes", o->scenes,
+                    "Scene files (TOML, glTF, GLB), folders of them (every scene file in it) or globs")->required();
     cmd->add_option("--golden", o->golden, "Folder of golden frames (for exactly one scene)");
     cmd->add_option("--golden-root", o->goldenRoot, "Folder of golden folders: those of scene S are in ROOT/S");
-    cmd->add_option("--frames", o->frames, "Frames to check: N, A-B, A-B:STEP or a list of them (default: those that have goldens)");
+    cmd->add_option("--frames", o->frames,
+                    "Narrow the frames checked: N, A-B, A-B:STEP or a list of them (default: every frame the scene compares, "
+                    "all of them or its [check] frames)");
     cmd->add_option("--report", o->report, "Write one HTML report and one JUnit XML for all scenes into this folder");
     cmd->add_option("--summary", o->summary, "Write a Markdown summary of the check into this file");
     cmd->add_option("--update", o->update,
-                    "Write goldens: missing (new ones only), changed (failing ones) or all (every checked frame; "
-                    "obsolete goldens are removed)")
-        ->check(CLI::IsMember({"missing", "changed", "all"}));
+                    "Write goldens and record them in the folder's manifest: missing (new ones only), changed (failing "
+                    "ones), all (every checked frame, and remove obsolete goldens), obsolete (remove goldens no compared "
+                    "frame uses); two may be joined: missing,obsolete");
+    cmd->add_flag("--allow-obsolete", o->allowObsolete,
+                  "Report goldens no compared frame uses, and golden folders without a scene, without failing");
+    cmd->add_option("--max-ignored", o->maxIgnored,
+                    "Largest share of a frame's pixels a scene may leave out, 0..1 (default " +
+                        std::to_string(regression::kDefaultMaxIgnored).substr(0, 3) + "); a frame comparing no pixel always fails")
+        ->check(finiteNumberFrom(0, 1, "0 to 1"));
+    cmd->add_option("--policy", o->policy,
+                    "A TOML file of the loosest tolerances and the largest ignored share any scene may ask for "
+                    "(a scene asking for more is bad input)");
     cmd->add_option("--shard", o->shard, "Check only part K/N (K from 0), for N machines: of the scenes, or of one scene's frames");
     cmd->add_option("--pattern", o->pattern, "File names of the frames")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "Encoder threads (default: the cores this process may use, affinity and CPU quota counted)")->check(CLI::Range(1, 256));
@@ -124,7 +193,8 @@ Command addCheckCommand(CLI::App& app) {
             std::cerr << "versor check: " << error << "\n";
             return int(kBadInput);
         }
-        std::vector<std::string> scenes = *expanded;
+        std::vector<std::string> scenes = expanded->scenes;
+        const std::vector<std::string> wholeSuite = scenes;
         if (o->golden.empty() == o->goldenRoot.empty()) {
             std::cerr << "versor check: give either --golden DIR (one scene) or --golden-root ROOT (any number of scenes)\n";
             return int(kBadInput);
@@ -136,12 +206,14 @@ Command addCheckCommand(CLI::App& app) {
         }
         // With several scenes a shard takes some of them; with one, some of its frames.
         std::optional<scene::Shard> frameShard;
+        bool firstShard = true;
         if (!o->shard.empty()) {
             const auto shard = scene::parseShard(o->shard, error);
             if (!shard) {
                 std::cerr << "versor check: --shard: " << error << "\n";
                 return int(kBadInput);
             }
+            firstShard = shard->index == 0;
             if (scenes.size() > 1) {
                 scenes = shardOf(scenes, *shard);
                 if (!o->quiet)
@@ -160,10 +232,36 @@ Command addCheckCommand(CLI::App& app) {
             std::cerr << "versor check: " << error << "\n";
             return int(kBadInput);
         }
-        const regression::UpdateMode update = o->update == "missing" ? regression::UpdateMode::Missing
-                                              : o->update == "changed" ? regression::UpdateMode::Changed
-                                              : o->update == "all"     ? regression::UpdateMode::All
-                                                                       : regression::UpdateMode::None;
+        regression::UpdateMode update = regression::UpdateMode::None;
+        bool removeObsolete = false;
+        for (std::size_t start = 0; !o->update.empty() && start <= o->update.size();) {
+            const std::size_t comma = std::min(o->update.find(',', start), o->update.size());
+            const std::string word = o->update.substr(start, comma - start);
+            start = comma + 1;
+            const auto mode = word == "missing" ? regression::UpdateMode::Missing
+                              : word == "changed" ? regression::UpdateMode::Changed
+                              : word == "all"     ? regression::UpdateMode::All
+                                                  : regression::UpdateMode::None;
+            if (word == "obsolete" || word == "all") removeObsolete = true;
+            if (mode == regression::UpdateMode::None && word != "obsolete") {
+                std::cerr << "versor check: --update: expected missing, changed, all or obsolete (two joined by a comma), found \""
+                          << shown(o->update) << "\"\n";
+                return int(kBadInput);
+            }
+            if (mode != regression::UpdateMode::None && update != regression::UpdateMode::None && mode != update) {
+                std::cerr << "versor check: --update: give one of missing, changed and all, found \"" << shown(o->update) << "\"\n";
+                return int(kBadInput);
+            }
+            if (mode != regression::UpdateMode::None) update = mode;
+        }
+        std::optional<scene::CheckPolicy> policy;
+        if (!o->policy.empty()) {
+            scene::Diagnostics diagnostics;
+            policy = scene::loadCheckPolicy(o->policy, diagnostics);
+            for (const scene::Diagnostic& d : diagnostics.all()) std::cerr << scene::format(d) << "\n";
+            if (!policy) return int(kBadInput);
+        }
+        const double maxIgnored = o->maxIgnored.value_or(regression::kDefaultMaxIgnored);
         const bool suite = !o->goldenRoot.empty();
         if (!o->report.empty())  // one folder for every scene: checked before any is drawn
             if (const auto problem = render::prepareOutputFolder(o->report, "report folder")) {
@@ -193,6 +291,20 @@ Command addCheckCommand(CLI::App& app) {
             const auto rank = [](int x) { return x == kSystemFailure ? 3 : x == kBadInput ? 2 : x == kDiffer ? 1 : 0; };
             if (rank(s) > rank(status)) status = s;
         };
+        // The command that accepts the frames of `files` as they are drawn now:
+        // the same goldens, pattern, inputs and backend as this run.
+        const auto acceptCommand = [&](const std::vector<std::string>& files, const std::string& updateOption) {
+            std::string command = "versor check";
+            for (const std::string& f : files) command += " " + shellPathWord(shown(f));
+            command += suite ? " --golden-root " + shellPathWord(shown(o->goldenRoot)) : " --golden " + shellPathWord(shown(o->golden));
+            if (o->pattern != "frame_####.png") command += " --pattern " + shellPathWord(shown(o->pattern));
+            for (const std::string& dir : o->input.allowRead) command += " --allow-read " + shellPathWord(shown(dir));
+            if (!o->input.animation.empty()) command += " --animation " + shellPathWord(shown(o->input.animation));
+            if (!o->input.camera.empty()) command += " --camera " + shellPathWord(shown(o->input.camera));
+            if (!o->backend.empty()) command += " --backend " + shellPathWord(shown(o->backend));
+            if (!o->frames.empty()) command += " --frames " + shellPathWord(shown(o->frames));
+            return command + " " + updateOption;
+        };
         for (const std::string& path : scenes) {
             regression::SceneCheck result;
             result.file = path;
@@ -221,6 +333,21 @@ Command addCheckCommand(CLI::App& app) {
             request.goldenDirectory = goldens;
             if (!o->report.empty()) request.reportDirectory = suite ? (fs::path(o->report) / "scenes" / scene->name).string() : o->report;
             request.update = update;
+            request.removeObsolete = removeObsolete;
+            request.allowObsolete = o->allowObsolete;
+            request.maxIgnored = maxIgnored;
+            if (policy) {
+                request.policyMaxIgnored = policy->maxIgnored;
+                const auto violations = scene::policyViolations(*policy, scene->check);
+                if (!violations.empty()) {
+                    for (const scene::Diagnostic& d : violations) std::cerr << scene::format(d) << "\n";
+                    result.line = std::max<std::uint32_t>(1, violations.front().where.line);
+                    notChecked(scene::format(violations.front()) +
+                                   (violations.size() > 1 ? " (and " + std::to_string(violations.size() - 1) + " more)" : ""),
+                               kBadInput, true);
+                    continue;
+                }
+            }
             // Defaults, then the scene's [check] table, then the command line.
             const scene::CheckSettings& c = scene->check;
             const regression::ToleranceOverrides fromScene{c.fail, c.failPercent, c.hardFail, c.meanFail};
@@ -243,13 +370,13 @@ Command addCheckCommand(CLI::App& app) {
             }
             if (frameShard) request.shard = *frameShard;
             std::error_code ec;
-            if (request.frames.empty() && update == regression::UpdateMode::None && !fs::is_directory(goldens, ec)) {
-                notChecked((suite ? "golden folder " : "--golden ") + shown(goldens) +
-                               (fs::exists(goldens, ec) ? ": a file, not a folder"
-                                                        : ": no such folder (use --update missing to make goldens)"),
-                           kBadInput);
+            // A golden folder that is not there fails each frame as "no golden"; one that is a file is bad input.
+            // (With --update, the folder is prepared for writing, which says the same.)
+            if (update == regression::UpdateMode::None && !removeObsolete && fs::exists(goldens, ec) && !fs::is_directory(goldens, ec)) {
+                notChecked((suite ? "golden folder " : "--golden ") + shown(goldens) + ": a file, not a folder", kBadInput);
                 continue;
             }
+            result.acceptCommand = acceptCommand({path}, "--update changed,obsolete");
             try {
                 if (!context) {
                     limitLlvmpipeThreads();
@@ -272,28 +399,33 @@ Command addCheckCommand(CLI::App& app) {
                 continue;
             }
             const regression::CheckOutcome& outcome = result.outcome;
-            if (outcome.frames.empty()) {
-                notChecked(shown(goldens) + " has no goldens for this scene; use --update missing to make them", kBadInput);
-                continue;
-            }
             const std::string prefix = suite ? shown(scene->name) + " " : "";
             for (const regression::FrameCheck& f : outcome.frames) {
                 const bool failed = !f.passed() && !f.updated;
                 if (o->quiet && !failed) continue;
-                std::cout << prefix << "frame " << f.frame << ": "
-                          << (f.goldenMissing ? std::string("no golden ") + f.goldenPath
-                                              : regression::describe(f.comparison, request.tolerances));
+                std::cout << prefix << "frame " << f.frame << ": " << regression::frameMessage(f, request.tolerances);
                 if (f.updated) std::cout << " (golden written)";
                 std::cout << "\n";
             }
             if (!o->quiet) {
                 for (const std::string& w : outcome.written) std::cout << "wrote " << w << "\n";
                 for (const std::string& r : outcome.removed) std::cout << "removed obsolete golden " << r << "\n";
+                if (outcome.manifestWritten)
+                    std::cout << "recorded the goldens in " << shown((fs::path(goldens) / regression::kGoldenManifestName).string()) << "\n";
             }
-            for (const std::string& g : outcome.obsolete)
-                if (!o->quiet && std::find(outcome.removed.begin(), outcome.removed.end(), g) == outcome.removed.end())
-                    std::cout << "obsolete golden (no frame uses it; --update all removes it): " << g << "\n";
-            if (result.failing()) {
+            for (const std::string& p : outcome.recordProblems) std::cout << prefix << "FAIL: " << p << "\n";
+            const std::vector<std::string> obsoleteFailing = outcome.obsoleteFailing();
+            for (const std::string& g : obsoleteFailing)
+                std::cout << prefix << "FAIL: obsolete golden (no frame the scene compares uses it; --update obsolete removes it, "
+                                       "--allow-obsolete lets it be): "
+                          << g << "\n";
+            if (outcome.obsoleteAllowed && !o->quiet)
+                for (const std::string& g : outcome.obsolete) std::cout << prefix << "obsolete golden (allowed): " << g << "\n";
+            if (outcome.anyGoldenUnreadable()) worse(kBadInput);
+            if (!result.passed()) {
+                // A golden that is no image is fixed where it came from (git lfs pull), not accepted over.
+                if (!outcome.anyGoldenUnreadable())
+                    std::cout << prefix << "to accept this scene's frames as they are now: " << result.acceptCommand << "\n";
                 if (const auto note = outcome.environmentNote()) std::cout << prefix << "note: " << *note << "\n";
                 worse(kDiffer);
                 if (!request.reportDirectory.empty()) {
@@ -305,6 +437,35 @@ Command addCheckCommand(CLI::App& app) {
         }
         context.reset();
 
+        // Golden folders whose scene is gone (deleted or renamed): when versor
+        // listed the suite itself, and in one shard only.
+        if (suite && expanded->enumerated && firstShard) {
+            std::set<std::string> sceneNames = names;
+            for (const std::string& file : wholeSuite) sceneNames.insert(fs::path(file).stem().string());
+            for (const std::string& folder : goldenFoldersWithoutScene(o->goldenRoot, sceneNames, pattern->extension())) {
+                regression::SceneCheck orphan;
+                orphan.name = fs::path(folder).filename().string();
+                orphan.file = folder;
+                orphan.orphanFolder = true;
+                orphan.outcome.obsolete = {shown(folder)};
+                orphan.outcome.obsoleteAllowed = o->allowObsolete;
+                orphan.acceptCommand = "rm -r " + shellPathWord(shown(folder));
+                if (o->allowObsolete) {
+                    if (!o->quiet) std::cout << "golden folder with no scene in the suite (allowed): " << shown(folder) << "\n";
+                } else {
+                    std::cout << "FAIL: golden folder with no scene in the suite (its scene was deleted or renamed?): " << shown(folder)
+                              << "\nto accept its removal: " << orphan.acceptCommand << " (or pass --allow-obsolete)\n";
+                    worse(kDiffer);
+                }
+                results.push_back(std::move(orphan));
+            }
+        }
+        std::vector<std::string> failingFiles;
+        for (const regression::SceneCheck& r : results)
+            if (!r.passed() && r.problem.empty() && !r.orphanFolder) failingFiles.push_back(r.file);
+        const std::string acceptAll = failingFiles.empty() ? "" : acceptCommand(failingFiles, "--update changed,obsolete");
+        if (failingFiles.size() > 1) std::cout << "to accept every failing scene as drawn now: " << acceptAll << "\n";
+
         std::size_t frames = 0, failing = 0, failingScenes = 0;
         for (const regression::SceneCheck& r : results) {
             frames += r.outcome.frames.size();
@@ -312,7 +473,7 @@ Command addCheckCommand(CLI::App& app) {
             failingScenes += r.passed() ? 0 : 1;
         }
         if (!o->report.empty()) {
-            if (auto problem = regression::writeReports(o->report, results)) {
+            if (auto problem = regression::writeReports(o->report, results, acceptAll)) {
                 std::cerr << "versor check: error: " << *problem << "\n";
                 worse(kSystemFailure);
             } else if (!o->quiet) {
@@ -322,7 +483,7 @@ Command addCheckCommand(CLI::App& app) {
         const char* actions = std::getenv("GITHUB_ACTIONS");
         const bool github = actions && std::string_view(actions) == "true";
         if (github || !o->summary.empty()) {
-            const std::string markdown = regression::markdownSummary(results);
+            const std::string markdown = regression::markdownSummary(results, acceptAll);
             if (!o->summary.empty())
                 if (auto problem = render::replaceFile(o->summary, markdown)) {
                     std::cerr << "versor check: error: --summary: " << *problem << "\n";
@@ -351,14 +512,7 @@ Command addCheckCommand(CLI::App& app) {
             };
             for (const regression::SceneCheck& r : results) {
                 if (r.passed()) continue;
-                std::string message;
-                if (!r.problem.empty()) message = "not checked: " + r.problem;
-                else {
-                    message = std::to_string(r.failing()) + " of " + std::to_string(r.outcome.frames.size()) + " frames fail";
-                    if (const regression::FrameCheck* w = r.worstFailure())
-                        message += "; worst, frame " + std::to_string(w->frame) + ": " +
-                                   (w->goldenMissing ? "no golden" : regression::describe(w->comparison, r.tolerances));
-                }
+                const std::string message = regression::failureSummary(r);
                 std::cout << "::error file=" << property(r.file) << ",line=" << r.line << ",title=versor check " << property(r.name)
                           << "::" << data(message) << "\n";
             }

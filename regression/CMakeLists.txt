@@ -2,6 +2,7 @@
 versor_add_library(regression
   SOURCES
     src/golden_check.cpp
+    src/golden_manifest.cpp
     src/image_compare.cpp
     src/pixel_partition.cpp
     src/report.cpp

@@ -29,6 +29,7 @@ versor_add_library(scene
   SOURCES
     src/animation.cpp
     src/builtin_meshes.cpp
+    src/check_policy.cpp
     src/diagnostics.cpp
     src/easing.cpp
     src/file_access.cpp

@@ -4,8 +4,13 @@
 #include <atomic>
 #include <cctype>
 #include <filesystem>
+#include <iterator>
+#include <map>
 #include <set>
 
+#include "number_text.hpp"
+#include "versor/regression/golden_manifest.hpp"
+#include "versor/render/content_hash.hpp"
 #include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/safe_files.hpp"
@@ -33,27 +38,53 @@ Environment environmentOf(const std::string& imagePath) {
     return image ? environmentOf(*image) : Environment{};
 }
 
+std::vector<std::string> CheckOutcome::obsoleteFailing() const {
+    std::vector<std::string> left;
+    if (obsoleteAllowed) return left;
+    for (const std::string& o : obsolete)
+        if (std::find(removed.begin(), removed.end(), o) == removed.end()) left.push_back(o);
+    return left;
+}
+
 bool CheckOutcome::allPassed() const {
-    return std::all_of(frames.begin(), frames.end(), [](const FrameCheck& f) { return f.passed() || f.updated; });
+    return recordProblems.empty() && obsoleteFailing().empty() &&
+           std::all_of(frames.begin(), frames.end(), [](const FrameCheck& f) { return f.passed() || f.updated; });
+}
+
+bool CheckOutcome::anyGoldenUnreadable() const {
+    return std::any_of(frames.begin(), frames.end(), [](const FrameCheck& f) { return f.goldenUnreadable() && !f.updated; });
 }
 
 std::optional<std::string> CheckOutcome::environmentNote() const {
     for (const FrameCheck& f : frames) {
         if (f.passed() || f.updated || f.goldenMissing || f.comparison.verdict == Verdict::Unreadable) continue;
-        if (f.goldenEnvironment == environment)
-            return "the goldens were made in this same environment (" + environment.describe() +
-                   "): what changed is the scene or how versor draws it";
-        return "the goldens were made in another environment (" + f.goldenEnvironment.describe() + "); this run uses " +
-               environment.describe() + ". A different renderer or Mesa release moves pixels: make goldens where they are checked";
+        if (!f.comparison.passed() || f.comparison.verdict == Verdict::Mismatch) {
+            if (!f.goldenEnvironment.recorded())
+                return "the golden carries no environment record (no versor metadata" +
+                       (f.goldenEnvironment.software.empty() ? std::string() : "; its software: " + f.goldenEnvironment.software) +
+                       "): it was re-saved by another tool, or not made by versor; this run uses " + environment.describe();
+            if (f.goldenEnvironment == environment)
+                return "the goldens were made in this same environment (" + environment.describe() +
+                       "): what changed is the scene or how versor draws it";
+            return "the goldens were made in another environment (" + f.goldenEnvironment.describe() + "); this run uses " +
+                   environment.describe() + ". A different renderer or Mesa release moves pixels: make goldens where they are checked";
+        }
     }
     return std::nullopt;
 }
 
-std::vector<std::int64_t> sampleFrames(std::int64_t n) {
-    std::vector<std::int64_t> frames = {0, n / 3, (2 * n) / 3, n - 1};
-    std::sort(frames.begin(), frames.end());
-    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
-    return frames;
+std::string whatIsNotAnImage(const std::string& path, const std::string& error) {
+    std::string readError;
+    const auto head = scene::readWholeFile(path, render::kMaxImageFileBytes, readError);
+    if (!head) return error;
+    const std::string_view bytes(*head);
+    if (bytes.empty()) return "an empty file (0 bytes), not an image";
+    if (bytes.substr(0, 40).find("version https://git-lfs.github.com/spec/") == 0)
+        return "a Git LFS pointer, not the image: run git lfs pull (and check out the goldens' LFS objects in CI)";
+    const bool text = std::all_of(bytes.begin(), bytes.begin() + std::ptrdiff_t(std::min<std::size_t>(bytes.size(), 4096)),
+                                  [](char c) { return c == '\n' || c == '\r' || c == '\t' || (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f); });
+    if (text) return "a text file, not an image";
+    return "not an image versor can read (cut short, or of another format): " + error;
 }
 
 namespace {
@@ -83,12 +114,22 @@ render::ImageFile readFrame(const fs::path& path) {
     if (!image) throw render::RenderError("cannot read back the frame just rendered: " + error);
     return std::move(*image);
 }
+
+// The frames the scene compares: its [check] frames, or every frame.
+std::vector<std::int64_t> framesTheSceneCompares(const scene::Scene& scene) {
+    if (scene.check.frames) return *scene.check.frames;
+    std::vector<std::int64_t> all(std::size_t(std::max<std::int64_t>(scene.output.frameCount, 0)));
+    for (std::size_t f = 0; f < all.size(); ++f) all[f] = std::int64_t(f);
+    return all;
+}
+
 // Files with the pattern's extension in the golden folder that no frame of
-// the scene has as its name. Other files (a README) are left alone.
-void findObsolete(const fs::path& goldens, const scene::Scene& scene, const render::FramePattern& pattern, bool remove,
-                  CheckOutcome& outcome) {
+// `compared` has as its name. Other files (a README, the manifest) are left alone.
+std::vector<fs::path> obsoleteGoldens(const fs::path& goldens, const std::vector<std::int64_t>& compared,
+                                      const render::FramePattern& pattern) {
     std::error_code ec;
-    if (!fs::is_directory(goldens, ec)) return;
+    std::vector<fs::path> found;
+    if (!fs::is_directory(goldens, ec)) return found;
     std::set<fs::path> candidates;
     for (fs::directory_iterator it(goldens, ec), end; !ec && it != end; it.increment(ec)) {
         std::string ext = it->path().extension().string();
@@ -96,38 +137,139 @@ void findObsolete(const fs::path& goldens, const scene::Scene& scene, const rend
         std::error_code typeError;
         if (ext == pattern.extension() && !it->is_directory(typeError)) candidates.insert(it->path().filename());
     }
-    // Each frame's name crosses one off: a sequence is walked once, and no
-    // further than there are files left to explain.
-    for (std::int64_t f = 0; f < scene.output.frameCount && !candidates.empty(); ++f) candidates.erase(pattern.fileName(f));
-    std::vector<fs::path> found;
-    for (const fs::path& name : candidates) found.push_back(goldens / name);
     if (ec) throw render::RenderError("cannot list the golden folder " + shown(goldens) + ": " + ec.message());
-    std::sort(found.begin(), found.end());
-    for (const fs::path& p : found) {
-        outcome.obsolete.push_back(shown(p));
-        if (!remove) continue;
-        if (!fs::remove(p, ec) && ec) throw render::RenderError("cannot remove the obsolete golden " + shown(p) + ": " + ec.message());
-        outcome.removed.push_back(shown(p));
+    // Each compared frame's name crosses one off: the frames are walked once,
+    // and no further than there are files left to explain.
+    for (std::size_t i = 0; i < compared.size() && !candidates.empty(); ++i) candidates.erase(pattern.fileName(compared[i]));
+    for (const fs::path& name : candidates) found.push_back(goldens / name);
+    return found;
+}
+
+// The share of a frame's pixels its partition leaves out, judged against
+// the policy (bad input) and --max-ignored (a failing frame).
+void judgeIgnoredShare(const CheckRequest& request, const PixelPartition& partition, FrameCheck& check) {
+    Comparison& c = check.comparison;
+    const std::int64_t total = c.compared + c.ignored;
+    if (c.ignored == 0 || total == 0) return;
+    const double share = double(c.ignored) / double(total);
+    std::string by;
+    for (const std::string& name : partition.ignoredBy) by += (by.empty() ? "" : ", ") + name;
+    const std::string percent = detail::significant(100 * share, 3) + "%";
+    if (request.policyMaxIgnored && share > *request.policyMaxIgnored)
+        throw render::UnsupportedRequest(scene::format(
+            {scene::Severity::Error, partition.firstIgnoredAt, "check",
+             "frame " + std::to_string(check.frame) + " leaves out " + percent + " of its pixels (" + by +
+                 "), more than the CI policy allows (max_ignored = " + detail::significant(*request.policyMaxIgnored, 3) + ")"}));
+    std::string why;
+    if (c.compared == 0) why = "compares no pixel at all: every pixel is ignored by " + by;
+    else if (share > request.maxIgnored)
+        why = "ignores " + percent + " of its pixels, more than --max-ignored " + detail::significant(request.maxIgnored, 3) +
+              " allows, by " + by;
+    if (why.empty()) return;
+    c.message = why + (c.message.empty() ? "" : "; " + c.message);
+    c.verdict = Verdict::Fail;
+}
+
+// Compares frame `check.frame`'s golden with the frame just drawn, and the
+// golden's bytes with what the manifest records.
+void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, bool scratch, const MaskImages& masks,
+                       const std::optional<GoldenManifest>& manifest, FrameCheck& check) {
+    // A golden is read only as the file in the golden folder: a symlink
+    // there fails the check (and --update changed replaces it).
+    std::string error;
+    const auto golden = render::readImageFile(check.goldenPath, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    if (!golden) {
+        check.comparison.verdict = Verdict::Unreadable;
+        check.comparison.message = "the golden " + shown(check.goldenPath) + " is " + whatIsNotAnImage(check.goldenPath, error);
+        return;
     }
+    if (manifest) {
+        const auto entry = manifest->goldens.find(check.frame);
+        if (entry == manifest->goldens.end()) {
+            check.recordProblem = std::string("the golden is not recorded in ") + kGoldenManifestName +
+                                  " (added by hand? --update records the goldens it writes or finds passing)";
+        } else {
+            std::string hashError;
+            const auto hash = render::hashFile(check.goldenPath, hashError);
+            if (!hash) throw render::RenderError("cannot read the golden: " + hashError);
+            if (*hash != entry->second.hash)
+                check.recordProblem = std::string("the golden's bytes are not those ") + kGoldenManifestName +
+                                      " records (replaced since --update wrote it?)";
+        }
+    }
+    const render::ImageFile actual = readFrame(check.actualPath);
+    const PixelPartition partition =
+        partitionFor(request.pixels, request.tolerances, check.frame, actual.width, actual.height, masks);
+    check.comparison = compareImages(*golden, actual, partition);
+    check.goldenEnvironment = environmentOf(*golden);
+    const bool comparable = check.comparison.verdict == Verdict::Pass || check.comparison.verdict == Verdict::Fail;
+    if (comparable || check.comparison.verdict == Verdict::Exact) judgeIgnoredShare(request, partition, check);
+    if (!scratch && comparable) {
+        const fs::path diff = (diffDir / check.fileName).replace_extension(".png");
+        if (const auto problem = writeDifferenceImage(*golden, actual, diff.string(), &partition)) throw render::RenderError(*problem);
+        check.diffPath = diff.string();
+    }
+}
+
+// The manifest after an --update run: the goldens it wrote, those it
+// compared and found passing, and the records of frames it did not compare
+// whose files are still there. A golden that failed and was not rewritten
+// keeps the record it had (or none), so it fails again next time.
+GoldenManifest updatedManifest(const scene::Scene& scene, const render::FramePattern& pattern, const std::string& patternText,
+                               const fs::path& goldens, const std::vector<std::int64_t>& sceneFrames,
+                               const std::optional<GoldenManifest>& before, const CheckOutcome& outcome) {
+    GoldenManifest m;
+    m.scene = scene.name;
+    m.frameCount = scene.output.frameCount;
+    m.pattern = patternText;
+    std::map<std::int64_t, const FrameCheck*> checked;
+    for (const FrameCheck& f : outcome.frames) checked[f.frame] = &f;
+    for (const std::int64_t frame : sceneFrames) {
+        const fs::path path = goldens / pattern.fileName(frame);
+        const auto it = checked.find(frame);
+        const bool vouched = it != checked.end() && (it->second->updated || (!it->second->goldenMissing && it->second->comparison.passed()));
+        if (vouched) {
+            std::string error;
+            const auto hash = render::hashFile(path, error);
+            if (!hash) throw render::RenderError("cannot read the golden to record it: " + error);
+            m.goldens[frame] = {pattern.fileName(frame), *hash};
+        } else if (before) {
+            const auto old = before->goldens.find(frame);
+            if (old != before->goldens.end() && old->second.fileName == pattern.fileName(frame) && present(path))
+                m.goldens[frame] = old->second;
+        }
+    }
+    return m;
 }
 }  // namespace
 
 CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     const fs::path goldens(request.goldenDirectory);
     const render::FramePattern& pattern = request.render.pattern;
-    std::vector<std::int64_t> frames = request.frames;
-    if (frames.empty()) {
-        for (std::int64_t f = 0; f < scene.output.frameCount; ++f)
-            if (present(goldens / pattern.fileName(f))) frames.push_back(f);
-        if (frames.empty() && request.update != UpdateMode::None) frames = sampleFrames(scene.output.frameCount);
+    const std::vector<std::int64_t> sceneFrames = framesTheSceneCompares(scene);
+    std::vector<std::int64_t> frames = sceneFrames;
+    if (!request.frames.empty()) {
+        std::vector<std::int64_t> narrowed;
+        std::set_intersection(sceneFrames.begin(), sceneFrames.end(), request.frames.begin(), request.frames.end(),
+                              std::back_inserter(narrowed));
+        if (narrowed.empty())
+            throw render::UnsupportedRequest("--frames " + scene::frameListText(request.frames) +
+                                             " selects none of the frames the scene compares ([check] frames = \"" +
+                                             scene::printable(scene.check.framesText, 200) + "\")");
+        frames = std::move(narrowed);
     }
     const auto [first, end] = scene::shardBounds(frames.size(), request.shard);
     frames = std::vector<std::int64_t>(frames.begin() + std::ptrdiff_t(first), frames.begin() + std::ptrdiff_t(end));
 
+    std::string manifestError;
+    const std::optional<GoldenManifest> manifest = readGoldenManifest(goldens, manifestError);
+    if (!manifestError.empty()) throw render::UnsupportedRequest(manifestError);
+
     // Every folder that will be written is ready before anything is drawn.
     // Frames are rendered into the report (so it can show them) or a private
     // scratch folder.
-    if (request.update != UpdateMode::None) prepare(goldens, "golden folder");
+    const bool updating = request.update != UpdateMode::None || request.removeObsolete;
+    if (updating) prepare(goldens, "golden folder");
     const bool scratch = request.reportDirectory.empty();
     fs::path actualDir, diffDir;
     if (scratch) {
@@ -165,11 +307,13 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     const std::atomic<bool> never{false};
     CheckOutcome outcome;
     outcome.sequenceLength = scene.output.frameCount;
+    outcome.obsoleteAllowed = request.allowObsolete;
     if (!frames.empty()) {
         const render::RenderReport report = render::renderSequence(scene, renderRequest, {}, never);
         outcome.environment = {request.render.software, report.glRenderer, report.glVersion};
     }
 
+    bool anyGolden = false;
     for (const std::int64_t f : frames) {
         FrameCheck check;
         check.frame = f;
@@ -177,30 +321,10 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         check.goldenPath = (goldens / check.fileName).string();
         check.actualPath = (actualDir / check.fileName).string();
         check.goldenMissing = !present(check.goldenPath);
-        if (!check.goldenMissing) {
-            // A golden is read only as the file in the golden folder: a symlink
-            // there fails the check (and --update changed replaces it).
-            std::string error;
-            const auto golden =
-                render::readImageFile(check.goldenPath, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
-            if (!golden) {
-                check.comparison.verdict = Verdict::Unreadable;
-                check.comparison.message = "the golden: " + error;
-            } else {
-                const render::ImageFile actual = readFrame(check.actualPath);
-                const PixelPartition partition =
-                    partitionFor(request.pixels, request.tolerances, f, actual.width, actual.height, masks);
-                check.comparison = compareImages(*golden, actual, partition);
-                check.goldenEnvironment = environmentOf(*golden);
-                const bool comparable = check.comparison.verdict == Verdict::Pass || check.comparison.verdict == Verdict::Fail;
-                if (!scratch && comparable) {
-                    const fs::path diff = (diffDir / check.fileName).replace_extension(".png");
-                    if (const auto problem = writeDifferenceImage(*golden, actual, diff.string(), &partition))
-                        throw render::RenderError(*problem);
-                    check.diffPath = diff.string();
-                }
-            }
-        }
+        anyGolden = anyGolden || !check.goldenMissing;
+        if (check.goldenMissing && manifest && manifest->goldens.count(f))
+            check.recordProblem = std::string(kGoldenManifestName) + " lists this golden, and it is gone";
+        if (!check.goldenMissing) compareWithGolden(request, diffDir, scratch, masks, manifest, check);
         const bool write = request.update == UpdateMode::All ||
                            (request.update == UpdateMode::Missing && check.goldenMissing) ||
                            (request.update == UpdateMode::Changed && !check.passed());  // a missing golden fails too
@@ -217,7 +341,39 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         }
         outcome.frames.push_back(std::move(check));
     }
-    findObsolete(goldens, scene, pattern, request.update == UpdateMode::All, outcome);
+
+    // The folder as a whole: goldens the manifest lists that are gone (of
+    // frames not compared in this run), and a folder of goldens with no manifest.
+    if (manifest) {
+        std::set<std::int64_t> checked(frames.begin(), frames.end());
+        for (const auto& [frame, entry] : manifest->goldens)
+            if (!checked.count(frame) && !present(goldens / entry.fileName))
+                outcome.recordProblems.push_back(shown(goldens / entry.fileName) + ": " + kGoldenManifestName +
+                                                 " lists this golden, and it is gone");
+    } else if (anyGolden) {
+        outcome.recordProblems.push_back(shown(goldens) + " has goldens but no " + kGoldenManifestName +
+                                         " recording them: `--update missing` records those that pass");
+    }
+
+    for (const fs::path& p : obsoleteGoldens(goldens, sceneFrames, pattern)) {
+        outcome.obsolete.push_back(shown(p));
+        if (!request.removeObsolete) continue;
+        std::error_code ec;
+        if (!fs::remove(p, ec) && ec) throw render::RenderError("cannot remove the obsolete golden " + shown(p) + ": " + ec.message());
+        outcome.removed.push_back(shown(p));
+    }
+
+    if (updating) {
+        const GoldenManifest next =
+            updatedManifest(scene, pattern, pattern.text(), goldens, sceneFrames, manifest, outcome);
+        if (const auto problem = writeGoldenManifest(goldens, next)) throw render::RenderError(*problem);
+        outcome.manifestWritten = true;
+        // The manifest now records what this run vouched for; what it could
+        // not vouch for fails on as it did.
+        outcome.recordProblems.clear();
+        for (FrameCheck& f : outcome.frames)
+            if (next.goldens.count(f.frame) && (f.updated || f.comparison.passed())) f.recordProblem.clear();
+    }
     return outcome;
 }
 

@@ -93,6 +93,10 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
         const std::uint16_t label = partition.at(p);
         if (label == PixelPartition::kIgnored || label >= figures.size()) {
             ++c.ignored;
+            // Not judged, but "exact" must still mean every pixel equal.
+            const auto begin = std::ptrdiff_t(p * n), end = std::ptrdiff_t((p + 1) * n);
+            const bool same = std::equal(reference.pixels.begin() + begin, reference.pixels.begin() + end, actual.pixels.begin() + begin);
+            c.ignoredDiffering += same ? 0 : 1;
             continue;
         }
         PartFigures& f = figures[label];
@@ -109,7 +113,8 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
         }
         f.differing += differs;
     }
-    if (storedSame) {
+    c.compared = std::int64_t(pixelCount) - c.ignored;
+    if (storedSame && c.ignoredDiffering == 0) {
         c.verdict = Verdict::Exact;
         return c;
     }
@@ -223,9 +228,22 @@ std::optional<std::string> writeDifferenceImage(const std::string& reference, co
     return writeDifferenceImage(*a, *b, output);
 }
 
+namespace {
+// "69,600 px compared, 7,200 px (9.38%) ignored", when any pixel was left out.
+std::string pixelsCounted(const Comparison& c) {
+    if (c.ignored == 0) return "";
+    const double total = double(c.compared + c.ignored);
+    std::string text = detail::grouped(c.compared) + " px compared, " + detail::grouped(c.ignored) + " px (" +
+                       detail::significant(100.0 * double(c.ignored) / total, 3) + "%) ignored";
+    if (c.ignoredDiffering) text += ", of which " + detail::grouped(c.ignoredDiffering) + " differ";
+    return text;
+}
+}  // namespace
+
 std::string describe(const Comparison& c, const Tolerances& t) {
+    const std::string counted = pixelsCounted(c);
     switch (c.verdict) {
-        case Verdict::Exact: return "exact";
+        case Verdict::Exact: return counted.empty() ? "exact" : "exact: every pixel equal; " + counted;
         case Verdict::Unreadable:
         case Verdict::Mismatch: return "FAIL: " + c.message;
         case Verdict::Pass:
@@ -235,6 +253,7 @@ std::string describe(const Comparison& c, const Tolerances& t) {
                           std::to_string(c.maxY) + "), mean " + detail::significant(c.meanError, 3) + ", " +
                           std::to_string(c.differing) + " pixels (" + detail::significant(c.differingPercent, 3) + "%" +
                           ") differ by more than " + detail::significant(t.fail, 4);
+    if (!counted.empty()) figures += "; " + counted;
     return c.verdict == Verdict::Pass ? "pass: " + figures : "FAIL: " + c.message + " [" + figures + "]";
 }
 

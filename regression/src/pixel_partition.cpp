@@ -34,6 +34,12 @@ std::string nameOf(const scene::CheckRegion& r) {
     return r.source.path + " (" + r.source.where.file + ":" + std::to_string(r.source.where.line) + ")";
 }
 
+void noteIgnoring(PixelPartition& p, const scene::CheckSource& source) {
+    if (p.ignoredBy.empty()) p.firstIgnoredAt = source.where;
+    p.ignoredBy.push_back(source.path + " (" + source.where.file + ":" + std::to_string(source.where.line) + ":" +
+                          std::to_string(source.where.column) + ")");
+}
+
 void paintRect(PixelPartition& p, const scene::PixelRect& r, std::uint16_t label) {
     const std::int64_t w = p.width, h = p.height;
     const std::int64_t x0 = std::clamp<std::int64_t>(r.x, 0, w), x1 = std::clamp<std::int64_t>(r.x + r.width, 0, w);
@@ -75,7 +81,8 @@ PixelPartition partitionFor(const scene::CheckSettings& pixels, const Tolerances
     for (const scene::CheckRegion& r : pixels.regions) {
         if (!r.appliesTo(frame)) continue;
         std::uint16_t label = PixelPartition::kIgnored;
-        if (!r.ignore) {
+        if (r.ignore) noteIgnoring(p, r.source);
+        else {
             label = std::uint16_t(p.parts.size());
             p.parts.push_back({nameOf(r), ToleranceOverrides{r.fail, r.failPercent, r.hardFail, r.meanFail}.over(base)});
         }
@@ -84,8 +91,14 @@ PixelPartition partitionFor(const scene::CheckSettings& pixels, const Tolerances
         else std::fill(p.partOf.begin(), p.partOf.end(), label);
     }
     // Ignoring wins over every region: what the scene says not to compare is never compared.
-    for (const scene::PixelRect& r : pixels.ignore) paintRect(p, r, PixelPartition::kIgnored);
-    if (!pixels.ignoreMask.empty()) paintMask(p, maskOf(pixels.ignoreMask), PixelPartition::kIgnored);
+    for (std::size_t i = 0; i < pixels.ignore.size(); ++i) {
+        paintRect(p, pixels.ignore[i], PixelPartition::kIgnored);
+        if (i < pixels.ignoreSources.size()) noteIgnoring(p, pixels.ignoreSources[i]);
+    }
+    if (!pixels.ignoreMask.empty()) {
+        paintMask(p, maskOf(pixels.ignoreMask), PixelPartition::kIgnored);
+        noteIgnoring(p, pixels.ignoreMaskSource);
+    }
     return p;
 }
 

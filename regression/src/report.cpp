@@ -10,7 +10,6 @@
 #include <string_view>
 
 #include "number_text.hpp"
-#include "versor/scene/file_access.hpp"
 #include "versor/render/image_file.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
@@ -59,6 +58,7 @@ std::string dataUri(const std::string& path) {
 
 std::string statusOf(const FrameCheck& f) {
     if (f.goldenMissing) return f.updated ? "new golden" : "no golden";
+    if (!f.recordProblem.empty() && !f.updated) return "fail";
     switch (f.comparison.verdict) {
         case Verdict::Exact: return "exact";
         case Verdict::Pass: return "pass";
@@ -118,12 +118,30 @@ table.suite th, table.suite td { border: 1px solid #d5d8de; padding: 4px 10px; t
 table.suite td.num { text-align: right; font-family: ui-monospace, monospace; }
 table.suite tr.fail td:first-child { border-left: 4px solid #d93b3b; } table.suite tr.pass td:first-child { border-left: 4px solid #2e9e5b; }
 .scene { margin: 28px 0 0; } .scene > h2 { font-size: 18px; margin: 0 0 6px; }
+.accept { font-size: 13px; margin: 6px 0 12px; } .accept code { background: #eef0f3; padding: 2px 6px; border-radius: 3px; word-break: break-all; }
+.accept button { margin-left: 6px; cursor: pointer; }
+.folder-problem { background: #fde8e8; border-left: 4px solid #d93b3b; padding: 8px 12px; margin: 0 0 12px; }
 .problem { background: #fde8e8; border-left: 4px solid #d93b3b; padding: 8px 12px; font-family: ui-monospace, monospace; white-space: pre-wrap; }
 body.failures-only .passing, body.failures-only section.exact, body.failures-only section.pass,
 body.failures-only section.updated { display: none; }
 )css";
 
 constexpr const char* kScript = R"js(
+for (const button of document.querySelectorAll('button.copy')) {
+  button.addEventListener('click', () => {
+    const text = button.dataset.command, done = () => { button.textContent = 'copied'; setTimeout(() => { button.textContent = 'copy'; }, 1500); };
+    if (navigator.clipboard && window.isSecureContext) navigator.clipboard.writeText(text).then(done);
+    else {
+      const area = document.createElement('textarea');
+      area.value = text;
+      document.body.appendChild(area);
+      area.select();
+      document.execCommand('copy');
+      area.remove();
+      done();
+    }
+  });
+}
 const only = document.getElementById('failures-only');
 if (only) {
   const apply = () => document.body.classList.toggle('failures-only', only.checked);
@@ -272,6 +290,28 @@ std::string heatLegend(const Tolerances& t) {
 }
 }  // namespace
 
+std::string frameMessage(const FrameCheck& f, const Tolerances& t) {
+    if (f.goldenMissing) return "no golden " + f.goldenPath + (f.recordProblem.empty() ? "" : " (" + f.recordProblem + ")");
+    if (!f.recordProblem.empty()) return "FAIL: " + f.recordProblem + " (its pixels: " + describe(f.comparison, t) + ")";
+    return describe(f.comparison, t);
+}
+
+std::string failureSummary(const SceneCheck& s) {
+    if (!s.problem.empty()) return "not checked: " + s.problem;
+    if (s.orphanFolder) return s.outcome.obsoleteAllowed ? "" : "golden folder with no scene in the suite: " + s.file;
+    std::string message;
+    const auto add = [&](const std::string& m) { message += (message.empty() ? "" : "; ") + m; };
+    if (s.failing()) {
+        add(std::to_string(s.failing()) + " of " + std::to_string(s.outcome.frames.size()) + " frames fail");
+        if (const FrameCheck* w = s.worstFailure()) add("worst, frame " + std::to_string(w->frame) + ": " + frameMessage(*w, s.tolerances));
+    }
+    for (const std::string& p : s.outcome.recordProblems) add(p);
+    const auto obsolete = s.outcome.obsoleteFailing();
+    if (!obsolete.empty())
+        add(std::to_string(obsolete.size()) + (obsolete.size() == 1 ? " obsolete golden: " : " obsolete goldens, the first: ") + obsolete.front());
+    return message;
+}
+
 std::size_t SceneCheck::failing() const {
     std::size_t n = 0;
     for (const FrameCheck& f : outcome.frames) n += (f.passed() || f.updated) ? 0 : 1;
@@ -333,8 +373,10 @@ std::vector<const SceneCheck*> failuresFirst(const std::vector<SceneCheck>& scen
     return order;
 }
 
-std::string frameMessage(const FrameCheck& f, const Tolerances& t) {
-    return f.goldenMissing ? "no golden " + f.goldenPath : describe(f.comparison, t);
+// A command to paste, with a button that copies it.
+std::string commandBlock(const std::string& label, const std::string& command) {
+    return "<p class=\"accept\">" + escape(label) + " <code>" + escape(command) +
+           "</code> <button type=\"button\" class=\"copy\" data-command=\"" + escape(command) + "\">copy</button></p>\n";
 }
 
 void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t index, bool alone) {
@@ -347,6 +389,17 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         html << "<p class=\"problem\">" << escape(scene.problem) << "</p></div>\n";
         return;
     }
+    if (scene.orphanFolder) {
+        html << "<p class=\"" << (outcome.obsoleteAllowed ? "note" : "folder-problem") << "\">A golden folder with no scene in the suite"
+             << (outcome.obsoleteAllowed ? " (allowed by --allow-obsolete)" : ": its scene was deleted or renamed, and its goldens check nothing")
+             << ".</p>\n";
+        if (!outcome.obsoleteAllowed) html << commandBlock("To accept its removal:", scene.acceptCommand);
+        html << "</div>\n";
+        return;
+    }
+    for (const std::string& p : outcome.recordProblems) html << "<p class=\"folder-problem\">" << escape(p) << "</p>\n";
+    if (!scene.passed() && !scene.acceptCommand.empty())
+        html << commandBlock("To accept this scene's frames as drawn now:", scene.acceptCommand);
     // A failing scene opens with its checked frames at a glance, before the figures.
     if (!scene.passed() && !scene.sheetPath.empty())
         html << "<figure class=\"sheet\"><img alt=\"contact sheet of the checked frames\" src=\"" << dataUri(scene.sheetPath)
@@ -367,7 +420,9 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
          << ".</p>\n";
     if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << escape(*note) << "</p>\n";
     if (!outcome.obsolete.empty()) {
-        html << "<p class=\"note\">Obsolete goldens (no frame of the scene uses them; <code>--update all</code> removes them):";
+        const bool fails = !outcome.obsoleteFailing().empty();
+        html << "<p class=\"" << (fails ? "folder-problem" : "note") << "\">Obsolete goldens (no frame the scene compares uses them; "
+             << (fails ? "they fail the check; <code>--update obsolete</code> removes them" : "allowed by --allow-obsolete") << "):";
         for (const std::string& o : outcome.obsolete) html << " <code>" << escape(o) << "</code>";
         html << "</p>\n";
     }
@@ -398,7 +453,7 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         html << "<section id=\"" << anchor(f) << "\" class=\"" << cssClass(f) << "\"><h2>frame "
              << f.frame << " (" << escape(f.fileName) << ")<span class=\"badge " << cssClass(f) << "\">" << statusOf(f)
              << "</span></h2>\n";
-        html << "<p class=\"figures\">" << escape(f.goldenMissing ? "no golden to compare with" : describe(f.comparison, t))
+        html << "<p class=\"figures\">" << escape(f.goldenMissing ? "no golden to compare with" : frameMessage(f, t))
              << "</p>\n<div class=\"images\">";
         // A passing frame keeps its images a click away: the page is about what failed.
         const bool fold = f.passed() || f.updated;
@@ -432,7 +487,8 @@ std::vector<SceneCheck> suiteOfOne(const std::string& sceneName, const CheckOutc
 }
 }  // namespace
 
-std::optional<std::string> writeReports(const std::string& directory, const std::vector<SceneCheck>& scenes) {
+std::optional<std::string> writeReports(const std::string& directory, const std::vector<SceneCheck>& scenes,
+                                        const std::string& acceptAll) {
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(directory, ec);
@@ -450,6 +506,7 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
          << kStyle << "</style></head><body>\n<h1>" << escape(title) << "</h1>\n<p class=\"summary\">" << scenes.size()
          << (scenes.size() == 1 ? " scene, " : " scenes, ") << failingScenes << " failing; " << frames << " frames checked, "
          << failing << " failing.</p>\n";
+    if (!acceptAll.empty()) html << commandBlock("To accept every failing scene as drawn now:", acceptAll);
     html << "<table class=\"suite\"><tr><th>scene</th><th>frames checked</th><th>failing</th><th>worst max error</th>"
             "<th>worst mean error</th><th>worst % differing</th></tr>\n";
     const std::vector<const SceneCheck*> order = failuresFirst(scenes);
@@ -457,8 +514,10 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     for (const SceneCheck* s : order) {
         html << "<tr class=\"" << (s->passed() ? "pass passing" : "fail") << "\"><td><a href=\"#scene-" << indexOf(s) << "\">"
              << escape(s->name) << "</a></td>";
-        if (!s->problem.empty()) {
-            html << "<td colspan=\"5\">not checked: " << escape(s->problem) << "</td></tr>\n";
+        if (!s->problem.empty() || s->orphanFolder) {
+            html << "<td colspan=\"5\">" << escape(s->orphanFolder ? (s->passed() ? "golden folder with no scene (allowed)" : failureSummary(*s))
+                                                                 : "not checked: " + s->problem)
+                 << "</td></tr>\n";
             continue;
         }
         html << "<td class=\"num\">" << s->outcome.frames.size() << "</td><td class=\"num\">" << s->failing()
@@ -481,11 +540,27 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     return writeReports(directory, suiteOfOne(sceneName, outcome, t));
 }
 
+namespace {
+// What fails a scene's golden folder as a whole (its manifest's problems, obsolete
+// goldens, a folder with no scene), one item a line; empty when nothing does.
+std::vector<std::string> folderProblems(const SceneCheck& s) {
+    std::vector<std::string> problems = s.outcome.recordProblems;
+    for (const std::string& o : s.outcome.obsoleteFailing())
+        problems.push_back(s.orphanFolder ? "golden folder with no scene in the suite (its scene was deleted or renamed): " + o
+                                          : "obsolete golden (no frame the scene compares uses it): " + o);
+    return problems;
+}
+// A scene has a "golden folder" test case when its folder was judged: always
+// for an orphan folder, and whenever anything about the folder fails.
+bool hasFolderCase(const SceneCheck& s) { return s.orphanFolder || !folderProblems(s).empty(); }
+}  // namespace
+
 std::string junitXml(const std::vector<SceneCheck>& scenes) {
     std::size_t tests = 0, failures = 0, errors = 0;
     for (const SceneCheck& s : scenes) {
-        tests += s.problem.empty() ? s.outcome.frames.size() : 0;
-        failures += s.failing();
+        const bool folderFails = !folderProblems(s).empty();
+        tests += s.problem.empty() ? s.outcome.frames.size() + (hasFolderCase(s) ? 1 : 0) : 0;
+        failures += s.failing() + (folderFails ? 1 : 0);
         errors += s.problem.empty() ? 0 : 1;
     }
     std::ostringstream xml;
@@ -500,8 +575,9 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
                 << "</error>\n    </testcase>\n  </testsuite>\n";
             continue;
         }
-        xml << "  <testsuite name=\"" << name << "\" tests=\"" << s.outcome.frames.size() << "\" failures=\"" << s.failing()
-            << "\">\n";
+        const std::vector<std::string> problems = folderProblems(s);
+        xml << "  <testsuite name=\"" << name << "\" tests=\"" << s.outcome.frames.size() + (hasFolderCase(s) ? 1 : 0)
+            << "\" failures=\"" << s.failing() + (problems.empty() ? 0 : 1) << "\">\n";
         const auto note = s.outcome.environmentNote();
         for (const FrameCheck& f : s.outcome.frames) {
             xml << "    <testcase classname=\"versor.check." << name << "\" name=\"frame " << f.frame << " ("
@@ -513,7 +589,19 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
             const std::string message = frameMessage(f, s.tolerances);
             xml << ">\n      <failure message=\"" << escape(message) << "\">" << escape(message);
             if (note) xml << "\n" << escape(*note);
+            if (!s.acceptCommand.empty()) xml << "\nto accept: " << escape(s.acceptCommand);
             xml << "</failure>\n    </testcase>\n";
+        }
+        if (hasFolderCase(s)) {
+            xml << "    <testcase classname=\"versor.check." << name << "\" name=\"golden folder\"";
+            if (problems.empty()) xml << "/>\n";
+            else {
+                std::string all;
+                for (const std::string& p : problems) all += (all.empty() ? "" : "\n") + p;
+                xml << ">\n      <failure message=\"" << escape(problems.front()) << "\">" << escape(all);
+                if (!s.acceptCommand.empty()) xml << "\nto accept: " << escape(s.acceptCommand);
+                xml << "</failure>\n    </testcase>\n";
+            }
         }
         xml << "  </testsuite>\n";
     }
@@ -525,7 +613,7 @@ std::string junitXml(const std::string& sceneName, const CheckOutcome& outcome, 
     return junitXml(suiteOfOne(sceneName, outcome, t));
 }
 
-std::string markdownSummary(const std::vector<SceneCheck>& scenes) {
+std::string markdownSummary(const std::vector<SceneCheck>& scenes, const std::string& acceptAll) {
     // Table cells hold text from files (names, messages): printable, and no '|' or markup.
     const auto cell = [](std::string_view s) {
         std::string out;
@@ -538,6 +626,12 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes) {
         }
         return out;
     };
+    // A command as a code span, verbatim; one holding a backtick (from a
+    // path) could end the span early, so it is given as escaped text instead.
+    const auto code = [&](const std::string& command) {
+        const std::string text = scene::printable(command, 16384);
+        return text.find('`') == std::string::npos ? "`" + text + "`" : cell(text);
+    };
     std::size_t frames = 0, failing = 0, failingScenes = 0;
     for (const SceneCheck& s : scenes) {
         frames += s.outcome.frames.size();
@@ -547,20 +641,32 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes) {
     std::ostringstream md;
     md << "## versor check: " << (failingScenes ? "FAIL" : "pass") << "\n\n" << scenes.size()
        << (scenes.size() == 1 ? " scene, " : " scenes, ") << failingScenes << " failing; " << frames << " frames checked, "
-       << failing << " failing.\n\n| scene | frames checked | failing | worst max error | worst mean error | worst frame |\n"
+       << failing << " failing.\n\n| scene | frames checked | failing | worst max error | worst mean error | why it fails |\n"
        << "|---|---:|---:|---:|---:|---|\n";
     for (const SceneCheck* s : failuresFirst(scenes)) {
         md << "| " << (s->passed() ? "" : "❌ ") << cell(s->name) << " | ";
-        if (!s->problem.empty()) {
-            md << "– | – | – | – | not checked: " << cell(s->problem) << " |\n";
+        if (!s->problem.empty() || s->orphanFolder) {
+            md << "– | – | – | – | " << cell(s->orphanFolder ? (s->passed() ? "golden folder with no scene (allowed)" : failureSummary(*s))
+                                                           : "not checked: " + s->problem)
+               << " |\n";
             continue;
         }
         md << s->outcome.frames.size() << " | " << s->failing() << " | " << figure(*s, worstMax(*s), 4) << " | "
            << figure(*s, worstMean(*s), 3) << " | ";
-        if (const FrameCheck* w = s->worstFailure()) md << "frame " << w->frame << ": " << cell(frameMessage(*w, s->tolerances));
+        if (!s->passed()) md << cell(failureSummary(*s));
         md << " |\n";
     }
     md << "\n";
+    // The commands to accept what failed, to paste (code spans keep them verbatim).
+    bool any = false;
+    for (const SceneCheck* s : failuresFirst(scenes)) {
+        if (s->passed() || s->acceptCommand.empty()) continue;
+        if (!any) md << "To accept a scene's frames as drawn now:\n\n";
+        any = true;
+        md << "- " << cell(s->name) << ": " << code(s->acceptCommand) << "\n";
+    }
+    if (any) md << "\n";
+    if (!acceptAll.empty()) md << "To accept every failing scene: " << code(acceptAll) << "\n\n";
     return md.str();
 }
 

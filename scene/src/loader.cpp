@@ -69,7 +69,7 @@ public:
     std::optional<Scene> load(const toml::table& root) {
         const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
         if (const toml::table* t = top.subtable("check")) loadCheck(TableReader(context_, *t, "check",
-            {"fail", "fail_percent", "hard_fail", "mean_fail", "ignore", "ignore_mask", "region"}));
+            {"fail", "fail_percent", "hard_fail", "mean_fail", "frames", "ignore", "ignore_mask", "region"}));
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
@@ -81,6 +81,7 @@ public:
                       "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show", "trail"});
         resolveParents();
         resolveFrameCount();
+        resolveCheckedFrames();
         warnOfRegionsPastTheEnd();
         if (!context_.diagnostics.hasErrors()) checkWorldExtent();
         if (context_.diagnostics.hasErrors()) return std::nullopt;
@@ -162,12 +163,31 @@ private:
         }
     }
 
+    // The four tolerances of [check] or a [[check.region]], each with where it was written.
+    static ToleranceSources tolerancesOf(const TableReader& t, std::optional<double>& fail, std::optional<double>& failPercent,
+                                         std::optional<double>& hardFail, std::optional<double>& meanFail) {
+        fail = t.number("fail", 0, 1);
+        failPercent = t.number("fail_percent", 0, 100);
+        hardFail = t.number("hard_fail", 0, 1);
+        meanFail = t.number("mean_fail", 0, 1);
+        ToleranceSources sources;
+        const char* keys[] = {"fail", "fail_percent", "hard_fail", "mean_fail"};
+        for (std::size_t i = 0; i < sources.size(); ++i)
+            if (t.has(keys[i])) sources[i] = t.where(keys[i]);
+        return sources;
+    }
+
     void loadCheck(const TableReader& t) {
         CheckSettings& c = scene_.check;
-        c.fail = t.number("fail", 0, 1);
-        c.failPercent = t.number("fail_percent", 0, 100);
-        c.hardFail = t.number("hard_fail", 0, 1);
-        c.meanFail = t.number("mean_fail", 0, 1);
+        c.toleranceSources = tolerancesOf(t, c.fail, c.failPercent, c.hardFail, c.meanFail);
+        if (const toml::node* n = t.node("frames")) {
+            if (const auto* text = n->as_string()) {
+                c.framesText = text->get();
+                checkFramesWhere_ = t.where("frames");
+            } else {
+                t.error("frames", "expected a frame list such as \"0-119:10\" or \"0,12,24\", found " + describe(*n));
+            }
+        }
         if (const toml::node* n = t.node("ignore")) loadIgnore(t, *n);
         if (const auto mask = maskFile(t, "mask image", "ignore_mask")) {
             c.ignoreMask = *mask;
@@ -201,14 +221,28 @@ private:
             }
         }
         r.ignore = t.boolean("ignore").value_or(false);
-        r.fail = t.number("fail", 0, 1);
-        r.failPercent = t.number("fail_percent", 0, 100);
-        r.hardFail = t.number("hard_fail", 0, 1);
-        r.meanFail = t.number("mean_fail", 0, 1);
+        r.toleranceSources = tolerancesOf(t, r.fail, r.failPercent, r.hardFail, r.meanFail);
         if (r.ignore)
             for (const char* key : {"fail", "fail_percent", "hard_fail", "mean_fail"})
                 if (t.has(key)) t.warning(key, "has no effect in a region with ignore = true");
         scene_.check.regions.push_back(std::move(r));
+    }
+
+    // [check] frames, read once the scene's length is known: the grammar of
+    // `render --frames`, every frame within the scene. An empty list would
+    // compare nothing, so it is refused.
+    void resolveCheckedFrames() {
+        CheckSettings& c = scene_.check;
+        if (checkFramesWhere_.line == 0) return;
+        std::string error;
+        if (c.framesText.empty()) {
+            context_.diagnostics.error(checkFramesWhere_, "check.frames",
+                                       "expected a frame list such as \"0-119:10\"; an empty list would compare no frame");
+            return;
+        }
+        auto frames = selectFrameList(c.framesText, scene_.output.frameCount, error);
+        if (!frames) context_.diagnostics.error(checkFramesWhere_, "check.frames", error);
+        else c.frames = std::move(*frames);
     }
 
     void warnOfRegionsPastTheEnd() {
@@ -246,7 +280,10 @@ private:
             return;
         }
         for (std::size_t i = 0; i < array->size(); ++i)
-            if (const auto rect = pixelRect(*array->get(i), t.pathOf(indexed("ignore", i)))) scene_.check.ignore.push_back(*rect);
+            if (const auto rect = pixelRect(*array->get(i), t.pathOf(indexed("ignore", i)))) {
+                scene_.check.ignore.push_back(*rect);
+                scene_.check.ignoreSources.push_back({locate(context_, array->get(i)->source()), t.pathOf(indexed("ignore", i))});
+            }
     }
 
     // [x, y, width, height] in whole pixels from the top left.
@@ -925,6 +962,7 @@ private:
     std::vector<SpinSpeed> spinSpeeds_;
     LengthSource lengthSetBy_;
     std::map<std::size_t, LengthSource> dataFiles_;  ///< by object index
+    SourceLocation checkFramesWhere_;  ///< where [check] frames was written; line 0: absent
     std::vector<SourceLocation> objectWhere_;  ///< each object's table, for messages about it as a whole
     std::vector<std::string> objectPath_;
     std::size_t triangles_ = 0;

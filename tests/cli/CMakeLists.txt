@@ -1,4 +1,4 @@
-add_executable(cli_tests cli_test.cpp gltf_cli_test.cpp check_suite_test.cpp output_files_test.cpp render_cli_test.cpp
+add_executable(cli_tests cli_test.cpp gltf_cli_test.cpp check_suite_test.cpp green_means_checked_test.cpp output_files_test.cpp render_cli_test.cpp
   input_confinement_test.cpp data_keys_cli_test.cpp backend_cli_test.cpp plot_cli_test.cpp sheet_cli_test.cpp
   report_sheet_test.cpp shard_cli_test.cpp resume_stamp_test.cpp verify_cli_test.cpp startup_libraries_test.cpp
   preview_cli_test.cpp usable_cores_test.cpp ${PROJECT_SOURCE_DIR}/cli/usable_cores.cpp)

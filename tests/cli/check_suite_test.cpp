@@ -90,7 +90,7 @@ TEST_CASE("check: a scene that fails to load among good ones is reported with fi
     CHECK(contains(html, "not checked: " + (dir / "broken.toml").string() + ":5:1: error: "));
 }
 
-TEST_CASE("check: a truncated golden, one of another size and one that is no image fail their own frames, the others pass") {
+TEST_CASE("check: a truncated golden and one that is no image are bad input saying what they are, one of another size fails, the others pass") {
     const auto dir = scratchDirectory("check-suite-damaged");
     fs::copy(kGoldenRoot + "/demo", dir / "demo");
     const std::string truncated = textOf(dir / "demo" / "frame_0045.png").substr(0, 300);
@@ -100,10 +100,10 @@ TEST_CASE("check: a truncated golden, one of another size and one that is no ima
     fs::copy_file(kGoldenRoot + "/hierarchy/frame_0000.png", dir / "demo" / "frame_0134.png");  // 480x360, not 640x480
     const auto r = runVersor("check " + kScenes + "/demo.toml --golden " + (dir / "demo").string() + " --report " +
                              (dir / "report").string());
-    CHECK(r.status == 1);
+    CHECK(r.status == 2);
     CHECK(contains(r.out, "frame 0: exact"));
-    CHECK(contains(r.out, "frame 45: FAIL: the golden: cannot read " + (dir / "demo" / "frame_0045.png").string()));
-    CHECK(contains(r.out, "frame 90: FAIL: the golden: cannot read " + (dir / "demo" / "frame_0090.png").string()));
+    CHECK(contains(r.out, "frame 45: FAIL: the golden " + (dir / "demo" / "frame_0045.png").string() + " is not an image versor can read"));
+    CHECK(contains(r.out, "frame 90: FAIL: the golden " + (dir / "demo" / "frame_0090.png").string() + " is a text file, not an image"));
     CHECK(contains(r.out, "frame 134: FAIL"));
     CHECK(contains(r.out, "480x360"));
     CHECK(contains(r.out, "versor check: 1 of 4 frames pass\n"));
@@ -117,9 +117,9 @@ TEST_CASE("check: -q prints only the failures and the final line") {
     versor::test::writeFile(dir / "root" / "demo" / "frame_0045.png", "not an image\n");
     const auto r = runVersor("check " + kScenes + "/demo.toml " + kScenes + "/hierarchy.toml --golden-root " +
                              (dir / "root").string() + " -q");
-    CHECK(r.status == 1);
-    CHECK(r.out == "demo frame 45: FAIL: the golden: cannot read " + (dir / "root" / "demo" / "frame_0045.png").string() +
-                       ": it does not begin with the PNG signature\nversor check: 7 of 8 frames pass, 1 of 2 scenes pass\n");
+    CHECK(r.status == 2);
+    CHECK(r.out == "demo frame 45: FAIL: the golden " + (dir / "root" / "demo" / "frame_0045.png").string() +
+                       " is a text file, not an image\nversor check: 7 of 8 frames pass, 1 of 2 scenes pass\n");
     const auto passing = runVersor("check " + kScenes + "/hierarchy.toml --golden-root " + kGoldenRoot + " --quiet");
     CHECK(passing.status == 0);
     CHECK(passing.out == "versor check: 4 of 4 frames pass, 1 of 1 scenes pass\n");
@@ -142,7 +142,7 @@ TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates fail
     CHECK_FALSE(contains(r.out, "file=" + kScenes + "/hierarchy.toml"));
     const std::string step = textOf(dir / "step.md");
     CHECK(step.rfind("earlier step\n## versor check: FAIL\n", 0) == 0);
-    CHECK(contains(step, "| scene | frames checked | failing | worst max error | worst mean error | worst frame |"));
+    CHECK(contains(step, "| scene | frames checked | failing | worst max error | worst mean error | why it fails |"));
     // Failures first: the scene that did not load, the failing one, then the passing one.
     CHECK(step.find("| ❌ broken |") < step.find("| ❌ demo | 4 | 1 |"));
     CHECK(step.find("| ❌ demo | 4 | 1 |") < step.find("| hierarchy | 4 | 0 |"));
@@ -195,7 +195,7 @@ TEST_CASE("check --shard K/N checks contiguous chunks of the scenes, and shards 
     }
 }
 
-TEST_CASE("check lists obsolete goldens, --update all removes them, --update missing or changed never does") {
+TEST_CASE("check fails on obsolete goldens, --update all or obsolete removes them, --update missing or changed never does") {
     const auto dir = scratchDirectory("check-suite-obsolete");
     fs::copy(kGoldenRoot + "/hierarchy", dir / "hierarchy");
     fs::copy_file(dir / "hierarchy" / "frame_0000.png", dir / "hierarchy" / "frame_9999.png");  // past the scene's last frame
@@ -203,14 +203,15 @@ TEST_CASE("check lists obsolete goldens, --update all removes them, --update mis
     versor::test::writeFile(dir / "hierarchy" / "README", "not a golden\n");
     const std::string args = "check " + kScenes + "/hierarchy.toml --golden " + (dir / "hierarchy").string();
     const auto listed = runVersor(args + " --report " + (dir / "report").string());
-    CHECK(listed.status == 0);
-    CHECK(contains(listed.out, "obsolete golden (no frame uses it; --update all removes it): " + (dir / "hierarchy" / "frame_9999.png").string()));
+    CHECK(listed.status == 1);
+    CHECK(contains(listed.out, "FAIL: obsolete golden (no frame the scene compares uses it; --update obsolete removes it, "
+                               "--allow-obsolete lets it be): " + (dir / "hierarchy" / "frame_9999.png").string()));
     CHECK(contains(listed.out, (dir / "hierarchy" / "old-name.png").string()));
     CHECK_FALSE(contains(listed.out, "README"));
     CHECK(contains(textOf(dir / "report" / "index.html"), "Obsolete goldens"));
     for (const char* mode : {"missing", "changed"}) {
         CAPTURE(mode);
-        CHECK(runVersor(args + " --update " + mode).status == 0);
+        CHECK(runVersor(args + " --update " + mode).status == 1);
         CHECK(fs::exists(dir / "hierarchy" / "frame_9999.png"));
         CHECK(fs::exists(dir / "hierarchy" / "old-name.png"));
     }
@@ -237,28 +238,35 @@ TEST_CASE("check: pixels in the scene's check.ignore rectangles are not compared
         REQUIRE(golden.write((dir / "golden" / "boxed.png").string()));
         fs::rename(dir / "golden" / "boxed.png", dir / "golden" / "frame_0000.png");
     }
-    const std::string scene = textOf(kScenes + "/hierarchy.toml");
+    // The hierarchy scene without its own [check] table, comparing frame 0 alone.
+    std::string hierarchy = textOf(kScenes + "/hierarchy.toml");
+    hierarchy = hierarchy.substr(0, hierarchy.find("\n[check]\n"));
+    const std::string scene = hierarchy.substr(0, hierarchy.rfind('\n')) + "\n\n[check]\nframes = \"0\"\n";
     versor::test::writeFile(dir / "plain.toml", scene);
-    versor::test::writeFile(dir / "masked.toml", scene + "\n[check]\nignore = [[10, 20, 30, 30]]\n");
-    versor::test::writeFile(dir / "too-small.toml", scene + "\n[check]\nignore = [[10, 20, 30, 29]]\n");
-    const auto check = [&](const std::string& name) {
-        return runVersor("check " + (dir / name).string() + " --golden " + (dir / "golden").string());
+    versor::test::writeFile(dir / "masked.toml", scene + "ignore = [[10, 20, 30, 30]]\n");
+    versor::test::writeFile(dir / "too-small.toml", scene + "ignore = [[10, 20, 30, 29]]\n");
+    const auto check = [&](const std::string& name, const std::string& more = "") {
+        return runVersor("check " + (dir / name).string() + " --golden " + (dir / "golden").string() + more);
     };
+    // The boxed golden is accepted (recorded) as the masked scene sees it.
+    REQUIRE(check("masked.toml", " --update missing").status == 0);
     const auto plain = check("plain.toml");
     CHECK(plain.status == 1);
     CHECK(contains(plain.out, "frame 0: FAIL"));
     const auto masked = check("masked.toml");
     CHECK(masked.status == 0);
-    CHECK(contains(masked.out, "frame 0: exact"));
+    // The box's pixels differ, ignored: a pass that says so, never "exact".
+    CHECK(contains(masked.out, "frame 0: pass: "));
+    CHECK(contains(masked.out, "900 px (0.521%) ignored, of which"));
     CHECK(check("too-small.toml").status == 1);  // one row of the box left in view
     // The same box as a region with tolerances loose enough for it; as a
     // mask image; and a mask of another size, which is bad input at its line.
-    versor::test::writeFile(dir / "region.toml", scene + "\n[[check.region]]\nrect = [10, 20, 30, 30]\nfail_percent = 100\n"
+    versor::test::writeFile(dir / "region.toml", scene + "[[check.region]]\nrect = [10, 20, 30, 30]\nfail_percent = 100\n"
                                                          "hard_fail = 1\nmean_fail = 1\n");
     const auto region = check("region.toml");
     CHECK(region.status == 0);
     CHECK(contains(region.out, "frame 0: pass"));
-    versor::test::writeFile(dir / "strict-region.toml", scene + "\n[[check.region]]\nrect = [10, 20, 30, 30]\nfail_percent = 100\n");
+    versor::test::writeFile(dir / "strict-region.toml", scene + "[[check.region]]\nrect = [10, 20, 30, 30]\nfail_percent = 100\n");
     const auto strict = check("strict-region.toml");
     CHECK(strict.status == 1);
     CHECK(contains(strict.out, "in check.region[0] (" + (dir / "strict-region.toml").string()));
@@ -271,11 +279,11 @@ TEST_CASE("check: pixels in the scene's check.ignore rectangles are not compared
     };
     writeMask(dir / "box.png", spec.width);
     writeMask(dir / "narrow.png", spec.width / 2);
-    versor::test::writeFile(dir / "mask.toml", scene + "\n[check]\nignore_mask = \"box.png\"\n");
+    versor::test::writeFile(dir / "mask.toml", scene + "ignore_mask = \"box.png\"\n");
     const auto mask = check("mask.toml");
     CHECK(mask.status == 0);
-    CHECK(contains(mask.out, "frame 0: exact"));
-    const std::string narrowScene = scene + "\n[check]\nignore_mask = \"narrow.png\"\n";
+    CHECK(contains(mask.out, "frame 0: pass: "));
+    const std::string narrowScene = scene + "ignore_mask = \"narrow.png\"\n";
     versor::test::writeFile(dir / "narrow.toml", narrowScene);
     const auto narrow = check("narrow.toml");
     CHECK(narrow.status == 2);
@@ -288,7 +296,7 @@ TEST_CASE("check: pixels in the scene's check.ignore rectangles are not compared
     CHECK(report.status == 1);
     CHECK(fs::exists(dir / "report" / "diff" / "frame_0000.png"));
 
-    versor::test::writeFile(dir / "bad.toml", scene + "\n[check]\nignore = [[10, 20, 30]]\n");
+    versor::test::writeFile(dir / "bad.toml", scene + "ignore = [[10, 20, 30]]\n");
     const auto bad = check("bad.toml");
     CHECK(bad.status == 2);
     CHECK(contains(bad.err, "check.ignore[0]: expected an array of 4 numbers"));

@@ -186,7 +186,10 @@ TEST_CASE("check: makes goldens, passes against them, fails with a report when t
     CHECK(moved.out.find("note: the goldens were made in this same environment") != std::string::npos);
     CHECK(fs::exists(dir / "report" / "index.html"));
     CHECK(fs::exists(dir / "report" / "junit.xml"));
-    CHECK(runVersor("check " + scene + " --golden " + (dir / "no-such").string()).status == 2);
+    // No golden folder: every frame fails as having no golden (exit 1), never a silent pass.
+    const auto none = runVersor("check " + scene + " --golden " + (dir / "no-such").string());
+    CHECK(none.status == 1);
+    CHECK(none.out.find("frame 0: no golden") != std::string::npos);
 }
 
 TEST_CASE("--timings prints the time of each stage and of the first frame") {

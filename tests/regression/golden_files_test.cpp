@@ -105,7 +105,7 @@ TEST_CASE("--update changed replaces a golden that is a symlink, and leaves what
     CHECK(bytesOf(outside) == before);
     CHECK(fs::is_regular_file(fs::symlink_status(golden / "frame_0001.png")));
     CHECK(runCheck(test::parseScene(cubeScene(60)), checkRequest(golden)).allPassed());
-    CHECK(listing(golden) == std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"});
+    CHECK(listing(golden) == std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png", "versor-goldens.txt"});
 }
 
 TEST_CASE("a golden folder that is a symlink gets its goldens by rename inside the folder it names") {
@@ -113,7 +113,7 @@ TEST_CASE("a golden folder that is a symlink gets its goldens by rename inside t
     fs::create_directories(dir / "real");
     fs::create_directory_symlink(dir / "real", dir / "golden");
     REQUIRE(runCheck(test::parseScene(cubeScene(60)), checkRequest(dir / "golden", UpdateMode::Missing)).written.size() == 4);
-    CHECK(listing(dir / "real") == std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"});
+    CHECK(listing(dir / "real") == std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png", "versor-goldens.txt"});
     for (const auto& name : listing(dir / "real")) CHECK(fs::is_regular_file(fs::symlink_status(dir / "real" / name)));
     CHECK(fs::is_symlink(fs::symlink_status(dir / "golden")));
     CHECK(runCheck(test::parseScene(cubeScene(60)), checkRequest(dir / "golden")).allPassed());

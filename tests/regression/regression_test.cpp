@@ -410,27 +410,33 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
     CHECK(junit.find("<error message=\"scenes/delta.toml:3:1: error: output.size") != std::string::npos);
 
     const std::string md = markdownSummary(suite);
-    CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | frame 1: FAIL") != std::string::npos);
+    CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | 2 of 3 frames fail; worst, frame 1: FAIL") != std::string::npos);
     CHECK(md.find("| gamma | 1 | 0 | 0 | 0 |  |") != std::string::npos);
     // A scene whose only frame could not be compared has no figures: a dash, not a 0 that reads as exact.
     SceneCheck unreadable = sceneWithErrors("delta", {0});
     unreadable.outcome.frames[0].comparison.verdict = Verdict::Unreadable;
     unreadable.outcome.frames[0].comparison.message = "the golden: not a PNG";
     const std::string dash = markdownSummary({unreadable});
-    CHECK(dash.find("| ❌ delta | 1 | 1 | – | – | frame 0: FAIL: the golden: not a PNG |") != std::string::npos);
+    CHECK(dash.find("| ❌ delta | 1 | 1 | – | – | 1 of 1 frames fail; worst, frame 0: FAIL: the golden: not a PNG |") != std::string::npos);
 }
 
 
-TEST_CASE("pixels inside an ignore rectangle are not compared, and those outside still are") {
+TEST_CASE("pixels inside an ignore rectangle are not compared but still keep a frame from being exact, and those outside are compared") {
     const fs::path dir = scratchDirectory("compare-ignore");
     const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
     const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftPixels(3, 0.5f)));  // (0,0) to (2,0)
     CHECK(compareImages(base, moved, Tolerances{}).verdict == Verdict::Fail);
     const Comparison all = compareWith(base, moved, ignoring({{0, 0, 3, 1}}));
-    CHECK(all.verdict == Verdict::Exact);
+    CHECK(all.verdict == Verdict::Pass);  // the compared pixels are equal, the ignored ones are not: no "exact"
     CHECK(all.ignored == 3);
+    CHECK(all.ignoredDiffering == 3);
+    CHECK(all.compared == 64 * 64 - 3);
+    CHECK(all.maxError == 0);
+    CHECK(describe(all, {}).find("4,093 px compared, 3 px (0.0732%) ignored, of which 3 differ") != std::string::npos);
     // Partly outside the frame: clipped.
-    CHECK(compareWith(base, moved, ignoring({{-5, -5, 8, 6}})).verdict == Verdict::Exact);
+    CHECK(compareWith(base, moved, ignoring({{-5, -5, 8, 6}})).verdict == Verdict::Pass);
+    // Ignoring pixels that are equal keeps an equal frame exact.
+    CHECK(compareWith(base, base, ignoring({{0, 0, 3, 1}})).verdict == Verdict::Exact);
     // Two of the three pixels left out: the third still fails.
     const Comparison partly = compareWith(base, moved, ignoring({{0, 0, 2, 1}, {10, 10, 5, 5}}));
     CHECK(partly.verdict == Verdict::Fail);
@@ -493,10 +499,12 @@ TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the
     scene::CheckSettings skip;
     skip.regions.push_back(region(scene::PixelRect{0, 0, 8, 1}, 0));
     skip.regions[0].ignore = true;
-    CHECK(compareWith(base, moved, skip).verdict == Verdict::Exact);
+    CHECK(compareWith(base, moved, skip).verdict == Verdict::Pass);
+    CHECK(compareWith(base, moved, skip).ignoredDiffering > 0);
     scene::CheckSettings ignoredWins = tight;
     ignoredWins.ignore = {{0, 0, 8, 1}};
-    CHECK(compareWith(base, moved, ignoredWins).verdict == Verdict::Exact);
+    CHECK(compareWith(base, moved, ignoredWins).verdict == Verdict::Pass);
+    CHECK(compareWith(base, moved, ignoredWins).maxError == 0);
 }
 
 TEST_CASE("a mask image selects its light pixels, and one of another size is refused with the scene's line") {
@@ -516,8 +524,9 @@ TEST_CASE("a mask image selects its light pixels, and one of another size is ref
     REQUIRE(masks.count(maskPath) == 1);
     CHECK(std::count(masks.at(maskPath).selected.begin(), masks.at(maskPath).selected.end(), 1) == 8);
     const Comparison c = compareWith(base, moved, s, 0, masks);
-    CHECK(c.verdict == Verdict::Exact);
+    CHECK(c.verdict == Verdict::Pass);
     CHECK(c.ignored == 8);
+    CHECK(c.ignoredDiffering == 8);
 
     // The same mask as a region's, with tolerances that pass only because of it.
     scene::CheckSettings r;

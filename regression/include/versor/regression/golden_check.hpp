@@ -22,6 +22,9 @@ enum class UpdateMode { None, Missing, Changed, All };
 struct Environment {
     std::string software, glRenderer, glVersion;
     bool operator==(const Environment&) const = default;
+    /// Whether versor's own record is there: the GL fields are versor's
+    /// alone ("Software" is written by any tool that re-saves an image).
+    bool recorded() const { return !glRenderer.empty() || !glVersion.empty(); }
     std::string describe() const;
 };
 
@@ -31,12 +34,25 @@ Environment environmentOf(const render::ImageFile& image);
 /// The same for the image file `imagePath` (not a symlink).
 Environment environmentOf(const std::string& imagePath);
 
+/// The largest share of a frame's pixels that may be left out by default
+/// (`--max-ignored`): past it the frame fails, so a scene cannot switch off
+/// its own check by ignoring the whole frame.
+inline constexpr double kDefaultMaxIgnored = 0.5;
+
 struct CheckRequest {
     std::string goldenDirectory;
-    std::vector<std::int64_t> frames;  ///< empty: the frames that have goldens
+    /// Narrows the frames the scene compares (every frame, or its [check]
+    /// frames) to these (`--frames`); empty: no narrowing.
+    std::vector<std::int64_t> frames;
     scene::Shard shard;                ///< the part of those frames to check (--shard with one scene)
     std::string reportDirectory;       ///< empty: no report
     UpdateMode update = UpdateMode::None;
+    bool removeObsolete = false;       ///< --update obsolete (or all): remove goldens no compared frame uses
+    bool allowObsolete = false;        ///< --allow-obsolete: report such goldens without failing
+    double maxIgnored = kDefaultMaxIgnored;  ///< a frame that leaves out more of its pixels fails
+    /// A CI policy's max_ignored: a scene that leaves out more of a frame is
+    /// bad input (render::UnsupportedRequest naming its line); none: no policy.
+    std::optional<double> policyMaxIgnored;
     Tolerances tolerances;
     /// Which pixels are compared, and the regions' own tolerances: the
     /// scene's [check] (its tolerance fields are not read here; `tolerances`
@@ -50,10 +66,16 @@ struct FrameCheck {
     std::string fileName;
     std::string goldenPath, actualPath, diffPath;  ///< diffPath empty unless a difference image was written
     bool goldenMissing = false;
+    /// How the golden disagrees with the folder's manifest (not listed, other
+    /// bytes, listed but gone); empty when it agrees. Fails the frame.
+    std::string recordProblem;
     bool updated = false;  ///< the golden was (re)written from this run
     Comparison comparison;
     Environment goldenEnvironment;
-    bool passed() const { return !goldenMissing && comparison.passed(); }
+    bool passed() const { return !goldenMissing && recordProblem.empty() && comparison.passed(); }
+    /// The golden is not an image that can be read (a text file, a Git LFS
+    /// pointer, a truncated file): bad input, not a difference.
+    bool goldenUnreadable() const { return !goldenMissing && comparison.verdict == Verdict::Unreadable; }
 };
 
 struct CheckOutcome {
@@ -61,25 +83,39 @@ struct CheckOutcome {
     std::int64_t sequenceLength = 0;  ///< frames in the scene, for placing the checked ones
     Environment environment;          ///< of this run
     std::vector<std::string> written; ///< goldens written by --update
-    /// Files in the golden folder that no frame of the scene uses (a frame
-    /// removed from the scene, a renamed pattern), sorted; `--update all`
-    /// removes them (they are then listed in `removed` too).
+    /// Files in the golden folder that no frame the scene compares has as its
+    /// name (frames cut from the scene, a renamed pattern), sorted. They fail
+    /// the check unless allowed; `--update obsolete` removes them (they are
+    /// then listed in `removed` too).
     std::vector<std::string> obsolete;
     std::vector<std::string> removed;
+    bool obsoleteAllowed = false;
+    /// How the golden folder disagrees with its manifest as a whole (none
+    /// there, a listed golden gone); each fails the check.
+    std::vector<std::string> recordProblems;
+    bool manifestWritten = false;     ///< --update wrote the folder's manifest
+    /// Obsolete goldens still there and not allowed: each fails the check.
+    std::vector<std::string> obsoleteFailing() const;
     bool allPassed() const;
+    /// Whether a golden could not be read as an image (bad input).
+    bool anyGoldenUnreadable() const;
     /// For a failing run: whether the goldens were made elsewhere, in words.
     std::optional<std::string> environmentNote() const;
 };
 
-/// The frames checked when there are no goldens yet and none are named:
-/// the first, the last and two between, which show the motion.
-std::vector<std::int64_t> sampleFrames(std::int64_t frameCount);
+/// What the file at `path`, which could not be decoded as an image, is
+/// instead, in words: "an empty file", "a Git LFS pointer, not the image
+/// (run git lfs pull)", "a text file", or the decoder's `error`.
+std::string whatIsNotAnImage(const std::string& path, const std::string& error);
 
-/// Runs the check. Prepares every folder it writes (goldens with --update,
-/// the report) before drawing; a scratch folder for the frames comes from
+/// Runs the check of every frame the scene compares (narrowed by
+/// request.frames and request.shard). Prepares every folder it writes
+/// (goldens with --update, the report) before drawing; a scratch folder for the frames comes from
 /// render::makeScratchFolder. Goldens are written through
-/// render::replaceFile. Throws render::UnsupportedRequest when a folder is
-/// a file or the GL cannot honour the request (bad input), RenderError when
+/// render::replaceFile, and so is the folder's manifest. Throws
+/// render::UnsupportedRequest when a folder is a file, the manifest is not
+/// one, --frames selects none of the frames, a policy is exceeded or the GL
+/// cannot honour the request (bad input), RenderError when
 /// the system fails, with the path and the reason.
 CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request);
 

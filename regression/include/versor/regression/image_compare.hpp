@@ -1,8 +1,9 @@
 #pragma once
-// Comparing two images with OpenImageIO (ImageBufAlgo::compare), and the
-// picture of their difference.
+// Comparing two images, and the picture of their difference.
 //
-// "Exact" means the same stored pixels. Errors are measured on the images as
+// "Exact" means the same stored pixels, every one of them, ignored or not: a
+// frame that passes because some pixels were tolerated or left out is a
+// pass, and says how many. Errors are measured on the images as
 // they look over black: straight colour (PNG) is multiplied by alpha first,
 // so an edge pixel of alpha 1/255, whose straight colour 8 bits cannot pin
 // down, moves the measure by at most 1/255 and not by its whole colour;
@@ -21,8 +22,8 @@
 namespace versor::regression {
 
 enum class Verdict {
-    Exact,     ///< the same stored pixels
-    Pass,      ///< within the tolerances
+    Exact,     ///< the same stored pixels, all of them
+    Pass,      ///< within the tolerances (or equal where compared, different where ignored)
     Fail,      ///< outside them
     Mismatch,  ///< different sizes or channel counts: not comparable
     Unreadable ///< a file could not be read
@@ -36,7 +37,9 @@ struct Comparison {
     int maxX = 0, maxY = 0, maxChannel = 0;  ///< where the largest error is (from the top left)
     std::int64_t differing = 0;              ///< pixels with an error above their part's Tolerances::fail
     double differingPercent = 0;             ///< of the pixels compared
+    std::int64_t compared = 0;               ///< pixels compared
     std::int64_t ignored = 0;                ///< pixels left out by the scene's ignore rectangles, masks and regions
+    std::int64_t ignoredDiffering = 0;       ///< of those, pixels whose stored values differ
     bool passed() const { return verdict == Verdict::Exact || verdict == Verdict::Pass; }
 };
 
@@ -74,7 +77,8 @@ Comparison compareFiles(const std::string& reference, const std::string& actual,
 std::array<float, 3> differenceColour(double error);
 inline constexpr double kDifferenceScaleTop = 64.0 / 255;
 
-/// One line for a person: "exact", "pass: ...", "FAIL: ...".
+/// One line for a person: "exact", "pass: ...", "FAIL: ...", with the
+/// pixels compared and ignored where any were ignored.
 std::string describe(const Comparison& c, const Tolerances& tolerances);
 
 }  // namespace versor::regression

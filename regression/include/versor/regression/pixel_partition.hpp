@@ -24,9 +24,15 @@ struct PixelPartition {
     int width = 0, height = 0;
     std::vector<JudgedPart> parts;      ///< parts[0]: every pixel no region takes
     std::vector<std::uint16_t> partOf;  ///< per pixel, rows from the top; empty: every pixel in parts[0]
+    /// What leaves pixels of this frame out, each as "check.ignore[0]
+    /// (scene.toml:5:10)", in file order: what a message about a frame that
+    /// ignores too much names.
+    std::vector<std::string> ignoredBy;
+    /// Where the first of those was written, for a CI policy's error.
+    scene::SourceLocation firstIgnoredAt;
 
     /// Every pixel of any size judged by `t`.
-    static PixelPartition whole(const Tolerances& t) { return {0, 0, {{"", t}}, {}}; }
+    static PixelPartition whole(const Tolerances& t) { return {0, 0, {{"", t}}, {}, {}, {}}; }
     std::uint16_t at(std::size_t pixel) const { return partOf.empty() ? std::uint16_t(0) : partOf[pixel]; }
 };
 

@@ -23,15 +23,33 @@ struct SceneCheck {
     /// A contact sheet of this run's checked frames, shown first in the HTML
     /// report when the scene fails; empty: none.
     std::string sheetPath;
+    /// The command that accepts this scene's frames as drawn now; empty: none.
+    std::string acceptCommand;
+    /// Not a scene: a golden folder whose scene is not in the suite (deleted
+    /// or renamed); `file` is the folder, and it fails unless allowed.
+    bool orphanFolder = false;
     /// Frames that fail (not counting those whose golden was just written).
     std::size_t failing() const;
-    bool passed() const { return problem.empty() && failing() == 0; }
+    /// Checked, every frame passing, and the golden folder in order (its
+    /// manifest agreeing, no obsolete golden unless allowed).
+    bool passed() const { return problem.empty() && outcome.allPassed(); }
     /// The failing frame with the largest error, or null.
     const FrameCheck* worstFailure() const;
 };
 
-/// Writes DIR/index.html and DIR/junit.xml for the suite. Returns an error message, or nothing.
-std::optional<std::string> writeReports(const std::string& directory, const std::vector<SceneCheck>& scenes);
+/// One line for a frame's result: "no golden ...", the comparison, and how
+/// the golden disagrees with the folder's manifest.
+std::string frameMessage(const FrameCheck& f, const Tolerances& tolerances);
+
+/// Why a scene fails, in one line (CI annotations): the failing frames and
+/// the worst, the manifest's problems, the obsolete goldens; "" when it passes.
+std::string failureSummary(const SceneCheck& scene);
+
+/// Writes DIR/index.html and DIR/junit.xml for the suite; `acceptAll`, when
+/// not empty, is the command that accepts every failing scene. Returns an
+/// error message, or nothing.
+std::optional<std::string> writeReports(const std::string& directory, const std::vector<SceneCheck>& scenes,
+                                        const std::string& acceptAll = "");
 /// The same for one scene.
 std::optional<std::string> writeReports(const std::string& directory, const std::string& sceneName,
                                         const CheckOutcome& outcome, const Tolerances& tolerances);
@@ -42,6 +60,6 @@ std::string junitXml(const std::string& sceneName, const CheckOutcome& outcome, 
 
 /// A Markdown summary (GitHub's job summary, GitLab, Jenkins): a table of
 /// the scenes, failures first, and the worst failing frames.
-std::string markdownSummary(const std::vector<SceneCheck>& scenes);
+std::string markdownSummary(const std::vector<SceneCheck>& scenes, const std::string& acceptAll = "");
 
 }  // namespace versor::regression

@@ -23,6 +23,8 @@ public:
     /// file name may be (255 bytes).
     static std::optional<FramePattern> parse(const std::string& pattern, std::string& error);
     std::string fileName(std::int64_t frame) const;
+    /// The pattern as it was given, "frame_####.png".
+    const std::string& text() const { return pattern_; }
     /// The lower-case extension with its dot, e.g. ".png".
     const std::string& extension() const { return extension_; }
 

@@ -197,6 +197,11 @@ struct PixelRect {
     bool operator==(const PixelRect&) const = default;
 };
 
+/// Where each of a table's four tolerances (fail, fail_percent, hard_fail,
+/// mean_fail, in that order) was written, so that a CI policy that refuses
+/// one can name its line; line 0 where the key is absent.
+using ToleranceSources = std::array<SourceLocation, 4>;
+
 /// Where a [check] setting was written, for messages at check time (a mask
 /// of the wrong size is found only when the frames are drawn).
 struct CheckSource {
@@ -216,6 +221,7 @@ struct CheckRegion {
     std::optional<std::int64_t> firstFrame, lastFrame;  ///< inclusive; none: every frame
     bool ignore = false;                ///< not compared at all
     std::optional<double> fail, failPercent, hardFail, meanFail;  ///< unset: the scene's
+    ToleranceSources toleranceSources;
     bool appliesTo(std::int64_t frame) const {
         return (!firstFrame || frame >= *firstFrame) && (!lastFrame || frame <= *lastFrame);
     }
@@ -225,9 +231,15 @@ struct CheckRegion {
 /// values keep versor's defaults.
 struct CheckSettings {
     std::optional<double> fail, failPercent, hardFail, meanFail;
+    ToleranceSources toleranceSources;
+    /// The frames `versor check` compares ([check] frames, the grammar of
+    /// `render --frames`), sorted, each once; none: every frame of the scene.
+    std::optional<std::vector<std::int64_t>> frames;
+    std::string framesText;  ///< as written, for messages
     /// Regions whose pixels `versor check` does not compare (a clock, a
     /// watermark); the parts outside the frame are ignored.
     std::vector<PixelRect> ignore;
+    std::vector<CheckSource> ignoreSources;  ///< where each of `ignore` was written
     /// A mask image (resolved) whose light pixels are not compared; empty: none.
     std::string ignoreMask;
     CheckSource ignoreMaskSource;
