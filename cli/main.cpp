@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
     CLI::App app{"versor: headless renderer for rotation animations"};
     app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
     app.require_subcommand(0, 1);
-    app.footer("Exit status: 0 success; 1 images differ (check, diff) or frames are missing, corrupt or stale (verify); 2 bad input (a scene, an option, an image);\n"
+    app.footer("Exit status: 0 success; 1 images differ or a frame has no golden, an obsolete or unrecorded one (check, diff), or frames are\n"
+               "missing, corrupt or stale (verify); 2 bad input (a scene, an option, a golden that is no image, a scene beyond --policy);\n"
                "3 a failure of the system (GL, the image library, the disk); 130 interrupted.");
     std::vector<std::pair<CLI::App*, Command>> commands;
     // Each factory adds one subcommand to the app: the newest one is its.

@@ -361,6 +361,16 @@ double worstPercent(const SceneCheck& s) {
     return m;
 }
 
+// The largest share of a frame's pixels the scene left out, "0%" when none.
+std::string mostIgnored(const SceneCheck& s) {
+    double most = 0;
+    for (const FrameCheck& f : s.outcome.frames) {
+        const double total = double(f.comparison.compared + f.comparison.ignored);
+        if (total > 0) most = std::max(most, double(f.comparison.ignored) / total);
+    }
+    return detail::significant(100 * most, 3) + "%";
+}
+
 /// The scenes in the order a reader wants them: those that could not be
 /// checked, then failing ones, then passing ones; each group in suite order.
 std::vector<const SceneCheck*> failuresFirst(const std::vector<SceneCheck>& scenes) {
@@ -583,7 +593,9 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
             xml << "    <testcase classname=\"versor.check." << name << "\" name=\"frame " << f.frame << " ("
                 << escape(f.fileName) << ")\"";
             if (f.passed() || f.updated) {
-                xml << "/>\n";
+                // A pass that left pixels out says how many, as the terminal does.
+                if (f.comparison.ignored == 0) xml << "/>\n";
+                else xml << "><system-out>" << escape(frameMessage(f, s.tolerances)) << "</system-out></testcase>\n";
                 continue;
             }
             const std::string message = frameMessage(f, s.tolerances);
@@ -641,18 +653,18 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes, const std::st
     std::ostringstream md;
     md << "## versor check: " << (failingScenes ? "FAIL" : "pass") << "\n\n" << scenes.size()
        << (scenes.size() == 1 ? " scene, " : " scenes, ") << failingScenes << " failing; " << frames << " frames checked, "
-       << failing << " failing.\n\n| scene | frames checked | failing | worst max error | worst mean error | why it fails |\n"
-       << "|---|---:|---:|---:|---:|---|\n";
+       << failing << " failing.\n\n| scene | frames checked | failing | worst max error | worst mean error | most ignored | why it fails |\n"
+       << "|---|---:|---:|---:|---:|---:|---|\n";
     for (const SceneCheck* s : failuresFirst(scenes)) {
         md << "| " << (s->passed() ? "" : "❌ ") << cell(s->name) << " | ";
         if (!s->problem.empty() || s->orphanFolder) {
-            md << "– | – | – | – | " << cell(s->orphanFolder ? (s->passed() ? "golden folder with no scene (allowed)" : failureSummary(*s))
+            md << "– | – | – | – | – | " << cell(s->orphanFolder ? (s->passed() ? "golden folder with no scene (allowed)" : failureSummary(*s))
                                                            : "not checked: " + s->problem)
                << " |\n";
             continue;
         }
         md << s->outcome.frames.size() << " | " << s->failing() << " | " << figure(*s, worstMax(*s), 4) << " | "
-           << figure(*s, worstMean(*s), 3) << " | ";
+           << figure(*s, worstMean(*s), 3) << " | " << mostIgnored(*s) << " | ";
         if (!s->passed()) md << cell(failureSummary(*s));
         md << " |\n";
     }

@@ -14,6 +14,8 @@
 
 #include "run_command.hpp"
 
+using versor::test::bytesOf;
+using versor::test::contains;
 using versor::test::runVersor;
 using versor::test::scratchDirectory;
 namespace fs = std::filesystem;
@@ -22,18 +24,7 @@ namespace {
 const std::string kScenes = VERSOR_SCENES_DIR;
 const std::string kGoldenRoot = std::string(VERSOR_SCENES_DIR) + "/../tests/golden";
 
-std::string textOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
-/// Whether `text` holds `part`; on failure doctest prints both.
-struct Contains {
-    std::string text, part;
-    explicit operator bool() const { return text.find(part) != std::string::npos; }
-};
-std::ostream& operator<<(std::ostream& out, const Contains& c) { return out << "\"" << c.part << "\" in:\n" << c.text; }
-Contains contains(const std::string& text, const std::string& part) { return {text, part}; }
 
 
 const std::string kBrokenScene = "[output]\nsize = [64, 48]\nframes = 4\n\n[[object]]\nmesh = \"no-such-mesh\"\n";
@@ -83,17 +74,17 @@ TEST_CASE("check: a scene that fails to load among good ones is reported with fi
     CHECK(contains(r.out, "turntable frame 119: exact"));
     CHECK(contains(r.out, "scene broken: NOT CHECKED: " + (dir / "broken.toml").string() + ":5:1: error: "));
     CHECK(contains(r.out, "8 of 8 frames pass, 2 of 3 scenes pass"));
-    const std::string junit = textOf(dir / "report" / "junit.xml");
+    const std::string junit = bytesOf(dir / "report" / "junit.xml");
     CHECK(contains(junit, "<testsuite name=\"broken\" tests=\"1\" failures=\"0\" errors=\"1\">"));
     CHECK(contains(junit, "<testsuite name=\"turntable\" tests=\"4\" failures=\"0\">"));
-    const std::string html = textOf(dir / "report" / "index.html");
+    const std::string html = bytesOf(dir / "report" / "index.html");
     CHECK(contains(html, "not checked: " + (dir / "broken.toml").string() + ":5:1: error: "));
 }
 
 TEST_CASE("check: a truncated golden and one that is no image are bad input saying what they are, one of another size fails, the others pass") {
     const auto dir = scratchDirectory("check-suite-damaged");
     fs::copy(kGoldenRoot + "/demo", dir / "demo");
-    const std::string truncated = textOf(dir / "demo" / "frame_0045.png").substr(0, 300);
+    const std::string truncated = bytesOf(dir / "demo" / "frame_0045.png").substr(0, 300);
     versor::test::writeFile(dir / "demo" / "frame_0045.png", truncated);
     versor::test::writeFile(dir / "demo" / "frame_0090.png", "not an image\n");
     fs::remove(dir / "demo" / "frame_0134.png");
@@ -140,9 +131,9 @@ TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates fail
     CHECK(contains(r.out, "::error file=" + kScenes + "/demo.toml,line=1,title=versor check demo::1 of 4 frames fail; worst, frame 90"));
     CHECK(contains(r.out, "::error file=" + (dir / "broken.toml").string() + ",line=5,title=versor check broken::not checked"));
     CHECK_FALSE(contains(r.out, "file=" + kScenes + "/hierarchy.toml"));
-    const std::string step = textOf(dir / "step.md");
+    const std::string step = bytesOf(dir / "step.md");
     CHECK(step.rfind("earlier step\n## versor check: FAIL\n", 0) == 0);
-    CHECK(contains(step, "| scene | frames checked | failing | worst max error | worst mean error | why it fails |"));
+    CHECK(contains(step, "| scene | frames checked | failing | worst max error | worst mean error | most ignored | why it fails |"));
     // Failures first: the scene that did not load, the failing one, then the passing one.
     CHECK(step.find("| ❌ broken |") < step.find("| ❌ demo | 4 | 1 |"));
     CHECK(step.find("| ❌ demo | 4 | 1 |") < step.find("| hierarchy | 4 | 0 |"));
@@ -152,8 +143,8 @@ TEST_CASE("check in GitHub Actions appends a Markdown summary and annotates fail
     const auto plain = runVersor(args + " --summary " + (dir / "summary.md").string(), "GITHUB_ACTIONS= GITHUB_STEP_SUMMARY=" + (dir / "step.md").string());
     CHECK(plain.status == 2);
     CHECK_FALSE(contains(plain.out, "::error"));
-    CHECK(textOf(dir / "step.md") == step);
-    CHECK(textOf(dir / "summary.md") == step.substr(std::string("earlier step\n").size()));
+    CHECK(bytesOf(dir / "step.md") == step);
+    CHECK(bytesOf(dir / "summary.md") == step.substr(std::string("earlier step\n").size()));
 }
 
 TEST_CASE("check --shard K/N checks contiguous chunks of the scenes, and shards that do not exist are bad input") {
@@ -208,7 +199,7 @@ TEST_CASE("check fails on obsolete goldens, --update all or obsolete removes the
                                "--allow-obsolete lets it be): " + (dir / "hierarchy" / "frame_9999.png").string()));
     CHECK(contains(listed.out, (dir / "hierarchy" / "old-name.png").string()));
     CHECK_FALSE(contains(listed.out, "README"));
-    CHECK(contains(textOf(dir / "report" / "index.html"), "Obsolete goldens"));
+    CHECK(contains(bytesOf(dir / "report" / "index.html"), "Obsolete goldens"));
     for (const char* mode : {"missing", "changed"}) {
         CAPTURE(mode);
         CHECK(runVersor(args + " --update " + mode).status == 1);
@@ -239,7 +230,7 @@ TEST_CASE("check: pixels in the scene's check.ignore rectangles are not compared
         fs::rename(dir / "golden" / "boxed.png", dir / "golden" / "frame_0000.png");
     }
     // The hierarchy scene without its own [check] table, comparing frame 0 alone.
-    std::string hierarchy = textOf(kScenes + "/hierarchy.toml");
+    std::string hierarchy = bytesOf(kScenes + "/hierarchy.toml");
     hierarchy = hierarchy.substr(0, hierarchy.find("\n[check]\n"));
     const std::string scene = hierarchy.substr(0, hierarchy.rfind('\n')) + "\n\n[check]\nframes = \"0\"\n";
     versor::test::writeFile(dir / "plain.toml", scene);

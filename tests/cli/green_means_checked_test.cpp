@@ -15,23 +15,15 @@
 
 #include "run_command.hpp"
 
+using versor::test::bytesOf;
+using versor::test::contains;
 using versor::test::runVersor;
 using versor::test::scratchDirectory;
 using versor::test::writeFile;
 namespace fs = std::filesystem;
 
 namespace {
-std::string textOf(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
-struct Contains {
-    std::string text, part;
-    explicit operator bool() const { return text.find(part) != std::string::npos; }
-};
-std::ostream& operator<<(std::ostream& out, const Contains& c) { return out << "\"" << c.part << "\" in:\n" << c.text; }
-Contains contains(const std::string& text, const std::string& part) { return {text, part}; }
 
 /// A cube turning about +Y, `frames` frames at 10 fps, 40x30 pixels, seen
 /// from a fixed camera; `extra` is appended (a [check] table, say). The key
@@ -126,7 +118,7 @@ TEST_CASE("check: the golden manifest catches a golden added or replaced by hand
     const auto dir = scratchDirectory("green-manifest");
     writeFile(dir / "spin.toml", cube(4));
     makeGoldens(dir / "spin.toml", dir / "golden");
-    const std::string manifest = textOf(dir / "golden" / "versor-goldens.txt");
+    const std::string manifest = bytesOf(dir / "golden" / "versor-goldens.txt");
     CHECK(contains(manifest, "versor-goldens 1\nscene spin\nframe-count 4\npattern frame_####.png\ngolden 0 frame_0000.png "));
 
     // The same pixels in other bytes (re-encoded by another tool): the
@@ -135,7 +127,7 @@ TEST_CASE("check: the golden manifest catches a golden added or replaced by hand
     REQUIRE(copy.read(0, 0, true));
     const fs::path reencoded = dir / "reencoded.png";
     REQUIRE(copy.write(reencoded.string()));
-    REQUIRE(textOf(reencoded) != textOf(dir / "golden" / "frame_0002.png"));
+    REQUIRE(bytesOf(reencoded) != bytesOf(dir / "golden" / "frame_0002.png"));
     fs::copy_file(reencoded, dir / "golden" / "frame_0002.png", fs::copy_options::overwrite_existing);
     const auto replaced = runVersor(check(dir / "spin.toml", dir / "golden"));
     CHECK(replaced.status == 1);
@@ -263,11 +255,11 @@ TEST_CASE("check: a shortened animation fails on its obsolete goldens, in every 
     CHECK(r.status == 1);
     CHECK(contains(r.out, "FAIL: obsolete golden"));
     CHECK(contains(r.out, "frame_0005.png"));
-    CHECK(contains(textOf(dir / "report" / "junit.xml"), "obsolete golden (no frame the scene compares uses it): "));
-    CHECK(contains(textOf(dir / "report" / "junit.xml"), "frame_0004.png"));
-    CHECK(contains(textOf(dir / "summary.md"), "2 obsolete goldens"));
-    CHECK(contains(textOf(dir / "report" / "index.html"), "Obsolete goldens"));
-    CHECK(contains(textOf(dir / "report" / "index.html"), "class=\"copy\""));
+    CHECK(contains(bytesOf(dir / "report" / "junit.xml"), "obsolete golden (no frame the scene compares uses it): "));
+    CHECK(contains(bytesOf(dir / "report" / "junit.xml"), "frame_0004.png"));
+    CHECK(contains(bytesOf(dir / "summary.md"), "2 obsolete goldens"));
+    CHECK(contains(bytesOf(dir / "report" / "index.html"), "Obsolete goldens"));
+    CHECK(contains(bytesOf(dir / "report" / "index.html"), "class=\"copy\""));
 
     CHECK(runVersor(check(dir / "spin.toml", dir / "golden", "--allow-obsolete")).status == 0);
     const auto removed = runVersor(check(dir / "spin.toml", dir / "golden", "--update obsolete"));
@@ -310,7 +302,7 @@ TEST_CASE("check: a folder suite takes every scene format in any case, a glob sk
     CHECK(orphan.status == 1);
     CHECK(contains(orphan.out, "FAIL: golden folder with no scene in the suite (its scene was deleted or renamed?): " +
                                    (dir / "root" / "spin").string()));
-    CHECK(contains(textOf(dir / "report" / "junit.xml"), "golden folder with no scene in the suite"));
+    CHECK(contains(bytesOf(dir / "report" / "junit.xml"), "golden folder with no scene in the suite"));
     CHECK(runVersor("check " + (dir / "suite").string() + " --golden-root " + (dir / "root").string() + " --allow-obsolete").status == 0);
 }
 
@@ -319,7 +311,7 @@ TEST_CASE("check: a golden that is no image is bad input (exit 2) saying what it
     writeFile(dir / "spin.toml", cube(1));
     makeGoldens(dir / "spin.toml", dir / "golden");
     const fs::path golden = dir / "golden" / "frame_0000.png";
-    const std::string bytes = textOf(golden);
+    const std::string bytes = bytesOf(golden);
     struct Case {
         std::string content, says;
     };

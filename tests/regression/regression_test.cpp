@@ -410,14 +410,14 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
     CHECK(junit.find("<error message=\"scenes/delta.toml:3:1: error: output.size") != std::string::npos);
 
     const std::string md = markdownSummary(suite);
-    CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | 2 of 3 frames fail; worst, frame 1: FAIL") != std::string::npos);
-    CHECK(md.find("| gamma | 1 | 0 | 0 | 0 |  |") != std::string::npos);
+    CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | 0% | 2 of 3 frames fail; worst, frame 1: FAIL") != std::string::npos);
+    CHECK(md.find("| gamma | 1 | 0 | 0 | 0 | 0% |  |") != std::string::npos);
     // A scene whose only frame could not be compared has no figures: a dash, not a 0 that reads as exact.
     SceneCheck unreadable = sceneWithErrors("delta", {0});
     unreadable.outcome.frames[0].comparison.verdict = Verdict::Unreadable;
     unreadable.outcome.frames[0].comparison.message = "the golden: not a PNG";
     const std::string dash = markdownSummary({unreadable});
-    CHECK(dash.find("| ❌ delta | 1 | 1 | – | – | 1 of 1 frames fail; worst, frame 0: FAIL: the golden: not a PNG |") != std::string::npos);
+    CHECK(dash.find("| ❌ delta | 1 | 1 | – | – | 0% | 1 of 1 frames fail; worst, frame 0: FAIL: the golden: not a PNG |") != std::string::npos);
 }
 
 

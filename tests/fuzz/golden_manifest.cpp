@@ -1,0 +1,22 @@
+// Fuzz target: a golden folder's record (versor-goldens.txt), as `versor
+// check` reads one from a pull request: parsed, every line checked, and a
+// manifest it accepts written again and read back as the same one.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "versor/regression/golden_manifest.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    namespace regression = versor::regression;
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    std::string error;
+    const auto manifest = regression::parseGoldenManifest(text, "versor-goldens.txt", error);
+    if (!manifest) return 0;
+    // What --update writes from it must read back whole and the same.
+    const std::string again = regression::goldenManifestText(*manifest);
+    const auto back = regression::parseGoldenManifest(again, "versor-goldens.txt", error);
+    if (!back || regression::goldenManifestText(*back) != again) __builtin_trap();
+    return 0;
+}
