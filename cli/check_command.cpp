@@ -421,10 +421,13 @@ Command addCheckCommand(CLI::App& app) {
                           << g << "\n";
             if (outcome.obsoleteAllowed && !o->quiet)
                 for (const std::string& g : outcome.obsolete) std::cout << prefix << "obsolete golden (allowed): " << g << "\n";
-            if (outcome.anyGoldenUnreadable()) worse(kBadInput);
+            // A golden that is no image is fixed where it came from (git lfs pull), never accepted over.
+            if (outcome.anyGoldenUnreadable()) {
+                worse(kBadInput);
+                result.acceptCommand.clear();
+            }
             if (!result.passed()) {
-                // A golden that is no image is fixed where it came from (git lfs pull), not accepted over.
-                if (!outcome.anyGoldenUnreadable())
+                if (!result.acceptCommand.empty())
                     std::cout << prefix << "to accept this scene's frames as they are now: " << result.acceptCommand << "\n";
                 if (const auto note = outcome.environmentNote()) std::cout << prefix << "note: " << *note << "\n";
                 worse(kDiffer);
@@ -462,7 +465,7 @@ Command addCheckCommand(CLI::App& app) {
         }
         std::vector<std::string> failingFiles;
         for (const regression::SceneCheck& r : results)
-            if (!r.passed() && r.problem.empty() && !r.orphanFolder) failingFiles.push_back(r.file);
+            if (!r.passed() && r.problem.empty() && !r.orphanFolder && !r.acceptCommand.empty()) failingFiles.push_back(r.file);
         const std::string acceptAll = failingFiles.empty() ? "" : acceptCommand(failingFiles, "--update changed,obsolete");
         if (failingFiles.size() > 1) std::cout << "to accept every failing scene as drawn now: " << acceptAll << "\n";
 
