@@ -5,8 +5,11 @@
 #include <cmath>
 
 #include "versor/scene/file_access.hpp"
+#include "versor/scene/loader.hpp"
 
 namespace versor::scene {
+
+static_assert(kLargestFrameNumber == Limits::maxFrames - 1, "a frame list names the frames a scene may have");
 
 namespace {
 bool parseWhole(std::string_view text, std::int64_t& value) {
@@ -24,6 +27,13 @@ std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& er
                         : parseWhole(text.substr(0, dash), range.first) && parseWhole(text.substr(dash + 1), range.last);
     if (!ok) {
         error = "expected a frame number N or an inclusive range A-B of frame numbers, found \"" + printable(text, 40) + "\"";
+        return std::nullopt;
+    }
+    // Bounded here, where every frame list is read, so that no sum, count or
+    // step on a frame number can overflow later.
+    if (range.first > kLargestFrameNumber || range.last > kLargestFrameNumber) {
+        error = "frame numbers go up to " + std::to_string(kLargestFrameNumber) + " (a scene has at most " +
+                std::to_string(Limits::maxFrames) + " frames); found \"" + printable(text, 40) + "\"";
         return std::nullopt;
     }
     if (range.last < range.first) {
@@ -47,13 +57,20 @@ std::optional<FrameRange> selectFrames(std::string_view text, std::int64_t frame
 }
 
 namespace {
-// One item of a frame list: "N", "A-B" or "A-B:STEP", appended to `frames`.
-bool appendItem(std::string_view item, std::int64_t frameCount, std::vector<std::int64_t>& frames, std::string& error) {
+// One item of a frame list: "N", "A-B" or "A-B:STEP". A step-1 item joins
+// `ranges`; a stepped one adds its frames to `stepped`, whose total is bounded.
+bool readItem(std::string_view item, std::int64_t frameCount, std::vector<FrameRange>& ranges, std::vector<std::int64_t>& stepped,
+              std::int64_t& steppedTotal, std::string& error) {
     std::int64_t step = 1;
     if (const auto colon = item.find(':'); colon != std::string_view::npos) {
         const std::string_view stepText = item.substr(colon + 1);
         if (!parseWhole(stepText, step) || step < 1) {
             error = "expected a step of 1 or more after ':' in \"" + printable(item, 40) + "\", found \"" + printable(stepText, 40) + "\"";
+            return false;
+        }
+        if (step > kLargestFrameNumber) {
+            error = "a step goes up to " + std::to_string(kLargestFrameNumber) + ", the largest frame number; found \"" +
+                    printable(stepText, 40) + "\" in \"" + printable(item, 40) + "\"";
             return false;
         }
         item = item.substr(0, colon);
@@ -69,34 +86,113 @@ bool appendItem(std::string_view item, std::int64_t frameCount, std::vector<std:
                 (range->count() > 1 ? " to " + std::to_string(range->last) : "");
         return false;
     }
-    for (std::int64_t f = range->first; f <= range->last; f += step) frames.push_back(f);
+    if (step == 1 || range->count() == 1) {
+        ranges.push_back(*range);
+        return true;
+    }
+    // Both ends are at most kLargestFrameNumber, so the span cannot overflow;
+    // the step is compared with what is left rather than added past the end.
+    const std::int64_t count = (range->last - range->first) / step + 1;
+    if (steppedTotal > kMaxSteppedFrames - count) {
+        error = "the list's stepped items name more than " + std::to_string(kMaxSteppedFrames) + " frames in all, repeats counted";
+        return false;
+    }
+    steppedTotal += count;
+    for (std::int64_t f = range->first;; f += step) {
+        stepped.push_back(f);
+        if (range->last - f < step) break;
+    }
     return true;
+}
+
+// Sorts `ranges` and joins those that overlap or touch.
+void mergeRanges(std::vector<FrameRange>& ranges) {
+    std::sort(ranges.begin(), ranges.end(), [](const FrameRange& a, const FrameRange& b) { return a.first < b.first; });
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < ranges.size(); ++i) {
+        if (out > 0 && ranges[i].first <= ranges[out - 1].last + 1) ranges[out - 1].last = std::max(ranges[out - 1].last, ranges[i].last);
+        else ranges[out++] = ranges[i];
+    }
+    ranges.resize(out);
 }
 }  // namespace
 
-std::optional<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount, std::string& error) {
-    std::vector<std::int64_t> frames;
+std::optional<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount, std::string& error) {
+    std::vector<FrameRange> ranges;
     if (text.empty()) {
-        frames.resize(std::size_t(std::max<std::int64_t>(frameCount, 0)));
-        for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = std::int64_t(i);
-        return frames;
+        if (frameCount > 0) ranges.push_back({0, frameCount - 1});
+        return ranges;
     }
+    std::vector<std::int64_t> stepped;
+    std::int64_t steppedTotal = 0;
+    std::size_t items = 0;
     for (std::size_t start = 0;;) {
+        if (++items > kMaxFrameListItems) {
+            error = "a frame list holds at most " + std::to_string(kMaxFrameListItems) + " items";
+            return std::nullopt;
+        }
         const std::size_t comma = text.find(',', start);
         const std::string_view item = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-        if (!appendItem(item, frameCount, frames, error)) return std::nullopt;
-        // Every item lies within the scene, so sorting and merging keeps at
-        // most frameCount frames however long the list is; merge as it grows.
-        if (frames.size() > std::size_t(frameCount) * 2) {
-            std::sort(frames.begin(), frames.end());
-            frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
-        }
+        if (!readItem(item, frameCount, ranges, stepped, steppedTotal, error)) return std::nullopt;
         if (comma == std::string_view::npos) break;
         start = comma + 1;
     }
-    std::sort(frames.begin(), frames.end());
-    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    std::sort(stepped.begin(), stepped.end());
+    stepped.erase(std::unique(stepped.begin(), stepped.end()), stepped.end());
+    for (const std::int64_t f : stepped) ranges.push_back({f, f});
+    mergeRanges(ranges);
+    return ranges;
+}
+
+std::optional<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount, std::string& error) {
+    const auto ranges = selectFrameRanges(text, frameCount, error);
+    if (!ranges) return std::nullopt;
+    return framesOfRanges(*ranges);
+}
+
+std::vector<FrameRange> rangesOfFrames(const std::vector<std::int64_t>& frames) {
+    std::vector<FrameRange> ranges;
+    for (const std::int64_t f : frames) {
+        if (!ranges.empty() && f == ranges.back().last + 1) ranges.back().last = f;
+        else ranges.push_back({f, f});
+    }
+    return ranges;
+}
+
+std::vector<std::int64_t> framesOfRanges(const std::vector<FrameRange>& ranges) {
+    std::vector<std::int64_t> frames;
+    frames.reserve(std::size_t(framesInRanges(ranges)));
+    for (const FrameRange& r : ranges)
+        for (std::int64_t f = r.first; f <= r.last; ++f) frames.push_back(f);
     return frames;
+}
+
+std::vector<FrameRange> uniteRanges(const std::vector<FrameRange>& a, const std::vector<FrameRange>& b) {
+    std::vector<FrameRange> all = a;
+    all.insert(all.end(), b.begin(), b.end());
+    mergeRanges(all);
+    return all;
+}
+
+bool rangesContain(const std::vector<FrameRange>& ranges, std::int64_t frame) {
+    const auto it = std::upper_bound(ranges.begin(), ranges.end(), frame, [](std::int64_t f, const FrameRange& r) { return f < r.first; });
+    return it != ranges.begin() && frame <= std::prev(it)->last;
+}
+
+std::int64_t framesInRanges(const std::vector<FrameRange>& ranges) {
+    std::int64_t n = 0;
+    for (const FrameRange& r : ranges) n += r.count();
+    return n;
+}
+
+std::string rangeListText(const std::vector<FrameRange>& ranges) {
+    std::string text;
+    for (const FrameRange& r : ranges) {
+        if (!text.empty()) text += ',';
+        text += std::to_string(r.first);
+        if (r.last > r.first) text += "-" + std::to_string(r.last);
+    }
+    return text;
 }
 
 std::string frameListText(const std::vector<std::int64_t>& frames) {

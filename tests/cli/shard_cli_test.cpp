@@ -130,7 +130,20 @@ TEST_CASE("bad --shard and --frames forms are bad input, exit 2, and nothing is 
     const auto outside = runVersor("render --demo --size 16x12 --frames 3,200 -o " + dir.string());
     CHECK(outside.status == 2);
     CHECK(contains(outside.err, "the scene has frames 0 to 134"));
+    // A step or a frame number past any frame a scene may have once overflowed into frame_-9223372036854775808.png.
+    const std::string render = "render --demo --size 16x12 -q -o " + dir.string();
+    const std::string check = "check " + kScenes + "/turntable.toml -q --update missing --golden " + (dir / "golden").string();
+    for (const std::string& command : {render, check}) {
+        CAPTURE(command);
+        const auto overflow = runVersor(command + " --frames 1-1:9223372036854775807");
+        CHECK(overflow.status == 2);
+        CHECK(contains(overflow.err, "a step goes up to 999999"));
+        const auto huge = runVersor(command + " --frames 0-9223372036854775807");
+        CHECK(huge.status == 2);
+        CHECK(contains(huge.err, "frame numbers go up to 999999"));
+    }
     CHECK(framesIn(dir).empty());
+    CHECK_FALSE(fs::exists(dir / "golden"));
 }
 
 TEST_CASE("check --shard with one scene checks part of its frames, and the parts together check them all") {

@@ -143,6 +143,10 @@ TEST_CASE("verify: a damaged manifest, no manifest or a bad option is bad input,
     const auto frames = runVersor("verify " + r.out.string() + " --frames 0-9:0");
     CHECK(frames.status == 2);
     CHECK(contains(frames.err, "--frames: expected a step of 1 or more"));
+    // Once an overflow into "missing frame -9223372036854775808", exit 1.
+    const auto overflow = runVersor("verify " + r.out.string() + " --frames 1-1:9223372036854775807");
+    CHECK(overflow.status == 2);
+    CHECK(contains(overflow.err, "--frames: a step goes up to 999999"));
     const auto outside = runVersor("verify " + r.out.string() + " --scene " + r.scene.string() + " --frames 0-12");
     CHECK(outside.status == 2);
     CHECK(contains(outside.err, "the scene has frames 0 to 11"));

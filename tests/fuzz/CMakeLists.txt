@@ -47,3 +47,4 @@ target_include_directories(fuzz_gltf_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/s
 # parseKeyText is the loader's own, declared beside it.
 target_include_directories(fuzz_key_file PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
 versor_add_fuzzer(manifest manifest.cpp versor::render)
+versor_add_fuzzer(frame_list frame_list.cpp versor::scene)

@@ -94,3 +94,70 @@ TEST_CASE("a shard is K/N with K from 0 below N") {
         CHECK(error.find("expected K/N") != std::string::npos);
     }
 }
+
+TEST_CASE("a frame list refuses numbers and steps beyond the largest frame a scene may have, so nothing overflows") {
+    // The forms that once wrapped around f += step and named frame -9223372036854775808.
+    CHECK(errorOf("1-1:9223372036854775807", scene::kLargestFrameNumber + 1).find("a step goes up to 999999") != std::string::npos);
+    CHECK(errorOf("0-5:1000000").find("a step goes up to 999999") != std::string::npos);
+    CHECK(errorOf("0-9223372036854775807", scene::kLargestFrameNumber + 1).find("frame numbers go up to 999999") != std::string::npos);
+    CHECK(errorOf("9223372036854775807").find("frame numbers go up to 999999") != std::string::npos);
+    std::string error;
+    CHECK_FALSE(scene::parseFrameRange("0-9223372036854775807", error));
+    CHECK_FALSE(scene::selectFrames("1000000", scene::kLargestFrameNumber + 1, error));
+    // The largest step there is, on the largest range there is: the first frame only, none below it.
+    CHECK(listOf("0-999999:999999", scene::kLargestFrameNumber + 1) == std::vector<std::int64_t>{0, 999999});
+    CHECK(listOf("5-999999:999999", scene::kLargestFrameNumber + 1) == std::vector<std::int64_t>{5});
+}
+
+TEST_CASE("a frame list is the frames a plain expansion of its items gives, sorted, each once") {
+    // Seeded items against a std::set filled one frame at a time.
+    std::uint64_t state = 7;
+    const auto next = [&](std::uint64_t n) {
+        state = state * 6364136223846793005u + 1442695040888963407u;  // Knuth's MMIX LCG
+        return (state >> 33) % n;
+    };
+    for (int round = 0; round < 200; ++round) {
+        std::string text;
+        std::set<std::int64_t> expected;
+        const int items = 1 + int(next(6));
+        for (int i = 0; i < items; ++i) {
+            const std::int64_t a = std::int64_t(next(200)), b = a + std::int64_t(next(60)), step = 1 + std::int64_t(next(7));
+            const int form = int(next(3));
+            text += (i ? "," : "") + std::to_string(a) + (form ? "-" + std::to_string(b) : "") + (form == 2 ? ":" + std::to_string(step) : "");
+            for (std::int64_t f = a; f <= (form ? b : a); f += form == 2 ? step : 1) expected.insert(f);
+        }
+        CAPTURE(text);
+        CHECK(listOf(text, 300) == std::vector<std::int64_t>(expected.begin(), expected.end()));
+        std::string error;
+        const auto ranges = scene::selectFrameRanges(text, 300, error);
+        REQUIRE(ranges);
+        CHECK(scene::framesOfRanges(*ranges) == std::vector<std::int64_t>(expected.begin(), expected.end()));
+        CHECK(scene::framesInRanges(*ranges) == std::int64_t(expected.size()));
+        for (std::int64_t f = 0; f < 300; ++f) CHECK(scene::rangesContain(*ranges, f) == (expected.count(f) == 1));
+    }
+}
+
+TEST_CASE("a frame list's cost follows its text: a million-frame range repeated thousands of times is one range") {
+    std::string text;
+    for (int i = 0; i < 4000; ++i) text += (i ? "," : "") + std::string("0-999999");
+    std::string error;
+    const auto ranges = scene::selectFrameRanges(text, scene::kLargestFrameNumber + 1, error);
+    REQUIRE(ranges);
+    CHECK(ranges->size() == 1);
+    CHECK(ranges->front() == scene::FrameRange{0, 999999});
+    // Stepped items are expanded, so their total is bounded: 0-999999:2 names 500,000 frames, nine of them 4.5 million.
+    std::string stepped;
+    for (int i = 0; i < 9; ++i) stepped += (i ? "," : "") + std::string("0-999999:2");
+    CHECK(errorOf(stepped, scene::kLargestFrameNumber + 1).find("name more than 4000000 frames in all") != std::string::npos);
+    std::string items;
+    for (std::size_t i = 0; i <= scene::kMaxFrameListItems; ++i) items += i ? ",1" : "1";
+    CHECK(errorOf(items).find("at most 1000000 items") != std::string::npos);
+}
+
+TEST_CASE("frame ranges unite, and write as the list of frames they hold") {
+    const std::vector<scene::FrameRange> a{{0, 3}, {10, 12}}, b{{4, 5}, {11, 20}, {30, 30}};
+    const auto both = scene::uniteRanges(a, b);
+    CHECK(both == std::vector<scene::FrameRange>{{0, 5}, {10, 20}, {30, 30}});
+    CHECK(scene::rangeListText(both) == "0-5,10-20,30");
+    CHECK(scene::rangesOfFrames({1, 2, 3, 7}) == std::vector<scene::FrameRange>{{1, 3}, {7, 7}});
+}
