@@ -191,7 +191,8 @@ int run(const Options& o) {
         // The manifest lists what is on disk, an interrupted run's frames too.
         render::Manifest manifest{o.demo ? std::string("<demo>") : o.scene, report.stamp.text(),
                                   {request.size.width, request.size.height, request.size.samples, pattern->extension()},
-                                  report.channels, o.pattern, shard, *sequence, request.frames, report.files};
+                                  report.channels, o.pattern, shard, scene::rangesOfFrames(*sequence),
+                                  scene::rangesOfFrames(request.frames), report.files};
         std::string ignored;  // an earlier manifest that cannot be read is simply replaced
         const auto path = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
         if (const auto earlier = render::readManifest(path, ignored)) render::mergeEarlier(*earlier, manifest);

@@ -91,6 +91,15 @@ int run(const Options& o) {
     if (names.empty())
         return badInput(shown(o.folder) + " holds no manifest (versor-manifest-K-of-N.json): nothing says what it should hold; "
                         "versor render writes one per shard");
+    std::uint64_t total = 0;
+    for (const std::string& name : names) {
+        std::error_code sizeError;
+        const auto size = fs::file_size(fs::path(o.folder) / name, sizeError);
+        total += sizeError ? 0 : size;
+    }
+    if (total > render::kMaxManifestFolderBytes)
+        return badInput(shown(o.folder) + ": its " + std::to_string(names.size()) + " manifests hold " + std::to_string(total) +
+                        " bytes together; at most " + std::to_string(render::kMaxManifestFolderBytes) + " are read");
     std::vector<render::Manifest> manifests;
     for (const std::string& name : names) {
         std::string error;
@@ -131,9 +140,11 @@ int run(const Options& o) {
         if (!frames) return badInput("--frames: " + error);
         expected = *frames;
     } else {
-        for (const render::Manifest& m : manifests) expected.insert(expected.end(), m.sequence.begin(), m.sequence.end());
-        std::sort(expected.begin(), expected.end());
-        expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+        // Ranges are united, then expanded once: linear in the frames, however often the manifests repeat them.
+        std::vector<scene::FrameRange> all;
+        for (const render::Manifest& m : manifests) all.insert(all.end(), m.sequence.begin(), m.sequence.end());
+        all = scene::uniteRanges(all, {});
+        expected = scene::framesOfRanges(all);
     }
     std::map<std::int64_t, std::vector<Entry>> entries;
     for (std::size_t i = 0; i < manifests.size(); ++i)

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <regex>
+#include <string_view>
 
 #include "versor/render/content_hash.hpp"
 #include "versor/render/image_file.hpp"
@@ -58,13 +60,27 @@ std::int64_t integerAt(const Json& object, const std::string& key, const std::st
     return n;
 }
 
-std::vector<std::int64_t> framesAt(const Json& object, const std::string& key, const std::string& where) {
+std::vector<scene::FrameRange> framesAt(const Json& object, const std::string& key, const std::string& where) {
     std::string error;
     const std::string text = stringAt(object, key, where);
-    const auto frames = scene::selectFrameList(text, scene::Limits::maxFrames, error);
+    const auto frames = scene::selectFrameRanges(text, scene::Limits::maxFrames, error);
     if (!frames) wrong(where + key, "expected a frame list such as \"0-99\": " + error);
     if (text.empty()) return {};  // selectFrameList reads "" as every frame; a manifest's "" is none
     return *frames;
+}
+
+// Whether the key keys[depth] names a field versor reads, the keys above it
+// saying where it is: the top level, options, shard, or an entry of files.
+bool isKnownField(std::size_t depth, const std::vector<std::string>& keys) {
+    const auto among = [&](std::initializer_list<std::string_view> names) {
+        return std::find(names.begin(), names.end(), keys[depth]) != names.end();
+    };
+    if (depth == 1)
+        return among({"versor_manifest", "scene", "stamp", "options", "pattern", "shard", "sequence", "frames", "files"});
+    if (depth == 2 && keys[1] == "options") return among({"width", "height", "samples", "format", "channels"});
+    if (depth == 2 && keys[1] == "shard") return among({"index", "count"});
+    if (depth == 3 && keys[1] == "files") return among({"frame", "file", "bytes", "hash"});
+    return false;
 }
 
 // 1-based line and column of byte `offset` in `text`.
@@ -106,14 +122,14 @@ Manifest fromJson(const Json& root) {
     m.frames = framesAt(root, "frames", "");
     const Json& files = field(root, "files", "");
     if (!files.is_array()) wrong("files", "expected an array, found " + kindOf(files));
-    if (files.size() > m.frames.size()) wrong("files", "more files than the manifest's frames");
+    if (std::int64_t(files.size()) > scene::framesInRanges(m.frames)) wrong("files", "more files than the manifest's frames");
     for (std::size_t i = 0; i < files.size(); ++i) {
         const std::string where = "files[" + std::to_string(i) + "].";
         const Json& f = files[i];
         if (!f.is_object()) wrong("files[" + std::to_string(i) + "]", "expected an object, found " + kindOf(f));
         FrameRecord r;
         r.frame = integerAt(f, "frame", where, 0, scene::Limits::maxFrames - 1);
-        if (!std::binary_search(m.frames.begin(), m.frames.end(), r.frame)) wrong(where + "frame", "a frame not in the manifest's frames");
+        if (!scene::rangesContain(m.frames, r.frame)) wrong(where + "frame", "a frame not in the manifest's frames");
         if (!m.files.empty() && r.frame <= m.files.back().frame) wrong(where + "frame", "expected frames in increasing order");
         r.fileName = stringAt(f, "file", where);
         if (r.fileName != pattern->fileName(r.frame)) wrong(where + "file", "expected " + pattern->fileName(r.frame) + ", the pattern's name for the frame");
@@ -145,8 +161,8 @@ std::string manifestText(const Manifest& m) {
                        {"format", m.options.format}, {"channels", m.channels}};
     root["pattern"] = m.pattern;
     root["shard"] = {{"index", m.shard.index}, {"count", m.shard.count}};
-    root["sequence"] = scene::frameListText(m.sequence);
-    root["frames"] = scene::frameListText(m.frames);
+    root["sequence"] = scene::rangeListText(m.sequence);
+    root["frames"] = scene::rangeListText(m.frames);
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const FrameRecord& r : m.files)
         files.push_back({{"frame", r.frame}, {"file", r.fileName}, {"bytes", r.bytes}, {"hash", r.hash}});
@@ -169,13 +185,8 @@ void mergeEarlier(const Manifest& earlier, Manifest& now) {
     if (earlier.stamp != now.stamp || earlier.pattern != now.pattern || earlier.options.text() != now.options.text() ||
         earlier.channels != now.channels)
         return;
-    const auto unite = [](std::vector<std::int64_t>& into, const std::vector<std::int64_t>& from) {
-        into.insert(into.end(), from.begin(), from.end());
-        std::sort(into.begin(), into.end());
-        into.erase(std::unique(into.begin(), into.end()), into.end());
-    };
-    unite(now.sequence, earlier.sequence);
-    unite(now.frames, earlier.frames);
+    now.sequence = scene::uniteRanges(now.sequence, earlier.sequence);
+    now.frames = scene::uniteRanges(now.frames, earlier.frames);
     // This run's record of a frame wins; the earlier one stands for the frames it did not touch.
     std::vector<FrameRecord> files = now.files;
     for (const FrameRecord& r : earlier.files)
@@ -194,12 +205,26 @@ std::optional<Manifest> parseManifest(std::string_view text, const std::string& 
     const std::string shown = scene::printable(path, 4096);
     Json root;
     try {
-        // Nesting is bounded while parsing, before a deep document is built.
-        const Json::parser_callback_t depth = [](int level, Json::parse_event_t, Json&) {
+        // Nesting is bounded while parsing, before a deep document is built,
+        // and only the fields versor reads are kept: an unknown field, or the
+        // elements of an array where versor reads a single value, is parsed
+        // and dropped, so memory follows what versor uses, not the file's size.
+        std::vector<std::string> keys(kMaxDepth + 2);  // keys[d]: the key most recently read at depth d
+        std::vector<char> kinds(kMaxDepth + 2);        // kinds[d]: 'o' or 'a', the container at depth d
+        const Json::parser_callback_t keep = [&](int level, Json::parse_event_t event, Json& parsed) {
             if (level > kMaxDepth) throw WrongValue{"", "nested more than " + std::to_string(kMaxDepth) + " levels deep"};
-            return true;
+            const auto d = std::size_t(level);
+            using E = Json::parse_event_t;
+            if (event == E::key) {
+                keys[d] = parsed.get<std::string>();
+                return isKnownField(d, keys);
+            }
+            if (event == E::object_end || event == E::array_end) return true;
+            // A value or a container starting at depth d; its parent is at d - 1.
+            if (event == E::object_start || event == E::array_start) kinds[d] = event == E::object_start ? 'o' : 'a';
+            return d == 0 || kinds[d - 1] == 'o' || (d == 2 && keys[1] == "files");
         };
-        root = Json::parse(text.begin(), text.end(), depth);
+        root = Json::parse(text.begin(), text.end(), keep);
     } catch (const Json::parse_error& e) {
         // e.byte is the 1-based offset of the last character the parser read: the end of the token it refused.
         const auto [line, column] = lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);

@@ -178,3 +178,18 @@ TEST_CASE("verify: the repair command quotes paths that hold spaces and quotes, 
     REQUIRE(runVersor(again).status == 0);
     CHECK(runVersor("verify '" + out.string() + "'").status == 0);
 }
+
+TEST_CASE("verify: manifests larger than the limits are bad input naming the limit, before they are read") {
+    const Rendered r = renderInShards("verify-manifest-limits");
+    // Sparse files: sizes the limits refuse, at no cost in disk.
+    const fs::path one = r.out / "versor-manifest-1-of-3.json";
+    fs::resize_file(one, (std::uintmax_t(256) << 20) + 1);
+    const auto big = runVersor("verify " + r.out.string());
+    CHECK(big.status == 2);
+    CHECK(contains(big.err, "has 268435457 bytes; at most 268435456 are read"));
+    fs::resize_file(one, std::uintmax_t(200) << 20);
+    for (const char* name : {"versor-manifest-0-of-3.json", "versor-manifest-2-of-3.json"}) fs::resize_file(r.out / name, std::uintmax_t(500) << 20);
+    const auto folder = runVersor("verify " + r.out.string());
+    CHECK(folder.status == 2);
+    CHECK(contains(folder.err, "its 3 manifests hold 1258291200 bytes together; at most 1073741824 are read"));
+}

@@ -3,6 +3,7 @@
 // field checked, and what it holds used as verify uses it.
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 
@@ -16,7 +17,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!manifest) return 0;
     // What verify does with one: its stamp, its names, and writing it again.
     (void)render::RenderStamp::parse(manifest->stamp);
-    (void)versor::scene::frameListText(manifest->sequence);
+    (void)versor::scene::rangeListText(manifest->sequence);
+    // Its frame lists are ranges as selectFrameRanges makes them: sorted, apart, within the frames a scene may have.
+    for (const auto* ranges : {&manifest->sequence, &manifest->frames})
+        for (std::size_t i = 0; i < ranges->size(); ++i) {
+            const versor::scene::FrameRange& r = (*ranges)[i];
+            if (r.first < 0 || r.last < r.first || r.last > versor::scene::kLargestFrameNumber) std::abort();
+            if (i > 0 && r.first <= (*ranges)[i - 1].last + 1) std::abort();
+        }
+    for (const render::FrameRecord& r : manifest->files)
+        if (!versor::scene::rangesContain(manifest->frames, r.frame)) std::abort();
     (void)render::manifestText(*manifest);
     return 0;
 }

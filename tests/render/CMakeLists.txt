@@ -1,5 +1,5 @@
 add_executable(render_tests render_test.cpp gltf_render_test.cpp framing_test.cpp overlay_test.cpp render_job_test.cpp lighting_test.cpp
-  frame_files_test.cpp png_structure_test.cpp gl_failure_test.cpp render_stamp_test.cpp manifest_test.cpp
+  frame_files_test.cpp png_structure_test.cpp gl_failure_test.cpp render_stamp_test.cpp manifest_test.cpp heap_peak.cpp
   frame_sink_test.cpp rotation_overlays_test.cpp)
 target_link_libraries(render_tests PRIVATE versor::render versor::scene PkgConfig::OIIO versor_test_main versor::compile_options)
 # renderer/src for gl.hpp: gl_failure_test injects GL failures through the

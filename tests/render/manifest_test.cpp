@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "heap_peak.hpp"
 #include "test_files.hpp"
 #include "versor/render/content_hash.hpp"
 #include "versor/render/manifest.hpp"
@@ -24,8 +25,8 @@ render::Manifest sample() {
     m.options = {64, 48, 4, ".png"};
     m.pattern = "frame_####.png";
     m.shard = {1, 3};
-    m.sequence = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-    m.frames = {3, 4, 5};
+    m.sequence = {{0, 8}};
+    m.frames = {{3, 5}};
     m.files = {{3, "frame_0003.png", 120, render::hashBytes("3")}, {5, "frame_0005.png", 130, render::hashBytes("5")}};
     return m;
 }
@@ -107,4 +108,40 @@ TEST_CASE("values that are not what versor writes are refused, naming the field"
 TEST_CASE("a deeply nested document is refused while it is parsed") {
     const std::string deep = "{\"scene\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
     CHECK(errorOf(deep).find("nested more than 8 levels deep") != std::string::npos);
+}
+
+TEST_CASE("a manifest keeps only the fields versor reads: a planted unknown field costs little memory beyond its text") {
+    // An unknown array of two million numbers (4 MB of text) was built whole as
+    // JSON values, 16 bytes each plus the array's growth: about 10x its text.
+    const render::Manifest s = sample();
+    std::string text = render::manifestText(s);
+    std::string planted = "\"planted\": [";
+    for (int i = 0; i < 2'000'000; ++i) planted += i ? ",1" : "1";
+    planted += "], \"scene\": ";
+    text.replace(text.find("\"scene\": "), 9, planted);
+    std::string error;
+    const std::size_t before = versor::test::peakHeapBytes(true);
+    const auto m = render::parseManifest(text, "m.json", error);
+    const std::size_t peak = versor::test::peakHeapBytes(false) - before;
+    REQUIRE_MESSAGE(m, error);
+    CHECK(m->scene == s.scene);
+    CAPTURE(text.size());
+    CHECK(peak < text.size());
+    // A known field holding an array where versor reads one value is still refused by its type.
+    std::string wrongType = render::manifestText(s);
+    wrongType.replace(wrongType.find("\"stamp\": "), 9, "\"stamp\": [1,2,3], \"unused\": ");
+    CHECK_FALSE(render::parseManifest(wrongType, "m.json", error));
+    CHECK(error.find("stamp: expected a string, found an array") != std::string::npos);
+}
+
+TEST_CASE("a manifest's frame lists are ranges: thousands of repeats of a million frames read at once") {
+    const render::Manifest s = sample();
+    std::string text = render::manifestText(s);
+    std::string sequence = "\"sequence\": \"";
+    for (int i = 0; i < 4000; ++i) sequence += (i ? "," : "") + std::string("0-999999");
+    text.replace(text.find("\"sequence\": \"0-8\""), 17, sequence + "\"");
+    std::string error;
+    const auto m = render::parseManifest(text, "m.json", error);
+    REQUIRE_MESSAGE(m, error);
+    CHECK(m->sequence == std::vector<scene::FrameRange>{{0, 999999}});
 }

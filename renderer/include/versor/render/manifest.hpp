@@ -28,13 +28,19 @@ struct Manifest {
     int channels = 3;         ///< 3, or 4 for a transparent background
     std::string pattern;      ///< the frames' file names, "frame_####.png"
     scene::Shard shard;
-    std::vector<std::int64_t> sequence;  ///< every frame of the render, all shards together
-    std::vector<std::int64_t> frames;    ///< this shard's part of the sequence
+    /// Every frame of the render, all shards together, and this shard's part
+    /// of it: sorted, disjoint ranges, so a manifest's memory grows with its
+    /// text, never with the frames a range names.
+    std::vector<scene::FrameRange> sequence;
+    std::vector<scene::FrameRange> frames;
     std::vector<FrameRecord> files;      ///< this shard's frames on disk, by frame number
 };
 
 /// The most a manifest may hold: a million frames of about 120 bytes each, twice over.
 inline constexpr std::size_t kMaxManifestBytes = 256u << 20;
+/// The most all the manifests of one folder may hold together, which bounds
+/// what `verify` reads however many shards a folder claims.
+inline constexpr std::uint64_t kMaxManifestFolderBytes = std::uint64_t(1) << 30;
 
 /// "versor-manifest-K-of-N.json".
 std::string manifestFileName(scene::Shard shard);
