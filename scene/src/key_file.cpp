@@ -214,6 +214,24 @@ private:
                       " s (line " + std::to_string(previousLine_) + "); times must strictly increase");
             return errors_ < kMaxErrors;
         }
+        // The scene's time of the sample: finite and within the bound every
+        // other time of a scene keeps, so no duration, loop or frame time
+        // derived from it can overflow; and still after the previous one,
+        // which a tiny time_scale could otherwise round away.
+        const double sceneTime = logTime * spec_.timeScale + spec_.timeOffset;
+        if (!(std::abs(sceneTime) <= kMaxKeyFileSeconds)) {
+            error(number, columnOf(0),
+                  "time " + numberText(logTime) + " s becomes " + numberText(sceneTime) + " s with time_scale and time_offset; "
+                  "a sample's time must lie within " + numberText(-kMaxKeyFileSeconds) + " to " + numberText(kMaxKeyFileSeconds) + " s");
+            return errors_ < kMaxErrors;
+        }
+        if (!samples_.times.empty() && !(sceneTime > samples_.times.back())) {
+            error(number, columnOf(0),
+                  "time " + numberText(logTime) + " s becomes " + numberText(sceneTime) + " s with time_scale and time_offset, "
+                  "not after the previous row's " + numberText(samples_.times.back()) + " s (line " + std::to_string(previousLine_) +
+                  "); scaled times must strictly increase");
+            return errors_ < kMaxErrors;
+        }
         const double* v = values_.data() + first;
         std::optional<Quatd> q;
         switch (spec_.form) {
@@ -245,7 +263,7 @@ private:
         }
         if (samples_.times.size() >= kMaxSamplesPerFile)
             return fatal(number, 0, "more than " + std::to_string(kMaxSamplesPerFile) + " samples in one file");
-        samples_.times.push_back(logTime * spec_.timeScale + spec_.timeOffset);
+        samples_.times.push_back(sceneTime);
         samples_.rotations.push_back(*q);
         hasPrevious_ = true;
         previousTime_ = logTime;

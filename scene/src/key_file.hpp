@@ -54,6 +54,10 @@ struct KeyFileReport {
 
 /// The most samples one data file may give (40 bytes each: 800 MB).
 inline constexpr std::size_t kMaxSamplesPerFile = 20'000'000;
+/// The largest scene time, in seconds either side of 0, a data file's sample
+/// may have once time_scale and time_offset are applied (time_offset's own
+/// range): every duration and loop derived from such times stays finite.
+inline constexpr double kMaxKeyFileSeconds = 1e12;
 /// The longest line a data file may have.
 inline constexpr std::size_t kMaxDataLineBytes = 64 * 1024;
 

@@ -244,3 +244,35 @@ TEST_CASE("an object without a mesh is a group its children follow") {
     CHECK(box.y == doctest::Approx(1));
     CHECK(test::loadText("[[object]]\nname = \"g\"\npivot = \"center\"\n").diagnostics.errorCount() == 1);
 }
+
+TEST_CASE("a data file's times stay finite and increasing once time_scale and time_offset apply") {
+    const auto dir = scratch("keys-scaled-times");
+    // Rows at ±1.7e308 s scaled by 1e6 were ±inf: "validate" said -inf s to inf s and frames came out NaN.
+    write(dir / "far.csv", "t,w,x,y,z\n-1.7e308,1,0,0,0\n1.7e308,0,1,0,0\n");
+    const std::string far = "{ file = \"far.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 1e6 }";
+    const auto r = loadWithData(dir, far, "", "[output]\nframes = 4\n");
+    CHECK_FALSE(r.scene);
+    const std::string m = test::messages(r);
+    CHECK(m.find("far.csv:2:1: ") == 0);
+    CHECK(m.find("time -1.7e+308 s becomes -inf s with time_scale and time_offset; a sample's time must lie within -1e+12 to 1e+12 s") !=
+          std::string::npos);
+    // Unscaled, the same rows are still far beyond any scene time: their difference alone overflows.
+    write(dir / "far.csv", "t,w,x,y,z\n-1.7e308,1,0,0,0\n1.7e308,0,1,0,0\n");
+    CHECK(onlyErrorWithData(dir, "{ file = \"far.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }").find("must lie within") !=
+          std::string::npos);
+    // A rate so low that the second row's time overflows.
+    write(dir / "rate.csv", "w,x,y,z\n1,0,0,0\n0,1,0,0\n");
+    CHECK(onlyErrorWithData(dir, "{ file = \"rate.csv\", rate = 1e-308, wxyz = [\"w\", \"x\", \"y\", \"z\"] }").find("rate.csv:3:") == 0);
+    // A time_scale so small that two distinct times round to one: 1 + 1e-300·(0.5 - 0) is 1 in doubles.
+    write(dir / "tiny.csv", "t,w,x,y,z\n0,1,0,0,0\n0.5,0,1,0,0\n");
+    const std::string tiny =
+        onlyErrorWithData(dir, "{ file = \"tiny.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 1e-300, time_offset = 1 }");
+    CHECK(tiny.find("tiny.csv:3:1: ") == 0);
+    CHECK(tiny.find("scaled times must strictly increase") != std::string::npos);
+    // Within the bound all is as before: 1e11 s scaled by 10 is 1e12 s, the edge.
+    write(dir / "edge.csv", "t,w,x,y,z\n0,1,0,0,0\n1e11,0,1,0,0\n");
+    const auto edge = loadWithData(dir, "{ file = \"edge.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 10 }", "",
+                                   "[output]\nframes = 4\n");
+    INFO(test::messages(edge));
+    CHECK(edge.scene);
+}
