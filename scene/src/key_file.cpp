@@ -24,6 +24,17 @@ bool parseNumber(std::string_view text, double& value) {
     return ec == std::errc() && end == text.data() + text.size();
 }
 
+// Whether a header cell reads as a column's name: up to 64 bytes of letters,
+// digits, spaces and the punctuation of units and indices ("q[0]", "yaw (deg)",
+// "t_s"), no '=' or ':' (a setting, a secret, a URL).
+bool looksLikeColumnName(std::string_view name) {
+    if (name.empty() || name.size() > 64) return false;
+    return std::all_of(name.begin(), name.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+               std::string_view(" _-.()[]/#%").find(c) != std::string_view::npos;
+    });
+}
+
 std::string numberText(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.9g", v);
@@ -95,14 +106,32 @@ private:
     bool header(std::string_view text, std::uint32_t number) {
         headerSeen_ = true;
         std::vector<std::string> found;
+        bool names = true;  // whether the row reads as a header of column names, which messages may show
         forEachField(text, [&](std::string_view field, std::uint32_t) {
-            found.emplace_back(field);
+            std::string name;
+            for (std::size_t i = 0; i < field.size(); ++i) {
+                name += field[i];
+                if (field[i] == '"' && i + 1 < field.size() && field[i + 1] == '"') ++i;  // "" is one quote
+            }
+            names = names && looksLikeColumnName(name);
+            found.push_back(std::move(name));
             return true;
         });
+        // ... and it is this log's header: it names one of the columns asked for.
+        names = names && std::any_of(names_.begin(), names_.end(),
+                                     [&](const std::string& n) { return std::find(found.begin(), found.end(), n) != found.end(); });
         indices_.clear();
         for (const std::string& name : names_) {
             const auto it = std::find(found.begin(), found.end(), name);
             if (it == found.end()) {
+                // The row is shown only when it reads as column names: a
+                // file that is no table (a .env of secrets) is never quoted.
+                if (!names) {
+                    error(number, 0, "no column is named \"" + printable(name, 40) + "\"; line " + std::to_string(number) +
+                                         " is not a header row of column names (" + std::to_string(found.size()) +
+                                         (found.size() == 1 ? " cell" : " cells") + "), so it is not shown");
+                    continue;
+                }
                 std::string list;
                 for (std::size_t i = 0; i < found.size() && i < 12; ++i) list += (i ? ", " : "") + printable(found[i], 40);
                 if (found.size() > 12) list += ", ...";
@@ -125,7 +154,10 @@ private:
             while (start < text.size() && text[start] == ' ') ++start;
             std::string_view field;
             if (start < text.size() && text[start] == '"') {
-                end = text.find('"', start + 1);
+                // RFC 4180: a quoted field runs to the quote not followed by
+                // another; "" inside is one quote, and commas inside are text.
+                end = start + 1;
+                while ((end = text.find('"', end)) != std::string_view::npos && end + 1 < text.size() && text[end + 1] == '"') end += 2;
                 if (end == std::string_view::npos) end = text.size();
                 field = text.substr(start + 1, end - start - 1);
                 end = text.find(delimiter, end);

@@ -276,3 +276,36 @@ TEST_CASE("a data file's times stay finite and increasing once time_scale and ti
     INFO(test::messages(edge));
     CHECK(edge.scene);
 }
+
+TEST_CASE("a data file that is no table is never quoted in a message") {
+    const auto dir = scratch("keys-not-quoted");
+    const std::string keys = "{ file = \"secrets.env\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }";
+    for (const std::string env : {"TOKEN=hunter2-abcdef\n", "API_KEY=s3cr3t,DB=postgres://u:p@h\n", "hunter2 is the password, keep it\n"}) {
+        CAPTURE(env);
+        write(dir / "secrets.env", env);
+        const std::string m = onlyErrorWithData(dir, keys);
+        CHECK(m.find("hunter2") == std::string::npos);
+        CHECK(m.find("s3cr3t") == std::string::npos);
+        CHECK(m.find("postgres") == std::string::npos);
+        CHECK(m.find("is not a header row of column names") != std::string::npos);
+    }
+}
+
+TEST_CASE("quoted CSV fields are read by RFC 4180: doubled quotes and commas inside stay in the field") {
+    const auto dir = scratch("keys-rfc4180");
+    // An unused "note" column holding a quote and a comma, before and after the used ones.
+    write(dir / "log.csv", "\"note\",t,w,x,y,z,\"a \"\"quoted\"\" name\"\n"
+                           "\"he said \"\"hi, there\"\"\",0,1,0,0,0,\"x, y\"\n"
+                           "plain,1,0,1,0,0,\"\"\n");
+    const auto s = loadValidWithData(dir, "{ file = \"log.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
+    REQUIRE(s.objects[0].track.samples);
+    CHECK(s.objects[0].track.samples->times == std::vector<double>{0, 1});
+    // A column whose quoted name holds a doubled quote is found by its name with one quote.
+    const auto named = loadValidWithData(dir, "{ file = \"log.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
+    CHECK(named.objects[0].track.samples->rotations.size() == 2);
+    write(dir / "bad.csv", "\"note\",t,w,x,y,z\n\"he said \"\"hi, there\"\"\",0,1,zero,0,0\n");
+    // The bad cell is the x column: column 29, after the 26-byte quoted note, ",0,1,".
+    const std::string m = onlyErrorWithData(dir, "{ file = \"bad.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
+    CHECK(m.find("bad.csv:2:" + std::to_string(std::string("\"he said \"\"hi, there\"\"\",0,1,").size() + 1) + ": ") == 0);
+    CHECK(m.find("column \"x\": expected a number") != std::string::npos);
+}
