@@ -48,6 +48,25 @@ int badInput(const std::string& message) {
     return kBadInput;
 }
 
+// Why `preview` would overwrite a file this render (any shard of it) writes:
+// a frame of the sequence or a manifest, in the output folder. Asked before
+// any drawing, so a clash costs nothing.
+std::optional<std::string> previewClash(const std::string& preview, const std::string& outputDirectory,
+                                        const render::FramePattern& pattern, const std::string& patternText,
+                                        const std::vector<std::int64_t>& sequence) {
+    std::error_code ec;
+    const std::filesystem::path path = std::filesystem::weakly_canonical(std::filesystem::absolute(preview, ec), ec);
+    const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(outputDirectory, ec), ec);
+    if (ec || path.parent_path() != folder) return std::nullopt;
+    const std::string name = path.filename().string();
+    if (render::isManifestFileName(name)) return "is the name of the render's manifest in the output folder; name the preview otherwise";
+    for (const std::int64_t f : sequence)
+        if (pattern.fileName(f) == name)
+            return "is the name of frame " + std::to_string(f) + " in the output folder (--pattern " + scene::printable(patternText, 200) +
+                   "); name the preview otherwise";
+    return std::nullopt;
+}
+
 // WIDTHxHEIGHT, each side parsed whole: sscanf's %d wrapped 4294967328 to 32.
 std::optional<std::pair<int, int>> parseSize(std::string_view text) {
     const auto x = text.find_first_of("xX");
@@ -159,6 +178,14 @@ int run(const Options& o) {
                             scene::printable(o.preview, 200) + "\"");
         if (const auto problem = outputFileProblem(o.preview, {".gif", ".webp", ".apng", ".mp4", ".webm"}))
             return badInput("--preview " + scene::printable(o.preview, 200) + ": " + *problem);
+        if (const auto clash = previewClash(o.preview, request.outputDirectory, *pattern, o.pattern, *sequence))
+            return badInput("--preview " + scene::printable(o.preview, 200) + ": " + *clash);
+    }
+    if (!o.preview.empty() && request.frames.empty()) {
+        // Nothing to show: no file is better than an empty one under the final name.
+        std::cerr << "versor render: --preview " << scene::printable(o.preview, 200)
+                  << ": this render has no frames (an empty shard), so no preview is written\n";
+    } else if (!o.preview.empty()) {
         if (const auto problem = pictures::previewEncoderProblem(*previewFormat)) {
             std::cerr << "versor render: error: --preview " << scene::printable(o.preview, 200) << ": " << *problem << "\n";
             return kSystemFailure;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string_view>
 #include <utility>
 
 #include "ffmpeg_program.hpp"
@@ -207,12 +208,39 @@ public:
             discard();
             return "cannot write " + request_.path + ": " + *problem;
         }
+        // An encoder that exits 0 having written nothing (or not its format)
+        // leaves its file where it is: only a file that starts as the format
+        // does is renamed into place.
+        if (auto problem = checkEncoded()) {
+            discard();
+            return "cannot write " + request_.path + ": ffmpeg exited 0 but " + *problem;
+        }
         auto problem = render::publishTemporaryFile(temporary_.path, request_.path);
         temporary_.path.clear();
         return problem;
     }
 
 private:
+    // The encoder's file, judged by its first bytes: the PNG signature (APNG),
+    // an ISO base media "ftyp" box (MP4), the EBML magic (WebM).
+    std::optional<std::string> checkEncoded() const {
+        std::error_code ec;
+        const auto size = fs::file_size(temporary_.path, ec);
+        if (ec || size == 0) return std::string("wrote no bytes");
+        unsigned char head[12] = {};
+        const int fd = ::open(temporary_.path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+        const ssize_t n = fd < 0 ? -1 : ::read(fd, head, sizeof head);
+        if (fd >= 0) ::close(fd);
+        const std::string_view bytes(reinterpret_cast<const char*>(head), n > 0 ? std::size_t(n) : 0);
+        const bool ok = request_.format == PreviewFormat::Mp4    ? bytes.size() >= 8 && bytes.substr(4, 4) == "ftyp"
+                        : request_.format == PreviewFormat::WebM ? bytes.substr(0, 4) == "\x1A\x45\xDF\xA3"
+                                                                 : bytes.substr(0, 8) == "\x89PNG\r\n\x1A\n";
+        if (!ok) return "what it wrote (" + std::to_string(size) + " bytes) does not start as " + extensionOf(request_.format) + " does";
+        return std::nullopt;
+    }
+    static std::string extensionOf(PreviewFormat f) {
+        return f == PreviewFormat::Mp4 ? "an MP4 file" : f == PreviewFormat::WebM ? "a WebM file" : "an APNG file";
+    }
     void discard() {
         detail::killFfmpeg(process_);
         if (!temporary_.path.empty()) ::unlink(temporary_.path.c_str());

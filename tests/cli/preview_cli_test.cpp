@@ -290,3 +290,51 @@ TEST_CASE("a failing encoder leaves no preview and the frames already written wh
         CHECK(readPng(dir / "frames" / name).width == 16);  // every frame written is whole
     }
 }
+
+TEST_CASE("a preview named as one of the render's frames is refused before any frame is drawn") {
+    const fs::path dir = scratchDirectory("preview-clash");
+    writeFile(dir / "s.toml", sceneText(16, 16, 3, 10));
+    // The pattern's name for frame 2, reached through a "./" the folder check must see through.
+    const auto r = runVersor("render " + (dir / "s.toml").string() + " -o " + (dir / "out").string() + " --pattern f_####.gif --preview " +
+                             (dir / "out" / "." / "f_0002.gif").string());
+    CHECK(r.status == 2);
+    CHECK(r.err.find("is the name of frame 2 in the output folder (--pattern f_####.gif)") != std::string::npos);
+    CHECK(listing(dir / "out").empty());
+    // Another frame's name in another folder is no clash.
+    const auto elsewhere = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() +
+                                     " --pattern f_####.gif --preview " + (dir / "f_0002.gif").string());
+    CHECK(elsewhere.status == 0);
+    CHECK(fs::file_size(dir / "f_0002.gif") > 0);
+}
+
+TEST_CASE("a shard without frames writes no preview, and says so") {
+    const fs::path dir = scratchDirectory("preview-empty-shard");
+    writeFile(dir / "s.toml", sceneText(16, 16, 2, 10));
+    const auto r = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() + " --shard 5/8 --preview " +
+                             (dir / "p.gif").string());
+    CHECK(r.status == 0);
+    CHECK(r.err.find("this render has no frames (an empty shard), so no preview is written") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "p.gif"));
+}
+
+TEST_CASE("an encoder that exits 0 having written nothing leaves no preview") {
+    const fs::path dir = scratchDirectory("preview-silent-encoder");
+    writeFile(dir / "s.toml", sceneText(16, 16, 3, 10));
+    // Lists the encoder, then reads every frame and writes nothing: success by its exit status alone.
+    writeFile(dir / "lazy-ffmpeg", "#!/bin/sh\ncase \"$*\" in *-encoders*) echo ' V....D libx264  H.264';; *) cat > /dev/null;; esac\n");
+    fs::permissions(dir / "lazy-ffmpeg", fs::perms::owner_all);
+    // And one that writes text where an MP4 belongs.
+    writeFile(dir / "text-ffmpeg",
+              "#!/bin/sh\ncase \"$*\" in *-encoders*) echo ' V....D libx264  H.264';; *) cat > /dev/null; echo hello >&3;; esac\n");
+    fs::permissions(dir / "text-ffmpeg", fs::perms::owner_all);
+    for (const char* program : {"lazy-ffmpeg", "text-ffmpeg"}) {
+        CAPTURE(program);
+        const auto r = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "frames").string() + " --preview " +
+                                     (dir / "p.mp4").string(),
+                                 "VERSOR_FFMPEG=" + (dir / program).string());
+        CHECK(r.status == 3);
+        CHECK(r.err.find("ffmpeg exited 0 but") != std::string::npos);
+        CHECK_FALSE(fs::exists(dir / "p.mp4"));
+    }
+    CHECK(listing(dir) == std::vector<std::string>{"frames", "lazy-ffmpeg", "s.toml", "text-ffmpeg"});  // no temporary file
+}
