@@ -191,7 +191,7 @@ int run(const Options& o) {
             return kSystemFailure;
         }
         try {
-            previewSink = pictures::makePreviewSink({o.preview, *previewFormat, s.output.fps, request.size.width, request.size.height});
+            previewSink = pictures::makePreviewSink({o.preview, *previewFormat, s.output.fps, request.size.width, request.size.height, &gStop});
         } catch (const render::RenderError& e) {
             std::cerr << "versor render: error: " << e.what() << "\n";
             return kSystemFailure;
@@ -249,6 +249,10 @@ int run(const Options& o) {
         return badInput(e.what());
     } catch (const render::RenderError& e) {
         progress.abandon();
+        if (gStop) {  // a sink stopped by the signal (an encoder program killed): an interruption, not a failure
+            std::cerr << "versor render: interrupted; the frames on disk are whole, no preview is written. Run again with --resume to finish.\n";
+            return kInterrupted;
+        }
         std::cerr << "versor render: error: " << e.what() << "\n";
         return kSystemFailure;
     } catch (const std::exception& e) {  // out of memory, or a failure nobody foresaw: a message, not an abort

@@ -3,11 +3,15 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -87,8 +91,18 @@ std::optional<std::string> ffmpegEncoderProblem(const std::string& encoder) {
     // Its list went to the error file too (startFfmpeg sends both there).
     ::close(process->input);
     process->input = -1;
+    // A program that never exits cannot hold versor: bounded as a stalled encoder is.
     int status = 0;
-    while (::waitpid(process->pid, &status, 0) < 0 && errno == EINTR) {
+    const double bound = encoderStallSeconds();
+    for (const auto start = std::chrono::steady_clock::now();;) {
+        const pid_t done = ::waitpid(process->pid, &status, WNOHANG);
+        if (done == process->pid || (done < 0 && errno != EINTR)) break;
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > bound) {
+            killFfmpeg(*process);
+            return *program + " -encoders did not finish within " + std::to_string(int(std::ceil(bound))) +
+                   " s and was stopped; is it ffmpeg? (VERSOR_ENCODER_TIMEOUT sets the bound)";
+        }
+        ::usleep(10'000);
     }
     std::string listing;
     ::lseek(process->errorFd, 0, SEEK_SET);
@@ -112,6 +126,9 @@ std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::
     }
     FfmpegProcess process;
     process.input = sockets[0];
+    // Written without blocking, so a program that stops reading cannot hold
+    // versor: sendAll waits in bounded steps.
+    (void)::fcntl(sockets[0], F_SETFL, ::fcntl(sockets[0], F_GETFL) | O_NONBLOCK);
     process.errorFd = scratchFile();
     if (process.errorFd < 0) {
         error = "cannot make a scratch file for ffmpeg's messages: " + reason(errno);
@@ -156,23 +173,69 @@ std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::
     return process;
 }
 
-bool sendAll(int fd, const void* bytes, std::size_t size) {
-    const auto* p = static_cast<const char*>(bytes);
-    while (size > 0) {
-        const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        p += n;
-        size -= std::size_t(n);
+double encoderStallSeconds() {
+    if (const char* text = std::getenv("VERSOR_ENCODER_TIMEOUT"); text && *text) {
+        char* end = nullptr;
+        const double seconds = std::strtod(text, &end);
+        if (end && *end == '\0' && seconds > 0 && seconds <= 86400) return seconds;
     }
-    return true;
+    return 60;
 }
 
-std::optional<std::string> finishFfmpeg(FfmpegProcess& process) {
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+bool stopRequested(const EncoderWatch& watch) { return watch.stop && watch.stop->load(); }
+std::string secondsText(double seconds) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", seconds);
+    return text;
+}
+}  // namespace
+
+SendResult sendAll(int fd, const void* bytes, std::size_t size, const EncoderWatch& watch) {
+    const auto* p = static_cast<const char*>(bytes);
+    auto progress = std::chrono::steady_clock::now();
+    while (size > 0) {
+        if (stopRequested(watch)) return SendResult::Stopped;
+        const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (n > 0) {
+            p += n;
+            size -= std::size_t(n);
+            progress = std::chrono::steady_clock::now();
+            continue;
+        }
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+            // Waits in short steps, so a stop request is seen within 100 ms.
+            if (secondsSince(progress) > watch.stallSeconds) return SendResult::Stalled;
+            pollfd ready{fd, POLLOUT, 0};
+            (void)::poll(&ready, 1, 100);
+            continue;
+        }
+        return SendResult::Closed;
+    }
+    return SendResult::Sent;
+}
+
+std::optional<std::string> finishFfmpeg(FfmpegProcess& process, const EncoderWatch& watch) {
     if (process.input >= 0) ::close(process.input);
     process.input = -1;
     int status = 0;
-    while (::waitpid(process.pid, &status, 0) < 0 && errno == EINTR) {
+    const auto start = std::chrono::steady_clock::now();
+    for (;;) {
+        const pid_t done = ::waitpid(process.pid, &status, WNOHANG);
+        if (done == process.pid) break;
+        if (done < 0 && errno != EINTR) break;
+        if (stopRequested(watch) || secondsSince(start) > watch.stallSeconds) {
+            const bool stopped = stopRequested(watch);
+            killFfmpeg(process);
+            if (stopped) return std::string("interrupted");
+            return "ffmpeg did not finish within " + secondsText(watch.stallSeconds) +
+                   " s of its last frame and was stopped (VERSOR_ENCODER_TIMEOUT sets the bound)";
+        }
+        ::usleep(10'000);
     }
     process.pid = -1;
     std::optional<std::string> problem;

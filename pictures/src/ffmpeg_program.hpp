@@ -7,6 +7,7 @@
 // libraries would add some hundred shared objects to every start of versor,
 // previews or not (docs/pictures.md has the figures), while the program
 // costs one process for the renders that ask for a video.
+#include <atomic>
 #include <optional>
 #include <string>
 #include <sys/types.h>
@@ -42,12 +43,29 @@ struct FfmpegProcess {
 std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::vector<std::string>& arguments,
                                          int outputFd, std::string& error);
 
-/// Writes all of `bytes` to the process; false when it has stopped reading.
-bool sendAll(int fd, const void* bytes, std::size_t size);
+/// What bounds a wait on the encoder: a stop request (SIGINT or SIGTERM to
+/// versor), and the longest it may go without taking data or, its input
+/// closed, without exiting.
+struct EncoderWatch {
+    const std::atomic<bool>* stop = nullptr;
+    double stallSeconds = 60;
+};
+
+/// The stall bound: VERSOR_ENCODER_TIMEOUT (seconds) if set to a positive
+/// number, else 60.
+double encoderStallSeconds();
+
+enum class SendResult { Sent, Closed, Stalled, Stopped };
+
+/// Writes all of `bytes` to the process: Closed when it has stopped
+/// reading, Stalled when it took nothing for watch.stallSeconds, Stopped on
+/// a stop request. `fd` is non-blocking (startFfmpeg makes it so).
+SendResult sendAll(int fd, const void* bytes, std::size_t size, const EncoderWatch& watch);
 
 /// Closes the input, waits for the process and returns why it failed (its
-/// exit status and the last lines it printed), or nothing when it exited 0.
-std::optional<std::string> finishFfmpeg(FfmpegProcess& process);
+/// exit status and the last lines it printed; a stop request; no exit within
+/// watch.stallSeconds, when it is killed), or nothing when it exited 0.
+std::optional<std::string> finishFfmpeg(FfmpegProcess& process, const EncoderWatch& watch);
 
 /// Stops the process (SIGKILL) and waits for it.
 void killFfmpeg(FfmpegProcess& process);

@@ -193,8 +193,16 @@ public:
 
     std::optional<std::string> consume(const render::SinkFrame& frame) override {
         detail::previewPixels(frame.image, 3, width_, height_, pixels_);
-        if (detail::sendAll(process_.input, pixels_.data(), pixels_.size())) return std::nullopt;
-        const auto problem = detail::finishFfmpeg(process_);
+        switch (detail::sendAll(process_.input, pixels_.data(), pixels_.size(), watch_)) {
+            case detail::SendResult::Sent: return std::nullopt;
+            case detail::SendResult::Stopped: discard(); return std::string("interrupted");
+            case detail::SendResult::Stalled:
+                discard();
+                return "ffmpeg took no frame data for " + std::to_string(int(std::ceil(watch_.stallSeconds))) +
+                       " s and was stopped (VERSOR_ENCODER_TIMEOUT sets the bound)";
+            case detail::SendResult::Closed: break;
+        }
+        const auto problem = detail::finishFfmpeg(process_, watch_);
         discard();
         return "ffmpeg stopped taking frames" + (problem ? ": " + *problem : std::string());
     }
@@ -204,7 +212,7 @@ public:
             discard();
             return std::nullopt;
         }
-        if (auto problem = detail::finishFfmpeg(process_)) {
+        if (auto problem = detail::finishFfmpeg(process_, watch_)) {
             discard();
             return "cannot write " + request_.path + ": " + *problem;
         }
@@ -249,6 +257,7 @@ private:
     PreviewRequest request_;
     render::TemporaryFile temporary_;
     detail::FfmpegProcess process_;
+    detail::EncoderWatch watch_{request_.stop, detail::encoderStallSeconds()};
     int width_ = 0, height_ = 0;
     std::vector<std::uint8_t> pixels_;
 };

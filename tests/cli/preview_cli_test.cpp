@@ -6,6 +6,9 @@
 // whole or absent.
 #include <doctest/doctest.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include <OpenImageIO/imageio.h>
 #include <webp/demux.h>
 
@@ -337,4 +340,32 @@ TEST_CASE("an encoder that exits 0 having written nothing leaves no preview") {
         CHECK_FALSE(fs::exists(dir / "p.mp4"));
     }
     CHECK(listing(dir) == std::vector<std::string>{"frames", "lazy-ffmpeg", "s.toml", "text-ffmpeg"});  // no temporary file
+}
+
+TEST_CASE("a stalled encoder is stopped: after the bound it is exit 3, on SIGTERM exit 130, and no preview is left") {
+    const fs::path dir = scratchDirectory("preview-stalled-encoder");
+    writeFile(dir / "s.toml", sceneText(64, 64, 40, 10));
+    // Lists the encoder, then never reads its input and never exits.
+    writeFile(dir / "stuck-ffmpeg", "#!/bin/sh\ncase \"$*\" in *-encoders*) echo ' V....D libx264  H.264';; *) exec sleep 600;; esac\n");
+    fs::permissions(dir / "stuck-ffmpeg", fs::perms::owner_all);
+    const std::string render = "render " + (dir / "s.toml").string() + " -q -o " + (dir / "frames").string() + " --preview " +
+                               (dir / "p.mp4").string();
+    const auto timed = runVersor(render, "VERSOR_FFMPEG=" + (dir / "stuck-ffmpeg").string() + " VERSOR_ENCODER_TIMEOUT=1");
+    CHECK(timed.status == 3);
+    CHECK(timed.err.find("ffmpeg took no frame data for 1 s and was stopped") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "p.mp4"));
+    // SIGTERM while versor waits on the encoder (the default bound is a minute): versor ends within seconds, exit 130.
+    const std::string script = "VERSOR_FFMPEG=" + (dir / "stuck-ffmpeg").string() + " " + VERSOR_BINARY + " " + render +
+                               " & pid=$!; sleep 3; kill -TERM $pid; wait $pid; echo status=$?";
+    const auto started = std::chrono::steady_clock::now();
+    std::string out;
+    if (FILE* pipe = popen(script.c_str(), "r")) {
+        char buffer[256];
+        for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+        pclose(pipe);
+    }
+    CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(30));
+    CHECK(out.find("status=130") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "p.mp4"));
+    for (const auto& name : listing(dir)) CHECK(name.find(".tmp") == std::string::npos);
 }

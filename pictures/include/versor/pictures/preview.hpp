@@ -13,6 +13,7 @@
 // frames are laid over white (a video has no alpha). Sizes are padded to
 // even numbers for the yuv420p videos by repeating the last column and row:
 // nothing of the frame is cropped.
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,8 @@ struct PreviewRequest {
     PreviewFormat format = PreviewFormat::Gif;
     double fps = 30;
     int width = 0, height = 0;  ///< of every frame
+    /// Set by SIGINT or SIGTERM: an encoder program is stopped at once, not waited for.
+    const std::atomic<bool>* stop = nullptr;
 };
 
 /// A sink that writes the preview. Throws render::RenderError when the
