@@ -213,6 +213,14 @@ int run(const Options& o) {
         context = render::createOffscreenContext(request.backend);
         request.context = context.get();
         imaging::startLoadingImageLibrary();
+        const auto manifestPath = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
+        if (o.resume) {
+            std::string unread;  // an earlier manifest that cannot be read vouches for nothing
+            if (const auto earlier = render::readManifest(manifestPath, unread)) {
+                request.recorded = earlier->files;
+                request.recordedStamp = earlier->stamp;
+            }
+        }
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         // The manifest lists what is on disk, an interrupted run's frames too.

@@ -49,6 +49,11 @@ std::string shellWord(const std::string& s) {
     return out + "'";
 }
 
+// "32x32, 3 channels": the channel count too, since a size alone may match while the channels do not.
+std::string shape(int width, int height, int channels) {
+    return std::to_string(width) + "x" + std::to_string(height) + ", " + std::to_string(channels) + (channels == 1 ? " channel" : " channels");
+}
+
 int badInput(const std::string& message) {
     std::cerr << "versor verify: " << message << "\n";
     return kBadInput;
@@ -177,13 +182,15 @@ int run(const Options& o) {
                                                                         : std::string("the same size, another hash"))};
         }
         const render::Manifest& m = manifests[match->manifest];
+        render::FrameOnDisk vouched = disk;  // a format without text (WebP): the matching hash vouches for the manifest's stamp
+        render::takeStampFromRecord(vouched, pattern->extension(), f, name, m.files, m.stamp);
         if (disk.width != m.options.width || disk.height != m.options.height || disk.channels != m.channels)
-            return {Finding::Corrupt, name + " is " + std::to_string(disk.width) + "x" + std::to_string(disk.height) + ", the manifest says " +
-                                          std::to_string(m.options.width) + "x" + std::to_string(m.options.height)};
-        if (!disk.stamp || disk.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
-        if (disk.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
+            return {Finding::Corrupt, name + " is " + shape(disk.width, disk.height, disk.channels) + ", the manifest says " +
+                                          shape(m.options.width, m.options.height, m.channels)};
+        if (!vouched.stamp || vouched.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
+        if (vouched.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
         if (scene) {
-            if (const auto why = render::staleReason(current[match->manifest], disk.stamp)) return {Finding::Stale, *why};
+            if (const auto why = render::staleReason(current[match->manifest], vouched.stamp)) return {Finding::Stale, *why};
         } else if (m.stamp != reference) {
             return {Finding::Stale, "from another render than the rest of the folder"};
         }

@@ -22,6 +22,23 @@ using render::Image;
 // "Technical Introduction", "Premultiplied vs. un-premultiplied colour").
 bool holdsPremultipliedColour(const OIIO::ImageOutput& out) { return std::string(out.format_name()) == "openexr"; }
 
+// TIFF's, JPEG's and TGA's writers store only the attributes their formats
+// name (PNG's and OpenEXR's store any), but each keeps an ImageDescription
+// (TIFF tag 270, a JPEG COM marker, TGA's comment lines: 4 of 80 bytes, read
+// back with a newline between them). So there the frame number and the stamp
+// go into it as "versor:frame=N;versor:stamp=...", which
+// render::ImageFile::textValue reads back. WebP's writer keeps no text at all;
+// verify and --resume judge its frames by the manifest's content hashes.
+std::optional<std::string> versorDescription(const OIIO::ImageOutput& out, const render::FrameMetadata& metadata) {
+    const std::string format = out.format_name();
+    if (format != "tiff" && format != "jpeg" && format != "targa") return std::nullopt;
+    std::string text;
+    for (const auto& [key, value] : metadata.text)
+        if (key == "versor:frame" || key == "versor:stamp") text += (text.empty() ? "" : ";") + key + "=" + value;
+    if (text.empty()) return std::nullopt;
+    return text;
+}
+
 // Straight colour multiplied by alpha again, rounded: the exact inverse of
 // FrameRenderer's division, so an EXR gets the colour the GL drew.
 std::vector<std::uint8_t> premultiplied(const Image& image) {
@@ -67,6 +84,7 @@ std::optional<std::string> encode(const std::string& path, const Image& image, c
         }
     }
     for (const auto& [key, value] : metadata.text) spec.attribute(key, value);
+    if (const auto described = versorDescription(*out, metadata)) spec.attribute("ImageDescription", *described);
     spec.attribute("png:compressionLevel", options.pngCompression);
     spec.attribute("png:filter", render::pngFilterFlags(options.pngFilter));
     // Rows are bottom-up in memory: a negative row stride writes them

@@ -1,5 +1,7 @@
 #include "versor/render/frame_inspection.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <system_error>
 
@@ -10,6 +12,25 @@
 namespace versor::render {
 
 namespace fs = std::filesystem;
+
+bool formatHoldsStamp(const std::string& extension) {
+    std::string e = extension;
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* holds : {".png", ".exr", ".tif", ".tiff", ".jpg", ".jpeg", ".tga"})
+        if (e == holds) return true;
+    return false;
+}
+
+void takeStampFromRecord(FrameOnDisk& disk, const std::string& extension, std::int64_t frame, const std::string& fileName,
+                         const std::vector<FrameRecord>& records, const std::string& recordedStamp) {
+    if (!disk.whole() || disk.stamp || formatHoldsStamp(extension)) return;
+    const auto it = std::lower_bound(records.begin(), records.end(), frame,
+                                     [](const FrameRecord& r, std::int64_t f) { return r.frame < f; });
+    if (it == records.end() || it->frame != frame || it->fileName != fileName || it->bytes != disk.bytes || it->hash != disk.hash)
+        return;
+    disk.stamp = RenderStamp::parse(recordedStamp);
+    disk.frameAttribute = std::to_string(frame);
+}
 
 FrameOnDisk inspectFrame(const std::string& path) {
     FrameOnDisk disk;

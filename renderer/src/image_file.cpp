@@ -17,6 +17,21 @@ namespace fs = std::filesystem;
 std::string ImageFile::textValue(std::string_view name) const {
     for (const auto& [key, value] : text)
         if (key == name) return value;
+    // Formats that keep only their own fields hold versor's in ImageDescription
+    // as "versor:frame=N;versor:stamp=..." (imaging's encode); TGA reads its
+    // comment back as 80-byte lines joined by newlines, which are dropped.
+    if (name.substr(0, 7) != "versor:") return "";
+    std::string described;
+    for (const auto& [key, value] : text)
+        if (key == "ImageDescription") described = value;
+    std::erase(described, '\n');
+    for (std::size_t start = 0; start < described.size();) {
+        const std::size_t end = std::min(described.find(';', start), described.size());
+        const std::string_view field = std::string_view(described).substr(start, end - start);
+        if (field.size() > name.size() && field.substr(0, name.size()) == name && field[name.size()] == '=')
+            return std::string(field.substr(name.size() + 1));
+        start = end + 1;
+    }
     return "";
 }
 

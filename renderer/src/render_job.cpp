@@ -165,7 +165,9 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             }
             const double time = scene.output.timeOfFrame(f);
             if (request.resume) {
-                const FrameOnDisk disk = inspectFrame(pathOf(f));
+                FrameOnDisk disk = inspectFrame(pathOf(f));
+                takeStampFromRecord(disk, request.pattern.extension(), f, request.pattern.fileName(f), request.recorded,
+                                    request.recordedStamp);
                 const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height, channels);
                 if (!mismatch) {
                     {

@@ -91,3 +91,38 @@ TEST_CASE("--resume names each reason: options changed, a file the scene reads c
     CHECK(contains(mixed.out, "versor render: 2 frames in "));
     CHECK(contains(mixed.out, ", 1 already there, 1 re-rendered: damaged"));
 }
+
+TEST_CASE("in every format verify passes an untouched render and --resume keeps it: a stamp inside, or the manifest's hash") {
+    const auto dir = scratchDirectory("stamp-every-format");
+    writeFile(dir / "s.toml", sceneText("[0.8, 0.2, 0.2]"));
+    for (const std::string extension : {"tif", "tga", "jpg", "webp", "png", "exr"}) {
+        CAPTURE(extension);
+        const fs::path out = dir / extension;
+        const std::string render = "render " + (dir / "s.toml").string() + " -o " + out.string() + " --pattern f_####." + extension;
+        REQUIRE(runVersor(render + " -q").status == 0);
+        const auto verified = runVersor("verify " + out.string());
+        CHECK(verified.status == 0);
+        CHECK(contains(verified.out, "4 of 4 frames whole"));
+        const auto again = runVersor(render + " --resume");
+        CHECK(again.status == 0);
+        CHECK(contains(again.out, ", 4 already there"));
+        CHECK_FALSE(contains(again.out, "re-rendered"));
+        // Where the format holds text, the stamp is in the file itself, as verify reads it.
+        if (extension != "webp") {
+            auto in = OIIO::ImageInput::open((out / ("f_0002." + extension)).string());
+            REQUIRE(in);
+            const std::string attribute = in->spec().get_string_attribute("versor:stamp");
+            std::string described = in->spec().get_string_attribute("ImageDescription");
+            std::erase(described, '\n');
+            CHECK((attribute.rfind("versor-stamp/1 scene=", 0) == 0 ||
+                   (contains(described, "versor:stamp=versor-stamp/1 scene=") && contains(described, "versor:frame=2"))));
+        }
+    }
+    // A WebP frame whose bytes are not the recorded ones is not vouched for: rewritten with the same pixels but other bytes.
+    const fs::path webp = dir / "webp" / "f_0001.webp";
+    std::string bytes = bytesOf(webp);
+    bytes += std::string(2, '\0');  // trailing bytes after the RIFF chunk: decodes the same, hashes otherwise
+    writeFile(webp, bytes);
+    const auto tampered = runVersor("verify " + (dir / "webp").string());
+    CHECK(tampered.status == 1);
+}

@@ -193,3 +193,13 @@ TEST_CASE("verify: manifests larger than the limits are bad input naming the lim
     CHECK(folder.status == 2);
     CHECK(contains(folder.err, "its 3 manifests hold 1258291200 bytes together; at most 1073741824 are read"));
 }
+
+TEST_CASE("verify: a frame whose channel count differs from the manifest's says so, not only the size") {
+    const auto dir = scratchDirectory("verify-channels");
+    writeFile(dir / "s.toml", sceneText("[0.8, 0.2, 0.2]"));
+    // A GIF frame decodes with alpha (RGBA) while the render's frames are RGB: the same size, other channels.
+    REQUIRE(runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() + " --pattern f_####.gif").status == 0);
+    const auto v = runVersor("verify " + (dir / "out").string());
+    CHECK(v.status == 1);
+    CHECK(contains(v.out, "f_0000.gif is 32x24, 4 channels, the manifest says 32x24, 3 channels"));
+}

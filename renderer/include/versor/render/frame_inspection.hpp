@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "versor/render/render_job.hpp"
 #include "versor/render/render_stamp.hpp"
 
 namespace versor::render {
@@ -20,6 +22,19 @@ struct FrameOnDisk {
     std::string hash;                  ///< hashBytes of the file's bytes
     bool whole() const { return exists && problem.empty(); }
 };
+
+/// Whether frames of `extension` (".png") carry their stamp and frame number
+/// inside: PNG and OpenEXR as their own attributes; TIFF, JPEG and TGA in
+/// ImageDescription. Frames of any other format (WebP) hold no text; verify
+/// and --resume take a file whose size and content hash match the manifest's
+/// record of the frame as carrying that manifest's stamp.
+bool formatHoldsStamp(const std::string& extension);
+
+/// `disk` with the stamp and frame number of `record` (an earlier manifest's,
+/// whose stamp is `recordedStamp`) when its format holds none and its bytes
+/// are that record's: the content hash stands in for the stamp.
+void takeStampFromRecord(FrameOnDisk& disk, const std::string& extension, std::int64_t frame, const std::string& fileName,
+                         const std::vector<FrameRecord>& records, const std::string& recordedStamp);
 
 /// Reads the file at `path` (a symlink there is not a frame), hashes its
 /// bytes and decodes every pixel. Never throws for a damaged file: that is

@@ -24,6 +24,14 @@
 
 namespace versor::render {
 
+/// A frame file on disk after a render: drawn by it, or kept by --resume.
+struct FrameRecord {
+    std::int64_t frame = 0;
+    std::string fileName;
+    std::uint64_t bytes = 0;
+    std::string hash;  ///< hashBytes of the file
+};
+
 struct RenderRequest {
     std::string outputDirectory;
     FramePattern pattern;
@@ -33,6 +41,10 @@ struct RenderRequest {
     FrameSize size;
     int jobs = 1;              ///< encoder threads
     bool resume = false;       ///< skip frames whose file is whole and carries this render's stamp
+    /// With resume: an earlier run's manifest records (by frame) and stamp, which
+    /// stand in for the stamp of frames whose format holds none (WebP).
+    std::vector<FrameRecord> recorded;
+    std::string recordedStamp;
     EncodeOptions encode;
     std::string software;      ///< "versor 0.1.0", written into each file
     /// A context to draw with, made current on the drawing thread, so that a
@@ -66,14 +78,6 @@ struct StageTimes {
     double read = 0;           ///< waiting for the frame to finish and copying it out
     double waitForBuffer = 0;  ///< the drawing thread idle because every buffer is queued
     double encode = 0;         ///< encoding and writing files, all encoder threads together
-};
-
-/// A frame file on disk after a render: drawn by it, or kept by --resume.
-struct FrameRecord {
-    std::int64_t frame = 0;
-    std::string fileName;
-    std::uint64_t bytes = 0;
-    std::string hash;  ///< hashBytes of the file
 };
 
 struct RenderReport {
