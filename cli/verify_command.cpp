@@ -49,6 +49,11 @@ std::string shellWord(const std::string& s) {
     return out + "'";
 }
 
+// A path as one word of the repair command that can never be read as an
+// option: one that starts with '-' (a manifest's "scene": "--allow-read=/")
+// gets "./" before it, naming the same file.
+std::string pathWord(const std::string& path) { return shellWord(!path.empty() && path.front() == '-' ? "./" + path : path); }
+
 // "32x32, 3 channels": the channel count too, since a size alone may match while the channels do not.
 std::string shape(int width, int height, int channels) {
     return std::to_string(width) + "x" + std::to_string(height) + ", " + std::to_string(channels) + (channels == 1 ? " channel" : " channels");
@@ -230,10 +235,11 @@ int run(const Options& o) {
     for (const auto& [what, n] : counts) std::cout << " " << n << " " << what << ";";
     const render::Manifest& m = manifests.front();
     const std::string sceneArgument =
-        !o.scene.empty() ? shellWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : shellWord(shown(m.scene));
-    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << shellWord(shown(o.folder))
+        !o.scene.empty() ? pathWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : pathWord(shown(m.scene));
+    // The pattern as --pattern=VALUE: a value that starts with '-' stays the option's value.
+    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << pathWord(shown(o.folder))
               << " --size " << m.options.width << "x" << m.options.height << " --samples " << m.options.samples
-              << " --pattern " << shellWord(shown(m.pattern)) << " --resume --frames " << scene::frameListText(rerun) << "\n";
+              << " " << shellWord("--pattern=" + shown(m.pattern)) << " --resume --frames " << scene::frameListText(rerun) << "\n";
     return kDiffer;
 }
 }  // namespace

@@ -203,3 +203,24 @@ TEST_CASE("verify: a frame whose channel count differs from the manifest's says 
     CHECK(v.status == 1);
     CHECK(contains(v.out, "f_0000.gif is 32x24, 4 channels, the manifest says 32x24, 3 channels"));
 }
+
+TEST_CASE("verify: a manifest's scene that looks like an option stays a path in the repair command") {
+    const Rendered r = renderInShards("verify-option-scene");
+    fs::remove(r.out / "frame_0001.png");
+    const fs::path manifest = r.out / "versor-manifest-0-of-3.json";
+    std::string text = bytesOf(manifest);
+    const auto at = text.find("\"scene\": ");
+    REQUIRE(at != std::string::npos);
+    const auto end = text.find(",\n", at);
+    text.replace(at, end - at, "\"scene\": \"--allow-read=/\"");
+    writeFile(manifest, text);
+    const auto v = runVersor("verify " + r.out.string());
+    CHECK(v.status == 1);
+    const std::string again = rerunArguments(v.out);
+    CHECK(again.find("render ./--allow-read=/ -o ") == 0);
+    CHECK(contains(again, " '--pattern=frame_####.png' "));
+    // Run as printed, it names a scene file that does not exist: bad input, never an option.
+    const auto rerun = runVersor(again);
+    CHECK(rerun.status == 2);
+    CHECK(contains(rerun.err, "./--allow-read=/"));
+}
