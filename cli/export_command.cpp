@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "output_file.hpp"
 #include "scene_input.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
@@ -28,6 +29,11 @@ Command addExportCommand(CLI::App& app) {
         std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
         if (extension != ".glb" && extension != ".gltf") {
             std::cerr << "versor export: -o " << scene::printable(o->output, 4096) << ": expected a file name ending in .glb or .gltf\n";
+            return kBadInput;
+        }
+        // A missing folder or a folder in the file's place is bad input, as for every command's -o file.
+        if (const auto problem = outputFileProblem(o->output, {".glb", ".gltf"})) {
+            std::cerr << "versor export: -o " << scene::printable(o->output, 4096) << ": " << *problem << "\n";
             return kBadInput;
         }
         const auto scene = loadSceneReporting(o->path, o->input);

@@ -102,4 +102,13 @@ TEST_CASE("export: a scene written as glTF renders as the scene does, and a wron
     CHECK(wrong.status == 2);
     CHECK(wrong.err.find("expected a file name ending in .glb or .gltf") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "hierarchy.obj"));
+    // A missing folder and a folder in the file's place are bad input, exit 2, as for plot, sheet, diff and --preview.
+    const auto missing = runVersor("export " + scene + " -o " + (dir / "missing" / "h.glb").string());
+    CHECK(missing.status == 2);
+    CHECK(missing.err.find("does not exist") != std::string::npos);
+    fs::create_directories(dir / "folder.glb");
+    const auto onto = runVersor("export " + scene + " -o " + (dir / "folder.glb").string());
+    CHECK(onto.status == 2);
+    CHECK(onto.err.find("is a folder") != std::string::npos);
+    CHECK(fs::is_directory(dir / "folder.glb"));
 }
