@@ -51,6 +51,11 @@ Quatd evaluateSample(const SampledRotations& samples, std::size_t k, double t) {
     const auto& q = samples.rotations;
     const double dt = times[k + 1] - times[k];
     const double s = (t - times[k]) / dt;
+    // q then -q (signs = "as-given"): one orientation, joined by a whole turn
+    // about no defined axis. Every interpolation holds the pose, as TOML keys
+    // do (their relative rotation is the identity); slerp alone would turn
+    // half-way about an axis rounding picks.
+    if (samples.interp != Interpolation::Step && dot(q[k], q[k + 1]) < -1 + 1e-12) return q[k];
     switch (samples.interp) {
         case Interpolation::Step: return q[k];
         case Interpolation::Linear: return slerpDirect(q[k], q[k + 1], s);

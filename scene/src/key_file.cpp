@@ -79,6 +79,9 @@ public:
             else if (samples_.times.empty())
                 error(lines, 0, spec_.range ? "no row lies in the range given" : "the file has no data rows");
         }
+        if (ambiguousSteps_ > 1)
+            report_.diagnostics.warning({report_.file, lines, 0}, report_.keyPath,
+                                        std::to_string(ambiguousSteps_ - 1) + " more rows step 180° or from q to -q like the one warned of");
         if (errors_ > 0) return std::nullopt;
         // Only a reservation far off is worth a copy to give back.
         if (samples_.times.capacity() > samples_.times.size() + samples_.times.size() / 8) {
@@ -293,6 +296,7 @@ private:
             *q = -*q;
             ++samples_.signFlips;
         }
+        if (!samples_.rotations.empty()) warnOfAmbiguousStep(samples_.rotations.back(), *q, number, columnOf(first));
         if (samples_.times.size() >= kMaxSamplesPerFile)
             return fatal(number, 0, "more than " + std::to_string(kMaxSamplesPerFile) + " samples in one file");
         samples_.times.push_back(sceneTime);
@@ -312,6 +316,24 @@ private:
         const Quatd scaled = Quatd::fromWxyz(q.w() / largest, q.x() / largest, q.y() / largest, q.z() / largest);
         const double inverse = 1 / std::sqrt(dot(scaled, scaled));
         return Quatd::fromWxyz(scaled.w() * inverse, scaled.x() * inverse, scaled.y() * inverse, scaled.z() * inverse);
+    }
+
+    // The same warnings TOML keys get (prepareTrack): a step of exactly 180°
+    // turns one way or the other as rounding falls; with signs = "as-given",
+    // q then -q is a whole turn about no axis, so the pose holds (every
+    // interpolation: evaluateSample). Warned once a file, the rest counted.
+    void warnOfAmbiguousStep(const Quatd& a, const Quatd& b, std::uint32_t line, std::uint32_t column) {
+        const double d = dot(a, b);
+        const char* what = nullptr;
+        if (std::abs(d) < 5e-10)  // cos(angle / 2) within 5e-10 of 0: within 1e-9 rad of 180°, as for TOML keys
+            what = "is exactly 180° from the previous row's, so the direction of the turn is ambiguous; versor turns about "
+                   "the axis it computes, which float rounding can flip. Sample more finely";
+        else if (spec_.keepSigns && d < -1 + 1e-12)
+            what = "is the previous row's quaternion negated: with signs = \"as-given\" that is a whole turn about no "
+                   "defined axis, so versor holds the pose through the step. Use signs = \"shortest\", or sample more finely";
+        if (!what) return;
+        if (ambiguousSteps_++ == 0)
+            report_.diagnostics.warning({report_.file, line, column}, report_.keyPath, std::string("the rotation ") + what);
     }
 
     void error(std::uint32_t line, std::uint32_t column, std::string message) {
@@ -336,7 +358,7 @@ private:
     simdjson::ondemand::parser json_;
     SampledRotations samples_;
     bool headerSeen_ = false, stopped_ = false, hasPrevious_ = false;
-    std::size_t errors_ = 0, rows_ = 0;
+    std::size_t errors_ = 0, rows_ = 0, ambiguousSteps_ = 0;
     double previousTime_ = 0;
     std::uint32_t previousLine_ = 0;
 };

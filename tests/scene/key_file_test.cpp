@@ -309,3 +309,40 @@ TEST_CASE("quoted CSV fields are read by RFC 4180: doubled quotes and commas ins
     CHECK(m.find("bad.csv:2:" + std::to_string(std::string("\"he said \"\"hi, there\"\"\",0,1,").size() + 1) + ": ") == 0);
     CHECK(m.find("column \"x\": expected a number") != std::string::npos);
 }
+
+TEST_CASE("data-file samples 180° apart, or q then -q as given, are warned of as TOML keys are, and q to -q holds the pose") {
+    const auto dir = scratch("keys-ambiguous-steps");
+    const std::string keys = "{ file = \"q.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"]";
+    // Identity, then 180° about X: the direction of the turn is ambiguous.
+    write(dir / "q.csv", "t,w,x,y,z\n0,1,0,0,0\n1,0,1,0,0\n2,0,1,0,0\n3,1,0,0,0\n");
+    const auto half = loadWithData(dir, keys + " }");
+    REQUIRE(half.scene);
+    const std::string halfMessages = test::messages(half);
+    CHECK(halfMessages.find("q.csv:3:3: warning: ") == 0);
+    CHECK(halfMessages.find("is exactly 180° from the previous row's, so the direction of the turn is ambiguous") != std::string::npos);
+    CHECK(halfMessages.find("1 more rows step 180°") != std::string::npos);
+    // The same step as TOML keys, for the same warning.
+    write(dir / "scene.toml", "[[object]]\nname = \"k\"\nmesh = \"cube\"\n[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                              "[[object.keys]]\ntime = 1\nwxyz = [0, 1, 0, 0]\n");
+    const auto toml = scene::loadSceneFile((dir / "scene.toml").string());
+    CHECK(test::messages(toml).find("is exactly 180°") != std::string::npos);
+
+    // q then -q as given: no axis; warned, and every interpolation holds the pose half-way.
+    write(dir / "q.csv", "t,w,x,y,z\n0,0.5,0.5,0.5,-0.5\n1,-0.5,-0.5,-0.5,0.5\n2,0.5,0.5,0.5,-0.5\n");
+    const Quatd q = Quatd::fromWxyz(0.5, 0.5, 0.5, -0.5);
+    for (const char* interp : {"linear", "cubic"}) {
+        CAPTURE(interp);
+        const auto given = loadWithData(dir, keys + ", signs = \"as-given\", interp = \"" + interp + "\" }");
+        REQUIRE(given.scene);
+        CHECK(test::messages(given).find("is the previous row's quaternion negated") != std::string::npos);
+        for (const double t : {0.25, 0.5, 0.75, 1.5}) {
+            CAPTURE(t);
+            // The same orientation as q: its rotation matrix, whichever sign.
+            CHECK(angularDistance(q, scene::evaluateRotation(given.scene->objects[0].track, t)).value < 1e-9);
+        }
+    }
+    // With signs = "shortest" the flip is undone and nothing is warned of.
+    const auto shortest = loadWithData(dir, keys + " }");
+    REQUIRE(shortest.scene);
+    CHECK(test::messages(shortest).find("warning") == std::string::npos);
+}
