@@ -189,9 +189,10 @@ int run(const Options& o) {
         const render::Manifest& m = manifests[match->manifest];
         render::FrameOnDisk vouched = disk;  // a format without text (WebP): the matching hash vouches for the manifest's stamp
         render::takeStampFromRecord(vouched, pattern->extension(), f, name, m.files, m.stamp);
-        if (disk.width != m.options.width || disk.height != m.options.height || disk.channels != m.channels)
+        const int channels = render::decodedChannels(pattern->extension(), m.channels);
+        if (disk.width != m.options.width || disk.height != m.options.height || disk.channels != channels)
             return {Finding::Corrupt, name + " is " + shape(disk.width, disk.height, disk.channels) + ", the manifest says " +
-                                          shape(m.options.width, m.options.height, m.channels)};
+                                          shape(m.options.width, m.options.height, channels)};
         if (!vouched.stamp || vouched.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
         if (vouched.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
         if (scene) {

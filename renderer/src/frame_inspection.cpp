@@ -21,6 +21,12 @@ bool formatHoldsStamp(const std::string& extension) {
     return false;
 }
 
+int decodedChannels(const std::string& extension, int channels) {
+    std::string e = extension;
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e == ".gif" ? 4 : channels;
+}
+
 void takeStampFromRecord(FrameOnDisk& disk, const std::string& extension, std::int64_t frame, const std::string& fileName,
                          const std::vector<FrameRecord>& records, const std::string& recordedStamp) {
     if (!disk.whole() || disk.stamp || formatHoldsStamp(extension)) return;

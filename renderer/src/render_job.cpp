@@ -168,7 +168,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                 FrameOnDisk disk = inspectFrame(pathOf(f));
                 takeStampFromRecord(disk, request.pattern.extension(), f, request.pattern.fileName(f), request.recorded,
                                     request.recordedStamp);
-                const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height, channels);
+                const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height,
+                                                    decodedChannels(request.pattern.extension(), channels));
                 if (!mismatch) {
                     {
                         const std::lock_guard lock(shared);

@@ -95,7 +95,7 @@ TEST_CASE("--resume names each reason: options changed, a file the scene reads c
 TEST_CASE("in every format verify passes an untouched render and --resume keeps it: a stamp inside, or the manifest's hash") {
     const auto dir = scratchDirectory("stamp-every-format");
     writeFile(dir / "s.toml", sceneText("[0.8, 0.2, 0.2]"));
-    for (const std::string extension : {"tif", "tga", "jpg", "webp", "png", "exr"}) {
+    for (const std::string extension : {"tif", "tga", "jpg", "webp", "gif", "png", "exr"}) {
         CAPTURE(extension);
         const fs::path out = dir / extension;
         const std::string render = "render " + (dir / "s.toml").string() + " -o " + out.string() + " --pattern f_####." + extension;
@@ -108,7 +108,7 @@ TEST_CASE("in every format verify passes an untouched render and --resume keeps 
         CHECK(contains(again.out, ", 4 already there"));
         CHECK_FALSE(contains(again.out, "re-rendered"));
         // Where the format holds text, the stamp is in the file itself, as verify reads it.
-        if (extension != "webp") {
+        if (extension != "webp" && extension != "gif") {
             auto in = OIIO::ImageInput::open((out / ("f_0002." + extension)).string());
             REQUIRE(in);
             const std::string attribute = in->spec().get_string_attribute("versor:stamp");

@@ -3,7 +3,10 @@
 // that cannot be verified is bad input (2).
 #include <doctest/doctest.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include "run_command.hpp"
+#include "versor/render/content_hash.hpp"
 #include "test_files.hpp"
 
 using versor::test::bytesOf;
@@ -197,13 +200,32 @@ TEST_CASE("verify: manifests larger than the limits are bad input naming the lim
 TEST_CASE("verify: a frame whose channel count differs from the manifest's says so, not only the size") {
     const auto dir = scratchDirectory("verify-channels");
     writeFile(dir / "s.toml", sceneText("[0.8, 0.2, 0.2]"));
-    // A GIF frame decodes with alpha (RGBA) while the render's frames are RGB: the same size, other channels.
-    REQUIRE(runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() + " --pattern f_####.gif").status == 0);
-    const auto v = runVersor("verify " + (dir / "out").string());
+    const fs::path out = dir / "out";
+    REQUIRE(runVersor("render " + (dir / "s.toml").string() + " -q -o " + out.string() + " --frames 0-1").status == 0);
+    // Frame 0 replaced by an RGBA PNG of the same size, and the manifest's record made to match its bytes:
+    // the size agrees, the channels (4 against the render's 3) do not.
+    {
+        auto png = OIIO::ImageOutput::create((out / "frame_0000.png").string());
+        REQUIRE(png);
+        OIIO::ImageSpec spec(32, 24, 4, OIIO::TypeDesc::UINT8);
+        std::vector<unsigned char> pixels(32 * 24 * 4, 200);
+        REQUIRE(png->open((out / "frame_0000.png").string(), spec));
+        REQUIRE(png->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+        REQUIRE(png->close());
+    }
+    const std::string bytes = bytesOf(out / "frame_0000.png");
+    const fs::path manifest = out / "versor-manifest-0-of-1.json";
+    std::string text = bytesOf(manifest);
+    const auto at = text.find("{\"frame\":0,");
+    REQUIRE(at != std::string::npos);
+    text.replace(at, text.find('}', at) + 1 - at,
+                 "{\"frame\":0,\"file\":\"frame_0000.png\",\"bytes\":" + std::to_string(bytes.size()) + ",\"hash\":\"" +
+                     versor::render::hashBytes(bytes) + "\"}");
+    writeFile(manifest, text);
+    const auto v = runVersor("verify " + out.string());
     CHECK(v.status == 1);
-    CHECK(contains(v.out, "f_0000.gif is 32x24, 4 channels, the manifest says 32x24, 3 channels"));
+    CHECK(contains(v.out, "frame_0000.png is 32x24, 4 channels, the manifest says 32x24, 3 channels"));
 }
-
 TEST_CASE("verify: a manifest's scene that looks like an option stays a path in the repair command") {
     const Rendered r = renderInShards("verify-option-scene");
     fs::remove(r.out / "frame_0001.png");

@@ -25,10 +25,15 @@ struct FrameOnDisk {
 
 /// Whether frames of `extension` (".png") carry their stamp and frame number
 /// inside: PNG and OpenEXR as their own attributes; TIFF, JPEG and TGA in
-/// ImageDescription. Frames of any other format (WebP) hold no text; verify
+/// ImageDescription. Frames of any other format (WebP, GIF) hold no text; verify
 /// and --resume take a file whose size and content hash match the manifest's
 /// record of the frame as carrying that manifest's stamp.
 bool formatHoldsStamp(const std::string& extension);
+
+/// The channels a frame of `extension` written with `channels` decodes to:
+/// the same, but 4 for GIF, whose reader gives every frame alpha (its palette
+/// may hold a transparent entry).
+int decodedChannels(const std::string& extension, int channels);
 
 /// `disk` with the stamp and frame number of `record` (an earlier manifest's,
 /// whose stamp is `recordedStamp`) when its format holds none and its bytes
