@@ -229,8 +229,7 @@ int run(const Options& o) {
                                   report.channels, o.pattern, shard, scene::rangesOfFrames(*sequence),
                                   scene::rangesOfFrames(request.frames), report.files};
         std::string ignored;  // an earlier manifest that cannot be read is simply replaced
-        const auto path = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
-        if (const auto earlier = render::readManifest(path, ignored)) render::mergeEarlier(*earlier, manifest);
+        if (const auto earlier = render::readManifest(manifestPath, ignored)) render::mergeEarlier(*earlier, manifest);
         if (const auto problem = render::writeManifest(request.outputDirectory, manifest)) {
             progress.abandon();
             std::cerr << "versor render: error: the manifest: " << *problem << "\n";
