@@ -48,6 +48,25 @@ int badInput(const std::string& message) {
     return kBadInput;
 }
 
+// Why `preview` would overwrite a file this render (any shard of it) writes:
+// a frame of the sequence or a manifest, in the output folder. Asked before
+// any drawing, so a clash costs nothing.
+std::optional<std::string> previewClash(const std::string& preview, const std::string& outputDirectory,
+                                        const render::FramePattern& pattern, const std::string& patternText,
+                                        const std::vector<std::int64_t>& sequence) {
+    std::error_code ec;
+    const std::filesystem::path path = std::filesystem::weakly_canonical(std::filesystem::absolute(preview, ec), ec);
+    const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(outputDirectory, ec), ec);
+    if (ec || path.parent_path() != folder) return std::nullopt;
+    const std::string name = path.filename().string();
+    if (render::isManifestFileName(name)) return "is the name of the render's manifest in the output folder; name the preview otherwise";
+    for (const std::int64_t f : sequence)
+        if (pattern.fileName(f) == name)
+            return "is the name of frame " + std::to_string(f) + " in the output folder (--pattern " + scene::printable(patternText, 200) +
+                   "); name the preview otherwise";
+    return std::nullopt;
+}
+
 // WIDTHxHEIGHT, each side parsed whole: sscanf's %d wrapped 4294967328 to 32.
 std::optional<std::pair<int, int>> parseSize(std::string_view text) {
     const auto x = text.find_first_of("xX");
@@ -159,12 +178,20 @@ int run(const Options& o) {
                             scene::printable(o.preview, 200) + "\"");
         if (const auto problem = outputFileProblem(o.preview, {".gif", ".webp", ".apng", ".mp4", ".webm"}))
             return badInput("--preview " + scene::printable(o.preview, 200) + ": " + *problem);
+        if (const auto clash = previewClash(o.preview, request.outputDirectory, *pattern, o.pattern, *sequence))
+            return badInput("--preview " + scene::printable(o.preview, 200) + ": " + *clash);
+    }
+    if (!o.preview.empty() && request.frames.empty()) {
+        // Nothing to show: no file is better than an empty one under the final name.
+        std::cerr << "versor render: --preview " << scene::printable(o.preview, 200)
+                  << ": this render has no frames (an empty shard), so no preview is written\n";
+    } else if (!o.preview.empty()) {
         if (const auto problem = pictures::previewEncoderProblem(*previewFormat)) {
             std::cerr << "versor render: error: --preview " << scene::printable(o.preview, 200) << ": " << *problem << "\n";
             return kSystemFailure;
         }
         try {
-            previewSink = pictures::makePreviewSink({o.preview, *previewFormat, s.output.fps, request.size.width, request.size.height});
+            previewSink = pictures::makePreviewSink({o.preview, *previewFormat, s.output.fps, request.size.width, request.size.height, &gStop});
         } catch (const render::RenderError& e) {
             std::cerr << "versor render: error: " << e.what() << "\n";
             return kSystemFailure;
@@ -186,15 +213,23 @@ int run(const Options& o) {
         context = render::createOffscreenContext(request.backend);
         request.context = context.get();
         imaging::startLoadingImageLibrary();
+        const auto manifestPath = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
+        if (o.resume) {
+            std::string unread;  // an earlier manifest that cannot be read vouches for nothing
+            if (const auto earlier = render::readManifest(manifestPath, unread)) {
+                request.recorded = earlier->files;
+                request.recordedStamp = earlier->stamp;
+            }
+        }
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         // The manifest lists what is on disk, an interrupted run's frames too.
         render::Manifest manifest{o.demo ? std::string("<demo>") : o.scene, report.stamp.text(),
                                   {request.size.width, request.size.height, request.size.samples, pattern->extension()},
-                                  report.channels, o.pattern, shard, *sequence, request.frames, report.files};
+                                  report.channels, o.pattern, shard, scene::rangesOfFrames(*sequence),
+                                  scene::rangesOfFrames(request.frames), report.files};
         std::string ignored;  // an earlier manifest that cannot be read is simply replaced
-        const auto path = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
-        if (const auto earlier = render::readManifest(path, ignored)) render::mergeEarlier(*earlier, manifest);
+        if (const auto earlier = render::readManifest(manifestPath, ignored)) render::mergeEarlier(*earlier, manifest);
         if (const auto problem = render::writeManifest(request.outputDirectory, manifest)) {
             progress.abandon();
             std::cerr << "versor render: error: the manifest: " << *problem << "\n";
@@ -221,6 +256,10 @@ int run(const Options& o) {
         return badInput(e.what());
     } catch (const render::RenderError& e) {
         progress.abandon();
+        if (gStop) {  // a sink stopped by the signal (an encoder program killed): an interruption, not a failure
+            std::cerr << "versor render: interrupted; the frames on disk are whole, no preview is written. Run again with --resume to finish.\n";
+            return kInterrupted;
+        }
         std::cerr << "versor render: error: " << e.what() << "\n";
         return kSystemFailure;
     } catch (const std::exception& e) {  // out of memory, or a failure nobody foresaw: a message, not an abort

@@ -49,6 +49,16 @@ std::string shellWord(const std::string& s) {
     return out + "'";
 }
 
+// A path as one word of the repair command that can never be read as an
+// option: one that starts with '-' (a manifest's "scene": "--allow-read=/")
+// gets "./" before it, naming the same file.
+std::string pathWord(const std::string& path) { return shellWord(!path.empty() && path.front() == '-' ? "./" + path : path); }
+
+// "32x32, 3 channels": the channel count too, since a size alone may match while the channels do not.
+std::string shape(int width, int height, int channels) {
+    return std::to_string(width) + "x" + std::to_string(height) + ", " + std::to_string(channels) + (channels == 1 ? " channel" : " channels");
+}
+
 int badInput(const std::string& message) {
     std::cerr << "versor verify: " << message << "\n";
     return kBadInput;
@@ -91,6 +101,15 @@ int run(const Options& o) {
     if (names.empty())
         return badInput(shown(o.folder) + " holds no manifest (versor-manifest-K-of-N.json): nothing says what it should hold; "
                         "versor render writes one per shard");
+    std::uint64_t total = 0;
+    for (const std::string& name : names) {
+        std::error_code sizeError;
+        const auto size = fs::file_size(fs::path(o.folder) / name, sizeError);
+        total += sizeError ? 0 : size;
+    }
+    if (total > render::kMaxManifestFolderBytes)
+        return badInput(shown(o.folder) + ": its " + std::to_string(names.size()) + " manifests hold " + std::to_string(total) +
+                        " bytes together; at most " + std::to_string(render::kMaxManifestFolderBytes) + " are read");
     std::vector<render::Manifest> manifests;
     for (const std::string& name : names) {
         std::string error;
@@ -131,9 +150,11 @@ int run(const Options& o) {
         if (!frames) return badInput("--frames: " + error);
         expected = *frames;
     } else {
-        for (const render::Manifest& m : manifests) expected.insert(expected.end(), m.sequence.begin(), m.sequence.end());
-        std::sort(expected.begin(), expected.end());
-        expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+        // Ranges are united, then expanded once: linear in the frames, however often the manifests repeat them.
+        std::vector<scene::FrameRange> all;
+        for (const render::Manifest& m : manifests) all.insert(all.end(), m.sequence.begin(), m.sequence.end());
+        all = scene::uniteRanges(all, {});
+        expected = scene::framesOfRanges(all);
     }
     std::map<std::int64_t, std::vector<Entry>> entries;
     for (std::size_t i = 0; i < manifests.size(); ++i)
@@ -166,13 +187,16 @@ int run(const Options& o) {
                                                                         : std::string("the same size, another hash"))};
         }
         const render::Manifest& m = manifests[match->manifest];
-        if (disk.width != m.options.width || disk.height != m.options.height || disk.channels != m.channels)
-            return {Finding::Corrupt, name + " is " + std::to_string(disk.width) + "x" + std::to_string(disk.height) + ", the manifest says " +
-                                          std::to_string(m.options.width) + "x" + std::to_string(m.options.height)};
-        if (!disk.stamp || disk.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
-        if (disk.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
+        render::FrameOnDisk vouched = disk;  // a format without text (WebP): the matching hash vouches for the manifest's stamp
+        render::takeStampFromRecord(vouched, pattern->extension(), f, name, m.files, m.stamp);
+        const int channels = render::decodedChannels(pattern->extension(), m.channels);
+        if (disk.width != m.options.width || disk.height != m.options.height || disk.channels != channels)
+            return {Finding::Corrupt, name + " is " + shape(disk.width, disk.height, disk.channels) + ", the manifest says " +
+                                          shape(m.options.width, m.options.height, channels)};
+        if (!vouched.stamp || vouched.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
+        if (vouched.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
         if (scene) {
-            if (const auto why = render::staleReason(current[match->manifest], disk.stamp)) return {Finding::Stale, *why};
+            if (const auto why = render::staleReason(current[match->manifest], vouched.stamp)) return {Finding::Stale, *why};
         } else if (m.stamp != reference) {
             return {Finding::Stale, "from another render than the rest of the folder"};
         }
@@ -212,10 +236,11 @@ int run(const Options& o) {
     for (const auto& [what, n] : counts) std::cout << " " << n << " " << what << ";";
     const render::Manifest& m = manifests.front();
     const std::string sceneArgument =
-        !o.scene.empty() ? shellWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : shellWord(shown(m.scene));
-    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << shellWord(shown(o.folder))
+        !o.scene.empty() ? pathWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : pathWord(shown(m.scene));
+    // The pattern as --pattern=VALUE: a value that starts with '-' stays the option's value.
+    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << pathWord(shown(o.folder))
               << " --size " << m.options.width << "x" << m.options.height << " --samples " << m.options.samples
-              << " --pattern " << shellWord(shown(m.pattern)) << " --resume --frames " << scene::frameListText(rerun) << "\n";
+              << " " << shellWord("--pattern=" + shown(m.pattern)) << " --resume --frames " << scene::frameListText(rerun) << "\n";
     return kDiffer;
 }
 }  // namespace

@@ -24,6 +24,17 @@ bool parseNumber(std::string_view text, double& value) {
     return ec == std::errc() && end == text.data() + text.size();
 }
 
+// Whether a header cell reads as a column's name: up to 64 bytes of letters,
+// digits, spaces and the punctuation of units and indices ("q[0]", "yaw (deg)",
+// "t_s"), no '=' or ':' (a setting, a secret, a URL).
+bool looksLikeColumnName(std::string_view name) {
+    if (name.empty() || name.size() > 64) return false;
+    return std::all_of(name.begin(), name.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+               std::string_view(" _-.()[]/#%").find(c) != std::string_view::npos;
+    });
+}
+
 std::string numberText(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.9g", v);
@@ -68,6 +79,9 @@ public:
             else if (samples_.times.empty())
                 error(lines, 0, spec_.range ? "no row lies in the range given" : "the file has no data rows");
         }
+        if (ambiguousSteps_ > 1)
+            report_.diagnostics.warning({report_.file, lines, 0}, report_.keyPath,
+                                        std::to_string(ambiguousSteps_ - 1) + " more rows step 180° or from q to -q like the one warned of");
         if (errors_ > 0) return std::nullopt;
         // Only a reservation far off is worth a copy to give back.
         if (samples_.times.capacity() > samples_.times.size() + samples_.times.size() / 8) {
@@ -95,14 +109,32 @@ private:
     bool header(std::string_view text, std::uint32_t number) {
         headerSeen_ = true;
         std::vector<std::string> found;
+        bool names = true;  // whether the row reads as a header of column names, which messages may show
         forEachField(text, [&](std::string_view field, std::uint32_t) {
-            found.emplace_back(field);
+            std::string name;
+            for (std::size_t i = 0; i < field.size(); ++i) {
+                name += field[i];
+                if (field[i] == '"' && i + 1 < field.size() && field[i + 1] == '"') ++i;  // "" is one quote
+            }
+            names = names && looksLikeColumnName(name);
+            found.push_back(std::move(name));
             return true;
         });
+        // ... and it is this log's header: it names one of the columns asked for.
+        names = names && std::any_of(names_.begin(), names_.end(),
+                                     [&](const std::string& n) { return std::find(found.begin(), found.end(), n) != found.end(); });
         indices_.clear();
         for (const std::string& name : names_) {
             const auto it = std::find(found.begin(), found.end(), name);
             if (it == found.end()) {
+                // The row is shown only when it reads as column names: a
+                // file that is no table (a .env of secrets) is never quoted.
+                if (!names) {
+                    error(number, 0, "no column is named \"" + printable(name, 40) + "\"; line " + std::to_string(number) +
+                                         " is not a header row of column names (" + std::to_string(found.size()) +
+                                         (found.size() == 1 ? " cell" : " cells") + "), so it is not shown");
+                    continue;
+                }
                 std::string list;
                 for (std::size_t i = 0; i < found.size() && i < 12; ++i) list += (i ? ", " : "") + printable(found[i], 40);
                 if (found.size() > 12) list += ", ...";
@@ -125,7 +157,10 @@ private:
             while (start < text.size() && text[start] == ' ') ++start;
             std::string_view field;
             if (start < text.size() && text[start] == '"') {
-                end = text.find('"', start + 1);
+                // RFC 4180: a quoted field runs to the quote not followed by
+                // another; "" inside is one quote, and commas inside are text.
+                end = start + 1;
+                while ((end = text.find('"', end)) != std::string_view::npos && end + 1 < text.size() && text[end + 1] == '"') end += 2;
                 if (end == std::string_view::npos) end = text.size();
                 field = text.substr(start + 1, end - start - 1);
                 end = text.find(delimiter, end);
@@ -214,6 +249,24 @@ private:
                       " s (line " + std::to_string(previousLine_) + "); times must strictly increase");
             return errors_ < kMaxErrors;
         }
+        // The scene's time of the sample: finite and within the bound every
+        // other time of a scene keeps, so no duration, loop or frame time
+        // derived from it can overflow; and still after the previous one,
+        // which a tiny time_scale could otherwise round away.
+        const double sceneTime = logTime * spec_.timeScale + spec_.timeOffset;
+        if (!(std::abs(sceneTime) <= kMaxKeyFileSeconds)) {
+            error(number, columnOf(0),
+                  "time " + numberText(logTime) + " s becomes " + numberText(sceneTime) + " s with time_scale and time_offset; "
+                  "a sample's time must lie within " + numberText(-kMaxKeyFileSeconds) + " to " + numberText(kMaxKeyFileSeconds) + " s");
+            return errors_ < kMaxErrors;
+        }
+        if (!samples_.times.empty() && !(sceneTime > samples_.times.back())) {
+            error(number, columnOf(0),
+                  "time " + numberText(logTime) + " s becomes " + numberText(sceneTime) + " s with time_scale and time_offset, "
+                  "not after the previous row's " + numberText(samples_.times.back()) + " s (line " + std::to_string(previousLine_) +
+                  "); scaled times must strictly increase");
+            return errors_ < kMaxErrors;
+        }
         const double* v = values_.data() + first;
         std::optional<Quatd> q;
         switch (spec_.form) {
@@ -243,9 +296,10 @@ private:
             *q = -*q;
             ++samples_.signFlips;
         }
+        if (!samples_.rotations.empty()) warnOfAmbiguousStep(samples_.rotations.back(), *q, number, columnOf(first));
         if (samples_.times.size() >= kMaxSamplesPerFile)
             return fatal(number, 0, "more than " + std::to_string(kMaxSamplesPerFile) + " samples in one file");
-        samples_.times.push_back(logTime * spec_.timeScale + spec_.timeOffset);
+        samples_.times.push_back(sceneTime);
         samples_.rotations.push_back(*q);
         hasPrevious_ = true;
         previousTime_ = logTime;
@@ -262,6 +316,24 @@ private:
         const Quatd scaled = Quatd::fromWxyz(q.w() / largest, q.x() / largest, q.y() / largest, q.z() / largest);
         const double inverse = 1 / std::sqrt(dot(scaled, scaled));
         return Quatd::fromWxyz(scaled.w() * inverse, scaled.x() * inverse, scaled.y() * inverse, scaled.z() * inverse);
+    }
+
+    // The same warnings TOML keys get (prepareTrack): a step of exactly 180°
+    // turns one way or the other as rounding falls; with signs = "as-given",
+    // q then -q is a whole turn about no axis, so the pose holds (every
+    // interpolation: evaluateSample). Warned once a file, the rest counted.
+    void warnOfAmbiguousStep(const Quatd& a, const Quatd& b, std::uint32_t line, std::uint32_t column) {
+        const double d = dot(a, b);
+        const char* what = nullptr;
+        if (std::abs(d) < 5e-10)  // cos(angle / 2) within 5e-10 of 0: within 1e-9 rad of 180°, as for TOML keys
+            what = "is exactly 180° from the previous row's, so the direction of the turn is ambiguous; versor turns about "
+                   "the axis it computes, which float rounding can flip. Sample more finely";
+        else if (spec_.keepSigns && d < -1 + 1e-12)
+            what = "is the previous row's quaternion negated: with signs = \"as-given\" that is a whole turn about no "
+                   "defined axis, so versor holds the pose through the step. Use signs = \"shortest\", or sample more finely";
+        if (!what) return;
+        if (ambiguousSteps_++ == 0)
+            report_.diagnostics.warning({report_.file, line, column}, report_.keyPath, std::string("the rotation ") + what);
     }
 
     void error(std::uint32_t line, std::uint32_t column, std::string message) {
@@ -286,7 +358,7 @@ private:
     simdjson::ondemand::parser json_;
     SampledRotations samples_;
     bool headerSeen_ = false, stopped_ = false, hasPrevious_ = false;
-    std::size_t errors_ = 0, rows_ = 0;
+    std::size_t errors_ = 0, rows_ = 0, ambiguousSteps_ = 0;
     double previousTime_ = 0;
     std::uint32_t previousLine_ = 0;
 };

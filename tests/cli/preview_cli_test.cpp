@@ -6,6 +6,9 @@
 // whole or absent.
 #include <doctest/doctest.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include <OpenImageIO/imageio.h>
 #include <webp/demux.h>
 
@@ -289,4 +292,80 @@ TEST_CASE("a failing encoder leaves no preview and the frames already written wh
         if (name.rfind("frame_", 0) != 0) continue;
         CHECK(readPng(dir / "frames" / name).width == 16);  // every frame written is whole
     }
+}
+
+TEST_CASE("a preview named as one of the render's frames is refused before any frame is drawn") {
+    const fs::path dir = scratchDirectory("preview-clash");
+    writeFile(dir / "s.toml", sceneText(16, 16, 3, 10));
+    // The pattern's name for frame 2, reached through a "./" the folder check must see through.
+    const auto r = runVersor("render " + (dir / "s.toml").string() + " -o " + (dir / "out").string() + " --pattern f_####.gif --preview " +
+                             (dir / "out" / "." / "f_0002.gif").string());
+    CHECK(r.status == 2);
+    CHECK(r.err.find("is the name of frame 2 in the output folder (--pattern f_####.gif)") != std::string::npos);
+    CHECK(listing(dir / "out").empty());
+    // Another frame's name in another folder is no clash.
+    const auto elsewhere = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() +
+                                     " --pattern f_####.gif --preview " + (dir / "f_0002.gif").string());
+    CHECK(elsewhere.status == 0);
+    CHECK(fs::file_size(dir / "f_0002.gif") > 0);
+}
+
+TEST_CASE("a shard without frames writes no preview, and says so") {
+    const fs::path dir = scratchDirectory("preview-empty-shard");
+    writeFile(dir / "s.toml", sceneText(16, 16, 2, 10));
+    const auto r = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() + " --shard 5/8 --preview " +
+                             (dir / "p.gif").string());
+    CHECK(r.status == 0);
+    CHECK(r.err.find("this render has no frames (an empty shard), so no preview is written") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "p.gif"));
+}
+
+TEST_CASE("an encoder that exits 0 having written nothing leaves no preview") {
+    const fs::path dir = scratchDirectory("preview-silent-encoder");
+    writeFile(dir / "s.toml", sceneText(16, 16, 3, 10));
+    // Lists the encoder, then reads every frame and writes nothing: success by its exit status alone.
+    writeFile(dir / "lazy-ffmpeg", "#!/bin/sh\ncase \"$*\" in *-encoders*) echo ' V....D libx264  H.264';; *) cat > /dev/null;; esac\n");
+    fs::permissions(dir / "lazy-ffmpeg", fs::perms::owner_all);
+    // And one that writes text where an MP4 belongs.
+    writeFile(dir / "text-ffmpeg",
+              "#!/bin/sh\ncase \"$*\" in *-encoders*) echo ' V....D libx264  H.264';; *) cat > /dev/null; echo hello >&3;; esac\n");
+    fs::permissions(dir / "text-ffmpeg", fs::perms::owner_all);
+    for (const char* program : {"lazy-ffmpeg", "text-ffmpeg"}) {
+        CAPTURE(program);
+        const auto r = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "frames").string() + " --preview " +
+                                     (dir / "p.mp4").string(),
+                                 "VERSOR_FFMPEG=" + (dir / program).string());
+        CHECK(r.status == 3);
+        CHECK(r.err.find("ffmpeg exited 0 but") != std::string::npos);
+        CHECK_FALSE(fs::exists(dir / "p.mp4"));
+    }
+    CHECK(listing(dir) == std::vector<std::string>{"frames", "lazy-ffmpeg", "s.toml", "text-ffmpeg"});  // no temporary file
+}
+
+TEST_CASE("a stalled encoder is stopped: after the bound it is exit 3, on SIGTERM exit 130, and no preview is left") {
+    const fs::path dir = scratchDirectory("preview-stalled-encoder");
+    writeFile(dir / "s.toml", sceneText(64, 64, 40, 10));
+    // Lists the encoder, then never reads its input and never exits.
+    writeFile(dir / "stuck-ffmpeg", "#!/bin/sh\ncase \"$*\" in *-encoders*) echo ' V....D libx264  H.264';; *) exec sleep 600;; esac\n");
+    fs::permissions(dir / "stuck-ffmpeg", fs::perms::owner_all);
+    const std::string render = "render " + (dir / "s.toml").string() + " -q -o " + (dir / "frames").string() + " --preview " +
+                               (dir / "p.mp4").string();
+    const auto timed = runVersor(render, "VERSOR_FFMPEG=" + (dir / "stuck-ffmpeg").string() + " VERSOR_ENCODER_TIMEOUT=1");
+    CHECK(timed.status == 3);
+    CHECK(timed.err.find("ffmpeg took no frame data for 1 s and was stopped") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "p.mp4"));
+    // SIGTERM while versor waits on the encoder (the default bound is a minute): versor ends within seconds, exit 130.
+    const std::string script = "VERSOR_FFMPEG=" + (dir / "stuck-ffmpeg").string() + " " + VERSOR_BINARY + " " + render +
+                               " & pid=$!; sleep 3; kill -TERM $pid; wait $pid; echo status=$?";
+    const auto started = std::chrono::steady_clock::now();
+    std::string out;
+    if (FILE* pipe = popen(script.c_str(), "r")) {
+        char buffer[256];
+        for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+        pclose(pipe);
+    }
+    CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(30));
+    CHECK(out.find("status=130") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "p.mp4"));
+    for (const auto& name : listing(dir)) CHECK(name.find(".tmp") == std::string::npos);
 }

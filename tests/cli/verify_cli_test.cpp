@@ -3,7 +3,10 @@
 // that cannot be verified is bad input (2).
 #include <doctest/doctest.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include "run_command.hpp"
+#include "versor/render/content_hash.hpp"
 #include "test_files.hpp"
 
 using versor::test::bytesOf;
@@ -143,6 +146,10 @@ TEST_CASE("verify: a damaged manifest, no manifest or a bad option is bad input,
     const auto frames = runVersor("verify " + r.out.string() + " --frames 0-9:0");
     CHECK(frames.status == 2);
     CHECK(contains(frames.err, "--frames: expected a step of 1 or more"));
+    // Once an overflow into "missing frame -9223372036854775808", exit 1.
+    const auto overflow = runVersor("verify " + r.out.string() + " --frames 1-1:9223372036854775807");
+    CHECK(overflow.status == 2);
+    CHECK(contains(overflow.err, "--frames: a step goes up to 999999"));
     const auto outside = runVersor("verify " + r.out.string() + " --scene " + r.scene.string() + " --frames 0-12");
     CHECK(outside.status == 2);
     CHECK(contains(outside.err, "the scene has frames 0 to 11"));
@@ -173,4 +180,69 @@ TEST_CASE("verify: the repair command quotes paths that hold spaces and quotes, 
     CHECK(contains(again, "'\\''s a scene.toml'"));
     REQUIRE(runVersor(again).status == 0);
     CHECK(runVersor("verify '" + out.string() + "'").status == 0);
+}
+
+TEST_CASE("verify: manifests larger than the limits are bad input naming the limit, before they are read") {
+    const Rendered r = renderInShards("verify-manifest-limits");
+    // Sparse files: sizes the limits refuse, at no cost in disk.
+    const fs::path one = r.out / "versor-manifest-1-of-3.json";
+    fs::resize_file(one, (std::uintmax_t(256) << 20) + 1);
+    const auto big = runVersor("verify " + r.out.string());
+    CHECK(big.status == 2);
+    CHECK(contains(big.err, "has 268435457 bytes; at most 268435456 are read"));
+    fs::resize_file(one, std::uintmax_t(200) << 20);
+    for (const char* name : {"versor-manifest-0-of-3.json", "versor-manifest-2-of-3.json"}) fs::resize_file(r.out / name, std::uintmax_t(500) << 20);
+    const auto folder = runVersor("verify " + r.out.string());
+    CHECK(folder.status == 2);
+    CHECK(contains(folder.err, "its 3 manifests hold 1258291200 bytes together; at most 1073741824 are read"));
+}
+
+TEST_CASE("verify: a frame whose channel count differs from the manifest's says so, not only the size") {
+    const auto dir = scratchDirectory("verify-channels");
+    writeFile(dir / "s.toml", sceneText("[0.8, 0.2, 0.2]"));
+    const fs::path out = dir / "out";
+    REQUIRE(runVersor("render " + (dir / "s.toml").string() + " -q -o " + out.string() + " --frames 0-1").status == 0);
+    // Frame 0 replaced by an RGBA PNG of the same size, and the manifest's record made to match its bytes:
+    // the size agrees, the channels (4 against the render's 3) do not.
+    {
+        auto png = OIIO::ImageOutput::create((out / "frame_0000.png").string());
+        REQUIRE(png);
+        OIIO::ImageSpec spec(32, 24, 4, OIIO::TypeDesc::UINT8);
+        std::vector<unsigned char> pixels(32 * 24 * 4, 200);
+        REQUIRE(png->open((out / "frame_0000.png").string(), spec));
+        REQUIRE(png->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+        REQUIRE(png->close());
+    }
+    const std::string bytes = bytesOf(out / "frame_0000.png");
+    const fs::path manifest = out / "versor-manifest-0-of-1.json";
+    std::string text = bytesOf(manifest);
+    const auto at = text.find("{\"frame\":0,");
+    REQUIRE(at != std::string::npos);
+    text.replace(at, text.find('}', at) + 1 - at,
+                 "{\"frame\":0,\"file\":\"frame_0000.png\",\"bytes\":" + std::to_string(bytes.size()) + ",\"hash\":\"" +
+                     versor::render::hashBytes(bytes) + "\"}");
+    writeFile(manifest, text);
+    const auto v = runVersor("verify " + out.string());
+    CHECK(v.status == 1);
+    CHECK(contains(v.out, "frame_0000.png is 32x24, 4 channels, the manifest says 32x24, 3 channels"));
+}
+TEST_CASE("verify: a manifest's scene that looks like an option stays a path in the repair command") {
+    const Rendered r = renderInShards("verify-option-scene");
+    fs::remove(r.out / "frame_0001.png");
+    const fs::path manifest = r.out / "versor-manifest-0-of-3.json";
+    std::string text = bytesOf(manifest);
+    const auto at = text.find("\"scene\": ");
+    REQUIRE(at != std::string::npos);
+    const auto end = text.find(",\n", at);
+    text.replace(at, end - at, "\"scene\": \"--allow-read=/\"");
+    writeFile(manifest, text);
+    const auto v = runVersor("verify " + r.out.string());
+    CHECK(v.status == 1);
+    const std::string again = rerunArguments(v.out);
+    CHECK(again.find("render ./--allow-read=/ -o ") == 0);
+    CHECK(contains(again, " '--pattern=frame_####.png' "));
+    // Run as printed, it names a scene file that does not exist: bad input, never an option.
+    const auto rerun = runVersor(again);
+    CHECK(rerun.status == 2);
+    CHECK(contains(rerun.err, "./--allow-read=/"));
 }

@@ -48,3 +48,4 @@ target_include_directories(fuzz_gltf_scene PRIVATE ${PROJECT_SOURCE_DIR}/scene/s
 target_include_directories(fuzz_key_file PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
 versor_add_fuzzer(manifest manifest.cpp versor::render)
 versor_add_fuzzer(golden_manifest golden_manifest.cpp versor::regression)
+versor_add_fuzzer(frame_list frame_list.cpp versor::scene)

@@ -244,3 +244,105 @@ TEST_CASE("an object without a mesh is a group its children follow") {
     CHECK(box.y == doctest::Approx(1));
     CHECK(test::loadText("[[object]]\nname = \"g\"\npivot = \"center\"\n").diagnostics.errorCount() == 1);
 }
+
+TEST_CASE("a data file's times stay finite and increasing once time_scale and time_offset apply") {
+    const auto dir = scratch("keys-scaled-times");
+    // Rows at ±1.7e308 s scaled by 1e6 were ±inf: "validate" said -inf s to inf s and frames came out NaN.
+    write(dir / "far.csv", "t,w,x,y,z\n-1.7e308,1,0,0,0\n1.7e308,0,1,0,0\n");
+    const std::string far = "{ file = \"far.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 1e6 }";
+    const auto r = loadWithData(dir, far, "", "[output]\nframes = 4\n");
+    CHECK_FALSE(r.scene);
+    const std::string m = test::messages(r);
+    CHECK(m.find("far.csv:2:1: ") == 0);
+    CHECK(m.find("time -1.7e+308 s becomes -inf s with time_scale and time_offset; a sample's time must lie within -1e+12 to 1e+12 s") !=
+          std::string::npos);
+    // Unscaled, the same rows are still far beyond any scene time: their difference alone overflows.
+    write(dir / "far.csv", "t,w,x,y,z\n-1.7e308,1,0,0,0\n1.7e308,0,1,0,0\n");
+    CHECK(onlyErrorWithData(dir, "{ file = \"far.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }").find("must lie within") !=
+          std::string::npos);
+    // A rate so low that the second row's time overflows.
+    write(dir / "rate.csv", "w,x,y,z\n1,0,0,0\n0,1,0,0\n");
+    CHECK(onlyErrorWithData(dir, "{ file = \"rate.csv\", rate = 1e-308, wxyz = [\"w\", \"x\", \"y\", \"z\"] }").find("rate.csv:3:") == 0);
+    // A time_scale so small that two distinct times round to one: 1 + 1e-300·(0.5 - 0) is 1 in doubles.
+    write(dir / "tiny.csv", "t,w,x,y,z\n0,1,0,0,0\n0.5,0,1,0,0\n");
+    const std::string tiny =
+        onlyErrorWithData(dir, "{ file = \"tiny.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 1e-300, time_offset = 1 }");
+    CHECK(tiny.find("tiny.csv:3:1: ") == 0);
+    CHECK(tiny.find("scaled times must strictly increase") != std::string::npos);
+    // Within the bound all is as before: 1e11 s scaled by 10 is 1e12 s, the edge.
+    write(dir / "edge.csv", "t,w,x,y,z\n0,1,0,0,0\n1e11,0,1,0,0\n");
+    const auto edge = loadWithData(dir, "{ file = \"edge.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 10 }", "",
+                                   "[output]\nframes = 4\n");
+    INFO(test::messages(edge));
+    CHECK(edge.scene);
+}
+
+TEST_CASE("a data file that is no table is never quoted in a message") {
+    const auto dir = scratch("keys-not-quoted");
+    const std::string keys = "{ file = \"secrets.env\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }";
+    for (const std::string env : {"TOKEN=hunter2-abcdef\n", "API_KEY=s3cr3t,DB=postgres://u:p@h\n", "hunter2 is the password, keep it\n"}) {
+        CAPTURE(env);
+        write(dir / "secrets.env", env);
+        const std::string m = onlyErrorWithData(dir, keys);
+        CHECK(m.find("hunter2") == std::string::npos);
+        CHECK(m.find("s3cr3t") == std::string::npos);
+        CHECK(m.find("postgres") == std::string::npos);
+        CHECK(m.find("is not a header row of column names") != std::string::npos);
+    }
+}
+
+TEST_CASE("quoted CSV fields are read by RFC 4180: doubled quotes and commas inside stay in the field") {
+    const auto dir = scratch("keys-rfc4180");
+    // An unused "note" column holding a quote and a comma, before and after the used ones.
+    write(dir / "log.csv", "\"note\",t,w,x,y,z,\"a \"\"quoted\"\" name\"\n"
+                           "\"he said \"\"hi, there\"\"\",0,1,0,0,0,\"x, y\"\n"
+                           "plain,1,0,1,0,0,\"\"\n");
+    const auto s = loadValidWithData(dir, "{ file = \"log.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
+    REQUIRE(s.objects[0].track.samples);
+    CHECK(s.objects[0].track.samples->times == std::vector<double>{0, 1});
+    // A column whose quoted name holds a doubled quote is found by its name with one quote.
+    const auto named = loadValidWithData(dir, "{ file = \"log.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
+    CHECK(named.objects[0].track.samples->rotations.size() == 2);
+    write(dir / "bad.csv", "\"note\",t,w,x,y,z\n\"he said \"\"hi, there\"\"\",0,1,zero,0,0\n");
+    // The bad cell is the x column: column 29, after the 26-byte quoted note, ",0,1,".
+    const std::string m = onlyErrorWithData(dir, "{ file = \"bad.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
+    CHECK(m.find("bad.csv:2:" + std::to_string(std::string("\"he said \"\"hi, there\"\"\",0,1,").size() + 1) + ": ") == 0);
+    CHECK(m.find("column \"x\": expected a number") != std::string::npos);
+}
+
+TEST_CASE("data-file samples 180° apart, or q then -q as given, are warned of as TOML keys are, and q to -q holds the pose") {
+    const auto dir = scratch("keys-ambiguous-steps");
+    const std::string keys = "{ file = \"q.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"]";
+    // Identity, then 180° about X: the direction of the turn is ambiguous.
+    write(dir / "q.csv", "t,w,x,y,z\n0,1,0,0,0\n1,0,1,0,0\n2,0,1,0,0\n3,1,0,0,0\n");
+    const auto half = loadWithData(dir, keys + " }");
+    REQUIRE(half.scene);
+    const std::string halfMessages = test::messages(half);
+    CHECK(halfMessages.find("q.csv:3:3: warning: ") == 0);
+    CHECK(halfMessages.find("is exactly 180° from the previous row's, so the direction of the turn is ambiguous") != std::string::npos);
+    CHECK(halfMessages.find("1 more rows step 180°") != std::string::npos);
+    // The same step as TOML keys, for the same warning.
+    write(dir / "scene.toml", "[[object]]\nname = \"k\"\nmesh = \"cube\"\n[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                              "[[object.keys]]\ntime = 1\nwxyz = [0, 1, 0, 0]\n");
+    const auto toml = scene::loadSceneFile((dir / "scene.toml").string());
+    CHECK(test::messages(toml).find("is exactly 180°") != std::string::npos);
+
+    // q then -q as given: no axis; warned, and every interpolation holds the pose half-way.
+    write(dir / "q.csv", "t,w,x,y,z\n0,0.5,0.5,0.5,-0.5\n1,-0.5,-0.5,-0.5,0.5\n2,0.5,0.5,0.5,-0.5\n");
+    const Quatd q = Quatd::fromWxyz(0.5, 0.5, 0.5, -0.5);
+    for (const char* interp : {"linear", "cubic"}) {
+        CAPTURE(interp);
+        const auto given = loadWithData(dir, keys + ", signs = \"as-given\", interp = \"" + interp + "\" }");
+        REQUIRE(given.scene);
+        CHECK(test::messages(given).find("is the previous row's quaternion negated") != std::string::npos);
+        for (const double t : {0.25, 0.5, 0.75, 1.5}) {
+            CAPTURE(t);
+            // The same orientation as q: its rotation matrix, whichever sign.
+            CHECK(angularDistance(q, scene::evaluateRotation(given.scene->objects[0].track, t)).value < 1e-9);
+        }
+    }
+    // With signs = "shortest" the flip is undone and nothing is warned of.
+    const auto shortest = loadWithData(dir, keys + " }");
+    REQUIRE(shortest.scene);
+    CHECK(test::messages(shortest).find("warning") == std::string::npos);
+}
