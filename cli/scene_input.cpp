@@ -16,11 +16,15 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options) {
                        "For a glTF asset given as the scene: the camera to look through, by name or index, or auto "
                        "(default: its first camera, else automatic framing)")
         ->type_name("NAME|INDEX|auto");
+    command.add_option("--fps", options.fps,
+                       "Frames a second instead of the scene's (0 < F <= 1000), for a TOML scene or a glTF asset alike; the "
+                       "animation keeps its times in seconds")
+        ->type_name("F");
 }
 
 std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
                                                scene::Diagnostic* firstError) {
-    scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead, options.animation, options.camera});
+    scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead, options.animation, options.camera, options.fps});
     result.diagnostics.print(std::cerr);
     if (!result.scene) {
         const std::size_t n = result.diagnostics.errorCount();

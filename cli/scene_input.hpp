@@ -15,6 +15,7 @@ struct SceneInputOptions {
     std::vector<std::string> allowRead;  ///< --allow-read DIR, repeatable
     std::string animation;               ///< --animation NAME|INDEX, for a glTF asset
     std::string camera;                  ///< --camera NAME|INDEX|auto, for a glTF asset
+    std::optional<double> fps;           ///< --fps F, instead of the scene's frame rate
 };
 void addSceneInputOptions(CLI::App& command, SceneInputOptions& options);
 

@@ -1,6 +1,7 @@
 #include "versor/render/render_stamp.hpp"
 
 #include <array>
+#include <cstdio>
 #include <utility>
 
 #include "versor/render/content_hash.hpp"
@@ -55,7 +56,10 @@ std::optional<RenderStamp> RenderStamp::parse(std::string_view text) {
 std::optional<RenderStamp> makeStamp(const scene::Scene& scene, const PixelOptions& options, const std::string& software,
                                      const GlContextInfo& gl, std::string& error) {
     RenderStamp stamp;
-    stamp.scene = hashBytes(scene.source);
+    // The frame rate with the text: --fps draws other times from the same text.
+    char rate[48];
+    std::snprintf(rate, sizeof rate, "\n\x1f" "fps=%.17g", scene.output.fps);
+    stamp.scene = hashBytes(scene.source + rate);
     // Each file's hash, in the order the scene read them: a file moved to
     // another path with the same bytes is the same input, and the scene's
     // text, hashed above, already says which paths it names.

@@ -140,8 +140,9 @@ std::pair<std::size_t, std::size_t> shardBounds(std::size_t items, Shard shard) 
 }
 
 double frameCountForDuration(double duration, double fps, bool seamlessLoop) {
-    const double frames = std::round(duration * fps);
-    return seamlessLoop ? std::max(frames, 1.0) : frames + 1;
+    if (seamlessLoop) return std::max(std::round(duration * fps), 1.0);
+    constexpr double kFrameEpsilon = 1e-6;
+    return std::max(std::ceil(duration * fps - kFrameEpsilon), 0.0) + 1;
 }
 
 }  // namespace versor::scene

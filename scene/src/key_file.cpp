@@ -12,6 +12,41 @@
 
 namespace versor::scene::detail {
 
+std::optional<ExactNumber> parseExactNumber(std::string_view text) {
+    while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    if (text.empty()) return std::nullopt;
+    // A plain decimal whose whole part fits 64 bits: that part exactly, its fraction to a double's precision.
+    const bool negative = text.front() == '-';
+    const std::string_view digits = negative ? text.substr(1) : text;
+    const std::size_t point = digits.find('.');
+    const std::string_view whole = digits.substr(0, point);
+    const std::string_view fraction = point == std::string_view::npos ? std::string_view() : digits.substr(point + 1);
+    const auto allDigits = [](std::string_view d) { return std::all_of(d.begin(), d.end(), [](char c) { return c >= '0' && c <= '9'; }); };
+    ExactNumber n;
+    bool fits = whole.size() <= 19;
+    for (const char c : whole)
+        fits = fits && c >= '0' && c <= '9' && !__builtin_mul_overflow(n.whole, 10, &n.whole) && !__builtin_add_overflow(n.whole, c - '0', &n.whole);
+    if (!digits.empty() && fits && !(whole.empty() && fraction.empty()) && allDigits(fraction)) {
+        if (!fraction.empty()) {
+            std::string text0 = "0." + std::string(fraction);
+            double f = 0;
+            const auto [end, ec] = fast_float::from_chars(text0.data(), text0.data() + text0.size(), f);
+            if (ec != std::errc() || end != text0.data() + text0.size()) return std::nullopt;
+            n.fraction = f;
+        }
+        if (negative) n.whole = -n.whole, n.fraction = -n.fraction;
+        return n;
+    }
+    double v = 0;
+    const auto [end, ec] = fast_float::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+    if (!(std::abs(v) < 9e18)) return ExactNumber{0, v};  // no whole part fits (or not finite): all in the fraction
+    const double w = std::trunc(v);
+    return ExactNumber{std::int64_t(w), v - w};  // v - trunc(v) is exact
+}
+
 namespace {
 constexpr std::size_t kMaxErrors = 20;  // a broken file of a million rows says so twenty times, not a million
 
@@ -22,6 +57,14 @@ bool parseNumber(std::string_view text, double& value) {
     if (text.empty()) return false;
     const auto [end, ec] = fast_float::from_chars(text.data(), text.data() + text.size(), value);
     return ec == std::errc() && end == text.data() + text.size();
+}
+
+// (a − b) in the numbers' own units: exact whole parts first, so two
+// nanosecond epoch times 1 ns apart differ by exactly 1.
+double difference(const ExactNumber& a, const ExactNumber& b) {
+    std::int64_t whole;
+    if (__builtin_sub_overflow(a.whole, b.whole, &whole)) return (double(a.whole) - double(b.whole)) + (a.fraction - b.fraction);
+    return double(whole) + (a.fraction - b.fraction);
 }
 
 std::string numberText(double v) {
@@ -163,6 +206,7 @@ private:
                 return errors_ < kMaxErrors;
             }
         }
+        if (!spec_.timeColumn.empty()) time_ = parseExactNumber(cells_[0].text).value_or(ExactNumber{0, values_[0]});
         return sample(number, [&](std::size_t k) { return cells_[k].column; });
     }
 
@@ -188,7 +232,20 @@ private:
                 error(number, 1, "the object has no field \"" + printable(names_[k], 40) + "\"");
                 return errors_ < kMaxErrors;
             }
-            if (found != simdjson::SUCCESS || value.get_double().get(values_[k]) != simdjson::SUCCESS) {
+            bool read = found == simdjson::SUCCESS;
+            if (read && k == 0 && !spec_.timeColumn.empty()) {
+                // The time as written, for nanosecond epoch times beyond a double's 16 digits.
+                simdjson::ondemand::json_type type;
+                read = value.type().get(type) == simdjson::SUCCESS && type == simdjson::ondemand::json_type::number;
+                std::string_view token = read ? value.raw_json_token() : std::string_view();
+                while (!token.empty() && (token.back() == ' ' || token.back() == '\t')) token.remove_suffix(1);
+                const auto exact = parseExactNumber(token);
+                read = read && exact && parseNumber(token, values_[k]);
+                if (exact) time_ = *exact;
+            } else if (read) {
+                read = value.get_double().get(values_[k]) == simdjson::SUCCESS;
+            }
+            if (!read) {
                 error(number, 1, "field \"" + printable(names_[k], 40) + "\": expected a number");
                 return errors_ < kMaxErrors;
             }
@@ -205,10 +262,21 @@ private:
                 return errors_ < kMaxErrors;
             }
         const std::size_t first = spec_.timeColumn.empty() ? 0 : 1;
-        const double logTime = first ? values_[0] / spec_.unitsPerSecond : double(rows_) / spec_.rate;
+        // A time column's times are taken relative to its first row before
+        // they become seconds, so epoch times keep their nanoseconds (a double
+        // holds 1.7e9 s only to 2.4e-7 s); the constant that places them is
+        // computed once, as exactly as the offset was written.
+        double relative, logTime;  // relative: seconds after the first row; logTime: the log's seconds
+        if (first) {
+            if (rows_ == 0) placeOrigin();
+            relative = difference(time_, origin_) / spec_.unitsPerSecond;
+            logTime = spec_.origin == TimeOrigin::First ? relative : originSeconds_ + relative;
+        } else {
+            relative = logTime = double(rows_) / spec_.rate;
+        }
         ++rows_;
         if (spec_.range && (logTime < (*spec_.range)[0] || logTime > (*spec_.range)[1])) return true;
-        if (hasPrevious_ && !(logTime > previousTime_)) {
+        if (hasPrevious_ && !(relative > previousRelative_)) {
             error(number, columnOf(0),
                   "time " + numberText(logTime) + " s is not after the previous row's " + numberText(previousTime_) +
                       " s (line " + std::to_string(previousLine_) + "); times must strictly increase");
@@ -245,12 +313,29 @@ private:
         }
         if (samples_.times.size() >= kMaxSamplesPerFile)
             return fatal(number, 0, "more than " + std::to_string(kMaxSamplesPerFile) + " samples in one file");
-        samples_.times.push_back(logTime * spec_.timeScale + spec_.timeOffset);
+        samples_.times.push_back(first ? relative * spec_.timeScale + place_ : logTime * spec_.timeScale + spec_.timeOffset);
         samples_.rotations.push_back(*q);
         hasPrevious_ = true;
         previousTime_ = logTime;
+        previousRelative_ = relative;
         previousLine_ = number;
         return true;
+    }
+
+    // The first row's time is the origin; place_ is the scene time of that
+    // row: offset (time_origin = "first"), else its log time · scale +
+    // offset, whose whole seconds cancel exactly when scale is 1.
+    void placeOrigin() {
+        origin_ = time_;
+        const ExactNumber& offset = spec_.exactOffset;
+        const auto units = std::int64_t(spec_.unitsPerSecond);  // 1, 1e3, 1e6 or 1e9
+        const std::int64_t q = origin_.whole / units, r = origin_.whole % units;
+        const double part = (double(r) + origin_.fraction) / spec_.unitsPerSecond;  // origin = q + part seconds
+        originSeconds_ = double(q) + part;
+        std::int64_t whole;
+        if (spec_.origin == TimeOrigin::First) place_ = double(offset.whole) + offset.fraction;
+        else if (spec_.timeScale == 1 && !__builtin_add_overflow(q, offset.whole, &whole)) place_ = double(whole) + (part + offset.fraction);
+        else place_ = originSeconds_ * spec_.timeScale + (double(offset.whole) + offset.fraction);
     }
 
     // A unit quaternion from any non-zero finite one. Scaled first so huge
@@ -287,8 +372,10 @@ private:
     SampledRotations samples_;
     bool headerSeen_ = false, stopped_ = false, hasPrevious_ = false;
     std::size_t errors_ = 0, rows_ = 0;
-    double previousTime_ = 0;
+    double previousTime_ = 0, previousRelative_ = 0;
     std::uint32_t previousLine_ = 0;
+    ExactNumber time_, origin_;  // this row's time as written, and the first row's
+    double originSeconds_ = 0, place_ = 0;
 };
 
 // Splits a stream of bytes into lines for the parser, holding at most one

@@ -25,6 +25,21 @@ enum class KeyFileFormat { Csv, Tsv, JsonLines };
 /// How a row writes its rotation.
 enum class KeyColumns { Wxyz, Xyzw, Euler, AxisAngle };
 
+/// Where a time column's log time counts from: the column's own zero, or
+/// its first data row (time_origin = "first", for epoch timestamps).
+enum class TimeOrigin { Log, First };
+
+/// A number kept as whole + fraction, so a decimal with 19 significant
+/// digits (a nanosecond epoch time, an offset of -1700000000.123456789 s)
+/// loses nothing before two of them are subtracted.
+struct ExactNumber {
+    std::int64_t whole = 0;
+    double fraction = 0;  ///< |fraction| < 1, the sign of the number's
+};
+/// A plain decimal ("-12", "1700000000.123456789") exactly, else any number
+/// fast_float reads, split into whole and fraction. Empty when not a number.
+std::optional<ExactNumber> parseExactNumber(std::string_view text);
+
 /// What the scene says about its data file.
 struct KeyFileSpec {
     KeyFileFormat format = KeyFileFormat::Csv;
@@ -40,7 +55,10 @@ struct KeyFileSpec {
     double radiansPerUnit = std::numbers::pi / 180;  ///< of Euler and angle columns
     bool keepSigns = false;         ///< false: each sample on the hemisphere of the one before
     double timeOffset = 0;          ///< scene time = log time · timeScale + timeOffset
+    /// timeOffset as written, exactly (whole + fraction); the loader sets both.
+    ExactNumber exactOffset;
     double timeScale = 1;
+    TimeOrigin origin = TimeOrigin::Log;
     std::optional<std::array<double, 2>> range;  ///< log seconds kept, inclusive
     Interpolation interp = Interpolation::Linear;
 };

@@ -10,6 +10,9 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <tuple>
+
+#include <fast_float/fast_float.h>
 
 #include "rotation_forms.hpp"
 #include "key_file.hpp"
@@ -63,8 +66,8 @@ namespace {
 
 class Loader {
 public:
-    Loader(LoadContext& context, std::string baseDirectory, const ReadPolicy& policy)
-        : context_(context), base_(std::move(baseDirectory)), policy_(policy) {}
+    Loader(LoadContext& context, std::string baseDirectory, const ReadPolicy& policy, std::optional<double> fps)
+        : context_(context), base_(std::move(baseDirectory)), policy_(policy), fpsOverride_(fps) {}
 
     std::optional<Scene> load(const toml::table& root) {
         const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
@@ -146,8 +149,12 @@ private:
                 out.width = int(w), out.height = int(h);
         }
         if (const auto fps = t.number("fps", 0, Limits::maxFps, true)) out.fps = *fps;
+        keyFps_ = out.fps;
         if (t.has("frames") && t.has("duration")) t.error("duration", "give frames or duration, not both");
-        if (const auto frames = t.integer("frames", 1, Limits::maxFrames)) framesGiven_ = *frames;
+        if (const auto frames = t.integer("frames", 1, Limits::maxFrames)) {
+            framesGiven_ = *frames;
+            framesSetBy_ = {t.where("frames"), t.pathOf("frames"), "[output] frames at the scene's fps"};
+        }
         if (const auto duration = t.number("duration", 0, 1e7, true)) {
             durationGiven_ = *duration;
             lengthSetBy_ = {t.where("duration"), t.pathOf("duration"), "[output] duration"};
@@ -618,7 +625,7 @@ private:
             if (k.has("time") && k.has("frame")) k.error("frame", "give time or frame, not both");
             else if (!k.has("time") && !k.has("frame")) k.missing("time", "the key's time in seconds (or frame = N)");
             std::optional<double> time = k.number("time", -1e9, 1e9);
-            if (const auto frame = k.integer("frame", 0, Limits::maxFrames)) time = double(*frame) / scene_.output.fps;
+            if (const auto frame = k.integer("frame", 0, Limits::maxFrames)) time = double(*frame) / keyFps_;
             if (time) key.time = *time;
             if (const auto i2 = interpolation(k)) key.interp = *i2;
             if (const auto e = easing(k)) key.ease = *e;
@@ -648,7 +655,7 @@ private:
     void loadKeyFile(const TableReader& object, Object& target, Interpolation interp) {
         const TableReader t(context_, *object.node("keys")->as_table(), object.pathOf("keys"),
                             {"file", "format", "time", "time_unit", "rate", "wxyz", "xyzw", "euler", "order", "convention",
-                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "range"});
+                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "time_origin", "range"});
         KeyFileSpec spec;
         spec.interp = interp;
         bool ok = true;
@@ -719,7 +726,13 @@ private:
         if (const auto s = t.choice("signs", {"shortest", "as-given"})) spec.keepSigns = *s == "as-given";
         else if (t.has("signs")) ok = false;
         if (const auto i = interpolation(t)) spec.interp = *i;
-        if (const auto o = t.number("time_offset", -1e12, 1e12)) spec.timeOffset = *o;
+        if (const auto o = t.number("time_offset", -1e12, 1e12)) {
+            spec.timeOffset = *o;
+            spec.exactOffset = writtenNumber(*t.node("time_offset"), *o);
+        }
+        if (const auto origin = t.choice("time_origin", {"log", "first"})) spec.origin = *origin == "first" ? TimeOrigin::First : TimeOrigin::Log;
+        else if (t.has("time_origin")) ok = false;
+        if (t.has("time_origin") && !t.has("time")) t.warning("time_origin", "only applies to a time column");
         if (const auto s = t.number("time_scale", 0, 1e6, true)) spec.timeScale = *s;
         else if (t.has("time_scale")) ok = false;
         if (const auto r = t.numbers("range", {2})) {
@@ -743,6 +756,34 @@ private:
         samples->file = *file;
         target.track.samples = std::make_shared<const SampledRotations>(std::move(*samples));
         dataFiles_[scene_.objects.size()] = {at, t.pathOf("file"), "the data file's last sample time"};
+    }
+
+    // A number's digits as the scene wrote them, whole and fraction apart: a
+    // double keeps -1700000000.123456789 only to 1.2e-7, its text exactly.
+    // The value read when the text cannot be found again (or disagrees).
+    ExactNumber writtenNumber(const toml::node& node, double value) const {
+        const double whole = std::trunc(value);
+        const ExactNumber fromValue{std::int64_t(whole), value - whole};
+        const auto& begin = node.source().begin;
+        std::string_view text = context_.text;
+        for (std::uint32_t line = 1; line < begin.line && !text.empty(); ++line) {
+            const auto newline = text.find('\n');
+            text = newline == std::string_view::npos ? std::string_view() : text.substr(newline + 1);
+        }
+        if (begin.column < 1 || begin.column > text.size()) return fromValue;
+        text = text.substr(begin.column - 1);
+        std::string digits;
+        for (const char c : text) {
+            if (c == '_') continue;  // TOML's digit separator
+            if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E')) break;
+            digits += c;
+        }
+        if (!digits.empty() && digits.front() == '+') digits.erase(0, 1);  // fast_float takes no '+'
+        const auto exact = parseExactNumber(digits);
+        double check = 0;
+        const auto [end, ec] = fast_float::from_chars(digits.data(), digits.data() + digits.size(), check);
+        if (!exact || ec != std::errc() || end != digits.data() + digits.size() || check != value) return fromValue;
+        return *exact;
     }
 
     std::optional<std::vector<std::string>> columnNames(const TableReader& t, std::string_view key, std::size_t count) {
@@ -859,22 +900,55 @@ private:
         double frames = 1;
         LengthSource source;
         const auto count = [&](double duration, bool loops) { return frameCountForDuration(duration, out.fps, loops); };
+        std::optional<double> end;  // the duration the count was derived from
+        if (fpsOverride_) {
+            // --fps: the same seconds at another rate; `frames = N` spans N
+            // frames' worth of seconds at the scene's own rate.
+            out.fps = *fpsOverride_;
+            if (framesGiven_) {
+                durationGiven_ = double(seamless ? *framesGiven_ : *framesGiven_ - 1) / keyFps_;
+                lengthSetBy_ = framesSetBy_;
+                if (*durationGiven_ > 0) framesGiven_.reset();
+            }
+        }
         if (framesGiven_) frames = double(*framesGiven_);
-        else if (durationGiven_) frames = count(*durationGiven_, seamless), source = lengthSetBy_;
-        else if (lastKey > 0) frames = count(lastKey, seamless), source = lastKeySource;
+        else if (durationGiven_) frames = count(*durationGiven_, seamless), source = lengthSetBy_, end = *durationGiven_;
+        else if (lastKey > 0) frames = count(lastKey, seamless), source = lastKeySource, end = lastKey;
         else if (slowestTurn > 0) frames = count(slowestTurn, true), source = slowestSpinSource;
         if (!(frames <= double(Limits::maxFrames))) {
             std::ostringstream n;
             if (frames < 1e15) n << std::llround(frames);
             else n << std::setprecision(3) << frames;
+            // A log of epoch times starts long after 0 and lasts a short while.
+            std::string hint;
+            for (const auto& [i, file] : dataFiles_) {
+                const auto& times = scene_.objects[i].track.samples->times;
+                if (file.path == source.path && times.front() > times.back() - times.front())
+                    hint = "; its times start at " + numberText(times.front()) +
+                           " s, like epoch timestamps: time_origin = \"first\" counts them from the first row";
+            }
             context_.diagnostics.error(source.where, source.path,
                                        source.what + " makes the animation " + n.str() + " frames long at " +
                                            std::to_string(std::llround(out.fps)) + " fps; at most " +
                                            std::to_string(Limits::maxFrames) +
-                                           " are allowed (set [output] frames or duration to render part of it)");
+                                           " are allowed (set [output] frames or duration to render part of it)" + hint);
             return;
         }
         out.frameCount = std::max<std::int64_t>(1, std::llround(frames));
+        // ceil(D·fps) + 1 frames reach D or a little past it: the last shows the pose at D.
+        if (end && !seamless) out.endTime = *end;
+        // A log whose samples all come after the last frame never moves in
+        // the render: epoch times without an offset, most often.
+        const double lastFrameTime = out.timeOfFrame(out.frameCount - 1);
+        for (const auto& [i, file] : dataFiles_) {
+            const auto& times = scene_.objects[i].track.samples->times;
+            if (times.size() > 1 && times.front() > lastFrameTime)
+                context_.diagnostics.error(file.where, file.path,
+                                           "every frame (t = 0 to " + numberText(lastFrameTime) +
+                                               " s) falls before the data file's first sample, at " + numberText(times.front()) +
+                                               " s, so the object never moves; set time_origin = \"first\" to count the log's "
+                                               "times from its first row, or a time_offset that moves them into the render");
+        }
     }
 
     // Every vertex must stay within maxWorldExtent of the origin in every
@@ -914,6 +988,8 @@ private:
     Scene scene_;
     std::optional<std::int64_t> framesGiven_;
     std::optional<double> durationGiven_;
+    std::optional<double> fpsOverride_;  ///< --fps
+    double keyFps_ = 30;                 ///< the scene's own fps, for keys written as frame = N
     std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
     std::map<std::string, std::size_t> names_;
     std::vector<ParentReference> parents_;
@@ -923,7 +999,7 @@ private:
         std::string path;
     };
     std::vector<SpinSpeed> spinSpeeds_;
-    LengthSource lengthSetBy_;
+    LengthSource lengthSetBy_, framesSetBy_;
     std::map<std::size_t, LengthSource> dataFiles_;  ///< by object index
     std::vector<SourceLocation> objectWhere_;  ///< each object's table, for messages about it as a whole
     std::vector<std::string> objectPath_;
@@ -937,7 +1013,7 @@ private:
 LoadResult loadSceneText(std::string_view text, const std::string& file, const std::string& baseDirectory,
                          const LoadOptions& options) {
     LoadResult result;
-    LoadContext context{file, result.diagnostics};
+    LoadContext context{file, result.diagnostics, text};
     ReadPolicy policy;
     for (const std::string& folder : options.allowRead)
         if (auto problem = policy.allow(folder)) result.diagnostics.error({file, 0, 0}, "", *problem);
@@ -963,7 +1039,19 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
         result.diagnostics.error(locate(context, e.source()), "", "not valid TOML: " + printable(e.description(), 300));
         return result;
     }
-    Loader loader(context, baseDirectory, policy);
+    // A TOML scene chooses its animations and camera itself: the options
+    // for an asset given as the scene would do nothing here.
+    for (const auto& [option, value, instead] :
+         {std::tuple<const char*, const std::string&, const char*>{"--animation", options.animation, "animation = NAME in the [[object]] that places an asset"},
+          {"--camera", options.camera, "its [camera] table"}})
+        if (!value.empty())
+            result.diagnostics.error({file, 0, 0}, "",
+                                     std::string(option) + " applies to a glTF asset given as the scene (.gltf, .glb); this TOML "
+                                                           "scene chooses with " + instead);
+    if (options.fps && !(*options.fps > 0 && *options.fps <= Limits::maxFps))
+        result.diagnostics.error({file, 0, 0}, "", "--fps expects frames a second above 0 and at most " + numberText(Limits::maxFps));
+    if (result.diagnostics.hasErrors()) return result;
+    Loader loader(context, baseDirectory, policy, options.fps);
     auto scene = loader.load(root);
     if (scene) {
         scene->file = file;

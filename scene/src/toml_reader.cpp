@@ -11,13 +11,14 @@
 
 namespace versor::scene::detail {
 
-namespace {
 std::string numberText(double v) {
     std::ostringstream out;
     out.precision(15);
     out << v;
     return out.str();
 }
+
+namespace {
 
 std::size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> row(b.size() + 1);

@@ -19,9 +19,12 @@ namespace versor::scene::detail {
 struct LoadContext {
     std::string file;
     Diagnostics& diagnostics;
+    std::string_view text = {};  ///< the scene's text, for a number's digits as written
 };
 
 SourceLocation locate(const LoadContext& context, const toml::source_region& region);
+/// A number for messages: up to 15 significant digits.
+std::string numberText(double v);
 /// "the string \"abc\"", "the integer 3", "an array of 2 values", ...
 std::string describe(const toml::node& node);
 /// The closest of `candidates` to `word` when it is close enough to be a typo;

@@ -1,4 +1,5 @@
 // The semantics of rotation tracks, hierarchy, pivots and frame counts.
+#include <cmath>
 #include <numbers>
 
 #include "scene_test_support.hpp"
@@ -136,6 +137,20 @@ TEST_CASE("repeat starts over: time modulo the track length") {
     CHECK(angularDistance(at(s, 3 + 1e-9), s.objects[0].track.keys[0].rotation).value < 1e-6);
 }
 
+TEST_CASE("repeat wraps alike at every wrap: t = 1, 2, 3 all show the first key (q(t0 + (t - t0) mod L))") {
+    // Keys 0° then 90° about y over 1 s, drawn at 4 fps for 3 s: frames 4, 8 (t = 1, 2) are each 0 mod 1.
+    const scene::Scene s = loadValid("[output]\nfps = 4\nduration = 3\n" + object("loop = \"repeat\"\n") + axisKey(0, 0) + axisKey(1, 90));
+    CHECK(s.output.frameCount == 12);
+    for (std::int64_t f = 0; f < s.output.frameCount; ++f) {
+        CAPTURE(f);
+        const double t = s.output.timeOfFrame(f);
+        const double phase = std::fmod(t, 1.0);  // the documented formula, with t0 = 0 and L = 1
+        CHECK(test::sameRotation(at(s, t), fromAxisAngle<double>({0, 1, 0}, Degrees<double>(90 * phase)), 1e-15));
+    }
+    CHECK(at(s, 1) == s.objects[0].track.keys[0].rotation);
+    CHECK(at(s, 2) == s.objects[0].track.keys[0].rotation);
+}
+
 TEST_CASE("pingpong plays back and forth") {
     const scene::Scene s = loadValid(object("loop = \"pingpong\"\n") + axisKey(0, 0) + axisKey(2, 90));
     for (double x : {0.1, 0.5, 1.0, 1.9}) {
@@ -200,6 +215,54 @@ TEST_CASE("frame counts: frames, duration, last key, seamless loops") {
     CHECK(scene::frameCountForDuration(2.0, 30, true) == 60);
     const scene::Scene s = loadValid("[output]\nfps = 30\n" + object());
     CHECK(s.output.timeOfFrame(45) == 1.5);
+}
+
+TEST_CASE("the last key is drawn: ceil(D·fps) + 1 frames, the last clamped to the last key") {
+    // Keys at 0 and 1.016 s at 30 fps: D·fps = 30.48, so frames 0..31, and
+    // frame 31 (due at 1.0333 s) shows the last key, 90° about y.
+    const double last = 1.016;
+    const scene::Scene s = loadValid("[output]\nfps = 30\n" + object() + axisKey(0, 0) + axisKey(last, 90));
+    const std::int64_t expected = std::int64_t(std::ceil(last * 30)) + 1;
+    CHECK(expected == 32);
+    CHECK(s.output.frameCount == expected);
+    CHECK(s.output.timeOfFrame(expected - 1) == last);
+    CHECK(s.output.timeOfFrame(expected - 2) == 30.0 / 30);
+    CHECK(test::sameRotation(at(s, s.output.timeOfFrame(expected - 1)), fromAxisAngle<double>({0, 1, 0}, 90.0_deg), 1e-15));
+    // A duration that is not a whole number of frames: its end is drawn too.
+    const scene::Scene d = loadValid("[output]\nfps = 24\nduration = 0.5\n" + object() + axisKey(0, 0) + axisKey(2, 90));
+    CHECK(d.output.frameCount == 13);
+    CHECK(d.output.timeOfFrame(12) == 0.5);
+    // A whole number of frames gains none (D·fps a hair above 3 by rounding):
+    CHECK(scene::frameCountForDuration(0.1, 30, false) == 4);  // 0.1·30 = 3.0000000000000004
+    CHECK(scene::frameCountForDuration(1.016, 30, false) == 32);
+    // frames given: no clamp, frame f at f/fps.
+    const scene::Scene f = loadValid("[output]\nfps = 30\nframes = 40\n" + object() + axisKey(0, 0) + axisKey(last, 90));
+    CHECK(f.output.timeOfFrame(39) == 39.0 / 30);
+}
+
+TEST_CASE("an --fps override keeps the animation's seconds: keys by frame number, durations and frames = N") {
+    scene::LoadOptions options;
+    options.fps = 60;
+    const auto load = [&](const std::string& text) {
+        auto r = scene::loadSceneText(text, "test.toml", ".", options);
+        INFO(test::messages(r));
+        REQUIRE(r.scene);
+        return std::move(*r.scene);
+    };
+    // Keys at frames 0 and 45 of a 30 fps scene: 0 and 1.5 s, drawn at 60 fps as 1.5·60 + 1 frames.
+    const scene::Scene k = load("[output]\nfps = 30\n" + object() + "[[object.keys]]\nframe = 0\naxis = [0, 1, 0]\nangle = 0\n"
+                                "[[object.keys]]\nframe = 45\naxis = [0, 1, 0]\nangle = 90\n");
+    CHECK(k.output.fps == 60);
+    CHECK(k.output.frameCount == 91);
+    CHECK(test::sameRotation(at(k, k.output.timeOfFrame(45)), fromAxisAngle<double>({0, 1, 0}, 45.0_deg), 1e-15));
+    // frames = 61 at 30 fps spans 2 s: 121 frames at 60 fps; 60 frames of a seamless loop span 2 s too: 120.
+    CHECK(load("[output]\nfps = 30\nframes = 61\n" + object() + axisKey(0, 0) + axisKey(1, 90)).output.frameCount == 121);
+    CHECK(load("[output]\nfps = 30\nframes = 60\n" + object("spin = { axis = [0, 1, 0], speed = 90 }\n")).output.frameCount == 120);
+    // A bad rate is an error naming the option.
+    options.fps = 0;
+    const auto bad = scene::loadSceneText(object(), "test.toml", ".", options);
+    CHECK_FALSE(bad.scene);
+    CHECK(test::messages(bad).find("--fps expects frames a second above 0") != std::string::npos);
 }
 
 TEST_CASE("frame ranges parse A-B and N") {

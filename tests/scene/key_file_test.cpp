@@ -13,6 +13,7 @@
 #include "scene_test_support.hpp"
 #include "versor/quat/euler.hpp"
 #include "versor/quat/rotation.hpp"
+#include "../../scene/src/key_file.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -106,6 +107,115 @@ TEST_CASE("a CSV log's rotations come back at its own times, normalized and on o
     // Before the first and after the last sample they hold.
     CHECK(test::close(scene::evaluateRotation(track, -1), log.expected.front(), 1e-12));
     CHECK(test::close(scene::evaluateRotation(track, 99), log.expected.back(), 1e-12));
+}
+
+TEST_CASE("a log ending between frames draws its last sample: ceil(D·fps) + 1 frames, the last clamped") {
+    const auto dir = scratch("keys-last-sample");
+    // 0 to 4.0272 s at 30 fps: 4.0272·30 = 120.816, so frames 0..121 and frame 121 shows the last sample.
+    const double end = 4.0272;
+    const Quatd last = fromAxisAngle<double>({0, 0, 1}, Radians<double>(std::numbers::pi / 2));
+    write(dir / "end.csv", "t,w,x,y,z\n0,1,0,0,0\n" + number(end) + "," + number(last.w()) + ",0,0," + number(last.z()) + "\n");
+    const scene::Scene s = loadValidWithData(dir, "{ file = \"end.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
+    const std::int64_t frames = std::int64_t(std::ceil(end * 30)) + 1;
+    CHECK(s.output.frameCount == frames);
+    CHECK(s.output.timeOfFrame(frames - 1) == end);
+    CHECK(test::close(scene::evaluateRotation(s.objects[0].track, s.output.timeOfFrame(frames - 1)), last, 1e-15));
+}
+
+TEST_CASE("a repeating log wraps alike at every wrap: the first sample at t0 + cL for c = 1, 2, 3") {
+    const auto dir = scratch("keys-repeat");
+    // Samples at 0, 0.5, 1 s about z (0°, 45°, 90°): L = 1, so t = 1, 2, 3 give 0°.
+    std::string csv = "t,w,x,y,z\n";
+    for (int i = 0; i <= 2; ++i) {
+        const double half = i * 45.0 / 2 * std::numbers::pi / 180;
+        csv += number(i * 0.5) + "," + number(std::cos(half)) + ",0,0," + number(std::sin(half)) + "\n";
+    }
+    write(dir / "loop.csv", csv);
+    const scene::Scene s = loadValidWithData(dir, "{ file = \"loop.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }",
+                                             "loop = \"repeat\"\n");
+    const auto& track = s.objects[0].track;
+    for (const double t : {1.0, 2.0, 3.0}) CHECK(scene::evaluateRotation(track, t) == track.samples->rotations.front());
+    CHECK(test::close(scene::evaluateRotation(track, 2.25), fromAxisAngle<double>({0, 0, 1}, Radians<double>(std::numbers::pi / 8)), 1e-15));
+}
+
+namespace {
+// A ROS-style log: %time in nanoseconds near 1.7e18 (a double holds such a
+// time in seconds only to 2.4e-7 s), 10 ms apart with a few ns of jitter,
+// turning about z at 50°/s. The expected scene times are integer differences
+// taken here, then divided.
+constexpr std::int64_t kEpoch = 1700000000123456789;
+std::int64_t rosTime(int i) { return kEpoch + std::int64_t(i) * 10'000'000 + (i * 37) % 11; }
+Quatd rosRotation(double seconds) { return fromAxisAngle<double>({0, 0, 1}, Radians<double>(50 * std::numbers::pi / 180 * seconds)); }
+std::string rosLog(bool json) {
+    std::string text = json ? "" : "%time,field.w,field.x,field.y,field.z\n";
+    for (int i = 0; i < 50; ++i) {
+        const Quatd q = rosRotation(double(rosTime(i) - kEpoch) / 1e9);
+        if (json)
+            text += "{\"t\": " + std::to_string(rosTime(i)) + ", \"w\": " + number(q.w()) + ", \"x\": 0, \"y\": 0, \"z\": " + number(q.z()) + "}\n";
+        else
+            text += std::to_string(rosTime(i)) + "," + number(q.w()) + ",0,0," + number(q.z()) + "\n";
+    }
+    return text;
+}
+void checkRosTimes(const scene::Scene& s, std::int64_t origin) {
+    const auto& track = s.objects[0].track;
+    REQUIRE(track.samples);
+    REQUIRE(track.samples->times.size() == 50);
+    for (int i = 0; i < 50; ++i) {
+        CAPTURE(i);
+        CHECK(std::abs(track.samples->times[std::size_t(i)] - double(rosTime(i) - origin) / 1e9) <= 1e-15);
+    }
+    // Between two samples: the slerp at the exact fraction of the interval.
+    const double a = double(rosTime(20) - origin) / 1e9, b = double(rosTime(21) - origin) / 1e9;
+    const double t = a + 0.3 * (b - a);
+    const Quatd qa = rosRotation(double(rosTime(20) - kEpoch) / 1e9), qb = rosRotation(double(rosTime(21) - kEpoch) / 1e9);
+    CHECK(test::close(scene::evaluateRotation(track, t), slerp(qa, qb, 0.3), 1e-13));
+}
+}  // namespace
+
+TEST_CASE("epoch times in nanoseconds keep their nanoseconds: integer columns exact, the offset as written") {
+    const auto dir = scratch("keys-epoch");
+    write(dir / "ros.csv", rosLog(false));
+    const std::string keys = "{ file = \"ros.csv\", time = \"%time\", time_unit = \"ns\", wxyz = [\"field.w\", \"field.x\", "
+                             "\"field.y\", \"field.z\"]";
+    SUBCASE("time_offset = -1700000000.123456789 places the first row at 0 exactly") {
+        checkRosTimes(loadValidWithData(dir, keys + ", time_offset = -1700000000.123456789 }"), kEpoch);
+    }
+    SUBCASE("time_origin = \"first\" counts from the first row") {
+        checkRosTimes(loadValidWithData(dir, keys + ", time_origin = \"first\" }"), rosTime(0));
+    }
+    SUBCASE("JSON Lines integers too") {
+        write(dir / "ros.jsonl", rosLog(true));
+        checkRosTimes(loadValidWithData(dir, "{ file = \"ros.jsonl\", time = \"t\", time_unit = \"ns\", time_origin = \"first\", "
+                                             "wxyz = [\"w\", \"x\", \"y\", \"z\"] }"),
+                      rosTime(0));
+    }
+    SUBCASE("without either, every frame falls before the first sample: an error that suggests time_origin") {
+        const auto r = loadWithData(dir, keys + " }", "", "[output]\nframes = 301\n");
+        CHECK_FALSE(r.scene);
+        const std::string m = test::messages(r);
+        CHECK(m.find("falls before the data file's first sample") != std::string::npos);
+        CHECK(m.find("time_origin = \"first\"") != std::string::npos);
+        // No frame count given: the length is the error, with the same hint.
+        const auto whole = loadWithData(dir, keys + " }");
+        CHECK_FALSE(whole.scene);
+        CHECK(test::messages(whole).find("like epoch timestamps: time_origin = \"first\"") != std::string::npos);
+    }
+}
+
+TEST_CASE("exact numbers: a decimal's whole part exactly, its fraction to a double") {
+    using scene::detail::parseExactNumber;
+    CHECK(parseExactNumber("1700000000123456789")->whole == 1700000000123456789);
+    CHECK(parseExactNumber("1700000000123456789")->fraction == 0);
+    const auto n = parseExactNumber(" -1700000000.123456789 ");
+    REQUIRE(n);
+    CHECK(n->whole == -1700000000);
+    CHECK(n->fraction == -0.123456789);
+    CHECK(parseExactNumber("2.5e3")->whole == 2500);
+    CHECK(parseExactNumber("+.5")->fraction == 0.5);
+    CHECK_FALSE(parseExactNumber("12a"));
+    CHECK_FALSE(parseExactNumber("."));
+    CHECK_FALSE(parseExactNumber(""));
 }
 
 TEST_CASE("signs = as-given keeps each sample's sign, so a flipped sample turns the long way") {

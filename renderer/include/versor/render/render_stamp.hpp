@@ -2,7 +2,8 @@
 // The render stamp: what a frame's pixels depend on, hashed, so that a frame
 // left by an earlier run can be told from one this run would draw.
 //
-// Five parts, each a content hash (content_hash.hpp): the scene's text, every
+// Five parts, each a content hash (content_hash.hpp): the scene's text (with
+// the frame rate it is drawn at, which --fps may change), every
 // file the scene read while loading (meshes, glTF buffers, data files of
 // keys, by content and in order, never by path, so shards on hosts that mount
 // the shared folder at different paths agree), the options that change pixels

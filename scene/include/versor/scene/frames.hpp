@@ -51,8 +51,11 @@ std::pair<std::size_t, std::size_t> shardBounds(std::size_t items, Shard shard);
 
 /// The number of frames for a duration: round(D·fps) when the animation
 /// loops without a seam (so the first frame is not drawn twice), otherwise
-/// round(D·fps) + 1 so the last pose is drawn. A double, so that a length
-/// beyond any integer (a spin of 1e-300 °/s) can be compared with the limit.
+/// ceil(D·fps − ε) + 1 so a frame falls at or past D and the last pose is
+/// drawn (the caller clamps that frame's time to D: Output::endTime). ε
+/// (1e-6 of a frame) keeps a D·fps that rounding left a hair above a whole
+/// number from adding a frame. A double, so that a length beyond any integer
+/// (a spin of 1e-300 °/s) can be compared with the limit.
 double frameCountForDuration(double duration, double fps, bool seamlessLoop);
 
 }  // namespace versor::scene

@@ -63,6 +63,11 @@ struct LoadOptions {
     /// its name, its node's name or its index (`--camera`); "auto": versor's
     /// automatic framing; empty: the first camera in the node tree, if any.
     std::string camera;
+    /// `--fps F`: the frame rate instead of the scene's own (0 < F <= 1000).
+    /// The animation keeps its times in seconds: keys written by frame
+    /// number stay at N / the scene's fps, and a `frames = N` count is
+    /// taken as the seconds it spans at the scene's fps, counted again at F.
+    std::optional<double> fps;
 };
 
 /// Loads and validates a scene file: TOML, or a glTF 2.0 asset (.gltf,

@@ -2,9 +2,11 @@
 // The scene model: what a scene file says, validated and in versor's units
 // (radians, seconds, unit quaternions). The loader builds it; animation
 // evaluation and the renderer read it. Nothing here knows about TOML.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,8 +28,14 @@ struct Output {
     std::int64_t frameCount = 1;  ///< resolved from frames, duration or the last key
     int samples = 4;              ///< anti-aliasing samples per pixel
     std::array<double, 4> background = {0.1, 0.1, 0.12, 1.0};  ///< RGBA in 0..1
+    /// The time the last frame is clamped to: the end of the animation when
+    /// the frame count was derived from it (ceil(D·fps) + 1 frames put the
+    /// last one at or past D, and it shows the pose at D, as glTF clamps
+    /// after its last key); infinity when `frames` was given or the render
+    /// loops without a seam.
+    double endTime = std::numeric_limits<double>::infinity();
     bool transparent() const { return background[3] < 1.0; }
-    double timeOfFrame(std::int64_t frame) const { return double(frame) / fps; }
+    double timeOfFrame(std::int64_t frame) const { return std::min(double(frame) / fps, endTime); }
 };
 
 enum class Projection { Perspective, Orthographic };
