@@ -14,6 +14,7 @@ namespace versor::cli {
 namespace {
 // The shortest text that reads back as the same double.
 void appendNumber(std::string& out, double v) {
+    if (v == 0) v = 0;  // -0 prints as 0: the same rotation, and readers that compare text agree
     char buffer[32];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
     out.append(buffer, result.ptr);
@@ -45,7 +46,7 @@ Command addSampleCommand(CLI::App& app) {
         SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("sample", "Print every object's evaluated rotation and world matrix per frame");
+    CLI::App* cmd = app.add_subcommand("sample", "Print every object's evaluated rotation, world matrix and morph weights per frame");
     cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
     cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
     cmd->add_option("--format", o->format, "Output format")->check(CLI::IsMember({"jsonl", "csv"}));
@@ -66,6 +67,7 @@ Command addSampleCommand(CLI::App& app) {
             line = "frame,time,object,w,x,y,z";
             for (int c = 0; c < 4; ++c)
                 for (int r = 0; r < 4; ++r) line += ",m" + std::to_string(r) + std::to_string(c);
+            line += ",weights";
             std::puts(line.c_str());
         }
         std::vector<scene::ObjectState> states;
@@ -84,6 +86,9 @@ Command addSampleCommand(CLI::App& app) {
                     appendCsvString(line, scene->objects[i].name);
                     for (double v : {q.w(), q.x(), q.y(), q.z()}) line += ",", appendNumber(line, v);
                     for (int k = 0; k < 16; ++k) line += ",", appendNumber(line, m[k]);
+                    // Morph target weights, space-separated in one cell (empty without targets).
+                    line += ",";
+                    for (std::size_t w = 0; w < states[i].morphWeights.size(); ++w) (w ? line += " " : line), appendNumber(line, states[i].morphWeights[w]);
                 } else {
                     line += "{\"frame\":" + std::to_string(f) + ",\"time\":";
                     appendNumber(line, time);
@@ -94,7 +99,13 @@ Command addSampleCommand(CLI::App& app) {
                     for (int k = 0; k < 4; ++k) (k ? line += "," : line), appendNumber(line, wxyz[k]);
                     line += "],\"world\":[";
                     for (int k = 0; k < 16; ++k) (k ? line += "," : line), appendNumber(line, m[k]);
-                    line += "]}";
+                    line += "]";
+                    if (!states[i].morphWeights.empty()) {  // the mesh's morph target weights at this time
+                        line += ",\"weights\":[";
+                        for (std::size_t w = 0; w < states[i].morphWeights.size(); ++w) (w ? line += "," : line), appendNumber(line, states[i].morphWeights[w]);
+                        line += "]";
+                    }
+                    line += "}";
                 }
                 std::puts(line.c_str());
             }

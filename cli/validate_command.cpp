@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <numbers>
+#include <string>
 
 #include "commands.hpp"
 #include "scene_input.hpp"
@@ -110,7 +111,8 @@ void printCurveRotation(const scene::QuatCurve& c, bool verbose) {
     MotionStatistics stats;
     for (std::size_t k = 0; k + 1 < c.keyCount(); ++k) {
         // The angle glTF's LINEAR slerp turns: along the shorter arc.
-        const double degrees = std::min(scene::pathDegrees(c.value(k), c.value(k + 1)), scene::pathDegrees(c.value(k), -c.value(k + 1)));
+        const versor::Quatd a = scene::keyRotation(c, k), b = scene::keyRotation(c, k + 1);
+        const double degrees = std::min(scene::pathDegrees(a, b), scene::pathDegrees(a, -b));
         stats.add(k, degrees, c.times[k + 1] - c.times[k]);
         if (verbose) std::printf("      segment %zu: %.6f s to %.6f s, %g°\n", k, c.times[k], c.times[k + 1], degrees);
     }
@@ -122,9 +124,25 @@ void printCurveRotation(const scene::QuatCurve& c, bool verbose) {
 void printSummary(const scene::Scene& s, bool verbose) {
     const scene::Output& out = s.output;
     std::printf("%s: ok\n", scene::printable(s.file).c_str());
-    std::printf("  output: %dx%d, %g fps, %lld frames (0 to %lld, t = 0 to %.3f s), %d samples%s\n", out.width,
-                out.height, out.fps, static_cast<long long>(out.frameCount), static_cast<long long>(out.frameCount - 1),
-                out.timeOfFrame(out.frameCount - 1), out.samples, out.transparent() ? ", transparent background" : "");
+    const std::int64_t last = out.frameCount - 1;
+    std::string frames;
+    if (out.frameCount == 1) {
+        frames = "1 frame (0, t = 0 s)";
+    } else {
+        char text[200];
+        std::snprintf(text, sizeof text, "%lld frames (0 to %lld, t = 0 to %.6g s", static_cast<long long>(out.frameCount),
+                      static_cast<long long>(last), out.timeOfFrame(last));
+        frames = text;
+        // ceil(D·fps) + 1 frames: the last one falls past the end and shows the end's pose.
+        if (double(last) / out.fps > out.endTime) {
+            std::snprintf(text, sizeof text, "; frame %lld, due at %.6g s, is clamped to the end of the animation",
+                          static_cast<long long>(last), double(last) / out.fps);
+            frames += text;
+        }
+        frames += ")";
+    }
+    std::printf("  output: %dx%d, %g fps, %s, %d samples%s\n", out.width, out.height, out.fps, frames.c_str(), out.samples,
+                out.transparent() ? ", transparent background" : "");
     std::printf("  camera: %s\n", s.camera && !s.camera->automatic ? "given" : "framed automatically");
     std::printf("  lights: %zu%s\n", s.lights.size(), s.lights.empty() ? " (the default rig)" : "");
     const auto own = std::count_if(s.objects.begin(), s.objects.end(), [](const scene::Object& o) { return !o.overlayOf; });
@@ -132,8 +150,9 @@ void printSummary(const scene::Scene& s, bool verbose) {
     for (const scene::Object& o : s.objects) {
         if (o.overlayOf) continue;  // drawn with its object, listed as its `show`
         if (o.mesh)
-            std::printf("  object \"%s\": mesh %s, %zu triangles", scene::printable(o.name).c_str(),
-                        scene::printable(o.meshName).c_str(), o.mesh->triangleCount());
+            std::printf("  object \"%s\": mesh %s, %zu triangle%s%s", scene::printable(o.name).c_str(),
+                        scene::printable(o.meshName).c_str(), o.mesh->triangleCount(), o.mesh->triangleCount() == 1 ? "" : "s",
+                        o.mesh->flatNormalsDerived ? ", flat normals (the file has none)" : "");
         else
             std::printf("  object \"%s\": group (no mesh)", scene::printable(o.name).c_str());
         if (o.parent) std::printf(", parent \"%s\"", scene::printable(s.objects[*o.parent].name).c_str());

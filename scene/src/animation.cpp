@@ -139,9 +139,14 @@ void evaluateWeights(const WeightsCurve& curve, double t, std::vector<double>& o
     }
 }
 
+Quatd keyRotation(const QuatCurve& curve, std::size_t k) {
+    if (curve.interp != CurveInterpolation::CubicSpline) return curve.value(k);
+    return normalized(curve.value(k)).value_or(Quatd());  // the reader refuses a zero value
+}
+
 Quatd evaluateCurve(const QuatCurve& curve, double t) {
     const CurvePlace<Quatd> p = placeOn(curve, curve.curveTime(t));
-    if (p.at) return curve.value(p.k);
+    if (p.at) return keyRotation(curve, p.k);
     const std::size_t k = p.k;
     switch (curve.interp) {
         case CurveInterpolation::Step: return curve.values[k];
@@ -154,12 +159,12 @@ Quatd evaluateCurve(const QuatCurve& curve, double t) {
             const Hermite h(p.s);
             const auto& v = curve.values;
             const Quatd q = h.p0 * v[3 * k + 1] + (h.m0 * p.dt) * v[3 * k + 2] + h.p1 * v[3 * k + 4] + (h.m1 * p.dt) * v[3 * k + 3];
-            // A spline through unit keys leaves the sphere between them; a
-            // zero sum (tangents that cancel the keys) holds the key before.
-            return normalized(q).value_or(curve.value(k));
+            // A spline leaves the sphere between its keys; a zero sum
+            // (tangents that cancel the keys) holds the key before.
+            return normalized(q).value_or(keyRotation(curve, k));
         }
     }
-    return curve.value(k);
+    return keyRotation(curve, k);
 }
 
 Quatd evaluateRotation(const RotationTrack& track, double t) {
@@ -174,10 +179,16 @@ Quatd evaluateRotation(const RotationTrack& track, double t) {
     if (n == 1 || t <= t0) return rotationAt(0);
     const double length = tn - t0;
     Quatd carried;  // net rotation of the cycles already played (loop = continue)
-    if (t > tn) {
+    // repeat wraps at t_n too: q(t0 + (t - t0) mod L) is the first key at
+    // every t0 + cL, c >= 1, the first wrap included (the other modes give
+    // the last key at t_n, as their formulas do).
+    if (t > tn || (t == tn && track.loop == LoopMode::Repeat)) {
         switch (track.loop) {
             case LoopMode::Hold: return rotationAt(n - 1);
-            case LoopMode::Repeat: t = t0 + std::fmod(t - t0, length); break;
+            case LoopMode::Repeat:
+                t = t0 + std::fmod(t - t0, length);
+                if (t >= tn || !(t >= t0)) t = t0;  // rounding put it at the seam, which is t0
+                break;
             case LoopMode::PingPong: {
                 const double phase = std::fmod(t - t0, 2 * length);
                 t = phase <= length ? t0 + phase : t0 + 2 * length - phase;

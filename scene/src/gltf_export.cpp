@@ -9,6 +9,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -16,6 +17,7 @@
 
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/scene/loader.hpp"
 
 namespace versor::scene {
 
@@ -47,6 +49,11 @@ public:
         // players ignore them.
         tinygltf::Value::Object output;
         output["fps"] = tinygltf::Value(scene_.output.fps);
+        // A looping scene's clip ends with the key that closes the loop (at
+        // N / fps, the pose frame 0 shows again), so versor is told to draw
+        // N frames, not N + 1.
+        if (loops(scene_) && scene_.output.frameCount >= 2)
+            output["loop_frames"] = tinygltf::Value(int(scene_.output.frameCount));
         output["size"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(scene_.output.width), tinygltf::Value(scene_.output.height)});
         tinygltf::Value::Object extras;
         extras["versor"] = tinygltf::Value(std::move(output));
@@ -175,6 +182,21 @@ private:
 
     static bool moves(const Object& o) { return !o.matrix && (o.track.animated() || o.translationCurve || o.scaleCurve); }
 
+    // The frames keyed: every frame, and for a looping scene the frame after
+    // the last too (time N / fps, where the loop closes), so a player that
+    // loops over the key range turns through the seam. A key whose float
+    // time would not follow the one before (the last frame clamped a hair
+    // after the one before it) is left out: glTF times strictly increase.
+    static std::vector<std::pair<double, float>> keyTimes(const Scene& scene) {
+        const std::int64_t frames = scene.output.frameCount + (loops(scene) ? 1 : 0);
+        std::vector<std::pair<double, float>> times;
+        for (std::int64_t f = 0; f < frames; ++f) {
+            const double t = loops(scene) ? double(f) / scene.output.fps : scene.output.timeOfFrame(f);
+            if (times.empty() || float(t) > times.back().second) times.emplace_back(t, float(t));
+        }
+        return times;
+    }
+
     void writeNodes() {
         for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
             const Object& o = scene_.objects[i];
@@ -196,21 +218,20 @@ private:
     }
 
     void writeAnimation() {
-        const std::int64_t frames = scene_.output.frameCount;
-        if (frames < 2) return;
-        std::vector<float> times(static_cast<std::size_t>(frames));
-        for (std::int64_t f = 0; f < frames; ++f) times[std::size_t(f)] = float(scene_.output.timeOfFrame(f));
+        if (scene_.output.frameCount < 2) return;
+        const std::vector<std::pair<double, float>> keys = keyTimes(scene_);
+        std::vector<float> times;
+        for (const auto& key : keys) times.push_back(key.second);
         tinygltf::Animation animation;
         animation.name = scene_.name;
         int input = -1;
         for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
             const Object& o = scene_.objects[i];
             if (!moves(o)) continue;
-            if (input < 0) input = floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
             std::vector<float> translation, rotation, scale;
             Quatd previous;
-            for (std::int64_t f = 0; f < frames; ++f) {
-                const Trs trs = trsAt(o, scene_.output.timeOfFrame(f));
+            for (std::size_t f = 0; f < keys.size(); ++f) {
+                const Trs trs = trsAt(o, keys[f].first);
                 // Consecutive keys on one hemisphere: the same rotations, and
                 // a player that skips glTF's shorter-arc rule still turns right.
                 const Quatd r = f > 0 && dot(previous, trs.rotation) < 0 ? -trs.rotation : trs.rotation;
@@ -220,6 +241,12 @@ private:
                 scale.insert(scale.end(), {float(trs.scale.x), float(trs.scale.y), float(trs.scale.z)});
             }
             const auto channel = [&](const std::vector<float>& values, int type, int components, const char* path) {
+                // A channel whose keys never change is left out: the node's own TRS holds that value.
+                bool changes = false;
+                for (std::size_t k = std::size_t(components); k < values.size() && !changes; ++k)
+                    changes = values[k] != values[k % std::size_t(components)];
+                if (!changes) return;
+                if (input < 0) input = floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
                 tinygltf::AnimationSampler sampler;
                 sampler.input = input;
                 sampler.output = floats(values, type, components);
@@ -233,7 +260,7 @@ private:
             };
             channel(translation, TINYGLTF_TYPE_VEC3, 3, "translation");
             channel(rotation, TINYGLTF_TYPE_VEC4, 4, "rotation");
-            if (o.scaleCurve) channel(scale, TINYGLTF_TYPE_VEC3, 3, "scale");
+            channel(scale, TINYGLTF_TYPE_VEC3, 3, "scale");
         }
         if (!animation.channels.empty()) model_.animations.push_back(animation);
     }
@@ -280,7 +307,28 @@ private:
 
 }  // namespace
 
+bool loops(const Scene& scene) {
+    bool any = false;
+    for (const Object& o : scene.objects) {
+        if (o.overlayOf || o.matrix) continue;
+        if (o.translationCurve || o.scaleCurve || o.track.curve) return false;  // glTF channels play once
+        if (!o.track.animated()) continue;
+        any = true;
+        if (!o.track.endless()) return false;
+    }
+    return any;
+}
+
 std::optional<std::string> exportRefusal(const Scene& scene) {
+    // One limit for the writer and versor's own reader: an asset it writes, it reads.
+    const std::int64_t keys = scene.output.frameCount + (loops(scene) ? 1 : 0);
+    const bool animated = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) {
+        return !o.overlayOf && !o.matrix && (o.track.animated() || o.translationCurve || o.scaleCurve);
+    });
+    if (animated && scene.output.frameCount >= 2 && keys > std::int64_t(Limits::maxKeysPerObject))
+        return "the animation is " + std::to_string(scene.output.frameCount) + " frames, a key each (" + std::to_string(keys) +
+               " keys a channel), and glTF assets versor reads hold at most " + std::to_string(Limits::maxKeysPerObject) +
+               " keys a channel; export a part with [output] frames or duration, or fewer frames with --fps";
     for (const Object& o : scene.objects) {
         if (o.overlayOf || !o.mesh) continue;
         const std::string which = "\"" + o.name + "\"";

@@ -10,15 +10,19 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <optional>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "gltf_document.hpp"
 #include "gltf_geometry.hpp"
 #include "mesh_readers.hpp"
 #include "scene_files.hpp"
+#include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/file_access.hpp"
 #include "versor/scene/frames.hpp"
@@ -61,6 +65,7 @@ public:
         scene_.evaluationOrder.resize(scene_.objects.size());
         for (std::size_t i = 0; i < scene_.objects.size(); ++i) scene_.evaluationOrder[i] = i;  // parents come first
         if (!chooseCamera()) return std::nullopt;
+        if (options_.fps) scene_.output.fps = *options_.fps;  // --fps, over the extras' and versor's default
         const double frames = length_ > 0 ? frameCountForDuration(length_, scene_.output.fps, false) : 1;
         if (!(frames <= double(Limits::maxFrames))) {
             error(animationPath_, "the animation lasts " + std::to_string(length_) + " s, more than " +
@@ -69,6 +74,13 @@ public:
             return std::nullopt;
         }
         scene_.output.frameCount = std::max<std::int64_t>(1, std::llround(frames));
+        // The last frame reaches the last key or a little past it, where glTF holds the last key.
+        if (length_ > 0) scene_.output.endTime = length_;
+        // versor's export of a loop: its frames, the closing key not drawn again (at the asset's own rate only).
+        if (loopFrames_ && !options_.fps && length_ > 0) {
+            scene_.output.frameCount = *loopFrames_;
+            scene_.output.endTime = std::numeric_limits<double>::infinity();
+        }
         return std::move(scene_);
     }
 
@@ -86,6 +98,22 @@ private:
 
     // --- Nodes ---------------------------------------------------------------
 
+    // R of a matrix T·R·S (column-major): its first three columns with their
+    // lengths (the scale) divided out, orthonormalized against rounding; a
+    // mirroring matrix (negative determinant) counts its x scale negative.
+    // Identity when the columns span no volume.
+    static Quatd rotationOfMatrix(const std::array<double, 16>& m) {
+        Vec3 x(m[0], m[1], m[2]);
+        const Vec3 y0(m[4], m[5], m[6]), z0(m[8], m[9], m[10]);
+        const double det = glm::dot(x, glm::cross(y0, z0));
+        if (!std::isfinite(det) || !(std::abs(det) > 1e-300) || !(glm::length(x) > 0) || !(glm::length(y0) > 0)) return Quatd();
+        if (det < 0) x = -x;
+        x = glm::normalize(x);
+        const Vec3 y = glm::normalize(y0 - x * glm::dot(x, y0));
+        const Vec3 z = glm::cross(x, y);
+        return fromMatrix(glm::dmat3(x, y, z));
+    }
+
     // An asset versor exported keeps its frame rate and size in the scene's
     // extras ({"versor": {"fps": F, "size": [W, H]}}); values out of versor's
     // range are ignored with a warning, as another tool may have written them.
@@ -98,6 +126,12 @@ private:
             if (fps.IsNumber() && fps.GetNumberAsDouble() > 0 && fps.GetNumberAsDouble() <= Limits::maxFps)
                 scene_.output.fps = fps.GetNumberAsDouble();
             else warning(path + ".extras.versor.fps", "expected frames a second above 0 and at most 1000; ignored");
+        }
+        // A looping scene's export: N frames, its last key closing the loop at N / fps.
+        if (v.Has("loop_frames")) {
+            const tinygltf::Value& n = v.Get("loop_frames");
+            if (n.IsInt() && n.GetNumberAsInt() >= 1 && n.GetNumberAsInt() <= Limits::maxFrames) loopFrames_ = n.GetNumberAsInt();
+            else warning(path + ".extras.versor.loop_frames", "expected a frame count from 1 to " + std::to_string(Limits::maxFrames) + "; ignored");
         }
         if (v.Has("size")) {
             const tinygltf::Value& size = v.Get("size");
@@ -225,6 +259,9 @@ private:
             std::array<double, 16> m{};
             for (std::size_t i = 0; i < 16; ++i) m[i] = node.matrix[i];
             object.matrix = m;
+            // The matrix draws the node; its rotation is kept too, for what
+            // reports rotations (sample, plot): glTF matrices are T·R·S.
+            object.track.rotation = rotationOfMatrix(m);
         } else {
             if (!node.translation.empty()) object.position = {node.translation[0], node.translation[1], node.translation[2]};
             if (!node.scale.empty()) object.scale = {node.scale[0], node.scale[1], node.scale[2]};
@@ -467,10 +504,13 @@ private:
                     curve->values[i] = q;
                     continue;
                 }
-                // Quantized keys sit slightly off the unit sphere: normalized before they are interpolated.
                 const auto unit = normalized(q);
                 if (!unit) return error(samplerPath + ".output", "key " + std::to_string(i / perKey) + " is the zero quaternion, which is no rotation");
-                curve->values[i] = *unit;
+                // Quantized keys sit slightly off the unit sphere: normalized
+                // before a slerp (STEP and LINEAR need unit keys); a cubic
+                // spline takes them as decoded and normalizes its result only
+                // (glTF 2.0, Appendix C).
+                curve->values[i] = perKey == 3 ? q : *unit;
             }
             target.track.curve = std::move(curve);
             return true;
@@ -615,6 +655,7 @@ private:
     std::map<std::size_t, std::shared_ptr<const Mesh>> meshes_;
     std::size_t triangles_ = 0;
     double length_ = 0;
+    std::optional<std::int64_t> loopFrames_;  ///< extras.versor.loop_frames of a looping export
     double start_ = 0, speed_ = 1;
     std::size_t maxTriangles_ = Limits::maxTriangles;
     CheckedAccessors accessors_{model_};

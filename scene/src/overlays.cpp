@@ -103,7 +103,7 @@ std::vector<std::pair<double, Quatd>> keyPoses(const RotationTrack& track) {
     std::vector<std::pair<double, Quatd>> all;
     if (track.curve)
         for (std::size_t k = 0; k < track.curve->keyCount(); ++k)
-            all.emplace_back(track.curve->sceneTime(track.curve->times[k]), track.curve->value(k));
+            all.emplace_back(track.curve->sceneTime(track.curve->times[k]), keyRotation(*track.curve, k));
     else if (track.samples)
         for (std::size_t k = 0; k < track.samples->times.size(); ++k) all.emplace_back(track.samples->times[k], track.samples->rotations[k]);
     else if (track.spin && track.spin->speed != 0)
@@ -202,7 +202,7 @@ std::vector<Motion> keyMotions(const Scene& scene, const Object& o) {
     const RotationTrack& track = o.track;
     if (track.curve)
         for (std::size_t k = 0; k < track.curve->keyCount(); ++k)
-            keys.emplace_back(track.curve->sceneTime(track.curve->times[k]), track.curve->value(k));
+            keys.emplace_back(track.curve->sceneTime(track.curve->times[k]), keyRotation(*track.curve, k));
     else if (track.samples)
         for (std::size_t k = 0; k < track.samples->times.size(); ++k) keys.emplace_back(track.samples->times[k], track.samples->rotations[k]);
     else

@@ -2,9 +2,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <vector>
 
 #include <OpenImageIO/imagebuf.h>
 
@@ -67,6 +69,49 @@ TEST_CASE("glTF: an animated asset renders as the same motion written as TOML ke
     }
     // And the frames move: the first and the last differ.
     CHECK(bytesOf(dir / "from-gltf" / "frame_0000.png") != bytesOf(dir / "from-gltf" / "frame_0030.png"));
+}
+
+namespace {
+// The numbers after `key` in a JSON line ("wxyz":[a,b,c,d]).
+std::vector<double> numbersAfter(const std::string& line, const std::string& key) {
+    std::vector<double> out;
+    std::size_t at = line.find("\"" + key + "\":[");
+    if (at == std::string::npos) return out;
+    const char* p = line.c_str() + at + key.size() + 4;
+    while (*p && *p != ']') {
+        char* end = nullptr;
+        out.push_back(std::strtod(p, &end));
+        p = *end == ',' ? end + 1 : end;
+    }
+    return out;
+}
+}  // namespace
+
+TEST_CASE("sample: a matrix node's rotation is decomposed from its matrix, and morph weights are printed") {
+    const auto dir = scratchDirectory("gltf-sample-matrix");
+    versor::test::GltfFixture f;
+    const int position = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+    const int up = f.floats({0, 0, 0, 0, 0, 0, 0, 1, 0}, "VEC3");
+    f.mesh("{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) + "},\"targets\":[{\"POSITION\":" +
+           std::to_string(up) + "}]}],\"weights\":[0.25]}");
+    // Khronos Cameras' Z_UP: -90° about x, here with a scale of 2 and a translation; column-major.
+    const std::string matrix = "[2,0,0,0, 0,0,-2,0, 0,2,0,0, 1,2,3,1]";
+    versor::test::writeFile(dir / "m.gltf", f.json("{\"name\":\"z_up\",\"mesh\":0,\"matrix\":" + matrix + "}", ""));
+    const auto r = runVersor("sample " + (dir / "m.gltf").string());
+    REQUIRE(r.status == 0);
+    const auto wxyz = numbersAfter(r.out, "wxyz");
+    REQUIRE(wxyz.size() == 4);
+    // -90° about x: (cos 45°, -sin 45°, 0, 0), up to sign.
+    const double h = std::sqrt(0.5), sign = wxyz[0] < 0 ? -1 : 1;
+    CHECK(std::abs(sign * wxyz[0] - h) < 1e-15);
+    CHECK(std::abs(sign * wxyz[1] + h) < 1e-15);
+    CHECK(wxyz[2] == 0);
+    CHECK(wxyz[3] == 0);
+    CHECK(r.out.find("-0,") == std::string::npos);  // zeros print as 0
+    CHECK(numbersAfter(r.out, "weights") == std::vector<double>{0.25});
+    const auto csv = runVersor("sample " + (dir / "m.gltf").string() + " --format csv");
+    CHECK(csv.out.find(",weights\n") != std::string::npos);
+    CHECK(csv.out.find(",0.25\n") != std::string::npos);
 }
 
 TEST_CASE("glTF: a bad asset or an unknown --animation is bad input naming the fault") {

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "scene_test_support.hpp"
+#include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/gltf_export.hpp"
 #include "versor/scene/loader.hpp"
@@ -85,6 +86,47 @@ TEST_CASE("export: every example scene read back from glTF has the scene's world
             }
         }
     }
+}
+
+TEST_CASE("export: a looping scene's clip closes with its seam key; channels that never change are left out") {
+    // A spin of 90°/s renders one turn: 4 s at 30 fps, 120 frames (0 to 3.967 s).
+    const scene::Scene spin = test::loadValid("[[object]]\nname = \"wheel\"\nmesh = \"cube\"\nspin = { axis = [0, 1, 0], speed = 90 }\n");
+    REQUIRE(spin.output.frameCount == 120);
+    CHECK(scene::loops(spin));
+    const scene::Scene back = roundTrip(spin, true);
+    const auto& wheel = back.objects[0];
+    REQUIRE(wheel.track.curve);
+    // 121 keys: the last at 120 / 30 = 4 s, where the turn closes (360° about y).
+    CHECK(wheel.track.curve->keyCount() == 121);
+    CHECK(wheel.track.curve->times.back() == 4.0);
+    const Quatd closing = scene::evaluateRotation(wheel.track, 4.0);
+    CHECK(test::sameRotation(closing, fromAxisAngle<double>({0, 1, 0}, Radians<double>(2 * 3.141592653589793)), 1e-6));
+    // Read back, it renders the loop's 120 frames, not 121.
+    CHECK(back.output.frameCount == 120);
+    // The wheel never moves nor scales: no translation or scale channel.
+    CHECK_FALSE(wheel.translationCurve);
+    CHECK_FALSE(wheel.scaleCurve);
+    // A clip that holds has no seam key: its last key is the last frame's.
+    const scene::Scene once = test::loadValid("[[object]]\nname = \"o\"\nmesh = \"cube\"\n"
+                                              "keys = [{ time = 0, axis = [0, 1, 0], angle = 0 }, { time = 1, axis = [0, 1, 0], angle = 90 }]\n");
+    CHECK_FALSE(scene::loops(once));
+    const scene::Scene onceBack = roundTrip(once, false);
+    CHECK(onceBack.objects[0].track.curve->keyCount() == 31);
+    CHECK(onceBack.output.frameCount == 31);
+}
+
+TEST_CASE("export: one key limit for the writer and versor's reader") {
+    const std::string keys = "[[object]]\nname = \"o\"\nmesh = \"cube\"\n"
+                             "keys = [{ time = 0, axis = [0, 1, 0], angle = 0 }, { time = 1, axis = [0, 1, 0], angle = 90 }]\n";
+    // An hour at 30 fps is 108,001 frames: more keys a channel than the reader takes.
+    const scene::Scene hour = test::loadValid("[output]\nduration = 3600\n" + keys);
+    REQUIRE(hour.output.frameCount == 108001);
+    const auto refusal = scene::exportRefusal(hour);
+    REQUIRE(refusal);
+    CHECK(refusal->find("at most " + std::to_string(scene::Limits::maxKeysPerObject) + " keys a channel") != std::string::npos);
+    // At the limit it is written and read back.
+    const scene::Scene most = test::loadValid("[output]\nframes = " + std::to_string(scene::Limits::maxKeysPerObject) + "\n" + keys);
+    CHECK_FALSE(scene::exportRefusal(most));
 }
 
 TEST_CASE("export: a pivot and an orient become one glTF TRS, and a still scene has no animation") {

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +128,45 @@ TEST_CASE("glTF: nodes become objects, and a LINEAR rotation channel is the sler
     checkNear(Vec3{tip.x, tip.y, tip.z}, Vec3{1 + std::cos(kPi / 4), 2, 3 - std::sin(kPi / 4)});
 }
 
+TEST_CASE("glTF: the last key is drawn when it falls between frames (ceil(D·fps) + 1 frames, the last clamped)") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    // BoxAnimated's last key, 3.708 s: at 30 fps, 111.24 frames, so frames 0..112.
+    const float end = 3.708f;
+    const int times = f.floats({0, end}, "SCALAR");
+    const int rotations = f.floats(xyzw({about({0, 1, 0}, 0), about({0, 1, 0}, 90)}), "VEC4");
+    const std::string json = f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                    "{\"samplers\":[" + sampler(times, rotations, "LINEAR") + "],\"channels\":[" +
+                                        channel(0, 0, "rotation") + "]}");
+    const scene::Scene s = sceneOf(json);
+    const std::int64_t frames = std::int64_t(std::ceil(double(end) * 30)) + 1;
+    CHECK(frames == 113);
+    CHECK(s.output.frameCount == frames);
+    CHECK(s.output.timeOfFrame(frames - 1) == double(end));
+    checkNear(scene::evaluateRotation(s.objects[0].track, s.output.timeOfFrame(frames - 1)), about({0, 1, 0}, 90));
+}
+
+TEST_CASE("glTF: --fps samples the asset's animation at another rate, its seconds unchanged") {
+    test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 2}, "SCALAR");
+    const int rotations = f.floats(xyzw({about({0, 1, 0}, 0), about({0, 1, 0}, 90)}), "VEC4");
+    const std::string json = f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                    "{\"samplers\":[" + sampler(times, rotations, "LINEAR") + "],\"channels\":[" +
+                                        channel(0, 0, "rotation") + "]}");
+    const fs::path file = assetFolder() / "fps.gltf";
+    std::ofstream(file, std::ios::binary) << json;
+    scene::LoadOptions options;
+    options.fps = 24;
+    const auto r = scene::loadSceneFile(file.string(), options);
+    INFO(test::messages(r));
+    REQUIRE(r.scene);
+    CHECK(r.scene->output.fps == 24);
+    CHECK(r.scene->output.frameCount == 2 * 24 + 1);
+    // Frame 12 is t = 0.5 s: a quarter of the way, 22.5° about y.
+    checkNear(scene::evaluateRotation(r.scene->objects[0].track, r.scene->output.timeOfFrame(12)), about({0, 1, 0}, 22.5));
+}
+
 TEST_CASE("glTF: STEP holds each key until the next, and translation and scale channels move the node") {
     test::GltfFixture f;
     const int mesh = f.triangleMesh();
@@ -190,6 +230,49 @@ TEST_CASE("glTF: normalized SHORT and BYTE rotation keys decode as the spec says
     // The LINEAR one at t = 0.5: identity to 180° about x (the sign of x does
     // not change the rotation; the arc is 90° about -x).
     checkNear(scene::evaluateRotation(s.objects[1].track, 0.5), about({-1, 0, 0}, 90));
+}
+
+TEST_CASE("glTF: CUBICSPLINE with normalized BYTE and SHORT keys: values and tangents decoded, only the result normalized") {
+    // Per key xyzw: in-tangent, value, out-tangent. The values sit off the
+    // unit sphere as quantized keys do; the spec (Appendix C) takes the
+    // Hermite spline of the decoded numbers and normalizes its result.
+    const std::vector<int> ints = {0, 0, 0, 0, /**/ 0, 0, 0, 1, /**/ 0, 40, 0, -30,
+                                   0, 30, 0, -50, /**/ 0, 90, 0, 90, /**/ 0, 0, 0, 0};
+    const double dt = 1.5;
+    for (const bool shortKeys : {false, true}) {
+        CAPTURE(shortKeys);
+        test::GltfFixture f;
+        const int mesh = f.triangleMesh();
+        const int times = f.floats({0, float(dt)}, "SCALAR");
+        // BYTE keys as written; SHORT keys scaled by 256 (the same directions, their own rounding).
+        std::vector<std::int8_t> b;
+        std::vector<std::int16_t> sh;
+        for (const int v : ints) b.push_back(std::int8_t(v == 1 ? 127 : v)), sh.push_back(std::int16_t(v == 1 ? 32767 : v * 256));
+        const int values = shortKeys ? f.shorts(sh, "VEC4") : f.bytes(b, "VEC4");
+        const std::string json = f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                        "{\"samplers\":[" + sampler(times, values, "CUBICSPLINE") + "],\"channels\":[" +
+                                            channel(0, 0, "rotation") + "]}");
+        const scene::Scene s = sceneOf(json);
+        // The spec's decoding: max(c / 127, -1) or max(c / 32767, -1).
+        const auto decoded = [&](std::size_t slot) {
+            std::array<double, 4> xyzw{};
+            for (std::size_t c = 0; c < 4; ++c)
+                xyzw[c] = shortKeys ? std::max(sh[4 * slot + c] / 32767.0, -1.0) : std::max(b[4 * slot + c] / 127.0, -1.0);
+            return xyzw;
+        };
+        const auto v0 = decoded(1), b0 = decoded(2), a1 = decoded(3), v1 = decoded(4);
+        for (const double t : {0.2, 0.75, 1.3}) {
+            const double u = t / dt, u2 = u * u, u3 = u2 * u;
+            std::array<double, 4> q{};
+            for (std::size_t c = 0; c < 4; ++c)
+                q[c] = (2 * u3 - 3 * u2 + 1) * v0[c] + (u3 - 2 * u2 + u) * dt * b0[c] + (-2 * u3 + 3 * u2) * v1[c] + (u3 - u2) * dt * a1[c];
+            const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+            checkNear(scene::evaluateRotation(s.objects[0].track, t), Quatd::fromXyzw(q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm), 1e-14);
+        }
+        // At a key: that key's value, normalized.
+        const double n1 = std::sqrt(v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2] + v1[3] * v1[3]);
+        checkNear(scene::evaluateRotation(s.objects[0].track, dt), Quatd::fromXyzw(v1[0] / n1, v1[1] / n1, v1[2] / n1, v1[3] / n1), 1e-15);
+    }
 }
 
 TEST_CASE("glTF: sparse accessors substitute their values, over a bufferView or over zeros") {

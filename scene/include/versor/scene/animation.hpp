@@ -27,9 +27,14 @@ Quatd evaluateRotation(const RotationTrack& track, double t);
 Vec3 evaluateCurve(const Vec3Curve& curve, double t);
 /// The same for rotations: LINEAR is the slerp along the shorter arc
 /// (v_(k+1) negated when dot(v_k, v_(k+1)) < 0; at exactly 0, not), exact
-/// at every angle; CUBICSPLINE is the Hermite spline of the four components,
-/// normalized.
+/// at every angle; CUBICSPLINE is the Hermite spline of the four components
+/// as decoded (values and tangents alike), and only its result normalized,
+/// as the spec says: a quantized key's value is not normalized before the
+/// Hermite step, which would bend the spline off the spec's.
 Quatd evaluateCurve(const QuatCurve& curve, double t);
+/// Key k's rotation, unit: the value itself (STEP, LINEAR keys are
+/// normalized when read), or a CUBICSPLINE value normalized.
+Quatd keyRotation(const QuatCurve& curve, std::size_t k);
 
 /// T(position) · T(pivot) · R(q) · R(orient) · S(scale) · T(−pivot), with
 /// position and scale from their glTF curves at time t when the object has

@@ -56,6 +56,9 @@ struct Mesh {
     std::vector<MorphTarget> morphTargets;
     /// The largest joint index `skin` names (a skin must have more joints).
     std::uint16_t maxJoint = 0;
+    /// An OBJ or PLY file without any normals: each triangle got its own
+    /// vertices with its face's normal (flat, as STL), which validate says.
+    bool flatNormalsDerived = false;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     /// Recomputes bounds from the vertices.
