@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 
@@ -31,6 +32,28 @@ std::string firstLine(std::string printed) {
     for (const char* prefix : {"libpng error: ", "libpng warning: "})
         if (printed.rfind(prefix, 0) == 0) printed.erase(0, std::string_view(prefix).size());
     return printed;
+}
+
+// A float file's linear light as the sRGB values an 8-bit file of the same
+// frame holds (IEC 61966-2-1), so every reader of frames (sheets, diffs,
+// goldens) sees one kind of value whatever the format. Premultiplied colour
+// is divided by alpha before the transfer function and multiplied again.
+void toDisplayValues(ImageFile& image) {
+    const auto encode = [](double v) {
+        v = std::clamp(v, 0.0, 1.0);
+        return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+    };
+    const std::size_t channels = std::size_t(image.channels);
+    const bool premultiplied = image.alphaChannel >= 0 && !image.straightAlpha;
+    for (std::size_t i = 0; i + channels <= image.pixels.size(); i += channels) {
+        const double alpha = image.alphaChannel >= 0 ? image.pixels[i + std::size_t(image.alphaChannel)] : 1.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            if (int(c) == image.alphaChannel) continue;
+            float& v = image.pixels[i + c];
+            if (!premultiplied) v = float(encode(v));
+            else v = alpha > 0 ? float(encode(v / alpha) * alpha) : 0.0f;
+        }
+    }
 }
 
 }  // namespace
@@ -92,6 +115,9 @@ std::optional<ImageFile> decode(std::string_view bytes, const std::string& path,
         image.pixels.resize(values);
         if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
             return failed("its pixels cannot be decoded");
+        const std::string format = in->format_name();
+        if ((format == "openexr" || format == "hdr") && spec.get_string_attribute("oiio:ColorSpace", "Linear") == "Linear")
+            toDisplayValues(image);
     } else if (content == ImageContent::Verify) {
         std::vector<unsigned char> scratch(values);
         if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, scratch.data()))

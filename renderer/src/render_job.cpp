@@ -93,7 +93,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     // Metadata common to every frame; the file sink appends the frame's own.
     FrameMetadata common;
     common.text = {{"Software", request.software},
-                   {"versor:scene", scene.file},
+                   // The file's name, never the path as typed: the same scene
+                   // given as tr.toml, ./tr.toml or /abs/tr.toml gives the same
+                   // bytes (its content is in the stamp).
+                   {"versor:scene", std::filesystem::path(scene.file).filename().string()},
                    {"versor:gl_backend", context->info().backend},
                    {"versor:gl_renderer", context->info().renderer},
                    {"versor:gl_version", context->info().version},

@@ -5,9 +5,12 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 
+#include <ctime>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "run_command.hpp"
 #include "tiny_disk.hpp"
@@ -113,7 +116,36 @@ TEST_CASE("an output folder that is a file, and a format that cannot hold alpha,
     const auto jpeg = runVersor("render " + (dir / "clear.toml").string() + " --pattern f_#.jpg -o " + (dir / "out").string());
     CHECK(jpeg.status == 2);
     CHECK(jpeg.err.find("versor render: --pattern: \".jpg\" files cannot hold alpha") == 0);
+    const auto gif = runVersor("render " + (dir / "clear.toml").string() + " --pattern f_#.gif -o " + (dir / "out").string());
+    CHECK(gif.status == 2);
+    CHECK(gif.err.find("versor render: --pattern: \".gif\" files cannot hold alpha") == 0);
     CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("the same scene gives the same bytes in every format, however its path is spelled, and no clock in them") {
+    const fs::path dir = scratchDirectory("same-bytes");
+    versor::test::writeFile(dir / "tr.toml", "[output]\nsize = [32, 24]\nframes = 1\n[[object]]\nname = \"c\"\nmesh = \"cube\"\n");
+    // Today's date as TIFF and OpenEXR writers stamp it ("2026:12:21"): no frame may hold it.
+    char today[16];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(today, sizeof today, "%Y:%m:%d", std::localtime(&now));
+    const std::string inDir = "cd " + dir.string() + " && ";
+    for (const char* extension : {"png", "tif", "exr", "tga"}) {
+        CAPTURE(extension);
+        std::vector<std::string> bytes;
+        int run = 0;
+        for (const std::string& spelling : {std::string("tr.toml"), std::string("./tr.toml"), (dir / "tr.toml").string()}) {
+            const std::string out = "out-" + std::string(extension) + std::to_string(run++);
+            const auto r = runVersor("render " + spelling + " -q --pattern f_#." + extension + " -o " + out, inDir);
+            REQUIRE(r.status == 0);
+            bytes.push_back(bytesOf(dir / out / (std::string("f_0.") + extension)));
+        }
+        REQUIRE_FALSE(bytes[0].empty());
+        CHECK(bytes[0] == bytes[1]);
+        CHECK(bytes[0] == bytes[2]);
+        CHECK(bytes[0].find(today) == std::string::npos);
+        CHECK(bytes[0].find(dir.string()) == std::string::npos);  // no path, only the file's name
+    }
 }
 
 TEST_CASE("--resume over damaged frames redraws them and prints nothing of libpng's") {

@@ -121,10 +121,10 @@ TEST_CASE("a transparent PNG's straight colour composited over black is the fram
     CHECK(wrong == 0);
 }
 
-TEST_CASE("every format that holds alpha, read premultiplied, gives the frame rendered on black") {
+TEST_CASE("every integer format that holds alpha, read premultiplied, gives the frame rendered on black") {
     const fs::path dir = scratchDirectory("alpha-formats");
     const Pixels black = readPixels(renderFrame(cubeOn("[0, 0, 0]"), dir / "black", "frame_####.png"), false);
-    for (const char* extension : {"png", "tif", "tga", "exr"}) {
+    for (const char* extension : {"png", "tif", "tga"}) {
         CAPTURE(extension);
         const Pixels clear =
             readPixels(renderFrame(cubeOn("[0, 0, 0, 0]"), dir / extension, std::string("f_#.") + extension), false);
@@ -139,6 +139,58 @@ TEST_CASE("every format that holds alpha, read premultiplied, gives the frame re
             }
         CHECK(edges > 40);
         CHECK(largest <= 1.0f);
+    }
+}
+
+namespace {
+// The sRGB transfer function inverted (IEC 61966-2-1), for a code 0..255.
+double linearOf(double code) {
+    const double c = code / 255;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+}  // namespace
+
+TEST_CASE("OpenEXR frames hold linear light (the PNG's sRGB decoded), premultiplied, labelled Linear; PNG says sRGB") {
+    const fs::path dir = scratchDirectory("exr-linear");
+    for (const char* background : {"[0.2, 0.3, 0.4]", "[0, 0, 0, 0]"}) {
+        CAPTURE(background);
+        const std::string tag = background[1] == '0' && background[2] == ',' ? "clear" : "opaque";
+        const std::string png = renderFrame(cubeOn(background), dir / (tag + "-png"), "f_#.png");
+        const std::string exr = renderFrame(cubeOn(background), dir / (tag + "-exr"), "f_#.exr");
+        const Pixels p = readPixels(png, true), e = readPixels(exr, true);  // as stored: the EXR premultiplied, the PNG straight
+        REQUIRE(e.channels == p.channels);
+        REQUIRE(e.width == p.width);
+        const bool alpha = p.channels == 4;
+        double worst = 0;
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x) {
+                const double a = alpha ? p.at(x, y, 3) / 255 : 1.0;
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(e.at(x, y, c) / 255 - linearOf(p.at(x, y, c)) * a));
+                if (alpha) worst = std::max(worst, std::abs(e.at(x, y, 3) / 255 - a));
+            }
+        CHECK(worst <= 2e-7);  // float rounding of the decoded value, nothing 8-bit about it
+        // The centre is the cube: an sRGB level like 205 gives 0.6104 there, not 205/255 = 0.8039.
+        const double centre = e.at(p.width / 2, p.height / 2, 2) / 255;
+        CHECK(std::abs(centre - linearOf(p.at(p.width / 2, p.height / 2, 2))) <= 2e-7);
+        CHECK(std::abs(centre - p.at(p.width / 2, p.height / 2, 2) / 255) > 0.05);
+        auto in = OIIO::ImageInput::open(exr);
+        REQUIRE(in);
+        CHECK(in->spec().format == OIIO::TypeDesc::FLOAT);
+        CHECK(in->spec().get_string_attribute("oiio:ColorSpace") == "Linear");
+        const std::string bytes = bytesOf(png);
+        CHECK(bytes.find("sRGB") != std::string::npos);  // the PNG's sRGB chunk
+        // Read back by versor (sheets, diffs), the EXR gives the PNG's values again.
+        std::string error;
+        const auto decoded = render::readImageFile(exr, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+        REQUIRE_MESSAGE(decoded, error);
+        double back = 0;
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x) {
+                const std::size_t i = (std::size_t(y) * std::size_t(p.width) + std::size_t(x)) * std::size_t(p.channels);
+                const double a = alpha ? p.at(x, y, 3) / 255 : 1.0;
+                for (int c = 0; c < 3; ++c) back = std::max(back, std::abs(decoded->pixels[i + std::size_t(c)] - p.at(x, y, c) / 255 * a));
+            }
+        CHECK(back <= 1e-5);
     }
 }
 
@@ -238,6 +290,10 @@ TEST_CASE("the writer check says why a format will not do") {
     CHECK_FALSE(render::writerProblem(".jpg", false));
     CHECK(render::writerProblem(".xyz", false) == "no image writer for \".xyz\" files");
     CHECK(render::writerProblem(".jpg", true)->find("cannot hold alpha") != std::string::npos);
+    // GIF holds opaque frames, but not a transparent background (its writer would make it opaque black).
+    CHECK_FALSE(render::writerProblem(".gif", false));
+    CHECK(render::writerProblem(".gif", true)->find("\".gif\" files cannot hold alpha") != std::string::npos);
+    CHECK(render::writerProblem(".ppm", true)->find("cannot hold alpha") != std::string::npos);
     CHECK(render::writerProblem(".fits", false)->find("cannot encode into memory") != std::string::npos);
     // renderSequence refuses such a request before it draws.
     const auto s = test::parseScene(cubeOn("[0, 0, 0, 0]"));

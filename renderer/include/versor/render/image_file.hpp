@@ -42,7 +42,8 @@ struct ImageFile {
     /// them); false for premultiplied files (OpenEXR) and files without alpha.
     bool straightAlpha = false;
     /// With ImageContent::Pixels: top row first, channels interleaved, as
-    /// stored, 0..1 for integer formats.
+    /// stored, 0..1 for integer formats; a float file's linear light
+    /// (OpenEXR, HDR) as the sRGB values an integer file of it would hold.
     std::vector<float> pixels;
     /// The file's text metadata as stored: untrusted, so made printable
     /// (scene::printable) before anyone sees it.
