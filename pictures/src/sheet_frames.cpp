@@ -4,6 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "versor/render/frame_renderer.hpp"
 #include "versor/render/gl_context.hpp"
@@ -16,8 +18,13 @@ namespace versor::pictures {
 namespace fs = std::filesystem;
 
 namespace {
+std::string lowercase(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return text;
+}
+
 bool isImageExtension(std::string extension) {
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    extension = lowercase(std::move(extension));
     for (const char* e : {".png", ".tif", ".tiff", ".exr", ".jpg", ".jpeg", ".tga", ".webp"})
         if (extension == e) return true;
     return false;
@@ -53,6 +60,14 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, con
         error = "cannot list the folder " + scene::printable(folder.string(), 4096) + ": " + ec.message();
         return std::nullopt;
     }
+    // A sequence's frames share one format: the folder's most common image
+    // extension is the frames', and other images beside them (a preview.webp
+    // written into the folder, a poster) are not frames.
+    std::map<std::string, std::size_t> perExtension;
+    for (const FrameFile& f : files) ++perExtension[lowercase(f.path.extension().string())];
+    std::size_t most = 0;
+    for (const auto& [extension, count] : perExtension) most = std::max(most, count);
+    std::erase_if(files, [&](const FrameFile& f) { return perExtension[lowercase(f.path.extension().string())] < most; });
     std::sort(files.begin(), files.end(), [](const FrameFile& a, const FrameFile& b) {
         const std::int64_t fa = a.frame.value_or(INT64_MAX), fb = b.frame.value_or(INT64_MAX);
         return fa != fb ? fa < fb : a.path.filename() < b.path.filename();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -60,6 +61,36 @@ std::vector<BoundingSphere> jointSpheres(const scene::Mesh& mesh, const scene::S
     each([&](std::size_t j, const glm::dvec3& p) { spheres[j].radius = std::max(spheres[j].radius, glm::length(p - spheres[j].center)); });
     return spheres;
 }
+// A sphere holding `sphere` (in object o's space) carried to the world at
+// every time at once, bounded from the transforms themselves rather than
+// from samples, so no motion can slip between sampled frames: a transform
+// that does not move maps the sphere exactly; one that rotates, with
+// T(position + pivot)·R(q(t))·R(orient)·S(scale)·T(−pivot), keeps it within
+// its distance from the pivot whatever q(t) is, which the keys' spins and
+// loops cannot escape. Empty when a level moves otherwise (glTF translation
+// or scale channels), whose object is then sampled.
+// `mesh`, when given, is object o's own: its rotation sweeps the farthest
+// vertex from the pivot, a tighter radius than its sphere's.
+std::optional<BoundingSphere> sweptBounds(const scene::Scene& scene, std::size_t o, BoundingSphere sphere, const scene::Mesh* mesh) {
+    for (std::optional<std::size_t> i = o; i; i = scene.objects[*i].parent) {
+        const scene::Object& object = scene.objects[*i];
+        if (object.translationCurve || object.scaleCurve) return std::nullopt;
+        if (object.matrix || !object.track.animated()) {
+            const glm::dmat4 m = scene::localTransform(object, scene::evaluateRotation(object.track, 0), 0);
+            sphere = {glm::dvec3(m * glm::dvec4(sphere.center, 1.0)), sphere.radius * largestStretch(glm::dmat3(m))};
+            continue;
+        }
+        double radius = 0;
+        if (*i == o && mesh) {
+            for (const scene::Vertex& v : mesh->vertices) radius = std::max(radius, glm::length(object.scale * (glm::dvec3(v.position) - object.pivot)));
+        } else {
+            const double stretch = std::max({std::abs(object.scale.x), std::abs(object.scale.y), std::abs(object.scale.z)});
+            radius = glm::length(object.scale * (sphere.center - object.pivot)) + sphere.radius * stretch;
+        }
+        sphere = {object.position + object.pivot, radius};
+    }
+    return sphere;
+}
 }  // namespace
 
 BoundingSphere animationBounds(const scene::Scene& scene) {
@@ -76,19 +107,48 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
             longestDisplacement[o].push_back(longest);
         }
     }
-    // Every mesh's sphere carried to the world at every sampled frame; then
-    // one sphere about the middle of their extent that holds them all. A
-    // single object turning about its own centre gives back its own sphere.
+    // Every mesh's sphere swept over all time (sweptBounds), or where that
+    // cannot be bounded from the transforms (glTF translation and scale
+    // channels, morph weights) carried to the world at every sampled frame;
+    // then one sphere about the middle of their extent that holds them all.
+    // A single object turning about its own centre gives back its own sphere.
     std::vector<BoundingSphere> placed;
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
+    const auto place = [&](const BoundingSphere& b) {
+        placed.push_back(b);
+        lo = glm::min(lo, b.center - b.radius);
+        hi = glm::max(hi, b.center + b.radius);
+    };
+    std::vector<char> sampled(scene.objects.size(), 0);
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+        const scene::Object& object = scene.objects[o];
+        if (!object.mesh) continue;
+        std::vector<BoundingSphere> swept;
+        bool bounded = object.mesh->morphTargets.empty();
+        if (bounded && object.skin) {
+            for (std::size_t j = 0; j < joints[o].size() && bounded; ++j) {
+                if (joints[o][j].radius < 0) continue;
+                const auto b = sweptBounds(scene, object.skin->joints[j], joints[o][j], nullptr);
+                if (b) swept.push_back(*b);
+                bounded = b.has_value();
+            }
+        } else if (bounded) {
+            const auto b = sweptBounds(scene, o, own[o], object.mesh.get());
+            if (b) swept.push_back(*b);
+            bounded = b.has_value();
+        }
+        if (!bounded) sampled[o] = 1;
+        else for (const BoundingSphere& b : swept) place(b);
+    }
     std::vector<scene::ObjectState> states;
     const std::int64_t frames = scene.output.frameCount;
     const std::int64_t samples = std::min<std::int64_t>(frames, 512);
     for (std::int64_t i = 0; i < samples; ++i) {
         const std::int64_t frame = samples > 1 ? i * (frames - 1) / (samples - 1) : 0;
         scene::evaluateScene(scene, scene.output.timeOfFrame(frame), states);
+        if (std::find(sampled.begin(), sampled.end(), 1) == sampled.end()) break;  // every object bounded from its transforms
         for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-            if (!scene.objects[o].mesh) continue;
+            if (!scene.objects[o].mesh || !sampled[o]) continue;
             // Morph targets move vertices by at most Σ |wᵢ| · (targetᵢ's longest displacement).
             double morphReach = 0;
             const auto& targets = scene.objects[o].mesh->morphTargets;
@@ -100,17 +160,13 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
                     const glm::dmat4& world = states[skin->joints[j]].world;
                     const glm::dvec3 centre(world * glm::dvec4(joints[o][j].center, 1.0));
                     const double radius = (joints[o][j].radius + morphReach) * largestStretch(glm::dmat3(world));
-                    placed.push_back({centre, radius});
-                    lo = glm::min(lo, centre - radius);
-                    hi = glm::max(hi, centre + radius);
+                    place({centre, radius});
                 }
                 continue;
             }
             const glm::dvec3 centre(states[o].world * glm::dvec4(own[o].center, 1.0));
             const double radius = (own[o].radius + morphReach) * largestStretch(glm::dmat3(states[o].world));
-            placed.push_back({centre, radius});
-            lo = glm::min(lo, centre - radius);
-            hi = glm::max(hi, centre + radius);
+            place({centre, radius});
         }
     }
     if (placed.empty()) return {};  // nothing to bound

@@ -112,6 +112,31 @@ void makeNormalsUnit(Mesh& mesh) {
     }
 }
 
+// A file without normals is drawn flat, as STL is (which has face normals
+// only): each triangle gets three vertices of its own with its face's unit
+// normal. Averaging across the faces instead would round every edge (a
+// six-triangle pyramid would look like a cone). A degenerate triangle keeps
+// the normals its vertices were given.
+void useFaceNormals(Mesh& mesh) {
+    std::vector<Vertex> flat;
+    flat.reserve(mesh.indices.size());
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::dvec3 face = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
+        const double length = glm::length(face);
+        for (std::size_t k = 0; k < 3; ++k) {
+            Vertex v = mesh.vertices[mesh.indices[t + k]];
+            if (std::isfinite(length) && length > 0) v.normal = glm::vec3(face / length);
+            mesh.indices[t + k] = std::uint32_t(flat.size());
+            flat.push_back(v);
+        }
+    }
+    mesh.vertices = std::move(flat);
+    mesh.flatNormalsDerived = true;
+}
+
 }  // namespace
 
 // The checks every reader's output passes; `error` names the vertex or triangle.
@@ -219,7 +244,12 @@ std::optional<Mesh> parseMesh(std::string_view bytes, MeshFormat format, const M
             case MeshFormat::Gltf: read = readGltf(bytes, false, source, maxTriangles, mesh, error); break;
             case MeshFormat::Glb: read = readGltf(bytes, true, source, maxTriangles, mesh, error); break;
         }
+        const bool anyNormal = std::any_of(mesh.vertices.begin(), mesh.vertices.end(), [](const Vertex& v) {
+            const float length = glm::length(v.normal);
+            return std::isfinite(length) && length > 0;
+        });
         if (!read || !finishMesh(mesh, source, maxTriangles, error)) return std::nullopt;
+        if ((format == MeshFormat::Obj || format == MeshFormat::Ply) && !anyNormal) useFaceNormals(mesh);
         return mesh;
     } catch (const std::bad_alloc&) {
         error = at(source, "not enough memory to read it");

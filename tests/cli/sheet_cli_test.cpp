@@ -87,7 +87,11 @@ int inked(const Picture& sheet, int x0, int y0, int width, int height) {
 TEST_CASE("sheet of a folder: one tile a frame, where the layout puts it, with the frame's own pixels and a label") {
     const fs::path dir = scratchDirectory("sheet-folder");
     writeFile(dir / "cube.toml", kSpinningCube);
-    REQUIRE(runVersor("render " + (dir / "cube.toml").string() + " -o " + (dir / "frames").string()).status == 0);
+    // A preview written into the folder is not a frame: the sheet takes the folder's frames alone.
+    REQUIRE(runVersor("render " + (dir / "cube.toml").string() + " -o " + (dir / "frames").string() + " --preview " +
+                      (dir / "frames" / "preview.webp").string())
+                .status == 0);
+    REQUIRE(fs::exists(dir / "frames" / "preview.webp"));
     const auto r = runVersor("sheet " + (dir / "frames").string() + " -o " + (dir / "sheet.png").string() + " --grid 4x3");
     REQUIRE(r.status == 0);
     CHECK(r.out.find("10 frames, 4x3, tiles 64x48") != std::string::npos);

@@ -125,6 +125,28 @@ TEST_CASE("over every frame of an animation the silhouette is the projected geom
     CHECK(farthest > 0.7 * radius);
 }
 
+TEST_CASE("the framing holds every frame's geometry, however the motion's period meets any sampling") {
+    // A hub at 1080°/s (one turn every 10 frames at 30 fps) with a child 15
+    // units out, over 5111 frames: frames 0, 10, 20, ... all show the child
+    // at one place, so a bound from every tenth frame would miss it elsewhere.
+    const auto s = parseScene("[output]\nsize = [64, 48]\nfps = 30\nframes = 5111\n"
+                              "[[object]]\nname = \"hub\"\nmesh = \"cube\"\nspin = { axis = [0, 1, 0], speed = 1080 }\n"
+                              "[[object]]\nname = \"child\"\nmesh = \"cube\"\nparent = \"hub\"\nposition = [15, 0, 0]\n");
+    const auto bounds = versor::render::animationBounds(s);
+    std::vector<versor::scene::ObjectState> states;
+    for (std::int64_t frame = 0; frame < 40; ++frame) {
+        CAPTURE(frame);
+        versor::scene::evaluateScene(s, s.output.timeOfFrame(frame), states);
+        for (std::size_t o = 0; o < 2; ++o) {
+            // Each cube's corners lie sqrt(3) from its centre.
+            const glm::dvec3 centre(states[o].world * glm::dvec4(0, 0, 0, 1));
+            CHECK(glm::length(centre - bounds.center) + std::sqrt(3.0) <= bounds.radius + 1e-9);
+        }
+    }
+    // And no looser than the sweep: the child's circle of radius 15 plus its corners.
+    CHECK(bounds.radius <= 15 + std::sqrt(3.0) + 1e-9);
+}
+
 TEST_CASE("fit is checked: above 0 and at most 1, and not with a camera placed by hand") {
     for (const char* bad : {"fit = 0", "fit = 1.5", "fit = -0.2", "fit = \"tight\""}) {
         auto r = versor::scene::loadSceneText(std::string("[camera]\n") + bad + "\n", "cam.toml", ".");

@@ -15,24 +15,51 @@ versor::test::Parsed obj(const std::string& text, std::size_t maxTriangles = 1'0
 const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 }  // namespace
 
-TEST_CASE("OBJ: a tetrahedron without normals gets unit normals that follow its winding") {
+TEST_CASE("OBJ: a tetrahedron without normals is drawn flat: each corner has its face's normal, following the winding") {
     std::string error;
     const ReadPolicy none;
     const auto mesh = readMeshFile(std::string(VERSOR_TEST_DATA_DIR) + "/tetrahedron.obj", none, 100, error);
     INFO(error);
     REQUIRE(mesh);
     CHECK(mesh->triangleCount() == 4);
-    CHECK(mesh->vertices.size() == 4);  // shared: smooth normals
+    CHECK(mesh->vertices.size() == 12);  // three of its own a triangle
+    CHECK(mesh->flatNormalsDerived);
     CHECK(mesh->bounds.min == glm::dvec3(-1));
     CHECK(mesh->bounds.max == glm::dvec3(1));
     versor::test::checkWellFormed(*mesh);
-    // The fixture's faces are wound clockwise seen from outside, so the
-    // normals, which follow the winding, point in: along -position at each
-    // corner of a regular tetrahedron.
-    for (std::size_t t = 0; t < mesh->triangleCount(); ++t)
-        for (int k = 0; k < 3; ++k)
-            CHECK(glm::dot(mesh->vertices[mesh->indices[3 * t + std::size_t(k)]].normal, versor::test::faceNormal(*mesh, t)) > 0.3f);
-    for (const Vertex& v : mesh->vertices) CHECK(glm::dot(v.normal, v.position) == doctest::Approx(-glm::length(v.position)));
+    // The fixture's faces are wound clockwise seen from outside, so each
+    // face's normal, (b − a) × (c − a) made unit, points in: along −centroid.
+    for (std::size_t t = 0; t < mesh->triangleCount(); ++t) {
+        const glm::dvec3 a(mesh->vertices[mesh->indices[3 * t]].position), b(mesh->vertices[mesh->indices[3 * t + 1]].position),
+            c(mesh->vertices[mesh->indices[3 * t + 2]].position);
+        const glm::dvec3 face = glm::normalize(glm::cross(b - a, c - a));
+        CHECK(glm::dot(face, -glm::normalize(a + b + c)) == doctest::Approx(1).epsilon(1e-6));
+        for (int k = 0; k < 3; ++k) CHECK(glm::length(glm::dvec3(mesh->vertices[mesh->indices[3 * t + std::size_t(k)]].normal) - face) < 1e-6);
+    }
+}
+
+TEST_CASE("PLY: a pyramid without normals is flat too; a file with normals keeps them smooth") {
+    const std::string header = "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n";
+    const std::string faces = "element face 6\nproperty list uchar int vertex_indices\nend_header\n"
+                              "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n"
+                              "3 0 2 1\n3 0 3 2\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n";
+    const auto r = parse(header + faces, MeshFormat::Ply, 1000, "pyramid.ply");
+    INFO(r.error);
+    REQUIRE(r.mesh);
+    CHECK(r.mesh->flatNormalsDerived);
+    CHECK(r.mesh->vertices.size() == 18);
+    for (std::size_t t = 0; t < r.mesh->triangleCount(); ++t) {
+        const glm::dvec3 a(r.mesh->vertices[3 * t].position), b(r.mesh->vertices[3 * t + 1].position), c(r.mesh->vertices[3 * t + 2].position);
+        const glm::dvec3 face = glm::normalize(glm::cross(b - a, c - a));
+        for (std::size_t k = 0; k < 3; ++k) CHECK(glm::length(glm::dvec3(r.mesh->vertices[3 * t + k].normal) - face) < 1e-6);
+    }
+    // The base's two triangles both face -z.
+    CHECK(glm::length(glm::dvec3(r.mesh->vertices[0].normal) - glm::dvec3(0, 0, -1)) < 1e-6);
+    // An OBJ with normals is read as written.
+    const auto smooth = obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
+    REQUIRE(smooth.mesh);
+    CHECK_FALSE(smooth.mesh->flatNormalsDerived);
+    CHECK(smooth.mesh->vertices.size() == 3);
 }
 
 TEST_CASE("OBJ: quads are fanned, file normals are kept per corner, relative indices count back") {

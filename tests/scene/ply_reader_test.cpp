@@ -63,7 +63,8 @@ TEST_CASE("PLY: the same square in ascii and both binary byte orders reads alike
         INFO(r.error);
         REQUIRE(r.mesh);
         CHECK(r.mesh->triangleCount() == 2);
-        CHECK(r.mesh->vertices.size() == 4);
+        CHECK(r.mesh->vertices.size() == 6);  // no normals in the file: flat, three vertices a triangle
+        CHECK(r.mesh->flatNormalsDerived);
         versor::test::checkWellFormed(*r.mesh);
         for (const Vertex& v : r.mesh->vertices) CHECK(v.normal == glm::vec3(0, 0, 1));
         CHECK(r.mesh->hasVertexColors);
