@@ -150,7 +150,7 @@ double linearOf(double code) {
 }
 }  // namespace
 
-TEST_CASE("OpenEXR frames hold linear light (the PNG's sRGB decoded), premultiplied, labelled Linear; PNG says sRGB") {
+TEST_CASE("OpenEXR frames hold linear light (the PNG's sRGB decoded), premultiplied, labelled Linear, and PNG says sRGB") {
     const fs::path dir = scratchDirectory("exr-linear");
     for (const char* background : {"[0.2, 0.3, 0.4]", "[0, 0, 0, 0]"}) {
         CAPTURE(background);

@@ -88,7 +88,7 @@ TEST_CASE("export: every example scene read back from glTF has the scene's world
     }
 }
 
-TEST_CASE("export: a looping scene's clip closes with its seam key; channels that never change are left out") {
+TEST_CASE("export: a looping scene's clip closes with its seam key, and channels that never change are left out") {
     // A spin of 90°/s renders one turn: 4 s at 30 fps, 120 frames (0 to 3.967 s).
     const scene::Scene spin = test::loadValid("[[object]]\nname = \"wheel\"\nmesh = \"cube\"\nspin = { axis = [0, 1, 0], speed = 90 }\n");
     REQUIRE(spin.output.frameCount == 120);

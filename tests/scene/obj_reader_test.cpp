@@ -38,7 +38,7 @@ TEST_CASE("OBJ: a tetrahedron without normals is drawn flat: each corner has its
     }
 }
 
-TEST_CASE("PLY: a pyramid without normals is flat too; a file with normals keeps them smooth") {
+TEST_CASE("PLY: a pyramid without normals is flat too, and a file with normals keeps them") {
     const std::string header = "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n";
     const std::string faces = "element face 6\nproperty list uchar int vertex_indices\nend_header\n"
                               "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n"
