@@ -922,6 +922,7 @@ private:
             // A log of epoch times starts long after 0 and lasts a short while.
             std::string hint;
             for (const auto& [i, file] : dataFiles_) {
+                if (i >= scene_.objects.size() || !scene_.objects[i].track.samples) continue;  // an object that failed to load
                 const auto& times = scene_.objects[i].track.samples->times;
                 if (file.path == source.path && times.front() > times.back() - times.front())
                     hint = "; its times start at " + numberText(times.front()) +
@@ -941,6 +942,7 @@ private:
         // the render: epoch times without an offset, most often.
         const double lastFrameTime = out.timeOfFrame(out.frameCount - 1);
         for (const auto& [i, file] : dataFiles_) {
+            if (i >= scene_.objects.size() || !scene_.objects[i].track.samples) continue;  // an object that failed to load
             const auto& times = scene_.objects[i].track.samples->times;
             if (times.size() > 1 && times.front() > lastFrameTime)
                 context_.diagnostics.error(file.where, file.path,
