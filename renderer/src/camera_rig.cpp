@@ -61,33 +61,93 @@ std::vector<BoundingSphere> jointSpheres(const scene::Mesh& mesh, const scene::S
     each([&](std::size_t j, const glm::dvec3& p) { spheres[j].radius = std::max(spheres[j].radius, glm::length(p - spheres[j].center)); });
     return spheres;
 }
+// Where a glTF curve's values go: LINEAR and STEP stay within the keys'
+// box; a cubic spline p = h00·v_k + h10·dt·b_k + h01·v_(k+1) + h11·dt·a_(k+1)
+// is a convex blend of its two values (h00 + h01 = 1, both in [0, 1]) plus
+// tangent terms whose weights are at most 4/27 (h10 at s = 1/3, −h11 at
+// s = 2/3), so it strays from the box by at most 4/27·dt·(|b_k| + |a_(k+1)|).
+template <class Value, class Size>
+double cubicStray(const scene::Curve<Value>& curve, Size size) {
+    if (curve.interp != scene::CurveInterpolation::CubicSpline) return 0;
+    double stray = 0;
+    for (std::size_t k = 0; k + 1 < curve.keyCount(); ++k)
+        stray = std::max(stray, 4.0 / 27 * (curve.times[k + 1] - curve.times[k]) * (size(k, 2) + size(k + 1, 0)));
+    return stray;
+}
+
+struct CurveBox {
+    glm::dvec3 lo{std::numeric_limits<double>::max()}, hi{std::numeric_limits<double>::lowest()};
+    double stray = 0;
+};
+CurveBox boxOf(const scene::Vec3Curve& c) {
+    CurveBox box;
+    for (std::size_t k = 0; k < c.keyCount(); ++k) box.lo = glm::min(box.lo, c.value(k)), box.hi = glm::max(box.hi, c.value(k));
+    box.stray = cubicStray(c, [&](std::size_t k, std::size_t slot) { return glm::length(c.values[3 * k + slot]); });
+    return box;
+}
+
+// The largest |weight i| a morph weights curve (or the fixed weights) reaches.
+std::vector<double> largestWeights(const scene::Object& o) {
+    if (!o.weightsCurve) {
+        std::vector<double> w;
+        for (const double v : o.morphWeights) w.push_back(std::abs(v));
+        return w;
+    }
+    const scene::WeightsCurve& c = *o.weightsCurve;
+    const std::size_t n = c.width, slots = c.interp == scene::CurveInterpolation::CubicSpline ? 3 : 1, value = slots == 3 ? 1 : 0;
+    std::vector<double> w(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = 0; k < c.keyCount(); ++k) w[i] = std::max(w[i], std::abs(c.values[(k * slots + value) * n + i]));
+        w[i] += cubicStray(c, [&](std::size_t k, std::size_t slot) { return std::abs(c.values[(k * slots + slot) * n + i]); });
+    }
+    return w;
+}
+
 // A sphere holding `sphere` (in object o's space) carried to the world at
-// every time at once, bounded from the transforms themselves rather than
-// from samples, so no motion can slip between sampled frames: a transform
-// that does not move maps the sphere exactly; one that rotates, with
-// T(position + pivot)·R(q(t))·R(orient)·S(scale)·T(−pivot), keeps it within
-// its distance from the pivot whatever q(t) is, which the keys' spins and
-// loops cannot escape. Empty when a level moves otherwise (glTF translation
-// or scale channels), whose object is then sampled.
-// `mesh`, when given, is object o's own: its rotation sweeps the farthest
-// vertex from the pivot, a tighter radius than its sphere's.
-std::optional<BoundingSphere> sweptBounds(const scene::Scene& scene, std::size_t o, BoundingSphere sphere, const scene::Mesh* mesh) {
+// every time at once, bounded from the transforms and their keys rather
+// than from samples, so no motion can slip between sampled frames. Each
+// level T(P(t) + pivot)·R(q(t))·R(orient)·S(s(t))·T(−pivot) on the way up:
+// one that does not move maps the sphere exactly (a moving translation
+// alone shifts it within the curve's reach); one that rotates or scales over
+// time keeps it within its distance from the pivot, times the largest scale,
+// about where the pivot can be. `mesh`, when given, is object o's own, and
+// `grow` how far its vertices move on their own (morph targets): the level
+// then sweeps its farthest vertex from the pivot, tighter than its sphere.
+BoundingSphere sweptBounds(const scene::Scene& scene, std::size_t o, BoundingSphere sphere, const scene::Mesh* mesh, double grow) {
     for (std::optional<std::size_t> i = o; i; i = scene.objects[*i].parent) {
         const scene::Object& object = scene.objects[*i];
-        if (object.translationCurve || object.scaleCurve) return std::nullopt;
-        if (object.matrix || !object.track.animated()) {
+        glm::dvec3 place = object.position;
+        double reach = 0;  // how far the translation strays from `place`
+        if (object.translationCurve) {
+            const CurveBox box = boxOf(*object.translationCurve);
+            place = (box.lo + box.hi) * 0.5;
+            reach = glm::length(box.hi - box.lo) * 0.5 + box.stray;
+        }
+        if (object.matrix || (!object.track.animated() && !object.scaleCurve)) {
             const glm::dmat4 m = scene::localTransform(object, scene::evaluateRotation(object.track, 0), 0);
-            sphere = {glm::dvec3(m * glm::dvec4(sphere.center, 1.0)), sphere.radius * largestStretch(glm::dmat3(m))};
+            const glm::dvec3 atZero = object.translationCurve ? scene::evaluateCurve(*object.translationCurve, 0) : object.position;
+            sphere = {glm::dvec3(m * glm::dvec4(sphere.center, 1.0)) - atZero + place,
+                      (sphere.radius + (*i == o ? grow : 0)) * largestStretch(glm::dmat3(m)) + reach};
             continue;
+        }
+        double scale = std::max({std::abs(object.scale.x), std::abs(object.scale.y), std::abs(object.scale.z)});
+        if (object.scaleCurve) {
+            const CurveBox box = boxOf(*object.scaleCurve);
+            scale = std::max({std::abs(box.lo.x), std::abs(box.lo.y), std::abs(box.lo.z), std::abs(box.hi.x), std::abs(box.hi.y),
+                              std::abs(box.hi.z)}) + box.stray;
         }
         double radius = 0;
         if (*i == o && mesh) {
-            for (const scene::Vertex& v : mesh->vertices) radius = std::max(radius, glm::length(object.scale * (glm::dvec3(v.position) - object.pivot)));
+            for (const scene::Vertex& v : mesh->vertices) {
+                const glm::dvec3 d = glm::dvec3(v.position) - object.pivot;
+                radius = std::max(radius, object.scaleCurve ? scale * glm::length(d) : glm::length(object.scale * d));
+            }
+            radius += grow * scale;
         } else {
-            const double stretch = std::max({std::abs(object.scale.x), std::abs(object.scale.y), std::abs(object.scale.z)});
-            radius = glm::length(object.scale * (sphere.center - object.pivot)) + sphere.radius * stretch;
+            radius = object.scaleCurve ? scale * glm::length(sphere.center - object.pivot) : glm::length(object.scale * (sphere.center - object.pivot));
+            radius += (sphere.radius + (*i == o ? grow : 0)) * scale;
         }
-        sphere = {object.position + object.pivot, radius};
+        sphere = {place + object.pivot, radius + reach};
     }
     return sphere;
 }
@@ -107,11 +167,9 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
             longestDisplacement[o].push_back(longest);
         }
     }
-    // Every mesh's sphere swept over all time (sweptBounds), or where that
-    // cannot be bounded from the transforms (glTF translation and scale
-    // channels, morph weights) carried to the world at every sampled frame;
-    // then one sphere about the middle of their extent that holds them all.
-    // A single object turning about its own centre gives back its own sphere.
+    // Every mesh's sphere swept over all time (sweptBounds), then one sphere
+    // about the middle of their extent that holds them all. A single object
+    // turning about its own centre gives back its own sphere.
     std::vector<BoundingSphere> placed;
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
     const auto place = [&](const BoundingSphere& b) {
@@ -119,55 +177,20 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
         lo = glm::min(lo, b.center - b.radius);
         hi = glm::max(hi, b.center + b.radius);
     };
-    std::vector<char> sampled(scene.objects.size(), 0);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
         if (!object.mesh) continue;
-        std::vector<BoundingSphere> swept;
-        bool bounded = object.mesh->morphTargets.empty();
-        if (bounded && object.skin) {
-            for (std::size_t j = 0; j < joints[o].size() && bounded; ++j) {
-                if (joints[o][j].radius < 0) continue;
-                const auto b = sweptBounds(scene, object.skin->joints[j], joints[o][j], nullptr);
-                if (b) swept.push_back(*b);
-                bounded = b.has_value();
-            }
-        } else if (bounded) {
-            const auto b = sweptBounds(scene, o, own[o], object.mesh.get());
-            if (b) swept.push_back(*b);
-            bounded = b.has_value();
+        // Morph targets move vertices by at most Σ |wᵢ| · (targetᵢ's longest displacement).
+        double morphReach = 0;
+        const std::vector<double> weights = largestWeights(object);
+        for (std::size_t t = 0; t < weights.size() && t < longestDisplacement[o].size(); ++t) morphReach += weights[t] * longestDisplacement[o][t];
+        if (object.skin) {
+            for (std::size_t j = 0; j < joints[o].size(); ++j)
+                if (joints[o][j].radius >= 0)
+                    place(sweptBounds(scene, object.skin->joints[j], {joints[o][j].center, joints[o][j].radius + morphReach}, nullptr, 0));
+            continue;
         }
-        if (!bounded) sampled[o] = 1;
-        else for (const BoundingSphere& b : swept) place(b);
-    }
-    std::vector<scene::ObjectState> states;
-    const std::int64_t frames = scene.output.frameCount;
-    const std::int64_t samples = std::min<std::int64_t>(frames, 512);
-    for (std::int64_t i = 0; i < samples; ++i) {
-        const std::int64_t frame = samples > 1 ? i * (frames - 1) / (samples - 1) : 0;
-        scene::evaluateScene(scene, scene.output.timeOfFrame(frame), states);
-        if (std::find(sampled.begin(), sampled.end(), 1) == sampled.end()) break;  // every object bounded from its transforms
-        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-            if (!scene.objects[o].mesh || !sampled[o]) continue;
-            // Morph targets move vertices by at most Σ |wᵢ| · (targetᵢ's longest displacement).
-            double morphReach = 0;
-            const auto& targets = scene.objects[o].mesh->morphTargets;
-            for (std::size_t t = 0; t < targets.size() && t < states[o].morphWeights.size(); ++t)
-                morphReach += std::abs(states[o].morphWeights[t]) * longestDisplacement[o][t];
-            if (const auto& skin = scene.objects[o].skin) {
-                for (std::size_t j = 0; j < joints[o].size(); ++j) {
-                    if (joints[o][j].radius < 0) continue;
-                    const glm::dmat4& world = states[skin->joints[j]].world;
-                    const glm::dvec3 centre(world * glm::dvec4(joints[o][j].center, 1.0));
-                    const double radius = (joints[o][j].radius + morphReach) * largestStretch(glm::dmat3(world));
-                    place({centre, radius});
-                }
-                continue;
-            }
-            const glm::dvec3 centre(states[o].world * glm::dvec4(own[o].center, 1.0));
-            const double radius = (own[o].radius + morphReach) * largestStretch(glm::dmat3(states[o].world));
-            place({centre, radius});
-        }
+        place(sweptBounds(scene, o, own[o], object.mesh.get(), morphReach));
     }
     if (placed.empty()) return {};  // nothing to bound
     BoundingSphere all{(lo + hi) * 0.5, 0.0};
