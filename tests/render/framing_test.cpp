@@ -5,7 +5,11 @@
 #include <array>
 #include <cmath>
 
+#include <fstream>
+
+#include "gltf_fixture.hpp"
 #include "render_test_support.hpp"
+#include "test_files.hpp"
 #include "versor/render/camera_rig.hpp"
 
 using namespace versor::test;
@@ -145,6 +149,45 @@ TEST_CASE("the framing holds every frame's geometry, however the motion's period
     }
     // And no looser than the sweep: the child's circle of radius 15 plus its corners.
     CHECK(bounds.radius <= 15 + std::sqrt(3.0) + 1e-9);
+}
+
+TEST_CASE("the framing holds a glTF node moved by a cubic translation, turned and scaled, at every time") {
+    // A triangle whose node travels along a CUBICSPLINE with steep tangents
+    // (overshooting its keys' box), turns about z and grows to scale 3 and
+    // back; its three corners are checked at 2001 times, not only at frames.
+    versor::test::GltfFixture f;
+    const int mesh = f.triangleMesh();
+    const int times = f.floats({0, 1, 2}, "SCALAR");
+    const int moves = f.floats({0, 0, 0, 0, 0, 0, 12, 0, 0, /**/ -9, 4, 0, 5, 2, 0, 9, -4, 0, /**/ 7, 0, 0, 10, 0, 0, 0, 0, 0}, "VEC3");
+    const int turns = f.floats({0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1}, "VEC4");
+    const int grows = f.floats({1, 1, 1, 3, 3, 3, 1, 1, 1}, "VEC3");
+    const auto sampler = [](int input, int output, const char* interpolation) {
+        return "{\"input\":" + std::to_string(input) + ",\"output\":" + std::to_string(output) + ",\"interpolation\":\"" + interpolation + "\"}";
+    };
+    const auto channel = [](int index, const char* path) {
+        return "{\"sampler\":" + std::to_string(index) + ",\"target\":{\"node\":0,\"path\":\"" + path + "\"}}";
+    };
+    const std::string json = f.json("{\"mesh\":" + std::to_string(mesh) + "}",
+                                    "{\"samplers\":[" + sampler(times, moves, "CUBICSPLINE") + "," + sampler(times, turns, "LINEAR") + "," +
+                                        sampler(times, grows, "LINEAR") + "],\"channels\":[" + channel(0, "translation") + "," +
+                                        channel(1, "rotation") + "," + channel(2, "scale") + "]}");
+    const auto dir = versor::test::scratchDirectory("framing-gltf-curves");
+    { std::ofstream(dir / "moving.gltf") << json; }
+    auto r = versor::scene::loadSceneFile((dir / "moving.gltf").string());
+    REQUIRE(r.scene);
+    const auto bounds = versor::render::animationBounds(*r.scene);
+    std::vector<versor::scene::ObjectState> states;
+    double farthest = 0;
+    for (int i = 0; i <= 2000; ++i) {
+        versor::scene::evaluateScene(*r.scene, i * 0.001, states);
+        for (const glm::dvec4 corner : {glm::dvec4(0, 0, 0, 1), glm::dvec4(1, 0, 0, 1), glm::dvec4(0, 1, 0, 1)}) {
+            const double d = glm::length(glm::dvec3(states[0].world * corner) - bounds.center);
+            farthest = std::max(farthest, d);
+        }
+    }
+    CAPTURE(farthest);
+    CAPTURE(bounds.radius);
+    CHECK(farthest <= bounds.radius + 1e-9);
 }
 
 TEST_CASE("fit is checked: above 0 and at most 1, and not with a camera placed by hand") {
