@@ -102,6 +102,7 @@ TEST_CASE("sizes and frame numbers that overflow are refused, with short message
     CHECK(fs::is_empty(dir));
     const auto sample = runVersor("sample " + std::string(VERSOR_SCENES_DIR) + "/demo.toml --frames 0-99999999999");
     CHECK(sample.status == 2);
-    CHECK(sample.err.find("the scene has frames 0 to 134; asked for 0 to 99999999999") != std::string::npos);
+    CHECK(sample.err.find("--frames: frame numbers go up to 999999 (a scene has at most 1000000 frames); found \"0-99999999999\"") !=
+          std::string::npos);
     CHECK(sample.out.empty());
 }
