@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <sstream>
 
 #include "backend_option.hpp"
 #include "commands.hpp"
@@ -301,6 +302,12 @@ Command addCheckCommand(CLI::App& app) {
             for (const std::string& dir : o->input.allowRead) command += " --allow-read " + shellPathWord(shown(dir));
             if (!o->input.animation.empty()) command += " --animation " + shellPathWord(shown(o->input.animation));
             if (!o->input.camera.empty()) command += " --camera " + shellPathWord(shown(o->input.camera));
+            if (o->input.fps) {
+                std::ostringstream rate;
+                rate.precision(17);  // the rate as given, to the last bit
+                rate << *o->input.fps;
+                command += " --fps " + rate.str();
+            }
             if (!o->backend.empty()) command += " --backend " + shellPathWord(shown(o->backend));
             if (!o->frames.empty()) command += " --frames " + shellPathWord(shown(o->frames));
             return command + " " + updateOption;

@@ -278,6 +278,13 @@ TEST_CASE("check: the printed accept command, run as printed, makes the check pa
     const auto accepted = runPrintedAccept(failing.out);
     CHECK(accepted.status == 0);
     CHECK(runVersor(check(dir / "spin.toml", dir / "golden")).status == 0);
+
+    // The options that shape the frames are in the command: at another rate, it accepts that rate's frames.
+    const auto other = runVersor(check(dir / "spin.toml", dir / "golden", "--fps 7.5"));
+    REQUIRE(other.status == 1);
+    CHECK(contains(other.out, " --fps 7.5 --update changed,obsolete"));
+    CHECK(runPrintedAccept(other.out).status == 0);
+    CHECK(runVersor(check(dir / "spin.toml", dir / "golden", "--fps 7.5")).status == 0);
 }
 
 TEST_CASE("check: a folder suite takes every scene format in any case, a glob skips folders with a note, and a golden folder without its scene fails") {
@@ -286,24 +293,25 @@ TEST_CASE("check: a folder suite takes every scene format in any case, a glob sk
     writeFile(dir / "suite" / "spin.toml", cube(2));
     fs::copy_file(std::string(VERSOR_SCENES_DIR) + "/assets/textured-cube.gltf", dir / "suite" / "Rotor.GLTF");
     fs::copy_file(std::string(VERSOR_SCENES_DIR) + "/assets/checker.png", dir / "suite" / "checker.png");
-    const auto made = runVersor("check " + (dir / "suite").string() + " --golden-root " + (dir / "root").string() + " --update missing");
+    const auto made = runVersor("check " + (dir / "suite").string() + " --golden-root " + (dir / "root").string() + " --fps 4 --update missing");
     REQUIRE_MESSAGE(made.status == 0, (made.out + made.err));
     CHECK(fs::exists(dir / "root" / "Rotor" / "versor-goldens.txt"));
     CHECK(contains(made.out, "2 of 2 scenes pass"));
 
-    const auto glob = runVersor("check '" + (dir / "suite").string() + "/*' --golden-root " + (dir / "root").string());
+    const auto glob = runVersor("check '" + (dir / "suite").string() + "/*' --golden-root " + (dir / "root").string() + " --fps 4");
     CHECK(contains(glob.out, "note: " + (dir / "suite" / "sub").string() + " matches"));
     CHECK(contains(glob.out, "is a folder: skipped"));
 
+    // (--fps 4: the glTF asset's animation in a few frames, for a quick test.)
     // The scene deleted, its goldens left: the suite fails, and says which folder.
     fs::remove(dir / "suite" / "spin.toml");
     const auto orphan = runVersor("check " + (dir / "suite").string() + " --golden-root " + (dir / "root").string() +
-                                  " --report " + (dir / "report").string());
+                                  " --fps 4 --report " + (dir / "report").string());
     CHECK(orphan.status == 1);
     CHECK(contains(orphan.out, "FAIL: golden folder with no scene in the suite (its scene was deleted or renamed?): " +
                                    (dir / "root" / "spin").string()));
     CHECK(contains(bytesOf(dir / "report" / "junit.xml"), "golden folder with no scene in the suite"));
-    CHECK(runVersor("check " + (dir / "suite").string() + " --golden-root " + (dir / "root").string() + " --allow-obsolete").status == 0);
+    CHECK(runVersor("check " + (dir / "suite").string() + " --golden-root " + (dir / "root").string() + " --fps 4 --allow-obsolete").status == 0);
 }
 
 TEST_CASE("check: a golden that is no image is bad input (exit 2) saying what it is, not a difference") {
