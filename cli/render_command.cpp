@@ -171,6 +171,7 @@ int run(const Options& o) {
     // The preview: a name something can write, and its encoder there, before any frame is drawn.
     std::unique_ptr<render::FrameSink> previewSink;
     std::optional<pictures::PreviewFormat> previewFormat;
+    const pictures::PreviewRate previewRate = pictures::previewRate(s.output.fps, request.frames);
     if (!o.preview.empty()) {
         previewFormat = pictures::previewFormatOf(o.preview);
         if (!previewFormat)
@@ -191,7 +192,7 @@ int run(const Options& o) {
             return kSystemFailure;
         }
         try {
-            previewSink = pictures::makePreviewSink({o.preview, *previewFormat, s.output.fps, request.size.width, request.size.height, &gStop});
+            previewSink = pictures::makePreviewSink({o.preview, *previewFormat, previewRate.fps, request.size.width, request.size.height, &gStop});
         } catch (const render::RenderError& e) {
             std::cerr << "versor render: error: " << e.what() << "\n";
             return kSystemFailure;
@@ -237,7 +238,8 @@ int run(const Options& o) {
         }
         progress.finish(report, request.outputDirectory);
         if (previewSink && !report.interrupted && !o.quiet)
-            std::printf("preview %s: %s\n", o.preview.c_str(), pictures::previewTiming(*previewFormat, s.output.fps).c_str());
+            std::printf("preview %s: %s (%s)\n", o.preview.c_str(), pictures::previewTiming(*previewFormat, previewRate.fps).c_str(),
+                        previewRate.description.c_str());
         if (o.timings) printTimings(report, request.jobs);
         if (report.interrupted) {
             std::cerr << "versor render: interrupted; the frames on disk are whole. Run again with --resume to finish.\n";
@@ -288,7 +290,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--png-filter", o->pngFilter, "PNG row filter: none, sub, up, average, paeth or adaptive")
         ->check(CLI::IsMember({"none", "sub", "up", "average", "paeth", "adaptive"}))->capture_default_str();
     cmd->add_option("--preview", o->preview,
-                    "Also write the frames as one animated FILE: .gif, .webp, .apng, .mp4 or .webm (the last three need ffmpeg)");
+                    "Also write the frames as one animated FILE: .gif, .webp, .apng, .mp4 or .webm (the last three need ffmpeg), at the scene's fps divided by the frames' step");
     cmd->add_option("--gl-contexts", o->contexts,
                     "GL contexts drawing at once, each on its own thread (default: 2 where 4 or more cores may be used, else 1)")
         ->check(CLI::Range(1, 8));

@@ -49,4 +49,25 @@ std::string previewTiming(PreviewFormat format, double fps) {
     return text;
 }
 
+PreviewRate previewRate(double sceneFps, const std::vector<std::int64_t>& frames) {
+    PreviewRate rate{sceneFps, 1, "the scene's rate"};
+    if (frames.size() < 2) return rate;
+    const std::int64_t first = frames[1] - frames[0];
+    bool even = first != 0;
+    for (std::size_t i = 2; even && i < frames.size(); ++i) even = frames[i] - frames[i - 1] == first;
+    if (!even) {
+        rate.step = 0;
+        rate.description = "the scene's rate, one preview frame for each frame drawn: the frames are not evenly spaced";
+        return rate;
+    }
+    // A difference of either sign: a list drawn backwards plays backwards at the same rate.
+    rate.step = first < 0 ? -first : first;
+    if (rate.step == 1) return rate;
+    rate.fps = sceneFps / double(rate.step);
+    char text[160];
+    std::snprintf(text, sizeof text, "the scene's %g fps over frames %lld apart", sceneFps, static_cast<long long>(rate.step));
+    rate.description = text;
+    return rate;
+}
+
 }  // namespace versor::pictures

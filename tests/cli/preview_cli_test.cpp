@@ -229,6 +229,37 @@ TEST_CASE("WebM and APNG previews have every frame at the scene's rate") {
     checkFramesMatch(apng, apngDir / "frames", 6, 0.5);  // lossless
 }
 
+TEST_CASE("a strided preview plays at the stride's rate, and says so; uneven frames play at the scene's rate") {
+    const double fps = 24;
+    const fs::path dir = scratchDirectory("preview-stride");
+    writeFile(dir / "s.toml", sceneText(32, 24, 49, fps));
+    const std::string base = "render " + (dir / "s.toml").string() + " -o " + (dir / "frames").string();
+    // Frames 0, 2, ..., 48: 25 frames spanning 2 s of the scene, so a preview lasting 2 s plays each for 2/24 s.
+    const auto strided = runVersor(base + " --frames 0-48:2 --preview " + (dir / "p.mp4").string());
+    INFO(strided.err);
+    REQUIRE(strided.status == 0);
+    int width = 0, height = 0;
+    const Animation mp4 = readVideo(dir / "p.mp4", width, height);
+    CHECK(mp4.frames.size() == 25);
+    CHECK(mp4.fps == doctest::Approx(fps / 2));
+    CHECK(double(mp4.frames.size()) / mp4.fps == doctest::Approx(50.0 / fps));  // 25 frames of 2/24 s: the clip's 2 s and 1/24
+    CHECK(strided.out.find("preview " + (dir / "p.mp4").string() + ": 12 fps (the scene's 24 fps over frames 2 apart)") !=
+          std::string::npos);
+
+    // A stride of 3 in WebP: frame k starts at round(1000 k / 8) ms, so each lasts 125 ms.
+    const auto third = runVersor(base + " --frames 0-12:3 --preview " + (dir / "p.webp").string() + " -q");
+    REQUIRE(third.status == 0);
+    CHECK(readWebp(dir / "p.webp").fps == doctest::Approx(fps / 3));
+
+    // Not evenly spaced: the scene's rate, one preview frame each, and the line says why.
+    const auto uneven = runVersor(base + " --frames 0,1,5 --preview " + (dir / "u.webp").string());
+    REQUIRE(uneven.status == 0);
+    const Animation u = readWebp(dir / "u.webp");
+    CHECK(u.frames.size() == 3);
+    CHECK(u.fps == doctest::Approx(fps).epsilon(0.03));  // 42 ms, whole milliseconds
+    CHECK(uneven.out.find("not evenly spaced") != std::string::npos);
+}
+
 TEST_CASE("a resumed render's preview has every frame, the kept ones read back from their files") {
     const fs::path dir = scratchDirectory("preview-resume");
     writeFile(dir / "s.toml", sceneText(32, 24, 8, 10));

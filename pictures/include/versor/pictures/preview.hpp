@@ -14,9 +14,11 @@
 // even numbers for the yuv420p videos by repeating the last column and row:
 // nothing of the frame is cropped.
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "versor/render/frame_sink.hpp"
 
@@ -44,6 +46,18 @@ std::string previewTiming(PreviewFormat format, double fps);
 /// The GIF delay, in hundredths of a second, versor writes for `fps`: the
 /// nearest whole number, at least 2 (browsers play 0 and 1 as 10).
 int gifDelayHundredths(double fps);
+
+/// The rate a preview of `frames` (in the order drawn) plays at, so that it
+/// lasts as long as the motion it shows: frames every `step` apart (a
+/// constant difference, `--frames 0-48:2`) play at sceneFps / step; frames
+/// not evenly spaced (`0-10,40-50`), and a single frame, play at the scene's
+/// rate, one preview frame for each frame drawn.
+struct PreviewRate {
+    double fps = 30;           ///< the preview's rate
+    std::int64_t step = 1;     ///< the frames' spacing; 0 when not evenly spaced
+    std::string description;   ///< why, e.g. "the scene's 24 fps over frames 2 apart"
+};
+PreviewRate previewRate(double sceneFps, const std::vector<std::int64_t>& frames);
 
 struct PreviewRequest {
     std::string path;   ///< the preview file; its folder must exist
