@@ -5,6 +5,9 @@
 // links for its frames: an SVG rasterizer (librsvg, or rsvg-convert as a
 // post-step) would add a dependency for one output, and the one drawing
 // feeds both writers, so the PNG and the SVG show the same plot.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -19,6 +22,7 @@
 #include "versor/render/frame_files.hpp"
 #include "versor/render/safe_files.hpp"
 #include "versor/scene/file_access.hpp"
+#include "versor/scene/frames.hpp"
 
 namespace versor::cli {
 
@@ -29,12 +33,54 @@ constexpr render::EncodeOptions kOnePicture{9, render::PngFilter::Adaptive};
 // is drawn at twice its size in memory first, so it holds fewer.
 constexpr std::size_t kMaxPlottedObjects = 64;
 constexpr std::size_t kMaxPlottedObjectsPng = 16;
+// Every frame is evaluated up to this many (an hour at 60 fps is 216,000),
+// then its extremes kept in the points a plot draws; beyond it, this many
+// frames evenly spread.
+constexpr std::size_t kMaxEvaluatedFrames = 500'000;
+constexpr std::size_t kMaxDrawnSamples = 2000;
+
+// --time A-B: seconds, A <= B, both finite; the frames whose times lie in it.
+std::optional<std::vector<std::int64_t>> framesInTime(const std::string& text, const scene::Scene& s, std::string& error) {
+    const auto dash = text.find('-', 1);  // a leading '-' would be a sign; times are from 0
+    double a = 0, b = 0;
+    std::size_t used = 0;
+    bool ok = dash != std::string::npos;
+    try {
+        if (ok) {
+            a = std::stod(text.substr(0, dash), &used);
+            ok = used == dash;
+            b = std::stod(text.substr(dash + 1), &used);
+            ok = ok && used == text.size() - dash - 1;
+        }
+    } catch (const std::exception&) {
+        ok = false;
+    }
+    if (!ok || !std::isfinite(a) || !std::isfinite(b) || a < 0 || b < a) {
+        error = "expected START-END in seconds, 0 <= START <= END (e.g. 2.5-10), found \"" + scene::printable(text, 40) + "\"";
+        return std::nullopt;
+    }
+    std::vector<std::int64_t> frames;
+    for (std::int64_t f = std::max<std::int64_t>(0, std::int64_t(std::floor(a * s.output.fps)) - 1); f < s.output.frameCount; ++f) {
+        const double t = s.output.timeOfFrame(f);
+        if (t > b) break;
+        if (t >= a) frames.push_back(f);
+    }
+    if (frames.empty()) {
+        char span[160];
+        std::snprintf(span, sizeof span, "no frame's time lies in %g-%g s (the frames span 0-%g s)", a, b,
+                      s.output.timeOfFrame(s.output.frameCount - 1));
+        error = span;
+        return std::nullopt;
+    }
+    return frames;
+}
 }  // namespace
 
 Command addPlotCommand(CLI::App& app) {
     struct Options {
         std::string path, output;
         std::vector<std::string> objects, exactNames;
+        std::string frames, time;
         SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
@@ -47,8 +93,14 @@ Command addPlotCommand(CLI::App& app) {
     // in a list: --object takes one name whole, commas and all.
     cmd->add_option("--object", o->exactNames, "Only this object, its whole name as given, commas kept (repeatable)")
         ->allow_extra_args(false);
+    cmd->add_option("--frames", o->frames, "Plot only these frames: a list as render takes (\"0-99\", \"0-59:2,100\")");
+    cmd->add_option("--time", o->time, "Plot only the frames whose times lie in START-END seconds (e.g. 2.5-10)");
     addSceneInputOptions(*cmd, o->input);
     return [o]() {
+        if (!o->frames.empty() && !o->time.empty()) {
+            std::cerr << "versor plot: give --frames or --time, not both\n";
+            return int(kBadInput);
+        }
         if (const auto problem = outputFileProblem(o->output, {".svg", ".png"})) {
             std::cerr << "versor plot: -o " << scene::printable(o->output, 4096) << ": " << *problem << "\n";
             return int(kBadInput);
@@ -99,9 +151,25 @@ Command addPlotCommand(CLI::App& app) {
             return int(kBadInput);
         }
 
-        const std::vector<double> times = pictures::plotTimes(*scene);
+        std::vector<double> times;
+        if (o->frames.empty() && o->time.empty()) {
+            times = pictures::plotTimes(*scene, kMaxEvaluatedFrames);
+        } else {
+            std::string error;
+            const auto frames = o->time.empty() ? scene::selectFrameList(o->frames, scene->output.frameCount, error)
+                                                : framesInTime(o->time, *scene, error);
+            if (!frames) {
+                std::cerr << "versor plot: " << (o->time.empty() ? "--frames: " : "--time: ") << error << "\n";
+                return int(kBadInput);
+            }
+            std::vector<std::int64_t> sorted = *frames;  // a plot's time axis runs forwards
+            std::sort(sorted.begin(), sorted.end());
+            sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+            times = pictures::plotTimes(*scene, sorted, kMaxEvaluatedFrames);
+        }
         std::vector<pictures::RotationSeries> series;
-        for (std::size_t i : chosen) series.push_back(pictures::sampleRotation(*scene, i, times));
+        for (std::size_t i : chosen)
+            series.push_back(pictures::keepExtremes(pictures::sampleRotation(*scene, i, times), kMaxDrawnSamples));
         const pictures::Drawing drawing = pictures::plotRotations(
             series, "versor plot of " + std::filesystem::path(scene->file).filename().string());  // the same bytes from any folder
 

@@ -78,6 +78,68 @@ std::vector<double> plotTimes(const scene::Scene& scene, std::size_t maxSamples)
     return times;
 }
 
+std::vector<double> plotTimes(const scene::Scene& scene, const std::vector<std::int64_t>& frames, std::size_t maxSamples) {
+    if (frames.empty()) return {};
+    if (frames.size() == 1) {
+        const double t = scene.output.timeOfFrame(frames[0]);
+        return {t, t + 1.0 / scene.output.fps};
+    }
+    const std::size_t count = frames.size(), n = std::min(count, std::max<std::size_t>(maxSamples, 2));
+    std::vector<double> times;
+    times.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) times.push_back(scene.output.timeOfFrame(frames[n == count ? i : i * (count - 1) / (n - 1)]));
+    return times;
+}
+
+RotationSeries keepExtremes(const RotationSeries& dense, std::size_t maxSamples) {
+    const std::size_t n = dense.times.size();
+    maxSamples = std::max<std::size_t>(maxSamples, 2);
+    if (n <= maxSamples) return dense;
+    RotationSeries out = dense;
+    const std::size_t runs = maxSamples / 2;
+    const auto runBegin = [&](std::size_t r) { return r * n / runs; };  // run r is [runBegin(r), runBegin(r + 1))
+    out.times.clear(), out.rotations.clear(), out.angleDegrees.clear(), out.speedDegrees.clear();
+    std::vector<std::size_t> firstOut(runs), lastOut(runs);
+    std::vector<double> w, x, y, z;
+    // The least and greatest of value(i) over [b, e), in the order they come.
+    const auto extremes = [](std::size_t b, std::size_t e, const auto& value) {
+        std::size_t lo = b, hi = b;
+        for (std::size_t i = b + 1; i < e; ++i) {
+            if (value(i) < value(lo)) lo = i;
+            if (value(i) > value(hi)) hi = i;
+        }
+        return lo <= hi ? std::pair{value(lo), value(hi)} : std::pair{value(hi), value(lo)};
+    };
+    for (std::size_t r = 0; r < runs; ++r) {
+        const std::size_t b = runBegin(r), e = runBegin(r + 1);  // at least 2 samples: n > 2 * runs
+        firstOut[r] = out.times.size();
+        lastOut[r] = firstOut[r] + 1;
+        out.times.push_back(dense.times[b]);
+        out.times.push_back(dense.times[e - 1]);
+        const auto add = [&](std::vector<double>& to, const auto& value) {
+            const auto [first, second] = extremes(b, e, value);
+            to.push_back(first);
+            to.push_back(second);
+        };
+        add(w, [&](std::size_t i) { return dense.rotations[i].w(); });
+        add(x, [&](std::size_t i) { return dense.rotations[i].x(); });
+        add(y, [&](std::size_t i) { return dense.rotations[i].y(); });
+        add(z, [&](std::size_t i) { return dense.rotations[i].z(); });
+        add(out.angleDegrees, [&](std::size_t i) { return dense.angleDegrees[i]; });
+        add(out.speedDegrees, [&](std::size_t i) { return dense.speedDegrees[i]; });
+    }
+    for (std::size_t i = 0; i < w.size(); ++i) out.rotations.push_back(Quatd::fromWxyz(w[i], x[i], y[i], z[i]));
+    // An event between dense samples i-1 and i: between two runs when i begins
+    // one, else inside run r, between its two samples.
+    for (SeriesEvent& e : out.events) {
+        std::size_t run = e.sample * runs / n;
+        while (run + 1 < runs && runBegin(run + 1) <= e.sample) ++run;
+        while (run > 0 && runBegin(run) > e.sample) --run;
+        e.sample = runBegin(run) == e.sample ? firstOut[run] : lastOut[run];
+    }
+    return out;
+}
+
 RotationSeries sampleRotation(const scene::Scene& scene, std::size_t index, const std::vector<double>& times,
                               std::size_t maxKeys) {
     const scene::Object& object = scene.objects.at(index);

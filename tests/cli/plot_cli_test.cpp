@@ -327,3 +327,97 @@ TEST_CASE("plot: --object takes a name with commas whole, and mixes with --objec
     CHECK(split.status == 2);
     CHECK(split.err.find("no object named \" left\"") != std::string::npos);
 }
+
+namespace {
+// An attitude log at 30 Hz, 6,000 rows (200 s, more frames than a plot draws
+// points): a turn about z at 10°/s with a burst 0.04 s wide at 100 s. The
+// steps between rows are written down here, so the peak speed is known.
+struct BurstLog {
+    std::vector<double> steps;  // steps[i]: degrees from row i-1 to row i (steps[0] = 0)
+    std::string csv = "ax,ay,az,angle\n";
+};
+BurstLog burstLog() {
+    BurstLog log;
+    double angle = 0;
+    for (int i = 0; i < 6000; ++i) {
+        const double t = i / 30.0, burst = 63.4 * std::exp(-std::pow((t - 100.0) / 0.04, 2));
+        const double step = i == 0 ? 0 : (10.0 + burst) / 30.0;
+        angle += step;
+        log.steps.push_back(step);
+        char row[96];
+        std::snprintf(row, sizeof row, "0,0,1,%.17g\n", angle);
+        log.csv += row;
+    }
+    return log;
+}
+// The speed the plot defines at a row: the mean rate of the steps on either side.
+double peakSpeed(const std::vector<double>& steps, std::size_t from, std::size_t to) {
+    double peak = 0;
+    for (std::size_t i = from; i <= to; ++i) {
+        double angle = 0, time = 0;
+        for (std::size_t j : {i, i + 1})
+            if (j > from && j <= to) angle += steps[j], time += 1.0 / 30;
+        peak = std::max(peak, angle / time);
+    }
+    return peak;
+}
+// The largest value a polyline reaches, read from its highest point.
+double highest(const SvgElement& line) {
+    double top = 1e300;
+    for (const auto& pt : pointsOf(line)) top = std::min(top, pt.second);
+    const double lo = panelValue(line, "min"), hi = panelValue(line, "max");
+    return lo + (boxValue(line, "y") + boxValue(line, "height") - top) / boxValue(line, "height") * (hi - lo);
+}
+Plot plotLog(const std::string& name, const std::string& extraArguments) {
+    const fs::path dir = scratchDirectory("plot-" + name);
+    writeFile(dir / "burst.csv", burstLog().csv);
+    writeFile(dir / "scene.toml", "[output]\nsize = [64, 48]\nfps = 30\n[[object]]\nname = \"imu\"\nmesh = \"cube\"\n"
+                                  "keys = { file = \"burst.csv\", rate = 30, axis = [\"ax\", \"ay\", \"az\"], angle = \"angle\" }\n");
+    Plot p;
+    p.result = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "plot.svg").string() + " " + extraArguments);
+    p.svg = bytesOf(dir / "plot.svg");
+    p.elements = readSvg(p.svg);
+    return p;
+}
+}  // namespace
+
+TEST_CASE("plot: a long log's short burst keeps its peak speed: each drawn point pair holds its run's extremes") {
+    const BurstLog log = burstLog();
+    const double expected = peakSpeed(log.steps, 0, log.steps.size() - 1);
+    CHECK(expected > 50);  // the burst, not the 10°/s turn
+    const Plot p = plotLog("burst", "");
+    INFO(p.result.err);
+    REQUIRE(p.result.status == 0);
+    const SvgElement speed = select(p.elements, "imu", "speed").at(0);
+    CHECK(pointsOf(speed).size() <= 2000);
+    // Points are written to 0.01 px: a panel's height of them is about 0.005 % of its range each.
+    CHECK(highest(speed) == doctest::Approx(expected).epsilon(2e-4));
+    // The slowest the turn goes is kept as well: 10°/s, the panel's lowest point.
+    double low = -1e300;
+    for (const auto& pt : pointsOf(speed)) low = std::max(low, pt.second);
+    CHECK(low == doctest::Approx(yOfValue(speed, 10.0)).epsilon(1e-4));
+}
+
+TEST_CASE("plot: --time A-B and --frames plot a window: its frames only, its own peak") {
+    const BurstLog log = burstLog();
+    for (const std::string window : {"--time 99-101", "--frames 2970-3030"}) {
+        CAPTURE(window);
+        const Plot p = plotLog("window", window);
+        INFO(p.result.err);
+        REQUIRE(p.result.status == 0);
+        const SvgElement speed = select(p.elements, "imu", "speed").at(0);
+        CHECK(pointsOf(speed).size() == 61);  // frames 2970 to 3030, 99 s to 101 s
+        CHECK(panelValue(speed, "t0") == doctest::Approx(99.0));
+        CHECK(panelValue(speed, "t1") == doctest::Approx(101.0));
+        // At the window's edges the speed has only the window's own step.
+        CHECK(highest(speed) == doctest::Approx(peakSpeed(log.steps, 2970, 3030)).epsilon(2e-4));
+        CHECK(pointsOf(speed).front().first == doctest::Approx(xOfTime(speed, 99.0)).epsilon(1e-4));
+    }
+    for (const std::string bad : {"--time 5-2", "--time x-3", "--time 500-600", "--time 1-2 --frames 0-3", "--frames 9000"}) {
+        CAPTURE(bad);
+        const Plot p = plotLog("window-bad", bad);
+        CHECK(p.result.status == 2);
+        CHECK(p.svg.empty());  // no plot written
+        CHECK(p.result.err.find(bad.substr(0, bad.find(' '))) != std::string::npos);
+    }
+}

@@ -27,10 +27,20 @@ struct SvgElement {
     }
 };
 
+// Scanned by hand, not with std::regex: libstdc++'s regex recurses once a
+// character, and a polyline of thousands of points overflows the stack.
 inline std::map<std::string, std::string> attributesOf(const std::string& tagText) {
     std::map<std::string, std::string> out;
-    static const std::regex attribute(R"re(([A-Za-z_:][-A-Za-z0-9_:.]*)="([^"]*)")re");
-    for (std::sregex_iterator it(tagText.begin(), tagText.end(), attribute), end; it != end; ++it) out[(*it)[1]] = (*it)[2];
+    for (std::size_t at = 0;;) {
+        const std::size_t eq = tagText.find("=\"", at);
+        if (eq == std::string::npos) break;
+        std::size_t nameBegin = eq;
+        while (nameBegin > at && tagText[nameBegin - 1] != ' ' && tagText[nameBegin - 1] != '\n') --nameBegin;
+        const std::size_t close = tagText.find('"', eq + 2);
+        if (close == std::string::npos) break;
+        out[tagText.substr(nameBegin, eq - nameBegin)] = tagText.substr(eq + 2, close - eq - 2);
+        at = close + 1;
+    }
     return out;
 }
 
@@ -38,15 +48,19 @@ inline std::map<std::string, std::string> attributesOf(const std::string& tagTex
 /// openings come as "g"; closings update the context only.
 inline std::vector<SvgElement> readSvg(const std::string& svg) {
     std::vector<SvgElement> out;
-    static const std::regex tag(R"re(<(/?)([a-z]+)([^>]*?)(/?)>)re");
     std::vector<std::map<std::string, std::string>> groups;
     std::string object;
     std::map<std::string, std::string> panel, box;
-    for (std::sregex_iterator it(svg.begin(), svg.end(), tag), end; it != end; ++it) {
-        const std::smatch& m = *it;
-        const std::string name = m[2];
-        if (name == "svg" || name == "title") continue;
-        if (m[1] == "/") {
+    for (std::size_t open = svg.find('<'); open != std::string::npos; open = svg.find('<', open + 1)) {
+        const std::size_t end = svg.find('>', open);
+        if (end == std::string::npos) break;
+        const bool isClosing = svg[open + 1] == '/';
+        std::size_t nameEnd = open + 1 + (isClosing ? 1 : 0);
+        while (nameEnd < end && svg[nameEnd] >= 'a' && svg[nameEnd] <= 'z') ++nameEnd;
+        const std::string name = svg.substr(open + 1 + (isClosing ? 1 : 0), nameEnd - open - 1 - (isClosing ? 1 : 0));
+        if (name.empty() || name == "svg" || name == "title") continue;
+        const std::size_t tagEnd = end + 1;  // just past the '>'
+        if (isClosing) {
             if (name == "g" && !groups.empty()) {
                 const auto closing = groups.back();
                 groups.pop_back();
@@ -57,10 +71,10 @@ inline std::vector<SvgElement> readSvg(const std::string& svg) {
         }
         SvgElement e;
         e.tag = name;
-        e.attributes = attributesOf(m[3]);
+        e.attributes = attributesOf(svg.substr(nameEnd, end - nameEnd));
         if (name == "text") {
-            const auto close = svg.find("</text>", std::size_t(m.position(0) + m.length(0)));
-            e.text = svg.substr(std::size_t(m.position(0) + m.length(0)), close - std::size_t(m.position(0) + m.length(0)));
+            const auto close = svg.find("</text>", tagEnd);
+            e.text = svg.substr(tagEnd, close - tagEnd);
         }
         if (name == "g") {
             groups.push_back(e.attributes);

@@ -4,6 +4,7 @@
 // the angle from its first key, the angular speed, where its keys and
 // segments are, and where the samples jump or flip hemisphere.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@ namespace versor::pictures {
 /// the last. A one-frame scene is sampled at its frame and one frame later,
 /// so the time axis has a length.
 std::vector<double> plotTimes(const scene::Scene& scene, std::size_t maxSamples = 2000);
+
+/// The same for the frames `frames` (increasing), a window of the render:
+/// their times, or `maxSamples` of them evenly spread. One frame is sampled
+/// at its time and one frame later.
+std::vector<double> plotTimes(const scene::Scene& scene, const std::vector<std::int64_t>& frames, std::size_t maxSamples);
 
 /// Between samples i−1 and i.
 struct SeriesEvent {
@@ -51,6 +57,18 @@ struct RotationSeries {
 /// `maxKeys` (a data file's millions) are counted but not listed.
 RotationSeries sampleRotation(const scene::Scene& scene, std::size_t index, const std::vector<double>& times,
                               std::size_t maxKeys = 200);
+
+/// `series` with at most `maxSamples` samples (at least 2), its extremes
+/// kept: the samples are cut into maxSamples / 2 runs of consecutive
+/// samples, and each run becomes two samples, at its first and last time,
+/// that hold, for each curve on its own (every quaternion component, the
+/// angle, the speed), the run's least and greatest value in the order they
+/// come. So every peak and trough of the dense series is drawn (a plot's
+/// pixel column shows a run's whole range), where picking every k-th sample
+/// would alias a short burst away. The decimated rotations are per-component
+/// envelopes, not unit quaternions: they are for drawing. Flips and jumps
+/// keep their places (between the run's two samples, or between two runs).
+RotationSeries keepExtremes(const RotationSeries& series, std::size_t maxSamples = 2000);
 
 /// A jump: a step between samples above this many degrees that is also more
 /// than kJumpRatio times the larger of its neighbouring steps. A smooth
