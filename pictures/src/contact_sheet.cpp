@@ -1,4 +1,5 @@
 #include "versor/pictures/contact_sheet.hpp"
+#include "versor/pictures/font.hpp"
 
 #include <algorithm>
 #include <array>
@@ -98,7 +99,8 @@ std::optional<std::pair<int, int>> parseGrid(const std::string& text, std::strin
 }
 
 std::string tileLabel(const SheetTile& tile, int tileWidth, const std::string& font) {
-    const std::string number = tile.frame ? std::to_string(*tile.frame) : tile.name;
+    // Measured as drawn: a file name's non-ASCII characters are drawn as drawableText has them.
+    const std::string number = tile.frame ? std::to_string(*tile.frame) : drawableText(tile.name);
     const std::string time = tile.time ? "  " + seconds(*tile.time) : "";
     for (const std::string& candidate : {(tile.frame ? "frame " : "") + number + time, number + time})
         if (textWidth(candidate, font) <= tileWidth) return candidate;

@@ -421,3 +421,32 @@ TEST_CASE("plot: --time A-B and --frames plot a window: its frames only, its own
         CHECK(p.result.err.find(bad.substr(0, bad.find(' '))) != std::string::npos);
     }
 }
+
+namespace {
+std::vector<unsigned char> pngPixels(const fs::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    REQUIRE(in);
+    std::vector<unsigned char> pixels(std::size_t(in->spec().width) * std::size_t(in->spec().height) * 3);
+    REQUIRE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels.data()));
+    return pixels;
+}
+fs::path namedPng(const std::string& folder, const std::string& name) {
+    const fs::path dir = scratchDirectory("plot-glyph-" + folder);
+    writeFile(dir / "scene.toml", "[output]\nsize = [64, 48]\nfps = 30\nframes = 3\n[[object]]\nname = \"" + name +
+                                      "\"\nmesh = \"cube\"\n");
+    const auto r = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "plot.png").string());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    return dir / "plot.png";
+}
+}  // namespace
+
+TEST_CASE("plot: a PNG draws U+2212 (minus) and the other marks the font path cannot as ASCII, never as boxes") {
+    // The same picture as the ASCII spelling, pixel for pixel (the names are as long, so the layout is
+    // the same): the minus (as in the flip legend's "q to −q") is drawn as a hyphen-minus, the
+    // multiplication sign as "x", the middle dot as ".".
+    CHECK(pngPixels(namedPng("minus", "q to \xE2\x88\x92q")) == pngPixels(namedPng("hyphen", "q to -q")));
+    CHECK(pngPixels(namedPng("marks", "2\xC3\x97" "3\xC2\xB7")) == pngPixels(namedPng("ascii", "2x3.")));
+    // A character with no ASCII stand-in is a question mark.
+    CHECK(pngPixels(namedPng("other", "W\xC3\xBCrfel")) == pngPixels(namedPng("question", "W?rfel")));
+}

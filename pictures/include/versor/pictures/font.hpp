@@ -5,6 +5,7 @@
 // font, and so the same pixels, on every Debian machine.
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace versor::pictures {
 
@@ -16,5 +17,15 @@ inline constexpr const char* kFontPackage = "fonts-dejavu-core";
 /// with `error` naming the file and the package to install, when it is not
 /// a readable regular file.
 std::optional<std::string> findFont(std::string& error);
+
+/// `utf8` as raster pictures draw it. OpenImageIO 2.4's text drawing
+/// (ImageBufAlgo::render_text, through FreeType) draws ASCII as written but
+/// not the rest, though DejaVu Sans has the glyphs: U+2212 (minus) and U+00D7
+/// come out as boxes, U+00B0 as "0", U+00B7 as "7". So raster labels are
+/// ASCII: the minus and the dashes become "-", the degree sign " deg", the
+/// middle dot ".", the multiplication sign "x", the ellipsis "...", and any
+/// other character (or a byte that is not UTF-8) "?". SVG keeps every
+/// character.
+std::string drawableText(std::string_view utf8);
 
 }  // namespace versor::pictures
