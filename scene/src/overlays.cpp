@@ -1,8 +1,10 @@
 #include "overlays.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -319,38 +321,72 @@ LabelFrame labelFrame(const Scene& scene, const Object& shown, const glm::dmat4&
     return f;
 }
 
-// The angle swept in the current segment, in whole degrees, as digit
-// objects: one per place (hundreds, tens, ones) and value, each shown while
-// the label has that digit there, and a degree sign shown throughout.
+// The glyphs of a label cell, as strokes in a cell 1 wide and 2 tall: a
+// seven-segment digit, "t" (segments d, e, f, g: the turns) or "+".
+std::vector<std::array<double, 4>> glyphStrokes(char glyph) {
+    std::vector<std::array<double, 4>> strokes;
+    if (glyph == '+') return {{0.1, 1, 0.9, 1}, {0.5, 0.6, 0.5, 1.4}};
+    const char* lit = glyph == 't' ? "defg" : kLit[glyph - '0'];
+    for (const char c : std::string(lit)) {
+        const double* seg = kSegments[c - 'a'];
+        strokes.push_back({seg[0], seg[1], seg[2], seg[3]});
+    }
+    return strokes;
+}
+
+// What each cell of the label shows for an angle of `degrees` (whole, from
+// 0): the angle modulo 360 right-aligned in cells 0 to 2, and, from the
+// first whole turn, the turns before it as "Nt+" in the cells left of 0
+// ("1t+ 45" for 405°; at most 999999 turns shown). Cell 3 holds the
+// degree sign throughout.
+std::map<int, char> labelCells(long degrees) {
+    std::map<int, char> cells;
+    const std::string angle = std::to_string(degrees % 360);
+    for (std::size_t k = 0; k < angle.size(); ++k) cells[3 - int(angle.size()) + int(k)] = angle[k];
+    const long turns = std::min(degrees / 360, 999999L);
+    if (turns == 0) return cells;
+    cells[-1] = '+';
+    cells[-2] = 't';
+    const std::string count = std::to_string(turns);
+    for (std::size_t k = 0; k < count.size(); ++k) cells[-2 - int(count.size()) + int(k)] = count[k];
+    return cells;
+}
+
+// The angle swept in the current segment, in whole degrees, as glyph
+// objects: one per cell and glyph, each shown while the label has that
+// glyph there, and a degree sign shown throughout.
 void addAngleLabel(Scene& scene, std::size_t i, const Object& shown, const LabelFrame& f,
-                   const std::vector<std::pair<double, int>>& degrees) {
+                   const std::vector<std::pair<double, long>>& degrees) {
     if (degrees.empty()) return;
     const double width = f.cell * 0.72, height = width * 2, thickness = 0.08 * f.cell;
     const auto cellOrigin = [&](int place) { return f.origin + double(place) * f.cell * f.right; };
-    for (int place = 0; place < 3; ++place)
-        for (int digit = 0; digit < 10; ++digit) {
-            std::vector<std::pair<double, double>> spans;
-            for (std::size_t k = 0; k < degrees.size(); ++k) {
-                const std::string text = std::to_string(degrees[k].second);
-                const int first = 3 - int(text.size());
-                const bool shows = place >= first && text[std::size_t(place - first)] - '0' == digit;
-                if (!shows) continue;
-                const double until = k + 1 < degrees.size() ? degrees[k + 1].first : kInfinity;
-                if (!spans.empty() && spans.back().second == degrees[k].first) spans.back().second = until;
-                else spans.emplace_back(degrees[k].first, until);
-            }
-            if (spans.empty()) continue;
-            OverlayMeshBuilder glyph(kAxisColor);
-            for (const char c : std::string(kLit[digit])) {
-                const double* seg = kSegments[c - 'a'];
-                const Vec3 o = cellOrigin(place);
-                glyph.tube({o + seg[0] * width * f.right + seg[1] * (height / 2) * f.up,
-                            o + seg[2] * width * f.right + seg[3] * (height / 2) * f.up}, thickness, 4);
-            }
-            Object label = parentFrameOverlay(shown, i, "angle label", glyph.finish());
-            label.scaleCurve = visibleDuring(spans);
-            scene.objects.push_back(std::move(label));
+    // Each (cell, glyph)'s spans of time, in cell and glyph order.
+    std::map<std::pair<int, char>, std::vector<std::pair<double, double>>> shows;
+    for (std::size_t k = 0; k < degrees.size(); ++k) {
+        const double until = k + 1 < degrees.size() ? degrees[k + 1].first : kInfinity;
+        for (const auto& [place, glyph] : labelCells(degrees[k].second)) {
+            auto& spans = shows[{place, glyph}];
+            if (!spans.empty() && spans.back().second == degrees[k].first) spans.back().second = until;
+            else spans.emplace_back(degrees[k].first, until);
         }
+    }
+    // Cells 0 to 2 and their digits first, as the label was built before turns were shown.
+    std::vector<std::pair<int, char>> order;
+    for (int place = 0; place < 3; ++place)
+        for (char digit = '0'; digit <= '9'; ++digit)
+            if (shows.count({place, digit})) order.emplace_back(place, digit);
+    for (const auto& [cell, spans] : shows)
+        if (cell.first < 0) order.push_back(cell);
+    for (const auto& cell : order) {
+        OverlayMeshBuilder glyph(kAxisColor);
+        const Vec3 o = cellOrigin(cell.first);
+        for (const auto& seg : glyphStrokes(cell.second))
+            glyph.tube({o + seg[0] * width * f.right + seg[1] * (height / 2) * f.up,
+                        o + seg[2] * width * f.right + seg[3] * (height / 2) * f.up}, thickness, 4);
+        Object label = parentFrameOverlay(shown, i, "angle label", glyph.finish());
+        label.scaleCurve = visibleDuring(shows.at(cell));
+        scene.objects.push_back(std::move(label));
+    }
     OverlayMeshBuilder sign(kAxisColor);
     std::vector<Vec3> ring;
     const Vec3 c = cellOrigin(3) + 0.25 * width * f.right + (height - 0.2 * width) * f.up;
@@ -370,15 +406,16 @@ void addAxis(Scene& scene, std::size_t i, const glm::dmat4& parentWorld) {
     bool arcs = true;
     const std::vector<Motion> motions = shown.track.spin ? spinMotions(scene, *shown.track.spin, arcs) : keyMotions(scene, shown);
     // The label's value at each sample time: the current segment's swept
-    // angle (a spin: within the current turn), 0 before the first key.
-    std::vector<std::pair<double, int>> degrees;
-    const auto whole = [](double radians) { return int(std::clamp(std::lround(radians * 180 / std::numbers::pi), 0L, 999L)); };
+    // angle (a spin: since time 0), 0 before the first key; labelCells
+    // writes it as whole turns and the angle modulo 360.
+    std::vector<std::pair<double, long>> degrees;
+    const auto whole = [](double radians) { return std::max(0L, std::lround(radians * 180 / std::numbers::pi)); };
     if (shown.track.spin) {
         const double speed = std::abs(shown.track.spin->speed);
-        for (const double t : sampleTimes(scene)) degrees.emplace_back(t, whole(std::fmod(speed * std::max(t, 0.0), 2 * std::numbers::pi)));
+        for (const double t : sampleTimes(scene)) degrees.emplace_back(t, whole(speed * std::max(t, 0.0)));
     } else {
         for (const double t : sampleTimes(scene)) {
-            int value = 0;
+            long value = 0;
             for (const Motion& m : motions)
                 for (const auto& [when, angle] : m.swept)
                     if (when == t) value = whole(angle);

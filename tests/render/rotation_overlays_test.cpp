@@ -126,6 +126,44 @@ TEST_CASE("the axis overlay's label shows the angle swept, in seven-segment digi
     CHECK_FALSE(at(end, 0, 'a', 0));  // no hundreds
 }
 
+TEST_CASE("the axis overlay's label counts whole turns: 405 degrees reads 1t+45, not 405 or 999") {
+    // One segment from 0 to 405° about X, written as angles (a multi-turn segment): 405° swept by t = 1 (linear, so
+    // 202.5° at t = 0.5). The label is the angle modulo 360 in cells 0 to 2 ("45" in cells 1 and 2),
+    // and left of them "+" (cell -1), "t" (cell -2: segments d, e, f, g) and the turns ("1", cell -3).
+    const std::string keys = "[[object.keys]]\ntime = 0\naxis = [1, 0, 0]\nangle = 0\n"
+                             "[[object.keys]]\ntime = 1\naxis = [1, 0, 0]\nangle = 405\n";
+    const auto s = parseScene(cube("show = [\"axis\"]\n", keys));
+    const double reach = std::sqrt(0.75), cell = 0.22 * reach, width = 0.72 * cell;
+    const double left = -2.2 * cell, bottom = 1.75 * reach;
+    const auto at = [&](const Image& image, int place, char segment, int r = 1) {
+        const double x0 = left + place * cell;
+        const double x = segment == 'a' || segment == 'g' ? x0 + width / 2 : segment == 'b' ? x0 + width : x0;
+        const double y = segment == 'a' ? bottom + 2 * width : segment == 'g' ? bottom + width : bottom + 1.5 * width;
+        return near(image, x, y, r, magenta) > 0;
+    };
+    const Image end = renderImage(s, 1.0);
+    CHECK_FALSE(at(end, 1, 'a', 0));  // "4": no top, an upper left
+    CHECK(at(end, 1, 'f'));
+    CHECK(at(end, 2, 'a'));           // "5": a top, no upper right
+    CHECK_FALSE(at(end, 2, 'b', 0));
+    CHECK_FALSE(at(end, 0, 'f', 0));  // no hundreds: 45, not 405
+    CHECK_FALSE(at(end, 0, 'a', 0));
+    CHECK(at(end, -1, 'g'));          // "+": its bar at the middle, no top
+    CHECK_FALSE(at(end, -1, 'a', 0));
+    CHECK(at(end, -2, 'f'));          // "t": an upper left and a middle, no top
+    CHECK(at(end, -2, 'g'));
+    CHECK_FALSE(at(end, -2, 'a', 0));
+    CHECK(at(end, -3, 'b'));          // "1": an upper right only
+    CHECK_FALSE(at(end, -3, 'a', 0));
+    CHECK_FALSE(at(end, -3, 'f', 0));
+    // Before the first whole turn the label is as it always was: 202.5° reads "202" (or "203"), no turns.
+    const Image half = renderImage(s, 0.5);
+    CHECK(at(half, 0, 'a'));          // "2": a top
+    CHECK_FALSE(at(half, 0, 'f', 0)); // and no upper left
+    CHECK_FALSE(at(half, -1, 'g', 0));
+    CHECK_FALSE(at(half, -2, 'f', 0));
+}
+
 TEST_CASE("the axis overlay shows the current segment's axis only") {
     // 90° about X, then 90° about the world's Y (q2 = R(Y, 90°)·q1).
     const std::string keys = "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
