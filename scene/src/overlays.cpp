@@ -152,6 +152,81 @@ void addTrail(Scene& scene, std::size_t i) {
     scene.objects.push_back(followingOverlay(shown, i, "trail marker", marker.finish()));
 }
 
+// The faint feature-edge wireframe a ghost of `o` is drawn with.
+std::shared_ptr<const Mesh> ghostWireframe(const Object& o) {
+    const double reach = reachOf(o);
+    const double scale = std::max({std::abs(o.scale.x), std::abs(o.scale.y), std::abs(o.scale.z), 1e-12});
+    OverlayMeshBuilder wire(Vec3(1.0));
+    for (const auto& [a, b] : detail::featureEdges(*o.mesh, kMaxGhostEdges)) wire.tube({a, b}, 0.015 * reach / scale, 4);
+    Mesh mesh = wire.finish();
+    mesh.hasVertexColors = false;  // the ghost's own colour
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
+
+// `o` held at time t: its rotation, position and scale as they are then,
+// no skin or morph motion and no overlays of its own.
+Object frozenAt(const Object& o, double t) {
+    Object f = o;
+    f.showAxes = f.showAxis = f.showTrail = f.showGhosts = false;
+    f.track = RotationTrack{};
+    f.track.rotation = evaluateRotation(o.track, t);
+    if (o.translationCurve) f.position = evaluateCurve(*o.translationCurve, t);
+    if (o.scaleCurve) f.scale = evaluateCurve(*o.scaleCurve, t);
+    f.translationCurve.reset();
+    f.scaleCurve.reset();
+    f.skin.reset();
+    f.weightsCurve.reset();
+    return f;
+}
+
+// A group has no mesh of its own: its ghosts are its descendants' meshes
+// as they all stand at each of the group's key poses, a copy of the
+// subtree held at that key's time. Objects [0, count) are the scene's own.
+void addGroupGhosts(Scene& scene, std::size_t i, std::size_t count) {
+    const Object shown = scene.objects[i];
+    const auto poses = keyPoses(shown.track);
+    if (poses.empty()) return;
+    const auto below = [&](std::size_t d) {
+        for (auto p = scene.objects[d].parent; p; p = scene.objects[*p].parent)
+            if (*p == i) return true;
+        return false;
+    };
+    std::vector<std::size_t> descendants;  // parents before children
+    for (const std::size_t d : scene.evaluationOrder)
+        if (d < count && below(d)) descendants.push_back(d);
+    bool anyMesh = false;
+    for (const std::size_t d : descendants) anyMesh = anyMesh || scene.objects[d].mesh;
+    if (!anyMesh) return;
+    const auto& bg = scene.output.background;
+    std::map<std::size_t, std::shared_ptr<const Mesh>> wireframes;
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        const double t = poses[k].first;
+        std::map<std::size_t, std::size_t> copyOf;
+        Object group = frozenAt(shown, t);
+        group.track.rotation = poses[k].second;
+        group.name = shown.name + " (ghost " + std::to_string(k) + ")";
+        group.overlayOf = i;
+        copyOf[i] = scene.objects.size();
+        scene.objects.push_back(std::move(group));
+        for (const std::size_t d : descendants) {
+            const Object& original = scene.objects[d];
+            Object ghost = frozenAt(original, t);
+            ghost.name = original.name + " (ghost " + std::to_string(k) + " of " + shown.name + ")";
+            ghost.parent = copyOf.at(*original.parent);
+            ghost.overlayOf = i;
+            if (original.mesh) {
+                auto& wire = wireframes[d];
+                if (!wire) wire = ghostWireframe(original);
+                ghost.mesh = wire;
+                ghost.meshName = "ghost";
+                ghost.color = 0.45 * original.color + 0.55 * Vec3(bg[0], bg[1], bg[2]);
+            }
+            copyOf[d] = scene.objects.size();
+            scene.objects.push_back(std::move(ghost));
+        }
+    }
+}
+
 void addGhosts(Scene& scene, std::size_t i, std::shared_ptr<const Mesh>& wireframeOf) {
     const Object shown = scene.objects[i];
     if (!shown.mesh) return;
@@ -501,7 +576,10 @@ void addOverlayObjects(Scene& scene) {
         }
         if (scene.objects[i].showTrail) addTrail(scene, i);
         std::shared_ptr<const Mesh> wireframe;
-        if (scene.objects[i].showGhosts) addGhosts(scene, i, wireframe);
+        if (scene.objects[i].showGhosts) {
+            if (scene.objects[i].mesh) addGhosts(scene, i, wireframe);
+            else addGroupGhosts(scene, i, n);
+        }
         // Every overlay's parent is an object before it.
         for (std::size_t k = before; k < scene.objects.size(); ++k) scene.evaluationOrder.push_back(k);
     }

@@ -204,6 +204,30 @@ TEST_CASE("ghosts are faint wireframes of the key poses") {
     CHECK(near(plain, -0.45, -0.45, 1, lit) == 0);
 }
 
+TEST_CASE("ghosts on a group are its descendants as they stand at each of the group's key poses") {
+    // A group turning 0° to 90° about Z carries a cube 0.5 across at (1, 0, 0): at t = 0 the cube is
+    // there and the second key's ghost is where R(Z, 90°) puts it, (0, 1, 0); at t = 1 the reverse.
+    const std::string scene = std::string(kFront) +
+                              "[[object]]\nname = \"g\"\nshow = [\"ghosts\"]\n"
+                              "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                              "[[object.keys]]\ntime = 1\naxis = [0, 0, 1]\nangle = 90\n"
+                              "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.25\nparent = \"g\"\nposition = [1, 0, 0]\n"
+                              "color = [0.6, 0.6, 0.6]\n";
+    const auto s = parseScene(scene);
+    const Image start = renderImage(s, 0.0), end = renderImage(s, 1.0);
+    // The ghost's square edge, 0.25 from its centre; the live cube covers its own centre.
+    CHECK(near(start, 0.25, 1.0, 1, lit) > 0);
+    CHECK(near(start, -0.25, 1.0, 1, lit) > 0);
+    CHECK(near(start, 0, 1.0, 0, lit) == 0);  // a wireframe: its middle is background
+    CHECK(near(end, 1.25, 0, 1, lit) > 0);
+    CHECK(near(end, 1.0, 0.25, 1, lit) > 0);
+    CHECK(near(end, 1.0, 0, 0, lit) == 0);
+    // Without ghosts nothing is drawn where the other key puts the cube.
+    auto plain = scene;
+    plain.replace(plain.find("show = [\"ghosts\"]\n"), std::string("show = [\"ghosts\"]\n").size(), "");
+    CHECK(near(renderImage(parseScene(plain), 0.0), 0, 1.0, 3, lit) == 0);
+}
+
 TEST_CASE("a trail point that is not three numbers is an error at its place") {
     const auto errorOf = [](const std::string& trail) {
         auto r = versor::scene::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"trail\"]\ntrail = " + trail + "\n",
