@@ -2,6 +2,7 @@
 // every cycle of a loop, the angle and the speed.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene_test_support.hpp"
@@ -85,4 +86,34 @@ TEST_CASE("angle and speed: a steady turn, a step's jump, and nothing for a stat
     CHECK(flat.events.empty());
     for (double a : flat.angleDegrees) CHECK(a == 0.0);
     for (double v : flat.speedDegrees) CHECK(v == 0.0);
+}
+
+TEST_CASE("keeping extremes: at most the points asked for, each run's least and greatest kept, events between the right times") {
+    // 5001 frames at 10 fps (500 s): the step segment leaving the key at 0.4 s holds 40° and jumps
+    // to 100° at the key at 1 s, between the frames at 0.9 s and 1.0 s.
+    const auto s = loadValid(track("hold", 5001));
+    const auto dense = sampleRotation(s, 0, plotTimes(s, 100000));
+    REQUIRE(dense.times.size() == 5001);
+    const auto kept = versor::pictures::keepExtremes(dense, 2000);
+    CHECK(kept.times.size() == 2000);
+    CHECK(kept.times.front() == dense.times.front());
+    CHECK(kept.times.back() == dense.times.back());
+    const auto most = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
+    const auto least = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+    CHECK(most(kept.angleDegrees) == most(dense.angleDegrees));
+    CHECK(least(kept.angleDegrees) == least(dense.angleDegrees));
+    CHECK(most(kept.speedDegrees) == most(dense.speedDegrees));
+    CHECK(most(kept.angleDegrees) == doctest::Approx(100));
+    REQUIRE(dense.events.size() == kept.events.size());
+    bool jumped = false;
+    for (const auto& e : kept.events) {
+        if (e.kind != versor::pictures::SeriesEvent::Kind::Jump) continue;
+        jumped = true;
+        CHECK(kept.times[e.sample - 1] <= 0.9 + 1e-12);
+        CHECK(kept.times[e.sample] >= 1.0 - 1e-12);
+        CHECK(e.degrees == doctest::Approx(60));
+    }
+    CHECK(jumped);
+    // Fewer samples than asked for: the series as it was.
+    CHECK(versor::pictures::keepExtremes(dense, 10000).times == dense.times);
 }
