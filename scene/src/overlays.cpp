@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
+#include <optional>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -30,6 +32,8 @@ constexpr std::size_t kMaxGhosts = 12;
 constexpr std::size_t kMaxGhostEdges = 1024;
 constexpr std::size_t kMaxAxisSegments = 64;
 constexpr std::size_t kMaxSpinTurns = 200;
+// A long track's axis follows every frame up to this many (an hour at 60 fps is 216,000).
+constexpr std::size_t kMaxFrameAxisSamples = 500'000;
 constexpr double kArcPieceRadians = 7.5 * std::numbers::pi / 180;
 constexpr int kArcPieces = 48;  // a whole turn
 
@@ -473,8 +477,69 @@ void addAngleLabel(Scene& scene, std::size_t i, const Object& shown, const Label
     scene.objects.push_back(parentFrameOverlay(shown, i, "angle label", sign.finish()));
 }
 
+// The axis of a track with more keys than kMaxAxisSegments + 1 (a data
+// file's samples, a long glTF channel), taken from the frames drawn: at
+// frame j, the axis of q(t_j) q̄(t_(j−1)), the motion since the frame
+// before (frame 0 shows frame 1's). One arrow turned to it frame by frame
+// (a step track), so it follows the data however long the scene is. The
+// label shows the angle turned along the frames since the first, in whole
+// turns and degrees; no arc is drawn (a frame's step sweeps too little).
+void addFrameAxis(Scene& scene, std::size_t i, const Object& shown, const glm::dmat4& parentWorld) {
+    const RotationTrack& track = shown.track;
+    const std::int64_t frames = std::max<std::int64_t>(scene.output.frameCount, 1);
+    const std::int64_t n = std::min<std::int64_t>(frames, std::int64_t(kMaxFrameAxisSamples));
+    if (n < 2) return;
+    auto turned = std::make_shared<SampledRotations>();
+    turned->interp = Interpolation::Step;
+    turned->file = "the axis overlay";
+    std::vector<std::pair<double, long>> degrees;
+    Quatd before = evaluateRotation(track, scene.output.timeOfFrame(0));
+    std::optional<Vec3> axis;
+    std::vector<std::optional<Vec3>> axes;
+    double swept = 0;
+    for (std::int64_t j = 0; j < n; ++j) {
+        const double t = scene.output.timeOfFrame(n == frames ? j : j * (frames - 1) / (n - 1));
+        const Quatd now = evaluateRotation(track, t);
+        Quatd relative = now * conjugate(before);
+        if (relative.w() < 0) relative = -relative;  // the shorter way
+        const double sine = glm::length(relative.vector());
+        if (sine > 1e-12) axis = relative.vector() / sine;
+        swept += 2 * std::atan2(sine, relative.w());
+        turned->times.push_back(t);
+        axes.push_back(axis);
+        degrees.emplace_back(t, std::max(0L, std::lround(swept * 180 / std::numbers::pi)));
+        before = now;
+    }
+    // Frames before the first that turns show the first axis; a track that never turns shows none.
+    std::optional<Vec3> first;
+    for (const auto& a : axes)
+        if (a && !first) first = a;
+    if (!first) return;
+    for (auto& a : axes) {
+        if (!a) a = first;
+        first = a;
+        // The rotation taking the arrow's +X onto the axis, the shorter way.
+        const Vec3 x{1, 0, 0};
+        const double c = glm::dot(x, *a);
+        const Quatd q = c < -1 + 1e-12 ? Quatd::fromWxyz(0, 0, 1, 0)
+                                       : *normalized(Quatd::fromWxyz(1 + c, 0, -a->z, a->y));  // (1 + x·a, x × a)
+        turned->rotations.push_back(q);
+    }
+    const double reach = reachOf(shown);
+    OverlayMeshBuilder line(kAxisColor);
+    const Vec3 x{1, 0, 0};
+    line.tube({-1.45 * reach * x, 1.3 * reach * x}, 0.03 * reach);
+    line.cone(1.3 * reach * x, 1.6 * reach * x, 0.08 * reach);
+    Object o = parentFrameOverlay(shown, i, "axis", line.finish());
+    o.position = shown.position + shown.pivot;
+    o.track.samples = std::move(turned);
+    scene.objects.push_back(std::move(o));
+    addAngleLabel(scene, i, shown, labelFrame(scene, shown, parentWorld, reach), degrees);
+}
+
 void addAxis(Scene& scene, std::size_t i, const glm::dmat4& parentWorld) {
     const Object shown = scene.objects[i];
+    if (!shown.track.spin && shown.track.keyCount() > kMaxAxisSegments + 1) return addFrameAxis(scene, i, shown, parentWorld);
     const double reach = reachOf(shown);
     const Vec3 centre = shown.position + shown.pivot;  // where the rotation turns about, in the parent's frame
     const Vec3 point = shown.trailPoint.value_or(defaultTrailPoint(shown));

@@ -3,13 +3,19 @@
 // (x, y) at pixel (64 + 32x - 0.5, 64 - 32y - 0.5)), and absent without
 // `show`; bad input at its place.
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
 #include <functional>
 #include <numbers>
 
 #include "render_test_support.hpp"
+#include "test_files.hpp"
 
 using namespace versor::test;
 using versor::render::Image;
+using versor::Quatd;
+namespace fs = std::filesystem;
 
 namespace {
 // Black, so no colour of the overlays is the background's.
@@ -175,6 +181,36 @@ TEST_CASE("the axis overlay shows the current segment's axis only") {
     CHECK(near(first, 0, 0.8, 1, magenta) == 0);
     CHECK(near(second, 0, 0.8, 1, magenta) > 2);  // now vertical
     CHECK(near(second, 0.8, 0, 1, magenta) == 0);
+}
+
+TEST_CASE("on a long log the axis overlay follows the frames: each frame shows the axis of the motion since the one before") {
+    // 300 samples at 10 Hz, one a frame: sample k+1 = R(a_k, 10°) · sample k, turning about the world's
+    // X when k is even and its Y when k is odd. Frame f shows the axis of step f-1: X at frame 21, Y at
+    // frame 22 (the scene's 4 s). (Keys chosen evenly over the log, 64 segments of about 4.7 steps, give a blend of both.)
+    const fs::path dir = scratchDirectory("axis-long-log");
+    std::string csv = "qw,qx,qy,qz\n";
+    Quatd q = Quatd::fromWxyz(1, 0, 0, 0);
+    const double half = 5 * std::numbers::pi / 180;
+    for (int k = 0; k < 300; ++k) {
+        char row[160];
+        std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g\n", q.w(), q.x(), q.y(), q.z());
+        csv += row;
+        const Quatd step = k % 2 == 0 ? Quatd::fromWxyz(std::cos(half), std::sin(half), 0, 0)
+                                      : Quatd::fromWxyz(std::cos(half), 0, std::sin(half), 0);
+        q = step * q;
+    }
+    std::ofstream(dir / "log.csv", std::ios::binary) << csv;
+    const std::string text = std::string(kFront) +
+                             "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.5\ncolor = [0.6, 0.6, 0.6]\nshow = [\"axis\"]\n"
+                             "keys = { file = \"log.csv\", rate = 10, wxyz = [\"qw\", \"qx\", \"qy\", \"qz\"] }\n";
+    auto loaded = versor::scene::loadSceneText(text, (dir / "s.toml").string(), dir.string());
+    loaded.diagnostics.print(std::cerr);
+    REQUIRE(loaded.scene);
+    const Image x = renderImage(*loaded.scene, 2.1), y = renderImage(*loaded.scene, 2.2);
+    CHECK(near(x, 0.8, 0, 1, magenta) > 2);  // along X
+    CHECK(near(x, 0, 0.8, 1, magenta) == 0);
+    CHECK(near(y, 0, 0.8, 1, magenta) > 2);  // along Y
+    CHECK(near(y, 0.8, 0, 1, magenta) == 0);
 }
 
 TEST_CASE("ghosts are faint wireframes of the key poses") {
