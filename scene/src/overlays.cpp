@@ -1,8 +1,12 @@
 #include "overlays.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
+#include <optional>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -28,6 +32,8 @@ constexpr std::size_t kMaxGhosts = 12;
 constexpr std::size_t kMaxGhostEdges = 1024;
 constexpr std::size_t kMaxAxisSegments = 64;
 constexpr std::size_t kMaxSpinTurns = 200;
+// A long track's axis follows every frame up to this many (an hour at 60 fps is 216,000).
+constexpr std::size_t kMaxFrameAxisSamples = 500'000;
 constexpr double kArcPieceRadians = 7.5 * std::numbers::pi / 180;
 constexpr int kArcPieces = 48;  // a whole turn
 
@@ -148,6 +154,81 @@ void addTrail(Scene& scene, std::size_t i) {
     OverlayMeshBuilder marker(kMarkerColor);
     marker.sphere(point, 0.08 * reach / scale);
     scene.objects.push_back(followingOverlay(shown, i, "trail marker", marker.finish()));
+}
+
+// The faint feature-edge wireframe a ghost of `o` is drawn with.
+std::shared_ptr<const Mesh> ghostWireframe(const Object& o) {
+    const double reach = reachOf(o);
+    const double scale = std::max({std::abs(o.scale.x), std::abs(o.scale.y), std::abs(o.scale.z), 1e-12});
+    OverlayMeshBuilder wire(Vec3(1.0));
+    for (const auto& [a, b] : detail::featureEdges(*o.mesh, kMaxGhostEdges)) wire.tube({a, b}, 0.015 * reach / scale, 4);
+    Mesh mesh = wire.finish();
+    mesh.hasVertexColors = false;  // the ghost's own colour
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
+
+// `o` held at time t: its rotation, position and scale as they are then,
+// no skin or morph motion and no overlays of its own.
+Object frozenAt(const Object& o, double t) {
+    Object f = o;
+    f.showAxes = f.showAxis = f.showTrail = f.showGhosts = false;
+    f.track = RotationTrack{};
+    f.track.rotation = evaluateRotation(o.track, t);
+    if (o.translationCurve) f.position = evaluateCurve(*o.translationCurve, t);
+    if (o.scaleCurve) f.scale = evaluateCurve(*o.scaleCurve, t);
+    f.translationCurve.reset();
+    f.scaleCurve.reset();
+    f.skin.reset();
+    f.weightsCurve.reset();
+    return f;
+}
+
+// A group has no mesh of its own: its ghosts are its descendants' meshes
+// as they all stand at each of the group's key poses, a copy of the
+// subtree held at that key's time. Objects [0, count) are the scene's own.
+void addGroupGhosts(Scene& scene, std::size_t i, std::size_t count) {
+    const Object shown = scene.objects[i];
+    const auto poses = keyPoses(shown.track);
+    if (poses.empty()) return;
+    const auto below = [&](std::size_t d) {
+        for (auto p = scene.objects[d].parent; p; p = scene.objects[*p].parent)
+            if (*p == i) return true;
+        return false;
+    };
+    std::vector<std::size_t> descendants;  // parents before children
+    for (const std::size_t d : scene.evaluationOrder)
+        if (d < count && below(d)) descendants.push_back(d);
+    bool anyMesh = false;
+    for (const std::size_t d : descendants) anyMesh = anyMesh || scene.objects[d].mesh;
+    if (!anyMesh) return;
+    const auto& bg = scene.output.background;
+    std::map<std::size_t, std::shared_ptr<const Mesh>> wireframes;
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        const double t = poses[k].first;
+        std::map<std::size_t, std::size_t> copyOf;
+        Object group = frozenAt(shown, t);
+        group.track.rotation = poses[k].second;
+        group.name = shown.name + " (ghost " + std::to_string(k) + ")";
+        group.overlayOf = i;
+        copyOf[i] = scene.objects.size();
+        scene.objects.push_back(std::move(group));
+        for (const std::size_t d : descendants) {
+            const Object& original = scene.objects[d];
+            Object ghost = frozenAt(original, t);
+            ghost.name = original.name + " (ghost " + std::to_string(k) + " of " + shown.name + ")";
+            ghost.parent = copyOf.at(*original.parent);
+            ghost.overlayOf = i;
+            if (original.mesh) {
+                auto& wire = wireframes[d];
+                if (!wire) wire = ghostWireframe(original);
+                ghost.mesh = wire;
+                ghost.meshName = "ghost";
+                ghost.color = 0.45 * original.color + 0.55 * Vec3(bg[0], bg[1], bg[2]);
+            }
+            copyOf[d] = scene.objects.size();
+            scene.objects.push_back(std::move(ghost));
+        }
+    }
 }
 
 void addGhosts(Scene& scene, std::size_t i, std::shared_ptr<const Mesh>& wireframeOf) {
@@ -319,38 +400,72 @@ LabelFrame labelFrame(const Scene& scene, const Object& shown, const glm::dmat4&
     return f;
 }
 
-// The angle swept in the current segment, in whole degrees, as digit
-// objects: one per place (hundreds, tens, ones) and value, each shown while
-// the label has that digit there, and a degree sign shown throughout.
+// The glyphs of a label cell, as strokes in a cell 1 wide and 2 tall: a
+// seven-segment digit, "t" (segments d, e, f, g: the turns) or "+".
+std::vector<std::array<double, 4>> glyphStrokes(char glyph) {
+    std::vector<std::array<double, 4>> strokes;
+    if (glyph == '+') return {{0.1, 1, 0.9, 1}, {0.5, 0.6, 0.5, 1.4}};
+    const char* lit = glyph == 't' ? "defg" : kLit[glyph - '0'];
+    for (const char c : std::string(lit)) {
+        const double* seg = kSegments[c - 'a'];
+        strokes.push_back({seg[0], seg[1], seg[2], seg[3]});
+    }
+    return strokes;
+}
+
+// What each cell of the label shows for an angle of `degrees` (whole, from
+// 0): the angle modulo 360 right-aligned in cells 0 to 2, and, from the
+// first whole turn, the turns before it as "Nt+" in the cells left of 0
+// ("1t+ 45" for 405°; at most 999999 turns shown). Cell 3 holds the
+// degree sign throughout.
+std::map<int, char> labelCells(long degrees) {
+    std::map<int, char> cells;
+    const std::string angle = std::to_string(degrees % 360);
+    for (std::size_t k = 0; k < angle.size(); ++k) cells[3 - int(angle.size()) + int(k)] = angle[k];
+    const long turns = std::min(degrees / 360, 999999L);
+    if (turns == 0) return cells;
+    cells[-1] = '+';
+    cells[-2] = 't';
+    const std::string count = std::to_string(turns);
+    for (std::size_t k = 0; k < count.size(); ++k) cells[-2 - int(count.size()) + int(k)] = count[k];
+    return cells;
+}
+
+// The angle swept in the current segment, in whole degrees, as glyph
+// objects: one per cell and glyph, each shown while the label has that
+// glyph there, and a degree sign shown throughout.
 void addAngleLabel(Scene& scene, std::size_t i, const Object& shown, const LabelFrame& f,
-                   const std::vector<std::pair<double, int>>& degrees) {
+                   const std::vector<std::pair<double, long>>& degrees) {
     if (degrees.empty()) return;
     const double width = f.cell * 0.72, height = width * 2, thickness = 0.08 * f.cell;
     const auto cellOrigin = [&](int place) { return f.origin + double(place) * f.cell * f.right; };
-    for (int place = 0; place < 3; ++place)
-        for (int digit = 0; digit < 10; ++digit) {
-            std::vector<std::pair<double, double>> spans;
-            for (std::size_t k = 0; k < degrees.size(); ++k) {
-                const std::string text = std::to_string(degrees[k].second);
-                const int first = 3 - int(text.size());
-                const bool shows = place >= first && text[std::size_t(place - first)] - '0' == digit;
-                if (!shows) continue;
-                const double until = k + 1 < degrees.size() ? degrees[k + 1].first : kInfinity;
-                if (!spans.empty() && spans.back().second == degrees[k].first) spans.back().second = until;
-                else spans.emplace_back(degrees[k].first, until);
-            }
-            if (spans.empty()) continue;
-            OverlayMeshBuilder glyph(kAxisColor);
-            for (const char c : std::string(kLit[digit])) {
-                const double* seg = kSegments[c - 'a'];
-                const Vec3 o = cellOrigin(place);
-                glyph.tube({o + seg[0] * width * f.right + seg[1] * (height / 2) * f.up,
-                            o + seg[2] * width * f.right + seg[3] * (height / 2) * f.up}, thickness, 4);
-            }
-            Object label = parentFrameOverlay(shown, i, "angle label", glyph.finish());
-            label.scaleCurve = visibleDuring(spans);
-            scene.objects.push_back(std::move(label));
+    // Each (cell, glyph)'s spans of time, in cell and glyph order.
+    std::map<std::pair<int, char>, std::vector<std::pair<double, double>>> shows;
+    for (std::size_t k = 0; k < degrees.size(); ++k) {
+        const double until = k + 1 < degrees.size() ? degrees[k + 1].first : kInfinity;
+        for (const auto& [place, glyph] : labelCells(degrees[k].second)) {
+            auto& spans = shows[{place, glyph}];
+            if (!spans.empty() && spans.back().second == degrees[k].first) spans.back().second = until;
+            else spans.emplace_back(degrees[k].first, until);
         }
+    }
+    // Cells 0 to 2 and their digits first, as the label was built before turns were shown.
+    std::vector<std::pair<int, char>> order;
+    for (int place = 0; place < 3; ++place)
+        for (char digit = '0'; digit <= '9'; ++digit)
+            if (shows.count({place, digit})) order.emplace_back(place, digit);
+    for (const auto& [cell, spans] : shows)
+        if (cell.first < 0) order.push_back(cell);
+    for (const auto& cell : order) {
+        OverlayMeshBuilder glyph(kAxisColor);
+        const Vec3 o = cellOrigin(cell.first);
+        for (const auto& seg : glyphStrokes(cell.second))
+            glyph.tube({o + seg[0] * width * f.right + seg[1] * (height / 2) * f.up,
+                        o + seg[2] * width * f.right + seg[3] * (height / 2) * f.up}, thickness, 4);
+        Object label = parentFrameOverlay(shown, i, "angle label", glyph.finish());
+        label.scaleCurve = visibleDuring(shows.at(cell));
+        scene.objects.push_back(std::move(label));
+    }
     OverlayMeshBuilder sign(kAxisColor);
     std::vector<Vec3> ring;
     const Vec3 c = cellOrigin(3) + 0.25 * width * f.right + (height - 0.2 * width) * f.up;
@@ -362,23 +477,85 @@ void addAngleLabel(Scene& scene, std::size_t i, const Object& shown, const Label
     scene.objects.push_back(parentFrameOverlay(shown, i, "angle label", sign.finish()));
 }
 
+// The axis of a track with more keys than kMaxAxisSegments + 1 (a data
+// file's samples, a long glTF channel), taken from the frames drawn: at
+// frame j, the axis of q(t_j) q̄(t_(j−1)), the motion since the frame
+// before (frame 0 shows frame 1's). One arrow turned to it frame by frame
+// (a step track), so it follows the data however long the scene is. The
+// label shows the angle turned along the frames since the first, in whole
+// turns and degrees; no arc is drawn (a frame's step sweeps too little).
+void addFrameAxis(Scene& scene, std::size_t i, const Object& shown, const glm::dmat4& parentWorld) {
+    const RotationTrack& track = shown.track;
+    const std::int64_t frames = std::max<std::int64_t>(scene.output.frameCount, 1);
+    const std::int64_t n = std::min<std::int64_t>(frames, std::int64_t(kMaxFrameAxisSamples));
+    if (n < 2) return;
+    auto turned = std::make_shared<SampledRotations>();
+    turned->interp = Interpolation::Step;
+    turned->file = "the axis overlay";
+    std::vector<std::pair<double, long>> degrees;
+    Quatd before = evaluateRotation(track, scene.output.timeOfFrame(0));
+    std::optional<Vec3> axis;
+    std::vector<std::optional<Vec3>> axes;
+    double swept = 0;
+    for (std::int64_t j = 0; j < n; ++j) {
+        const double t = scene.output.timeOfFrame(n == frames ? j : j * (frames - 1) / (n - 1));
+        const Quatd now = evaluateRotation(track, t);
+        Quatd relative = now * conjugate(before);
+        if (relative.w() < 0) relative = -relative;  // the shorter way
+        const double sine = glm::length(relative.vector());
+        if (sine > 1e-12) axis = relative.vector() / sine;
+        swept += 2 * std::atan2(sine, relative.w());
+        turned->times.push_back(t);
+        axes.push_back(axis);
+        degrees.emplace_back(t, std::max(0L, std::lround(swept * 180 / std::numbers::pi)));
+        before = now;
+    }
+    // Frames before the first that turns show the first axis; a track that never turns shows none.
+    std::optional<Vec3> first;
+    for (const auto& a : axes)
+        if (a && !first) first = a;
+    if (!first) return;
+    for (auto& a : axes) {
+        if (!a) a = first;
+        first = a;
+        // The rotation taking the arrow's +X onto the axis, the shorter way.
+        const Vec3 x{1, 0, 0};
+        const double c = glm::dot(x, *a);
+        const Quatd q = c < -1 + 1e-12 ? Quatd::fromWxyz(0, 0, 1, 0)
+                                       : *normalized(Quatd::fromWxyz(1 + c, 0, -a->z, a->y));  // (1 + x·a, x × a)
+        turned->rotations.push_back(q);
+    }
+    const double reach = reachOf(shown);
+    OverlayMeshBuilder line(kAxisColor);
+    const Vec3 x{1, 0, 0};
+    line.tube({-1.45 * reach * x, 1.3 * reach * x}, 0.03 * reach);
+    line.cone(1.3 * reach * x, 1.6 * reach * x, 0.08 * reach);
+    Object o = parentFrameOverlay(shown, i, "axis", line.finish());
+    o.position = shown.position + shown.pivot;
+    o.track.samples = std::move(turned);
+    scene.objects.push_back(std::move(o));
+    addAngleLabel(scene, i, shown, labelFrame(scene, shown, parentWorld, reach), degrees);
+}
+
 void addAxis(Scene& scene, std::size_t i, const glm::dmat4& parentWorld) {
     const Object shown = scene.objects[i];
+    if (!shown.track.spin && shown.track.keyCount() > kMaxAxisSegments + 1) return addFrameAxis(scene, i, shown, parentWorld);
     const double reach = reachOf(shown);
     const Vec3 centre = shown.position + shown.pivot;  // where the rotation turns about, in the parent's frame
     const Vec3 point = shown.trailPoint.value_or(defaultTrailPoint(shown));
     bool arcs = true;
     const std::vector<Motion> motions = shown.track.spin ? spinMotions(scene, *shown.track.spin, arcs) : keyMotions(scene, shown);
     // The label's value at each sample time: the current segment's swept
-    // angle (a spin: within the current turn), 0 before the first key.
-    std::vector<std::pair<double, int>> degrees;
-    const auto whole = [](double radians) { return int(std::clamp(std::lround(radians * 180 / std::numbers::pi), 0L, 999L)); };
+    // angle (a spin: since time 0), 0 before the first key; labelCells
+    // writes it as whole turns and the angle modulo 360.
+    std::vector<std::pair<double, long>> degrees;
+    const auto whole = [](double radians) { return std::max(0L, std::lround(radians * 180 / std::numbers::pi)); };
     if (shown.track.spin) {
         const double speed = std::abs(shown.track.spin->speed);
-        for (const double t : sampleTimes(scene)) degrees.emplace_back(t, whole(std::fmod(speed * std::max(t, 0.0), 2 * std::numbers::pi)));
+        for (const double t : sampleTimes(scene)) degrees.emplace_back(t, whole(speed * std::max(t, 0.0)));
     } else {
         for (const double t : sampleTimes(scene)) {
-            int value = 0;
+            long value = 0;
             for (const Motion& m : motions)
                 for (const auto& [when, angle] : m.swept)
                     if (when == t) value = whole(angle);
@@ -464,7 +641,10 @@ void addOverlayObjects(Scene& scene) {
         }
         if (scene.objects[i].showTrail) addTrail(scene, i);
         std::shared_ptr<const Mesh> wireframe;
-        if (scene.objects[i].showGhosts) addGhosts(scene, i, wireframe);
+        if (scene.objects[i].showGhosts) {
+            if (scene.objects[i].mesh) addGhosts(scene, i, wireframe);
+            else addGroupGhosts(scene, i, n);
+        }
         // Every overlay's parent is an object before it.
         for (std::size_t k = before; k < scene.objects.size(); ++k) scene.evaluationOrder.push_back(k);
     }

@@ -3,13 +3,19 @@
 // (x, y) at pixel (64 + 32x - 0.5, 64 - 32y - 0.5)), and absent without
 // `show`; bad input at its place.
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
 #include <functional>
 #include <numbers>
 
 #include "render_test_support.hpp"
+#include "test_files.hpp"
 
 using namespace versor::test;
 using versor::render::Image;
+using versor::Quatd;
+namespace fs = std::filesystem;
 
 namespace {
 // Black, so no colour of the overlays is the background's.
@@ -126,6 +132,44 @@ TEST_CASE("the axis overlay's label shows the angle swept, in seven-segment digi
     CHECK_FALSE(at(end, 0, 'a', 0));  // no hundreds
 }
 
+TEST_CASE("the axis overlay's label counts whole turns: 405 degrees reads 1t+45, not 405 or 999") {
+    // One segment from 0 to 405° about X, written as angles (a multi-turn segment): 405° swept by t = 1 (linear, so
+    // 202.5° at t = 0.5). The label is the angle modulo 360 in cells 0 to 2 ("45" in cells 1 and 2),
+    // and left of them "+" (cell -1), "t" (cell -2: segments d, e, f, g) and the turns ("1", cell -3).
+    const std::string keys = "[[object.keys]]\ntime = 0\naxis = [1, 0, 0]\nangle = 0\n"
+                             "[[object.keys]]\ntime = 1\naxis = [1, 0, 0]\nangle = 405\n";
+    const auto s = parseScene(cube("show = [\"axis\"]\n", keys));
+    const double reach = std::sqrt(0.75), cell = 0.22 * reach, width = 0.72 * cell;
+    const double left = -2.2 * cell, bottom = 1.75 * reach;
+    const auto at = [&](const Image& image, int place, char segment, int r = 1) {
+        const double x0 = left + place * cell;
+        const double x = segment == 'a' || segment == 'g' ? x0 + width / 2 : segment == 'b' ? x0 + width : x0;
+        const double y = segment == 'a' ? bottom + 2 * width : segment == 'g' ? bottom + width : bottom + 1.5 * width;
+        return near(image, x, y, r, magenta) > 0;
+    };
+    const Image end = renderImage(s, 1.0);
+    CHECK_FALSE(at(end, 1, 'a', 0));  // "4": no top, an upper left
+    CHECK(at(end, 1, 'f'));
+    CHECK(at(end, 2, 'a'));           // "5": a top, no upper right
+    CHECK_FALSE(at(end, 2, 'b', 0));
+    CHECK_FALSE(at(end, 0, 'f', 0));  // no hundreds: 45, not 405
+    CHECK_FALSE(at(end, 0, 'a', 0));
+    CHECK(at(end, -1, 'g'));          // "+": its bar at the middle, no top
+    CHECK_FALSE(at(end, -1, 'a', 0));
+    CHECK(at(end, -2, 'f'));          // "t": an upper left and a middle, no top
+    CHECK(at(end, -2, 'g'));
+    CHECK_FALSE(at(end, -2, 'a', 0));
+    CHECK(at(end, -3, 'b'));          // "1": an upper right only
+    CHECK_FALSE(at(end, -3, 'a', 0));
+    CHECK_FALSE(at(end, -3, 'f', 0));
+    // Before the first whole turn the label is as it always was: 202.5° reads "202" (or "203"), no turns.
+    const Image half = renderImage(s, 0.5);
+    CHECK(at(half, 0, 'a'));          // "2": a top
+    CHECK_FALSE(at(half, 0, 'f', 0)); // and no upper left
+    CHECK_FALSE(at(half, -1, 'g', 0));
+    CHECK_FALSE(at(half, -2, 'f', 0));
+}
+
 TEST_CASE("the axis overlay shows the current segment's axis only") {
     // 90° about X, then 90° about the world's Y (q2 = R(Y, 90°)·q1).
     const std::string keys = "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
@@ -137,6 +181,36 @@ TEST_CASE("the axis overlay shows the current segment's axis only") {
     CHECK(near(first, 0, 0.8, 1, magenta) == 0);
     CHECK(near(second, 0, 0.8, 1, magenta) > 2);  // now vertical
     CHECK(near(second, 0.8, 0, 1, magenta) == 0);
+}
+
+TEST_CASE("on a long log the axis overlay follows the frames: each frame shows the axis of the motion since the one before") {
+    // 300 samples at 10 Hz, one a frame: sample k+1 = R(a_k, 10°) · sample k, turning about the world's
+    // X when k is even and its Y when k is odd. Frame f shows the axis of step f-1: X at frame 21, Y at
+    // frame 22 (the scene's 4 s). (Keys chosen evenly over the log, 64 segments of about 4.7 steps, give a blend of both.)
+    const fs::path dir = scratchDirectory("axis-long-log");
+    std::string csv = "qw,qx,qy,qz\n";
+    Quatd q = Quatd::fromWxyz(1, 0, 0, 0);
+    const double half = 5 * std::numbers::pi / 180;
+    for (int k = 0; k < 300; ++k) {
+        char row[160];
+        std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g\n", q.w(), q.x(), q.y(), q.z());
+        csv += row;
+        const Quatd step = k % 2 == 0 ? Quatd::fromWxyz(std::cos(half), std::sin(half), 0, 0)
+                                      : Quatd::fromWxyz(std::cos(half), 0, std::sin(half), 0);
+        q = step * q;
+    }
+    std::ofstream(dir / "log.csv", std::ios::binary) << csv;
+    const std::string text = std::string(kFront) +
+                             "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.5\ncolor = [0.6, 0.6, 0.6]\nshow = [\"axis\"]\n"
+                             "keys = { file = \"log.csv\", rate = 10, wxyz = [\"qw\", \"qx\", \"qy\", \"qz\"] }\n";
+    auto loaded = versor::scene::loadSceneText(text, (dir / "s.toml").string(), dir.string());
+    loaded.diagnostics.print(std::cerr);
+    REQUIRE(loaded.scene);
+    const Image x = renderImage(*loaded.scene, 2.1), y = renderImage(*loaded.scene, 2.2);
+    CHECK(near(x, 0.8, 0, 1, magenta) > 2);  // along X
+    CHECK(near(x, 0, 0.8, 1, magenta) == 0);
+    CHECK(near(y, 0, 0.8, 1, magenta) > 2);  // along Y
+    CHECK(near(y, 0.8, 0, 1, magenta) == 0);
 }
 
 TEST_CASE("ghosts are faint wireframes of the key poses") {
@@ -164,6 +238,30 @@ TEST_CASE("ghosts are faint wireframes of the key poses") {
     const Image plain = renderImage(parseScene(cube("", keys)), 1.0);
     CHECK(near(plain, 0.45, 0.45, 1, lit) == 0);
     CHECK(near(plain, -0.45, -0.45, 1, lit) == 0);
+}
+
+TEST_CASE("ghosts on a group are its descendants as they stand at each of the group's key poses") {
+    // A group turning 0° to 90° about Z carries a cube 0.5 across at (1, 0, 0): at t = 0 the cube is
+    // there and the second key's ghost is where R(Z, 90°) puts it, (0, 1, 0); at t = 1 the reverse.
+    const std::string scene = std::string(kFront) +
+                              "[[object]]\nname = \"g\"\nshow = [\"ghosts\"]\n"
+                              "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
+                              "[[object.keys]]\ntime = 1\naxis = [0, 0, 1]\nangle = 90\n"
+                              "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.25\nparent = \"g\"\nposition = [1, 0, 0]\n"
+                              "color = [0.6, 0.6, 0.6]\n";
+    const auto s = parseScene(scene);
+    const Image start = renderImage(s, 0.0), end = renderImage(s, 1.0);
+    // The ghost's square edge, 0.25 from its centre; the live cube covers its own centre.
+    CHECK(near(start, 0.25, 1.0, 1, lit) > 0);
+    CHECK(near(start, -0.25, 1.0, 1, lit) > 0);
+    CHECK(near(start, 0, 1.0, 0, lit) == 0);  // a wireframe: its middle is background
+    CHECK(near(end, 1.25, 0, 1, lit) > 0);
+    CHECK(near(end, 1.0, 0.25, 1, lit) > 0);
+    CHECK(near(end, 1.0, 0, 0, lit) == 0);
+    // Without ghosts nothing is drawn where the other key puts the cube.
+    auto plain = scene;
+    plain.replace(plain.find("show = [\"ghosts\"]\n"), std::string("show = [\"ghosts\"]\n").size(), "");
+    CHECK(near(renderImage(parseScene(plain), 0.0), 0, 1.0, 3, lit) == 0);
 }
 
 TEST_CASE("a trail point that is not three numbers is an error at its place") {
