@@ -1,4 +1,5 @@
 // versor render SCENE | --demo: the main job.
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -7,6 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "backend_option.hpp"
 #include "commands.hpp"
@@ -33,7 +36,7 @@ extern "C" void requestStop(int) { gStop = true; }
 struct Options {
     std::string scene, output, frames, frame, shard, size, pattern = "frame_####.png", pngFilter = "none", backend, preview;
     int samples = 0, jobs = 0, contexts = 0, pngCompression = render::EncodeOptions{}.pngCompression;
-    bool demo = false, resume = false, quiet = false, timings = false;
+    bool demo = false, resume = false, clean = false, quiet = false, timings = false;
     SceneInputOptions input;
 };
 
@@ -168,6 +171,38 @@ int run(const Options& o) {
         return kSystemFailure;
     }
 
+    // Frames of the pattern beyond this scene's last, left by a longer
+    // render: refused unless --clean removes them, since they are files this
+    // render did not draw (docs/scale-out.md, "A shorter render").
+    {
+        const auto tail = render::framesBeyond(request.outputDirectory, *pattern, s.output.frameCount, ec);
+        if (ec) {
+            std::cerr << "versor render: error: cannot list " << scene::printable(request.outputDirectory, 4096) << ": " << ec.message() << "\n";
+            return kSystemFailure;
+        }
+        if (!tail.empty() && !o.clean) {
+            std::string names;
+            for (std::size_t i = 0; i < std::min<std::size_t>(tail.size(), 3); ++i) names += (i ? ", " : "") + tail[i].second;
+            if (tail.size() > 3) names += ", ... " + tail.back().second;
+            return badInput("the output folder " + scene::printable(request.outputDirectory, 4096) + " holds " + std::to_string(tail.size()) +
+                            (tail.size() == 1 ? " frame" : " frames") + " of --pattern " + scene::printable(o.pattern, 200) +
+                            " beyond this scene's " + std::to_string(s.output.frameCount) + " (frames 0 to " +
+                            std::to_string(s.output.frameCount - 1) + "), left by a longer render: " + scene::printable(names, 4096) +
+                            ". They would play after this render's frames; remove them, or run again with --clean to remove them");
+        }
+        for (const auto& [frame, name] : tail) {
+            std::error_code removeError;
+            std::filesystem::remove(std::filesystem::path(request.outputDirectory) / name, removeError);
+            if (removeError) {
+                std::cerr << "versor render: error: --clean: cannot remove " << scene::printable(name, 300) << ": " << removeError.message() << "\n";
+                return kSystemFailure;
+            }
+        }
+        if (!tail.empty() && !o.quiet)
+            std::printf("removed %zu %s beyond the scene's %lld (--clean)\n", tail.size(), tail.size() == 1 ? "frame" : "frames",
+                        static_cast<long long>(s.output.frameCount));
+    }
+
     // The preview: a name something can write, and its encoder there, before any frame is drawn.
     std::unique_ptr<render::FrameSink> previewSink;
     std::optional<pictures::PreviewFormat> previewFormat;
@@ -224,10 +259,17 @@ int run(const Options& o) {
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         // The manifest lists what is on disk, an interrupted run's frames too.
-        render::Manifest manifest{o.demo ? std::string("<demo>") : o.scene, report.stamp.text(),
-                                  {request.size.width, request.size.height, request.size.samples, pattern->extension()},
-                                  report.channels, o.pattern, shard, scene::rangesOfFrames(*sequence),
-                                  scene::rangesOfFrames(request.frames), report.files};
+        render::Manifest manifest;
+        manifest.scene = o.demo ? std::string("<demo>") : o.scene;
+        manifest.stamp = report.stamp.text();
+        manifest.options = {request.size.width, request.size.height, request.size.samples, pattern->extension()};
+        manifest.channels = report.channels;
+        manifest.pattern = o.pattern;
+        manifest.frameCount = s.output.frameCount;
+        manifest.shard = shard;
+        manifest.sequence = scene::rangesOfFrames(*sequence);
+        manifest.frames = scene::rangesOfFrames(request.frames);
+        manifest.files = report.files;
         std::string ignored;  // an earlier manifest that cannot be read is simply replaced
         if (const auto earlier = render::readManifest(manifestPath, ignored)) render::mergeEarlier(*earlier, manifest);
         if (const auto problem = render::writeManifest(request.outputDirectory, manifest)) {
@@ -293,6 +335,9 @@ Command addRenderCommand(CLI::App& app) {
                     "GL contexts drawing at once, each on its own thread (default: 2 where 4 or more cores may be used, else 1)")
         ->check(CLI::Range(1, 8));
     cmd->add_flag("--resume", o->resume, "Skip frames whose files are already whole");
+    cmd->add_flag("--clean", o->clean,
+                  "Remove the frames of --pattern in the output folder numbered beyond the scene's last (a longer render's); "
+                  "without it a render refuses to start beside them");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
     cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline and the GL backend");
     addBackendOption(*cmd, o->backend);

@@ -11,6 +11,8 @@
 #include <map>
 #include <string_view>
 #include <thread>
+#include <utility>
+#include <vector>
 
 
 #include "commands.hpp"
@@ -67,8 +69,13 @@ int badInput(const std::string& message) {
 enum class Finding { Whole, Missing, Corrupt, Stale };
 
 struct FrameFinding {
+    FrameFinding() = default;
+    FrameFinding(Finding f, std::string d, std::size_t m = 0, std::vector<std::size_t> all = {})
+        : finding(f), detail(std::move(d)), manifest(m), matching(std::move(all)) {}
     Finding finding = Finding::Whole;
     std::string detail;
+    std::size_t manifest = 0;            ///< for a whole frame: the manifest whose record it is
+    std::vector<std::size_t> matching;   ///< for a whole frame: every manifest recording these bytes
 };
 
 // One manifest's entry for a frame.
@@ -143,23 +150,22 @@ int run(const Options& o) {
         }
     }
 
-    // The frames expected: --frames, or every frame of the renders the manifests record.
-    std::vector<std::int64_t> expected;
+    // The frames checked: --frames, or every frame of the renders the manifests record.
+    std::vector<std::int64_t> checked;
     if (!o.frames.empty()) {
         const auto frames = scene::selectFrameList(o.frames, scene ? scene->output.frameCount : scene::Limits::maxFrames, error);
         if (!frames) return badInput("--frames: " + error);
-        expected = *frames;
+        checked = *frames;
     } else {
         // Ranges are united, then expanded once: linear in the frames, however often the manifests repeat them.
         std::vector<scene::FrameRange> all;
         for (const render::Manifest& m : manifests) all.insert(all.end(), m.sequence.begin(), m.sequence.end());
         all = scene::uniteRanges(all, {});
-        expected = scene::framesOfRanges(all);
+        checked = scene::framesOfRanges(all);
     }
     std::map<std::int64_t, std::vector<Entry>> entries;
     for (std::size_t i = 0; i < manifests.size(); ++i)
         for (const render::FrameRecord& r : manifests[i].files) entries[r.frame].push_back({i, &r});
-    const std::string reference = commonStamp(manifests);
 
     const auto check = [&](std::int64_t f) -> FrameFinding {
         const std::string name = pattern->fileName(f);
@@ -178,8 +184,9 @@ int run(const Options& o) {
         const render::FrameOnDisk disk = render::inspectFrame(path.string());
         if (!disk.whole()) return {Finding::Corrupt, disk.problem};
         const Entry* match = nullptr;
+        std::vector<std::size_t> matching;
         for (const Entry& e : it->second)
-            if (e.record->hash == disk.hash && e.record->bytes == disk.bytes) match = &e;
+            if (e.record->hash == disk.hash && e.record->bytes == disk.bytes) match = &e, matching.push_back(e.manifest);
         if (!match) {
             const render::FrameRecord& recorded = *it->second.back().record;
             return {Finding::Corrupt, name + " is not the file its manifest records: " +
@@ -195,52 +202,95 @@ int run(const Options& o) {
                                           shape(m.options.width, m.options.height, channels)};
         if (!vouched.stamp || vouched.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
         if (vouched.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
-        if (scene) {
-            if (const auto why = render::staleReason(current[match->manifest], vouched.stamp)) return {Finding::Stale, *why};
-        } else if (m.stamp != reference) {
-            return {Finding::Stale, "from another render than the rest of the folder"};
-        }
-        return {};
+        // Whole; whether it is stale is asked once every frame is checked.
+        return {Finding::Whole, "", match->manifest, std::move(matching)};
     };
 
     // Frames are checked on every usable core: reading and hashing is bound by the disk, decoding by the CPU.
-    std::vector<FrameFinding> findings(expected.size());
+    std::vector<FrameFinding> findings(checked.size());
     const unsigned jobs = o.jobs > 0 ? unsigned(o.jobs) : usableCores();
     std::atomic<std::size_t> next{0};
     std::vector<std::thread> workers;
-    for (unsigned j = 0; j < std::min<std::size_t>(jobs, std::max<std::size_t>(expected.size(), 1)); ++j)
+    for (unsigned j = 0; j < std::min<std::size_t>(jobs, std::max<std::size_t>(checked.size(), 1)); ++j)
         workers.emplace_back([&] {
-            for (std::size_t i; (i = next++) < expected.size();) findings[i] = check(expected[i]);
+            for (std::size_t i; (i = next++) < checked.size();) findings[i] = check(checked[i]);
         });
     for (std::thread& t : workers) t.join();
+
+    const std::string reference = commonStamp(manifests);
+    std::size_t lead = 0;  // the first manifest of the reference render: the repair command's scene and options
+    while (manifests[lead].stamp != reference) ++lead;
+    // The scene's frame count: with --scene the scene's, else what the reference render recorded.
+    std::int64_t frameCount = scene ? scene->output.frameCount : 0;
+    if (!scene)
+        for (const render::Manifest& m : manifests)
+            if (m.stamp == reference) frameCount = std::max(frameCount, m.frameCount);
+
+    // The frames expected: those checked, within the scene's frames.
+    std::vector<std::int64_t> expected;
+    std::vector<FrameFinding> expectedFindings;
+    for (std::size_t i = 0; i < checked.size(); ++i) {
+        const std::int64_t f = checked[i];
+        if (frameCount > 0 && f >= frameCount) continue;
+        FrameFinding finding = std::move(findings[i]);
+        if (finding.finding == Finding::Whole) {
+            if (scene) {
+                if (const auto why = render::staleReason(current[finding.manifest], render::RenderStamp::parse(manifests[finding.manifest].stamp)))
+                    finding = {Finding::Stale, *why};
+            } else if (manifests[finding.manifest].stamp != reference) {
+                finding = {Finding::Stale, "from another render than the rest of the folder"};
+            }
+        }
+        expected.push_back(f);
+        expectedFindings.push_back(std::move(finding));
+    }
+    // Frames of the pattern beyond the scene's last: a longer render's, which a player would show after this one's.
+    std::vector<std::pair<std::int64_t, std::string>> beyond;
+    if (frameCount > 0) {
+        beyond = render::framesBeyond(o.folder, *pattern, frameCount, ec);
+        if (ec) {
+            std::cerr << "versor verify: error: cannot list " << shown(o.folder) << ": " << ec.message() << "\n";
+            return kSystemFailure;
+        }
+    }
 
     std::vector<std::int64_t> rerun;
     std::map<std::string, std::size_t> counts;  // "missing", "corrupt", "stale: scene changed"
     constexpr std::size_t kShown = 20;
     std::size_t shownLines = 0;
     for (std::size_t i = 0; i < expected.size(); ++i) {
-        const FrameFinding& f = findings[i];
+        const FrameFinding& f = expectedFindings[i];
         if (f.finding == Finding::Whole) continue;
         rerun.push_back(expected[i]);
         const char* kind = f.finding == Finding::Missing ? "missing" : f.finding == Finding::Corrupt ? "corrupt" : "stale";
         ++counts[f.finding == Finding::Stale ? std::string("stale: ") + f.detail : std::string(kind)];
         if (shownLines++ < kShown) std::cout << "frame " << expected[i] << ": " << kind << ": " << shown(f.detail) << "\n";
     }
+    const std::string scenesFrames = "the scene's " + std::to_string(frameCount) + (frameCount == 1 ? " frame" : " frames") +
+                                     " (0 to " + std::to_string(frameCount - 1) + ")";
+    for (const auto& [frame, name] : beyond)
+        if (shownLines++ < kShown)
+            std::cout << "frame " << frame << ": beyond: " << shown(name) << " is beyond " << scenesFrames
+                      << ", left by a longer render; a player would show it after the last frame\n";
     if (shownLines > kShown) std::cout << "... and " << shownLines - kShown << " more\n";
-    if (rerun.empty()) {
+    const std::string manifestCount = std::to_string(manifests.size()) + (manifests.size() == 1 ? " manifest" : " manifests");
+    if (rerun.empty() && beyond.empty()) {
         std::cout << "versor verify: " << expected.size() << " of " << expected.size() << " frames whole in " << shown(o.folder)
-                  << " (" << manifests.size() << (manifests.size() == 1 ? " manifest" : " manifests") << ")\n";
+                  << " (" << manifestCount << ")\n";
         return kSuccess;
     }
     std::cout << "versor verify: " << expected.size() - rerun.size() << " of " << expected.size() << " frames whole;";
     for (const auto& [what, n] : counts) std::cout << " " << n << " " << what << ";";
-    const render::Manifest& m = manifests.front();
+    if (!beyond.empty()) std::cout << " " << beyond.size() << " beyond " << scenesFrames << ";";
+    const render::Manifest& m = manifests[lead];
     const std::string sceneArgument =
         !o.scene.empty() ? pathWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : pathWord(shown(m.scene));
     // The pattern as --pattern=VALUE: a value that starts with '-' stays the option's value.
+    // --clean removes the frames beyond the scene's; --resume keeps every whole frame.
     std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << pathWord(shown(o.folder))
               << " --size " << m.options.width << "x" << m.options.height << " --samples " << m.options.samples
-              << " " << shellWord("--pattern=" + shown(m.pattern)) << " --resume --frames " << scene::frameListText(rerun) << "\n";
+              << " " << shellWord("--pattern=" + shown(m.pattern)) << " --resume" << (beyond.empty() ? "" : " --clean")
+              << (rerun.empty() ? "" : " --frames " + scene::frameListText(rerun)) << "\n";
     return kDiffer;
 }
 }  // namespace

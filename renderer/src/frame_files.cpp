@@ -70,6 +70,35 @@ std::string FramePattern::fileName(std::int64_t frame) const {
     return out;
 }
 
+std::optional<std::int64_t> FramePattern::frameOf(std::string_view name) const {
+    // The text before the first run of '#' is the name's; the number starts
+    // there, and is one of the digit strings from that point (a literal digit
+    // may follow the run), each tried by making its name again.
+    const std::size_t at = pattern_.find('#');
+    std::size_t run = 0;
+    while (at + run < pattern_.size() && pattern_[at + run] == '#') ++run;
+    if (name.size() < at + run || name.compare(0, at, pattern_, 0, at) != 0) return std::nullopt;
+    std::int64_t frame = 0;
+    for (std::size_t i = at; i < name.size() && i - at < 18 && std::isdigit(static_cast<unsigned char>(name[i])); ++i) {
+        frame = frame * 10 + (name[i] - '0');
+        if (i + 1 - at >= run && fileName(frame) == name) return frame;
+    }
+    return std::nullopt;
+}
+
+std::vector<std::pair<std::int64_t, std::string>> framesBeyond(const std::filesystem::path& folder, const FramePattern& pattern,
+                                                               std::int64_t frameCount, std::error_code& ec) {
+    std::vector<std::pair<std::int64_t, std::string>> tail;
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        const auto frame = pattern.frameOf(name);
+        std::error_code typeError;
+        if (frame && *frame >= frameCount && !it->is_directory(typeError)) tail.emplace_back(*frame, name);
+    }
+    std::sort(tail.begin(), tail.end());
+    return tail;
+}
+
 std::optional<std::string> writerProblem(const std::string& extension, bool alpha) {
     return imaging::imageLibrary().writerProblem(extension, alpha);
 }

@@ -76,7 +76,7 @@ bool isKnownField(std::size_t depth, const std::vector<std::string>& keys) {
         return std::find(names.begin(), names.end(), keys[depth]) != names.end();
     };
     if (depth == 1)
-        return among({"versor_manifest", "scene", "stamp", "options", "pattern", "shard", "sequence", "frames", "files"});
+        return among({"versor_manifest", "scene", "stamp", "options", "pattern", "frame_count", "shard", "sequence", "frames", "files"});
     if (depth == 2 && keys[1] == "options") return among({"width", "height", "samples", "format", "channels"});
     if (depth == 2 && keys[1] == "shard") return among({"index", "count"});
     if (depth == 3 && keys[1] == "files") return among({"frame", "file", "bytes", "hash"});
@@ -114,12 +114,15 @@ Manifest fromJson(const Json& root) {
     const auto pattern = FramePattern::parse(m.pattern, error);
     if (!pattern) wrong("pattern", error);
     if (pattern->extension() != m.options.format) wrong("options.format", "expected the pattern's extension " + pattern->extension());
+    if (root.contains("frame_count")) m.frameCount = integerAt(root, "frame_count", "", 1, scene::Limits::maxFrames);
     const Json& shard = field(root, "shard", "");
     if (!shard.is_object()) wrong("shard", "expected an object, found " + kindOf(shard));
     m.shard.count = std::size_t(integerAt(shard, "count", "shard.", 1, 1'000'000));
     m.shard.index = std::size_t(integerAt(shard, "index", "shard.", 0, std::int64_t(m.shard.count) - 1));
     m.sequence = framesAt(root, "sequence", "");
     m.frames = framesAt(root, "frames", "");
+    if (m.frameCount > 0 && !m.sequence.empty() && m.sequence.back().last >= m.frameCount)
+        wrong("sequence", "a frame beyond the scene's " + std::to_string(m.frameCount) + " frames (frame_count)");
     const Json& files = field(root, "files", "");
     if (!files.is_array()) wrong("files", "expected an array, found " + kindOf(files));
     if (std::int64_t(files.size()) > scene::framesInRanges(m.frames)) wrong("files", "more files than the manifest's frames");
@@ -160,6 +163,7 @@ std::string manifestText(const Manifest& m) {
     root["options"] = {{"width", m.options.width}, {"height", m.options.height}, {"samples", m.options.samples},
                        {"format", m.options.format}, {"channels", m.channels}};
     root["pattern"] = m.pattern;
+    if (m.frameCount > 0) root["frame_count"] = m.frameCount;
     root["shard"] = {{"index", m.shard.index}, {"count", m.shard.count}};
     root["sequence"] = scene::rangeListText(m.sequence);
     root["frames"] = scene::rangeListText(m.frames);

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-std::string sceneText(const std::string& color) {
-    return "[output]\nsize = [32, 24]\nfps = 10\nframes = 12\nsamples = 1\n"
+std::string sceneText(const std::string& color, int frames = 12) {
+    return "[output]\nsize = [32, 24]\nfps = 10\nframes = " + std::to_string(frames) + "\nsamples = 1\n"
            "[[object]]\nname = \"cube\"\nmesh = \"cube\"\ncolor = " + color + "\nspin = { axis = [0, 1, 0], speed = 45 }\n";
 }
 
@@ -35,6 +35,24 @@ Rendered renderInShards(const std::string& name) {
     for (int k = 0; k < 3; ++k)
         REQUIRE(runVersor("render " + r.scene.string() + " -q -o " + r.out.string() + " --shard " + std::to_string(k) + "/3").status == 0);
     return r;
+}
+
+// The frame files (*.png) in `dir`, sorted.
+std::vector<std::string> framesIn(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const std::string& n : versor::test::listing(dir))
+        if (fs::path(n).extension() == ".png") names.push_back(n);
+    return names;
+}
+
+// frame_0000.png ... for frames 0 to count - 1: the names a render of `count` frames makes.
+std::vector<std::string> framesNamed(int count) {
+    std::vector<std::string> names;
+    for (int f = 0; f < count; ++f) {
+        std::string number = std::to_string(f);
+        names.push_back("frame_" + std::string(4 - number.size(), '0') + number + ".png");
+    }
+    return names;
 }
 
 // The arguments of the "to draw them again: versor render ..." line.
@@ -245,4 +263,69 @@ TEST_CASE("verify: a manifest's scene that looks like an option stays a path in 
     const auto rerun = runVersor(again);
     CHECK(rerun.status == 2);
     CHECK(contains(rerun.err, "./--allow-read=/"));
+}
+
+TEST_CASE("render: a shorter scene into the folder of a longer render is refused, naming the frames beyond it; --clean removes only them") {
+    const auto dir = scratchDirectory("render-shorter");
+    const fs::path scene = dir / "s.toml", out = dir / "out";
+    writeFile(scene, sceneText("[0.8, 0.2, 0.2]", 6));
+    REQUIRE(runVersor("render " + scene.string() + " -q -o " + out.string()).status == 0);
+    REQUIRE(framesIn(out) == framesNamed(6));
+    std::vector<std::string> before;
+    for (const std::string& name : framesNamed(6)) before.push_back(bytesOf(out / name));
+    // Shards and --frames lists of the same scene leave the other frames of its sequence alone.
+    REQUIRE(runVersor("render " + scene.string() + " -q -o " + out.string() + " --frames 1-2 --shard 1/2").status == 0);
+    REQUIRE(runVersor("render " + scene.string() + " -q -o " + out.string() + " --resume").status == 0);
+
+    writeFile(scene, sceneText("[0.2, 0.8, 0.2]", 2));
+    const auto refused = runVersor("render " + scene.string() + " -q -o " + out.string());
+    CHECK(refused.status == 2);
+    CHECK(contains(refused.err, "holds 4 frames of --pattern frame_####.png beyond this scene's 2 (frames 0 to 1)"));
+    CHECK(contains(refused.err, "frame_0002.png, frame_0003.png, frame_0004.png, ... frame_0005.png"));
+    CHECK(contains(refused.err, "--clean"));
+    // Nothing was drawn or removed.
+    CHECK(framesIn(out) == framesNamed(6));
+    for (std::size_t f = 0; f < 6; ++f) CHECK(bytesOf(out / framesNamed(6)[f]) == before[f]);
+
+    const auto cleaned = runVersor("render " + scene.string() + " -o " + out.string() + " --clean");
+    CHECK(cleaned.status == 0);
+    CHECK(contains(cleaned.out, "removed 4 frames beyond the scene's 2 (--clean)"));
+    CHECK(framesIn(out) == framesNamed(2));
+    CHECK(bytesOf(out / "frame_0000.png") != before[0]);
+    const auto v = runVersor("verify " + out.string() + " --scene " + scene.string());
+    CHECK(v.status == 0);
+    CHECK(contains(v.out, "2 of 2 frames whole"));
+}
+
+TEST_CASE("verify: frames beyond the scene's count are reported, exit 1, and the printed repair (with --clean) removes them") {
+    const auto dir = scratchDirectory("verify-beyond");
+    writeFile(dir / "long.toml", sceneText("[0.8, 0.2, 0.2]", 6));
+    writeFile(dir / "short.toml", sceneText("[0.2, 0.8, 0.2]", 2));
+    const fs::path longOut = dir / "long", out = dir / "out";
+    REQUIRE(runVersor("render " + (dir / "long.toml").string() + " -q -o " + longOut.string()).status == 0);
+    REQUIRE(runVersor("render " + (dir / "short.toml").string() + " -q -o " + out.string()).status == 0);
+    // The tail an earlier longer render (or a copy) left beside the short render's frames.
+    for (int f = 2; f < 6; ++f) fs::copy_file(longOut / framesNamed(6)[std::size_t(f)], out / framesNamed(6)[std::size_t(f)]);
+    const std::string shortFrame0 = bytesOf(out / "frame_0000.png");
+    for (const std::string& scene : {std::string(), " --scene " + (dir / "short.toml").string()}) {
+        CAPTURE(scene);
+        const auto v = runVersor("verify " + out.string() + scene);
+        CHECK(v.status == 1);
+        CHECK(contains(v.out, "frame 2: beyond: frame_0002.png is beyond the scene's 2 frames (0 to 1)"));
+        CHECK(contains(v.out, "frame 5: beyond: frame_0005.png"));
+        CHECK(contains(v.out, "versor verify: 2 of 2 frames whole; 4 beyond the scene's 2 frames (0 to 1);"));
+    }
+    // The printed repair, run twice, converges: the tail goes, the short render's frames stay.
+    for (int round = 0; round < 2; ++round) {
+        const auto v = runVersor("verify " + out.string());
+        if (v.status == 0) break;
+        const std::string again = rerunArguments(v.out);
+        CHECK(contains(again, " --resume --clean"));
+        CHECK(runVersor(again + " -q").status == 0);
+    }
+    CHECK(framesIn(out) == framesNamed(2));
+    CHECK(bytesOf(out / "frame_0000.png") == shortFrame0);
+    const auto after = runVersor("verify " + out.string());
+    CHECK(after.status == 0);
+    CHECK(contains(after.out, "2 of 2 frames whole"));
 }

@@ -412,3 +412,28 @@ TEST_CASE("a pattern with control characters or bytes that are not UTF-8 is refu
     CHECK_FALSE(render::FramePattern::parse("frame_\xff####.png", error));
     CHECK(render::FramePattern::parse("kader_\xc3\xa9####.png", error));  // é, in UTF-8
 }
+
+TEST_CASE("FramePattern::frameOf reads back the frame of every name the pattern makes, and no other name") {
+    std::string error;
+    for (const char* text : {"frame_####.png", "#.png", "f##2.tif", "a#b###.exr", "take-7_#####.jpg"}) {
+        CAPTURE(text);
+        const auto pattern = render::FramePattern::parse(text, error);
+        REQUIRE_MESSAGE(pattern, error);
+        for (std::int64_t f : {0, 1, 9, 10, 99, 100, 999, 1000, 1234, 9999, 10000, 12345, 99999, 100000, 999999}) {
+            CAPTURE(f);
+            CHECK(pattern->frameOf(pattern->fileName(f)) == f);
+        }
+    }
+    const auto pattern = render::FramePattern::parse("frame_####.png", error);
+    REQUIRE(pattern);
+    for (const char* other : {"frame_00005.png", "frame_005.png", "frame_0005.PNG", "frame_0005.png.tmp", "frame_.png", "frame_-001.png",
+                              "Frame_0005.png", ".versor-frame_0005.png.host.1.abc.tmp", "frame_0005", "versor-manifest-0-of-1.json"}) {
+        CAPTURE(other);
+        CHECK_FALSE(pattern->frameOf(other));
+    }
+    // Two runs must hold the same number.
+    const auto twice = render::FramePattern::parse("f####_####.png", error);
+    REQUIRE(twice);
+    CHECK(twice->frameOf("f0012_0012.png") == 12);
+    CHECK_FALSE(twice->frameOf("f0012_0013.png"));
+}

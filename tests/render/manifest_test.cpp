@@ -24,6 +24,7 @@ render::Manifest sample() {
     m.stamp = stamp.text();
     m.options = {64, 48, 4, ".png"};
     m.pattern = "frame_####.png";
+    m.frameCount = 9;
     m.shard = {1, 3};
     m.sequence = {{0, 8}};
     m.frames = {{3, 5}};
@@ -60,6 +61,7 @@ TEST_CASE("a manifest is written under its shard's name and reads back as writte
     CHECK(m->frames == s.frames);
     CHECK(m->shard.index == 1);
     CHECK(m->shard.count == 3);
+    CHECK(m->frameCount == 9);
     REQUIRE(m->files.size() == 2);
     CHECK(m->files[1].fileName == "frame_0005.png");
     CHECK(m->files[1].bytes == 130);
@@ -140,8 +142,19 @@ TEST_CASE("a manifest's frame lists are ranges: thousands of repeats of a millio
     std::string sequence = "\"sequence\": \"";
     for (int i = 0; i < 4000; ++i) sequence += (i ? "," : "") + std::string("0-999999");
     text.replace(text.find("\"sequence\": \"0-8\""), 17, sequence + "\"");
+    text.replace(text.find("\"frame_count\": 9"), 16, "\"frame_count\": 1000000");  // a scene of a million frames
     std::string error;
     const auto m = render::parseManifest(text, "m.json", error);
     REQUIRE_MESSAGE(m, error);
     CHECK(m->sequence == std::vector<scene::FrameRange>{{0, 999999}});
+}
+
+TEST_CASE("a manifest's frame_count bounds its sequence, and a manifest without one still reads") {
+    CHECK(errorOf(edited("\"frame_count\": 9", "\"frame_count\": 8")) ==
+          "m.json: sequence: a frame beyond the scene's 8 frames (frame_count)");
+    CHECK(errorOf(edited("\"frame_count\": 9", "\"frame_count\": 0")) == "m.json: frame_count: expected 1 to 1000000, found 0");
+    std::string error;
+    const auto older = render::parseManifest(edited("\n  \"frame_count\": 9,", ""), "m.json", error);
+    REQUIRE_MESSAGE(older, error);
+    CHECK(older->frameCount == 0);
 }

@@ -27,6 +27,10 @@ struct Manifest {
     PixelOptions options;
     int channels = 3;         ///< 3, or 4 for a transparent background
     std::string pattern;      ///< the frames' file names, "frame_####.png"
+    /// The scene's frames (0 to frameCount - 1), whatever part of them the
+    /// render drew: a frame of the pattern numbered frameCount or more is
+    /// another render's. 0 in a manifest written before it was recorded.
+    std::int64_t frameCount = 0;
     scene::Shard shard;
     /// Every frame of the render, all shards together, and this shard's part
     /// of it: sorted, disjoint ranges, so a manifest's memory grows with its
