@@ -11,6 +11,7 @@
 #include <map>
 #include <string_view>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -84,12 +85,42 @@ struct Entry {
     const render::FrameRecord* record = nullptr;
 };
 
-// The stamp held by most recorded frames: without --scene, the render the folder
-// is of, against which frames from any other render are stale.
-std::string commonStamp(const std::vector<render::Manifest>& manifests) {
-    std::map<std::string, std::size_t> votes;
-    for (const render::Manifest& m : manifests) votes[m.stamp] += m.files.size() + 1;
-    return std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+// The render the folder is of, by its stamp. Each frame is renamed into
+// place, so the file on disk is the last one written: a render all of whose
+// frames are on disk as its manifests record them (complete) is newer than
+// any render whose frames it overwrote, and wins; else the render with the
+// most frames on disk as recorded; manifests' records break a tie.
+std::string referenceStamp(const std::vector<render::Manifest>& manifests, const std::vector<std::int64_t>& checked,
+                           const std::vector<FrameFinding>& findings, bool everyFrameChecked) {
+    struct Standing {
+        bool complete = false;
+        std::int64_t onDisk = 0, records = 0;
+        std::vector<scene::FrameRange> sequence;
+        std::int64_t onDiskInSequence = 0;
+    };
+    std::map<std::string, Standing> stamps;
+    for (const render::Manifest& m : manifests) {
+        Standing& s = stamps[m.stamp];
+        s.records += std::int64_t(m.files.size()) + 1;
+        s.sequence = scene::uniteRanges(s.sequence, m.sequence);
+    }
+    for (std::size_t i = 0; i < checked.size(); ++i) {
+        if (findings[i].finding != Finding::Whole) continue;
+        std::vector<std::string> seen;  // a frame counts once for each stamp recording it
+        for (const std::size_t k : findings[i].matching) {
+            const std::string& stamp = manifests[k].stamp;
+            if (std::find(seen.begin(), seen.end(), stamp) != seen.end()) continue;
+            seen.push_back(stamp);
+            Standing& s = stamps[stamp];
+            ++s.onDisk;
+            if (scene::rangesContain(s.sequence, checked[i])) ++s.onDiskInSequence;
+        }
+    }
+    for (auto& [stamp, s] : stamps) s.complete = everyFrameChecked && s.onDiskInSequence == scene::framesInRanges(s.sequence);
+    return std::max_element(stamps.begin(), stamps.end(), [](const auto& a, const auto& b) {
+               return std::tie(a.second.complete, a.second.onDisk, a.second.records) <
+                      std::tie(b.second.complete, b.second.onDisk, b.second.records);
+           })->first;
 }
 
 int run(const Options& o) {
@@ -150,7 +181,8 @@ int run(const Options& o) {
         }
     }
 
-    // The frames checked: --frames, or every frame of the renders the manifests record.
+    // The frames checked: --frames, or every frame of the renders the manifests
+    // record; those of superseded manifests are dropped once the check shows which they are.
     std::vector<std::int64_t> checked;
     if (!o.frames.empty()) {
         const auto frames = scene::selectFrameList(o.frames, scene ? scene->output.frameCount : scene::Limits::maxFrames, error);
@@ -202,7 +234,7 @@ int run(const Options& o) {
                                           shape(m.options.width, m.options.height, channels)};
         if (!vouched.stamp || vouched.stamp->text() != m.stamp) return {Finding::Corrupt, name + " carries another stamp than its manifest"};
         if (vouched.frameAttribute != std::to_string(f)) return {Finding::Corrupt, name + " holds another frame"};
-        // Whole; whether it is stale is asked once every frame is checked.
+        // Whole; whether it is stale is asked once every frame is checked (referenceStamp).
         return {Finding::Whole, "", match->manifest, std::move(matching)};
     };
 
@@ -217,7 +249,18 @@ int run(const Options& o) {
         });
     for (std::thread& t : workers) t.join();
 
-    const std::string reference = commonStamp(manifests);
+    // The newest render wins; a manifest of another render none of whose
+    // frames is on disk as it records is superseded: what it says the folder
+    // holds is no longer asked for.
+    const std::string reference = referenceStamp(manifests, checked, findings, o.frames.empty());
+    std::vector<bool> onDisk(manifests.size(), false);
+    for (std::size_t i = 0; i < checked.size(); ++i)
+        if (findings[i].finding == Finding::Whole)
+            for (const std::size_t k : findings[i].matching) onDisk[k] = true;
+    std::vector<std::size_t> superseded;
+    for (std::size_t k = 0; k < manifests.size(); ++k)
+        if (manifests[k].stamp != reference && !onDisk[k]) superseded.push_back(k);
+    const auto isSuperseded = [&](std::size_t k) { return std::binary_search(superseded.begin(), superseded.end(), k); };
     std::size_t lead = 0;  // the first manifest of the reference render: the repair command's scene and options
     while (manifests[lead].stamp != reference) ++lead;
     // The scene's frame count: with --scene the scene's, else what the reference render recorded.
@@ -226,12 +269,16 @@ int run(const Options& o) {
         for (const render::Manifest& m : manifests)
             if (m.stamp == reference) frameCount = std::max(frameCount, m.frameCount);
 
-    // The frames expected: those checked, within the scene's frames.
+    // The frames expected: --frames, or every frame of the manifests not superseded, within the scene's frames.
+    std::vector<scene::FrameRange> live;
+    for (std::size_t k = 0; k < manifests.size(); ++k)
+        if (!isSuperseded(k)) live = scene::uniteRanges(live, manifests[k].sequence);
     std::vector<std::int64_t> expected;
     std::vector<FrameFinding> expectedFindings;
     for (std::size_t i = 0; i < checked.size(); ++i) {
         const std::int64_t f = checked[i];
         if (frameCount > 0 && f >= frameCount) continue;
+        if (o.frames.empty() && !scene::rangesContain(live, f)) continue;
         FrameFinding finding = std::move(findings[i]);
         if (finding.finding == Finding::Whole) {
             if (scene) {
@@ -273,7 +320,12 @@ int run(const Options& o) {
             std::cout << "frame " << frame << ": beyond: " << shown(name) << " is beyond " << scenesFrames
                       << ", left by a longer render; a player would show it after the last frame\n";
     if (shownLines > kShown) std::cout << "... and " << shownLines - kShown << " more\n";
-    const std::string manifestCount = std::to_string(manifests.size()) + (manifests.size() == 1 ? " manifest" : " manifests");
+    if (o.frames.empty())
+        for (const std::size_t k : superseded)
+            std::cout << shown(names[k]) << ": superseded: of another render, none of whose frames is on disk as it records "
+                      << "(drawn over by a newer render, or removed); it may be removed\n";
+    const std::string manifestCount = std::to_string(manifests.size()) + (manifests.size() == 1 ? " manifest" : " manifests") +
+                                      (superseded.empty() || !o.frames.empty() ? "" : ", " + std::to_string(superseded.size()) + " superseded");
     if (rerun.empty() && beyond.empty()) {
         std::cout << "versor verify: " << expected.size() << " of " << expected.size() << " frames whole in " << shown(o.folder)
                   << " (" << manifestCount << ")\n";

@@ -329,3 +329,61 @@ TEST_CASE("verify: frames beyond the scene's count are reported, exit 1, and the
     CHECK(after.status == 0);
     CHECK(contains(after.out, "2 of 2 frames whole"));
 }
+
+TEST_CASE("verify: a full render over the shards of an older one wins; the old manifests are superseded, not votes against it") {
+    const Rendered r = renderInShards("verify-newest-wins");
+    writeFile(r.scene, sceneText("[0.2, 0.8, 0.2]"));
+    REQUIRE(runVersor("render " + r.scene.string() + " -q -o " + r.out.string()).status == 0);
+    // What the edited scene gives in a folder of its own: the frames the shared folder must hold.
+    const fs::path fresh = r.dir / "fresh";
+    REQUIRE(runVersor("render " + r.scene.string() + " -q -o " + fresh.string()).status == 0);
+    for (const std::string& scene : {std::string(), " --scene " + r.scene.string()}) {
+        CAPTURE(scene);
+        const auto v = runVersor("verify " + r.out.string() + scene);
+        CHECK(v.status == 0);
+        CHECK(contains(v.out, "12 of 12 frames whole in " + r.out.string() + " (4 manifests, 3 superseded)"));
+        for (int k = 0; k < 3; ++k) CHECK(contains(v.out, "versor-manifest-" + std::to_string(k) + "-of-3.json: superseded"));
+    }
+    // A frame lost afterwards: only it is listed, and the printed repair, run twice, converges.
+    fs::remove(r.out / "frame_0007.png");
+    const auto lost = runVersor("verify " + r.out.string());
+    CHECK(lost.status == 1);
+    CHECK(contains(lost.out, "versor verify: 11 of 12 frames whole; 1 missing;"));
+    CHECK(contains(rerunArguments(lost.out), " --resume --frames 7"));
+    for (int round = 0; round < 2; ++round) {
+        const auto v = runVersor("verify " + r.out.string());
+        if (v.status == 0) break;
+        CHECK(runVersor(rerunArguments(v.out) + " -q").status == 0);
+    }
+    CHECK(runVersor("verify " + r.out.string()).status == 0);
+    CHECK(runVersor("verify " + r.out.string() + " --scene " + r.scene.string()).status == 0);
+    for (const std::string& name : framesNamed(12)) {
+        CAPTURE(name);
+        CHECK(bytesOf(r.out / name) == bytesOf(fresh / name));
+    }
+}
+
+TEST_CASE("verify: the printed repair converges when a newer render is part done over an older one") {
+    // An unsharded render, then the edited scene's first shard of three over it.
+    const auto dir = scratchDirectory("verify-part-newer");
+    const fs::path scene = dir / "s.toml", out = dir / "out", fresh = dir / "fresh";
+    writeFile(scene, sceneText("[0.8, 0.2, 0.2]"));
+    REQUIRE(runVersor("render " + scene.string() + " -q -o " + out.string()).status == 0);
+    writeFile(scene, sceneText("[0.2, 0.8, 0.2]"));
+    REQUIRE(runVersor("render " + scene.string() + " -q -o " + out.string() + " --shard 0/3").status == 0);
+    REQUIRE(runVersor("render " + scene.string() + " -q -o " + fresh.string()).status == 0);
+    CHECK(runVersor("verify " + out.string()).status == 1);
+    for (int round = 0; round < 2; ++round) {
+        const auto v = runVersor("verify " + out.string());
+        if (v.status == 0) break;
+        CHECK(runVersor(rerunArguments(v.out) + " -q").status == 0);
+    }
+    const auto after = runVersor("verify " + out.string() + " --scene " + scene.string());
+    CHECK(after.status == 0);
+    CHECK(contains(after.out, "12 of 12 frames whole"));
+    CHECK(runVersor("verify " + out.string()).status == 0);
+    for (const std::string& name : framesNamed(12)) {
+        CAPTURE(name);
+        CHECK(bytesOf(out / name) == bytesOf(fresh / name));
+    }
+}
