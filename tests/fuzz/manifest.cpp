@@ -25,6 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (r.first < 0 || r.last < r.first || r.last > versor::scene::kLargestFrameNumber) std::abort();
             if (i > 0 && r.first <= (*ranges)[i - 1].last + 1) std::abort();
         }
+    // A recorded frame count bounds the sequence.
+    if (manifest->frameCount > 0 && !manifest->sequence.empty() && manifest->sequence.back().last >= manifest->frameCount) std::abort();
     for (const render::FrameRecord& r : manifest->files)
         if (!versor::scene::rangesContain(manifest->frames, r.frame)) std::abort();
     (void)render::manifestText(*manifest);
