@@ -298,18 +298,18 @@ Command addCheckCommand(CLI::App& app) {
             std::string command = "versor check";
             for (const std::string& f : files) command += " " + shellPathWord(shown(f));
             command += suite ? " --golden-root " + shellPathWord(shown(o->goldenRoot)) : " --golden " + shellPathWord(shown(o->golden));
-            if (o->pattern != "frame_####.png") command += " --pattern " + shellPathWord(shown(o->pattern));
+            if (o->pattern != "frame_####.png") command += " " + shellWord("--pattern=" + shown(o->pattern));
             for (const std::string& dir : o->input.allowRead) command += " --allow-read " + shellPathWord(shown(dir));
-            if (!o->input.animation.empty()) command += " --animation " + shellPathWord(shown(o->input.animation));
-            if (!o->input.camera.empty()) command += " --camera " + shellPathWord(shown(o->input.camera));
+            if (!o->input.animation.empty()) command += " " + shellWord("--animation=" + shown(o->input.animation));
+            if (!o->input.camera.empty()) command += " " + shellWord("--camera=" + shown(o->input.camera));
             if (o->input.fps) {
                 std::ostringstream rate;
                 rate.precision(17);  // the rate as given, to the last bit
                 rate << *o->input.fps;
                 command += " --fps " + rate.str();
             }
-            if (!o->backend.empty()) command += " --backend " + shellPathWord(shown(o->backend));
-            if (!o->frames.empty()) command += " --frames " + shellPathWord(shown(o->frames));
+            if (!o->backend.empty()) command += " " + shellWord("--backend=" + shown(o->backend));
+            if (!o->frames.empty()) command += " " + shellWord("--frames=" + shown(o->frames));
             return command + " " + updateOption;
         };
         for (const std::string& path : scenes) {

@@ -17,6 +17,7 @@
 
 
 #include "commands.hpp"
+#include "shell_word.hpp"
 #include "scene_input.hpp"
 #include "usable_cores.hpp"
 #include "versor/render/frame_inspection.hpp"
@@ -38,24 +39,6 @@ struct Options {
 };
 
 std::string shown(const std::string& s) { return scene::printable(s, 4096); }
-
-// `s` as one word of a POSIX shell command: as it is when every character is
-// plain, else in single quotes (a quote inside as '\''), so the repair
-// command can be pasted as printed whatever the paths hold.
-std::string shellWord(const std::string& s) {
-    const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
-        return std::isalnum(c) || std::string_view("_-./:=+,@%").find(char(c)) != std::string_view::npos;
-    });
-    if (plain) return s;
-    std::string out = "'";
-    for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-// A path as one word of the repair command that can never be read as an
-// option: one that starts with '-' (a manifest's "scene": "--allow-read=/")
-// gets "./" before it, naming the same file.
-std::string pathWord(const std::string& path) { return shellWord(!path.empty() && path.front() == '-' ? "./" + path : path); }
 
 // "32x32, 3 channels": the channel count too, since a size alone may match while the channels do not.
 std::string shape(int width, int height, int channels) {
@@ -336,10 +319,10 @@ int run(const Options& o) {
     if (!beyond.empty()) std::cout << " " << beyond.size() << " beyond " << scenesFrames << ";";
     const render::Manifest& m = manifests[lead];
     const std::string sceneArgument =
-        !o.scene.empty() ? pathWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : pathWord(shown(m.scene));
+        !o.scene.empty() ? shellPathWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : shellPathWord(shown(m.scene));
     // The pattern as --pattern=VALUE: a value that starts with '-' stays the option's value.
     // --clean removes the frames beyond the scene's; --resume keeps every whole frame.
-    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << pathWord(shown(o.folder))
+    std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << shellPathWord(shown(o.folder))
               << " --size " << m.options.width << "x" << m.options.height << " --samples " << m.options.samples
               << " " << shellWord("--pattern=" + shown(m.pattern)) << " --resume" << (beyond.empty() ? "" : " --clean")
               << (rerun.empty() ? "" : " --frames " + scene::frameListText(rerun)) << "\n";
