@@ -229,7 +229,7 @@ TEST_CASE("WebM and APNG previews have every frame at the scene's rate") {
     checkFramesMatch(apng, apngDir / "frames", 6, 0.5);  // lossless
 }
 
-TEST_CASE("a strided preview plays at the stride's rate, and says so; uneven frames play at the scene's rate") {
+TEST_CASE("a strided preview plays at the stride's rate and says so, and uneven frames play at the scene's rate") {
     const double fps = 24;
     const fs::path dir = scratchDirectory("preview-stride");
     writeFile(dir / "s.toml", sceneText(32, 24, 49, fps));
