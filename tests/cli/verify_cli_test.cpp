@@ -265,7 +265,7 @@ TEST_CASE("verify: a manifest's scene that looks like an option stays a path in 
     CHECK(contains(rerun.err, "./--allow-read=/"));
 }
 
-TEST_CASE("render: a shorter scene into the folder of a longer render is refused, naming the frames beyond it; --clean removes only them") {
+TEST_CASE("render: a shorter scene into the folder of a longer render is refused, naming the frames beyond it, and --clean removes only them") {
     const auto dir = scratchDirectory("render-shorter");
     const fs::path scene = dir / "s.toml", out = dir / "out";
     writeFile(scene, sceneText("[0.8, 0.2, 0.2]", 6));
@@ -330,7 +330,7 @@ TEST_CASE("verify: frames beyond the scene's count are reported, exit 1, and the
     CHECK(contains(after.out, "2 of 2 frames whole"));
 }
 
-TEST_CASE("verify: a full render over the shards of an older one wins; the old manifests are superseded, not votes against it") {
+TEST_CASE("verify: a full render over the shards of an older one wins, and the old manifests are superseded, not votes against it") {
     const Rendered r = renderInShards("verify-newest-wins");
     writeFile(r.scene, sceneText("[0.2, 0.8, 0.2]"));
     REQUIRE(runVersor("render " + r.scene.string() + " -q -o " + r.out.string()).status == 0);
