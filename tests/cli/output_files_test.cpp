@@ -74,7 +74,15 @@ TEST_CASE("a render onto a full disk fails naming the frame, and every file unde
     }
     CHECK_FALSE(hasTemporaryFiles(out));
 
-    // Again, onto the disk that is now full: the frames already there stay whole and unchanged.
+    // Again, onto the disk made full: the frames already there stay whole and unchanged. (The
+    // first render may stop with room for another frame, as its encoder threads race for the
+    // space, so what is left is filled first.)
+    {
+        std::ofstream filler(dir / "disk" / "filler", std::ios::binary);
+        const std::string block(4096, 'x');
+        while (filler.write(block.data(), std::streamsize(block.size())) && filler.flush()) {
+        }
+    }
     const auto again = runVersor(kLargeFrames + "--frames 0-19 --size 170x120 -o " + out.string());
     CHECK(again.status == 3);
     CHECK(again.err.find("No space left on device") != std::string::npos);
