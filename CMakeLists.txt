@@ -26,10 +26,17 @@ find_package(glm REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
 
+# The libraries, each above the ones it needs (docs/architecture.md has the
+# table, and tests/layering checks every #include against it).
 add_subdirectory(quat)
+add_subdirectory(base)
 add_subdirectory(scene)
+add_subdirectory(overlays)
+add_subdirectory(io)
+add_subdirectory(image)
+add_subdirectory(plugins/oiio)
+add_subdirectory(sequence)
 add_subdirectory(renderer)
-add_subdirectory(imaging)
 add_subdirectory(regression)
 
 # A fuzzing build (VERSOR_FUZZ, docs/fuzzing.md) builds the libraries and the

@@ -10,11 +10,11 @@ target_link_libraries(render_bench PRIVATE versor::render CLI11::CLI11 PkgConfig
 
 # Loading attitude logs through the scene loader.
 add_executable(key_file_bench key_file_bench.cpp)
-target_link_libraries(key_file_bench PRIVATE versor::scene versor::compile_options)
+target_link_libraries(key_file_bench PRIVATE versor::io versor::compile_options)
 
 # glTF assets as scenes: import and sampling.
 add_executable(gltf_bench gltf_bench.cpp)
-target_link_libraries(gltf_bench PRIVATE versor::scene versor::compile_options)
+target_link_libraries(gltf_bench PRIVATE versor::io versor::compile_options)
 
 # Start-up: each command as a whole process, and dlopen of the heavy libraries alone.
 add_executable(startup_bench startup_bench.cpp)

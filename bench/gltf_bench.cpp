@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "versor/scene/animation.hpp"
-#include "versor/scene/file_access.hpp"
-#include "versor/scene/gltf_export.hpp"
-#include "versor/scene/loader.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/io/gltf_export.hpp"
+#include "versor/io/scene_loader.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -162,10 +162,10 @@ bool measure(const fs::path& file, const std::vector<fs::path>& files, int runs,
         std::string error;
         auto t0 = Clock::now();
         for (const fs::path& f : files)
-            if (!versor::scene::readWholeFile(f, versor::scene::kMaxAssetFileBytes, error)) return false;
+            if (!versor::base::readWholeFile(f, versor::base::kMaxAssetFileBytes, error)) return false;
         out.read = std::min(out.read, seconds(t0));
         t0 = Clock::now();
-        const auto loaded = versor::scene::loadSceneFile(file.string());
+        const auto loaded = versor::io::loadSceneFile(file.string());
         out.import = std::min(out.import, seconds(t0));
         if (!loaded.scene) {
             loaded.diagnostics.print(std::cerr);
@@ -197,13 +197,13 @@ void print(const char* what, double fileMiB, const Figures& f, int runs) {
 int main() {
     const fs::path dir = fs::temp_directory_path() / "versor-gltf-bench";
     fs::create_directories(dir);
-    const auto source = versor::scene::loadSceneText(chainScene(), "chain.toml", dir.string());
+    const auto source = versor::io::loadSceneText(chainScene(), "chain.toml", dir.string());
     if (!source.scene) {
         std::fprintf(stderr, "gltf_bench: the benchmark scene did not load\n");
         return 1;
     }
     std::string bytes;
-    if (const auto problem = versor::scene::exportGltf(*source.scene, true, bytes)) {
+    if (const auto problem = versor::io::exportGltf(*source.scene, true, bytes)) {
         std::fprintf(stderr, "gltf_bench: %s\n", problem->c_str());
         return 1;
     }

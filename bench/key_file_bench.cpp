@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "versor/scene/animation.hpp"
-#include "versor/scene/loader.hpp"
+#include "versor/io/scene_loader.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -47,7 +47,7 @@ void run(const fs::path& dir, const std::string& file, std::size_t rows) {
                             "keys = { file = \"" << file << "\", time = \"t\", wxyz = [\"qw\", \"qx\", \"qy\", \"qz\"] }\n";
     const double before = peakMiB();
     const auto start = Clock::now();
-    const auto r = versor::scene::loadSceneFile(scene.string());
+    const auto r = versor::io::loadSceneFile(scene.string());
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (!r.scene) {
         r.diagnostics.print(std::cerr);

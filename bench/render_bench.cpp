@@ -20,7 +20,8 @@
 #include <thread>
 #include <vector>
 
-#include "versor/render/frame_files.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
 #include "whole_process.hpp"  // versor's PNG settings, so the floor uses the same
 
 namespace fs = std::filesystem;
@@ -74,7 +75,7 @@ double encodeFloor(const std::vector<Frame>& frames, const fs::path& dir, int jo
                 auto out = OIIO::ImageOutput::create(path);
                 OIIO::ImageSpec spec(f.width, f.height, f.channels, OIIO::TypeDesc::UINT8);
                 spec.attribute("png:compressionLevel", level);
-                spec.attribute("png:filter", versor::render::pngFilterFlags(versor::render::EncodeOptions{}.pngFilter));
+                spec.attribute("png:filter", versor::image::pngFilterFlags(versor::image::EncodeOptions{}.pngFilter));
                 out->open(path, spec);
                 out->write_image(OIIO::TypeDesc::UINT8, f.pixels.data());
                 out->close();
@@ -127,7 +128,7 @@ int main(int argc, char** argv) {
     const fs::path scratch = fs::temp_directory_path() / ("versor-bench-" + std::to_string(getpid()));
     std::vector<std::string> common = {"-q", "--jobs", std::to_string(jobs)};
     if (level >= 0) common.insert(common.end(), {"--png-compression", std::to_string(level)});
-    const int floorLevel = level >= 0 ? level : versor::render::EncodeOptions{}.pngCompression;
+    const int floorLevel = level >= 0 ? level : versor::image::EncodeOptions{}.pngCompression;
     std::printf("versor render benchmark: %d runs each, --jobs %d, PNG level %d (versor's filter for both), %u cores\n"
                 "floor: the same frames written by OpenImageIO alone on %d threads; floor/v = floor seconds / versor seconds\n\n",
                 runs, jobs, floorLevel, std::thread::hardware_concurrency(), jobs);

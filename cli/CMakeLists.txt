@@ -25,11 +25,11 @@ add_executable(versor
   verify_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)
 target_include_directories(versor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(versor PRIVATE versor::pictures versor::regression versor::render versor::scene versor::quat
-  versor_imaging_loader CLI11::CLI11 versor::compile_options)
+target_link_libraries(versor PRIVATE versor::pictures versor::regression versor::render versor::io versor::sequence
+  versor::image versor::scene versor::base versor::quat versor_image_plugin_loader CLI11::CLI11 versor::compile_options)
 # The command links neither OpenImageIO nor a GL library, so `--version`,
 # `validate`, `sample` and `export` start in milliseconds: image functions
-# come from versor-imaging.so (imaging/), GL from libEGL or libOSMesa opened
+# come from versor-imaging.so (plugins/oiio/), GL from libEGL or libOSMesa opened
 # when a context is made (renderer/src/gl_library.hpp).
 set_target_properties(versor PROPERTIES VERSOR_IMAGE_PLUGIN ON)
 if(VERSOR_SANITIZE)

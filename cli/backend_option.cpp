@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "versor/scene/file_access.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::cli {
 
@@ -19,7 +19,7 @@ std::optional<render::Backend> chooseBackend(const std::string& option, std::str
     const bool fromOption = !option.empty();
     const std::string name = fromOption ? option : environment && *environment ? environment : "auto";
     if (const auto backend = render::parseBackend(name)) return backend;
-    error = std::string(fromOption ? "--backend" : "VERSOR_BACKEND") + ": unknown backend \"" + scene::printable(name, 40) +
+    error = std::string(fromOption ? "--backend" : "VERSOR_BACKEND") + ": unknown backend \"" + base::printable(name, 40) +
             "\"; expected " + render::kBackendNames;
     return std::nullopt;
 }

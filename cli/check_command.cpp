@@ -17,23 +17,23 @@
 #include "scene_input.hpp"
 #include "tolerance_options.hpp"
 #include "usable_cores.hpp"
-#include "versor/imaging/image_library.hpp"
+#include "versor/image/image_library.hpp"
 #include "shell_word.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/golden_manifest.hpp"
 #include "versor/regression/report.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/render/safe_files.hpp"
-#include "versor/scene/check_policy.hpp"
-#include "versor/scene/file_access.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/base/safe_files.hpp"
+#include "versor/io/check_policy.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
 
 namespace {
 namespace fs = std::filesystem;
 
-std::string shown(const std::string& s) { return scene::printable(s, 4096); }
+std::string shown(const std::string& s) { return base::printable(s, 4096); }
 
 /// Whether `path` names a file of a scene format versor reads (TOML, glTF,
 /// GLB), whatever the case of its extension.
@@ -127,22 +127,22 @@ std::vector<std::string> goldenFoldersWithoutScene(const fs::path& root, const s
 }
 
 /// Shard `shard` of the scenes of a suite.
-std::vector<std::string> shardOf(const std::vector<std::string>& scenes, scene::Shard shard) {
-    const auto [begin, end] = scene::shardBounds(scenes.size(), shard);
+std::vector<std::string> shardOf(const std::vector<std::string>& scenes, sequence::Shard shard) {
+    const auto [begin, end] = sequence::shardBounds(scenes.size(), shard);
     return {scenes.begin() + std::ptrdiff_t(begin), scenes.begin() + std::ptrdiff_t(end)};
 }
 
-/// Appends `text` to the file at `path` through render::replaceFile: what was
+/// Appends `text` to the file at `path` through base::replaceFile: what was
 /// there, then the new text, renamed into place.
 std::optional<std::string> appendToFile(const std::string& path, const std::string& text) {
     std::string error, before;
     std::error_code ec;
     if (fs::exists(path, ec)) {
-        const auto bytes = scene::readWholeFile(path, 64 << 20, error);
+        const auto bytes = base::readWholeFile(path, 64 << 20, error);
         if (!bytes) return "cannot read " + shown(path) + ": " + error;
         before = *bytes;
     }
-    return render::replaceFile(path, before + text);
+    return base::replaceFile(path, before + text);
 }
 }  // namespace
 
@@ -206,10 +206,10 @@ Command addCheckCommand(CLI::App& app) {
             return int(kBadInput);
         }
         // With several scenes a shard takes some of them; with one, some of its frames.
-        std::optional<scene::Shard> frameShard;
+        std::optional<sequence::Shard> frameShard;
         bool firstShard = true;
         if (!o->shard.empty()) {
-            const auto shard = scene::parseShard(o->shard, error);
+            const auto shard = sequence::parseShard(o->shard, error);
             if (!shard) {
                 std::cerr << "versor check: --shard: " << error << "\n";
                 return int(kBadInput);
@@ -223,7 +223,7 @@ Command addCheckCommand(CLI::App& app) {
                 frameShard = *shard;
             }
         }
-        const auto pattern = render::FramePattern::parse(o->pattern, error);
+        const auto pattern = sequence::FramePattern::parse(o->pattern, error);
         if (!pattern) {
             std::cerr << "versor check: --pattern: " << error << "\n";
             return int(kBadInput);
@@ -255,17 +255,17 @@ Command addCheckCommand(CLI::App& app) {
             }
             if (mode != regression::UpdateMode::None) update = mode;
         }
-        std::optional<scene::CheckPolicy> policy;
+        std::optional<io::CheckPolicy> policy;
         if (!o->policy.empty()) {
-            scene::Diagnostics diagnostics;
-            policy = scene::loadCheckPolicy(o->policy, diagnostics);
-            for (const scene::Diagnostic& d : diagnostics.all()) std::cerr << scene::format(d) << "\n";
+            base::Diagnostics diagnostics;
+            policy = io::loadCheckPolicy(o->policy, diagnostics);
+            for (const base::Diagnostic& d : diagnostics.all()) std::cerr << base::format(d) << "\n";
             if (!policy) return int(kBadInput);
         }
         const double maxIgnored = o->maxIgnored.value_or(regression::kDefaultMaxIgnored);
         const bool suite = !o->goldenRoot.empty();
         if (!o->report.empty())  // one folder for every scene: checked before any is drawn
-            if (const auto problem = render::prepareOutputFolder(o->report, "report folder")) {
+            if (const auto problem = base::prepareOutputFolder(o->report, "report folder")) {
                 std::cerr << "versor check: " << (problem->badPath ? "" : "error: ") << problem->message << "\n";
                 return int(problem->badPath ? kBadInput : kSystemFailure);
             }
@@ -324,11 +324,11 @@ Command addCheckCommand(CLI::App& app) {
                 worse(code);
                 results.push_back(std::move(result));
             };
-            scene::Diagnostic loadError;
+            base::Diagnostic loadError;
             const auto scene = loadSceneReporting(path, o->input, &loadError);
             if (!scene) {
                 result.line = std::max<std::uint32_t>(1, loadError.where.line);
-                notChecked(scene::format(loadError), kBadInput, true);
+                notChecked(base::format(loadError), kBadInput, true);
                 continue;
             }
             if (!names.insert(scene->name).second) {
@@ -345,11 +345,11 @@ Command addCheckCommand(CLI::App& app) {
             request.maxIgnored = maxIgnored;
             if (policy) {
                 request.policyMaxIgnored = policy->maxIgnored;
-                const auto violations = scene::policyViolations(*policy, scene->check);
+                const auto violations = io::policyViolations(*policy, scene->check);
                 if (!violations.empty()) {
-                    for (const scene::Diagnostic& d : violations) std::cerr << scene::format(d) << "\n";
+                    for (const base::Diagnostic& d : violations) std::cerr << base::format(d) << "\n";
                     result.line = std::max<std::uint32_t>(1, violations.front().where.line);
-                    notChecked(scene::format(violations.front()) +
+                    notChecked(base::format(violations.front()) +
                                    (violations.size() > 1 ? " (and " + std::to_string(violations.size() - 1) + " more)" : ""),
                                kBadInput, true);
                     continue;
@@ -362,13 +362,13 @@ Command addCheckCommand(CLI::App& app) {
             result.tolerances = request.tolerances;
             request.pixels = c;
             // Whether --pattern's format can be written is asked by the render,
-            // once the GL has started (render::UnsupportedFormat).
+            // once the GL has started (base::UnsupportedFormat).
             request.render.pattern = *pattern;
             request.render.size = {scene->output.width, scene->output.height, scene->output.samples};
             request.render.jobs = o->jobs > 0 ? o->jobs : int(usableCores());
             request.render.software = std::string("versor ") + VERSOR_VERSION;
             if (!o->frames.empty()) {
-                auto frames = scene::selectFrameList(o->frames, scene->output.frameCount, error);
+                auto frames = sequence::selectFrameList(o->frames, scene->output.frameCount, error);
                 if (!frames) {
                     notChecked("--frames: " + error, kBadInput);
                     continue;
@@ -393,15 +393,15 @@ Command addCheckCommand(CLI::App& app) {
                 // OpenImageIO loads on its own thread while the shaders compile
                 // and the first frames are drawn; after the GL's libraries,
                 // which glibc's loader would otherwise open only after it.
-                imaging::startLoadingImageLibrary();
+                image::startLoadingImageLibrary();
                 result.outcome = regression::runCheck(*scene, request);
-            } catch (const render::UnsupportedFormat& e) {
+            } catch (const base::UnsupportedFormat& e) {
                 notChecked(std::string("--pattern: ") + e.what(), kBadInput);
                 continue;
-            } catch (const render::UnsupportedRequest& e) {
+            } catch (const base::UnsupportedRequest& e) {
                 notChecked(e.what(), kBadInput);
                 continue;
-            } catch (const std::exception& e) {  // RenderError, out of memory, or a failure nobody foresaw: still a message
+            } catch (const std::exception& e) {  // SystemFailure, out of memory, or a failure nobody foresaw: still a message
                 notChecked(std::string("error: ") + e.what(), kSystemFailure);
                 continue;
             }
@@ -495,7 +495,7 @@ Command addCheckCommand(CLI::App& app) {
         if (github || !o->summary.empty()) {
             const std::string markdown = regression::markdownSummary(results, acceptAll);
             if (!o->summary.empty())
-                if (auto problem = render::replaceFile(o->summary, markdown)) {
+                if (auto problem = base::replaceFile(o->summary, markdown)) {
                     std::cerr << "versor check: error: --summary: " << *problem << "\n";
                     worse(kSystemFailure);
                 }
@@ -511,13 +511,13 @@ Command addCheckCommand(CLI::App& app) {
             // Their text may not hold line breaks, nor ',' or ':' in properties.
             const auto property = [](std::string s) {
                 std::string out;
-                for (const char c : scene::printable(s, 1024))
+                for (const char c : base::printable(s, 1024))
                     out += c == '%' ? std::string("%25") : c == ',' ? std::string("%2C") : c == ':' ? std::string("%3A") : std::string(1, c);
                 return out;
             };
             const auto data = [](std::string s) {
                 std::string out;
-                for (const char c : scene::printable(s, 1024)) out += c == '%' ? std::string("%25") : std::string(1, c);
+                for (const char c : base::printable(s, 1024)) out += c == '%' ? std::string("%25") : std::string(1, c);
                 return out;
             };
             for (const regression::SceneCheck& r : results) {

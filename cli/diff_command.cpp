@@ -6,7 +6,8 @@
 #include "commands.hpp"
 #include "tolerance_options.hpp"
 #include "versor/regression/image_compare.hpp"
-#include "versor/render/frame_files.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
 
 namespace versor::cli {
 
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 std::optional<std::string> outputProblem(const std::string& path) {
     const std::string extension = fs::path(path).extension().string();
     if (extension.size() < 2) return "has no file extension to choose the image format (e.g. .png)";
-    if (auto problem = render::writerProblem(extension, false)) return problem;
+    if (auto problem = image::writerProblem(extension, false)) return problem;
     const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) return "the folder " + folder.string() + " does not exist";
@@ -51,9 +52,9 @@ Command addDiffCommand(CLI::App& app) {
                 return int(kBadInput);
             }
         std::string error;
-        const auto reference = render::readImageFile(o->reference, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+        const auto reference = image::readImageFile(o->reference, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
         const auto actual =
-            reference ? render::readImageFile(o->actual, render::FinalSymlink::Follow, render::ImageContent::Pixels, error)
+            reference ? image::readImageFile(o->actual, image::FinalSymlink::Follow, image::ImageContent::Pixels, error)
                       : std::nullopt;
         if (!reference || !actual) {
             std::cerr << "versor diff: " << error << "\n";

@@ -8,9 +8,9 @@
 #include "commands.hpp"
 #include "output_file.hpp"
 #include "scene_input.hpp"
-#include "versor/render/safe_files.hpp"
-#include "versor/scene/file_access.hpp"
-#include "versor/scene/gltf_export.hpp"
+#include "versor/base/safe_files.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/io/gltf_export.hpp"
 
 namespace versor::cli {
 
@@ -28,33 +28,33 @@ Command addExportCommand(CLI::App& app) {
         std::string extension = std::filesystem::path(o->output).extension().string();
         std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
         if (extension != ".glb" && extension != ".gltf") {
-            std::cerr << "versor export: -o " << scene::printable(o->output, 4096) << ": expected a file name ending in .glb or .gltf\n";
+            std::cerr << "versor export: -o " << base::printable(o->output, 4096) << ": expected a file name ending in .glb or .gltf\n";
             return kBadInput;
         }
         // A missing folder or a folder in the file's place is bad input, as for every command's -o file.
         if (const auto problem = outputFileProblem(o->output, {".glb", ".gltf"})) {
-            std::cerr << "versor export: -o " << scene::printable(o->output, 4096) << ": " << *problem << "\n";
+            std::cerr << "versor export: -o " << base::printable(o->output, 4096) << ": " << *problem << "\n";
             return kBadInput;
         }
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return kBadInput;
-        if (const auto refusal = scene::exportRefusal(*scene)) {
-            std::cerr << "versor export: " << scene::printable(o->path, 4096) << ": error: " << *refusal << "\n";
+        if (const auto refusal = io::exportRefusal(*scene)) {
+            std::cerr << "versor export: " << base::printable(o->path, 4096) << ": error: " << *refusal << "\n";
             return kBadInput;
         }
         std::string bytes;
-        if (const auto problem = scene::exportGltf(*scene, extension == ".glb", bytes)) {
+        if (const auto problem = io::exportGltf(*scene, extension == ".glb", bytes)) {
             std::cerr << "versor export: error: " << *problem << "\n";
             return kSystemFailure;
         }
         // Through a new file and a rename: a failure never leaves half an asset under the name.
-        if (const auto problem = render::replaceFile(o->output, bytes)) {
+        if (const auto problem = base::replaceFile(o->output, bytes)) {
             std::cerr << "versor export: error: " << *problem << "\n";
             return kSystemFailure;
         }
         std::cout << "versor export: " << scene->objects.size() << (scene->objects.size() == 1 ? " object, " : " objects, ")
                   << scene->output.frameCount << (scene->output.frameCount == 1 ? " frame" : " frames") << ", to "
-                  << scene::printable(o->output, 4096) << "\n";
+                  << base::printable(o->output, 4096) << "\n";
         return kSuccess;
     };
 }

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "versor/scene/file_access.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::cli {
 
@@ -22,11 +22,11 @@ std::optional<std::string> outputFileProblem(const std::string& path, std::initi
         std::string allowed;
         for (const char* e : extensions) allowed += std::string(allowed.empty() ? "" : " or ") + e;
         return "expected a file name ending in " + allowed +
-               (extension.empty() ? std::string(", found none") : ", found \"" + scene::printable(extension) + "\"");
+               (extension.empty() ? std::string(", found none") : ", found \"" + base::printable(extension) + "\"");
     }
     const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
     std::error_code ec;
-    if (!fs::is_directory(folder, ec)) return "the folder " + scene::printable(folder.string(), 4096) + " does not exist";
+    if (!fs::is_directory(folder, ec)) return "the folder " + base::printable(folder.string(), 4096) + " does not exist";
     if (fs::is_directory(path, ec)) return "is a folder";
     return std::nullopt;
 }

@@ -19,16 +19,17 @@
 #include "versor/pictures/raster.hpp"
 #include "versor/pictures/rotation_plot.hpp"
 #include "versor/pictures/svg.hpp"
-#include "versor/render/frame_files.hpp"
-#include "versor/render/safe_files.hpp"
-#include "versor/scene/file_access.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
+#include "versor/base/safe_files.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
 
 namespace {
 // One file, so the smallest encoding is worth its time (frames use a fast one, docs/performance.md).
-constexpr render::EncodeOptions kOnePicture{9, render::PngFilter::Adaptive};
+constexpr image::EncodeOptions kOnePicture{9, image::PngFilter::Adaptive};
 // One page holds this many objects; more are chosen with --objects. A PNG
 // is drawn at twice its size in memory first, so it holds fewer.
 constexpr std::size_t kMaxPlottedObjects = 64;
@@ -56,7 +57,7 @@ std::optional<std::vector<std::int64_t>> framesInTime(const std::string& text, c
         ok = false;
     }
     if (!ok || !std::isfinite(a) || !std::isfinite(b) || a < 0 || b < a) {
-        error = "expected START-END in seconds, 0 <= START <= END (e.g. 2.5-10), found \"" + scene::printable(text, 40) + "\"";
+        error = "expected START-END in seconds, 0 <= START <= END (e.g. 2.5-10), found \"" + base::printable(text, 40) + "\"";
         return std::nullopt;
     }
     std::vector<std::int64_t> frames;
@@ -102,7 +103,7 @@ Command addPlotCommand(CLI::App& app) {
             return int(kBadInput);
         }
         if (const auto problem = outputFileProblem(o->output, {".svg", ".png"})) {
-            std::cerr << "versor plot: -o " << scene::printable(o->output, 4096) << ": " << *problem << "\n";
+            std::cerr << "versor plot: -o " << base::printable(o->output, 4096) << ": " << *problem << "\n";
             return int(kBadInput);
         }
         const bool png = lowerExtension(o->output) == ".png";
@@ -132,8 +133,8 @@ Command addPlotCommand(CLI::App& app) {
                 if (i == scene->objects.size()) {
                     std::string names;
                     for (const auto& object : scene->objects)
-                        if (!object.overlayOf) names += (names.empty() ? "\"" : ", \"") + scene::printable(object.name) + "\"";
-                    std::cerr << "versor plot: --objects: " << o->path << " has no object named \"" << scene::printable(name)
+                        if (!object.overlayOf) names += (names.empty() ? "\"" : ", \"") + base::printable(object.name) + "\"";
+                    std::cerr << "versor plot: --objects: " << o->path << " has no object named \"" << base::printable(name)
                               << "\"; its objects are " << (names.empty() ? "none" : names) << "\n";
                     return int(kBadInput);
                 }
@@ -156,7 +157,7 @@ Command addPlotCommand(CLI::App& app) {
             times = pictures::plotTimes(*scene, kMaxEvaluatedFrames);
         } else {
             std::string error;
-            const auto frames = o->time.empty() ? scene::selectFrameList(o->frames, scene->output.frameCount, error)
+            const auto frames = o->time.empty() ? sequence::selectFrameList(o->frames, scene->output.frameCount, error)
                                                 : framesInTime(o->time, *scene, error);
             if (!frames) {
                 std::cerr << "versor plot: " << (o->time.empty() ? "--frames: " : "--time: ") << error << "\n";
@@ -170,7 +171,7 @@ Command addPlotCommand(CLI::App& app) {
         std::vector<pictures::RotationSeries> series;
         for (std::size_t i : chosen)
             series.push_back(pictures::keepExtremes(pictures::sampleRotation(*scene, i, times), kMaxDrawnSamples));
-        const pictures::Drawing drawing = pictures::plotRotations(
+        const image::Drawing drawing = pictures::plotRotations(
             series, "versor plot of " + std::filesystem::path(scene->file).filename().string());  // the same bytes from any folder
 
         std::optional<std::string> failure;
@@ -179,9 +180,9 @@ Command addPlotCommand(CLI::App& app) {
             const auto image = pictures::rasterize(drawing, font, error);
             if (!image) failure = error;
             else
-                failure = render::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture);
+                failure = image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture);
         } else {
-            failure = render::replaceFile(o->output, pictures::toSvg(drawing));
+            failure = base::replaceFile(o->output, pictures::toSvg(drawing));
         }
         if (failure) {
             std::cerr << "versor plot: error: " << *failure << "\n";

@@ -18,14 +18,14 @@
 #include "progress_printer.hpp"
 #include "scene_input.hpp"
 #include "usable_cores.hpp"
-#include "versor/imaging/image_library.hpp"
+#include "versor/image/image_library.hpp"
 #include "versor/pictures/preview.hpp"
-#include "versor/render/manifest.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/sequence/manifest.hpp"
+#include "versor/base/errors.hpp"
 #include "versor/render/render_job.hpp"
-#include "versor/render/safe_files.hpp"
-#include "versor/scene/file_access.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/base/safe_files.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
 
@@ -35,13 +35,13 @@ extern "C" void requestStop(int) { gStop = true; }
 
 struct Options {
     std::string scene, output, frames, frame, shard, size, pattern = "frame_####.png", pngFilter = "none", backend, preview;
-    int samples = 0, jobs = 0, contexts = 0, pngCompression = render::EncodeOptions{}.pngCompression;
+    int samples = 0, jobs = 0, contexts = 0, pngCompression = image::EncodeOptions{}.pngCompression;
     bool demo = false, resume = false, clean = false, quiet = false, timings = false;
     SceneInputOptions input;
 };
 
-render::PngFilter parsePngFilter(const std::string& name) {
-    using render::PngFilter;
+image::PngFilter parsePngFilter(const std::string& name) {
+    using image::PngFilter;
     return name == "sub" ? PngFilter::Sub : name == "up" ? PngFilter::Up : name == "average" ? PngFilter::Average
          : name == "paeth" ? PngFilter::Paeth : name == "adaptive" ? PngFilter::Adaptive : PngFilter::None;
 }
@@ -55,17 +55,17 @@ int badInput(const std::string& message) {
 // a frame of the sequence or a manifest, in the output folder. Asked before
 // any drawing, so a clash costs nothing.
 std::optional<std::string> previewClash(const std::string& preview, const std::string& outputDirectory,
-                                        const render::FramePattern& pattern, const std::string& patternText,
+                                        const sequence::FramePattern& pattern, const std::string& patternText,
                                         const std::vector<std::int64_t>& sequence) {
     std::error_code ec;
     const std::filesystem::path path = std::filesystem::weakly_canonical(std::filesystem::absolute(preview, ec), ec);
     const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(outputDirectory, ec), ec);
     if (ec || path.parent_path() != folder) return std::nullopt;
     const std::string name = path.filename().string();
-    if (render::isManifestFileName(name)) return "is the name of the render's manifest in the output folder; name the preview otherwise";
+    if (sequence::isManifestFileName(name)) return "is the name of the render's manifest in the output folder; name the preview otherwise";
     for (const std::int64_t f : sequence)
         if (pattern.fileName(f) == name)
-            return "is the name of frame " + std::to_string(f) + " in the output folder (--pattern " + scene::printable(patternText, 200) +
+            return "is the name of frame " + std::to_string(f) + " in the output folder (--pattern " + base::printable(patternText, 200) +
                    "); name the preview otherwise";
     return std::nullopt;
 }
@@ -78,11 +78,11 @@ std::optional<std::pair<int, int>> parseSize(std::string_view text) {
         int value = 0;
         const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
         if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
-        if (value < 1 || value > scene::Limits::maxSide) return std::nullopt;
+        if (value < 1 || value > base::Limits::maxSide) return std::nullopt;
         return value;
     };
     const auto w = side(text.substr(0, x)), h = side(text.substr(x + 1));
-    if (!w || !h || std::int64_t(*w) * *h > scene::Limits::maxPixels) return std::nullopt;
+    if (!w || !h || std::int64_t(*w) * *h > base::Limits::maxPixels) return std::nullopt;
     return std::pair{*w, *h};
 }
 
@@ -106,7 +106,7 @@ int run(const Options& o) {
     if (o.demo == !o.scene.empty()) return badInput("give a SCENE file or --demo (one of them)");
     std::optional<scene::Scene> loaded;
     if (o.demo) {
-        auto result = scene::loadSceneText(demoSceneText(), "<demo>");
+        auto result = io::loadSceneText(demoSceneText(), "<demo>");
         result.diagnostics.print(std::cerr);
         loaded = std::move(result.scene);
         if (loaded) loaded->name = "demo";
@@ -121,29 +121,29 @@ int run(const Options& o) {
     request.size = {s.output.width, s.output.height, s.output.samples};
     if (!o.size.empty()) {
         const auto size = parseSize(o.size);
-        if (!size) return badInput("--size: expected WIDTHxHEIGHT in pixels, each 1 to 16384 and at most 8192·8192 in all, found \"" + scene::printable(o.size, 40) + "\"");
+        if (!size) return badInput("--size: expected WIDTHxHEIGHT in pixels, each 1 to 16384 and at most 8192·8192 in all, found \"" + base::printable(o.size, 40) + "\"");
         request.size.width = size->first, request.size.height = size->second;
     }
     if (o.samples) request.size.samples = o.samples;
     std::string error;
-    const auto pattern = render::FramePattern::parse(o.pattern, error);
+    const auto pattern = sequence::FramePattern::parse(o.pattern, error);
     if (!pattern) return badInput("--pattern: " + error);
     // Whether the pattern's format can be written is asked by renderSequence
-    // once the GL has started (render::UnsupportedFormat): the image library
+    // once the GL has started (base::UnsupportedFormat): the image library
     // it needs loads meanwhile.
     request.pattern = *pattern;
     if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
     if (!o.frame.empty() && o.frame.find_first_of("-,:") != std::string::npos)
-        return badInput("--frame: expected one frame number from 0, found \"" + scene::printable(o.frame, 40) + "\"");
-    const auto sequence = scene::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
+        return badInput("--frame: expected one frame number from 0, found \"" + base::printable(o.frame, 40) + "\"");
+    const auto sequence = sequence::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
     if (!sequence) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
-    scene::Shard shard;
+    sequence::Shard shard;
     if (!o.shard.empty()) {
-        const auto parsed = scene::parseShard(o.shard, error);
+        const auto parsed = sequence::parseShard(o.shard, error);
         if (!parsed) return badInput("--shard: " + error);
         shard = *parsed;
     }
-    const auto [begin, end] = scene::shardBounds(sequence->size(), shard);
+    const auto [begin, end] = sequence::shardBounds(sequence->size(), shard);
     request.frames.assign(sequence->begin() + std::ptrdiff_t(begin), sequence->begin() + std::ptrdiff_t(end));
     request.jobs = o.jobs > 0 ? o.jobs : int(usableCores());
     request.resume = o.resume;
@@ -165,7 +165,7 @@ int run(const Options& o) {
     for (std::filesystem::path p = firstMade; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path())
         if (p.has_relative_path()) firstMade = p;
     if (std::filesystem::exists(firstMade, ec)) firstMade.clear();
-    if (const auto problem = render::prepareOutputFolder(request.outputDirectory, "output folder")) {
+    if (const auto problem = base::prepareOutputFolder(request.outputDirectory, "output folder")) {
         if (problem->badPath) return badInput(problem->message);
         std::cerr << "versor render: error: " << problem->message << "\n";
         return kSystemFailure;
@@ -175,26 +175,26 @@ int run(const Options& o) {
     // render: refused unless --clean removes them, since they are files this
     // render did not draw (docs/scale-out.md, "A shorter render").
     {
-        const auto tail = render::framesBeyond(request.outputDirectory, *pattern, s.output.frameCount, ec);
+        const auto tail = sequence::framesBeyond(request.outputDirectory, *pattern, s.output.frameCount, ec);
         if (ec) {
-            std::cerr << "versor render: error: cannot list " << scene::printable(request.outputDirectory, 4096) << ": " << ec.message() << "\n";
+            std::cerr << "versor render: error: cannot list " << base::printable(request.outputDirectory, 4096) << ": " << ec.message() << "\n";
             return kSystemFailure;
         }
         if (!tail.empty() && !o.clean) {
             std::string names;
             for (std::size_t i = 0; i < std::min<std::size_t>(tail.size(), 3); ++i) names += (i ? ", " : "") + tail[i].second;
             if (tail.size() > 3) names += ", ... " + tail.back().second;
-            return badInput("the output folder " + scene::printable(request.outputDirectory, 4096) + " holds " + std::to_string(tail.size()) +
-                            (tail.size() == 1 ? " frame" : " frames") + " of --pattern " + scene::printable(o.pattern, 200) +
+            return badInput("the output folder " + base::printable(request.outputDirectory, 4096) + " holds " + std::to_string(tail.size()) +
+                            (tail.size() == 1 ? " frame" : " frames") + " of --pattern " + base::printable(o.pattern, 200) +
                             " beyond this scene's " + std::to_string(s.output.frameCount) + " (frames 0 to " +
-                            std::to_string(s.output.frameCount - 1) + "), left by a longer render: " + scene::printable(names, 4096) +
+                            std::to_string(s.output.frameCount - 1) + "), left by a longer render: " + base::printable(names, 4096) +
                             ". They would play after this render's frames; remove them, or run again with --clean to remove them");
         }
         for (const auto& [frame, name] : tail) {
             std::error_code removeError;
             std::filesystem::remove(std::filesystem::path(request.outputDirectory) / name, removeError);
             if (removeError) {
-                std::cerr << "versor render: error: --clean: cannot remove " << scene::printable(name, 300) << ": " << removeError.message() << "\n";
+                std::cerr << "versor render: error: --clean: cannot remove " << base::printable(name, 300) << ": " << removeError.message() << "\n";
                 return kSystemFailure;
             }
         }
@@ -211,24 +211,24 @@ int run(const Options& o) {
         previewFormat = pictures::previewFormatOf(o.preview);
         if (!previewFormat)
             return badInput("--preview: expected a file name ending in " + pictures::previewExtensions() + ", found \"" +
-                            scene::printable(o.preview, 200) + "\"");
+                            base::printable(o.preview, 200) + "\"");
         if (const auto problem = outputFileProblem(o.preview, {".gif", ".webp", ".apng", ".mp4", ".webm"}))
-            return badInput("--preview " + scene::printable(o.preview, 200) + ": " + *problem);
+            return badInput("--preview " + base::printable(o.preview, 200) + ": " + *problem);
         if (const auto clash = previewClash(o.preview, request.outputDirectory, *pattern, o.pattern, *sequence))
-            return badInput("--preview " + scene::printable(o.preview, 200) + ": " + *clash);
+            return badInput("--preview " + base::printable(o.preview, 200) + ": " + *clash);
     }
     if (!o.preview.empty() && request.frames.empty()) {
         // Nothing to show: no file is better than an empty one under the final name.
-        std::cerr << "versor render: --preview " << scene::printable(o.preview, 200)
+        std::cerr << "versor render: --preview " << base::printable(o.preview, 200)
                   << ": this render has no frames (an empty shard), so no preview is written\n";
     } else if (!o.preview.empty()) {
         if (const auto problem = pictures::previewEncoderProblem(*previewFormat)) {
-            std::cerr << "versor render: error: --preview " << scene::printable(o.preview, 200) << ": " << *problem << "\n";
+            std::cerr << "versor render: error: --preview " << base::printable(o.preview, 200) << ": " << *problem << "\n";
             return kSystemFailure;
         }
         try {
             previewSink = pictures::makePreviewSink({o.preview, *previewFormat, previewRate.fps, request.size.width, request.size.height, &gStop});
-        } catch (const render::RenderError& e) {
+        } catch (const base::SystemFailure& e) {
             std::cerr << "versor render: error: " << e.what() << "\n";
             return kSystemFailure;
         }
@@ -248,11 +248,11 @@ int run(const Options& o) {
         limitLlvmpipeThreads();
         context = render::createOffscreenContext(request.backend);
         request.context = context.get();
-        imaging::startLoadingImageLibrary();
-        const auto manifestPath = std::filesystem::path(request.outputDirectory) / render::manifestFileName(shard);
+        image::startLoadingImageLibrary();
+        const auto manifestPath = std::filesystem::path(request.outputDirectory) / sequence::manifestFileName(shard);
         if (o.resume) {
             std::string unread;  // an earlier manifest that cannot be read vouches for nothing
-            if (const auto earlier = render::readManifest(manifestPath, unread)) {
+            if (const auto earlier = sequence::readManifest(manifestPath, unread)) {
                 request.recorded = earlier->files;
                 request.recordedStamp = earlier->stamp;
             }
@@ -260,7 +260,7 @@ int run(const Options& o) {
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         // The manifest lists what is on disk, an interrupted run's frames too.
-        render::Manifest manifest;
+        sequence::Manifest manifest;
         manifest.scene = o.demo ? std::string("<demo>") : o.scene;
         manifest.stamp = report.stamp.text();
         manifest.options = {request.size.width, request.size.height, request.size.samples, pattern->extension()};
@@ -268,12 +268,12 @@ int run(const Options& o) {
         manifest.pattern = o.pattern;
         manifest.frameCount = s.output.frameCount;
         manifest.shard = shard;
-        manifest.sequence = scene::rangesOfFrames(*sequence);
-        manifest.frames = scene::rangesOfFrames(request.frames);
+        manifest.sequence = sequence::rangesOfFrames(*sequence);
+        manifest.frames = sequence::rangesOfFrames(request.frames);
         manifest.files = report.files;
         std::string ignored;  // an earlier manifest that cannot be read is simply replaced
-        if (const auto earlier = render::readManifest(manifestPath, ignored)) render::mergeEarlier(*earlier, manifest);
-        if (const auto problem = render::writeManifest(request.outputDirectory, manifest)) {
+        if (const auto earlier = sequence::readManifest(manifestPath, ignored)) sequence::mergeEarlier(*earlier, manifest);
+        if (const auto problem = sequence::writeManifest(request.outputDirectory, manifest)) {
             progress.abandon();
             std::cerr << "versor render: error: the manifest: " << *problem << "\n";
             return kSystemFailure;
@@ -288,17 +288,17 @@ int run(const Options& o) {
             return kInterrupted;
         }
         return kSuccess;
-    } catch (const render::UnsupportedFormat& e) {
+    } catch (const base::UnsupportedFormat& e) {
         progress.abandon();
         // Only empty folders go: nothing was written there.
         if (!firstMade.empty())
             for (std::filesystem::path p = request.outputDirectory; std::filesystem::remove(p, ec) && p != firstMade;)
                 p = p.parent_path();
         return badInput(std::string("--pattern: ") + e.what());
-    } catch (const render::UnsupportedRequest& e) {
+    } catch (const base::UnsupportedRequest& e) {
         progress.abandon();
         return badInput(e.what());
-    } catch (const render::RenderError& e) {
+    } catch (const base::SystemFailure& e) {
         progress.abandon();
         if (gStop) {  // a sink stopped by the signal (an encoder program killed): an interruption, not a failure
             std::cerr << "versor render: interrupted; the frames on disk are whole, no preview is written. Run again with --resume to finish.\n";

@@ -5,7 +5,8 @@
 #include "versor/pictures/contact_sheet.hpp"
 #include "versor/pictures/font.hpp"
 #include "versor/pictures/sheet_frames.hpp"
-#include "versor/render/frame_files.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
 
 namespace versor::cli {
 
@@ -33,8 +34,8 @@ std::optional<std::string> writeReportSheet(const regression::CheckOutcome& outc
     const auto sheet = pictures::makeSheet(tiles, kColumns, *font, error);
     if (!sheet) return std::nullopt;
     const std::string path = (std::filesystem::path(directory) / "sheet.png").string();
-    if (auto failure = render::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
-                                              {9, render::PngFilter::Adaptive})) {
+    if (auto failure = image::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
+                                              {9, image::PngFilter::Adaptive})) {
         error = *failure;
         return std::nullopt;
     }

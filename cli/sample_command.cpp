@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "scene_input.hpp"
 #include "versor/scene/animation.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
 
@@ -55,12 +55,12 @@ Command addSampleCommand(CLI::App& app) {
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
         std::string error;
-        const auto selected = scene::selectFrames(o->frames, scene->output.frameCount, error);
+        const auto selected = sequence::selectFrames(o->frames, scene->output.frameCount, error);
         if (!selected) {
             std::cerr << "versor sample: --frames: " << error << "\n";
             return int(kBadInput);
         }
-        const scene::FrameRange range = *selected;
+        const sequence::FrameRange range = *selected;
         const bool csv = o->format == "csv";
         std::string line;
         if (csv) {

@@ -23,8 +23,8 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options) {
 }
 
 std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
-                                               scene::Diagnostic* firstError) {
-    scene::LoadResult result = scene::loadSceneFile(path, {options.allowRead, options.animation, options.camera, options.fps});
+                                               base::Diagnostic* firstError) {
+    io::LoadResult result = io::loadSceneFile(path, {options.allowRead, options.animation, options.camera, options.fps});
     result.diagnostics.print(std::cerr);
     if (!result.scene) {
         const std::size_t n = result.diagnostics.errorCount();
@@ -32,7 +32,7 @@ std::optional<scene::Scene> loadSceneReporting(const std::string& path, const Sc
         if (firstError) {
             const auto& all = result.diagnostics.all();
             const auto first = std::find_if(all.begin(), all.end(),
-                                            [](const scene::Diagnostic& d) { return d.severity == scene::Severity::Error; });
+                                            [](const base::Diagnostic& d) { return d.severity == base::Severity::Error; });
             if (first != all.end()) {
                 *firstError = *first;
             } else {  // every message was dropped past the limit: only the count is known

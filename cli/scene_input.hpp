@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "versor/scene/loader.hpp"
+#include "versor/io/scene_loader.hpp"
 
 namespace versor::cli {
 
@@ -23,6 +23,6 @@ void addSceneInputOptions(CLI::App& command, SceneInputOptions& options);
 /// scene has errors (the command then exits with kBadInput); `firstError`,
 /// when given, then receives the first error.
 std::optional<scene::Scene> loadSceneReporting(const std::string& path, const SceneInputOptions& options,
-                                               scene::Diagnostic* firstError = nullptr);
+                                               base::Diagnostic* firstError = nullptr);
 
 }  // namespace versor::cli

@@ -10,15 +10,16 @@
 #include "versor/pictures/contact_sheet.hpp"
 #include "versor/pictures/font.hpp"
 #include "versor/pictures/sheet_frames.hpp"
-#include "versor/render/frame_files.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/scene/file_access.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::cli {
 
 namespace {
 // One file, so the smallest encoding is worth its time (frames use a fast one, docs/performance.md).
-constexpr render::EncodeOptions kOnePicture{9, render::PngFilter::Adaptive};
+constexpr image::EncodeOptions kOnePicture{9, image::PngFilter::Adaptive};
 namespace fs = std::filesystem;
 
 int badInput(const std::string& message) {
@@ -42,7 +43,7 @@ Command addSheetCommand(CLI::App& app) {
     addBackendOption(*cmd, o->backend);
     return [o]() {
         if (const auto problem = outputFileProblem(o->output, {".png"}))
-            return badInput("-o " + scene::printable(o->output, 4096) + ": " + *problem);
+            return badInput("-o " + base::printable(o->output, 4096) + ": " + *problem);
         std::string error;
         const auto backend = chooseBackend(o->backend, error);
         if (!backend) return badInput(error);
@@ -58,9 +59,9 @@ Command addSheetCommand(CLI::App& app) {
         std::vector<pictures::SheetTile> tiles;
         std::error_code ec;
         if (fs::is_directory(o->input, ec)) {
-            std::optional<scene::FrameRange> range;
+            std::optional<sequence::FrameRange> range;
             if (!o->frames.empty()) {
-                range = scene::parseFrameRange(o->frames, error);
+                range = sequence::parseFrameRange(o->frames, error);
                 if (!range) return badInput("--frames: " + error);
             }
             const auto files = pictures::listFrameFiles(o->input, range, error);
@@ -69,14 +70,14 @@ Command addSheetCommand(CLI::App& app) {
                 return int(kSystemFailure);
             }
             if (files->empty())
-                return badInput(scene::printable(o->input, 4096) + ": no image files" +
+                return badInput(base::printable(o->input, 4096) + ": no image files" +
                                 (range ? " with a frame number in " + o->frames : std::string()) +
                                 " (.png, .tif, .exr, .jpg, .tga, .webp)");
             for (const std::size_t i : pictures::pickEvenly(files->size(), cells)) {
                 auto tile = pictures::readFrameFile((*files)[i], error);
                 if (!tile) return badInput(error);
                 if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height))
-                    return badInput(scene::printable((*files)[i].path.string(), 4096) + " is " + std::to_string(tile->image.width) +
+                    return badInput(base::printable((*files)[i].path.string(), 4096) + " is " + std::to_string(tile->image.width) +
                                     "x" + std::to_string(tile->image.height) + ", but the first frame on the sheet is " +
                                     std::to_string(tiles[0].image.width) + "x" + std::to_string(tiles[0].image.height) +
                                     "; a sheet's frames have one size");
@@ -85,16 +86,16 @@ Command addSheetCommand(CLI::App& app) {
         } else {
             const auto scene = loadSceneReporting(o->input, o->scene);
             if (!scene) return int(kBadInput);
-            const auto selected = scene::selectFrames(o->frames, scene->output.frameCount, error);
+            const auto selected = sequence::selectFrames(o->frames, scene->output.frameCount, error);
             if (!selected) return badInput("--frames: " + error);
             std::vector<std::int64_t> frames;
             for (const std::size_t i : pictures::pickEvenly(std::size_t(selected->count()), cells))
                 frames.push_back(selected->first + std::int64_t(i));
             try {
                 tiles = pictures::renderFrames(*scene, frames, *backend);
-            } catch (const render::UnsupportedRequest& e) {
+            } catch (const base::UnsupportedRequest& e) {
                 return badInput(e.what());
-            } catch (const render::RenderError& e) {
+            } catch (const base::SystemFailure& e) {
                 std::cerr << "versor sheet: error: " << e.what() << "\n";
                 return int(kSystemFailure);
             }
@@ -107,10 +108,10 @@ Command addSheetCommand(CLI::App& app) {
         }
         std::string frameList;
         for (const auto& t : tiles) frameList += (frameList.empty() ? "" : ",") + (t.frame ? std::to_string(*t.frame) : t.name);
-        const render::FrameMetadata metadata{{{"Software", std::string("versor ") + VERSOR_VERSION},
+        const image::FrameMetadata metadata{{{"Software", std::string("versor ") + VERSOR_VERSION},
                                               {"versor:sheet", sheet->layout.describe()},
                                               {"versor:frames", frameList}}};
-        if (const auto failure = render::writeImageFile(o->output, sheet->image, metadata, kOnePicture)) {
+        if (const auto failure = image::writeImageFile(o->output, sheet->image, metadata, kOnePicture)) {
             std::cerr << "versor sheet: error: " << *failure << "\n";
             return int(kSystemFailure);
         }

@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "scene_input.hpp"
 #include "versor/scene/animation.hpp"
-#include "versor/scene/file_access.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::cli {
 
@@ -102,7 +102,7 @@ const char* curveInterpName(scene::CurveInterpolation i) {
 // A glTF channel: which one, what it moves, how, and over which times.
 template <class Value>
 void printCurve(const scene::Curve<Value>& c, const char* property) {
-    std::printf("    %s: %s, %s, %zu key%s, %.6g s to %.6g s\n", scene::printable(c.channel).c_str(), property,
+    std::printf("    %s: %s, %s, %zu key%s, %.6g s to %.6g s\n", base::printable(c.channel).c_str(), property,
                 curveInterpName(c.interp), c.keyCount(), c.keyCount() == 1 ? "" : "s", c.times.front(), c.times.back());
 }
 
@@ -123,7 +123,7 @@ void printCurveRotation(const scene::QuatCurve& c, bool verbose) {
 
 void printSummary(const scene::Scene& s, bool verbose) {
     const scene::Output& out = s.output;
-    std::printf("%s: ok\n", scene::printable(s.file).c_str());
+    std::printf("%s: ok\n", base::printable(s.file).c_str());
     const std::int64_t last = out.frameCount - 1;
     std::string frames;
     if (out.frameCount == 1) {
@@ -150,12 +150,12 @@ void printSummary(const scene::Scene& s, bool verbose) {
     for (const scene::Object& o : s.objects) {
         if (o.overlayOf) continue;  // drawn with its object, listed as its `show`
         if (o.mesh)
-            std::printf("  object \"%s\": mesh %s, %zu triangle%s%s", scene::printable(o.name).c_str(),
-                        scene::printable(o.meshName).c_str(), o.mesh->triangleCount(), o.mesh->triangleCount() == 1 ? "" : "s",
+            std::printf("  object \"%s\": mesh %s, %zu triangle%s%s", base::printable(o.name).c_str(),
+                        base::printable(o.meshName).c_str(), o.mesh->triangleCount(), o.mesh->triangleCount() == 1 ? "" : "s",
                         o.mesh->flatNormalsDerived ? ", flat normals (the file has none)" : "");
         else
-            std::printf("  object \"%s\": group (no mesh)", scene::printable(o.name).c_str());
-        if (o.parent) std::printf(", parent \"%s\"", scene::printable(s.objects[*o.parent].name).c_str());
+            std::printf("  object \"%s\": group (no mesh)", base::printable(o.name).c_str());
+        if (o.parent) std::printf(", parent \"%s\"", base::printable(s.objects[*o.parent].name).c_str());
         if (o.showAxes) std::printf(", shows its axes");
         if (o.showAxis) std::printf(", shows its rotation axis");
         if (o.showTrail) std::printf(", shows its trail");
@@ -174,7 +174,7 @@ void printSummary(const scene::Scene& s, bool verbose) {
                         t.spin->axis.z);
         else if (t.samples && t.samples->times.size() > 1)
             std::printf(", %zu samples from %s, %.6g s to %.6g s, %s, loop %s\n", t.samples->times.size(),
-                        scene::printable(t.samples->file).c_str(), t.samples->times.front(), t.samples->times.back(),
+                        base::printable(t.samples->file).c_str(), t.samples->times.front(), t.samples->times.back(),
                         interpName(t.samples->interp), loopName(t.loop));
         else if (t.keys.size() > 1)
             std::printf(", %zu keys, loop %s\n", t.keys.size(), loopName(t.loop));

@@ -20,11 +20,13 @@
 #include "shell_word.hpp"
 #include "scene_input.hpp"
 #include "usable_cores.hpp"
-#include "versor/render/frame_inspection.hpp"
-#include "versor/render/manifest.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/scene/file_access.hpp"
-#include "versor/scene/loader.hpp"
+#include "versor/sequence/frame_inspection.hpp"
+#include "versor/sequence/frame_pattern.hpp"
+#include "versor/sequence/manifest.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/io/scene_loader.hpp"
+#include "versor/render/gl_context.hpp"
 
 namespace versor::cli {
 
@@ -38,7 +40,7 @@ struct Options {
     SceneInputOptions input;
 };
 
-std::string shown(const std::string& s) { return scene::printable(s, 4096); }
+std::string shown(const std::string& s) { return base::printable(s, 4096); }
 
 // "32x32, 3 channels": the channel count too, since a size alone may match while the channels do not.
 std::string shape(int width, int height, int channels) {
@@ -65,7 +67,7 @@ struct FrameFinding {
 // One manifest's entry for a frame.
 struct Entry {
     std::size_t manifest = 0;
-    const render::FrameRecord* record = nullptr;
+    const sequence::FrameRecord* record = nullptr;
 };
 
 // The render the folder is of, by its stamp. Each frame is renamed into
@@ -73,19 +75,19 @@ struct Entry {
 // frames are on disk as its manifests record them (complete) is newer than
 // any render whose frames it overwrote, and wins; else the render with the
 // most frames on disk as recorded; manifests' records break a tie.
-std::string referenceStamp(const std::vector<render::Manifest>& manifests, const std::vector<std::int64_t>& checked,
+std::string referenceStamp(const std::vector<sequence::Manifest>& manifests, const std::vector<std::int64_t>& checked,
                            const std::vector<FrameFinding>& findings, bool everyFrameChecked) {
     struct Standing {
         bool complete = false;
         std::int64_t onDisk = 0, records = 0;
-        std::vector<scene::FrameRange> sequence;
+        std::vector<sequence::FrameRange> sequence;
         std::int64_t onDiskInSequence = 0;
     };
     std::map<std::string, Standing> stamps;
-    for (const render::Manifest& m : manifests) {
+    for (const sequence::Manifest& m : manifests) {
         Standing& s = stamps[m.stamp];
         s.records += std::int64_t(m.files.size()) + 1;
-        s.sequence = scene::uniteRanges(s.sequence, m.sequence);
+        s.sequence = sequence::uniteRanges(s.sequence, m.sequence);
     }
     for (std::size_t i = 0; i < checked.size(); ++i) {
         if (findings[i].finding != Finding::Whole) continue;
@@ -96,10 +98,10 @@ std::string referenceStamp(const std::vector<render::Manifest>& manifests, const
             seen.push_back(stamp);
             Standing& s = stamps[stamp];
             ++s.onDisk;
-            if (scene::rangesContain(s.sequence, checked[i])) ++s.onDiskInSequence;
+            if (sequence::rangesContain(s.sequence, checked[i])) ++s.onDiskInSequence;
         }
     }
-    for (auto& [stamp, s] : stamps) s.complete = everyFrameChecked && s.onDiskInSequence == scene::framesInRanges(s.sequence);
+    for (auto& [stamp, s] : stamps) s.complete = everyFrameChecked && s.onDiskInSequence == sequence::framesInRanges(s.sequence);
     return std::max_element(stamps.begin(), stamps.end(), [](const auto& a, const auto& b) {
                return std::tie(a.second.complete, a.second.onDisk, a.second.records) <
                       std::tie(b.second.complete, b.second.onDisk, b.second.records);
@@ -113,7 +115,7 @@ int run(const Options& o) {
     // Every manifest, in name order.
     std::vector<std::string> names;
     for (fs::directory_iterator it(o.folder, ec), end; !ec && it != end; it.increment(ec))
-        if (render::isManifestFileName(it->path().filename().string())) names.push_back(it->path().filename().string());
+        if (sequence::isManifestFileName(it->path().filename().string())) names.push_back(it->path().filename().string());
     if (ec) {
         std::cerr << "versor verify: error: cannot list " << shown(o.folder) << ": " << ec.message() << "\n";
         return kSystemFailure;
@@ -128,13 +130,13 @@ int run(const Options& o) {
         const auto size = fs::file_size(fs::path(o.folder) / name, sizeError);
         total += sizeError ? 0 : size;
     }
-    if (total > render::kMaxManifestFolderBytes)
+    if (total > sequence::kMaxManifestFolderBytes)
         return badInput(shown(o.folder) + ": its " + std::to_string(names.size()) + " manifests hold " + std::to_string(total) +
-                        " bytes together; at most " + std::to_string(render::kMaxManifestFolderBytes) + " are read");
-    std::vector<render::Manifest> manifests;
+                        " bytes together; at most " + std::to_string(sequence::kMaxManifestFolderBytes) + " are read");
+    std::vector<sequence::Manifest> manifests;
     for (const std::string& name : names) {
         std::string error;
-        auto m = render::readManifest(fs::path(o.folder) / name, error);
+        auto m = sequence::readManifest(fs::path(o.folder) / name, error);
         if (!m) return badInput(error);
         if (!manifests.empty() && m->pattern != manifests.front().pattern)
             return badInput(shown(name) + " names frames " + shown(m->pattern) + ", " + shown(names.front()) + " " +
@@ -142,23 +144,23 @@ int run(const Options& o) {
         manifests.push_back(std::move(*m));
     }
     std::string error;
-    const auto pattern = render::FramePattern::parse(manifests.front().pattern, error);
+    const auto pattern = sequence::FramePattern::parse(manifests.front().pattern, error);
     if (!pattern) return badInput(shown(names.front()) + ": pattern: " + error);
 
     // With --scene, the stamp each manifest's options would get from the scene now.
     std::optional<scene::Scene> scene;
-    std::vector<render::RenderStamp> current;
+    std::vector<sequence::RenderStamp> current;
     if (!o.scene.empty()) {
         scene = loadSceneReporting(o.scene, o.input);
         if (!scene) return kBadInput;
         try {
             const auto context = render::createOffscreenContext();
-            for (const render::Manifest& m : manifests) {
-                const auto stamp = render::makeStamp(*scene, m.options, std::string("versor ") + VERSOR_VERSION, context->info(), error);
+            for (const sequence::Manifest& m : manifests) {
+                const auto stamp = sequence::makeStamp(*scene, m.options, std::string("versor ") + VERSOR_VERSION, context->info().identity(), error);
                 if (!stamp) return badInput(error);
                 current.push_back(*stamp);
             }
-        } catch (const render::RenderError& e) {
+        } catch (const base::SystemFailure& e) {
             std::cerr << "versor verify: error: " << e.what() << "\n";
             return kSystemFailure;
         }
@@ -168,19 +170,19 @@ int run(const Options& o) {
     // record; those of superseded manifests are dropped once the check shows which they are.
     std::vector<std::int64_t> checked;
     if (!o.frames.empty()) {
-        const auto frames = scene::selectFrameList(o.frames, scene ? scene->output.frameCount : scene::Limits::maxFrames, error);
+        const auto frames = sequence::selectFrameList(o.frames, scene ? scene->output.frameCount : base::Limits::maxFrames, error);
         if (!frames) return badInput("--frames: " + error);
         checked = *frames;
     } else {
         // Ranges are united, then expanded once: linear in the frames, however often the manifests repeat them.
-        std::vector<scene::FrameRange> all;
-        for (const render::Manifest& m : manifests) all.insert(all.end(), m.sequence.begin(), m.sequence.end());
-        all = scene::uniteRanges(all, {});
-        checked = scene::framesOfRanges(all);
+        std::vector<sequence::FrameRange> all;
+        for (const sequence::Manifest& m : manifests) all.insert(all.end(), m.sequence.begin(), m.sequence.end());
+        all = sequence::uniteRanges(all, {});
+        checked = sequence::framesOfRanges(all);
     }
     std::map<std::int64_t, std::vector<Entry>> entries;
     for (std::size_t i = 0; i < manifests.size(); ++i)
-        for (const render::FrameRecord& r : manifests[i].files) entries[r.frame].push_back({i, &r});
+        for (const sequence::FrameRecord& r : manifests[i].files) entries[r.frame].push_back({i, &r});
 
     const auto check = [&](std::int64_t f) -> FrameFinding {
         const std::string name = pattern->fileName(f);
@@ -196,22 +198,22 @@ int run(const Options& o) {
         if (std::none_of(it->second.begin(), it->second.end(), [&](const Entry& e) { return e.record->bytes == size; }))
             return {Finding::Corrupt, name + " is not the file its manifest records: " + std::to_string(size) + " bytes, recorded " +
                                           std::to_string(it->second.back().record->bytes)};
-        const render::FrameOnDisk disk = render::inspectFrame(path.string());
+        const sequence::FrameOnDisk disk = sequence::inspectFrame(path.string());
         if (!disk.whole()) return {Finding::Corrupt, disk.problem};
         const Entry* match = nullptr;
         std::vector<std::size_t> matching;
         for (const Entry& e : it->second)
             if (e.record->hash == disk.hash && e.record->bytes == disk.bytes) match = &e, matching.push_back(e.manifest);
         if (!match) {
-            const render::FrameRecord& recorded = *it->second.back().record;
+            const sequence::FrameRecord& recorded = *it->second.back().record;
             return {Finding::Corrupt, name + " is not the file its manifest records: " +
                                           (disk.bytes != recorded.bytes ? std::to_string(disk.bytes) + " bytes, recorded " + std::to_string(recorded.bytes)
                                                                         : std::string("the same size, another hash"))};
         }
-        const render::Manifest& m = manifests[match->manifest];
-        render::FrameOnDisk vouched = disk;  // a format without text (WebP): the matching hash vouches for the manifest's stamp
-        render::takeStampFromRecord(vouched, pattern->extension(), f, name, m.files, m.stamp);
-        const int channels = render::decodedChannels(pattern->extension(), m.channels);
+        const sequence::Manifest& m = manifests[match->manifest];
+        sequence::FrameOnDisk vouched = disk;  // a format without text (WebP): the matching hash vouches for the manifest's stamp
+        sequence::takeStampFromRecord(vouched, pattern->extension(), f, name, m.files, m.stamp);
+        const int channels = sequence::decodedChannels(pattern->extension(), m.channels);
         if (disk.width != m.options.width || disk.height != m.options.height || disk.channels != channels)
             return {Finding::Corrupt, name + " is " + shape(disk.width, disk.height, disk.channels) + ", the manifest says " +
                                           shape(m.options.width, m.options.height, channels)};
@@ -249,23 +251,23 @@ int run(const Options& o) {
     // The scene's frame count: with --scene the scene's, else what the reference render recorded.
     std::int64_t frameCount = scene ? scene->output.frameCount : 0;
     if (!scene)
-        for (const render::Manifest& m : manifests)
+        for (const sequence::Manifest& m : manifests)
             if (m.stamp == reference) frameCount = std::max(frameCount, m.frameCount);
 
     // The frames expected: --frames, or every frame of the manifests not superseded, within the scene's frames.
-    std::vector<scene::FrameRange> live;
+    std::vector<sequence::FrameRange> live;
     for (std::size_t k = 0; k < manifests.size(); ++k)
-        if (!isSuperseded(k)) live = scene::uniteRanges(live, manifests[k].sequence);
+        if (!isSuperseded(k)) live = sequence::uniteRanges(live, manifests[k].sequence);
     std::vector<std::int64_t> expected;
     std::vector<FrameFinding> expectedFindings;
     for (std::size_t i = 0; i < checked.size(); ++i) {
         const std::int64_t f = checked[i];
         if (frameCount > 0 && f >= frameCount) continue;
-        if (o.frames.empty() && !scene::rangesContain(live, f)) continue;
+        if (o.frames.empty() && !sequence::rangesContain(live, f)) continue;
         FrameFinding finding = std::move(findings[i]);
         if (finding.finding == Finding::Whole) {
             if (scene) {
-                if (const auto why = render::staleReason(current[finding.manifest], render::RenderStamp::parse(manifests[finding.manifest].stamp)))
+                if (const auto why = sequence::staleReason(current[finding.manifest], sequence::RenderStamp::parse(manifests[finding.manifest].stamp)))
                     finding = {Finding::Stale, *why};
             } else if (manifests[finding.manifest].stamp != reference) {
                 finding = {Finding::Stale, "from another render than the rest of the folder"};
@@ -277,7 +279,7 @@ int run(const Options& o) {
     // Frames of the pattern beyond the scene's last: a longer render's, which a player would show after this one's.
     std::vector<std::pair<std::int64_t, std::string>> beyond;
     if (frameCount > 0) {
-        beyond = render::framesBeyond(o.folder, *pattern, frameCount, ec);
+        beyond = sequence::framesBeyond(o.folder, *pattern, frameCount, ec);
         if (ec) {
             std::cerr << "versor verify: error: cannot list " << shown(o.folder) << ": " << ec.message() << "\n";
             return kSystemFailure;
@@ -317,7 +319,7 @@ int run(const Options& o) {
     std::cout << "versor verify: " << expected.size() - rerun.size() << " of " << expected.size() << " frames whole;";
     for (const auto& [what, n] : counts) std::cout << " " << n << " " << what << ";";
     if (!beyond.empty()) std::cout << " " << beyond.size() << " beyond " << scenesFrames << ";";
-    const render::Manifest& m = manifests[lead];
+    const sequence::Manifest& m = manifests[lead];
     const std::string sceneArgument =
         !o.scene.empty() ? shellPathWord(shown(o.scene)) : m.scene == "<demo>" ? "--demo" : shellPathWord(shown(m.scene));
     // The pattern as --pattern=VALUE: a value that starts with '-' stays the option's value.
@@ -325,7 +327,7 @@ int run(const Options& o) {
     std::cout << "\nto draw them again: versor render " << sceneArgument << " -o " << shellPathWord(shown(o.folder))
               << " --size " << m.options.width << "x" << m.options.height << " --samples " << m.options.samples
               << " " << shellWord("--pattern=" + shown(m.pattern)) << " --resume" << (beyond.empty() ? "" : " --clean")
-              << (rerun.empty() ? "" : " --frames " + scene::frameListText(rerun)) << "\n";
+              << (rerun.empty() ? "" : " --frames " + sequence::frameListText(rerun)) << "\n";
     return kDiffer;
 }
 }  // namespace

@@ -1,8 +1,8 @@
 # cmake --install: the versor command with its image plugin, the libraries
 # with their headers, and a CMake package so another project can
-# find_package(versor) and link versor::quat (header-only), versor::scene,
-# versor::render and versor::regression (versor::imaging comes with
-# versor::render). The libraries are static and position-independent;
+# find_package(versor) and link versor::quat (header-only) or any of the
+# compiled libraries (docs/architecture.md lists them; versor::oiio comes
+# with versor::image). The libraries are static and position-independent;
 # versorConfig.cmake finds the Debian packages they link.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -11,12 +11,17 @@ set(VERSOR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/versor)
 install(TARGETS versor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Where the command looks for it: ../${CMAKE_INSTALL_LIBDIR}/versor/ from its own folder.
 install(TARGETS versor_imaging_plugin LIBRARY DESTINATION ${VERSOR_IMAGE_PLUGIN_DIR})
-install(TARGETS versor_quat versor_scene versor_render versor_imaging versor_regression EXPORT versorTargets
+# Two export sets, so that find_package(versor COMPONENTS quat) needs GLM and
+# nothing else: the header-only quaternion core, and the compiled libraries.
+install(TARGETS versor_quat EXPORT versorQuatTargets INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS versor_base versor_scene versor_overlays versor_io versor_image versor_oiio versor_sequence
+                versor_render versor_regression EXPORT versorTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(component quat scene renderer imaging pictures regression)
+foreach(component quat base scene overlays io image sequence renderer regression)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
+install(EXPORT versorQuatTargets NAMESPACE versor:: DESTINATION ${VERSOR_CMAKE_DIR})
 install(EXPORT versorTargets NAMESPACE versor:: DESTINATION ${VERSOR_CMAKE_DIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/versorConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/versorConfig.cmake INSTALL_DESTINATION ${VERSOR_CMAKE_DIR})

@@ -13,10 +13,10 @@ versor_add_library(pictures
     src/font.cpp
     src/preview_format.cpp
     src/preview_sinks.cpp
-    src/raster_drawing.cpp
+    src/raster.cpp
     src/rotation_plot.cpp
     src/rotation_series.cpp
     src/sheet_frames.cpp
     src/svg_writer.cpp
-  PUBLIC versor::render versor::scene
+  PUBLIC versor::render versor::sequence versor::image versor::scene versor::base
   PRIVATE PkgConfig::WEBPMUX)

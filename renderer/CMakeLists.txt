@@ -1,5 +1,6 @@
-# versor::render — OpenGL frames on an offscreen context, written through
-# versor::imaging (OpenImageIO).
+# versor::render — OpenGL frames on an offscreen context: the GL backends,
+# drawing, reading back, and the render job that writes a sequence through
+# versor::sequence and versor::image.
 find_package(Threads REQUIRED)
 
 # GL backends. Each is built when its library is found, so a system with
@@ -51,16 +52,10 @@ if("osmesa" IN_LIST gl_backends)
   list(APPEND backend_sources src/osmesa_context.cpp)
   set(have_osmesa 1)
 endif()
-find_package(nlohmann_json REQUIRED)  # writing and reading manifests
-# xxHash for render stamps and manifests (content_hash.hpp says why this hash).
-pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 versor_add_library(render
   SOURCES
     src/camera_rig.cpp
-    src/content_hash.cpp
-    src/frame_inspection.cpp
-    src/frame_files.cpp
     src/frame_file_sink.cpp
     src/frame_pipeline.cpp
     src/frame_renderer.cpp
@@ -68,21 +63,12 @@ versor_add_library(render
     src/gl_functions.cpp
     src/gl_library.cpp
     src/gl_objects.cpp
-    src/image_file.cpp
     src/texture_images.cpp
     src/readback_ring.cpp
-    src/render_stamp.cpp
-    src/manifest.cpp
     src/render_job.cpp
-    src/safe_files.cpp
     ${backend_sources}
-  PUBLIC versor::scene
-  PRIVATE PkgConfig::XXHASH nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+  PUBLIC versor::sequence versor::image versor::scene versor::base
+  PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(versor_render PRIVATE ${VERSOR_GLCOREARB_DIR} ${gl_backend_includes})
-# The image functions: linked in (versor::imaging), except into a program
-# that sets the target property VERSOR_IMAGE_PLUGIN (the versor command),
-# which loads them from its plugin instead (imaging/CMakeLists.txt).
-target_link_libraries(versor_render PUBLIC $<$<NOT:$<BOOL:$<TARGET_PROPERTY:VERSOR_IMAGE_PLUGIN>>>:versor::imaging>)
-target_include_directories(versor_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/imaging/include>)
 target_compile_definitions(versor_render PRIVATE
   VERSOR_HAVE_EGL=${have_egl} VERSOR_HAVE_OSMESA=${have_osmesa})

@@ -22,13 +22,19 @@ endif()
 set(VERSOR_TEST_DEVICE_ENVIRONMENT VERSOR_EGL_SOFTWARE_DEVICE=1)
 
 # One executable per component; every TEST_CASE becomes its own CTest test.
+# One executable per library, in the order of docs/architecture.md; only the
+# ones that draw run once per GL backend.
 add_subdirectory(support)
 add_subdirectory(quat)
+add_subdirectory(base)
 add_subdirectory(scene)
-add_subdirectory(cli)
+add_subdirectory(io)
+add_subdirectory(image)
+add_subdirectory(sequence)
 add_subdirectory(render)
 add_subdirectory(regression)
 add_subdirectory(pictures)
+add_subdirectory(cli)
 
 # versor's own golden tests: every example scene against its goldens in
 # tests/golden/<scene>/, through `versor check`, the path users take.

@@ -6,8 +6,8 @@
 #include <charconv>
 #include <cstdio>
 
-#include "versor/imaging/image_library.hpp"
-#include "versor/scene/file_access.hpp"
+#include "versor/image/image_library.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::pictures {
 
@@ -17,7 +17,7 @@ constexpr std::array<float, 3> kLabel = {0.9f, 0.9f, 0.9f};
 constexpr int kFontSize = 12;
 
 // A tile: k×k blocks of the frame averaged (rounded), after its alpha is laid over the sheet.
-std::vector<std::uint8_t> downscaled(const render::Image& frame, const SheetLayout& layout) {
+std::vector<std::uint8_t> downscaled(const image::Image& frame, const SheetLayout& layout) {
     const int k = layout.scale, w = layout.tileWidth, h = layout.tileHeight;
     std::vector<std::uint8_t> out(std::size_t(w) * std::size_t(h) * 3);
     const unsigned n = unsigned(k * k);
@@ -42,7 +42,7 @@ std::string seconds(double t) {
 }
 
 int textWidth(const std::string& text, const std::string& font) {
-    const int width = imaging::imageLibrary().textWidth(text, kFontSize, font);
+    const int width = image::imageLibrary().textWidth(text, kFontSize, font);
     return width >= 0 ? width : int(text.size()) * kFontSize;
 }
 }  // namespace
@@ -92,7 +92,7 @@ std::optional<std::pair<int, int>> parseGrid(const std::string& text, std::strin
         !whole(std::string_view(text).substr(x + 1), rows) || columns < 1 || rows < 1 || columns > kMaxGrid ||
         rows > kMaxGrid) {
         error = "expected COLUMNSxROWS with each 1 to " + std::to_string(kMaxGrid) + " (e.g. 6x4), found \"" +
-                scene::printable(text) + "\"";
+                base::printable(text) + "\"";
         return std::nullopt;
     }
     return std::pair{columns, rows};
@@ -115,27 +115,27 @@ std::optional<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns,
     Sheet sheet;
     SheetLayout& l = sheet.layout;
     l = layoutSheet(int(tiles.size()), columns, tiles.front().image.width, tiles.front().image.height);
-    render::Image& image = sheet.image;
+    image::Image& image = sheet.image;
     image.width = l.width;
     image.height = l.height;
     image.alpha = false;
     image.pixels.assign(image.byteCount(), 255);
-    for (std::size_t p = 0; p < image.pixels.size(); p += render::Image::kStride)
+    for (std::size_t p = 0; p < image.pixels.size(); p += image::Image::kStride)
         std::copy(kSheet, kSheet + 3, image.pixels.begin() + std::ptrdiff_t(p));
-    std::vector<imaging::Label> labels;
+    std::vector<image::Label> labels;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         const int x = l.tileX(int(i)), y = l.tileY(int(i));
         const std::vector<std::uint8_t> tile = downscaled(tiles[i].image, l);
         for (int row = 0; row < l.tileHeight; ++row) {
             std::uint8_t* to = image.pixels.data() + std::size_t(l.height - 1 - (y + row)) * image.rowBytes() +
-                               std::size_t(x) * render::Image::kStride;
+                               std::size_t(x) * image::Image::kStride;
             const std::uint8_t* from = tile.data() + std::size_t(row) * std::size_t(l.tileWidth) * 3;
-            for (int column = 0; column < l.tileWidth; ++column, to += render::Image::kStride, from += 3)
+            for (int column = 0; column < l.tileWidth; ++column, to += image::Image::kStride, from += 3)
                 std::copy(from, from + 3, to);
         }
         labels.push_back({x + l.tileWidth / 2, y + l.tileHeight + 15, tileLabel(tiles[i], l.tileWidth, font)});
     }
-    if (auto problem = imaging::imageLibrary().drawLabels(image, labels, kFontSize, kLabel, font)) {
+    if (auto problem = image::imageLibrary().drawLabels(image, labels, kFontSize, kLabel, font)) {
         error = std::move(*problem);
         return std::nullopt;
     }

@@ -17,7 +17,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "versor/scene/file_access.hpp"
+#include "versor/base/file_access.hpp"
 
 extern char** environ;
 
@@ -41,7 +41,7 @@ std::string tailOf(int fd) {
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
     const auto cut = text.size() > 600 ? text.rfind('\n', text.size() - 600) : std::string::npos;
     if (cut != std::string::npos) text = text.substr(cut + 1);
-    return scene::printable(text, 800);
+    return base::printable(text, 800);
 }
 
 int scratchFile() {
@@ -81,7 +81,7 @@ std::optional<std::string> ffmpegEncoderProblem(const std::string& encoder) {
     const auto program = findFfmpeg();
     if (!program) {
         const char* named = std::getenv("VERSOR_FFMPEG");
-        if (named && *named) return "VERSOR_FFMPEG names " + scene::printable(named, 400) + ", which is not a program that can run";
+        if (named && *named) return "VERSOR_FFMPEG names " + base::printable(named, 400) + ", which is not a program that can run";
         return "this preview is encoded by the ffmpeg program, which is not on PATH: install " + std::string(kPackage);
     }
     // `ffmpeg -encoders` lists one encoder a line: " V....D libx264   libx264 H.264 ...".
@@ -165,7 +165,7 @@ std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::
     posix_spawnattr_destroy(&attributes);
     ::close(sockets[1]);
     if (e != 0) {
-        error = "cannot run " + scene::printable(program, 400) + ": " + reason(e) + " (install " + kPackage + ")";
+        error = "cannot run " + base::printable(program, 400) + ": " + reason(e) + " (install " + kPackage + ")";
         ::close(process.input);
         ::close(process.errorFd);
         return std::nullopt;

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "versor/scene/file_access.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::pictures {
 
@@ -15,7 +15,7 @@ std::optional<std::string> findFont(std::string& error) {
     std::error_code ec;
     const bool regular = std::filesystem::is_regular_file(path, ec);
     if (regular && std::ifstream(path, std::ios::binary).good()) return path;
-    error = "the font " + scene::printable(path, 4096) + " for the labels is missing or unreadable; " +
+    error = "the font " + base::printable(path, 4096) + " for the labels is missing or unreadable; " +
             (fromEnvironment ? std::string("VERSOR_FONT names it; unset it to use ") + kDefaultFont + " from the Debian package " +
                                    kFontPackage
                              : std::string("install the Debian package ") + kFontPackage +

@@ -1,7 +1,7 @@
 // The preview sinks: GIF through the image library (OpenImageIO), WebP through libwebp's
 // animation encoder, APNG/MP4/WebM through the ffmpeg program. Each writes a
 // temporary file beside the preview and renames it into place only when
-// every frame is in (render::publishTemporaryFile).
+// every frame is in (base::publishTemporaryFile).
 #include <fcntl.h>
 #include <unistd.h>
 #include <webp/encode.h>
@@ -15,10 +15,10 @@
 
 #include "ffmpeg_program.hpp"
 #include "preview_pixels.hpp"
-#include "versor/imaging/image_library.hpp"
+#include "versor/image/image_library.hpp"
 #include "versor/pictures/preview.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/render/safe_files.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/base/safe_files.hpp"
 
 namespace versor::pictures {
 
@@ -31,10 +31,10 @@ std::string fpsText(double fps) {
     return text;
 }
 
-render::TemporaryFile temporaryBeside(const std::string& path) {
+base::TemporaryFile temporaryBeside(const std::string& path) {
     std::string error;
-    auto file = render::createTemporaryFile(path, error);
-    if (!file) throw render::RenderError("--preview: " + error);
+    auto file = base::createTemporaryFile(path, error);
+    if (!file) throw base::SystemFailure("--preview: " + error);
     return *file;
 }
 
@@ -46,10 +46,10 @@ public:
         ::close(temporary_.fd);  // the GIF writer opens the file by its name
         temporary_.fd = -1;
         std::string error;
-        gif_ = imaging::imageLibrary().openGif(temporary_.path.string(), r.width, r.height, gifDelayHundredths(r.fps), error);
+        gif_ = image::imageLibrary().openGif(temporary_.path.string(), r.width, r.height, gifDelayHundredths(r.fps), error);
         if (!gif_) {
             discard();
-            throw render::RenderError("--preview: " + error);
+            throw base::SystemFailure("--preview: " + error);
         }
     }
     ~GifPreview() override { discard(); }
@@ -58,7 +58,7 @@ public:
 
     std::optional<std::string> consume(const render::SinkFrame& frame) override {
         detail::previewPixels(frame.image, 3, request_.width, request_.height, pixels_);
-        return imaging::imageLibrary().appendGifFrame(gif_, pixels_.data());
+        return image::imageLibrary().appendGifFrame(gif_, pixels_.data());
     }
 
     std::optional<std::string> finish(bool complete) override {
@@ -66,25 +66,25 @@ public:
             discard();
             return std::nullopt;
         }
-        auto problem = imaging::imageLibrary().closeGif(std::exchange(gif_, nullptr));
+        auto problem = image::imageLibrary().closeGif(std::exchange(gif_, nullptr));
         if (problem) {
             discard();
             return problem;
         }
-        problem = render::publishTemporaryFile(temporary_.path, request_.path);
+        problem = base::publishTemporaryFile(temporary_.path, request_.path);
         temporary_.path.clear();
         return problem;
     }
 
 private:
     void discard() {
-        if (gif_) (void)imaging::imageLibrary().closeGif(std::exchange(gif_, nullptr));
+        if (gif_) (void)image::imageLibrary().closeGif(std::exchange(gif_, nullptr));
         if (!temporary_.path.empty()) ::unlink(temporary_.path.c_str());
         temporary_.path.clear();
     }
     PreviewRequest request_;
-    render::TemporaryFile temporary_;
-    imaging::GifWriter* gif_ = nullptr;
+    base::TemporaryFile temporary_;
+    image::GifWriter* gif_ = nullptr;
     std::vector<std::uint8_t> pixels_;
 };
 
@@ -94,11 +94,11 @@ class WebpPreview final : public render::FrameSink {
 public:
     explicit WebpPreview(const PreviewRequest& r) : request_(r) {
         WebPAnimEncoderOptions options;
-        if (!WebPAnimEncoderOptionsInit(&options)) throw render::RenderError("--preview: libwebp's animation encoder does not match its header");
+        if (!WebPAnimEncoderOptionsInit(&options)) throw base::SystemFailure("--preview: libwebp's animation encoder does not match its header");
         options.anim_params.loop_count = 0;
         encoder_ = WebPAnimEncoderNew(r.width, r.height, &options);
-        if (!encoder_) throw render::RenderError("--preview: libwebp cannot start an animation of this size");
-        if (!WebPConfigInit(&config_)) throw render::RenderError("--preview: libwebp's encoder does not match its header");
+        if (!encoder_) throw base::SystemFailure("--preview: libwebp cannot start an animation of this size");
+        if (!WebPConfigInit(&config_)) throw base::SystemFailure("--preview: libwebp's encoder does not match its header");
         config_.quality = 90;
         config_.method = 2;  // a quick search: a preview is for looking at, not archiving
     }
@@ -133,7 +133,7 @@ public:
             WebPDataClear(&data);
             return "libwebp cannot assemble the animation: " + std::string(WebPAnimEncoderGetError(encoder_));
         }
-        auto problem = render::replaceFile(request_.path, {reinterpret_cast<const char*>(data.bytes), data.size});
+        auto problem = base::replaceFile(request_.path, {reinterpret_cast<const char*>(data.bytes), data.size});
         WebPDataClear(&data);
         return problem;
     }
@@ -183,7 +183,7 @@ public:
         temporary_.fd = -1;
         if (!process) {
             ::unlink(temporary_.path.c_str());
-            throw render::RenderError("--preview: " + error);
+            throw base::SystemFailure("--preview: " + error);
         }
         process_ = *process;
     }
@@ -223,7 +223,7 @@ public:
             discard();
             return "cannot write " + request_.path + ": ffmpeg exited 0 but " + *problem;
         }
-        auto problem = render::publishTemporaryFile(temporary_.path, request_.path);
+        auto problem = base::publishTemporaryFile(temporary_.path, request_.path);
         temporary_.path.clear();
         return problem;
     }
@@ -255,7 +255,7 @@ private:
         temporary_.path.clear();
     }
     PreviewRequest request_;
-    render::TemporaryFile temporary_;
+    base::TemporaryFile temporary_;
     detail::FfmpegProcess process_;
     detail::EncoderWatch watch_{request_.stop, detail::encoderStallSeconds()};
     int width_ = 0, height_ = 0;

@@ -6,6 +6,9 @@
 
 namespace versor::pictures {
 
+// Shapes of the drawing model (image/drawing.hpp), one by one.
+using namespace versor::image;
+
 namespace {
 constexpr Colour kInk{40, 40, 40};
 constexpr Colour kGrid{225, 225, 228};
@@ -58,7 +61,7 @@ struct Panel {
     double py(double v) const { return y + height - (std::clamp(v, lo, hi) - lo) / (hi - lo) * height; }
 };
 
-void drawPanelFrame(Drawing& d, const Panel& p, const std::string& name, const std::string& heading,
+void drawPanelFrame(image::Drawing& d, const Panel& p, const std::string& name, const std::string& heading,
                     const std::vector<double>& ticks) {
     d.add(GroupBegin{"panel", {{"panel", name}, {"t0", exact(p.t0)}, {"t1", exact(p.t1)}, {"min", exact(p.lo)}, {"max", exact(p.hi)}}});
     d.add(Rect{p.x, p.y, p.width, p.height, kInk, true, true, {252, 252, 253}, "plot-box", {}});
@@ -76,12 +79,12 @@ void drawPanelFrame(Drawing& d, const Panel& p, const std::string& name, const s
     d.add(Text{{p.x, p.y - 7}, heading, 12, kInk, Anchor::Start, "panel-title"});
 }
 
-void drawKeys(Drawing& d, const Panel& p, const RotationSeries& s) {
+void drawKeys(image::Drawing& d, const Panel& p, const RotationSeries& s) {
     for (double t : s.keyTimes)
         d.add(Line{{p.px(t), p.y}, {p.px(t), p.y + p.height}, kKey, 1, true, "key", {{"time", exact(t)}}});
 }
 
-void drawEvents(Drawing& d, const Panel& p, const RotationSeries& s, std::size_t most, bool labels) {
+void drawEvents(image::Drawing& d, const Panel& p, const RotationSeries& s, std::size_t most, bool labels) {
     std::size_t drawn = 0;
     for (const SeriesEvent& e : s.events) {
         if (drawn++ >= most) break;
@@ -104,8 +107,8 @@ Polyline curve(const Panel& p, const RotationSeries& s, const std::vector<double
 }
 }  // namespace
 
-Drawing plotRotations(const std::vector<RotationSeries>& series, const std::string& title, const PlotLayout& layout) {
-    Drawing d;
+image::Drawing plotRotations(const std::vector<RotationSeries>& series, const std::string& title, const PlotLayout& layout) {
+    image::Drawing d;
     d.width = layout.width;
     d.title = title;
     const double block = layout.titleHeight + 3 * layout.panelHeight + 2 * layout.panelGap + layout.bottom + 20;

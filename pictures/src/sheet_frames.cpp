@@ -9,9 +9,9 @@
 
 #include "versor/render/frame_renderer.hpp"
 #include "versor/render/gl_context.hpp"
-#include "versor/render/image_file.hpp"
+#include "versor/image/image_file.hpp"
 #include "versor/scene/animation.hpp"
-#include "versor/scene/file_access.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::pictures {
 
@@ -42,7 +42,7 @@ std::optional<std::int64_t> lastNumber(const std::string& stem) {
 }
 }  // namespace
 
-std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, const std::optional<scene::FrameRange>& range,
+std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, const std::optional<sequence::FrameRange>& range,
                                                      std::string& error) {
     std::vector<FrameFile> files;
     std::error_code ec;
@@ -57,7 +57,7 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, con
         files.push_back(std::move(f));
     }
     if (ec) {
-        error = "cannot list the folder " + scene::printable(folder.string(), 4096) + ": " + ec.message();
+        error = "cannot list the folder " + base::printable(folder.string(), 4096) + ": " + ec.message();
         return std::nullopt;
     }
     // A sequence's frames share one format: the folder's most common image
@@ -76,20 +76,20 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, con
 }
 
 std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error) {
-    const auto image = render::readImageFile(file.path.string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    const auto image = image::readImageFile(file.path.string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
     if (!image) return std::nullopt;
     if (image->channels < 1) {
-        error = scene::printable(file.path.string(), 4096) + " has no channels";
+        error = base::printable(file.path.string(), 4096) + " has no channels";
         return std::nullopt;
     }
     SheetTile tile;
     tile.frame = file.frame;
-    tile.name = scene::printable(file.path.filename().string(), 64);
+    tile.name = base::printable(file.path.filename().string(), 64);
     const std::string time = image->textValue("versor:time");
     double t = 0;
     if (!time.empty() && std::from_chars(time.data(), time.data() + time.size(), t).ec == std::errc() && std::isfinite(t))
         tile.time = t;
-    render::Image& out = tile.image;
+    image::Image& out = tile.image;
     out.width = image->width;
     out.height = image->height;
     out.alpha = image->alphaChannel >= 0;

@@ -5,6 +5,9 @@
 
 namespace versor::pictures {
 
+// Shapes of the drawing model (image/drawing.hpp), one by one.
+using namespace versor::image;
+
 std::string xmlEscaped(std::string_view text) {
     std::string out;
     out.reserve(text.size());
@@ -99,7 +102,7 @@ struct Writer {
 };
 }  // namespace
 
-std::string toSvg(const Drawing& drawing) {
+std::string toSvg(const image::Drawing& drawing) {
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + std::to_string(drawing.width) +
            "\" height=\"" + std::to_string(drawing.height) + "\" viewBox=\"0 0 " + std::to_string(drawing.width) + " " +

@@ -8,13 +8,13 @@
 #include <map>
 #include <set>
 
-#include "number_text.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/regression/golden_manifest.hpp"
-#include "versor/render/content_hash.hpp"
-#include "versor/render/image_file.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/render/safe_files.hpp"
-#include "versor/scene/file_access.hpp"
+#include "versor/base/content_hash.hpp"
+#include "versor/image/image_file.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/base/safe_files.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::regression {
 
@@ -25,16 +25,16 @@ std::string Environment::describe() const {
     return orUnknown(software) + ", " + orUnknown(glRenderer) + ", GL " + orUnknown(glVersion);
 }
 
-Environment environmentOf(const render::ImageFile& image) {
+Environment environmentOf(const image::ImageFile& image) {
     // Text from a file, shown on terminals and in reports: at most 200 bytes
-    // of it (scene::printable), every byte that is not a printable character visible as \xNN.
-    const auto shown = [&](std::string_view name) { return scene::printable(image.textValue(name)); };
+    // of it (base::printable), every byte that is not a printable character visible as \xNN.
+    const auto shown = [&](std::string_view name) { return base::printable(image.textValue(name)); };
     return {shown("Software"), shown("versor:gl_renderer"), shown("versor:gl_version")};
 }
 
 Environment environmentOf(const std::string& imagePath) {
     std::string error;
-    const auto image = render::readImageFile(imagePath, render::FinalSymlink::Refuse, render::ImageContent::Header, error);
+    const auto image = image::readImageFile(imagePath, image::FinalSymlink::Refuse, image::ImageContent::Header, error);
     return image ? environmentOf(*image) : Environment{};
 }
 
@@ -75,7 +75,7 @@ std::optional<std::string> CheckOutcome::environmentNote() const {
 
 std::string whatIsNotAnImage(const std::string& path, const std::string& error) {
     std::string readError;
-    const auto head = scene::readWholeFile(path, render::kMaxImageFileBytes, readError);
+    const auto head = base::readWholeFile(path, image::kMaxImageFileBytes, readError);
     if (!head) return error;
     const std::string_view bytes(*head);
     if (bytes.empty()) return "an empty file (0 bytes), not an image";
@@ -88,15 +88,15 @@ std::string whatIsNotAnImage(const std::string& path, const std::string& error) 
 }
 
 namespace {
-std::string shown(const fs::path& p) { return scene::printable(p.string(), 4096); }
+std::string shown(const fs::path& p) { return base::printable(p.string(), 4096); }
 
-[[noreturn]] void raise(const render::FolderProblem& problem) {
-    if (problem.badPath) throw render::UnsupportedRequest(problem.message);
-    throw render::RenderError(problem.message);
+[[noreturn]] void raise(const base::FolderProblem& problem) {
+    if (problem.badPath) throw base::UnsupportedRequest(problem.message);
+    throw base::SystemFailure(problem.message);
 }
 
 void prepare(const fs::path& folder, std::string_view role) {
-    if (const auto problem = render::prepareOutputFolder(folder, role)) raise(*problem);
+    if (const auto problem = base::prepareOutputFolder(folder, role)) raise(*problem);
 }
 
 // Whether anything (a file, a symlink, a folder) has the name `path`.
@@ -104,14 +104,14 @@ bool present(const fs::path& path) {
     std::error_code ec;
     const fs::file_status status = fs::symlink_status(path, ec);
     if (status.type() == fs::file_type::not_found) return false;
-    if (ec) throw render::RenderError("cannot look for " + shown(path) + ": " + ec.message());
+    if (ec) throw base::SystemFailure("cannot look for " + shown(path) + ": " + ec.message());
     return true;
 }
 
-render::ImageFile readFrame(const fs::path& path) {
+image::ImageFile readFrame(const fs::path& path) {
     std::string error;
-    auto image = render::readImageFile(path.string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
-    if (!image) throw render::RenderError("cannot read back the frame just rendered: " + error);
+    auto image = image::readImageFile(path.string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
+    if (!image) throw base::SystemFailure("cannot read back the frame just rendered: " + error);
     return std::move(*image);
 }
 
@@ -126,7 +126,7 @@ std::vector<std::int64_t> framesTheSceneCompares(const scene::Scene& scene) {
 // Files with the pattern's extension in the golden folder that no frame of
 // `compared` has as its name. Other files (a README, the manifest) are left alone.
 std::vector<fs::path> obsoleteGoldens(const fs::path& goldens, const std::vector<std::int64_t>& compared,
-                                      const render::FramePattern& pattern) {
+                                      const sequence::FramePattern& pattern) {
     std::error_code ec;
     std::vector<fs::path> found;
     if (!fs::is_directory(goldens, ec)) return found;
@@ -137,7 +137,7 @@ std::vector<fs::path> obsoleteGoldens(const fs::path& goldens, const std::vector
         std::error_code typeError;
         if (ext == pattern.extension() && !it->is_directory(typeError)) candidates.insert(it->path().filename());
     }
-    if (ec) throw render::RenderError("cannot list the golden folder " + shown(goldens) + ": " + ec.message());
+    if (ec) throw base::SystemFailure("cannot list the golden folder " + shown(goldens) + ": " + ec.message());
     // Each compared frame's name crosses one off: the frames are walked once,
     // and no further than there are files left to explain.
     for (std::size_t i = 0; i < compared.size() && !candidates.empty(); ++i) candidates.erase(pattern.fileName(compared[i]));
@@ -154,16 +154,16 @@ void judgeIgnoredShare(const CheckRequest& request, const PixelPartition& partit
     const double share = double(c.ignored) / double(total);
     std::string by;
     for (const std::string& name : partition.ignoredBy) by += (by.empty() ? "" : ", ") + name;
-    const std::string percent = detail::significant(100 * share, 3) + "%";
+    const std::string percent = base::significant(100 * share, 3) + "%";
     if (request.policyMaxIgnored && share > *request.policyMaxIgnored)
-        throw render::UnsupportedRequest(scene::format(
-            {scene::Severity::Error, partition.firstIgnoredAt, "check",
+        throw base::UnsupportedRequest(base::format(
+            {base::Severity::Error, partition.firstIgnoredAt, "check",
              "frame " + std::to_string(check.frame) + " leaves out " + percent + " of its pixels (" + by +
-                 "), more than the CI policy allows (max_ignored = " + detail::significant(*request.policyMaxIgnored, 3) + ")"}));
+                 "), more than the CI policy allows (max_ignored = " + base::significant(*request.policyMaxIgnored, 3) + ")"}));
     std::string why;
     if (c.compared == 0) why = "compares no pixel at all: every pixel is ignored by " + by;
     else if (share > request.maxIgnored)
-        why = "ignores " + percent + " of its pixels, more than --max-ignored " + detail::significant(request.maxIgnored, 3) +
+        why = "ignores " + percent + " of its pixels, more than --max-ignored " + base::significant(request.maxIgnored, 3) +
               " allows, by " + by;
     if (why.empty()) return;
     c.message = why + (c.message.empty() ? "" : "; " + c.message);
@@ -177,7 +177,7 @@ void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, boo
     // A golden is read only as the file in the golden folder: a symlink
     // there fails the check (and --update changed replaces it).
     std::string error;
-    const auto golden = render::readImageFile(check.goldenPath, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    const auto golden = image::readImageFile(check.goldenPath, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
     if (!golden) {
         check.comparison.verdict = Verdict::Unreadable;
         check.comparison.message = "the golden " + shown(check.goldenPath) + " is " + whatIsNotAnImage(check.goldenPath, error);
@@ -190,14 +190,14 @@ void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, boo
                                   " (added by hand? --update records the goldens it writes or finds passing)";
         } else {
             std::string hashError;
-            const auto hash = render::hashFile(check.goldenPath, hashError);
-            if (!hash) throw render::RenderError("cannot read the golden: " + hashError);
+            const auto hash = base::hashFile(check.goldenPath, hashError);
+            if (!hash) throw base::SystemFailure("cannot read the golden: " + hashError);
             if (*hash != entry->second.hash)
                 check.recordProblem = std::string("the golden's bytes are not those ") + kGoldenManifestName +
                                       " records (replaced since --update wrote it?)";
         }
     }
-    const render::ImageFile actual = readFrame(check.actualPath);
+    const image::ImageFile actual = readFrame(check.actualPath);
     const PixelPartition partition =
         partitionFor(request.pixels, request.tolerances, check.frame, actual.width, actual.height, masks);
     check.comparison = compareImages(*golden, actual, partition);
@@ -206,7 +206,7 @@ void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, boo
     if (comparable || check.comparison.verdict == Verdict::Exact) judgeIgnoredShare(request, partition, check);
     if (!scratch && comparable) {
         const fs::path diff = (diffDir / check.fileName).replace_extension(".png");
-        if (const auto problem = writeDifferenceImage(*golden, actual, diff.string(), &partition)) throw render::RenderError(*problem);
+        if (const auto problem = writeDifferenceImage(*golden, actual, diff.string(), &partition)) throw base::SystemFailure(*problem);
         check.diffPath = diff.string();
     }
 }
@@ -215,7 +215,7 @@ void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, boo
 // compared and found passing, and the records of frames it did not compare
 // whose files are still there. A golden that failed and was not rewritten
 // keeps the record it had (or none), so it fails again next time.
-GoldenManifest updatedManifest(const scene::Scene& scene, const render::FramePattern& pattern, const std::string& patternText,
+GoldenManifest updatedManifest(const scene::Scene& scene, const sequence::FramePattern& pattern, const std::string& patternText,
                                const fs::path& goldens, const std::vector<std::int64_t>& sceneFrames,
                                const std::optional<GoldenManifest>& before, const CheckOutcome& outcome) {
     GoldenManifest m;
@@ -230,8 +230,8 @@ GoldenManifest updatedManifest(const scene::Scene& scene, const render::FramePat
         const bool vouched = it != checked.end() && (it->second->updated || (!it->second->goldenMissing && it->second->comparison.passed()));
         if (vouched) {
             std::string error;
-            const auto hash = render::hashFile(path, error);
-            if (!hash) throw render::RenderError("cannot read the golden to record it: " + error);
+            const auto hash = base::hashFile(path, error);
+            if (!hash) throw base::SystemFailure("cannot read the golden to record it: " + error);
             m.goldens[frame] = {pattern.fileName(frame), *hash};
         } else if (before) {
             const auto old = before->goldens.find(frame);
@@ -245,7 +245,7 @@ GoldenManifest updatedManifest(const scene::Scene& scene, const render::FramePat
 
 CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     const fs::path goldens(request.goldenDirectory);
-    const render::FramePattern& pattern = request.render.pattern;
+    const sequence::FramePattern& pattern = request.render.pattern;
     const std::vector<std::int64_t> sceneFrames = framesTheSceneCompares(scene);
     std::vector<std::int64_t> frames = sceneFrames;
     if (!request.frames.empty()) {
@@ -253,17 +253,17 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         std::set_intersection(sceneFrames.begin(), sceneFrames.end(), request.frames.begin(), request.frames.end(),
                               std::back_inserter(narrowed));
         if (narrowed.empty())
-            throw render::UnsupportedRequest("--frames " + scene::frameListText(request.frames) +
+            throw base::UnsupportedRequest("--frames " + sequence::frameListText(request.frames) +
                                              " selects none of the frames the scene compares ([check] frames = \"" +
-                                             scene::printable(scene.check.framesText, 200) + "\")");
+                                             base::printable(scene.check.framesText, 200) + "\")");
         frames = std::move(narrowed);
     }
-    const auto [first, end] = scene::shardBounds(frames.size(), request.shard);
+    const auto [first, end] = sequence::shardBounds(frames.size(), request.shard);
     frames = std::vector<std::int64_t>(frames.begin() + std::ptrdiff_t(first), frames.begin() + std::ptrdiff_t(end));
 
     std::string manifestError;
     const std::optional<GoldenManifest> manifest = readGoldenManifest(goldens, manifestError);
-    if (!manifestError.empty()) throw render::UnsupportedRequest(manifestError);
+    if (!manifestError.empty()) throw base::UnsupportedRequest(manifestError);
 
     // Every folder that will be written is ready before anything is drawn.
     // Frames are rendered into the report (so it can show them) or a private
@@ -274,8 +274,8 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     fs::path actualDir, diffDir;
     if (scratch) {
         std::string error;
-        const auto folder = render::makeScratchFolder("versor-check", error);
-        if (!folder) throw render::RenderError("cannot make a scratch folder for the frames: " + error);
+        const auto folder = base::makeScratchFolder("versor-check", error);
+        if (!folder) throw base::SystemFailure("cannot make a scratch folder for the frames: " + error);
         actualDir = *folder;
     } else {
         const fs::path report(request.reportDirectory);
@@ -284,7 +284,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         diffDir = report / "diff";
         std::error_code ec;
         fs::remove_all(actualDir, ec);  // the frames of an earlier report (a symlink there goes, not its target)
-        if (ec) throw render::RenderError("cannot clear " + shown(actualDir) + ": " + ec.message());
+        if (ec) throw base::SystemFailure("cannot clear " + shown(actualDir) + ": " + ec.message());
         prepare(actualDir, "report folder");
         prepare(diffDir, "report folder");
     }
@@ -332,10 +332,10 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
             // The frame's bytes, through a new file in the golden folder and a
             // rename: never through whatever has the golden's name.
             std::string error;
-            const auto bytes = scene::readWholeFile(check.actualPath, render::kMaxImageFileBytes, error);
-            if (!bytes) throw render::RenderError("cannot read back the frame just rendered: " + error);
-            if (const auto problem = render::replaceFile(check.goldenPath, *bytes))
-                throw render::RenderError("cannot write the golden: " + *problem);
+            const auto bytes = base::readWholeFile(check.actualPath, image::kMaxImageFileBytes, error);
+            if (!bytes) throw base::SystemFailure("cannot read back the frame just rendered: " + error);
+            if (const auto problem = base::replaceFile(check.goldenPath, *bytes))
+                throw base::SystemFailure("cannot write the golden: " + *problem);
             check.updated = true;
             outcome.written.push_back(check.goldenPath);
         }
@@ -359,14 +359,14 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         outcome.obsolete.push_back(shown(p));
         if (!request.removeObsolete) continue;
         std::error_code ec;
-        if (!fs::remove(p, ec) && ec) throw render::RenderError("cannot remove the obsolete golden " + shown(p) + ": " + ec.message());
+        if (!fs::remove(p, ec) && ec) throw base::SystemFailure("cannot remove the obsolete golden " + shown(p) + ": " + ec.message());
         outcome.removed.push_back(shown(p));
     }
 
     if (updating) {
         const GoldenManifest next =
             updatedManifest(scene, pattern, pattern.text(), goldens, sceneFrames, manifest, outcome);
-        if (const auto problem = writeGoldenManifest(goldens, next)) throw render::RenderError(*problem);
+        if (const auto problem = writeGoldenManifest(goldens, next)) throw base::SystemFailure(*problem);
         outcome.manifestWritten = true;
         // The manifest now records what this run vouched for; what it could
         // not vouch for fails on as it did.

@@ -4,11 +4,12 @@
 #include <sstream>
 #include <vector>
 
-#include "versor/render/content_hash.hpp"
-#include "versor/render/frame_files.hpp"
-#include "versor/render/safe_files.hpp"
-#include "versor/scene/file_access.hpp"
-#include "versor/scene/loader.hpp"
+#include "versor/base/content_hash.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
+#include "versor/base/safe_files.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/base/limits.hpp"
 
 namespace versor::regression {
 
@@ -61,7 +62,7 @@ std::string goldenManifestText(const GoldenManifest& m) {
 
 std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const std::string& path, std::string& error) {
     GoldenManifest m;
-    std::optional<render::FramePattern> pattern;
+    std::optional<sequence::FramePattern> pattern;
     try {
         if (text.size() > kMaxGoldenManifestBytes)
             throw Bad{1, 1, "a manifest of at most " + std::to_string(kMaxGoldenManifestBytes >> 20) + " MiB"};
@@ -95,10 +96,10 @@ std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const s
                     if (wholeNumber(w[1], lineNumber, 0, 1 << 30, "the format") != kFormat)
                         throw Bad{lineNumber, w[1].column, "this versor reads golden manifests of format " + std::to_string(kFormat)};
                     break;
-                case 3: m.frameCount = wholeNumber(w[1], lineNumber, 1, scene::Limits::maxFrames, "the scene's frame count"); break;
+                case 3: m.frameCount = wholeNumber(w[1], lineNumber, 1, base::Limits::maxFrames, "the scene's frame count"); break;
                 case 4:
                     m.pattern = std::string(w[1].text);
-                    pattern = render::FramePattern::parse(m.pattern, error);
+                    pattern = sequence::FramePattern::parse(m.pattern, error);
                     if (!pattern) throw Bad{lineNumber, w[1].column, "expected a frame pattern: " + error};
                     break;
                 default: {
@@ -108,14 +109,14 @@ std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const s
                     if (w[2].text != pattern->fileName(frame))
                         throw Bad{lineNumber, w[2].column, "expected " + pattern->fileName(frame) + ", the pattern's name for frame " +
                                                                std::to_string(frame)};
-                    if (!render::isHashText(w[3].text)) throw Bad{lineNumber, w[3].column, "expected 32 lower-case hex digits"};
+                    if (!base::isHashText(w[3].text)) throw Bad{lineNumber, w[3].column, "expected 32 lower-case hex digits"};
                     m.goldens.emplace(frame, GoldenManifest::Entry{std::string(w[2].text), std::string(w[3].text)});
                 }
             }
         }
         if (lineNumber < 4) throw Bad{lineNumber + 1, 1, "expected \"" + std::string(header[lineNumber]) + "\""};
     } catch (const Bad& b) {
-        error = scene::printable(path, 4096) + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+        error = base::printable(path, 4096) + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
                 ": not a versor golden manifest: " + b.what;
         return std::nullopt;
     }
@@ -130,16 +131,16 @@ std::optional<GoldenManifest> readGoldenManifest(const fs::path& folder, std::st
     const fs::file_status status = fs::symlink_status(path, ec);
     if (status.type() == fs::file_type::not_found) return std::nullopt;
     if (ec || status.type() != fs::file_type::regular) {
-        error = scene::printable(path.string(), 4096) + (ec ? ": " + ec.message() : " is not a regular file; versor reads only the file itself there");
+        error = base::printable(path.string(), 4096) + (ec ? ": " + ec.message() : " is not a regular file; versor reads only the file itself there");
         return std::nullopt;
     }
-    const auto text = scene::readWholeFile(path, kMaxGoldenManifestBytes, error);
+    const auto text = base::readWholeFile(path, kMaxGoldenManifestBytes, error);
     if (!text) return std::nullopt;
     return parseGoldenManifest(*text, path.string(), error);
 }
 
 std::optional<std::string> writeGoldenManifest(const fs::path& folder, const GoldenManifest& manifest) {
-    if (auto problem = render::replaceFile(folder / kGoldenManifestName, goldenManifestText(manifest)))
+    if (auto problem = base::replaceFile(folder / kGoldenManifestName, goldenManifestText(manifest)))
         return "cannot write the golden manifest: " + *problem;
     return std::nullopt;
 }

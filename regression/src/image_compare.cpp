@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "number_text.hpp"
-#include "versor/render/frame_files.hpp"
-#include "versor/scene/file_access.hpp"
+#include "versor/base/number_text.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::regression {
 
@@ -13,7 +14,7 @@ namespace {
 // Channel `c` of pixel `p` as the image looks over black: straight colour
 // multiplied by alpha; premultiplied and opaque images as they are.
 struct OverBlack {
-    const render::ImageFile& image;
+    const image::ImageFile& image;
     float at(std::size_t p, int c) const {
         const float* px = image.pixels.data() + p * std::size_t(image.channels);
         const bool scale = image.straightAlpha && image.alphaChannel >= 0 && c != image.alphaChannel;
@@ -21,8 +22,8 @@ struct OverBlack {
     }
 };
 
-std::optional<render::ImageFile> readUserImage(const std::string& path, std::string& error) {
-    return render::readImageFile(path, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+std::optional<image::ImageFile> readUserImage(const std::string& path, std::string& error) {
+    return image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
 }
 
 // What one part of a partition measured.
@@ -41,16 +42,16 @@ std::optional<std::string> Tolerances::problem() const {
     } limits[] = {{"fail", fail, 1}, {"fail_percent", failPercent, 100}, {"hard_fail", hardFail, 1}, {"mean_fail", meanFail, 1}};
     for (const auto& l : limits)
         if (!(l.value >= 0 && l.value <= l.high))  // false for NaN
-            return std::string("the tolerance ") + l.name + " is " + detail::significant(l.value, 4) + ", not a number from 0 to " +
-                   detail::significant(l.high, 4);
+            return std::string("the tolerance ") + l.name + " is " + base::significant(l.value, 4) + ", not a number from 0 to " +
+                   base::significant(l.high, 4);
     return std::nullopt;
 }
 
-Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& t) {
+Comparison compareImages(const image::ImageFile& reference, const image::ImageFile& actual, const Tolerances& t) {
     return compareImages(reference, actual, PixelPartition::whole(t));
 }
 
-Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const PixelPartition& partition) {
+Comparison compareImages(const image::ImageFile& reference, const image::ImageFile& actual, const PixelPartition& partition) {
     Comparison c;
     c.width = reference.width, c.height = reference.height, c.channels = reference.channels;
     for (const JudgedPart& part : partition.parts) {
@@ -140,12 +141,12 @@ Comparison compareImages(const render::ImageFile& reference, const render::Image
         // Within only when provably so: a NaN on either side fails.
         const auto exceeds = [](double value, double limit) { return !(value <= limit); };
         if (exceeds(percent, t.failPercent))
-            add(detail::significant(percent, 3) + "%" + " of pixels" + in + " differ by more than " + detail::significant(t.fail, 4) +
-                " (at most " + detail::significant(t.failPercent, 3) + "%" + " may)");
+            add(base::significant(percent, 3) + "%" + " of pixels" + in + " differ by more than " + base::significant(t.fail, 4) +
+                " (at most " + base::significant(t.failPercent, 3) + "%" + " may)");
         if (exceeds(f.max, t.hardFail))
-            add("a pixel" + in + " differs by " + detail::significant(f.max, 4) + ", above the hard limit " + detail::significant(t.hardFail, 4));
+            add("a pixel" + in + " differs by " + base::significant(f.max, 4) + ", above the hard limit " + base::significant(t.hardFail, 4));
         if (exceeds(mean, t.meanFail))
-            add("the mean error" + in + " " + detail::significant(mean, 3) + " is above " + detail::significant(t.meanFail, 3));
+            add("the mean error" + in + " " + base::significant(mean, 3) + " is above " + base::significant(t.meanFail, 3));
     }
     c.meanError = compared ? sum / (double(compared) * double(n)) : 0;
     c.differingPercent = compared ? 100.0 * double(c.differing) / double(compared) : 0;
@@ -181,15 +182,15 @@ std::array<float, 3> differenceColour(double error) {
     return {lo[1] + u * (hi[1] - lo[1]), lo[2] + u * (hi[2] - lo[2]), lo[3] + u * (hi[3] - lo[3])};
 }
 
-std::optional<std::string> writeDifferenceImage(const render::ImageFile& reference, const render::ImageFile& actual,
+std::optional<std::string> writeDifferenceImage(const image::ImageFile& reference, const image::ImageFile& actual,
                                                 const std::string& output, const PixelPartition* partition) {
     if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels)
-        return "cannot write " + scene::printable(output, 4096) + ": the images are not the same size";
+        return "cannot write " + base::printable(output, 4096) + ": the images are not the same size";
     const std::size_t w = std::size_t(reference.width), h = std::size_t(reference.height);
     if (partition && !partition->partOf.empty() && partition->partOf.size() != w * h)
-        return "cannot write " + scene::printable(output, 4096) + ": the pixels to compare do not match the images' size";
+        return "cannot write " + base::printable(output, 4096) + ": the pixels to compare do not match the images' size";
     const OverBlack a{reference}, b{actual};
-    render::Image picture;
+    image::Image picture;
     picture.width = reference.width;
     picture.height = reference.height;
     picture.pixels.assign(picture.byteCount(), 255);
@@ -215,7 +216,7 @@ std::optional<std::string> writeDifferenceImage(const render::ImageFile& referen
             for (int ch = 0; ch < 3; ++ch) row[x * 4 + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
         }
     }
-    return render::writeImageFile(output, picture, {}, {});
+    return image::writeImageFile(output, picture, {}, {});
 }
 
 std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
@@ -233,9 +234,9 @@ namespace {
 std::string pixelsCounted(const Comparison& c) {
     if (c.ignored == 0) return "";
     const double total = double(c.compared + c.ignored);
-    std::string text = detail::grouped(c.compared) + " px compared, " + detail::grouped(c.ignored) + " px (" +
-                       detail::significant(100.0 * double(c.ignored) / total, 3) + "%) ignored";
-    if (c.ignoredDiffering) text += ", of which " + detail::grouped(c.ignoredDiffering) + " differ";
+    std::string text = base::grouped(c.compared) + " px compared, " + base::grouped(c.ignored) + " px (" +
+                       base::significant(100.0 * double(c.ignored) / total, 3) + "%) ignored";
+    if (c.ignoredDiffering) text += ", of which " + base::grouped(c.ignoredDiffering) + " differ";
     return text;
 }
 }  // namespace
@@ -249,10 +250,10 @@ std::string describe(const Comparison& c, const Tolerances& t) {
         case Verdict::Pass:
         case Verdict::Fail: break;
     }
-    std::string figures = "max error " + detail::significant(c.maxError, 4) + " at (" + std::to_string(c.maxX) + ", " +
-                          std::to_string(c.maxY) + "), mean " + detail::significant(c.meanError, 3) + ", " +
-                          std::to_string(c.differing) + " pixels (" + detail::significant(c.differingPercent, 3) + "%" +
-                          ") differ by more than " + detail::significant(t.fail, 4);
+    std::string figures = "max error " + base::significant(c.maxError, 4) + " at (" + std::to_string(c.maxX) + ", " +
+                          std::to_string(c.maxY) + "), mean " + base::significant(c.meanError, 3) + ", " +
+                          std::to_string(c.differing) + " pixels (" + base::significant(c.differingPercent, 3) + "%" +
+                          ") differ by more than " + base::significant(t.fail, 4);
     if (!counted.empty()) figures += "; " + counted;
     return c.verdict == Verdict::Pass ? "pass: " + figures : "FAIL: " + c.message + " [" + figures + "]";
 }

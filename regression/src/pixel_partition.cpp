@@ -2,20 +2,20 @@
 
 #include <algorithm>
 
-#include "versor/render/image_file.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/image/image_file.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::regression {
 
 namespace {
 [[noreturn]] void badMask(const scene::CheckSource& source, std::string message) {
-    throw render::UnsupportedRequest(scene::format({scene::Severity::Error, source.where, source.path, std::move(message)}));
+    throw base::UnsupportedRequest(base::format({base::Severity::Error, source.where, source.path, std::move(message)}));
 }
 
 MaskImage readMask(const std::string& path, const scene::CheckSource& source, int width, int height) {
     std::string error;
     // The path was resolved (every symlink followed) and confined when the scene was loaded.
-    const auto image = render::readImageFile(path, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+    const auto image = image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
     if (!image) badMask(source, "cannot use the mask image: " + error);
     if (image->width != width || image->height != height)
         badMask(source, "the mask image is " + std::to_string(image->width) + "x" + std::to_string(image->height) +
@@ -75,7 +75,7 @@ PixelPartition partitionFor(const scene::CheckSettings& pixels, const Tolerances
     p.partOf.assign(std::size_t(width) * std::size_t(height), 0);
     const auto maskOf = [&](const std::string& path) -> const MaskImage& {
         const auto it = masks.find(path);
-        if (it == masks.end()) throw render::RenderError("the mask " + path + " was not read before comparing");
+        if (it == masks.end()) throw base::SystemFailure("the mask " + path + " was not read before comparing");
         return it->second;
     };
     for (const scene::CheckRegion& r : pixels.regions) {

@@ -9,20 +9,20 @@
 #include <sstream>
 #include <string_view>
 
-#include "number_text.hpp"
-#include "versor/render/image_file.hpp"
-#include "versor/render/safe_files.hpp"
-#include "versor/scene/file_access.hpp"
+#include "versor/base/number_text.hpp"
+#include "versor/image/image_file.hpp"
+#include "versor/base/safe_files.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::regression {
 
 namespace {
 // Text for HTML and XML 1.0, wherever it came from (a golden's metadata, a
-// scene's name, a path): made visible (scene::printable), then markup
+// scene's name, a path): made visible (base::printable), then markup
 // characters as entities.
 std::string escape(std::string_view s) {
     std::string out;
-    for (const char c : scene::printable(s, std::string_view::npos)) {
+    for (const char c : base::printable(s, std::string_view::npos)) {
         switch (c) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;
@@ -52,7 +52,7 @@ std::string base64(const std::string& bytes) {
 /// cannot be read as a regular file (a symlink is not followed out of the folder).
 std::string dataUri(const std::string& path) {
     std::string error;
-    const auto bytes = scene::readWholeFile(path, render::kMaxImageFileBytes, error);
+    const auto bytes = base::readWholeFile(path, image::kMaxImageFileBytes, error);
     return bytes ? "data:image/png;base64," + base64(*bytes) : "";
 }
 
@@ -277,15 +277,15 @@ std::string heatLegend(const Tolerances& t) {
            "style=\"background:"
         << gradient << "\">";
     if (t.fail * 255 >= 1)
-        out << "<span class=\"limit\" style=\"left:" << detail::significant(at(t.fail * 255), 4) << "%\" title=\"fail: "
-            << detail::significant(t.fail, 4) << "\"></span>";
+        out << "<span class=\"limit\" style=\"left:" << base::significant(at(t.fail * 255), 4) << "%\" title=\"fail: "
+            << base::significant(t.fail, 4) << "\"></span>";
     out << "</span><span class=\"ticks\">";
     for (const int levels : {1, 4, 16, 64})
-        out << "<span style=\"left:" << detail::significant(at(levels), 4) << "%\">" << levels << (levels == 64 ? "+" : "") << "</span>";
+        out << "<span style=\"left:" << base::significant(at(levels), 4) << "%\">" << levels << (levels == 64 ? "+" : "") << "</span>";
     out << "</span></span><span><span class=\"swatch same\"></span> the same (the golden in grey)</span>"
            "<span><span class=\"swatch ignored\"></span> not compared (ignore, masks)</span>"
            "<span>the bar on the scale: this scene's <code>fail</code>, "
-        << detail::significant(t.fail * 255, 3) << " levels</span></div>\n";
+        << base::significant(t.fail * 255, 3) << " levels</span></div>\n";
     return out.str();
 }
 }  // namespace
@@ -342,7 +342,7 @@ bool measured(const SceneCheck& s) {
     });
 }
 std::string figure(const SceneCheck& s, double value, int digits, const char* unit = "") {
-    return measured(s) ? detail::significant(value, digits) + unit : "–";
+    return measured(s) ? base::significant(value, digits) + unit : "–";
 }
 
 double worstMax(const SceneCheck& s) {
@@ -368,7 +368,7 @@ std::string mostIgnored(const SceneCheck& s) {
         const double total = double(f.comparison.compared + f.comparison.ignored);
         if (total > 0) most = std::max(most, double(f.comparison.ignored) / total);
     }
-    return detail::significant(100 * most, 3) + "%";
+    return base::significant(100 * most, 3) + "%";
 }
 
 /// The scenes in the order a reader wants them: those that could not be
@@ -424,9 +424,9 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         }
     }
     html << "<p class=\"summary\">" << outcome.frames.size() << " frames compared: " << exact << " exact, " << pass
-         << " within tolerance, " << fail << " failing. Tolerances: fail " << detail::significant(t.fail, 4)
-         << ", fail-percent " << detail::significant(t.failPercent, 3) << "%, hard-fail " << detail::significant(t.hardFail, 4)
-         << ", mean-fail " << detail::significant(t.meanFail, 3) << ". This run: " << escape(outcome.environment.describe())
+         << " within tolerance, " << fail << " failing. Tolerances: fail " << base::significant(t.fail, 4)
+         << ", fail-percent " << base::significant(t.failPercent, 3) << "%, hard-fail " << base::significant(t.hardFail, 4)
+         << ", mean-fail " << base::significant(t.meanFail, 3) << ". This run: " << escape(outcome.environment.describe())
          << ".</p>\n";
     if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << escape(*note) << "</p>\n";
     if (!outcome.obsolete.empty()) {
@@ -446,10 +446,10 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         const double failed = f.passed() || f.updated ? 0 : 1;
         const double h = std::max(failed * 60, std::min(100.0, 6 + 94 * f.comparison.maxError / t.hardFail));
         html << "<a href=\"#" << anchor(f) << "\" class=\"" << cssClass(f) << (&f == firstFailure ? " first" : "")
-             << "\" style=\"left:" << detail::significant(100 * double(f.frame) / length, 4) << "%;width:"
-             << detail::significant(100 / length, 4) << "%;height:" << std::to_string(int(std::lround(h)))
+             << "\" style=\"left:" << base::significant(100 * double(f.frame) / length, 4) << "%;width:"
+             << base::significant(100 / length, 4) << "%;height:" << std::to_string(int(std::lround(h)))
              << "%\" title=\"frame " << f.frame << ": " << statusOf(f)
-             << ", max error " << detail::significant(f.comparison.maxError, 4) << "\"></a>";
+             << ", max error " << base::significant(f.comparison.maxError, 4) << "\"></a>";
     }
     html << "</div>\n<p class=\"legend\">The strip is the whole sequence, frame 0 at the left and frame "
          << outcome.sequenceLength - 1 << " at the right; each checked frame is a bar, as tall as its largest error "
@@ -502,7 +502,7 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(directory, ec);
-    if (ec) return "cannot create the report folder " + scene::printable(directory, 4096) + ": " + ec.message();
+    if (ec) return "cannot create the report folder " + base::printable(directory, 4096) + ": " + ec.message();
 
     const std::string title = scenes.size() == 1 ? "versor check: " + scenes.front().name : "versor check: a suite of " + std::to_string(scenes.size()) + " scenes";
     std::size_t frames = 0, failing = 0, failingScenes = 0;
@@ -541,8 +541,8 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     html << kViewer << "<script>" << kScript << "</script>\n</body></html>\n";
 
     const fs::path dir(directory);
-    if (auto problem = render::replaceFile(dir / "index.html", html.str())) return problem;
-    return render::replaceFile(dir / "junit.xml", junitXml(scenes));
+    if (auto problem = base::replaceFile(dir / "index.html", html.str())) return problem;
+    return base::replaceFile(dir / "junit.xml", junitXml(scenes));
 }
 
 std::optional<std::string> writeReports(const std::string& directory, const std::string& sceneName,
@@ -629,7 +629,7 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes, const std::st
     // Table cells hold text from files (names, messages): printable, and no '|' or markup.
     const auto cell = [](std::string_view s) {
         std::string out;
-        for (const char c : scene::printable(s, 400)) {
+        for (const char c : base::printable(s, 400)) {
             if (c == '|') out += "\\|";
             else if (c == '<') out += "&lt;";
             else if (c == '>') out += "&gt;";
@@ -641,7 +641,7 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes, const std::st
     // A command as a code span, verbatim; one holding a backtick (from a
     // path) could end the span early, so it is given as escaped text instead.
     const auto code = [&](const std::string& command) {
-        const std::string text = scene::printable(command, 16384);
+        const std::string text = base::printable(command, 16384);
         return text.find('`') == std::string::npos ? "`" + text + "`" : cell(text);
     };
     std::size_t frames = 0, failing = 0, failingScenes = 0;

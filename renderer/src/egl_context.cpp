@@ -13,7 +13,7 @@
 #include "gl.hpp"
 #include "gl_backends.hpp"
 #include "gl_library.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render::backends {
 
@@ -119,7 +119,7 @@ std::string failure(const std::string& platform, const char* call) {
 // reports them) and whose next load costs the driver's start-up again.
 void initializeDisplay(EGLDisplay display, const std::string& platform) {
     EGLint major = 0, minor = 0;
-    if (!egl().Initialize(display, &major, &minor)) throw RenderError(failure(platform, "eglInitialize"));
+    if (!egl().Initialize(display, &major, &minor)) throw base::SystemFailure(failure(platform, "eglInitialize"));
 }
 
 class EglContext final : public GlContext {
@@ -142,7 +142,7 @@ public:
 
     void makeCurrent() override {
         if (!egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-            throw RenderError("EGL could not make its context current: eglMakeCurrent failed with " +
+            throw base::SystemFailure("EGL could not make its context current: eglMakeCurrent failed with " +
                               errorName(egl().GetError()));
     }
 
@@ -150,16 +150,16 @@ private:
     void create(const std::string& platform) {
         const char* extensions = egl().QueryString(display_, EGL_EXTENSIONS);
         if (!hasExtension(extensions, "EGL_KHR_surfaceless_context"))
-            throw RenderError(platform + ": the display lacks EGL_KHR_surfaceless_context, which versor's "
+            throw base::SystemFailure(platform + ": the display lacks EGL_KHR_surfaceless_context, which versor's "
                               "framebuffer-only drawing needs; " + kInstall);
-        if (!egl().BindAPI(EGL_OPENGL_API)) throw RenderError(failure(platform, "egl().BindAPI(EGL_OPENGL_API)"));
+        if (!egl().BindAPI(EGL_OPENGL_API)) throw base::SystemFailure(failure(platform, "egl().BindAPI(EGL_OPENGL_API)"));
         EGLConfig config = EGL_NO_CONFIG_KHR;
         if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
             const EGLint wanted[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
             EGLint count = 0;
-            if (!egl().ChooseConfig(display_, wanted, &config, 1, &count)) throw RenderError(failure(platform, "eglChooseConfig"));
+            if (!egl().ChooseConfig(display_, wanted, &config, 1, &count)) throw base::SystemFailure(failure(platform, "eglChooseConfig"));
             if (count == 0)
-                throw RenderError(platform + ": no EGL config renders desktop OpenGL (eglChooseConfig found none); " + kInstall);
+                throw base::SystemFailure(platform + ": no EGL config renders desktop OpenGL (eglChooseConfig found none); " + kInstall);
         }
         // With reset notification where the driver offers it, so a GPU that
         // is reset or removed mid-render is reported by
@@ -175,7 +175,7 @@ private:
             context_ = egl().CreateContext(display_, config, EGL_NO_CONTEXT, attributes);
         }
         if (context_ == EGL_NO_CONTEXT)
-            throw RenderError(failure(platform, "eglCreateContext (OpenGL 4.5 core profile)"));
+            throw base::SystemFailure(failure(platform, "eglCreateContext (OpenGL 4.5 core profile)"));
     }
 
     void release() {
@@ -255,7 +255,7 @@ std::unique_ptr<GlContext> openEglDevice(std::string& why) {
             auto context = std::make_unique<EglContext>(display, platform, "egl-device", drm);
             if (software || !isSoftwareRenderer(context->info().renderer)) return context;
             skip(index + " renders in software (" + context->info().renderer + ")");
-        } catch (const RenderError& e) {
+        } catch (const base::SystemFailure& e) {
             skip(e.what());
         }
     }
@@ -269,7 +269,7 @@ std::unique_ptr<GlContext> openEglSurfaceless() {
     // Asked for even when the client extensions do not list it, so that a
     // missing platform is reported with EGL's own error code.
     const EGLDisplay display = egl().GetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display == EGL_NO_DISPLAY) throw RenderError(failure(platform, "egl().GetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA)"));
+    if (display == EGL_NO_DISPLAY) throw base::SystemFailure(failure(platform, "egl().GetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA)"));
     return std::make_unique<EglContext>(display, platform, "egl-surfaceless", "");
 }
 

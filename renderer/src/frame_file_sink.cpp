@@ -15,20 +15,20 @@ std::string timeText(double t) {
 }
 }  // namespace
 
-FrameFileSink::FrameFileSink(std::string directory, FramePattern pattern, FrameMetadata common, EncodeOptions encode,
+FrameFileSink::FrameFileSink(std::string directory, sequence::FramePattern pattern, image::FrameMetadata common, image::EncodeOptions encode,
                              std::chrono::steady_clock::time_point start)
     : directory_(std::move(directory)), pattern_(std::move(pattern)), common_(std::move(common)), encode_(encode),
       start_(start) {}
 
 std::optional<std::string> FrameFileSink::consume(const SinkFrame& frame) {
-    FrameMetadata metadata = common_;
+    image::FrameMetadata metadata = common_;
     metadata.text.emplace_back("versor:frame", std::to_string(frame.frame));
     metadata.text.emplace_back("versor:time", timeText(frame.time));
     const std::string path = (std::filesystem::path(directory_) / pattern_.fileName(frame.frame)).string();
-    WrittenFile file;
+    image::WrittenFile file;
     std::optional<std::string> message;
     try {
-        message = writeImageFile(path, frame.image, metadata, encode_, &file);
+        message = image::writeImageFile(path, frame.image, metadata, encode_, &file);
     } catch (const std::exception& e) {  // out of memory
         message = "cannot write " + path + ": " + e.what();
     }
@@ -41,15 +41,15 @@ std::optional<std::string> FrameFileSink::consume(const SinkFrame& frame) {
     return std::nullopt;
 }
 
-void FrameFileSink::keep(FrameRecord record) {
+void FrameFileSink::keep(sequence::FrameRecord record) {
     std::lock_guard lock(recordsMutex_);
     records_.push_back(std::move(record));
 }
 
-std::vector<FrameRecord> FrameFileSink::records() const {
+std::vector<sequence::FrameRecord> FrameFileSink::records() const {
     std::lock_guard lock(recordsMutex_);
-    std::vector<FrameRecord> sorted = records_;
-    std::sort(sorted.begin(), sorted.end(), [](const FrameRecord& a, const FrameRecord& b) { return a.frame < b.frame; });
+    std::vector<sequence::FrameRecord> sorted = records_;
+    std::sort(sorted.begin(), sorted.end(), [](const sequence::FrameRecord& a, const sequence::FrameRecord& b) { return a.frame < b.frame; });
     return sorted;
 }
 

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "versor/render/frame_files.hpp"
+#include "versor/sequence/manifest.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
 #include "versor/render/frame_sink.hpp"
 #include "versor/render/render_job.hpp"
 
@@ -18,7 +20,7 @@ public:
     /// Writes into `directory` under `pattern`'s names, each file with
     /// `common`'s metadata and its own frame number and time. `start` is
     /// when the render started, for firstFileSeconds().
-    FrameFileSink(std::string directory, FramePattern pattern, FrameMetadata common, EncodeOptions encode,
+    FrameFileSink(std::string directory, sequence::FramePattern pattern, image::FrameMetadata common, image::EncodeOptions encode,
                   std::chrono::steady_clock::time_point start);
 
     bool needsOrder() const override { return false; }
@@ -27,21 +29,21 @@ public:
     std::optional<std::string> finish(bool) override { return std::nullopt; }
 
     /// Notes a file an earlier run left whole (--resume), so the report lists it.
-    void keep(FrameRecord record);
+    void keep(sequence::FrameRecord record);
     /// Every file written or kept, by frame number.
-    std::vector<FrameRecord> records() const;
+    std::vector<sequence::FrameRecord> records() const;
     std::int64_t written() const { return written_; }
     /// Seconds from the start to the first file on disk; -1 if none.
     double firstFileSeconds() const { return firstFile_; }
 
 private:
     std::string directory_;
-    FramePattern pattern_;
-    FrameMetadata common_;
-    EncodeOptions encode_;
+    sequence::FramePattern pattern_;
+    image::FrameMetadata common_;
+    image::EncodeOptions encode_;
     std::chrono::steady_clock::time_point start_;
     mutable std::mutex recordsMutex_;
-    std::vector<FrameRecord> records_;
+    std::vector<sequence::FrameRecord> records_;
     std::atomic<std::int64_t> written_{0};
     std::atomic<double> firstFile_{-1};
 };

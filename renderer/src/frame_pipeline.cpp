@@ -2,20 +2,20 @@
 
 #include <system_error>
 
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render::detail {
 
 FramePipeline::FramePipeline(std::vector<FrameSink*> sinks, int encoderThreads, std::size_t buffers)
     : toSinks_(buffers), freeBuffers_(buffers) {
     for (FrameSink* sink : sinks) (sink->needsOrder() ? ordered_ : unordered_).push_back(sink);
-    for (std::size_t i = 0; i < buffers; ++i) freeBuffers_.push(Image{});
+    for (std::size_t i = 0; i < buffers; ++i) freeBuffers_.push(image::Image{});
     try {
         for (int j = 0; j < std::max(1, encoderThreads); ++j) encoders_.emplace_back([this] { runUnordered(); });
         if (!ordered_.empty()) orderedThread_ = std::thread([this] { runOrdered(); });
     } catch (const std::system_error& e) {  // the system has no thread to give: join those started
         stopThreads();
-        throw RenderError(std::string("cannot start an encoder thread: ") + e.what());
+        throw base::SystemFailure(std::string("cannot start an encoder thread: ") + e.what());
     }
 }
 
@@ -33,7 +33,7 @@ FramePipeline::~FramePipeline() {
         }
 }
 
-Image FramePipeline::takeBuffer() {
+image::Image FramePipeline::takeBuffer() {
     // Never empty: the buffer queue is not closed while the drawing side runs.
     return std::move(*freeBuffers_.pop());
 }

@@ -28,7 +28,7 @@
 
 #include "bounded_queue.hpp"
 #include "versor/render/frame_sink.hpp"
-#include "versor/render/image.hpp"
+#include "versor/image/image.hpp"
 
 namespace versor::render::detail {
 
@@ -37,12 +37,12 @@ struct DrawnFrame {
     std::int64_t order = 0;
     double time = 0;
     bool fromEarlierRun = false;
-    Image image;
+    image::Image image;
 };
 
 class FramePipeline {
 public:
-    /// Starts the threads; throws RenderError when the system has none to give.
+    /// Starts the threads; throws SystemFailure when the system has none to give.
     FramePipeline(std::vector<FrameSink*> sinks, int encoderThreads, std::size_t buffers);
     /// When finish() was not called (the drawing side threw): joins the
     /// threads and finishes every sink incomplete.
@@ -51,7 +51,7 @@ public:
     FramePipeline& operator=(const FramePipeline&) = delete;
 
     /// A buffer to draw into, waiting while every buffer is in flight.
-    Image takeBuffer();
+    image::Image takeBuffer();
     /// Hands a drawn frame to the sinks. Each `order` from 0 up to the number
     /// of frames submitted, once, in any order.
     void submit(DrawnFrame frame);
@@ -78,7 +78,7 @@ private:
 
     std::vector<FrameSink*> unordered_, ordered_;
     BoundedQueue<DrawnFrame> toSinks_;
-    BoundedQueue<Image> freeBuffers_;
+    BoundedQueue<image::Image> freeBuffers_;
     std::vector<std::thread> encoders_;
     std::thread orderedThread_;
     bool stopped_ = false;

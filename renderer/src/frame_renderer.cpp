@@ -18,8 +18,8 @@
 #include "readback_ring.hpp"
 #include "shaders.hpp"
 #include "texture_images.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/scene/loader.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/base/limits.hpp"
 
 namespace versor::render {
 
@@ -115,7 +115,7 @@ struct Resolve {
     GlVertexArray emptyVao;  // core profile draws need a bound VAO, even an empty one
 };
 
-void unpremultiply(Image& image) {
+void unpremultiply(image::Image& image) {
     std::uint8_t* p = image.pixels.data();
     for (std::size_t i = 0, n = image.byteCount(); i < n; i += 4) {
         const unsigned a = p[i + 3];
@@ -159,10 +159,10 @@ struct FrameRenderer::Impl {
 
     static const FrameSize& checked(const FrameSize& size, const GlContextInfo& info) {
         if (size.samples > info.maxSamples)
-            throw UnsupportedRequest(std::to_string(size.samples) + " samples asked for, but this OpenGL (" + info.renderer +
+            throw base::UnsupportedRequest(std::to_string(size.samples) + " samples asked for, but this OpenGL (" + info.renderer +
                                      ") offers at most " + std::to_string(info.maxSamples) + " per pixel");
         if (size.width > info.maxRenderbufferSize || size.height > info.maxRenderbufferSize)
-            throw UnsupportedRequest("a " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+            throw base::UnsupportedRequest("a " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                                      " frame is larger than this OpenGL's largest buffer (" +
                                      std::to_string(info.maxRenderbufferSize) + " pixels a side)");
         return size;
@@ -202,10 +202,10 @@ struct FrameRenderer::Impl {
         lighting = makeLighting(s, view);
         // The loader refuses scenes with more lights than this; the shader
         // has a uniform slot for each.
-        if (lighting.directional.size() > scene::Limits::maxLights)
-            throw std::logic_error("FrameRenderer: more directional lights than scene::Limits::maxLights");
+        if (lighting.directional.size() > base::Limits::maxLights)
+            throw std::logic_error("FrameRenderer: more directional lights than base::Limits::maxLights");
         const int lights = int(lighting.directional.size());
-        constexpr int kJoints = int(scene::Limits::maxJoints);
+        constexpr int kJoints = int(base::Limits::maxJoints);
         program = linkProgram(gl, shaders::vertex(false, kJoints).c_str(), shaders::fragment(lights).c_str());
         u = locate(program);
         const bool materials = std::any_of(s.objects.begin(), s.objects.end(), drawnWithMaterials);
@@ -402,7 +402,7 @@ struct FrameRenderer::Impl {
         readback.start(finished);
     }
 
-    void readFrame(Image& image) {
+    void readFrame(image::Image& image) {
         if (readback.waiting() == 0) throw std::logic_error("FrameRenderer::read(): no frame has been drawn");
         image.width = size.width;
         image.height = size.height;
@@ -417,7 +417,7 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene, const FrameSize& size, c
     : impl_(std::make_unique<Impl>(scene, size, context)) {}
 FrameRenderer::~FrameRenderer() = default;
 void FrameRenderer::draw(const std::vector<scene::ObjectState>& states) { impl_->drawFrame(states); }
-void FrameRenderer::read(Image& image) { impl_->readFrame(image); }
+void FrameRenderer::read(image::Image& image) { impl_->readFrame(image); }
 bool FrameRenderer::alpha() const { return impl_->transparent; }
 
 }  // namespace versor::render

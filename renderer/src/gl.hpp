@@ -95,7 +95,7 @@ struct GlFunctions {
     VERSOR_GL_FUNCTIONS(VERSOR_GL_MEMBER)
 #undef VERSOR_GL_MEMBER
 
-    /// Throws RenderError naming `what` if the GL has recorded an error.
+    /// Throws SystemFailure naming `what` if the GL has recorded an error.
     void check(const char* what) const;
 };
 
@@ -104,7 +104,7 @@ struct GlFunctions {
 using GlProc = void (*)();
 using GlProcLoader = GlProc (*)(const char* name);
 
-/// Every entry of the table through `load`. Throws RenderError naming each
+/// Every entry of the table through `load`. Throws SystemFailure naming each
 /// function `load` does not give and `backend` ("OSMesa", "EGL").
 GlFunctions loadGlFunctions(GlProcLoader load, const char* backend);
 

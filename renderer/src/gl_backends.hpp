@@ -14,12 +14,12 @@ namespace versor::render::backends {
 /// hardware one's failure (with EGL's error code). With
 /// kSoftwareDeviceVariable set to 1, Mesa's software device instead, alone.
 std::unique_ptr<GlContext> openEglDevice(std::string& why);
-/// A context on EGL's surfaceless platform. Throws RenderError.
+/// A context on EGL's surfaceless platform. Throws SystemFailure.
 std::unique_ptr<GlContext> openEglSurfaceless();
 #endif
 
 #if VERSOR_HAVE_OSMESA
-/// A context on OSMesa. Throws RenderError.
+/// A context on OSMesa. Throws SystemFailure.
 std::unique_ptr<GlContext> openOsmesa();
 #endif
 

@@ -5,7 +5,7 @@
 
 #include "gl.hpp"
 #include "gl_backends.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render {
 
@@ -45,7 +45,7 @@ void GlContext::describe(const GlFunctions& gl, std::string backend, std::string
     gl.GetIntegerv(GL_MAX_SAMPLES, &info_.maxSamples);
     gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info_.maxRenderbufferSize);
     if (info_.renderer.empty())
-        throw RenderError("the " + info_.backend + " context is current but answers no GL_RENDERER");
+        throw base::SystemFailure("the " + info_.backend + " context is current but answers no GL_RENDERER");
 }
 
 namespace {
@@ -67,11 +67,11 @@ std::unique_ptr<GlContext> createOffscreenContext(Backend backend) {
         std::string noDevice;
         if (auto device = backends::openEglDevice(noDevice)) return device;
         const char* variable = std::getenv(kSoftwareDeviceVariable);
-        if (variable && std::string_view(variable) == "1") throw RenderError("EGL device: " + noDevice);
-        throw RenderError("EGL device: " + noDevice + "; --backend egl-device needs a GPU with its EGL driver (" +
+        if (variable && std::string_view(variable) == "1") throw base::SystemFailure("EGL device: " + noDevice);
+        throw base::SystemFailure("EGL device: " + noDevice + "; --backend egl-device needs a GPU with its EGL driver (" +
                           "--backend egl or auto fall back to software)");
 #else
-        throw RenderError(notBuilt("EGL", "libEGL (Debian: libegl-dev)"));
+        throw base::SystemFailure(notBuilt("EGL", "libEGL (Debian: libegl-dev)"));
 #endif
     }
     std::string tried;  // each backend tried, and why it did not start
@@ -82,29 +82,29 @@ std::unique_ptr<GlContext> createOffscreenContext(Backend backend) {
         try {
             if (auto device = backends::openEglDevice(noDevice)) return device;
             note("EGL device: " + noDevice);
-        } catch (const RenderError& e) {
+        } catch (const base::SystemFailure& e) {
             note(e.what());
         }
         try {
             return backends::openEglSurfaceless();
-        } catch (const RenderError& e) {
-            if (backend == Backend::Egl) throw RenderError(tried + "; " + e.what());
+        } catch (const base::SystemFailure& e) {
+            if (backend == Backend::Egl) throw base::SystemFailure(tried + "; " + e.what());
             note(e.what());
         }
 #else
-        if (backend == Backend::Egl) throw RenderError(notBuilt("EGL", "libEGL (Debian: libegl-dev)"));
+        if (backend == Backend::Egl) throw base::SystemFailure(notBuilt("EGL", "libEGL (Debian: libegl-dev)"));
 #endif
     }
 #if VERSOR_HAVE_OSMESA
     try {
         return backends::openOsmesa();
-    } catch (const RenderError& e) {
+    } catch (const base::SystemFailure& e) {
         if (tried.empty()) throw;
-        throw RenderError(tried + "; " + e.what());
+        throw base::SystemFailure(tried + "; " + e.what());
     }
 #else
-    if (backend == Backend::Osmesa) throw RenderError(notBuilt("OSMesa", "libOSMesa (Debian: libosmesa6-dev)"));
-    throw RenderError(tried);
+    if (backend == Backend::Osmesa) throw base::SystemFailure(notBuilt("OSMesa", "libOSMesa (Debian: libosmesa6-dev)"));
+    throw base::SystemFailure(tried);
 #endif
 }
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render {
 
@@ -19,7 +19,7 @@ GlFunctions loadGlFunctions(GlProcLoader load, const char* backend) {
     VERSOR_GL_FUNCTIONS(VERSOR_GL_LOAD)
 #undef VERSOR_GL_LOAD
     if (!missing.empty())
-        throw RenderError(std::string(backend) + " gives no address for " + missing +
+        throw base::SystemFailure(std::string(backend) + " gives no address for " + missing +
                           ", which versor needs (an OpenGL 4.5 core implementation has all of them)");
     return gl;
 }
@@ -42,12 +42,12 @@ const char* resetName(GLenum status) {
 void GlFunctions::check(const char* what) const {
     const GLenum reset = GetGraphicsResetStatus();
     if (const char* name = resetName(reset))
-        throw RenderError(std::string("the GL context was lost in ") + what + " (glGetGraphicsResetStatus: " + name +
+        throw base::SystemFailure(std::string("the GL context was lost in ") + what + " (glGetGraphicsResetStatus: " + name +
                           "): the GPU was reset or removed");
     const GLenum error = GetError();
     if (error == GL_CONTEXT_LOST)
-        throw RenderError(std::string("the GL context was lost in ") + what + " (GL_CONTEXT_LOST): the GPU was reset or removed");
-    if (error != GL_NO_ERROR) throw RenderError(std::string("OpenGL error ") + std::to_string(error) + " in " + what);
+        throw base::SystemFailure(std::string("the GL context was lost in ") + what + " (GL_CONTEXT_LOST): the GPU was reset or removed");
+    if (error != GL_NO_ERROR) throw base::SystemFailure(std::string("OpenGL error ") + std::to_string(error) + " in " + what);
 }
 
 }  // namespace versor::render

@@ -2,7 +2,7 @@
 
 #include <dlfcn.h>
 
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render::detail {
 
@@ -12,7 +12,7 @@ void* openGlLibrary(const char* file, const char* package) {
     void* library = dlopen(file, RTLD_NOW | RTLD_GLOBAL);
     if (!library) {
         const char* why = dlerror();
-        throw RenderError(std::string("cannot load ") + file + ": " + (why ? why : "dlopen failed") +
+        throw base::SystemFailure(std::string("cannot load ") + file + ": " + (why ? why : "dlopen failed") +
                           "; install the Debian package " + package);
     }
     return library;
@@ -22,7 +22,7 @@ void* glLibrarySymbol(void* library, const char* file, const char* name) {
     dlerror();
     void* symbol = dlsym(library, name);
     if (!symbol)
-        throw RenderError(std::string(file) + " has no " + name + "; it is not the library versor was built for");
+        throw base::SystemFailure(std::string(file) + " has no " + name + "; it is not the library versor was built for");
     return symbol;
 }
 

@@ -10,11 +10,11 @@
 namespace versor::render::detail {
 
 /// The library, opened once for the process and never closed. Throws
-/// RenderError naming `file` (libEGL.so.1), the loader's reason and the
+/// SystemFailure naming `file` (libEGL.so.1), the loader's reason and the
 /// Debian `package` to install.
 void* openGlLibrary(const char* file, const char* package);
 
-/// `name` in `library`; throws RenderError naming both when it is not there.
+/// `name` in `library`; throws SystemFailure naming both when it is not there.
 void* glLibrarySymbol(void* library, const char* file, const char* name);
 
 /// A function of `library`, typed like the header's declaration of it:

@@ -1,6 +1,6 @@
 #include "gl_objects.hpp"
 
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render {
 
@@ -14,12 +14,12 @@ void requireStatus(GLuint object, GLenum status, GetParameter getParameter, GetL
     if (ok) return;
     char log[2048] = {};
     getLog(object, GLsizei(sizeof log), nullptr, log);
-    throw RenderError(std::string("the GL could not ") + what + ": " + log);
+    throw base::SystemFailure(std::string("the GL could not ") + what + ": " + log);
 }
 
 GlShader compile(const GlFunctions& gl, GLenum stage, const char* source) {
     GlShader shader(gl, stage);
-    if (!shader) throw RenderError("the GL could not create a shader object");
+    if (!shader) throw base::SystemFailure("the GL could not create a shader object");
     gl.ShaderSource(shader.id(), 1, &source, nullptr);
     gl.CompileShader(shader.id());
     requireStatus(shader.id(), GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, "compile versor's shader");
@@ -38,7 +38,7 @@ GlProgram linkProgram(const GlFunctions& gl, const char* vertexSource, const cha
     const GlShader vs = compile(gl, GL_VERTEX_SHADER, vertexSource);
     const GlShader fs = compile(gl, GL_FRAGMENT_SHADER, fragmentSource);
     GlProgram program(gl);
-    if (!program) throw RenderError("the GL could not create a program object");
+    if (!program) throw base::SystemFailure("the GL could not create a program object");
     gl.AttachShader(program.id(), vs.id());
     gl.AttachShader(program.id(), fs.id());
     gl.LinkProgram(program.id());
@@ -68,7 +68,7 @@ RenderTarget makeRenderTarget(const GlFunctions& gl, int width, int height, int 
     }
     const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw RenderError("the GL could not make a " + std::to_string(width) + "x" + std::to_string(height) +
+        throw base::SystemFailure("the GL could not make a " + std::to_string(width) + "x" + std::to_string(height) +
                           " framebuffer with " + std::to_string(samples) + " samples (status " + std::to_string(status) + ")");
     return t;
 }

@@ -108,7 +108,7 @@ private:
 };
 
 /// A program from versor's vertex and fragment shader sources. Throws
-/// RenderError with the GL's log when one does not compile or link.
+/// SystemFailure with the GL's log when one does not compile or link.
 GlProgram linkProgram(const GlFunctions& gl, const char* vertexSource, const char* fragmentSource);
 
 /// A framebuffer to draw into and its attachments. The colour of a
@@ -121,7 +121,7 @@ struct RenderTarget {
     GlRenderbuffer depth;
 };
 
-/// Throws RenderError when the GL cannot make the framebuffer complete.
+/// Throws SystemFailure when the GL cannot make the framebuffer complete.
 RenderTarget makeRenderTarget(const GlFunctions& gl, int width, int height, int samples, bool withDepth);
 
 }  // namespace versor::render

@@ -11,7 +11,7 @@
 
 #include "gl_backends.hpp"
 #include "gl_library.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render::backends {
 
@@ -49,7 +49,7 @@ public:
                                   OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
         context_ = osmesa().CreateContextAttribs(attributes, nullptr);
         if (!context_)
-            throw RenderError("OSMesa could not create an OpenGL 4.5 core context (OSMesaCreateContextAttribs failed); "
+            throw base::SystemFailure("OSMesa could not create an OpenGL 4.5 core context (OSMesaCreateContextAttribs failed); "
                               "is Mesa's libOSMesa (Debian: libosmesa6) installed?");
         try {
             makeCurrent();
@@ -64,7 +64,7 @@ public:
 
     void makeCurrent() override {
         if (!osmesa().MakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide))
-            throw RenderError("OSMesa could not make its context current (OSMesaMakeCurrent failed)");
+            throw base::SystemFailure("OSMesa could not make its context current (OSMesaMakeCurrent failed)");
     }
 
 private:

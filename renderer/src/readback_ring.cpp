@@ -3,7 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 namespace versor::render {
 
@@ -41,12 +41,12 @@ void ReadbackRing::finish(std::uint8_t* pixels) {
     fences_[slot].reset();
     oldest_ = (oldest_ + 1) % kSlots;
     --waiting_;
-    if (waited == GL_WAIT_FAILED) throw RenderError("the GL failed while finishing a frame");
+    if (waited == GL_WAIT_FAILED) throw base::SystemFailure("the GL failed while finishing a frame");
     gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, buffers_[slot].id());
     const void* mapped = gl_.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes_), GL_MAP_READ_BIT);
     if (!mapped) {
         gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-        throw RenderError("the GL could not map a frame's pixel buffer");
+        throw base::SystemFailure("the GL could not map a frame's pixel buffer");
     }
     std::memcpy(pixels, mapped, bytes_);
     gl_.UnmapBuffer(GL_PIXEL_PACK_BUFFER);

@@ -10,9 +10,9 @@
 
 #include "frame_file_sink.hpp"
 #include "frame_pipeline.hpp"
-#include "versor/render/frame_inspection.hpp"
-#include "versor/render/image_file.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/sequence/frame_inspection.hpp"
+#include "versor/image/image_file.hpp"
+#include "versor/base/errors.hpp"
 #include "versor/scene/animation.hpp"
 
 namespace versor::render {
@@ -27,15 +27,15 @@ constexpr std::size_t kFramesPerContext = 8;
 // so the drawing thread can work ahead, and one held back for each sink that
 // needs order; capped so large frames never hold more than ~512 MiB.
 std::size_t buffersInFlight(const FrameSize& size, int jobs) {
-    const double frameBytes = double(size.width) * size.height * Image::kStride;
+    const double frameBytes = double(size.width) * size.height * image::Image::kStride;
     const auto byMemory = std::size_t(std::max(double(FrameRenderer::kFramesInFlight + 1), (512.0 * 1024 * 1024) / frameBytes));
     return std::min<std::size_t>(std::size_t(jobs) + FrameRenderer::kFramesInFlight + 1, byMemory);
 }
 
 // A frame file an earlier run left, back into a buffer, for sinks that show
 // every frame (a preview of a resumed render). Empty when it cannot be read.
-bool loadEarlierFrame(const std::string& path, int channels, Image& image, std::string& error) {
-    const auto file = readImageFile(path, FinalSymlink::Refuse, ImageContent::Pixels, error);
+bool loadEarlierFrame(const std::string& path, int channels, image::Image& image, std::string& error) {
+    const auto file = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
     if (!file) return false;
     image.width = file->width;
     image.height = file->height;
@@ -44,7 +44,7 @@ bool loadEarlierFrame(const std::string& path, int channels, Image& image, std::
     const int c = file->channels;
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
-            auto* out = image.pixels.data() + std::size_t(image.height - 1 - y) * image.rowBytes() + std::size_t(x) * Image::kStride;
+            auto* out = image.pixels.data() + std::size_t(image.height - 1 - y) * image.rowBytes() + std::size_t(x) * image::Image::kStride;
             const float* in = file->pixels.data() + (std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * std::size_t(c);
             for (int k = 0; k < std::min(c, 4); ++k) out[k] = std::uint8_t(std::clamp(in[k], 0.0f, 1.0f) * 255.0f + 0.5f);
         }
@@ -52,7 +52,7 @@ bool loadEarlierFrame(const std::string& path, int channels, Image& image, std::
 }
 }  // namespace
 
-std::vector<std::int64_t> framesOf(const scene::FrameRange& range) {
+std::vector<std::int64_t> framesOf(const sequence::FrameRange& range) {
     std::vector<std::int64_t> frames;
     frames.reserve(std::size_t(range.count()));
     for (std::int64_t f = range.first; f <= range.last; ++f) frames.push_back(f);
@@ -71,8 +71,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     FrameRenderer renderer(scene, request.size, *context);
     // Asked once the GL has started: the answer may wait for the image
     // library to load (imaging/image_library.hpp), which the GL's start-up overlaps.
-    if (const auto problem = writerProblem(request.pattern.extension(), scene.output.transparent()))
-        throw UnsupportedFormat(*problem);
+    if (const auto problem = image::writerProblem(request.pattern.extension(), scene.output.transparent()))
+        throw base::UnsupportedFormat(*problem);
     const int channels = renderer.alpha() ? 4 : 3;
 
     RenderReport report;
@@ -85,13 +85,13 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const auto pathOf = [&](std::int64_t f) { return (directory / request.pattern.fileName(f)).string(); };
 
     std::string stampError;
-    const PixelOptions pixelOptions{request.size.width, request.size.height, request.size.samples, request.pattern.extension()};
-    const auto stamp = makeStamp(scene, pixelOptions, request.software, context->info(), stampError);
-    if (!stamp) throw RenderError(stampError);
+    const sequence::PixelOptions pixelOptions{request.size.width, request.size.height, request.size.samples, request.pattern.extension()};
+    const auto stamp = sequence::makeStamp(scene, pixelOptions, request.software, context->info().identity(), stampError);
+    if (!stamp) throw base::SystemFailure(stampError);
     report.stamp = *stamp;
 
     // Metadata common to every frame; the file sink appends the frame's own.
-    FrameMetadata common;
+    image::FrameMetadata common;
     common.text = {{"Software", request.software},
                    // The file's name, never the path as typed: the same scene
                    // given as tr.toml, ./tr.toml or /abs/tr.toml gives the same
@@ -100,7 +100,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                    {"versor:gl_backend", context->info().backend},
                    {"versor:gl_renderer", context->info().renderer},
                    {"versor:gl_version", context->info().version},
-                   {kStampAttribute, stamp->text()}};
+                   {sequence::kStampAttribute, stamp->text()}};
     detail::FrameFileSink files(request.outputDirectory, request.pattern, common, request.encode, start);
     std::vector<FrameSink*> sinks{&files};
     sinks.insert(sinks.end(), request.sinks.begin(), request.sinks.end());
@@ -150,8 +150,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             t0 = Clock::now();
             try {
                 drawer.read(drawn.front().image);
-            } catch (const RenderError& e) {  // the GL failed (a lost GPU): say which frame it was finishing
-                throw RenderError("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
+            } catch (const base::SystemFailure& e) {  // the GL failed (a lost GPU): say which frame it was finishing
+                throw base::SystemFailure("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
             }
             lap(stages.read);
             pipeline.submit(std::move(drawn.front()));
@@ -168,11 +168,11 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             }
             const double time = scene.output.timeOfFrame(f);
             if (request.resume) {
-                FrameOnDisk disk = inspectFrame(pathOf(f));
-                takeStampFromRecord(disk, request.pattern.extension(), f, request.pattern.fileName(f), request.recorded,
+                sequence::FrameOnDisk disk = sequence::inspectFrame(pathOf(f));
+                sequence::takeStampFromRecord(disk, request.pattern.extension(), f, request.pattern.fileName(f), request.recorded,
                                     request.recordedStamp);
-                const auto mismatch = frameMismatch(disk, f, *stamp, request.size.width, request.size.height,
-                                                    decodedChannels(request.pattern.extension(), channels));
+                const auto mismatch = sequence::frameMismatch(disk, f, *stamp, request.size.width, request.size.height,
+                                                    sequence::decodedChannels(request.pattern.extension(), channels));
                 if (!mismatch) {
                     {
                         const std::lock_guard lock(shared);
@@ -182,10 +182,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                     if (showEarlierFrames) {
                         // Frames before it go first, so a sink that needs order gets them in order.
                         while (!drawn.empty()) handOver();
-                        Image image = pipeline.takeBuffer();
+                        image::Image image = pipeline.takeBuffer();
                         std::string error;
                         if (!loadEarlierFrame(pathOf(f), channels, image, error))
-                            throw RenderError("frame " + std::to_string(f) + ": " + error);
+                            throw base::SystemFailure("frame " + std::to_string(f) + ": " + error);
                         pipeline.submit({f, submitted++, time, true, std::move(image)});
                     }
                     continue;
@@ -196,7 +196,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                 }
             }
             t0 = Clock::now();
-            Image buffer = pipeline.takeBuffer();
+            image::Image buffer = pipeline.takeBuffer();
             lap(stages.waitForBuffer);
             scene::evaluateScene(scene, time, states);
             lap(stages.evaluate);
@@ -204,8 +204,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             // finishes that one while this one is being set up.
             try {
                 drawer.draw(states);
-            } catch (const RenderError& e) {
-                throw RenderError("frame " + std::to_string(f) + ": " + e.what());
+            } catch (const base::SystemFailure& e) {
+                throw base::SystemFailure("frame " + std::to_string(f) + ": " + e.what());
             }
             lap(stages.draw);
             drawn.push_back({f, submitted++, time, false, std::move(buffer)});
@@ -281,7 +281,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     // An exception above leaves through the pipeline's destructor, which lets
     // the encoders finish the frames they hold; sinks that write one file of
     // every frame then publish nothing.
-    if (const auto error = pipeline.finish(drewAll)) throw RenderError(*error);
+    if (const auto error = pipeline.finish(drewAll)) throw base::SystemFailure(*error);
     report.progress.written = files.written();
     report.interrupted = stop && report.progress.written + report.progress.skipped < report.progress.total;
     report.progress.seconds = elapsed();

@@ -1,5 +1,5 @@
 // Decoding glTF base colour images, from memory, through the image library
-// (render::decodeImageFile: in the versor command, the OpenImageIO plugin).
+// (image::decodeImageFile: in the versor command, the OpenImageIO plugin).
 //
 // The bytes are hostile: the format is chosen by their signature (never by
 // a mime type or a file name the asset writes), the decoder checks a PNG's
@@ -13,9 +13,9 @@
 #include <string>
 #include <string_view>
 
-#include "versor/render/image_file.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/scene/loader.hpp"
+#include "versor/image/image_file.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/base/limits.hpp"
 
 namespace versor::render {
 
@@ -39,7 +39,7 @@ std::string reasonOf(const std::string& error, const std::string& name) {
 
 TexturePixels decodeTextureImage(const scene::TextureImage& image) {
     const auto fail = [&](const std::string& why) -> TexturePixels {
-        throw UnsupportedRequest(image.file + ": " + image.path + ": " + why);
+        throw base::UnsupportedRequest(image.file + ": " + image.path + ": " + why);
     };
     const char* name = decoderNameOf(image.bytes);
     if (!name) return fail("not a PNG or JPEG image, the formats versor decodes for textures");
@@ -48,13 +48,13 @@ TexturePixels decodeTextureImage(const scene::TextureImage& image) {
     // The header first: a texture is bounded by its own limit, smaller per
     // side than the frames the generic decoder allows.
     std::string error;
-    const auto header = decodeImageFile(bytes, name, ImageContent::Header, error);
+    const auto header = image::decodeImageFile(bytes, name, image::ImageContent::Header, error);
     if (!header) return fail(reasonOf(error, name));
-    constexpr int kMaxSide = scene::Limits::maxTextureSide;
+    constexpr int kMaxSide = base::Limits::maxTextureSide;
     if (header->width > kMaxSide || header->height > kMaxSide)
         return fail("it claims " + std::to_string(header->width) + "x" + std::to_string(header->height) +
                     " pixels; versor decodes textures of at most " + std::to_string(kMaxSide) + " pixels a side");
-    const auto decoded = decodeImageFile(bytes, name, ImageContent::Pixels, error);
+    const auto decoded = image::decodeImageFile(bytes, name, image::ImageContent::Pixels, error);
     if (!decoded) return fail(reasonOf(error, name));
 
     TexturePixels out;

@@ -16,7 +16,7 @@ struct TexturePixels {
 
 /// Decodes `image` (PNG or JPEG, by its bytes) to RGBA; grey and grey-alpha
 /// images are expanded, opaque images get alpha 255. An image that does not
-/// decode, or claims more than scene::Limits::maxTextureSide pixels a side,
+/// decode, or claims more than base::Limits::maxTextureSide pixels a side,
 /// throws UnsupportedRequest naming `image.path` and `image.file` (exit 2).
 TexturePixels decodeTextureImage(const scene::TextureImage& image);
 

@@ -287,7 +287,7 @@ void evaluateScene(const Scene& scene, double t, std::vector<ObjectState>& state
     }
 }
 
-void prepareTrack(RotationTrack& track, Diagnostics& diagnostics) {
+void prepareTrack(RotationTrack& track, base::Diagnostics& diagnostics) {
     track.segments.clear();
     track.velocities.clear();
     if (track.keys.size() < 2) return;
@@ -340,5 +340,12 @@ void prepareTrack(RotationTrack& track, Diagnostics& diagnostics) {
         track.velocities[k] = (dtOut * chord(k - 1) + dtIn * chord(k)) / (dtIn + dtOut);
     }
 }
+
+double frameCountForDuration(double duration, double fps, bool seamlessLoop) {
+    if (seamlessLoop) return std::max(std::round(duration * fps), 1.0);
+    constexpr double kFrameEpsilon = 1e-6;
+    return std::max(std::ceil(duration * fps - kFrameEpsilon), 0.0) + 1;
+}
+
 
 }  // namespace versor::scene

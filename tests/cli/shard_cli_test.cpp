@@ -7,8 +7,8 @@
 
 #include "run_command.hpp"
 #include "test_files.hpp"
-#include "versor/render/content_hash.hpp"
-#include "versor/render/manifest.hpp"
+#include "versor/base/content_hash.hpp"
+#include "versor/sequence/manifest.hpp"
 
 using versor::test::bytesOf;
 using versor::test::runVersor;
@@ -63,7 +63,7 @@ TEST_CASE("shards of a render into one folder make the frames of a one-process r
     // One manifest a shard, each listing its own frames with their sizes and hashes.
     for (std::size_t k = 0; k < 3; ++k) {
         std::string error;
-        const auto m = versor::render::readManifest(shared / ("versor-manifest-" + std::to_string(k) + "-of-3.json"), error);
+        const auto m = versor::sequence::readManifest(shared / ("versor-manifest-" + std::to_string(k) + "-of-3.json"), error);
         REQUIRE_MESSAGE(m, error);
         CHECK(m->shard.index == k);
         CHECK(m->sequence.size() == 11);
@@ -73,7 +73,7 @@ TEST_CASE("shards of a render into one folder make the frames of a one-process r
             CAPTURE(f.fileName);
             CHECK(perShard[k].count(f.fileName) == 1);
             CHECK(f.bytes == bytesOf(shared / f.fileName).size());
-            CHECK(f.hash == versor::render::hashBytes(bytesOf(shared / f.fileName)));
+            CHECK(f.hash == versor::base::hashBytes(bytesOf(shared / f.fileName)));
         }
     }
 }

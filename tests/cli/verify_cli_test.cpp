@@ -6,7 +6,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "run_command.hpp"
-#include "versor/render/content_hash.hpp"
+#include "versor/base/content_hash.hpp"
 #include "test_files.hpp"
 
 using versor::test::bytesOf;
@@ -238,7 +238,7 @@ TEST_CASE("verify: a frame whose channel count differs from the manifest's says 
     REQUIRE(at != std::string::npos);
     text.replace(at, text.find('}', at) + 1 - at,
                  "{\"frame\":0,\"file\":\"frame_0000.png\",\"bytes\":" + std::to_string(bytes.size()) + ",\"hash\":\"" +
-                     versor::render::hashBytes(bytes) + "\"}");
+                     versor::base::hashBytes(bytes) + "\"}");
     writeFile(manifest, text);
     const auto v = runVersor("verify " + out.string());
     CHECK(v.status == 1);

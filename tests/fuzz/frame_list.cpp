@@ -10,39 +10,39 @@
 #include <string>
 #include <string_view>
 
-#include "versor/scene/frames.hpp"
+#include "versor/sequence/frames.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     namespace scene = versor::scene;
     if (size < 1) return 0;
     // 1 to 254 frames, 65,536 (long stepped lists stay cheap to expand), or
     // every frame a scene may have (the bound on frame numbers itself).
-    const std::int64_t frameCount = data[0] == 255   ? scene::kLargestFrameNumber + 1
+    const std::int64_t frameCount = data[0] == 255   ? sequence::kLargestFrameNumber + 1
                                     : data[0] == 254 ? 65536
                                                      : std::int64_t(data[0]) + 1;
     const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
     std::string error;
-    (void)scene::parseFrameRange(text, error);
-    (void)scene::selectFrames(text, frameCount, error);
-    const auto ranges = scene::selectFrameRanges(text, frameCount, error);
+    (void)sequence::parseFrameRange(text, error);
+    (void)sequence::selectFrames(text, frameCount, error);
+    const auto ranges = sequence::selectFrameRanges(text, frameCount, error);
     if (!ranges) return 0;
     for (std::size_t i = 0; i < ranges->size(); ++i) {
-        const scene::FrameRange& r = (*ranges)[i];
+        const sequence::FrameRange& r = (*ranges)[i];
         if (r.first < 0 || r.last < r.first || r.last >= frameCount) std::abort();
         if (i > 0 && r.first <= (*ranges)[i - 1].last + 1) std::abort();  // overlapping or touching
     }
-    const std::string written = scene::rangeListText(*ranges);
+    const std::string written = sequence::rangeListText(*ranges);
     // The frames themselves only for lists of a few thousand, so that one
     // input costs microseconds and the fuzzer keeps exploring.
-    if (scene::framesInRanges(*ranges) <= 4096) {
-        const auto frames = scene::selectFrameList(text, frameCount, error);
-        if (!frames || *frames != scene::framesOfRanges(*ranges)) std::abort();
-        if (std::int64_t(frames->size()) != scene::framesInRanges(*ranges)) std::abort();
-        if (scene::rangesOfFrames(*frames) != *ranges) std::abort();
-        if (written != scene::frameListText(*frames)) std::abort();
+    if (sequence::framesInRanges(*ranges) <= 4096) {
+        const auto frames = sequence::selectFrameList(text, frameCount, error);
+        if (!frames || *frames != sequence::framesOfRanges(*ranges)) std::abort();
+        if (std::int64_t(frames->size()) != sequence::framesInRanges(*ranges)) std::abort();
+        if (sequence::rangesOfFrames(*frames) != *ranges) std::abort();
+        if (written != sequence::frameListText(*frames)) std::abort();
     }
     if (!written.empty()) {
-        const auto again = scene::selectFrameRanges(written, frameCount, error);
+        const auto again = sequence::selectFrameRanges(written, frameCount, error);
         if (!again || *again != *ranges) std::abort();
     }
     return 0;

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "scene_files.hpp"
+#include "gltf/gltf_scene.hpp"
 #include "versor/scene/animation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

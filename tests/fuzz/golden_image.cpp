@@ -9,19 +9,19 @@
 #include <string_view>
 
 #include "versor/regression/image_compare.hpp"
-#include "versor/render/image_file.hpp"
+#include "versor/image/image_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     namespace render = versor::render;
     namespace regression = versor::regression;
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     std::string error;
-    if (const auto header = render::decodeImageFile(bytes, "golden.png", render::ImageContent::Header, error))
+    if (const auto header = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Header, error))
         (void)header->textValue("versor:gl_renderer");
-    const auto golden = render::decodeImageFile(bytes, "golden.png", render::ImageContent::Pixels, error);
+    const auto golden = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Pixels, error);
     if (!golden) return 0;
 
-    render::ImageFile frame = *golden;
+    image::ImageFile frame = *golden;
     for (std::size_t i = 0; i < frame.pixels.size(); i += 7) frame.pixels[i] += 1.0f / 255;
     const regression::Tolerances tolerances;
     const regression::Comparison c = regression::compareImages(*golden, frame, tolerances);

@@ -16,16 +16,16 @@
 #include <memory>
 #include <string_view>
 
-#include "key_file.hpp"
+#include "versor/io/key_file.hpp"
 #include "versor/scene/animation.hpp"
 
 namespace {
 namespace scene = versor::scene;
 
-scene::detail::KeyFileSpec specFrom(std::uint8_t a, std::uint8_t b) {
-    using scene::detail::KeyColumns;
-    using scene::detail::KeyFileFormat;
-    scene::detail::KeyFileSpec spec;
+io::KeyFileSpec specFrom(std::uint8_t a, std::uint8_t b) {
+    using io::KeyColumns;
+    using io::KeyFileFormat;
+    io::KeyFileSpec spec;
     constexpr KeyFileFormat formats[] = {KeyFileFormat::Csv, KeyFileFormat::Tsv, KeyFileFormat::JsonLines, KeyFileFormat::Csv};
     spec.format = formats[a & 3];
     switch ((a >> 2) & 3) {
@@ -50,12 +50,12 @@ scene::detail::KeyFileSpec specFrom(std::uint8_t a, std::uint8_t b) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size < 2) return 0;
-    const scene::detail::KeyFileSpec spec = specFrom(data[0], data[1]);
+    const io::KeyFileSpec spec = specFrom(data[0], data[1]);
     const std::string_view text(reinterpret_cast<const char*>(data + 2), size - 2);
-    scene::Diagnostics diagnostics;
-    const scene::detail::KeyFileReport report{diagnostics, "fuzz.csv", "object[0].keys (fuzz.toml:1:1)"};
-    auto samples = scene::detail::parseKeyText(text, spec, report);
-    for (const scene::Diagnostic& d : diagnostics.all()) (void)scene::format(d);
+    base::Diagnostics diagnostics;
+    const io::KeyFileReport report{diagnostics, "fuzz.csv", "object[0].keys (fuzz.toml:1:1)"};
+    auto samples = io::parseKeyText(text, spec, report);
+    for (const base::Diagnostic& d : diagnostics.all()) (void)base::format(d);
     // Samples come back exactly when there is no error.
     if (samples.has_value() == diagnostics.hasErrors()) __builtin_trap();
     if (!samples) return 0;

@@ -2,5 +2,5 @@
 #include "mesh_target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    return versor::fuzz::fuzzMesh(data, size, versor::scene::MeshFormat::Ply, "fuzz.ply");
+    return versor::fuzz::fuzzMesh(data, size, versor::io::MeshFormat::Ply, "fuzz.ply");
 }

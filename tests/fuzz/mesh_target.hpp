@@ -12,7 +12,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "versor/scene/mesh.hpp"
+#include "versor/io/mesh_formats.hpp"
 
 namespace versor::fuzz {
 
@@ -22,12 +22,12 @@ namespace versor::fuzz {
 /// input's own triangles to fit.
 inline constexpr std::size_t kMeshFuzzTriangles = 200'000;
 
-inline int fuzzMesh(const std::uint8_t* data, std::size_t size, scene::MeshFormat format, const char* name) {
+inline int fuzzMesh(const std::uint8_t* data, std::size_t size, io::MeshFormat format, const char* name) {
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     // No policy: a glTF may name no other file (data: URIs still work).
-    const scene::MeshSource source{name, "/nonexistent", nullptr};
+    const io::MeshSource source{name, "/nonexistent", nullptr};
     std::string error;
-    const auto mesh = scene::parseMesh(bytes, format, source, kMeshFuzzTriangles, error);
+    const auto mesh = io::parseMesh(bytes, format, source, kMeshFuzzTriangles, error);
     if (!mesh) {
         if (error.empty()) __builtin_trap();  // a failure always says why
         return 0;

@@ -12,14 +12,14 @@
 
 #include "versor/render/camera_rig.hpp"
 #include "versor/scene/animation.hpp"
-#include "versor/scene/loader.hpp"
+#include "versor/io/scene_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     namespace scene = versor::scene;
     namespace render = versor::render;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    const scene::LoadResult result = scene::loadSceneText(text, "fuzz.toml", "/nonexistent");
-    for (const scene::Diagnostic& d : result.diagnostics.all()) (void)scene::format(d);
+    const io::LoadResult result = io::loadSceneText(text, "fuzz.toml", "/nonexistent");
+    for (const base::Diagnostic& d : result.diagnostics.all()) (void)base::format(d);
     // A scene loads exactly when there is no error.
     if (result.scene.has_value() == result.diagnostics.hasErrors()) __builtin_trap();
     if (!result.scene) return 0;

@@ -4,6 +4,7 @@
 #include "versor/pictures/svg.hpp"
 
 using namespace versor::pictures;
+using namespace versor::image;
 
 TEST_CASE("xmlEscaped escapes markup and replaces what XML cannot hold") {
     CHECK(xmlEscaped("a<b>&\"c'") == "a&lt;b&gt;&amp;&quot;c&apos;");

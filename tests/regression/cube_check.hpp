@@ -6,7 +6,8 @@
 #include <string>
 
 #include "versor/regression/golden_check.hpp"
-#include "versor/render/frame_files.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
 
 namespace versor::test {
 
@@ -28,7 +29,7 @@ inline regression::CheckRequest cubeCheckRequest(const std::filesystem::path& go
     r.goldenDirectory = golden.string();
     r.update = update;
     std::string error;
-    r.render.pattern = *render::FramePattern::parse("frame_####.png", error);
+    r.render.pattern = *sequence::FramePattern::parse("frame_####.png", error);
     r.render.size = {width, height, 4};
     r.render.jobs = 2;
     r.render.software = "versor test";

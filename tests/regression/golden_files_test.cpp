@@ -16,7 +16,7 @@
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/report.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 using namespace versor;
 using namespace versor::regression;
@@ -124,10 +124,10 @@ TEST_CASE("a golden folder or report folder that is a file is bad input, before 
     std::ofstream(dir / "a-file") << "x";
     const auto scene = test::parseScene(cubeScene(60));
     CHECK_THROWS_WITH_AS(runCheck(scene, checkRequest(dir / "a-file", UpdateMode::Missing)),
-                         doctest::Contains("the golden folder"), render::UnsupportedRequest);
+                         doctest::Contains("the golden folder"), base::UnsupportedRequest);
     auto request = checkRequest(dir / "golden", UpdateMode::Missing);
     request.reportDirectory = (dir / "a-file").string();
-    CHECK_THROWS_WITH_AS(runCheck(scene, request), doctest::Contains("is a file, not a folder"), render::UnsupportedRequest);
+    CHECK_THROWS_WITH_AS(runCheck(scene, request), doctest::Contains("is a file, not a folder"), base::UnsupportedRequest);
     CHECK(bytesOf(dir / "a-file") == "x");
 }
 
@@ -180,7 +180,7 @@ TEST_CASE("transparent images compare as they look over black: exact only for th
     CHECK(hidden.verdict == Verdict::Pass);
     CHECK(hidden.maxError == 0);
     std::string error;
-    const auto image = render::readImageFile(a, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+    const auto image = image::readImageFile(a, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
     REQUIRE(image);
     CHECK(image->straightAlpha);
     CHECK(image->pixels[(3 * 8 + 3) * 4] == doctest::Approx(0.8).epsilon(0.01));  // as stored, not multiplied by alpha

@@ -15,7 +15,7 @@
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/report.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 #include "test_files.hpp"
 
 using namespace versor;
@@ -50,9 +50,9 @@ auto shiftPixels(int count, float delta) {
     };
 }
 
-render::ImageFile readPixels(const std::string& path) {
+image::ImageFile readPixels(const std::string& path) {
     std::string error;
-    auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    auto image = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
     REQUIRE_MESSAGE(image, error);
     return std::move(*image);
 }
@@ -63,7 +63,7 @@ scene::CheckSettings ignoring(std::vector<scene::PixelRect> rects) {
     return s;
 }
 
-Comparison compareWith(const render::ImageFile& a, const render::ImageFile& b, const scene::CheckSettings& s,
+Comparison compareWith(const image::ImageFile& a, const image::ImageFile& b, const scene::CheckSettings& s,
                        std::int64_t frame = 0, const MaskImages& masks = {}) {
     return compareImages(a, b, partitionFor(s, {}, frame, a.width, a.height, masks));
 }
@@ -234,7 +234,7 @@ TEST_CASE("the difference image is a heat map over a grey copy, with ignored pix
 
     // Pixels the partition ignores are striped cyan and grey, and their difference is not shown.
     scene::CheckSettings s = ignoring({{0, 0, 2, 8}});
-    const render::ImageFile a = readPixels(base), b = readPixels(one);
+    const image::ImageFile a = readPixels(base), b = readPixels(one);
     const PixelPartition p = partitionFor(s, {}, 0, 64, 64, {});
     REQUIRE_FALSE(writeDifferenceImage(a, b, (dir / "masked.png").string(), &p));
     OIIO::ImageBuf masked((dir / "masked.png").string());
@@ -423,8 +423,8 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
 
 TEST_CASE("pixels inside an ignore rectangle are not compared but still keep a frame from being exact, and those outside are compared") {
     const fs::path dir = scratchDirectory("compare-ignore");
-    const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
-    const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftPixels(3, 0.5f)));  // (0,0) to (2,0)
+    const image::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
+    const image::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftPixels(3, 0.5f)));  // (0,0) to (2,0)
     CHECK(compareImages(base, moved, Tolerances{}).verdict == Verdict::Fail);
     const Comparison all = compareWith(base, moved, ignoring({{0, 0, 3, 1}}));
     CHECK(all.verdict == Verdict::Pass);  // the compared pixels are equal, the ignored ones are not: no "exact"
@@ -447,9 +447,9 @@ TEST_CASE("pixels inside an ignore rectangle are not compared but still keep a f
 
 TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the frame by the scene's") {
     const fs::path dir = scratchDirectory("compare-regions");
-    const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
+    const image::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
     // 8 pixels of the top row off by 0.1: 0.2% of the frame, above the default 0.05%.
-    const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
+    const image::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
     CHECK(compareImages(base, moved, Tolerances{}).verdict == Verdict::Fail);
 
     // A region over the top row that allows 20% of its 64 pixels (8 are 12.5%).
@@ -509,8 +509,8 @@ TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the
 
 TEST_CASE("a mask image selects its light pixels, and one of another size is refused with the scene's line") {
     const fs::path dir = scratchDirectory("compare-masks");
-    const render::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
-    const render::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
+    const image::ImageFile base = readPixels(writeImage(dir / "base.png", nothing));
+    const image::ImageFile moved = readPixels(writeImage(dir / "moved.png", shiftRow(8, 0.1f)));
     // White over the first 8 pixels of the top row, black elsewhere.
     const std::string maskPath = writeImage(dir / "mask.png", [](OIIO::ImageBuf& image) {
         const float black[3] = {0, 0, 0}, white[3] = {1, 1, 1};
@@ -539,10 +539,10 @@ TEST_CASE("a mask image selects its light pixels, and one of another size is ref
     try {
         readMasks(s, 32, 64);
         FAIL("a mask of another size was accepted");
-    } catch (const render::UnsupportedRequest& e) {
+    } catch (const base::UnsupportedRequest& e) {
         CHECK(std::string(e.what()) ==
               "scene.toml:7:15: error: check.ignore_mask: the mask image is 64x64, and a mask must be the frames' size, 32x64");
     }
     s.ignoreMask = (dir / "absent.png").string();
-    CHECK_THROWS_AS(readMasks(s, 64, 64), render::UnsupportedRequest);
+    CHECK_THROWS_AS(readMasks(s, 64, 64), base::UnsupportedRequest);
 }

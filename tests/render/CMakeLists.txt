@@ -1,11 +1,11 @@
 add_executable(render_tests render_test.cpp gltf_render_test.cpp framing_test.cpp overlay_test.cpp render_job_test.cpp lighting_test.cpp
-  frame_files_test.cpp png_structure_test.cpp gl_failure_test.cpp render_stamp_test.cpp manifest_test.cpp heap_peak.cpp
+  frame_files_test.cpp gl_failure_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/heap_peak.cpp
   frame_sink_test.cpp rotation_overlays_test.cpp)
-target_link_libraries(render_tests PRIVATE versor::render versor::scene PkgConfig::OIIO versor_test_main versor::compile_options)
-# renderer/src for gl.hpp: gl_failure_test injects GL failures through the
-# context's table of entry points.
-target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/renderer/src
-  ${PROJECT_SOURCE_DIR}/imaging/src)
+target_link_libraries(render_tests PRIVATE versor::render versor::io PkgConfig::OIIO versor_test_main versor::compile_options)
+# renderer/src, the one private folder a test sees (docs/architecture.md):
+# gl_failure_test injects GL failures through the context's table of entry
+# points, and frame_sink_test drives the frame pipeline.
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
 target_compile_definitions(render_tests PRIVATE VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   VERSOR_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 # Every render test on each GL backend (tests/CMakeLists.txt): render/egl/...,

@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "render_test_support.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/render/image_file.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/image/image_file.hpp"
 #include "versor/render/render_job.hpp"
-#include "versor/render/safe_files.hpp"
+#include "versor/base/safe_files.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -45,7 +45,7 @@ std::string renderFrame(const std::string& sceneText, const fs::path& dir, const
     render::RenderRequest r;
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *render::FramePattern::parse(pattern, error);
+    r.pattern = *sequence::FramePattern::parse(pattern, error);
     r.frames = {1};
     r.size = {s.output.width, s.output.height, s.output.samples};
     r.software = "versor test";
@@ -181,7 +181,7 @@ TEST_CASE("OpenEXR frames hold linear light (the PNG's sRGB decoded), premultipl
         CHECK(bytes.find("sRGB") != std::string::npos);  // the PNG's sRGB chunk
         // Read back by versor (sheets, diffs), the EXR gives the PNG's values again.
         std::string error;
-        const auto decoded = render::readImageFile(exr, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
+        const auto decoded = image::readImageFile(exr, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
         REQUIRE_MESSAGE(decoded, error);
         double back = 0;
         for (int y = 0; y < p.height; ++y)
@@ -205,7 +205,7 @@ TEST_CASE("symlinks planted at the temporary names versor once used are never fo
     const fs::path frameTarget = victim(dir, "frame-victim"), probeTarget = victim(dir, "probe-victim");
     fs::create_symlink(frameTarget, out / (".frame_0001.png.versor-" + pid + ".tmp"));
     fs::create_symlink(probeTarget, out / (".versor-write-test-" + pid));
-    CHECK_FALSE(render::prepareOutputFolder(out, "output folder"));
+    CHECK_FALSE(base::prepareOutputFolder(out, "output folder"));
     const std::string frame = renderFrame(cubeOn("[0, 0, 0]"), out, "frame_####.png");
     CHECK(bytesOf(frameTarget) == "not versor's to write");
     CHECK(bytesOf(probeTarget) == "not versor's to write");
@@ -217,7 +217,7 @@ TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the syml
     const fs::path target = victim(dir, "target");
     fs::create_directories(dir / "folder");
     fs::create_symlink(target, dir / "folder" / "file.png");
-    REQUIRE_FALSE(render::replaceFile(dir / "folder" / "file.png", "new bytes"));
+    REQUIRE_FALSE(base::replaceFile(dir / "folder" / "file.png", "new bytes"));
     CHECK(bytesOf(target) == "not versor's to write");
     CHECK(fs::is_regular_file(fs::symlink_status(dir / "folder" / "file.png")));
     CHECK(bytesOf(dir / "folder" / "file.png") == "new bytes");
@@ -231,14 +231,14 @@ TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the syml
 TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder and no temporary file") {
     const fs::path dir = scratchDirectory("replace-folder");
     fs::create_directories(dir / "frame.png" / "inside");
-    const auto error = render::replaceFile(dir / "frame.png", "bytes");
+    const auto error = base::replaceFile(dir / "frame.png", "bytes");
     REQUIRE(error);
     CHECK(error->find("frame.png: ") != std::string::npos);
     CHECK(error->find("directory") != std::string::npos);  // the system's reason: "Is a directory"
     CHECK(fs::is_directory(dir / "frame.png" / "inside"));
     CHECK(listing(dir) == std::vector<std::string>{"frame.png"});
     // A folder that does not exist names the path and the reason too.
-    const auto missing = render::replaceFile(dir / "no-such" / "frame.png", "bytes");
+    const auto missing = base::replaceFile(dir / "no-such" / "frame.png", "bytes");
     REQUIRE(missing);
     CHECK(missing->find("cannot write ") == 0);
     CHECK(missing->find("No such file or directory") != std::string::npos);
@@ -247,28 +247,28 @@ TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder
 TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cannot be made a failure of the system") {
     const fs::path dir = scratchDirectory("prepare-folder");
     std::ofstream(dir / "a-file") << "x";
-    const auto file = render::prepareOutputFolder(dir / "a-file", "output folder");
+    const auto file = base::prepareOutputFolder(dir / "a-file", "output folder");
     REQUIRE(file);
     CHECK(file->badPath);
     CHECK(file->message == "the output folder " + (dir / "a-file").string() + " is a file, not a folder");
     fs::create_symlink(dir / "nothing", dir / "dangling");
-    const auto dangling = render::prepareOutputFolder(dir / "dangling", "golden folder");
+    const auto dangling = base::prepareOutputFolder(dir / "dangling", "golden folder");
     REQUIRE(dangling);
     CHECK(dangling->badPath);
     CHECK(dangling->message.find("the golden folder") == 0);
-    const auto under = render::prepareOutputFolder(dir / "a-file" / "frames", "output folder");
+    const auto under = base::prepareOutputFolder(dir / "a-file" / "frames", "output folder");
     REQUIRE(under);
     CHECK_FALSE(under->badPath);
     CHECK(under->message.find("cannot create the output folder") == 0);
     CHECK(under->message.find("Not a directory") != std::string::npos);
-    CHECK_FALSE(render::prepareOutputFolder(dir / "new" / "deeper", "output folder"));
+    CHECK_FALSE(base::prepareOutputFolder(dir / "new" / "deeper", "output folder"));
     CHECK(fs::is_directory(dir / "new" / "deeper"));
     CHECK(listing(dir / "new" / "deeper").empty());  // the probe is gone
 }
 
 TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMPDIR when it is unusable") {
     std::string error;
-    const auto a = render::makeScratchFolder("versor-test", error), b = render::makeScratchFolder("versor-test", error);
+    const auto a = base::makeScratchFolder("versor-test", error), b = base::makeScratchFolder("versor-test", error);
     REQUIRE(a);
     REQUIRE(b);
     CHECK(*a != *b);
@@ -278,7 +278,7 @@ TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMP
     const char* saved = std::getenv("TMPDIR");
     const std::string previous = saved ? saved : "";
     ::setenv("TMPDIR", "/nonexistent/versor-tmp", 1);
-    const auto none = render::makeScratchFolder("versor-test", error);
+    const auto none = base::makeScratchFolder("versor-test", error);
     if (saved) ::setenv("TMPDIR", previous.c_str(), 1);
     else ::unsetenv("TMPDIR");
     CHECK_FALSE(none);
@@ -286,27 +286,27 @@ TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMP
 }
 
 TEST_CASE("the writer check says why a format will not do") {
-    CHECK_FALSE(render::writerProblem(".png", true));
-    CHECK_FALSE(render::writerProblem(".jpg", false));
-    CHECK(render::writerProblem(".xyz", false) == "no image writer for \".xyz\" files");
-    CHECK(render::writerProblem(".jpg", true)->find("cannot hold alpha") != std::string::npos);
+    CHECK_FALSE(image::writerProblem(".png", true));
+    CHECK_FALSE(image::writerProblem(".jpg", false));
+    CHECK(image::writerProblem(".xyz", false) == "no image writer for \".xyz\" files");
+    CHECK(image::writerProblem(".jpg", true)->find("cannot hold alpha") != std::string::npos);
     // GIF holds opaque frames, but not a transparent background (its writer would make it opaque black).
-    CHECK_FALSE(render::writerProblem(".gif", false));
-    CHECK(render::writerProblem(".gif", true)->find("\".gif\" files cannot hold alpha") != std::string::npos);
-    CHECK(render::writerProblem(".ppm", true)->find("cannot hold alpha") != std::string::npos);
-    CHECK(render::writerProblem(".fits", false)->find("cannot encode into memory") != std::string::npos);
+    CHECK_FALSE(image::writerProblem(".gif", false));
+    CHECK(image::writerProblem(".gif", true)->find("\".gif\" files cannot hold alpha") != std::string::npos);
+    CHECK(image::writerProblem(".ppm", true)->find("cannot hold alpha") != std::string::npos);
+    CHECK(image::writerProblem(".fits", false)->find("cannot encode into memory") != std::string::npos);
     // renderSequence refuses such a request before it draws.
     const auto s = test::parseScene(cubeOn("[0, 0, 0, 0]"));
     render::RenderRequest r;
     const fs::path dir = scratchDirectory("writer-check");
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *render::FramePattern::parse("f_#.jpg", error);
+    r.pattern = *sequence::FramePattern::parse("f_#.jpg", error);
     r.frames = {0};
     r.size = {64, 48, 1};
     r.backend = test::backend();
     CHECK_THROWS_WITH_AS(render::renderSequence(s, r, {}, kNeverStop), doctest::Contains("cannot hold alpha"),
-                         render::UnsupportedRequest);
+                         base::UnsupportedRequest);
     CHECK(listing(dir).empty());
 }
 
@@ -314,7 +314,7 @@ TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alph
     const fs::path dir = scratchDirectory("read-image");
     const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
     std::string error;
-    const auto image = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    const auto image = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
     REQUIRE_MESSAGE(image, error);
     CHECK(image->width == 64);
     CHECK(image->height == 48);
@@ -326,7 +326,7 @@ TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alph
     const Pixels stored = readPixels(path, true);
     REQUIRE(image->pixels.size() == stored.values.size());
     for (std::size_t i = 0; i < stored.values.size(); ++i) CHECK_MESSAGE(image->pixels[i] * 255 == doctest::Approx(stored.values[i]), i);
-    const auto header = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Header, error);
+    const auto header = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Header, error);
     REQUIRE(header);
     CHECK(header->pixels.empty());
     CHECK(header->width == 64);
@@ -336,30 +336,30 @@ TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misname
     const fs::path dir = scratchDirectory("read-image-errors");
     const std::string path = renderFrame(cubeOn("[0, 0, 0]"), dir, "frame_####.png");
     std::string error;
-    using render::FinalSymlink;
-    using render::ImageContent;
+    using image::FinalSymlink;
+    using image::ImageContent;
     fs::create_symlink(path, dir / "link.png");
-    CHECK_FALSE(render::readImageFile((dir / "link.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    CHECK_FALSE(image::readImageFile((dir / "link.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
     CHECK(error == (dir / "link.png").string() + " is a symlink; versor reads only the file itself there");
-    CHECK(render::readImageFile((dir / "link.png").string(), FinalSymlink::Follow, ImageContent::Verify, error));
-    CHECK(render::isCompleteFrame(path, 64, 48, 3));
-    CHECK_FALSE(render::isCompleteFrame((dir / "link.png").string(), 64, 48, 3));
+    CHECK(image::readImageFile((dir / "link.png").string(), FinalSymlink::Follow, ImageContent::Verify, error));
+    CHECK(image::isCompleteFrame(path, 64, 48, 3));
+    CHECK_FALSE(image::isCompleteFrame((dir / "link.png").string(), 64, 48, 3));
 
     const std::string whole = bytesOf(path);
     std::ofstream(dir / "cut.png", std::ios::binary) << whole.substr(0, whole.size() - 40);
-    CHECK_FALSE(render::readImageFile((dir / "cut.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    CHECK_FALSE(image::readImageFile((dir / "cut.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
     CHECK(error.find("cannot read " + (dir / "cut.png").string() + ": ") == 0);
     CHECK(error.size() > ("cannot read " + (dir / "cut.png").string() + ": ").size());  // and a reason
-    CHECK_FALSE(render::isCompleteFrame((dir / "cut.png").string(), 64, 48, 3));
+    CHECK_FALSE(image::isCompleteFrame((dir / "cut.png").string(), 64, 48, 3));
 
     std::ofstream(dir / "frame.tif", std::ios::binary) << whole;  // a PNG named as a TIFF
-    CHECK_FALSE(render::readImageFile((dir / "frame.tif").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    CHECK_FALSE(image::readImageFile((dir / "frame.tif").string(), FinalSymlink::Refuse, ImageContent::Header, error));
     CHECK(error.find("cannot read " + (dir / "frame.tif").string() + ": ") == 0);
     std::ofstream(dir / "frame", std::ios::binary) << whole;
-    CHECK_FALSE(render::readImageFile((dir / "frame").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    CHECK_FALSE(image::readImageFile((dir / "frame").string(), FinalSymlink::Refuse, ImageContent::Header, error));
     CHECK(error.find("without a file extension") != std::string::npos);
     fs::create_directories(dir / "folder.png");
-    CHECK_FALSE(render::readImageFile((dir / "folder.png").string(), FinalSymlink::Follow, ImageContent::Header, error));
+    CHECK_FALSE(image::readImageFile((dir / "folder.png").string(), FinalSymlink::Follow, ImageContent::Header, error));
     CHECK(error.find("is a folder") != std::string::npos);
 
     // A header that claims more pixels than any frame is refused before anything is allocated.
@@ -368,7 +368,7 @@ TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misname
     const std::uint32_t crc = crc32(std::string_view(huge).substr(12, 17));     // over "IHDR" and its 13 bytes
     for (int i = 0; i < 4; ++i) huge[std::size_t(29 + i)] = char((crc >> (24 - 8 * i)) & 0xff);
     std::ofstream(dir / "huge.png", std::ios::binary) << huge;
-    CHECK_FALSE(render::readImageFile((dir / "huge.png").string(), FinalSymlink::Refuse, ImageContent::Pixels, error));
+    CHECK_FALSE(image::readImageFile((dir / "huge.png").string(), FinalSymlink::Refuse, ImageContent::Pixels, error));
     CHECK(error == "cannot read " + (dir / "huge.png").string() +
                        ": it claims 32768x32768 pixels of 3 channels; versor reads at most 67108864 pixels of 1 to 4 channels");
 }
@@ -377,19 +377,19 @@ TEST_CASE("decodeImageFile decodes bytes in memory as readImageFile decodes thei
     const fs::path dir = scratchDirectory("decode-image");
     const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
     std::string error;
-    const auto fromFile = render::readImageFile(path, render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    const auto fromFile = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
     REQUIRE_MESSAGE(fromFile, error);
     const std::string bytes = bytesOf(path);
-    const auto fromBytes = render::decodeImageFile(bytes, "golden.png", render::ImageContent::Pixels, error);
+    const auto fromBytes = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Pixels, error);
     REQUIRE_MESSAGE(fromBytes, error);
     CHECK(fromBytes->width == fromFile->width);
     CHECK(fromBytes->channels == fromFile->channels);
     CHECK(fromBytes->pixels == fromFile->pixels);
     CHECK(fromBytes->text == fromFile->text);
 
-    CHECK_FALSE(render::decodeImageFile(bytes.substr(0, 60), "golden.png", render::ImageContent::Pixels, error));
+    CHECK_FALSE(image::decodeImageFile(bytes.substr(0, 60), "golden.png", image::ImageContent::Pixels, error));
     CHECK(error.find("cannot read golden.png: ") == 0);
-    CHECK_FALSE(render::decodeImageFile(bytes, "golden", render::ImageContent::Header, error));
+    CHECK_FALSE(image::decodeImageFile(bytes, "golden", image::ImageContent::Header, error));
     CHECK(error.find("without a file extension") != std::string::npos);
 }
 
@@ -398,33 +398,33 @@ TEST_CASE("temporary names hold the final name, the host and the process, so sha
     REQUIRE(::gethostname(host, sizeof host - 1) == 0);
     std::string shortHost(host);
     shortHost = shortHost.substr(0, shortHost.find('.'));
-    const std::string prefix = render::temporaryNamePrefix("frame_0042.png");
+    const std::string prefix = base::temporaryNamePrefix("frame_0042.png");
     CHECK(prefix.rfind(".versor-frame_0042.png.", 0) == 0);
     CHECK(prefix.find("." + shortHost + ".") != std::string::npos);
     CHECK(prefix.find("." + std::to_string(::getpid()) + ".") != std::string::npos);
-    CHECK(render::temporaryNamePrefix(std::string(300, 'x')).size() < 200);  // a long name is cut to fit a file name
+    CHECK(base::temporaryNamePrefix(std::string(300, 'x')).size() < 200);  // a long name is cut to fit a file name
 }
 
 TEST_CASE("a pattern with control characters or bytes that are not UTF-8 is refused: its names go into the manifest") {
     std::string error;
-    CHECK_FALSE(render::FramePattern::parse("frame_\x01####.png", error));
+    CHECK_FALSE(sequence::FramePattern::parse("frame_\x01####.png", error));
     CHECK(error.find("control character or bytes that are not UTF-8") != std::string::npos);
-    CHECK_FALSE(render::FramePattern::parse("frame_\xff####.png", error));
-    CHECK(render::FramePattern::parse("kader_\xc3\xa9####.png", error));  // é, in UTF-8
+    CHECK_FALSE(sequence::FramePattern::parse("frame_\xff####.png", error));
+    CHECK(sequence::FramePattern::parse("kader_\xc3\xa9####.png", error));  // é, in UTF-8
 }
 
 TEST_CASE("FramePattern::frameOf reads back the frame of every name the pattern makes, and no other name") {
     std::string error;
     for (const char* text : {"frame_####.png", "#.png", "f##2.tif", "a#b###.exr", "take-7_#####.jpg"}) {
         CAPTURE(text);
-        const auto pattern = render::FramePattern::parse(text, error);
+        const auto pattern = sequence::FramePattern::parse(text, error);
         REQUIRE_MESSAGE(pattern, error);
         for (std::int64_t f : {0, 1, 9, 10, 99, 100, 999, 1000, 1234, 9999, 10000, 12345, 99999, 100000, 999999}) {
             CAPTURE(f);
             CHECK(pattern->frameOf(pattern->fileName(f)) == f);
         }
     }
-    const auto pattern = render::FramePattern::parse("frame_####.png", error);
+    const auto pattern = sequence::FramePattern::parse("frame_####.png", error);
     REQUIRE(pattern);
     for (const char* other : {"frame_00005.png", "frame_005.png", "frame_0005.PNG", "frame_0005.png.tmp", "frame_.png", "frame_-001.png",
                               "Frame_0005.png", ".versor-frame_0005.png.host.1.abc.tmp", "frame_0005", "versor-manifest-0-of-1.json"}) {
@@ -432,7 +432,7 @@ TEST_CASE("FramePattern::frameOf reads back the frame of every name the pattern 
         CHECK_FALSE(pattern->frameOf(other));
     }
     // Two runs must hold the same number.
-    const auto twice = render::FramePattern::parse("f####_####.png", error);
+    const auto twice = sequence::FramePattern::parse("f####_####.png", error);
     REQUIRE(twice);
     CHECK(twice->frameOf("f0012_0012.png") == 12);
     CHECK_FALSE(twice->frameOf("f0012_0013.png"));

@@ -10,7 +10,7 @@
 
 #include "frame_pipeline.hpp"
 #include "render_test_support.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 #include "versor/render/render_job.hpp"
 
 using namespace versor;
@@ -63,7 +63,7 @@ private:
 };
 
 render::detail::DrawnFrame frameWithOrder(render::detail::FramePipeline& p, std::int64_t order) {
-    render::Image image = p.takeBuffer();
+    image::Image image = p.takeBuffer();
     image.width = image.height = 1;
     image.pixels.assign(4, std::uint8_t(order));
     return {100 + order, order, 0.1 * double(order), false, std::move(image)};
@@ -127,7 +127,7 @@ TEST_CASE("renderSequence gives a sink every frame in order with the pixels of t
     render::RenderRequest r;
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *render::FramePattern::parse("f_##.png", error);
+    r.pattern = *sequence::FramePattern::parse("f_##.png", error);
     r.frames = render::framesOf({0, 8});
     r.size = {40, 30, 2};
     r.jobs = 2;

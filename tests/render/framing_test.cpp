@@ -13,7 +13,7 @@
 #include "versor/render/camera_rig.hpp"
 
 using namespace versor::test;
-using versor::render::Image;
+using versor::image::Image;
 
 namespace {
 struct Box {
@@ -173,7 +173,7 @@ TEST_CASE("the framing holds a glTF node moved by a cubic translation, turned an
                                         channel(1, "rotation") + "," + channel(2, "scale") + "]}");
     const auto dir = versor::test::scratchDirectory("framing-gltf-curves");
     { std::ofstream(dir / "moving.gltf") << json; }
-    auto r = versor::scene::loadSceneFile((dir / "moving.gltf").string());
+    auto r = versor::io::loadSceneFile((dir / "moving.gltf").string());
     REQUIRE(r.scene);
     const auto bounds = versor::render::animationBounds(*r.scene);
     std::vector<versor::scene::ObjectState> states;
@@ -192,17 +192,17 @@ TEST_CASE("the framing holds a glTF node moved by a cubic translation, turned an
 
 TEST_CASE("fit is checked: above 0 and at most 1, and not with a camera placed by hand") {
     for (const char* bad : {"fit = 0", "fit = 1.5", "fit = -0.2", "fit = \"tight\""}) {
-        auto r = versor::scene::loadSceneText(std::string("[camera]\n") + bad + "\n", "cam.toml", ".");
+        auto r = versor::io::loadSceneText(std::string("[camera]\n") + bad + "\n", "cam.toml", ".");
         CAPTURE(bad);
         CHECK_FALSE(r.scene);
         REQUIRE(r.diagnostics.errorCount() == 1);
-        CHECK(versor::scene::format(r.diagnostics.all()[0]).find("cam.toml:2:7: error: camera.fit") == 0);
+        CHECK(versor::base::format(r.diagnostics.all()[0]).find("cam.toml:2:7: error: camera.fit") == 0);
     }
-    auto placed = versor::scene::loadSceneText("[camera]\nfit = 0.8\nposition = [1, 2, 3]\n", "cam.toml", ".");
+    auto placed = versor::io::loadSceneText("[camera]\nfit = 0.8\nposition = [1, 2, 3]\n", "cam.toml", ".");
     CHECK_FALSE(placed.scene);
     REQUIRE(placed.diagnostics.errorCount() == 1);
-    CHECK(versor::scene::format(placed.diagnostics.all()[0]).find("cam.toml:3:12: error: camera.position: position places the camera") == 0);
-    auto good = versor::scene::loadSceneText("[camera]\nfit = 1\n", "cam.toml", ".");
+    CHECK(versor::base::format(placed.diagnostics.all()[0]).find("cam.toml:3:12: error: camera.position: position places the camera") == 0);
+    auto good = versor::io::loadSceneText("[camera]\nfit = 1\n", "cam.toml", ".");
     REQUIRE(good.scene);
     REQUIRE(good.scene->camera);
     CHECK(good.scene->camera->automatic);

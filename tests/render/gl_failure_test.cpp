@@ -10,7 +10,7 @@
 #include "gl_library.hpp"
 #include "render_test_support.hpp"
 #include "test_files.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 #include "versor/render/render_job.hpp"
 
 namespace fs = std::filesystem;
@@ -141,7 +141,7 @@ TEST_CASE("a renderer deletes every GL object it made, when it goes and when its
         CAPTURE(complete);
         InstrumentedContext context;
         gCompleteFramebuffers = complete;
-        CHECK_THROWS_WITH_AS(render::FrameRenderer(s, size, context), doctest::Contains("framebuffer"), render::RenderError);
+        CHECK_THROWS_WITH_AS(render::FrameRenderer(s, size, context), doctest::Contains("framebuffer"), base::SystemFailure);
         CHECK(gBuffers.made == 4);  // two pixel buffers, a mesh's vertices and indices
         CHECK(gFramebuffers.made == complete + 1);
         CHECK(gPrograms.made == 1);
@@ -155,7 +155,7 @@ render::RenderRequest eightFrames(const scene::Scene& s, const fs::path& dir, re
     render::RenderRequest request;
     request.outputDirectory = dir.string();
     std::string error;
-    request.pattern = *render::FramePattern::parse("frame_####.png", error);
+    request.pattern = *sequence::FramePattern::parse("frame_####.png", error);
     request.frames = render::framesOf({0, 7});
     request.size = {s.output.width, s.output.height, s.output.samples};
     request.jobs = 2;
@@ -172,9 +172,9 @@ TEST_CASE("a GL that fails while finishing a frame fails the render naming that 
     const render::RenderRequest request = eightFrames(s, dir, context);
     const std::atomic<bool> never{false};
     CHECK_THROWS_WITH_AS(render::renderSequence(s, request, {}, never),
-                         "frame 3: the GL failed while finishing a frame", render::RenderError);
+                         "frame 3: the GL failed while finishing a frame", base::SystemFailure);
     for (const char* name : {"frame_0000.png", "frame_0001.png", "frame_0002.png"})
-        CHECK(render::isCompleteFrame((dir / name).string(), 64, 64, 3));
+        CHECK(image::isCompleteFrame((dir / name).string(), 64, 64, 3));
     CHECK_FALSE(fs::exists(dir / "frame_0003.png"));
     checkAllDeleted();
 }
@@ -189,7 +189,7 @@ TEST_CASE("a GL context reset mid-render fails the render naming the frame and t
     std::string message;
     try {
         (void)render::renderSequence(s, request, {}, never);
-    } catch (const render::RenderError& e) {
+    } catch (const base::SystemFailure& e) {
         message = e.what();
     }
     INFO(message);
@@ -201,12 +201,12 @@ TEST_CASE("a GL context reset mid-render fails the render naming the frame and t
     CHECK(failed < 8);
     // The frame drawn before the failing one may still have been in the
     // GL's hands (kFramesInFlight); every file that is there is whole.
-    for (int f = 0; f + 1 < failed; ++f) CHECK(render::isCompleteFrame((dir / request.pattern.fileName(f)).string(), 64, 64, 3));
+    for (int f = 0; f + 1 < failed; ++f) CHECK(image::isCompleteFrame((dir / request.pattern.fileName(f)).string(), 64, 64, 3));
     for (int f = failed; f < 8; ++f) CHECK_FALSE(fs::exists(dir / request.pattern.fileName(f)));
     for (const auto& entry : fs::directory_iterator(dir)) {
         INFO(entry.path());
         CHECK(entry.path().filename().string().rfind("frame_", 0) == 0);  // no temporary file left behind
-        CHECK(render::isCompleteFrame(entry.path().string(), 64, 64, 3));
+        CHECK(image::isCompleteFrame(entry.path().string(), 64, 64, 3));
     }
     checkAllDeleted();
 }
@@ -215,7 +215,7 @@ TEST_CASE("a GL library that cannot be opened, or lacks a call, fails naming the
     std::string message;
     try {
         render::detail::openGlLibrary("libversor-test-no-such-gl.so.1", "libversor-test-gl1");
-    } catch (const render::RenderError& e) {
+    } catch (const base::SystemFailure& e) {
         message = e.what();
     }
     CHECK(message.find("cannot load libversor-test-no-such-gl.so.1: ") == 0);
@@ -223,5 +223,5 @@ TEST_CASE("a GL library that cannot be opened, or lacks a call, fails naming the
     void* c = render::detail::openGlLibrary("libc.so.6", "libc6");
     CHECK(render::detail::glLibrarySymbol(c, "libc.so.6", "malloc") != nullptr);
     CHECK_THROWS_WITH_AS(render::detail::glLibrarySymbol(c, "libc.so.6", "eglVersorTestMissing"),
-                         doctest::Contains("libc.so.6 has no eglVersorTestMissing"), render::RenderError);
+                         doctest::Contains("libc.so.6 has no eglVersorTestMissing"), base::SystemFailure);
 }

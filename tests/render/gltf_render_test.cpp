@@ -11,12 +11,12 @@
 #include "gltf_fixture.hpp"
 #include "render_test_support.hpp"
 #include "test_files.hpp"
-#include "versor/render/render_error.hpp"
-#include "versor/scene/gltf_export.hpp"
+#include "versor/base/errors.hpp"
+#include "versor/io/gltf_export.hpp"
 
 using namespace versor;
 using namespace versor::test;
-using render::Image;
+using image::Image;
 
 namespace {
 
@@ -32,9 +32,9 @@ scene::Scene placed(const std::string& folder, const std::string& asset, const s
     const auto dir = scratchDirectory(folder);
     { std::ofstream(dir / "asset.gltf") << asset; }
     const std::string text = std::string(kOrthographicFront) + "[[object]]\nname = \"a\"\nasset = \"asset.gltf\"\n" + more;
-    auto r = scene::loadSceneText(text, (dir / "scene.toml").string(), dir.string());
+    auto r = io::loadSceneText(text, (dir / "scene.toml").string(), dir.string());
     std::string messages;
-    for (const auto& d : r.diagnostics.all()) messages += scene::format(d) + "\n";
+    for (const auto& d : r.diagnostics.all()) messages += base::format(d) + "\n";
     INFO(messages);
     REQUIRE(r.scene);
     return std::move(*r.scene);
@@ -43,9 +43,9 @@ scene::Scene placed(const std::string& folder, const std::string& asset, const s
 std::string loadError(const std::string& folder, const std::string& asset) {
     const auto dir = scratchDirectory(folder);
     { std::ofstream(dir / "asset.gltf") << asset; }
-    const auto r = scene::loadSceneFile((dir / "asset.gltf").string());
+    const auto r = io::loadSceneFile((dir / "asset.gltf").string());
     std::string messages;
-    for (const auto& d : r.diagnostics.all()) messages += scene::format(d) + "\n";
+    for (const auto& d : r.diagnostics.all()) messages += base::format(d) + "\n";
     return r.scene ? "" : messages;
 }
 
@@ -121,7 +121,7 @@ TEST_CASE("glTF skin: the elbow joint bends the forearm, the skinned node's own 
         CHECK_FALSE(objectAt(half, 1.0, 0.6));
         CHECK_FALSE(objectAt(half, 1.6, 0));
         // Export would lose the skin, so it refuses the scene.
-        const auto refusal = scene::exportRefusal(s);
+        const auto refusal = io::exportRefusal(s);
         REQUIRE(refusal);
         CHECK(refusal->find("\"a/skinned\" is skinned (skins[0]); versor export does not write skins") != std::string::npos);
     }
@@ -137,9 +137,9 @@ TEST_CASE("glTF skin: without inverseBindMatrices each joint's bind matrix is th
 }
 
 TEST_CASE("glTF skin: past the joint limit, and weights of zero, are errors naming the skin or the vertex") {
-    CHECK(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", scene::Limits::maxJoints + 1).json)
+    CHECK(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", base::Limits::maxJoints + 1).json)
               .find("skins[0].joints: has 257 joints; versor skins with at most 256 joints a skin") != std::string::npos);
-    CHECK(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", scene::Limits::maxJoints).json) == "");
+    CHECK(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", base::Limits::maxJoints).json) == "");
     CHECK(loadError("gltf-skin-zero", arm("UBYTE", "UBYTE").json).find("WEIGHTS_0 vertex 0 has no weight above 0") != std::string::npos);
 }
 
@@ -220,7 +220,7 @@ TEST_CASE("glTF texture: a checker's squares where the texcoords put them, from 
         { std::ofstream(dir / "checker.png", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size())); }
         { std::ofstream(dir / "asset.gltf") << asset; }
         const std::string text = std::string(kOrthographicFront) + "[[object]]\nname = \"a\"\nasset = \"asset.gltf\"\n";
-        auto r = scene::loadSceneText(text, (dir / "scene.toml").string(), dir.string());
+        auto r = io::loadSceneText(text, (dir / "scene.toml").string(), dir.string());
         REQUIRE(r.scene);
         checkChecker(renderImage(*r.scene));
     }
@@ -292,7 +292,7 @@ TEST_CASE("glTF texture: an image that does not decode is an error naming the im
     try {
         renderImage(s);
         FAIL("a PNG that does not decode was drawn");
-    } catch (const render::UnsupportedRequest& e) {
+    } catch (const base::UnsupportedRequest& e) {
         const std::string what = e.what();
         CAPTURE(what);
         CHECK(what.find("asset.gltf: images[0]: ") != std::string::npos);
@@ -306,7 +306,7 @@ TEST_CASE("glTF texture: an image that does not decode is an error naming the im
     try {
         renderImage(placed("gltf-texture-wide", tooWide));
         FAIL("a texture wider than 8192 pixels was drawn");
-    } catch (const render::UnsupportedRequest& e) {
+    } catch (const base::UnsupportedRequest& e) {
         const std::string what = e.what();
         CAPTURE(what);
         CHECK(what.find("asset.gltf: images[0]: it claims 8193x1 pixels") != std::string::npos);

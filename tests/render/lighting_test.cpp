@@ -28,10 +28,10 @@ TEST_CASE("the last of many lights still lights the object") {
 }
 
 TEST_CASE("more lights than the limit is an error naming the limit") {
-    const auto r = versor::scene::loadSceneText(cubeLitBy(64, "direction = [0, 0, -1]\n"), "test.toml", ".");
+    const auto r = versor::io::loadSceneText(cubeLitBy(64, "direction = [0, 0, -1]\n"), "test.toml", ".");
     CHECK_FALSE(r.scene);
     REQUIRE(r.diagnostics.errorCount() == 1);
-    const std::string message = versor::scene::format(r.diagnostics.all()[0]);
+    const std::string message = versor::base::format(r.diagnostics.all()[0]);
     CHECK(message.find("test.toml:") == 0);
     CHECK(message.find("light: at most 64 lights in a scene, found 65") != std::string::npos);
 }

@@ -5,7 +5,7 @@
 #include "render_test_support.hpp"
 
 using namespace versor::test;
-using versor::render::Image;
+using versor::image::Image;
 
 namespace {
 bool reddish(Rgba p) { return p.r > 90 && p.r > 2 * p.g && p.r > 2 * p.b; }
@@ -74,16 +74,16 @@ TEST_CASE("the axes overlay follows q of t, ignores orient, and is hidden inside
 
 TEST_CASE("show takes overlay names: an unknown one and a non-list are errors at their place") {
     const auto errorOf = [](const std::string& show) {
-        auto r = versor::scene::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = " + show + "\n", "o.toml", ".");
+        auto r = versor::io::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = " + show + "\n", "o.toml", ".");
         CHECK_FALSE(r.scene);
         REQUIRE(r.diagnostics.errorCount() == 1);
-        return versor::scene::format(r.diagnostics.all()[0]);
+        return versor::base::format(r.diagnostics.all()[0]);
     };
     CHECK(errorOf("[\"axes\", \"trails\"]").find("o.toml:4:17: error: object[0].show[1]: unknown overlay \"trails\"; "
                                             "expected \"axes\", \"axis\", \"trail\" or \"ghosts\"") == 0);
     CHECK(errorOf("\"axes\"").find("o.toml:4:8: error: object[0].show: expected a list of overlay names") == 0);
     CHECK(errorOf("[3]").find("o.toml:4:9: error: object[0].show[0]: expected the name of an overlay") == 0);
-    auto good = versor::scene::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"axes\"]\n", "o.toml", ".");
+    auto good = versor::io::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"axes\"]\n", "o.toml", ".");
     REQUIRE(good.scene);
     REQUIRE(good.scene->objects.size() == 2);  // the cube and its overlay
     CHECK_FALSE(good.scene->objects[0].overlayOf);

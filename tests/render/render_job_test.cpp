@@ -7,8 +7,8 @@
 #include <iterator>
 
 #include "render_test_support.hpp"
-#include "versor/render/image_file.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/image/image_file.hpp"
+#include "versor/base/errors.hpp"
 #include "versor/render/render_job.hpp"
 
 using namespace versor;
@@ -28,7 +28,7 @@ render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int
     render::RenderRequest r;
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *render::FramePattern::parse("frame_####.png", error);
+    r.pattern = *sequence::FramePattern::parse("frame_####.png", error);
     r.frames = render::framesOf({0, s.output.frameCount - 1});
     r.size = {s.output.width, s.output.height, s.output.samples};
     r.jobs = jobs;
@@ -42,28 +42,28 @@ const std::atomic<bool> kNeverStop{false};
 
 TEST_CASE("frame patterns: # runs become zero-padded frame numbers") {
     std::string error;
-    const auto p = render::FramePattern::parse("frame_####.png", error);
+    const auto p = sequence::FramePattern::parse("frame_####.png", error);
     REQUIRE(p);
     CHECK(p->fileName(7) == "frame_0007.png");
     CHECK(p->fileName(123456) == "frame_123456.png");
-    CHECK(render::FramePattern::parse("shot#_v##.EXR", error)->fileName(3) == "shot3_v03.EXR");
-    CHECK(render::FramePattern::parse("shot#_v##.EXR", error)->extension() == ".exr");
-    CHECK_FALSE(render::FramePattern::parse("frame.png", error));
+    CHECK(sequence::FramePattern::parse("shot#_v##.EXR", error)->fileName(3) == "shot3_v03.EXR");
+    CHECK(sequence::FramePattern::parse("shot#_v##.EXR", error)->extension() == ".exr");
+    CHECK_FALSE(sequence::FramePattern::parse("frame.png", error));
     CHECK(error.find("has no #") != std::string::npos);
-    CHECK_FALSE(render::FramePattern::parse("a/frame_#.png", error));
-    CHECK_FALSE(render::FramePattern::parse("frame_#", error));
+    CHECK_FALSE(sequence::FramePattern::parse("a/frame_#.png", error));
+    CHECK_FALSE(sequence::FramePattern::parse("frame_#", error));
 }
 
 TEST_CASE("frame patterns whose names could be longer than a file name may be are refused") {
     std::string error;
     // The last frame a scene may have, 999999, makes the longest name: 244 + 1 + 6 + 4 = 255 bytes.
     const std::string longest = std::string(244, 'f') + "_#.png";
-    const auto fits = render::FramePattern::parse(longest, error);
+    const auto fits = sequence::FramePattern::parse(longest, error);
     REQUIRE(fits);
     CHECK(fits->fileName(999999).size() == 255);
-    CHECK_FALSE(render::FramePattern::parse("f" + longest, error));
+    CHECK_FALSE(sequence::FramePattern::parse("f" + longest, error));
     CHECK(error.find("makes file names of up to 256 bytes; a file name may have at most 255") != std::string::npos);
-    CHECK_FALSE(render::FramePattern::parse(std::string(10, 'f') + std::string(250, '#') + ".png", error));
+    CHECK_FALSE(sequence::FramePattern::parse(std::string(10, 'f') + std::string(250, '#') + ".png", error));
 }
 
 TEST_CASE("a sequence renders every frame, whole, with no temporary files left") {
@@ -76,7 +76,7 @@ TEST_CASE("a sequence renders every frame, whole, with no temporary files left")
     REQUIRE(names.size() == 12);
     CHECK(names.front() == "frame_0000.png");
     CHECK(names.back() == "frame_0011.png");
-    for (const auto& n : names) CHECK(render::isCompleteFrame((dir / n).string(), 48, 32, 3));
+    for (const auto& n : names) CHECK(image::isCompleteFrame((dir / n).string(), 48, 32, 3));
 }
 
 TEST_CASE("each PNG carries the scene, frame, time, versor version, GL backend and renderer") {
@@ -138,9 +138,9 @@ TEST_CASE("a failing writer names the frame and leaves the frames before it whol
     fs::create_directories(dir / "frame_0003.png" / "blocker");
     auto request = requestFor(s, dir, 1);
     CHECK_THROWS_WITH_AS(render::renderSequence(s, request, {}, kNeverStop), doctest::Contains("frame 3: "),
-                         render::RenderError);
+                         base::SystemFailure);
     for (const char* n : {"frame_0000.png", "frame_0001.png", "frame_0002.png"})
-        CHECK(render::isCompleteFrame((dir / n).string(), 48, 32, 3));
+        CHECK(image::isCompleteFrame((dir / n).string(), 48, 32, 3));
     for (const auto& n : listing(dir)) CHECK(n.find(".tmp") == std::string::npos);
 }
 
@@ -214,8 +214,8 @@ TEST_CASE("two GL contexts drawing at once give every frame the pixels one conte
     for (int f = 0; f < 40; ++f) {
         const std::string name = r1.pattern.fileName(f);
         std::string error;
-        const auto a = render::readImageFile((one / name).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
-        const auto b = render::readImageFile((two / name).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+        const auto a = image::readImageFile((one / name).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
+        const auto b = image::readImageFile((two / name).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
         REQUIRE(a);
         REQUIRE(b);
         INFO("frame " << f);
@@ -224,8 +224,8 @@ TEST_CASE("two GL contexts drawing at once give every frame the pixels one conte
     }
     // Not a blank sequence: the objects turn, so frames differ from one another.
     std::string error;
-    const auto first = render::readImageFile((one / r1.pattern.fileName(0)).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
-    const auto later = render::readImageFile((one / r1.pattern.fileName(20)).string(), render::FinalSymlink::Refuse, render::ImageContent::Pixels, error);
+    const auto first = image::readImageFile((one / r1.pattern.fileName(0)).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
+    const auto later = image::readImageFile((one / r1.pattern.fileName(20)).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
     REQUIRE(first);
     REQUIRE(later);
     CHECK(first->pixels != later->pixels);

@@ -5,10 +5,10 @@
 #include <numbers>
 
 #include "render_test_support.hpp"
-#include "versor/render/render_error.hpp"
+#include "versor/base/errors.hpp"
 
 using namespace versor::test;
-using versor::render::Image;
+using versor::image::Image;
 
 namespace {
 double worldX(int x) { return (x + 0.5 - 32) / 16; }
@@ -171,7 +171,7 @@ TEST_CASE("more samples than the GL offers is a clear error") {
     const int maxSamples = context().info().maxSamples;
     CHECK(maxSamples >= 1);
     CHECK_THROWS_WITH_AS(renderImage(s, 0, maxSamples * 2),
-                         doctest::Contains("samples asked for, but this OpenGL"), versor::render::UnsupportedRequest);
+                         doctest::Contains("samples asked for, but this OpenGL"), versor::base::UnsupportedRequest);
 }
 
 TEST_CASE("the same frame rendered twice is identical") {

@@ -13,7 +13,7 @@
 #include "test_files.hpp"
 
 using namespace versor::test;
-using versor::render::Image;
+using versor::image::Image;
 using versor::Quatd;
 namespace fs = std::filesystem;
 
@@ -203,7 +203,7 @@ TEST_CASE("on a long log the axis overlay follows the frames: each frame shows t
     const std::string text = std::string(kFront) +
                              "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.5\ncolor = [0.6, 0.6, 0.6]\nshow = [\"axis\"]\n"
                              "keys = { file = \"log.csv\", rate = 10, wxyz = [\"qw\", \"qx\", \"qy\", \"qz\"] }\n";
-    auto loaded = versor::scene::loadSceneText(text, (dir / "s.toml").string(), dir.string());
+    auto loaded = versor::io::loadSceneText(text, (dir / "s.toml").string(), dir.string());
     loaded.diagnostics.print(std::cerr);
     REQUIRE(loaded.scene);
     const Image x = renderImage(*loaded.scene, 2.1), y = renderImage(*loaded.scene, 2.2);
@@ -266,11 +266,11 @@ TEST_CASE("ghosts on a group are its descendants as they stand at each of the gr
 
 TEST_CASE("a trail point that is not three numbers is an error at its place") {
     const auto errorOf = [](const std::string& trail) {
-        auto r = versor::scene::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"trail\"]\ntrail = " + trail + "\n",
+        auto r = versor::io::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"trail\"]\ntrail = " + trail + "\n",
                                               "o.toml", ".");
         CHECK_FALSE(r.scene);
         REQUIRE(r.diagnostics.errorCount() >= 1);
-        return versor::scene::format(r.diagnostics.all()[0]);
+        return versor::base::format(r.diagnostics.all()[0]);
     };
     CHECK(errorOf("{ point = [1, 2] }").find("o.toml:5:19: error: object[0].trail.point:") == 0);
     CHECK(errorOf("{ point = [1, 2] }").find("3 numbers") != std::string::npos);

@@ -3,7 +3,7 @@
 #include <numbers>
 
 #include "scene_test_support.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/sequence/frames.hpp"
 
 using namespace versor;
 using namespace versor::literals;
@@ -241,10 +241,10 @@ TEST_CASE("the last key is drawn: ceil(D·fps) + 1 frames, the last clamped to t
 }
 
 TEST_CASE("an --fps override keeps the animation's seconds: keys by frame number, durations and frames = N") {
-    scene::LoadOptions options;
+    io::LoadOptions options;
     options.fps = 60;
     const auto load = [&](const std::string& text) {
-        auto r = scene::loadSceneText(text, "test.toml", ".", options);
+        auto r = io::loadSceneText(text, "test.toml", ".", options);
         INFO(test::messages(r));
         REQUIRE(r.scene);
         return std::move(*r.scene);
@@ -260,19 +260,19 @@ TEST_CASE("an --fps override keeps the animation's seconds: keys by frame number
     CHECK(load("[output]\nfps = 30\nframes = 60\n" + object("spin = { axis = [0, 1, 0], speed = 90 }\n")).output.frameCount == 120);
     // A bad rate is an error naming the option.
     options.fps = 0;
-    const auto bad = scene::loadSceneText(object(), "test.toml", ".", options);
+    const auto bad = io::loadSceneText(object(), "test.toml", ".", options);
     CHECK_FALSE(bad.scene);
     CHECK(test::messages(bad).find("--fps expects frames a second above 0") != std::string::npos);
 }
 
 TEST_CASE("frame ranges parse A-B and N") {
     std::string error;
-    CHECK(scene::parseFrameRange("3-7", error)->count() == 5);
-    CHECK(scene::parseFrameRange("12", error)->first == 12);
-    CHECK_FALSE(scene::parseFrameRange("7-3", error));
+    CHECK(sequence::parseFrameRange("3-7", error)->count() == 5);
+    CHECK(sequence::parseFrameRange("12", error)->first == 12);
+    CHECK_FALSE(sequence::parseFrameRange("7-3", error));
     CHECK(error.find("ends before it starts") != std::string::npos);
-    CHECK_FALSE(scene::parseFrameRange("a-b", error));
-    CHECK_FALSE(scene::parseFrameRange("-3", error));
+    CHECK_FALSE(sequence::parseFrameRange("a-b", error));
+    CHECK_FALSE(sequence::parseFrameRange("-3", error));
 }
 
 TEST_CASE("the transform: world = parent · T(position) · T(pivot) · R(q) · R(orient) · S(scale) · T(-pivot)") {
@@ -310,7 +310,7 @@ TEST_CASE("pivot = center rotates about the mesh's bounding-box centre") {
 }
 
 TEST_CASE("the essay's example scene: q = 1/2 + 1/2 i + 1/2 j - 1/2 k maps (1,1,1) to (1,-1,-1)") {
-    const auto r = scene::loadSceneFile(std::string(VERSOR_SCENES_DIR) + "/essay-rotation.toml");
+    const auto r = io::loadSceneFile(std::string(VERSOR_SCENES_DIR) + "/essay-rotation.toml");
     INFO(test::messages(r));
     REQUIRE(r.scene);
     const scene::Scene& s = *r.scene;

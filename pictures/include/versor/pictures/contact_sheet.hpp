@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "versor/render/image.hpp"
+#include "versor/image/image.hpp"
 
 namespace versor::pictures {
 
 struct SheetTile {
-    render::Image image;           ///< a whole frame, straight alpha when it has any
+    image::Image image;           ///< a whole frame, straight alpha when it has any
     std::optional<std::int64_t> frame;  ///< its number, when known
     std::optional<double> time;         ///< seconds, when known
     std::string name;              ///< shown when the frame number is not known (a file name)
@@ -57,7 +57,7 @@ std::optional<std::pair<int, int>> parseGrid(const std::string& text, std::strin
 std::string tileLabel(const SheetTile& tile, int tileWidth, const std::string& font);
 
 struct Sheet {
-    render::Image image;
+    image::Image image;
     SheetLayout layout;
 };
 

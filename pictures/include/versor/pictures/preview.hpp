@@ -68,7 +68,7 @@ struct PreviewRequest {
     const std::atomic<bool>* stop = nullptr;
 };
 
-/// A sink that writes the preview. Throws render::RenderError when the
+/// A sink that writes the preview. Throws base::SystemFailure when the
 /// encoder cannot be started (the temporary file cannot be made, ffmpeg
 /// cannot run).
 std::unique_ptr<render::FrameSink> makePreviewSink(const PreviewRequest& request);

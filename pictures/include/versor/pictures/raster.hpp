@@ -6,14 +6,14 @@
 #include <optional>
 #include <string>
 
-#include "versor/pictures/drawing.hpp"
-#include "versor/render/image.hpp"
+#include "versor/image/drawing.hpp"
+#include "versor/image/image.hpp"
 
 namespace versor::pictures {
 
-/// The drawing as an opaque image (render::Image's bottom-up rows, ready
-/// for render::writeImageFile). Empty, with `error` saying why, when the
+/// The drawing as an opaque image (image::Image's bottom-up rows, ready
+/// for image::writeImageFile). Empty, with `error` saying why, when the
 /// image library fails (a font it cannot read).
-std::optional<render::Image> rasterize(const Drawing& drawing, const std::string& fontPath, std::string& error);
+std::optional<image::Image> rasterize(const image::Drawing& drawing, const std::string& fontPath, std::string& error);
 
 }  // namespace versor::pictures

@@ -5,7 +5,7 @@
 // named, and hemisphere flips and jumps marked where they happen.
 #include <vector>
 
-#include "versor/pictures/drawing.hpp"
+#include "versor/image/drawing.hpp"
 #include "versor/pictures/rotation_series.hpp"
 
 namespace versor::pictures {
@@ -21,6 +21,6 @@ struct PlotLayout {
     std::size_t maxEventMarks = 50;  ///< flips and jumps marked per object; the rest are counted
 };
 
-Drawing plotRotations(const std::vector<RotationSeries>& series, const std::string& title, const PlotLayout& layout = {});
+image::Drawing plotRotations(const std::vector<RotationSeries>& series, const std::string& title, const PlotLayout& layout = {});
 
 }  // namespace versor::pictures

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "versor/pictures/contact_sheet.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/sequence/frames.hpp"
 #include "versor/render/gl_context.hpp"
 #include "versor/scene/scene.hpp"
 
@@ -26,7 +26,7 @@ struct FrameFile {
 /// without a number then left out). Empty, with `error`, when the folder
 /// cannot be listed.
 std::optional<std::vector<FrameFile>> listFrameFiles(const std::filesystem::path& folder,
-                                                     const std::optional<scene::FrameRange>& range, std::string& error);
+                                                     const std::optional<sequence::FrameRange>& range, std::string& error);
 
 /// Decodes a frame file as a tile, its time from the `versor:time` versor
 /// writes into frames. Empty, with `error` naming the file, when it is not
@@ -34,7 +34,7 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const std::filesystem::path
 std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error);
 
 /// Draws `frames` of `scene` with a GL context of its own. Throws
-/// render::UnsupportedRequest and render::RenderError as FrameRenderer does.
+/// base::UnsupportedRequest and base::SystemFailure as FrameRenderer does.
 std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames,
                                     render::Backend backend = render::Backend::Auto);
 

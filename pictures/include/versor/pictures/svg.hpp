@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "versor/pictures/drawing.hpp"
+#include "versor/image/drawing.hpp"
 
 namespace versor::pictures {
 
@@ -13,6 +13,6 @@ namespace versor::pictures {
 /// object name may go into an attribute or an element.
 std::string xmlEscaped(std::string_view text);
 
-std::string toSvg(const Drawing& drawing);
+std::string toSvg(const image::Drawing& drawing);
 
 }  // namespace versor::pictures

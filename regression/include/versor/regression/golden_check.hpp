@@ -8,7 +8,7 @@
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/tolerances.hpp"
 #include "versor/render/render_job.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/sequence/frames.hpp"
 #include "versor/scene/scene.hpp"
 
 namespace versor::regression {
@@ -30,7 +30,7 @@ struct Environment {
 
 /// The environment recorded in an image's metadata (empty fields when
 /// absent), made printable: it comes from a file.
-Environment environmentOf(const render::ImageFile& image);
+Environment environmentOf(const image::ImageFile& image);
 /// The same for the image file `imagePath` (not a symlink).
 Environment environmentOf(const std::string& imagePath);
 
@@ -44,14 +44,14 @@ struct CheckRequest {
     /// Narrows the frames the scene compares (every frame, or its [check]
     /// frames) to these (`--frames`); empty: no narrowing.
     std::vector<std::int64_t> frames;
-    scene::Shard shard;                ///< the part of those frames to check (--shard with one scene)
+    sequence::Shard shard;                ///< the part of those frames to check (--shard with one scene)
     std::string reportDirectory;       ///< empty: no report
     UpdateMode update = UpdateMode::None;
     bool removeObsolete = false;       ///< --update obsolete (or all): remove goldens no compared frame uses
     bool allowObsolete = false;        ///< --allow-obsolete: report such goldens without failing
     double maxIgnored = kDefaultMaxIgnored;  ///< a frame that leaves out more of its pixels fails
     /// A CI policy's max_ignored: a scene that leaves out more of a frame is
-    /// bad input (render::UnsupportedRequest naming its line); none: no policy.
+    /// bad input (base::UnsupportedRequest naming its line); none: no policy.
     std::optional<double> policyMaxIgnored;
     Tolerances tolerances;
     /// Which pixels are compared, and the regions' own tolerances: the
@@ -111,11 +111,11 @@ std::string whatIsNotAnImage(const std::string& path, const std::string& error);
 /// Runs the check of every frame the scene compares (narrowed by
 /// request.frames and request.shard). Prepares every folder it writes
 /// (goldens with --update, the report) before drawing; a scratch folder for the frames comes from
-/// render::makeScratchFolder. Goldens are written through
-/// render::replaceFile, and so is the folder's manifest. Throws
-/// render::UnsupportedRequest when a folder is a file, the manifest is not
+/// base::makeScratchFolder. Goldens are written through
+/// base::replaceFile, and so is the folder's manifest. Throws
+/// base::UnsupportedRequest when a folder is a file, the manifest is not
 /// one, --frames selects none of the frames, a policy is exceeded or the GL
-/// cannot honour the request (bad input), RenderError when
+/// cannot honour the request (bad input), SystemFailure when
 /// the system fails, with the path and the reason.
 CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request);
 

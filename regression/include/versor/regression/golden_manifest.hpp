@@ -3,7 +3,7 @@
 // scene it holds, and the hash of each file's bytes.
 //
 // `versor check --update` writes it (versor-goldens.txt, through
-// render::replaceFile, so it is whole or absent) and every check reads it: a
+// base::replaceFile, so it is whole or absent) and every check reads it: a
 // golden it lists that is gone, a golden it does not list, or one whose bytes
 // are not the ones it records fails the check. So deleting goldens cannot
 // shrink a check, and a golden replaced by hand does not pass unnoticed.
@@ -34,7 +34,7 @@ struct GoldenManifest {
     std::string pattern;           ///< the goldens' file names, "frame_####.png"
     struct Entry {
         std::string fileName;
-        std::string hash;  ///< render::hashBytes of the file
+        std::string hash;  ///< base::hashBytes of the file
     };
     std::map<std::int64_t, Entry> goldens;  ///< by frame
 };
@@ -57,7 +57,7 @@ std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const s
 std::optional<GoldenManifest> readGoldenManifest(const std::filesystem::path& folder, std::string& error);
 
 /// Writes `manifest` to `folder`/versor-goldens.txt through
-/// render::replaceFile. An error message naming the file, or nothing.
+/// base::replaceFile. An error message naming the file, or nothing.
 [[nodiscard]] std::optional<std::string> writeGoldenManifest(const std::filesystem::path& folder, const GoldenManifest& manifest);
 
 }  // namespace versor::regression

@@ -17,7 +17,7 @@
 #include "versor/regression/pixel_partition.hpp"
 #include "versor/regression/tolerances.hpp"
 #include "versor/scene/scene.hpp"
-#include "versor/render/image_file.hpp"
+#include "versor/image/image_file.hpp"
 
 namespace versor::regression {
 
@@ -43,28 +43,28 @@ struct Comparison {
     bool passed() const { return verdict == Verdict::Exact || verdict == Verdict::Pass; }
 };
 
-/// Compares two images read with render::ImageContent::Pixels, every pixel
+/// Compares two images read with image::ImageContent::Pixels, every pixel
 /// by `tolerances`.
-Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const Tolerances& tolerances);
+Comparison compareImages(const image::ImageFile& reference, const image::ImageFile& actual, const Tolerances& tolerances);
 
 /// The same with each part of `partition` judged by its own tolerances, and
 /// its ignored pixels not compared; the images pass when every part does.
 /// A partition of another size than the images (other than a whole one)
 /// fails the comparison.
-Comparison compareImages(const render::ImageFile& reference, const render::ImageFile& actual, const PixelPartition& partition);
+Comparison compareImages(const image::ImageFile& reference, const image::ImageFile& actual, const PixelPartition& partition);
 
 /// Compares `actual` with `reference`, files a user named (symlinks followed).
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& tolerances);
 
 /// Writes the difference of two same-sized images to `output` (through
-/// render::writeImageFile) as a heat map over a grey copy of the reference:
+/// image::writeImageFile) as a heat map over a grey copy of the reference:
 /// pixels that are the same show the reference in grey, each differing pixel
 /// the colour of its largest channel error on differenceColour's scale, and
 /// pixels the partition ignores (when given) grey and cyan stripes. No
 /// colour of the scene can be mistaken for a difference. Returns an error
 /// message, or nothing.
-[[nodiscard]] std::optional<std::string> writeDifferenceImage(const render::ImageFile& reference,
-                                                              const render::ImageFile& actual, const std::string& output,
+[[nodiscard]] std::optional<std::string> writeDifferenceImage(const image::ImageFile& reference,
+                                                              const image::ImageFile& actual, const std::string& output,
                                                               const PixelPartition* partition = nullptr);
 /// The same for files a user named.
 [[nodiscard]] std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,

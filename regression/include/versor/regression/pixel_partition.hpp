@@ -29,7 +29,7 @@ struct PixelPartition {
     /// ignores too much names.
     std::vector<std::string> ignoredBy;
     /// Where the first of those was written, for a CI policy's error.
-    scene::SourceLocation firstIgnoredAt;
+    base::SourceLocation firstIgnoredAt;
 
     /// Every pixel of any size judged by `t`.
     static PixelPartition whole(const Tolerances& t) { return {0, 0, {{"", t}}, {}, {}, {}}; }
@@ -45,7 +45,7 @@ struct MaskImage {
 using MaskImages = std::map<std::string, MaskImage>;
 
 /// Reads every mask image `pixels` names (ignore_mask and the regions'
-/// masks), once each. Throws render::UnsupportedRequest, with the scene
+/// masks), once each. Throws base::UnsupportedRequest, with the scene
 /// file's line and the key, for a mask that cannot be read or is not
 /// `width`×`height`.
 MaskImages readMasks(const scene::CheckSettings& pixels, int width, int height);

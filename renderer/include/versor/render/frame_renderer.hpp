@@ -7,7 +7,7 @@
 
 #include "versor/render/camera_rig.hpp"
 #include "versor/render/gl_context.hpp"
-#include "versor/render/image.hpp"
+#include "versor/image/image.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/scene.hpp"
 
@@ -21,7 +21,7 @@ class FrameRenderer {
 public:
     /// Draws with `context`'s GL, which must be current on the calling thread
     /// and outlive the renderer. Throws UnsupportedRequest when the GL cannot
-    /// give `size` (too many samples, too large) and RenderError on GL failure.
+    /// give `size` (too many samples, too large) and SystemFailure on GL failure.
     FrameRenderer(const scene::Scene& scene, const FrameSize& size, const GlContext& context);
     ~FrameRenderer();
     FrameRenderer(const FrameRenderer&) = delete;
@@ -37,7 +37,7 @@ public:
     void draw(const std::vector<scene::ObjectState>& states);
     /// Reads the oldest drawn frame into `image` (resized as needed).
     /// Contract: a frame is waiting.
-    void read(Image& image);
+    void read(image::Image& image);
 
     /// Whether frames carry alpha (the background is transparent).
     bool alpha() const;

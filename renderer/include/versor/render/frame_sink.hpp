@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "versor/render/image.hpp"
+#include "versor/image/image.hpp"
 
 namespace versor::render {
 
@@ -25,7 +25,7 @@ struct SinkFrame {
     /// True when the frame was not drawn by this render but read from the
     /// file an earlier run left (--resume): a sink that wrote it then skips it.
     bool fromEarlierRun = false;
-    const Image& image;
+    const image::Image& image;
 };
 
 class FrameSink {

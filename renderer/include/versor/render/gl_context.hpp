@@ -14,6 +14,8 @@
 #include <string>
 #include <string_view>
 
+#include "versor/sequence/render_stamp.hpp"
+
 namespace versor::render {
 
 struct GlFunctions;  // renderer/src/gl.hpp
@@ -46,6 +48,8 @@ struct GlContextInfo {
     std::string version;   ///< GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
     int maxSamples = 1;    ///< GL_MAX_SAMPLES
     int maxRenderbufferSize = 0;
+    /// What a render stamp records of this GL.
+    sequence::GlIdentity identity() const { return {backend, renderer, version}; }
     /// "egl-surfaceless (llvmpipe (LLVM 15.0.6, 256 bits))": what ran, for people.
     std::string summary() const;
 };
@@ -64,14 +68,14 @@ public:
 protected:
     GlContext() = default;
     /// Fills info_ from the current context, whose entry points are `gl`
-    /// (owned by the derived class). Throws RenderError if it answers nothing.
+    /// (owned by the derived class). Throws SystemFailure if it answers nothing.
     void describe(const GlFunctions& gl, std::string backend, std::string device = {});
     GlContextInfo info_;
     const GlFunctions* gl_ = nullptr;
 };
 
 /// Creates and makes current a GL 4.5 core context on `backend`. Throws
-/// RenderError naming each backend tried, why it failed (EGL's error code)
+/// SystemFailure naming each backend tried, why it failed (EGL's error code)
 /// and what to install.
 std::unique_ptr<GlContext> createOffscreenContext(Backend backend = Backend::Auto);
 

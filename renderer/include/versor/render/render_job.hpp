@@ -14,27 +14,21 @@
 #include <string>
 #include <vector>
 
-#include "versor/render/frame_files.hpp"
+#include "versor/sequence/manifest.hpp"
+#include "versor/image/image_writing.hpp"
+#include "versor/sequence/frame_pattern.hpp"
 #include "versor/render/frame_renderer.hpp"
 #include "versor/render/frame_sink.hpp"
 #include "versor/render/gl_context.hpp"
-#include "versor/render/render_stamp.hpp"
-#include "versor/scene/frames.hpp"
+#include "versor/sequence/render_stamp.hpp"
+#include "versor/sequence/frames.hpp"
 #include "versor/scene/scene.hpp"
 
 namespace versor::render {
 
-/// A frame file on disk after a render: drawn by it, or kept by --resume.
-struct FrameRecord {
-    std::int64_t frame = 0;
-    std::string fileName;
-    std::uint64_t bytes = 0;
-    std::string hash;  ///< hashBytes of the file
-};
-
 struct RenderRequest {
     std::string outputDirectory;
-    FramePattern pattern;
+    sequence::FramePattern pattern;
     /// The frames to draw, in order: a range, a few chosen frames, or one
     /// shard of a sequence split between machines.
     std::vector<std::int64_t> frames;
@@ -43,9 +37,9 @@ struct RenderRequest {
     bool resume = false;       ///< skip frames whose file is whole and carries this render's stamp
     /// With resume: an earlier run's manifest records (by frame) and stamp, which
     /// stand in for the stamp of frames whose format holds none (WebP).
-    std::vector<FrameRecord> recorded;
+    std::vector<sequence::FrameRecord> recorded;
     std::string recordedStamp;
-    EncodeOptions encode;
+    image::EncodeOptions encode;
     std::string software;      ///< "versor 0.1.0", written into each file
     /// A context to draw with, made current on the drawing thread, so that a
     /// suite of scenes pays for one context; null: one is made for this call.
@@ -82,12 +76,12 @@ struct StageTimes {
 
 struct RenderReport {
     RenderProgress progress;
-    RenderStamp stamp;              ///< of this render, in every frame it wrote
+    sequence::RenderStamp stamp;              ///< of this render, in every frame it wrote
     int channels = 3;               ///< of every frame: 3, or 4 for a transparent background
     /// Frames --resume found on disk and drew again, by why ("scene
     /// changed", "damaged"): frames that were missing are not counted.
     std::map<std::string, std::int64_t> redrawn;
-    std::vector<FrameRecord> files; ///< every frame written or kept, by frame number
+    std::vector<sequence::FrameRecord> files; ///< every frame written or kept, by frame number
     double firstFrameSeconds = -1;  ///< when the first file was on disk; -1 if none
     std::string glBackend;   ///< GlContextInfo::backend: "egl-surfaceless", "osmesa", ...
     std::string glRenderer;  ///< GL_RENDERER
@@ -100,12 +94,12 @@ struct RenderReport {
 };
 
 /// Every frame of an inclusive range.
-std::vector<std::int64_t> framesOf(const scene::FrameRange& range);
+std::vector<std::int64_t> framesOf(const sequence::FrameRange& range);
 
 /// Renders the request into its output folder, which must exist. Calls
 /// `onProgress` from the drawing thread after each frame is handed to the
 /// encoders. Stops early, keeping every finished frame, when `stop` becomes
-/// true. A sink's error stops the render like a failed write. Throws RenderError (with the frame number and the system's reason)
+/// true. A sink's error stops the render like a failed write. Throws SystemFailure (with the frame number and the system's reason)
 /// when the GL or a write fails, after which every file under a frame's name
 /// is whole; UnsupportedRequest when the GL or the pattern's format cannot
 /// honour the request.

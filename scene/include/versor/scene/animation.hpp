@@ -73,6 +73,15 @@ double pathDegrees(const Quatd& a, const Quatd& b);
 /// cubic segments need, after its keys are loaded. Reports what the keys
 /// cannot mean: a 180° segment (ambiguous: warning), turns or multi-turn
 /// angles on a cubic segment, turns between equal orientations (errors).
-void prepareTrack(RotationTrack& track, Diagnostics& diagnostics);
+void prepareTrack(RotationTrack& track, base::Diagnostics& diagnostics);
+
+/// The number of frames for a duration: round(D·fps) when the animation
+/// loops without a seam (so the first frame is not drawn twice), otherwise
+/// ceil(D·fps − ε) + 1 so a frame falls at or past D and the last pose is
+/// drawn (the caller clamps that frame's time to D: Output::endTime). ε
+/// (1e-6 of a frame) keeps a D·fps that rounding left a hair above a whole
+/// number from adding a frame. A double, so that a length beyond any integer
+/// (a spin of 1e-300 °/s) can be compared with the limit.
+double frameCountForDuration(double duration, double fps, bool seamlessLoop);
 
 }  // namespace versor::scene

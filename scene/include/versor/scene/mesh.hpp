@@ -19,7 +19,6 @@
 
 #include <glm/vec3.hpp>
 
-#include "versor/scene/file_access.hpp"
 #include "versor/scene/material.hpp"
 
 namespace versor::scene {
@@ -90,55 +89,5 @@ std::size_t builtinTriangleCount(const std::string& name, const BuiltinParameter
 /// so equal shapes compare equal.
 BuiltinParameters relevantParameters(const std::string& name, const BuiltinParameters& parameters);
 
-/// The mesh file formats versor reads.
-enum class MeshFormat {
-    Obj,   ///< Wavefront OBJ text: `v` positions, `vn` normals, `f` polygons
-    Stl,   ///< STL, binary or ASCII
-    Ply,   ///< PLY: ascii, binary_little_endian or binary_big_endian
-    Gltf,  ///< glTF 2.0 JSON; buffers embedded as data: URIs or in files beside it
-    Glb,   ///< glTF 2.0 binary container
-};
-
-/// "OBJ", "STL", "PLY", "glTF" or "GLB", for messages.
-std::string_view meshFormatName(MeshFormat format);
-
-/// The format a file name's extension stands for (.obj, .stl, .ply, .gltf,
-/// .glb, in any case); empty for any other name.
-std::optional<MeshFormat> meshFormatForExtension(const std::filesystem::path& path);
-
-/// What parseMesh needs to know about the bytes beyond the bytes themselves.
-struct MeshSource {
-    /// Names the file in messages ("cube.obj:12: ..."); never a secret.
-    std::string name;
-    /// The folder a glTF's relative uris are resolved against.
-    std::filesystem::path folder;
-    /// The folders a glTF's buffers and images may be read from. Null: the
-    /// bytes may name no other file (data: URIs still work).
-    const ReadPolicy* policy = nullptr;
-};
-
-/// Parses `bytes`, the whole content of a mesh file, as `format`. The content
-/// must match the format (a PLY begins with its magic line, a GLB with
-/// `glTF`, a glTF with a JSON object, an STL is binary of exactly 84 + 50·n
-/// bytes or ASCII beginning with `solid`); anything else is an error saying
-/// what was expected. The result has at most `maxTriangles` triangles (a
-/// file with more is refused before memory is taken for them) and at most
-/// three vertices per allowed triangle; every position is finite, every index
-/// is in range and every normal is unit (computed from the triangles when the
-/// file has none, or a zero or non-finite one). Memory and time are bounded
-/// by the size of `bytes` (and of the files a glTF names, which together may
-/// hold at most kMaxAssetFileBytes) and by `maxTriangles`. On failure returns
-/// nothing and sets `error` to a message naming `source.name`. Never throws
-/// for any content of `bytes`; the entry point for fuzzing.
-std::optional<Mesh> parseMesh(std::string_view bytes, MeshFormat format, const MeshSource& source,
-                              std::size_t maxTriangles, std::string& error);
-
-/// Reads the mesh file at `path` (already resolved by `policy`), choosing the
-/// format by its extension, then parses it as parseMesh() does; any file it
-/// names in turn (a glTF's buffers and images) must be allowed by `policy`
-/// too. At most `maxTriangles` triangles. On failure returns nothing and sets
-/// `error` to what went wrong.
-std::optional<Mesh> readMeshFile(const std::filesystem::path& path, const ReadPolicy& policy,
-                                 std::size_t maxTriangles, std::string& error);
 
 }  // namespace versor::scene

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "versor/quat/quaternion.hpp"
-#include "versor/scene/diagnostics.hpp"
+#include "versor/base/diagnostics.hpp"
 #include "versor/scene/easing.hpp"
 #include "versor/scene/mesh.hpp"
 
@@ -80,7 +80,7 @@ struct Key {
     Easing ease;           ///< of the segment leaving this key
     int turns = 0;         ///< whole turns added to the segment leaving this key
     std::string path;      ///< "object[0].keys[2]", for messages
-    SourceLocation where;
+    base::SourceLocation where;
 };
 
 /// The motion of the segment from key k to key k+1 when it is a rotation
@@ -208,12 +208,12 @@ struct PixelRect {
 /// Where each of a table's four tolerances (fail, fail_percent, hard_fail,
 /// mean_fail, in that order) was written, so that a CI policy that refuses
 /// one can name its line; line 0 where the key is absent.
-using ToleranceSources = std::array<SourceLocation, 4>;
+using ToleranceSources = std::array<base::SourceLocation, 4>;
 
 /// Where a [check] setting was written, for messages at check time (a mask
 /// of the wrong size is found only when the frames are drawn).
 struct CheckSource {
-    SourceLocation where;
+    base::SourceLocation where;
     std::string path;  ///< "check.region[1].mask"
 };
 

@@ -1,0 +1,34 @@
+# versor::image — images in versor's words: the pixel type, reading and
+# writing image files, the vector drawing a plot is made of, and the table of
+# image functions (image_library.hpp) that an image library provides.
+#
+# The table is filled in one of two ways, chosen when a program is linked:
+# - linked in: versor::oiio (plugins/oiio/), for every program that links
+#   versor::image (the tests, projects using the installed libraries);
+# - loaded: versor_image_plugin_loader opens versor-imaging.so with dlopen.
+#   The versor command sets the target property VERSOR_IMAGE_PLUGIN, which
+#   leaves versor::oiio out of its link, so it never loads OpenImageIO's 270
+#   libraries unless a command needs an image.
+find_package(Threads REQUIRED)
+versor_add_library(image
+  SOURCES
+    src/image_file.cpp
+    src/image_writing.cpp
+  PUBLIC versor::base)
+# A link-time choice, not an include: no header of image/ includes plugins/.
+target_link_libraries(versor_image INTERFACE $<$<NOT:$<BOOL:$<TARGET_PROPERTY:VERSOR_IMAGE_PLUGIN>>>:versor::oiio>)
+
+# What the plugin's messages name, from the OpenImageIO found here (2.4.7 ->
+# Debian's libopenimageio2.4), and where the command finds the plugin.
+string(REGEX MATCH "^[0-9]+\\.[0-9]+" oiio_series "${OIIO_VERSION}")
+set(VERSOR_IMAGE_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/versor CACHE INTERNAL "")
+file(RELATIVE_PATH plugin_from_bindir /${CMAKE_INSTALL_BINDIR} /${VERSOR_IMAGE_PLUGIN_DIR}/versor-imaging.so)
+if(NOT VERSOR_FUZZ)
+  # The command's side: imageLibrary() from the plugin. Linked by the versor
+  # executable only.
+  add_library(versor_image_plugin_loader STATIC src/plugin_image_library.cpp)
+  target_link_libraries(versor_image_plugin_loader PUBLIC versor::image Threads::Threads ${CMAKE_DL_LIBS}
+    PRIVATE versor::compile_options)
+  target_compile_definitions(versor_image_plugin_loader PRIVATE VERSOR_VERSION="${PROJECT_VERSION}"
+    VERSOR_IMAGE_PLUGIN_FROM_BINDIR="${plugin_from_bindir}" VERSOR_OIIO_PACKAGE="libopenimageio${oiio_series}")
+endif()

@@ -1,0 +1,73 @@
+#include "versor/image/image_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+
+#include "versor/image/image_library.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/base/limits.hpp"
+
+namespace versor::image {
+
+namespace fs = std::filesystem;
+
+std::string ImageFile::textValue(std::string_view name) const {
+    for (const auto& [key, value] : text)
+        if (key == name) return value;
+    // Formats that keep only their own fields hold versor's in ImageDescription
+    // as "versor:frame=N;versor:stamp=..." (imaging's encode); TGA reads its
+    // comment back as 80-byte lines joined by newlines, which are dropped.
+    if (name.substr(0, 7) != "versor:") return "";
+    std::string described;
+    for (const auto& [key, value] : text)
+        if (key == "ImageDescription") described = value;
+    std::erase(described, '\n');
+    for (std::size_t start = 0; start < described.size();) {
+        const std::size_t end = std::min(described.find(';', start), described.size());
+        const std::string_view field = std::string_view(described).substr(start, end - start);
+        if (field.size() > name.size() && field.substr(0, name.size()) == name && field[name.size()] == '=')
+            return std::string(field.substr(name.size() + 1));
+        start = end + 1;
+    }
+    return "";
+}
+
+namespace {
+constexpr std::size_t kShownPathBytes = kShownImagePathBytes;
+
+std::optional<std::string> readBytes(const std::string& path, FinalSymlink symlinks, std::string& error) {
+    std::error_code ec;
+    if (symlinks == FinalSymlink::Refuse) {
+        if (fs::is_symlink(fs::symlink_status(path, ec))) {
+            error = base::printable(path, kShownPathBytes) + " is a symlink; versor reads only the file itself there";
+            return std::nullopt;
+        }
+        return base::readWholeFile(path, kMaxImageFileBytes, error);
+    }
+    const fs::path real = fs::canonical(path, ec);
+    if (ec) {
+        error = "cannot read " + base::printable(path, kShownPathBytes) + ": " + ec.message();
+        return std::nullopt;
+    }
+    return base::readWholeFile(real, kMaxImageFileBytes, error);
+}
+
+}  // namespace
+
+std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content,
+                                       std::string& error) {
+    if (readerExtension(path, error).empty()) return std::nullopt;
+    const std::optional<std::string> bytes = readBytes(path, symlinks, error);
+    if (!bytes) return std::nullopt;
+    return decodeImageFile(*bytes, path, content, error);
+}
+
+std::optional<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content,
+                                         std::string& error) {
+    return image::imageLibrary().decode(bytes, path, content, error);
+}
+
+}  // namespace versor::image

@@ -1,0 +1,50 @@
+// The ground every library stands on: messages that point at a place,
+// bounded lists of them, text made safe to print, and counts for people.
+#include <doctest/doctest.h>
+
+#include <sstream>
+#include <string>
+
+#include "versor/base/diagnostics.hpp"
+#include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
+
+using namespace versor;
+
+TEST_CASE("a diagnostic reads file:line:column: severity: path: message, as compilers write it") {
+    base::Diagnostics found;
+    found.error({"scene.toml", 3, 14}, "object[0].mesh", "expected a string");
+    found.warning({"scene.toml", 3, 0}, "", "expected a string");
+    REQUIRE(found.all().size() == 2);
+    CHECK(base::format(found.all()[0]) == "scene.toml:3:14: error: object[0].mesh: expected a string");
+    CHECK(base::format(found.all()[1]) == "scene.toml:3: warning: expected a string");
+}
+
+TEST_CASE("diagnostics keep a bounded number of messages and count the rest") {
+    base::Diagnostics all;
+    const std::size_t extra = 25;
+    for (std::size_t i = 0; i < base::Diagnostics::kMaxKept + extra; ++i) all.error({"f", 1, 1}, "", "bad");
+    CHECK(all.all().size() == base::Diagnostics::kMaxKept);
+    CHECK(all.errorCount() == base::Diagnostics::kMaxKept + extra);
+    std::ostringstream out;
+    all.print(out);
+    CHECK(out.str().find(std::to_string(extra)) != std::string::npos);
+}
+
+TEST_CASE("printable escapes controls and stray bytes and cuts long text") {
+    CHECK(base::printable("plain") == "plain");
+    CHECK(base::printable(std::string("a\x1b[2Jb")) == "a\\x1b[2Jb");
+    CHECK(base::printable(std::string("\xff")) == "\\xff");
+    CHECK(base::printable("é") == "é");  // valid UTF-8 stays
+    const std::string cut = base::printable(std::string(300, 'x'), 10);
+    CHECK(cut == std::string(10, 'x') + "...");
+}
+
+TEST_CASE("counts are grouped by thousands and numbers keep the digits asked for") {
+    CHECK(base::grouped(0) == "0");
+    CHECK(base::grouped(999) == "999");
+    CHECK(base::grouped(7200) == "7,200");
+    CHECK(base::grouped(-1234567) == "-1,234,567");
+    CHECK(base::significant(3.14159, 3) == "3.14");
+    CHECK(base::significant(1e-7, 2) == "1e-07");
+}
