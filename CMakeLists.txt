@@ -6,14 +6,19 @@ project(versor VERSION 0.1.0 DESCRIPTION "Headless renderer for rotation animati
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# As a subproject (add_subdirectory, FetchContent) versor leaves the build
+# type, the output folders, tests, benchmarks and install rules to the
+# project that includes it.
+set(VERSOR_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+if(VERSOR_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-
-set(VERSOR_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+if(VERSOR_TOP_LEVEL)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
 option(VERSOR_BUILD_TESTS "Build versor's tests" ${VERSOR_TOP_LEVEL})
 option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${VERSOR_TOP_LEVEL})
+option(VERSOR_INSTALL "Add versor's install and package rules" ${VERSOR_TOP_LEVEL})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # the plugin folder is the same in the build tree as installed
@@ -51,8 +56,10 @@ endif()
 # Pictures for people (plots, contact sheets) serve the command line only.
 add_subdirectory(pictures)
 add_subdirectory(cli)
-include(VersorInstall)
-include(VersorPackage)
+if(VERSOR_INSTALL)
+  include(VersorInstall)
+  include(VersorPackage)
+endif()
 if(VERSOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -187,7 +187,7 @@ Command addCheckCommand(CLI::App& app) {
     addBackendOption(*cmd, o->backend);
     addToleranceOptions(*cmd, o->tolerances);
     addSceneInputOptions(*cmd, o->input);
-    return [o]() {
+    return {cmd, [o]() {
         std::string error;
         const auto expanded = expandScenes(o->scenes, error);
         if (!expanded) {
@@ -532,7 +532,7 @@ Command addCheckCommand(CLI::App& app) {
             std::cout << ", " << results.size() - failingScenes << " of " << results.size() << " scenes pass";
         std::cout << "\n";
         return status;
-    };
+    }};
 }
 
 }  // namespace versor::cli

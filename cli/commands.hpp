@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of `versor`. Each registers its options on the parser and
-// returns the process exit status when it runs.
+// returns itself with what runs it (the process exit status). A new command
+// is a file of its own, a line here and a line in main.cpp.
 #include <CLI/CLI.hpp>
 #include <functional>
 
@@ -12,9 +13,16 @@ namespace versor::cli {
 /// whole (verify); 2 bad input (a scene,
 /// an option, an image that is not one); 3 a failure of the system (GL, the
 /// image library, the disk); 130 interrupted by SIGINT or SIGTERM.
-enum ExitStatus : int { kSuccess = 0, kDiffer = 1, kBadInput = 2, kSystemFailure = 3, kInterrupted = 130 };
+/// 4 a bug in versor: a broken contract inside the program
+/// (versor::ContractViolation, or any std::logic_error), never the input's
+/// fault; the message asks for a report (docs/architecture.md).
+enum ExitStatus : int { kSuccess = 0, kDiffer = 1, kBadInput = 2, kSystemFailure = 3, kBug = 4, kInterrupted = 130 };
 
-using Command = std::function<int()>;
+/// A subcommand as registered: its parser and what runs when it was given.
+struct Command {
+    CLI::App* subcommand = nullptr;
+    std::function<int()> run;
+};
 
 Command addValidateCommand(CLI::App& app);
 Command addSampleCommand(CLI::App& app);

@@ -38,7 +38,7 @@ Command addDiffCommand(CLI::App& app) {
     cmd->add_option("-o,--output", o->output,
                     "Write a difference image here: a heat map of the errors (violet 1 level, yellow 64+) over the reference in grey");
     addToleranceOptions(*cmd, o->tolerances);
-    return [o]() {
+    return {cmd, [o]() {
         for (const std::string& path : {o->reference, o->actual}) {
             std::error_code ec;
             if (fs::symlink_status(path, ec).type() == fs::file_type::not_found) {
@@ -76,7 +76,7 @@ Command addDiffCommand(CLI::App& app) {
             }
         }
         return c.passed() ? int(kSuccess) : int(kDiffer);
-    };
+    }};
 }
 
 }  // namespace versor::cli

@@ -24,7 +24,7 @@ Command addExportCommand(CLI::App& app) {
     cmd->add_option("scene", o->path, "Scene file (TOML, or a glTF asset)")->required();
     cmd->add_option("-o,--output", o->output, "The glTF file to write: .glb (binary) or .gltf (JSON, one file)")->required();
     addSceneInputOptions(*cmd, o->input);
-    return [o]() -> int {
+    return {cmd, [o]() -> int {
         std::string extension = std::filesystem::path(o->output).extension().string();
         std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
         if (extension != ".glb" && extension != ".gltf") {
@@ -56,7 +56,7 @@ Command addExportCommand(CLI::App& app) {
                   << scene->output.frameCount << (scene->output.frameCount == 1 ? " frame" : " frames") << ", to "
                   << base::printable(o->output, 4096) << "\n";
         return kSuccess;
-    };
+    }};
 }
 
 }  // namespace versor::cli

@@ -2,6 +2,7 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <stdexcept>
 
 #include "commands.hpp"
 
@@ -12,22 +13,10 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
     app.footer("Exit status: 0 success; 1 images differ or a frame has no golden, an obsolete or unrecorded one (check, diff), or frames are\n"
                "missing, corrupt or stale (verify); 2 bad input (a scene, an option, a golden that is no image, a scene beyond --policy);\n"
-               "3 a failure of the system (GL, the image library, the disk); 130 interrupted.");
-    std::vector<std::pair<CLI::App*, Command>> commands;
-    // Each factory adds one subcommand to the app: the newest one is its.
-    const auto add = [&](Command (*factory)(CLI::App&)) {
-        Command run = factory(app);
-        commands.emplace_back(app.get_subcommands([](const CLI::App*) { return true; }).back(), std::move(run));
-    };
-    add(addRenderCommand);
-    add(addValidateCommand);
-    add(addSampleCommand);
-    add(addCheckCommand);
-    add(addDiffCommand);
-    add(addPlotCommand);
-    add(addSheetCommand);
-    add(addExportCommand);
-    add(addVerifyCommand);
+               "3 a failure of the system (GL, the image library, the disk); 4 a bug in versor (please report it); 130 interrupted.");
+    const std::vector<Command> commands{addRenderCommand(app), addValidateCommand(app), addSampleCommand(app),
+                                        addCheckCommand(app),  addDiffCommand(app),     addPlotCommand(app),
+                                        addSheetCommand(app),  addExportCommand(app),   addVerifyCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -37,11 +26,17 @@ int main(int argc, char** argv) {
     }
     const char* name = "versor";
     try {
-        for (auto& [subcommand, run] : commands)
-            if (subcommand->parsed()) {
-                name = subcommand->get_name().c_str();
-                return run();
+        for (const Command& command : commands)
+            if (command.subcommand->parsed()) {
+                name = command.subcommand->get_name().c_str();
+                return command.run();
             }
+    } catch (const std::logic_error& e) {
+        // versor::ContractViolation and its kin: what versor's own code
+        // promised itself did not hold. No input may cause it.
+        std::cerr << "versor " << name << ": internal error (a bug in versor " << VERSOR_VERSION << "): " << e.what()
+                  << "\nPlease report it with the command and the files it read.\n";
+        return kBug;
     } catch (const std::bad_alloc&) {
         std::cerr << "versor " << name << ": error: out of memory; the scene or image asks for more than this machine has\n";
         return kSystemFailure;

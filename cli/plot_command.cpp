@@ -97,7 +97,7 @@ Command addPlotCommand(CLI::App& app) {
     cmd->add_option("--frames", o->frames, "Plot only these frames: a list as render takes (\"0-99\", \"0-59:2,100\")");
     cmd->add_option("--time", o->time, "Plot only the frames whose times lie in START-END seconds (e.g. 2.5-10)");
     addSceneInputOptions(*cmd, o->input);
-    return [o]() {
+    return {cmd, [o]() {
         if (!o->frames.empty() && !o->time.empty()) {
             std::cerr << "versor plot: give --frames or --time, not both\n";
             return int(kBadInput);
@@ -189,7 +189,7 @@ Command addPlotCommand(CLI::App& app) {
             return int(kSystemFailure);
         }
         return int(kSuccess);
-    };
+    }};
 }
 
 }  // namespace versor::cli

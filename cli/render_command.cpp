@@ -344,7 +344,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline and the GL backend");
     addBackendOption(*cmd, o->backend);
     addSceneInputOptions(*cmd, o->input);
-    return [o]() { return run(*o); };
+    return {cmd, [o]() { return run(*o); }};
 }
 
 }  // namespace versor::cli

@@ -51,7 +51,7 @@ Command addSampleCommand(CLI::App& app) {
     cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
     cmd->add_option("--format", o->format, "Output format")->check(CLI::IsMember({"jsonl", "csv"}));
     addSceneInputOptions(*cmd, o->input);
-    return [o]() {
+    return {cmd, [o]() {
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
         std::string error;
@@ -111,7 +111,7 @@ Command addSampleCommand(CLI::App& app) {
             }
         }
         return std::fflush(stdout) == 0 ? int(kSuccess) : int(kSystemFailure);
-    };
+    }};
 }
 
 }  // namespace versor::cli

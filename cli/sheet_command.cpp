@@ -41,7 +41,7 @@ Command addSheetCommand(CLI::App& app) {
     cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
     addSceneInputOptions(*cmd, o->scene);
     addBackendOption(*cmd, o->backend);
-    return [o]() {
+    return {cmd, [o]() {
         if (const auto problem = outputFileProblem(o->output, {".png"}))
             return badInput("-o " + base::printable(o->output, 4096) + ": " + *problem);
         std::string error;
@@ -119,7 +119,7 @@ Command addSheetCommand(CLI::App& app) {
                   << sheet->layout.columns << "x" << sheet->layout.rows << ", tiles " << sheet->layout.tileWidth << "x"
                   << sheet->layout.tileHeight << "\n";
         return int(kSuccess);
-    };
+    }};
 }
 
 }  // namespace versor::cli

@@ -197,12 +197,12 @@ Command addValidateCommand(CLI::App& app) {
     cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
     cmd->add_flag("-v,--verbose", o->verbose, "List every segment, however many");
     addSceneInputOptions(*cmd, o->input);
-    return [o]() {
+    return {cmd, [o]() {
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
         printSummary(*scene, o->verbose);
         return int(kSuccess);
-    };
+    }};
 }
 
 }  // namespace versor::cli

@@ -343,7 +343,7 @@ Command addVerifyCommand(CLI::App& app) {
     cmd->footer("Exit status: 0 every expected frame is whole; 1 frames are missing, corrupt or stale (listed, with a\n"
                 "--frames list to draw them again); 2 bad input (no manifest, a damaged manifest, a bad scene or option);\n"
                 "3 a failure of the system.");
-    return [o]() { return run(*o); };
+    return {cmd, [o]() { return run(*o); }};
 }
 
 }  // namespace versor::cli

@@ -36,6 +36,14 @@ add_subdirectory(regression)
 add_subdirectory(pictures)
 add_subdirectory(cli)
 
+# The layering of the libraries against the table in docs/architecture.md,
+# and the check's own proof that it catches each kind of fault.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering/includes-point-down
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layering/the-check-catches-each-fault
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
+
 # versor's own golden tests: every example scene against its goldens in
 # tests/golden/<scene>/, through `versor check`, the path users take.
 # `make update-goldens` rewrites the goldens that changed.

@@ -3,6 +3,9 @@
 // mesh passes whatever its format: indices in range, positions finite, normals
 // unit (computed from the triangles where the file has none), bounds.
 #include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <vector>
 #include <cmath>
 #include <new>
 
@@ -43,43 +46,87 @@ bool looksLikeBinaryStl(std::string_view b) {
     return b.size() == 84 + 50 * count;
 }
 
+std::string stlExpected(std::string_view b) {
+    return "expected an STL file: binary, of exactly 84 + 50 bytes per triangle (this file has " + std::to_string(b.size()) +
+           " bytes, which " +
+           (b.size() < 84 ? std::string("is too short for the header") : "does not match the triangle count in its header") +
+           "), or ASCII, beginning with \"solid\"";
+}
+bool looksLikeStl(std::string_view b) { return looksLikeBinaryStl(b) || looksLikeAsciiStl(b); }
+bool readGltfJson(std::string_view bytes, const MeshSource& source, std::size_t maxTriangles, Mesh& mesh, std::string& error) {
+    return readGltf(bytes, false, source, maxTriangles, mesh, error);
+}
+bool readGlb(std::string_view bytes, const MeshSource& source, std::size_t maxTriangles, Mesh& mesh, std::string& error) {
+    return readGltf(bytes, true, source, maxTriangles, mesh, error);
+}
+
+// One row a format: everything versor knows of it outside its reader. A new
+// format is a reader in io/<format>/, an enumerator in mesh_formats.hpp and a
+// row here (docs/architecture.md, "Adding a mesh format").
+struct FormatRow {
+    MeshFormat format;
+    std::string_view name;                        ///< in messages: "PLY"
+    std::array<std::string_view, 2> extensions;   ///< lower case, with the dot; "" when unused
+    /// Whether bytes begin as this format's files do; null for a format with
+    /// no signature (OBJ), which is never guessed and only refuses binary data.
+    bool (*signature)(std::string_view bytes);
+    /// A signature that only a file's size supports (binary STL): other
+    /// formats' signatures are tried first when guessing what a file is.
+    bool weakSignature;
+    /// What a file of the format begins with, for the message when its signature fails.
+    std::string (*expected)(std::string_view bytes);
+    bool (*read)(std::string_view bytes, const MeshSource& source, std::size_t maxTriangles, Mesh& mesh, std::string& error);
+    /// Files without normals are drawn flat (useFaceNormals) rather than smoothed.
+    bool flatWithoutNormals;
+};
+
+const FormatRow kFormats[] = {
+    {MeshFormat::Obj, "OBJ", {".obj", ""}, nullptr, false, nullptr, readObj, true},
+    {MeshFormat::Stl, "STL", {".stl", ""}, looksLikeStl, true, stlExpected, readStl, false},
+    {MeshFormat::Ply, "PLY", {".ply", ""}, looksLikePly, false,
+     [](std::string_view) { return std::string("expected a PLY file, which begins with the line \"ply\""); }, readPly, true},
+    {MeshFormat::Gltf, "glTF", {".gltf", ""}, looksLikeGltf, false,
+     [](std::string_view) { return std::string("expected glTF JSON, which begins with \"{\""); }, readGltfJson, false},
+    {MeshFormat::Glb, "GLB", {".glb", ""}, looksLikeGlb, false,
+     [](std::string_view) { return std::string("expected a binary glTF (GLB) file, which begins with the bytes \"glTF\""); },
+     readGlb, false},
+};
+
+const FormatRow& rowOf(MeshFormat format) {
+    for (const FormatRow& row : kFormats)
+        if (row.format == format) return row;
+    throw std::logic_error("a mesh format without a row in kFormats");  // a bug in versor, never the file
+}
+
 // What the content is, judged by its first bytes alone, for a hint when it is
-// not what the extension says. OBJ has no signature and is never guessed.
+// not what the extension says: strong signatures first, then weak ones.
 std::optional<MeshFormat> guessFormat(std::string_view b) {
-    if (looksLikePly(b)) return MeshFormat::Ply;
-    if (looksLikeGlb(b)) return MeshFormat::Glb;
-    if (looksLikeGltf(b)) return MeshFormat::Gltf;
-    if (looksLikeBinaryStl(b) || looksLikeAsciiStl(b)) return MeshFormat::Stl;
+    for (const bool weak : {false, true})
+        for (const FormatRow& row : kFormats)
+            if (row.signature && row.weakSignature == weak && row.signature(b)) return row.format;
     return std::nullopt;
 }
 
 // Empty when the content can be `format`; else what that format begins with.
 std::optional<std::string> contentMismatch(std::string_view b, MeshFormat format) {
-    switch (format) {
-        case MeshFormat::Ply:
-            if (looksLikePly(b)) return std::nullopt;
-            return std::string("expected a PLY file, which begins with the line \"ply\"");
-        case MeshFormat::Glb:
-            if (looksLikeGlb(b)) return std::nullopt;
-            return std::string("expected a binary glTF (GLB) file, which begins with the bytes \"glTF\"");
-        case MeshFormat::Gltf:
-            if (looksLikeGltf(b)) return std::nullopt;
-            return std::string("expected glTF JSON, which begins with \"{\"");
-        case MeshFormat::Stl:
-            if (looksLikeBinaryStl(b) || looksLikeAsciiStl(b)) return std::nullopt;
-            return "expected an STL file: binary, of exactly 84 + 50 bytes per triangle (this file has " +
-                   std::to_string(b.size()) + " bytes, which " +
-                   (b.size() < 84 ? std::string("is too short for the header") : "does not match the triangle count in its header") +
-                   "), or ASCII, beginning with \"solid\"";
-        case MeshFormat::Obj: {
-            const std::optional<MeshFormat> guess = guessFormat(b);
-            // An ASCII STL or glTF could never be OBJ either, but the hint below says so.
-            if (b.find('\0') == std::string_view::npos && !guess) return std::nullopt;
-            return std::string("expected OBJ text") +
-                   (guess ? "" : ", without NUL bytes (this file holds binary data)");
-        }
+    const FormatRow& row = rowOf(format);
+    if (row.signature) {
+        if (row.signature(b)) return std::nullopt;
+        return row.expected(b);
     }
-    return std::string("unknown mesh format");
+    // No signature (OBJ): text that no other format's signature claims.
+    const std::optional<MeshFormat> guess = guessFormat(b);
+    // An ASCII STL or glTF could never be OBJ either, but the hint says so.
+    if (b.find('\0') == std::string_view::npos && !guess) return std::nullopt;
+    return "expected " + std::string(row.name) + " text" + (guess ? "" : ", without NUL bytes (this file holds binary data)");
+}
+
+// "OBJ, STL and PLY" / "a, b or c": a list for messages, from the table.
+std::string listed(const std::vector<std::string>& items, std::string_view last) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == items.size() ? " " + std::string(last) + " " : ", ") + items[i];
+    return out;
 }
 
 // Vertices whose normal is missing (zero) or not finite get the normalized
@@ -208,24 +255,13 @@ std::string tooManyVertices(std::size_t maxTriangles) {
 
 }  // namespace detail
 
-std::string_view meshFormatName(MeshFormat format) {
-    switch (format) {
-        case MeshFormat::Obj: return "OBJ";
-        case MeshFormat::Stl: return "STL";
-        case MeshFormat::Ply: return "PLY";
-        case MeshFormat::Gltf: return "glTF";
-        case MeshFormat::Glb: return "GLB";
-    }
-    return "unknown";
-}
+std::string_view meshFormatName(MeshFormat format) { return rowOf(format).name; }
 
 std::optional<MeshFormat> meshFormatForExtension(const std::filesystem::path& path) {
     const std::string extension = lowercase(path.extension().string());
-    if (extension == ".obj") return MeshFormat::Obj;
-    if (extension == ".stl") return MeshFormat::Stl;
-    if (extension == ".ply") return MeshFormat::Ply;
-    if (extension == ".gltf") return MeshFormat::Gltf;
-    if (extension == ".glb") return MeshFormat::Glb;
+    for (const FormatRow& row : kFormats)
+        for (const std::string_view e : row.extensions)
+            if (!e.empty() && extension == e) return row.format;
     return std::nullopt;
 }
 
@@ -240,20 +276,14 @@ std::optional<Mesh> parseMesh(std::string_view bytes, MeshFormat format, const M
             return std::nullopt;
         }
         Mesh mesh;
-        bool read = false;
-        switch (format) {
-            case MeshFormat::Obj: read = readObj(bytes, source, maxTriangles, mesh, error); break;
-            case MeshFormat::Stl: read = readStl(bytes, source, maxTriangles, mesh, error); break;
-            case MeshFormat::Ply: read = readPly(bytes, source, maxTriangles, mesh, error); break;
-            case MeshFormat::Gltf: read = readGltf(bytes, false, source, maxTriangles, mesh, error); break;
-            case MeshFormat::Glb: read = readGltf(bytes, true, source, maxTriangles, mesh, error); break;
-        }
+        const FormatRow& row = rowOf(format);
+        const bool read = row.read(bytes, source, maxTriangles, mesh, error);
         const bool anyNormal = std::any_of(mesh.vertices.begin(), mesh.vertices.end(), [](const Vertex& v) {
             const float length = glm::length(v.normal);
             return std::isfinite(length) && length > 0;
         });
         if (!read || !finishMesh(mesh, source, maxTriangles, error)) return std::nullopt;
-        if ((format == MeshFormat::Obj || format == MeshFormat::Ply) && !anyNormal) useFaceNormals(mesh);
+        if (row.flatWithoutNormals && !anyNormal) useFaceNormals(mesh);
         return mesh;
     } catch (const std::bad_alloc&) {
         error = at(source, "not enough memory to read it");
@@ -268,7 +298,13 @@ std::optional<Mesh> readMeshFile(const std::filesystem::path& path, const base::
                                  std::size_t maxTriangles, std::string& error) {
     const std::optional<MeshFormat> format = meshFormatForExtension(path);
     if (!format) {
-        error = "versor reads OBJ, STL, PLY, glTF and GLB mesh files, named .obj, .stl, .ply, .gltf or .glb";
+        std::vector<std::string> names, extensions;
+        for (const FormatRow& row : kFormats) {
+            names.emplace_back(row.name);
+            for (const std::string_view e : row.extensions)
+                if (!e.empty()) extensions.emplace_back(e);
+        }
+        error = "versor reads " + listed(names, "and") + " mesh files, named " + listed(extensions, "or");
         return std::nullopt;
     }
     const std::optional<std::string> bytes = base::readWholeFile(path, base::kMaxAssetFileBytes, error);
