@@ -16,14 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "versor/scene/mesh.hpp"
-
-/// Checks that `text` contains `part`, printing `text` when it does not.
-#define CHECK_CONTAINS(text, part)                                                            \
-    CHECK_MESSAGE(std::string(text).find(part) != std::string::npos,                          \
-                  "\"" << std::string(text) << "\" does not contain \"" << std::string(part) << "\"")
-#define CHECK_NOT_CONTAINS(text, part)                                                        \
-    CHECK_MESSAGE(std::string(text).find(part) == std::string::npos,                          \
-                  "\"" << std::string(text) << "\" contains \"" << std::string(part) << "\"")
+#include "text_checks.hpp"  // CHECK_CONTAINS, CHECK_NOT_CONTAINS
 
 namespace versor::test {
 

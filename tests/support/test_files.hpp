@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "text_checks.hpp"  // contains(), for CHECK(contains(out, "..."))
+
 namespace versor::test {
 
 #ifdef VERSOR_TEST_OUTPUT_DIR
@@ -40,15 +42,6 @@ inline std::string bytesOf(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
-
-/// Whether `text` holds `part`, for CHECK(contains(out, "...")): on failure
-/// doctest prints the part and the whole text, not just "false".
-struct Contains {
-    std::string text, part;
-    explicit operator bool() const { return text.find(part) != std::string::npos; }
-};
-inline std::ostream& operator<<(std::ostream& out, const Contains& c) { return out << "\"" << c.part << "\" in:\n" << c.text; }
-inline Contains contains(const std::string& text, const std::string& part) { return {text, part}; }
 
 /// The names in `dir`, sorted.
 inline std::vector<std::string> listing(const std::filesystem::path& dir) {
