@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "run_command.hpp"
+#include "text_checks.hpp"
 
 using versor::test::runVersor;
 using versor::test::scratchDirectory;
@@ -40,7 +41,7 @@ TEST_CASE("each backend the build has renders, and the PNG and --timings name it
         const std::string ran = metadata(dir / "frame_0007.png", "versor:gl_backend");
         // egl runs as egl-device on a GPU and egl-surfaceless on Mesa's llvmpipe.
         CHECK(ran.rfind(backend, 0) == 0);
-        CHECK(r.out.find("GL backend " + ran + ": ") != std::string::npos);
+        CHECK_CONTAINS(r.out, "GL backend " + ran + ": ");
     }
 }
 
@@ -60,10 +61,10 @@ TEST_CASE("an unknown backend is bad input, exit 2, naming the accepted values")
         INFO(command);
         const auto option = runVersor(command + " --backend vulkan");
         CHECK(option.status == 2);
-        CHECK(option.err.find("--backend: unknown backend \"vulkan\"; expected auto, egl, egl-device or osmesa") != std::string::npos);
+        CHECK_CONTAINS(option.err, "--backend: unknown backend \"vulkan\"; expected auto, egl, egl-device or osmesa");
         const auto environment = runVersor(command, "VERSOR_BACKEND=gles");
         CHECK(environment.status == 2);
-        CHECK(environment.err.find("VERSOR_BACKEND: unknown backend \"gles\"; expected auto, egl, egl-device or osmesa") != std::string::npos);
+        CHECK_CONTAINS(environment.err, "VERSOR_BACKEND: unknown backend \"gles\"; expected auto, egl, egl-device or osmesa");
     }
     CHECK(fs::is_empty(dir));
 }
@@ -77,12 +78,12 @@ TEST_CASE("--backend egl where EGL cannot start is a system failure, exit 3, wit
     const std::string noDriver = "__EGL_VENDOR_LIBRARY_FILENAMES=" + (dir / "no-such-vendor.json").string();
     const auto render = runVersor("render --demo --frame 0 -q --backend egl -o " + dir.string(), noDriver);
     CHECK(render.status == 3);
-    CHECK(render.err.find("failed with EGL_BAD_") != std::string::npos);
-    CHECK(render.err.find("install Mesa's EGL driver (Debian: libegl1 libegl-mesa0") != std::string::npos);
+    CHECK_CONTAINS(render.err, "failed with EGL_BAD_");
+    CHECK_CONTAINS(render.err, "install Mesa's EGL driver (Debian: libegl1 libegl-mesa0");
     CHECK_FALSE(fs::exists(dir / "frame_0000.png"));
     const auto check = runVersor("check " + kScenes + "/demo.toml --backend egl --golden " VERSOR_GOLDEN_DIR "/demo", noDriver);
     CHECK(check.status == 3);
-    CHECK(check.err.find("failed with EGL_BAD_") != std::string::npos);
+    CHECK_CONTAINS(check.err, "failed with EGL_BAD_");
 #if VERSOR_TEST_HAVE_OSMESA
     // auto goes on to OSMesa.
     const auto fallback = runVersor("render --demo --frame 0 -q -o " + dir.string(), noDriver);
@@ -103,15 +104,15 @@ TEST_CASE("--backend egl-device draws on a hardware device or fails, exit 3, nam
     if (r.status == 0) {
         CHECK(metadata(dir / "frame_0002.png", "versor:gl_backend") == "egl-device");
         const std::string renderer = metadata(dir / "frame_0002.png", "versor:gl_renderer");
-        for (const char* software : {"llvmpipe", "softpipe", "swrast"}) CHECK(renderer.find(software) == std::string::npos);
+        for (const char* software : {"llvmpipe", "softpipe", "swrast"}) CHECK_NOT_CONTAINS(renderer, software);
     } else {
         CHECK(r.status == 3);
-        CHECK(r.err.find("EGL device: ") != std::string::npos);
-        CHECK(r.err.find("--backend egl-device needs a GPU with its EGL driver") != std::string::npos);
+        CHECK_CONTAINS(r.err, "EGL device: ");
+        CHECK_CONTAINS(r.err, "--backend egl-device needs a GPU with its EGL driver");
         CHECK_FALSE(fs::exists(dir / "frame_0002.png"));
         const auto check = runVersor("check " + kScenes + "/demo.toml --backend egl-device --golden " VERSOR_GOLDEN_DIR "/demo", hardwareOnly);
         CHECK(check.status == 3);
-        CHECK(check.err.find("EGL device: ") != std::string::npos);
+        CHECK_CONTAINS(check.err, "EGL device: ");
     }
 }
 
@@ -125,7 +126,7 @@ TEST_CASE("VERSOR_EGL_SOFTWARE_DEVICE=1 makes the device platform take Mesa's so
         CHECK(metadata(dir / "frame_0002.png", "versor:gl_backend") == "egl-device");
         const std::string renderer = metadata(dir / "frame_0002.png", "versor:gl_renderer");
         CHECK((renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos));
-        CHECK(r.out.find("GL backend egl-device") != std::string::npos);
+        CHECK_CONTAINS(r.out, "GL backend egl-device");
     }
     // Any other value is as if it were unset: software is left to the surfaceless platform.
     const auto r = runVersor("render --demo --frame 2 --size 64x48 -q --backend egl -o " + dir.string(), "VERSOR_EGL_SOFTWARE_DEVICE=yes");
@@ -141,7 +142,7 @@ TEST_CASE("--backend osmesa in a build without OSMesa is a system failure, exit 
     const auto dir = scratchDirectory("backend-no-osmesa");
     const auto r = runVersor("render --demo --frame 0 -q --backend osmesa -o " + dir.string());
     CHECK(r.status == 3);
-    CHECK(r.err.find("built without the OSMesa backend") != std::string::npos);
+    CHECK_CONTAINS(r.err, "built without the OSMesa backend");
 }
 #endif
 
@@ -150,7 +151,7 @@ TEST_CASE("--backend egl in a build without EGL is a system failure, exit 3, nam
     const auto dir = scratchDirectory("backend-no-egl-built");
     const auto r = runVersor("render --demo --frame 0 -q --backend egl -o " + dir.string());
     CHECK(r.status == 3);
-    CHECK(r.err.find("built without the EGL backend") != std::string::npos);
-    CHECK(r.err.find("it has: osmesa") != std::string::npos);
+    CHECK_CONTAINS(r.err, "built without the EGL backend");
+    CHECK_CONTAINS(r.err, "it has: osmesa");
 }
 #endif

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "text_checks.hpp"
 
 namespace fs = std::filesystem;
 using versor::test::runVersor;
@@ -37,28 +38,28 @@ TEST_CASE("validate summarizes a long log in a few lines, and --verbose lists ev
     const fs::path scene = writeLogScene(dir);
     const auto r = runVersor("validate " + scene.string());
     CHECK(r.status == 0);
-    CHECK(r.out.find("1001 samples from imu.csv, 0 s to 100 s, linear, loop hold") != std::string::npos);
-    CHECK(r.out.find("largest step 9°") != std::string::npos);
-    CHECK(r.out.find("fastest 90°/s") != std::string::npos);
-    CHECK(r.out.find("500 hemisphere flips corrected") != std::string::npos);
-    CHECK(r.out.find("object \"rig\": group (no mesh)") != std::string::npos);
+    CHECK_CONTAINS(r.out, "1001 samples from imu.csv, 0 s to 100 s, linear, loop hold");
+    CHECK_CONTAINS(r.out, "largest step 9°");
+    CHECK_CONTAINS(r.out, "fastest 90°/s");
+    CHECK_CONTAINS(r.out, "500 hemisphere flips corrected");
+    CHECK_CONTAINS(r.out, "object \"rig\": group (no mesh)");
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') < 12);
     const auto verbose = runVersor("validate --verbose " + scene.string());
     CHECK(verbose.status == 0);
     CHECK(std::count(verbose.out.begin(), verbose.out.end(), '\n') > 1000);
-    CHECK(verbose.out.find("segment 999: ") != std::string::npos);
+    CHECK_CONTAINS(verbose.out, "segment 999: ");
     // Written keys: the first and last three segments and the count between.
     std::string keys = "[[object]]\nname = \"k\"\nmesh = \"cube\"\n";
     for (int i = 0; i < 50; ++i)
         keys += "[[object.keys]]\ntime = " + std::to_string(i) + "\naxis = [0, 0, 1]\nangle = " + std::to_string(i * 10) + "\n";
     writeFile(dir / "keys.toml", keys);
     const auto written = runVersor("validate " + (dir / "keys.toml").string());
-    CHECK(written.out.find("segment 2: ") != std::string::npos);
-    CHECK(written.out.find("segment 3: ") == std::string::npos);
-    CHECK(written.out.find("... 43 more segments (--verbose lists them) ...") != std::string::npos);
-    CHECK(written.out.find("segment 48: ") != std::string::npos);
-    CHECK(written.out.find("largest step 10° (segment ") != std::string::npos);
-    CHECK(written.out.find("fastest 10°/s (segment ") != std::string::npos);
+    CHECK_CONTAINS(written.out, "segment 2: ");
+    CHECK_NOT_CONTAINS(written.out, "segment 3: ");
+    CHECK_CONTAINS(written.out, "... 43 more segments (--verbose lists them) ...");
+    CHECK_CONTAINS(written.out, "segment 48: ");
+    CHECK_CONTAINS(written.out, "largest step 10° (segment ");
+    CHECK_CONTAINS(written.out, "fastest 10°/s (segment ");
 }
 
 TEST_CASE("sample at the log's own times gives the log's rotations, normalized and sign-corrected") {

@@ -13,6 +13,7 @@
 #include "gltf_fixture.hpp"
 #include "run_command.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using versor::test::bytesOf;
 using versor::test::runVersor;
@@ -52,8 +53,8 @@ TEST_CASE("glTF: an animated asset renders as the same motion written as TOML ke
                             "keys = [{ time = 0, axis = [0, 0, 1], angle = 0 }, { time = 1, axis = [0, 0, 1], angle = 90 }]\n");
     const auto validate = runVersor("validate " + (dir / "blade.gltf").string());
     CHECK(validate.status == 0);
-    CHECK(validate.out.find("31 frames") != std::string::npos);
-    CHECK(validate.out.find("animations[0].channels[0]: rotation, LINEAR, 2 keys, 0 s to 1 s") != std::string::npos);
+    CHECK_CONTAINS(validate.out, "31 frames");
+    CHECK_CONTAINS(validate.out, "animations[0].channels[0]: rotation, LINEAR, 2 keys, 0 s to 1 s");
     const std::string frames = " --frames 0-30 --size 96x72 -q";
     REQUIRE(runVersor("render " + (dir / "blade.gltf").string() + " -o " + (dir / "from-gltf").string() + frames).status == 0);
     REQUIRE(runVersor("render " + (dir / "blade.toml").string() + " -o " + (dir / "from-toml").string() + frames).status == 0);
@@ -107,11 +108,11 @@ TEST_CASE("sample: a matrix node's rotation is decomposed from its matrix, and m
     CHECK(std::abs(sign * wxyz[1] + h) < 1e-15);
     CHECK(wxyz[2] == 0);
     CHECK(wxyz[3] == 0);
-    CHECK(r.out.find("-0,") == std::string::npos);  // zeros print as 0
+    CHECK_NOT_CONTAINS(r.out, "-0,");  // zeros print as 0
     CHECK(numbersAfter(r.out, "weights") == std::vector<double>{0.25});
     const auto csv = runVersor("sample " + (dir / "m.gltf").string() + " --format csv");
-    CHECK(csv.out.find(",weights\n") != std::string::npos);
-    CHECK(csv.out.find(",0.25\n") != std::string::npos);
+    CHECK_CONTAINS(csv.out, ",weights\n");
+    CHECK_CONTAINS(csv.out, ",0.25\n");
 }
 
 TEST_CASE("glTF: a bad asset or an unknown --animation is bad input naming the fault") {
@@ -119,12 +120,12 @@ TEST_CASE("glTF: a bad asset or an unknown --animation is bad input naming the f
     versor::test::writeFile(dir / "blade.gltf", turningTriangle());
     const auto unknown = runVersor("render " + (dir / "blade.gltf").string() + " --animation wave -o " + (dir / "out").string());
     CHECK(unknown.status == 2);
-    CHECK(unknown.err.find("error: animations: no animation named or numbered wave; the file has 0") != std::string::npos);
+    CHECK_CONTAINS(unknown.err, "error: animations: no animation named or numbered wave; the file has 0");
     CHECK_FALSE(fs::exists(dir / "out" / "frame_0000.png"));
     versor::test::writeFile(dir / "broken.gltf", "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[{\"children\":[0]}]}");
     const auto broken = runVersor("validate " + (dir / "broken.gltf").string());
     CHECK(broken.status == 2);
-    CHECK(broken.err.find("broken.gltf: error: nodes: every node is another's child") != std::string::npos);
+    CHECK_CONTAINS(broken.err, "broken.gltf: error: nodes: every node is another's child");
     versor::test::writeFile(dir / "notjson.glb", "glTF but not really");
     CHECK(runVersor("validate " + (dir / "notjson.glb").string()).status == 2);
 }
@@ -145,15 +146,15 @@ TEST_CASE("export: a scene written as glTF renders as the scene does, and a wron
     }
     const auto wrong = runVersor("export " + scene + " -o " + (dir / "hierarchy.obj").string());
     CHECK(wrong.status == 2);
-    CHECK(wrong.err.find("expected a file name ending in .glb or .gltf") != std::string::npos);
+    CHECK_CONTAINS(wrong.err, "expected a file name ending in .glb or .gltf");
     CHECK_FALSE(fs::exists(dir / "hierarchy.obj"));
     // A missing folder and a folder in the file's place are bad input, exit 2, as for plot, sheet, diff and --preview.
     const auto missing = runVersor("export " + scene + " -o " + (dir / "missing" / "h.glb").string());
     CHECK(missing.status == 2);
-    CHECK(missing.err.find("does not exist") != std::string::npos);
+    CHECK_CONTAINS(missing.err, "does not exist");
     fs::create_directories(dir / "folder.glb");
     const auto onto = runVersor("export " + scene + " -o " + (dir / "folder.glb").string());
     CHECK(onto.status == 2);
-    CHECK(onto.err.find("is a folder") != std::string::npos);
+    CHECK_CONTAINS(onto.err, "is a folder");
     CHECK(fs::is_directory(dir / "folder.glb"));
 }

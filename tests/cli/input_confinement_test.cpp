@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "run_command.hpp"
+#include "text_checks.hpp"
 
 namespace fs = std::filesystem;
 using versor::test::runVersor;
@@ -30,9 +31,9 @@ TEST_CASE("a mesh outside the scene's folder is refused unless --allow-read name
         CAPTURE(scene);
         const auto refused = runVersor("validate " + (dir / "scenes" / scene).string());
         CHECK(refused.status == 2);
-        CHECK(refused.err.find(":3:8: error: object[0].mesh: ") != std::string::npos);
-        CHECK(refused.err.find("outside the folders this scene may read") != std::string::npos);
-        CHECK(refused.err.find("--allow-read") != std::string::npos);
+        CHECK_CONTAINS(refused.err, ":3:8: error: object[0].mesh: ");
+        CHECK_CONTAINS(refused.err, "outside the folders this scene may read");
+        CHECK_CONTAINS(refused.err, "--allow-read");
         const auto allowed = runVersor("validate " + (dir / "scenes" / scene).string() + " --allow-read " + (dir / "assets").string());
         CHECK(allowed.status == 0);
     }
@@ -43,7 +44,7 @@ TEST_CASE("a mesh outside the scene's folder is refused unless --allow-read name
     // --allow-read of a folder that does not exist is bad input.
     const auto missing = runVersor("validate " + (dir / "scenes" / "here.toml").string() + " --allow-read " + (dir / "nope").string());
     CHECK(missing.status == 2);
-    CHECK(missing.err.find("cannot allow reading from") != std::string::npos);
+    CHECK_CONTAINS(missing.err, "cannot allow reading from");
 }
 
 TEST_CASE("a symlink inside the scene's folder that leads outside it is refused, and its bytes are never quoted") {
@@ -54,25 +55,25 @@ TEST_CASE("a symlink inside the scene's folder that leads outside it is refused,
     writeFile(dir / "scene" / "s.toml", sceneWithMesh("mesh.obj"));
     const auto r = runVersor("validate " + (dir / "scene" / "s.toml").string());
     CHECK(r.status == 2);
-    CHECK(r.err.find("outside the folders this scene may read") != std::string::npos);
-    CHECK(r.err.find("TOKEN") == std::string::npos);
-    CHECK(r.err.find("hunter2") == std::string::npos);
+    CHECK_CONTAINS(r.err, "outside the folders this scene may read");
+    CHECK_NOT_CONTAINS(r.err, "TOKEN");
+    CHECK_NOT_CONTAINS(r.err, "hunter2");
 }
 
 TEST_CASE("a folder, a device or a pipe given as the scene is bad input, read without waiting") {
     const auto dir = scratchDirectory("scene-not-a-file");
     const auto folder = runVersor("validate " + dir.string());
     CHECK(folder.status == 2);
-    CHECK(folder.err.find("is a folder, not a file") != std::string::npos);
+    CHECK_CONTAINS(folder.err, "is a folder, not a file");
     CHECK(runVersor("render " + dir.string() + " -o " + (dir / "out").string()).status == 2);
     CHECK_FALSE(fs::exists(dir / "out"));
     const auto device = runVersor("validate /dev/zero");
     CHECK(device.status == 2);
-    CHECK(device.err.find("/dev/zero is not a regular file") != std::string::npos);
+    CHECK_CONTAINS(device.err, "/dev/zero is not a regular file");
     REQUIRE(::mkfifo((dir / "pipe.toml").c_str(), 0600) == 0);
     const auto pipe = runVersor("validate " + (dir / "pipe.toml").string());
     CHECK(pipe.status == 2);
-    CHECK(pipe.err.find("is not a regular file") != std::string::npos);
+    CHECK_CONTAINS(pipe.err, "is not a regular file");
 }
 
 TEST_CASE("the default output folder is one plain folder under out/, whatever the scene is called") {
@@ -93,16 +94,16 @@ TEST_CASE("sizes and frame numbers that overflow are refused, with short message
     const auto dir = scratchDirectory("overflowing-options");
     const auto size = runVersor("render --demo --size 4294967328x32 -o " + dir.string());
     CHECK(size.status == 2);
-    CHECK(size.err.find("--size: expected WIDTHxHEIGHT") != std::string::npos);
+    CHECK_CONTAINS(size.err, "--size: expected WIDTHxHEIGHT");
     CHECK(runVersor("render --demo --size 32x32x -o " + dir.string()).status == 2);
     const auto negative = runVersor("render --demo --frame -1 -o " + dir.string());
     CHECK(negative.status == 2);
-    CHECK(negative.err.find("--frame: expected one frame number from 0, found \"-1\"") != std::string::npos);
+    CHECK_CONTAINS(negative.err, "--frame: expected one frame number from 0, found \"-1\"");
     CHECK(negative.err.size() < 200);
     CHECK(fs::is_empty(dir));
     const auto sample = runVersor("sample " + std::string(VERSOR_SCENES_DIR) + "/demo.toml --frames 0-99999999999");
     CHECK(sample.status == 2);
-    CHECK(sample.err.find("--frames: frame numbers go up to 999999 (a scene has at most 1000000 frames); found \"0-99999999999\"") !=
-          std::string::npos);
+    CHECK_CONTAINS(sample.err,
+                   "--frames: frame numbers go up to 999999 (a scene has at most 1000000 frames); found \"0-99999999999\"");
     CHECK(sample.out.empty());
 }

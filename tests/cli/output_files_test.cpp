@@ -14,6 +14,7 @@
 
 #include "run_command.hpp"
 #include "tiny_disk.hpp"
+#include "text_checks.hpp"
 
 using versor::test::bytesOf;
 using versor::test::runVersor;
@@ -64,7 +65,7 @@ TEST_CASE("a render onto a full disk fails naming the frame, and every file unde
     const auto r = runVersor(kLargeFrames + "--size 160x120 --frames 0-19 -o " + out.string());
     CHECK(r.status == 3);
     CHECK(r.err.find("versor render: error: frame ") == 0);
-    CHECK(r.err.find("No space left on device") != std::string::npos);
+    CHECK_CONTAINS(r.err, "No space left on device");
     const auto written = contents(out);
     CHECK(written.size() >= 1);
     CHECK(written.size() < 20);
@@ -85,7 +86,7 @@ TEST_CASE("a render onto a full disk fails naming the frame, and every file unde
     }
     const auto again = runVersor(kLargeFrames + "--frames 0-19 --size 170x120 -o " + out.string());
     CHECK(again.status == 3);
-    CHECK(again.err.find("No space left on device") != std::string::npos);
+    CHECK_CONTAINS(again.err, "No space left on device");
     CHECK(contents(out) == written);
 }
 
@@ -96,8 +97,8 @@ TEST_CASE("a file size limit fails the write with the reason instead of killing 
     CHECK(r.status == 3);
     // Every frame is too large; which encoder thread fails first varies.
     CHECK(r.err.find("versor render: error: frame ") == 0);
-    CHECK(r.err.find(": cannot write " + (dir / "frames").string() + "/frame_000") != std::string::npos);
-    CHECK(r.err.find("File too large") != std::string::npos);
+    CHECK_CONTAINS(r.err, ": cannot write " + (dir / "frames").string() + "/frame_000");
+    CHECK_CONTAINS(r.err, "File too large");
     CHECK(fs::is_empty(dir / "frames"));
 }
 
@@ -151,8 +152,8 @@ TEST_CASE("the same scene gives the same bytes in every format, however its path
         REQUIRE_FALSE(bytes[0].empty());
         CHECK(bytes[0] == bytes[1]);
         CHECK(bytes[0] == bytes[2]);
-        CHECK(bytes[0].find(today) == std::string::npos);
-        CHECK(bytes[0].find(dir.string()) == std::string::npos);  // no path, only the file's name
+        CHECK_NOT_CONTAINS(bytes[0], today);
+        CHECK_NOT_CONTAINS(bytes[0], dir.string());  // no path, only the file's name
     }
 }
 
@@ -172,7 +173,7 @@ TEST_CASE("--resume over damaged frames redraws them and prints nothing of libpn
     CHECK(r.status == 0);
     CHECK(r.err == "");
     CHECK(r.out.find("versor render: 3 frames in ") == 0);
-    CHECK(r.out.find(", 1 already there") != std::string::npos);
+    CHECK_CONTAINS(r.out, ", 1 already there");
     for (const char* name : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"}) {
         CAPTURE(name);
         CHECK(fs::is_regular_file(fs::symlink_status(dir / "frames" / name)));
@@ -194,7 +195,7 @@ TEST_CASE("check --update onto a full disk fails naming the golden, and leaves n
                              " --update missing --pattern frame_#.bmp");
     CHECK(r.status == 3);
     CHECK(r.err.find("versor check: error: cannot write the golden: cannot write " + golden.string() + "/frame_") == 0);
-    CHECK(r.err.find("No space left on device") != std::string::npos);
+    CHECK_CONTAINS(r.err, "No space left on device");
     const auto written = contents(golden);
     CHECK(written.size() < 4);
     for (const auto& [name, bytes] : written) {
@@ -225,7 +226,7 @@ TEST_CASE("check: a report or golden folder that is a file is bad input, an unus
                          (dir / "no-such").string() + " is unusable: No such file or directory\n");
     const auto tmpFile = runVersor(check + "--golden " + (dir / "golden").string(), "TMPDIR=" + (dir / "a-file").string());
     CHECK(tmpFile.status == 3);
-    CHECK(tmpFile.err.find("is unusable: Not a directory") != std::string::npos);
+    CHECK_CONTAINS(tmpFile.err, "is unusable: Not a directory");
 }
 
 TEST_CASE("a pattern whose names are too long for a file name is bad input for render and check, exit 2") {
@@ -234,11 +235,11 @@ TEST_CASE("a pattern whose names are too long for a file name is bad input for r
     const auto render = runVersor("render --demo --frame 0 --size 32x24 --pattern " + pattern + " -o " + dir.string());
     CHECK(render.status == 2);
     CHECK(render.err.find("versor render: --pattern: the pattern \"fff") == 0);
-    CHECK(render.err.find("a file name may have at most 255") != std::string::npos);
+    CHECK_CONTAINS(render.err, "a file name may have at most 255");
     const auto check = runVersor("check " + kScenesDir + "/essay-rotation.toml --golden " + (dir / "golden").string() +
                                  " --update missing --pattern " + pattern);
     CHECK(check.status == 2);
-    CHECK(check.err.find("a file name may have at most 255") != std::string::npos);
+    CHECK_CONTAINS(check.err, "a file name may have at most 255");
     CHECK(fs::is_empty(dir));
 }
 
@@ -260,8 +261,8 @@ TEST_CASE("check prints a golden's metadata without its control characters") {
     fs::rename(dir / "golden" / "frame_0061.png", dir / "golden" / "frame_0060.png");
     const auto r = runVersor("check " + scene + " --golden " + (dir / "golden").string());
     CHECK(r.status == 1);
-    CHECK(r.out.find("note: the goldens were made in another environment (") != std::string::npos);
-    CHECK(r.out.find("llvmpipe \\x1b[2J\\x1b]0;title\\x07\\xc2\\x9b1m") != std::string::npos);
-    CHECK(r.out.find('\x1b') == std::string::npos);
-    CHECK(r.out.find("\xc2\x9b") == std::string::npos);
+    CHECK_CONTAINS(r.out, "note: the goldens were made in another environment (");
+    CHECK_CONTAINS(r.out, "llvmpipe \\x1b[2J\\x1b]0;title\\x07\\xc2\\x9b1m");
+    CHECK_NOT_CONTAINS(r.out, '\x1b');
+    CHECK_NOT_CONTAINS(r.out, "\xc2\x9b");
 }

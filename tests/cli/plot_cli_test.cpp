@@ -13,6 +13,7 @@
 #include "run_command.hpp"
 #include "svg_reading.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::test;
 namespace fs = std::filesystem;
@@ -199,8 +200,8 @@ TEST_CASE("plot: a hemisphere flip and a jump are marked where they happen, and 
 TEST_CASE("plot: names are escaped for XML, --objects picks objects, and the same scene gives the same bytes") {
     const Plot p = plot("names");
     REQUIRE(p.result.status == 0);
-    CHECK(p.svg.find("data-name=\"a&lt;b&amp;&quot;c&quot;\"") != std::string::npos);
-    CHECK(p.svg.find("a<b") == std::string::npos);
+    CHECK_CONTAINS(p.svg, "data-name=\"a&lt;b&amp;&quot;c&quot;\"");
+    CHECK_NOT_CONTAINS(p.svg, "a<b");
     CHECK(p.svg == plot("names-again").svg);
     const Plot one = plot("one", "--objects stepper");
     REQUIRE(one.result.status == 0);
@@ -216,24 +217,24 @@ TEST_CASE("plot: bad input is refused with exit 2 before any file is written") {
     const std::string scene = (dir / "scene.toml").string();
     const auto unknown = runVersor("plot " + scene + " -o " + (dir / "p.svg").string() + " --objects flip,nobody");
     CHECK(unknown.status == 2);
-    CHECK(unknown.err.find("no object named \"nobody\"") != std::string::npos);
-    CHECK(unknown.err.find("\"stepper\"") != std::string::npos);
+    CHECK_CONTAINS(unknown.err, "no object named \"nobody\"");
+    CHECK_CONTAINS(unknown.err, "\"stepper\"");
     const auto gif = runVersor("plot " + scene + " -o " + (dir / "p.gif").string());
     CHECK(gif.status == 2);
-    CHECK(gif.err.find("expected a file name ending in .svg or .png, found \".gif\"") != std::string::npos);
+    CHECK_CONTAINS(gif.err, "expected a file name ending in .svg or .png, found \".gif\"");
     const auto folder = runVersor("plot " + scene + " -o " + (dir / "missing" / "p.svg").string());
     CHECK(folder.status == 2);
-    CHECK(folder.err.find("does not exist") != std::string::npos);
+    CHECK_CONTAINS(folder.err, "does not exist");
     writeFile(dir / "broken.toml", "[output]\nfps = \"fast\"\n");
     const auto broken = runVersor("plot " + (dir / "broken.toml").string() + " -o " + (dir / "p.svg").string());
     CHECK(broken.status == 2);
-    CHECK(broken.err.find("broken.toml:2:7: error: output.fps") != std::string::npos);
+    CHECK_CONTAINS(broken.err, "broken.toml:2:7: error: output.fps");
     std::string many;
     for (int i = 0; i < 17; ++i) many += "[[object]]\nname = \"o" + std::to_string(i) + "\"\nmesh = \"cube\"\n";
     writeFile(dir / "many.toml", many);
     const auto tooMany = runVersor("plot " + (dir / "many.toml").string() + " -o " + (dir / "p.png").string());
     CHECK(tooMany.status == 2);
-    CHECK(tooMany.err.find("17 objects to plot; one PNG holds at most 16: choose some with --objects") != std::string::npos);
+    CHECK_CONTAINS(tooMany.err, "17 objects to plot; one PNG holds at most 16: choose some with --objects");
     CHECK(listing(dir) == std::vector<std::string>{"broken.toml", "many.toml", "scene.toml"});
     CHECK(runVersor("plot " + (dir / "many.toml").string() + " -o " + (dir / "p.svg").string()).status == 0);  // an SVG holds 64
 }
@@ -279,8 +280,8 @@ TEST_CASE("plot: a PNG shows the SVG's layout, and a missing font is an error na
     const auto noFont = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "other.png").string(),
                                   "VERSOR_FONT=" + (dir / "no-such-font.ttf").string());
     CHECK(noFont.status == 3);
-    CHECK(noFont.err.find("no-such-font.ttf") != std::string::npos);
-    CHECK(noFont.err.find("fonts-dejavu-core") != std::string::npos);
+    CHECK_CONTAINS(noFont.err, "no-such-font.ttf");
+    CHECK_CONTAINS(noFont.err, "fonts-dejavu-core");
     CHECK_FALSE(fs::exists(dir / "other.png"));
 }
 
@@ -291,7 +292,7 @@ TEST_CASE("plot: a glTF asset's rotation channel is plotted with its keys and in
     REQUIRE(r.status == 0);
     const std::string svg = bytesOf(dir / "plot.svg");
     const auto elements = readSvg(svg);
-    CHECK(svg.find("2 keys from glTF animations[0].channels[0], linear") != std::string::npos);
+    CHECK_CONTAINS(svg, "2 keys from glTF animations[0].channels[0], linear");
     const auto keys = select(elements, "base", "key");
     REQUIRE(keys.size() == 6);  // two keys in three panels
     CHECK(keys[0]["data-time"] == "0");
@@ -325,7 +326,7 @@ TEST_CASE("plot: --object takes a name with commas whole, and mixes with --objec
     // In a comma list the same name is two names, " left" among them, which the scene has not.
     const auto split = runVersor("plot " + (dir / "scene.toml").string() + " -o " + (dir / "p.svg").string() + " --objects 'arm, left'");
     CHECK(split.status == 2);
-    CHECK(split.err.find("no object named \" left\"") != std::string::npos);
+    CHECK_CONTAINS(split.err, "no object named \" left\"");
 }
 
 namespace {
@@ -418,7 +419,7 @@ TEST_CASE("plot: --time A-B and --frames plot a window: its frames only, its own
         const Plot p = plotLog("window-bad", bad);
         CHECK(p.result.status == 2);
         CHECK(p.svg.empty());  // no plot written
-        CHECK(p.result.err.find(bad.substr(0, bad.find(' '))) != std::string::npos);
+        CHECK_CONTAINS(p.result.err, bad.substr(0, bad.find(' ')));
     }
 }
 

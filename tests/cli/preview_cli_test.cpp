@@ -17,6 +17,7 @@
 
 #include "run_command.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::test;
 namespace fs = std::filesystem;
@@ -243,8 +244,8 @@ TEST_CASE("a strided preview plays at the stride's rate and says so, and uneven 
     CHECK(mp4.frames.size() == 25);
     CHECK(mp4.fps == doctest::Approx(fps / 2));
     CHECK(double(mp4.frames.size()) / mp4.fps == doctest::Approx(50.0 / fps));  // 25 frames of 2/24 s: the clip's 2 s and 1/24
-    CHECK(strided.out.find("preview " + (dir / "p.mp4").string() + ": 12 fps (the scene's 24 fps over frames 2 apart)") !=
-          std::string::npos);
+    CHECK_CONTAINS(strided.out,
+                   "preview " + (dir / "p.mp4").string() + ": 12 fps (the scene's 24 fps over frames 2 apart)");
 
     // A stride of 3 in WebP: frame k starts at round(1000 k / 8) ms, so each lasts 125 ms.
     const auto third = runVersor(base + " --frames 0-12:3 --preview " + (dir / "p.webp").string() + " -q");
@@ -257,7 +258,7 @@ TEST_CASE("a strided preview plays at the stride's rate and says so, and uneven 
     const Animation u = readWebp(dir / "u.webp");
     CHECK(u.frames.size() == 3);
     CHECK(u.fps == doctest::Approx(fps).epsilon(0.03));  // 42 ms, whole milliseconds
-    CHECK(uneven.out.find("not evenly spaced") != std::string::npos);
+    CHECK_CONTAINS(uneven.out, "not evenly spaced");
 }
 
 TEST_CASE("a resumed render's preview has every frame, the kept ones read back from their files") {
@@ -279,12 +280,12 @@ TEST_CASE("a preview name nothing can write is refused before any frame, naming 
                                  " --preview " + (dir / name).string());
         CAPTURE(name);
         CHECK(r.status == 2);
-        CHECK(r.err.find("--preview: expected a file name ending in .gif, .webp, .apng, .mp4 or .webm") != std::string::npos);
+        CHECK_CONTAINS(r.err, "--preview: expected a file name ending in .gif, .webp, .apng, .mp4 or .webm");
     }
     const auto r = runVersor("render " + (dir / "s.toml").string() + " -o " + (dir / "frames").string() +
                              " --preview " + (dir / "no-such-folder" / "p.gif").string());
     CHECK(r.status == 2);
-    CHECK(r.err.find("does not exist") != std::string::npos);
+    CHECK_CONTAINS(r.err, "does not exist");
     CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
 }
 
@@ -296,7 +297,7 @@ TEST_CASE("a missing ffmpeg is a clear error naming the Debian package, before a
                                 " --preview " + (dir / "p.mp4").string();
     const auto r = runVersor(command, "PATH=" + (dir / "empty-path").string());
     CHECK(r.status == 3);
-    CHECK(r.err.find("install the Debian package ffmpeg") != std::string::npos);
+    CHECK_CONTAINS(r.err, "install the Debian package ffmpeg");
     CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
     CHECK_FALSE(fs::exists(dir / "p.mp4"));
     // An ffmpeg without the encoder: a program that lists none.
@@ -304,7 +305,7 @@ TEST_CASE("a missing ffmpeg is a clear error naming the Debian package, before a
     fs::permissions(dir / "fake-ffmpeg", fs::perms::owner_all);
     const auto without = runVersor(command, "VERSOR_FFMPEG=" + (dir / "fake-ffmpeg").string());
     CHECK(without.status == 3);
-    CHECK(without.err.find("has no libx264 encoder") != std::string::npos);
+    CHECK_CONTAINS(without.err, "has no libx264 encoder");
 }
 
 TEST_CASE("a failing encoder leaves no preview and the frames already written whole") {
@@ -316,7 +317,7 @@ TEST_CASE("a failing encoder leaves no preview and the frames already written wh
     const auto r = runVersor("render " + (dir / "s.toml").string() + " -o " + (dir / "frames").string() + " --preview " +
                              (dir / "p.mp4").string(), "VERSOR_FFMPEG=" + (dir / "dying-ffmpeg").string());
     CHECK(r.status == 3);
-    CHECK(r.err.find("ffmpeg") != std::string::npos);
+    CHECK_CONTAINS(r.err, "ffmpeg");
     CHECK_FALSE(fs::exists(dir / "p.mp4"));
     CHECK(listing(dir) == std::vector<std::string>{"dying-ffmpeg", "frames", "s.toml"});  // no temporary file
     for (const auto& name : listing(dir / "frames")) {
@@ -332,7 +333,7 @@ TEST_CASE("a preview named as one of the render's frames is refused before any f
     const auto r = runVersor("render " + (dir / "s.toml").string() + " -o " + (dir / "out").string() + " --pattern f_####.gif --preview " +
                              (dir / "out" / "." / "f_0002.gif").string());
     CHECK(r.status == 2);
-    CHECK(r.err.find("is the name of frame 2 in the output folder (--pattern f_####.gif)") != std::string::npos);
+    CHECK_CONTAINS(r.err, "is the name of frame 2 in the output folder (--pattern f_####.gif)");
     CHECK(listing(dir / "out").empty());
     // Another frame's name in another folder is no clash.
     const auto elsewhere = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() +
@@ -347,7 +348,7 @@ TEST_CASE("a shard without frames writes no preview, and says so") {
     const auto r = runVersor("render " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() + " --shard 5/8 --preview " +
                              (dir / "p.gif").string());
     CHECK(r.status == 0);
-    CHECK(r.err.find("this render has no frames (an empty shard), so no preview is written") != std::string::npos);
+    CHECK_CONTAINS(r.err, "this render has no frames (an empty shard), so no preview is written");
     CHECK_FALSE(fs::exists(dir / "p.gif"));
 }
 
@@ -367,7 +368,7 @@ TEST_CASE("an encoder that exits 0 having written nothing leaves no preview") {
                                      (dir / "p.mp4").string(),
                                  "VERSOR_FFMPEG=" + (dir / program).string());
         CHECK(r.status == 3);
-        CHECK(r.err.find("ffmpeg exited 0 but") != std::string::npos);
+        CHECK_CONTAINS(r.err, "ffmpeg exited 0 but");
         CHECK_FALSE(fs::exists(dir / "p.mp4"));
     }
     CHECK(listing(dir) == std::vector<std::string>{"frames", "lazy-ffmpeg", "s.toml", "text-ffmpeg"});  // no temporary file
@@ -383,7 +384,7 @@ TEST_CASE("a stalled encoder is stopped: after the bound it is exit 3, on SIGTER
                                (dir / "p.mp4").string();
     const auto timed = runVersor(render, "VERSOR_FFMPEG=" + (dir / "stuck-ffmpeg").string() + " VERSOR_ENCODER_TIMEOUT=1");
     CHECK(timed.status == 3);
-    CHECK(timed.err.find("ffmpeg took no frame data for 1 s and was stopped") != std::string::npos);
+    CHECK_CONTAINS(timed.err, "ffmpeg took no frame data for 1 s and was stopped");
     CHECK_FALSE(fs::exists(dir / "p.mp4"));
     // SIGTERM while versor waits on the encoder (the default bound is a minute): versor ends within seconds, exit 130.
     const std::string script = "VERSOR_FFMPEG=" + (dir / "stuck-ffmpeg").string() + " " + VERSOR_BINARY + " " + render +
@@ -396,7 +397,7 @@ TEST_CASE("a stalled encoder is stopped: after the bound it is exit 3, on SIGTER
         pclose(pipe);
     }
     CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(30));
-    CHECK(out.find("status=130") != std::string::npos);
+    CHECK_CONTAINS(out, "status=130");
     CHECK_FALSE(fs::exists(dir / "p.mp4"));
-    for (const auto& name : listing(dir)) CHECK(name.find(".tmp") == std::string::npos);
+    for (const auto& name : listing(dir)) CHECK_NOT_CONTAINS(name, ".tmp");
 }

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "run_command.hpp"
+#include "text_checks.hpp"
 
 using versor::test::bytesOf;
 using versor::test::runVersor;
@@ -23,7 +24,7 @@ TEST_CASE("render writes the frames and a summary, exit 0") {
     const auto r = runVersor("render " + kScenes + "/essay-rotation.toml -o " + dir.string() + " --frames 0-3 --size 64x48");
     CHECK(r.status == 0);
     CHECK(r.out.find("versor render: 4 frames in") == 0);
-    CHECK(r.out.find(dir.string()) != std::string::npos);
+    CHECK_CONTAINS(r.out, dir.string());
     for (const char* n : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"}) CHECK(fs::exists(dir / n));
     CHECK_FALSE(fs::exists(dir / "frame_0004.png"));
 }
@@ -45,7 +46,7 @@ TEST_CASE("an output folder that cannot be made is a failure of the system, exit
     versor::test::writeFile(dir / "a-file", "not a folder");
     const auto r = runVersor("render --demo --frame 0 -o " + (dir / "a-file" / "frames").string());
     CHECK(r.status == 3);
-    CHECK(r.err.find("versor render: error: cannot create the output folder") != std::string::npos);
+    CHECK_CONTAINS(r.err, "versor render: error: cannot create the output folder");
 }
 
 TEST_CASE("an impossible size is bad input, exit 2") {
@@ -53,15 +54,15 @@ TEST_CASE("an impossible size is bad input, exit 2") {
         const auto r = runVersor(std::string("render --demo --frame 0 -o ") + scratchDirectory("render-size").string() + " --size " + size);
         CAPTURE(size);
         CHECK(r.status == 2);
-        CHECK(r.err.find("--size: expected WIDTHxHEIGHT") != std::string::npos);
+        CHECK_CONTAINS(r.err, "--size: expected WIDTHxHEIGHT");
     }
 }
 
 TEST_CASE("more samples than llvmpipe offers is bad input, exit 2, and says so") {
     const auto r = runVersor("render --demo --frame 0 --samples 16 -o " + scratchDirectory("render-samples").string());
     CHECK(r.status == 2);
-    CHECK(r.err.find("16 samples asked for, but this OpenGL") != std::string::npos);
-    CHECK(r.err.find("offers at most") != std::string::npos);
+    CHECK_CONTAINS(r.err, "16 samples asked for, but this OpenGL");
+    CHECK_CONTAINS(r.err, "offers at most");
 }
 
 TEST_CASE("frames outside the scene and scene errors are bad input, exit 2") {
@@ -70,7 +71,7 @@ TEST_CASE("frames outside the scene and scene errors are bad input, exit 2") {
     versor::test::writeFile(dir / "bad.toml", "[output]\nsize = [0, 0]\n");
     const auto r = runVersor("render " + (dir / "bad.toml").string() + " -o " + dir.string());
     CHECK(r.status == 2);
-    CHECK(r.err.find("bad.toml:2:8: error: output.size") != std::string::npos);
+    CHECK_CONTAINS(r.err, "bad.toml:2:8: error: output.size");
     CHECK(runVersor("render -o " + dir.string()).status == 2);  // neither a scene nor --demo
     CHECK(runVersor("render --demo --pattern frame.png -o " + dir.string()).status == 2);
 }
@@ -115,16 +116,16 @@ TEST_CASE("diff: exit 0 for a match, 1 for a difference, 2 for a missing file") 
     const std::string a = (dir / "frame_0000.png").string(), b = (dir / "frame_0001.png").string();
     const auto same = runVersor("diff " + a + " " + a);
     CHECK(same.status == 0);
-    CHECK(same.out.find(": exact") != std::string::npos);
+    CHECK_CONTAINS(same.out, ": exact");
     const auto different = runVersor("diff " + a + " " + b + " -o " + (dir / "d.png").string());
     CHECK(different.status == 1);
-    CHECK(different.out.find("FAIL: ") != std::string::npos);
-    CHECK(different.out.find("max error ") != std::string::npos);
+    CHECK_CONTAINS(different.out, "FAIL: ");
+    CHECK_CONTAINS(different.out, "max error ");
     CHECK(fs::exists(dir / "d.png"));
     CHECK(runVersor("diff " + a + " " + b + " --fail-percent 100 --hard-fail 1 --mean-fail 1").status == 0);
     const auto missing = runVersor("diff " + a + " " + (dir / "nope.png").string());
     CHECK(missing.status == 2);
-    CHECK(missing.err.find("no such file") != std::string::npos);
+    CHECK_CONTAINS(missing.err, "no such file");
 }
 
 TEST_CASE("diff: tolerances that are not finite numbers in range are bad input, for check too") {
@@ -154,10 +155,10 @@ TEST_CASE("diff -o: a format nobody writes or a folder that does not exist is ba
     CHECK(xyz.out.empty());  // refused before any comparison
     const auto folder = runVersor("diff " + pair + " -o " + (dir / "no-such" / "d.png").string());
     CHECK(folder.status == 2);
-    CHECK(folder.err.find("the folder " + (dir / "no-such").string() + " does not exist") != std::string::npos);
+    CHECK_CONTAINS(folder.err, "the folder " + (dir / "no-such").string() + " does not exist");
     const auto bare = runVersor("diff " + pair + " -o " + (dir / "d").string());
     CHECK(bare.status == 2);
-    CHECK(bare.err.find("has no file extension") != std::string::npos);
+    CHECK_CONTAINS(bare.err, "has no file extension");
     // A symlink at -o is replaced by the difference image; what it points to is left alone.
     versor::test::writeFile(dir / "victim", "not versor's to write");
     fs::create_symlink(dir / "victim", dir / "d.png");
@@ -172,7 +173,7 @@ TEST_CASE("check: makes goldens, passes against them, fails with a report when t
     const std::string scene = kScenes + "/essay-rotation.toml";
     const auto made = runVersor("check " + scene + " --golden " + (dir / "golden").string() + " --update missing");
     CHECK(made.status == 0);
-    CHECK(made.out.find("wrote ") != std::string::npos);
+    CHECK_CONTAINS(made.out, "wrote ");
     CHECK(runVersor("check " + scene + " --golden " + (dir / "golden").string()).status == 0);
     std::ifstream in(scene);
     std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -181,22 +182,22 @@ TEST_CASE("check: makes goldens, passes against them, fails with a report when t
     const auto moved = runVersor("check " + (dir / "moved.toml").string() + " --golden " + (dir / "golden").string() +
                                  " --report " + (dir / "report").string());
     CHECK(moved.status == 1);
-    CHECK(moved.out.find("frame 0: exact") != std::string::npos);
-    CHECK(moved.out.find("frame 60: FAIL") != std::string::npos);
-    CHECK(moved.out.find("note: the goldens were made in this same environment") != std::string::npos);
+    CHECK_CONTAINS(moved.out, "frame 0: exact");
+    CHECK_CONTAINS(moved.out, "frame 60: FAIL");
+    CHECK_CONTAINS(moved.out, "note: the goldens were made in this same environment");
     CHECK(fs::exists(dir / "report" / "index.html"));
     CHECK(fs::exists(dir / "report" / "junit.xml"));
     // No golden folder: every frame fails as having no golden (exit 1), never a silent pass.
     const auto none = runVersor("check " + scene + " --golden " + (dir / "no-such").string());
     CHECK(none.status == 1);
-    CHECK(none.out.find("frame 0: no golden") != std::string::npos);
+    CHECK_CONTAINS(none.out, "frame 0: no golden");
 }
 
 TEST_CASE("--timings prints the time of each stage and of the first frame") {
     const auto dir = scratchDirectory("render-timings");
     const auto r = runVersor("render --demo --frames 0-2 --size 64x48 -q --timings -o " + dir.string());
     CHECK(r.status == 0);
-    CHECK(r.out.find("stage timings, milliseconds a frame") != std::string::npos);
-    CHECK(r.out.find("encode and write ") != std::string::npos);
-    CHECK(r.out.find("first frame on disk ") != std::string::npos);
+    CHECK_CONTAINS(r.out, "stage timings, milliseconds a frame");
+    CHECK_CONTAINS(r.out, "encode and write ");
+    CHECK_CONTAINS(r.out, "first frame on disk ");
 }

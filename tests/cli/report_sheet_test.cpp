@@ -6,6 +6,7 @@
 
 #include "run_command.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::test;
 namespace fs = std::filesystem;
@@ -27,7 +28,7 @@ TEST_CASE("check: a failing scene's report opens with a contact sheet of the che
     const auto r = runVersor("check " + kHierarchy + " --golden " + failingGoldens(dir).string() + " --report " +
                              (dir / "report").string());
     CHECK(r.status == 1);
-    CHECK(r.out.find("frame 20: FAIL") != std::string::npos);
+    CHECK_CONTAINS(r.out, "frame 20: FAIL");
     REQUIRE(fs::exists(dir / "report" / "sheet.png"));
     auto in = OIIO::ImageInput::open((dir / "report" / "sheet.png").string());
     REQUIRE(in);
@@ -42,7 +43,7 @@ TEST_CASE("check: a failing scene's report opens with a contact sheet of the che
     const auto ok = runVersor("check " + kHierarchy + " --golden " + kGoldens + "/hierarchy --report " + (passing / "report").string());
     CHECK(ok.status == 0);
     CHECK_FALSE(fs::exists(passing / "report" / "sheet.png"));
-    CHECK(bytesOf(passing / "report" / "index.html").find("class=\"sheet\"") == std::string::npos);
+    CHECK_NOT_CONTAINS(bytesOf(passing / "report" / "index.html"), "class=\"sheet\"");
 }
 
 TEST_CASE("check: without the font the report has no sheet, says why, and the check's result stands") {
@@ -51,8 +52,8 @@ TEST_CASE("check: without the font the report has no sheet, says why, and the ch
                                  (dir / "report").string(),
                              "VERSOR_FONT=" + (dir / "missing.ttf").string());
     CHECK(r.status == 1);
-    CHECK(r.err.find("no contact sheet in the report") != std::string::npos);
-    CHECK(r.err.find("fonts-dejavu-core") != std::string::npos);
+    CHECK_CONTAINS(r.err, "no contact sheet in the report");
+    CHECK_CONTAINS(r.err, "fonts-dejavu-core");
     CHECK(fs::exists(dir / "report" / "index.html"));
     CHECK_FALSE(fs::exists(dir / "report" / "sheet.png"));
 }

@@ -14,7 +14,7 @@ using versor::test::writeFile;
 namespace fs = std::filesystem;
 
 namespace {
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using versor::test::contains;  // prints the text when a check on it fails
 
 std::string sceneText(const std::string& color) {
     return "[output]\nsize = [64, 48]\nfps = 10\nframes = 4\nsamples = 1\n"

@@ -26,7 +26,7 @@ std::vector<std::string> framesIn(const fs::path& dir) {
     return names;
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using versor::test::contains;  // prints the text when a check on it fails
 }  // namespace
 
 TEST_CASE("shards of a render into one folder make the frames of a one-process render, byte for byte") {

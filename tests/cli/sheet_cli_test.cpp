@@ -12,6 +12,7 @@
 
 #include "run_command.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::test;
 namespace fs = std::filesystem;
@@ -94,7 +95,7 @@ TEST_CASE("sheet of a folder: one tile a frame, where the layout puts it, with t
     REQUIRE(fs::exists(dir / "frames" / "preview.webp"));
     const auto r = runVersor("sheet " + (dir / "frames").string() + " -o " + (dir / "sheet.png").string() + " --grid 4x3");
     REQUIRE(r.status == 0);
-    CHECK(r.out.find("10 frames, 4x3, tiles 64x48") != std::string::npos);
+    CHECK_CONTAINS(r.out, "10 frames, 4x3, tiles 64x48");
     const Picture sheet = readPicture(dir / "sheet.png");
     auto l = layoutOf(sheet);
     CHECK(l["tiles"] == 10);
@@ -173,30 +174,30 @@ TEST_CASE("sheet: a bad grid, output, folder or font is refused and no sheet is 
         CAPTURE(grid);
         const auto r = runVersor("sheet " + scene + out + " --grid " + grid);
         CHECK(r.status == 2);
-        CHECK(r.err.find("--grid: expected COLUMNSxROWS with each 1 to 64") != std::string::npos);
+        CHECK_CONTAINS(r.err, "--grid: expected COLUMNSxROWS with each 1 to 64");
     }
     const auto jpeg = runVersor("sheet " + scene + " -o " + (dir / "s.jpg").string());
     CHECK(jpeg.status == 2);
-    CHECK(jpeg.err.find("expected a file name ending in .png") != std::string::npos);
+    CHECK_CONTAINS(jpeg.err, "expected a file name ending in .png");
     fs::create_directories(dir / "empty");
     const auto empty = runVersor("sheet " + (dir / "empty").string() + out);
     CHECK(empty.status == 2);
-    CHECK(empty.err.find("no image files") != std::string::npos);
+    CHECK_CONTAINS(empty.err, "no image files");
     REQUIRE(runVersor("render " + scene + " --frames 0-1 -o " + (dir / "mixed").string()).status == 0);
     REQUIRE(runVersor("render " + scene + " --frames 2 --size 32x24 -o " + (dir / "mixed").string()).status == 0);
     const auto mixed = runVersor("sheet " + (dir / "mixed").string() + out);
     CHECK(mixed.status == 2);
-    CHECK(mixed.err.find("frame_0002.png is 32x24, but the first frame on the sheet is 64x48") != std::string::npos);
+    CHECK_CONTAINS(mixed.err, "frame_0002.png is 32x24, but the first frame on the sheet is 64x48");
     const auto range = runVersor("sheet " + scene + out + " --frames 5-20");
     CHECK(range.status == 2);
-    CHECK(range.err.find("--frames") != std::string::npos);
+    CHECK_CONTAINS(range.err, "--frames");
     const auto font = runVersor("sheet " + scene + out, "VERSOR_FONT=" + (dir / "gone.ttf").string());
     CHECK(font.status == 3);
-    CHECK(font.err.find("gone.ttf") != std::string::npos);
-    CHECK(font.err.find("fonts-dejavu-core") != std::string::npos);
+    CHECK_CONTAINS(font.err, "gone.ttf");
+    CHECK_CONTAINS(font.err, "fonts-dejavu-core");
     const auto backend = runVersor("sheet " + scene + out + " --backend vulkan");
     CHECK(backend.status == 2);
-    CHECK(backend.err.find("unknown backend \"vulkan\"; expected auto, egl, egl-device or osmesa") != std::string::npos);
+    CHECK_CONTAINS(backend.err, "unknown backend \"vulkan\"; expected auto, egl, egl-device or osmesa");
     CHECK_FALSE(fs::exists(dir / "s.png"));
     CHECK_FALSE(fs::exists(dir / "s.jpg"));
 }

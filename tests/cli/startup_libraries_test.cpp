@@ -8,6 +8,7 @@
 #include <set>
 
 #include "run_command.hpp"
+#include "text_checks.hpp"
 
 namespace fs = std::filesystem;
 using versor::test::runVersor;
@@ -105,8 +106,8 @@ TEST_CASE("without its image plugin versor still validates, and render fails wit
     CHECK(r.status == 3);
     const std::string expected = (binary.parent_path() / fs::relative(VERSOR_IMAGE_PLUGIN, fs::path(VERSOR_BINARY).parent_path()))
                                      .lexically_normal().string();
-    CHECK(r.err.find("the image library plugin " + expected + " is missing") != std::string::npos);
-    CHECK(r.err.find("Debian package versor") != std::string::npos);
+    CHECK_CONTAINS(r.err, "the image library plugin " + expected + " is missing");
+    CHECK_CONTAINS(r.err, "Debian package versor");
     CHECK_FALSE(fs::exists(root / "frames" / "frame_0000.png"));
 }
 
@@ -117,7 +118,7 @@ TEST_CASE("a damaged image plugin is exit 3 with the loader's reason and the fil
     const auto r = runCopy(binary, std::string("diff ") + VERSOR_GOLDEN_DIR + "/demo/frame_0000.png " + VERSOR_GOLDEN_DIR +
                                        "/demo/frame_0000.png");
     CHECK(r.status == 3);
-    CHECK(r.err.find("cannot load the image library plugin " + root.string()) != std::string::npos);
-    CHECK(r.err.find("versor-imaging.so") != std::string::npos);
-    CHECK(r.err.find("libopenimageio") != std::string::npos);  // the Debian package
+    CHECK_CONTAINS(r.err, "cannot load the image library plugin " + root.string());
+    CHECK_CONTAINS(r.err, "versor-imaging.so");
+    CHECK_CONTAINS(r.err, "libopenimageio");  // the Debian package
 }

@@ -7,6 +7,7 @@
 
 #include "run_command.hpp"
 #include "usable_cores.hpp"
+#include "text_checks.hpp"
 
 using versor::cli::CoreLimits;
 using versor::cli::quotaFromCfs;
@@ -85,5 +86,5 @@ TEST_CASE("cores: under taskset to one CPU, render defaults to one encoder threa
     // runVersor puts its second argument before the command: here, taskset.
     const auto r = runVersor("render --demo --frame 0 --size 32x24 --timings -o " + dir.string(), "taskset -c 0");
     REQUIRE(r.status == 0);
-    CHECK(r.out.find("GL contexts 1, frames drawn by each: 1; encoder threads 1\n") != std::string::npos);
+    CHECK_CONTAINS(r.out, "GL contexts 1, frames drawn by each: 1; encoder threads 1\n");
 }

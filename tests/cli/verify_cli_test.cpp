@@ -16,7 +16,7 @@ using versor::test::writeFile;
 namespace fs = std::filesystem;
 
 namespace {
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using versor::test::contains;  // prints the text when a check on it fails
 
 std::string sceneText(const std::string& color, int frames = 12) {
     return "[output]\nsize = [32, 24]\nfps = 10\nframes = " + std::to_string(frames) + "\nsamples = 1\n"

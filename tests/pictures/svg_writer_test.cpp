@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "versor/pictures/svg.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::pictures;
 
@@ -20,10 +21,10 @@ TEST_CASE("toSvg writes shapes in order with two decimals, and closes groups lef
     d.add(Polyline{{{0, 0}, {1.005, 2.5}, {3, -0.001}}, {1, 2, 3}, 1.5, "series w", {}});
     d.add(Text{{1, 2}, "a<b", 12, {}, Anchor::Middle, "label"});
     const std::string svg = toSvg(d);
-    CHECK(svg.find("<title>t&amp;t</title>") != std::string::npos);
-    CHECK(svg.find("<g class=\"object\" data-name=\"&lt;x&gt;\">") != std::string::npos);
-    CHECK(svg.find("points=\"0.00,0.00 1.00,2.50 3.00,0.00\"") != std::string::npos);  // no "-0.00"
-    CHECK(svg.find("text-anchor=\"middle\">a&lt;b</text>") != std::string::npos);
-    CHECK(svg.find("</g>\n</svg>\n") != std::string::npos);
-    CHECK(svg.find("width=\"10\" height=\"20\" viewBox=\"0 0 10 20\"") != std::string::npos);
+    CHECK_CONTAINS(svg, "<title>t&amp;t</title>");
+    CHECK_CONTAINS(svg, "<g class=\"object\" data-name=\"&lt;x&gt;\">");
+    CHECK_CONTAINS(svg, "points=\"0.00,0.00 1.00,2.50 3.00,0.00\"");  // no "-0.00"
+    CHECK_CONTAINS(svg, "text-anchor=\"middle\">a&lt;b</text>");
+    CHECK_CONTAINS(svg, "</g>\n</svg>\n");
+    CHECK_CONTAINS(svg, "width=\"10\" height=\"20\" viewBox=\"0 0 10 20\"");
 }

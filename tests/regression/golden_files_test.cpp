@@ -17,6 +17,7 @@
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/render/render_error.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 using namespace versor::regression;
@@ -98,7 +99,7 @@ TEST_CASE("--update changed replaces a golden that is a symlink, and leaves what
     const CheckOutcome checked = runCheck(test::parseScene(cubeScene(60)), checkRequest(golden));
     REQUIRE(checked.frames.size() == 4);
     CHECK(checked.frames[1].comparison.verdict == Verdict::Unreadable);  // read only as the file itself
-    CHECK(checked.frames[1].comparison.message.find("is a symlink") != std::string::npos);
+    CHECK_CONTAINS(checked.frames[1].comparison.message, "is a symlink");
 
     const CheckOutcome changed = runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Changed));
     CHECK(changed.written == std::vector<std::string>{(golden / "frame_0001.png").string()});
@@ -152,9 +153,9 @@ TEST_CASE("the report replaces symlinks planted at its file names and embeds no 
     CHECK(fs::is_regular_file(fs::symlink_status(report / "index.html")));
     CHECK(fs::is_regular_file(fs::symlink_status(report / "junit.xml")));
     const std::string html = bytesOf(report / "index.html");
-    CHECK(html.find("<section id=\"frame-2\" class=\"fail\">") != std::string::npos);
-    CHECK(html.find(base64Middle(bytesOf(outside))) == std::string::npos);  // the file outside is not in the page
-    CHECK(html.find(base64Middle(bytesOf(golden / "frame_0001.png"))) != std::string::npos);
+    CHECK_CONTAINS(html, "<section id=\"frame-2\" class=\"fail\">");
+    CHECK_NOT_CONTAINS(html, base64Middle(bytesOf(outside)));  // the file outside is not in the page
+    CHECK_CONTAINS(html, base64Middle(bytesOf(golden / "frame_0001.png")));
 }
 
 TEST_CASE("transparent images compare as they look over black: exact only for the same stored pixels") {
@@ -199,7 +200,7 @@ TEST_CASE("metadata from a golden reaches the terminal, the HTML and the JUnit X
     image.specmod().attribute("versor:gl_version", hostile);
     image.specmod().attribute("Software", std::string(5000, 'v') + "\x1b[0m");
     REQUIRE(image.write((golden / "frame_0001.png").string()));
-    REQUIRE(environmentOf((golden / "frame_0001.png").string()).glVersion.find("\\x1b]0;owned") != std::string::npos);
+    REQUIRE_CONTAINS(environmentOf((golden / "frame_0001.png").string()).glVersion, "\\x1b]0;owned");
 
     auto request = checkRequest(golden);
     request.reportDirectory = report.string();
@@ -210,8 +211,8 @@ TEST_CASE("metadata from a golden reaches the terminal, the HTML and the JUnit X
     std::size_t bad = 0;
     CHECK_FALSE(hasControlBytes(*note));  // what versor check prints on the terminal
     CHECK_MESSAGE(isXmlText(*note, bad), "at byte " << bad);
-    CHECK(note->find("\\x1b[2J\\x01\\x02 \\xff\\xfe \\xc2\\x9b31m \\xef\\xbf\\xbe") != std::string::npos);
-    CHECK(note->find("\xe2\x9c\x93") != std::string::npos);
+    CHECK_CONTAINS(*note, "\\x1b[2J\\x01\\x02 \\xff\\xfe \\xc2\\x9b31m \\xef\\xbf\\xbe");
+    CHECK_CONTAINS(*note, "\xe2\x9c\x93");
     CHECK(note->size() < 1000);  // and not 5000 bytes of it
     REQUIRE_FALSE(writeReports(report.string(), "cube \x01\xff<b>", outcome, request.tolerances));
 
@@ -220,11 +221,11 @@ TEST_CASE("metadata from a golden reaches the terminal, the HTML and the JUnit X
         const std::string text = bytesOf(report / name);
         CHECK_MESSAGE(isXmlText(text, bad), "at byte " << bad << ": " << text.substr(bad > 20 ? bad - 20 : 0, 60));
         CHECK_FALSE(hasControlBytes(text));
-        CHECK(text.find("<script>alert") == std::string::npos);
-        CHECK(text.find("&lt;/failure&gt;&lt;script&gt;") != std::string::npos);
-        CHECK(text.find("\xe2\x9c\x93") != std::string::npos);  // valid UTF-8 stays as it was
-        CHECK(text.find("cube \\x01\\xff&lt;b&gt;") != std::string::npos);
+        CHECK_NOT_CONTAINS(text, "<script>alert");
+        CHECK_CONTAINS(text, "&lt;/failure&gt;&lt;script&gt;");
+        CHECK_CONTAINS(text, "\xe2\x9c\x93");  // valid UTF-8 stays as it was
+        CHECK_CONTAINS(text, "cube \\x01\\xff&lt;b&gt;");
     }
     const std::string junit = bytesOf(report / "junit.xml");
-    CHECK(junit.find("<testsuite name=\"cube \\x01\\xff&lt;b&gt;\" tests=\"4\" failures=\"1\">") != std::string::npos);
+    CHECK_CONTAINS(junit, "<testsuite name=\"cube \\x01\\xff&lt;b&gt;\" tests=\"4\" failures=\"1\">");
 }

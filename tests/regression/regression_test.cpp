@@ -17,6 +17,7 @@
 #include "versor/regression/report.hpp"
 #include "versor/render/render_error.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 using namespace versor::regression;
@@ -114,9 +115,9 @@ TEST_CASE("each tolerance can fail on its own") {
     const Comparison percent = compareFiles(base, some, defaults);
     CHECK(percent.verdict == Verdict::Fail);
     CHECK(percent.differing == 41);
-    CHECK(percent.message.find("of pixels differ by more than") != std::string::npos);
-    CHECK(percent.message.find("hard limit") == std::string::npos);
-    CHECK(percent.message.find("mean error") == std::string::npos);
+    CHECK_CONTAINS(percent.message, "of pixels differ by more than");
+    CHECK_NOT_CONTAINS(percent.message, "hard limit");
+    CHECK_NOT_CONTAINS(percent.message, "mean error");
     // A looser `fail` stops counting them: the same pair passes.
     Tolerances looseFail = defaults;
     looseFail.fail = 0.06;
@@ -130,8 +131,8 @@ TEST_CASE("each tolerance can fail on its own") {
     const auto one = writeImage(dir / "one.png", shiftPixels(1, 0.5f));
     const Comparison hard = compareFiles(base, one, defaults);
     CHECK(hard.verdict == Verdict::Fail);
-    CHECK(hard.message.find("above the hard limit 0.25") != std::string::npos);
-    CHECK(hard.message.find("of pixels differ") == std::string::npos);
+    CHECK_CONTAINS(hard.message, "above the hard limit 0.25");
+    CHECK_NOT_CONTAINS(hard.message, "of pixels differ");
     CHECK(hard.maxX == 0);
     CHECK(hard.maxY == 0);
 
@@ -190,7 +191,7 @@ TEST_CASE("different sizes or channel counts are a failure with their own messag
     CHECK_FALSE(size.passed());
     const Comparison channels = compareFiles(base, writeImage(dir / "rgba.png", nothing, 64, 4), {});
     CHECK(channels.verdict == Verdict::Mismatch);
-    CHECK(channels.message.find("against 64x64 with 4") != std::string::npos);
+    CHECK_CONTAINS(channels.message, "against 64x64 with 4");
     const Comparison missing = compareFiles(base, (dir / "nope.png").string(), {});
     CHECK(missing.verdict == Verdict::Unreadable);
     CHECK(missing.message.find("cannot read") == 0);
@@ -273,7 +274,7 @@ TEST_CASE("a golden rendered with a rotation off by one degree fails, and the sa
     }
     // Same environment: the note says the scene changed, not the renderer.
     REQUIRE(moved.environmentNote());
-    CHECK(moved.environmentNote()->find("this same environment") != std::string::npos);
+    CHECK_CONTAINS(*moved.environmentNote(), "this same environment");
 }
 
 TEST_CASE("update modes: missing writes new goldens only, changed the failing ones, all every frame") {
@@ -311,8 +312,8 @@ TEST_CASE("goldens from another environment are named as such when they fail") {
     const CheckOutcome outcome = runCheck(scene, checkRequest(golden));
     CHECK_FALSE(outcome.frames[1].passed());
     REQUIRE(outcome.environmentNote());
-    CHECK(outcome.environmentNote()->find("another environment") != std::string::npos);
-    CHECK(outcome.environmentNote()->find("Mesa 25.0.0") != std::string::npos);
+    CHECK_CONTAINS(*outcome.environmentNote(), "another environment");
+    CHECK_CONTAINS(*outcome.environmentNote(), "Mesa 25.0.0");
 }
 
 TEST_CASE("the report is one self-contained page with every frame, and JUnit XML for CI") {
@@ -323,35 +324,35 @@ TEST_CASE("the report is one self-contained page with every frame, and JUnit XML
     const CheckOutcome outcome = runCheck(test::parseScene(cubeScene(62)), request);
     REQUIRE_FALSE(writeReports(report.string(), "cube", outcome, request.tolerances));
     const std::string html = text(report / "index.html");
-    CHECK(html.find("<section id=\"frame-0\" class=\"exact\">") != std::string::npos);
-    CHECK(html.find("<section id=\"frame-1\" class=\"fail\">") != std::string::npos);
-    CHECK(html.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);  // PNG signature, embedded
-    CHECK(html.find("src=\"http") == std::string::npos);                       // nothing from the network
-    CHECK(html.find("<script src") == std::string::npos);
-    CHECK(html.find("type=\"range\"") != std::string::npos);                   // the golden/actual slider
-    CHECK(html.find("class=\"fail first\"") != std::string::npos);             // first failure outlined in the strip
+    CHECK_CONTAINS(html, "<section id=\"frame-0\" class=\"exact\">");
+    CHECK_CONTAINS(html, "<section id=\"frame-1\" class=\"fail\">");
+    CHECK_CONTAINS(html, "data:image/png;base64,iVBORw0KGgo");  // PNG signature, embedded
+    CHECK_NOT_CONTAINS(html, "src=\"http");                       // nothing from the network
+    CHECK_NOT_CONTAINS(html, "<script src");
+    CHECK_CONTAINS(html, "type=\"range\"");                   // the golden/actual slider
+    CHECK_CONTAINS(html, "class=\"fail first\"");             // first failure outlined in the strip
     CHECK(fs::exists(report / "diff" / "frame_0001.png"));
     // Every image opens full size in the viewer, which zooms and pans.
-    CHECK(html.find("<div id=\"viewer\" hidden>") != std::string::npos);
-    CHECK(html.find("addEventListener('wheel'") != std::string::npos);
-    CHECK(html.find("pointermove") != std::string::npos);
+    CHECK_CONTAINS(html, "<div id=\"viewer\" hidden>");
+    CHECK_CONTAINS(html, "addEventListener('wheel'");
+    CHECK_CONTAINS(html, "pointermove");
     // The passing frame's images are folded away; the failing frames' are not.
     const std::size_t exactFrame = html.find("<section id=\"frame-0\""), failingFrame = html.find("<section id=\"frame-1\"");
     REQUIRE(failingFrame != std::string::npos);
-    CHECK(html.substr(exactFrame, failingFrame - exactFrame).find("<details class=\"passing-images\">") != std::string::npos);
-    CHECK(html.substr(failingFrame, html.find("</section>", failingFrame) - failingFrame).find("<details") == std::string::npos);
+    CHECK_CONTAINS(html.substr(exactFrame, failingFrame - exactFrame), "<details class=\"passing-images\">");
+    CHECK_NOT_CONTAINS(html.substr(failingFrame, html.find("</section>", failingFrame) - failingFrame), "<details");
     // The legend's scale is the difference image's own: its ends are differenceColour's.
     const auto rgb = [](std::array<float, 3> c) {
         return "rgb(" + std::to_string(std::lround(c[0] * 255)) + "," + std::to_string(std::lround(c[1] * 255)) + "," +
                std::to_string(std::lround(c[2] * 255)) + ")";
     };
-    CHECK(html.find(rgb(differenceColour(1.0 / 255)) + " 0.00%") != std::string::npos);
-    CHECK(html.find(rgb(differenceColour(kDifferenceScaleTop)) + " 100.00%") != std::string::npos);
-    CHECK(html.find("class=\"swatch ignored\"") != std::string::npos);
+    CHECK_CONTAINS(html, rgb(differenceColour(1.0 / 255)) + " 0.00%");
+    CHECK_CONTAINS(html, rgb(differenceColour(kDifferenceScaleTop)) + " 100.00%");
+    CHECK_CONTAINS(html, "class=\"swatch ignored\"");
     const std::string junit = text(report / "junit.xml");
-    CHECK(junit.find("<testsuite name=\"cube\" tests=\"4\" failures=\"3\">") != std::string::npos);
-    CHECK(junit.find("<testcase classname=\"versor.check.cube\" name=\"frame 0 (frame_0000.png)\"/>") != std::string::npos);
-    CHECK(junit.find("<failure message=\"FAIL: ") != std::string::npos);
+    CHECK_CONTAINS(junit, "<testsuite name=\"cube\" tests=\"4\" failures=\"3\">");
+    CHECK_CONTAINS(junit, "<testcase classname=\"versor.check.cube\" name=\"frame 0 (frame_0000.png)\"/>");
+    CHECK_CONTAINS(junit, "<failure message=\"FAIL: ");
 }
 
 namespace {
@@ -385,39 +386,39 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
     suite.push_back(broken);
     REQUIRE_FALSE(writeReports(report.string(), suite));
     const std::string html = text(report / "index.html");
-    CHECK(html.find("<title>versor check: a suite of 4 scenes</title>") != std::string::npos);
-    CHECK(html.find("4 scenes, 2 failing; 6 frames checked, 2 failing.") != std::string::npos);
+    CHECK_CONTAINS(html, "<title>versor check: a suite of 4 scenes</title>");
+    CHECK_CONTAINS(html, "4 scenes, 2 failing; 6 frames checked, 2 failing.");
     // Table rows and scene sections: the scene that was not checked, the failing one, then the passing ones in order.
     const auto row = [&](const std::string& name) { return html.find("\">" + name + "</a></td>"); };
     CHECK(row("delta") < row("beta"));
     CHECK(row("beta") < row("alpha"));
     CHECK(row("alpha") < row("gamma"));
-    CHECK(html.find("<td class=\"num\">3</td><td class=\"num\">2</td><td class=\"num\">0.5</td>") != std::string::npos);
-    CHECK(html.find("not checked: scenes/delta.toml:3:1: error: output.size") != std::string::npos);
+    CHECK_CONTAINS(html, "<td class=\"num\">3</td><td class=\"num\">2</td><td class=\"num\">0.5</td>");
+    CHECK_CONTAINS(html, "not checked: scenes/delta.toml:3:1: error: output.size");
     CHECK(html.find("id=\"scene-3\"") < html.find("id=\"scene-1\""));
     CHECK(html.find("id=\"scene-1\"") < html.find("id=\"scene-0\""));
-    CHECK(html.find("id=\"failures-only\" checked") != std::string::npos);
-    CHECK(html.find("body.failures-only .passing") != std::string::npos);
-    CHECK(html.find("<div class=\"scene passing\" id=\"scene-2\">") != std::string::npos);
-    CHECK(html.find("<section id=\"scene-1-frame-1\" class=\"fail\">") != std::string::npos);
+    CHECK_CONTAINS(html, "id=\"failures-only\" checked");
+    CHECK_CONTAINS(html, "body.failures-only .passing");
+    CHECK_CONTAINS(html, "<div class=\"scene passing\" id=\"scene-2\">");
+    CHECK_CONTAINS(html, "<section id=\"scene-1-frame-1\" class=\"fail\">");
 
     const std::string junit = text(report / "junit.xml");
-    CHECK(junit.find("<testsuites name=\"versor check\" tests=\"6\" failures=\"2\" errors=\"1\">") != std::string::npos);
-    CHECK(junit.find("<testsuite name=\"alpha\" tests=\"2\" failures=\"0\">") != std::string::npos);
-    CHECK(junit.find("<testsuite name=\"beta\" tests=\"3\" failures=\"2\">") != std::string::npos);
-    CHECK(junit.find("<testcase classname=\"versor.check.beta\" name=\"frame 1 (frame_0001.png)\">") != std::string::npos);
-    CHECK(junit.find("<failure message=\"FAIL: ") != std::string::npos);
-    CHECK(junit.find("<error message=\"scenes/delta.toml:3:1: error: output.size") != std::string::npos);
+    CHECK_CONTAINS(junit, "<testsuites name=\"versor check\" tests=\"6\" failures=\"2\" errors=\"1\">");
+    CHECK_CONTAINS(junit, "<testsuite name=\"alpha\" tests=\"2\" failures=\"0\">");
+    CHECK_CONTAINS(junit, "<testsuite name=\"beta\" tests=\"3\" failures=\"2\">");
+    CHECK_CONTAINS(junit, "<testcase classname=\"versor.check.beta\" name=\"frame 1 (frame_0001.png)\">");
+    CHECK_CONTAINS(junit, "<failure message=\"FAIL: ");
+    CHECK_CONTAINS(junit, "<error message=\"scenes/delta.toml:3:1: error: output.size");
 
     const std::string md = markdownSummary(suite);
-    CHECK(md.find("| ❌ beta | 3 | 2 | 0.5 | 0.05 | 0% | 2 of 3 frames fail; worst, frame 1: FAIL") != std::string::npos);
-    CHECK(md.find("| gamma | 1 | 0 | 0 | 0 | 0% |  |") != std::string::npos);
+    CHECK_CONTAINS(md, "| ❌ beta | 3 | 2 | 0.5 | 0.05 | 0% | 2 of 3 frames fail; worst, frame 1: FAIL");
+    CHECK_CONTAINS(md, "| gamma | 1 | 0 | 0 | 0 | 0% |  |");
     // A scene whose only frame could not be compared has no figures: a dash, not a 0 that reads as exact.
     SceneCheck unreadable = sceneWithErrors("delta", {0});
     unreadable.outcome.frames[0].comparison.verdict = Verdict::Unreadable;
     unreadable.outcome.frames[0].comparison.message = "the golden: not a PNG";
     const std::string dash = markdownSummary({unreadable});
-    CHECK(dash.find("| ❌ delta | 1 | 1 | – | – | 0% | 1 of 1 frames fail; worst, frame 0: FAIL: the golden: not a PNG |") != std::string::npos);
+    CHECK_CONTAINS(dash, "| ❌ delta | 1 | 1 | – | – | 0% | 1 of 1 frames fail; worst, frame 0: FAIL: the golden: not a PNG |");
 }
 
 
@@ -432,7 +433,7 @@ TEST_CASE("pixels inside an ignore rectangle are not compared but still keep a f
     CHECK(all.ignoredDiffering == 3);
     CHECK(all.compared == 64 * 64 - 3);
     CHECK(all.maxError == 0);
-    CHECK(describe(all, {}).find("4,093 px compared, 3 px (0.0732%) ignored, of which 3 differ") != std::string::npos);
+    CHECK_CONTAINS(describe(all, {}), "4,093 px compared, 3 px (0.0732%) ignored, of which 3 differ");
     // Partly outside the frame: clipped.
     CHECK(compareWith(base, moved, ignoring({{-5, -5, 8, 6}})).verdict == Verdict::Pass);
     // Ignoring pixels that are equal keeps an equal frame exact.
@@ -472,7 +473,7 @@ TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the
     elsewhere.regions.push_back(region(scene::PixelRect{0, 10, 64, 10}, 100));
     const Comparison still = compareWith(base, moved, elsewhere);
     CHECK(still.verdict == Verdict::Fail);
-    CHECK(still.message.find(" in ") == std::string::npos);
+    CHECK_NOT_CONTAINS(still.message, " in ");
 
     // Where regions overlap the later one judges: a tight region after the loose one.
     scene::CheckSettings overlapping = loose;

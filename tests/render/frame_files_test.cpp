@@ -18,6 +18,7 @@
 #include "versor/render/image_file.hpp"
 #include "versor/render/render_job.hpp"
 #include "versor/render/safe_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -178,7 +179,7 @@ TEST_CASE("OpenEXR frames hold linear light (the PNG's sRGB decoded), premultipl
         CHECK(in->spec().format == OIIO::TypeDesc::FLOAT);
         CHECK(in->spec().get_string_attribute("oiio:ColorSpace") == "Linear");
         const std::string bytes = bytesOf(png);
-        CHECK(bytes.find("sRGB") != std::string::npos);  // the PNG's sRGB chunk
+        CHECK_CONTAINS(bytes, "sRGB");  // the PNG's sRGB chunk
         // Read back by versor (sheets, diffs), the EXR gives the PNG's values again.
         std::string error;
         const auto decoded = render::readImageFile(exr, render::FinalSymlink::Follow, render::ImageContent::Pixels, error);
@@ -233,15 +234,15 @@ TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder
     fs::create_directories(dir / "frame.png" / "inside");
     const auto error = render::replaceFile(dir / "frame.png", "bytes");
     REQUIRE(error);
-    CHECK(error->find("frame.png: ") != std::string::npos);
-    CHECK(error->find("directory") != std::string::npos);  // the system's reason: "Is a directory"
+    CHECK_CONTAINS(*error, "frame.png: ");
+    CHECK_CONTAINS(*error, "directory");  // the system's reason: "Is a directory"
     CHECK(fs::is_directory(dir / "frame.png" / "inside"));
     CHECK(listing(dir) == std::vector<std::string>{"frame.png"});
     // A folder that does not exist names the path and the reason too.
     const auto missing = render::replaceFile(dir / "no-such" / "frame.png", "bytes");
     REQUIRE(missing);
     CHECK(missing->find("cannot write ") == 0);
-    CHECK(missing->find("No such file or directory") != std::string::npos);
+    CHECK_CONTAINS(*missing, "No such file or directory");
 }
 
 TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cannot be made a failure of the system") {
@@ -260,7 +261,7 @@ TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cann
     REQUIRE(under);
     CHECK_FALSE(under->badPath);
     CHECK(under->message.find("cannot create the output folder") == 0);
-    CHECK(under->message.find("Not a directory") != std::string::npos);
+    CHECK_CONTAINS(under->message, "Not a directory");
     CHECK_FALSE(render::prepareOutputFolder(dir / "new" / "deeper", "output folder"));
     CHECK(fs::is_directory(dir / "new" / "deeper"));
     CHECK(listing(dir / "new" / "deeper").empty());  // the probe is gone
@@ -282,19 +283,19 @@ TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMP
     if (saved) ::setenv("TMPDIR", previous.c_str(), 1);
     else ::unsetenv("TMPDIR");
     CHECK_FALSE(none);
-    CHECK(error.find("TMPDIR=/nonexistent/versor-tmp is unusable") != std::string::npos);
+    CHECK_CONTAINS(error, "TMPDIR=/nonexistent/versor-tmp is unusable");
 }
 
 TEST_CASE("the writer check says why a format will not do") {
     CHECK_FALSE(render::writerProblem(".png", true));
     CHECK_FALSE(render::writerProblem(".jpg", false));
     CHECK(render::writerProblem(".xyz", false) == "no image writer for \".xyz\" files");
-    CHECK(render::writerProblem(".jpg", true)->find("cannot hold alpha") != std::string::npos);
+    CHECK_CONTAINS(*render::writerProblem(".jpg", true), "cannot hold alpha");
     // GIF holds opaque frames, but not a transparent background (its writer would make it opaque black).
     CHECK_FALSE(render::writerProblem(".gif", false));
-    CHECK(render::writerProblem(".gif", true)->find("\".gif\" files cannot hold alpha") != std::string::npos);
-    CHECK(render::writerProblem(".ppm", true)->find("cannot hold alpha") != std::string::npos);
-    CHECK(render::writerProblem(".fits", false)->find("cannot encode into memory") != std::string::npos);
+    CHECK_CONTAINS(*render::writerProblem(".gif", true), "\".gif\" files cannot hold alpha");
+    CHECK_CONTAINS(*render::writerProblem(".ppm", true), "cannot hold alpha");
+    CHECK_CONTAINS(*render::writerProblem(".fits", false), "cannot encode into memory");
     // renderSequence refuses such a request before it draws.
     const auto s = test::parseScene(cubeOn("[0, 0, 0, 0]"));
     render::RenderRequest r;
@@ -357,10 +358,10 @@ TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misname
     CHECK(error.find("cannot read " + (dir / "frame.tif").string() + ": ") == 0);
     std::ofstream(dir / "frame", std::ios::binary) << whole;
     CHECK_FALSE(render::readImageFile((dir / "frame").string(), FinalSymlink::Refuse, ImageContent::Header, error));
-    CHECK(error.find("without a file extension") != std::string::npos);
+    CHECK_CONTAINS(error, "without a file extension");
     fs::create_directories(dir / "folder.png");
     CHECK_FALSE(render::readImageFile((dir / "folder.png").string(), FinalSymlink::Follow, ImageContent::Header, error));
-    CHECK(error.find("is a folder") != std::string::npos);
+    CHECK_CONTAINS(error, "is a folder");
 
     // A header that claims more pixels than any frame is refused before anything is allocated.
     std::string huge = whole;
@@ -390,7 +391,7 @@ TEST_CASE("decodeImageFile decodes bytes in memory as readImageFile decodes thei
     CHECK_FALSE(render::decodeImageFile(bytes.substr(0, 60), "golden.png", render::ImageContent::Pixels, error));
     CHECK(error.find("cannot read golden.png: ") == 0);
     CHECK_FALSE(render::decodeImageFile(bytes, "golden", render::ImageContent::Header, error));
-    CHECK(error.find("without a file extension") != std::string::npos);
+    CHECK_CONTAINS(error, "without a file extension");
 }
 
 TEST_CASE("temporary names hold the final name, the host and the process, so shards on several hosts never share one") {
@@ -400,15 +401,15 @@ TEST_CASE("temporary names hold the final name, the host and the process, so sha
     shortHost = shortHost.substr(0, shortHost.find('.'));
     const std::string prefix = render::temporaryNamePrefix("frame_0042.png");
     CHECK(prefix.rfind(".versor-frame_0042.png.", 0) == 0);
-    CHECK(prefix.find("." + shortHost + ".") != std::string::npos);
-    CHECK(prefix.find("." + std::to_string(::getpid()) + ".") != std::string::npos);
+    CHECK_CONTAINS(prefix, "." + shortHost + ".");
+    CHECK_CONTAINS(prefix, "." + std::to_string(::getpid()) + ".");
     CHECK(render::temporaryNamePrefix(std::string(300, 'x')).size() < 200);  // a long name is cut to fit a file name
 }
 
 TEST_CASE("a pattern with control characters or bytes that are not UTF-8 is refused: its names go into the manifest") {
     std::string error;
     CHECK_FALSE(render::FramePattern::parse("frame_\x01####.png", error));
-    CHECK(error.find("control character or bytes that are not UTF-8") != std::string::npos);
+    CHECK_CONTAINS(error, "control character or bytes that are not UTF-8");
     CHECK_FALSE(render::FramePattern::parse("frame_\xff####.png", error));
     CHECK(render::FramePattern::parse("kader_\xc3\xa9####.png", error));  // é, in UTF-8
 }

@@ -12,6 +12,7 @@
 #include "test_files.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
+#include "text_checks.hpp"
 
 namespace fs = std::filesystem;
 using namespace versor;
@@ -194,8 +195,8 @@ TEST_CASE("a GL context reset mid-render fails the render naming the frame and t
     }
     INFO(message);
     REQUIRE(message.rfind("frame ", 0) == 0);
-    CHECK(message.find("the GL context was lost") != std::string::npos);
-    CHECK(message.find("GL_UNKNOWN_CONTEXT_RESET") != std::string::npos);
+    CHECK_CONTAINS(message, "the GL context was lost");
+    CHECK_CONTAINS(message, "GL_UNKNOWN_CONTEXT_RESET");
     const int failed = std::stoi(message.substr(6));
     CHECK(failed > 0);
     CHECK(failed < 8);
@@ -219,7 +220,7 @@ TEST_CASE("a GL library that cannot be opened, or lacks a call, fails naming the
         message = e.what();
     }
     CHECK(message.find("cannot load libversor-test-no-such-gl.so.1: ") == 0);
-    CHECK(message.find("install the Debian package libversor-test-gl1") != std::string::npos);
+    CHECK_CONTAINS(message, "install the Debian package libversor-test-gl1");
     void* c = render::detail::openGlLibrary("libc.so.6", "libc6");
     CHECK(render::detail::glLibrarySymbol(c, "libc.so.6", "malloc") != nullptr);
     CHECK_THROWS_WITH_AS(render::detail::glLibrarySymbol(c, "libc.so.6", "eglVersorTestMissing"),

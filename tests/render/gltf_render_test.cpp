@@ -13,6 +13,7 @@
 #include "test_files.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/scene/gltf_export.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 using namespace versor::test;
@@ -123,7 +124,7 @@ TEST_CASE("glTF skin: the elbow joint bends the forearm, the skinned node's own 
         // Export would lose the skin, so it refuses the scene.
         const auto refusal = scene::exportRefusal(s);
         REQUIRE(refusal);
-        CHECK(refusal->find("\"a/skinned\" is skinned (skins[0]); versor export does not write skins") != std::string::npos);
+        CHECK_CONTAINS(*refusal, "\"a/skinned\" is skinned (skins[0]); versor export does not write skins");
     }
 }
 
@@ -137,10 +138,10 @@ TEST_CASE("glTF skin: without inverseBindMatrices each joint's bind matrix is th
 }
 
 TEST_CASE("glTF skin: past the joint limit, and weights of zero, are errors naming the skin or the vertex") {
-    CHECK(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", scene::Limits::maxJoints + 1).json)
-              .find("skins[0].joints: has 257 joints; versor skins with at most 256 joints a skin") != std::string::npos);
+    CHECK_CONTAINS(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", scene::Limits::maxJoints + 1).json),
+                   "skins[0].joints: has 257 joints; versor skins with at most 256 joints a skin");
     CHECK(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", scene::Limits::maxJoints).json) == "");
-    CHECK(loadError("gltf-skin-zero", arm("UBYTE", "UBYTE").json).find("WEIGHTS_0 vertex 0 has no weight above 0") != std::string::npos);
+    CHECK_CONTAINS(loadError("gltf-skin-zero", arm("UBYTE", "UBYTE").json), "WEIGHTS_0 vertex 0 has no weight above 0");
 }
 
 namespace {
@@ -295,7 +296,7 @@ TEST_CASE("glTF texture: an image that does not decode is an error naming the im
     } catch (const render::UnsupportedRequest& e) {
         const std::string what = e.what();
         CAPTURE(what);
-        CHECK(what.find("asset.gltf: images[0]: ") != std::string::npos);
+        CHECK_CONTAINS(what, "asset.gltf: images[0]: ");
     }
     // A real PNG wider than versor decodes: refused from its header, before its pixels.
     GltfFixture wide;
@@ -309,12 +310,12 @@ TEST_CASE("glTF texture: an image that does not decode is an error naming the im
     } catch (const render::UnsupportedRequest& e) {
         const std::string what = e.what();
         CAPTURE(what);
-        CHECK(what.find("asset.gltf: images[0]: it claims 8193x1 pixels") != std::string::npos);
-        CHECK(what.find("versor decodes textures of at most 8192 pixels a side") != std::string::npos);
+        CHECK_CONTAINS(what, "asset.gltf: images[0]: it claims 8193x1 pixels");
+        CHECK_CONTAINS(what, "versor decodes textures of at most 8192 pixels a side");
     }
     GltfFixture g;
-    CHECK(loadError("gltf-texture-missing", texturedSquare(g, unlitTextured(), "{\"uri\":\"missing.png\"}", kNearest))
-              .find("images[0]: no image bytes could be read") != std::string::npos);
+    CHECK_CONTAINS(loadError("gltf-texture-missing", texturedSquare(g, unlitTextured(), "{\"uri\":\"missing.png\"}", kNearest)),
+                   "images[0]: no image bytes could be read");
 }
 
 TEST_CASE("glTF materials: MASK cuts out the texels below alphaCutoff, BLEND mixes over what is behind") {

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "render_test_support.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::test;
 
@@ -33,5 +34,5 @@ TEST_CASE("more lights than the limit is an error naming the limit") {
     REQUIRE(r.diagnostics.errorCount() == 1);
     const std::string message = versor::scene::format(r.diagnostics.all()[0]);
     CHECK(message.find("test.toml:") == 0);
-    CHECK(message.find("light: at most 64 lights in a scene, found 65") != std::string::npos);
+    CHECK_CONTAINS(message, "light: at most 64 lights in a scene, found 65");
 }

@@ -9,6 +9,7 @@
 #include "test_files.hpp"
 #include "versor/render/content_hash.hpp"
 #include "versor/render/manifest.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -81,7 +82,7 @@ TEST_CASE("JSON that is cut short or broken is refused with its line and column"
     const std::string text = render::manifestText(sample());
     const std::string cut = errorOf(text.substr(0, text.size() / 2));
     CHECK(cut.rfind("m.json:", 0) == 0);
-    CHECK(cut.find(": not a versor manifest: ") != std::string::npos);
+    CHECK_CONTAINS(cut, ": not a versor manifest: ");
     // A comma missing at the end of line 4: the column is the last character read, the end of the next key.
     const std::string broken = errorOf("{\n  \"versor_manifest\": 1,\n  \"scene\": \"s.toml\",\n  \"stamp\": \"x\"\n  \"options\": {}\n}\n");
     CAPTURE(broken);
@@ -94,22 +95,22 @@ TEST_CASE("JSON that is cut short or broken is refused with its line and column"
 
 TEST_CASE("values that are not what versor writes are refused, naming the field") {
     CHECK(errorOf("[1, 2]") == "m.json: expected a JSON object, found an array");
-    CHECK(errorOf(edited("\"versor_manifest\": 1", "\"versor_manifest\": 2")).find("versor_manifest: this versor reads manifests of format 1") != std::string::npos);
-    CHECK(errorOf(edited("\"versor_manifest\": 1,", "")).find("missing field \"versor_manifest\"") != std::string::npos);
+    CHECK_CONTAINS(errorOf(edited("\"versor_manifest\": 1", "\"versor_manifest\": 2")), "versor_manifest: this versor reads manifests of format 1");
+    CHECK_CONTAINS(errorOf(edited("\"versor_manifest\": 1,", "")), "missing field \"versor_manifest\"");
     CHECK(errorOf(edited("\"stamp\": \"versor-stamp/1", "\"stamp\": \"versor-stamp/2")).find("m.json: stamp: expected a render stamp") == 0);
     CHECK(errorOf(edited("\"width\":64", "\"width\":0")).find("m.json: options.width: expected 1 to 16384, found 0") == 0);
-    CHECK(errorOf(edited("\"width\":64", "\"width\":\"64\"")).find("options.width: expected a whole number, found a string") != std::string::npos);
-    CHECK(errorOf(edited("\"index\":1", "\"index\":3")).find("shard.index: expected 0 to 2") != std::string::npos);
+    CHECK_CONTAINS(errorOf(edited("\"width\":64", "\"width\":\"64\"")), "options.width: expected a whole number, found a string");
+    CHECK_CONTAINS(errorOf(edited("\"index\":1", "\"index\":3")), "shard.index: expected 0 to 2");
     CHECK(errorOf(edited("\"frames\": \"3-5\"", "\"frames\": \"3-x\"")).find("m.json: frames: expected a frame list") == 0);
-    CHECK(errorOf(edited("\"frame\":5", "\"frame\":8")).find("files[1].frame: a frame not in the manifest's frames") != std::string::npos);
-    CHECK(errorOf(edited("\"file\":\"frame_0005.png\"", "\"file\":\"../../etc/passwd\"")).find("files[1].file: expected frame_0005.png") != std::string::npos);
-    CHECK(errorOf(edited("\"hash\":\"", "\"hash\":\"zz")).find("files[0].hash: expected 32 lower-case hex digits") != std::string::npos);
-    CHECK(errorOf(edited("\"bytes\":120", "\"bytes\":-1")).find("files[0].bytes: expected 1 to") != std::string::npos);
+    CHECK_CONTAINS(errorOf(edited("\"frame\":5", "\"frame\":8")), "files[1].frame: a frame not in the manifest's frames");
+    CHECK_CONTAINS(errorOf(edited("\"file\":\"frame_0005.png\"", "\"file\":\"../../etc/passwd\"")), "files[1].file: expected frame_0005.png");
+    CHECK_CONTAINS(errorOf(edited("\"hash\":\"", "\"hash\":\"zz")), "files[0].hash: expected 32 lower-case hex digits");
+    CHECK_CONTAINS(errorOf(edited("\"bytes\":120", "\"bytes\":-1")), "files[0].bytes: expected 1 to");
 }
 
 TEST_CASE("a deeply nested document is refused while it is parsed") {
     const std::string deep = "{\"scene\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
-    CHECK(errorOf(deep).find("nested more than 8 levels deep") != std::string::npos);
+    CHECK_CONTAINS(errorOf(deep), "nested more than 8 levels deep");
 }
 
 TEST_CASE("a manifest keeps only the fields versor reads: a planted unknown field costs little memory beyond its text") {
@@ -133,7 +134,7 @@ TEST_CASE("a manifest keeps only the fields versor reads: a planted unknown fiel
     std::string wrongType = render::manifestText(s);
     wrongType.replace(wrongType.find("\"stamp\": "), 9, "\"stamp\": [1,2,3], \"unused\": ");
     CHECK_FALSE(render::parseManifest(wrongType, "m.json", error));
-    CHECK(error.find("stamp: expected a string, found an array") != std::string::npos);
+    CHECK_CONTAINS(error, "stamp: expected a string, found an array");
 }
 
 TEST_CASE("a manifest's frame lists are ranges: thousands of repeats of a million frames read at once") {

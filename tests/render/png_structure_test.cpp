@@ -8,6 +8,7 @@
 #include <string>
 
 #include "versor/render/image_file.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::render;
 
@@ -28,7 +29,7 @@ TEST_CASE("a chunk that declares more bytes than the PNG holds is refused before
     // Cut inside the image data: the chunk holding the cut runs past the end.
     CHECK_FALSE(decodeImageFile(whole.substr(0, whole.size() / 2), "cut.png", ImageContent::Header, error));
     CHECK(error.find("cannot read cut.png: its chunk ") == 0);
-    CHECK(error.find("more than the file holds (it is truncated or corrupt)") != std::string::npos);
+    CHECK_CONTAINS(error, "more than the file holds (it is truncated or corrupt)");
     // The fuzzers' find: 41 bytes whose tEXt chunk claims 1.7 GiB (libpng allocated and cleared all of it).
     std::string claim = whole.substr(0, 33);  // signature and IHDR
     claim += std::string("\x66\x69\x66\x15", 4) + "tEXt" + "abcd";

@@ -10,6 +10,7 @@
 #include "versor/render/image_file.hpp"
 #include "versor/render/render_error.hpp"
 #include "versor/render/render_job.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -49,7 +50,7 @@ TEST_CASE("frame patterns: # runs become zero-padded frame numbers") {
     CHECK(render::FramePattern::parse("shot#_v##.EXR", error)->fileName(3) == "shot3_v03.EXR");
     CHECK(render::FramePattern::parse("shot#_v##.EXR", error)->extension() == ".exr");
     CHECK_FALSE(render::FramePattern::parse("frame.png", error));
-    CHECK(error.find("has no #") != std::string::npos);
+    CHECK_CONTAINS(error, "has no #");
     CHECK_FALSE(render::FramePattern::parse("a/frame_#.png", error));
     CHECK_FALSE(render::FramePattern::parse("frame_#", error));
 }
@@ -62,7 +63,7 @@ TEST_CASE("frame patterns whose names could be longer than a file name may be ar
     REQUIRE(fits);
     CHECK(fits->fileName(999999).size() == 255);
     CHECK_FALSE(render::FramePattern::parse("f" + longest, error));
-    CHECK(error.find("makes file names of up to 256 bytes; a file name may have at most 255") != std::string::npos);
+    CHECK_CONTAINS(error, "makes file names of up to 256 bytes; a file name may have at most 255");
     CHECK_FALSE(render::FramePattern::parse(std::string(10, 'f') + std::string(250, '#') + ".png", error));
 }
 
@@ -94,7 +95,7 @@ TEST_CASE("each PNG carries the scene, frame, time, versor version, GL backend a
     CHECK(spec.get_string_attribute("Software") == "versor test");
     CHECK(spec.get_string_attribute("versor:gl_renderer") == test::context().info().renderer);
     CHECK(spec.get_string_attribute("versor:gl_backend") == test::context().info().backend);
-    CHECK(spec.get_string_attribute("versor:gl_version").find("Mesa") != std::string::npos);
+    CHECK_CONTAINS(spec.get_string_attribute("versor:gl_version"), "Mesa");
 }
 
 TEST_CASE("the same frames with one or several encoder threads are identical byte for byte") {
@@ -141,7 +142,7 @@ TEST_CASE("a failing writer names the frame and leaves the frames before it whol
                          render::RenderError);
     for (const char* n : {"frame_0000.png", "frame_0001.png", "frame_0002.png"})
         CHECK(render::isCompleteFrame((dir / n).string(), 48, 32, 3));
-    for (const auto& n : listing(dir)) CHECK(n.find(".tmp") == std::string::npos);
+    for (const auto& n : listing(dir)) CHECK_NOT_CONTAINS(n, ".tmp");
 }
 
 namespace {

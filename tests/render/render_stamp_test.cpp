@@ -8,6 +8,7 @@
 #include "versor/render/content_hash.hpp"
 #include "versor/render/render_stamp.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -97,7 +98,7 @@ TEST_CASE("each input of the stamp changes its own part, and the mismatch says w
     // A file the scene read that is gone by the time of the stamp.
     fs::remove(dir / "mesh.obj");
     CHECK_FALSE(render::makeStamp(s, kOptions, "versor test", {}, error));
-    CHECK(error.find("mesh.obj") != std::string::npos);
+    CHECK_CONTAINS(error, "mesh.obj");
 }
 
 TEST_CASE("the files a scene reads are recorded: meshes and data files of keys, each once") {

@@ -11,6 +11,7 @@
 
 #include "render_test_support.hpp"
 #include "test_files.hpp"
+#include "text_checks.hpp"
 
 using namespace versor::test;
 using versor::render::Image;
@@ -273,7 +274,7 @@ TEST_CASE("a trail point that is not three numbers is an error at its place") {
         return versor::scene::format(r.diagnostics.all()[0]);
     };
     CHECK(errorOf("{ point = [1, 2] }").find("o.toml:5:19: error: object[0].trail.point:") == 0);
-    CHECK(errorOf("{ point = [1, 2] }").find("3 numbers") != std::string::npos);
+    CHECK_CONTAINS(errorOf("{ point = [1, 2] }"), "3 numbers");
     CHECK(errorOf("{ point = \"corner\" }").find("o.toml:5:19: error: object[0].trail.point:") == 0);
     CHECK(errorOf("{ pont = [1, 2, 3] }").find("o.toml:5:11: error: object[0].trail.pont:") == 0);
 }

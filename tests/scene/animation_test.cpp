@@ -4,6 +4,7 @@
 
 #include "scene_test_support.hpp"
 #include "versor/scene/frames.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 using namespace versor::literals;
@@ -262,7 +263,7 @@ TEST_CASE("an --fps override keeps the animation's seconds: keys by frame number
     options.fps = 0;
     const auto bad = scene::loadSceneText(object(), "test.toml", ".", options);
     CHECK_FALSE(bad.scene);
-    CHECK(test::messages(bad).find("--fps expects frames a second above 0") != std::string::npos);
+    CHECK_CONTAINS(test::messages(bad), "--fps expects frames a second above 0");
 }
 
 TEST_CASE("frame ranges parse A-B and N") {
@@ -270,7 +271,7 @@ TEST_CASE("frame ranges parse A-B and N") {
     CHECK(scene::parseFrameRange("3-7", error)->count() == 5);
     CHECK(scene::parseFrameRange("12", error)->first == 12);
     CHECK_FALSE(scene::parseFrameRange("7-3", error));
-    CHECK(error.find("ends before it starts") != std::string::npos);
+    CHECK_CONTAINS(error, "ends before it starts");
     CHECK_FALSE(scene::parseFrameRange("a-b", error));
     CHECK_FALSE(scene::parseFrameRange("-3", error));
 }

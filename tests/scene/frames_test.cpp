@@ -6,6 +6,7 @@
 #include <set>
 
 #include "versor/scene/frames.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 
@@ -35,14 +36,14 @@ TEST_CASE("a frame list takes N, A-B, A-B:STEP and comma-separated lists of them
 }
 
 TEST_CASE("a bad frame list says what was expected") {
-    CHECK(errorOf("0-10:0").find("a step of 1 or more") != std::string::npos);
-    CHECK(errorOf("0-10:x").find("a step of 1 or more") != std::string::npos);
-    CHECK(errorOf("5:2").find("a step needs a range") != std::string::npos);
-    CHECK(errorOf("3,,4").find("expected a frame number") != std::string::npos);
-    CHECK(errorOf("3,").find("expected a frame number") != std::string::npos);
-    CHECK(errorOf("9-3").find("ends before it starts") != std::string::npos);
-    CHECK(errorOf("0-100").find("the scene has frames 0 to 99") != std::string::npos);
-    CHECK(errorOf("1,200").find("asked for 200") != std::string::npos);
+    CHECK_CONTAINS(errorOf("0-10:0"), "a step of 1 or more");
+    CHECK_CONTAINS(errorOf("0-10:x"), "a step of 1 or more");
+    CHECK_CONTAINS(errorOf("5:2"), "a step needs a range");
+    CHECK_CONTAINS(errorOf("3,,4"), "expected a frame number");
+    CHECK_CONTAINS(errorOf("3,"), "expected a frame number");
+    CHECK_CONTAINS(errorOf("9-3"), "ends before it starts");
+    CHECK_CONTAINS(errorOf("0-100"), "the scene has frames 0 to 99");
+    CHECK_CONTAINS(errorOf("1,200"), "asked for 200");
 }
 
 TEST_CASE("a long list with repeats keeps each frame once") {
@@ -85,22 +86,22 @@ TEST_CASE("a shard is K/N with K from 0 below N") {
     CHECK(shard->index == 2);
     CHECK(shard->count == 5);
     CHECK_FALSE(scene::parseShard("4/4", error));
-    CHECK(error.find("below N") != std::string::npos);
+    CHECK_CONTAINS(error, "below N");
     CHECK_FALSE(scene::parseShard("1/0", error));
-    CHECK(error.find("must be 1 to") != std::string::npos);
+    CHECK_CONTAINS(error, "must be 1 to");
     for (const char* bad : {"x", "1", "-1/2", "1/2/3", "/2", "1/", "99999999999999999999/2"}) {
         CAPTURE(bad);
         CHECK_FALSE(scene::parseShard(bad, error));
-        CHECK(error.find("expected K/N") != std::string::npos);
+        CHECK_CONTAINS(error, "expected K/N");
     }
 }
 
 TEST_CASE("a frame list refuses numbers and steps beyond the largest frame a scene may have, so nothing overflows") {
     // The forms that once wrapped around f += step and named frame -9223372036854775808.
-    CHECK(errorOf("1-1:9223372036854775807", scene::kLargestFrameNumber + 1).find("a step goes up to 999999") != std::string::npos);
-    CHECK(errorOf("0-5:1000000").find("a step goes up to 999999") != std::string::npos);
-    CHECK(errorOf("0-9223372036854775807", scene::kLargestFrameNumber + 1).find("frame numbers go up to 999999") != std::string::npos);
-    CHECK(errorOf("9223372036854775807").find("frame numbers go up to 999999") != std::string::npos);
+    CHECK_CONTAINS(errorOf("1-1:9223372036854775807", scene::kLargestFrameNumber + 1), "a step goes up to 999999");
+    CHECK_CONTAINS(errorOf("0-5:1000000"), "a step goes up to 999999");
+    CHECK_CONTAINS(errorOf("0-9223372036854775807", scene::kLargestFrameNumber + 1), "frame numbers go up to 999999");
+    CHECK_CONTAINS(errorOf("9223372036854775807"), "frame numbers go up to 999999");
     std::string error;
     CHECK_FALSE(scene::parseFrameRange("0-9223372036854775807", error));
     CHECK_FALSE(scene::selectFrames("1000000", scene::kLargestFrameNumber + 1, error));
@@ -148,10 +149,10 @@ TEST_CASE("a frame list's cost follows its text: a million-frame range repeated 
     // Stepped items are expanded, so their total is bounded: 0-999999:2 names 500,000 frames, nine of them 4.5 million.
     std::string stepped;
     for (int i = 0; i < 9; ++i) stepped += (i ? "," : "") + std::string("0-999999:2");
-    CHECK(errorOf(stepped, scene::kLargestFrameNumber + 1).find("name more than 4000000 frames in all") != std::string::npos);
+    CHECK_CONTAINS(errorOf(stepped, scene::kLargestFrameNumber + 1), "name more than 4000000 frames in all");
     std::string items;
     for (std::size_t i = 0; i <= scene::kMaxFrameListItems; ++i) items += i ? ",1" : "1";
-    CHECK(errorOf(items).find("at most 1000000 items") != std::string::npos);
+    CHECK_CONTAINS(errorOf(items), "at most 1000000 items");
 }
 
 TEST_CASE("frame ranges unite, and write as the list of frames they hold") {

@@ -11,6 +11,7 @@
 #include "versor/scene/animation.hpp"
 #include "versor/scene/gltf_export.hpp"
 #include "versor/scene/loader.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -123,7 +124,7 @@ TEST_CASE("export: one key limit for the writer and versor's reader") {
     REQUIRE(hour.output.frameCount == 108001);
     const auto refusal = scene::exportRefusal(hour);
     REQUIRE(refusal);
-    CHECK(refusal->find("at most " + std::to_string(scene::Limits::maxKeysPerObject) + " keys a channel") != std::string::npos);
+    CHECK_CONTAINS(*refusal, "at most " + std::to_string(scene::Limits::maxKeysPerObject) + " keys a channel");
     // At the limit it is written and read back.
     const scene::Scene most = test::loadValid("[output]\nframes = " + std::to_string(scene::Limits::maxKeysPerObject) + "\n" + keys);
     CHECK_FALSE(scene::exportRefusal(most));

@@ -15,6 +15,7 @@
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/loader.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 
@@ -306,9 +307,9 @@ TEST_CASE("glTF: sparse accessors substitute their values, over a bufferView or 
         return errorOf(g.json("{\"mesh\":" + std::to_string(m) + "}",
                               "{\"samplers\":[" + sampler(t, accessor, "LINEAR") + "],\"channels\":[" + channel(0, 0, "translation") + "]}"));
     };
-    CHECK(bad(unordered).find("animations[0].samplers[0].output: (accessor " + std::to_string(unordered) +
-                              "): its sparse indices must increase strictly; index 1 does not") != std::string::npos);
-    CHECK(bad(past).find("its sparse index 0 is past the accessor's 3 elements") != std::string::npos);
+    CHECK_CONTAINS(bad(unordered),
+                   "animations[0].samplers[0].output: (accessor " + std::to_string(unordered) + "): its sparse indices must increase strictly; index 1 does not");
+    CHECK_CONTAINS(bad(past), "its sparse index 0 is past the accessor's 3 elements");
 }
 
 TEST_CASE("glTF: a hierarchy's world matrices compose parent and child, and --animation picks one of several") {
@@ -338,8 +339,8 @@ TEST_CASE("glTF: a hierarchy's world matrices compose parent and child, and --an
         p = glm::dvec3(states[1].world * glm::dvec4(0, 0, 0, 1));
         checkNear(Vec3{p.x, p.y, p.z}, Vec3{10, 2.5, 0});  // the channel replaces the node's translation
     }
-    CHECK(test::messages(loadAsset("a.gltf", json, "jump")).find("no animation named or numbered jump; the file has 0 (\"spin\"), 1 (\"lift\")") !=
-          std::string::npos);
+    CHECK_CONTAINS(test::messages(loadAsset("a.gltf", json, "jump")),
+                   "no animation named or numbered jump; the file has 0 (\"spin\"), 1 (\"lift\")");
 }
 
 TEST_CASE("glTF: a malformed animation is an error naming the JSON path of the fault") {
@@ -354,25 +355,25 @@ TEST_CASE("glTF: a malformed animation is an error naming the JSON path of the f
                           channel(0, 0, "rotation") + "]}");
     };
     const std::vector<float> two = {0, 0, 0, 1, 0, 0, 0, 1};
-    CHECK(errorOf(build({0, 0}, two, "LINEAR")).find("error: animations[0].samplers[0].input: key times must increase strictly; time 1 does not") !=
-          std::string::npos);
-    CHECK(errorOf(build({0, NAN}, two, "LINEAR")).find("animations[0].samplers[0].input: key time 1 is not a finite number") !=
-          std::string::npos);
-    CHECK(errorOf(build({0, 1, 2}, two, "LINEAR")).find("animations[0].samplers[0].output: holds 2 values for 3 key times; LINEAR needs 3") !=
-          std::string::npos);
-    CHECK(errorOf(build({0, 1}, two, "CUBICSPLINE")).find("CUBICSPLINE needs 6") != std::string::npos);
-    CHECK(errorOf(build({0, 1}, {0, 0, 0, 1, 0, 0, 0, 0}, "LINEAR")).find("animations[0].samplers[0].output: key 1 is the zero quaternion") !=
-          std::string::npos);
-    CHECK(errorOf(build({0, 1}, {0, 0, 0, 1, 0, INFINITY, 0, 1}, "LINEAR")).find("value 1 is not finite") != std::string::npos);
-    CHECK(errorOf(build({0, 1}, two, "SMOOTH")).find("animations[0].samplers[0].interpolation: expected \"STEP\", \"LINEAR\" or \"CUBICSPLINE\"") !=
-          std::string::npos);
-    CHECK(errorOf(build({0, 1}, two, "LINEAR", "", "{\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}"))
-              .find("animations[0].channels[0]: animates node 0, which has a matrix") != std::string::npos);
+    CHECK_CONTAINS(errorOf(build({0, 0}, two, "LINEAR")),
+                   "error: animations[0].samplers[0].input: key times must increase strictly; time 1 does not");
+    CHECK_CONTAINS(errorOf(build({0, NAN}, two, "LINEAR")),
+                   "animations[0].samplers[0].input: key time 1 is not a finite number");
+    CHECK_CONTAINS(errorOf(build({0, 1, 2}, two, "LINEAR")),
+                   "animations[0].samplers[0].output: holds 2 values for 3 key times; LINEAR needs 3");
+    CHECK_CONTAINS(errorOf(build({0, 1}, two, "CUBICSPLINE")), "CUBICSPLINE needs 6");
+    CHECK_CONTAINS(errorOf(build({0, 1}, {0, 0, 0, 1, 0, 0, 0, 0}, "LINEAR")),
+                   "animations[0].samplers[0].output: key 1 is the zero quaternion");
+    CHECK_CONTAINS(errorOf(build({0, 1}, {0, 0, 0, 1, 0, INFINITY, 0, 1}, "LINEAR")), "value 1 is not finite");
+    CHECK_CONTAINS(errorOf(build({0, 1}, two, "SMOOTH")),
+                   "animations[0].samplers[0].interpolation: expected \"STEP\", \"LINEAR\" or \"CUBICSPLINE\"");
+    CHECK_CONTAINS(errorOf(build({0, 1}, two, "LINEAR", "", "{\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}")),
+                   "animations[0].channels[0]: animates node 0, which has a matrix");
     // A node with two parents, and a cycle.
-    CHECK(errorOf(build({0, 1}, two, "LINEAR", ",{\"children\":[2]},{}", "{\"children\":[2]}")).find("nodes[2]: reached twice") !=
-          std::string::npos);
-    CHECK(errorOf(build({0, 1}, two, "LINEAR", ",{\"children\":[0]}", "{\"children\":[1]}")).find("nodes: every node is another's child") !=
-          std::string::npos);
+    CHECK_CONTAINS(errorOf(build({0, 1}, two, "LINEAR", ",{\"children\":[2]},{}", "{\"children\":[2]}")),
+                   "nodes[2]: reached twice");
+    CHECK_CONTAINS(errorOf(build({0, 1}, two, "LINEAR", ",{\"children\":[0]}", "{\"children\":[1]}")),
+                   "nodes: every node is another's child");
 }
 
 TEST_CASE("glTF: morph target weights play STEP, LINEAR and CUBICSPLINE, default to the mesh's, and an asset without animation is one frame") {
@@ -422,9 +423,8 @@ TEST_CASE("glTF: morph target weights play STEP, LINEAR and CUBICSPLINE, default
     const int mesh = g.triangleMesh();
     const int times = g.floats({0, 1}, "SCALAR");
     const int weights = g.floats({0, 1}, "SCALAR");
-    CHECK(errorOf(g.json("{\"mesh\":" + std::to_string(mesh) + "}",
-                         "{\"samplers\":[" + sampler(times, weights, "LINEAR") + "],\"channels\":[" + channel(0, 0, "weights") + "]}"))
-              .find("animations[0].channels[0]: animates the weights of node 0, whose mesh has no morph targets") != std::string::npos);
+    CHECK_CONTAINS(errorOf(g.json("{\"mesh\":" + std::to_string(mesh) + "}", "{\"samplers\":[" + sampler(times, weights, "LINEAR") + "],\"channels\":[" + channel(0, 0, "weights") + "]}")),
+                   "animations[0].channels[0]: animates the weights of node 0, whose mesh has no morph targets");
 
     test::GltfFixture still;
     const int m = still.triangleMesh();
@@ -476,8 +476,8 @@ TEST_CASE("glTF: the asset's camera is looked through, and --camera picks one or
     pick.camera = "side";
     const auto none = scene::loadSceneFile(file.string(), pick);
     CHECK_FALSE(none.scene);
-    CHECK(test::messages(none).find("cameras: no camera in the scene's nodes is named or numbered side; the file has 0, 1 (\"top\")") !=
-          std::string::npos);
+    CHECK_CONTAINS(test::messages(none),
+                   "cameras: no camera in the scene's nodes is named or numbered side; the file has 0, 1 (\"top\")");
 }
 
 TEST_CASE("glTF: primitives of different materials, and COLOR_0, become vertex colours in sRGB") {
@@ -550,14 +550,14 @@ TEST_CASE("glTF: a TOML scene places an asset as an object's children, its anima
         CHECK_FALSE(r.scene);
         return test::messages(r);
     };
-    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nmesh = \"cube\"\n").find("scene.toml:3:9: error: object[0].asset: give an object a mesh or an asset, not both") !=
-          std::string::npos);
+    CHECK_CONTAINS(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nmesh = \"cube\"\n"),
+                   "scene.toml:3:9: error: object[0].asset: give an object a mesh or an asset, not both");
     std::ofstream(dir / "box.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"box.obj\"\n").find("object[0].asset: expected a glTF asset") != std::string::npos);
-    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nanimation = \"spin\"\n")
-              .find("scene.toml:3:9: error: object[0].asset: fan.gltf: animations: no animation named or numbered spin") != std::string::npos);
-    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nspeed = 0\n").find("object[0].speed: ") != std::string::npos);
-    CHECK(errors("[[object]]\nname = \"x\"\nasset = \"../outside.gltf\"\n").find("object[0].asset: the glTF asset: ") != std::string::npos);
+    CHECK_CONTAINS(errors("[[object]]\nname = \"x\"\nasset = \"box.obj\"\n"), "object[0].asset: expected a glTF asset");
+    CHECK_CONTAINS(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nanimation = \"spin\"\n"),
+                   "scene.toml:3:9: error: object[0].asset: fan.gltf: animations: no animation named or numbered spin");
+    CHECK_CONTAINS(errors("[[object]]\nname = \"x\"\nasset = \"fan.gltf\"\nspeed = 0\n"), "object[0].speed: ");
+    CHECK_CONTAINS(errors("[[object]]\nname = \"x\"\nasset = \"../outside.gltf\"\n"), "object[0].asset: the glTF asset: ");
 }
 
 TEST_CASE("glTF: a LINEAR step of exactly 180 degrees (dot = 0) turns the way the stored keys say, without negation") {

@@ -14,6 +14,7 @@
 #include "versor/quat/euler.hpp"
 #include "versor/quat/rotation.hpp"
 #include "../../scene/src/key_file.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -194,12 +195,12 @@ TEST_CASE("epoch times in nanoseconds keep their nanoseconds: integer columns ex
         const auto r = loadWithData(dir, keys + " }", "", "[output]\nframes = 301\n");
         CHECK_FALSE(r.scene);
         const std::string m = test::messages(r);
-        CHECK(m.find("falls before the data file's first sample") != std::string::npos);
-        CHECK(m.find("time_origin = \"first\"") != std::string::npos);
+        CHECK_CONTAINS(m, "falls before the data file's first sample");
+        CHECK_CONTAINS(m, "time_origin = \"first\"");
         // No frame count given: the length is the error, with the same hint.
         const auto whole = loadWithData(dir, keys + " }");
         CHECK_FALSE(whole.scene);
-        CHECK(test::messages(whole).find("like epoch timestamps: time_origin = \"first\"") != std::string::npos);
+        CHECK_CONTAINS(test::messages(whole), "like epoch timestamps: time_origin = \"first\"");
     }
 }
 
@@ -303,40 +304,40 @@ TEST_CASE("bad data files name the data file's line and column and the scene key
         return onlyErrorWithData(dir, keys);
     };
     CHECK(errorFor("t,w,x,y\n0,1,0,0\n").find("bad.csv:1: " + key) == 0);
-    CHECK(errorFor("t,w,x,y\n0,1,0,0\n").find("no column is named \"z\"; the header names t, w, x, y") != std::string::npos);
+    CHECK_CONTAINS(errorFor("t,w,x,y\n0,1,0,0\n"), "no column is named \"z\"; the header names t, w, x, y");
     CHECK(errorFor("t,w,x,y,z\n0,1,0,0,0\n0.1,1,zero,0,0\n").find("bad.csv:3:7: " + key) == 0);
-    CHECK(errorFor("t,w,x,y,z\n0,1,0,0,0\n0.1,1,zero,0,0\n").find("column \"x\": expected a number") != std::string::npos);
+    CHECK_CONTAINS(errorFor("t,w,x,y,z\n0,1,0,0,0\n0.1,1,zero,0,0\n"), "column \"x\": expected a number");
     CHECK(errorFor("t,w,x,y,z\n0,1,0,0,0\n0.1,1,0,0\n").find("bad.csv:3:") == 0);
     CHECK(errorFor("t,w,x,y,z\n0,nan,0,0,0\n").find("bad.csv:2:3: ") == 0);
-    CHECK(errorFor("t,w,x,y,z\n0,1,0,inf,0\n").find("column \"y\": expected a finite number") != std::string::npos);
-    CHECK(errorFor("t,w,x,y,z\n0,0,0,0,0\n").find("the quaternion is zero") != std::string::npos);
+    CHECK_CONTAINS(errorFor("t,w,x,y,z\n0,1,0,inf,0\n"), "column \"y\": expected a finite number");
+    CHECK_CONTAINS(errorFor("t,w,x,y,z\n0,0,0,0,0\n"), "the quaternion is zero");
     CHECK(errorFor("t,w,x,y,z\n0,1,0,0,0\n0,1,0,0,0\n").find("bad.csv:3:1: ") == 0);
-    CHECK(errorFor("t,w,x,y,z\n0,1,0,0,0\n0.5,1,0,0,0\n0.2,1,0,0,0\n").find("time 0.2 s is not after the previous row's 0.5 s (line 3)") !=
-          std::string::npos);
-    CHECK(errorFor("").find("the file is empty") != std::string::npos);
-    CHECK(errorFor("t,w,x,y,z\n").find("the file has no data rows") != std::string::npos);
+    CHECK_CONTAINS(errorFor("t,w,x,y,z\n0,1,0,0,0\n0.5,1,0,0,0\n0.2,1,0,0,0\n"),
+                   "time 0.2 s is not after the previous row's 0.5 s (line 3)");
+    CHECK_CONTAINS(errorFor(""), "the file is empty");
+    CHECK_CONTAINS(errorFor("t,w,x,y,z\n"), "the file has no data rows");
     static const char binary[] = "t,w,x,y,z\n0,1,0,0,0\n\x7f" "ELF\0\0\0";  // NULs in a line: not text
     const std::string notText(binary, sizeof binary - 1);
     CHECK(errorFor(notText).find("bad.csv:3:5: ") == 0);
-    CHECK(errorFor(notText).find("this is not a text file") != std::string::npos);
-    CHECK(errorFor("t,w,x,y,z\n" + std::string(70000, '1') + "\n").find("longer than 65536 bytes") != std::string::npos);
+    CHECK_CONTAINS(errorFor(notText), "this is not a text file");
+    CHECK_CONTAINS(errorFor("t,w,x,y,z\n" + std::string(70000, '1') + "\n"), "longer than 65536 bytes");
     // A million bad rows are reported twenty times, not a million.
     std::string many = "t,w,x,y,z\n";
     for (int i = 0; i < 1000; ++i) many += std::to_string(i) + ",a,0,0,0\n";
     write(dir / "bad.csv", many);
     const auto flood = loadWithData(dir, keys);
     CHECK(flood.diagnostics.errorCount() == 20);
-    CHECK(test::messages(flood).find("stopped reading after 20 errors") != std::string::npos);
+    CHECK_CONTAINS(test::messages(flood), "stopped reading after 20 errors");
     // The scene's own keys are checked before any file is read.
-    CHECK(onlyErrorWithData(dir, "{ file = \"bad.csv\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }").find("give a time column") != std::string::npos);
-    CHECK(onlyErrorWithData(dir, "{ file = \"bad.csv\", time = \"t\", euler = [\"a\", \"b\", \"c\"] }").find("keys.order: missing") !=
-          std::string::npos);
-    CHECK(onlyErrorWithData(dir, "{ file = \"bad.csv\", time = \"t\", euler = [\"a\", \"b\", \"c\"], order = \"zyx\" }")
-              .find("in upper case") != std::string::npos);
-    CHECK(onlyErrorWithData(dir, "{ file = \"../outside.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }")
-              .find("cannot use the data file") != std::string::npos);
-    CHECK(onlyErrorWithData(dir, "{ file = \"/dev/zero\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }")
-              .find("outside the folders this scene may read") != std::string::npos);
+    CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"bad.csv\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }"), "give a time column");
+    CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"bad.csv\", time = \"t\", euler = [\"a\", \"b\", \"c\"] }"),
+                   "keys.order: missing");
+    CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"bad.csv\", time = \"t\", euler = [\"a\", \"b\", \"c\"], order = \"zyx\" }"),
+                   "in upper case");
+    CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"../outside.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }"),
+                   "cannot use the data file");
+    CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"/dev/zero\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }"),
+                   "outside the folders this scene may read");
 }
 
 TEST_CASE("an object without a mesh is a group its children follow") {
@@ -364,12 +365,12 @@ TEST_CASE("a data file's times stay finite and increasing once time_scale and ti
     CHECK_FALSE(r.scene);
     const std::string m = test::messages(r);
     CHECK(m.find("far.csv:2:1: ") == 0);
-    CHECK(m.find("time -1.7e+308 s becomes -inf s with time_scale and time_offset; a sample's time must lie within -1e+12 to 1e+12 s") !=
-          std::string::npos);
+    CHECK_CONTAINS(m,
+                   "time -1.7e+308 s becomes -inf s with time_scale and time_offset; a sample's time must lie within -1e+12 to 1e+12 s");
     // Unscaled, the same rows are still far beyond any scene time: their difference alone overflows.
     write(dir / "far.csv", "t,w,x,y,z\n-1.7e308,1,0,0,0\n1.7e308,0,1,0,0\n");
-    CHECK(onlyErrorWithData(dir, "{ file = \"far.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }").find("must lie within") !=
-          std::string::npos);
+    CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"far.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }"),
+                   "must lie within");
     // A rate so low that the second row's time overflows.
     write(dir / "rate.csv", "w,x,y,z\n1,0,0,0\n0,1,0,0\n");
     CHECK(onlyErrorWithData(dir, "{ file = \"rate.csv\", rate = 1e-308, wxyz = [\"w\", \"x\", \"y\", \"z\"] }").find("rate.csv:3:") == 0);
@@ -378,7 +379,7 @@ TEST_CASE("a data file's times stay finite and increasing once time_scale and ti
     const std::string tiny =
         onlyErrorWithData(dir, "{ file = \"tiny.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 1e-300, time_offset = 1 }");
     CHECK(tiny.find("tiny.csv:3:1: ") == 0);
-    CHECK(tiny.find("scaled times must strictly increase") != std::string::npos);
+    CHECK_CONTAINS(tiny, "scaled times must strictly increase");
     // Within the bound all is as before: 1e11 s scaled by 10 is 1e12 s, the edge.
     write(dir / "edge.csv", "t,w,x,y,z\n0,1,0,0,0\n1e11,0,1,0,0\n");
     const auto edge = loadWithData(dir, "{ file = \"edge.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], time_scale = 10 }", "",
@@ -394,10 +395,10 @@ TEST_CASE("a data file that is no table is never quoted in a message") {
         CAPTURE(env);
         write(dir / "secrets.env", env);
         const std::string m = onlyErrorWithData(dir, keys);
-        CHECK(m.find("hunter2") == std::string::npos);
-        CHECK(m.find("s3cr3t") == std::string::npos);
-        CHECK(m.find("postgres") == std::string::npos);
-        CHECK(m.find("is not a header row of column names") != std::string::npos);
+        CHECK_NOT_CONTAINS(m, "hunter2");
+        CHECK_NOT_CONTAINS(m, "s3cr3t");
+        CHECK_NOT_CONTAINS(m, "postgres");
+        CHECK_CONTAINS(m, "is not a header row of column names");
     }
 }
 
@@ -417,7 +418,7 @@ TEST_CASE("quoted CSV fields are read by RFC 4180: doubled quotes and commas ins
     // The bad cell is the x column: column 29, after the 26-byte quoted note, ",0,1,".
     const std::string m = onlyErrorWithData(dir, "{ file = \"bad.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }");
     CHECK(m.find("bad.csv:2:" + std::to_string(std::string("\"he said \"\"hi, there\"\"\",0,1,").size() + 1) + ": ") == 0);
-    CHECK(m.find("column \"x\": expected a number") != std::string::npos);
+    CHECK_CONTAINS(m, "column \"x\": expected a number");
 }
 
 TEST_CASE("data-file samples 180° apart, or q then -q as given, are warned of as TOML keys are, and q to -q holds the pose") {
@@ -429,13 +430,13 @@ TEST_CASE("data-file samples 180° apart, or q then -q as given, are warned of a
     REQUIRE(half.scene);
     const std::string halfMessages = test::messages(half);
     CHECK(halfMessages.find("q.csv:3:3: warning: ") == 0);
-    CHECK(halfMessages.find("is exactly 180° from the previous row's, so the direction of the turn is ambiguous") != std::string::npos);
-    CHECK(halfMessages.find("1 more rows step 180°") != std::string::npos);
+    CHECK_CONTAINS(halfMessages, "is exactly 180° from the previous row's, so the direction of the turn is ambiguous");
+    CHECK_CONTAINS(halfMessages, "1 more rows step 180°");
     // The same step as TOML keys, for the same warning.
     write(dir / "scene.toml", "[[object]]\nname = \"k\"\nmesh = \"cube\"\n[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
                               "[[object.keys]]\ntime = 1\nwxyz = [0, 1, 0, 0]\n");
     const auto toml = scene::loadSceneFile((dir / "scene.toml").string());
-    CHECK(test::messages(toml).find("is exactly 180°") != std::string::npos);
+    CHECK_CONTAINS(test::messages(toml), "is exactly 180°");
 
     // q then -q as given: no axis; warned, and every interpolation holds the pose half-way.
     write(dir / "q.csv", "t,w,x,y,z\n0,0.5,0.5,0.5,-0.5\n1,-0.5,-0.5,-0.5,0.5\n2,0.5,0.5,0.5,-0.5\n");
@@ -444,7 +445,7 @@ TEST_CASE("data-file samples 180° apart, or q then -q as given, are warned of a
         CAPTURE(interp);
         const auto given = loadWithData(dir, keys + ", signs = \"as-given\", interp = \"" + interp + "\" }");
         REQUIRE(given.scene);
-        CHECK(test::messages(given).find("is the previous row's quaternion negated") != std::string::npos);
+        CHECK_CONTAINS(test::messages(given), "is the previous row's quaternion negated");
         for (const double t : {0.25, 0.5, 0.75, 1.5}) {
             CAPTURE(t);
             // The same orientation as q: its rotation matrix, whichever sign.
@@ -454,5 +455,5 @@ TEST_CASE("data-file samples 180° apart, or q then -q as given, are warned of a
     // With signs = "shortest" the flip is undone and nothing is warned of.
     const auto shortest = loadWithData(dir, keys + " }");
     REQUIRE(shortest.scene);
-    CHECK(test::messages(shortest).find("warning") == std::string::npos);
+    CHECK_NOT_CONTAINS(test::messages(shortest), "warning");
 }

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "scene_test_support.hpp"
+#include "text_checks.hpp"
 
 using versor::test::loadText;
 using versor::test::messages;
@@ -21,7 +22,7 @@ const char* kCube = "[[object]]\nname = \"cube\"\nmesh = \"cube\"\n";
 TEST_CASE("a TOML syntax error gives its line and column") {
     const std::string m = onlyError("[output]\nsize = [640, 480\nfps = 30\n");
     CHECK(m.find("test.toml:3:") == 0);
-    CHECK(m.find("error: not valid TOML") != std::string::npos);
+    CHECK_CONTAINS(m, "error: not valid TOML");
 }
 
 TEST_CASE("an unknown key is reported at the key with a suggestion") {
@@ -29,7 +30,7 @@ TEST_CASE("an unknown key is reported at the key with a suggestion") {
           "test.toml:3:1: error: output.sampels: unknown key \"sampels\"; did you mean \"samples\"?\n");
     CHECK(onlyError("[camara]\nfov = 30\n") == "test.toml:1:2: error: camara: unknown key \"camara\"; did you mean \"camera\"?\n");
     const std::string far = onlyError("[output]\nzzzzzzzz = 1\n");
-    CHECK(far.find("expected one of \"size\", \"fps\"") != std::string::npos);
+    CHECK_CONTAINS(far, "expected one of \"size\", \"fps\"");
 }
 
 TEST_CASE("a wrong type names what was found and what was expected") {
@@ -52,10 +53,10 @@ TEST_CASE("all errors in a file are reported together, in file order") {
     const auto r = loadText("[output]\nfps = -1\nsamples = 3\n[camera]\nfov = 200\n[[object]]\nname = \"x\"\nmesh = \"cube\"\ncolour = [1, 0, 0]\n");
     CHECK(r.diagnostics.errorCount() == 4);
     const std::string m = messages(r);
-    CHECK(m.find("test.toml:2:7: error: output.fps: expected a number above 0 up to 1000, found the integer -1") != std::string::npos);
-    CHECK(m.find("test.toml:3:11: error: output.samples: expected 1, 2, 4, 8 or 16 samples, found 3") != std::string::npos);
-    CHECK(m.find("test.toml:5:7: error: camera.fov:") != std::string::npos);
-    CHECK(m.find("test.toml:9:1: error: object[0].colour: unknown key \"colour\"; did you mean \"color\"?") != std::string::npos);
+    CHECK_CONTAINS(m, "test.toml:2:7: error: output.fps: expected a number above 0 up to 1000, found the integer -1");
+    CHECK_CONTAINS(m, "test.toml:3:11: error: output.samples: expected 1, 2, 4, 8 or 16 samples, found 3");
+    CHECK_CONTAINS(m, "test.toml:5:7: error: camera.fov:");
+    CHECK_CONTAINS(m, "test.toml:9:1: error: object[0].colour: unknown key \"colour\"; did you mean \"color\"?");
     CHECK(m.find("fps") < m.find("samples"));
 }
 
@@ -68,14 +69,14 @@ TEST_CASE("key times must strictly increase, and the error names both keys") {
     const std::string decreasing = std::string(kCube) +
                                    "[[object.keys]]\ntime = 2.0\nwxyz = [1, 0, 0, 0]\n"
                                    "[[object.keys]]\nframe = 30\nwxyz = [0, 1, 0, 0]\n";
-    CHECK(onlyError(decreasing).find("object[0].keys[1]: time 1.000000 s is not after the time 2.000000 s of object[0].keys[0]") != std::string::npos);
+    CHECK_CONTAINS(onlyError(decreasing), "object[0].keys[1]: time 1.000000 s is not after the time 2.000000 s of object[0].keys[0]");
 }
 
 TEST_CASE("quaternion keys: zero or non-finite is an error, off unit length a warning") {
     CHECK(onlyError(std::string(kCube) + "rotation = { wxyz = [0, 0, 0, 1e-10] }\n").find(
               "test.toml:4:21: error: object[0].rotation.wxyz: a rotation quaternion needs a norm of at least 1e-9") == 0);
-    CHECK(onlyError(std::string(kCube) + "rotation = { xyzw = [nan, 0, 0, 1] }\n").find(
-              "object[0].rotation.xyzw[0]: expected a finite number, found the number nan") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { xyzw = [nan, 0, 0, 1] }\n"),
+                   "object[0].rotation.xyzw[0]: expected a finite number, found the number nan");
     const auto r = loadText(std::string(kCube) + "rotation = { wxyz = [2, 0, 0, 0] }\n");
     REQUIRE(r.scene);
     CHECK(messages(r) == "test.toml:4:21: warning: object[0].rotation.wxyz: quaternion has norm 2.000000, not 1; versor normalizes it\n");
@@ -85,18 +86,18 @@ TEST_CASE("quaternion keys: zero or non-finite is an error, off unit length a wa
 }
 
 TEST_CASE("rotation forms: exactly one, complete") {
-    CHECK(onlyError(std::string(kCube) + "rotation = { wxyz = [1, 0, 0, 0], euler = [0, 0, 0], order = \"XYZ\" }\n")
-              .find("object[0].rotation.euler: give one rotation form; found both wxyz and euler") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30] }\n")
-              .find("object[0].rotation.order: missing; expected the Euler sequence") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"XYX\", convention = \"fixed\" }\n")
-              .find("expected \"intrinsic\" or \"extrinsic\", found the string \"fixed\"") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"XXY\" }\n")
-              .find("expected one of the 12 Euler sequences") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "rotation = { angle = 30 }\n")
-              .find("object[0].rotation.axis: missing; expected the rotation axis") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "rotation = { axis = [0, 0, 0], angle = 30 }\n")
-              .find("object[0].rotation.axis: a rotation axis must not be zero") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { wxyz = [1, 0, 0, 0], euler = [0, 0, 0], order = \"XYZ\" }\n"),
+                   "object[0].rotation.euler: give one rotation form; found both wxyz and euler");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30] }\n"),
+                   "object[0].rotation.order: missing; expected the Euler sequence");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"XYX\", convention = \"fixed\" }\n"),
+                   "expected \"intrinsic\" or \"extrinsic\", found the string \"fixed\"");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"XXY\" }\n"),
+                   "expected one of the 12 Euler sequences");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { angle = 30 }\n"),
+                   "object[0].rotation.axis: missing; expected the rotation axis");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { axis = [0, 0, 0], angle = 30 }\n"),
+                   "object[0].rotation.axis: a rotation axis must not be zero");
     CHECK(onlyError(std::string(kCube) + "[[object.keys]]\ntime = 0\n").find(
               "test.toml:4:1: error: object[0].keys[0]: missing a rotation; expected one of wxyz") == 0);
 }
@@ -104,10 +105,10 @@ TEST_CASE("rotation forms: exactly one, complete") {
 TEST_CASE("choices suggest the nearest valid word") {
     CHECK(onlyError(std::string(kCube) + "interp = \"linaer\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n") ==
           "test.toml:4:10: error: object[0].interp: expected \"step\", \"linear\" or \"cubic\", found the string \"linaer\"; did you mean \"linear\"?\n");
-    CHECK(onlyError(std::string(kCube) + "loop = \"pingpnog\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n")
-              .find("did you mean \"pingpong\"?") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "ease = \"cubic-bezier(1.5, 0, 0.5, 1)\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n")
-              .find("x1 and x2 must lie in [0, 1]") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "loop = \"pingpnog\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n"),
+                   "did you mean \"pingpong\"?");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "ease = \"cubic-bezier(1.5, 0, 0.5, 1)\"\n[[object.keys]]\ntime = 0\nwxyz = [1,0,0,0]\n"),
+                   "x1 and x2 must lie in [0, 1]");
 }
 
 TEST_CASE("parents: a missing parent and a cycle are errors") {
@@ -116,9 +117,9 @@ TEST_CASE("parents: a missing parent and a cycle are errors") {
     const auto r = loadText("[[object]]\nname = \"a\"\nmesh = \"cube\"\nparent = \"b\"\n"
                             "[[object]]\nname = \"b\"\nmesh = \"cube\"\nparent = \"a\"\n");
     CHECK_FALSE(r.scene);
-    CHECK(messages(r).find("parents form a cycle: \"a\" -> \"b\" -> \"a\"") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "parent = \"cube\"\n").find("parents form a cycle: \"cube\" -> \"cube\"") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + kCube).find("object[1].name: \"cube\" is already the name of object[0]") != std::string::npos);
+    CHECK_CONTAINS(messages(r), "parents form a cycle: \"a\" -> \"b\" -> \"a\"");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "parent = \"cube\"\n"), "parents form a cycle: \"cube\" -> \"cube\"");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + kCube), "object[1].name: \"cube\" is already the name of object[0]");
 }
 
 TEST_CASE("mesh files that are missing, empty or not finite are scene errors at the mesh line") {
@@ -130,8 +131,8 @@ TEST_CASE("mesh files that are missing, empty or not finite are scene errors at 
     };
     CHECK(meshError("missing.obj").find("test.toml:3:8: error: object[0].mesh: no built-in mesh named \"missing.obj\", and as a mesh file: cannot open") == 0);
     CHECK(meshError("empty.obj").find("test.toml:3:8: error: object[0].mesh: cannot use the mesh file: ") == 0);
-    CHECK(meshError("nonfinite.obj").find("object[0].mesh: cannot use the mesh file: ") != std::string::npos);
-    CHECK(meshError("cueb").find("did you mean \"cube\"?") != std::string::npos);
+    CHECK_CONTAINS(meshError("nonfinite.obj"), "object[0].mesh: cannot use the mesh file: ");
+    CHECK_CONTAINS(meshError("cueb"), "did you mean \"cube\"?");
     const auto ok = versor::scene::loadSceneText("[[object]]\nname = \"m\"\nmesh = \"tetrahedron.obj\"\n", "test.toml", dir);
     INFO(messages(ok));
     REQUIRE(ok.scene);
@@ -155,16 +156,16 @@ TEST_CASE("STL, PLY and glTF mesh files load through the narrow readers, with no
 }
 
 TEST_CASE("limits guard the machine") {
-    CHECK(onlyError("[output]\nsize = [100000, 10]\n").find("from 1 to 16384") != std::string::npos);
-    CHECK(onlyError("[output]\nsize = [16384, 16384]\n").find("at most 67108864 pixels") != std::string::npos);
-    CHECK(onlyError("[output]\nframes = 2000000\n").find("expected a whole number from 1 to 1000000") != std::string::npos);
-    CHECK(onlyError("[output]\nduration = 100000\nfps = 1000\n").find("test.toml:2:12: error: output.duration: [output] duration makes the animation 100000001 frames long at 1000 fps; at most 1000000") != std::string::npos);
-    CHECK(onlyError("[output]\nsamples = 32\n").find("expected a whole number from 1 to 16") != std::string::npos);
+    CHECK_CONTAINS(onlyError("[output]\nsize = [100000, 10]\n"), "from 1 to 16384");
+    CHECK_CONTAINS(onlyError("[output]\nsize = [16384, 16384]\n"), "at most 67108864 pixels");
+    CHECK_CONTAINS(onlyError("[output]\nframes = 2000000\n"), "expected a whole number from 1 to 1000000");
+    CHECK_CONTAINS(onlyError("[output]\nduration = 100000\nfps = 1000\n"), "test.toml:2:12: error: output.duration: [output] duration makes the animation 100000001 frames long at 1000 fps; at most 1000000");
+    CHECK_CONTAINS(onlyError("[output]\nsamples = 32\n"), "expected a whole number from 1 to 16");
     std::string many;
     for (int i = 0; i <= 10000; ++i) many += "[[object]]\nname = \"o" + std::to_string(i) + "\"\nmesh = \"cube\"\n";
-    CHECK(onlyError(many).find("at most 10000 objects in a scene, found 10001") != std::string::npos);
-    CHECK(onlyError("[[object]]\nname = \"s\"\nmesh = { shape = \"icosphere\", subdivisions = 9 }\n")
-              .find("object[0].mesh.subdivisions: expected a whole number from 0 to 8, found the integer 9") != std::string::npos);
+    CHECK_CONTAINS(onlyError(many), "at most 10000 objects in a scene, found 10001");
+    CHECK_CONTAINS(onlyError("[[object]]\nname = \"s\"\nmesh = { shape = \"icosphere\", subdivisions = 9 }\n"),
+                   "object[0].mesh.subdivisions: expected a whole number from 0 to 8, found the integer 9");
 }
 
 TEST_CASE("a segment of exactly 180 degrees is ambiguous: a warning naming the key") {
@@ -176,13 +177,10 @@ TEST_CASE("a segment of exactly 180 degrees is ambiguous: a warning naming the k
 }
 
 TEST_CASE("cubic segments cannot carry turns") {
-    CHECK(onlyError(std::string(kCube) + "interp = \"cubic\"\n[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
-                    "[[object.keys]]\ntime = 1\naxis = [0, 1, 0]\nangle = 400\n")
-              .find("object[0].keys[0].interp: cubic interpolation follows the shortest path, but the segment to "
-                    "object[0].keys[1] turns 400°") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\nturns = 2\n"
-                    "[[object.keys]]\ntime = 1\nwxyz = [1, 0, 0, 0]\n")
-              .find("turns between two equal orientations have no axis") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "interp = \"cubic\"\n[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n" "[[object.keys]]\ntime = 1\naxis = [0, 1, 0]\nangle = 400\n"),
+                   "object[0].keys[0].interp: cubic interpolation follows the shortest path, but the segment to " "object[0].keys[1] turns 400°");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\nturns = 2\n" "[[object.keys]]\ntime = 1\nwxyz = [1, 0, 0, 0]\n"),
+                   "turns between two equal orientations have no axis");
 }
 
 TEST_CASE("cannot open a missing scene file: an error naming it") {
@@ -196,13 +194,13 @@ TEST_CASE("a lower-case or mixed-case Euler order is refused with both correct s
         CAPTURE(written);
         const std::string message =
             onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"" + written + "\" }\n");
-        CHECK(message.find("object[0].rotation.order: the sequence \"" + std::string(written) + "\" is not upper case") !=
-              std::string::npos);
-        CHECK(message.find("order = \"ZYX\" with convention = \"intrinsic\"") != std::string::npos);
-        CHECK(message.find("convention = \"extrinsic\"") != std::string::npos);
+        CHECK_CONTAINS(message,
+                       "object[0].rotation.order: the sequence \"" + std::string(written) + "\" is not upper case");
+        CHECK_CONTAINS(message, "order = \"ZYX\" with convention = \"intrinsic\"");
+        CHECK_CONTAINS(message, "convention = \"extrinsic\"");
     }
-    CHECK(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"zyz\", convention = \"extrinsic\" }\n")
-              .find("order = \"ZYZ\"") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { euler = [10, 20, 30], order = \"zyz\", convention = \"extrinsic\" }\n"),
+                   "order = \"ZYZ\"");
 }
 
 TEST_CASE("TOML nested deeper than the limit is refused before parsing, at the place it goes too deep") {
@@ -214,21 +212,21 @@ TEST_CASE("TOML nested deeper than the limit is refused before parsing, at the p
     // Forty thousand levels overflowed the parser's stack; now a located error.
     const std::string dotted = onlyError(deepKey(40000) + " = 1\n");
     CHECK(dotted.find("test.toml:1:") == 0);
-    CHECK(dotted.find("nest more than 32 levels deep") != std::string::npos);
+    CHECK_CONTAINS(dotted, "nest more than 32 levels deep");
     CHECK(onlyError("[" + deepKey(40000) + "]\n").find("test.toml:1:") == 0);
-    CHECK(onlyError("x = " + std::string(40000, '[') + "\n").find("nest more than 32 levels deep") != std::string::npos);
+    CHECK_CONTAINS(onlyError("x = " + std::string(40000, '[') + "\n"), "nest more than 32 levels deep");
     std::string inlineTables = "x = ";
     for (int i = 0; i < 5000; ++i) inlineTables += "{ a = ";
-    CHECK(onlyError(inlineTables + "\n").find("nest more than 32 levels deep") != std::string::npos);
+    CHECK_CONTAINS(onlyError(inlineTables + "\n"), "nest more than 32 levels deep");
     // The limit counts a header's parts, dotted keys and brackets together.
     CHECK(onlyError("[" + deepKey(20) + "]\n" + deepKey(13) + " = 1\n").find("test.toml:2:") == 0);
     // Dots, brackets and '=' inside strings and comments are not structure.
     const auto r = versor::scene::loadSceneText(
         "# " + deepKey(100) + " = [[[[\n[output]\nbackground = \"" + deepKey(100) + "\"\n", "test.toml", ".");
-    CHECK(messages(r).find("nest more than") == std::string::npos);
+    CHECK_NOT_CONTAINS(messages(r), "nest more than");
     const auto multiLine = versor::scene::loadSceneText(
         "[output]\nbackground = '''\n" + deepKey(100) + " = {{{{\n'''\n", "test.toml", ".");
-    CHECK(messages(multiLine).find("nest more than") == std::string::npos);
+    CHECK_NOT_CONTAINS(messages(multiLine), "nest more than");
 }
 
 TEST_CASE("an animation too long names the key that sets its length, with one rule for every spin speed") {
@@ -238,14 +236,14 @@ TEST_CASE("an animation too long names the key that sets its length, with one ru
         CAPTURE(speed);
         const std::string message = onlyError(spin + speed + " }\n");
         CHECK(message.find("test.toml:4:") == 0);
-        CHECK(message.find("object[0].spin.speed: one turn of the slowest spin makes the animation ") != std::string::npos);
-        CHECK(message.find("at most 1000000 are allowed") != std::string::npos);
+        CHECK_CONTAINS(message, "object[0].spin.speed: one turn of the slowest spin makes the animation ");
+        CHECK_CONTAINS(message, "at most 1000000 are allowed");
     }
     // A length given in [output] renders part of the turn.
     CHECK(versor::scene::loadSceneText(spin + "1e-300 }\n[output]\nframes = 10\n", "test.toml", ".").scene);
     const std::string key = onlyError(std::string(kCube) + "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
                                       "[[object.keys]]\ntime = 1e8\nwxyz = [0, 1, 0, 0]\n");
-    CHECK(key.find("object[0].keys[1]: the last key's time makes the animation 3000000001 frames long") != std::string::npos);
+    CHECK_CONTAINS(key, "object[0].keys[1]: the last key's time makes the animation 3000000001 frames long");
 }
 
 TEST_CASE("huge finite vectors are normalized without overflow or refused at load, never infinite at render time") {
@@ -267,10 +265,10 @@ TEST_CASE("huge finite vectors are normalized without overflow or refused at loa
     CHECK(ok.scene->camera->up.y == 1.0);
     // Positions and scales are bounded, each at its own line.
     CHECK(onlyError(std::string(kCube) + "position = [1e200, 0, 0]\n").find("test.toml:4:12: error: object[0].position: coordinates lie within ±1000000000, found 1e+200") == 0);
-    CHECK(onlyError(std::string(kCube) + "pivot = [0, 1e10, 0]\n").find("object[0].pivot: coordinates lie within") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "scale = 1e300\n").find("object[0].scale: scale factors lie within 1e-06 to 1e+06") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "scale = [1, 1e-300, 1]\n").find("object[0].scale: scale factors lie within") != std::string::npos);
-    CHECK(onlyError("[camera]\nposition = [0, 0, 1e300]\n").find("camera.position: coordinates lie within") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "pivot = [0, 1e10, 0]\n"), "object[0].pivot: coordinates lie within");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "scale = 1e300\n"), "object[0].scale: scale factors lie within 1e-06 to 1e+06");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "scale = [1, 1e-300, 1]\n"), "object[0].scale: scale factors lie within");
+    CHECK_CONTAINS(onlyError("[camera]\nposition = [0, 0, 1e300]\n"), "camera.position: coordinates lie within");
     // Within bounds one by one, a chain of parents can still reach too far: the object where it does is named.
     std::string chain = "[[object]]\nname = \"o0\"\nmesh = \"cube\"\nscale = 1e6\n";
     for (int i = 1; i < 4; ++i)
@@ -286,11 +284,11 @@ TEST_CASE("suggestions are bounded work, and a file's messages are bounded in nu
                                                 "mesh = \"cube\"\nparent = \"" + longName + "b\"\n",
                                                 "test.toml", ".");
     CHECK_FALSE(r.scene);
-    CHECK(messages(r).find("no object is named") != std::string::npos);
-    CHECK(messages(r).find("did you mean") == std::string::npos);
+    CHECK_CONTAINS(messages(r), "no object is named");
+    CHECK_NOT_CONTAINS(messages(r), "did you mean");
     // Short typos are still suggested.
-    CHECK(onlyError(std::string(kCube) + "[[object]]\nname = \"b\"\nmesh = \"cube\"\nparent = \"cueb\"\n")
-              .find("did you mean \"cube\"?") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "[[object]]\nname = \"b\"\nmesh = \"cube\"\nparent = \"cueb\"\n"),
+                   "did you mean \"cube\"?");
     std::string many;
     for (int i = 0; i < 3000; ++i) many += "unknown" + std::to_string(i) + " = 1\n";
     const auto flood = versor::scene::loadSceneText(many, "test.toml", ".");
@@ -298,7 +296,7 @@ TEST_CASE("suggestions are bounded work, and a file's messages are bounded in nu
     CHECK(flood.diagnostics.all().size() == versor::scene::Diagnostics::kMaxKept);
     std::ostringstream printed;
     flood.diagnostics.print(printed);
-    CHECK(printed.str().find("test.toml: 2000 more errors and warnings not shown") != std::string::npos);
+    CHECK_CONTAINS(printed.str(), "test.toml: 2000 more errors and warnings not shown");
 }
 
 TEST_CASE("printable shows only visible UTF-8: controls, C1 escapes, stray bytes and noncharacters become hex") {
@@ -323,7 +321,7 @@ TEST_CASE("non-ASCII characters outside strings and comments are refused before 
     const auto ok = versor::scene::loadSceneText("\xEF\xBB\xBF# caf\xc3\xa9 \xc2\xb0\n[[object]]\nname = \"w\xc3\xbcrfel \xc2\xb0\"\nmesh = \"cube\"\n"
                                                  "\"\xc3\xa9\" = 1\n",
                                                  "test.toml", ".");
-    CHECK(messages(ok).find("non-ASCII") == std::string::npos);
+    CHECK_NOT_CONTAINS(messages(ok), "non-ASCII");
 }
 
 TEST_CASE("check.ignore takes rectangles of whole pixels, and each bad one is an error at its place") {
@@ -340,8 +338,8 @@ TEST_CASE("check.ignore takes rectangles of whole pixels, and each bad one is an
           "test.toml:5:11: error: check.ignore[0]: expected an array of 4 numbers, found an array of 3 values\n");
     CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[0, 0, 4, 4], [0.5, 0, 1, 1]]\n") ==
           "test.toml:5:25: error: check.ignore[1]: expected whole pixels [x, y, width, height]\n");
-    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[-1, 0, 1, 1]]\n").find("check.ignore[0]: x and y are pixels") != std::string::npos);
-    CHECK(onlyError(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1]]\n").find("check.ignore[0]: width and height must be") != std::string::npos);
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "[check]\nignore = [[-1, 0, 1, 1]]\n"), "check.ignore[0]: x and y are pixels");
+    CHECK_CONTAINS(onlyError(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1]]\n"), "check.ignore[0]: width and height must be");
     // Every bad rectangle of the list, in one pass.
     CHECK(loadText(std::string(kCube) + "[check]\nignore = [[0, 0, 0, 1], [1e300, 0, 1, 1], [0, 0, 1, 1]]\n").diagnostics.errorCount() == 2);
 }
@@ -385,21 +383,21 @@ TEST_CASE("check.region tables give parts of the frame their own tolerances, on 
         return messages(r);
     };
     CHECK(error("[check]\nignore_mask = \"absent.png\"\n").find("test.toml:7:15: error: check.ignore_mask: mask image: ") == 0);
-    CHECK(error("[check]\nignore_mask = \"../../CMakeLists.txt\"\n").find("check.ignore_mask: mask image: ") != std::string::npos);
+    CHECK_CONTAINS(error("[check]\nignore_mask = \"../../CMakeLists.txt\"\n"), "check.ignore_mask: mask image: ");
     CHECK(error("[[check.region]]\nrect = [0, 0, 4, 4]\nmask = \"square.ply\"\n") ==
           "test.toml:8:8: error: check.region[0].mask: give a region a rect or a mask, not both\n");
-    CHECK(error("[[check.region]]\nrect = [0, 0, 0, 4]\n").find("check.region[0].rect: width and height must be") != std::string::npos);
+    CHECK_CONTAINS(error("[[check.region]]\nrect = [0, 0, 0, 4]\n"), "check.region[0].rect: width and height must be");
     CHECK(error("[[check.region]]\nframes = \"4-2\"\n").find("test.toml:7:10: error: check.region[0].frames: ") == 0);
-    CHECK(error("[[check.region]]\nframes = 1.5\n").find("expected a frame number or a range \"A-B\", found") != std::string::npos);
-    CHECK(error("[[check.region]]\nfail_percent = 101\n").find("check.region[0].fail_percent: ") != std::string::npos);
-    CHECK(error("[[check.region]]\nignore = 1\n").find("check.region[0].ignore: expected true or false") != std::string::npos);
-    CHECK(error("[[check.region]]\nfial = 0.1\n").find("did you mean \"fail\"?") != std::string::npos);
+    CHECK_CONTAINS(error("[[check.region]]\nframes = 1.5\n"), "expected a frame number or a range \"A-B\", found");
+    CHECK_CONTAINS(error("[[check.region]]\nfail_percent = 101\n"), "check.region[0].fail_percent: ");
+    CHECK_CONTAINS(error("[[check.region]]\nignore = 1\n"), "check.region[0].ignore: expected true or false");
+    CHECK_CONTAINS(error("[[check.region]]\nfial = 0.1\n"), "did you mean \"fail\"?");
     // A region for frames the scene does not have is a warning, not silence.
     const auto past = load("[[check.region]]\nframes = \"12-20\"\nfail = 0.1\n");
     REQUIRE(past.scene);
     CHECK(messages(past).find("test.toml:6:1: warning: check.region[0].frames: applies to no frame: the scene has frames 0 to 9") == 0);
-    CHECK(messages(load("[[check.region]]\nignore = true\nfail = 0.1\n")).find("warning: check.region[0].fail: has no effect") !=
-          std::string::npos);
+    CHECK_CONTAINS(messages(load("[[check.region]]\nignore = true\nfail = 0.1\n")),
+                   "warning: check.region[0].fail: has no effect");
 }
 
 TEST_CASE("a non-ASCII character right after a backslash in a string is refused") {
@@ -413,7 +411,7 @@ TEST_CASE("a non-ASCII character right after a backslash in a string is refused"
     // Elsewhere in the string, and after an escaped backslash, it is fine.
     for (const char* text : {"[output]\nbackground = \"\"\"x\\\n a\xc2\xa7\"\"\"\n", "[output]\nbackground = \"\"\"\xc2\xa7 \\\\\"\"\"\n"}) {
         CAPTURE(text);
-        CHECK(messages(versor::scene::loadSceneText(text, "test.toml", ".")).find("non-ASCII") == std::string::npos);
+        CHECK_NOT_CONTAINS(messages(versor::scene::loadSceneText(text, "test.toml", ".")), "non-ASCII");
     }
 }
 
@@ -422,5 +420,5 @@ TEST_CASE("a quote that cannot open a string does not hide what follows it from 
     CHECK(onlyError("z=6'\xc3\xa9").find("test.toml:1:5: error: not valid TOML: a non-ASCII character outside a string") == 0);
     CHECK(onlyError("a'\xc3\xa9' = 1\n").find("test.toml:1:3: ") == 0);
     // Where a token begins, it opens one as before.
-    CHECK(messages(versor::scene::loadSceneText("[output]\nbackground='\xc3\xa9'\n", "test.toml", ".")).find("non-ASCII") == std::string::npos);
+    CHECK_NOT_CONTAINS(messages(versor::scene::loadSceneText("[output]\nbackground='\xc3\xa9'\n", "test.toml", ".")), "non-ASCII");
 }

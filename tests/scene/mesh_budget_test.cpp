@@ -7,6 +7,7 @@
 #include "scene_test_support.hpp"
 #include "versor/scene/loader.hpp"
 #include "versor/scene/mesh.hpp"
+#include "text_checks.hpp"
 
 using namespace versor;
 
@@ -43,6 +44,6 @@ TEST_CASE("a scene over the triangle budget is refused before its meshes are gen
     const auto huge = scene::loadSceneText("[[object]]\nname = \"s\"\nmesh = { shape = \"sphere\", segments = 4096, rings = 4096 }\n",
                                            "test.toml", ".");
     CHECK_FALSE(huge.scene);
-    CHECK(test::messages(huge).find("the scene has more than 20000000 triangles (33546240 with this object's 33546240)") !=
-          std::string::npos);
+    CHECK_CONTAINS(test::messages(huge),
+                   "the scene has more than 20000000 triangles (33546240 with this object's 33546240)");
 }
