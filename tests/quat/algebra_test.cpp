@@ -138,3 +138,66 @@ TEST_CASE("operator<< prints w first and names it") {
     out << Quatd::fromWxyz(1, 2, 3, 4);
     CHECK(out.str() == "wxyz(1, 2, 3, 4)");
 }
+
+// The random inputs above must be the same under every standard library:
+// these pin the engine to the standard's sequence and the mappings in
+// random_seed.hpp to their written recipes, with values worked out by hand.
+namespace {
+/// An engine that gives the outputs it is handed, in turn.
+struct ScriptedEngine {
+    using result_type = std::uint64_t;
+    static constexpr result_type min() { return 0; }
+    static constexpr result_type max() { return ~result_type{0}; }
+    result_type outputs[4]{};
+    std::size_t taken = 0;
+    result_type operator()() {
+        REQUIRE(taken < 4);
+        return outputs[taken++];
+    }
+};
+constexpr std::uint64_t kTop = std::uint64_t{1} << 63;  // 2^63
+}  // namespace
+
+TEST_CASE("test inputs: mt19937_64 gives the standard's sequence, and a case's seed is FNV-1a of its name") {
+    std::mt19937_64 standard;
+    standard.discard(9999);
+    CHECK(standard() == 9981545732273789042ULL);  // [rand.predef]
+    // Published FNV-1a 64-bit test vectors.
+    CHECK(test::seedOf("") == 0xcbf29ce484222325ULL);
+    CHECK(test::seedOf("a") == 0xaf63dc4c8601ec8cULL);
+    CHECK(test::seedOf("foobar") == 0x85944171f73967e8ULL);
+}
+
+TEST_CASE("test inputs: whole numbers are the high word of output times range, the uneven remainder drawn again") {
+    // n = 10: 2^64 mod 10 = 6, so an output whose product has a low word below 6 is drawn again.
+    ScriptedEngine e{{0, kTop, kTop + 1, 0}};
+    // 0 * 10 and 2^63 * 10 = 5 * 2^64 have low word 0; (2^63 + 1) * 10 = 5 * 2^64 + 10 stands.
+    CHECK(test::uniformBelow(e, 10) == 5);
+    CHECK(e.taken == 3);
+    ScriptedEngine top{{~std::uint64_t{0}}};
+    CHECK(test::uniformBelow(top, 10) == 9);  // (2^64 - 1) * 10 = 9 * 2^64 + (2^64 - 10)
+    // n = 2^64 - 1: (2^64 - 1)^2 = (2^64 - 2) * 2^64 + 1, and 2^64 mod n = 1, so it stands.
+    ScriptedEngine wide{{~std::uint64_t{0}}};
+    CHECK(test::uniformBelow(wide, ~std::uint64_t{0}) == ~std::uint64_t{0} - 1);
+    ScriptedEngine shifted{{kTop + 1}};
+    CHECK(test::uniformInt(shifted, -5, 4) == 0);  // -5 + 5
+    ScriptedEngine byte{{0xab00000000000000ULL}};
+    CHECK(test::uniformInt(byte, 0, 255) == 0xab);  // a power of two range takes the top bits
+    ScriptedEngine whole{{0}};
+    CHECK(test::uniformInt(whole, std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max()) ==
+          std::numeric_limits<std::int64_t>::min());  // all 2^64 values: the output as it is, from lo
+    CHECK(whole.taken == 1);
+    std::mt19937_64 standard;  // its first outputs: 14514284786278117030, 4620546740167642908
+    CHECK(test::uniformReal(standard, 0, 1) == 0x1.92da3239eded5p-1);  // (14514284786278117030 >> 11) * 2^-53
+    CHECK(test::uniformBelow(standard, 10) == 2);                       // floor(4620546740167642908 * 10 / 2^64)
+}
+
+TEST_CASE("test inputs: reals are the top 53 bits of an output, scaled from lo up to hi") {
+    ScriptedEngine e{{0, kTop, ~std::uint64_t{0}, 0x7ff}};
+    CHECK(test::uniformReal(e, 0, 1) == 0.0);
+    CHECK(test::uniformReal(e, 0, 1) == 0.5);
+    CHECK(test::uniformReal(e, 0, 1) == 1 - 0x1.0p-53);  // (2^53 - 1) * 2^-53, the largest below 1
+    CHECK(test::uniformReal(e, 0, 1) == 0.0);            // the low 11 bits are not used
+    ScriptedEngine half{{kTop}};
+    CHECK(test::uniformReal(half, -3, 5) == 1.0);  // -3 + 8 * 0.5
+}
