@@ -104,7 +104,8 @@ TEST_CASE("exp and log are inverse to each other") {
         const Quatd q = test::randomQuaternion();
         CHECK(test::close(exp(log(q)), q, 1e-12));
         // log(exp(p)) = p while the vector part is shorter than π (principal branch).
-        const Quatd p = Quatd::fromScalarVector(test::uniform(-2, 2), test::randomVector(1.0));
+        const double w = test::uniform(-2, 2);  // drawn first whatever order a call's arguments take
+        const Quatd p = Quatd::fromScalarVector(w, test::randomVector(1.0));
         CHECK(test::close(log(exp(p)), p, 1e-12));
     }
     CHECK(exp(Quatd::fromWxyz(0, 0, 0, 0)) == Quatd());

@@ -166,14 +166,14 @@ TEST_CASE("truncated and garbled fixtures of every format are refused or read, n
         REQUIRE(parse(f.bytes, f.format).mesh);  // the unharmed file reads
         for (int trial = 0; trial < 300; ++trial) {
             std::string bytes = f.bytes;
-            const std::size_t cut = std::uniform_int_distribution<std::size_t>(0, bytes.size())(rng);
+            const std::size_t cut = versor::test::uniformInt<std::size_t>(rng, 0, bytes.size());
             if (trial % 3 == 0) {
                 bytes.resize(cut);
             } else {
                 const int flips = trial % 3 == 1 ? 1 : 8;
                 for (int k = 0; k < flips && !bytes.empty(); ++k)
-                    bytes[std::uniform_int_distribution<std::size_t>(0, bytes.size() - 1)(rng)] =
-                        char(std::uniform_int_distribution<int>(0, 255)(rng));
+                    bytes[versor::test::uniformInt<std::size_t>(rng, 0, bytes.size() - 1)] =
+                        char(versor::test::uniformInt(rng, 0, 255));
             }
             const auto r = parse(bytes, f.format, 1000);
             // Either a mesh that passed every check, or a message.

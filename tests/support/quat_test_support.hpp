@@ -23,7 +23,8 @@ std::ostream& operator<<(std::ostream& out, const vec<L, T, Q>& v) {
 namespace versor::test {
 
 
-inline double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng()); }
+/// A real number in [lo, hi) from the shared generator (see random_seed.hpp).
+inline double uniform(double lo, double hi) { return uniformReal(rng(), lo, hi); }
 
 /// A rotation uniformly distributed on SO(3) (Shoemake's subgroup algorithm).
 inline Quatd randomRotation() {
@@ -32,9 +33,12 @@ inline Quatd randomRotation() {
     return Quatd::fromWxyz(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3));
 }
 
+// Draws are made in separate declarations: the order in which a call's
+// arguments are evaluated is unspecified (GCC and Clang differ), a braced list's is not.
 inline Quatd randomQuaternion(double scale = 3.0) {
-    return Quatd::fromWxyz(uniform(-scale, scale), uniform(-scale, scale), uniform(-scale, scale),
-                           uniform(-scale, scale));
+    const double w = uniform(-scale, scale), x = uniform(-scale, scale), y = uniform(-scale, scale),
+                 z = uniform(-scale, scale);
+    return Quatd::fromWxyz(w, x, y, z);
 }
 
 inline Vector3<double> randomVector(double scale = 5.0) {

@@ -2,7 +2,6 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
-#include <functional>
 #include <string>
 #include <string_view>
 
@@ -11,14 +10,14 @@
 namespace {
 // Reseeds the shared generator from the test case's name before each case,
 // so a case draws the same numbers whether it runs alone (as CTest runs it)
-// or after others.
+// or after others, and under any standard library (seedOf, not std::hash).
 struct ReseedPerTestCase : doctest::IReporter {
     explicit ReseedPerTestCase(const doctest::ContextOptions&) {}
     void report_query(const doctest::QueryData&) override {}
     void test_run_start() override {}
     void test_run_end(const doctest::TestRunStats&) override {}
     void test_case_start(const doctest::TestCaseData& data) override {
-        versor::test::reseed(std::hash<std::string>{}(data.m_name));
+        versor::test::reseed(versor::test::seedOf(data.m_name));
     }
     void test_case_reenter(const doctest::TestCaseData&) override {}
     void test_case_end(const doctest::CurrentTestCaseStats&) override {}
