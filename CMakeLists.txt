@@ -7,15 +7,16 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 # As a subproject (add_subdirectory, FetchContent) versor leaves the build
-# type, the output folders, tests, benchmarks and install rules to the
-# project that includes it.
+# type, tests, benchmarks and install rules to the project that includes it.
 set(VERSOR_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 if(VERSOR_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-if(VERSOR_TOP_LEVEL)
-  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-endif()
+# The command and its plugin in bin/ and lib/versor/ of versor's own build
+# folder, as installed, so the command finds the plugin the same way in a
+# build tree, a subproject's and an install (a directory-scoped setting: the
+# parent's targets are not moved).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(VERSOR_BUILD_TESTS "Build versor's tests" ${VERSOR_TOP_LEVEL})
 option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${VERSOR_TOP_LEVEL})
 option(VERSOR_INSTALL "Add versor's install and package rules" ${VERSOR_TOP_LEVEL})

@@ -39,9 +39,12 @@ test-egl-only: deps
 	@cmake --build $(EGL_BUILD) -j $(JOBS)
 	@ctest --test-dir $(EGL_BUILD) --output-on-failure -j $(JOBS)
 
+# SANITIZE_FLAGS adds CMake options: CI passes -DVERSOR_WITH_OSMESA=OFF, so
+# its one sanitizer build is also the EGL-only build (.ci/run says why).
+SANITIZE_FLAGS ?=
 sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVERSOR_WERROR=ON -DVERSOR_SANITIZE=ON \
-	  -DVERSOR_BUILD_BENCH=OFF >/dev/null
+	  -DVERSOR_BUILD_BENCH=OFF $(SANITIZE_FLAGS) >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan-suppressions.txt:print_suppressions=0 \
