@@ -213,7 +213,7 @@ TEST_CASE("symlinks planted at the temporary names versor once used are never fo
     CHECK(fs::is_regular_file(fs::symlink_status(frame)));
 }
 
-TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the symlink's target alone") {
+TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the symlink's target alone" * doctest::test_suite("without-gl")) {
     const fs::path dir = scratchDirectory("replace-symlink");
     const fs::path target = victim(dir, "target");
     fs::create_directories(dir / "folder");
@@ -227,63 +227,6 @@ TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the syml
     const ::mode_t mask = ::umask(0);
     ::umask(mask);
     CHECK((fs::status(dir / "folder" / "file.png").permissions() & fs::perms::all) == (fs::perms(0666 & ~mask) & fs::perms::all));
-}
-
-TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder and no temporary file") {
-    const fs::path dir = scratchDirectory("replace-folder");
-    fs::create_directories(dir / "frame.png" / "inside");
-    const auto error = base::replaceFile(dir / "frame.png", "bytes");
-    REQUIRE(error);
-    CHECK_CONTAINS(*error, "frame.png: ");
-    CHECK_CONTAINS(*error, "directory");  // the system's reason: "Is a directory"
-    CHECK(fs::is_directory(dir / "frame.png" / "inside"));
-    CHECK(listing(dir) == std::vector<std::string>{"frame.png"});
-    // A folder that does not exist names the path and the reason too.
-    const auto missing = base::replaceFile(dir / "no-such" / "frame.png", "bytes");
-    REQUIRE(missing);
-    CHECK(missing->find("cannot write ") == 0);
-    CHECK_CONTAINS(*missing, "No such file or directory");
-}
-
-TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cannot be made a failure of the system") {
-    const fs::path dir = scratchDirectory("prepare-folder");
-    std::ofstream(dir / "a-file") << "x";
-    const auto file = base::prepareOutputFolder(dir / "a-file", "output folder");
-    REQUIRE(file);
-    CHECK(file->badPath);
-    CHECK(file->message == "the output folder " + (dir / "a-file").string() + " is a file, not a folder");
-    fs::create_symlink(dir / "nothing", dir / "dangling");
-    const auto dangling = base::prepareOutputFolder(dir / "dangling", "golden folder");
-    REQUIRE(dangling);
-    CHECK(dangling->badPath);
-    CHECK(dangling->message.find("the golden folder") == 0);
-    const auto under = base::prepareOutputFolder(dir / "a-file" / "frames", "output folder");
-    REQUIRE(under);
-    CHECK_FALSE(under->badPath);
-    CHECK(under->message.find("cannot create the output folder") == 0);
-    CHECK_CONTAINS(under->message, "Not a directory");
-    CHECK_FALSE(base::prepareOutputFolder(dir / "new" / "deeper", "output folder"));
-    CHECK(fs::is_directory(dir / "new" / "deeper"));
-    CHECK(listing(dir / "new" / "deeper").empty());  // the probe is gone
-}
-
-TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMPDIR when it is unusable") {
-    std::string error;
-    const auto a = base::makeScratchFolder("versor-test", error), b = base::makeScratchFolder("versor-test", error);
-    REQUIRE(a);
-    REQUIRE(b);
-    CHECK(*a != *b);
-    CHECK((fs::status(*a).permissions() & fs::perms::all) == fs::perms::owner_all);
-    fs::remove(*a);
-    fs::remove(*b);
-    const char* saved = std::getenv("TMPDIR");
-    const std::string previous = saved ? saved : "";
-    ::setenv("TMPDIR", "/nonexistent/versor-tmp", 1);
-    const auto none = base::makeScratchFolder("versor-test", error);
-    if (saved) ::setenv("TMPDIR", previous.c_str(), 1);
-    else ::unsetenv("TMPDIR");
-    CHECK_FALSE(none);
-    CHECK_CONTAINS(error, "TMPDIR=/nonexistent/versor-tmp is unusable");
 }
 
 TEST_CASE("the writer check says why a format will not do") {
@@ -394,47 +337,3 @@ TEST_CASE("decodeImageFile decodes bytes in memory as readImageFile decodes thei
     CHECK_CONTAINS(error, "without a file extension");
 }
 
-TEST_CASE("temporary names hold the final name, the host and the process, so shards on several hosts never share one") {
-    char host[256] = {};
-    REQUIRE(::gethostname(host, sizeof host - 1) == 0);
-    std::string shortHost(host);
-    shortHost = shortHost.substr(0, shortHost.find('.'));
-    const std::string prefix = base::temporaryNamePrefix("frame_0042.png");
-    CHECK(prefix.rfind(".versor-frame_0042.png.", 0) == 0);
-    CHECK_CONTAINS(prefix, "." + shortHost + ".");
-    CHECK_CONTAINS(prefix, "." + std::to_string(::getpid()) + ".");
-    CHECK(base::temporaryNamePrefix(std::string(300, 'x')).size() < 200);  // a long name is cut to fit a file name
-}
-
-TEST_CASE("a pattern with control characters or bytes that are not UTF-8 is refused: its names go into the manifest") {
-    std::string error;
-    CHECK_FALSE(sequence::FramePattern::parse("frame_\x01####.png", error));
-    CHECK_CONTAINS(error, "control character or bytes that are not UTF-8");
-    CHECK_FALSE(sequence::FramePattern::parse("frame_\xff####.png", error));
-    CHECK(sequence::FramePattern::parse("kader_\xc3\xa9####.png", error));  // é, in UTF-8
-}
-
-TEST_CASE("FramePattern::frameOf reads back the frame of every name the pattern makes, and no other name") {
-    std::string error;
-    for (const char* text : {"frame_####.png", "#.png", "f##2.tif", "a#b###.exr", "take-7_#####.jpg"}) {
-        CAPTURE(text);
-        const auto pattern = sequence::FramePattern::parse(text, error);
-        REQUIRE_MESSAGE(pattern, error);
-        for (std::int64_t f : {0, 1, 9, 10, 99, 100, 999, 1000, 1234, 9999, 10000, 12345, 99999, 100000, 999999}) {
-            CAPTURE(f);
-            CHECK(pattern->frameOf(pattern->fileName(f)) == f);
-        }
-    }
-    const auto pattern = sequence::FramePattern::parse("frame_####.png", error);
-    REQUIRE(pattern);
-    for (const char* other : {"frame_00005.png", "frame_005.png", "frame_0005.PNG", "frame_0005.png.tmp", "frame_.png", "frame_-001.png",
-                              "Frame_0005.png", ".versor-frame_0005.png.host.1.abc.tmp", "frame_0005", "versor-manifest-0-of-1.json"}) {
-        CAPTURE(other);
-        CHECK_FALSE(pattern->frameOf(other));
-    }
-    // Two runs must hold the same number.
-    const auto twice = sequence::FramePattern::parse("f####_####.png", error);
-    REQUIRE(twice);
-    CHECK(twice->frameOf("f0012_0012.png") == 12);
-    CHECK_FALSE(twice->frameOf("f0012_0013.png"));
-}

@@ -70,7 +70,7 @@ render::detail::DrawnFrame frameWithOrder(render::detail::FramePipeline& p, std:
 }
 }  // namespace
 
-TEST_CASE("frames submitted out of order reach a sink that needs order in order, and all reach the others") {
+TEST_CASE("frames submitted out of order reach a sink that needs order in order, and all reach the others" * doctest::test_suite("without-gl")) {
     RecordingSink ordered(true, false), unordered(false, false);
     render::detail::FramePipeline pipeline({&ordered, &unordered}, 3, 8);
     // Pairs swapped, as two contexts finishing frames side by side would.
@@ -96,7 +96,7 @@ TEST_CASE("frames submitted out of order reach a sink that needs order in order,
     CHECK(unordered.finished == std::vector<bool>{true});
 }
 
-TEST_CASE("a gap in the order finishes the sinks incomplete, and frames after it never reach the ordered sink") {
+TEST_CASE("a gap in the order finishes the sinks incomplete, and frames after it never reach the ordered sink" * doctest::test_suite("without-gl")) {
     RecordingSink ordered(true, false);
     render::detail::FramePipeline pipeline({&ordered}, 2, 6);
     pipeline.submit(frameWithOrder(pipeline, 0));
@@ -106,7 +106,7 @@ TEST_CASE("a gap in the order finishes the sinks incomplete, and frames after it
     CHECK(ordered.finished == std::vector<bool>{false});
 }
 
-TEST_CASE("a sink's error names the frame, stops delivery and finishes every sink incomplete") {
+TEST_CASE("a sink's error names the frame, stops delivery and finishes every sink incomplete" * doctest::test_suite("without-gl")) {
     RecordingSink ordered(true, false), unordered(false, false);
     ordered.failAt = 3;
     render::detail::FramePipeline pipeline({&ordered, &unordered}, 2, 6);

@@ -129,7 +129,7 @@ TEST_CASE("over every frame of an animation the silhouette is the projected geom
     CHECK(farthest > 0.7 * radius);
 }
 
-TEST_CASE("the framing holds every frame's geometry, however the motion's period meets any sampling") {
+TEST_CASE("the framing holds every frame's geometry, however the motion's period meets any sampling" * doctest::test_suite("without-gl")) {
     // A hub at 1080°/s (one turn every 10 frames at 30 fps) with a child 15
     // units out, over 5111 frames: frames 0, 10, 20, ... all show the child
     // at one place, so a bound from every tenth frame would miss it elsewhere.
@@ -151,7 +151,7 @@ TEST_CASE("the framing holds every frame's geometry, however the motion's period
     CHECK(bounds.radius <= 15 + std::sqrt(3.0) + 1e-9);
 }
 
-TEST_CASE("the framing holds a glTF node moved by a cubic translation, turned and scaled, at every time") {
+TEST_CASE("the framing holds a glTF node moved by a cubic translation, turned and scaled, at every time" * doctest::test_suite("without-gl")) {
     // A triangle whose node travels along a CUBICSPLINE with steep tangents
     // (overshooting its keys' box), turns about z and grows to scale 3 and
     // back; its three corners are checked at 2001 times, not only at frames.
@@ -190,7 +190,7 @@ TEST_CASE("the framing holds a glTF node moved by a cubic translation, turned an
     CHECK(farthest <= bounds.radius + 1e-9);
 }
 
-TEST_CASE("fit is checked: above 0 and at most 1, and not with a camera placed by hand") {
+TEST_CASE("fit is checked: above 0 and at most 1, and not with a camera placed by hand" * doctest::test_suite("without-gl")) {
     for (const char* bad : {"fit = 0", "fit = 1.5", "fit = -0.2", "fit = \"tight\""}) {
         auto r = versor::io::loadSceneText(std::string("[camera]\n") + bad + "\n", "cam.toml", ".");
         CAPTURE(bad);

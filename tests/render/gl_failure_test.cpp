@@ -212,7 +212,7 @@ TEST_CASE("a GL context reset mid-render fails the render naming the frame and t
     checkAllDeleted();
 }
 
-TEST_CASE("a GL library that cannot be opened, or lacks a call, fails naming the file and the Debian package") {
+TEST_CASE("a GL library that cannot be opened, or lacks a call, fails naming the file and the Debian package" * doctest::test_suite("without-gl")) {
     std::string message;
     try {
         render::detail::openGlLibrary("libversor-test-no-such-gl.so.1", "libversor-test-gl1");

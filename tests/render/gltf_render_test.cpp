@@ -137,7 +137,7 @@ TEST_CASE("glTF skin: without inverseBindMatrices each joint's bind matrix is th
     CHECK(objectAt(image, 0.5, 0.0));  // the root's columns (0 and 1 → 0 and 2) stretch the strip
 }
 
-TEST_CASE("glTF skin: past the joint limit, and weights of zero, are errors naming the skin or the vertex") {
+TEST_CASE("glTF skin: past the joint limit, and weights of zero, are errors naming the skin or the vertex" * doctest::test_suite("without-gl")) {
     CHECK_CONTAINS(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", base::Limits::maxJoints + 1).json),
                    "skins[0].joints: has 257 joints; versor skins with at most 256 joints a skin");
     CHECK(loadError("gltf-skin-limit", arm("UBYTE", "FLOAT", base::Limits::maxJoints).json) == "");

@@ -28,7 +28,7 @@ TEST_CASE("the last of many lights still lights the object") {
     }
 }
 
-TEST_CASE("more lights than the limit is an error naming the limit") {
+TEST_CASE("more lights than the limit is an error naming the limit" * doctest::test_suite("without-gl")) {
     const auto r = versor::io::loadSceneText(cubeLitBy(64, "direction = [0, 0, -1]\n"), "test.toml", ".");
     CHECK_FALSE(r.scene);
     REQUIRE(r.diagnostics.errorCount() == 1);

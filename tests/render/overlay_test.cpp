@@ -72,7 +72,7 @@ TEST_CASE("the axes overlay follows q of t, ignores orient, and is hidden inside
     CHECK(count(end, 50, 32, 3, reddish) == 0);
 }
 
-TEST_CASE("show takes overlay names: an unknown one and a non-list are errors at their place") {
+TEST_CASE("show takes overlay names: an unknown one and a non-list are errors at their place" * doctest::test_suite("without-gl")) {
     const auto errorOf = [](const std::string& show) {
         auto r = versor::io::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = " + show + "\n", "o.toml", ".");
         CHECK_FALSE(r.scene);

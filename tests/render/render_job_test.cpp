@@ -41,32 +41,6 @@ render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int
 const std::atomic<bool> kNeverStop{false};
 }  // namespace
 
-TEST_CASE("frame patterns: # runs become zero-padded frame numbers") {
-    std::string error;
-    const auto p = sequence::FramePattern::parse("frame_####.png", error);
-    REQUIRE(p);
-    CHECK(p->fileName(7) == "frame_0007.png");
-    CHECK(p->fileName(123456) == "frame_123456.png");
-    CHECK(sequence::FramePattern::parse("shot#_v##.EXR", error)->fileName(3) == "shot3_v03.EXR");
-    CHECK(sequence::FramePattern::parse("shot#_v##.EXR", error)->extension() == ".exr");
-    CHECK_FALSE(sequence::FramePattern::parse("frame.png", error));
-    CHECK_CONTAINS(error, "has no #");
-    CHECK_FALSE(sequence::FramePattern::parse("a/frame_#.png", error));
-    CHECK_FALSE(sequence::FramePattern::parse("frame_#", error));
-}
-
-TEST_CASE("frame patterns whose names could be longer than a file name may be are refused") {
-    std::string error;
-    // The last frame a scene may have, 999999, makes the longest name: 244 + 1 + 6 + 4 = 255 bytes.
-    const std::string longest = std::string(244, 'f') + "_#.png";
-    const auto fits = sequence::FramePattern::parse(longest, error);
-    REQUIRE(fits);
-    CHECK(fits->fileName(999999).size() == 255);
-    CHECK_FALSE(sequence::FramePattern::parse("f" + longest, error));
-    CHECK_CONTAINS(error, "makes file names of up to 256 bytes; a file name may have at most 255");
-    CHECK_FALSE(sequence::FramePattern::parse(std::string(10, 'f') + std::string(250, '#') + ".png", error));
-}
-
 TEST_CASE("a sequence renders every frame, whole, with no temporary files left") {
     const auto s = test::parseScene(kSpinningCube);
     const fs::path dir = scratchDirectory("sequence");

@@ -265,7 +265,7 @@ TEST_CASE("ghosts on a group are its descendants as they stand at each of the gr
     CHECK(near(renderImage(parseScene(plain), 0.0), 0, 1.0, 3, lit) == 0);
 }
 
-TEST_CASE("a trail point that is not three numbers is an error at its place") {
+TEST_CASE("a trail point that is not three numbers is an error at its place" * doctest::test_suite("without-gl")) {
     const auto errorOf = [](const std::string& trail) {
         auto r = versor::io::loadSceneText("[[object]]\nname = \"c\"\nmesh = \"cube\"\nshow = [\"trail\"]\ntrail = " + trail + "\n",
                                               "o.toml", ".");

@@ -42,5 +42,11 @@ int main(int argc, char** argv) {
         if (const std::string_view a = argv[i]; a.starts_with(option))
             ::setenv("VERSOR_BACKEND", std::string(a.substr(option.size())).c_str(), 1);
     doctest::Context context(argc, argv);
+#ifdef VERSOR_TEST_SUITE_FILTER
+    // The render tests are two programs from the same cases: one runs the
+    // cases that draw (once per GL backend), the other those in the suite
+    // "without-gl" (once); tests/render/CMakeLists.txt.
+    context.addFilter(VERSOR_TEST_SUITE_FILTER, "without-gl");
+#endif
     return context.run();
 }
