@@ -1,5 +1,5 @@
 # versor::pictures — pictures made from a scene for people to look at: plots
-# of its rotations (SVG, or PNG drawn through versor::imaging), contact sheets, and
+# of its rotations (SVG, or PNG drawn through the image table of versor::image), contact sheets, and
 # animated previews of a render (GIF, WebP, APNG, MP4, WebM).
 # Plots need no GL; contact sheets of a scene draw its frames through
 # versor::render.

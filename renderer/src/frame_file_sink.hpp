@@ -1,5 +1,5 @@
 #pragma once
-// The sink that writes each frame to its own file (frame_files.hpp), from
+// The sink that writes each frame to its own file (image/image_writing.hpp), from
 // several encoder threads at once: frame files need no order.
 #include <atomic>
 #include <chrono>

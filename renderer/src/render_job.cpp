@@ -70,7 +70,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     else context = (ownContext = createOffscreenContext(request.backend)).get();
     FrameRenderer renderer(scene, request.size, *context);
     // Asked once the GL has started: the answer may wait for the image
-    // library to load (imaging/image_library.hpp), which the GL's start-up overlaps.
+    // library to load (image/image_library.hpp), which the GL's start-up overlaps.
     if (const auto problem = image::writerProblem(request.pattern.extension(), scene.output.transparent()))
         throw base::UnsupportedFormat(*problem);
     const int channels = renderer.alpha() ? 4 : 3;

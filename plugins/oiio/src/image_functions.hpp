@@ -1,6 +1,6 @@
 #pragma once
 // The functions behind ImageLibrary's table, one source file each job; only
-// imaging/ sees them.
+// plugins/oiio/ sees them.
 #include "versor/image/image_library.hpp"
 
 namespace versor::oiio {

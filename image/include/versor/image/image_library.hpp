@@ -3,7 +3,7 @@
 //
 // Debian's OpenImageIO pulls in some 270 shared libraries (OpenCV, GDAL,
 // FFmpeg, ...) that take longer to load than most of versor's commands take
-// to run. So no code outside imaging/ includes an OpenImageIO header: it
+// to run. So no code outside plugins/oiio/ includes an OpenImageIO header: it
 // calls these functions instead, through imageLibrary(), and the table comes
 // from one of two places, chosen when a program is linked:
 //
@@ -12,9 +12,9 @@
 //   needs an image, or earlier on a background thread when a command knows it
 //   will (startLoadingImageLibrary: `render` and `check` overlap the loading
 //   with reading the scene, starting the GL and drawing the first frames);
-// - every other program that links versor::render (the tests, a project
+// - every other program that links versor::image (the tests, a project
 //   using the installed libraries) has the same functions linked in
-//   (versor::imaging), and imageLibrary() simply returns them.
+//   (versor::oiio), and imageLibrary() simply returns them.
 //
 // The functions keep the contracts of the public ones that call them
 // (image::writeImageFile, image::decodeImageFile, pictures::rasterize,
