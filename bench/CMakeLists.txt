@@ -6,7 +6,7 @@ target_link_libraries(quat_bench PRIVATE versor::quat benchmark::benchmark verso
 # The render benchmark runs the versor binary as a whole process.
 find_package(CLI11 REQUIRED)
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE versor::render CLI11::CLI11 PkgConfig::OIIO Threads::Threads versor::compile_options)
+target_link_libraries(render_bench PRIVATE versor::render versor::oiio CLI11::CLI11 PkgConfig::OIIO Threads::Threads versor::compile_options)
 
 # Loading attitude logs through the scene loader.
 add_executable(key_file_bench key_file_bench.cpp)

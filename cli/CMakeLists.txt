@@ -31,7 +31,6 @@ target_link_libraries(versor PRIVATE versor::pictures versor::regression versor:
 # `validate`, `sample` and `export` start in milliseconds: image functions
 # come from versor-imaging.so (plugins/oiio/), GL from libEGL or libOSMesa opened
 # when a context is made (renderer/src/gl_library.hpp).
-set_target_properties(versor PROPERTIES VERSOR_IMAGE_PLUGIN ON)
 if(VERSOR_SANITIZE)
   target_sources(versor PRIVATE sanitizer_defaults.cpp)
 endif()

@@ -17,6 +17,7 @@ install(TARGETS versor_quat EXPORT versorQuatTargets INCLUDES DESTINATION ${CMAK
 install(TARGETS versor_base versor_scene versor_overlays versor_io versor_image versor_oiio versor_sequence
                 versor_render versor_regression EXPORT versorTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  OBJECTS DESTINATION ${CMAKE_INSTALL_LIBDIR}/versor/oiio
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 foreach(component quat base scene overlays io image sequence renderer regression)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -2,21 +2,19 @@
 # writing image files, the vector drawing a plot is made of, and the table of
 # image functions (image_library.hpp) that an image library provides.
 #
-# The table is filled in one of two ways, chosen when a program is linked:
-# - linked in: versor::oiio (plugins/oiio/), for every program that links
-#   versor::image (the tests, projects using the installed libraries);
-# - loaded: versor_image_plugin_loader opens versor-imaging.so with dlopen.
-#   The versor command sets the target property VERSOR_IMAGE_PLUGIN, which
-#   leaves versor::oiio out of its link, so it never loads OpenImageIO's 270
-#   libraries unless a command needs an image.
+# A program that uses images links one library that fills the table:
+# - versor::oiio (plugins/oiio/), the OpenImageIO functions linked in: the
+#   tests, the benchmarks, projects using the installed libraries;
+# - versor_image_plugin_loader (below), which opens versor-imaging.so with
+#   dlopen when a command first needs an image: the versor command, so that
+#   it loads OpenImageIO's 270 libraries only then.
+# A program that links neither fails to link, naming imageLibrary().
 find_package(Threads REQUIRED)
 versor_add_library(image
   SOURCES
     src/image_file.cpp
     src/image_writing.cpp
   PUBLIC versor::base)
-# A link-time choice, not an include: no header of image/ includes plugins/.
-target_link_libraries(versor_image INTERFACE $<$<NOT:$<BOOL:$<TARGET_PROPERTY:VERSOR_IMAGE_PLUGIN>>>:versor::oiio>)
 
 # What the plugin's messages name, from the OpenImageIO found here (2.4.7 ->
 # Debian's libopenimageio2.4), and where the command finds the plugin.

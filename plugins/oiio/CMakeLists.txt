@@ -5,8 +5,8 @@
 # and versor::base alone.
 #
 # The functions are built once and used twice:
-# - versor::oiio, a static library, links them into any program that links
-#   versor::image (image/CMakeLists.txt says when);
+# - versor::oiio, an object library, puts them into a program that asks
+#   for it (image/CMakeLists.txt says which do);
 # - versor-imaging.so, the plugin the versor command opens with dlopen, in
 #   <build or prefix>/${CMAKE_INSTALL_LIBDIR}/versor/.
 find_package(Threads REQUIRED)
@@ -20,31 +20,22 @@ set(oiio_functions
   src/stderr_capture.cpp
   src/text_drawing.cpp)
 
-add_library(versor_oiio_functions OBJECT ${oiio_functions})
-target_link_libraries(versor_oiio_functions PUBLIC versor::image PkgConfig::OIIO PRIVATE versor::compile_options)
+# An object library: a program that links versor::oiio gets these objects
+# themselves, so imageLibrary() is defined wherever versor::image's archive
+# falls on the link line (image calls it; nothing in image names oiio).
+add_library(versor_oiio OBJECT src/linked_image_library.cpp ${oiio_functions})
+add_library(versor::oiio ALIAS versor_oiio)
+target_link_libraries(versor_oiio PUBLIC versor::image PkgConfig::OIIO Threads::Threads PRIVATE $<BUILD_INTERFACE:versor::compile_options>)
+target_compile_features(versor_oiio PUBLIC cxx_std_20)
 # Hidden, so the plugin exports its entry point and nothing else.
-set_target_properties(versor_oiio_functions PROPERTIES POSITION_INDEPENDENT_CODE ON
+set_target_properties(versor_oiio PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME oiio
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-# These are the image library: versor::image must not pull them in again
-# (image/CMakeLists.txt), here or in the plugin.
-set_target_properties(versor_oiio_functions PROPERTIES VERSOR_IMAGE_PLUGIN ON)
-
-versor_add_library(oiio
-  SOURCES src/linked_image_library.cpp $<TARGET_OBJECTS:versor_oiio_functions>
-  PUBLIC versor::image
-  PRIVATE PkgConfig::OIIO Threads::Threads)
-# OpenImageIO is a link dependency of the static library's users.
-target_link_libraries(versor_oiio PUBLIC $<LINK_ONLY:PkgConfig::OIIO>)
-set_target_properties(versor_oiio PROPERTIES VERSOR_IMAGE_PLUGIN ON)
 
 if(NOT VERSOR_FUZZ)
-  add_library(versor_imaging_plugin MODULE src/plugin_entry.cpp $<TARGET_OBJECTS:versor_oiio_functions>)
+  add_library(versor_imaging_plugin MODULE src/plugin_entry.cpp $<TARGET_OBJECTS:versor_oiio>)
   # --exclude-libs: the static libraries inside (versor::base's helpers) stay
   # private to the plugin; -z defs: a missing symbol fails the build, not dlopen.
   target_link_libraries(versor_imaging_plugin PRIVATE versor::image PkgConfig::OIIO versor::compile_options)
-  # The plugin is the image library: versor::image must not pull in the
-  # linked copy of the same functions.
-  set_target_properties(versor_imaging_plugin PROPERTIES VERSOR_IMAGE_PLUGIN ON)
   target_link_options(versor_imaging_plugin PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
   target_compile_definitions(versor_imaging_plugin PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")
   set_target_properties(versor_imaging_plugin PROPERTIES PREFIX "" OUTPUT_NAME versor-imaging

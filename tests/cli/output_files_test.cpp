@@ -171,7 +171,7 @@ TEST_CASE("--resume over damaged frames redraws them and prints nothing of libpn
     fs::create_symlink(dir / "victim", dir / "frames" / "frame_0003.png");
     const auto r = runVersor(render + " --resume");
     CHECK(r.status == 0);
-    CHECK(r.err == "");
+    CHECK(versor::test::withoutProgress(r.err) == "");
     CHECK(r.out.find("versor render: 3 frames in ") == 0);
     CHECK_CONTAINS(r.out, ", 1 already there");
     for (const char* name : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"}) {

@@ -40,6 +40,21 @@ inline CommandResult runVersor(const std::string& arguments, const std::string& 
 }
 
 
+/// `err` without the progress lines a render prints to a stderr that is no
+/// terminal every 5 s ("versor render: 1/4 frames, 0.0 fps, 0 s left"),
+/// which a loaded machine may or may not reach: what is left is what a test
+/// may expect to be empty.
+inline std::string withoutProgress(const std::string& err) {
+    std::istringstream lines(err);
+    std::string line, kept;
+    while (std::getline(lines, line)) {
+        const bool progress = line.rfind("versor render: ", 0) == 0 && line.find(" frames, ") != std::string::npos &&
+                              line.size() >= 7 && line.compare(line.size() - 7, 7, " s left") == 0;
+        if (!progress) kept += line + "\n";
+    }
+    return kept;
+}
+
 inline void writeFile(const std::filesystem::path& path, const std::string& text) {
     std::ofstream(path) << text;
 }

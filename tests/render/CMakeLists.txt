@@ -17,9 +17,9 @@ target_compile_definitions(render_test_cases PRIVATE VERSOR_TEST_OUTPUT_DIR="${C
   VERSOR_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 
 add_executable(render_tests $<TARGET_OBJECTS:render_test_cases>)
-target_link_libraries(render_tests PRIVATE render_test_cases versor_test_main_drawing versor::compile_options)
+target_link_libraries(render_tests PRIVATE render_test_cases versor::oiio versor_test_main_drawing versor::compile_options)
 add_executable(render_tests_without_gl $<TARGET_OBJECTS:render_test_cases>)
-target_link_libraries(render_tests_without_gl PRIVATE render_test_cases versor_test_main_without_gl versor::compile_options)
+target_link_libraries(render_tests_without_gl PRIVATE render_test_cases versor::oiio versor_test_main_without_gl versor::compile_options)
 
 foreach(backend ${VERSOR_TEST_GL_BACKENDS})
   if(backend STREQUAL "egl-device")
