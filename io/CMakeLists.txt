@@ -1,7 +1,7 @@
 # versor::io — the file formats versor reads and writes scenes in, one folder
 # each: toml/ (scene files and check policies), gltf/ (import and export),
-# obj/, ply/, stl/ (meshes), keys/ (attitude logs), behind one table of mesh
-# formats (src/mesh_formats.cpp). Every reader fills the model of scene/.
+# keys/ (attitude logs) and one for each other mesh format, behind one table
+# of mesh formats (src/mesh_formats.cpp). Every reader fills the model of scene/.
 find_package(tomlplusplus REQUIRED)
 find_package(simdjson REQUIRED)
 # Mesh files: Debian builds both readers as shared libraries from their single
@@ -38,6 +38,7 @@ versor_add_library(io
     gltf/gltf_scene.cpp
     keys/key_file.cpp
     obj/obj_reader.cpp
+    off/off_reader.cpp
     ply/ply_reader.cpp
     stl/stl_reader.cpp
     toml/check_policy.cpp

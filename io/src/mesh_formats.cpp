@@ -85,6 +85,8 @@ const FormatRow kFormats[] = {
     {MeshFormat::Stl, "STL", {".stl", ""}, looksLikeStl, true, stlExpected, readStl, false},
     {MeshFormat::Ply, "PLY", {".ply", ""}, looksLikePly, false,
      [](std::string_view) { return std::string("expected a PLY file, which begins with the line \"ply\""); }, readPly, true},
+    {MeshFormat::Off, "OFF", {".off", ""}, looksLikeOff, false,
+     [](std::string_view) { return std::string("expected an OFF file, which begins with the keyword OFF"); }, readOff, true},
     {MeshFormat::Gltf, "glTF", {".gltf", ""}, looksLikeGltf, false,
      [](std::string_view) { return std::string("expected glTF JSON, which begins with \"{\""); }, readGltfJson, false},
     {MeshFormat::Glb, "GLB", {".glb", ""}, looksLikeGlb, false,

@@ -32,6 +32,11 @@ bool readStl(std::string_view bytes, const MeshSource& source, std::size_t maxTr
              std::string& error);
 bool readPly(std::string_view bytes, const MeshSource& source, std::size_t maxTriangles, Mesh& mesh,
              std::string& error);
+bool readOff(std::string_view bytes, const MeshSource& source, std::size_t maxTriangles, Mesh& mesh,
+             std::string& error);
+/// OFF's signature: the first token outside a comment is its keyword
+/// ([ST][C][N][4][n]OFF), beside the reader that parses it the same way.
+bool looksLikeOff(std::string_view bytes);
 /// `binary`: the bytes are a GLB container, else glTF JSON.
 bool readGltf(std::string_view bytes, bool binary, const MeshSource& source, std::size_t maxTriangles,
               Mesh& mesh, std::string& error);

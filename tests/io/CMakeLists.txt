@@ -8,6 +8,7 @@ add_executable(io_tests
   mesh_budget_test.cpp
   mesh_file_test.cpp
   obj_reader_test.cpp
+  off_reader_test.cpp
   ply_reader_test.cpp
   stl_reader_test.cpp)
 target_link_libraries(io_tests PRIVATE versor::io versor_test_main versor::compile_options)

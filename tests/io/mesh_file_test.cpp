@@ -35,15 +35,16 @@ TEST_CASE("the extension chooses the format, in any case, and other names have n
     CHECK(meshFormatForExtension("a/b/cube.obj") == MeshFormat::Obj);
     CHECK(meshFormatForExtension("CUBE.STL") == MeshFormat::Stl);
     CHECK(meshFormatForExtension("x.Ply") == MeshFormat::Ply);
+    CHECK(meshFormatForExtension("m123.OFF") == MeshFormat::Off);
     CHECK(meshFormatForExtension("scene.gltf") == MeshFormat::Gltf);
     CHECK(meshFormatForExtension("scene.GLB") == MeshFormat::Glb);
     for (const char* other : {"cube.fbx", "cube.3ds", "cube", "cube.obj.txt", ".obj.", "cube.ogex", "cube.hmp"})
         CHECK_FALSE(meshFormatForExtension(other));
-    for (const MeshFormat f : {MeshFormat::Obj, MeshFormat::Stl, MeshFormat::Ply, MeshFormat::Gltf, MeshFormat::Glb})
+    for (const MeshFormat f : {MeshFormat::Obj, MeshFormat::Stl, MeshFormat::Ply, MeshFormat::Off, MeshFormat::Gltf, MeshFormat::Glb})
         CHECK_FALSE(meshFormatName(f).empty());
     std::string error;
     CHECK_FALSE(readMeshFile(std::string(VERSOR_TEST_DATA_DIR) + "/triangle.stl.fbx", ReadPolicy(), 10, error));
-    CHECK(error == "versor reads OBJ, STL, PLY, glTF and GLB mesh files, named .obj, .stl, .ply, .gltf or .glb");
+    CHECK(error == "versor reads OBJ, STL, PLY, OFF, glTF and GLB mesh files, named .obj, .stl, .ply, .off, .gltf or .glb");
 }
 
 TEST_CASE("content that does not match its extension is refused, saying what was expected") {

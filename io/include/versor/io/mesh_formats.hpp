@@ -20,15 +20,16 @@ enum class MeshFormat {
     Obj,   ///< Wavefront OBJ text: `v` positions, `vn` normals, `f` polygons
     Stl,   ///< STL, binary or ASCII
     Ply,   ///< PLY: ascii, binary_little_endian or binary_big_endian
+    Off,   ///< Geomview's Object File Format, text: OFF, COFF, NOFF, CNOFF
     Gltf,  ///< glTF 2.0 JSON; buffers embedded as data: URIs or in files beside it
     Glb,   ///< glTF 2.0 binary container
 };
 
-/// "OBJ", "STL", "PLY", "glTF" or "GLB", for messages.
+/// The format's name for messages ("OBJ", "PLY", ...).
 std::string_view meshFormatName(MeshFormat format);
 
-/// The format a file name's extension stands for (.obj, .stl, .ply, .gltf,
-/// .glb, in any case); empty for any other name.
+/// The format a file name's extension stands for (.obj, .ply, ..., in any
+/// case); empty for any other name.
 std::optional<MeshFormat> meshFormatForExtension(const std::filesystem::path& path);
 
 /// What parseMesh needs to know about the bytes beyond the bytes themselves.
@@ -44,10 +45,11 @@ struct MeshSource {
 
 /// Parses `bytes`, the whole content of a mesh file, as `format`. The content
 /// must match the format (a PLY begins with its magic line, a GLB with
-/// `glTF`, a glTF with a JSON object, an STL is binary of exactly 84 + 50·n
-/// bytes or ASCII beginning with `solid`); anything else is an error saying
-/// what was expected. The result has at most `maxTriangles` triangles (a
-/// file with more is refused before memory is taken for them) and at most
+/// `glTF`, a glTF with a JSON object, an OFF with its keyword, an STL is
+/// binary of exactly 84 + 50·n bytes or ASCII beginning with `solid`);
+/// anything else is an error saying what was expected. The result has at
+/// most `maxTriangles` triangles (a file with more is refused before memory
+/// is taken for them) and at most
 /// three vertices per allowed triangle; every position is finite, every index
 /// is in range and every normal is unit (computed from the triangles when the
 /// file has none, or a zero or non-finite one). Memory and time are bounded
