@@ -164,7 +164,7 @@ private:
                                                                     : "x y z";
         double brightest = 0;  // of any colour component
         for (std::uint64_t v = 0; v < vertexCount_; ++v) {
-            const std::string what = "vertex " + std::to_string(v);
+            const auto what = [v] { return "vertex " + std::to_string(v); };
             std::string_view line;
             if (!lines_.next(line))
                 return fail("the file ends after " + std::to_string(v) + " of the " + std::to_string(vertexCount_) +
@@ -173,12 +173,12 @@ private:
             double value[9] = {};
             for (std::size_t i = 0; i < values; ++i) {
                 const std::optional<double> number = parseReal(words.next());
-                if (!number) return fail(what + ": expected the numbers " + expected);
+                if (!number) return fail(what() + ": expected the numbers " + expected);
                 value[i] = *number;
             }
             Vertex vertex{glm::vec3(0), glm::vec3(0), glm::vec3(1)};
             for (int axis = 0; axis < 3; ++axis)
-                if (!toFiniteFloat(value[axis], vertex.position[axis])) return fail(what + " is not finite");
+                if (!toFiniteFloat(value[axis], vertex.position[axis])) return fail(what() + " is not finite");
             if (keyword_.normals) {
                 // A normal that is not finite is left zero: computed from the triangles.
                 glm::vec3 n(0);
@@ -189,7 +189,7 @@ private:
             if (keyword_.colours) {
                 const double* rgb = value + (keyword_.normals ? 6 : 3);
                 for (int c = 0; c < 3; ++c) {
-                    if (!std::isfinite(rgb[c])) return fail(what + " has a colour that is not finite");
+                    if (!std::isfinite(rgb[c])) return fail(what() + " has a colour that is not finite");
                     brightest = std::max(brightest, rgb[c]);
                     vertex.color[c] = float(std::clamp(rgb[c], 0.0, 255.0));
                 }
@@ -208,16 +208,16 @@ private:
         mesh_.indices.reserve(3 * std::size_t(faceCount_));
         std::vector<std::uint32_t> polygon;
         for (std::uint64_t f = 0; f < faceCount_; ++f) {
-            const std::string what = "face " + std::to_string(f);
+            const auto what = [f] { return "face " + std::to_string(f); };
             std::string_view line;
             if (!lines_.next(line))
                 return fail("the file ends after " + std::to_string(f) + " of the " + std::to_string(faceCount_) +
                             " faces the counts declare");
             TextCursor words(line);
             const std::optional<std::int64_t> count = parseInteger(words.next());
-            if (!count || *count < 0) return fail(what + ": expected its number of vertices, then their indices");
+            if (!count || *count < 0) return fail(what() + ": expected its number of vertices, then their indices");
             if (*count < 3)
-                return fail(what + " has " + std::to_string(*count) + " vertices; a face needs at least 3");
+                return fail(what() + " has " + std::to_string(*count) + " vertices; a face needs at least 3");
             // Before its indices are read, so a huge count takes no memory.
             if (!withinBudget(mesh_.triangleCount(), std::size_t(*count) - 2, maxTriangles_))
                 return fail(tooManyTriangles(maxTriangles_));
@@ -225,11 +225,11 @@ private:
             for (std::int64_t k = 0; k < *count; ++k) {
                 const std::string_view word = words.next();
                 if (word.empty())
-                    return fail(what + ": expected " + std::to_string(*count) + " vertex indices, found " + std::to_string(k));
+                    return fail(what() + ": expected " + std::to_string(*count) + " vertex indices, found " + std::to_string(k));
                 const std::optional<std::int64_t> index = parseInteger(word);
-                if (!index) return fail(what + ": expected whole numbers as its vertex indices");
+                if (!index) return fail(what() + ": expected whole numbers as its vertex indices");
                 if (*index < 0 || std::uint64_t(*index) >= vertexCount_)
-                    return fail(what + " uses vertex " + std::to_string(*index) + ", outside the " +
+                    return fail(what() + " uses vertex " + std::to_string(*index) + ", outside the " +
                                 std::to_string(vertexCount_) + " vertices (OFF indices count from 0)");
                 polygon.push_back(std::uint32_t(*index));
             }

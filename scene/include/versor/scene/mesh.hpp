@@ -1,6 +1,6 @@
 #pragma once
-// Triangle meshes: the built-in shapes generated in code, and mesh files
-// (OBJ, STL, PLY, glTF and GLB geometry) read by versor's own narrow readers.
+// Triangle meshes: the built-in shapes generated in code, and mesh files read
+// by versor's own narrow readers (io/src/mesh_formats.cpp lists the formats).
 //
 // Every mesh file is untrusted (CI renders scenes from pull requests), so the
 // readers check every count against the bytes that are left before they
