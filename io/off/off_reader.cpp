@@ -120,16 +120,17 @@ private:
                         "expected OFF, COFF, NOFF or CNOFF");
         keyword_ = *keyword;
         // The counts: after the keyword on its line, else on the next line.
+        // A fourth word is enough to refuse them, so no more are kept.
         std::vector<std::string_view> counts;
         if (!keyword_.glued.empty()) counts.push_back(keyword_.glued);
-        for (std::string_view w = words.next(); !w.empty(); w = words.next()) {
+        for (std::string_view w = words.next(); !w.empty() && counts.size() < 4; w = words.next()) {
             if (counts.empty() && w == "BINARY") return fail("binary OFF is not read; expected OFF text");
             counts.push_back(w);
         }
         if (counts.empty()) {
             if (!lines_.next(line)) return fail("the file ends before the counts: vertices, faces and edges");
             TextCursor next(line);
-            for (std::string_view w = next.next(); !w.empty(); w = next.next()) counts.push_back(w);
+            for (std::string_view w = next.next(); !w.empty() && counts.size() < 4; w = next.next()) counts.push_back(w);
         }
         std::int64_t value[3] = {0, 0, 0};
         bool wellFormed = counts.size() == 2 || counts.size() == 3;
@@ -145,8 +146,8 @@ private:
         // Every face is at least one triangle, every vertex could be used.
         if (vertexCount_ > maxVertices(maxTriangles_)) return fail(tooManyVertices(maxTriangles_));
         if (faceCount_ > maxTriangles_) return fail(tooManyTriangles(maxTriangles_));
-        // Both counts are now below 2^32 · 3 and 2^64 / 8 is far above, but a
-        // budget of SIZE_MAX leaves the face count unbounded: overflow is checked.
+        // The vertex count is now below 2^32, but a budget of SIZE_MAX lets
+        // the face count reach 2^63: the arithmetic is checked.
         std::uint64_t needed = 0, faceBytes = 0;
         if (__builtin_mul_overflow(faceCount_, std::uint64_t(8), &faceBytes) ||
             __builtin_add_overflow(vertexCount_ * 6, faceBytes, &needed) || needed > lines_.remaining() + 1)
