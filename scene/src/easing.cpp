@@ -48,12 +48,25 @@ bool parseCall(std::string_view text, std::string_view name, std::vector<double>
 }
 }  // namespace
 
+// The named curves of CSS Easing Functions Level 1 (2.2, "cubic-bezier
+// easing functions"), spelled once for parsing and for the message.
+namespace {
+struct NamedCurve {
+    std::string_view name;
+    double x1, y1, x2, y2;
+};
+constexpr NamedCurve kNamedCurves[] = {
+    {"ease", 0.25, 0.1, 0.25, 1.0},
+    {"ease-in", 0.42, 0.0, 1.0, 1.0},
+    {"ease-out", 0.0, 0.0, 0.58, 1.0},
+    {"ease-in-out", 0.42, 0.0, 0.58, 1.0},
+};
+}  // namespace
+
 std::optional<Easing> Easing::parse(std::string_view text, std::string& error) {
     if (text == "linear") return Easing();
-    if (text == "ease") return cubicBezier(0.25, 0.1, 0.25, 1.0);
-    if (text == "ease-in") return cubicBezier(0.42, 0.0, 1.0, 1.0);
-    if (text == "ease-out") return cubicBezier(0.0, 0.0, 0.58, 1.0);
-    if (text == "ease-in-out") return cubicBezier(0.42, 0.0, 0.58, 1.0);
+    for (const NamedCurve& c : kNamedCurves)
+        if (text == c.name) return cubicBezier(c.x1, c.y1, c.x2, c.y2);
     std::vector<double> n;
     if (parseCall(text, "cubic-bezier", n)) {
         if (n.size() != 4 || !std::all_of(n.begin(), n.end(), [](double v) { return std::isfinite(v); })) {
@@ -74,7 +87,9 @@ std::optional<Easing> Easing::parse(std::string_view text, std::string& error) {
         }
         return steps(int(n[0]));
     }
-    error = "expected linear, ease, ease-in, ease-out, ease-in-out, cubic-bezier(x1, y1, x2, y2) or steps(n)";
+    error = "expected linear";
+    for (const NamedCurve& c : kNamedCurves) error.append(", ").append(c.name);
+    error += ", cubic-bezier(x1, y1, x2, y2) or steps(n)";
     return std::nullopt;
 }
 

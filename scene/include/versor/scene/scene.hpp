@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "versor/quat/quaternion.hpp"
+#include "versor/scene/check_metrics.hpp"
 #include "versor/base/diagnostics.hpp"
 #include "versor/scene/easing.hpp"
 #include "versor/scene/mesh.hpp"
@@ -205,10 +206,10 @@ struct PixelRect {
     bool operator==(const PixelRect&) const = default;
 };
 
-/// Where each of a table's four tolerances (fail, fail_percent, hard_fail,
-/// mean_fail, in that order) was written, so that a CI policy that refuses
-/// one can name its line; line 0 where the key is absent.
-using ToleranceSources = std::array<base::SourceLocation, 4>;
+/// Where each of a table's tolerances (in the order of kCheckMetrics) was
+/// written, so that a CI policy that refuses one can name its line; line 0
+/// where the key is absent.
+using ToleranceSources = std::array<base::SourceLocation, kCheckMetrics.size()>;
 
 /// Where a [check] setting was written, for messages at check time (a mask
 /// of the wrong size is found only when the frames are drawn).
