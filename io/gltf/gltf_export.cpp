@@ -19,6 +19,7 @@
 
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/scene/names.hpp"
 #include "versor/io/scene_loader.hpp"
 
 namespace versor::io {
@@ -255,7 +256,7 @@ private:
                 tinygltf::AnimationSampler sampler;
                 sampler.input = input;
                 sampler.output = floats(values, type, components);
-                sampler.interpolation = "LINEAR";
+                sampler.interpolation = nameOf(CurveInterpolation::Linear);
                 animation.samplers.push_back(sampler);
                 tinygltf::AnimationChannel c;
                 c.sampler = int(animation.samplers.size()) - 1;
@@ -279,14 +280,14 @@ private:
         const double aspect = double(scene_.output.width) / double(scene_.output.height);
         const double distance = glm::length(c.target - c.position);
         if (c.projection == Projection::Perspective) {
-            camera.type = "perspective";
+            camera.type = nameOf(Projection::Perspective);
             camera.perspective.yfov = c.fovDegrees * 3.14159265358979323846 / 180;
             camera.perspective.aspectRatio = aspect;
             // glTF requires znear; versor fits its own clip planes to the scene, so these only need to hold it.
             camera.perspective.znear = std::max(1e-6, distance * 1e-3);
             camera.perspective.zfar = std::max(1.0, distance * 1e4);
         } else {
-            camera.type = "orthographic";
+            camera.type = nameOf(Projection::Orthographic);
             camera.orthographic.ymag = c.height / 2;
             camera.orthographic.xmag = c.height / 2 * aspect;
             camera.orthographic.znear = 0;

@@ -24,6 +24,7 @@
 #include "gltf/gltf_scene.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/scene/names.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/sequence/frames.hpp"
 
@@ -41,6 +42,12 @@ constexpr std::size_t kMaxChannelKeys = base::Limits::maxKeysPerObject;
 /// Morph target weights (and their tangents) are at most this in size, so
 /// displaced vertices stay within versor's extent bound.
 constexpr double kMaxWeight = 1e3;
+
+/// A sampler's interpolation; glTF 2.0 (3.11) reads an absent one as LINEAR.
+std::optional<CurveInterpolation> samplerInterpolation(const tinygltf::AnimationSampler& sampler) {
+    if (sampler.interpolation.empty()) return CurveInterpolation::Linear;
+    return parseCurveInterpolation(sampler.interpolation);
+}
 
 class GltfScene {
 public:
@@ -376,17 +383,18 @@ private:
         const tinygltf::Camera& c = model_.cameras[cameraIndex];
         const std::string path = "cameras[" + std::to_string(cameraIndex) + "]";
         Camera camera;
-        if (c.type == "perspective") {
+        const auto projection = parseProjection(c.type);
+        if (projection == Projection::Perspective) {
             const double yfov = c.perspective.yfov * 180 / 3.14159265358979323846;
             if (!(yfov > 0 && yfov < 180)) return error(path + ".perspective.yfov", "expected a vertical field of view above 0 and below pi");
             camera.fovDegrees = yfov;
-        } else if (c.type == "orthographic") {
+        } else if (projection == Projection::Orthographic) {
             if (!(std::abs(c.orthographic.ymag) > 0 && std::abs(c.orthographic.ymag) <= base::Limits::maxCoordinate))
                 return error(path + ".orthographic.ymag", "expected a half height above 0");
             camera.projection = Projection::Orthographic;
             camera.height = 2 * std::abs(c.orthographic.ymag);
         } else {
-            return error(path + ".type", "expected \"perspective\" or \"orthographic\"");
+            return error(path + ".type", "expected " + base::listIn(kProjections, "\""));
         }
         // The node's pose at t = 0: glTF cameras look down their -z with +y up.
         std::vector<ObjectState> states;
@@ -467,11 +475,9 @@ private:
         const std::string samplerPath = animationPath_ + ".samplers[" + std::to_string(channel.sampler) + "]";
         const tinygltf::AnimationSampler& sampler = animation.samplers[std::size_t(channel.sampler)];
 
-        CurveInterpolation interp;
-        if (sampler.interpolation == "STEP") interp = CurveInterpolation::Step;
-        else if (sampler.interpolation == "LINEAR" || sampler.interpolation.empty()) interp = CurveInterpolation::Linear;
-        else if (sampler.interpolation == "CUBICSPLINE") interp = CurveInterpolation::CubicSpline;
-        else return error(samplerPath + ".interpolation", "expected \"STEP\", \"LINEAR\" or \"CUBICSPLINE\"");
+        const auto interpolation = samplerInterpolation(sampler);
+        if (!interpolation) return error(samplerPath + ".interpolation", "expected " + base::listIn(kCurveInterpolations, "\""));
+        const CurveInterpolation interp = *interpolation;
 
         std::vector<double> times;
         if (!readTimes(sampler.input, samplerPath + ".input", times)) return false;
@@ -558,10 +564,9 @@ private:
         const std::string samplerPath = animationPath_ + ".samplers[" + std::to_string(channel.sampler) + "]";
         const tinygltf::AnimationSampler& sampler = animation.samplers[std::size_t(channel.sampler)];
         auto curve = std::make_shared<WeightsCurve>();
-        if (sampler.interpolation == "STEP") curve->interp = CurveInterpolation::Step;
-        else if (sampler.interpolation == "LINEAR" || sampler.interpolation.empty()) curve->interp = CurveInterpolation::Linear;
-        else if (sampler.interpolation == "CUBICSPLINE") curve->interp = CurveInterpolation::CubicSpline;
-        else return error(samplerPath + ".interpolation", "expected \"STEP\", \"LINEAR\" or \"CUBICSPLINE\"");
+        const auto interpolation = samplerInterpolation(sampler);
+        if (!interpolation) return error(samplerPath + ".interpolation", "expected " + base::listIn(kCurveInterpolations, "\""));
+        curve->interp = *interpolation;
         if (!readTimes(sampler.input, samplerPath + ".input", curve->times)) return false;
         const std::size_t perKey = (curve->interp == CurveInterpolation::CubicSpline ? 3 : 1) * width;
         AccessorData out;
@@ -570,7 +575,7 @@ private:
         if (out.count != curve->times.size() * perKey)
             return error(samplerPath + ".output", "holds " + std::to_string(out.count) + " weights for " + std::to_string(curve->times.size()) +
                                                       " key times of " + std::to_string(width) + " morph targets; " +
-                                                      (sampler.interpolation.empty() ? std::string("LINEAR") : sampler.interpolation) +
+                                                      std::string(nameOf(curve->interp)) +
                                                       " needs " + std::to_string(curve->times.size() * perKey));
         curve->values.resize(out.count);
         for (std::size_t i = 0; i < out.count; ++i) {

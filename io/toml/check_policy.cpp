@@ -14,8 +14,6 @@ namespace versor::io {
 using namespace versor::scene;
 
 namespace {
-constexpr const char* kKeys[] = {"fail", "fail_percent", "hard_fail", "mean_fail"};
-constexpr double kHigh[] = {1, 100, 1, 1};
 constexpr std::size_t kMaxPolicyBytes = 64 << 10;
 
 std::string number(double v) {
@@ -26,12 +24,16 @@ std::string number(double v) {
 }
 
 // One table's four tolerances against the policy's.
-void judge(const CheckPolicy& policy, const std::array<std::optional<double>, 4>& values, const ToleranceSources& where,
-           const std::string& table, std::vector<base::Diagnostic>& out) {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        if (!values[i] || !policy.loosest[i] || *values[i] <= *policy.loosest[i]) continue;
-        out.push_back({base::Severity::Error, where[i], table + "." + kKeys[i],
-                       "asks for " + std::string(kKeys[i]) + " = " + number(*values[i]) + ", looser than the CI policy " +
+template <class Settings>
+void judge(const CheckPolicy& policy, const Settings& settings, const ToleranceSources& where, const std::string& table,
+           std::vector<base::Diagnostic>& out) {
+    for (const CheckMetric m : kAllCheckMetrics) {
+        const std::size_t i = std::size_t(m);
+        const std::optional<double>& value = fieldOf(settings, m);
+        if (!value || !policy.loosest[i] || *value <= *policy.loosest[i]) continue;
+        const std::string key(infoOf(m).key);
+        out.push_back({base::Severity::Error, where[i], table + "." + key,
+                       "asks for " + key + " = " + number(*value) + ", looser than the CI policy " +
                            base::printable(policy.file, 4096) + " allows (at most " + number(*policy.loosest[i]) + ")"});
     }
 }
@@ -52,20 +54,25 @@ std::optional<CheckPolicy> loadCheckPolicy(const std::string& path, base::Diagno
         diagnostics.error(detail::locate(context, e.source()), "", "not valid TOML: " + base::printable(e.description(), 300));
         return std::nullopt;
     }
-    const detail::TableReader t(context, root, "", {"fail", "fail_percent", "hard_fail", "mean_fail", "max_ignored"});
+    std::vector<std::string_view> keys;
+    for (const CheckMetricInfo& info : kCheckMetrics) keys.push_back(info.key);
+    keys.push_back(kMaxIgnored.key);
+    const detail::TableReader t(context, root, "", keys);
     CheckPolicy policy;
     policy.file = path;
-    for (std::size_t i = 0; i < policy.loosest.size(); ++i) policy.loosest[i] = t.number(kKeys[i], 0, kHigh[i]);
-    policy.maxIgnored = t.number("max_ignored", 0, 1);
+    for (const CheckMetric m : kAllCheckMetrics) {
+        const CheckMetricInfo& info = infoOf(m);
+        policy.loosest[std::size_t(m)] = t.number(info.key, info.low, info.high);
+    }
+    policy.maxIgnored = t.number(kMaxIgnored.key, kMaxIgnored.low, kMaxIgnored.high);
     if (diagnostics.hasErrors()) return std::nullopt;
     return policy;
 }
 
 std::vector<base::Diagnostic> policyViolations(const CheckPolicy& policy, const CheckSettings& check) {
     std::vector<base::Diagnostic> out;
-    judge(policy, {check.fail, check.failPercent, check.hardFail, check.meanFail}, check.toleranceSources, "check", out);
-    for (const CheckRegion& r : check.regions)
-        judge(policy, {r.fail, r.failPercent, r.hardFail, r.meanFail}, r.toleranceSources, r.source.path, out);
+    judge(policy, check, check.toleranceSources, "check", out);
+    for (const CheckRegion& r : check.regions) judge(policy, r, r.toleranceSources, r.source.path, out);
     return out;
 }
 

@@ -24,6 +24,7 @@
 #include "versor/base/file_access.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/scene/names.hpp"
 #include "versor/sequence/frames.hpp"
 
 namespace versor::io {
@@ -76,7 +77,7 @@ public:
     std::optional<Scene> load(const toml::table& root) {
         const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
         if (const toml::table* t = top.subtable("check")) loadCheck(TableReader(context_, *t, "check",
-            {"fail", "fail_percent", "hard_fail", "mean_fail", "frames", "ignore", "ignore_mask", "region"}));
+            withMetricKeys({}, {"frames", "ignore", "ignore_mask", "region"})));
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
@@ -101,7 +102,7 @@ public:
 private:
     template <class Load>
     void forEachTable(const TableReader& parent, std::string_view key, Load load,
-                      std::initializer_list<std::string_view> allowed) {
+                      const std::vector<std::string_view>& allowed) {
         const toml::node* n = parent.node(key);
         if (!n) return;
         const toml::array* array = n->as_array();
@@ -174,23 +175,29 @@ private:
         }
     }
 
-    // The four tolerances of [check] or a [[check.region]], each with where it was written.
-    static ToleranceSources tolerancesOf(const TableReader& t, std::optional<double>& fail, std::optional<double>& failPercent,
-                                         std::optional<double>& hardFail, std::optional<double>& meanFail) {
-        fail = t.number("fail", 0, 1);
-        failPercent = t.number("fail_percent", 0, 100);
-        hardFail = t.number("hard_fail", 0, 1);
-        meanFail = t.number("mean_fail", 0, 1);
+    // A [check] or [[check.region]] table's keys: `before`, the metrics', `after`.
+    static std::vector<std::string_view> withMetricKeys(std::vector<std::string_view> before,
+                                                        const std::vector<std::string_view>& after) {
+        for (const CheckMetricInfo& info : kCheckMetrics) before.push_back(info.key);
+        before.insert(before.end(), after.begin(), after.end());
+        return before;
+    }
+
+    // The tolerances of [check] or a [[check.region]], each with where it was written.
+    template <class Settings>
+    static ToleranceSources tolerancesOf(const TableReader& t, Settings& settings) {
         ToleranceSources sources;
-        const char* keys[] = {"fail", "fail_percent", "hard_fail", "mean_fail"};
-        for (std::size_t i = 0; i < sources.size(); ++i)
-            if (t.has(keys[i])) sources[i] = t.where(keys[i]);
+        for (const CheckMetric m : kAllCheckMetrics) {
+            const CheckMetricInfo& info = infoOf(m);
+            fieldOf(settings, m) = t.number(info.key, info.low, info.high);
+            if (t.has(info.key)) sources[std::size_t(m)] = t.where(info.key);
+        }
         return sources;
     }
 
     void loadCheck(const TableReader& t) {
         CheckSettings& c = scene_.check;
-        c.toleranceSources = tolerancesOf(t, c.fail, c.failPercent, c.hardFail, c.meanFail);
+        c.toleranceSources = tolerancesOf(t, c);
         if (const toml::node* n = t.node("frames")) {
             if (const auto* text = n->as_string()) {
                 c.framesText = text->get();
@@ -205,7 +212,7 @@ private:
             c.ignoreMaskSource = {t.where("ignore_mask"), t.pathOf("ignore_mask")};
         }
         forEachTable(t, "region", [&](const TableReader& r) { loadRegion(r); },
-                     {"rect", "mask", "frames", "ignore", "fail", "fail_percent", "hard_fail", "mean_fail"});
+                     withMetricKeys({"rect", "mask", "frames", "ignore"}, {}));
     }
 
     // [[check.region]]: a part of the frame (a rectangle, a mask, or all of
@@ -232,10 +239,10 @@ private:
             }
         }
         r.ignore = t.boolean("ignore").value_or(false);
-        r.toleranceSources = tolerancesOf(t, r.fail, r.failPercent, r.hardFail, r.meanFail);
+        r.toleranceSources = tolerancesOf(t, r);
         if (r.ignore)
-            for (const char* key : {"fail", "fail_percent", "hard_fail", "mean_fail"})
-                if (t.has(key)) t.warning(key, "has no effect in a region with ignore = true");
+            for (const CheckMetricInfo& info : kCheckMetrics)
+                if (t.has(info.key)) t.warning(info.key, "has no effect in a region with ignore = true");
         scene_.check.regions.push_back(std::move(r));
     }
 
@@ -337,8 +344,7 @@ private:
             if (*fov >= 180) t.error("fov", "the vertical field of view must be below 180 degrees");
             else camera.fovDegrees = *fov;
         }
-        if (const auto p = t.choice("projection", {"perspective", "orthographic"}))
-            camera.projection = *p == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+        if (const auto p = t.choice("projection", kProjections)) camera.projection = *p;
         if (const auto h = t.number("height", 0, 1e9, true)) camera.height = *h;
         if (t.has("height") && camera.projection != Projection::Orthographic)
             t.warning("height", "only applies with projection = \"orthographic\"");
@@ -357,8 +363,7 @@ private:
 
     void loadLight(const TableReader& t) {
         Light light;
-        if (const auto type = t.choice("type", {"directional", "ambient"}))
-            light.type = *type == "ambient" ? LightType::Ambient : LightType::Directional;
+        if (const auto type = t.choice("type", kLightTypes)) light.type = *type;
         if (const auto d = t.direction("direction", "a light direction")) light.direction = *d;
         if (light.type == LightType::Ambient && t.has("direction")) t.warning("direction", "an ambient light has no direction");
         if (const auto c = t.numbers("color", {3})) {
@@ -452,9 +457,7 @@ private:
     }
 
     std::optional<Interpolation> interpolation(const TableReader& t) {
-        const auto s = t.choice("interp", {"step", "linear", "cubic"});
-        if (!s) return std::nullopt;
-        return *s == "step" ? Interpolation::Step : *s == "cubic" ? Interpolation::Cubic : Interpolation::Linear;
+        return t.choice("interp", kInterpolations);
     }
 
     std::optional<Easing> easing(const TableReader& t) {
@@ -511,10 +514,8 @@ private:
         if (const auto parent = t.string("parent")) parents_.push_back({index, *parent, t.where("parent"), t.pathOf("parent")});
         if (t.has("orient"))
             if (const auto r = readRotationTable(context_, t, "orient")) object.orient = r->rotation;
-        if (const auto s = t.choice("shading", {"smooth", "flat"})) object.shading = *s == "flat" ? Shading::Flat : Shading::Smooth;
-        if (const auto l = t.choice("loop", {"hold", "repeat", "pingpong", "continue"}))
-            object.track.loop = *l == "repeat" ? LoopMode::Repeat : *l == "pingpong" ? LoopMode::PingPong
-                              : *l == "continue" ? LoopMode::Continue : LoopMode::Hold;
+        if (const auto s = t.choice("shading", kShadings)) object.shading = *s;
+        if (const auto l = t.choice("loop", kLoopModes)) object.track.loop = *l;
         const Interpolation interp = interpolation(t).value_or(Interpolation::Linear);
         const Easing ease = easing(t).value_or(Easing());
 

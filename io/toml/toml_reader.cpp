@@ -85,7 +85,7 @@ std::optional<std::string> closestMatch(std::string_view word, const std::vector
 }
 
 TableReader::TableReader(LoadContext& context, const toml::table& table, std::string path,
-                         std::initializer_list<std::string_view> allowed)
+                         const std::vector<std::string_view>& allowed)
     : context_(context), table_(table), path_(std::move(path)) {
     const std::vector<std::string> names(allowed.begin(), allowed.end());
     for (const auto& [key, value] : table) {

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "versor/base/diagnostics.hpp"
+#include "versor/base/name_table.hpp"
 #include "versor/scene/scene.hpp"
 
 namespace versor::io::detail {
@@ -38,7 +39,7 @@ class TableReader {
 public:
     /// Reports every key of `table` not in `allowed`, suggesting the nearest.
     TableReader(LoadContext& context, const toml::table& table, std::string path,
-                std::initializer_list<std::string_view> allowed);
+                const std::vector<std::string_view>& allowed);
 
     const toml::table& table() const { return table_; }
     const std::string& path() const { return path_; }
@@ -64,6 +65,12 @@ public:
     std::optional<bool> boolean(std::string_view key) const;
     /// One of `choices`.
     std::optional<std::string> choice(std::string_view key, const std::vector<std::string>& choices) const;
+    /// One of the names of `table`, as its enumerator.
+    template <class Enum, std::size_t N>
+    std::optional<Enum> choice(std::string_view key, const base::NameTable<Enum, N>& table) const {
+        const auto name = choice(key, base::namesIn(table));
+        return name ? base::parseIn(table, *name) : std::nullopt;
+    }
     std::optional<Vec3> vec3(std::string_view key) const;
     /// A position: three numbers each within ±Limits::maxCoordinate.
     std::optional<Vec3> point(std::string_view key) const;

@@ -25,9 +25,9 @@ namespace versor::io {
 
 struct CheckPolicy {
     std::string file;
-    /// The loosest value of each tolerance (fail, fail_percent, hard_fail,
-    /// mean_fail, in that order); none: any.
-    std::array<std::optional<double>, 4> loosest;
+    /// The loosest value of each tolerance (in the order of
+    /// scene::kCheckMetrics); none: any.
+    std::array<std::optional<double>, scene::kCheckMetrics.size()> loosest;
     std::optional<double> maxIgnored;  ///< 0..1; none: --max-ignored alone decides
 };
 
