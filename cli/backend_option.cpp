@@ -7,17 +7,21 @@
 namespace versor::cli {
 
 void addBackendOption(CLI::App& command, std::string& backend) {
-    command.add_option("--backend", backend,
-                       std::string("GL backend: auto (a GPU through EGL, else EGL surfaceless, else OSMesa), egl, "
-                                   "egl-device (a GPU or a failure) or osmesa; default $VERSOR_BACKEND, else auto. "
-                                   "This build has: ") +
-                           render::builtBackends());
+    std::string help = "GL backend: ";
+    for (std::size_t i = 0; i < render::kBackends.size(); ++i) {
+        const auto& row = render::kBackends[i];
+        if (i) help += i + 1 == render::kBackends.size() ? " or " : ", ";
+        help.append(row.name);
+        if (!row.description.empty()) help.append(" (").append(row.description).append(")");
+    }
+    help += "; default $VERSOR_BACKEND, else " + std::string(render::nameOf(render::Backend::Auto)) + ". This build has: ";
+    command.add_option("--backend", backend, help + render::builtBackends());
 }
 
 std::optional<render::Backend> chooseBackend(const std::string& option, std::string& error) {
     const char* environment = std::getenv("VERSOR_BACKEND");
     const bool fromOption = !option.empty();
-    const std::string name = fromOption ? option : environment && *environment ? environment : "auto";
+    const std::string name = fromOption ? option : environment && *environment ? environment : std::string(render::nameOf(render::Backend::Auto));
     if (const auto backend = render::parseBackend(name)) return backend;
     error = std::string(fromOption ? "--backend" : "VERSOR_BACKEND") + ": unknown backend \"" + base::printable(name, 40) +
             "\"; expected " + render::kBackendNames;

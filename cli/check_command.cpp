@@ -173,10 +173,8 @@ Command addCheckCommand(CLI::App& app) {
                     "frame uses); two may be joined: missing,obsolete");
     cmd->add_flag("--allow-obsolete", o->allowObsolete,
                   "Report goldens no compared frame uses, and golden folders without a scene, without failing");
-    cmd->add_option("--max-ignored", o->maxIgnored,
-                    "Largest share of a frame's pixels a scene may leave out, 0..1 (default " +
-                        std::to_string(regression::kDefaultMaxIgnored).substr(0, 3) + "); a frame comparing no pixel always fails")
-        ->check(finiteNumberFrom(0, 1, "0 to 1"));
+    addMetricOption(*cmd, scene::kMaxIgnored, o->maxIgnored)
+        ->description(metricHelp(scene::kMaxIgnored) + "; a frame comparing no pixel always fails");
     cmd->add_option("--policy", o->policy,
                     "A TOML file of the loosest tolerances and the largest ignored share any scene may ask for "
                     "(a scene asking for more is bad input)");
@@ -357,8 +355,7 @@ Command addCheckCommand(CLI::App& app) {
             }
             // Defaults, then the scene's [check] table, then the command line.
             const scene::CheckSettings& c = scene->check;
-            const regression::ToleranceOverrides fromScene{c.fail, c.failPercent, c.hardFail, c.meanFail};
-            request.tolerances = o->tolerances.over(fromScene.over({}));
+            request.tolerances = o->tolerances.over(regression::overridesOf(c).over({}));
             result.tolerances = request.tolerances;
             request.pixels = c;
             // Whether --pattern's format can be written is asked by the render,

@@ -2,10 +2,12 @@
 // The tolerance options `versor diff` and `versor check` share.
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 
+#include "versor/base/number_text.hpp"
 #include "versor/regression/tolerances.hpp"
 
 namespace versor::cli {
@@ -24,17 +26,22 @@ inline CLI::Validator finiteNumberFrom(double low, double high, const std::strin
         "NUMBER in " + range);
 }
 
+/// An option's help from its metric: "<Description>, <unit> (default <d>)".
+inline std::string metricHelp(const scene::CheckMetricInfo& info) {
+    std::string help(info.description);
+    help[0] = char(std::toupper(static_cast<unsigned char>(help[0])));
+    return help + ", " + std::string(info.unit) + " (default " + base::significant(info.defaultValue, 4) + ")";
+}
+
+/// The flag of `info`, its help and its range, from the one table of metrics.
+template <class Value>
+CLI::Option* addMetricOption(CLI::App& cmd, const scene::CheckMetricInfo& info, Value& value) {
+    return cmd.add_option(std::string(info.flag), value, metricHelp(info))
+        ->check(finiteNumberFrom(info.low, info.high, info.rangeText()));
+}
+
 inline void addToleranceOptions(CLI::App& cmd, regression::ToleranceOverrides& o) {
-    const regression::Tolerances d;
-    cmd.add_option("--fail", o.fail, "A pixel differs when a channel differs by more than this, 0..1 (default " +
-                                         std::to_string(d.fail) + ")")->check(finiteNumberFrom(0, 1, "0 to 1"));
-    cmd.add_option("--fail-percent", o.failPercent,
-                   "Percent of pixels that may differ (default " + std::to_string(d.failPercent) + ")")
-        ->check(finiteNumberFrom(0, 100, "0 to 100"));
-    cmd.add_option("--hard-fail", o.hardFail, "No channel may differ by more than this (default " +
-                                                  std::to_string(d.hardFail) + ")")->check(finiteNumberFrom(0, 1, "0 to 1"));
-    cmd.add_option("--mean-fail", o.meanFail, "Largest mean error over all channels (default " +
-                                                  std::to_string(d.meanFail) + ")")->check(finiteNumberFrom(0, 1, "0 to 1"));
+    for (const scene::CheckMetric m : scene::kAllCheckMetrics) addMetricOption(cmd, scene::infoOf(m), scene::fieldOf(o, m));
 }
 
 }  // namespace versor::cli

@@ -9,29 +9,13 @@
 #include "commands.hpp"
 #include "scene_input.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/scene/names.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
 
 namespace versor::cli {
 
 namespace {
-const char* interpName(scene::Interpolation i) {
-    switch (i) {
-        case scene::Interpolation::Step: return "step";
-        case scene::Interpolation::Linear: return "linear";
-        case scene::Interpolation::Cubic: return "cubic";
-    }
-    return "?";
-}
-const char* loopName(scene::LoopMode m) {
-    switch (m) {
-        case scene::LoopMode::Hold: return "hold";
-        case scene::LoopMode::Repeat: return "repeat";
-        case scene::LoopMode::PingPong: return "pingpong";
-        case scene::LoopMode::Continue: return "continue";
-    }
-    return "?";
-}
-
 constexpr double kDeg = 180 / std::numbers::pi;
 // Segments listed in full up to this many; longer tracks show their first
 // and last few and the statistics (--verbose lists all).
@@ -56,7 +40,7 @@ void printSegment(const scene::RotationTrack& t, std::size_t k) {
     scene::Vec3 axis = seg.angle < 0 ? -seg.axis : seg.axis;
     for (int c = 0; c < 3; ++c) axis[c] = std::abs(axis[c]) < 1e-12 ? 0.0 : axis[c];
     std::printf("    segment %zu: %.3f s to %.3f s, %s, ease %s, %g° about (%.4g, %.4g, %.4g)", k, a.time,
-                t.keys[k + 1].time, interpName(a.interp), a.ease.describe().c_str(), angle, axis.x, axis.y, axis.z);
+                t.keys[k + 1].time, std::string(scene::nameOf(a.interp)).c_str(), a.ease.describe().c_str(), angle, axis.x, axis.y, axis.z);
     const double turns = std::floor(angle / 360 + 1e-9);
     if (turns >= 1) std::printf(", %g whole turn%s", turns, turns == 1 ? "" : "s");
     std::printf("\n");
@@ -90,20 +74,11 @@ void printSamples(const scene::SampledRotations& samples, bool verbose) {
                 samples.signFlips == 1 ? "" : "s");
 }
 
-const char* curveInterpName(scene::CurveInterpolation i) {
-    switch (i) {
-        case scene::CurveInterpolation::Step: return "STEP";
-        case scene::CurveInterpolation::Linear: return "LINEAR";
-        case scene::CurveInterpolation::CubicSpline: return "CUBICSPLINE";
-    }
-    return "?";
-}
-
 // A glTF channel: which one, what it moves, how, and over which times.
 template <class Value>
 void printCurve(const scene::Curve<Value>& c, const char* property) {
     std::printf("    %s: %s, %s, %zu key%s, %.6g s to %.6g s\n", base::printable(c.channel).c_str(), property,
-                curveInterpName(c.interp), c.keyCount(), c.keyCount() == 1 ? "" : "s", c.times.front(), c.times.back());
+                std::string(scene::nameOf(c.interp)).c_str(), c.keyCount(), c.keyCount() == 1 ? "" : "s", c.times.front(), c.times.back());
 }
 
 void printCurveRotation(const scene::QuatCurve& c, bool verbose) {
@@ -119,6 +94,19 @@ void printCurveRotation(const scene::QuatCurve& c, bool verbose) {
     if (c.keyCount() > 1)
         std::printf("      largest step %g° (segment %zu), fastest %g°/s (segment %zu)\n", stats.largestDegrees, stats.largestAt,
                     stats.fastestDegreesPerSecond, stats.fastestAt);
+}
+
+// The tolerances the scene's [check] table sets, by their keys, and its
+// regions; nothing when it sets neither.
+void printCheck(const scene::CheckSettings& c) {
+    std::string set;
+    for (const scene::CheckMetric m : scene::kAllCheckMetrics)
+        if (const auto& value = scene::fieldOf(c, m))
+            set += (set.empty() ? "" : ", ") + std::string(scene::infoOf(m).key) + " = " + base::significant(*value, 6);
+    if (set.empty() && c.regions.empty()) return;
+    std::printf("  check: %s", set.empty() ? "versor's tolerances" : (set + " (others: versor's defaults)").c_str());
+    if (!c.regions.empty()) std::printf(", %zu region%s", c.regions.size(), c.regions.size() == 1 ? "" : "s");
+    std::printf("\n");
 }
 
 void printSummary(const scene::Scene& s, bool verbose) {
@@ -145,6 +133,7 @@ void printSummary(const scene::Scene& s, bool verbose) {
                 out.transparent() ? ", transparent background" : "");
     std::printf("  camera: %s\n", s.camera && !s.camera->automatic ? "given" : "framed automatically");
     std::printf("  lights: %zu%s\n", s.lights.size(), s.lights.empty() ? " (the default rig)" : "");
+    printCheck(s.check);
     const auto own = std::count_if(s.objects.begin(), s.objects.end(), [](const scene::Object& o) { return !o.overlayOf; });
     std::printf("  objects: %zu\n", std::size_t(own));
     for (const scene::Object& o : s.objects) {
@@ -175,9 +164,9 @@ void printSummary(const scene::Scene& s, bool verbose) {
         else if (t.samples && t.samples->times.size() > 1)
             std::printf(", %zu samples from %s, %.6g s to %.6g s, %s, loop %s\n", t.samples->times.size(),
                         base::printable(t.samples->file).c_str(), t.samples->times.front(), t.samples->times.back(),
-                        interpName(t.samples->interp), loopName(t.loop));
+                        std::string(scene::nameOf(t.samples->interp)).c_str(), std::string(scene::nameOf(t.loop)).c_str());
         else if (t.keys.size() > 1)
-            std::printf(", %zu keys, loop %s\n", t.keys.size(), loopName(t.loop));
+            std::printf(", %zu keys, loop %s\n", t.keys.size(), std::string(scene::nameOf(t.loop)).c_str());
         else
             std::printf(", static\n");
         if (t.samples && t.samples->times.size() > 1) printSamples(*t.samples, verbose);

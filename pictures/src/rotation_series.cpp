@@ -6,27 +6,15 @@
 #include <numbers>
 
 #include "versor/scene/animation.hpp"
+#include "versor/scene/names.hpp"
 
 namespace versor::pictures {
 
 namespace {
-std::string interpolationName(scene::Interpolation interp) {
-    switch (interp) {
-        case scene::Interpolation::Step: return "step";
-        case scene::Interpolation::Linear: return "linear";
-        case scene::Interpolation::Cubic: return "cubic";
-    }
-    return "linear";
-}
+std::string interpolationName(scene::Interpolation interp) { return std::string(scene::nameOf(interp)); }
 
-std::string curveName(scene::CurveInterpolation interp) {
-    switch (interp) {
-        case scene::CurveInterpolation::Step: return "step";
-        case scene::CurveInterpolation::Linear: return "linear";
-        case scene::CurveInterpolation::CubicSpline: return "cubic spline";
-    }
-    return "linear";
-}
+// A legend's words for a glTF interpolation ("cubic spline", not "CUBICSPLINE").
+std::string curveName(scene::CurveInterpolation interp) { return std::string(scene::descriptionOf(interp)); }
 
 // A key's time, whichever kind of keys the track has (written, a data file's, a glTF channel's).
 double keyTimeOf(const scene::RotationTrack& track, std::size_t k) {
@@ -35,15 +23,7 @@ double keyTimeOf(const scene::RotationTrack& track, std::size_t k) {
     return track.keys[k].time;
 }
 
-std::string loopName(scene::LoopMode loop) {
-    switch (loop) {
-        case scene::LoopMode::Hold: return "hold";
-        case scene::LoopMode::Repeat: return "repeat";
-        case scene::LoopMode::PingPong: return "pingpong";
-        case scene::LoopMode::Continue: return "continue";
-    }
-    return "hold";
-}
+std::string loopName(scene::LoopMode loop) { return std::string(scene::nameOf(loop)); }
 
 // The rotation between a and b the shorter way (q and −q are one rotation), in degrees.
 double shorterDegrees(const Quatd& a, const Quatd& b) {

@@ -36,14 +36,13 @@ struct PartFigures {
 }  // namespace
 
 std::optional<std::string> Tolerances::problem() const {
-    const struct {
-        const char* name;
-        double value, high;
-    } limits[] = {{"fail", fail, 1}, {"fail_percent", failPercent, 100}, {"hard_fail", hardFail, 1}, {"mean_fail", meanFail, 1}};
-    for (const auto& l : limits)
-        if (!(l.value >= 0 && l.value <= l.high))  // false for NaN
-            return std::string("the tolerance ") + l.name + " is " + base::significant(l.value, 4) + ", not a number from 0 to " +
-                   base::significant(l.high, 4);
+    for (const scene::CheckMetric m : scene::kAllCheckMetrics) {
+        const scene::CheckMetricInfo& info = scene::infoOf(m);
+        const double value = scene::fieldOf(*this, m);
+        if (!(value >= info.low && value <= info.high))  // false for NaN
+            return "the tolerance " + std::string(info.key) + " is " + base::significant(value, 4) + ", not a number from " +
+                   base::significant(info.low, 4) + " to " + base::significant(info.high, 4);
+    }
     return std::nullopt;
 }
 

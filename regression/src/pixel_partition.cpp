@@ -84,7 +84,7 @@ PixelPartition partitionFor(const scene::CheckSettings& pixels, const Tolerances
         if (r.ignore) noteIgnoring(p, r.source);
         else {
             label = std::uint16_t(p.parts.size());
-            p.parts.push_back({nameOf(r), ToleranceOverrides{r.fail, r.failPercent, r.hardFail, r.meanFail}.over(base)});
+            p.parts.push_back({nameOf(r), overridesOf(r).over(base)});
         }
         if (r.rect) paintRect(p, *r.rect, label);
         else if (!r.mask.empty()) paintMask(p, maskOf(r.mask), label);

@@ -424,10 +424,11 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         }
     }
     html << "<p class=\"summary\">" << outcome.frames.size() << " frames compared: " << exact << " exact, " << pass
-         << " within tolerance, " << fail << " failing. Tolerances: fail " << base::significant(t.fail, 4)
-         << ", fail-percent " << base::significant(t.failPercent, 3) << "%, hard-fail " << base::significant(t.hardFail, 4)
-         << ", mean-fail " << base::significant(t.meanFail, 3) << ". This run: " << escape(outcome.environment.describe())
-         << ".</p>\n";
+         << " within tolerance, " << fail << " failing. Tolerances:";
+    for (const scene::CheckMetric m : scene::kAllCheckMetrics)  // named as their flags, "fail-percent 0.05%"
+        html << (m == scene::kAllCheckMetrics.front() ? " " : ", ") << scene::infoOf(m).flag.substr(2) << " "
+             << base::significant(scene::fieldOf(t, m), 4) << (m == scene::CheckMetric::FailPercent ? "%" : "");
+    html << ". This run: " << escape(outcome.environment.describe()) << ".</p>\n";
     if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << escape(*note) << "</p>\n";
     if (!outcome.obsolete.empty()) {
         const bool fails = !outcome.obsoleteFailing().empty();

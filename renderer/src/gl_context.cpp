@@ -9,21 +9,13 @@
 
 namespace versor::render {
 
-std::optional<Backend> parseBackend(std::string_view name) {
-    if (name == "auto") return Backend::Auto;
-    if (name == "egl") return Backend::Egl;
-    if (name == "egl-device") return Backend::EglDevice;
-    if (name == "osmesa") return Backend::Osmesa;
-    return std::nullopt;
-}
-
 std::string builtBackends() {
     std::string names;
 #if VERSOR_HAVE_EGL
-    names += "egl";
+    names += nameOf(Backend::Egl);
 #endif
 #if VERSOR_HAVE_OSMESA
-    names += names.empty() ? "osmesa" : ", osmesa";
+    names += std::string(names.empty() ? "" : ", ").append(nameOf(Backend::Osmesa));
 #endif
     return names;
 }

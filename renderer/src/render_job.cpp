@@ -228,9 +228,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     };
     std::vector<Helper> helpers(std::size_t(contexts - 1));
     const std::string& firstBackend = context->info().backend;
-    const Backend helperBackend = firstBackend == "osmesa"       ? Backend::Osmesa
-                                  : firstBackend == "egl-device" ? Backend::EglDevice
-                                                                 : Backend::Egl;
+    // "osmesa" and "egl-device" name their backend; "egl-surfaceless" is EGL's.
+    const Backend helperBackend = parseBackend(firstBackend).value_or(Backend::Egl);
     const auto joinHelpers = [&] {
         for (Helper& h : helpers)
             if (h.thread.joinable()) h.thread.join();

@@ -37,7 +37,7 @@ Environment environmentOf(const std::string& imagePath);
 /// The largest share of a frame's pixels that may be left out by default
 /// (`--max-ignored`): past it the frame fails, so a scene cannot switch off
 /// its own check by ignoring the whole frame.
-inline constexpr double kDefaultMaxIgnored = 0.5;
+inline constexpr double kDefaultMaxIgnored = scene::kMaxIgnored.defaultValue;
 
 struct CheckRequest {
     std::string goldenDirectory;

@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "versor/base/name_table.hpp"
 #include "versor/sequence/render_stamp.hpp"
 
 namespace versor::render {
@@ -26,10 +27,19 @@ struct GlFunctions;  // renderer/src/gl.hpp
 /// place (but see kSoftwareDeviceVariable).
 enum class Backend { Auto, Egl, EglDevice, Osmesa };
 
-/// "auto", "egl", "egl-device", "osmesa"; nothing for any other text.
-std::optional<Backend> parseBackend(std::string_view name);
+/// The names `--backend` and VERSOR_BACKEND take; a description where the
+/// name alone does not say what the backend does (for --help).
+inline constexpr base::NameTable<Backend, 4> kBackends{{
+    {Backend::Auto, "auto", "a GPU through EGL, else EGL surfaceless, else OSMesa"},
+    {Backend::Egl, "egl", ""},
+    {Backend::EglDevice, "egl-device", "a GPU or a failure"},
+    {Backend::Osmesa, "osmesa", ""},
+}};
+constexpr std::string_view nameOf(Backend backend) { return base::nameIn(kBackends, backend); }
+/// One of kBackends' names; nothing for any other text.
+constexpr std::optional<Backend> parseBackend(std::string_view name) { return base::parseIn(kBackends, name); }
 /// "auto, egl, egl-device or osmesa": for messages about a bad name.
-inline constexpr const char* kBackendNames = "auto, egl, egl-device or osmesa";
+inline const std::string kBackendNames = base::listIn(kBackends);
 /// Set to 1, EGL's device platform takes Mesa's software rasterizer, which
 /// EGL lists as a device (EGL_MESA_device_software), and no other device:
 /// so the device platform's code runs, and is tested, with llvmpipe's
