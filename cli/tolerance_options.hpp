@@ -26,11 +26,11 @@ inline CLI::Validator finiteNumberFrom(double low, double high, const std::strin
         "NUMBER in " + range);
 }
 
-/// An option's help from its metric: "<Description>, <unit> (default <d>)".
+/// An option's help from its metric: "<Description> (<unit>, default <d>)".
 inline std::string metricHelp(const scene::CheckMetricInfo& info) {
     std::string help(info.description);
     help[0] = char(std::toupper(static_cast<unsigned char>(help[0])));
-    return help + ", " + std::string(info.unit) + " (default " + base::significant(info.defaultValue, 4) + ")";
+    return help + " (" + std::string(info.unit) + ", default " + base::significant(info.defaultValue, 4) + ")";
 }
 
 /// The flag of `info`, its help and its range, from the one table of metrics.

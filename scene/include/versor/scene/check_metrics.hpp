@@ -41,13 +41,13 @@ struct CheckMetricInfo {
 };
 
 inline constexpr std::array<CheckMetricInfo, 4> kCheckMetrics{{
-    {"fail", "--fail", 0, 1, 4.0 / 255, "4/255", "per channel, 0 to 1",
+    {"fail", "--fail", 0, 1, 4.0 / 255, "4/255", "per channel",
      "a pixel is different when any channel differs by more than this"},
     {"fail_percent", "--fail-percent", 0, 100, 0.05, "0.05", "percent of the pixels compared",
      "the percentage of pixels that may be different"},
-    {"hard_fail", "--hard-fail", 0, 1, 0.25, "0.25", "per channel, 0 to 1",
+    {"hard_fail", "--hard-fail", 0, 1, 0.25, "0.25", "per channel",
      "no channel of any pixel may differ by more than this"},
-    {"mean_fail", "--mean-fail", 0, 1, 0.001, "0.001", "per channel, 0 to 1",
+    {"mean_fail", "--mean-fail", 0, 1, 0.001, "0.001", "per channel",
      "the mean error over all channels and pixels may not exceed this"},
 }};
 
@@ -55,7 +55,7 @@ inline constexpr std::array<CheckMetricInfo, 4> kCheckMetrics{{
 /// `versor check --max-ignored` and a policy file's key alone (no scene or
 /// region sets it, and `diff` compares every pixel).
 inline constexpr CheckMetricInfo kMaxIgnored{"max_ignored", "--max-ignored", 0, 1, 0.5, "0.5",
-                                             "share of a frame's pixels, 0 to 1",
+                                             "a fraction",
                                              "the largest share of a frame's pixels a scene may leave out"};
 
 inline constexpr std::array<CheckMetric, 4> kAllCheckMetrics{CheckMetric::Fail, CheckMetric::FailPercent,
