@@ -13,10 +13,15 @@ namespace versor::io {
 /// export then closes the loop with a key at N / fps.
 bool loops(const scene::Scene& scene);
 
-/// Why the scene cannot be exported faithfully, or nothing: versor exports
-/// no skins, textures, transparent or unlit materials (an asset with them
-/// would play differently elsewhere), so such a scene is refused whole; nor
-/// more keys a channel than versor's reader takes (Limits::maxKeysPerObject).
+/// Why the scene cannot be exported faithfully, or nothing.
+///
+/// versor exports no skins, morph targets, textures, transparent or unlit
+/// materials, nor a mesh with both single- and double-sided parts (an asset
+/// with them would play differently elsewhere), so such a scene is refused
+/// whole.
+///
+/// A scene is also refused when its baked animation needs more keys a
+/// channel than versor's own glTF reader takes (Limits::maxKeysPerObject).
 std::optional<std::string> exportRefusal(const scene::Scene& scene);
 
 /// The scene as glTF: a node per object (named as the object, with its
