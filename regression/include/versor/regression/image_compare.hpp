@@ -8,6 +8,15 @@
 // so an edge pixel of alpha 1/255, whose straight colour 8 bits cannot pin
 // down, moves the measure by at most 1/255 and not by its whole colour;
 // alpha itself is compared as a channel.
+//
+// The measures are computed here, in one pass over the float pixels of both
+// images (no image library's comparison is used): a channel's error is the
+// absolute difference of its values (0..1); a pixel differs when any of its
+// channels' errors is above its part's Tolerances::fail; the maximum is the
+// largest channel error, and the mean the sum of channel errors over pixels
+// times channels. Each part of a partition is judged on its own figures
+// (fail_percent, hard_fail, mean_fail). An image holding NaN or infinity
+// fails: no tolerance can measure it.
 #include <array>
 #include <cstdint>
 #include <optional>
