@@ -1,14 +1,10 @@
 #include "versor/image/image_file.hpp"
 
 #include <algorithm>
-#include <cctype>
-#include <cstdint>
 #include <filesystem>
-#include <memory>
 
 #include "versor/image/image_library.hpp"
 #include "versor/base/file_access.hpp"
-#include "versor/base/limits.hpp"
 
 namespace versor::image {
 
