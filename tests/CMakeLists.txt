@@ -43,6 +43,8 @@ add_test(NAME layering/includes-point-down
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layering/the-check-catches-each-fault
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
+# Every public header compiles on its own (tests/layering/CMakeLists.txt).
+add_subdirectory(layering)
 
 # versor's own golden tests: every example scene against its goldens in
 # tests/golden/<scene>/, through `versor check`, the path users take.

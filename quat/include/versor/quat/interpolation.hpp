@@ -12,8 +12,10 @@
 // comes from atan2(|a − b|, |a + b|) and the weights from sin(x)/x, which is
 // well defined and smooth down to exactly equal inputs.
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <type_traits>
 
 #include "versor/quat/angle.hpp"
 #include "versor/quat/quaternion.hpp"

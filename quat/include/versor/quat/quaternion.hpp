@@ -8,7 +8,9 @@
 // mixing them up is the most frequent quaternion bug there is.
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
+#include <type_traits>
 
 #include <glm/vec3.hpp>
 

@@ -7,6 +7,7 @@
 // rotate(q, v) = q v q̄, and the matrix of q multiplies v from the left.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <glm/mat3x3.hpp>
