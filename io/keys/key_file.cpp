@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstring>
 
-#include <fast_float/fast_float.h>
 #include <simdjson.h>
 
 #include "versor/quat/rotation.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_parsing.hpp"
 
 namespace versor::io {
 
@@ -33,18 +33,16 @@ std::optional<ExactNumber> parseExactNumber(std::string_view text) {
         fits = fits && c >= '0' && c <= '9' && !__builtin_mul_overflow(n.whole, 10, &n.whole) && !__builtin_add_overflow(n.whole, c - '0', &n.whole);
     if (!digits.empty() && fits && !(whole.empty() && fraction.empty()) && allDigits(fraction)) {
         if (!fraction.empty()) {
-            std::string text0 = "0." + std::string(fraction);
-            double f = 0;
-            const auto [end, ec] = fast_float::from_chars(text0.data(), text0.data() + text0.size(), f);
-            if (ec != std::errc() || end != text0.data() + text0.size()) return std::nullopt;
-            n.fraction = f;
+            const std::optional<double> f = base::parseDouble("0." + std::string(fraction));
+            if (!f) return std::nullopt;
+            n.fraction = *f;
         }
         if (negative) n.whole = -n.whole, n.fraction = -n.fraction;
         return n;
     }
-    double v = 0;
-    const auto [end, ec] = fast_float::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+    const std::optional<double> parsed = base::parseDouble(text);
+    if (!parsed) return std::nullopt;
+    const double v = *parsed;
     if (!(std::abs(v) < 9e18)) return ExactNumber{0, v};  // no whole part fits (or not finite): all in the fraction
     const double w = std::trunc(v);
     return ExactNumber{std::int64_t(w), v - w};  // v - trunc(v) is exact
@@ -56,10 +54,10 @@ constexpr std::size_t kMaxErrors = 20;  // a broken file of a million rows says 
 bool parseNumber(std::string_view text, double& value) {
     while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
     while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // fast_float, like from_chars, takes no '+'
-    if (text.empty()) return false;
-    const auto [end, ec] = fast_float::from_chars(text.data(), text.data() + text.size(), value);
-    return ec == std::errc() && end == text.data() + text.size();
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars takes no '+'
+    const std::optional<double> parsed = base::parseDouble(text);
+    if (parsed) value = *parsed;
+    return parsed.has_value();
 }
 
 // Whether a header cell reads as a column's name: up to 64 bytes of letters,

@@ -13,8 +13,6 @@
 #include <sstream>
 #include <tuple>
 
-#include <fast_float/fast_float.h>
-
 #include "toml/rotation_forms.hpp"
 #include "versor/io/key_file.hpp"
 #include "versor/overlays/overlays.hpp"
@@ -22,6 +20,7 @@
 #include "toml/toml_reader.hpp"
 #include "gltf/gltf_scene.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_parsing.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/sequence/frames.hpp"
@@ -819,11 +818,10 @@ private:
             if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E')) break;
             digits += c;
         }
-        if (!digits.empty() && digits.front() == '+') digits.erase(0, 1);  // fast_float takes no '+'
+        if (!digits.empty() && digits.front() == '+') digits.erase(0, 1);  // from_chars takes no '+'
         const auto exact = parseExactNumber(digits);
-        double check = 0;
-        const auto [end, ec] = fast_float::from_chars(digits.data(), digits.data() + digits.size(), check);
-        if (!exact || ec != std::errc() || end != digits.data() + digits.size() || check != value) return fromValue;
+        const std::optional<double> check = base::parseDouble(digits);
+        if (!exact || !check || *check != value) return fromValue;
         return *exact;
     }
 

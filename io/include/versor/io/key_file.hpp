@@ -3,7 +3,7 @@
 // CSV, TSV or JSON Lines, one sample a row, read into scene::SampledRotations.
 //
 // A log may hold millions of rows, so it is read in pieces (never whole),
-// numbers are parsed with fast_float and JSON lines with simdjson, and each
+// numbers are parsed with std::from_chars (base::parseDouble) and JSON lines with simdjson, and each
 // sample costs 40 bytes. Every bad cell is reported at the data file's line
 // and column, with the scene key that named the file.
 #include <array>
@@ -38,7 +38,7 @@ struct ExactNumber {
     double fraction = 0;  ///< |fraction| < 1, the sign of the number's
 };
 /// A plain decimal ("-12", "1700000000.123456789") exactly, else any number
-/// fast_float reads, split into whole and fraction. Empty when not a number.
+/// base::parseDouble reads, split into whole and fraction. Empty when not a number.
 std::optional<ExactNumber> parseExactNumber(std::string_view text);
 
 /// What the scene says about its data file.

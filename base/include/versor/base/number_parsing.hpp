@@ -1,0 +1,29 @@
+#pragma once
+// Numbers read from text, correctly rounded (number_text.hpp writes them).
+#include <charconv>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+namespace versor::base {
+
+/// The double the whole of `text` denotes, correctly rounded, or nothing.
+/// The grammar is std::from_chars's in chars_format::general: an optional
+/// '-', digits with an optional point and exponent, or inf, infinity and nan
+/// in any case; no '+', no space. A number beyond a double's range reads as
+/// infinity of its sign, one below its smallest as zero or a subnormal (as
+/// strtod rounds it; versor never changes the C locale).
+inline std::optional<double> parseDouble(std::string_view text) {
+    if (text.empty()) return std::nullopt;
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [stop, status] = std::from_chars(text.data(), end, value, std::chars_format::general);
+    if (stop != end) return std::nullopt;
+    if (status == std::errc::result_out_of_range) return std::strtod(std::string(text).c_str(), nullptr);
+    if (status != std::errc()) return std::nullopt;
+    return value;
+}
+
+}  // namespace versor::base
