@@ -18,7 +18,7 @@ using namespace versor::scene;
 std::optional<ExactNumber> parseExactNumber(std::string_view text) {
     while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
     while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    text = base::withoutLeadingPlus(text);
     if (text.empty()) return std::nullopt;
     // A plain decimal whose whole part fits 64 bits: that part exactly, its fraction to a double's precision.
     const bool negative = text.front() == '-';
@@ -54,8 +54,7 @@ constexpr std::size_t kMaxErrors = 20;  // a broken file of a million rows says 
 bool parseNumber(std::string_view text, double& value) {
     while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
     while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars takes no '+'
-    const std::optional<double> parsed = base::parseDouble(text);
+    const std::optional<double> parsed = base::parseSignedDouble(text);
     if (parsed) value = *parsed;
     return parsed.has_value();
 }

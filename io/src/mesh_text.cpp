@@ -3,44 +3,21 @@
 // past the token, which strtod cannot promise.
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "src/mesh_readers.hpp"
+#include "versor/base/number_parsing.hpp"
 
 namespace versor::io::detail {
 
 // The readers fill the scene model: its types read best unqualified here.
 using namespace versor::scene;
 
-namespace {
-// from_chars takes a '-' but no '+'; strip one '+' that precedes a digit or '.'.
-std::string_view withoutPlus(std::string_view token) {
-    if (token.size() >= 2 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
-    return token;
-}
-}  // namespace
-
-std::optional<double> parseReal(std::string_view token) {
-    token = withoutPlus(token);
-    if (token.empty()) return std::nullopt;
-    double value = 0;
-    const char* end = token.data() + token.size();
-    const auto [stop, status] = std::from_chars(token.data(), end, value, std::chars_format::general);
-    if (stop != end) return std::nullopt;
-    if (status == std::errc::result_out_of_range) {
-        // The token is a well-formed number beyond a double's range: strtod
-        // says which way (HUGE_VAL, refused later as not finite, or zero).
-        // The copy ends the text where from_chars did.
-        const std::string copy(token);
-        return std::strtod(copy.c_str(), nullptr);
-    }
-    if (status != std::errc()) return std::nullopt;
-    return value;
-}
+// Beyond a double's range: infinity, refused later as not finite, or zero.
+std::optional<double> parseReal(std::string_view token) { return base::parseSignedDouble(token); }
 
 std::optional<std::int64_t> parseInteger(std::string_view token) {
-    token = withoutPlus(token);
+    token = base::withoutLeadingPlus(token);
     if (token.empty()) return std::nullopt;
     std::int64_t value = 0;
     const char* end = token.data() + token.size();

@@ -56,3 +56,16 @@ TEST_CASE("parseDouble refuses anything but a whole number's text") {
         CHECK_FALSE(base::parseDouble(text).has_value());
     }
 }
+
+TEST_CASE("parseSignedDouble takes one '+' before a number and nothing else, the grammar of mesh and key files") {
+    CHECK(base::parseSignedDouble("+1.5") == 1.5);
+    CHECK(base::parseSignedDouble("+.5") == 0.5);
+    CHECK(base::parseSignedDouble("+inf") == std::numeric_limits<double>::infinity());
+    CHECK(base::parseSignedDouble("-2") == -2.0);
+    for (const char* text : {"+", "+-1", "++1", "-+1", "+ 1", ""}) {
+        CAPTURE(std::string(text));
+        CHECK_FALSE(base::parseSignedDouble(text).has_value());
+    }
+    CHECK(base::withoutLeadingPlus("+7") == "7");
+    CHECK(base::withoutLeadingPlus("+-7") == "+-7");
+}

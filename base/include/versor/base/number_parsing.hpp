@@ -26,4 +26,16 @@ inline std::optional<double> parseDouble(std::string_view text) {
     return value;
 }
 
+/// `text` without the one leading '+' a number's text may have, which
+/// std::from_chars does not take: "+1.5" and "+inf" lose it, "+-1", "++1"
+/// and "+" keep it (and are no number).
+inline std::string_view withoutLeadingPlus(std::string_view text) {
+    if (text.size() >= 2 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+    return text;
+}
+
+/// A number as the text formats versor reads write one: parseDouble's
+/// grammar, and also one leading '+' (withoutLeadingPlus).
+inline std::optional<double> parseSignedDouble(std::string_view text) { return parseDouble(withoutLeadingPlus(text)); }
+
 }  // namespace versor::base
