@@ -680,8 +680,8 @@ private:
             if (time && !object.track.keys.empty() && ok && key.time <= object.track.keys.back().time) {
                 const Key& previous = object.track.keys.back();
                 context_.diagnostics.error(k.where(k.has("time") ? "time" : "frame"), key.path,
-                                           "time " + std::to_string(key.time) + " s is not after the time " +
-                                               std::to_string(previous.time) + " s of " + previous.path +
+                                           "time " + base::roundTripText(key.time) + " s is not after the time " +
+                                               base::roundTripText(previous.time) + " s of " + previous.path +
                                                "; key times must strictly increase");
                 ok = false;
             }

@@ -65,12 +65,17 @@ TEST_CASE("key times must strictly increase, and the error names both keys") {
     const std::string keys = std::string(kCube) +
                              "[[object.keys]]\ntime = 1.0\nwxyz = [1, 0, 0, 0]\n"
                              "[[object.keys]]\ntime = 1.0\nwxyz = [0, 1, 0, 0]\n";
-    CHECK(onlyError(keys) == "test.toml:8:8: error: object[0].keys[1]: time 1.000000 s is not after the time 1.000000 s "
+    CHECK(onlyError(keys) == "test.toml:8:8: error: object[0].keys[1]: time 1 s is not after the time 1 s "
                              "of object[0].keys[0]; key times must strictly increase\n");
     const std::string decreasing = std::string(kCube) +
                                    "[[object.keys]]\ntime = 2.0\nwxyz = [1, 0, 0, 0]\n"
                                    "[[object.keys]]\nframe = 30\nwxyz = [0, 1, 0, 0]\n";
-    CHECK_CONTAINS(onlyError(decreasing), "object[0].keys[1]: time 1.000000 s is not after the time 2.000000 s of object[0].keys[0]");
+    CHECK_CONTAINS(onlyError(decreasing), "object[0].keys[1]: time 1 s is not after the time 2 s of object[0].keys[0]");
+    // Two times 1e-10 s apart print apart, each as the text that reads back as it.
+    const std::string close = std::string(kCube) +
+                              "[[object.keys]]\ntime = 1.0000000001\nwxyz = [1, 0, 0, 0]\n"
+                              "[[object.keys]]\ntime = 1.0\nwxyz = [0, 1, 0, 0]\n";
+    CHECK_CONTAINS(onlyError(close), "object[0].keys[1]: time 1 s is not after the time 1.0000000001 s of object[0].keys[0]");
 }
 
 TEST_CASE("quaternion keys: zero or non-finite is an error, off unit length a warning") {
