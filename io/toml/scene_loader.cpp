@@ -397,7 +397,7 @@ private:
             // Keyed by what shapes it alone, so a cube with segments = 7 is the one cube.
             parameters = relevantParameters(name, parameters);
             cacheKey += "/" + std::to_string(parameters.subdivisions) + "/" + std::to_string(parameters.segments) + "/" +
-                        std::to_string(parameters.rings) + "/" + std::to_string(parameters.minorRadius);
+                        std::to_string(parameters.rings) + "/" + base::roundTripText(parameters.minorRadius);
             // Counted before it is generated: thirty large spheres must not be made to learn they are too many.
             if (!withinBudget(t, builtinTriangleCount(name, parameters))) return nullptr;
         } else {

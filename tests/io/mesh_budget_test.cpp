@@ -27,6 +27,18 @@ TEST_CASE("builtinTriangleCount is what makeBuiltinMesh makes, for every shape a
     CHECK(scene::relevantParameters("icosphere", {5, 99, 7, 0.5}).subdivisions == 5);
 }
 
+TEST_CASE("two tori whose minor radii differ in the seventh decimal get meshes of their own") {
+    // 0.25 and 0.2500001 are different floats (the torus is made in float),
+    // and the same "0.250000" to six decimals.
+    REQUIRE(float(0.25) != float(0.2500001));
+    const auto r = io::loadSceneText("[[object]]\nname = \"a\"\nmesh = { shape = \"torus\", minor_radius = 0.25 }\n"
+                                     "[[object]]\nname = \"b\"\nmesh = { shape = \"torus\", minor_radius = 0.2500001 }\n",
+                                     "test.toml", ".");
+    REQUIRE(r.scene);
+    REQUIRE(r.scene->objects.size() == 2);
+    CHECK(r.scene->objects[0].mesh != r.scene->objects[1].mesh);
+}
+
 TEST_CASE("a scene over the triangle budget is refused before its meshes are generated") {
     // Thirty level-8 icospheres (1.3 million triangles each, with different
     // irrelevant parameters) once took 1.2 GB before the budget was checked.
