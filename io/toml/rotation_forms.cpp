@@ -7,6 +7,7 @@
 #include "versor/quat/euler.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_parsing.hpp"
 
 namespace versor::io::detail {
 
@@ -23,11 +24,11 @@ std::optional<Quatd> checkedUnit(const TableReader& table, std::string_view key,
     const Quatd scaled = largest > 0 ? Quatd::fromWxyz(q.w() / largest, q.x() / largest, q.y() / largest, q.z() / largest) : q;
     const double n = largest * norm(scaled);
     if (!isFinite(q) || !(n >= 1e-9)) {
-        table.error(key, "a rotation quaternion needs a norm of at least 1e-9, found " + std::to_string(n));
+        table.error(key, "a rotation quaternion needs a norm of at least 1e-9, found " + base::roundTripText(n));
         return std::nullopt;
     }
     if (std::abs(n - 1) > 1e-3)
-        table.warning(key, "quaternion has norm " + std::to_string(n) + ", not 1; versor normalizes it");
+        table.warning(key, "quaternion has norm " + base::roundTripText(n) + ", not 1; versor normalizes it");
     return *normalized(scaled);
 }
 }  // namespace

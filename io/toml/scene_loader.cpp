@@ -134,7 +134,7 @@ private:
         if (!c) return std::nullopt;
         for (double v : *c)
             if (v < 0 || v > 1) {
-                t.error(key, "colour components lie in 0..1, found " + std::to_string(v));
+                t.error(key, "colour components lie in 0..1, found " + base::roundTripText(v));
                 return std::nullopt;
             }
         return c;

@@ -1,9 +1,11 @@
 // Bad input: every error names file:line:column, the key path, what was
 // found and what was expected.
+#include <cmath>
 #include <sstream>
 
 #include "scene_test_support.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_parsing.hpp"
 #include "text_checks.hpp"
 
 using versor::test::loadText;
@@ -81,11 +83,18 @@ TEST_CASE("key times must strictly increase, and the error names both keys") {
 TEST_CASE("quaternion keys: zero or non-finite is an error, off unit length a warning") {
     CHECK(onlyError(std::string(kCube) + "rotation = { wxyz = [0, 0, 0, 1e-10] }\n").find(
               "test.toml:4:21: error: object[0].rotation.wxyz: a rotation quaternion needs a norm of at least 1e-9") == 0);
+    // The norm found is printed so that it reads back as itself: 2^-32, exact
+    // in every step of the norm, not "0.000000".
+    const std::string tiny = onlyError(std::string(kCube) + "rotation = { wxyz = [0, 0, 0, 2.3283064365386962890625e-10] }\n");
+    const std::size_t found = tiny.find("found ");
+    REQUIRE(found != std::string::npos);
+    const std::string number = tiny.substr(found + 6, tiny.find_first_of("\n;", found) - found - 6);
+    CHECK(versor::base::parseDouble(number) == std::ldexp(1.0, -32));
     CHECK_CONTAINS(onlyError(std::string(kCube) + "rotation = { xyzw = [nan, 0, 0, 1] }\n"),
                    "object[0].rotation.xyzw[0]: expected a finite number, found the number nan");
     const auto r = loadText(std::string(kCube) + "rotation = { wxyz = [2, 0, 0, 0] }\n");
     REQUIRE(r.scene);
-    CHECK(messages(r) == "test.toml:4:21: warning: object[0].rotation.wxyz: quaternion has norm 2.000000, not 1; versor normalizes it\n");
+    CHECK(messages(r) == "test.toml:4:21: warning: object[0].rotation.wxyz: quaternion has norm 2, not 1; versor normalizes it\n");
     CHECK(r.scene->objects[0].track.rotation == versor::Quatd());
     const auto slightly = loadText(std::string(kCube) + "rotation = { wxyz = [1.0005, 0, 0, 0] }\n");
     CHECK(slightly.diagnostics.all().empty());
