@@ -13,8 +13,6 @@
 #include <sstream>
 #include <tuple>
 
-#include <fast_float/fast_float.h>
-
 #include "toml/rotation_forms.hpp"
 #include "versor/io/key_file.hpp"
 #include "versor/overlays/overlays.hpp"
@@ -22,6 +20,7 @@
 #include "toml/toml_reader.hpp"
 #include "gltf/gltf_scene.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_parsing.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/names.hpp"
@@ -136,7 +135,7 @@ private:
         if (!c) return std::nullopt;
         for (double v : *c)
             if (v < 0 || v > 1) {
-                t.error(key, "colour components lie in 0..1, found " + std::to_string(v));
+                t.error(key, "colour components lie in 0..1, found " + base::roundTripText(v));
                 return std::nullopt;
             }
         return c;
@@ -403,7 +402,7 @@ private:
             // Keyed by what shapes it alone, so a cube with segments = 7 is the one cube.
             parameters = relevantParameters(name, parameters);
             cacheKey += "/" + std::to_string(parameters.subdivisions) + "/" + std::to_string(parameters.segments) + "/" +
-                        std::to_string(parameters.rings) + "/" + std::to_string(parameters.minorRadius);
+                        std::to_string(parameters.rings) + "/" + base::roundTripText(parameters.minorRadius);
             // Counted before it is generated: thirty large spheres must not be made to learn they are too many.
             if (!withinBudget(t, builtinTriangleCount(name, parameters))) return nullptr;
         } else {
@@ -682,8 +681,8 @@ private:
             if (time && !object.track.keys.empty() && ok && key.time <= object.track.keys.back().time) {
                 const Key& previous = object.track.keys.back();
                 context_.diagnostics.error(k.where(k.has("time") ? "time" : "frame"), key.path,
-                                           "time " + std::to_string(key.time) + " s is not after the time " +
-                                               std::to_string(previous.time) + " s of " + previous.path +
+                                           "time " + base::roundTripText(key.time) + " s is not after the time " +
+                                               base::roundTripText(previous.time) + " s of " + previous.path +
                                                "; key times must strictly increase");
                 ok = false;
             }
@@ -820,11 +819,10 @@ private:
             if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E')) break;
             digits += c;
         }
-        if (!digits.empty() && digits.front() == '+') digits.erase(0, 1);  // fast_float takes no '+'
+        if (!digits.empty() && digits.front() == '+') digits.erase(0, 1);  // from_chars takes no '+'
         const auto exact = parseExactNumber(digits);
-        double check = 0;
-        const auto [end, ec] = fast_float::from_chars(digits.data(), digits.data() + digits.size(), check);
-        if (!exact || ec != std::errc() || end != digits.data() + digits.size() || check != value) return fromValue;
+        const std::optional<double> check = base::parseDouble(digits);
+        if (!exact || !check || *check != value) return fromValue;
         return *exact;
     }
 
