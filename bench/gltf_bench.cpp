@@ -159,10 +159,9 @@ struct Figures {
 // `file`, and sampling every frame; false when the asset does not load.
 bool measure(const fs::path& file, const std::vector<fs::path>& files, int runs, Figures& out) {
     for (int run = 0; run < runs; ++run) {
-        std::string error;
         auto t0 = Clock::now();
         for (const fs::path& f : files)
-            if (!versor::base::readWholeFile(f, versor::base::kMaxAssetFileBytes, error)) return false;
+            if (!versor::base::readWholeFile(f, versor::base::kMaxAssetFileBytes)) return false;
         out.read = std::min(out.read, seconds(t0));
         t0 = Clock::now();
         const auto loaded = versor::io::loadSceneFile(file.string());

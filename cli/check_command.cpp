@@ -135,14 +135,14 @@ std::vector<std::string> shardOf(const std::vector<std::string>& scenes, sequenc
 /// Appends `text` to the file at `path` through base::replaceFile: what was
 /// there, then the new text, renamed into place.
 std::optional<std::string> appendToFile(const std::string& path, const std::string& text) {
-    std::string error, before;
+    std::string before;
     std::error_code ec;
     if (fs::exists(path, ec)) {
-        const auto bytes = base::readWholeFile(path, 64 << 20, error);
-        if (!bytes) return "cannot read " + shown(path) + ": " + error;
+        const auto bytes = base::readWholeFile(path, 64 << 20);
+        if (!bytes) return "cannot read " + shown(path) + ": " + bytes.error().message;
         before = *bytes;
     }
-    return base::replaceFile(path, before + text);
+    return base::failureMessage(base::replaceFile(path, before + text));
 }
 }  // namespace
 
@@ -265,9 +265,10 @@ Command addCheckCommand(CLI::App& app) {
         const double maxIgnored = o->maxIgnored.value_or(regression::kDefaultMaxIgnored);
         const bool suite = !o->goldenRoot.empty();
         if (!o->report.empty())  // one folder for every scene: checked before any is drawn
-            if (const auto problem = base::prepareOutputFolder(o->report, "report folder")) {
-                std::cerr << "versor check: " << (problem->badPath ? "" : "error: ") << problem->message << "\n";
-                return int(problem->badPath ? kBadInput : kSystemFailure);
+            if (const base::Status prepared = base::prepareOutputFolder(o->report, "report folder"); !prepared) {
+                const bool badPath = prepared.error().isBadInput();
+                std::cerr << "versor check: " << (badPath ? "" : "error: ") << prepared.error().message << "\n";
+                return int(badPath ? kBadInput : kSystemFailure);
             }
         if (suite && !o->report.empty()) {
             // The report shows this run: the frames of scenes an earlier run
@@ -495,8 +496,8 @@ Command addCheckCommand(CLI::App& app) {
         if (github || !o->summary.empty()) {
             const std::string markdown = regression::markdownSummary(results, acceptAll);
             if (!o->summary.empty())
-                if (auto problem = base::replaceFile(o->summary, markdown)) {
-                    std::cerr << "versor check: error: --summary: " << *problem << "\n";
+                if (const base::Status written = base::replaceFile(o->summary, markdown); !written) {
+                    std::cerr << "versor check: error: --summary: " << written.error().message << "\n";
                     worse(kSystemFailure);
                 }
             const char* stepSummary = github ? std::getenv("GITHUB_STEP_SUMMARY") : nullptr;

@@ -48,8 +48,8 @@ Command addExportCommand(CLI::App& app) {
             return kSystemFailure;
         }
         // Through a new file and a rename: a failure never leaves half an asset under the name.
-        if (const auto problem = base::replaceFile(o->output, bytes)) {
-            std::cerr << "versor export: error: " << *problem << "\n";
+        if (const base::Status written = base::replaceFile(o->output, bytes); !written) {
+            std::cerr << "versor export: error: " << written.error().message << "\n";
             return kSystemFailure;
         }
         std::cout << "versor export: " << scene->objects.size() << (scene->objects.size() == 1 ? " object, " : " objects, ")

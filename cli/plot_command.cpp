@@ -182,7 +182,7 @@ Command addPlotCommand(CLI::App& app) {
             else
                 failure = image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture);
         } else {
-            failure = base::replaceFile(o->output, pictures::toSvg(drawing));
+            failure = base::failureMessage(base::replaceFile(o->output, pictures::toSvg(drawing)));
         }
         if (failure) {
             std::cerr << "versor plot: error: " << *failure << "\n";

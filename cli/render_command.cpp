@@ -165,9 +165,9 @@ int run(const Options& o) {
     for (std::filesystem::path p = firstMade; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path())
         if (p.has_relative_path()) firstMade = p;
     if (std::filesystem::exists(firstMade, ec)) firstMade.clear();
-    if (const auto problem = base::prepareOutputFolder(request.outputDirectory, "output folder")) {
-        if (problem->badPath) return badInput(problem->message);
-        std::cerr << "versor render: error: " << problem->message << "\n";
+    if (const base::Status prepared = base::prepareOutputFolder(request.outputDirectory, "output folder"); !prepared) {
+        if (prepared.error().isBadInput()) return badInput(prepared.error().message);
+        std::cerr << "versor render: error: " << prepared.error().message << "\n";
         return kSystemFailure;
     }
 

@@ -37,16 +37,16 @@ void StreamingHash::update(std::string_view bytes) { XXH3_128bits_update(state_-
 
 std::string StreamingHash::hex() const { return hexOf(XXH3_128bits_digest(state_->xxh)); }
 
-std::optional<std::string> hashFile(const std::filesystem::path& path, std::string& error) {
-    auto file = base::InputFile::open(path, error);
-    if (!file) return std::nullopt;
+Result<std::string> hashFile(const std::filesystem::path& path) {
+    Result<InputFile> file = InputFile::open(path);
+    if (!file) return std::move(file).error();
     StreamingHash hash;
     std::vector<char> buffer(1 << 20);
     for (;;) {
-        const long n = file->read(buffer.data(), buffer.size(), error);
-        if (n < 0) return std::nullopt;
-        if (n == 0) break;
-        hash.update(std::string_view(buffer.data(), std::size_t(n)));
+        const Result<std::size_t> n = file->read(buffer.data(), buffer.size());
+        if (!n) return n.error();
+        if (*n == 0) break;
+        hash.update(std::string_view(buffer.data(), *n));
     }
     return hash.hex();
 }

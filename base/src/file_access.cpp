@@ -30,13 +30,14 @@ std::string listOf(const std::vector<fs::path>& roots) {
 }
 }  // namespace
 
-std::optional<std::string> ReadPolicy::allow(const fs::path& directory) {
+Status ReadPolicy::allow(const fs::path& directory) {
     std::error_code ec;
     const fs::path canonical = fs::canonical(directory.empty() ? fs::path(".") : directory, ec);
-    if (ec) return "cannot allow reading from " + printable(directory.string()) + ": " + ec.message();
-    if (!fs::is_directory(canonical, ec)) return "cannot allow reading from " + printable(directory.string()) + ": not a folder";
+    if (ec) return Error::badInput("cannot allow reading from " + printable(directory.string()) + ": " + ec.message());
+    if (!fs::is_directory(canonical, ec))
+        return Error::badInput("cannot allow reading from " + printable(directory.string()) + ": not a folder");
     roots_.push_back(canonical);
-    return std::nullopt;
+    return {};
 }
 
 bool ReadPolicy::allows(const fs::path& canonicalPath) const {
@@ -45,102 +46,103 @@ bool ReadPolicy::allows(const fs::path& canonicalPath) const {
     return false;
 }
 
-std::optional<fs::path> ReadPolicy::resolve(const fs::path& base, const std::string& written, std::string& error) const {
-    if (written.empty()) {
-        error = "the path is empty";
-        return std::nullopt;
-    }
-    if (written.find('\0') != std::string::npos) {
-        error = "the path contains a NUL character";
-        return std::nullopt;
-    }
+Result<fs::path> ReadPolicy::resolve(const fs::path& base, const std::string& written) const {
+    if (written.empty()) return Error::badInput("the path is empty");
+    if (written.find('\0') != std::string::npos) return Error::badInput("the path contains a NUL character");
     const fs::path joined = fs::path(written).is_absolute() ? fs::path(written) : base / written;
     std::error_code ec;
     const fs::path canonical = fs::canonical(joined, ec);
-    if (ec) {
-        error = "cannot open " + printable(joined.lexically_normal().string()) + ": " + ec.message();
-        return std::nullopt;
-    }
-    if (!allows(canonical)) {
-        error = printable(written) + " is " + printable(canonical.string()) +
-                ", outside the folders this scene may read (" + printable(listOf(roots_)) +
-                "); pass --allow-read DIR to allow another folder";
-        return std::nullopt;
-    }
+    if (ec) return Error::badInput("cannot open " + printable(joined.lexically_normal().string()) + ": " + ec.message());
+    if (!allows(canonical))
+        return Error::badInput(printable(written) + " is " + printable(canonical.string()) +
+                               ", outside the folders this scene may read (" + printable(listOf(roots_)) +
+                               "); pass --allow-read DIR to allow another folder");
     if (std::find(resolved_.begin(), resolved_.end(), canonical) == resolved_.end()) resolved_.push_back(canonical);
     return canonical;
 }
 
 namespace {
+// An open regular file and its size.
+struct OpenFile {
+    int fd = -1;
+    std::uint64_t size = 0;
+};
+
+// Whether a failed open() is the path's fault (missing, a folder, a symlink,
+// not ours to read) rather than the system's (no descriptors, no memory).
+Error::Kind kindOfOpenFailure(int error) {
+    switch (error) {
+    case ENOENT: case ENOTDIR: case ELOOP: case EACCES: case EPERM: case EISDIR: case ENAMETOOLONG: case ENXIO:
+        return Error::Kind::BadInput;
+    default:
+        return Error::Kind::System;
+    }
+}
+
 // Opens `path` for reading if it is a regular file: O_NONBLOCK so opening a
 // FIFO cannot wait for a writer, O_NOFOLLOW so a symlink planted after
-// resolve() is refused rather than followed. -1 with `error` set otherwise.
-int openRegularFile(const fs::path& path, std::size_t maxBytes, std::string& error, std::uint64_t* size = nullptr) {
+// resolve() is refused rather than followed.
+Result<OpenFile> openRegularFile(const fs::path& path, std::size_t maxBytes) {
     const std::string shown = printable(path.string());
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK | O_NOFOLLOW);
     if (fd < 0) {
-        error = "cannot open " + shown + ": " + std::strerror(errno);
-        return -1;
+        const int e = errno;
+        return Error{kindOfOpenFailure(e), "cannot open " + shown + ": " + std::strerror(e)};
     }
     struct stat info {};
-    if (::fstat(fd, &info) != 0) error = "cannot read " + shown + ": " + std::strerror(errno);
-    else if (S_ISDIR(info.st_mode)) error = shown + " is a folder, not a file";
-    else if (!S_ISREG(info.st_mode)) error = shown + " is not a regular file (a device, pipe or socket)";
+    Error error;
+    if (::fstat(fd, &info) != 0) error = Error::system("cannot read " + shown + ": " + std::strerror(errno));
+    else if (S_ISDIR(info.st_mode)) error = Error::badInput(shown + " is a folder, not a file");
+    else if (!S_ISREG(info.st_mode)) error = Error::badInput(shown + " is not a regular file (a device, pipe or socket)");
     else if (std::uint64_t(info.st_size) > maxBytes)
-        error = shown + " has " + std::to_string(info.st_size) + " bytes; at most " + std::to_string(maxBytes) + " are read";
-    else {
-        if (size) *size = std::uint64_t(info.st_size);
-        return fd;
-    }
+        error = Error::badInput(shown + " has " + std::to_string(info.st_size) + " bytes; at most " +
+                                std::to_string(maxBytes) + " are read");
+    else
+        return OpenFile{fd, std::uint64_t(info.st_size)};
     ::close(fd);
-    return -1;
+    return error;
 }
 
-long readSome(int fd, char* buffer, std::size_t size, const fs::path& path, std::string& error) {
+Result<std::size_t> readSome(int fd, char* buffer, std::size_t size, const fs::path& path) {
     for (;;) {
         const ssize_t n = ::read(fd, buffer, size);
-        if (n >= 0) return long(n);
+        if (n >= 0) return std::size_t(n);
         if (errno == EINTR) continue;
-        error = "cannot read " + printable(path.string()) + ": " + std::strerror(errno);
-        return -1;
+        return Error::system("cannot read " + printable(path.string()) + ": " + std::strerror(errno));
     }
 }
 }  // namespace
 
-std::optional<std::string> readWholeFile(const fs::path& path, std::size_t maxBytes, std::string& error) {
-    std::uint64_t size = 0;
-    const int fd = openRegularFile(path, maxBytes, error, &size);
-    if (fd < 0) return std::nullopt;
-    std::string bytes(std::size_t(size), '\0');
+Result<std::string> readWholeFile(const fs::path& path, std::size_t maxBytes) {
+    Result<OpenFile> file = openRegularFile(path, maxBytes);
+    if (!file) return std::move(file).error();
+    std::string bytes(std::size_t(file->size), '\0');
     std::size_t done = 0;
     while (done < bytes.size()) {
-        const long n = readSome(fd, bytes.data() + done, bytes.size() - done, path, error);
-        if (n < 0) {
-            ::close(fd);
-            return std::nullopt;
+        const Result<std::size_t> n = readSome(file->fd, bytes.data() + done, bytes.size() - done, path);
+        if (!n) {
+            ::close(file->fd);
+            return n.error();
         }
-        if (n == 0) break;  // the file shrank while it was read
-        done += std::size_t(n);
+        if (*n == 0) break;  // the file shrank while it was read
+        done += *n;
     }
-    ::close(fd);
+    ::close(file->fd);
     bytes.resize(done);
     return bytes;
 }
 
-std::optional<InputFile> InputFile::open(const fs::path& path, std::string& error) {
-    std::uint64_t size = 0;
-    const int fd = openRegularFile(path, std::numeric_limits<std::size_t>::max(), error, &size);
-    if (fd < 0) return std::nullopt;
-    return InputFile(fd, path, size);
+Result<InputFile> InputFile::open(const fs::path& path) {
+    Result<OpenFile> file = openRegularFile(path, std::numeric_limits<std::size_t>::max());
+    if (!file) return std::move(file).error();
+    return InputFile(file->fd, path, file->size);
 }
 
 InputFile::~InputFile() {
     if (fd_ >= 0) ::close(fd_);
 }
 
-long InputFile::read(char* buffer, std::size_t size, std::string& error) {
-    return readSome(fd_, buffer, size, path_, error);
-}
+Result<std::size_t> InputFile::read(char* buffer, std::size_t size) { return readSome(fd_, buffer, size, path_); }
 
 std::string printable(std::string_view text, std::size_t maxLength) {
     // Every byte that is not part of a printable character of valid UTF-8

@@ -66,23 +66,19 @@ struct NewFile {
 };
 
 // A new, empty file in `folder` that no other process could have made or
-// redirected; `error` is the system's reason when there is none. Its name
+// redirected; the error's message is the system's reason alone. Its name
 // holds `finalName` (cut to fit), the host, the process id and 64 random bits:
 // unique across the hosts sharing a folder, and unpredictable.
-std::optional<NewFile> createNewFile(const fs::path& folder, const std::string& finalName, std::string& error) {
+Result<NewFile> createNewFile(const fs::path& folder, const std::string& finalName) {
     constexpr int kAttempts = 16;
     const std::string prefix = temporaryNamePrefix(finalName);
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
         const fs::path path = folder / (prefix + randomName() + ".tmp");
         const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | O_NOCTTY, 0666);
         if (fd >= 0) return NewFile{fd, path};
-        if (errno != EEXIST) {
-            error = reason(errno);
-            return std::nullopt;
-        }
+        if (errno != EEXIST) return Error::system(reason(errno));
     }
-    error = "every temporary name tried was already taken";
-    return std::nullopt;
+    return Error::system("every temporary name tried was already taken");
 }
 
 // Writes all of `bytes`; 0 or the errno of the failure (ENOSPC, EDQUOT, EFBIG, EIO).
@@ -106,78 +102,71 @@ int writeAndClose(const NewFile& file, std::string_view bytes) {
 }
 }  // namespace
 
-std::optional<std::string> replaceFile(const fs::path& path, std::string_view bytes) {
+Status replaceFile(const fs::path& path, std::string_view bytes) {
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    std::string error;
-    const std::optional<NewFile> file = createNewFile(folder, path.filename().string(), error);
-    if (!file) return "cannot write " + shown(path) + ": " + error;
+    const Result<NewFile> file = createNewFile(folder, path.filename().string());
+    if (!file) return Error::system("cannot write " + shown(path) + ": " + file.error().message);
     if (const int e = writeAndClose(*file, bytes)) {
         ::unlink(file->path.c_str());
-        return "cannot write " + shown(path) + ": " + reason(e);
+        return Error::system("cannot write " + shown(path) + ": " + reason(e));
     }
     if (::rename(file->path.c_str(), path.c_str()) != 0) {
         const int e = errno;
         ::unlink(file->path.c_str());
-        return "cannot put the finished file in place as " + shown(path) + ": " + reason(e);
+        return Error::system("cannot put the finished file in place as " + shown(path) + ": " + reason(e));
     }
-    return std::nullopt;
+    return {};
 }
 
-std::optional<TemporaryFile> createTemporaryFile(const fs::path& path, std::string& error) {
+Result<TemporaryFile> createTemporaryFile(const fs::path& path) {
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    const std::optional<NewFile> file = createNewFile(folder, path.filename().string(), error);
-    if (!file) {
-        error = "cannot write " + shown(path) + ": " + error;
-        return std::nullopt;
-    }
+    const Result<NewFile> file = createNewFile(folder, path.filename().string());
+    if (!file) return Error::system("cannot write " + shown(path) + ": " + file.error().message);
     return TemporaryFile{file->fd, file->path};
 }
 
-std::optional<std::string> publishTemporaryFile(const fs::path& temporary, const fs::path& path) {
+Status publishTemporaryFile(const fs::path& temporary, const fs::path& path) {
     if (::rename(temporary.c_str(), path.c_str()) != 0) {
         const int e = errno;
         ::unlink(temporary.c_str());
-        return "cannot put the finished file in place as " + shown(path) + ": " + reason(e);
+        return Error::system("cannot put the finished file in place as " + shown(path) + ": " + reason(e));
     }
-    return std::nullopt;
+    return {};
 }
 
-std::optional<FolderProblem> prepareOutputFolder(const fs::path& folder, std::string_view role) {
+Status prepareOutputFolder(const fs::path& folder, std::string_view role) {
     const std::string named = std::string(role) + " " + shown(folder);
     std::error_code ec;
     const fs::file_status link = fs::symlink_status(folder, ec);
     if (!ec && fs::exists(link)) {
         const fs::file_status target = fs::status(folder, ec);
         if (fs::is_symlink(link) && (ec || !fs::exists(target)))
-            return FolderProblem{"the " + named + " is a symlink to nothing", true};
-        if (!ec && !fs::is_directory(target)) return FolderProblem{"the " + named + " is a file, not a folder", true};
+            return Error::badInput("the " + named + " is a symlink to nothing");
+        if (!ec && !fs::is_directory(target)) return Error::badInput("the " + named + " is a file, not a folder");
     }
     fs::create_directories(folder, ec);
-    if (ec) return FolderProblem{"cannot create the " + named + ": " + ec.message(), false};
-    std::string error;
-    const std::optional<NewFile> probe = createNewFile(folder, "probe", error);
-    if (!probe) return FolderProblem{"cannot write into the " + named + ": " + error, false};
+    if (ec) return Error::system("cannot create the " + named + ": " + ec.message());
+    const Result<NewFile> probe = createNewFile(folder, "probe");
+    if (!probe) return Error::system("cannot write into the " + named + ": " + probe.error().message);
     const int e = writeAndClose(*probe, "x");
     ::unlink(probe->path.c_str());
-    if (e) return FolderProblem{"cannot write into the " + named + ": " + reason(e), false};
-    return std::nullopt;
+    if (e) return Error::system("cannot write into the " + named + ": " + reason(e));
+    return {};
 }
 
-std::optional<fs::path> makeScratchFolder(const std::string& prefix, std::string& error) {
+Result<fs::path> makeScratchFolder(const std::string& prefix) {
     std::error_code ec;
     const fs::path temporary = fs::temp_directory_path(ec);
     if (ec) {
         const char* variable = std::getenv("TMPDIR");
-        error = "the temporary folder " + (variable ? "TMPDIR=" + base::printable(variable, kShownPathBytes) : std::string("/tmp")) +
-                " is unusable: " + ec.message();
-        return std::nullopt;
+        return Error::system("the temporary folder " +
+                             (variable ? "TMPDIR=" + base::printable(variable, kShownPathBytes) : std::string("/tmp")) +
+                             " is unusable: " + ec.message());
     }
     // mkdtemp(3): a new folder, mode 0700, with a random name it makes exclusively.
     std::string name = (temporary / (prefix + "-XXXXXX")).string();
-    if (!::mkdtemp(name.data())) {
-        error = "cannot make a folder in the temporary folder " + shown(temporary) + ": " + reason(errno);
-        return std::nullopt;
-    }
+    if (!::mkdtemp(name.data()))
+        return Error::system("cannot make a folder in the temporary folder " + shown(temporary) + ": " + reason(errno));
     return fs::path(name);
 }
 

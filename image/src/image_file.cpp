@@ -38,6 +38,14 @@ std::string ImageFile::textValue(std::string_view name) const {
 namespace {
 constexpr std::size_t kShownPathBytes = kShownImagePathBytes;
 
+std::optional<std::string> bytesOrError(base::Result<std::string> bytes, std::string& error) {
+    if (!bytes) {
+        error = bytes.error().message;
+        return std::nullopt;
+    }
+    return std::move(bytes).value();
+}
+
 std::optional<std::string> readBytes(const std::string& path, FinalSymlink symlinks, std::string& error) {
     std::error_code ec;
     if (symlinks == FinalSymlink::Refuse) {
@@ -45,14 +53,14 @@ std::optional<std::string> readBytes(const std::string& path, FinalSymlink symli
             error = base::printable(path, kShownPathBytes) + " is a symlink; versor reads only the file itself there";
             return std::nullopt;
         }
-        return base::readWholeFile(path, kMaxImageFileBytes, error);
+        return bytesOrError(base::readWholeFile(path, kMaxImageFileBytes), error);
     }
     const fs::path real = fs::canonical(path, ec);
     if (ec) {
         error = "cannot read " + base::printable(path, kShownPathBytes) + ": " + ec.message();
         return std::nullopt;
     }
-    return base::readWholeFile(real, kMaxImageFileBytes, error);
+    return bytesOrError(base::readWholeFile(real, kMaxImageFileBytes), error);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ std::optional<std::string> writeImageFile(const std::string& path, const Image& 
     if (auto problem = image::imageLibrary().encode(path, image, metadata, options, bytes)) return problem;
     const std::string_view file(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (written) *written = {file.size(), base::hashBytes(file)};
-    return base::replaceFile(path, file);
+    return base::failureMessage(base::replaceFile(path, file));
 }
 
 bool isCompleteFrame(const std::string& path, int width, int height, int channels) {

@@ -160,8 +160,8 @@ struct GltfFiles {
             note(refused, "its uri holds a NUL character");
             return std::nullopt;
         }
-        std::string ignored;  // quotes the uri
-        if (auto resolved = source->policy->resolve(folder, written, ignored)) return resolved;
+        // The policy's message quotes the uri; the notes below say it in the glTF's words.
+        if (auto resolved = source->policy->resolve(folder, written)) return std::move(resolved).value();
         // Refused: say whether it lies outside the allowed folders (whether or
         // not it exists) or does not exist inside them. The decision above is
         // the policy's; this only chooses the message.
@@ -185,9 +185,9 @@ bool readFile(std::vector<unsigned char>* out, std::string*, const std::string& 
     GltfFiles& files = *static_cast<GltfFiles*>(user);
     const std::optional<fs::path> file = files.resolve(path);
     if (!file) return false;
-    std::string error;
-    const std::optional<std::string> bytes = base::readWholeFile(*file, files.budget, error);
+    const base::Result<std::string> bytes = base::readWholeFile(*file, files.budget);
     if (!bytes) {
+        std::string error = bytes.error().message;
         // readWholeFile names the file, whose path comes from the uri: say "its file" instead.
         const std::string shown = base::printable(file->string());
         for (std::size_t at = error.find(shown); at != std::string::npos; at = error.find(shown))

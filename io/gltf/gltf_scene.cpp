@@ -692,7 +692,7 @@ LoadResult loadGltfScene(std::string_view bytes, bool binary, const std::string&
     LoadResult result;
     base::ReadPolicy policy;
     for (const std::string& folder : options.allowRead)
-        if (auto problem = policy.allow(folder)) result.diagnostics.error({file, 0, 0}, "", *problem);
+        if (const base::Status allowed = policy.allow(folder); !allowed) result.diagnostics.error({file, 0, 0}, "", allowed.error().message);
     (void)policy.allow(baseDirectory);
     if (result.diagnostics.hasErrors()) return result;
     const MeshSource source{.name = fs::path(file).filename().string(), .folder = baseDirectory, .policy = &policy};

@@ -502,10 +502,9 @@ private:
 
 std::optional<SampledRotations> readKeyFile(const std::filesystem::path& path, const KeyFileSpec& spec,
                                             const KeyFileReport& report) {
-    std::string error;
-    auto file = base::InputFile::open(path, error);
+    auto file = base::InputFile::open(path);
     if (!file) {
-        report.diagnostics.error({report.file, 0, 0}, report.keyPath, error);
+        report.diagnostics.error({report.file, 0, 0}, report.keyPath, file.error().message);
         return std::nullopt;
     }
     Parser parser(spec, report);
@@ -513,13 +512,13 @@ std::optional<SampledRotations> readKeyFile(const std::filesystem::path& path, c
     std::vector<char> buffer(1 << 20);
     std::uint64_t read = 0;
     for (bool first = true;; first = false) {
-        const long n = file->read(buffer.data(), buffer.size(), error);
-        if (n < 0) {
-            report.diagnostics.error({report.file, 0, 0}, report.keyPath, error);
+        const base::Result<std::size_t> n = file->read(buffer.data(), buffer.size());
+        if (!n) {
+            report.diagnostics.error({report.file, 0, 0}, report.keyPath, n.error().message);
             return std::nullopt;
         }
-        read += std::uint64_t(n);
-        if (n == 0 || !lines.feed({buffer.data(), std::size_t(n)})) break;
+        read += std::uint64_t(*n);
+        if (*n == 0 || !lines.feed({buffer.data(), *n})) break;
         if (first) parser.expectBytes(file->size(), read);
     }
     return parser.finish(lines.end());

@@ -307,8 +307,11 @@ std::optional<Mesh> readMeshFile(const std::filesystem::path& path, const base::
         error = "versor reads " + listed(names, "and") + " mesh files, named " + listed(extensions, "or");
         return std::nullopt;
     }
-    const std::optional<std::string> bytes = base::readWholeFile(path, base::kMaxAssetFileBytes, error);
-    if (!bytes) return std::nullopt;
+    const base::Result<std::string> bytes = base::readWholeFile(path, base::kMaxAssetFileBytes);
+    if (!bytes) {
+        error = bytes.error().message;
+        return std::nullopt;
+    }
     const MeshSource source{.name = path.filename().string(), .folder = path.parent_path(), .policy = &policy};
     return parseMesh(*bytes, *format, source, maxTriangles, error);
 }

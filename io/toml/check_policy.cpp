@@ -38,10 +38,9 @@ void judge(const CheckPolicy& policy, const std::array<std::optional<double>, 4>
 }  // namespace
 
 std::optional<CheckPolicy> loadCheckPolicy(const std::string& path, base::Diagnostics& diagnostics) {
-    std::string error;
-    const auto text = base::readWholeFile(path, kMaxPolicyBytes, error);
+    const auto text = base::readWholeFile(path, kMaxPolicyBytes);
     if (!text) {
-        diagnostics.error({path, 0, 0}, "", "cannot read the policy file: " + error);
+        diagnostics.error({path, 0, 0}, "", "cannot read the policy file: " + text.error().message);
         return std::nullopt;
     }
     detail::LoadContext context{path, diagnostics};

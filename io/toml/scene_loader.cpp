@@ -269,10 +269,9 @@ private:
     std::optional<std::string> maskFile(const TableReader& t, std::string_view what, std::string_view key) {
         const auto name = t.string(key);
         if (!name) return std::nullopt;
-        std::string error;
-        const auto resolved = policy_.resolve(base_, *name, error);
+        const auto resolved = policy_.resolve(base_, *name);
         if (!resolved) {
-            t.error(key, std::string(what) + ": " + error);
+            t.error(key, std::string(what) + ": " + resolved.error().message);
             return std::nullopt;
         }
         return resolved->string();
@@ -402,10 +401,9 @@ private:
             // Counted before it is generated: thirty large spheres must not be made to learn they are too many.
             if (!withinBudget(t, builtinTriangleCount(name, parameters))) return nullptr;
         } else {
-            std::string error;
-            const auto resolved = policy_.resolve(base_, name, error);
+            const auto resolved = policy_.resolve(base_, name);
             if (!resolved) {
-                std::string message = "no built-in mesh named \"" + base::printable(name) + "\", and as a mesh file: " + error;
+                std::string message = "no built-in mesh named \"" + base::printable(name) + "\", and as a mesh file: " + resolved.error().message;
                 if (const auto guess = closestMatch(name, builtinMeshNames())) message += "; did you mean \"" + *guess + "\"?";
                 t.error("mesh", message);
                 return nullptr;
@@ -559,10 +557,9 @@ private:
         const double speed = t.number("speed", 0, 1e6, true).value_or(1);
         const std::string animation = t.string("animation").value_or("");
         if (!written) return;
-        std::string error;
-        const auto file = policy_.resolve(base_, *written, error);
+        const auto file = policy_.resolve(base_, *written);
         if (!file) {
-            t.error("asset", "the glTF asset: " + error);
+            t.error("asset", "the glTF asset: " + file.error().message);
             return;
         }
         std::string extension = file->extension().string();
@@ -571,9 +568,9 @@ private:
             t.error("asset", "expected a glTF asset, a .gltf or .glb file (a mesh of another format goes in `mesh`)");
             return;
         }
-        const auto bytes = base::readWholeFile(*file, base::kMaxAssetFileBytes, error);
+        const auto bytes = base::readWholeFile(*file, base::kMaxAssetFileBytes);
         if (!bytes) {
-            t.error("asset", error);
+            t.error("asset", bytes.error().message);
             return;
         }
         base::Diagnostics inner;
@@ -783,10 +780,9 @@ private:
         if (object.has("ease")) object.warning("ease", "keys from a file are not eased");
         if (!ok) return;
 
-        std::string error;
-        const auto resolved = policy_.resolve(base_, *file, error);
+        const auto resolved = policy_.resolve(base_, *file);
         if (!resolved) {
-            t.error("file", "cannot use the data file: " + error);
+            t.error("file", "cannot use the data file: " + resolved.error().message);
             return;
         }
         const base::SourceLocation at = t.where("file");
@@ -1060,7 +1056,7 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     LoadContext context{file, result.diagnostics, text};
     base::ReadPolicy policy;
     for (const std::string& folder : options.allowRead)
-        if (auto problem = policy.allow(folder)) result.diagnostics.error({file, 0, 0}, "", *problem);
+        if (const base::Status allowed = policy.allow(folder); !allowed) result.diagnostics.error({file, 0, 0}, "", allowed.error().message);
     // The scene's own folder; a folder that does not exist simply allows nothing.
     (void)policy.allow(baseDirectory);
     if (result.diagnostics.hasErrors()) return result;
@@ -1118,7 +1114,8 @@ LoadResult loadSceneFile(const std::string& path, const LoadOptions& options) {
     std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     const bool gltf = extension == ".gltf" || extension == ".glb";
     if (ec) error = "cannot open the scene file: " + ec.message();
-    else text = base::readWholeFile(canonical, gltf ? base::kMaxAssetFileBytes : base::kMaxSceneFileBytes, error);
+    else if (auto read = base::readWholeFile(canonical, gltf ? base::kMaxAssetFileBytes : base::kMaxSceneFileBytes)) text = std::move(read).value();
+    else error = read.error().message;
     if (!text) {
         LoadResult result;
         result.diagnostics.error({path, 0, 0}, "", error);

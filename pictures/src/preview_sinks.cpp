@@ -32,9 +32,8 @@ std::string fpsText(double fps) {
 }
 
 base::TemporaryFile temporaryBeside(const std::string& path) {
-    std::string error;
-    auto file = base::createTemporaryFile(path, error);
-    if (!file) throw base::SystemFailure("--preview: " + error);
+    auto file = base::createTemporaryFile(path);
+    if (!file) throw base::SystemFailure("--preview: " + file.error().message);
     return *file;
 }
 
@@ -71,7 +70,7 @@ public:
             discard();
             return problem;
         }
-        problem = base::publishTemporaryFile(temporary_.path, request_.path);
+        problem = base::failureMessage(base::publishTemporaryFile(temporary_.path, request_.path));
         temporary_.path.clear();
         return problem;
     }
@@ -133,7 +132,7 @@ public:
             WebPDataClear(&data);
             return "libwebp cannot assemble the animation: " + std::string(WebPAnimEncoderGetError(encoder_));
         }
-        auto problem = base::replaceFile(request_.path, {reinterpret_cast<const char*>(data.bytes), data.size});
+        auto problem = base::failureMessage(base::replaceFile(request_.path, {reinterpret_cast<const char*>(data.bytes), data.size}));
         WebPDataClear(&data);
         return problem;
     }
@@ -223,7 +222,7 @@ public:
             discard();
             return "cannot write " + request_.path + ": ffmpeg exited 0 but " + *problem;
         }
-        auto problem = base::publishTemporaryFile(temporary_.path, request_.path);
+        auto problem = base::failureMessage(base::publishTemporaryFile(temporary_.path, request_.path));
         temporary_.path.clear();
         return problem;
     }

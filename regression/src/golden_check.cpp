@@ -74,8 +74,7 @@ std::optional<std::string> CheckOutcome::environmentNote() const {
 }
 
 std::string whatIsNotAnImage(const std::string& path, const std::string& error) {
-    std::string readError;
-    const auto head = base::readWholeFile(path, image::kMaxImageFileBytes, readError);
+    const auto head = base::readWholeFile(path, image::kMaxImageFileBytes);
     if (!head) return error;
     const std::string_view bytes(*head);
     if (bytes.empty()) return "an empty file (0 bytes), not an image";
@@ -90,13 +89,13 @@ std::string whatIsNotAnImage(const std::string& path, const std::string& error) 
 namespace {
 std::string shown(const fs::path& p) { return base::printable(p.string(), 4096); }
 
-[[noreturn]] void raise(const base::FolderProblem& problem) {
-    if (problem.badPath) throw base::UnsupportedRequest(problem.message);
+[[noreturn]] void raise(const base::Error& problem) {
+    if (problem.isBadInput()) throw base::UnsupportedRequest(problem.message);
     throw base::SystemFailure(problem.message);
 }
 
 void prepare(const fs::path& folder, std::string_view role) {
-    if (const auto problem = base::prepareOutputFolder(folder, role)) raise(*problem);
+    if (const base::Status prepared = base::prepareOutputFolder(folder, role); !prepared) raise(prepared.error());
 }
 
 // Whether anything (a file, a symlink, a folder) has the name `path`.
@@ -189,9 +188,8 @@ void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, boo
             check.recordProblem = std::string("the golden is not recorded in ") + kGoldenManifestName +
                                   " (added by hand? --update records the goldens it writes or finds passing)";
         } else {
-            std::string hashError;
-            const auto hash = base::hashFile(check.goldenPath, hashError);
-            if (!hash) throw base::SystemFailure("cannot read the golden: " + hashError);
+            const auto hash = base::hashFile(check.goldenPath);
+            if (!hash) throw base::SystemFailure("cannot read the golden: " + hash.error().message);
             if (*hash != entry->second.hash)
                 check.recordProblem = std::string("the golden's bytes are not those ") + kGoldenManifestName +
                                       " records (replaced since --update wrote it?)";
@@ -229,9 +227,8 @@ GoldenManifest updatedManifest(const scene::Scene& scene, const sequence::FrameP
         const auto it = checked.find(frame);
         const bool vouched = it != checked.end() && (it->second->updated || (!it->second->goldenMissing && it->second->comparison.passed()));
         if (vouched) {
-            std::string error;
-            const auto hash = base::hashFile(path, error);
-            if (!hash) throw base::SystemFailure("cannot read the golden to record it: " + error);
+            const auto hash = base::hashFile(path);
+            if (!hash) throw base::SystemFailure("cannot read the golden to record it: " + hash.error().message);
             m.goldens[frame] = {pattern.fileName(frame), *hash};
         } else if (before) {
             const auto old = before->goldens.find(frame);
@@ -273,9 +270,8 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     const bool scratch = request.reportDirectory.empty();
     fs::path actualDir, diffDir;
     if (scratch) {
-        std::string error;
-        const auto folder = base::makeScratchFolder("versor-check", error);
-        if (!folder) throw base::SystemFailure("cannot make a scratch folder for the frames: " + error);
+        const auto folder = base::makeScratchFolder("versor-check");
+        if (!folder) throw base::SystemFailure("cannot make a scratch folder for the frames: " + folder.error().message);
         actualDir = *folder;
     } else {
         const fs::path report(request.reportDirectory);
@@ -331,11 +327,10 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         if (write) {
             // The frame's bytes, through a new file in the golden folder and a
             // rename: never through whatever has the golden's name.
-            std::string error;
-            const auto bytes = base::readWholeFile(check.actualPath, image::kMaxImageFileBytes, error);
-            if (!bytes) throw base::SystemFailure("cannot read back the frame just rendered: " + error);
-            if (const auto problem = base::replaceFile(check.goldenPath, *bytes))
-                throw base::SystemFailure("cannot write the golden: " + *problem);
+            const auto bytes = base::readWholeFile(check.actualPath, image::kMaxImageFileBytes);
+            if (!bytes) throw base::SystemFailure("cannot read back the frame just rendered: " + bytes.error().message);
+            if (const base::Status written = base::replaceFile(check.goldenPath, *bytes); !written)
+                throw base::SystemFailure("cannot write the golden: " + written.error().message);
             check.updated = true;
             outcome.written.push_back(check.goldenPath);
         }

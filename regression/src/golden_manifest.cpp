@@ -134,14 +134,17 @@ std::optional<GoldenManifest> readGoldenManifest(const fs::path& folder, std::st
         error = base::printable(path.string(), 4096) + (ec ? ": " + ec.message() : " is not a regular file; versor reads only the file itself there");
         return std::nullopt;
     }
-    const auto text = base::readWholeFile(path, kMaxGoldenManifestBytes, error);
-    if (!text) return std::nullopt;
+    const auto text = base::readWholeFile(path, kMaxGoldenManifestBytes);
+    if (!text) {
+        error = text.error().message;
+        return std::nullopt;
+    }
     return parseGoldenManifest(*text, path.string(), error);
 }
 
 std::optional<std::string> writeGoldenManifest(const fs::path& folder, const GoldenManifest& manifest) {
-    if (auto problem = base::replaceFile(folder / kGoldenManifestName, goldenManifestText(manifest)))
-        return "cannot write the golden manifest: " + *problem;
+    if (const base::Status written = base::replaceFile(folder / kGoldenManifestName, goldenManifestText(manifest)); !written)
+        return "cannot write the golden manifest: " + written.error().message;
     return std::nullopt;
 }
 

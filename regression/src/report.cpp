@@ -51,8 +51,7 @@ std::string base64(const std::string& bytes) {
 /// The file as a data: URI, so the page needs nothing beside it; "" when it
 /// cannot be read as a regular file (a symlink is not followed out of the folder).
 std::string dataUri(const std::string& path) {
-    std::string error;
-    const auto bytes = base::readWholeFile(path, image::kMaxImageFileBytes, error);
+    const auto bytes = base::readWholeFile(path, image::kMaxImageFileBytes);
     return bytes ? "data:image/png;base64," + base64(*bytes) : "";
 }
 
@@ -541,8 +540,8 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     html << kViewer << "<script>" << kScript << "</script>\n</body></html>\n";
 
     const fs::path dir(directory);
-    if (auto problem = base::replaceFile(dir / "index.html", html.str())) return problem;
-    return base::replaceFile(dir / "junit.xml", junitXml(scenes));
+    if (auto problem = base::failureMessage(base::replaceFile(dir / "index.html", html.str()))) return problem;
+    return base::failureMessage(base::replaceFile(dir / "junit.xml", junitXml(scenes)));
 }
 
 std::optional<std::string> writeReports(const std::string& directory, const std::string& sceneName,

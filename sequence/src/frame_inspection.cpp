@@ -52,9 +52,9 @@ FrameOnDisk inspectFrame(const std::string& path) {
         return disk;
     }
     std::string error;
-    const auto bytes = base::readWholeFile(path, image::kMaxImageFileBytes, error);
+    const auto bytes = base::readWholeFile(path, image::kMaxImageFileBytes);
     if (!bytes) {
-        disk.problem = error;
+        disk.problem = bytes.error().message;
         return disk;
     }
     disk.bytes = bytes->size();

@@ -204,7 +204,7 @@ void mergeEarlier(const Manifest& earlier, Manifest& now) {
 }
 
 std::optional<std::string> writeManifest(const std::filesystem::path& folder, const Manifest& manifest) {
-    return base::replaceFile(folder / manifestFileName(manifest.shard), manifestText(manifest));
+    return base::failureMessage(base::replaceFile(folder / manifestFileName(manifest.shard), manifestText(manifest)));
 }
 
 std::optional<Manifest> parseManifest(std::string_view text, const std::string& path, std::string& error) {
@@ -264,8 +264,11 @@ std::optional<Manifest> readManifest(const std::filesystem::path& path, std::str
         error = base::printable(path.string(), 4096) + " is a symlink; versor reads only the file itself there";
         return std::nullopt;
     }
-    const auto text = base::readWholeFile(path, kMaxManifestBytes, error);
-    if (!text) return std::nullopt;
+    const auto text = base::readWholeFile(path, kMaxManifestBytes);
+    if (!text) {
+        error = text.error().message;
+        return std::nullopt;
+    }
     return parseManifest(*text, path.string(), error);
 }
 

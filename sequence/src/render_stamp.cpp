@@ -65,9 +65,9 @@ std::optional<RenderStamp> makeStamp(const scene::Scene& scene, const PixelOptio
     // text, hashed above, already says which paths it names.
     base::StreamingHash files;
     for (const std::filesystem::path& file : scene.inputFiles) {
-        const auto hash = base::hashFile(file, error);
+        const auto hash = base::hashFile(file);
         if (!hash) {
-            error = "cannot hash a file the scene reads, for the render stamp: " + error;
+            error = "cannot hash a file the scene reads, for the render stamp: " + hash.error().message;
             return std::nullopt;
         }
         files.update(*hash);

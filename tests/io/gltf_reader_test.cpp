@@ -112,7 +112,7 @@ versor::test::Parsed gltf(const std::string& json, std::size_t maxTriangles = 1'
 // Reads a mesh file that may read from `allowed` only.
 versor::test::Parsed readConfined(const fs::path& file, const fs::path& allowed) {
     ReadPolicy policy;
-    REQUIRE_FALSE(policy.allow(allowed));
+    REQUIRE(policy.allow(allowed).ok());
     versor::test::Parsed out;
     out.mesh = readMeshFile(file, policy, 1000, out.error);
     return out;

@@ -164,7 +164,7 @@ TEST_CASE("OBJ: mtllib never opens the material file") {
     CHECK(opened());
 
     ReadPolicy policy;
-    REQUIRE_FALSE(policy.allow(folder.path()));
+    REQUIRE(policy.allow(folder.path()).ok());
     std::string error;
     const auto read = readMeshFile(mesh, policy, 100, error);
     INFO(error);

@@ -206,7 +206,7 @@ TEST_CASE("symlinks planted at the temporary names versor once used are never fo
     const fs::path frameTarget = victim(dir, "frame-victim"), probeTarget = victim(dir, "probe-victim");
     fs::create_symlink(frameTarget, out / (".frame_0001.png.versor-" + pid + ".tmp"));
     fs::create_symlink(probeTarget, out / (".versor-write-test-" + pid));
-    CHECK_FALSE(base::prepareOutputFolder(out, "output folder"));
+    CHECK(base::prepareOutputFolder(out, "output folder").ok());
     const std::string frame = renderFrame(cubeOn("[0, 0, 0]"), out, "frame_####.png");
     CHECK(bytesOf(frameTarget) == "not versor's to write");
     CHECK(bytesOf(probeTarget) == "not versor's to write");
@@ -218,7 +218,7 @@ TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the syml
     const fs::path target = victim(dir, "target");
     fs::create_directories(dir / "folder");
     fs::create_symlink(target, dir / "folder" / "file.png");
-    REQUIRE_FALSE(base::replaceFile(dir / "folder" / "file.png", "new bytes"));
+    REQUIRE(base::replaceFile(dir / "folder" / "file.png", "new bytes").ok());
     CHECK(bytesOf(target) == "not versor's to write");
     CHECK(fs::is_regular_file(fs::symlink_status(dir / "folder" / "file.png")));
     CHECK(bytesOf(dir / "folder" / "file.png") == "new bytes");
@@ -232,44 +232,44 @@ TEST_CASE("replaceFile puts a new file in place of a symlink and leaves the syml
 TEST_CASE("replaceFile over a folder fails with the reason and leaves the folder and no temporary file") {
     const fs::path dir = scratchDirectory("replace-folder");
     fs::create_directories(dir / "frame.png" / "inside");
-    const auto error = base::replaceFile(dir / "frame.png", "bytes");
-    REQUIRE(error);
-    CHECK_CONTAINS(*error, "frame.png: ");
-    CHECK_CONTAINS(*error, "directory");  // the system's reason: "Is a directory"
+    const base::Status written = base::replaceFile(dir / "frame.png", "bytes");
+    REQUIRE_FALSE(written.ok());
+    CHECK(written.error().kind == base::Error::Kind::System);
+    CHECK_CONTAINS(written.error().message, "frame.png: ");
+    CHECK_CONTAINS(written.error().message, "directory");  // the system's reason: "Is a directory"
     CHECK(fs::is_directory(dir / "frame.png" / "inside"));
     CHECK(listing(dir) == std::vector<std::string>{"frame.png"});
     // A folder that does not exist names the path and the reason too.
-    const auto missing = base::replaceFile(dir / "no-such" / "frame.png", "bytes");
-    REQUIRE(missing);
-    CHECK(missing->find("cannot write ") == 0);
-    CHECK_CONTAINS(*missing, "No such file or directory");
+    const base::Status missing = base::replaceFile(dir / "no-such" / "frame.png", "bytes");
+    REQUIRE_FALSE(missing.ok());
+    CHECK(missing.error().message.find("cannot write ") == 0);
+    CHECK_CONTAINS(missing.error().message, "No such file or directory");
 }
 
 TEST_CASE("prepareOutputFolder: a file is the user's mistake, a folder that cannot be made a failure of the system") {
     const fs::path dir = scratchDirectory("prepare-folder");
     std::ofstream(dir / "a-file") << "x";
-    const auto file = base::prepareOutputFolder(dir / "a-file", "output folder");
-    REQUIRE(file);
-    CHECK(file->badPath);
-    CHECK(file->message == "the output folder " + (dir / "a-file").string() + " is a file, not a folder");
+    const base::Status file = base::prepareOutputFolder(dir / "a-file", "output folder");
+    REQUIRE_FALSE(file.ok());
+    CHECK(file.error().kind == base::Error::Kind::BadInput);
+    CHECK(file.error().message == "the output folder " + (dir / "a-file").string() + " is a file, not a folder");
     fs::create_symlink(dir / "nothing", dir / "dangling");
-    const auto dangling = base::prepareOutputFolder(dir / "dangling", "golden folder");
-    REQUIRE(dangling);
-    CHECK(dangling->badPath);
-    CHECK(dangling->message.find("the golden folder") == 0);
-    const auto under = base::prepareOutputFolder(dir / "a-file" / "frames", "output folder");
-    REQUIRE(under);
-    CHECK_FALSE(under->badPath);
-    CHECK(under->message.find("cannot create the output folder") == 0);
-    CHECK_CONTAINS(under->message, "Not a directory");
-    CHECK_FALSE(base::prepareOutputFolder(dir / "new" / "deeper", "output folder"));
+    const base::Status dangling = base::prepareOutputFolder(dir / "dangling", "golden folder");
+    REQUIRE_FALSE(dangling.ok());
+    CHECK(dangling.error().kind == base::Error::Kind::BadInput);
+    CHECK(dangling.error().message.find("the golden folder") == 0);
+    const base::Status under = base::prepareOutputFolder(dir / "a-file" / "frames", "output folder");
+    REQUIRE_FALSE(under.ok());
+    CHECK(under.error().kind == base::Error::Kind::System);
+    CHECK(under.error().message.find("cannot create the output folder") == 0);
+    CHECK_CONTAINS(under.error().message, "Not a directory");
+    CHECK(base::prepareOutputFolder(dir / "new" / "deeper", "output folder").ok());
     CHECK(fs::is_directory(dir / "new" / "deeper"));
     CHECK(listing(dir / "new" / "deeper").empty());  // the probe is gone
 }
 
 TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMPDIR when it is unusable") {
-    std::string error;
-    const auto a = base::makeScratchFolder("versor-test", error), b = base::makeScratchFolder("versor-test", error);
+    const auto a = base::makeScratchFolder("versor-test"), b = base::makeScratchFolder("versor-test");
     REQUIRE(a);
     REQUIRE(b);
     CHECK(*a != *b);
@@ -279,11 +279,12 @@ TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMP
     const char* saved = std::getenv("TMPDIR");
     const std::string previous = saved ? saved : "";
     ::setenv("TMPDIR", "/nonexistent/versor-tmp", 1);
-    const auto none = base::makeScratchFolder("versor-test", error);
+    const auto none = base::makeScratchFolder("versor-test");
     if (saved) ::setenv("TMPDIR", previous.c_str(), 1);
     else ::unsetenv("TMPDIR");
-    CHECK_FALSE(none);
-    CHECK_CONTAINS(error, "TMPDIR=/nonexistent/versor-tmp is unusable");
+    REQUIRE_FALSE(none.ok());
+    CHECK(none.error().kind == base::Error::Kind::System);
+    CHECK_CONTAINS(none.error().message, "TMPDIR=/nonexistent/versor-tmp is unusable");
 }
 
 TEST_CASE("the writer check says why a format will not do") {

@@ -15,6 +15,8 @@
 #include <string>
 #include <string_view>
 
+#include "versor/base/result.hpp"
+
 namespace versor::base {
 
 /// XXH3-128 of `bytes`, as 32 lower-case hex digits.
@@ -37,9 +39,9 @@ private:
 };
 
 /// The hash of the regular file `path`, read in pieces (bounded memory
-/// however large the file). Empty, with `error` naming the file and the
-/// reason, when it cannot be read.
-std::optional<std::string> hashFile(const std::filesystem::path& path, std::string& error);
+/// however large the file). Fails, naming the file and the reason, when it
+/// cannot be read (the kinds of InputFile).
+Result<std::string> hashFile(const std::filesystem::path& path);
 
 /// True for 32 lower-case hex digits, the form of every hash above.
 bool isHashText(std::string_view text);

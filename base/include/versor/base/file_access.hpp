@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "versor/base/result.hpp"
+
 namespace versor::base {
 
 /// The folders a scene may read from. An empty policy allows nothing.
@@ -21,15 +23,14 @@ class ReadPolicy {
 public:
     ReadPolicy() = default;
     /// Allows every file under `directory` (resolved to its canonical path).
-    /// Returns an error message when the folder does not exist.
-    std::optional<std::string> allow(const std::filesystem::path& directory);
+    /// Fails (bad input) when the folder does not exist or is no folder.
+    Status allow(const std::filesystem::path& directory);
 
     /// Resolves `written`, a path as a file wrote it, relative to `base` (the
-    /// folder of the file that names it), following every symlink. Empty,
-    /// with `error` saying why, when the file does not exist or lies outside
-    /// the allowed folders. Every file resolved is recorded (resolvedFiles).
-    std::optional<std::filesystem::path> resolve(const std::filesystem::path& base, const std::string& written,
-                                                 std::string& error) const;
+    /// folder of the file that names it), following every symlink. Fails
+    /// (bad input) when the file does not exist or lies outside the allowed
+    /// folders. Every file resolved is recorded (resolvedFiles).
+    Result<std::filesystem::path> resolve(const std::filesystem::path& base, const std::string& written) const;
     /// The canonical paths resolve() has returned, each once, in the order
     /// first resolved. Every file a scene reads passes through resolve(), so
     /// this is the list of what a render depends on beside the scene's text.
@@ -51,25 +52,27 @@ inline constexpr std::size_t kMaxAssetFileBytes = 1024u << 20; ///< a mesh, buff
 
 /// Reads all of the regular file `path`, refusing folders, devices, FIFOs and
 /// files over `maxBytes` without reading them. The final path component must
-/// not be a symlink (resolve() has already followed them). Empty, with
-/// `error` saying why (never quoting the file's bytes), on failure.
-std::optional<std::string> readWholeFile(const std::filesystem::path& path, std::size_t maxBytes, std::string& error);
+/// not be a symlink (resolve() has already followed them). The error says
+/// why, never quoting the file's bytes: bad input for a file that is missing,
+/// not a regular file or too large; a failure of the system when reading
+/// it fails.
+Result<std::string> readWholeFile(const std::filesystem::path& path, std::size_t maxBytes);
 
 /// A regular file opened for reading in pieces, for inputs too large to
 /// hold whole (a data file of millions of rows). Opened with the same
 /// checks as readWholeFile, without the size limit.
 class InputFile {
 public:
-    /// Empty, with `error` saying why, when `path` is not a regular file
-    /// that can be opened.
-    static std::optional<InputFile> open(const std::filesystem::path& path, std::string& error);
+    /// Fails, saying why, when `path` is not a regular file that can be
+    /// opened (the kinds of readWholeFile).
+    static Result<InputFile> open(const std::filesystem::path& path);
     InputFile(InputFile&& other) noexcept : fd_(other.fd_), size_(other.size_), path_(std::move(other.path_)) { other.fd_ = -1; }
     InputFile& operator=(InputFile&&) = delete;
     ~InputFile();
 
     /// Reads up to `size` bytes into `buffer`: the count read, 0 at the end
-    /// of the file, or -1 with `error` set.
-    long read(char* buffer, std::size_t size, std::string& error);
+    /// of the file, or a failure of the system.
+    Result<std::size_t> read(char* buffer, std::size_t size);
     /// The file's size when it was opened.
     std::uint64_t size() const { return size_; }
 

@@ -22,11 +22,13 @@
 #include <string>
 #include <string_view>
 
+#include "versor/base/result.hpp"
+
 namespace versor::base {
 
-/// Writes `bytes` as the file `path`, as above. Returns an error message
-/// naming `path` with the system's reason, or nothing on success.
-[[nodiscard]] std::optional<std::string> replaceFile(const std::filesystem::path& path, std::string_view bytes);
+/// Writes `bytes` as the file `path`, as above. Fails (the system) with a
+/// message naming `path` and the system's reason.
+Status replaceFile(const std::filesystem::path& path, std::string_view bytes);
 
 /// The start of the temporary names replaceFile uses for `finalName`:
 /// ".versor-<final name>.<host>.<pid>."; 64 random bits and ".tmp" follow.
@@ -40,32 +42,25 @@ struct TemporaryFile {
     std::filesystem::path path;
 };
 
-/// A temporary file beside `path` (in its folder, named for it). Empty, with
-/// `error` naming `path` and the system's reason, when there is none.
-std::optional<TemporaryFile> createTemporaryFile(const std::filesystem::path& path, std::string& error);
+/// A temporary file beside `path` (in its folder, named for it). Fails (the
+/// system) with a message naming `path` and the system's reason.
+Result<TemporaryFile> createTemporaryFile(const std::filesystem::path& path);
 
-/// Renames a finished temporary file over `path`; removes it and returns
-/// the reason when that fails.
-[[nodiscard]] std::optional<std::string> publishTemporaryFile(const std::filesystem::path& temporary,
-                                                              const std::filesystem::path& path);
-
-/// Why a folder cannot take files.
-struct FolderProblem {
-    std::string message;
-    /// The path names something that is not a folder: the user's to fix (bad
-    /// input) rather than a failure of the system.
-    bool badPath = false;
-};
+/// Renames a finished temporary file over `path`; removes it and fails (the
+/// system) with the reason when that fails.
+Status publishTemporaryFile(const std::filesystem::path& temporary, const std::filesystem::path& path);
 
 /// Creates `folder` and its parents as needed and proves it takes new files
 /// the way replaceFile makes them (a probe file created, written, closed and
 /// removed), so a bad destination fails before any work is done. `role`
-/// names the folder in messages: "output folder", "golden folder".
-[[nodiscard]] std::optional<FolderProblem> prepareOutputFolder(const std::filesystem::path& folder, std::string_view role);
+/// names the folder in messages: "output folder", "golden folder". A path
+/// that names something other than a folder is bad input (the user's to
+/// fix); a folder that cannot be made or written is a failure of the system.
+Status prepareOutputFolder(const std::filesystem::path& folder, std::string_view role);
 
 /// A new folder under the system's temporary folder ($TMPDIR, else /tmp),
 /// named `prefix` and random characters, that only this user may enter.
-/// Empty, with `error` saying why, when there is none to be had.
-std::optional<std::filesystem::path> makeScratchFolder(const std::string& prefix, std::string& error);
+/// Fails (the system), saying why, when there is none to be had.
+Result<std::filesystem::path> makeScratchFolder(const std::string& prefix);
 
 }  // namespace versor::base
