@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 std::optional<std::string> outputProblem(const std::string& path) {
     const std::string extension = fs::path(path).extension().string();
     if (extension.size() < 2) return "has no file extension to choose the image format (e.g. .png)";
-    if (auto problem = image::writerProblem(extension, false)) return problem;
+    if (const base::Status writable = image::canWrite(extension, false); !writable) return writable.error().message;
     const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) return "the folder " + folder.string() + " does not exist";
@@ -51,13 +51,14 @@ Command addDiffCommand(CLI::App& app) {
                 std::cerr << "versor diff: -o " << o->output << ": " << *problem << "\n";
                 return int(kBadInput);
             }
-        std::string error;
-        const auto reference = image::readImageFile(o->reference, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
-        const auto actual =
-            reference ? image::readImageFile(o->actual, image::FinalSymlink::Follow, image::ImageContent::Pixels, error)
-                      : std::nullopt;
-        if (!reference || !actual) {
-            std::cerr << "versor diff: " << error << "\n";
+        const auto reference = image::readImageFile(o->reference, image::FinalSymlink::Follow, image::ImageContent::Pixels);
+        if (!reference) {
+            std::cerr << "versor diff: " << reference.error().message << "\n";
+            return int(kBadInput);
+        }
+        const auto actual = image::readImageFile(o->actual, image::FinalSymlink::Follow, image::ImageContent::Pixels);
+        if (!actual) {
+            std::cerr << "versor diff: " << actual.error().message << "\n";
             return int(kBadInput);
         }
         const regression::Tolerances t = o->tolerances.over({});

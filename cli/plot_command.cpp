@@ -180,7 +180,7 @@ Command addPlotCommand(CLI::App& app) {
             const auto image = pictures::rasterize(drawing, font, error);
             if (!image) failure = error;
             else
-                failure = image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture);
+                failure = base::failureMessage(image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture));
         } else {
             failure = base::failureMessage(base::replaceFile(o->output, pictures::toSvg(drawing)));
         }

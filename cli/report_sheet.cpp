@@ -34,9 +34,10 @@ std::optional<std::string> writeReportSheet(const regression::CheckOutcome& outc
     const auto sheet = pictures::makeSheet(tiles, kColumns, *font, error);
     if (!sheet) return std::nullopt;
     const std::string path = (std::filesystem::path(directory) / "sheet.png").string();
-    if (auto failure = image::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
-                                              {9, image::PngFilter::Adaptive})) {
-        error = *failure;
+    if (const base::Status written = image::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
+                                                           {9, image::PngFilter::Adaptive});
+        !written) {
+        error = written.error().message;
         return std::nullopt;
     }
     return path;

@@ -111,8 +111,8 @@ Command addSheetCommand(CLI::App& app) {
         const image::FrameMetadata metadata{{{"Software", std::string("versor ") + VERSOR_VERSION},
                                               {"versor:sheet", sheet->layout.describe()},
                                               {"versor:frames", frameList}}};
-        if (const auto failure = image::writeImageFile(o->output, sheet->image, metadata, kOnePicture)) {
-            std::cerr << "versor sheet: error: " << *failure << "\n";
+        if (const base::Status written = image::writeImageFile(o->output, sheet->image, metadata, kOnePicture); !written) {
+            std::cerr << "versor sheet: error: " << written.error().message << "\n";
             return int(kSystemFailure);
         }
         std::cout << o->output << ": " << tiles.size() << (tiles.size() == 1 ? " frame" : " frames") << ", "

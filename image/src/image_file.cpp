@@ -38,44 +38,30 @@ std::string ImageFile::textValue(std::string_view name) const {
 namespace {
 constexpr std::size_t kShownPathBytes = kShownImagePathBytes;
 
-std::optional<std::string> bytesOrError(base::Result<std::string> bytes, std::string& error) {
-    if (!bytes) {
-        error = bytes.error().message;
-        return std::nullopt;
-    }
-    return std::move(bytes).value();
-}
-
-std::optional<std::string> readBytes(const std::string& path, FinalSymlink symlinks, std::string& error) {
+base::Result<std::string> readBytes(const std::string& path, FinalSymlink symlinks) {
     std::error_code ec;
     if (symlinks == FinalSymlink::Refuse) {
-        if (fs::is_symlink(fs::symlink_status(path, ec))) {
-            error = base::printable(path, kShownPathBytes) + " is a symlink; versor reads only the file itself there";
-            return std::nullopt;
-        }
-        return bytesOrError(base::readWholeFile(path, kMaxImageFileBytes), error);
+        if (fs::is_symlink(fs::symlink_status(path, ec)))
+            return base::Error::badInput(base::printable(path, kShownPathBytes) +
+                                         " is a symlink; versor reads only the file itself there");
+        return base::readWholeFile(path, kMaxImageFileBytes);
     }
     const fs::path real = fs::canonical(path, ec);
-    if (ec) {
-        error = "cannot read " + base::printable(path, kShownPathBytes) + ": " + ec.message();
-        return std::nullopt;
-    }
-    return bytesOrError(base::readWholeFile(real, kMaxImageFileBytes), error);
+    if (ec) return base::Error::badInput("cannot read " + base::printable(path, kShownPathBytes) + ": " + ec.message());
+    return base::readWholeFile(real, kMaxImageFileBytes);
 }
 
 }  // namespace
 
-std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content,
-                                       std::string& error) {
-    if (readerExtension(path, error).empty()) return std::nullopt;
-    const std::optional<std::string> bytes = readBytes(path, symlinks, error);
-    if (!bytes) return std::nullopt;
-    return decodeImageFile(*bytes, path, content, error);
+base::Result<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content) {
+    if (const base::Result<std::string> extension = readerExtension(path); !extension) return extension.error();
+    const base::Result<std::string> bytes = readBytes(path, symlinks);
+    if (!bytes) return bytes.error();
+    return decodeImageFile(*bytes, path, content);
 }
 
-std::optional<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content,
-                                         std::string& error) {
-    return image::imageLibrary().decode(bytes, path, content, error);
+base::Result<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content) {
+    return image::imageLibrary().decode(bytes, path, content);
 }
 
 }  // namespace versor::image

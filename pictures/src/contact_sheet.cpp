@@ -135,8 +135,8 @@ std::optional<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns,
         }
         labels.push_back({x + l.tileWidth / 2, y + l.tileHeight + 15, tileLabel(tiles[i], l.tileWidth, font)});
     }
-    if (auto problem = image::imageLibrary().drawLabels(image, labels, kFontSize, kLabel, font)) {
-        error = std::move(*problem);
+    if (base::Status drawn = image::imageLibrary().drawLabels(image, labels, kFontSize, kLabel, font); !drawn) {
+        error = std::move(drawn).error().message;
         return std::nullopt;
     }
     return sheet;

@@ -44,12 +44,12 @@ public:
     explicit GifPreview(const PreviewRequest& r) : request_(r), temporary_(temporaryBeside(r.path)) {
         ::close(temporary_.fd);  // the GIF writer opens the file by its name
         temporary_.fd = -1;
-        std::string error;
-        gif_ = image::imageLibrary().openGif(temporary_.path.string(), r.width, r.height, gifDelayHundredths(r.fps), error);
-        if (!gif_) {
+        auto gif = image::imageLibrary().openGif(temporary_.path.string(), r.width, r.height, gifDelayHundredths(r.fps));
+        if (!gif) {
             discard();
-            throw base::SystemFailure("--preview: " + error);
+            throw base::SystemFailure("--preview: " + gif.error().message);
         }
+        gif_ = *gif;
     }
     ~GifPreview() override { discard(); }
     bool needsOrder() const override { return true; }
@@ -57,7 +57,7 @@ public:
 
     std::optional<std::string> consume(const render::SinkFrame& frame) override {
         detail::previewPixels(frame.image, 3, request_.width, request_.height, pixels_);
-        return image::imageLibrary().appendGifFrame(gif_, pixels_.data());
+        return base::failureMessage(image::imageLibrary().appendGifFrame(gif_, pixels_.data()));
     }
 
     std::optional<std::string> finish(bool complete) override {
@@ -65,7 +65,7 @@ public:
             discard();
             return std::nullopt;
         }
-        auto problem = image::imageLibrary().closeGif(std::exchange(gif_, nullptr));
+        auto problem = base::failureMessage(image::imageLibrary().closeGif(std::exchange(gif_, nullptr)));
         if (problem) {
             discard();
             return problem;

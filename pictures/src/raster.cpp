@@ -9,7 +9,12 @@ std::optional<image::Image> rasterize(const image::Drawing& drawing, const std::
     image::Drawing drawable = drawing;
     for (image::Shape& shape : drawable.shapes)
         if (auto* text = std::get_if<image::Text>(&shape)) text->text = drawableText(text->text);
-    return image::imageLibrary().rasterize(drawable, fontPath, error);
+    base::Result<image::Image> image = image::imageLibrary().rasterize(drawable, fontPath);
+    if (!image) {
+        error = image.error().message;
+        return std::nullopt;
+    }
+    return std::move(image).value();
 }
 
 }  // namespace versor::pictures

@@ -76,8 +76,11 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, con
 }
 
 std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error) {
-    const auto image = image::readImageFile(file.path.string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-    if (!image) return std::nullopt;
+    const auto image = image::readImageFile(file.path.string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    if (!image) {
+        error = image.error().message;
+        return std::nullopt;
+    }
     if (image->channels < 1) {
         error = base::printable(file.path.string(), 4096) + " has no channels";
         return std::nullopt;

@@ -33,8 +33,7 @@ Environment environmentOf(const image::ImageFile& image) {
 }
 
 Environment environmentOf(const std::string& imagePath) {
-    std::string error;
-    const auto image = image::readImageFile(imagePath, image::FinalSymlink::Refuse, image::ImageContent::Header, error);
+    const auto image = image::readImageFile(imagePath, image::FinalSymlink::Refuse, image::ImageContent::Header);
     return image ? environmentOf(*image) : Environment{};
 }
 
@@ -108,10 +107,9 @@ bool present(const fs::path& path) {
 }
 
 image::ImageFile readFrame(const fs::path& path) {
-    std::string error;
-    auto image = image::readImageFile(path.string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-    if (!image) throw base::SystemFailure("cannot read back the frame just rendered: " + error);
-    return std::move(*image);
+    auto image = image::readImageFile(path.string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    if (!image) throw base::SystemFailure("cannot read back the frame just rendered: " + image.error().message);
+    return std::move(image).value();
 }
 
 // The frames the scene compares: its [check] frames, or every frame.
@@ -175,11 +173,11 @@ void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, boo
                        const std::optional<GoldenManifest>& manifest, FrameCheck& check) {
     // A golden is read only as the file in the golden folder: a symlink
     // there fails the check (and --update changed replaces it).
-    std::string error;
-    const auto golden = image::readImageFile(check.goldenPath, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
+    const auto golden = image::readImageFile(check.goldenPath, image::FinalSymlink::Refuse, image::ImageContent::Pixels);
     if (!golden) {
         check.comparison.verdict = Verdict::Unreadable;
-        check.comparison.message = "the golden " + shown(check.goldenPath) + " is " + whatIsNotAnImage(check.goldenPath, error);
+        check.comparison.message =
+            "the golden " + shown(check.goldenPath) + " is " + whatIsNotAnImage(check.goldenPath, golden.error().message);
         return;
     }
     if (manifest) {

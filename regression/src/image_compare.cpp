@@ -23,7 +23,12 @@ struct OverBlack {
 };
 
 std::optional<image::ImageFile> readUserImage(const std::string& path, std::string& error) {
-    return image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
+    base::Result<image::ImageFile> image = image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels);
+    if (!image) {
+        error = image.error().message;
+        return std::nullopt;
+    }
+    return std::move(image).value();
 }
 
 // What one part of a partition measured.
@@ -216,7 +221,7 @@ std::optional<std::string> writeDifferenceImage(const image::ImageFile& referenc
             for (int ch = 0; ch < 3; ++ch) row[x * 4 + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
         }
     }
-    return image::writeImageFile(output, picture, {}, {});
+    return base::failureMessage(image::writeImageFile(output, picture, {}, {}));
 }
 
 std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,

@@ -13,10 +13,9 @@ namespace {
 }
 
 MaskImage readMask(const std::string& path, const scene::CheckSource& source, int width, int height) {
-    std::string error;
     // The path was resolved (every symlink followed) and confined when the scene was loaded.
-    const auto image = image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
-    if (!image) badMask(source, "cannot use the mask image: " + error);
+    const auto image = image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels);
+    if (!image) badMask(source, "cannot use the mask image: " + image.error().message);
     if (image->width != width || image->height != height)
         badMask(source, "the mask image is " + std::to_string(image->width) + "x" + std::to_string(image->height) +
                             ", and a mask must be the frames' size, " + std::to_string(width) + "x" + std::to_string(height));

@@ -28,7 +28,7 @@ std::optional<std::string> FrameFileSink::consume(const SinkFrame& frame) {
     image::WrittenFile file;
     std::optional<std::string> message;
     try {
-        message = image::writeImageFile(path, frame.image, metadata, encode_, &file);
+        message = base::failureMessage(image::writeImageFile(path, frame.image, metadata, encode_, &file));
     } catch (const std::exception& e) {  // out of memory
         message = "cannot write " + path + ": " + e.what();
     }

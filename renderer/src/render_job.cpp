@@ -35,8 +35,11 @@ std::size_t buffersInFlight(const FrameSize& size, int jobs) {
 // A frame file an earlier run left, back into a buffer, for sinks that show
 // every frame (a preview of a resumed render). Empty when it cannot be read.
 bool loadEarlierFrame(const std::string& path, int channels, image::Image& image, std::string& error) {
-    const auto file = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-    if (!file) return false;
+    const auto file = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    if (!file) {
+        error = file.error().message;
+        return false;
+    }
     image.width = file->width;
     image.height = file->height;
     image.alpha = channels == 4;
@@ -71,8 +74,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     FrameRenderer renderer(scene, request.size, *context);
     // Asked once the GL has started: the answer may wait for the image
     // library to load (imaging/image_library.hpp), which the GL's start-up overlaps.
-    if (const auto problem = image::writerProblem(request.pattern.extension(), scene.output.transparent()))
-        throw base::UnsupportedFormat(*problem);
+    if (const base::Status writable = image::canWrite(request.pattern.extension(), scene.output.transparent()); !writable)
+        throw base::UnsupportedFormat(writable.error().message);
     const int channels = renderer.alpha() ? 4 : 3;
 
     RenderReport report;

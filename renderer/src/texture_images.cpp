@@ -47,15 +47,14 @@ TexturePixels decodeTextureImage(const scene::TextureImage& image) {
 
     // The header first: a texture is bounded by its own limit, smaller per
     // side than the frames the generic decoder allows.
-    std::string error;
-    const auto header = image::decodeImageFile(bytes, name, image::ImageContent::Header, error);
-    if (!header) return fail(reasonOf(error, name));
+    const auto header = image::decodeImageFile(bytes, name, image::ImageContent::Header);
+    if (!header) return fail(reasonOf(header.error().message, name));
     constexpr int kMaxSide = base::Limits::maxTextureSide;
     if (header->width > kMaxSide || header->height > kMaxSide)
         return fail("it claims " + std::to_string(header->width) + "x" + std::to_string(header->height) +
                     " pixels; versor decodes textures of at most " + std::to_string(kMaxSide) + " pixels a side");
-    const auto decoded = image::decodeImageFile(bytes, name, image::ImageContent::Pixels, error);
-    if (!decoded) return fail(reasonOf(error, name));
+    const auto decoded = image::decodeImageFile(bytes, name, image::ImageContent::Pixels);
+    if (!decoded) return fail(reasonOf(decoded.error().message, name));
 
     TexturePixels out;
     out.width = decoded->width;

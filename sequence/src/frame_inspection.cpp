@@ -51,7 +51,6 @@ FrameOnDisk inspectFrame(const std::string& path) {
         disk.problem = base::printable(path, 4096) + " is a symlink, not a frame";
         return disk;
     }
-    std::string error;
     const auto bytes = base::readWholeFile(path, image::kMaxImageFileBytes);
     if (!bytes) {
         disk.problem = bytes.error().message;
@@ -59,9 +58,9 @@ FrameOnDisk inspectFrame(const std::string& path) {
     }
     disk.bytes = bytes->size();
     disk.hash = base::hashBytes(*bytes);
-    const auto image = image::decodeImageFile(*bytes, path, image::ImageContent::Verify, error);
+    const auto image = image::decodeImageFile(*bytes, path, image::ImageContent::Verify);
     if (!image) {
-        disk.problem = error;
+        disk.problem = image.error().message;
         return disk;
     }
     disk.width = image->width;

@@ -16,9 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     namespace regression = versor::regression;
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     std::string error;
-    if (const auto header = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Header, error))
+    if (const auto header = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Header))
         (void)header->textValue("versor:gl_renderer");
-    const auto golden = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Pixels, error);
+    const auto golden = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Pixels);
     if (!golden) return 0;
 
     image::ImageFile frame = *golden;

@@ -9,6 +9,7 @@
 
 #include "versor/image/image_file.hpp"
 #include "text_checks.hpp"
+#include "result_checks.hpp"
 
 using namespace versor::image;
 
@@ -25,16 +26,16 @@ TEST_CASE("a chunk that declares more bytes than the PNG holds is refused before
     const std::string whole = goldenBytes();
     REQUIRE(whole.size() > 100);
     std::string error;
-    CHECK(decodeImageFile(whole, "golden.png", ImageContent::Header, error));
+    CHECK(decodeImageFile(whole, "golden.png", ImageContent::Header).ok());
     // Cut inside the image data: the chunk holding the cut runs past the end.
-    CHECK_FALSE(decodeImageFile(whole.substr(0, whole.size() / 2), "cut.png", ImageContent::Header, error));
+    error = versor::test::failureOf(decodeImageFile(whole.substr(0, whole.size() / 2), "cut.png", ImageContent::Header));
     CHECK(error.find("cannot read cut.png: its chunk ") == 0);
     CHECK_CONTAINS(error, "more than the file holds (it is truncated or corrupt)");
     // The fuzzers' find: 41 bytes whose tEXt chunk claims 1.7 GiB (libpng allocated and cleared all of it).
     std::string claim = whole.substr(0, 33);  // signature and IHDR
     claim += std::string("\x66\x69\x66\x15", 4) + "tEXt" + "abcd";
-    CHECK_FALSE(decodeImageFile(claim, "claim.png", ImageContent::Header, error));
+    error = versor::test::failureOf(decodeImageFile(claim, "claim.png", ImageContent::Header));
     CHECK(error == "cannot read claim.png: its chunk 1 declares 1718183445 bytes, more than the file holds (it is truncated or corrupt)");
-    CHECK_FALSE(decodeImageFile("not a png at all", "x.png", ImageContent::Header, error));
+    error = versor::test::failureOf(decodeImageFile("not a png at all", "x.png", ImageContent::Header));
     CHECK(error == "cannot read x.png: it does not begin with the PNG signature");
 }

@@ -181,7 +181,7 @@ TEST_CASE("transparent images compare as they look over black: exact only for th
     CHECK(hidden.verdict == Verdict::Pass);
     CHECK(hidden.maxError == 0);
     std::string error;
-    const auto image = image::readImageFile(a, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
+    const auto image = image::readImageFile(a, image::FinalSymlink::Follow, image::ImageContent::Pixels);
     REQUIRE(image);
     CHECK(image->straightAlpha);
     CHECK(image->pixels[(3 * 8 + 3) * 4] == doctest::Approx(0.8).epsilon(0.01));  // as stored, not multiplied by alpha

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <limits>
 
+#include "result_checks.hpp"
 #include "cube_check.hpp"
 #include "render_test_support.hpp"
 #include "versor/regression/golden_check.hpp"
@@ -53,8 +54,8 @@ auto shiftPixels(int count, float delta) {
 
 image::ImageFile readPixels(const std::string& path) {
     std::string error;
-    auto image = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-    REQUIRE_MESSAGE(image, error);
+    auto image = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    REQUIRE_MESSAGE(image, test::messageOf(image));
     return std::move(*image);
 }
 

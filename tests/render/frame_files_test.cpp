@@ -19,6 +19,7 @@
 #include "versor/render/render_job.hpp"
 #include "versor/base/safe_files.hpp"
 #include "text_checks.hpp"
+#include "result_checks.hpp"
 
 using namespace versor;
 namespace fs = std::filesystem;
@@ -182,8 +183,8 @@ TEST_CASE("OpenEXR frames hold linear light (the PNG's sRGB decoded), premultipl
         CHECK_CONTAINS(bytes, "sRGB");  // the PNG's sRGB chunk
         // Read back by versor (sheets, diffs), the EXR gives the PNG's values again.
         std::string error;
-        const auto decoded = image::readImageFile(exr, image::FinalSymlink::Follow, image::ImageContent::Pixels, error);
-        REQUIRE_MESSAGE(decoded, error);
+        const auto decoded = image::readImageFile(exr, image::FinalSymlink::Follow, image::ImageContent::Pixels);
+        REQUIRE_MESSAGE(decoded, test::messageOf(decoded));
         double back = 0;
         for (int y = 0; y < p.height; ++y)
             for (int x = 0; x < p.width; ++x) {
@@ -288,15 +289,16 @@ TEST_CASE("makeScratchFolder makes a new private folder each time, and names TMP
 }
 
 TEST_CASE("the writer check says why a format will not do") {
-    CHECK_FALSE(image::writerProblem(".png", true));
-    CHECK_FALSE(image::writerProblem(".jpg", false));
-    CHECK(image::writerProblem(".xyz", false) == "no image writer for \".xyz\" files");
-    CHECK_CONTAINS(*image::writerProblem(".jpg", true), "cannot hold alpha");
+    CHECK(image::canWrite(".png", true).ok());
+    CHECK(image::canWrite(".jpg", false).ok());
+    CHECK(test::failureOf(image::canWrite(".xyz", false)) == "no image writer for \".xyz\" files");
+    CHECK(image::canWrite(".xyz", false).error().kind == base::Error::Kind::BadInput);
+    CHECK_CONTAINS(test::failureOf(image::canWrite(".jpg", true)), "cannot hold alpha");
     // GIF holds opaque frames, but not a transparent background (its writer would make it opaque black).
-    CHECK_FALSE(image::writerProblem(".gif", false));
-    CHECK_CONTAINS(*image::writerProblem(".gif", true), "\".gif\" files cannot hold alpha");
-    CHECK_CONTAINS(*image::writerProblem(".ppm", true), "cannot hold alpha");
-    CHECK_CONTAINS(*image::writerProblem(".fits", false), "cannot encode into memory");
+    CHECK(image::canWrite(".gif", false).ok());
+    CHECK_CONTAINS(test::failureOf(image::canWrite(".gif", true)), "\".gif\" files cannot hold alpha");
+    CHECK_CONTAINS(test::failureOf(image::canWrite(".ppm", true)), "cannot hold alpha");
+    CHECK_CONTAINS(test::failureOf(image::canWrite(".fits", false)), "cannot encode into memory");
     // renderSequence refuses such a request before it draws.
     const auto s = test::parseScene(cubeOn("[0, 0, 0, 0]"));
     render::RenderRequest r;
@@ -316,8 +318,8 @@ TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alph
     const fs::path dir = scratchDirectory("read-image");
     const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
     std::string error;
-    const auto image = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-    REQUIRE_MESSAGE(image, error);
+    const auto image = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    REQUIRE_MESSAGE(image, test::messageOf(image));
     CHECK(image->width == 64);
     CHECK(image->height == 48);
     CHECK(image->channels == 4);
@@ -328,7 +330,7 @@ TEST_CASE("readImageFile reads pixels and metadata as stored, with straight alph
     const Pixels stored = readPixels(path, true);
     REQUIRE(image->pixels.size() == stored.values.size());
     for (std::size_t i = 0; i < stored.values.size(); ++i) CHECK_MESSAGE(image->pixels[i] * 255 == doctest::Approx(stored.values[i]), i);
-    const auto header = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Header, error);
+    const auto header = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Header);
     REQUIRE(header);
     CHECK(header->pixels.empty());
     CHECK(header->width == 64);
@@ -341,27 +343,32 @@ TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misname
     using image::FinalSymlink;
     using image::ImageContent;
     fs::create_symlink(path, dir / "link.png");
-    CHECK_FALSE(image::readImageFile((dir / "link.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    error = test::failureOf(image::readImageFile((dir / "link.png").string(), FinalSymlink::Refuse, ImageContent::Verify));
     CHECK(error == (dir / "link.png").string() + " is a symlink; versor reads only the file itself there");
-    CHECK(image::readImageFile((dir / "link.png").string(), FinalSymlink::Follow, ImageContent::Verify, error));
+    CHECK(image::readImageFile((dir / "link.png").string(), FinalSymlink::Follow, ImageContent::Verify).ok());
     CHECK(image::isCompleteFrame(path, 64, 48, 3));
     CHECK_FALSE(image::isCompleteFrame((dir / "link.png").string(), 64, 48, 3));
 
     const std::string whole = bytesOf(path);
     std::ofstream(dir / "cut.png", std::ios::binary) << whole.substr(0, whole.size() - 40);
-    CHECK_FALSE(image::readImageFile((dir / "cut.png").string(), FinalSymlink::Refuse, ImageContent::Verify, error));
+    error = test::failureOf(image::readImageFile((dir / "cut.png").string(), FinalSymlink::Refuse, ImageContent::Verify));
     CHECK(error.find("cannot read " + (dir / "cut.png").string() + ": ") == 0);
     CHECK(error.size() > ("cannot read " + (dir / "cut.png").string() + ": ").size());  // and a reason
     CHECK_FALSE(image::isCompleteFrame((dir / "cut.png").string(), 64, 48, 3));
+    // A damaged file is the file's fault, a symlink refused too: bad input, not the system.
+    CHECK(image::readImageFile((dir / "cut.png").string(), FinalSymlink::Refuse, ImageContent::Verify).error().kind ==
+          base::Error::Kind::BadInput);
+    CHECK(image::readImageFile((dir / "link.png").string(), FinalSymlink::Refuse, ImageContent::Verify).error().kind ==
+          base::Error::Kind::BadInput);
 
     std::ofstream(dir / "frame.tif", std::ios::binary) << whole;  // a PNG named as a TIFF
-    CHECK_FALSE(image::readImageFile((dir / "frame.tif").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    error = test::failureOf(image::readImageFile((dir / "frame.tif").string(), FinalSymlink::Refuse, ImageContent::Header));
     CHECK(error.find("cannot read " + (dir / "frame.tif").string() + ": ") == 0);
     std::ofstream(dir / "frame", std::ios::binary) << whole;
-    CHECK_FALSE(image::readImageFile((dir / "frame").string(), FinalSymlink::Refuse, ImageContent::Header, error));
+    error = test::failureOf(image::readImageFile((dir / "frame").string(), FinalSymlink::Refuse, ImageContent::Header));
     CHECK_CONTAINS(error, "without a file extension");
     fs::create_directories(dir / "folder.png");
-    CHECK_FALSE(image::readImageFile((dir / "folder.png").string(), FinalSymlink::Follow, ImageContent::Header, error));
+    error = test::failureOf(image::readImageFile((dir / "folder.png").string(), FinalSymlink::Follow, ImageContent::Header));
     CHECK_CONTAINS(error, "is a folder");
 
     // A header that claims more pixels than any frame is refused before anything is allocated.
@@ -370,7 +377,7 @@ TEST_CASE("readImageFile refuses symlinks where asked, damaged files and misname
     const std::uint32_t crc = crc32(std::string_view(huge).substr(12, 17));     // over "IHDR" and its 13 bytes
     for (int i = 0; i < 4; ++i) huge[std::size_t(29 + i)] = char((crc >> (24 - 8 * i)) & 0xff);
     std::ofstream(dir / "huge.png", std::ios::binary) << huge;
-    CHECK_FALSE(image::readImageFile((dir / "huge.png").string(), FinalSymlink::Refuse, ImageContent::Pixels, error));
+    error = test::failureOf(image::readImageFile((dir / "huge.png").string(), FinalSymlink::Refuse, ImageContent::Pixels));
     CHECK(error == "cannot read " + (dir / "huge.png").string() +
                        ": it claims 32768x32768 pixels of 3 channels; versor reads at most 67108864 pixels of 1 to 4 channels");
 }
@@ -379,19 +386,19 @@ TEST_CASE("decodeImageFile decodes bytes in memory as readImageFile decodes thei
     const fs::path dir = scratchDirectory("decode-image");
     const std::string path = renderFrame(cubeOn("[0, 0, 0, 0]"), dir, "frame_####.png");
     std::string error;
-    const auto fromFile = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-    REQUIRE_MESSAGE(fromFile, error);
+    const auto fromFile = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    REQUIRE_MESSAGE(fromFile, test::messageOf(fromFile));
     const std::string bytes = bytesOf(path);
-    const auto fromBytes = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Pixels, error);
-    REQUIRE_MESSAGE(fromBytes, error);
+    const auto fromBytes = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Pixels);
+    REQUIRE_MESSAGE(fromBytes, test::messageOf(fromBytes));
     CHECK(fromBytes->width == fromFile->width);
     CHECK(fromBytes->channels == fromFile->channels);
     CHECK(fromBytes->pixels == fromFile->pixels);
     CHECK(fromBytes->text == fromFile->text);
 
-    CHECK_FALSE(image::decodeImageFile(bytes.substr(0, 60), "golden.png", image::ImageContent::Pixels, error));
+    error = test::failureOf(image::decodeImageFile(bytes.substr(0, 60), "golden.png", image::ImageContent::Pixels));
     CHECK(error.find("cannot read golden.png: ") == 0);
-    CHECK_FALSE(image::decodeImageFile(bytes, "golden", image::ImageContent::Header, error));
+    error = test::failureOf(image::decodeImageFile(bytes, "golden", image::ImageContent::Header));
     CHECK_CONTAINS(error, "without a file extension");
 }
 

@@ -215,8 +215,8 @@ TEST_CASE("two GL contexts drawing at once give every frame the pixels one conte
     for (int f = 0; f < 40; ++f) {
         const std::string name = r1.pattern.fileName(f);
         std::string error;
-        const auto a = image::readImageFile((one / name).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-        const auto b = image::readImageFile((two / name).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
+        const auto a = image::readImageFile((one / name).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+        const auto b = image::readImageFile((two / name).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels);
         REQUIRE(a);
         REQUIRE(b);
         INFO("frame " << f);
@@ -225,8 +225,8 @@ TEST_CASE("two GL contexts drawing at once give every frame the pixels one conte
     }
     // Not a blank sequence: the objects turn, so frames differ from one another.
     std::string error;
-    const auto first = image::readImageFile((one / r1.pattern.fileName(0)).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
-    const auto later = image::readImageFile((one / r1.pattern.fileName(20)).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels, error);
+    const auto first = image::readImageFile((one / r1.pattern.fileName(0)).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    const auto later = image::readImageFile((one / r1.pattern.fileName(20)).string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels);
     REQUIRE(first);
     REQUIRE(later);
     CHECK(first->pixels != later->pixels);

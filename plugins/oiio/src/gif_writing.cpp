@@ -24,7 +24,7 @@ namespace versor::oiio::detail {
 
 using image::GifWriter;
 
-GifWriter* openGif(const std::string& path, int width, int height, int delayHundredths, std::string& error) {
+base::Result<GifWriter*> openGif(const std::string& path, int width, int height, int delayHundredths) {
     auto gif = std::make_unique<GifWriter>();
     gif->path = path;
     gif->spec = OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8);
@@ -32,28 +32,25 @@ GifWriter* openGif(const std::string& path, int width, int height, int delayHund
     gif->spec.attribute("FramesPerSecond", OIIO::TypeRational, rational);
     gif->spec.attribute("oiio:LoopCount", 0);  // loop for ever
     gif->out = OIIO::ImageOutput::create("gif");
-    if (!gif->out) {
-        error = "OpenImageIO has no GIF writer: " + detail::libraryText(OIIO::geterror());
-        return nullptr;
-    }
+    if (!gif->out) return base::Error::system("OpenImageIO has no GIF writer: " + detail::libraryText(OIIO::geterror()));
     return gif.release();
 }
 
-std::optional<std::string> appendGifFrame(GifWriter* gif, const std::uint8_t* rgb) {
+base::Status appendGifFrame(GifWriter* gif, const std::uint8_t* rgb) {
     // The first frame opens the file; each later one appends a subimage.
     const bool opened = gif->started ? gif->out->open(gif->path, gif->spec, OIIO::ImageOutput::AppendSubimage)
                                      : gif->out->open(gif->path, gif->spec);
     gif->started = gif->started || opened;
     if (!opened || !gif->out->write_image(OIIO::TypeDesc::UINT8, rgb))
-        return "cannot write the GIF: " + detail::libraryText(gif->out->geterror());
-    return std::nullopt;
+        return base::Error::system("cannot write the GIF: " + detail::libraryText(gif->out->geterror()));
+    return {};
 }
 
-std::optional<std::string> closeGif(GifWriter* gif) {
+base::Status closeGif(GifWriter* gif) {
     const std::unique_ptr<GifWriter> owned(gif);
-    if (!gif->started) return std::nullopt;
-    if (gif->out->close()) return std::nullopt;
-    return "cannot write the GIF " + gif->path + ": " + detail::libraryText(gif->out->geterror());
+    if (!gif->started) return {};
+    if (gif->out->close()) return {};
+    return base::Error::system("cannot write the GIF " + gif->path + ": " + detail::libraryText(gif->out->geterror()));
 }
 
 }  // namespace versor::oiio::detail

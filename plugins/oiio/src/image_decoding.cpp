@@ -58,35 +58,32 @@ void toDisplayValues(image::ImageFile& image) {
 
 }  // namespace
 
-std::optional<image::ImageFile> decode(std::string_view bytes, const std::string& path, image::ImageContent content, std::string& error) {
+base::Result<image::ImageFile> decode(std::string_view bytes, const std::string& path, image::ImageContent content) {
     const std::string shown = base::printable(path, kShownPathBytes);
-    const std::string extension = image::readerExtension(path, error);
-    if (extension.empty()) return std::nullopt;
+    const base::Result<std::string> named = image::readerExtension(path);
+    if (!named) return named.error();
+    const std::string& extension = *named;
 
     if (extension == "png")
-        if (const auto problem = detail::pngStructureProblem(bytes)) {
-            error = "cannot read " + shown + ": " + *problem;
-            return std::nullopt;
-        }
+        if (const auto problem = detail::pngStructureProblem(bytes))
+            return base::Error::badInput("cannot read " + shown + ": " + *problem);
     detail::StderrCapture printed;
     OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());  // outlives `in`, which reads from it
     const auto in = OIIO::ImageInput::create(extension);
     if (!in) {
         OIIO::geterror();
-        error = "cannot read " + shown + ": no image reader for \"." + base::printable(extension) + "\" files";
-        return std::nullopt;
+        return base::Error::badInput("cannot read " + shown + ": no image reader for \"." + base::printable(extension) +
+                                     "\" files");
     }
-    if (!in->supports("ioproxy") || !in->set_ioproxy(&memory)) {
-        error = "cannot read " + shown + ": OpenImageIO's reader for \"." + base::printable(extension) +
-                "\" files cannot decode from memory";
-        return std::nullopt;
-    }
+    if (!in->supports("ioproxy") || !in->set_ioproxy(&memory))
+        return base::Error::system("cannot read " + shown + ": OpenImageIO's reader for \"." +
+                                   base::printable(extension) + "\" files cannot decode from memory");
+    // A file the reader refuses: the file's fault (damaged, cut short, another format).
     const auto failed = [&](const char* otherwise) {
         std::string reason = detail::libraryText(in->geterror());
         if (reason.empty()) reason = detail::libraryText(firstLine(printed.finish()));
         if (reason.empty()) reason = otherwise;
-        error = "cannot read " + shown + ": " + reason;
-        return std::nullopt;
+        return base::Error::badInput("cannot read " + shown + ": " + reason);
     };
     OIIO::ImageSpec config, spec;
     config.attribute("oiio:UnassociatedAlpha", 1);  // colour as stored, never multiplied by alpha on the way in
@@ -95,12 +92,11 @@ std::optional<image::ImageFile> decode(std::string_view bytes, const std::string
     // claim any size. Images as large as versor's largest frame are read.
     constexpr int kMaxChannels = 4;
     if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.nchannels > kMaxChannels ||
-        std::int64_t(spec.width) * spec.height > base::Limits::maxPixels) {
-        error = "cannot read " + shown + ": it claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                " pixels of " + std::to_string(spec.nchannels) + " channels; versor reads at most " +
-                std::to_string(base::Limits::maxPixels) + " pixels of 1 to 4 channels";
-        return std::nullopt;
-    }
+        std::int64_t(spec.width) * spec.height > base::Limits::maxPixels)
+        return base::Error::badInput("cannot read " + shown + ": it claims " + std::to_string(spec.width) + "x" +
+                                     std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
+                                     " channels; versor reads at most " + std::to_string(base::Limits::maxPixels) +
+                                     " pixels of 1 to 4 channels");
 
     image::ImageFile image;
     image.width = spec.width;

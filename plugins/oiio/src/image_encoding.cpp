@@ -74,32 +74,35 @@ std::vector<float> linearLight(const Image& image, bool premultiply) {
 }
 }  // namespace
 
-std::optional<std::string> writerProblem(const std::string& extension, bool alpha) {
+base::Status canWrite(const std::string& extension, bool alpha) {
     const std::string files = "\"" + base::printable(extension) + "\" files";
     const auto out = OIIO::ImageOutput::create("probe" + extension);
     if (!out) {
         OIIO::geterror();  // "could not find a format writer": said better below
-        return "no image writer for " + files;
+        return base::Error::badInput("no image writer for " + files);
     }
     if (!out->supports("ioproxy"))
-        return "OpenImageIO's writer for " + files + " cannot encode into memory, which versor needs to check every write";
+        return base::Error::badInput("OpenImageIO's writer for " + files + " cannot encode into memory, which versor needs to check every write");
     if (alpha && !out->supports("alpha"))
-        return files + " cannot hold alpha, which the scene's transparent background needs (PNG can)";
+        return base::Error::badInput(files + " cannot hold alpha, which the scene's transparent background needs (PNG can)");
     // GIF's writer says it supports alpha, but a GIF pixel is opaque or
     // clear (one transparent palette entry) and OpenImageIO writes the frame
     // opaque, so a transparent background would come out black.
     if (alpha && std::string(out->format_name()) == "gif")
-        return files + " cannot hold alpha (a GIF pixel is opaque or clear, and the writer makes every one opaque), which "
-                       "the scene's transparent background needs (PNG can)";
-    return std::nullopt;
+        return base::Error::badInput(files + " cannot hold alpha (a GIF pixel is opaque or clear, and the writer makes every one opaque), which "
+                       "the scene's transparent background needs (PNG can)");
+    return {};
 }
 
-std::optional<std::string> encode(const std::string& path, const Image& image, const image::FrameMetadata& metadata,
-                                  const image::EncodeOptions& options, std::vector<unsigned char>& bytes) {
+base::Result<std::vector<unsigned char>> encode(const std::string& path, const Image& image,
+                                                const image::FrameMetadata& metadata, const image::EncodeOptions& options) {
     const std::string shown = base::printable(path, 4096);
+    std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);  // outlives `out`, which writes into it
     auto out = OIIO::ImageOutput::create(path, &memory);  // the format follows the final name
-    if (!out) return "no image writer for " + shown + " that encodes into memory: " + detail::libraryText(OIIO::geterror());
+    if (!out)
+        return base::Error::system("no image writer for " + shown + " that encodes into memory: " +
+                                   detail::libraryText(OIIO::geterror()));
     const bool linear = holdsLinearLight(*out);
     OIIO::ImageSpec spec(image.width, image.height, image.fileChannels(), linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     const bool premultiply = image.alpha && holdsPremultipliedColour(*out);
@@ -135,9 +138,11 @@ std::optional<std::string> encode(const std::string& path, const Image& image, c
     const bool closed = out->close();
     if (!encoded || !closed) {
         const std::string error = detail::libraryText(out->geterror());
-        return "cannot encode " + shown + ": " + (error.empty() ? "the encoder failed and gave no reason" : error);
+        return base::Error::system("cannot encode " + shown + ": " +
+                                   (error.empty() ? "the encoder failed and gave no reason" : error));
     }
-    return std::nullopt;
+    out.reset();  // the writer is done with `memory` before its bytes are handed on
+    return bytes;
 }
 
 }  // namespace versor::oiio::detail

@@ -3,7 +3,7 @@
 namespace versor::oiio {
 
 const image::ImageLibrary& linkedImageLibrary() {
-    static const image::ImageLibrary table{detail::writerProblem, detail::encode,         detail::decode,
+    static const image::ImageLibrary table{detail::canWrite,      detail::encode,         detail::decode,
                                     detail::rasterize,     detail::textWidth,      detail::drawLabels,
                                     detail::openGif,       detail::appendGifFrame, detail::closeGif};
     return table;

@@ -5,7 +5,7 @@
 #include "versor/image/image_plugin.hpp"
 #include "image_functions.hpp"
 
-extern "C" __attribute__((visibility("default"))) const versor::image::detail::PluginEntry* versor_image_library_v1() {
+extern "C" __attribute__((visibility("default"))) const versor::image::detail::PluginEntry* versor_image_library_v2() {
     static const versor::image::detail::PluginEntry entry{VERSOR_VERSION, sizeof(versor::image::ImageLibrary),
                                                             &versor::oiio::linkedImageLibrary()};
     return &entry;

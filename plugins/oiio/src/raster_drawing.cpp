@@ -84,20 +84,18 @@ struct Painter {
 };
 }  // namespace
 
-std::optional<image::Image> rasterize(const Drawing& drawing, const std::string& fontPath, std::string& error) {
-    error.clear();
+base::Result<image::Image> rasterize(const Drawing& drawing, const std::string& fontPath) {
+    std::string error;  // the first text the font cannot draw
     // Eight bits a channel: a tall page of plots at twice its size stays within a few hundred megabytes.
     OIIO::ImageBuf big(OIIO::ImageSpec(drawing.width * kScale, drawing.height * kScale, 3, OIIO::TypeDesc::UINT8));
     IBA::fill(big, rgb(drawing.background));
     Painter painter{big, fontPath, error};
     for (const Shape& s : drawing.shapes) std::visit(painter, s);
-    if (!error.empty()) return std::nullopt;
+    if (!error.empty()) return base::Error::system(error);
     OIIO::ImageBuf small;
     const OIIO::ROI roi(0, drawing.width, 0, drawing.height, 0, 1, 0, 3);
-    if (!IBA::resize(small, big, "box", 1.0f, roi)) {
-        error = "cannot filter the picture down: " + base::printable(small.geterror(), 1000);
-        return std::nullopt;
-    }
+    if (!IBA::resize(small, big, "box", 1.0f, roi))
+        return base::Error::system("cannot filter the picture down: " + base::printable(small.geterror(), 1000));
     image::Image image;
     image.width = drawing.width;
     image.height = drawing.height;

@@ -14,8 +14,8 @@ int textWidth(const std::string& text, int size, const std::string& font) {
     return r.defined() ? r.width() : -1;
 }
 
-std::optional<std::string> drawLabels(image::Image& image, const std::vector<image::Label>& labels, int size,
-                                      const std::array<float, 3>& colour, const std::string& font) {
+base::Status drawLabels(image::Image& image, const std::vector<image::Label>& labels, int size,
+                        const std::array<float, 3>& colour, const std::string& font) {
     // image::Image keeps rows bottom-up with 4 bytes a pixel; the buffer is
     // top row first with the 3 colour channels, as the text is drawn.
     const OIIO::ROI all(0, image.width, 0, image.height, 0, 1, 0, 3);
@@ -25,10 +25,10 @@ std::optional<std::string> drawLabels(image::Image& image, const std::vector<ima
     buffer.set_pixels(all, OIIO::TypeDesc::UINT8, topRow, image::Image::kStride, -rowBytes);
     for (const image::Label& label : labels)
         if (!IBA::render_text(buffer, label.x, label.y, label.text, size, font, colour, IBA::TextAlignX::Center))
-            return "cannot draw text with the font " + base::printable(font, 4096) + ": " +
-                   base::printable(buffer.geterror(), 1000);
+            return base::Error::system("cannot draw text with the font " + base::printable(font, 4096) + ": " +
+                                       base::printable(buffer.geterror(), 1000));
     buffer.get_pixels(all, OIIO::TypeDesc::UINT8, topRow, image::Image::kStride, -rowBytes);
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace versor::oiio::detail

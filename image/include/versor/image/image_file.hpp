@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "versor/base/file_access.hpp"
+#include "versor/base/result.hpp"
 
 namespace versor::image {
 
@@ -61,29 +62,27 @@ inline constexpr std::size_t kMaxImageFileBytes = std::size_t(1) << 30;
 inline constexpr std::size_t kShownImagePathBytes = 4096;
 
 /// The extension of `path` in lower case, without its dot: it names the
-/// reader. Empty, with `error` set, when there is none. Inline, because both
-/// this library and the image plugin (which links no versor::render) use it.
-inline std::string readerExtension(const std::string& path, std::string& error) {
+/// reader. Fails (bad input) when there is none. Inline, because both this
+/// library and the image plugin (which links no versor::render) use it.
+inline base::Result<std::string> readerExtension(const std::string& path) {
     std::string extension = std::filesystem::path(path).extension().string();
-    if (extension.size() < 2) {
-        error = "cannot read " + base::printable(path, kShownImagePathBytes) +
-                ": without a file extension its image format is unknown";
-        return "";
-    }
+    if (extension.size() < 2)
+        return base::Error::badInput("cannot read " + base::printable(path, kShownImagePathBytes) +
+                                     ": without a file extension its image format is unknown");
     extension.erase(0, 1);
     std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return extension;
 }
 
-/// Reads `path`. Empty, with `error` saying why in a sentence that names the
-/// path (and never quotes the file's bytes), when it cannot.
-std::optional<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content,
-                                       std::string& error);
+/// Reads `path`. Fails, saying why in a sentence that names the path (and
+/// never quotes the file's bytes), when it cannot: bad input for a file that
+/// is missing, no regular file, too large, a symlink where refused or no
+/// image versor can decode; a failure of the system when reading fails.
+base::Result<ImageFile> readImageFile(const std::string& path, FinalSymlink symlinks, ImageContent content);
 
 /// Decodes the bytes of an image file already in memory, as readImageFile
 /// does once it has read them: `path` names the image in messages and its
 /// extension picks the reader. For callers that hold the bytes (fuzz targets).
-std::optional<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content,
-                                         std::string& error);
+base::Result<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content);
 
 }  // namespace versor::image

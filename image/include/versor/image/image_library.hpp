@@ -26,6 +26,7 @@
 #include <string_view>
 #include <vector>
 
+#include "versor/base/result.hpp"
 #include "versor/image/drawing.hpp"
 #include "versor/image/image_writing.hpp"
 #include "versor/image/image.hpp"
@@ -43,33 +44,32 @@ struct Label {
 struct GifWriter;
 
 struct ImageLibrary {
-    /// Why files named like `extension` cannot be written (with alpha), or nothing.
-    std::optional<std::string> (*writerProblem)(const std::string& extension, bool alpha);
-    /// `image` encoded in the format `path`'s extension names, into `bytes`;
-    /// an error naming `path`, or nothing.
-    std::optional<std::string> (*encode)(const std::string& path, const image::Image& image,
-                                         const image::FrameMetadata& metadata, const image::EncodeOptions& options,
-                                         std::vector<unsigned char>& bytes);
-    /// The bytes of an image file decoded; `path` names it and its extension picks the reader.
-    std::optional<image::ImageFile> (*decode)(std::string_view bytes, const std::string& path,
-                                               image::ImageContent content, std::string& error);
-    /// A drawing in pixels (pictures/raster.hpp).
-    std::optional<image::Image> (*rasterize)(const image::Drawing& drawing, const std::string& font,
-                                              std::string& error);
+    /// Whether files named like `extension` can be written (with alpha); bad input when not.
+    base::Status (*canWrite)(const std::string& extension, bool alpha);
+    /// `image` encoded in the format `path`'s extension names; a failure of
+    /// the system names `path`.
+    base::Result<std::vector<unsigned char>> (*encode)(const std::string& path, const image::Image& image,
+                                                       const image::FrameMetadata& metadata,
+                                                       const image::EncodeOptions& options);
+    /// The bytes of an image file decoded; `path` names it and its extension
+    /// picks the reader. Bad input when they are no image it can decode.
+    base::Result<image::ImageFile> (*decode)(std::string_view bytes, const std::string& path, image::ImageContent content);
+    /// A drawing in pixels (pictures/raster.hpp); a failure of the system names the font or the filter.
+    base::Result<image::Image> (*rasterize)(const image::Drawing& drawing, const std::string& font);
     /// How wide `text` is in pixels at `size` in `font`, or -1 when the font cannot say.
     int (*textWidth)(const std::string& text, int size, const std::string& font);
     /// `labels` drawn onto the opaque `image` in `colour` (0..1 RGB) at `size`;
-    /// an error naming the font, or nothing.
-    std::optional<std::string> (*drawLabels)(image::Image& image, const std::vector<Label>& labels, int size,
-                                             const std::array<float, 3>& colour, const std::string& font);
+    /// a failure of the system names the font.
+    base::Status (*drawLabels)(image::Image& image, const std::vector<Label>& labels, int size,
+                               const std::array<float, 3>& colour, const std::string& font);
     /// A GIF of `width`x`height` frames shown `delayHundredths`/100 s each, to
-    /// be written to `path`, looping for ever; null, with `error`, when there
-    /// is no GIF writer. closeGif frees it, whatever happened in between.
-    GifWriter* (*openGif)(const std::string& path, int width, int height, int delayHundredths, std::string& error);
+    /// be written to `path`, looping for ever; a failure of the system when
+    /// there is no GIF writer. closeGif frees it, whatever happened in between.
+    base::Result<GifWriter*> (*openGif)(const std::string& path, int width, int height, int delayHundredths);
     /// One more frame, `width`x`height` RGB bytes, top row first.
-    std::optional<std::string> (*appendGifFrame)(GifWriter* gif, const std::uint8_t* rgb);
+    base::Status (*appendGifFrame)(GifWriter* gif, const std::uint8_t* rgb);
     /// Finishes the file (when any frame was written) and frees `gif`.
-    std::optional<std::string> (*closeGif)(GifWriter* gif);
+    base::Status (*closeGif)(GifWriter* gif);
 };
 
 /// The table. In the versor command the first call waits for the plugin to

@@ -6,7 +6,9 @@
 
 namespace versor::image::detail {
 
-inline constexpr const char* kPluginSymbol = "versor_image_library_v1";
+// v2: the table's functions return base::Result and base::Status; a v1
+// plugin (optional messages and string& errors) is refused by its name.
+inline constexpr const char* kPluginSymbol = "versor_image_library_v2";
 
 struct PluginEntry {
     const char* version;     ///< VERSOR_VERSION of the build that made the plugin
@@ -17,4 +19,4 @@ struct PluginEntry {
 }  // namespace versor::image::detail
 
 /// The plugin's entry point, looked up by kPluginSymbol.
-extern "C" const versor::image::detail::PluginEntry* versor_image_library_v1();
+extern "C" const versor::image::detail::PluginEntry* versor_image_library_v2();

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "versor/base/result.hpp"
 #include "versor/image/image.hpp"
 
 namespace versor::image {
@@ -41,10 +42,11 @@ inline int pngFilterFlags(PngFilter filter) {
     return 0x08;
 }
 
-/// Why versor cannot write files named like `extension` (".png"), or nothing
-/// when it can: OpenImageIO has no writer for them, its writer cannot encode
-/// into memory, or, for frames with `alpha`, the format cannot hold alpha.
-std::optional<std::string> writerProblem(const std::string& extension, bool alpha);
+/// Whether versor can write files named like `extension` (".png"); when it
+/// cannot (bad input: a format nobody writes), the error says why:
+/// OpenImageIO has no writer for them, its writer cannot encode into
+/// memory, or, for frames with `alpha`, the format cannot hold alpha.
+base::Status canWrite(const std::string& extension, bool alpha);
 
 /// What was written: the file's size and the hash of its bytes (hashBytes).
 struct WrittenFile {
@@ -53,11 +55,10 @@ struct WrittenFile {
 };
 
 /// Encodes `image` (bottom-up rows) in the format `path`'s extension names
-/// and writes it there with replaceFile. Returns an error message naming
-/// `path`, or nothing on success, when `written` (if given) describes the file.
-[[nodiscard]] std::optional<std::string> writeImageFile(const std::string& path, const Image& image,
-                                                        const FrameMetadata& metadata, const EncodeOptions& options,
-                                                        WrittenFile* written = nullptr);
+/// and writes it there with replaceFile. Fails (the system) with a message
+/// naming `path`; on success `written` (if given) describes the file.
+base::Status writeImageFile(const std::string& path, const Image& image, const FrameMetadata& metadata,
+                            const EncodeOptions& options, WrittenFile* written = nullptr);
 
 /// True when `path` is a regular file (not a symlink) that decodes whole as
 /// an image of this size and channel count. A damaged file is simply not
