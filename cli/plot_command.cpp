@@ -180,9 +180,9 @@ Command addPlotCommand(CLI::App& app) {
             const auto image = pictures::rasterize(drawing, font, error);
             if (!image) failure = error;
             else
-                failure = image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture);
+                failure = base::failureMessage(image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture));
         } else {
-            failure = base::replaceFile(o->output, pictures::toSvg(drawing));
+            failure = base::failureMessage(base::replaceFile(o->output, pictures::toSvg(drawing)));
         }
         if (failure) {
             std::cerr << "versor plot: error: " << *failure << "\n";

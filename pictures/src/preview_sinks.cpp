@@ -32,9 +32,8 @@ std::string fpsText(double fps) {
 }
 
 base::TemporaryFile temporaryBeside(const std::string& path) {
-    std::string error;
-    auto file = base::createTemporaryFile(path, error);
-    if (!file) throw base::SystemFailure("--preview: " + error);
+    auto file = base::createTemporaryFile(path);
+    if (!file) throw base::SystemFailure("--preview: " + file.error().message);
     return *file;
 }
 
@@ -45,12 +44,12 @@ public:
     explicit GifPreview(const PreviewRequest& r) : request_(r), temporary_(temporaryBeside(r.path)) {
         ::close(temporary_.fd);  // the GIF writer opens the file by its name
         temporary_.fd = -1;
-        std::string error;
-        gif_ = image::imageLibrary().openGif(temporary_.path.string(), r.width, r.height, gifDelayHundredths(r.fps), error);
-        if (!gif_) {
+        auto gif = image::imageLibrary().openGif(temporary_.path.string(), r.width, r.height, gifDelayHundredths(r.fps));
+        if (!gif) {
             discard();
-            throw base::SystemFailure("--preview: " + error);
+            throw base::SystemFailure("--preview: " + gif.error().message);
         }
+        gif_ = *gif;
     }
     ~GifPreview() override { discard(); }
     bool needsOrder() const override { return true; }
@@ -58,7 +57,7 @@ public:
 
     std::optional<std::string> consume(const render::SinkFrame& frame) override {
         detail::previewPixels(frame.image, 3, request_.width, request_.height, pixels_);
-        return image::imageLibrary().appendGifFrame(gif_, pixels_.data());
+        return base::failureMessage(image::imageLibrary().appendGifFrame(gif_, pixels_.data()));
     }
 
     std::optional<std::string> finish(bool complete) override {
@@ -66,12 +65,12 @@ public:
             discard();
             return std::nullopt;
         }
-        auto problem = image::imageLibrary().closeGif(std::exchange(gif_, nullptr));
+        auto problem = base::failureMessage(image::imageLibrary().closeGif(std::exchange(gif_, nullptr)));
         if (problem) {
             discard();
             return problem;
         }
-        problem = base::publishTemporaryFile(temporary_.path, request_.path);
+        problem = base::failureMessage(base::publishTemporaryFile(temporary_.path, request_.path));
         temporary_.path.clear();
         return problem;
     }
@@ -133,7 +132,7 @@ public:
             WebPDataClear(&data);
             return "libwebp cannot assemble the animation: " + std::string(WebPAnimEncoderGetError(encoder_));
         }
-        auto problem = base::replaceFile(request_.path, {reinterpret_cast<const char*>(data.bytes), data.size});
+        auto problem = base::failureMessage(base::replaceFile(request_.path, {reinterpret_cast<const char*>(data.bytes), data.size}));
         WebPDataClear(&data);
         return problem;
     }
@@ -223,7 +222,7 @@ public:
             discard();
             return "cannot write " + request_.path + ": ffmpeg exited 0 but " + *problem;
         }
-        auto problem = base::publishTemporaryFile(temporary_.path, request_.path);
+        auto problem = base::failureMessage(base::publishTemporaryFile(temporary_.path, request_.path));
         temporary_.path.clear();
         return problem;
     }
