@@ -1,7 +1,8 @@
 # versor::base — what every library stands on: the bounds of hostile input
 # (limits.hpp), messages with file:line:col (diagnostics.hpp), confined and
 # bounded reading (file_access.hpp), atomic writing (safe_files.hpp), content
-# hashes, the two exceptions of failure, and number text. No GL, no image
+# hashes, the two exceptions of failure, number text, and escaping for
+# HTML, XML and JSON (text_escaping.hpp). No GL, no image
 # library, no scene.
 # xxHash for content hashes (content_hash.hpp says why this hash).
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
@@ -11,4 +12,5 @@ versor_add_library(base
     src/diagnostics.cpp
     src/file_access.cpp
     src/safe_files.cpp
+    src/text_escaping.cpp
   PRIVATE PkgConfig::XXHASH)

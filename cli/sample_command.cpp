@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "scene_input.hpp"
+#include "versor/base/text_escaping.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/sequence/frames.hpp"
 
@@ -20,18 +21,7 @@ void appendNumber(std::string& out, double v) {
     out.append(buffer, result.ptr);
 }
 
-void appendJsonString(std::string& out, const std::string& s) {
-    out += '"';
-    for (const char c : s) {
-        if (c == '"' || c == '\\') out += '\\', out += c;
-        else if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-            out += buffer;
-        } else out += c;
-    }
-    out += '"';
-}
+void appendJsonString(std::string& out, const std::string& s) { ((out += '"') += base::jsonEscaped(s)) += '"'; }
 
 void appendCsvString(std::string& out, const std::string& s) {
     out += '"';

@@ -3,28 +3,13 @@
 
 #include "versor/pictures/svg.hpp"
 
+#include "versor/base/text_escaping.hpp"
+
 namespace versor::pictures {
 
 // Shapes of the drawing model (image/drawing.hpp), one by one.
 using namespace versor::image;
-
-std::string xmlEscaped(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
-            default:
-                if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') || c == 0x7f) out += "\xEF\xBF\xBD";
-                else out += c;
-        }
-    }
-    return out;
-}
+using base::xmlEscaped;
 
 namespace {
 // Two decimals: a hundredth of a pixel is finer than any display, and fixed

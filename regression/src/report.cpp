@@ -13,27 +13,15 @@
 #include "versor/image/image_file.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/text_escaping.hpp"
 
 namespace versor::regression {
 
 namespace {
-// Text for HTML and XML 1.0, wherever it came from (a golden's metadata, a
-// scene's name, a path): made visible (base::printable), then markup
-// characters as entities.
-std::string escape(std::string_view s) {
-    std::string out;
-    for (const char c : base::printable(s, std::string_view::npos)) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+// Text for JUnit XML, wherever it came from (a golden's metadata, a scene's
+// name, a path): made visible as on the terminal, so a CI page shows the same
+// \xNN the log does, then escaped for XML.
+std::string junitText(std::string_view s) { return base::xmlEscaped(base::printable(s, std::string_view::npos)); }
 
 std::string base64(const std::string& bytes) {
     static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -385,18 +373,18 @@ std::vector<const SceneCheck*> failuresFirst(const std::vector<SceneCheck>& scen
 
 // A command to paste, with a button that copies it.
 std::string commandBlock(const std::string& label, const std::string& command) {
-    return "<p class=\"accept\">" + escape(label) + " <code>" + escape(command) +
-           "</code> <button type=\"button\" class=\"copy\" data-command=\"" + escape(command) + "\">copy</button></p>\n";
+    return "<p class=\"accept\">" + base::htmlEscaped(label) + " <code>" + base::htmlEscaped(command) +
+           "</code> <button type=\"button\" class=\"copy\" data-command=\"" + base::htmlEscaped(command) + "\">copy</button></p>\n";
 }
 
 void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t index, bool alone) {
     const CheckOutcome& outcome = scene.outcome;
     const Tolerances& t = scene.tolerances;
     const std::string id = "scene-" + std::to_string(index);
-    html << "<div class=\"scene" << (scene.passed() ? " passing" : "") << "\" id=\"" << id << "\"><h2>" << escape(scene.name)
-         << " <span class=\"figures\">" << escape(scene.file) << "</span></h2>\n";
+    html << "<div class=\"scene" << (scene.passed() ? " passing" : "") << "\" id=\"" << id << "\"><h2>" << base::htmlEscaped(scene.name)
+         << " <span class=\"figures\">" << base::htmlEscaped(scene.file) << "</span></h2>\n";
     if (!scene.problem.empty()) {
-        html << "<p class=\"problem\">" << escape(scene.problem) << "</p></div>\n";
+        html << "<p class=\"problem\">" << base::htmlEscaped(scene.problem) << "</p></div>\n";
         return;
     }
     if (scene.orphanFolder) {
@@ -407,7 +395,7 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
         html << "</div>\n";
         return;
     }
-    for (const std::string& p : outcome.recordProblems) html << "<p class=\"folder-problem\">" << escape(p) << "</p>\n";
+    for (const std::string& p : outcome.recordProblems) html << "<p class=\"folder-problem\">" << base::htmlEscaped(p) << "</p>\n";
     if (!scene.passed() && !scene.acceptCommand.empty())
         html << commandBlock("To accept this scene's frames as drawn now:", scene.acceptCommand);
     // A failing scene opens with its checked frames at a glance, before the figures.
@@ -428,13 +416,13 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
     for (const scene::CheckMetric m : scene::kAllCheckMetrics)  // named as their flags, "fail-percent 0.05%"
         html << (m == scene::kAllCheckMetrics.front() ? " " : ", ") << scene::infoOf(m).flag.substr(2) << " "
              << base::significant(scene::fieldOf(t, m), 4) << (m == scene::CheckMetric::FailPercent ? "%" : "");
-    html << ". This run: " << escape(outcome.environment.describe()) << ".</p>\n";
-    if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << escape(*note) << "</p>\n";
+    html << ". This run: " << base::htmlEscaped(outcome.environment.describe()) << ".</p>\n";
+    if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << base::htmlEscaped(*note) << "</p>\n";
     if (!outcome.obsolete.empty()) {
         const bool fails = !outcome.obsoleteFailing().empty();
         html << "<p class=\"" << (fails ? "folder-problem" : "note") << "\">Obsolete goldens (no frame the scene compares uses them; "
              << (fails ? "they fail the check; <code>--update obsolete</code> removes them" : "allowed by --allow-obsolete") << "):";
-        for (const std::string& o : outcome.obsolete) html << " <code>" << escape(o) << "</code>";
+        for (const std::string& o : outcome.obsolete) html << " <code>" << base::htmlEscaped(o) << "</code>";
         html << "</p>\n";
     }
     // The error strip spans the whole sequence: each checked frame is a bar at
@@ -462,9 +450,9 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
 
     for (const FrameCheck& f : outcome.frames) {
         html << "<section id=\"" << anchor(f) << "\" class=\"" << cssClass(f) << "\"><h2>frame "
-             << f.frame << " (" << escape(f.fileName) << ")<span class=\"badge " << cssClass(f) << "\">" << statusOf(f)
+             << f.frame << " (" << base::htmlEscaped(f.fileName) << ")<span class=\"badge " << cssClass(f) << "\">" << statusOf(f)
              << "</span></h2>\n";
-        html << "<p class=\"figures\">" << escape(f.goldenMissing ? "no golden to compare with" : frameMessage(f, t))
+        html << "<p class=\"figures\">" << base::htmlEscaped(f.goldenMissing ? "no golden to compare with" : frameMessage(f, t))
              << "</p>\n<div class=\"images\">";
         // A passing frame keeps its images a click away: the page is about what failed.
         const bool fold = f.passed() || f.updated;
@@ -513,8 +501,8 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
         failingScenes += s.passed() ? 0 : 1;
     }
     std::ostringstream html;
-    html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << escape(title) << "</title><style>"
-         << kStyle << "</style></head><body>\n<h1>" << escape(title) << "</h1>\n<p class=\"summary\">" << scenes.size()
+    html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << base::htmlEscaped(title) << "</title><style>"
+         << kStyle << "</style></head><body>\n<h1>" << base::htmlEscaped(title) << "</h1>\n<p class=\"summary\">" << scenes.size()
          << (scenes.size() == 1 ? " scene, " : " scenes, ") << failingScenes << " failing; " << frames << " frames checked, "
          << failing << " failing.</p>\n";
     if (!acceptAll.empty()) html << commandBlock("To accept every failing scene as drawn now:", acceptAll);
@@ -524,9 +512,9 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     const auto indexOf = [&](const SceneCheck* s) { return std::size_t(s - scenes.data()); };
     for (const SceneCheck* s : order) {
         html << "<tr class=\"" << (s->passed() ? "pass passing" : "fail") << "\"><td><a href=\"#scene-" << indexOf(s) << "\">"
-             << escape(s->name) << "</a></td>";
+             << base::htmlEscaped(s->name) << "</a></td>";
         if (!s->problem.empty() || s->orphanFolder) {
-            html << "<td colspan=\"5\">" << escape(s->orphanFolder ? (s->passed() ? "golden folder with no scene (allowed)" : failureSummary(*s))
+            html << "<td colspan=\"5\">" << base::htmlEscaped(s->orphanFolder ? (s->passed() ? "golden folder with no scene (allowed)" : failureSummary(*s))
                                                                  : "not checked: " + s->problem)
                  << "</td></tr>\n";
             continue;
@@ -578,11 +566,11 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
     xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"versor check\" tests=\"" << tests
         << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n";
     for (const SceneCheck& s : scenes) {
-        const std::string name = escape(s.name);
+        const std::string name = junitText(s.name);
         if (!s.problem.empty()) {
             // A scene that could not be checked is one testcase in error.
             xml << "  <testsuite name=\"" << name << "\" tests=\"1\" failures=\"0\" errors=\"1\">\n    <testcase classname=\"versor.check."
-                << name << "\" name=\"load\">\n      <error message=\"" << escape(s.problem) << "\">" << escape(s.problem)
+                << name << "\" name=\"load\">\n      <error message=\"" << junitText(s.problem) << "\">" << junitText(s.problem)
                 << "</error>\n    </testcase>\n  </testsuite>\n";
             continue;
         }
@@ -592,17 +580,17 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
         const auto note = s.outcome.environmentNote();
         for (const FrameCheck& f : s.outcome.frames) {
             xml << "    <testcase classname=\"versor.check." << name << "\" name=\"frame " << f.frame << " ("
-                << escape(f.fileName) << ")\"";
+                << junitText(f.fileName) << ")\"";
             if (f.passed() || f.updated) {
                 // A pass that left pixels out says how many, as the terminal does.
                 if (f.comparison.ignored == 0) xml << "/>\n";
-                else xml << "><system-out>" << escape(frameMessage(f, s.tolerances)) << "</system-out></testcase>\n";
+                else xml << "><system-out>" << junitText(frameMessage(f, s.tolerances)) << "</system-out></testcase>\n";
                 continue;
             }
             const std::string message = frameMessage(f, s.tolerances);
-            xml << ">\n      <failure message=\"" << escape(message) << "\">" << escape(message);
-            if (note) xml << "\n" << escape(*note);
-            if (!s.acceptCommand.empty()) xml << "\nto accept: " << escape(s.acceptCommand);
+            xml << ">\n      <failure message=\"" << junitText(message) << "\">" << junitText(message);
+            if (note) xml << "\n" << junitText(*note);
+            if (!s.acceptCommand.empty()) xml << "\nto accept: " << junitText(s.acceptCommand);
             xml << "</failure>\n    </testcase>\n";
         }
         if (hasFolderCase(s)) {
@@ -611,8 +599,8 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
             else {
                 std::string all;
                 for (const std::string& p : problems) all += (all.empty() ? "" : "\n") + p;
-                xml << ">\n      <failure message=\"" << escape(problems.front()) << "\">" << escape(all);
-                if (!s.acceptCommand.empty()) xml << "\nto accept: " << escape(s.acceptCommand);
+                xml << ">\n      <failure message=\"" << junitText(problems.front()) << "\">" << junitText(all);
+                if (!s.acceptCommand.empty()) xml << "\nto accept: " << junitText(s.acceptCommand);
                 xml << "</failure>\n    </testcase>\n";
             }
         }

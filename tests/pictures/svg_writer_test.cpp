@@ -7,10 +7,15 @@
 using namespace versor::pictures;
 using namespace versor::image;
 
-TEST_CASE("xmlEscaped escapes markup and replaces what XML cannot hold") {
-    CHECK(xmlEscaped("a<b>&\"c'") == "a&lt;b&gt;&amp;&quot;c&apos;");
-    CHECK(xmlEscaped(std::string("x\x01y\tz\n", 6)) == "x\xEF\xBF\xBDy\tz\n");
-    CHECK(xmlEscaped("é°") == "é°");
+TEST_CASE("toSvg escapes markup and replaces what XML cannot hold, in elements and attributes") {
+    Drawing d;
+    d.width = d.height = 1;
+    d.title = std::string("a<b>&\"c'\x01\t\x7f\xC3\xA9", 13);
+    d.add(GroupBegin{"k'\x1f", {{"name", "\"é\""}}});
+    const std::string svg = toSvg(d);
+    // C0 controls but tab and newline, and DEL, become U+FFFD (EF BF BD).
+    CHECK_CONTAINS(svg, "<title>a&lt;b&gt;&amp;&quot;c&apos;\xEF\xBF\xBD\t\xEF\xBF\xBD\xC3\xA9</title>");
+    CHECK_CONTAINS(svg, "<g class=\"k&apos;\xEF\xBF\xBD\" data-name=\"&quot;é&quot;\">");
 }
 
 TEST_CASE("toSvg writes shapes in order with two decimals, and closes groups left open") {
