@@ -48,6 +48,21 @@ int everywhere(const Image& image, const std::function<bool(Rgba)>& test) { retu
 std::string cube(const std::string& show, const std::string& motion) {
     return std::string(kFront) + "[[object]]\nname = \"c\"\nmesh = \"cube\"\nscale = 0.5\ncolor = [0.6, 0.6, 0.6]\n" + show + motion;
 }
+// Whether segment `segment` of cell `place` of the axis overlay's label on
+// cube()'s cube is lit: a (top), b (upper right), f (upper left) or g
+// (middle). The camera looks down -Z with Y up, so the label stands in the
+// XY plane: its cells are 0.22 reach (√0.75) wide, the first 2.2 cells left
+// of the pivot, 1.75 reach above it; each digit 0.72 cell wide and twice as
+// tall. Present: within `r` pixels of the segment's middle (strokes are a
+// pixel wide); absent (r = 0): not at the middle.
+bool labelSegment(const Image& image, int place, char segment, int r = 1) {
+    const double reach = std::sqrt(0.75), cell = 0.22 * reach, width = 0.72 * cell;
+    const double left = -2.2 * cell, bottom = 1.75 * reach;
+    const double x0 = left + place * cell;
+    const double x = segment == 'a' || segment == 'g' ? x0 + width / 2 : segment == 'b' ? x0 + width : x0;
+    const double y = segment == 'a' ? bottom + 2 * width : segment == 'g' ? bottom + width : bottom + 1.5 * width;
+    return near(image, x, y, r, magenta) > 0;
+}
 }  // namespace
 
 TEST_CASE("the trail follows the cube's corner about the spin axis, with the marker where it is now") {
@@ -103,34 +118,22 @@ TEST_CASE("the axis overlay lies along the segment's axis, and the arc grows wit
 }
 
 TEST_CASE("the axis overlay's label shows the angle swept, in seven-segment digits facing the camera") {
-    // The camera looks down -Z with Y up, so the label stands in the XY plane: its cells are 0.22
-    // reach wide, the first 2.2 cells left of the pivot, 1.75 reach above it; each digit 0.72 cell
-    // wide and twice as tall. "45" fills the second and third cells, "90" too.
+    // The label (labelSegment says where its cells are): "45" fills the second and third cells, "90" too.
     const std::string keys = "[[object.keys]]\ntime = 0\nwxyz = [1, 0, 0, 0]\n"
                              "[[object.keys]]\ntime = 1\naxis = [1, 0, 0]\nangle = 90\n";
     const auto s = parseScene(cube("show = [\"axis\"]\n", keys));
-    const double reach = std::sqrt(0.75), cell = 0.22 * reach, width = 0.72 * cell;
-    const double left = -2.2 * cell, bottom = 1.75 * reach;
-    // The middle of segment a (top), b (upper right), f (upper left) and g (middle) of cell `place`.
-    // Present: within a pixel of the middle (strokes are a pixel wide); absent: not at the middle.
-    const auto at = [&](const Image& image, int place, char segment, int r = 1) {
-        const double x0 = left + place * cell;
-        const double x = segment == 'a' || segment == 'g' ? x0 + width / 2 : segment == 'b' ? x0 + width : x0;
-        const double y = segment == 'a' ? bottom + 2 * width : segment == 'g' ? bottom + width : bottom + 1.5 * width;
-        return near(image, x, y, r, magenta) > 0;
-    };
     const Image half = renderImage(s, 0.5), end = renderImage(s, 1.0);
     // 45: a "4" (no top, an upper left) and a "5" (a top, no upper right).
-    CHECK_FALSE(at(half, 1, 'a', 0));
-    CHECK(at(half, 1, 'f'));
-    CHECK(at(half, 2, 'a'));
-    CHECK_FALSE(at(half, 2, 'b', 0));
+    CHECK_FALSE(labelSegment(half, 1, 'a', 0));
+    CHECK(labelSegment(half, 1, 'f'));
+    CHECK(labelSegment(half, 2, 'a'));
+    CHECK_FALSE(labelSegment(half, 2, 'b', 0));
     // 90: a "9" (a top and a middle) and a "0" (a top, no middle).
-    CHECK(at(end, 1, 'a'));
-    CHECK(at(end, 1, 'g'));
-    CHECK(at(end, 2, 'a'));
-    CHECK_FALSE(at(end, 2, 'g', 0));
-    CHECK_FALSE(at(end, 0, 'a', 0));  // no hundreds
+    CHECK(labelSegment(end, 1, 'a'));
+    CHECK(labelSegment(end, 1, 'g'));
+    CHECK(labelSegment(end, 2, 'a'));
+    CHECK_FALSE(labelSegment(end, 2, 'g', 0));
+    CHECK_FALSE(labelSegment(end, 0, 'a', 0));  // no hundreds
 }
 
 TEST_CASE("the axis overlay's label counts whole turns: 405 degrees reads 1t+45, not 405 or 999") {
@@ -140,35 +143,27 @@ TEST_CASE("the axis overlay's label counts whole turns: 405 degrees reads 1t+45,
     const std::string keys = "[[object.keys]]\ntime = 0\naxis = [1, 0, 0]\nangle = 0\n"
                              "[[object.keys]]\ntime = 1\naxis = [1, 0, 0]\nangle = 405\n";
     const auto s = parseScene(cube("show = [\"axis\"]\n", keys));
-    const double reach = std::sqrt(0.75), cell = 0.22 * reach, width = 0.72 * cell;
-    const double left = -2.2 * cell, bottom = 1.75 * reach;
-    const auto at = [&](const Image& image, int place, char segment, int r = 1) {
-        const double x0 = left + place * cell;
-        const double x = segment == 'a' || segment == 'g' ? x0 + width / 2 : segment == 'b' ? x0 + width : x0;
-        const double y = segment == 'a' ? bottom + 2 * width : segment == 'g' ? bottom + width : bottom + 1.5 * width;
-        return near(image, x, y, r, magenta) > 0;
-    };
     const Image end = renderImage(s, 1.0);
-    CHECK_FALSE(at(end, 1, 'a', 0));  // "4": no top, an upper left
-    CHECK(at(end, 1, 'f'));
-    CHECK(at(end, 2, 'a'));           // "5": a top, no upper right
-    CHECK_FALSE(at(end, 2, 'b', 0));
-    CHECK_FALSE(at(end, 0, 'f', 0));  // no hundreds: 45, not 405
-    CHECK_FALSE(at(end, 0, 'a', 0));
-    CHECK(at(end, -1, 'g'));          // "+": its bar at the middle, no top
-    CHECK_FALSE(at(end, -1, 'a', 0));
-    CHECK(at(end, -2, 'f'));          // "t": an upper left and a middle, no top
-    CHECK(at(end, -2, 'g'));
-    CHECK_FALSE(at(end, -2, 'a', 0));
-    CHECK(at(end, -3, 'b'));          // "1": an upper right only
-    CHECK_FALSE(at(end, -3, 'a', 0));
-    CHECK_FALSE(at(end, -3, 'f', 0));
+    CHECK_FALSE(labelSegment(end, 1, 'a', 0));  // "4": no top, an upper left
+    CHECK(labelSegment(end, 1, 'f'));
+    CHECK(labelSegment(end, 2, 'a'));           // "5": a top, no upper right
+    CHECK_FALSE(labelSegment(end, 2, 'b', 0));
+    CHECK_FALSE(labelSegment(end, 0, 'f', 0));  // no hundreds: 45, not 405
+    CHECK_FALSE(labelSegment(end, 0, 'a', 0));
+    CHECK(labelSegment(end, -1, 'g'));          // "+": its bar at the middle, no top
+    CHECK_FALSE(labelSegment(end, -1, 'a', 0));
+    CHECK(labelSegment(end, -2, 'f'));          // "t": an upper left and a middle, no top
+    CHECK(labelSegment(end, -2, 'g'));
+    CHECK_FALSE(labelSegment(end, -2, 'a', 0));
+    CHECK(labelSegment(end, -3, 'b'));          // "1": an upper right only
+    CHECK_FALSE(labelSegment(end, -3, 'a', 0));
+    CHECK_FALSE(labelSegment(end, -3, 'f', 0));
     // Before the first whole turn the label is as it always was: 202.5° reads "202" (or "203"), no turns.
     const Image half = renderImage(s, 0.5);
-    CHECK(at(half, 0, 'a'));          // "2": a top
-    CHECK_FALSE(at(half, 0, 'f', 0)); // and no upper left
-    CHECK_FALSE(at(half, -1, 'g', 0));
-    CHECK_FALSE(at(half, -2, 'f', 0));
+    CHECK(labelSegment(half, 0, 'a'));          // "2": a top
+    CHECK_FALSE(labelSegment(half, 0, 'f', 0)); // and no upper left
+    CHECK_FALSE(labelSegment(half, -1, 'g', 0));
+    CHECK_FALSE(labelSegment(half, -2, 'f', 0));
 }
 
 TEST_CASE("the axis overlay shows the current segment's axis only") {
