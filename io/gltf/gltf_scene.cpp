@@ -499,8 +499,6 @@ private:
             curve->times = std::move(times);
             curve->interp = interp;
             curve->channel = path;
-        curve->start = start_;
-        curve->speed = speed_;
             curve->start = start_;
             curve->speed = speed_;
             curve->values.resize(out.count);
