@@ -12,8 +12,9 @@
 
 #include "versor/sequence/frames.hpp"
 
+using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    namespace scene = versor::scene;
     if (size < 1) return 0;
     // 1 to 254 frames, 65,536 (long stepped lists stay cheap to expand), or
     // every frame a scene may have (the bound on frame numbers itself).

@@ -14,12 +14,14 @@
 #include "gltf/gltf_scene.hpp"
 #include "versor/scene/animation.hpp"
 
+using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace versor::scene;
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     const bool binary = bytes.starts_with("glTF");
     // No folder to read from: a buffer may only be a data: URI or the GLB's own.
-    const LoadResult r = detail::loadGltfScene(bytes, binary, "fuzz.gltf", "/nonexistent", {});
+    const io::LoadResult r = io::detail::loadGltfScene(bytes, binary, "fuzz.gltf", "/nonexistent", {});
     if (!r.scene) {
         if (!r.diagnostics.hasErrors()) __builtin_trap();  // a failure always says why
         return 0;
@@ -37,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         if (!o.skin) continue;
         if (m.skin.size() != m.vertices.size() || o.skin->inverseBind.size() != o.skin->joints.size()) __builtin_trap();
-        if (o.skin->joints.empty() || o.skin->joints.size() > Limits::maxJoints || m.maxJoint >= o.skin->joints.size()) __builtin_trap();
+        if (o.skin->joints.empty() || o.skin->joints.size() > base::Limits::maxJoints || m.maxJoint >= o.skin->joints.size()) __builtin_trap();
         for (const std::size_t j : o.skin->joints)
             if (j >= s.objects.size()) __builtin_trap();
         for (const VertexSkin& v : m.skin) {

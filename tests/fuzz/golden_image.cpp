@@ -11,9 +11,9 @@
 #include "versor/regression/image_compare.hpp"
 #include "versor/image/image_file.hpp"
 
+using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    namespace render = versor::render;
-    namespace regression = versor::regression;
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     std::string error;
     if (const auto header = image::decodeImageFile(bytes, "golden.png", image::ImageContent::Header))

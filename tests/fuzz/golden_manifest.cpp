@@ -8,8 +8,9 @@
 
 #include "versor/regression/golden_manifest.hpp"
 
+using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    namespace regression = versor::regression;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     std::string error;
     const auto manifest = regression::parseGoldenManifest(text, "versor-goldens.txt", error);

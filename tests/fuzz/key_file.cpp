@@ -19,8 +19,9 @@
 #include "versor/io/key_file.hpp"
 #include "versor/scene/animation.hpp"
 
+using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
+
 namespace {
-namespace scene = versor::scene;
 
 io::KeyFileSpec specFrom(std::uint8_t a, std::uint8_t b) {
     using io::KeyColumns;

@@ -9,8 +9,9 @@
 
 #include "versor/sequence/manifest.hpp"
 
+using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    namespace render = versor::render;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     std::string error;
     const auto manifest = sequence::parseManifest(text, "versor-manifest-0-of-1.json", error);

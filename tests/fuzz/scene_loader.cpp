@@ -14,9 +14,9 @@
 #include "versor/scene/animation.hpp"
 #include "versor/io/scene_loader.hpp"
 
+using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    namespace scene = versor::scene;
-    namespace render = versor::render;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     const io::LoadResult result = io::loadSceneText(text, "fuzz.toml", "/nonexistent");
     for (const base::Diagnostic& d : result.diagnostics.all()) (void)base::format(d);
