@@ -165,9 +165,6 @@ def check(root, share=0.25):
             if not any(found_rel == r or found_rel.startswith(r.rstrip('/') + '/') for r in allowed_roots):
                 problems.append('%s: includes %s, a private header of %s' % (where, written, os.path.dirname(found_rel)))
     # No target reaches into another folder's private sources.
-    for path in files:
-        if not path.endswith('CMakeLists.txt'):
-            pass
     for dirpath, dirnames, filenames in os.walk(root):
         dirnames[:] = [d for d in dirnames if not d.startswith(('build', '.'))]
         if 'CMakeLists.txt' not in filenames:
