@@ -87,10 +87,13 @@ bench: build
 # versor beside VTK 9.1 on W1 and W2 (bench/peers/compare.py; docs/performance.md), in
 # alternating whole-process runs. PEER_ROUNDS rounds a workload.
 PEER_ROUNDS ?= 5
+# Where VTK cannot be installed, compare.py says so and prints versor against its floor only.
+PEER_WORKLOADS = bench/workloads/w1-icosphere-20k.toml bench/workloads/w1-icosphere-82k.toml bench/workloads/w2-cube.toml
 bench-peers: build
-	@scripts/install-deps bench/peers/deps.txt
-	@xvfb-run -a -s "-screen 0 1920x1080x24" /usr/bin/python3 bench/peers/compare.py $(BUILD)/bin/versor $(PEER_ROUNDS) \
-	  bench/workloads/w1-icosphere-20k.toml bench/workloads/w1-icosphere-82k.toml bench/workloads/w2-cube.toml
+	@scripts/install-deps bench/peers/deps.txt || echo "versor: VTK's packages could not be installed; comparing versor with its floor only"
+	@if command -v xvfb-run >/dev/null; then \
+	  xvfb-run -a -s "-screen 0 1920x1080x24" /usr/bin/python3 bench/peers/compare.py $(BUILD)/bin/versor $(PEER_ROUNDS) $(PEER_WORKLOADS); \
+	else /usr/bin/python3 bench/peers/compare.py $(BUILD)/bin/versor $(PEER_ROUNDS) $(PEER_WORKLOADS); fi
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(EGL_BUILD) $(FUZZ_BUILD)

@@ -6,10 +6,15 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 #include "backend_option.hpp"
 #include "commands.hpp"
@@ -102,7 +107,64 @@ void printTimings(const render::RenderReport& r, int encoderThreads) {
                 encoderThreads);
 }
 
+using Clock = std::chrono::steady_clock;
+
+// Seconds since the kernel started this process (/proc/self/stat's
+// starttime, in clock ticks since boot, against CLOCK_BOOTTIME: the
+// resolution is a tick, 10 ms on most kernels); nothing where not known.
+std::optional<double> processAge() {
+    std::FILE* file = std::fopen("/proc/self/stat", "r");
+    if (!file) return std::nullopt;
+    char buffer[1024];
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer - 1, file);
+    std::fclose(file);
+    buffer[n] = '\0';
+    // Field 2, the name, is in brackets and may hold spaces; starttime is field 22.
+    const char* p = std::strrchr(buffer, ')');
+    if (!p) return std::nullopt;
+    for (int field = 2; field < 22 && p; ++field) p = std::strchr(p + 1, ' ');
+    if (!p) return std::nullopt;
+    unsigned long long ticks = 0;
+    if (std::sscanf(p + 1, "%llu", &ticks) != 1) return std::nullopt;
+    const long perSecond = sysconf(_SC_CLK_TCK);
+    timespec now{};
+    if (perSecond <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0) return std::nullopt;
+    const double age = double(now.tv_sec) + 1e-9 * double(now.tv_nsec) - double(ticks) / double(perSecond);
+    return age >= 0 ? std::optional(age) : std::nullopt;
+}
+
+// The start-up, step by step, in milliseconds from the command's start:
+// each line a step's length and when it ran, steps inside another indented.
+// `beside`: steps on threads of their own, overlapping the others.
+void printStartup(const std::vector<render::TimedStep>& steps, const std::vector<render::TimedStep>& beside,
+                  Clock::time_point commandStart, std::optional<double> age) {
+    const auto ms = [&](Clock::time_point t) { return 1e3 * std::chrono::duration<double>(t - commandStart).count(); };
+    if (age) std::printf("start-up, milliseconds from the command's start (the process started %.1f ms before it):\n", 1e3 * *age);
+    else std::printf("start-up, milliseconds from the command's start (when the process started is not known here):\n");
+    if (age) std::printf("  %-70s %9.3f ms\n", "process start to the command (to a clock tick)", 1e3 * *age);
+    std::vector<Clock::time_point> open;  // ends of the steps the next ones may be inside
+    std::optional<Clock::time_point> onDisk;
+    for (const render::TimedStep& step : steps) {
+        if (step.name == "first frame on disk") {
+            onDisk = step.end;
+            continue;
+        }
+        while (!open.empty() && step.begin >= open.back()) open.pop_back();
+        const std::string name = std::string(2 * open.size(), ' ') + step.name;
+        std::printf("  %-70s %9.3f ms  (%9.3f to %9.3f)\n", name.c_str(), ms(step.end) - ms(step.begin), ms(step.begin), ms(step.end));
+        open.push_back(step.end);
+    }
+    for (const render::TimedStep& step : beside)
+        std::printf("  %-70s %9.3f ms  (%9.3f to %9.3f)\n", step.name.c_str(), ms(step.end) - ms(step.begin), ms(step.begin), ms(step.end));
+    if (!onDisk) return;
+    std::printf("first frame on disk %.3f ms after the command started", ms(*onDisk));
+    if (age) std::printf(", %.3f ms after the process started", ms(*onDisk) + 1e3 * *age);
+    std::printf("\n");
+}
+
 int run(const Options& o) {
+    const auto commandStart = Clock::now();
+    const std::optional<double> age = o.timings ? processAge() : std::nullopt;
     if (o.demo == !o.scene.empty()) return badInput("give a SCENE file or --demo (one of them)");
     std::optional<scene::Scene> loaded;
     if (o.demo) {
@@ -115,6 +177,7 @@ int run(const Options& o) {
     }
     if (!loaded) return kBadInput;
     scene::Scene& s = *loaded;
+    std::vector<render::TimedStep> startup{{"scene loaded", commandStart, Clock::now()}};
 
     render::RenderRequest request;
     request.software = std::string("versor ") + VERSOR_VERSION;
@@ -246,9 +309,29 @@ int run(const Options& o) {
         // glibc's dynamic loader opens one library at a time, so loading
         // both at once would only hold the GL back (docs/performance.md).
         limitLlvmpipeThreads();
+        const auto contextBegin = Clock::now();
         context = render::createOffscreenContext(request.backend);
+        startup.push_back({"GL context (" + context->info().backend + ")", contextBegin, Clock::now()});
+        std::vector<render::TimedStep> contextSteps = context->info().startup;
+        std::sort(contextSteps.begin(), contextSteps.end(), [](const auto& a, const auto& b) { return a.begin < b.begin; });
+        startup.insert(startup.end(), contextSteps.begin(), contextSteps.end());
         request.context = context.get();
-        image::startLoadingImageLibrary();
+        // With --timings the library is awaited on a thread of this
+        // command's, which times it; the render waits for it the same way.
+        std::future<std::optional<render::TimedStep>> imageLoad;
+        if (o.timings) {
+            imageLoad = std::async(std::launch::async, []() -> std::optional<render::TimedStep> {
+                const auto loadBegin = Clock::now();
+                try {
+                    image::imageLibrary();
+                } catch (const std::exception&) {
+                    return std::nullopt;  // the render reports it
+                }
+                return render::TimedStep{"image library loaded (on a thread of its own, beside what follows)", loadBegin, Clock::now()};
+            });
+        } else {
+            image::startLoadingImageLibrary();
+        }
         const auto manifestPath = std::filesystem::path(request.outputDirectory) / sequence::manifestFileName(shard);
         if (o.resume) {
             std::string unread;  // an earlier manifest that cannot be read vouches for nothing
@@ -282,7 +365,13 @@ int run(const Options& o) {
         if (previewSink && !report.interrupted && !o.quiet)
             std::printf("preview %s: %s (%s)\n", o.preview.c_str(), pictures::previewTiming(*previewFormat, previewRate.fps).c_str(),
                         previewRate.description.c_str());
-        if (o.timings) printTimings(report, request.jobs);
+        if (o.timings) {
+            printTimings(report, request.jobs);
+            std::vector<render::TimedStep> beside;
+            if (auto loadedLibrary = imageLoad.get()) beside.push_back(std::move(*loadedLibrary));
+            startup.insert(startup.end(), report.startup.begin(), report.startup.end());
+            printStartup(startup, beside, commandStart, age);
+        }
         if (report.interrupted) {
             std::cerr << "versor render: interrupted; the frames on disk are whole. Run again with --resume to finish.\n";
             return kInterrupted;
@@ -341,7 +430,7 @@ Command addRenderCommand(CLI::App& app) {
                   "Remove the frames of --pattern in the output folder numbered beyond the scene's last (a longer render's); "
                   "without it a render refuses to start beside them");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
-    cmd->add_flag("--timings", o->timings, "Print the seconds spent in each stage of the pipeline and the GL backend");
+    cmd->add_flag("--timings", o->timings, "Print the time spent in each stage of the pipeline, the start-up step by step up to the first frame on disk, and the GL backend");
     addBackendOption(*cmd, o->backend);
     addSceneInputOptions(*cmd, o->input);
     return {cmd, [o]() { return run(*o); }};

@@ -6,6 +6,7 @@
 #include <EGL/eglext.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <string_view>
 #include <vector>
@@ -127,12 +128,24 @@ public:
     /// `platform` names the display in messages ("EGL surfaceless").
     EglContext(EGLDisplay display, const std::string& platform, std::string backend, std::string device)
         : display_(display) {
+        // Mesa loads its driver (llvmpipe with LLVM) in eglInitialize of a
+        // display's first context, and makes the context's own state in
+        // eglCreateContext: the two steps --timings shows apart.
+        auto t0 = std::chrono::steady_clock::now();
+        const auto step = [&](const char* name) {
+            const auto now = std::chrono::steady_clock::now();
+            info_.startup.push_back({name, t0, now});
+            t0 = now;
+        };
         initializeDisplay(display_, platform);
+        step("EGL display initialized (Mesa's driver and LLVM loaded)");
         try {
             create(platform);
             makeCurrent();
+            step("EGL context created and made current");
             functions_ = loadGlFunctions(egl().GetProcAddress, "eglGetProcAddress");
             describe(functions_, std::move(backend), std::move(device));
+            step("GL entry points loaded, GL_RENDERER asked");
         } catch (...) {
             release();
             throw;

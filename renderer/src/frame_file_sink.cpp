@@ -25,6 +25,7 @@ std::optional<std::string> FrameFileSink::consume(const SinkFrame& frame) {
     metadata.text.emplace_back("versor:frame", std::to_string(frame.frame));
     metadata.text.emplace_back("versor:time", timeText(frame.time));
     const std::string path = (std::filesystem::path(directory_) / pattern_.fileName(frame.frame)).string();
+    const auto begin = std::chrono::steady_clock::now();
     image::WrittenFile file;
     std::optional<std::string> message;
     try {
@@ -35,8 +36,11 @@ std::optional<std::string> FrameFileSink::consume(const SinkFrame& frame) {
     if (message) return message;
     keep({frame.frame, pattern_.fileName(frame.frame), file.bytes, file.hash});
     double expected = -1;
-    firstFile_.compare_exchange_strong(
-        expected, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    const auto end = std::chrono::steady_clock::now();
+    if (firstFile_.compare_exchange_strong(expected, std::chrono::duration<double>(end - start_).count())) {
+        std::lock_guard lock(recordsMutex_);
+        firstWrite_ = TimedStep{"first frame encoded and written", begin, end};
+    }
     ++written_;
     return std::nullopt;
 }
@@ -44,6 +48,11 @@ std::optional<std::string> FrameFileSink::consume(const SinkFrame& frame) {
 void FrameFileSink::keep(sequence::FrameRecord record) {
     std::lock_guard lock(recordsMutex_);
     records_.push_back(std::move(record));
+}
+
+std::optional<TimedStep> FrameFileSink::firstWrite() const {
+    std::lock_guard lock(recordsMutex_);
+    return firstWrite_;
 }
 
 std::vector<sequence::FrameRecord> FrameFileSink::records() const {

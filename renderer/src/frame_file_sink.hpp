@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ public:
     std::int64_t written() const { return written_; }
     /// Seconds from the start to the first file on disk; -1 if none.
     double firstFileSeconds() const { return firstFile_; }
+    /// When the first file on disk was encoded and written; nothing before it is.
+    std::optional<TimedStep> firstWrite() const;
 
 private:
     std::string directory_;
@@ -46,6 +49,7 @@ private:
     std::vector<sequence::FrameRecord> records_;
     std::atomic<std::int64_t> written_{0};
     std::atomic<double> firstFile_{-1};
+    std::optional<TimedStep> firstWrite_;  // under recordsMutex_
 };
 
 }  // namespace versor::render::detail

@@ -4,6 +4,7 @@
 #include "versor/render/frame_renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <map>
@@ -156,6 +157,7 @@ struct FrameRenderer::Impl {
     std::vector<glm::mat4> jointMatrices;
     RenderTarget draw;
     std::optional<Resolve> resolve;  ///< with multisampling only
+    std::vector<TimedStep> steps;    ///< how long set-up took, for --timings
 
     static const FrameSize& checked(const FrameSize& size, const GlContextInfo& info) {
         if (size.samples > info.maxSamples)
@@ -206,6 +208,12 @@ struct FrameRenderer::Impl {
             throw std::logic_error("FrameRenderer: more directional lights than base::Limits::maxLights");
         const int lights = int(lighting.directional.size());
         constexpr int kJoints = int(base::Limits::maxJoints);
+        auto t0 = std::chrono::steady_clock::now();
+        const auto step = [&](const char* name) {
+            const auto now = std::chrono::steady_clock::now();
+            steps.push_back({name, t0, now});
+            t0 = now;
+        };
         program = linkProgram(gl, shaders::vertex(false, kJoints).c_str(), shaders::fragment(lights).c_str());
         u = locate(program);
         const bool materials = std::any_of(s.objects.begin(), s.objects.end(), drawnWithMaterials);
@@ -217,6 +225,7 @@ struct FrameRenderer::Impl {
             gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(kJoints * sizeof(glm::mat4)), nullptr, GL_DYNAMIC_DRAW);
             gl.BindBufferBase(GL_UNIFORM_BUFFER, 0, joints.id());
         }
+        step("shaders compiled and linked");
         for (const scene::Object& o : s.objects) albedo.push_back(toLinear(o.color));
         for (std::size_t i = 0; i < s.objects.size(); ++i) {
             const scene::Object& o = s.objects[i];
@@ -228,10 +237,12 @@ struct FrameRenderer::Impl {
                     textures.emplace(std::pair{part.texture.get(), part.sampler}, uploadTexture(gl, *part.texture, part.sampler));
         }
         draw = makeRenderTarget(gl, size.width, size.height, size.samples, true);
+        step("meshes uploaded, framebuffer made");
         if (size.samples > 1) {
             Resolve r;
             r.target = makeRenderTarget(gl, size.width, size.height, 1, false);
             r.program = linkProgram(gl, shaders::kResolveVertex, shaders::resolveFragment(size.samples).c_str());
+            step("multisample resolve pass made");
             gl.UseProgram(r.program.id());
             gl.Uniform1i(gl.GetUniformLocation(r.program.id(), "uFrame"), 0);
             r.emptyVao = GlVertexArray(gl);
@@ -244,6 +255,7 @@ struct FrameRenderer::Impl {
         gl.Enable(GL_DEPTH_TEST);
         gl.DepthFunc(GL_LESS);
         gl.check("setting up the renderer");
+        step("uniforms and state set");
     }
 
     // The object's transform and colour uniforms, in the program in use.
@@ -419,5 +431,6 @@ FrameRenderer::~FrameRenderer() = default;
 void FrameRenderer::draw(const std::vector<scene::ObjectState>& states) { impl_->drawFrame(states); }
 void FrameRenderer::read(image::Image& image) { impl_->readFrame(image); }
 bool FrameRenderer::alpha() const { return impl_->transparent; }
+const std::vector<TimedStep>& FrameRenderer::setupSteps() const { return impl_->steps; }
 
 }  // namespace versor::render

@@ -1,6 +1,7 @@
 // Choosing a backend, and what every context says about itself.
 #include "versor/render/gl_context.hpp"
 
+#include <chrono>
 #include <cstdlib>
 
 #include "gl.hpp"
@@ -71,14 +72,20 @@ std::unique_ptr<GlContext> createOffscreenContext(Backend backend) {
     if (backend == Backend::Auto || backend == Backend::Egl) {
 #if VERSOR_HAVE_EGL
         std::string noDevice;
+        // The search for a device opens libEGL first: on a machine with no
+        // GPU it is most of this step.
+        const auto searchBegin = std::chrono::steady_clock::now();
         try {
             if (auto device = backends::openEglDevice(noDevice)) return device;
             note("EGL device: " + noDevice);
         } catch (const base::SystemFailure& e) {
             note(e.what());
         }
+        const auto searchEnd = std::chrono::steady_clock::now();
         try {
-            return backends::openEglSurfaceless();
+            auto context = backends::openEglSurfaceless();
+            context->noteStartup({"libEGL opened, EGL devices searched", searchBegin, searchEnd});
+            return context;
         } catch (const base::SystemFailure& e) {
             if (backend == Backend::Egl) throw base::SystemFailure(tried + "; " + e.what());
             note(e.what());

@@ -8,6 +8,7 @@
 #include <GL/osmesa.h>
 
 #include <array>
+#include <chrono>
 
 #include "gl_backends.hpp"
 #include "gl_library.hpp"
@@ -47,14 +48,24 @@ public:
         const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                                   OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                   OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-        context_ = osmesa().CreateContextAttribs(attributes, nullptr);
+        auto t0 = std::chrono::steady_clock::now();
+        const auto step = [&](const char* name) {
+            const auto now = std::chrono::steady_clock::now();
+            info_.startup.push_back({name, t0, now});
+            t0 = now;
+        };
+        const OsmesaApi& api = osmesa();
+        step("libOSMesa opened (with LLVM inside it)");
+        context_ = api.CreateContextAttribs(attributes, nullptr);
         if (!context_)
             throw base::SystemFailure("OSMesa could not create an OpenGL 4.5 core context (OSMesaCreateContextAttribs failed); "
                               "is Mesa's libOSMesa (Debian: libosmesa6) installed?");
+        step("OSMesa context created (llvmpipe and LLVM started)");
         try {
             makeCurrent();
             functions_ = loadGlFunctions(osmesa().GetProcAddress, "OSMesaGetProcAddress");
             describe(functions_, "osmesa");
+            step("OSMesa context made current, GL entry points loaded");
         } catch (...) {
             release();
             throw;

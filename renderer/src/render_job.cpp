@@ -71,14 +71,19 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     GlContext* context = request.context;
     if (context) context->makeCurrent();
     else context = (ownContext = createOffscreenContext(request.backend)).get();
+    RenderReport report;
+    const auto setUp = Clock::now();
     FrameRenderer renderer(scene, request.size, *context);
+    report.startup.push_back({"renderer set up", setUp, Clock::now()});
+    report.startup.insert(report.startup.end(), renderer.setupSteps().begin(), renderer.setupSteps().end());
     // Asked once the GL has started: the answer may wait for the image
     // library to load (image/image_library.hpp), which the GL's start-up overlaps.
+    const auto asked = Clock::now();
     if (const base::Status writable = image::canWrite(request.pattern.extension(), scene.output.transparent()); !writable)
         throw base::UnsupportedFormat(writable.error().message);
+    report.startup.push_back({"waiting for the image library (the pattern's format asked)", asked, Clock::now()});
     const int channels = renderer.alpha() ? 4 : 3;
 
-    RenderReport report;
     report.glBackend = context->info().backend;
     report.glRenderer = context->info().renderer;
     report.glVersion = context->info().version;
@@ -139,7 +144,9 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
         if (onProgress) onProgress(report.progress);
     };
     // One context's drawing loop; returns whether it drew every frame it took.
-    const auto drawFrames = [&](FrameRenderer& drawer, StageTimes& stages, std::int64_t& count) {
+    // `firstSteps`: where the first frame's draw and read-back go (the first context's), or null.
+    const auto drawFrames = [&](FrameRenderer& drawer, StageTimes& stages, std::int64_t& count, std::vector<TimedStep>* firstSteps) {
+        bool firstDrawn = false, firstRead = false;
         std::vector<scene::ObjectState> states;
         // Frames drawn whose pixels the GL is still copying out, oldest first.
         std::deque<detail::DrawnFrame> drawn;
@@ -155,6 +162,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                 drawer.read(drawn.front().image);
             } catch (const base::SystemFailure& e) {  // the GL failed (a lost GPU): say which frame it was finishing
                 throw base::SystemFailure("frame " + std::to_string(drawn.front().frame) + ": " + e.what());
+            }
+            if (firstSteps && !firstRead) {
+                firstSteps->push_back({"first frame read back", t0, Clock::now()});
+                firstRead = true;
             }
             lap(stages.read);
             pipeline.submit(std::move(drawn.front()));
@@ -210,6 +221,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             } catch (const base::SystemFailure& e) {
                 throw base::SystemFailure("frame " + std::to_string(f) + ": " + e.what());
             }
+            if (firstSteps && !firstDrawn) {
+                firstSteps->push_back({"first frame drawn (llvmpipe compiles the shaders it runs with LLVM)", t0, Clock::now()});
+                firstDrawn = true;
+            }
             lap(stages.draw);
             drawn.push_back({f, submitted++, time, false, std::move(buffer)});
             if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
@@ -253,7 +268,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                 }
                 helper.started = true;
                 try {
-                    helper.drewAll = drawFrames(*other, helper.stages, helper.frames);
+                    helper.drewAll = drawFrames(*other, helper.stages, helper.frames, nullptr);
                 } catch (...) {
                     helper.failure = std::current_exception();
                     abandon = true;
@@ -264,7 +279,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     bool drewAll = true;
     report.framesPerContext.push_back(0);
     try {
-        drewAll = drawFrames(renderer, report.stages, report.framesPerContext.front());
+        drewAll = drawFrames(renderer, report.stages, report.framesPerContext.front(), &report.startup);
     } catch (...) {
         abandon = true;
         joinHelpers();
@@ -288,6 +303,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     report.interrupted = stop && report.progress.written + report.progress.skipped < report.progress.total;
     report.progress.seconds = elapsed();
     report.firstFrameSeconds = files.firstFileSeconds();
+    if (const auto written = files.firstWrite()) {
+        report.startup.push_back(*written);
+        report.startup.push_back({"first frame on disk", written->end, written->end});
+    }
     report.stages.encode = pipeline.sinkSeconds();
     report.files = files.records();
     return report;

@@ -4,8 +4,12 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <regex>
 
 #include "run_command.hpp"
 #include "text_checks.hpp"
@@ -200,4 +204,71 @@ TEST_CASE("--timings prints the time of each stage and of the first frame") {
     CHECK_CONTAINS(r.out, "stage timings, milliseconds a frame");
     CHECK_CONTAINS(r.out, "encode and write ");
     CHECK_CONTAINS(r.out, "first frame on disk ");
+}
+
+namespace {
+// A start-up line of --timings: "  <name>  <length> ms  (<from> to <to>)", in ms.
+struct StartupLine {
+    double length = -1, from = -1, to = -1;
+};
+
+std::optional<StartupLine> startupLine(const std::string& out, const std::string& name) {
+    for (std::size_t at = 0; (at = out.find(name, at)) != std::string::npos; at += name.size()) {
+        const std::size_t lineStart = out.rfind('\n', at) + 1;
+        if (out.find_first_not_of(' ', lineStart) != at) continue;  // a name inside another line
+        const std::string line = out.substr(at, out.find('\n', at) - at);
+        static const std::regex numbers(R"(\s(-?[0-9.]+) ms  \(\s*(-?[0-9.]+) to\s+(-?[0-9.]+)\)$)");
+        std::smatch m;
+        if (!std::regex_search(line, m, numbers)) continue;
+        return StartupLine{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
+    }
+    return std::nullopt;
+}
+}  // namespace
+
+TEST_CASE("--timings prints every step of the start-up with its length, none beyond the whole run") {
+    const auto dir = scratchDirectory("render-startup-timings");
+    const auto begin = std::chrono::steady_clock::now();
+    const auto r = runVersor("render --demo --frames 0-2 --size 64x48 -q --timings -o " + dir.string());
+    // The whole process as the test saw it: an upper bound for every step, which the command times itself.
+    const double wallMs = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    REQUIRE(r.status == 0);
+    CHECK_CONTAINS(r.out, "start-up, milliseconds from the command's start");
+    const std::vector<std::string> path = {
+        "scene loaded", "GL context (", "renderer set up", "shaders compiled and linked",
+        "waiting for the image library", "first frame drawn (llvmpipe compiles", "first frame read back",
+        "first frame encoded and written", "image library loaded"};
+    double firstFrameEnd = 0;
+    for (const std::string& name : path) {
+        CAPTURE(name);
+        const auto line = startupLine(r.out, name);
+        REQUIRE(line);
+        CHECK(line->length >= 0);
+        CHECK(line->from >= 0);
+        CHECK(line->to >= line->from);
+        CHECK(line->length == doctest::Approx(line->to - line->from).epsilon(0.01).scale(0.002));
+        CHECK(line->to <= wallMs);
+        if (name == "first frame encoded and written") firstFrameEnd = line->to;
+    }
+    // Steps in order on the drawing thread: each ends before the next begins.
+    for (std::size_t i = 0; i + 1 < 8; ++i) {
+        if (i == 2) continue;  // the shaders are inside the renderer's set-up
+        const auto a = startupLine(r.out, path[i]), b = startupLine(r.out, path[i + 1]);
+        CAPTURE(path[i]);
+        REQUIRE(a);
+        REQUIRE(b);
+        CHECK(a->to <= b->from + 0.001);
+    }
+    const auto inside = startupLine(r.out, "shaders compiled and linked"), outer = startupLine(r.out, "renderer set up");
+    REQUIRE(inside);
+    REQUIRE(outer);
+    CHECK(inside->from >= outer->from - 0.001);
+    CHECK(inside->to <= outer->to + 0.001);
+    // The total: after every step of the first frame, within the whole run.
+    const auto total = r.out.find("first frame on disk ", r.out.find("start-up, milliseconds"));
+    REQUIRE(total != std::string::npos);
+    double onDisk = -1;
+    REQUIRE(std::sscanf(r.out.c_str() + total, "first frame on disk %lf ms after the command started", &onDisk) == 1);
+    CHECK(onDisk >= firstFrameEnd - 0.001);
+    CHECK(onDisk <= wallMs);
 }

@@ -41,6 +41,8 @@ public:
 
     /// Whether frames carry alpha (the background is transparent).
     bool alpha() const;
+    /// How long each step of making it took (the shaders, the uploads), in order.
+    const std::vector<TimedStep>& setupSteps() const;
 
 private:
     struct Impl;

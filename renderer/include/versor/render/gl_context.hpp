@@ -9,10 +9,13 @@
 // - EGL on a device (EGL_EXT_platform_device): a GPU with no display.
 // - EGL surfaceless (EGL_MESA_platform_surfaceless): Mesa's llvmpipe here.
 // - OSMesa: llvmpipe in process; Mesa 25.1 and later no longer ship it.
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "versor/base/name_table.hpp"
 #include "versor/sequence/render_stamp.hpp"
@@ -51,6 +54,13 @@ inline constexpr const char* kSoftwareDeviceVariable = "VERSOR_EGL_SOFTWARE_DEVI
 /// Which backends this build of versor has, e.g. "egl, osmesa".
 std::string builtBackends();
 
+/// One step of a render's start-up, on the steady clock: what `--timings`
+/// lays out from the command's start to the first frame on disk.
+struct TimedStep {
+    std::string name;
+    std::chrono::steady_clock::time_point begin, end;
+};
+
 struct GlContextInfo {
     std::string backend;   ///< "egl-device", "egl-surfaceless" or "osmesa"
     std::string device;    ///< the EGL device's DRM file, e.g. "/dev/dri/renderD128"; empty otherwise
@@ -58,6 +68,9 @@ struct GlContextInfo {
     std::string version;   ///< GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
     int maxSamples = 1;    ///< GL_MAX_SAMPLES
     int maxRenderbufferSize = 0;
+    /// How the context started, step by step (the library opened, the
+    /// display with Mesa's driver and LLVM, the context made current).
+    std::vector<TimedStep> startup;
     /// What a render stamp records of this GL.
     sequence::GlIdentity identity() const { return {backend, renderer, version}; }
     /// "egl-surfaceless (llvmpipe (LLVM 15.0.6, 256 bits))": what ran, for people.
@@ -74,6 +87,9 @@ public:
     const GlFunctions& gl() const { return *gl_; }
     /// Makes this the calling thread's current context (creation already does).
     virtual void makeCurrent() = 0;
+    /// Adds a step of starting this context that happened outside it
+    /// (createOffscreenContext's search for a backend).
+    void noteStartup(TimedStep step) { info_.startup.push_back(std::move(step)); }
 
 protected:
     GlContext() = default;

@@ -90,6 +90,12 @@ struct RenderReport {
     /// Frames each GL context drew, the request's context first; one entry
     /// per context that started (RenderRequest::contexts).
     std::vector<std::int64_t> framesPerContext;
+    /// The render's start-up on the steady clock, up to the first frame on
+    /// disk: the renderer's set-up (the shaders), the wait for the image
+    /// library, the first frame drawn (where llvmpipe compiles the shaders
+    /// it runs with LLVM), read back, encoded and written. The context's own
+    /// steps are in its GlContextInfo::startup.
+    std::vector<TimedStep> startup;
     bool interrupted = false;
 };
 
