@@ -227,7 +227,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             }
             lap(stages.draw);
             drawn.push_back({f, submitted++, time, false, std::move(buffer)});
-            if (int(drawn.size()) == FrameRenderer::kFramesInFlight) handOver();
+            // The first frame goes at once, not after the next is drawn: it
+            // reaches the disk a frame's drawing sooner, and the later ones
+            // keep the overlap.
+            if (int(drawn.size()) == FrameRenderer::kFramesInFlight || count == 0) handOver();
         }
         while (!drawn.empty()) handOver();
         return true;
