@@ -5,6 +5,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -246,7 +247,8 @@ TEST_CASE("--timings prints every step of the start-up with its length, none bey
         CHECK(line->length >= 0);
         CHECK(line->from >= 0);
         CHECK(line->to >= line->from);
-        CHECK(line->length == doctest::Approx(line->to - line->from).epsilon(0.01).scale(0.002));
+        // Each of the three is printed to a microsecond: they agree to two.
+        CHECK(std::abs(line->length - (line->to - line->from)) <= 0.0021);
         CHECK(line->to <= wallMs);
         if (name == "first frame encoded and written") firstFrameEnd = line->to;
     }
@@ -257,18 +259,18 @@ TEST_CASE("--timings prints every step of the start-up with its length, none bey
         CAPTURE(path[i]);
         REQUIRE(a);
         REQUIRE(b);
-        CHECK(a->to <= b->from + 0.001);
+        CHECK(a->to <= b->from + 0.0011);
     }
     const auto inside = startupLine(r.out, "shaders compiled and linked"), outer = startupLine(r.out, "renderer set up");
     REQUIRE(inside);
     REQUIRE(outer);
-    CHECK(inside->from >= outer->from - 0.001);
-    CHECK(inside->to <= outer->to + 0.001);
+    CHECK(inside->from >= outer->from - 0.0011);
+    CHECK(inside->to <= outer->to + 0.0011);
     // The total: after every step of the first frame, within the whole run.
     const auto total = r.out.find("first frame on disk ", r.out.find("start-up, milliseconds"));
     REQUIRE(total != std::string::npos);
     double onDisk = -1;
     REQUIRE(std::sscanf(r.out.c_str() + total, "first frame on disk %lf ms after the command started", &onDisk) == 1);
-    CHECK(onDisk >= firstFrameEnd - 0.001);
+    CHECK(onDisk >= firstFrameEnd - 0.0011);
     CHECK(onDisk <= wallMs);
 }
