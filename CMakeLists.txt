@@ -31,6 +31,9 @@ find_package(glm REQUIRED)
 # OpenCV include paths and tool binaries that its -dev package does not bring.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
+# PNG, read and written by versor::image itself (image/png_codec.hpp).
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET GLOBAL spng)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 
 # The libraries, each above the ones it needs (docs/architecture.md has the
 # table, and tests/layering checks every #include against it).

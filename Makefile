@@ -80,6 +80,7 @@ update-goldens: build
 bench: build
 	@$(BUILD)/bin/startup_bench --versor $(BUILD)/bin/versor --scenes scenes --workloads bench/workloads
 	@$(BUILD)/bin/render_bench --versor $(BUILD)/bin/versor --workloads bench/workloads
+	@$(BUILD)/bin/png_bench --versor $(BUILD)/bin/versor --workload bench/workloads/w1-icosphere-20k.toml --goldens tests/golden
 	@$(BUILD)/bin/quat_bench
 	@$(BUILD)/bin/key_file_bench
 	@$(BUILD)/bin/gltf_bench

@@ -21,3 +21,8 @@ add_executable(startup_bench startup_bench.cpp)
 target_link_libraries(startup_bench PRIVATE CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS} versor::compile_options)
 file(RELATIVE_PATH plugin_from_bindir /${CMAKE_INSTALL_BINDIR} /${VERSOR_IMAGE_PLUGIN_DIR}/versor-imaging.so)
 target_compile_definitions(startup_bench PRIVATE VERSOR_IMAGE_PLUGIN_FROM_BINDIR="${plugin_from_bindir}")
+
+# PNG encoders and decoders side by side (docs/performance.md, "PNG encoding").
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+add_executable(png_bench png_bench.cpp)
+target_link_libraries(png_bench PRIVATE versor::image versor::oiio CLI11::CLI11 PkgConfig::SPNG PkgConfig::LIBPNG versor::compile_options)

@@ -18,6 +18,7 @@
 #include "tolerance_options.hpp"
 #include "usable_cores.hpp"
 #include "versor/image/image_library.hpp"
+#include "versor/image/png_codec.hpp"
 #include "shell_word.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/golden_manifest.hpp"
@@ -388,10 +389,12 @@ Command addCheckCommand(CLI::App& app) {
                     context = render::createOffscreenContext(*backend);
                 }
                 request.render.context = context.get();
-                // OpenImageIO loads on its own thread while the shaders compile
-                // and the first frames are drawn; after the GL's libraries,
-                // which glibc's loader would otherwise open only after it.
-                image::startLoadingImageLibrary();
+                // OpenImageIO (for frames that are not PNG, and the report's
+                // labelled sheets) loads on its own thread while the shaders
+                // compile and the first frames are drawn; after the GL's
+                // libraries, which glibc's loader would otherwise open only after it.
+                if (!image::isPngExtension(pattern->extension().substr(1)) || !request.reportDirectory.empty())
+                    image::startLoadingImageLibrary();
                 result.outcome = regression::runCheck(*scene, request);
             } catch (const base::UnsupportedFormat& e) {
                 notChecked(std::string("--pattern: ") + e.what(), kBadInput);

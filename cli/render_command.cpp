@@ -19,6 +19,7 @@
 #include "scene_input.hpp"
 #include "usable_cores.hpp"
 #include "versor/image/image_library.hpp"
+#include "versor/image/png_codec.hpp"
 #include "versor/pictures/preview.hpp"
 #include "versor/sequence/manifest.hpp"
 #include "versor/base/errors.hpp"
@@ -241,14 +242,15 @@ int run(const Options& o) {
     ProgressPrinter progress(o.quiet);
     std::unique_ptr<render::GlContext> context;
     try {
-        // The GL's libraries first, then OpenImageIO's on a thread of its
-        // own while the shaders compile and the first frames are drawn:
-        // glibc's dynamic loader opens one library at a time, so loading
-        // both at once would only hold the GL back (docs/performance.md).
+        // The GL's libraries first, then OpenImageIO's (when frames are not
+        // PNG, which versor writes itself, or a preview is asked for) on a
+        // thread of its own while the shaders compile and the first frames
+        // are drawn: glibc's dynamic loader opens one library at a time, so
+        // loading both at once would only hold the GL back (docs/performance.md).
         limitLlvmpipeThreads();
         context = render::createOffscreenContext(request.backend);
         request.context = context.get();
-        image::startLoadingImageLibrary();
+        if (!image::isPngExtension(request.pattern.extension().substr(1)) || previewFormat) image::startLoadingImageLibrary();
         const auto manifestPath = std::filesystem::path(request.outputDirectory) / sequence::manifestFileName(shard);
         if (o.resume) {
             std::string unread;  // an earlier manifest that cannot be read vouches for nothing

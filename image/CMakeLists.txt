@@ -1,6 +1,8 @@
 # versor::image — images in versor's words: the pixel type, reading and
 # writing image files, the vector drawing a plot is made of, and the table of
 # image functions (image_library.hpp) that an image library provides.
+# PNG is read (libspng) and written (libdeflate) here, without that table
+# (png_codec.hpp); every other format goes through it.
 #
 # A program that uses images links one library that fills the table:
 # - versor::oiio (plugins/oiio/), the OpenImageIO functions linked in: the
@@ -14,7 +16,10 @@ versor_add_library(image
   SOURCES
     src/image_file.cpp
     src/image_writing.cpp
-  PUBLIC versor::base)
+    src/png_codec.cpp
+    src/png_structure.cpp
+  PUBLIC versor::base
+  PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE)
 
 # What the plugin's messages name, from the OpenImageIO found here (2.4.7 ->
 # Debian's libopenimageio2.4), and where the command finds the plugin.

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "versor/image/image_library.hpp"
+#include "versor/image/png_codec.hpp"
 #include "versor/base/file_access.hpp"
 
 namespace versor::image {
@@ -57,6 +58,10 @@ base::Result<ImageFile> readImageFile(const std::string& path, FinalSymlink syml
 }
 
 base::Result<ImageFile> decodeImageFile(std::string_view bytes, const std::string& path, ImageContent content) {
+    // PNG here, everything else through the image library (which loads it).
+    const base::Result<std::string> extension = readerExtension(path);
+    if (!extension) return extension.error();
+    if (isPngExtension(*extension)) return decodePng(bytes, path, content);
     return image::imageLibrary().decode(bytes, path, content);
 }
 

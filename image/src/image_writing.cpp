@@ -6,14 +6,27 @@
 #include "versor/base/safe_files.hpp"
 #include "versor/image/image_file.hpp"
 #include "versor/image/image_library.hpp"
+#include "versor/image/png_codec.hpp"
 
 namespace versor::image {
 
-base::Status canWrite(const std::string& extension, bool alpha) { return image::imageLibrary().canWrite(extension, alpha); }
+namespace {
+// Whether `path` names a PNG file, which versor encodes itself.
+bool namesPng(const std::string& path) {
+    const base::Result<std::string> extension = readerExtension(path);
+    return extension && isPngExtension(*extension);
+}
+}  // namespace
+
+base::Status canWrite(const std::string& extension, bool alpha) {
+    if (namesPng("probe" + extension)) return {};  // RGB and RGBA, written here
+    return image::imageLibrary().canWrite(extension, alpha);
+}
 
 base::Status writeImageFile(const std::string& path, const Image& image, const FrameMetadata& metadata,
                             const EncodeOptions& options, WrittenFile* written) {
-    const base::Result<std::vector<unsigned char>> bytes = image::imageLibrary().encode(path, image, metadata, options);
+    const base::Result<std::vector<unsigned char>> bytes =
+        namesPng(path) ? encodePng(path, image, metadata, options) : image::imageLibrary().encode(path, image, metadata, options);
     if (!bytes) return bytes.error();
     const std::string_view file(reinterpret_cast<const char*>(bytes->data()), bytes->size());
     if (written) *written = {file.size(), base::hashBytes(file)};

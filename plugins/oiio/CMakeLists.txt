@@ -15,7 +15,6 @@ set(oiio_functions
   src/image_decoding.cpp
   src/image_encoding.cpp
   src/linked_functions.cpp
-  src/png_structure.cpp
   src/raster_drawing.cpp
   src/stderr_capture.cpp
   src/text_drawing.cpp)

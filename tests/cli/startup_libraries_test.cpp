@@ -67,13 +67,18 @@ TEST_CASE("--version, --help, validate, sample and export load neither OpenImage
     }
 }
 
-TEST_CASE("render loads the image plugin, OpenImageIO and the GL library it draws with") {
+TEST_CASE("render writes PNG without loading the image plugin, and loads it for other formats") {
+    // PNG is read and written by versor::image itself (image/png_codec.hpp).
     const fs::path dir = scratchDirectory("startup-libraries-render");
-    const auto names = loadedLibraries("render --demo --frame 0 --size 32x24 -q -o " + (dir / "frames").string(), dir);
-    CHECK(names.count("versor-imaging.so") == 1);
-    CHECK(loadsAny(names, {"libOpenImageIO.so"}));
-    CHECK(loadsAny(names, {"libEGL.so", "libOSMesa.so"}));
+    const auto png = loadedLibraries("render --demo --frame 0 --size 32x24 -q -o " + (dir / "frames").string(), dir);
+    CHECK_FALSE(loadsAny(png, {"versor-imaging", "libOpenImageIO"}));
+    CHECK(loadsAny(png, {"libEGL.so", "libOSMesa.so"}));
     CHECK(fs::is_regular_file(dir / "frames" / "frame_0000.png"));
+    const auto tiff = loadedLibraries("render --demo --frame 0 --size 32x24 -q --pattern frame_####.tif -o " +
+                                          (dir / "tiff").string(), dir);
+    CHECK(tiff.count("versor-imaging.so") == 1);
+    CHECK(loadsAny(tiff, {"libOpenImageIO.so"}));
+    CHECK(fs::is_regular_file(dir / "tiff" / "frame_0000.tif"));
 }
 
 namespace {
@@ -98,25 +103,26 @@ versor::test::CommandResult runCopy(const fs::path& binary, const std::string& a
 }
 }  // namespace
 
-TEST_CASE("without its image plugin versor still validates, and render fails with exit 3 naming the missing file") {
+TEST_CASE("without its image plugin versor still renders PNG, and a TIFF render fails with exit 3 naming the missing file") {
     const fs::path root = scratchDirectory("startup-no-plugin");
     const fs::path binary = copiedCommand(root, nullptr);
     CHECK(runCopy(binary, std::string("validate ") + VERSOR_SCENES_DIR + "/demo.toml").status == 0);
-    const auto r = runCopy(binary, "render --demo --frame 0 --size 32x24 -q -o " + (root / "frames").string());
+    CHECK(runCopy(binary, "render --demo --frame 0 --size 32x24 -q -o " + (root / "png").string()).status == 0);
+    CHECK(fs::is_regular_file(root / "png" / "frame_0000.png"));
+    const auto r = runCopy(binary, "render --demo --frame 0 --size 32x24 -q --pattern frame_####.tif -o " + (root / "frames").string());
     CHECK(r.status == 3);
     const std::string expected = (binary.parent_path() / fs::relative(VERSOR_IMAGE_PLUGIN, fs::path(VERSOR_BINARY).parent_path()))
                                      .lexically_normal().string();
     CHECK_CONTAINS(r.err, "the image library plugin " + expected + " is missing");
     CHECK_CONTAINS(r.err, "Debian package versor");
-    CHECK_FALSE(fs::exists(root / "frames" / "frame_0000.png"));
+    CHECK_FALSE(fs::exists(root / "frames" / "frame_0000.tif"));
 }
 
 TEST_CASE("a damaged image plugin is exit 3 with the loader's reason and the file") {
     const fs::path root = scratchDirectory("startup-broken-plugin");
     const std::string garbage = "this is not a shared object";
     const fs::path binary = copiedCommand(root, &garbage);
-    const auto r = runCopy(binary, std::string("diff ") + VERSOR_GOLDEN_DIR + "/demo/frame_0000.png " + VERSOR_GOLDEN_DIR +
-                                       "/demo/frame_0000.png");
+    const auto r = runCopy(binary, "render --demo --frame 0 --size 32x24 -q --pattern frame_####.tif -o " + (root / "frames").string());
     CHECK(r.status == 3);
     CHECK_CONTAINS(r.err, "cannot load the image library plugin " + root.string());
     CHECK_CONTAINS(r.err, "versor-imaging.so");

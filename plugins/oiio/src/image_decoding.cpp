@@ -11,10 +11,10 @@
 
 #include "image_functions.hpp"
 #include "library_text.hpp"
-#include "png_structure.hpp"
 #include "stderr_capture.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/limits.hpp"
+#include "versor/image/png_codec.hpp"
 
 namespace versor::oiio::detail {
 
@@ -65,7 +65,7 @@ base::Result<image::ImageFile> decode(std::string_view bytes, const std::string&
     const std::string& extension = *named;
 
     if (extension == "png")
-        if (const auto problem = detail::pngStructureProblem(bytes))
+        if (const auto problem = image::pngStructureProblem(bytes))
             return base::Error::badInput("cannot read " + shown + ": " + *problem);
     detail::StderrCapture printed;
     OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());  // outlives `in`, which reads from it

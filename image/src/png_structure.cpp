@@ -1,8 +1,17 @@
-#include "png_structure.hpp"
+// The chunk layout of a PNG file, checked before any decoder sees it.
+//
+// Decoders allocate each chunk's declared length before reading it (libpng
+// made 41 bytes whose tEXt chunk claims 1.7 GiB allocate and clear 1.7 GiB).
+// Walking the chunks first (8-byte signature, then length, type, data and
+// CRC each) and refusing any that runs past the end of the file bounds what
+// a decoder may allocate for chunks by the file's own size.
+#include "versor/image/png_codec.hpp"
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
-namespace versor::oiio::detail {
+namespace versor::image {
 
 std::optional<std::string> pngStructureProblem(std::string_view bytes) {
     constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
@@ -21,4 +30,4 @@ std::optional<std::string> pngStructureProblem(std::string_view bytes) {
     return std::nullopt;  // no IEND: the decoder says what is missing
 }
 
-}  // namespace versor::oiio::detail
+}  // namespace versor::image
