@@ -1,7 +1,7 @@
 // PNG encoders and decoders side by side, on the frames versor writes: a
 // W1 render at 1280x720 (drawn first by the versor binary) for encoding,
 // the goldens for decoding. One thread, each measurement the median of
-// `--runs` passes over every frame. Prints two tables; never fails on time.
+// `--runs` passes over every frame, in the thread's CPU time. Prints two tables; never fails on time.
 //
 // Encoders: OpenImageIO (what versor used before), libpng and libspng
 // called directly (both compress with zlib), and versor's own writer
@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -128,6 +129,14 @@ Bytes spngEncode(const Image& image, int level, int filter) {
     return out;
 }
 
+// The encoding thread's own CPU time: on a shared machine wall time counts
+// the other processes too, and the encoders run on one thread each anyway.
+double threadMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
 double medianMs(std::vector<double> runs) {
     std::sort(runs.begin(), runs.end());
     return runs[runs.size() / 2];
@@ -186,11 +195,15 @@ int main(int argc, char** argv) {
         encoders.push_back({"versor (libdeflate)", 6, name, [filter = filter, &none](const Image& f) {
                                 return *versor::image::encodePng("f.png", f, none, {6, filter});
                             }});
+    for (const int level : {4, 5})
+        encoders.push_back({"versor (libdeflate)", level, "none", [level, &none](const Image& f) {
+                                return *versor::image::encodePng("f.png", f, none, {level, PngFilter::None});
+                            }});
     encoders.push_back({"versor (libdeflate)", 9, "none", [&none](const Image& f) {
                             return *versor::image::encodePng("f.png", f, none, {9, PngFilter::None});
                         }});
 
-    std::printf("PNG encoding, %zu W1 frames of %dx%d, one thread, median of %d runs\n\n", frames.size(), frames[0].width,
+    std::printf("PNG encoding, %zu W1 frames of %dx%d, one thread, CPU ms, median of %d runs\n\n", frames.size(), frames[0].width,
                 frames[0].height, runs);
     std::printf("| encoder | level | filter | ms/frame | KiB/frame |\n|---|---|---|---|---|\n");
     for (const Encoder& e : encoders) {
@@ -198,9 +211,9 @@ int main(int argc, char** argv) {
         double bytes = 0;
         for (int run = 0; run < runs; ++run) {
             bytes = 0;
-            const auto start = Clock::now();
+            const double start = threadMs();
             for (const Image& f : frames) bytes += double(e.encode(f).size());
-            times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count() / double(frames.size()));
+            times.push_back((threadMs() - start) / double(frames.size()));
         }
         std::printf("| %s | %d | %s | %.2f | %.1f |\n", e.name.c_str(), e.level, e.filter.c_str(), medianMs(times),
                     bytes / double(frames.size()) / 1024);
@@ -214,19 +227,19 @@ int main(int argc, char** argv) {
         const Bytes b = *versor::image::encodePng("f.png", f, none, {});
         frameFiles.emplace_back("f.png", std::string(b.begin(), b.end()));
     }
-    std::printf("\nPNG decoding to float pixels, one thread, median of %d runs\n\n", runs);
+    std::printf("\nPNG decoding to float pixels, one thread, CPU ms, median of %d runs\n\n", runs);
     std::printf("| files | decoder | ms/file |\n|---|---|---|\n");
     for (const auto& [label, files] : {std::pair{"goldens", &goldenFiles}, {"W1 frames", &frameFiles}})
         for (const bool ours : {false, true}) {
             std::vector<double> times;
             for (int run = 0; run < runs; ++run) {
-                const auto start = Clock::now();
+                const double start = threadMs();
                 for (const auto& [name, bytes] : *files) {
                     const auto f = ours ? versor::image::decodePng(bytes, name, versor::image::ImageContent::Pixels)
                                         : versor::image::imageLibrary().decode(bytes, name, versor::image::ImageContent::Pixels);
                     if (!f) return 1;
                 }
-                times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count() / double(files->size()));
+                times.push_back((threadMs() - start) / double(files->size()));
             }
             std::printf("| %s (%zu) | %s | %.2f |\n", label, files->size(), ours ? "versor (libspng)" : "OpenImageIO (libpng)",
                         medianMs(times));

@@ -329,7 +329,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--samples", o->samples, "Anti-aliasing samples per pixel, overriding the scene")->check(CLI::Range(1, 16));
     cmd->add_option("--pattern", o->pattern, "File names; # runs become the zero-padded frame number")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "Encoder threads (default: the cores this process may use, affinity and CPU quota counted)")->check(CLI::Range(1, 256));
-    cmd->add_option("--png-compression", o->pngCompression, "PNG zlib level, 0 (fastest) to 9 (smallest)")
+    cmd->add_option("--png-compression", o->pngCompression, "PNG deflate level, 0 (fastest, uncompressed) to 9 (smallest)")
         ->check(CLI::Range(0, 9))->capture_default_str();
     cmd->add_option("--png-filter", o->pngFilter, "PNG row filter: none, sub, up, average, paeth or adaptive")
         ->check(CLI::IsMember({"none", "sub", "up", "average", "paeth", "adaptive"}))->capture_default_str();

@@ -164,26 +164,40 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
     const std::size_t channels = std::size_t(image.fileChannels());
     const std::size_t rowBytes = std::size_t(image.width) * channels;
 
-    // The rows top-down, alpha dropped from opaque frames, each behind its filter-type byte.
-    std::vector<unsigned char> filtered((rowBytes + 1) * std::size_t(image.height));
+    // The rows top-down, alpha dropped from opaque frames, each behind its
+    // filter-type byte. The buffers stay with the encoder thread for its
+    // next frame: clearing and freeing 2 x 2.7 MiB a 720p frame cost as
+    // much as a tenth of the compression.
+    thread_local std::vector<unsigned char> filtered, compressed;
+    if (filtered.size() < (rowBytes + 1) * std::size_t(image.height)) filtered.resize((rowBytes + 1) * std::size_t(image.height));
     std::vector<unsigned char> prev(rowBytes, 0), cur(rowBytes), scratch;
     const int fixed = filterType(options.pngFilter);
     for (int y = 0; y < image.height; ++y) {
         const std::uint8_t* src = image.pixelFromTop(0, y);
+        unsigned char* out = filtered.data() + std::size_t(y) * (rowBytes + 1);
+        if (fixed == 0) {  // no filter: the row goes straight to its place
+            out[0] = 0;
+            if (channels == 4) std::memcpy(out + 1, src, rowBytes);
+            else
+                for (std::size_t x = 0; x < std::size_t(image.width); ++x) std::memcpy(out + 1 + x * 3, src + x * 4, 3);
+            continue;
+        }
         if (channels == 4) std::memcpy(cur.data(), src, rowBytes);
         else
             for (std::size_t x = 0; x < std::size_t(image.width); ++x) std::memcpy(&cur[x * 3], src + x * 4, 3);
         const int type = fixed >= 0 ? fixed : adaptiveFilter(cur.data(), prev.data(), rowBytes, channels, scratch);
-        unsigned char* out = filtered.data() + std::size_t(y) * (rowBytes + 1);
         out[0] = static_cast<unsigned char>(type);
         filterRow(type, cur.data(), prev.data(), rowBytes, channels, out + 1);
         std::swap(prev, cur);
     }
-    std::vector<unsigned char> compressed(libdeflate_zlib_compress_bound(compressor, filtered.size()));
-    compressed.resize(libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), compressed.data(), compressed.size()));
+    const std::size_t filteredBytes = (rowBytes + 1) * std::size_t(image.height);
+    const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filteredBytes);
+    if (compressed.size() < bound) compressed.resize(bound);
+    const std::size_t compressedBytes =
+        libdeflate_zlib_compress(compressor, filtered.data(), filteredBytes, compressed.data(), compressed.size());
 
     std::vector<unsigned char> png;
-    png.reserve(compressed.size() + 1024);
+    png.reserve(compressedBytes + 1024);
     static constexpr unsigned char kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     png.insert(png.end(), std::begin(kSignature), std::end(kSignature));
     std::vector<unsigned char> header;
@@ -203,8 +217,12 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
         chunk.insert(chunk.end(), value.begin(), value.begin() + std::ptrdiff_t(std::min(value.find('\0'), value.size())));
         putChunk(png, "tEXt", chunk.data(), chunk.size());
     }
-    putChunk(png, "IDAT", compressed.data(), compressed.size());
+    putChunk(png, "IDAT", compressed.data(), compressedBytes);
     putChunk(png, "IEND", nullptr, 0);
+    // A thread that wrote one huge picture (a sheet, an 8K frame) keeps no 100 MiB buffer.
+    constexpr std::size_t kKeptBytes = std::size_t(64) << 20;
+    if (filtered.size() > kKeptBytes) std::vector<unsigned char>().swap(filtered);
+    if (compressed.size() > kKeptBytes) std::vector<unsigned char>().swap(compressed);
     return png;
 }
 

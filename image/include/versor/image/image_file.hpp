@@ -3,12 +3,13 @@
 //
 // A file is read whole into memory first, within bounds and refusing
 // folders, devices and FIFOs (base::readWholeFile), and, unless asked
-// otherwise, refusing a symlink; OpenImageIO then decodes it from memory
-// with the reader the file's extension names, so a misnamed file is not
-// handed to every decoder in turn. Whatever the decoders print meanwhile
-// (libpng prints "libpng error: ..." on every damaged PNG) is captured: a
-// damaged file costs one message in versor's words and nothing on the
-// terminal. Pixels are as stored: alpha is never multiplied in or out.
+// otherwise, refusing a symlink; then it is decoded from memory by the
+// reader the file's extension names, so a misnamed file is not handed to
+// every decoder in turn: PNG by versor's own reader (png_codec.hpp, which
+// loads no image library), every other format by OpenImageIO. Whatever the
+// decoders print meanwhile is captured: a damaged file costs one message in
+// versor's words and nothing on the terminal. Pixels are as stored: alpha is
+// never multiplied in or out.
 #include <algorithm>
 #include <cctype>
 #include <cstddef>

@@ -1,5 +1,6 @@
 #pragma once
-// Writing image files. The image library encodes a frame into memory;
+// Writing image files. PNG is encoded into memory by versor itself
+// (png_codec.hpp), every other format by the image library;
 // versor writes the bytes itself through replaceFile (base/safe_files.hpp),
 // so every failure of the disk is its own to report, a reader never sees a
 // partial frame and an interrupted render leaves only whole files behind.
@@ -18,18 +19,25 @@ struct FrameMetadata {
     std::vector<std::pair<std::string, std::string>> text;  ///< written as text attributes, in order
 };
 
-/// libpng's row filters. Rendered frames are mostly flat colour and smooth
+/// PNG's row filters (ISO/IEC 15948 clause 9), and libpng's adaptive choice
+/// among them. Rendered frames are mostly flat colour and smooth
 /// gradients, where no filter at all compresses as well as libpng's
 /// adaptive choice (often better) at a third of the time; see
 /// docs/performance.md for the measurement.
 enum class PngFilter { None, Sub, Up, Average, Paeth, Adaptive };
 
 struct EncodeOptions {
-    int pngCompression = 6;               ///< zlib level 0-9 for PNG
+    /// Deflate level 0-9 for PNG (libdeflate's for versor's own writer,
+    /// zlib's for OpenImageIO's). 5, because at it libdeflate makes W1's
+    /// 1280x720 frames no larger than zlib's level 6 did (57.7 against 57.9
+    /// KiB) in less than half the time (6.1 against 12.9 ms); see
+    /// docs/performance.md, "PNG encoding".
+    int pngCompression = 5;
     PngFilter pngFilter = PngFilter::None;
 };
 
-/// The "png:filter" value OpenImageIO passes to libpng's png_set_filter.
+/// The "png:filter" value OpenImageIO passes to libpng's png_set_filter
+/// (PNG written through the image library, as the benchmarks compare).
 inline int pngFilterFlags(PngFilter filter) {
     switch (filter) {  // PNG_FILTER_NONE ... PNG_ALL_FILTERS in png.h
         case PngFilter::None: return 0x08;
