@@ -168,7 +168,12 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
     // filter-type byte. The buffers stay with the encoder thread for its
     // next frame: clearing and freeing 2 x 2.7 MiB a 720p frame cost as
     // much as a tenth of the compression.
-    thread_local std::vector<unsigned char> filtered, compressed;
+    thread_local std::vector<unsigned char> filtered;
+    // The compressed data's room is the bound for incompressible input, but
+    // only the pages deflate writes (a frame's 60 KiB of 2.7 MiB) are ever
+    // touched: default-initialised, never cleared, so the rest stays unmapped.
+    thread_local std::unique_ptr<unsigned char[]> compressed;
+    thread_local std::size_t compressedRoom = 0;
     if (filtered.size() < (rowBytes + 1) * std::size_t(image.height)) filtered.resize((rowBytes + 1) * std::size_t(image.height));
     std::vector<unsigned char> prev(rowBytes, 0), cur(rowBytes), scratch;
     const int fixed = filterType(options.pngFilter);
@@ -192,9 +197,12 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
     }
     const std::size_t filteredBytes = (rowBytes + 1) * std::size_t(image.height);
     const std::size_t bound = libdeflate_zlib_compress_bound(compressor, filteredBytes);
-    if (compressed.size() < bound) compressed.resize(bound);
+    if (compressedRoom < bound) {
+        compressed.reset(new unsigned char[bound]);
+        compressedRoom = bound;
+    }
     const std::size_t compressedBytes =
-        libdeflate_zlib_compress(compressor, filtered.data(), filteredBytes, compressed.data(), compressed.size());
+        libdeflate_zlib_compress(compressor, filtered.data(), filteredBytes, compressed.get(), compressedRoom);
 
     std::vector<unsigned char> png;
     png.reserve(compressedBytes + 1024);
@@ -217,12 +225,12 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
         chunk.insert(chunk.end(), value.begin(), value.begin() + std::ptrdiff_t(std::min(value.find('\0'), value.size())));
         putChunk(png, "tEXt", chunk.data(), chunk.size());
     }
-    putChunk(png, "IDAT", compressed.data(), compressedBytes);
+    putChunk(png, "IDAT", compressed.get(), compressedBytes);
     putChunk(png, "IEND", nullptr, 0);
     // A thread that wrote one huge picture (a sheet, an 8K frame) keeps no 100 MiB buffer.
     constexpr std::size_t kKeptBytes = std::size_t(64) << 20;
     if (filtered.size() > kKeptBytes) std::vector<unsigned char>().swap(filtered);
-    if (compressed.size() > kKeptBytes) std::vector<unsigned char>().swap(compressed);
+    if (compressedRoom > kKeptBytes) compressed.reset(), compressedRoom = 0;
     return png;
 }
 
