@@ -1,5 +1,6 @@
-// Decoding glTF base colour images, from memory, through the image library
-// (image::decodeImageFile: in the versor command, the OpenImageIO plugin).
+// Decoding glTF base colour images, from memory, through image::decodeImageFile:
+// PNG by versor's own reader, JPEG and the rest by the image library (in the
+// versor command, the OpenImageIO plugin, loaded then).
 //
 // The bytes are hostile: the format is chosen by their signature (never by
 // a mime type or a file name the asset writes), the decoder checks a PNG's

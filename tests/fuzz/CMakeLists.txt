@@ -35,7 +35,7 @@ endfunction()
 
 versor_add_fuzzer(scene_loader scene_loader.cpp versor::io versor::render)
 versor_add_fuzzer(golden_image golden_image.cpp versor::regression versor::image versor::oiio)
-versor_add_fuzzer(png_reader png_reader.cpp versor::image)
+versor_add_fuzzer(png_reader png_reader.cpp versor::image versor::oiio)
 versor_add_fuzzer(key_file key_file.cpp versor::io)
 versor_add_fuzzer(mesh_obj mesh_obj.cpp versor::io)
 versor_add_fuzzer(mesh_stl mesh_stl.cpp versor::io)
