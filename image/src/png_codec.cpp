@@ -214,6 +214,19 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
     // Bit depth 8; colour type 6 (RGBA) or 2 (RGB); deflate, adaptive filtering, no interlace.
     header.insert(header.end(), {8, static_cast<unsigned char>(image.alpha ? 6 : 2), 0, 0, 0});
     putChunk(png, "IHDR", header.data(), header.size());
+    // The frame's values are sRGB-encoded (the renderer encodes them), so the
+    // file says so as OpenImageIO's writer did (libpng's
+    // png_set_sRGB_gAMA_and_cHRM): sRGB with its rendering intent, and the
+    // gAMA and cHRM the specification asks to accompany it (clause 11.3.3.5,
+    // ISO/IEC 15948 Table 11.1 for the values), in libpng's order.
+    std::vector<unsigned char> gamma;
+    putU32(gamma, 45455);
+    putChunk(png, "gAMA", gamma.data(), gamma.size());
+    static constexpr unsigned char kAbsoluteColorimetric = 3;  // PNG_sRGB_INTENT_ABSOLUTE, as OpenImageIO asked
+    putChunk(png, "sRGB", &kAbsoluteColorimetric, 1);
+    std::vector<unsigned char> chromaticities;
+    for (std::uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u}) putU32(chromaticities, v);
+    putChunk(png, "cHRM", chromaticities.data(), chromaticities.size());
     // tEXt (clause 11.3.4.3): keyword, a zero byte, the text. A keyword is
     // 1-79 bytes; the text holds no zero byte. versor's keys and values keep
     // that; anything else is cut there, as libpng did.
@@ -303,7 +316,7 @@ base::Result<ImageFile> decodePng(std::string_view bytes, const std::string& pat
         for (std::size_t y = 0;; ++y) {
             const int e = spng_decode_row(ctx, row.data(), row.size());
             if (e != 0 && e != SPNG_EOI) return bad(e);
-            keep(row.data(), y);
+            if (y < ihdr.height) keep(row.data(), y);  // the call that gives the last row says SPNG_EOI
             if (e == SPNG_EOI) break;
         }
     } else {  // Adam7 comes a pass at a time: the whole image, then its rows

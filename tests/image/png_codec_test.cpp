@@ -221,11 +221,17 @@ TEST_CASE("the same frame gives the same PNG bytes on every call and every threa
     CHECK(*first == *second);
     REQUIRE(other.ok());
     CHECK(*first == *other);
-    // The layout the writer promises: signature, IHDR first, the text in order, IEND last.
+    // The layout the writer promises: signature, IHDR, the sRGB colour space
+    // (with the gAMA and cHRM clause 11.3.3.5 asks beside it), the text in
+    // order, IEND last.
     const std::string file = text(*first);
     CHECK(file.substr(0, 8) == kSignature);
     CHECK(file.substr(12, 4) == "IHDR");
-    CHECK(file.find("tEXtSoftware\0versor 0.1.0"s) == 37);
+    std::string chromaticities;
+    for (std::uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u}) chromaticities += be32(v);
+    const std::string colour = chunk("gAMA", be32(45455)) + chunk("sRGB", "\x03") + chunk("cHRM", chromaticities);
+    CHECK(file.find(colour) == 33);
+    CHECK(file.find(chunk("tEXt", "Software\0versor 0.1.0"s)) == 33 + colour.size());
     CHECK(file.substr(file.size() - 12) == chunk("IEND", ""));
 }
 
@@ -282,7 +288,7 @@ TEST_CASE("damaged and hostile PNG files are refused with a sentence naming the 
         std::string message;
     } cases[] = {
         {"not PNG", "GIF89a and more", "it does not begin with the PNG signature"},
-        {"cut in IDAT", whole.substr(0, idat + 20), "its chunk 7 declares"},
+        {"cut in IDAT", whole.substr(0, idat + 20), "its chunk 10 declares"},
         {"cut before IEND", whole.substr(0, iend), "it is cut short (truncated)"},
         {"IDAT's CRC", badIdatCrc, "a chunk's CRC does not match its contents (the file is damaged)"},
         {"tEXt's CRC", badTextCrc, "a chunk's CRC does not match its contents (the file is damaged)"},
