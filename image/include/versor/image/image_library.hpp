@@ -1,5 +1,7 @@
 #pragma once
-// Everything versor asks of OpenImageIO, as one table of functions.
+// Everything versor asks of OpenImageIO, as one table of functions: every
+// image format but PNG, which versor::image reads and writes itself
+// (png_codec.hpp), and the text drawing of sheets and plots.
 //
 // Debian's OpenImageIO pulls in some 270 shared libraries (OpenCV, GDAL,
 // FFmpeg, ...) that take longer to load than most of versor's commands take
@@ -9,9 +11,10 @@
 //
 // - the `versor` command loads it from its plugin (versor-imaging.so, beside
 //   the command in ../<libdir>/versor/) with dlopen, the first time a command
-//   needs an image, or earlier on a background thread when a command knows it
-//   will (startLoadingImageLibrary: `render` and `check` overlap the loading
-//   with reading the scene, starting the GL and drawing the first frames);
+//   needs one of its functions, or earlier on a background thread when a
+//   command knows it will (startLoadingImageLibrary: `render` and `check` of
+//   frames that are not PNG overlap the loading with reading the scene,
+//   starting the GL and drawing the first frames);
 // - every other program that links versor::image (the tests, a project
 //   using the installed libraries) has the same functions linked in
 //   (versor::oiio), and imageLibrary() simply returns them.

@@ -11,8 +11,8 @@
 // hostile input (base/limits.hpp) before it allocates anything.
 //
 // The files keep what OpenImageIO's PNG files held: 8-bit RGB or RGBA rows,
-// straight alpha, and each metadata entry as a tEXt chunk whose keyword is
-// the entry's key, in order. Frames written by either writer read back with
+// straight alpha, the sRGB chunk (with gAMA and cHRM), and each metadata
+// entry as a tEXt chunk whose keyword is the entry's key, in order. Frames written by either writer read back with
 // the same pixels and the same text through either reader.
 #include <optional>
 #include <string>
