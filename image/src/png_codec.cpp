@@ -257,31 +257,34 @@ base::Result<ImageFile> decodePng(std::string_view bytes, const std::string& pat
     // Every CRC is checked, ancillary chunks' too (libspng would drop those
     // silently): a damaged frame is not whole. No chunk may claim more than
     // the file holds, and text chunks, however they inflate, at most 64 MiB.
+    // The image's size is judged below, from the header, before any pixel.
     spng_set_crc_action(ctx, SPNG_CRC_ERROR, SPNG_CRC_ERROR);
     spng_set_chunk_limits(ctx, bytes.size(), std::size_t(64) << 20);
-    spng_set_image_limits(ctx, base::Limits::maxSide, base::Limits::maxSide);
     if (const int e = spng_set_png_buffer(ctx, bytes.data(), bytes.size())) return bad(e);
 
     spng_ihdr ihdr{};
     if (const int e = spng_get_ihdr(ctx, &ihdr)) return bad(e);
-    if (std::int64_t(ihdr.width) * ihdr.height > base::Limits::maxPixels)
-        return base::Error::badInput("cannot read " + shown + ": it claims " + std::to_string(ihdr.width) + "x" +
-                                     std::to_string(ihdr.height) + " pixels; versor reads at most " +
-                                     std::to_string(base::Limits::maxPixels) + " pixels");
+    // Channels as OpenImageIO's reader gives them: grey 1, grey and alpha 2,
+    // RGB and palette 3, RGBA 4; a tRNS chunk adds alpha.
+    const bool grey = ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE || ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA;
+    const bool ownAlpha = ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA || ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
     spng_trns trns{};
     const int trnsError = spng_get_trns(ctx, &trns);
+    const bool alpha = ownAlpha || trnsError == 0;
+    const int channelCount = (grey ? 1 : 3) + (alpha ? 1 : 0);
+    // The header's word is not taken for what to allocate: a few bytes can
+    // claim any size. Images as large as versor's largest frame are read.
+    if (std::int64_t(ihdr.width) * ihdr.height > base::Limits::maxPixels)
+        return base::Error::badInput("cannot read " + shown + ": it claims " + std::to_string(ihdr.width) + "x" +
+                                     std::to_string(ihdr.height) + " pixels of " + std::to_string(channelCount) +
+                                     " channels; versor reads at most " + std::to_string(base::Limits::maxPixels) +
+                                     " pixels of 1 to 4 channels");
     if (trnsError != 0 && trnsError != SPNG_ECHUNKAVAIL) return bad(trnsError);
-    const bool transparency = trnsError == 0;
 
     ImageFile image;
     image.width = int(ihdr.width);
     image.height = int(ihdr.height);
-    // Channels as OpenImageIO's reader gives them: grey 1, grey and alpha 2,
-    // RGB and palette 3, RGBA 4; a tRNS chunk adds alpha.
-    const bool grey = ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE || ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA;
-    const bool alpha = ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ||
-                       ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA || transparency;
-    image.channels = (grey ? 1 : 3) + (alpha ? 1 : 0);
+    image.channels = channelCount;
     image.alphaChannel = alpha ? image.channels - 1 : -1;
     image.straightAlpha = alpha;  // PNG's colour is straight by definition (clause 4.3)
     image.text = textOf(ctx);

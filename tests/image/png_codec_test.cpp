@@ -293,8 +293,8 @@ TEST_CASE("damaged and hostile PNG files are refused with a sentence naming the 
         {"IDAT's CRC", badIdatCrc, "a chunk's CRC does not match its contents (the file is damaged)"},
         {"tEXt's CRC", badTextCrc, "a chunk's CRC does not match its contents (the file is damaged)"},
         {"damaged image data", badData, "its compressed image data is damaged"},
-        {"100000 pixels a side", huge, "its width or height is out of range"},
-        {"more pixels than versor reads", tooMany, "it claims 8192x8193 pixels; versor reads at most 67108864 pixels"},
+        {"100000 pixels a side", huge, "it claims 100000x100000 pixels of 3 channels; versor reads at most 67108864 pixels"},
+        {"more pixels than versor reads", tooMany, "it claims 8192x8193 pixels of 3 channels; versor reads at most 67108864 pixels"},
     };
     for (const auto& c : cases) {
         INFO(c.name);
