@@ -24,6 +24,7 @@
 #include "scene_input.hpp"
 #include "usable_cores.hpp"
 #include "versor/image/image_library.hpp"
+#include "versor/image/png_codec.hpp"
 #include "versor/pictures/preview.hpp"
 #include "versor/sequence/manifest.hpp"
 #include "versor/base/errors.hpp"
@@ -304,10 +305,11 @@ int run(const Options& o) {
     ProgressPrinter progress(o.quiet);
     std::unique_ptr<render::GlContext> context;
     try {
-        // The GL's libraries first, then OpenImageIO's on a thread of its
-        // own while the shaders compile and the first frames are drawn:
-        // glibc's dynamic loader opens one library at a time, so loading
-        // both at once would only hold the GL back (docs/performance.md).
+        // The GL's libraries first, then OpenImageIO's (when frames are not
+        // PNG, which versor writes itself, or a preview is asked for) on a
+        // thread of its own while the shaders compile and the first frames
+        // are drawn: glibc's dynamic loader opens one library at a time, so
+        // loading both at once would only hold the GL back (docs/performance.md).
         limitLlvmpipeThreads();
         const auto contextBegin = Clock::now();
         context = render::createOffscreenContext(request.backend);
@@ -316,10 +318,13 @@ int run(const Options& o) {
         std::sort(contextSteps.begin(), contextSteps.end(), [](const auto& a, const auto& b) { return a.begin < b.begin; });
         startup.insert(startup.end(), contextSteps.begin(), contextSteps.end());
         request.context = context.get();
-        // With --timings the library is awaited on a thread of this
-        // command's, which times it; the render waits for it the same way.
+        // PNG frames are written by versor itself; the image library is
+        // loaded (in the background) only for another format or a preview.
+        // With --timings it is awaited on a thread of this command's, which
+        // times it; the render waits for it the same way.
+        const bool needsImageLibrary = !image::isPngExtension(request.pattern.extension().substr(1)) || previewFormat;
         std::future<std::optional<render::TimedStep>> imageLoad;
-        if (o.timings) {
+        if (needsImageLibrary && o.timings) {
             imageLoad = std::async(std::launch::async, []() -> std::optional<render::TimedStep> {
                 const auto loadBegin = Clock::now();
                 try {
@@ -329,7 +334,7 @@ int run(const Options& o) {
                 }
                 return render::TimedStep{"image library loaded (on a thread of its own, beside what follows)", loadBegin, Clock::now()};
             });
-        } else {
+        } else if (needsImageLibrary) {
             image::startLoadingImageLibrary();
         }
         const auto manifestPath = std::filesystem::path(request.outputDirectory) / sequence::manifestFileName(shard);
@@ -368,7 +373,8 @@ int run(const Options& o) {
         if (o.timings) {
             printTimings(report, request.jobs);
             std::vector<render::TimedStep> beside;
-            if (auto loadedLibrary = imageLoad.get()) beside.push_back(std::move(*loadedLibrary));
+            if (imageLoad.valid())
+                if (auto loadedLibrary = imageLoad.get()) beside.push_back(std::move(*loadedLibrary));
             startup.insert(startup.end(), report.startup.begin(), report.startup.end());
             printStartup(startup, beside, commandStart, age);
         }
@@ -416,7 +422,7 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--samples", o->samples, "Anti-aliasing samples per pixel, overriding the scene")->check(CLI::Range(1, 16));
     cmd->add_option("--pattern", o->pattern, "File names; # runs become the zero-padded frame number")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "Encoder threads (default: the cores this process may use, affinity and CPU quota counted)")->check(CLI::Range(1, 256));
-    cmd->add_option("--png-compression", o->pngCompression, "PNG zlib level, 0 (fastest) to 9 (smallest)")
+    cmd->add_option("--png-compression", o->pngCompression, "PNG deflate level, 0 (fastest, uncompressed) to 9 (smallest)")
         ->check(CLI::Range(0, 9))->capture_default_str();
     cmd->add_option("--png-filter", o->pngFilter, "PNG row filter: none, sub, up, average, paeth or adaptive")
         ->check(CLI::IsMember({"none", "sub", "up", "average", "paeth", "adaptive"}))->capture_default_str();

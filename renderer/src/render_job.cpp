@@ -81,7 +81,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const auto asked = Clock::now();
     if (const base::Status writable = image::canWrite(request.pattern.extension(), scene.output.transparent()); !writable)
         throw base::UnsupportedFormat(writable.error().message);
-    report.startup.push_back({"waiting for the image library (the pattern's format asked)", asked, Clock::now()});
+    report.startup.push_back({"pattern's format checked (waits for the image library unless PNG)", asked, Clock::now()});
     const int channels = renderer.alpha() ? 4 : 3;
 
     report.glBackend = context->info().backend;

@@ -237,8 +237,8 @@ TEST_CASE("--timings prints every step of the start-up with its length, none bey
     CHECK_CONTAINS(r.out, "start-up, milliseconds from the command's start");
     const std::vector<std::string> path = {
         "scene loaded", "GL context (", "renderer set up", "shaders compiled and linked",
-        "waiting for the image library", "first frame drawn (llvmpipe compiles", "first frame read back",
-        "first frame encoded and written", "image library loaded"};
+        "pattern's format checked", "first frame drawn (llvmpipe compiles", "first frame read back",
+        "first frame encoded and written"};
     double firstFrameEnd = 0;
     for (const std::string& name : path) {
         CAPTURE(name);
@@ -273,4 +273,19 @@ TEST_CASE("--timings prints every step of the start-up with its length, none bey
     REQUIRE(std::sscanf(r.out.c_str() + total, "first frame on disk %lf ms after the command started", &onDisk) == 1);
     CHECK(onDisk >= firstFrameEnd - 0.0011);
     CHECK(onDisk <= wallMs);
+    // PNG frames are versor's own: the image library is never loaded.
+    CHECK(r.out.find("image library loaded") == std::string::npos);
+}
+
+TEST_CASE("--timings times the image library's load when the frames need it") {
+    const auto dir = scratchDirectory("render-startup-timings-tiff");
+    const auto begin = std::chrono::steady_clock::now();
+    const auto r = runVersor("render --demo --frames 0-1 --size 64x48 -q --timings --pattern frame_####.tif -o " + dir.string());
+    const double wallMs = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    REQUIRE(r.status == 0);
+    const auto load = startupLine(r.out, "image library loaded");
+    REQUIRE(load);
+    CHECK(load->length > 0);
+    CHECK(load->to <= wallMs);
+    CHECK(startupLine(r.out, "pattern's format checked"));
 }
