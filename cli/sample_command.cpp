@@ -38,19 +38,18 @@ Command addSampleCommand(CLI::App& app) {
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("sample", "Print every object's evaluated rotation, world matrix and morph weights per frame");
     cmd->add_option("scene", o->path, "Scene file (TOML)")->required();
-    cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
+    cmd->add_option("--frames", o->frames, "Frames: N, A-B (inclusive), A-B:STEP, or a list of them, e.g. 3,7-9 (default: all)");
     cmd->add_option("--format", o->format, "Output format")->check(CLI::IsMember({"jsonl", "csv"}));
     addSceneInputOptions(*cmd, o->input);
     return {cmd, [o]() {
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
         std::string error;
-        const auto selected = sequence::selectFrames(o->frames, scene->output.frameCount, error);
+        const auto selected = sequence::selectFrameList(o->frames, scene->output.frameCount, error);
         if (!selected) {
             std::cerr << "versor sample: --frames: " << error << "\n";
             return int(kBadInput);
         }
-        const sequence::FrameRange range = *selected;
         const bool csv = o->format == "csv";
         std::string line;
         if (csv) {
@@ -61,7 +60,7 @@ Command addSampleCommand(CLI::App& app) {
             std::puts(line.c_str());
         }
         std::vector<scene::ObjectState> states;
-        for (std::int64_t f = range.first; f <= range.last; ++f) {
+        for (const std::int64_t f : *selected) {
             const double time = scene->output.timeOfFrame(f);
             scene::evaluateScene(*scene, time, states);
             for (std::size_t i = 0; i < scene->objects.size(); ++i) {

@@ -12,6 +12,7 @@
 #include "versor/pictures/sheet_frames.hpp"
 #include "versor/image/image_writing.hpp"
 #include "versor/sequence/frame_pattern.hpp"
+#include "versor/sequence/frames.hpp"
 #include "versor/base/errors.hpp"
 #include "versor/base/file_access.hpp"
 
@@ -38,7 +39,7 @@ Command addSheetCommand(CLI::App& app) {
     cmd->add_option("input", o->input, "A folder of rendered frames, or a scene file (TOML) to render")->required();
     cmd->add_option("-o,--output", o->output, "The sheet: a .png file")->required();
     cmd->add_option("--grid", o->grid, "COLUMNSxROWS (default 6x4); more frames than cells are spread evenly over them");
-    cmd->add_option("--frames", o->frames, "Inclusive frame range A-B, or one frame N (default: all)");
+    cmd->add_option("--frames", o->frames, "Frames: N, A-B (inclusive), A-B:STEP, or a list of them, e.g. 3,7-9 (default: all)");
     addSceneInputOptions(*cmd, o->scene);
     addBackendOption(*cmd, o->backend);
     return {cmd, [o]() {
@@ -59,9 +60,9 @@ Command addSheetCommand(CLI::App& app) {
         std::vector<pictures::SheetTile> tiles;
         std::error_code ec;
         if (fs::is_directory(o->input, ec)) {
-            std::optional<sequence::FrameRange> range;
+            std::optional<std::vector<sequence::FrameRange>> range;
             if (!o->frames.empty()) {
-                range = sequence::parseFrameRange(o->frames, error);
+                range = sequence::parseFrameList(o->frames, error);
                 if (!range) return badInput("--frames: " + error);
             }
             const auto files = pictures::listFrameFiles(o->input, range, error);
@@ -71,7 +72,7 @@ Command addSheetCommand(CLI::App& app) {
             }
             if (files->empty())
                 return badInput(base::printable(o->input, 4096) + ": no image files" +
-                                (range ? " with a frame number in " + o->frames : std::string()) +
+                                (range ? " with a frame number in " + base::printable(o->frames, 4096) : std::string()) +
                                 " (.png, .tif, .exr, .jpg, .tga, .webp)");
             for (const std::size_t i : pictures::pickEvenly(files->size(), cells)) {
                 auto tile = pictures::readFrameFile((*files)[i], error);
@@ -86,11 +87,10 @@ Command addSheetCommand(CLI::App& app) {
         } else {
             const auto scene = loadSceneReporting(o->input, o->scene);
             if (!scene) return int(kBadInput);
-            const auto selected = sequence::selectFrames(o->frames, scene->output.frameCount, error);
+            const auto selected = sequence::selectFrameList(o->frames, scene->output.frameCount, error);
             if (!selected) return badInput("--frames: " + error);
             std::vector<std::int64_t> frames;
-            for (const std::size_t i : pictures::pickEvenly(std::size_t(selected->count()), cells))
-                frames.push_back(selected->first + std::int64_t(i));
+            for (const std::size_t i : pictures::pickEvenly(selected->size(), cells)) frames.push_back((*selected)[i]);
             try {
                 tiles = pictures::renderFrames(*scene, frames, *backend);
             } catch (const base::UnsupportedRequest& e) {

@@ -228,13 +228,16 @@ private:
         if (const toml::node* n = t.node("frames")) {
             if (const auto* i = n->as_integer()) {
                 if (i->get() < 0 || i->get() >= base::Limits::maxFrames) t.error("frames", "expected a frame number from 0, found " + describe(*n));
-                else r.firstFrame = r.lastFrame = i->get();
+                else r.frames = std::vector<base::FrameRange>{{i->get(), i->get()}};
             } else if (const auto* text = n->as_string()) {
+                // The grammar of `render --frames`, read before the scene's
+                // length is known: frames past its end are a warning
+                // (warnOfRegionsPastTheEnd), not an error.
                 std::string error;
-                if (const auto range = sequence::parseFrameRange(text->get(), error)) r.firstFrame = range->first, r.lastFrame = range->last;
+                if (auto frames = sequence::parseFrameList(text->get(), error)) r.frames = std::move(*frames);
                 else t.error("frames", error);
             } else {
-                t.error("frames", "expected a frame number or a range \"A-B\", found " + describe(*n));
+                t.error("frames", "expected a frame number or a frame list such as \"40-47\" or \"0,12,24-30:2\", found " + describe(*n));
             }
         }
         r.ignore = t.boolean("ignore").value_or(false);
@@ -264,7 +267,7 @@ private:
 
     void warnOfRegionsPastTheEnd() {
         for (const CheckRegion& r : scene_.check.regions)
-            if (r.firstFrame && *r.firstFrame >= scene_.output.frameCount)
+            if (r.frames && !r.frames->empty() && r.frames->front().first >= scene_.output.frameCount)
                 context_.diagnostics.warning(r.source.where, r.source.path + ".frames",
                                              "applies to no frame: the scene has frames 0 to " +
                                                  std::to_string(scene_.output.frameCount - 1));

@@ -42,8 +42,8 @@ std::optional<std::int64_t> lastNumber(const std::string& stem) {
 }
 }  // namespace
 
-std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, const std::optional<sequence::FrameRange>& range,
-                                                     std::string& error) {
+std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder,
+                                                     const std::optional<std::vector<sequence::FrameRange>>& frames, std::string& error) {
     std::vector<FrameFile> files;
     std::error_code ec;
     fs::directory_iterator it(folder, ec), end;
@@ -53,7 +53,7 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, con
         if (fs::symlink_status(path, statusError).type() != fs::file_type::regular) continue;
         if (!isImageExtension(path.extension().string())) continue;
         FrameFile f{path, lastNumber(path.stem().string())};
-        if (range && (!f.frame || *f.frame < range->first || *f.frame > range->last)) continue;
+        if (frames && (!f.frame || !sequence::rangesContain(*frames, *f.frame))) continue;
         files.push_back(std::move(f));
     }
     if (ec) {

@@ -17,8 +17,8 @@ bool parseWhole(std::string_view text, std::int64_t& value) {
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     return ec == std::errc() && end == text.data() + text.size() && value >= 0;
 }
-}  // namespace
 
+// "A-B" (inclusive) or "N": one item of a frame list without its step.
 std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& error) {
     const auto dash = text.find('-');
     FrameRange range;
@@ -43,20 +43,6 @@ std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& er
     return range;
 }
 
-std::optional<FrameRange> selectFrames(std::string_view text, std::int64_t frameCount, std::string& error) {
-    const FrameRange all{0, frameCount - 1};
-    if (text.empty()) return all;
-    const auto range = parseFrameRange(text, error);
-    if (!range) return std::nullopt;
-    if (range->last > all.last) {
-        error = "the scene has frames 0 to " + std::to_string(all.last) + "; asked for " + std::to_string(range->first) +
-                (range->count() > 1 ? " to " + std::to_string(range->last) : "");
-        return std::nullopt;
-    }
-    return range;
-}
-
-namespace {
 // One item of a frame list: "N", "A-B" or "A-B:STEP". A step-1 item joins
 // `ranges`; a stepped one adds its frames to `stepped`, whose total is bounded.
 bool readItem(std::string_view item, std::int64_t frameCount, std::vector<FrameRange>& ranges, std::vector<std::int64_t>& stepped,
@@ -117,12 +103,10 @@ void mergeRanges(std::vector<FrameRange>& ranges) {
 }
 }  // namespace
 
-std::optional<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount, std::string& error) {
+namespace {
+// The items of a non-empty list, each within a scene of `frameCount` frames.
+std::optional<std::vector<FrameRange>> readList(std::string_view text, std::int64_t frameCount, std::string& error) {
     std::vector<FrameRange> ranges;
-    if (text.empty()) {
-        if (frameCount > 0) ranges.push_back({0, frameCount - 1});
-        return ranges;
-    }
     std::vector<std::int64_t> stepped;
     std::int64_t steppedTotal = 0;
     std::size_t items = 0;
@@ -142,6 +126,23 @@ std::optional<std::vector<FrameRange>> selectFrameRanges(std::string_view text, 
     for (const std::int64_t f : stepped) ranges.push_back({f, f});
     mergeRanges(ranges);
     return ranges;
+}
+}  // namespace
+
+std::optional<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount, std::string& error) {
+    if (text.empty()) {
+        std::vector<FrameRange> all;
+        if (frameCount > 0) all.push_back({0, frameCount - 1});
+        return all;
+    }
+    return readList(text, frameCount, error);
+}
+
+std::optional<std::vector<FrameRange>> parseFrameList(std::string_view text, std::string& error) {
+    // Numbers above kLargestFrameNumber are refused as they are read, so a
+    // scene of kLargestFrameNumber + 1 frames refuses nothing more, and no
+    // message names a scene that is not there.
+    return readList(text, kLargestFrameNumber + 1, error);
 }
 
 std::optional<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount, std::string& error) {
@@ -172,11 +173,6 @@ std::vector<FrameRange> uniteRanges(const std::vector<FrameRange>& a, const std:
     all.insert(all.end(), b.begin(), b.end());
     mergeRanges(all);
     return all;
-}
-
-bool rangesContain(const std::vector<FrameRange>& ranges, std::int64_t frame) {
-    const auto it = std::upper_bound(ranges.begin(), ranges.end(), frame, [](std::int64_t f, const FrameRange& r) { return f < r.first; });
-    return it != ranges.begin() && frame <= std::prev(it)->last;
 }
 
 std::int64_t framesInRanges(const std::vector<FrameRange>& ranges) {

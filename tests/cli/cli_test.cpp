@@ -138,6 +138,55 @@ TEST_CASE("sample: CSV with a header") {
     CHECK_CONTAINS(r.out, "\n0,0,\"torus\",1,0,0,0,");
 }
 
+TEST_CASE("sample --frames takes the lists and steps of render --frames") {
+    const auto dir = versor::test::scratchDirectory("sample-frame-lists");
+    versor::test::writeFile(dir / "one.toml", "[output]\nfps = 10\nframes = 20\n[[object]]\nname = \"o\"\nmesh = \"cube\"\n");
+    struct Case {
+        const char* list;
+        std::vector<std::int64_t> frames;  // written out by hand from the grammar's definition
+    } cases[] = {
+        {"0,3,7-9", {0, 3, 7, 8, 9}},
+        {"1-19:6", {1, 7, 13, 19}},  // 1, 1+6, 1+12, 1+18
+        {"12,2-8:3,3", {2, 3, 5, 8, 12}},
+    };
+    for (const Case& c : cases) {
+        INFO(c.list);
+        const auto r = runVersor("sample " + (dir / "one.toml").string() + " --format csv --frames " + c.list);
+        REQUIRE(r.status == 0);
+        std::istringstream lines(r.out);
+        std::string line;
+        std::getline(lines, line);  // the header
+        std::vector<std::int64_t> frames;
+        std::vector<double> times;
+        while (std::getline(lines, line)) {
+            frames.push_back(std::stoll(line.substr(0, line.find(','))));
+            times.push_back(std::stod(line.substr(line.find(',') + 1)));
+        }
+        CHECK(frames == c.frames);
+        for (std::size_t i = 0; i < frames.size() && i < times.size(); ++i) CHECK(times[i] == doctest::Approx(double(frames[i]) / 10));
+    }
+    for (const char* bad : {"0,,3", "0-9:0", "3:2", "0,25"}) {
+        INFO(bad);
+        const auto r = runVersor("sample " + (dir / "one.toml").string() + " --frames " + bad);
+        CHECK(r.status == 2);
+        CHECK_CONTAINS(r.err, "versor sample: --frames: ");
+        CHECK(r.out.empty());
+    }
+}
+
+TEST_CASE("a check.region's frames in the grammar of render --frames: a list is valid, a bad one exit 2 at its line") {
+    const auto dir = versor::test::scratchDirectory("region-frame-lists");
+    const std::string scene = "[output]\nframes = 20\n[[object]]\nname = \"o\"\nmesh = \"cube\"\n[[check.region]]\nfail = 0.5\nframes = ";
+    versor::test::writeFile(dir / "good.toml", scene + "\"0,3,7-9,10-19:3\"\n");
+    const auto good = runVersor("validate " + (dir / "good.toml").string());
+    CHECK(good.status == 0);
+    CHECK(good.err.empty());
+    versor::test::writeFile(dir / "bad.toml", scene + "\"0,3:2\"\n");
+    const auto bad = runVersor("validate " + (dir / "bad.toml").string());
+    CHECK(bad.status == 2);
+    CHECK_CONTAINS(bad.err, "bad.toml:8:10: error: check.region[0].frames: a step needs a range A-B before it");
+}
+
 TEST_CASE("sample: a bad frame range is bad input") {
     const auto r = runVersor(std::string("sample ") + VERSOR_SCENES_DIR + "/turntable.toml --frames 9-2");
     CHECK(r.status == 2);

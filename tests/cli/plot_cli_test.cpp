@@ -423,6 +423,37 @@ TEST_CASE("plot: --time A-B and --frames plot a window: its frames only, its own
     }
 }
 
+TEST_CASE("plot --frames takes the lists and steps of render --frames: those frames' times, no others") {
+    struct Case {
+        const char* list;
+        std::vector<int> frames;  // written out by hand from the grammar's definition
+    } cases[] = {
+        {"0,3,7-9", {0, 3, 7, 8, 9}},
+        {"2-30:7", {2, 9, 16, 23, 30}},  // 2, 2+7, 2+14, 2+21, 2+28
+        {"20,0-6:3", {0, 3, 6, 20}},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.list);
+        const Plot p = plot("frame-list", std::string("--frames ") + c.list);
+        INFO(p.result.err);
+        REQUIRE(p.result.status == 0);
+        const SvgElement angle = select(p.elements, "stepper", "angle").at(0);
+        // 30 fps: frame f is at f/30 s; the axis spans the first to the last.
+        CHECK(panelValue(angle, "t0") == doctest::Approx(c.frames.front() / 30.0));
+        CHECK(panelValue(angle, "t1") == doctest::Approx(c.frames.back() / 30.0));
+        const auto points = pointsOf(angle);
+        REQUIRE(points.size() == c.frames.size());
+        for (std::size_t i = 0; i < points.size(); ++i) CHECK(points[i].first == doctest::Approx(xOfTime(angle, c.frames[i] / 30.0)));
+    }
+    for (const std::string bad : {"0,,3", "0-9:0", "3:2", "0,31"}) {
+        CAPTURE(bad);
+        const Plot p = plot("frame-list-bad", "--frames " + bad);
+        CHECK(p.result.status == 2);
+        CHECK(p.svg.empty());
+        CHECK_CONTAINS(p.result.err, "versor plot: --frames: ");
+    }
+}
+
 namespace {
 std::vector<unsigned char> pngPixels(const fs::path& path) {
     auto in = OIIO::ImageInput::open(path.string());

@@ -217,3 +217,41 @@ TEST_CASE("sheet of a scene draws the same sheet on either GL backend") {
     CHECK(r.maxerror == 0.0);
 }
 #endif
+
+TEST_CASE("sheet --frames takes the lists and steps of render --frames, from a scene and from a folder") {
+    const fs::path dir = scratchDirectory("sheet-frame-lists");
+    writeFile(dir / "cube.toml", kSpinningCube);
+    const std::string scene = (dir / "cube.toml").string();
+    struct Case {
+        const char* list;
+        const char* grid;    // a cell for each frame, so that every frame is on the sheet
+        const char* frames;  // the frames the list names, written out by hand from the grammar
+    } cases[] = {
+        {"0,3,7-9", "5x1", "0,3,7,8,9"},
+        {"1-9:4", "3x1", "1,5,9"},  // 1, 1+4, 1+8
+        {"8,0-4:2", "4x1", "0,2,4,8"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.list);
+        const auto r = runVersor("sheet " + scene + " -o " + (dir / "scene.png").string() + " --grid " + c.grid + " --frames " + c.list);
+        REQUIRE(r.status == 0);
+        CHECK(readPicture(dir / "scene.png").text.at("versor:frames") == c.frames);
+    }
+    // A folder's files are chosen by the number in their names, with the same grammar.
+    REQUIRE(runVersor("render " + scene + " -o " + (dir / "frames").string()).status == 0);
+    for (const Case& c : cases) {
+        INFO(c.list);
+        const auto r = runVersor("sheet " + (dir / "frames").string() + " -o " + (dir / "folder.png").string() + " --grid " + c.grid +
+                                 " --frames " + c.list);
+        REQUIRE(r.status == 0);
+        CHECK(readPicture(dir / "folder.png").text.at("versor:frames") == c.frames);
+    }
+    for (const std::string& input : {scene, (dir / "frames").string()})
+        for (const char* bad : {"0,,3", "0-9:0", "3:2"}) {
+            INFO(input << " --frames " << bad);
+            const auto r = runVersor("sheet " + input + " -o " + (dir / "bad.png").string() + " --frames " + bad);
+            CHECK(r.status == 2);
+            CHECK_CONTAINS(r.err, "versor sheet: --frames: ");
+            CHECK_FALSE(fs::exists(dir / "bad.png"));
+        }
+}

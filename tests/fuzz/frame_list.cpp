@@ -1,5 +1,5 @@
-// Fuzz target: a frame list ("3,7-9,0-99:5"), as `render --frames`, `check
-// --frames`, `verify --frames`, a manifest's "sequence" and "frames" and a
+// Fuzz target: a frame list ("3,7-9,0-99:5"), as every `--frames` option,
+// a manifest's "sequence" and "frames", a scene's [check] frames and a
 // region's "frames" read one. The first byte chooses the scene's frame
 // count; the rest is the list. Every list that passes is checked against the
 // grammar's contract: frames sorted, each once, inside the scene; the ranges
@@ -23,9 +23,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                      : std::int64_t(data[0]) + 1;
     const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
     std::string error;
-    (void)sequence::parseFrameRange(text, error);
-    (void)sequence::selectFrames(text, frameCount, error);
+    // The same list where no scene bounds it (a sheet's folder of frames, a
+    // region's frames): it names the same frames, and the scene's list fails
+    // exactly when the list is bad or names a frame past the scene's end.
+    const auto unbounded = sequence::parseFrameList(text, error);
+    if (text.empty() && unbounded) std::abort();  // an empty list names no frame
     const auto ranges = sequence::selectFrameRanges(text, frameCount, error);
+    if (!text.empty()) {
+        const bool insideScene = unbounded && !unbounded->empty() && unbounded->back().last < frameCount;
+        if (bool(ranges) != insideScene) std::abort();
+        if (ranges && *ranges != *unbounded) std::abort();
+    }
     if (!ranges) return 0;
     for (std::size_t i = 0; i < ranges->size(); ++i) {
         const sequence::FrameRange& r = (*ranges)[i];

@@ -1,5 +1,6 @@
 // Bad input: every error names file:line:column, the key path, what was
 // found and what was expected.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -403,7 +404,13 @@ TEST_CASE("check.region tables give parts of the frame their own tolerances, on 
           "test.toml:8:8: error: check.region[0].mask: give a region a rect or a mask, not both\n");
     CHECK_CONTAINS(error("[[check.region]]\nrect = [0, 0, 0, 4]\n"), "check.region[0].rect: width and height must be");
     CHECK(error("[[check.region]]\nframes = \"4-2\"\n").find("test.toml:7:10: error: check.region[0].frames: ") == 0);
-    CHECK_CONTAINS(error("[[check.region]]\nframes = 1.5\n"), "expected a frame number or a range \"A-B\", found");
+    CHECK_CONTAINS(error("[[check.region]]\nframes = 1.5\n"), "expected a frame number or a frame list such as \"40-47\"");
+    // The grammar of render --frames, with its messages, at the key's line and column.
+    CHECK(error("[[check.region]]\nframes = \"0,3-\"\n") ==
+          "test.toml:7:10: error: check.region[0].frames: expected a frame number N or an inclusive range A-B of frame numbers, found \"3-\"\n");
+    CHECK(error("[[check.region]]\nframes = \"0-9:0\"\n") ==
+          "test.toml:7:10: error: check.region[0].frames: expected a step of 1 or more after ':' in \"0-9:0\", found \"0\"\n");
+    CHECK_CONTAINS(error("[[check.region]]\nframes = \"\"\n"), "check.region[0].frames: expected a frame number N");
     CHECK_CONTAINS(error("[[check.region]]\nfail_percent = 101\n"), "check.region[0].fail_percent: ");
     CHECK_CONTAINS(error("[[check.region]]\nignore = 1\n"), "check.region[0].ignore: expected true or false");
     CHECK_CONTAINS(error("[[check.region]]\nfial = 0.1\n"), "did you mean \"fail\"?");
@@ -413,6 +420,40 @@ TEST_CASE("check.region tables give parts of the frame their own tolerances, on 
     CHECK(messages(past).find("test.toml:6:1: warning: check.region[0].frames: applies to no frame: the scene has frames 0 to 9") == 0);
     CHECK_CONTAINS(messages(load("[[check.region]]\nignore = true\nfail = 0.1\n")),
                    "warning: check.region[0].fail: has no effect");
+}
+
+TEST_CASE("a check.region's frames take every form of render --frames: lists and steps") {
+    const std::string dir = VERSOR_TEST_DATA_DIR;
+    struct Case {
+        const char* list;
+        std::vector<std::int64_t> frames;  // written out by hand from the grammar's definition
+    } cases[] = {
+        {"0,3,7-9", {0, 3, 7, 8, 9}},
+        {"1-9:4", {1, 5, 9}},          // 1, 1+4, 1+8
+        {"2-8:3,0", {0, 2, 5, 8}},     // a stepped item and a single frame, in any order
+        {"6-7,5,7-8", {5, 6, 7, 8}},   // overlapping items name each frame once
+    };
+    for (const Case& c : cases) {
+        INFO(c.list);
+        const auto r = versor::io::loadSceneText(std::string(kCube) + "[output]\nframes = 10\n[[check.region]]\nframes = \"" + c.list +
+                                                     "\"\nfail = 0.1\n",
+                                                 "test.toml", dir);
+        INFO(messages(r));
+        REQUIRE(r.scene);
+        CHECK(messages(r).empty());
+        const auto& region = r.scene->check.regions.at(0);
+        for (std::int64_t f = 0; f < 10; ++f) {
+            INFO("frame " << f);
+            CHECK(region.appliesTo(f) == (std::find(c.frames.begin(), c.frames.end(), f) != c.frames.end()));
+        }
+    }
+    // Some frames past the end are no warning while the region applies to one frame the scene has.
+    const auto partly = versor::io::loadSceneText(std::string(kCube) + "[output]\nframes = 10\n[[check.region]]\nframes = \"8-20:2\"\nfail = 0.1\n",
+                                                  "test.toml", dir);
+    REQUIRE(partly.scene);
+    CHECK(messages(partly).empty());
+    CHECK(partly.scene->check.regions.at(0).appliesTo(8));
+    CHECK_FALSE(partly.scene->check.regions.at(0).appliesTo(9));
 }
 
 TEST_CASE("a non-ASCII character right after a backslash in a string is refused") {

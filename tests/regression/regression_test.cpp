@@ -483,17 +483,24 @@ TEST_CASE("a region judges its pixels by its own tolerances, and the rest of the
 
     // A region on some frames only.
     scene::CheckSettings later = loose;
-    later.regions[0].firstFrame = 5;
-    later.regions[0].lastFrame = 9;
+    later.regions[0].frames = std::vector<base::FrameRange>{{5, 9}};
     CHECK(compareWith(base, moved, later, 4).verdict == Verdict::Fail);
     CHECK(compareWith(base, moved, later, 5).verdict == Verdict::Pass);
     CHECK(compareWith(base, moved, later, 9).verdict == Verdict::Pass);
     CHECK(compareWith(base, moved, later, 10).verdict == Verdict::Fail);
+    // A region on a list of frames ("0,3,7-9"): those frames pass, the frames between fail.
+    scene::CheckSettings listed = loose;
+    listed.regions[0].frames = std::vector<base::FrameRange>{{0, 0}, {3, 3}, {7, 9}};
+    for (std::int64_t f = 0; f <= 10; ++f) {
+        INFO("frame " << f);
+        const bool named = f == 0 || f == 3 || (f >= 7 && f <= 9);
+        CHECK(compareWith(base, moved, listed, f).verdict == (named ? Verdict::Pass : Verdict::Fail));
+    }
 
     // A region of the whole frame (no rect, no mask) on one frame: per-frame tolerances.
     scene::CheckSettings frameThree;
     frameThree.regions.push_back(region(std::nullopt, 1));
-    frameThree.regions[0].firstFrame = frameThree.regions[0].lastFrame = 3;
+    frameThree.regions[0].frames = std::vector<base::FrameRange>{{3, 3}};
     CHECK(compareWith(base, moved, frameThree, 3).verdict == Verdict::Pass);
     CHECK(compareWith(base, moved, frameThree, 2).verdict == Verdict::Fail);
 

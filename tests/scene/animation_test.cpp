@@ -266,14 +266,15 @@ TEST_CASE("an --fps override keeps the animation's seconds: keys by frame number
     CHECK_CONTAINS(test::messages(bad), "--fps expects frames a second above 0");
 }
 
-TEST_CASE("frame ranges parse A-B and N") {
+TEST_CASE("frame lists without a scene parse A-B and N") {
     std::string error;
-    CHECK(sequence::parseFrameRange("3-7", error)->count() == 5);
-    CHECK(sequence::parseFrameRange("12", error)->first == 12);
-    CHECK_FALSE(sequence::parseFrameRange("7-3", error));
+    CHECK(sequence::parseFrameList("3-7", error) == std::vector<sequence::FrameRange>{{3, 7}});
+    CHECK(sequence::parseFrameList("12", error) == std::vector<sequence::FrameRange>{{12, 12}});
+    CHECK_FALSE(sequence::parseFrameList("7-3", error));
     CHECK_CONTAINS(error, "ends before it starts");
-    CHECK_FALSE(sequence::parseFrameRange("a-b", error));
-    CHECK_FALSE(sequence::parseFrameRange("-3", error));
+    CHECK_FALSE(sequence::parseFrameList("a-b", error));
+    CHECK_FALSE(sequence::parseFrameList("-3", error));
+    CHECK_FALSE(sequence::parseFrameList("", error));
 }
 
 TEST_CASE("the transform: world = parent · T(position) · T(pivot) · R(q) · R(orient) · S(scale) · T(-pivot)") {

@@ -103,8 +103,10 @@ TEST_CASE("a frame list refuses numbers and steps beyond the largest frame a sce
     CHECK_CONTAINS(errorOf("0-9223372036854775807", sequence::kLargestFrameNumber + 1), "frame numbers go up to 999999");
     CHECK_CONTAINS(errorOf("9223372036854775807"), "frame numbers go up to 999999");
     std::string error;
-    CHECK_FALSE(sequence::parseFrameRange("0-9223372036854775807", error));
-    CHECK_FALSE(sequence::selectFrames("1000000", sequence::kLargestFrameNumber + 1, error));
+    CHECK_FALSE(sequence::parseFrameList("0-9223372036854775807", error));
+    CHECK_CONTAINS(error, "frame numbers go up to 999999");
+    CHECK_FALSE(sequence::parseFrameList("1000000", error));
+    CHECK_CONTAINS(error, "frame numbers go up to 999999");
     // The largest step there is, on the largest range there is: the first frame only, none below it.
     CHECK(listOf("0-999999:999999", sequence::kLargestFrameNumber + 1) == std::vector<std::int64_t>{0, 999999});
     CHECK(listOf("5-999999:999999", sequence::kLargestFrameNumber + 1) == std::vector<std::int64_t>{5});

@@ -22,11 +22,13 @@ struct FrameFile {
 
 /// The regular files of `folder` whose extension names an image format
 /// versor reads (.png, .tif, .tiff, .exr, .jpg, .jpeg, .tga, .webp), by
-/// frame number and then by name; within `range` when one is given (files
-/// without a number then left out). Empty, with `error`, when the folder
+/// frame number and then by name; only those whose number lies in `frames`
+/// (sorted, disjoint ranges) when it is given (files without a number then
+/// left out). Empty, with `error`, when the folder
 /// cannot be listed.
 std::optional<std::vector<FrameFile>> listFrameFiles(const std::filesystem::path& folder,
-                                                     const std::optional<sequence::FrameRange>& range, std::string& error);
+                                                     const std::optional<std::vector<sequence::FrameRange>>& frames,
+                                                     std::string& error);
 
 /// Decodes a frame file as a tile, its time from the `versor:time` versor
 /// writes into frames. Empty, with `error` naming the file, when it is not

@@ -15,6 +15,7 @@
 #include "versor/quat/quaternion.hpp"
 #include "versor/scene/check_metrics.hpp"
 #include "versor/base/diagnostics.hpp"
+#include "versor/base/frame_range.hpp"
 #include "versor/scene/easing.hpp"
 #include "versor/scene/mesh.hpp"
 
@@ -227,13 +228,12 @@ struct CheckRegion {
     std::optional<PixelRect> rect;
     std::string mask;                   ///< a mask image, resolved; empty: none
     CheckSource maskSource;
-    std::optional<std::int64_t> firstFrame, lastFrame;  ///< inclusive; none: every frame
+    /// Its frames (the grammar of `render --frames`), sorted, disjoint; none: every frame.
+    std::optional<std::vector<base::FrameRange>> frames;
     bool ignore = false;                ///< not compared at all
     std::optional<double> fail, failPercent, hardFail, meanFail;  ///< unset: the scene's
     ToleranceSources toleranceSources;
-    bool appliesTo(std::int64_t frame) const {
-        return (!firstFrame || frame >= *firstFrame) && (!lastFrame || frame <= *lastFrame);
-    }
+    bool appliesTo(std::int64_t frame) const { return !frames || base::rangesContain(*frames, frame); }
 };
 
 /// A scene's own tolerances for `versor check` (its [check] table); unset

@@ -7,14 +7,12 @@
 #include <utility>
 #include <vector>
 
+#include "versor/base/frame_range.hpp"
+
 namespace versor::sequence {
 
-struct FrameRange {
-    std::int64_t first = 0;
-    std::int64_t last = 0;  ///< inclusive
-    std::int64_t count() const { return last - first + 1; }
-    friend bool operator==(const FrameRange&, const FrameRange&) = default;
-};
+using base::FrameRange;
+using base::rangesContain;
 
 /// The largest frame number any list may name: a scene has at most
 /// Limits::maxFrames frames. Numbers are refused above it while they are
@@ -27,16 +25,8 @@ inline constexpr std::int64_t kLargestFrameNumber = 999'999;
 inline constexpr std::size_t kMaxFrameListItems = 1'000'000;
 inline constexpr std::int64_t kMaxSteppedFrames = 4'000'000;
 
-/// Parses "A-B" (inclusive) or "N"; on failure `error` says what was expected.
-std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& error);
-
-/// The frames of a scene with `frameCount` frames that `text` selects ("A-B"
-/// or "N"; empty text selects them all). Empty, with `error` saying what the
-/// scene has, for a range outside it.
-std::optional<FrameRange> selectFrames(std::string_view text, std::int64_t frameCount, std::string& error);
-
 /// The frames of a scene with `frameCount` frames that `text` selects, as
-/// `render --frames` and `check --frames` take them: comma-separated items,
+/// every `--frames` option and a scene's [check] frames take them: comma-separated items,
 /// each "N", "A-B" (inclusive) or "A-B:STEP" (A, A+STEP, ... up to B), the
 /// forms render farms hand out. The result is sorted, each frame once; empty
 /// text selects every frame. Empty, with `error` saying what was expected or
@@ -48,13 +38,18 @@ std::optional<std::vector<std::int64_t>> selectFrameList(std::string_view text, 
 /// range however often it is repeated).
 std::optional<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount, std::string& error);
 
+/// The frames a list names where no scene bounds them (a folder of frame
+/// files, a [[check.region]] read before the scene's length is known): the
+/// grammar of selectFrameList, every number up to kLargestFrameNumber, as
+/// sorted, disjoint, non-adjacent ranges. Empty text names no frame and is
+/// refused, like any other bad text, with `error` saying what was expected.
+std::optional<std::vector<FrameRange>> parseFrameList(std::string_view text, std::string& error);
+
 /// Sorted frames (each once) as ranges of consecutive frames, and back.
 std::vector<FrameRange> rangesOfFrames(const std::vector<std::int64_t>& frames);
 std::vector<std::int64_t> framesOfRanges(const std::vector<FrameRange>& ranges);
 /// The union of two range lists of the form selectFrameRanges returns.
 std::vector<FrameRange> uniteRanges(const std::vector<FrameRange>& a, const std::vector<FrameRange>& b);
-/// Whether `frame` lies in one of `ranges` (sorted, disjoint).
-bool rangesContain(const std::vector<FrameRange>& ranges, std::int64_t frame);
 /// How many frames `ranges` (disjoint) hold.
 std::int64_t framesInRanges(const std::vector<FrameRange>& ranges);
 
