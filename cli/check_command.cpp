@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
-#include <sstream>
 
 #include "backend_option.hpp"
 #include "commands.hpp"
@@ -26,6 +25,7 @@
 #include "versor/base/safe_files.hpp"
 #include "versor/io/check_policy.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
@@ -301,12 +301,7 @@ Command addCheckCommand(CLI::App& app) {
             for (const std::string& dir : o->input.allowRead) command += " --allow-read " + shellPathWord(shown(dir));
             if (!o->input.animation.empty()) command += " " + shellWord("--animation=" + shown(o->input.animation));
             if (!o->input.camera.empty()) command += " " + shellWord("--camera=" + shown(o->input.camera));
-            if (o->input.fps) {
-                std::ostringstream rate;
-                rate.precision(17);  // the rate as given, to the last bit
-                rate << *o->input.fps;
-                command += " --fps " + rate.str();
-            }
+            if (o->input.fps) command += " --fps " + base::roundTripText(*o->input.fps);  // the rate as given, to the last bit
             if (!o->backend.empty()) command += " " + shellWord("--backend=" + shown(o->backend));
             if (!o->frames.empty()) command += " " + shellWord("--frames=" + shown(o->frames));
             return command + " " + updateOption;

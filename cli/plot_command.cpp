@@ -7,7 +7,6 @@
 // feeds both writers, so the PNG and the SVG show the same plot.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -23,6 +22,7 @@
 #include "versor/sequence/frame_pattern.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
@@ -67,10 +67,8 @@ std::optional<std::vector<std::int64_t>> framesInTime(const std::string& text, c
         if (t >= a) frames.push_back(f);
     }
     if (frames.empty()) {
-        char span[160];
-        std::snprintf(span, sizeof span, "no frame's time lies in %g-%g s (the frames span 0-%g s)", a, b,
-                      s.output.timeOfFrame(s.output.frameCount - 1));
-        error = span;
+        error = "no frame's time lies in " + base::roundTripText(a) + "-" + base::roundTripText(b) + " s (the frames span 0-" +
+                base::roundTripText(s.output.timeOfFrame(s.output.frameCount - 1)) + " s)";
         return std::nullopt;
     }
     return frames;

@@ -9,6 +9,7 @@
 #include "versor/quat/rotation.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/number_parsing.hpp"
+#include "versor/base/number_text.hpp"
 
 namespace versor::io {
 
@@ -76,12 +77,6 @@ double difference(const ExactNumber& a, const ExactNumber& b) {
     std::int64_t whole;
     if (__builtin_sub_overflow(a.whole, b.whole, &whole)) return (double(a.whole) - double(b.whole)) + (a.fraction - b.fraction);
     return double(whole) + (a.fraction - b.fraction);
-}
-
-std::string numberText(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.9g", v);
-    return buffer;
 }
 
 // One row's cells as numbers, in the order the parser asks for them.
@@ -313,7 +308,7 @@ private:
         if (spec_.range && (logTime < (*spec_.range)[0] || logTime > (*spec_.range)[1])) return true;
         if (hasPrevious_ && !(relative > previousRelative_)) {
             error(number, columnOf(0),
-                  "time " + numberText(logTime) + " s is not after the previous row's " + numberText(previousTime_) +
+                  "time " + base::roundTripText(logTime) + " s is not after the previous row's " + base::roundTripText(previousTime_) +
                       " s (line " + std::to_string(previousLine_) + "); times must strictly increase");
             return errors_ < kMaxErrors;
         }
@@ -324,14 +319,14 @@ private:
         const double sceneTime = first ? relative * spec_.timeScale + place_ : logTime * spec_.timeScale + spec_.timeOffset;
         if (!(std::abs(sceneTime) <= kMaxKeyFileSeconds)) {
             error(number, columnOf(0),
-                  "time " + numberText(logTime) + " s becomes " + numberText(sceneTime) + " s with time_scale and time_offset; "
-                  "a sample's time must lie within " + numberText(-kMaxKeyFileSeconds) + " to " + numberText(kMaxKeyFileSeconds) + " s");
+                  "time " + base::roundTripText(logTime) + " s becomes " + base::roundTripText(sceneTime) + " s with time_scale and time_offset; "
+                  "a sample's time must lie within " + base::roundTripText(-kMaxKeyFileSeconds) + " to " + base::roundTripText(kMaxKeyFileSeconds) + " s");
             return errors_ < kMaxErrors;
         }
         if (!samples_.times.empty() && !(sceneTime > samples_.times.back())) {
             error(number, columnOf(0),
-                  "time " + numberText(logTime) + " s becomes " + numberText(sceneTime) + " s with time_scale and time_offset, "
-                  "not after the previous row's " + numberText(samples_.times.back()) + " s (line " + std::to_string(previousLine_) +
+                  "time " + base::roundTripText(logTime) + " s becomes " + base::roundTripText(sceneTime) + " s with time_scale and time_offset, "
+                  "not after the previous row's " + base::roundTripText(samples_.times.back()) + " s (line " + std::to_string(previousLine_) +
                   "); scaled times must strictly increase");
             return errors_ < kMaxErrors;
         }

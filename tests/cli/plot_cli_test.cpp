@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
 #include <set>
 
 #include "run_command.hpp"
@@ -421,6 +424,22 @@ TEST_CASE("plot: --time A-B and --frames plot a window: its frames only, its own
         CHECK(p.svg.empty());  // no plot written
         CHECK_CONTAINS(p.result.err, bad.substr(0, bad.find(' ')));
     }
+}
+
+TEST_CASE("plot --time: a window one bit wide is refused with both its ends as two different numbers") {
+    // 0.01 and the double after it: no frame of 30 fps lies between them.
+    const double start = 0.01, end = std::nextafter(0.01, 1.0);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g-%.17g", start, end);  // 17 digits name every double exactly
+    const Plot p = plot("time-last-bit", std::string("--time ") + text);
+    CHECK(p.result.status == 2);
+    static const std::regex span("no frame's time lies in (\\S+)-(\\S+) s \\(the frames span 0-(\\S+) s\\)");
+    std::smatch found;
+    REQUIRE_MESSAGE(std::regex_search(p.result.err, found, span), p.result.err);
+    CHECK(found[1] != found[2]);
+    CHECK(std::strtod(found[1].str().c_str(), nullptr) == start);
+    CHECK(std::strtod(found[2].str().c_str(), nullptr) == end);
+    CHECK(std::strtod(found[3].str().c_str(), nullptr) == 1.0);  // frame 30 at 30 fps
 }
 
 TEST_CASE("plot --frames takes the lists and steps of render --frames: those frames' times, no others") {

@@ -4,9 +4,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -293,6 +295,21 @@ TEST_CASE("every rotation form and time form of a data file") {
         CHECK(test::close(scene::evaluateRotation(s.objects[0].track, 2.3), fromAxisAngle(glm::normalize(Vector3<double>(1, 2, -0.5)),
                           Radians<double>(40 * std::numbers::pi / 180 * 2.3)), 1e-9));
     }
+}
+
+TEST_CASE("two sample times one bit apart print as two different numbers, each reading back as itself") {
+    const auto dir = scratch("keys-last-bit");
+    const std::string keys = "{ file = \"close.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }";
+    // 1 + 2^-52, the double after 1, then 1: the second row is not after the first.
+    write(dir / "close.csv", "t,w,x,y,z\n1.0000000000000002,1,0,0,0\n1,1,0,0,0\n");
+    const std::string message = onlyErrorWithData(dir, keys);
+    static const std::regex times("time (\\S+) s is not after the previous row's (\\S+) s \\(line 2\\)");
+    std::smatch found;
+    REQUIRE_MESSAGE(std::regex_search(message, found, times), message);
+    const std::string now = found[1], previous = found[2];
+    CHECK(now != previous);
+    CHECK(std::strtod(now.c_str(), nullptr) == 1.0);
+    CHECK(std::strtod(previous.c_str(), nullptr) == std::nextafter(1.0, 2.0));
 }
 
 TEST_CASE("bad data files name the data file's line and column and the scene key that named it") {

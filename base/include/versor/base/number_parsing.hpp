@@ -1,12 +1,14 @@
 #pragma once
-// Numbers read from text, correctly rounded, and written so that they read
-// back the same (number_text.hpp writes them for people, to a few digits).
+// Numbers read from text, correctly rounded (number_text.hpp writes them
+// back: roundTripText so that they read back the same).
 #include <charconv>
 #include <cstdlib>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
+
+#include "versor/base/number_text.hpp"
 
 namespace versor::base {
 
@@ -38,13 +40,5 @@ inline std::string_view withoutLeadingPlus(std::string_view text) {
 /// A number as the text formats versor reads write one: parseDouble's
 /// grammar, and also one leading '+' (withoutLeadingPlus).
 inline std::optional<double> parseSignedDouble(std::string_view text) { return parseDouble(withoutLeadingPlus(text)); }
-
-/// The shortest text that parseDouble reads back as exactly `v` ("1",
-/// "1.0000000001", "1e-300"): two different doubles never print the same.
-inline std::string roundTripText(double v) {
-    char buffer[64];
-    const auto [end, status] = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return status == std::errc() ? std::string(buffer, end) : std::string("?");
-}
 
 }  // namespace versor::base

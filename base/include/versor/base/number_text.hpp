@@ -1,11 +1,26 @@
 #pragma once
-// Numbers in messages and reports: %g-style with a given number of
-// significant digits, and counts with their thousands grouped.
+// Numbers in messages and reports: the text of a double that reads back as
+// itself (the one way a message prints a value it compares or refuses),
+// %g-style figures with a given number of significant digits for measures
+// people read, and counts with their thousands grouped.
+#include <charconv>
 #include <cstdint>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 namespace versor::base {
+
+/// The shortest text that base::parseDouble (number_parsing.hpp) reads back
+/// as exactly `v` ("1", "1.0000000000000002", "1e-300", "inf", "nan"): two
+/// different doubles never print the same, so a message such as "1 s is not
+/// after 1 s" cannot hide two different times. std::to_string, %f and %g
+/// (even %.9g) round, and do.
+inline std::string roundTripText(double v) {
+    char buffer[64];
+    const auto [end, status] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return status == std::errc() ? std::string(buffer, end) : std::string("?");
+}
 
 inline std::string significant(double v, int digits) {
     std::ostringstream out;
