@@ -207,9 +207,9 @@ Command addCheckCommand(CLI::App& app) {
         std::optional<sequence::Shard> frameShard;
         bool firstShard = true;
         if (!o->shard.empty()) {
-            const auto shard = sequence::parseShard(o->shard, error);
+            const auto shard = sequence::parseShard(o->shard);
             if (!shard) {
-                std::cerr << "versor check: --shard: " << error << "\n";
+                std::cerr << "versor check: --shard: " << shard.error().message << "\n";
                 return int(kBadInput);
             }
             firstShard = shard->index == 0;
@@ -221,9 +221,9 @@ Command addCheckCommand(CLI::App& app) {
                 frameShard = *shard;
             }
         }
-        const auto pattern = sequence::FramePattern::parse(o->pattern, error);
+        const auto pattern = sequence::FramePattern::parse(o->pattern);
         if (!pattern) {
-            std::cerr << "versor check: --pattern: " << error << "\n";
+            std::cerr << "versor check: --pattern: " << pattern.error().message << "\n";
             return int(kBadInput);
         }
         const auto backend = chooseBackend(o->backend, error);
@@ -361,9 +361,9 @@ Command addCheckCommand(CLI::App& app) {
             request.render.jobs = o->jobs > 0 ? o->jobs : int(usableCores());
             request.render.software = std::string("versor ") + VERSOR_VERSION;
             if (!o->frames.empty()) {
-                auto frames = sequence::selectFrameList(o->frames, scene->output.frameCount, error);
+                auto frames = sequence::selectFrameList(o->frames, scene->output.frameCount);
                 if (!frames) {
-                    notChecked("--frames: " + error, kBadInput);
+                    notChecked("--frames: " + frames.error().message, kBadInput);
                     continue;
                 }
                 request.frames = std::move(*frames);

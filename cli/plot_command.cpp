@@ -41,7 +41,7 @@ constexpr std::size_t kMaxEvaluatedFrames = 500'000;
 constexpr std::size_t kMaxDrawnSamples = 2000;
 
 // --time A-B: seconds, A <= B, both finite; the frames whose times lie in it.
-std::optional<std::vector<std::int64_t>> framesInTime(const std::string& text, const scene::Scene& s, std::string& error) {
+base::Result<std::vector<std::int64_t>> framesInTime(const std::string& text, const scene::Scene& s) {
     const auto dash = text.find('-', 1);  // a leading '-' would be a sign; times are from 0
     double a = 0, b = 0;
     std::size_t used = 0;
@@ -56,21 +56,17 @@ std::optional<std::vector<std::int64_t>> framesInTime(const std::string& text, c
     } catch (const std::exception&) {
         ok = false;
     }
-    if (!ok || !std::isfinite(a) || !std::isfinite(b) || a < 0 || b < a) {
-        error = "expected START-END in seconds, 0 <= START <= END (e.g. 2.5-10), found \"" + base::printable(text, 40) + "\"";
-        return std::nullopt;
-    }
+    if (!ok || !std::isfinite(a) || !std::isfinite(b) || a < 0 || b < a)
+        return base::Error::badInput("expected START-END in seconds, 0 <= START <= END (e.g. 2.5-10), found \"" + base::printable(text, 40) + "\"");
     std::vector<std::int64_t> frames;
     for (std::int64_t f = std::max<std::int64_t>(0, std::int64_t(std::floor(a * s.output.fps)) - 1); f < s.output.frameCount; ++f) {
         const double t = s.output.timeOfFrame(f);
         if (t > b) break;
         if (t >= a) frames.push_back(f);
     }
-    if (frames.empty()) {
-        error = "no frame's time lies in " + base::roundTripText(a) + "-" + base::roundTripText(b) + " s (the frames span 0-" +
-                base::roundTripText(s.output.timeOfFrame(s.output.frameCount - 1)) + " s)";
-        return std::nullopt;
-    }
+    if (frames.empty())
+        return base::Error::badInput("no frame's time lies in " + base::roundTripText(a) + "-" + base::roundTripText(b) + " s (the frames span 0-" +
+                                     base::roundTripText(s.output.timeOfFrame(s.output.frameCount - 1)) + " s)");
     return frames;
 }
 }  // namespace
@@ -154,11 +150,10 @@ Command addPlotCommand(CLI::App& app) {
         if (o->frames.empty() && o->time.empty()) {
             times = pictures::plotTimes(*scene, kMaxEvaluatedFrames);
         } else {
-            std::string error;
-            const auto frames = o->time.empty() ? sequence::selectFrameList(o->frames, scene->output.frameCount, error)
-                                                : framesInTime(o->time, *scene, error);
+            const auto frames = o->time.empty() ? sequence::selectFrameList(o->frames, scene->output.frameCount)
+                                                : framesInTime(o->time, *scene);
             if (!frames) {
-                std::cerr << "versor plot: " << (o->time.empty() ? "--frames: " : "--time: ") << error << "\n";
+                std::cerr << "versor plot: " << (o->time.empty() ? "--frames: " : "--time: ") << frames.error().message << "\n";
                 return int(kBadInput);
             }
             std::vector<std::int64_t> sorted = *frames;  // a plot's time axis runs forwards

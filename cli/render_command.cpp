@@ -126,8 +126,8 @@ int run(const Options& o) {
     }
     if (o.samples) request.size.samples = o.samples;
     std::string error;
-    const auto pattern = sequence::FramePattern::parse(o.pattern, error);
-    if (!pattern) return badInput("--pattern: " + error);
+    const auto pattern = sequence::FramePattern::parse(o.pattern);
+    if (!pattern) return badInput("--pattern: " + pattern.error().message);
     // Whether the pattern's format can be written is asked by renderSequence
     // once the GL has started (base::UnsupportedFormat): the image library
     // it needs loads meanwhile.
@@ -135,12 +135,12 @@ int run(const Options& o) {
     if (!o.frames.empty() && !o.frame.empty()) return badInput("give --frames or --frame, not both");
     if (!o.frame.empty() && o.frame.find_first_of("-,:") != std::string::npos)
         return badInput("--frame: expected one frame number from 0, found \"" + base::printable(o.frame, 40) + "\"");
-    const auto sequence = sequence::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount, error);
-    if (!sequence) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + error);
+    const auto sequence = sequence::selectFrameList(o.frame.empty() ? o.frames : o.frame, s.output.frameCount);
+    if (!sequence) return badInput(std::string(o.frame.empty() ? "--frames: " : "--frame: ") + sequence.error().message);
     sequence::Shard shard;
     if (!o.shard.empty()) {
-        const auto parsed = sequence::parseShard(o.shard, error);
-        if (!parsed) return badInput("--shard: " + error);
+        const auto parsed = sequence::parseShard(o.shard);
+        if (!parsed) return badInput("--shard: " + parsed.error().message);
         shard = *parsed;
     }
     const auto [begin, end] = sequence::shardBounds(sequence->size(), shard);
@@ -251,8 +251,8 @@ int run(const Options& o) {
         image::startLoadingImageLibrary();
         const auto manifestPath = std::filesystem::path(request.outputDirectory) / sequence::manifestFileName(shard);
         if (o.resume) {
-            std::string unread;  // an earlier manifest that cannot be read vouches for nothing
-            if (const auto earlier = sequence::readManifest(manifestPath, unread)) {
+            // An earlier manifest that cannot be read vouches for nothing.
+            if (const auto earlier = sequence::readManifest(manifestPath)) {
                 request.recorded = earlier->files;
                 request.recordedStamp = earlier->stamp;
             }
@@ -271,11 +271,11 @@ int run(const Options& o) {
         manifest.sequence = sequence::rangesOfFrames(*sequence);
         manifest.frames = sequence::rangesOfFrames(request.frames);
         manifest.files = report.files;
-        std::string ignored;  // an earlier manifest that cannot be read is simply replaced
-        if (const auto earlier = sequence::readManifest(manifestPath, ignored)) sequence::mergeEarlier(*earlier, manifest);
-        if (const auto problem = sequence::writeManifest(request.outputDirectory, manifest)) {
+        // An earlier manifest that cannot be read is simply replaced.
+        if (const auto earlier = sequence::readManifest(manifestPath)) sequence::mergeEarlier(*earlier, manifest);
+        if (const base::Status written = sequence::writeManifest(request.outputDirectory, manifest); !written) {
             progress.abandon();
-            std::cerr << "versor render: error: the manifest: " << *problem << "\n";
+            std::cerr << "versor render: error: the manifest: " << written.error().message << "\n";
             return kSystemFailure;
         }
         progress.finish(report, request.outputDirectory);

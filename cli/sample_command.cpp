@@ -44,10 +44,9 @@ Command addSampleCommand(CLI::App& app) {
     return {cmd, [o]() {
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return int(kBadInput);
-        std::string error;
-        const auto selected = sequence::selectFrameList(o->frames, scene->output.frameCount, error);
+        const auto selected = sequence::selectFrameList(o->frames, scene->output.frameCount);
         if (!selected) {
-            std::cerr << "versor sample: --frames: " << error << "\n";
+            std::cerr << "versor sample: --frames: " << selected.error().message << "\n";
             return int(kBadInput);
         }
         const bool csv = o->format == "csv";

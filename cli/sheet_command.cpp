@@ -62,8 +62,9 @@ Command addSheetCommand(CLI::App& app) {
         if (fs::is_directory(o->input, ec)) {
             std::optional<std::vector<sequence::FrameRange>> range;
             if (!o->frames.empty()) {
-                range = sequence::parseFrameList(o->frames, error);
-                if (!range) return badInput("--frames: " + error);
+                auto listed = sequence::parseFrameList(o->frames);
+                if (!listed) return badInput("--frames: " + listed.error().message);
+                range = std::move(*listed);
             }
             const auto files = pictures::listFrameFiles(o->input, range, error);
             if (!files) {
@@ -87,8 +88,8 @@ Command addSheetCommand(CLI::App& app) {
         } else {
             const auto scene = loadSceneReporting(o->input, o->scene);
             if (!scene) return int(kBadInput);
-            const auto selected = sequence::selectFrameList(o->frames, scene->output.frameCount, error);
-            if (!selected) return badInput("--frames: " + error);
+            const auto selected = sequence::selectFrameList(o->frames, scene->output.frameCount);
+            if (!selected) return badInput("--frames: " + selected.error().message);
             std::vector<std::int64_t> frames;
             for (const std::size_t i : pictures::pickEvenly(selected->size(), cells)) frames.push_back((*selected)[i]);
             try {

@@ -135,17 +135,16 @@ int run(const Options& o) {
                         " bytes together; at most " + std::to_string(sequence::kMaxManifestFolderBytes) + " are read");
     std::vector<sequence::Manifest> manifests;
     for (const std::string& name : names) {
-        std::string error;
-        auto m = sequence::readManifest(fs::path(o.folder) / name, error);
-        if (!m) return badInput(error);
+        auto m = sequence::readManifest(fs::path(o.folder) / name);
+        if (!m) return badInput(m.error().message);
         if (!manifests.empty() && m->pattern != manifests.front().pattern)
             return badInput(shown(name) + " names frames " + shown(m->pattern) + ", " + shown(names.front()) + " " +
                             shown(manifests.front().pattern) + ": one folder, one sequence");
         manifests.push_back(std::move(*m));
     }
     std::string error;
-    const auto pattern = sequence::FramePattern::parse(manifests.front().pattern, error);
-    if (!pattern) return badInput(shown(names.front()) + ": pattern: " + error);
+    const auto pattern = sequence::FramePattern::parse(manifests.front().pattern);
+    if (!pattern) return badInput(shown(names.front()) + ": pattern: " + pattern.error().message);
 
     // With --scene, the stamp each manifest's options would get from the scene now.
     std::optional<scene::Scene> scene;
@@ -156,8 +155,8 @@ int run(const Options& o) {
         try {
             const auto context = render::createOffscreenContext();
             for (const sequence::Manifest& m : manifests) {
-                const auto stamp = sequence::makeStamp(*scene, m.options, std::string("versor ") + VERSOR_VERSION, context->info().identity(), error);
-                if (!stamp) return badInput(error);
+                const auto stamp = sequence::makeStamp(*scene, m.options, std::string("versor ") + VERSOR_VERSION, context->info().identity());
+                if (!stamp) return badInput(stamp.error().message);
                 current.push_back(*stamp);
             }
         } catch (const base::SystemFailure& e) {
@@ -170,8 +169,8 @@ int run(const Options& o) {
     // record; those of superseded manifests are dropped once the check shows which they are.
     std::vector<std::int64_t> checked;
     if (!o.frames.empty()) {
-        const auto frames = sequence::selectFrameList(o.frames, scene ? scene->output.frameCount : base::Limits::maxFrames, error);
-        if (!frames) return badInput("--frames: " + error);
+        const auto frames = sequence::selectFrameList(o.frames, scene ? scene->output.frameCount : base::Limits::maxFrames);
+        if (!frames) return badInput("--frames: " + frames.error().message);
         checked = *frames;
     } else {
         // Ranges are united, then expanded once: linear in the frames, however often the manifests repeat them.

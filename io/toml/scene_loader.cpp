@@ -233,9 +233,8 @@ private:
                 // The grammar of `render --frames`, read before the scene's
                 // length is known: frames past its end are a warning
                 // (warnOfRegionsPastTheEnd), not an error.
-                std::string error;
-                if (auto frames = sequence::parseFrameList(text->get(), error)) r.frames = std::move(*frames);
-                else t.error("frames", error);
+                if (auto frames = sequence::parseFrameList(text->get())) r.frames = std::move(*frames);
+                else t.error("frames", frames.error().message);
             } else {
                 t.error("frames", "expected a frame number or a frame list such as \"40-47\" or \"0,12,24-30:2\", found " + describe(*n));
             }
@@ -260,8 +259,8 @@ private:
                                        "expected a frame list such as \"0-119:10\"; an empty list would compare no frame");
             return;
         }
-        auto frames = sequence::selectFrameList(c.framesText, scene_.output.frameCount, error);
-        if (!frames) context_.diagnostics.error(checkFramesWhere_, "check.frames", error);
+        auto frames = sequence::selectFrameList(c.framesText, scene_.output.frameCount);
+        if (!frames) context_.diagnostics.error(checkFramesWhere_, "check.frames", frames.error().message);
         else c.frames = std::move(*frames);
     }
 

@@ -99,8 +99,8 @@ std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const s
                 case 3: m.frameCount = wholeNumber(w[1], lineNumber, 1, base::Limits::maxFrames, "the scene's frame count"); break;
                 case 4:
                     m.pattern = std::string(w[1].text);
-                    pattern = sequence::FramePattern::parse(m.pattern, error);
-                    if (!pattern) throw Bad{lineNumber, w[1].column, "expected a frame pattern: " + error};
+                    if (auto parsed = sequence::FramePattern::parse(m.pattern)) pattern = std::move(*parsed);
+                    else throw Bad{lineNumber, w[1].column, "expected a frame pattern: " + parsed.error().message};
                     break;
                 default: {
                     const std::int64_t frame = wholeNumber(w[1], lineNumber, 0, m.frameCount - 1, "a frame of the scene");

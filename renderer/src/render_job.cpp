@@ -87,10 +87,9 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const std::filesystem::path directory(request.outputDirectory);
     const auto pathOf = [&](std::int64_t f) { return (directory / request.pattern.fileName(f)).string(); };
 
-    std::string stampError;
     const sequence::PixelOptions pixelOptions{request.size.width, request.size.height, request.size.samples, request.pattern.extension()};
-    const auto stamp = sequence::makeStamp(scene, pixelOptions, request.software, context->info().identity(), stampError);
-    if (!stamp) throw base::SystemFailure(stampError);
+    const auto stamp = sequence::makeStamp(scene, pixelOptions, request.software, context->info().identity());
+    if (!stamp) throw base::SystemFailure(stamp.error().message);
     report.stamp = *stamp;
 
     // Metadata common to every frame; the file sink appends the frame's own.

@@ -19,35 +19,25 @@ namespace {
 constexpr std::size_t kMaxFileNameBytes = 255;
 }  // namespace
 
-std::optional<FramePattern> FramePattern::parse(const std::string& pattern, std::string& error) {
-    if (pattern.find('#') == std::string::npos) {
-        error = "the pattern \"" + base::printable(pattern) + "\" has no # for the frame number (e.g. frame_####.png)";
-        return std::nullopt;
-    }
-    if (pattern.find('/') != std::string::npos) {
-        error = "the pattern \"" + base::printable(pattern) + "\" names a folder; give the folder with -o and a file name here";
-        return std::nullopt;
-    }
-    if (base::printable(pattern, pattern.size()) != pattern) {
-        error = "the pattern \"" + base::printable(pattern) + "\" holds a control character or bytes that are not UTF-8; "
-                "frame names are written into the manifest, which is UTF-8 text";
-        return std::nullopt;
-    }
+base::Result<FramePattern> FramePattern::parse(const std::string& pattern) {
+    if (pattern.find('#') == std::string::npos)
+        return base::Error::badInput("the pattern \"" + base::printable(pattern) + "\" has no # for the frame number (e.g. frame_####.png)");
+    if (pattern.find('/') != std::string::npos)
+        return base::Error::badInput("the pattern \"" + base::printable(pattern) + "\" names a folder; give the folder with -o and a file name here");
+    if (base::printable(pattern, pattern.size()) != pattern)
+        return base::Error::badInput("the pattern \"" + base::printable(pattern) + "\" holds a control character or bytes that are not UTF-8; "
+                                     "frame names are written into the manifest, which is UTF-8 text");
     const auto dot = pattern.rfind('.');
-    if (dot == std::string::npos || dot + 1 == pattern.size() || pattern.find('#', dot) != std::string::npos) {
-        error = "the pattern \"" + base::printable(pattern) + "\" has no file extension to choose the image format (e.g. .png)";
-        return std::nullopt;
-    }
+    if (dot == std::string::npos || dot + 1 == pattern.size() || pattern.find('#', dot) != std::string::npos)
+        return base::Error::badInput("the pattern \"" + base::printable(pattern) + "\" has no file extension to choose the image format (e.g. .png)");
     FramePattern p;
     p.pattern_ = pattern;
     // Every name must fit in a directory entry (NAME_MAX, 255 bytes on
     // Linux file systems); the last frame a scene may have makes the longest.
     const std::size_t longest = p.fileName(base::Limits::maxFrames - 1).size();
-    if (longest > kMaxFileNameBytes) {
-        error = "the pattern \"" + base::printable(pattern) + "\" makes file names of up to " + std::to_string(longest) +
-                " bytes; a file name may have at most " + std::to_string(kMaxFileNameBytes);
-        return std::nullopt;
-    }
+    if (longest > kMaxFileNameBytes)
+        return base::Error::badInput("the pattern \"" + base::printable(pattern) + "\" makes file names of up to " + std::to_string(longest) +
+                                     " bytes; a file name may have at most " + std::to_string(kMaxFileNameBytes));
     p.extension_ = pattern.substr(dot);
     std::transform(p.extension_.begin(), p.extension_.end(), p.extension_.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });

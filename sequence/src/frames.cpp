@@ -105,19 +105,17 @@ void mergeRanges(std::vector<FrameRange>& ranges) {
 
 namespace {
 // The items of a non-empty list, each within a scene of `frameCount` frames.
-std::optional<std::vector<FrameRange>> readList(std::string_view text, std::int64_t frameCount, std::string& error) {
+base::Result<std::vector<FrameRange>> readList(std::string_view text, std::int64_t frameCount) {
+    std::string error;
     std::vector<FrameRange> ranges;
     std::vector<std::int64_t> stepped;
     std::int64_t steppedTotal = 0;
     std::size_t items = 0;
     for (std::size_t start = 0;;) {
-        if (++items > kMaxFrameListItems) {
-            error = "a frame list holds at most " + std::to_string(kMaxFrameListItems) + " items";
-            return std::nullopt;
-        }
+        if (++items > kMaxFrameListItems) return base::Error::badInput("a frame list holds at most " + std::to_string(kMaxFrameListItems) + " items");
         const std::size_t comma = text.find(',', start);
         const std::string_view item = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-        if (!readItem(item, frameCount, ranges, stepped, steppedTotal, error)) return std::nullopt;
+        if (!readItem(item, frameCount, ranges, stepped, steppedTotal, error)) return base::Error::badInput(error);
         if (comma == std::string_view::npos) break;
         start = comma + 1;
     }
@@ -129,25 +127,25 @@ std::optional<std::vector<FrameRange>> readList(std::string_view text, std::int6
 }
 }  // namespace
 
-std::optional<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount, std::string& error) {
+base::Result<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount) {
     if (text.empty()) {
         std::vector<FrameRange> all;
         if (frameCount > 0) all.push_back({0, frameCount - 1});
         return all;
     }
-    return readList(text, frameCount, error);
+    return readList(text, frameCount);
 }
 
-std::optional<std::vector<FrameRange>> parseFrameList(std::string_view text, std::string& error) {
+base::Result<std::vector<FrameRange>> parseFrameList(std::string_view text) {
     // Numbers above kLargestFrameNumber are refused as they are read, so a
     // scene of kLargestFrameNumber + 1 frames refuses nothing more, and no
     // message names a scene that is not there.
-    return readList(text, kLargestFrameNumber + 1, error);
+    return readList(text, kLargestFrameNumber + 1);
 }
 
-std::optional<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount, std::string& error) {
-    const auto ranges = selectFrameRanges(text, frameCount, error);
-    if (!ranges) return std::nullopt;
+base::Result<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount) {
+    auto ranges = selectFrameRanges(text, frameCount);
+    if (!ranges) return std::move(ranges).error();
     return framesOfRanges(*ranges);
 }
 
@@ -204,24 +202,18 @@ std::string frameListText(const std::vector<std::int64_t>& frames) {
     return text;
 }
 
-std::optional<Shard> parseShard(std::string_view text, std::string& error) {
+base::Result<Shard> parseShard(std::string_view text) {
     constexpr std::int64_t kMaxShards = 1'000'000;
     const auto slash = text.find('/');
     std::int64_t k = 0, n = 0;
     const bool numbers = slash != std::string_view::npos && parseWhole(text.substr(0, slash), k) && parseWhole(text.substr(slash + 1), n);
-    if (!numbers) {
-        error = "expected K/N, shard K (from 0) of N, e.g. 0/4; found \"" + base::printable(text, 40) + "\"";
-        return std::nullopt;
-    }
-    if (n < 1 || n > kMaxShards) {
-        error = "the number of shards N in K/N must be 1 to " + std::to_string(kMaxShards) + "; found \"" + base::printable(text, 40) + "\"";
-        return std::nullopt;
-    }
-    if (k >= n) {
-        error = "shards are numbered from 0, so K in K/N must be below N (0 to " + std::to_string(n - 1) + "); found \"" +
-                base::printable(text, 40) + "\"";
-        return std::nullopt;
-    }
+    if (!numbers) return base::Error::badInput("expected K/N, shard K (from 0) of N, e.g. 0/4; found \"" + base::printable(text, 40) + "\"");
+    if (n < 1 || n > kMaxShards)
+        return base::Error::badInput("the number of shards N in K/N must be 1 to " + std::to_string(kMaxShards) + "; found \"" +
+                                     base::printable(text, 40) + "\"");
+    if (k >= n)
+        return base::Error::badInput("shards are numbered from 0, so K in K/N must be below N (0 to " + std::to_string(n - 1) +
+                                     "); found \"" + base::printable(text, 40) + "\"");
     return Shard{std::size_t(k), std::size_t(n)};
 }
 

@@ -63,10 +63,9 @@ std::int64_t integerAt(const Json& object, const std::string& key, const std::st
 }
 
 std::vector<sequence::FrameRange> framesAt(const Json& object, const std::string& key, const std::string& where) {
-    std::string error;
     const std::string text = stringAt(object, key, where);
-    const auto frames = sequence::selectFrameRanges(text, base::Limits::maxFrames, error);
-    if (!frames) wrong(where + key, "expected a frame list such as \"0-99\": " + error);
+    const auto frames = sequence::selectFrameRanges(text, base::Limits::maxFrames);
+    if (!frames) wrong(where + key, "expected a frame list such as \"0-99\": " + frames.error().message);
     if (text.empty()) return {};  // selectFrameList reads "" as every frame; a manifest's "" is none
     return *frames;
 }
@@ -112,9 +111,8 @@ Manifest fromJson(const Json& root) {
     m.options.format = stringAt(options, "format", "options.");
     m.channels = int(integerAt(options, "channels", "options.", 3, 4));
     m.pattern = stringAt(root, "pattern", "");
-    std::string error;
-    const auto pattern = FramePattern::parse(m.pattern, error);
-    if (!pattern) wrong("pattern", error);
+    const auto pattern = FramePattern::parse(m.pattern);
+    if (!pattern) wrong("pattern", pattern.error().message);
     if (pattern->extension() != m.options.format) wrong("options.format", "expected the pattern's extension " + pattern->extension());
     if (root.contains("frame_count")) m.frameCount = integerAt(root, "frame_count", "", 1, base::Limits::maxFrames);
     const Json& shard = field(root, "shard", "");
@@ -203,11 +201,11 @@ void mergeEarlier(const Manifest& earlier, Manifest& now) {
     now.files = std::move(files);
 }
 
-std::optional<std::string> writeManifest(const std::filesystem::path& folder, const Manifest& manifest) {
-    return base::failureMessage(base::replaceFile(folder / manifestFileName(manifest.shard), manifestText(manifest)));
+base::Status writeManifest(const std::filesystem::path& folder, const Manifest& manifest) {
+    return base::replaceFile(folder / manifestFileName(manifest.shard), manifestText(manifest));
 }
 
-std::optional<Manifest> parseManifest(std::string_view text, const std::string& path, std::string& error) {
+base::Result<Manifest> parseManifest(std::string_view text, const std::string& path) {
     const std::string shown = base::printable(path, 4096);
     Json root;
     try {
@@ -237,39 +235,30 @@ std::optional<Manifest> parseManifest(std::string_view text, const std::string& 
         std::string what = e.what();
         const auto colon = what.rfind(": ");
         what = colon == std::string::npos ? what : what.substr(colon + 2);
-        error = shown + ":" + std::to_string(line) + ":" + std::to_string(column) + ": not a versor manifest: " +
-                base::printable(what, 300);
-        return std::nullopt;
+        return base::Error::badInput(shown + ":" + std::to_string(line) + ":" + std::to_string(column) + ": not a versor manifest: " +
+                                     base::printable(what, 300));
     } catch (const Json::exception& e) {  // a number beyond a double (1e999): the parser names it, not where
         std::string what = e.what();
         const auto bracket = what.find("] ");
         what = bracket == std::string::npos ? what : what.substr(bracket + 2);
-        error = shown + ": not a versor manifest: " + base::printable(what, 300);
-        return std::nullopt;
+        return base::Error::badInput(shown + ": not a versor manifest: " + base::printable(what, 300));
     } catch (const WrongValue& w) {
-        error = shown + ": not a versor manifest: " + w.what;
-        return std::nullopt;
+        return base::Error::badInput(shown + ": not a versor manifest: " + w.what);
     }
     try {
         return fromJson(root);
     } catch (const WrongValue& w) {
-        error = shown + ": " + (w.where.empty() ? "" : w.where + ": ") + w.what;
-        return std::nullopt;
+        return base::Error::badInput(shown + ": " + (w.where.empty() ? "" : w.where + ": ") + w.what);
     }
 }
 
-std::optional<Manifest> readManifest(const std::filesystem::path& path, std::string& error) {
+base::Result<Manifest> readManifest(const std::filesystem::path& path) {
     std::error_code ec;
-    if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec))) {
-        error = base::printable(path.string(), 4096) + " is a symlink; versor reads only the file itself there";
-        return std::nullopt;
-    }
-    const auto text = base::readWholeFile(path, kMaxManifestBytes);
-    if (!text) {
-        error = text.error().message;
-        return std::nullopt;
-    }
-    return parseManifest(*text, path.string(), error);
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)))
+        return base::Error::badInput(base::printable(path.string(), 4096) + " is a symlink; versor reads only the file itself there");
+    auto text = base::readWholeFile(path, kMaxManifestBytes);
+    if (!text) return std::move(text).error();
+    return parseManifest(*text, path.string());
 }
 
 }  // namespace versor::sequence

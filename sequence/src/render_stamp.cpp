@@ -53,8 +53,8 @@ std::optional<RenderStamp> RenderStamp::parse(std::string_view text) {
     return stamp;
 }
 
-std::optional<RenderStamp> makeStamp(const scene::Scene& scene, const PixelOptions& options, const std::string& software,
-                                     const GlIdentity& gl, std::string& error) {
+base::Result<RenderStamp> makeStamp(const scene::Scene& scene, const PixelOptions& options, const std::string& software,
+                                    const GlIdentity& gl) {
     RenderStamp stamp;
     // The frame rate with the text: --fps draws other times from the same text.
     char rate[48];
@@ -66,10 +66,7 @@ std::optional<RenderStamp> makeStamp(const scene::Scene& scene, const PixelOptio
     base::StreamingHash files;
     for (const std::filesystem::path& file : scene.inputFiles) {
         const auto hash = base::hashFile(file);
-        if (!hash) {
-            error = "cannot hash a file the scene reads, for the render stamp: " + hash.error().message;
-            return std::nullopt;
-        }
+        if (!hash) return base::Error{hash.error().kind, "cannot hash a file the scene reads, for the render stamp: " + hash.error().message};
         files.update(*hash);
     }
     stamp.files = files.hex();

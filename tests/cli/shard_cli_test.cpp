@@ -62,9 +62,8 @@ TEST_CASE("shards of a render into one folder make the frames of a one-process r
 
     // One manifest a shard, each listing its own frames with their sizes and hashes.
     for (std::size_t k = 0; k < 3; ++k) {
-        std::string error;
-        const auto m = versor::sequence::readManifest(shared / ("versor-manifest-" + std::to_string(k) + "-of-3.json"), error);
-        REQUIRE_MESSAGE(m, error);
+        const auto m = versor::sequence::readManifest(shared / ("versor-manifest-" + std::to_string(k) + "-of-3.json"));
+        REQUIRE_MESSAGE(m, (m ? std::string() : m.error().message));
         CHECK(m->shard.index == k);
         CHECK(m->sequence.size() == 11);
         CHECK(m->frames.size() == perShard[k].size());

@@ -22,13 +22,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                     : data[0] == 254 ? 65536
                                                      : std::int64_t(data[0]) + 1;
     const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
-    std::string error;
     // The same list where no scene bounds it (a sheet's folder of frames, a
     // region's frames): it names the same frames, and the scene's list fails
     // exactly when the list is bad or names a frame past the scene's end.
-    const auto unbounded = sequence::parseFrameList(text, error);
+    const auto unbounded = sequence::parseFrameList(text);
     if (text.empty() && unbounded) std::abort();  // an empty list names no frame
-    const auto ranges = sequence::selectFrameRanges(text, frameCount, error);
+    const auto ranges = sequence::selectFrameRanges(text, frameCount);
     if (!text.empty()) {
         const bool insideScene = unbounded && !unbounded->empty() && unbounded->back().last < frameCount;
         if (bool(ranges) != insideScene) std::abort();
@@ -44,14 +43,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The frames themselves only for lists of a few thousand, so that one
     // input costs microseconds and the fuzzer keeps exploring.
     if (sequence::framesInRanges(*ranges) <= 4096) {
-        const auto frames = sequence::selectFrameList(text, frameCount, error);
+        const auto frames = sequence::selectFrameList(text, frameCount);
         if (!frames || *frames != sequence::framesOfRanges(*ranges)) std::abort();
         if (std::int64_t(frames->size()) != sequence::framesInRanges(*ranges)) std::abort();
         if (sequence::rangesOfFrames(*frames) != *ranges) std::abort();
         if (written != sequence::frameListText(*frames)) std::abort();
     }
     if (!written.empty()) {
-        const auto again = sequence::selectFrameRanges(written, frameCount, error);
+        const auto again = sequence::selectFrameRanges(written, frameCount);
         if (!again || *again != *ranges) std::abort();
     }
     return 0;

@@ -13,8 +13,7 @@ using namespace versor;  // the libraries by their own names: io::, sequence::, 
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    std::string error;
-    const auto manifest = sequence::parseManifest(text, "versor-manifest-0-of-1.json", error);
+    const auto manifest = sequence::parseManifest(text, "versor-manifest-0-of-1.json");
     if (!manifest) return 0;
     // What verify does with one: its stamp, its names, and writing it again.
     (void)sequence::RenderStamp::parse(manifest->stamp);

@@ -29,7 +29,7 @@ inline regression::CheckRequest cubeCheckRequest(const std::filesystem::path& go
     r.goldenDirectory = golden.string();
     r.update = update;
     std::string error;
-    r.render.pattern = *sequence::FramePattern::parse("frame_####.png", error);
+    r.render.pattern = sequence::FramePattern::parse("frame_####.png").value();
     r.render.size = {width, height, 4};
     r.render.jobs = 2;
     r.render.software = "versor test";

@@ -47,7 +47,7 @@ std::string renderFrame(const std::string& sceneText, const fs::path& dir, const
     render::RenderRequest r;
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *sequence::FramePattern::parse(pattern, error);
+    r.pattern = sequence::FramePattern::parse(pattern).value();
     r.frames = {1};
     r.size = {s.output.width, s.output.height, s.output.samples};
     r.software = "versor test";
@@ -247,7 +247,7 @@ TEST_CASE("the writer check says why a format will not do") {
     const fs::path dir = scratchDirectory("writer-check");
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *sequence::FramePattern::parse("f_#.jpg", error);
+    r.pattern = sequence::FramePattern::parse("f_#.jpg").value();
     r.frames = {0};
     r.size = {64, 48, 1};
     r.backend = test::backend();

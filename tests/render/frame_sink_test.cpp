@@ -127,7 +127,7 @@ TEST_CASE("renderSequence gives a sink every frame in order with the pixels of t
     render::RenderRequest r;
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *sequence::FramePattern::parse("f_##.png", error);
+    r.pattern = sequence::FramePattern::parse("f_##.png").value();
     r.frames = render::framesOf({0, 8});
     r.size = {40, 30, 2};
     r.jobs = 2;

@@ -156,7 +156,7 @@ render::RenderRequest eightFrames(const scene::Scene& s, const fs::path& dir, re
     render::RenderRequest request;
     request.outputDirectory = dir.string();
     std::string error;
-    request.pattern = *sequence::FramePattern::parse("frame_####.png", error);
+    request.pattern = sequence::FramePattern::parse("frame_####.png").value();
     request.frames = render::framesOf({0, 7});
     request.size = {s.output.width, s.output.height, s.output.samples};
     request.jobs = 2;

@@ -29,7 +29,7 @@ render::RenderRequest requestFor(const scene::Scene& s, const fs::path& dir, int
     render::RenderRequest r;
     r.outputDirectory = dir.string();
     std::string error;
-    r.pattern = *sequence::FramePattern::parse("frame_####.png", error);
+    r.pattern = sequence::FramePattern::parse("frame_####.png").value();
     r.frames = render::framesOf({0, s.output.frameCount - 1});
     r.size = {s.output.width, s.output.height, s.output.samples};
     r.jobs = jobs;

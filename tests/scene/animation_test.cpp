@@ -267,14 +267,14 @@ TEST_CASE("an --fps override keeps the animation's seconds: keys by frame number
 }
 
 TEST_CASE("frame lists without a scene parse A-B and N") {
-    std::string error;
-    CHECK(sequence::parseFrameList("3-7", error) == std::vector<sequence::FrameRange>{{3, 7}});
-    CHECK(sequence::parseFrameList("12", error) == std::vector<sequence::FrameRange>{{12, 12}});
-    CHECK_FALSE(sequence::parseFrameList("7-3", error));
-    CHECK_CONTAINS(error, "ends before it starts");
-    CHECK_FALSE(sequence::parseFrameList("a-b", error));
-    CHECK_FALSE(sequence::parseFrameList("-3", error));
-    CHECK_FALSE(sequence::parseFrameList("", error));
+    CHECK(sequence::parseFrameList("3-7").value() == std::vector<sequence::FrameRange>{{3, 7}});
+    CHECK(sequence::parseFrameList("12").value() == std::vector<sequence::FrameRange>{{12, 12}});
+    const auto backwards = sequence::parseFrameList("7-3");
+    REQUIRE_FALSE(backwards);
+    CHECK_CONTAINS(backwards.error().message, "ends before it starts");
+    CHECK_FALSE(sequence::parseFrameList("a-b"));
+    CHECK_FALSE(sequence::parseFrameList("-3"));
+    CHECK_FALSE(sequence::parseFrameList(""));
 }
 
 TEST_CASE("the transform: world = parent · T(position) · T(pivot) · R(q) · R(orient) · S(scale) · T(-pivot)") {

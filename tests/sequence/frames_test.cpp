@@ -12,15 +12,15 @@ using namespace versor;
 
 namespace {
 std::vector<std::int64_t> listOf(std::string_view text, std::int64_t frameCount = 100) {
-    std::string error;
-    const auto frames = sequence::selectFrameList(text, frameCount, error);
-    REQUIRE_MESSAGE(frames, error);
+    const auto frames = sequence::selectFrameList(text, frameCount);
+    REQUIRE_MESSAGE(frames, (frames ? std::string() : frames.error().message));
     return *frames;
 }
 std::string errorOf(std::string_view text, std::int64_t frameCount = 100) {
-    std::string error;
-    CHECK_FALSE(sequence::selectFrameList(text, frameCount, error));
-    return error;
+    const auto frames = sequence::selectFrameList(text, frameCount);
+    REQUIRE_FALSE(frames);
+    CHECK(frames.error().isBadInput());
+    return frames.error().message;
 }
 }  // namespace
 
@@ -80,19 +80,21 @@ TEST_CASE("shards are contiguous, differ by at most one item and together take e
 }
 
 TEST_CASE("a shard is K/N with K from 0 below N") {
-    std::string error;
-    const auto shard = sequence::parseShard("2/5", error);
+    const auto shard = sequence::parseShard("2/5");
     REQUIRE(shard);
     CHECK(shard->index == 2);
     CHECK(shard->count == 5);
-    CHECK_FALSE(sequence::parseShard("4/4", error));
-    CHECK_CONTAINS(error, "below N");
-    CHECK_FALSE(sequence::parseShard("1/0", error));
-    CHECK_CONTAINS(error, "must be 1 to");
+    const auto errorOfShard = [](const char* text) {
+        const auto bad = sequence::parseShard(text);
+        REQUIRE_FALSE(bad);
+        CHECK(bad.error().isBadInput());
+        return bad.error().message;
+    };
+    CHECK_CONTAINS(errorOfShard("4/4"), "below N");
+    CHECK_CONTAINS(errorOfShard("1/0"), "must be 1 to");
     for (const char* bad : {"x", "1", "-1/2", "1/2/3", "/2", "1/", "99999999999999999999/2"}) {
         CAPTURE(bad);
-        CHECK_FALSE(sequence::parseShard(bad, error));
-        CHECK_CONTAINS(error, "expected K/N");
+        CHECK_CONTAINS(errorOfShard(bad), "expected K/N");
     }
 }
 
@@ -102,11 +104,12 @@ TEST_CASE("a frame list refuses numbers and steps beyond the largest frame a sce
     CHECK_CONTAINS(errorOf("0-5:1000000"), "a step goes up to 999999");
     CHECK_CONTAINS(errorOf("0-9223372036854775807", sequence::kLargestFrameNumber + 1), "frame numbers go up to 999999");
     CHECK_CONTAINS(errorOf("9223372036854775807"), "frame numbers go up to 999999");
-    std::string error;
-    CHECK_FALSE(sequence::parseFrameList("0-9223372036854775807", error));
-    CHECK_CONTAINS(error, "frame numbers go up to 999999");
-    CHECK_FALSE(sequence::parseFrameList("1000000", error));
-    CHECK_CONTAINS(error, "frame numbers go up to 999999");
+    for (const char* tooLarge : {"0-9223372036854775807", "1000000"}) {
+        const auto unbounded = sequence::parseFrameList(tooLarge);
+        REQUIRE_FALSE(unbounded);
+        CHECK(unbounded.error().isBadInput());
+        CHECK_CONTAINS(unbounded.error().message, "frame numbers go up to 999999");
+    }
     // The largest step there is, on the largest range there is: the first frame only, none below it.
     CHECK(listOf("0-999999:999999", sequence::kLargestFrameNumber + 1) == std::vector<std::int64_t>{0, 999999});
     CHECK(listOf("5-999999:999999", sequence::kLargestFrameNumber + 1) == std::vector<std::int64_t>{5});
@@ -131,8 +134,7 @@ TEST_CASE("a frame list is the frames a plain expansion of its items gives, sort
         }
         CAPTURE(text);
         CHECK(listOf(text, 300) == std::vector<std::int64_t>(expected.begin(), expected.end()));
-        std::string error;
-        const auto ranges = sequence::selectFrameRanges(text, 300, error);
+        const auto ranges = sequence::selectFrameRanges(text, 300);
         REQUIRE(ranges);
         CHECK(sequence::framesOfRanges(*ranges) == std::vector<std::int64_t>(expected.begin(), expected.end()));
         CHECK(sequence::framesInRanges(*ranges) == std::int64_t(expected.size()));
@@ -143,8 +145,7 @@ TEST_CASE("a frame list is the frames a plain expansion of its items gives, sort
 TEST_CASE("a frame list's cost follows its text: a million-frame range repeated thousands of times is one range") {
     std::string text;
     for (int i = 0; i < 4000; ++i) text += (i ? "," : "") + std::string("0-999999");
-    std::string error;
-    const auto ranges = sequence::selectFrameRanges(text, sequence::kLargestFrameNumber + 1, error);
+    const auto ranges = sequence::selectFrameRanges(text, sequence::kLargestFrameNumber + 1);
     REQUIRE(ranges);
     CHECK(ranges->size() == 1);
     CHECK(ranges->front() == sequence::FrameRange{0, 999999});

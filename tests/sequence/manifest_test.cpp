@@ -34,9 +34,10 @@ sequence::Manifest sample() {
 }
 
 std::string errorOf(const std::string& text) {
-    std::string error;
-    CHECK_FALSE(sequence::parseManifest(text, "m.json", error));
-    return error;
+    const auto m = sequence::parseManifest(text, "m.json");
+    REQUIRE_FALSE(m);
+    CHECK(m.error().isBadInput());
+    return m.error().message;
 }
 
 // The sample's text with the first `from` replaced by `to`.
@@ -50,11 +51,11 @@ std::string edited(const std::string& from, const std::string& to) {
 
 TEST_CASE("a manifest is written under its shard's name and reads back as written") {
     const fs::path dir = scratchDirectory("manifest-roundtrip");
-    REQUIRE_FALSE(sequence::writeManifest(dir, sample()));
+    const base::Status written = sequence::writeManifest(dir, sample());
+    REQUIRE_MESSAGE(written, (written ? std::string() : written.error().message));
     CHECK(versor::test::listing(dir) == std::vector<std::string>{"versor-manifest-1-of-3.json"});
-    std::string error;
-    const auto m = sequence::readManifest(dir / "versor-manifest-1-of-3.json", error);
-    REQUIRE_MESSAGE(m, error);
+    const auto m = sequence::readManifest(dir / "versor-manifest-1-of-3.json");
+    REQUIRE_MESSAGE(m, (m ? std::string() : m.error().message));
     const sequence::Manifest s = sample();
     CHECK(m->stamp == s.stamp);
     CHECK(m->options.text() == s.options.text());
@@ -122,19 +123,17 @@ TEST_CASE("a manifest keeps only the fields versor reads: a planted unknown fiel
     for (int i = 0; i < 2'000'000; ++i) planted += i ? ",1" : "1";
     planted += "], \"scene\": ";
     text.replace(text.find("\"scene\": "), 9, planted);
-    std::string error;
     const std::size_t before = versor::test::peakHeapBytes(true);
-    const auto m = sequence::parseManifest(text, "m.json", error);
+    const auto m = sequence::parseManifest(text, "m.json");
     const std::size_t peak = versor::test::peakHeapBytes(false) - before;
-    REQUIRE_MESSAGE(m, error);
+    REQUIRE_MESSAGE(m, (m ? std::string() : m.error().message));
     CHECK(m->scene == s.scene);
     CAPTURE(text.size());
     CHECK(peak < text.size());
     // A known field holding an array where versor reads one value is still refused by its type.
     std::string wrongType = sequence::manifestText(s);
     wrongType.replace(wrongType.find("\"stamp\": "), 9, "\"stamp\": [1,2,3], \"unused\": ");
-    CHECK_FALSE(sequence::parseManifest(wrongType, "m.json", error));
-    CHECK_CONTAINS(error, "stamp: expected a string, found an array");
+    CHECK_CONTAINS(errorOf(wrongType), "stamp: expected a string, found an array");
 }
 
 TEST_CASE("a manifest's frame lists are ranges: thousands of repeats of a million frames read at once") {
@@ -144,9 +143,8 @@ TEST_CASE("a manifest's frame lists are ranges: thousands of repeats of a millio
     for (int i = 0; i < 4000; ++i) sequence += (i ? "," : "") + std::string("0-999999");
     text.replace(text.find("\"sequence\": \"0-8\""), 17, sequence + "\"");
     text.replace(text.find("\"frame_count\": 9"), 16, "\"frame_count\": 1000000");  // a scene of a million frames
-    std::string error;
-    const auto m = sequence::parseManifest(text, "m.json", error);
-    REQUIRE_MESSAGE(m, error);
+    const auto m = sequence::parseManifest(text, "m.json");
+    REQUIRE_MESSAGE(m, (m ? std::string() : m.error().message));
     CHECK(m->sequence == std::vector<sequence::FrameRange>{{0, 999999}});
 }
 
@@ -154,8 +152,7 @@ TEST_CASE("a manifest's frame_count bounds its sequence, and a manifest without 
     CHECK(errorOf(edited("\"frame_count\": 9", "\"frame_count\": 8")) ==
           "m.json: sequence: a frame beyond the scene's 8 frames (frame_count)");
     CHECK(errorOf(edited("\"frame_count\": 9", "\"frame_count\": 0")) == "m.json: frame_count: expected 1 to 1000000, found 0");
-    std::string error;
-    const auto older = sequence::parseManifest(edited("\n  \"frame_count\": 9,", ""), "m.json", error);
-    REQUIRE_MESSAGE(older, error);
+    const auto older = sequence::parseManifest(edited("\n  \"frame_count\": 9,", ""), "m.json");
+    REQUIRE_MESSAGE(older, (older ? std::string() : older.error().message));
     CHECK(older->frameCount == 0);
 }

@@ -29,9 +29,8 @@ const sequence::PixelOptions kOptions{64, 48, 4, ".png"};
 
 sequence::RenderStamp stampOf(const scene::Scene& s, const sequence::PixelOptions& options = kOptions,
                             const sequence::GlIdentity& gl = {"osmesa", "llvmpipe", "4.5 Mesa"}) {
-    std::string error;
-    const auto stamp = sequence::makeStamp(s, options, "versor test", gl, error);
-    REQUIRE_MESSAGE(stamp, error);
+    const auto stamp = sequence::makeStamp(s, options, "versor test", gl);
+    REQUIRE_MESSAGE(stamp, (stamp ? std::string() : stamp.error().message));
     return *stamp;
 }
 }  // namespace
@@ -90,15 +89,15 @@ TEST_CASE("each input of the stamp changes its own part, and the mismatch says w
     CHECK(sequence::staleReason(base, stampOf(s, {64, 49, 4, ".png"})) == "options changed");
     CHECK(sequence::staleReason(base, stampOf(s, {64, 48, 4, ".tif"})) == "options changed");
     CHECK(sequence::staleReason(base, stampOf(s, kOptions, {"osmesa", "llvmpipe", "4.6 Mesa"})) == "GL renderer changed");
-    std::string error;
-    const auto otherVersion = sequence::makeStamp(s, kOptions, "versor 9.9.9", {"osmesa", "llvmpipe", "4.5 Mesa"}, error);
+    const auto otherVersion = sequence::makeStamp(s, kOptions, "versor 9.9.9", {"osmesa", "llvmpipe", "4.5 Mesa"});
     REQUIRE(otherVersion);
     CHECK(sequence::staleReason(base, *otherVersion) == "versor version changed");
 
     // A file the scene read that is gone by the time of the stamp.
     fs::remove(dir / "mesh.obj");
-    CHECK_FALSE(sequence::makeStamp(s, kOptions, "versor test", {}, error));
-    CHECK_CONTAINS(error, "mesh.obj");
+    const auto gone = sequence::makeStamp(s, kOptions, "versor test", {});
+    REQUIRE_FALSE(gone);
+    CHECK_CONTAINS(gone.error().message, "mesh.obj");
 }
 
 TEST_CASE("the files a scene reads are recorded: meshes and data files of keys, each once") {

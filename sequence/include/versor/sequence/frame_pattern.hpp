@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "versor/base/result.hpp"
 
 namespace versor::sequence {
 
@@ -20,10 +21,10 @@ namespace versor::sequence {
 /// to the run's length (longer numbers are written in full).
 class FramePattern {
 public:
-    /// Empty, with `error` set, for a pattern without '#', with a path
+    /// A BadInput error saying why for a pattern without '#', with a path
     /// separator, without an extension, or whose names can be longer than a
     /// file name may be (255 bytes).
-    static std::optional<FramePattern> parse(const std::string& pattern, std::string& error);
+    static base::Result<FramePattern> parse(const std::string& pattern);
     std::string fileName(std::int64_t frame) const;
     /// The frame whose file name is `name` (fileName(frame) == name), or
     /// nothing when the pattern makes no such name: how a render and verify

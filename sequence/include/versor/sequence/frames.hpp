@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "versor/base/frame_range.hpp"
+#include "versor/base/result.hpp"
 
 namespace versor::sequence {
 
@@ -29,21 +30,21 @@ inline constexpr std::int64_t kMaxSteppedFrames = 4'000'000;
 /// every `--frames` option and a scene's [check] frames take them: comma-separated items,
 /// each "N", "A-B" (inclusive) or "A-B:STEP" (A, A+STEP, ... up to B), the
 /// forms render farms hand out. The result is sorted, each frame once; empty
-/// text selects every frame. Empty, with `error` saying what was expected or
-/// what the scene has, for bad text or a frame outside the scene.
-std::optional<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount, std::string& error);
+/// text selects every frame. A BadInput error saying what was expected or
+/// what the scene has for bad text or a frame outside the scene.
+base::Result<std::vector<std::int64_t>> selectFrameList(std::string_view text, std::int64_t frameCount);
 
 /// The same selection as sorted, disjoint, non-adjacent ranges: its cost
 /// grows with the text, not with the frames it names ("0-999999" is one
 /// range however often it is repeated).
-std::optional<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount, std::string& error);
+base::Result<std::vector<FrameRange>> selectFrameRanges(std::string_view text, std::int64_t frameCount);
 
 /// The frames a list names where no scene bounds them (a folder of frame
 /// files, a [[check.region]] read before the scene's length is known): the
 /// grammar of selectFrameList, every number up to kLargestFrameNumber, as
 /// sorted, disjoint, non-adjacent ranges. Empty text names no frame and is
-/// refused, like any other bad text, with `error` saying what was expected.
-std::optional<std::vector<FrameRange>> parseFrameList(std::string_view text, std::string& error);
+/// refused, like any other bad text, with a BadInput error saying what was expected.
+base::Result<std::vector<FrameRange>> parseFrameList(std::string_view text);
 
 /// Sorted frames (each once) as ranges of consecutive frames, and back.
 std::vector<FrameRange> rangesOfFrames(const std::vector<std::int64_t>& frames);
@@ -63,9 +64,9 @@ struct Shard {
     std::size_t index = 0, count = 1;
 };
 
-/// "K/N" with 0 <= K < N (N at most a million); empty, with `error` saying
-/// what was expected, otherwise.
-std::optional<Shard> parseShard(std::string_view text, std::string& error);
+/// "K/N" with 0 <= K < N (N at most a million); a BadInput error saying
+/// what was expected otherwise.
+base::Result<Shard> parseShard(std::string_view text);
 
 /// The half-open range [begin, end) of `items` things that shard `shard`
 /// takes: contiguous chunks in order, whose sizes differ by at most one, and

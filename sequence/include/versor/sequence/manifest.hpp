@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "versor/base/result.hpp"
 #include "versor/sequence/render_stamp.hpp"
 #include "versor/sequence/frames.hpp"
 
@@ -68,14 +69,15 @@ std::string manifestText(const Manifest& manifest);
 void mergeEarlier(const Manifest& earlier, Manifest& now);
 
 /// Writes `manifest` into `folder` under its shard's name, through
-/// replaceFile. An error message naming the file, or nothing.
-[[nodiscard]] std::optional<std::string> writeManifest(const std::filesystem::path& folder, const Manifest& manifest);
+/// replaceFile; its error, naming the file, when it cannot.
+base::Status writeManifest(const std::filesystem::path& folder, const Manifest& manifest);
 
-/// Reads the manifest at `path` (a regular file, not a symlink). Empty, with
-/// `error` saying where and what was expected ("path:3:14: ..." for bad JSON,
-/// "path: files[2].hash: ..." for a wrong value), when it is not one.
-std::optional<Manifest> readManifest(const std::filesystem::path& path, std::string& error);
+/// Reads the manifest at `path` (a regular file, not a symlink). A BadInput
+/// error saying where and what was expected ("path:3:14: ..." for bad JSON,
+/// "path: files[2].hash: ..." for a wrong value) when it is not one; the
+/// reading's own error when the file cannot be read.
+base::Result<Manifest> readManifest(const std::filesystem::path& path);
 /// The same for text already in memory; `path` names it in messages.
-std::optional<Manifest> parseManifest(std::string_view text, const std::string& path, std::string& error);
+base::Result<Manifest> parseManifest(std::string_view text, const std::string& path);
 
 }  // namespace versor::sequence

@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 
+#include "versor/base/result.hpp"
 #include "versor/scene/scene.hpp"
 
 namespace versor::sequence {
@@ -50,9 +51,9 @@ inline constexpr const char* kStampAttribute = "versor:stamp";
 
 /// The stamp of `scene` drawn with `options` by `software` ("versor 0.1.0")
 /// on `gl`. Reads every file the scene read again, in pieces, to hash it;
-/// empty, with `error` naming the file, when one can no longer be read.
-std::optional<RenderStamp> makeStamp(const scene::Scene& scene, const PixelOptions& options, const std::string& software,
-                                     const GlIdentity& gl, std::string& error);
+/// the hashing's error, naming the file, when one can no longer be read.
+base::Result<RenderStamp> makeStamp(const scene::Scene& scene, const PixelOptions& options, const std::string& software,
+                                    const GlIdentity& gl);
 
 /// Why a frame stamped `found` is not what `expected` would draw, in a few
 /// words ("scene changed", "a file the scene reads changed", "options
