@@ -256,9 +256,9 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     const auto [first, end] = sequence::shardBounds(frames.size(), request.shard);
     frames = std::vector<std::int64_t>(frames.begin() + std::ptrdiff_t(first), frames.begin() + std::ptrdiff_t(end));
 
-    std::string manifestError;
-    const std::optional<GoldenManifest> manifest = readGoldenManifest(goldens, manifestError);
-    if (!manifestError.empty()) throw base::UnsupportedRequest(manifestError);
+    const auto recorded = readGoldenManifest(goldens);
+    if (!recorded) throw base::UnsupportedRequest(recorded.error().message);
+    const std::optional<GoldenManifest>& manifest = *recorded;
 
     // Every folder that will be written is ready before anything is drawn.
     // Frames are rendered into the report (so it can show them) or a private
@@ -359,7 +359,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     if (updating) {
         const GoldenManifest next =
             updatedManifest(scene, pattern, pattern.text(), goldens, sceneFrames, manifest, outcome);
-        if (const auto problem = writeGoldenManifest(goldens, next)) throw base::SystemFailure(*problem);
+        if (const base::Status written = writeGoldenManifest(goldens, next); !written) throw base::SystemFailure(written.error().message);
         outcome.manifestWritten = true;
         // The manifest now records what this run vouched for; what it could
         // not vouch for fails on as it did.

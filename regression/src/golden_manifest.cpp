@@ -60,7 +60,7 @@ std::string goldenManifestText(const GoldenManifest& m) {
     return out.str();
 }
 
-std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const std::string& path, std::string& error) {
+base::Result<GoldenManifest> parseGoldenManifest(std::string_view text, const std::string& path) {
     GoldenManifest m;
     std::optional<sequence::FramePattern> pattern;
     try {
@@ -116,36 +116,31 @@ std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const s
         }
         if (lineNumber < 4) throw Bad{lineNumber + 1, 1, "expected \"" + std::string(header[lineNumber]) + "\""};
     } catch (const Bad& b) {
-        error = base::printable(path, 4096) + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
-                ": not a versor golden manifest: " + b.what;
-        return std::nullopt;
+        return base::Error::badInput(base::printable(path, 4096) + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                                     ": not a versor golden manifest: " + b.what);
     }
-    error.clear();
     return m;
 }
 
-std::optional<GoldenManifest> readGoldenManifest(const fs::path& folder, std::string& error) {
-    error.clear();
+base::Result<std::optional<GoldenManifest>> readGoldenManifest(const fs::path& folder) {
     const fs::path path = folder / kGoldenManifestName;
     std::error_code ec;
     const fs::file_status status = fs::symlink_status(path, ec);
-    if (status.type() == fs::file_type::not_found) return std::nullopt;
-    if (ec || status.type() != fs::file_type::regular) {
-        error = base::printable(path.string(), 4096) + (ec ? ": " + ec.message() : " is not a regular file; versor reads only the file itself there");
-        return std::nullopt;
-    }
-    const auto text = base::readWholeFile(path, kMaxGoldenManifestBytes);
-    if (!text) {
-        error = text.error().message;
-        return std::nullopt;
-    }
-    return parseGoldenManifest(*text, path.string(), error);
+    if (status.type() == fs::file_type::not_found) return std::optional<GoldenManifest>();
+    if (ec) return base::Error::system(base::printable(path.string(), 4096) + ": " + ec.message());
+    if (status.type() != fs::file_type::regular)
+        return base::Error::badInput(base::printable(path.string(), 4096) + " is not a regular file; versor reads only the file itself there");
+    auto text = base::readWholeFile(path, kMaxGoldenManifestBytes);
+    if (!text) return std::move(text).error();
+    auto manifest = parseGoldenManifest(*text, path.string());
+    if (!manifest) return std::move(manifest).error();
+    return std::optional<GoldenManifest>(std::move(*manifest));
 }
 
-std::optional<std::string> writeGoldenManifest(const fs::path& folder, const GoldenManifest& manifest) {
-    if (const base::Status written = base::replaceFile(folder / kGoldenManifestName, goldenManifestText(manifest)); !written)
-        return "cannot write the golden manifest: " + written.error().message;
-    return std::nullopt;
+base::Status writeGoldenManifest(const fs::path& folder, const GoldenManifest& manifest) {
+    if (base::Status written = base::replaceFile(folder / kGoldenManifestName, goldenManifestText(manifest)); !written)
+        return base::Error{written.error().kind, "cannot write the golden manifest: " + written.error().message};
+    return {};
 }
 
 }  // namespace versor::regression

@@ -12,12 +12,11 @@ using namespace versor;  // the libraries by their own names: io::, sequence::, 
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    std::string error;
-    const auto manifest = regression::parseGoldenManifest(text, "versor-goldens.txt", error);
+    const auto manifest = regression::parseGoldenManifest(text, "versor-goldens.txt");
     if (!manifest) return 0;
     // What --update writes from it must read back whole and the same.
     const std::string again = regression::goldenManifestText(*manifest);
-    const auto back = regression::parseGoldenManifest(again, "versor-goldens.txt", error);
+    const auto back = regression::parseGoldenManifest(again, "versor-goldens.txt");
     if (!back || regression::goldenManifestText(*back) != again) __builtin_trap();
     return 0;
 }

@@ -22,10 +22,10 @@ const std::string kHeader = "versor-goldens 1\nscene spin\nframe-count 4\npatter
 const std::string kHash = "0123456789abcdef0123456789abcdef";
 
 std::string errorOf(const std::string& text) {
-    std::string error;
-    const auto m = parseGoldenManifest(text, "g/versor-goldens.txt", error);
-    CHECK_FALSE(m);
-    return error;
+    const auto m = parseGoldenManifest(text, "g/versor-goldens.txt");
+    REQUIRE_FALSE(m);
+    CHECK(m.error().isBadInput());
+    return m.error().message;
 }
 }  // namespace
 
@@ -35,16 +35,15 @@ TEST_CASE("golden manifest: the text --update writes reads back as the same reco
     CHECK(text == "versor-goldens 1\nscene a spin, with spaces\nframe-count 12\npattern frame_####.png\n"
                   "golden 0 frame_0000.png 0123456789abcdef0123456789abcdef\n"
                   "golden 11 frame_0011.png fedcba9876543210fedcba9876543210\n");
-    std::string error;
-    const auto back = parseGoldenManifest(text, "versor-goldens.txt", error);
-    REQUIRE_MESSAGE(back, error);
+    const auto back = parseGoldenManifest(text, "versor-goldens.txt");
+    REQUIRE_MESSAGE(back, (back ? std::string() : back.error().message));
     CHECK(back->scene == m.scene);
     CHECK(back->frameCount == 12);
     CHECK(back->pattern == m.pattern);
     REQUIRE(back->goldens.size() == 2);
     CHECK(back->goldens.at(11).fileName == "frame_0011.png");
     CHECK(back->goldens.at(11).hash == m.goldens.at(11).hash);
-    CHECK(parseGoldenManifest(kHeader, "x", error));  // no goldens yet
+    CHECK(parseGoldenManifest(kHeader, "x"));  // no goldens yet
 }
 
 TEST_CASE("golden manifest: each malformed line is refused at its line and column, saying what was expected") {

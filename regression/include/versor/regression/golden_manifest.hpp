@@ -26,6 +26,8 @@
 #include <string>
 #include <string_view>
 
+#include "versor/base/result.hpp"
+
 namespace versor::regression {
 
 struct GoldenManifest {
@@ -47,17 +49,17 @@ inline constexpr std::size_t kMaxGoldenManifestBytes = 96u << 20;
 /// The manifest as text.
 std::string goldenManifestText(const GoldenManifest& manifest);
 
-/// Parses manifest text; `path` names it in messages. Empty, with `error` as
-/// "path:line:column: expected ...", when it is not one.
-std::optional<GoldenManifest> parseGoldenManifest(std::string_view text, const std::string& path, std::string& error);
+/// Parses manifest text; `path` names it in messages. A BadInput error,
+/// "path:line:column: ... expected ...", when it is not one.
+base::Result<GoldenManifest> parseGoldenManifest(std::string_view text, const std::string& path);
 
 /// Reads `folder`/versor-goldens.txt (a regular file, not a symlink).
-/// Nothing, with `error` empty, when there is none; nothing with `error`
-/// set when it cannot be read or is not a manifest.
-std::optional<GoldenManifest> readGoldenManifest(const std::filesystem::path& folder, std::string& error);
+/// Nothing when there is none; an error when it cannot be read or is not a
+/// manifest.
+base::Result<std::optional<GoldenManifest>> readGoldenManifest(const std::filesystem::path& folder);
 
 /// Writes `manifest` to `folder`/versor-goldens.txt through
-/// base::replaceFile. An error message naming the file, or nothing.
-[[nodiscard]] std::optional<std::string> writeGoldenManifest(const std::filesystem::path& folder, const GoldenManifest& manifest);
+/// base::replaceFile; its error, naming the file, when it cannot.
+base::Status writeGoldenManifest(const std::filesystem::path& folder, const GoldenManifest& manifest);
 
 }  // namespace versor::regression
