@@ -103,10 +103,9 @@ Command addPlotCommand(CLI::App& app) {
         const bool png = lowerExtension(o->output) == ".png";
         std::string font;
         if (png) {
-            std::string error;
-            const auto found = pictures::findFont(error);
+            const auto found = pictures::findFont();
             if (!found) {
-                std::cerr << "versor plot: error: " << error << "\n";
+                std::cerr << "versor plot: error: " << found.error().message << "\n";
                 return int(kSystemFailure);
             }
             font = *found;
@@ -169,9 +168,8 @@ Command addPlotCommand(CLI::App& app) {
 
         std::optional<std::string> failure;
         if (png) {
-            std::string error;
-            const auto image = pictures::rasterize(drawing, font, error);
-            if (!image) failure = error;
+            const auto image = pictures::rasterize(drawing, font);
+            if (!image) failure = image.error().message;
             else
                 failure = base::failureMessage(image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture));
         } else {

@@ -18,21 +18,30 @@ constexpr std::size_t kMostTiles = 24;
 
 std::optional<std::string> writeReportSheet(const regression::CheckOutcome& outcome, const std::string& directory,
                                             std::string& error) {
-    const auto font = pictures::findFont(error);
-    if (!font) return std::nullopt;
+    const auto font = pictures::findFont();
+    if (!font) {
+        error = font.error().message;
+        return std::nullopt;
+    }
     std::vector<pictures::SheetTile> tiles;
     for (const std::size_t i : pictures::pickEvenly(outcome.frames.size(), kMostTiles)) {
         const regression::FrameCheck& f = outcome.frames[i];
-        auto tile = pictures::readFrameFile({f.actualPath, f.frame}, error);
-        if (!tile) return std::nullopt;
+        auto tile = pictures::readFrameFile({f.actualPath, f.frame});
+        if (!tile) {
+            error = tile.error().message;
+            return std::nullopt;
+        }
         if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height)) {
             error = "the checked frames differ in size";
             return std::nullopt;
         }
         tiles.push_back(std::move(*tile));
     }
-    const auto sheet = pictures::makeSheet(tiles, kColumns, *font, error);
-    if (!sheet) return std::nullopt;
+    const auto sheet = pictures::makeSheet(tiles, kColumns, *font);
+    if (!sheet) {
+        error = sheet.error().message;
+        return std::nullopt;
+    }
     const std::string path = (std::filesystem::path(directory) / "sheet.png").string();
     if (const base::Status written = image::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
                                                            {9, image::PngFilter::Adaptive});

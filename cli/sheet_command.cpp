@@ -48,12 +48,12 @@ Command addSheetCommand(CLI::App& app) {
         std::string error;
         const auto backend = chooseBackend(o->backend, error);
         if (!backend) return badInput(error);
-        const auto grid = pictures::parseGrid(o->grid, error);
-        if (!grid) return badInput("--grid: " + error);
+        const auto grid = pictures::parseGrid(o->grid);
+        if (!grid) return badInput("--grid: " + grid.error().message);
         const std::size_t cells = std::size_t(grid->first) * std::size_t(grid->second);
-        const auto font = pictures::findFont(error);
+        const auto font = pictures::findFont();
         if (!font) {
-            std::cerr << "versor sheet: error: " << error << "\n";
+            std::cerr << "versor sheet: error: " << font.error().message << "\n";
             return int(kSystemFailure);
         }
 
@@ -66,9 +66,9 @@ Command addSheetCommand(CLI::App& app) {
                 if (!listed) return badInput("--frames: " + listed.error().message);
                 range = std::move(*listed);
             }
-            const auto files = pictures::listFrameFiles(o->input, range, error);
+            const auto files = pictures::listFrameFiles(o->input, range);
             if (!files) {
-                std::cerr << "versor sheet: error: " << error << "\n";
+                std::cerr << "versor sheet: error: " << files.error().message << "\n";
                 return int(kSystemFailure);
             }
             if (files->empty())
@@ -76,8 +76,8 @@ Command addSheetCommand(CLI::App& app) {
                                 (range ? " with a frame number in " + base::printable(o->frames, 4096) : std::string()) +
                                 " (.png, .tif, .exr, .jpg, .tga, .webp)");
             for (const std::size_t i : pictures::pickEvenly(files->size(), cells)) {
-                auto tile = pictures::readFrameFile((*files)[i], error);
-                if (!tile) return badInput(error);
+                auto tile = pictures::readFrameFile((*files)[i]);
+                if (!tile) return badInput(tile.error().message);
                 if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height))
                     return badInput(base::printable((*files)[i].path.string(), 4096) + " is " + std::to_string(tile->image.width) +
                                     "x" + std::to_string(tile->image.height) + ", but the first frame on the sheet is " +
@@ -102,9 +102,9 @@ Command addSheetCommand(CLI::App& app) {
             }
         }
 
-        const auto sheet = pictures::makeSheet(tiles, grid->first, *font, error);
+        const auto sheet = pictures::makeSheet(tiles, grid->first, *font);
         if (!sheet) {
-            std::cerr << "versor sheet: error: " << error << "\n";
+            std::cerr << "versor sheet: error: " << sheet.error().message << "\n";
             return int(kSystemFailure);
         }
         std::string frameList;

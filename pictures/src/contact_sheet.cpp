@@ -81,7 +81,7 @@ std::vector<std::size_t> pickEvenly(std::size_t available, std::size_t tiles) {
     return out;
 }
 
-std::optional<std::pair<int, int>> parseGrid(const std::string& text, std::string& error) {
+base::Result<std::pair<int, int>> parseGrid(const std::string& text) {
     const auto x = text.find('x');
     int columns = 0, rows = 0;
     const auto whole = [](std::string_view s, int& v) {
@@ -90,11 +90,9 @@ std::optional<std::pair<int, int>> parseGrid(const std::string& text, std::strin
     };
     if (x == std::string::npos || !whole(std::string_view(text).substr(0, x), columns) ||
         !whole(std::string_view(text).substr(x + 1), rows) || columns < 1 || rows < 1 || columns > kMaxGrid ||
-        rows > kMaxGrid) {
-        error = "expected COLUMNSxROWS with each 1 to " + std::to_string(kMaxGrid) + " (e.g. 6x4), found \"" +
-                base::printable(text) + "\"";
-        return std::nullopt;
-    }
+        rows > kMaxGrid)
+        return base::Error::badInput("expected COLUMNSxROWS with each 1 to " + std::to_string(kMaxGrid) + " (e.g. 6x4), found \"" +
+                                     base::printable(text) + "\"");
     return std::pair{columns, rows};
 }
 
@@ -107,11 +105,8 @@ std::string tileLabel(const SheetTile& tile, int tileWidth, const std::string& f
     return number;
 }
 
-std::optional<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns, const std::string& font, std::string& error) {
-    if (tiles.empty()) {
-        error = "no frames to put on the sheet";
-        return std::nullopt;
-    }
+base::Result<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns, const std::string& font) {
+    if (tiles.empty()) return base::Error::badInput("no frames to put on the sheet");
     Sheet sheet;
     SheetLayout& l = sheet.layout;
     l = layoutSheet(int(tiles.size()), columns, tiles.front().image.width, tiles.front().image.height);
@@ -135,10 +130,7 @@ std::optional<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns,
         }
         labels.push_back({x + l.tileWidth / 2, y + l.tileHeight + 15, tileLabel(tiles[i], l.tileWidth, font)});
     }
-    if (base::Status drawn = image::imageLibrary().drawLabels(image, labels, kFontSize, kLabel, font); !drawn) {
-        error = std::move(drawn).error().message;
-        return std::nullopt;
-    }
+    if (base::Status drawn = image::imageLibrary().drawLabels(image, labels, kFontSize, kLabel, font); !drawn) return std::move(drawn).error();
     return sheet;
 }
 

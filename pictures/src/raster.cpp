@@ -4,17 +4,12 @@
 
 namespace versor::pictures {
 
-std::optional<image::Image> rasterize(const image::Drawing& drawing, const std::string& fontPath, std::string& error) {
+base::Result<image::Image> rasterize(const image::Drawing& drawing, const std::string& fontPath) {
     // Every label as the font path can draw it (font.hpp, drawableText).
     image::Drawing drawable = drawing;
     for (image::Shape& shape : drawable.shapes)
         if (auto* text = std::get_if<image::Text>(&shape)) text->text = drawableText(text->text);
-    base::Result<image::Image> image = image::imageLibrary().rasterize(drawable, fontPath);
-    if (!image) {
-        error = image.error().message;
-        return std::nullopt;
-    }
-    return std::move(image).value();
+    return image::imageLibrary().rasterize(drawable, fontPath);
 }
 
 }  // namespace versor::pictures

@@ -42,8 +42,7 @@ std::optional<std::int64_t> lastNumber(const std::string& stem) {
 }
 }  // namespace
 
-std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder,
-                                                     const std::optional<std::vector<sequence::FrameRange>>& frames, std::string& error) {
+base::Result<std::vector<FrameFile>> listFrameFiles(const fs::path& folder, const std::optional<std::vector<sequence::FrameRange>>& frames) {
     std::vector<FrameFile> files;
     std::error_code ec;
     fs::directory_iterator it(folder, ec), end;
@@ -56,10 +55,7 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder,
         if (frames && (!f.frame || !sequence::rangesContain(*frames, *f.frame))) continue;
         files.push_back(std::move(f));
     }
-    if (ec) {
-        error = "cannot list the folder " + base::printable(folder.string(), 4096) + ": " + ec.message();
-        return std::nullopt;
-    }
+    if (ec) return base::Error::system("cannot list the folder " + base::printable(folder.string(), 4096) + ": " + ec.message());
     // A sequence's frames share one format: the folder's most common image
     // extension is the frames', and other images beside them (a preview.webp
     // written into the folder, a poster) are not frames.
@@ -75,16 +71,10 @@ std::optional<std::vector<FrameFile>> listFrameFiles(const fs::path& folder,
     return files;
 }
 
-std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error) {
+base::Result<SheetTile> readFrameFile(const FrameFile& file) {
     const auto image = image::readImageFile(file.path.string(), image::FinalSymlink::Refuse, image::ImageContent::Pixels);
-    if (!image) {
-        error = image.error().message;
-        return std::nullopt;
-    }
-    if (image->channels < 1) {
-        error = base::printable(file.path.string(), 4096) + " has no channels";
-        return std::nullopt;
-    }
+    if (!image) return image.error();
+    if (image->channels < 1) return base::Error::badInput(base::printable(file.path.string(), 4096) + " has no channels");
     SheetTile tile;
     tile.frame = file.frame;
     tile.name = base::printable(file.path.filename().string(), 64);

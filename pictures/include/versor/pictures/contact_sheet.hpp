@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "versor/base/result.hpp"
 #include "versor/image/image.hpp"
 
 namespace versor::pictures {
@@ -48,9 +49,9 @@ SheetLayout layoutSheet(int tiles, int columns, int frameWidth, int frameHeight)
 /// fit, else `tiles` spread evenly from the first to the last, both included.
 std::vector<std::size_t> pickEvenly(std::size_t available, std::size_t tiles);
 
-/// Parses "6x4": columns and rows, each 1..kMaxGrid. On failure, `error`
-/// says what was expected.
-std::optional<std::pair<int, int>> parseGrid(const std::string& text, std::string& error);
+/// Parses "6x4": columns and rows, each 1..kMaxGrid. A BadInput error saying
+/// what was expected otherwise.
+base::Result<std::pair<int, int>> parseGrid(const std::string& text);
 
 /// The label under a tile: "frame 12  0.400 s", shortened to "12  0.400 s"
 /// and then "12" when the tile is too narrow for it.
@@ -61,8 +62,8 @@ struct Sheet {
     SheetLayout layout;
 };
 
-/// Every tile must have the first one's size. Empty, with `error` saying
-/// why, when the image library fails (a font it cannot read).
-std::optional<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns, const std::string& font, std::string& error);
+/// Every tile must have the first one's size. The image library's error
+/// when it fails (a font it cannot read).
+base::Result<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns, const std::string& font);
 
 }  // namespace versor::pictures

@@ -7,16 +7,18 @@
 #include <string>
 #include <string_view>
 
+#include "versor/base/result.hpp"
+
 namespace versor::pictures {
 
 /// DejaVu Sans from Debian's fonts-dejavu-core.
 inline constexpr const char* kDefaultFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 inline constexpr const char* kFontPackage = "fonts-dejavu-core";
 
-/// The font file to use: $VERSOR_FONT when set, else kDefaultFont. Empty,
-/// with `error` naming the file and the package to install, when it is not
-/// a readable regular file.
-std::optional<std::string> findFont(std::string& error);
+/// The font file to use: $VERSOR_FONT when set, else kDefaultFont. A System
+/// error naming the file and the package to install when it is not a
+/// readable regular file.
+base::Result<std::string> findFont();
 
 /// `utf8` as raster pictures draw it. OpenImageIO 2.4's text drawing
 /// (ImageBufAlgo::render_text, through FreeType) draws ASCII as written but

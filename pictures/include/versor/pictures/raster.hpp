@@ -7,6 +7,7 @@
 #include <string>
 
 #include "versor/image/drawing.hpp"
+#include "versor/base/result.hpp"
 #include "versor/image/image.hpp"
 
 namespace versor::pictures {
@@ -14,6 +15,6 @@ namespace versor::pictures {
 /// The drawing as an opaque image (image::Image's bottom-up rows, ready
 /// for image::writeImageFile). Empty, with `error` saying why, when the
 /// image library fails (a font it cannot read).
-std::optional<image::Image> rasterize(const image::Drawing& drawing, const std::string& fontPath, std::string& error);
+base::Result<image::Image> rasterize(const image::Drawing& drawing, const std::string& fontPath);
 
 }  // namespace versor::pictures

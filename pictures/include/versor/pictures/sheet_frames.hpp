@@ -24,16 +24,14 @@ struct FrameFile {
 /// versor reads (.png, .tif, .tiff, .exr, .jpg, .jpeg, .tga, .webp), by
 /// frame number and then by name; only those whose number lies in `frames`
 /// (sorted, disjoint ranges) when it is given (files without a number then
-/// left out). Empty, with `error`, when the folder
-/// cannot be listed.
-std::optional<std::vector<FrameFile>> listFrameFiles(const std::filesystem::path& folder,
-                                                     const std::optional<std::vector<sequence::FrameRange>>& frames,
-                                                     std::string& error);
+/// left out). A System error when the folder cannot be listed.
+base::Result<std::vector<FrameFile>> listFrameFiles(const std::filesystem::path& folder,
+                                                    const std::optional<std::vector<sequence::FrameRange>>& frames);
 
 /// Decodes a frame file as a tile, its time from the `versor:time` versor
-/// writes into frames. Empty, with `error` naming the file, when it is not
+/// writes into frames. The reading's error, naming the file, when it is not
 /// an image.
-std::optional<SheetTile> readFrameFile(const FrameFile& file, std::string& error);
+base::Result<SheetTile> readFrameFile(const FrameFile& file);
 
 /// Draws `frames` of `scene` with a GL context of its own. Throws
 /// base::UnsupportedRequest and base::SystemFailure as FrameRenderer does.
