@@ -13,6 +13,7 @@
 #include "versor/sequence/frame_inspection.hpp"
 #include "versor/image/image_file.hpp"
 #include "versor/base/errors.hpp"
+#include "versor/base/result.hpp"
 #include "versor/scene/animation.hpp"
 
 namespace versor::render {
@@ -33,13 +34,10 @@ std::size_t buffersInFlight(const FrameSize& size, int jobs) {
 }
 
 // A frame file an earlier run left, back into a buffer, for sinks that show
-// every frame (a preview of a resumed render). Empty when it cannot be read.
-bool loadEarlierFrame(const std::string& path, int channels, image::Image& image, std::string& error) {
+// every frame (a preview of a resumed render). The reading's error when it cannot be read.
+base::Status loadEarlierFrame(const std::string& path, int channels, image::Image& image) {
     const auto file = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels);
-    if (!file) {
-        error = file.error().message;
-        return false;
-    }
+    if (!file) return file.error();
     image.width = file->width;
     image.height = file->height;
     image.alpha = channels == 4;
@@ -51,7 +49,7 @@ bool loadEarlierFrame(const std::string& path, int channels, image::Image& image
             const float* in = file->pixels.data() + (std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * std::size_t(c);
             for (int k = 0; k < std::min(c, 4); ++k) out[k] = std::uint8_t(std::clamp(in[k], 0.0f, 1.0f) * 255.0f + 0.5f);
         }
-    return true;
+    return {};
 }
 }  // namespace
 
@@ -185,9 +183,8 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                         // Frames before it go first, so a sink that needs order gets them in order.
                         while (!drawn.empty()) handOver();
                         image::Image image = pipeline.takeBuffer();
-                        std::string error;
-                        if (!loadEarlierFrame(pathOf(f), channels, image, error))
-                            throw base::SystemFailure("frame " + std::to_string(f) + ": " + error);
+                        if (const base::Status loaded = loadEarlierFrame(pathOf(f), channels, image); !loaded)
+                            throw base::SystemFailure("frame " + std::to_string(f) + ": " + loaded.error().message);
                         pipeline.submit({f, submitted++, time, true, std::move(image)});
                     }
                     continue;
