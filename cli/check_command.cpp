@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
-#include <sstream>
 
 #include "backend_option.hpp"
 #include "commands.hpp"
@@ -27,6 +26,7 @@
 #include "versor/base/safe_files.hpp"
 #include "versor/io/check_policy.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
@@ -208,9 +208,9 @@ Command addCheckCommand(CLI::App& app) {
         std::optional<sequence::Shard> frameShard;
         bool firstShard = true;
         if (!o->shard.empty()) {
-            const auto shard = sequence::parseShard(o->shard, error);
+            const auto shard = sequence::parseShard(o->shard);
             if (!shard) {
-                std::cerr << "versor check: --shard: " << error << "\n";
+                std::cerr << "versor check: --shard: " << shard.error().message << "\n";
                 return int(kBadInput);
             }
             firstShard = shard->index == 0;
@@ -222,9 +222,9 @@ Command addCheckCommand(CLI::App& app) {
                 frameShard = *shard;
             }
         }
-        const auto pattern = sequence::FramePattern::parse(o->pattern, error);
+        const auto pattern = sequence::FramePattern::parse(o->pattern);
         if (!pattern) {
-            std::cerr << "versor check: --pattern: " << error << "\n";
+            std::cerr << "versor check: --pattern: " << pattern.error().message << "\n";
             return int(kBadInput);
         }
         const auto backend = chooseBackend(o->backend, error);
@@ -302,12 +302,7 @@ Command addCheckCommand(CLI::App& app) {
             for (const std::string& dir : o->input.allowRead) command += " --allow-read " + shellPathWord(shown(dir));
             if (!o->input.animation.empty()) command += " " + shellWord("--animation=" + shown(o->input.animation));
             if (!o->input.camera.empty()) command += " " + shellWord("--camera=" + shown(o->input.camera));
-            if (o->input.fps) {
-                std::ostringstream rate;
-                rate.precision(17);  // the rate as given, to the last bit
-                rate << *o->input.fps;
-                command += " --fps " + rate.str();
-            }
+            if (o->input.fps) command += " --fps " + base::roundTripText(*o->input.fps);  // the rate as given, to the last bit
             if (!o->backend.empty()) command += " " + shellWord("--backend=" + shown(o->backend));
             if (!o->frames.empty()) command += " " + shellWord("--frames=" + shown(o->frames));
             return command + " " + updateOption;
@@ -367,9 +362,9 @@ Command addCheckCommand(CLI::App& app) {
             request.render.jobs = o->jobs > 0 ? o->jobs : int(usableCores());
             request.render.software = std::string("versor ") + VERSOR_VERSION;
             if (!o->frames.empty()) {
-                auto frames = sequence::selectFrameList(o->frames, scene->output.frameCount, error);
+                auto frames = sequence::selectFrameList(o->frames, scene->output.frameCount);
                 if (!frames) {
-                    notChecked("--frames: " + error, kBadInput);
+                    notChecked("--frames: " + frames.error().message, kBadInput);
                     continue;
                 }
                 request.frames = std::move(*frames);

@@ -7,7 +7,6 @@
 // feeds both writers, so the PNG and the SVG show the same plot.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -23,6 +22,7 @@
 #include "versor/sequence/frame_pattern.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/sequence/frames.hpp"
 
 namespace versor::cli {
@@ -41,7 +41,7 @@ constexpr std::size_t kMaxEvaluatedFrames = 500'000;
 constexpr std::size_t kMaxDrawnSamples = 2000;
 
 // --time A-B: seconds, A <= B, both finite; the frames whose times lie in it.
-std::optional<std::vector<std::int64_t>> framesInTime(const std::string& text, const scene::Scene& s, std::string& error) {
+base::Result<std::vector<std::int64_t>> framesInTime(const std::string& text, const scene::Scene& s) {
     const auto dash = text.find('-', 1);  // a leading '-' would be a sign; times are from 0
     double a = 0, b = 0;
     std::size_t used = 0;
@@ -56,23 +56,17 @@ std::optional<std::vector<std::int64_t>> framesInTime(const std::string& text, c
     } catch (const std::exception&) {
         ok = false;
     }
-    if (!ok || !std::isfinite(a) || !std::isfinite(b) || a < 0 || b < a) {
-        error = "expected START-END in seconds, 0 <= START <= END (e.g. 2.5-10), found \"" + base::printable(text, 40) + "\"";
-        return std::nullopt;
-    }
+    if (!ok || !std::isfinite(a) || !std::isfinite(b) || a < 0 || b < a)
+        return base::Error::badInput("expected START-END in seconds, 0 <= START <= END (e.g. 2.5-10), found \"" + base::printable(text, 40) + "\"");
     std::vector<std::int64_t> frames;
     for (std::int64_t f = std::max<std::int64_t>(0, std::int64_t(std::floor(a * s.output.fps)) - 1); f < s.output.frameCount; ++f) {
         const double t = s.output.timeOfFrame(f);
         if (t > b) break;
         if (t >= a) frames.push_back(f);
     }
-    if (frames.empty()) {
-        char span[160];
-        std::snprintf(span, sizeof span, "no frame's time lies in %g-%g s (the frames span 0-%g s)", a, b,
-                      s.output.timeOfFrame(s.output.frameCount - 1));
-        error = span;
-        return std::nullopt;
-    }
+    if (frames.empty())
+        return base::Error::badInput("no frame's time lies in " + base::roundTripText(a) + "-" + base::roundTripText(b) + " s (the frames span 0-" +
+                                     base::roundTripText(s.output.timeOfFrame(s.output.frameCount - 1)) + " s)");
     return frames;
 }
 }  // namespace
@@ -109,10 +103,9 @@ Command addPlotCommand(CLI::App& app) {
         const bool png = lowerExtension(o->output) == ".png";
         std::string font;
         if (png) {
-            std::string error;
-            const auto found = pictures::findFont(error);
+            const auto found = pictures::findFont();
             if (!found) {
-                std::cerr << "versor plot: error: " << error << "\n";
+                std::cerr << "versor plot: error: " << found.error().message << "\n";
                 return int(kSystemFailure);
             }
             font = *found;
@@ -156,11 +149,10 @@ Command addPlotCommand(CLI::App& app) {
         if (o->frames.empty() && o->time.empty()) {
             times = pictures::plotTimes(*scene, kMaxEvaluatedFrames);
         } else {
-            std::string error;
-            const auto frames = o->time.empty() ? sequence::selectFrameList(o->frames, scene->output.frameCount, error)
-                                                : framesInTime(o->time, *scene, error);
+            const auto frames = o->time.empty() ? sequence::selectFrameList(o->frames, scene->output.frameCount)
+                                                : framesInTime(o->time, *scene);
             if (!frames) {
-                std::cerr << "versor plot: " << (o->time.empty() ? "--frames: " : "--time: ") << error << "\n";
+                std::cerr << "versor plot: " << (o->time.empty() ? "--frames: " : "--time: ") << frames.error().message << "\n";
                 return int(kBadInput);
             }
             std::vector<std::int64_t> sorted = *frames;  // a plot's time axis runs forwards
@@ -176,9 +168,8 @@ Command addPlotCommand(CLI::App& app) {
 
         std::optional<std::string> failure;
         if (png) {
-            std::string error;
-            const auto image = pictures::rasterize(drawing, font, error);
-            if (!image) failure = error;
+            const auto image = pictures::rasterize(drawing, font);
+            if (!image) failure = image.error().message;
             else
                 failure = base::failureMessage(image::writeImageFile(o->output, *image, {{{"Software", std::string("versor ") + VERSOR_VERSION}}}, kOnePicture));
         } else {
