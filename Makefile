@@ -1,7 +1,11 @@
-# Thin wrapper over CMake. Every target installs missing Debian packages first
-# (scripts/install-deps reads scripts/deps.txt), so on a fresh Debian 12
-# machine `make demo` and `make test` are the whole set-up.
+# Thin wrapper over CMake. Every target first installs the missing Debian
+# packages of the lists it needs, and only those (scripts/install-deps reads
+# scripts/deps/<purpose>.txt), so on a fresh Debian 12 machine `make demo` and
+# `make test` are the whole set-up, and `make demo` does not wait for the test,
+# fuzzing, packaging and benchmark packages.
 BUILD      ?= build
+DEMO_BUILD ?= build-demo
+DEMO_OUT   ?= out/demo
 ASAN_BUILD ?= build-asan
 EGL_BUILD  ?= build-egl-only
 FUZZ_BUILD ?= build-fuzz
@@ -9,12 +13,22 @@ FUZZ_SECONDS ?= 600
 JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON
 
-.PHONY: all deps build demo deb test test-egl-only sanitize fuzz-build fuzz fuzz-ci bench bench-peers update-goldens clean
+.PHONY: all deps deps-run deps-test deps-fuzz build demo deb test test-egl-only sanitize fuzz-build fuzz fuzz-ci bench bench-peers update-goldens clean
 
 all: build
 
+# What building and running the versor command needs (scripts/deps/build.txt).
+deps-run:
+	@scripts/install-deps build
+
+# The full build in $(BUILD) has the tests and benchmarks, whose configure
+# needs doctest and Google Benchmark; the tests need the rest.
 deps:
-	@scripts/install-deps
+	@scripts/install-deps build tests packaging bench
+
+# The tests alone, for the builds without benchmarks (sanitize, test-egl-only).
+deps-test:
+	@scripts/install-deps build tests packaging
 
 $(BUILD)/CMakeCache.txt: | deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) >/dev/null
@@ -22,19 +36,28 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
-	@$(BUILD)/bin/versor render --demo -o out/demo
+# The demo has its own build folder with neither tests nor benchmarks, so it
+# configures with build.txt alone, compiles only the command and its image
+# plugin, and leaves $(BUILD) to `make test`.
+$(DEMO_BUILD)/CMakeCache.txt: | deps-run
+	@cmake -S . -B $(DEMO_BUILD) $(CMAKE_FLAGS) -DVERSOR_BUILD_TESTS=OFF -DVERSOR_BUILD_BENCH=OFF >/dev/null
+
+demo: deps-run $(DEMO_BUILD)/CMakeCache.txt
+	@cmake --build $(DEMO_BUILD) -j $(JOBS) --target versor versor_imaging_plugin
+	@$(DEMO_BUILD)/bin/versor render --demo -o $(DEMO_OUT)
+	@echo "versor: the demo's $$(ls $(DEMO_OUT) | grep -c '^frame_[0-9]*\.png$$') frames are in $(abspath $(DEMO_OUT))/"
 
 # versor_<version>_amd64.deb in $(BUILD)/ (CPack; cmake/VersorPackage.cmake).
 deb: build
 	@cd $(BUILD) && cpack -G DEB | tail -1
 
+# Every test: installs every list the tests use (deps), builds everything.
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # A build with EGL alone, as on Mesa 25.1 and later, which ship no OSMesa:
 # it must configure, build, and pass every test there is for it.
-test-egl-only: deps
+test-egl-only: deps-test
 	@cmake -S . -B $(EGL_BUILD) $(CMAKE_FLAGS) -DVERSOR_WITH_OSMESA=OFF -DVERSOR_BUILD_BENCH=OFF >/dev/null
 	@cmake --build $(EGL_BUILD) -j $(JOBS)
 	@ctest --test-dir $(EGL_BUILD) --output-on-failure -j $(JOBS)
@@ -42,7 +65,7 @@ test-egl-only: deps
 # SANITIZE_FLAGS adds CMake options: CI passes -DVERSOR_WITH_OSMESA=OFF, so
 # its one sanitizer build is also the EGL-only build (.ci/run says why).
 SANITIZE_FLAGS ?=
-sanitize: deps
+sanitize: deps-test
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVERSOR_WERROR=ON -DVERSOR_SANITIZE=ON \
 	  -DVERSOR_BUILD_BENCH=OFF $(SANITIZE_FLAGS) >/dev/null
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
@@ -50,12 +73,16 @@ sanitize: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan-suppressions.txt:print_suppressions=0 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
-# libFuzzer targets (docs/fuzzing.md), built by clang in their own folder.
-$(FUZZ_BUILD)/CMakeCache.txt: | deps
+# libFuzzer targets (docs/fuzzing.md), built by clang in their own folder:
+# the libraries and the targets only, so build.txt and fuzzing.txt.
+deps-fuzz:
+	@scripts/install-deps build fuzzing
+
+$(FUZZ_BUILD)/CMakeCache.txt: | deps-fuzz
 	@CC=clang-15 CXX=clang++-15 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVERSOR_WERROR=ON \
 	  -DVERSOR_FUZZ=ON >/dev/null
 
-fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
+fuzz-build: deps-fuzz $(FUZZ_BUILD)/CMakeCache.txt
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
 
 # Each target for FUZZ_SECONDS, collecting every finding (TARGETS="scene_loader"
@@ -93,4 +120,4 @@ bench-peers: build
 	  bench/workloads/w1-icosphere-20k.toml bench/workloads/w1-icosphere-82k.toml bench/workloads/w2-cube.toml
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(EGL_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(DEMO_BUILD) $(ASAN_BUILD) $(EGL_BUILD) $(FUZZ_BUILD)
