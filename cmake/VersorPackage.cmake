@@ -2,7 +2,7 @@
 # --install puts in place under /usr. Its Depends come from the shared
 # libraries the versor binary really links (dpkg-shlibdeps), not from a list
 # kept by hand; a project building against the headers and libraries needs
-# the -dev packages of scripts/deps.txt as well.
+# the -dev packages of scripts/deps/build.txt as well.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME versor)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
