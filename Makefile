@@ -62,8 +62,10 @@ test-egl-only: deps-test
 	@cmake --build $(EGL_BUILD) -j $(JOBS)
 	@ctest --test-dir $(EGL_BUILD) --output-on-failure -j $(JOBS)
 
-# SANITIZE_FLAGS adds CMake options: CI passes -DVERSOR_WITH_OSMESA=OFF, so
-# its one sanitizer build is also the EGL-only build (.ci/run says why).
+# A Debug build, so assertions stay on, which VERSOR_SANITIZE compiles at -O1
+# (cmake/VersorCompileOptions.cmake says why). SANITIZE_FLAGS adds CMake
+# options: CI passes -DVERSOR_WITH_OSMESA=OFF, so its one sanitizer build is
+# also the EGL-only build (.ci/run says why).
 SANITIZE_FLAGS ?=
 sanitize: deps-test
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVERSOR_WERROR=ON -DVERSOR_SANITIZE=ON \

@@ -19,8 +19,14 @@ target_compile_options(versor_compile_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   $<$<BOOL:${VERSOR_WERROR}>:-Werror>)
 if(VERSOR_SANITIZE)
+  # A Debug sanitizer build (make sanitize) keeps its assertions and -g but is
+  # compiled at -O1, the level AddressSanitizer's documentation advises for
+  # usable speed: at -O0 every inline accessor stays a call with its own
+  # checks, and the slowest test ran four times as long as in Release.
+  # -fno-omit-frame-pointer keeps the stack traces whole.
   target_compile_options(versor_compile_options INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    $<$<CONFIG:Debug>:-O1>)
   target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(VERSOR_FUZZ)

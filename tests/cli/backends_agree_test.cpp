@@ -64,6 +64,11 @@ void requireSamePixels(const std::string& label, const std::string& a, const std
             REQUIRE(pa.width == pb.width);
             REQUIRE(pa.height == pb.height);
             REQUIRE(pa.channels == pb.channels);
+            // Equal frames, the usual case, are told by one memcmp; the
+            // value-by-value count runs only for a frame that differs (a
+            // byte loop is slow in the sanitizer build, and this test
+            // compares some 200 million values).
+            if (pa.data == pb.data) continue;
             for (std::size_t i = 0; i < pa.data.size(); ++i)
                 if (pa.data[i] != pb.data[i]) {
                     ++differing;
