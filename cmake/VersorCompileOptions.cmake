@@ -23,10 +23,13 @@ if(VERSOR_SANITIZE)
   # compiled at -O1, the level AddressSanitizer's documentation advises for
   # usable speed: at -O0 every inline accessor stays a call with its own
   # checks, and the slowest test ran four times as long as in Release.
-  # -fno-omit-frame-pointer keeps the stack traces whole.
+  # -fno-omit-frame-pointer keeps the stack traces whole. g++ 12 reports
+  # -Wmaybe-uninitialized inside libstdc++'s <regex> once ASan's checks are
+  # optimised (false positives, as GCC's manual warns for sanitized code); the
+  # Release build, at -O3 without sanitizers, keeps that warning.
   target_compile_options(versor_compile_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    $<$<CONFIG:Debug>:-O1>)
+    $<$<CONFIG:Debug>:-O1> $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(VERSOR_FUZZ)
