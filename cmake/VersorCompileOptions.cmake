@@ -22,7 +22,8 @@ if(VERSOR_SANITIZE)
   # A Debug sanitizer build (make sanitize) keeps its assertions and -g but is
   # compiled at -O1, the level AddressSanitizer's documentation advises for
   # usable speed: at -O0 every inline accessor stays a call with its own
-  # checks, and the slowest test ran four times as long as in Release.
+  # checks (the code of versor's and the tests' own loops; Mesa and
+  # OpenImageIO are not instrumented).
   # -fno-omit-frame-pointer keeps the stack traces whole. g++ 12 reports
   # -Wmaybe-uninitialized inside libstdc++'s <regex> once ASan's checks are
   # optimised (false positives, as GCC's manual warns for sanitized code); the
