@@ -22,6 +22,13 @@ if(VERSOR_SANITIZE)
   target_compile_options(versor_compile_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(versor_compile_options INTERFACE -fsanitize=address,undefined)
+  # Programs are linked at a fixed address in this build. A sanitized PIE
+  # carries about two million relative relocations (the sanitizers' records of
+  # every global and check site) that the loader applies in every process
+  # before main(): 0.13 s of CPU for each of the thousands of versor processes
+  # the tests start, about a third of what `versor --version` costs here.
+  # Nothing the sanitizers check depends on where the program is loaded.
+  target_link_options(versor_compile_options INTERFACE $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
 if(VERSOR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
