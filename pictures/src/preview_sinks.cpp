@@ -160,12 +160,22 @@ public:
                                       "-f", "rawvideo", "-pix_fmt", "rgb24",
                                       "-video_size", std::to_string(width_) + "x" + std::to_string(height_),
                                       "-framerate", fpsText(r.fps), "-i", "pipe:0", "-an"};
+        // The videos are YUV: converted with BT.709's matrix to limited
+        // ("tv") range, and tagged so (matrix, primaries, transfer, range),
+        // so players decode them as encoded instead of guessing. Untagged,
+        // ffmpeg would convert with BT.601's matrix, which most players then
+        // read as BT.709 for anything HD: reds and greens drift.
+        const std::vector<std::string> bt709{"-vf", "scale=out_color_matrix=bt709:out_range=tv",
+                                             "-colorspace", "bt709", "-color_primaries", "bt709",
+                                             "-color_trc", "bt709", "-color_range", "tv"};
         switch (r.format) {
             case PreviewFormat::Mp4:
+                args.insert(args.end(), bt709.begin(), bt709.end());
                 args.insert(args.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-preset", "veryfast", "-crf", "18",
                                          "-movflags", "+faststart", "-f", "mp4"});
                 break;
             case PreviewFormat::WebM:
+                args.insert(args.end(), bt709.begin(), bt709.end());
                 args.insert(args.end(), {"-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-b:v", "0", "-crf", "30",
                                          "-deadline", "realtime", "-cpu-used", "8", "-row-mt", "1", "-f", "webm"});
                 break;

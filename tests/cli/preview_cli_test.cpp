@@ -401,3 +401,37 @@ TEST_CASE("a stalled encoder is stopped: after the bound it is exit 3, on SIGTER
     CHECK_FALSE(fs::exists(dir / "p.mp4"));
     for (const auto& name : listing(dir)) CHECK_NOT_CONTAINS(name, ".tmp");
 }
+
+TEST_CASE("MP4 and WebM previews are converted with BT.709's matrix to limited range and tagged so") {
+    // A saturated background, where BT.709's and BT.601's matrices give
+    // luma values far apart (a grey would be the same under both).
+    const std::string scene =
+        "[output]\nsize = [32, 24]\nfps = 30\nframes = 2\nsamples = 2\nbackground = [0.9, 0.15, 0.1]\n"
+        "[[object]]\nname = \"c\"\nmesh = \"cube\"\ncolor = [0.2, 0.8, 0.3]\nspin = { axis = [0, 1, 0], speed = 90 }\n";
+    for (const std::string name : {"p.mp4", "p.webm"}) {
+        CAPTURE(name);
+        const fs::path dir = renderWithPreview("bt709-" + name.substr(2), scene, name);
+        const std::string tags = shellOutput("ffprobe -v error -select_streams v:0 -show_entries "
+                                             "stream=color_space,color_transfer,color_primaries,color_range "
+                                             "-of default=noprint_wrappers=1 '" + (dir / name).string() + "'");
+        CHECK_CONTAINS(tags, "color_range=tv");
+        CHECK_CONTAINS(tags, "color_space=bt709");
+        CHECK_CONTAINS(tags, "color_transfer=bt709");
+        CHECK_CONTAINS(tags, "color_primaries=bt709");
+
+        // The stored luma of the top-left pixel (background) against the
+        // PNG's colour there through each matrix, limited range:
+        // Y = 16 + 219 (Kr R + (1 - Kr - Kb) G + Kb B) / 255.
+        const Rgb png = readPng(dir / "frames" / "frame_0000.png");
+        const double r = png.pixels[0], g = png.pixels[1], b = png.pixels[2];
+        const auto luma = [&](double kr, double kb) { return 16 + 219 * (kr * r + (1 - kr - kb) * g + kb * b) / 255; };
+        const double bt709 = luma(0.2126, 0.0722), bt601 = luma(0.299, 0.114);
+        REQUIRE(std::abs(bt709 - bt601) > 10);
+        const std::string planes = shellOutput("ffmpeg -v error -i '" + (dir / name).string() +
+                                               "' -frames:v 1 -f rawvideo -pix_fmt yuv420p -");
+        REQUIRE(planes.size() == 32 * 24 * 3 / 2);
+        const double stored = static_cast<unsigned char>(planes[0]);
+        INFO("stored " << stored << ", BT.709 " << bt709 << ", BT.601 " << bt601);
+        CHECK(std::abs(stored - bt709) <= 2);
+    }
+}
