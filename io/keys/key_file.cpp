@@ -257,9 +257,10 @@ private:
         }
         for (std::size_t k = 0; k < names_.size(); ++k) {
             simdjson::ondemand::value value;
-            const auto found = object.find_field_unordered(names_[k]).get(value);
+            const auto found = findField(object, names_[k], value);
             if (found == simdjson::NO_SUCH_FIELD) {
-                error(number, 1, "the object has no field \"" + base::printable(names_[k], 40) + "\"");
+                error(number, 1, "the object has no field \"" + base::printable(names_[k], 40) + "\"" +
+                                     (names_[k].find('.') != std::string::npos ? ", at its top or nested by its dots" : ""));
                 return errors_ < kMaxErrors;
             }
             bool read = found == simdjson::SUCCESS;
@@ -281,6 +282,21 @@ private:
             }
         }
         return sample(number, [](std::size_t) { return std::uint32_t(1); });
+    }
+
+    // A field by name, or, when no field has that name and it has dots, by
+    // the path they spell through nested objects ("pose.position.x" is
+    // {"pose": {"position": {"x": ...}}}), as ROS and many loggers write.
+    // A field whose name holds the dots itself wins: it is what was written.
+    static simdjson::error_code findField(simdjson::ondemand::object& object, std::string_view name, simdjson::ondemand::value& value) {
+        const auto found = object.find_field_unordered(name).get(value);
+        if (found != simdjson::NO_SUCH_FIELD || name.find('.') == std::string_view::npos) return found;
+        simdjson::ondemand::value outer;
+        const std::size_t dot = name.find('.');
+        if (const auto head = object.find_field_unordered(name.substr(0, dot)).get(outer); head != simdjson::SUCCESS) return head;
+        simdjson::ondemand::object inner;
+        if (outer.get_object().get(inner) != simdjson::SUCCESS) return simdjson::NO_SUCH_FIELD;
+        return findField(inner, name.substr(dot + 1), value);
     }
 
     // values_ hold this row's numbers (time first when there is a time column).

@@ -297,6 +297,37 @@ TEST_CASE("every rotation form and time form of a data file") {
     }
 }
 
+TEST_CASE("JSON Lines fields nested in objects are named by their path, and a field named with the dots wins") {
+    const fs::path dir = scratch("keys-jsonl-nested");
+    // As ROS's bag-to-JSON tools write a PoseStamped: the time in a header
+    // object, the quaternion two objects down, top-level fields on either
+    // side of the nested ones, and fields in any order.
+    write(dir / "pose.jsonl",
+          "{\"seq\": 0, \"header\": {\"stamp\": {\"sec\": 0.5}}, \"pose\": {\"position\": {\"x\": 1}, "
+          "\"orientation\": {\"x\": 0, \"y\": 0, \"z\": 0, \"w\": 1}}, \"frame\": \"map\"}\n"
+          "{\"pose\": {\"orientation\": {\"w\": 0.7071067811865476, \"z\": 0.7071067811865476, \"y\": 0, \"x\": 0}}, "
+          "\"header\": {\"stamp\": {\"sec\": 1.5}}}\n");
+    const scene::Scene s = loadValidWithData(
+        dir, "{ file = \"pose.jsonl\", time = \"header.stamp.sec\", "
+             "wxyz = [\"pose.orientation.w\", \"pose.orientation.x\", \"pose.orientation.y\", \"pose.orientation.z\"] }");
+    const auto& samples = *s.objects[0].track.samples;
+    CHECK(samples.times == std::vector<double>{0.5, 1.5});
+    CHECK(test::close(samples.rotations[1], fromAxisAngle<double>({0, 0, 1}, Radians<double>(std::numbers::pi / 2)), 1e-15));
+
+    // A field whose own name has the dots is what the file wrote: it is read, not the nested one.
+    write(dir / "dotted.jsonl", "{\"q.w\": 0, \"q\": {\"w\": 1, \"y\": 0}, \"q.y\": 1, \"x\": 0, \"z\": 0}\n");
+    const scene::Scene d = loadValidWithData(dir, "{ file = \"dotted.jsonl\", rate = 10, wxyz = [\"q.w\", \"x\", \"q.y\", \"z\"] }");
+    CHECK(test::close(d.objects[0].track.samples->rotations[0], Quatd::fromWxyz(0, 0, 1, 0), 1e-15));
+
+    // A path that stops short, or runs through a number, names the line and the whole path.
+    write(dir / "short.jsonl", "{\"pose\": {\"orientation\": {\"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}}}\n"
+                               "{\"pose\": {\"orientation\": 3}}\n");
+    const std::string message = onlyErrorWithData(dir, "{ file = \"short.jsonl\", rate = 10, "
+                                                       "wxyz = [\"pose.orientation.w\", \"pose.orientation.x\", \"pose.orientation.y\", \"pose.orientation.z\"] }");
+    CHECK_CONTAINS(message, "short.jsonl:2:1: error:");
+    CHECK_CONTAINS(message, "the object has no field \"pose.orientation.w\", at its top or nested by its dots");
+}
+
 TEST_CASE("two sample times one bit apart print as two different numbers, each reading back as itself") {
     const auto dir = scratch("keys-last-bit");
     const std::string keys = "{ file = \"close.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"] }";
