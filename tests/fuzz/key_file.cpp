@@ -9,7 +9,9 @@
 //           second), bit 5 signs as given, bits 6-7 interpolation (linear,
 //           step, cubic, linear)
 //   byte 1: bits 0-1 loop mode, bit 2 Euler order ZYX (else XYZ), bit 3
-//           extrinsic, bit 4 the range [0.5, 2] s, bit 5 times in ms
+//           extrinsic, bit 4 the range [0.5, 2] s, bit 5 times in ms, bit 6
+//           every column named by a path through nested JSON objects
+//           ("p.o.qw", time "h.t")
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -45,6 +47,10 @@ io::KeyFileSpec specFrom(std::uint8_t a, std::uint8_t b) {
     if (b & 0x08) spec.convention = versor::EulerConvention::Extrinsic;
     if (b & 0x10) spec.range = std::array<double, 2>{0.5, 2.0};
     if (b & 0x20) spec.unitsPerSecond = 1e3;
+    if (b & 0x40) {
+        for (auto& column : spec.columns) column = "p.o." + column;
+        if (!spec.timeColumn.empty()) spec.timeColumn = "h." + spec.timeColumn;
+    }
     return spec;
 }
 }  // namespace
