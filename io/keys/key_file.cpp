@@ -90,6 +90,7 @@ public:
     Parser(const KeyFileSpec& spec, const KeyFileReport& report) : spec_(spec), report_(report) {
         if (!spec.timeColumn.empty()) names_.push_back(spec.timeColumn);
         names_.insert(names_.end(), spec.columns.begin(), spec.columns.end());
+        nestedNames_ = std::any_of(names_.begin(), names_.end(), [](const std::string& n) { return n.find('.') != std::string::npos; });
         samples_.interp = spec.interp;
     }
 
@@ -255,6 +256,22 @@ private:
             error(number, 1, "expected a JSON object on each line");
             return errors_ < kMaxErrors;
         }
+        // simdjson's on-demand lookups assume that what they already passed
+        // was well formed; going down into nested objects and back up to
+        // look again is safe only on a line whose every bracket and comma
+        // has been checked. So a line read by paths is walked whole first.
+        if (nestedNames_) {
+            if (!wellFormed(object, 1)) {
+                error(number, 1, "expected a JSON object on each line (this one is not well formed, or nested over " +
+                                     std::to_string(kMaxJsonDepth) + " deep)");
+                return errors_ < kMaxErrors;
+            }
+            document.rewind();
+            if (document.get_object().get(object) != simdjson::SUCCESS) {
+                error(number, 1, "expected a JSON object on each line");
+                return errors_ < kMaxErrors;
+            }
+        }
         for (std::size_t k = 0; k < names_.size(); ++k) {
             simdjson::ondemand::value value;
             const auto found = findField(object, names_[k], value);
@@ -282,6 +299,41 @@ private:
             }
         }
         return sample(number, [](std::size_t) { return std::uint32_t(1); });
+    }
+
+    static constexpr int kMaxJsonDepth = 64;
+
+    // Whether an object's fields, and everything in them down to
+    // kMaxJsonDepth levels, are well-formed JSON.
+    static bool wellFormed(simdjson::ondemand::object& object, int depth) {
+        for (auto field : object) {
+            simdjson::ondemand::value value;
+            if (field.error() != simdjson::SUCCESS || field.value().get(value) != simdjson::SUCCESS) return false;
+            if (!wellFormed(value, depth)) return false;
+        }
+        return true;
+    }
+    static bool wellFormed(simdjson::ondemand::value& value, int depth) {
+        simdjson::ondemand::json_type type;
+        if (value.type().get(type) != simdjson::SUCCESS) return false;
+        if (type == simdjson::ondemand::json_type::object) {
+            simdjson::ondemand::object inner;
+            return depth < kMaxJsonDepth && value.get_object().get(inner) == simdjson::SUCCESS && wellFormed(inner, depth + 1);
+        }
+        if (type == simdjson::ondemand::json_type::array) {
+            simdjson::ondemand::array array;
+            if (depth >= kMaxJsonDepth || value.get_array().get(array) != simdjson::SUCCESS) return false;
+            for (auto element : array) {
+                simdjson::ondemand::value item;
+                if (element.get(item) != simdjson::SUCCESS || !wellFormed(item, depth + 1)) return false;
+            }
+            return true;
+        }
+        if (type == simdjson::ondemand::json_type::string) {
+            std::string_view text;
+            return value.get_string().get(text) == simdjson::SUCCESS;
+        }
+        return true;  // numbers, true, false, null: read (and checked) only when asked for
     }
 
     // A field by name, or, when no field has that name and it has dots, by
@@ -447,6 +499,7 @@ private:
     const KeyFileSpec& spec_;
     const KeyFileReport& report_;
     std::vector<std::string> names_;   // the time column (if any), then the rotation's
+    bool nestedNames_ = false;         // some name has a dot: JSON lines are walked whole before lookups
     std::vector<std::size_t> indices_; // where each of names_ is in a delimited row
     std::vector<Cell> cells_;
     std::vector<double> values_;

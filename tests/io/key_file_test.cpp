@@ -326,6 +326,17 @@ TEST_CASE("JSON Lines fields nested in objects are named by their path, and a fi
                                                        "wxyz = [\"pose.orientation.w\", \"pose.orientation.x\", \"pose.orientation.y\", \"pose.orientation.z\"] }");
     CHECK_CONTAINS(message, "short.jsonl:2:1: error:");
     CHECK_CONTAINS(message, "the object has no field \"pose.orientation.w\", at its top or nested by its dots");
+
+    // A line read by paths is checked whole: a broken number after the fields read, or nesting past 64 levels.
+    std::string deep = "{\"pose\": {\"orientation\": {\"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}}, \"d\": ";
+    for (int i = 0; i < 70; ++i) deep += "[";
+    for (int i = 0; i < 70; ++i) deep += "]";
+    write(dir / "broken.jsonl", "{\"pose\": {\"orientation\": {\"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0 .5}}}\n" + deep + "}\n");
+    const std::string broken = onlyErrorWithData(dir, "{ file = \"broken.jsonl\", rate = 10, "
+                                                      "wxyz = [\"pose.orientation.w\", \"pose.orientation.x\", \"pose.orientation.y\", \"pose.orientation.z\"] }");
+    CHECK_CONTAINS(broken, "broken.jsonl:1:1: error:");
+    CHECK_CONTAINS(broken, "broken.jsonl:2:1: error:");
+    CHECK_CONTAINS(broken, "not well formed, or nested over 64 deep");
 }
 
 TEST_CASE("two sample times one bit apart print as two different numbers, each reading back as itself") {
