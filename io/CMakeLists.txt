@@ -37,6 +37,7 @@ versor_add_library(io
     gltf/gltf_reader.cpp
     gltf/gltf_scene.cpp
     keys/key_file.cpp
+    keys/row_filter.cpp
     obj/obj_reader.cpp
     off/off_reader.cpp
     ply/ply_reader.cpp

@@ -6,6 +6,8 @@
 
 #include <simdjson.h>
 
+#include "row_filter.hpp"
+
 #include "versor/quat/rotation.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/number_parsing.hpp"
@@ -90,7 +92,10 @@ public:
     Parser(const KeyFileSpec& spec, const KeyFileReport& report) : spec_(spec), report_(report) {
         if (!spec.timeColumn.empty()) names_.push_back(spec.timeColumn);
         names_.insert(names_.end(), spec.columns.begin(), spec.columns.end());
-        nestedNames_ = std::any_of(names_.begin(), names_.end(), [](const std::string& n) { return n.find('.') != std::string::npos; });
+        const auto dotted = [](const std::string& n) { return n.find('.') != std::string::npos; };
+        nestedNames_ = std::any_of(names_.begin(), names_.end(), dotted) ||
+                       std::any_of(spec.where.begin(), spec.where.end(), [&](const RowFilter& f) { return dotted(f.column); });
+        seen_.resize(spec.where.size());
         samples_.interp = spec.interp;
     }
 
@@ -115,6 +120,8 @@ public:
         if (errors_ == 0 && !stopped_) {
             if (spec_.format != KeyFileFormat::JsonLines && !headerSeen_)
                 error(lines, 0, "the file is empty; expected a header row naming the columns, then one row a sample");
+            else if (samples_.times.empty() && !spec_.where.empty() && matchedRows_ == 0)
+                error(lines, 0, noMatchMessage());
             else if (samples_.times.empty())
                 error(lines, 0, spec_.range ? "no row lies in the range given" : "the file has no data rows");
         }
@@ -163,7 +170,10 @@ private:
         names = names && std::any_of(names_.begin(), names_.end(),
                                      [&](const std::string& n) { return std::find(found.begin(), found.end(), n) != found.end(); });
         indices_.clear();
-        for (const std::string& name : names_) {
+        filterIndices_.clear();
+        std::vector<std::string> wanted = names_;
+        for (const RowFilter& filter : spec_.where) wanted.push_back(filter.column);
+        for (const std::string& name : wanted) {
             const auto it = std::find(found.begin(), found.end(), name);
             if (it == found.end()) {
                 // The row is shown only when it reads as column names: a
@@ -180,7 +190,7 @@ private:
                 error(number, 0, "no column is named \"" + base::printable(name, 40) + "\"; the header names " + list);
                 continue;
             }
-            indices_.push_back(std::size_t(it - found.begin()));
+            (indices_.size() < names_.size() ? indices_ : filterIndices_).push_back(std::size_t(it - found.begin()));
         }
         if (errors_ > 0) stopped_ = true;
         return !stopped_;
@@ -217,21 +227,36 @@ private:
     }
 
     bool delimitedRow(std::string_view text, std::uint32_t number) {
-        cells_.assign(names_.size(), Cell{});
-        const std::size_t needed = indices_.empty() ? 0 : *std::max_element(indices_.begin(), indices_.end()) + 1;
+        cells_.assign(names_.size() + filterIndices_.size(), Cell{});
+        std::size_t needed = 0;
+        for (const std::size_t i : indices_) needed = std::max(needed, i + 1);
+        for (const std::size_t i : filterIndices_) needed = std::max(needed, i + 1);
         std::size_t index = 0;
         forEachField(text, [&](std::string_view field, std::uint32_t column) {
             for (std::size_t k = 0; k < indices_.size(); ++k)
                 if (indices_[k] == index) cells_[k] = {field, column};
+            for (std::size_t k = 0; k < filterIndices_.size(); ++k)
+                if (filterIndices_[k] == index) cells_[names_.size() + k] = {field, column};
             return ++index < needed;
         });
+        const auto missing = [&](const std::string& name) {
+            error(number, std::uint32_t(text.size() + 1),
+                  "the row has " + std::to_string(index) + " cells; column \"" + base::printable(name, 40) + "\" is missing");
+            return errors_ < kMaxErrors;
+        };
+        // The filters first: another vehicle's row is skipped whatever its other cells hold.
+        bool keep = true;
+        for (std::size_t k = 0; k < spec_.where.size(); ++k) {
+            const Cell& cell = cells_[names_.size() + k];
+            if (cell.column == 0) return missing(spec_.where[k].column);
+            seen_[k].add(cell.text);
+            keep = keep && detail::cellMatches(spec_.where[k], cell.text);
+        }
+        if (!keep) return true;
+        ++matchedRows_;
         values_.assign(names_.size(), 0.0);
         for (std::size_t k = 0; k < names_.size(); ++k) {
-            if (cells_[k].column == 0) {
-                error(number, std::uint32_t(text.size() + 1),
-                      "the row has " + std::to_string(index) + " cells; column \"" + base::printable(names_[k], 40) + "\" is missing");
-                return errors_ < kMaxErrors;
-            }
+            if (cells_[k].column == 0) return missing(names_[k]);
             if (!parseNumber(cells_[k].text, values_[k])) {
                 error(number, cells_[k].column, "column \"" + base::printable(names_[k], 40) + "\": expected a number");
                 return errors_ < kMaxErrors;
@@ -272,6 +297,23 @@ private:
                 return errors_ < kMaxErrors;
             }
         }
+        // The filters first: a row of another vehicle, or another kind of
+        // message without the rotation's fields, is skipped.
+        bool keep = true;
+        for (std::size_t k = 0; k < spec_.where.size(); ++k) {
+            simdjson::ondemand::value value;
+            const auto found = findField(object, spec_.where[k].column, value);
+            std::string shown = "(no field)";
+            const bool matches = found == simdjson::SUCCESS && detail::jsonMatches(spec_.where[k], value, shown);
+            if (found != simdjson::SUCCESS && found != simdjson::NO_SUCH_FIELD) {
+                error(number, 1, "expected a JSON object on each line");
+                return errors_ < kMaxErrors;
+            }
+            seen_[k].add(shown);
+            keep = keep && matches;
+        }
+        if (!keep) return true;
+        ++matchedRows_;
         for (std::size_t k = 0; k < names_.size(); ++k) {
             simdjson::ondemand::value value;
             const auto found = findField(object, names_[k], value);
@@ -484,6 +526,15 @@ private:
             report_.diagnostics.warning({report_.file, line, column}, report_.keyPath, std::string("the rotation ") + what);
     }
 
+    // "no row has vehicle = 7; column "vehicle" holds 1, 2, 3".
+    std::string noMatchMessage() const {
+        std::string message = "no row has ";
+        for (std::size_t k = 0; k < spec_.where.size(); ++k) message += (k ? " and " : "") + detail::filterText(spec_.where[k]);
+        for (std::size_t k = 0; k < spec_.where.size(); ++k)
+            message += "; column \"" + base::printable(spec_.where[k].column, 40) + "\" holds " + seen_[k].list();
+        return message;
+    }
+
     void error(std::uint32_t line, std::uint32_t column, std::string message) {
         ++errors_;
         if (errors_ == kMaxErrors) message += "; stopped reading after " + std::to_string(kMaxErrors) + " errors";
@@ -501,6 +552,9 @@ private:
     std::vector<std::string> names_;   // the time column (if any), then the rotation's
     bool nestedNames_ = false;         // some name has a dot: JSON lines are walked whole before lookups
     std::vector<std::size_t> indices_; // where each of names_ is in a delimited row
+    std::vector<std::size_t> filterIndices_;  // where each filter's column is
+    std::vector<detail::SeenValues> seen_;    // each filter column's distinct cells, for a filter no row matches
+    std::size_t matchedRows_ = 0;
     std::vector<Cell> cells_;
     std::vector<double> values_;
     std::string padded_;

@@ -695,7 +695,7 @@ private:
     void loadKeyFile(const TableReader& object, Object& target, Interpolation interp) {
         const TableReader t(context_, *object.node("keys")->as_table(), object.pathOf("keys"),
                             {"file", "format", "time", "time_unit", "rate", "wxyz", "xyzw", "euler", "order", "convention",
-                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "time_origin", "range"});
+                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "time_origin", "range", "where"});
         KeyFileSpec spec;
         spec.interp = interp;
         bool ok = true;
@@ -779,6 +779,11 @@ private:
             if (!((*r)[0] < (*r)[1])) fail("range", "expected [start, end] in the log's seconds with start before end");
             else spec.range = std::array<double, 2>{(*r)[0], (*r)[1]};
         }
+        if (const toml::node* w = t.node("where")) {
+            const toml::table* table = w->as_table();
+            if (!table || table->empty()) fail("where", "expected a table of column = value, e.g. where = { vehicle = 2 }, found " + describe(*w));
+            else ok = rowFilters(TableReader(context_, *table, t.pathOf("where"), keysOf(*table)), "", spec.where) && ok;
+        }
         if (object.has("ease")) object.warning("ease", "keys from a file are not eased");
         if (!ok) return;
 
@@ -795,6 +800,47 @@ private:
         samples->file = *file;
         target.track.samples = std::make_shared<const SampledRotations>(std::move(*samples));
         dataFiles_[scene_.objects.size()] = {at, t.pathOf("file"), "the data file's last sample time"};
+    }
+
+    static std::vector<std::string_view> keysOf(const toml::table& table) {
+        std::vector<std::string_view> keys;
+        for (const auto& [key, value] : table) keys.push_back(key.str());
+        return keys;
+    }
+
+    // where = { vehicle = 2, mode = "auto", header.frame = "map" }: one
+    // filter a value; a dotted key (a table in TOML) names a nested JSON
+    // field by its path, as the rotation's columns do.
+    bool rowFilters(const TableReader& w, const std::string& prefix, std::vector<RowFilter>& filters) {
+        bool ok = true;
+        for (const auto& [key, value] : w.table()) {
+            const std::string column = prefix + std::string(key.str());
+            RowFilter filter;
+            filter.column = column;
+            if (const auto* i = value.as_integer()) {
+                filter.kind = RowFilter::Kind::Integer, filter.integer = i->get();
+            } else if (const auto* f = value.as_floating_point()) {
+                if (!std::isfinite(f->get())) {
+                    w.error(key.str(), "expected a finite number for the column's cells to equal, found " + describe(value));
+                    ok = false;
+                    continue;
+                }
+                filter.kind = RowFilter::Kind::Number, filter.number = f->get();
+            } else if (const auto* text = value.as_string()) {
+                filter.kind = RowFilter::Kind::Text, filter.text = text->get();
+            } else if (const auto* flag = value.as_boolean()) {
+                filter.kind = RowFilter::Kind::Boolean, filter.text = flag->get() ? "true" : "false";
+            } else if (const auto* nested = value.as_table(); nested && !nested->empty()) {
+                ok = rowFilters(TableReader(context_, *nested, w.pathOf(key.str()), keysOf(*nested)), column + ".", filters) && ok;
+                continue;
+            } else {
+                w.error(key.str(), "expected a number, a string, or true or false for the column's cells to equal, found " + describe(value));
+                ok = false;
+                continue;
+            }
+            filters.push_back(std::move(filter));
+        }
+        return ok;
     }
 
     // A number's digits as the scene wrote them, whole and fraction apart: a

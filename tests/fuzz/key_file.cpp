@@ -11,7 +11,7 @@
 //   byte 1: bits 0-1 loop mode, bit 2 Euler order ZYX (else XYZ), bit 3
 //           extrinsic, bit 4 the range [0.5, 2] s, bit 5 times in ms, bit 6
 //           every column named by a path through nested JSON objects
-//           ("p.o.qw", time "h.t")
+//           ("p.o.qw", time "h.t"), bit 7 the row filter where = { v = 1 }
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -51,6 +51,7 @@ io::KeyFileSpec specFrom(std::uint8_t a, std::uint8_t b) {
         for (auto& column : spec.columns) column = "p.o." + column;
         if (!spec.timeColumn.empty()) spec.timeColumn = "h." + spec.timeColumn;
     }
+    if (b & 0x80) spec.where.push_back({"v", io::RowFilter::Kind::Integer, 1, 0, ""});
     return spec;
 }
 }  // namespace

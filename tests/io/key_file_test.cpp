@@ -516,3 +516,92 @@ TEST_CASE("data-file samples 180° apart, or q then -q as given, are warned of a
     REQUIRE(shortest.scene);
     CHECK_NOT_CONTAINS(test::messages(shortest), "warning");
 }
+
+namespace {
+// Two vehicles in one long-format log, rows interleaved in time; vehicle 1
+// holds still, vehicle 2 turns 90° about z, and a vehicle 3 row whose
+// rotation cells are not numbers, which no filter below keeps.
+const char* kFleetLog =
+    "t,vehicle,mode,w,x,y,z\n"
+    "10,1,auto,1,0,0,0\n"
+    "10.5,2,auto,1,0,0,0\n"
+    "11,1,manual,1,0,0,0\n"
+    "11.25,3,auto,n/a,n/a,n/a,n/a\n"
+    "11.5,2,auto,0.7071067811865476,0,0,0.7071067811865476\n"
+    "12,1,auto,1,0,0,0\n"
+    "12.5,2,manual,0,0,0,1\n";
+
+io::LoadResult loadFleet(const fs::path& dir, const std::vector<std::string>& filters, const std::string& extra = "") {
+    std::string text;
+    for (std::size_t i = 0; i < filters.size(); ++i)
+        text += "[[object]]\nname = \"v" + std::to_string(i) + "\"\nmesh = \"arrow\"\nkeys = { file = \"fleet.csv\", time = \"t\", " +
+                "wxyz = [\"w\", \"x\", \"y\", \"z\"], where = " + filters[i] + extra + " }\n";
+    write(dir / "fleet.csv", kFleetLog);
+    write(dir / "scene.toml", text);
+    return io::loadSceneFile((dir / "scene.toml").string());
+}
+}  // namespace
+
+TEST_CASE("where keeps the rows whose cells equal the values, several columns ANDed, so one log gives several objects") {
+    const fs::path dir = scratch("keys-where");
+    SUBCASE("one object a vehicle, from the same file") {
+        const auto r = loadFleet(dir, {"{ vehicle = 1 }", "{ vehicle = 2 }", "{ vehicle = 2, mode = \"auto\" }"});
+        INFO(test::messages(r));
+        REQUIRE(r.scene);
+        const auto& objects = r.scene->objects;
+        CHECK(objects[0].track.samples->times == std::vector<double>{10, 11, 12});
+        CHECK(objects[1].track.samples->times == std::vector<double>{10.5, 11.5, 12.5});
+        CHECK(objects[2].track.samples->times == std::vector<double>{10.5, 11.5});
+        // Vehicle 2's quarter turn about z at 11.5 s of the log, and vehicle 1 still.
+        CHECK(test::close(objects[1].track.samples->rotations[1], fromAxisAngle<double>({0, 0, 1}, Radians<double>(std::numbers::pi / 2)), 1e-15));
+        CHECK(test::close(scene::evaluateRotation(objects[0].track, 11.5), Quatd(), 1e-15));
+    }
+    SUBCASE("time_origin = \"first\" counts from each object's own first row") {
+        const auto r = loadFleet(dir, {"{ vehicle = 1 }", "{ vehicle = 2 }"}, ", time_origin = \"first\"");
+        INFO(test::messages(r));
+        REQUIRE(r.scene);
+        CHECK(r.scene->objects[0].track.samples->times == std::vector<double>{0, 1, 2});
+        CHECK(r.scene->objects[1].track.samples->times == std::vector<double>{0, 1, 2});
+    }
+    SUBCASE("a filter no row matches lists the values the column holds") {
+        const auto r = loadFleet(dir, {"{ vehicle = 7 }"});
+        CHECK_FALSE(r.scene);
+        const std::string m = test::messages(r);
+        CHECK_CONTAINS(m, "fleet.csv:8: error: ");
+        CHECK_CONTAINS(m, "no row has vehicle = 7; column \"vehicle\" holds 1, 2, 3");
+        const auto both = loadFleet(dir, {"{ vehicle = 3, mode = \"manual\" }"});
+        CHECK_CONTAINS(test::messages(both), "no row has mode = \"manual\" and vehicle = 3; column \"mode\" holds auto, manual; "
+                                             "column \"vehicle\" holds 1, 2, 3");
+    }
+    SUBCASE("an integer is compared exactly, past a double's 53 bits") {
+        write(dir / "ids.csv", "id,w,x,y,z\n9007199254740992,1,0,0,0\n9007199254740993,0,0,1,0\n9007199254740994,1,0,0,0\n");
+        const scene::Scene s = loadValidWithData(dir, "{ file = \"ids.csv\", rate = 10, wxyz = [\"w\", \"x\", \"y\", \"z\"], where = { id = 9007199254740993 } }");
+        REQUIRE(s.objects[0].track.samples->times.size() == 1);
+        CHECK(test::close(s.objects[0].track.samples->rotations[0], Quatd::fromWxyz(0, 0, 1, 0), 0.0));
+    }
+    SUBCASE("JSON Lines: other kinds of message are skipped whatever they hold, and a dotted key names a nested field") {
+        write(dir / "bus.jsonl",
+              "{\"type\": \"gps\", \"lat\": 48.1}\n"
+              "{\"type\": \"att\", \"src\": {\"id\": 4, \"ok\": true}, \"t\": 1, \"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}\n"
+              "{\"type\": \"att\", \"src\": {\"id\": 5, \"ok\": true}, \"t\": 2, \"w\": 0, \"x\": 1, \"y\": 0, \"z\": 0}\n"
+              "{\"type\": \"att\", \"src\": {\"id\": 4, \"ok\": false}, \"t\": 3, \"w\": 0, \"x\": 0, \"y\": 1, \"z\": 0}\n"
+              "{\"type\": \"att\", \"src\": {\"id\": \"4\", \"ok\": true}, \"t\": 4, \"w\": 0, \"x\": 0, \"y\": 0, \"z\": 1}\n"
+              "{\"type\": \"att\", \"src\": {\"id\": 4.0, \"ok\": true}, \"t\": 5, \"w\": 0, \"x\": 0, \"y\": 0, \"z\": 1}\n");
+        const scene::Scene s = loadValidWithData(dir, "{ file = \"bus.jsonl\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], "
+                                                      "where = { type = \"att\", src.id = 4, src.ok = true } }");
+        // Rows 2 and 6: the string "4" is not the number 4; 4.0 is.
+        CHECK(s.objects[0].track.samples->times == std::vector<double>{1, 5});
+        const std::string m = onlyErrorWithData(dir, "{ file = \"bus.jsonl\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], where = { type = \"imu\" } }");
+        CHECK_CONTAINS(m, "no row has type = \"imu\"; column \"type\" holds \"gps\", \"att\"");
+    }
+    SUBCASE("a value that is no number, string or boolean, an empty table, or a column the header lacks, is an error at its place") {
+        write(dir / "fleet.csv", kFleetLog);
+        const std::string list = onlyErrorWithData(dir, "{ file = \"fleet.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], where = { vehicle = [1, 2] } }");
+        CHECK_CONTAINS(list, "object[0].keys.where.vehicle: expected a number, a string, or true or false for the column's cells to equal, found");
+        CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"fleet.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], where = {} }"),
+                       "expected a table of column = value");
+        const std::string column = onlyErrorWithData(dir, "{ file = \"fleet.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], where = { fleet = 1 } }");
+        CHECK_CONTAINS(column, "fleet.csv:1: error: ");
+        CHECK_CONTAINS(column, "no column is named \"fleet\"; the header names t, vehicle, mode, w, x, y, z");
+    }
+}

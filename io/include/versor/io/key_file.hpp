@@ -41,6 +41,18 @@ struct ExactNumber {
 /// base::parseDouble reads, split into whole and fraction. Empty when not a number.
 std::optional<ExactNumber> parseExactNumber(std::string_view text);
 
+/// `where = { vehicle = 2, mode = "auto" }`: a data file row is read only
+/// when each named column's cell equals the value (several columns ANDed),
+/// so one long-format log gives several objects.
+struct RowFilter {
+    enum class Kind { Integer, Number, Text, Boolean };
+    std::string column;
+    Kind kind = Kind::Integer;
+    std::int64_t integer = 0;  ///< Integer: compared exactly, however many digits
+    double number = 0;         ///< Number: compared as doubles
+    std::string text;          ///< Text: the cell's text; Boolean: "true" or "false"
+};
+
 /// What the scene says about its data file.
 struct KeyFileSpec {
     KeyFileFormat format = KeyFileFormat::Csv;
@@ -61,6 +73,7 @@ struct KeyFileSpec {
     double timeScale = 1;
     TimeOrigin origin = TimeOrigin::Log;
     std::optional<std::array<double, 2>> range;  ///< log seconds kept, inclusive
+    std::vector<RowFilter> where;                ///< rows kept: all of these match
     scene::Interpolation interp = scene::Interpolation::Linear;
 };
 
