@@ -74,6 +74,26 @@ void printSamples(const scene::SampledRotations& samples, bool verbose) {
                 samples.signFlips == 1 ? "" : "s");
 }
 
+// A path's extent (the sides of its samples' box), its largest step between
+// samples and its fastest speed over one, in scene units.
+void printPath(const scene::Vec3Curve& c) {
+    scene::Vec3 low = c.value(0), high = c.value(0);
+    double largest = 0, fastest = 0;
+    std::size_t largestAt = 0, fastestAt = 0;
+    for (std::size_t k = 0; k < c.keyCount(); ++k) {
+        low = glm::min(low, c.value(k));
+        high = glm::max(high, c.value(k));
+        if (k + 1 == c.keyCount()) break;
+        const double step = glm::length(c.value(k + 1) - c.value(k)), speed = step / (c.times[k + 1] - c.times[k]);
+        if (step > largest) largest = step, largestAt = k;
+        if (speed > fastest) fastest = speed, fastestAt = k;
+    }
+    const scene::Vec3 sides = high - low;
+    const char* how = c.interp == scene::CurveInterpolation::CubicSpline ? "cubic" : c.interp == scene::CurveInterpolation::Step ? "step" : "linear";
+    std::printf("    path: %s, extent %g x %g x %g, largest step %g (segment %zu), fastest %g a second (segment %zu)\n",
+                how, sides.x, sides.y, sides.z, largest, largestAt, fastest, fastestAt);
+}
+
 // A glTF channel: which one, what it moves, how, and over which times.
 template <class Value>
 void printCurve(const scene::Curve<Value>& c, const char* property) {
@@ -150,7 +170,8 @@ void printSummary(const scene::Scene& s, bool verbose) {
         if (o.showTrail) std::printf(", shows its trail");
         if (o.showGhosts) std::printf(", shows its key poses");
         const scene::RotationTrack& t = o.track;
-        if (t.curve || o.translationCurve || o.scaleCurve || o.weightsCurve) {
+        // A path from a data file is a translation curve beside the file's samples, not a glTF channel.
+        if (t.curve || (o.translationCurve && !t.samples) || o.scaleCurve || o.weightsCurve) {
             std::printf(", glTF channels\n");
             if (o.translationCurve) printCurve(*o.translationCurve, "translation");
             if (t.curve) printCurveRotation(*t.curve, verbose);
@@ -171,6 +192,7 @@ void printSummary(const scene::Scene& s, bool verbose) {
             std::printf(", static\n");
         if (t.samples && t.samples->times.size() > 1) printSamples(*t.samples, verbose);
         else printKeys(t, verbose);
+        if (t.samples && o.translationCurve) printPath(*o.translationCurve);
     }
 }
 }  // namespace

@@ -92,6 +92,7 @@ public:
     Parser(const KeyFileSpec& spec, const KeyFileReport& report) : spec_(spec), report_(report) {
         if (!spec.timeColumn.empty()) names_.push_back(spec.timeColumn);
         names_.insert(names_.end(), spec.columns.begin(), spec.columns.end());
+        names_.insert(names_.end(), spec.positionColumns.begin(), spec.positionColumns.end());
         const auto dotted = [](const std::string& n) { return n.find('.') != std::string::npos; };
         nestedNames_ = std::any_of(names_.begin(), names_.end(), dotted) ||
                        std::any_of(spec.where.begin(), spec.where.end(), [&](const RowFilter& f) { return dotted(f.column); });
@@ -133,6 +134,7 @@ public:
         if (samples_.times.capacity() > samples_.times.size() + samples_.times.size() / 8) {
             samples_.times.shrink_to_fit();
             samples_.rotations.shrink_to_fit();
+            samples_.positions.shrink_to_fit();
         }
         return std::move(samples_);
     }
@@ -146,9 +148,10 @@ public:
         const std::size_t have = samples_.times.size();
         if (have == 0 || readSoFar == 0) return;
         const double estimate = double(bytes) / double(readSoFar) * double(have) * 1.02 + 16;
-        const auto rows = std::size_t(std::min(estimate, double(kMaxSamplesPerFile)));
+        const auto rows = std::size_t(std::min(estimate, double(maxSamples(spec_))));
         samples_.times.reserve(rows);
         samples_.rotations.reserve(rows);
+        if (!spec_.positionColumns.empty()) samples_.positions.reserve(rows);
     }
 
 private:
@@ -470,10 +473,15 @@ private:
             ++samples_.signFlips;
         }
         if (!samples_.rotations.empty()) warnOfAmbiguousStep(samples_.rotations.back(), *q, number, columnOf(first));
-        if (samples_.times.size() >= kMaxSamplesPerFile)
-            return fatal(number, 0, "more than " + std::to_string(kMaxSamplesPerFile) + " samples in one file");
+        if (samples_.times.size() >= maxSamples(spec_))
+            return fatal(number, 0, "more than " + std::to_string(maxSamples(spec_)) + " samples in one file" +
+                                        (spec_.positionColumns.empty() ? "" : " with positions"));
         samples_.times.push_back(sceneTime);
         samples_.rotations.push_back(*q);
+        if (!spec_.positionColumns.empty()) {
+            const double* p = v + spec_.columns.size();
+            samples_.positions.push_back(Vec3(p[0], p[1], p[2]) * spec_.positionScale);
+        }
         hasPrevious_ = true;
         previousTime_ = logTime;
         previousRelative_ = relative;

@@ -695,7 +695,8 @@ private:
     void loadKeyFile(const TableReader& object, Object& target, Interpolation interp) {
         const TableReader t(context_, *object.node("keys")->as_table(), object.pathOf("keys"),
                             {"file", "format", "time", "time_unit", "rate", "wxyz", "xyzw", "euler", "order", "convention",
-                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "time_origin", "range", "where"});
+                             "axis", "angle", "unit", "signs", "interp", "time_offset", "time_scale", "time_origin", "range", "where",
+                             "position", "position_scale", "position_interp"});
         KeyFileSpec spec;
         spec.interp = interp;
         bool ok = true;
@@ -784,6 +785,23 @@ private:
             if (!table || table->empty()) fail("where", "expected a table of column = value, e.g. where = { vehicle = 2 }, found " + describe(*w));
             else ok = rowFilters(TableReader(context_, *table, t.pathOf("where"), keysOf(*table)), "", spec.where) && ok;
         }
+        Interpolation positionInterp = Interpolation::Linear;
+        if (t.has("position")) {
+            if (const auto names = columnNames(t, "position", 3)) spec.positionColumns = *names;
+            else ok = false;
+            if (object.has("position")) fail("position", "the data file gives the object's position; remove the object's own position");
+            // A path from a file plays once, as glTF's channels do: a loop would repeat the turning but not the path.
+            if (target.track.loop != LoopMode::Hold)
+                fail("position", "a path from a data file plays once; loop = \"" + std::string(nameOf(target.track.loop)) +
+                                     "\" applies to rotations alone, so remove loop or the position columns");
+        }
+        if (const auto scale = t.number("position_scale", 0, 1e12, true)) spec.positionScale = *scale;
+        else if (t.has("position_scale")) ok = false;
+        if (const auto i = t.choice("position_interp", {"linear", "cubic", "step"}))
+            positionInterp = *i == "cubic" ? Interpolation::Cubic : *i == "step" ? Interpolation::Step : Interpolation::Linear;
+        else if (t.has("position_interp")) ok = false;
+        for (std::string_view key : {"position_scale", "position_interp"})
+            if (t.has(key) && !t.has("position")) t.warning(key, "only applies with position columns");
         if (object.has("ease")) object.warning("ease", "keys from a file are not eased");
         if (!ok) return;
 
@@ -798,8 +816,38 @@ private:
         auto samples = readKeyFile(*resolved, spec, report);
         if (!samples) return;
         samples->file = *file;
+        if (!samples->positions.empty())
+            target.translationCurve = std::make_shared<const Vec3Curve>(pathCurve(*samples, positionInterp, t.pathOf("position")));
+        samples->positions = {};
         target.track.samples = std::make_shared<const SampledRotations>(std::move(*samples));
         dataFiles_[scene_.objects.size()] = {at, t.pathOf("file"), "the data file's last sample time"};
+    }
+
+    // A data file's positions as the object's translation curve: glTF's
+    // LINEAR or STEP on the samples, or for cubic its CUBICSPLINE with
+    // Catmull-Rom velocities (central differences over uneven times,
+    // one-sided at the ends), which passes through every sample with a
+    // continuous velocity.
+    static Vec3Curve pathCurve(const SampledRotations& samples, Interpolation interp, std::string channel) {
+        Vec3Curve curve;
+        curve.times = samples.times;
+        curve.channel = std::move(channel);
+        const auto& p = samples.positions;
+        const std::size_t n = p.size();
+        if (interp != Interpolation::Cubic || n < 2) {
+            curve.interp = interp == Interpolation::Step ? CurveInterpolation::Step : CurveInterpolation::Linear;
+            curve.values = p;
+            return curve;
+        }
+        curve.interp = CurveInterpolation::CubicSpline;
+        curve.values.reserve(3 * n);
+        const auto& t = samples.times;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == n ? k : k + 1;
+            const Vec3 velocity = (p[b] - p[a]) / (t[b] - t[a]);
+            curve.values.insert(curve.values.end(), {velocity, p[k], velocity});
+        }
+        return curve;
     }
 
     static std::vector<std::string_view> keysOf(const toml::table& table) {

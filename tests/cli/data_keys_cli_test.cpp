@@ -87,3 +87,17 @@ TEST_CASE("sample at the log's own times gives the log's rotations, normalized a
     }
     CHECK(checked == 1001);
 }
+
+TEST_CASE("validate summarizes a path from a log: its extent, largest step and fastest speed") {
+    const auto dir = scratchDirectory("data-keys-path");
+    // Along x at 1 unit a second for 2 s, then 3 units up y in the next 0.5 s (6 a second), in millimetres.
+    writeFile(dir / "path.csv", "t,w,x,y,z,px,py,pz\n0,1,0,0,0,0,0,0\n1,1,0,0,0,1000,0,0\n2,1,0,0,0,2000,0,0\n2.5,1,0,0,0,2000,3000,0\n");
+    writeFile(dir / "s.toml", "[[object]]\nname = \"uav\"\nmesh = \"arrow\"\n"
+                              "keys = { file = \"path.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], "
+                              "position = [\"px\", \"py\", \"pz\"], position_scale = 0.001, position_interp = \"cubic\" }\n");
+    const auto r = runVersor("validate " + (dir / "s.toml").string());
+    INFO(r.err);
+    CHECK(r.status == 0);
+    CHECK_CONTAINS(r.out, "4 samples from path.csv, 0 s to 2.5 s, linear, loop hold");
+    CHECK_CONTAINS(r.out, "path: cubic, extent 2 x 3 x 0, largest step 3 (segment 2), fastest 6 a second (segment 2)");
+}

@@ -605,3 +605,58 @@ TEST_CASE("where keeps the rows whose cells equal the values, several columns AN
         CHECK_CONTAINS(column, "no column is named \"fleet\"; the header names t, vehicle, mode, w, x, y, z");
     }
 }
+
+TEST_CASE("position columns move the object along the log's path, scaled, linear, cubic or step") {
+    const fs::path dir = scratch("keys-position");
+    // Uneven times; the object turns 90° about y between the first two rows.
+    write(dir / "path.csv", "t,qw,qx,qy,qz,px,py,pz\n"
+                            "0,1,0,0,0,0,0,0\n"
+                            "1,0.7071067811865476,0,0.7071067811865476,0,2,0,0\n"
+                            "3,0.7071067811865476,0,0.7071067811865476,0,2,4,0\n"
+                            "4,0.7071067811865476,0,0.7071067811865476,0,2,4,-6\n");
+    const std::string keys = "{ file = \"path.csv\", time = \"t\", wxyz = [\"qw\", \"qx\", \"qy\", \"qz\"], position = [\"px\", \"py\", \"pz\"], "
+                             "position_scale = 0.5";
+    const auto worldAt = [](const scene::Scene& s, double t) {
+        std::vector<scene::ObjectState> states;
+        scene::evaluateScene(s, t, states);
+        return states[0].world;
+    };
+    const auto translationAt = [&](const scene::Scene& s, double t) {
+        const glm::dmat4 m = worldAt(s, t);
+        return Vector3<double>(m[3][0], m[3][1], m[3][2]);
+    };
+    SUBCASE("linear: through every sample, straight between") {
+        const scene::Scene s = loadValidWithData(dir, keys + " }");
+        CHECK(test::close(translationAt(s, 1), Vector3<double>(1, 0, 0), 0.0));
+        CHECK(test::close(translationAt(s, 0.5), Vector3<double>(0.5, 0, 0), 1e-15));
+        CHECK(test::close(translationAt(s, 2), Vector3<double>(1, 1, 0), 1e-15));  // halfway from (1, 0, 0) to (1, 2, 0)
+        CHECK(test::close(translationAt(s, 9), Vector3<double>(1, 2, -3), 0.0));      // held after the last sample
+        // The rotation is the log's too: at 1 s the object's x axis points along -z.
+        const glm::dmat4 m = worldAt(s, 1);
+        CHECK(test::close(Vector3<double>(m[0][0], m[0][1], m[0][2]), Vector3<double>(0, 0, -1), 1e-15));
+    }
+    SUBCASE("cubic: through every sample, with Catmull-Rom velocities") {
+        const scene::Scene s = loadValidWithData(dir, keys + ", position_interp = \"cubic\" }");
+        for (const auto& [t, p] : std::vector<std::pair<double, Vector3<double>>>{{0, {0, 0, 0}}, {1, {1, 0, 0}}, {3, {1, 2, 0}}, {4, {1, 2, -3}}})
+            CHECK(test::close(translationAt(s, t), p, 1e-15));
+        // Between 1 s and 3 s, the Hermite spline from (1, 0, 0) to (1, 2, 0) with velocities
+        // v1 = (p3 - p0) / 3 = (1/3, 2/3, 0) and v3 = (p4 - p1) / 3 = (0, 2/3, -1), each times the 2 s segment:
+        // at s = 1/2, p = (p1 + p3) / 2 + (v1 - v3) · 2 / 8.
+        const Vector3<double> v1(1.0 / 3, 2.0 / 3, 0), v3(0, 2.0 / 3, -1);
+        const Vector3<double> expected = (Vector3<double>(1, 0, 0) + Vector3<double>(1, 2, 0)) / 2.0 + (v1 - v3) * (2.0 / 8);
+        CHECK(test::close(translationAt(s, 2), expected, 1e-15));
+    }
+    SUBCASE("step: each sample's position until the next") {
+        const scene::Scene s = loadValidWithData(dir, keys + ", position_interp = \"step\" }");
+        CHECK(test::close(translationAt(s, 2.9), Vector3<double>(1, 0, 0), 0.0));
+        CHECK(test::close(translationAt(s, 3), Vector3<double>(1, 2, 0), 0.0));
+    }
+    SUBCASE("a position of the object's own, a loop, or a missing column is an error") {
+        CHECK_CONTAINS(test::messages(loadWithData(dir, keys + " }", "position = [1, 0, 0]\n")),
+                       "object[0].keys.position: the data file gives the object's position; remove the object's own position");
+        CHECK_CONTAINS(test::messages(loadWithData(dir, keys + " }", "loop = \"repeat\"\n")),
+                       "a path from a data file plays once; loop = \"repeat\" applies to rotations alone");
+        CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"path.csv\", time = \"t\", wxyz = [\"qw\", \"qx\", \"qy\", \"qz\"], position = [\"px\", \"py\", \"h\"] }"),
+                       "no column is named \"h\"");
+    }
+}

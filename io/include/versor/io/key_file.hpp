@@ -74,6 +74,10 @@ struct KeyFileSpec {
     TimeOrigin origin = TimeOrigin::Log;
     std::optional<std::array<double, 2>> range;  ///< log seconds kept, inclusive
     std::vector<RowFilter> where;                ///< rows kept: all of these match
+    /// position = ["x", "y", "z"]: the object's position at each sample,
+    /// times positionScale (units: metres to scene units, say).
+    std::vector<std::string> positionColumns;
+    double positionScale = 1;
     scene::Interpolation interp = scene::Interpolation::Linear;
 };
 
@@ -86,6 +90,11 @@ struct KeyFileReport {
 
 /// The most samples one data file may give (40 bytes each: 800 MB).
 inline constexpr std::size_t kMaxSamplesPerFile = 20'000'000;
+/// The same 800 MB when each sample has a position too (64 bytes a sample).
+inline constexpr std::size_t kMaxSamplesWithPositions = 12'500'000;
+inline std::size_t maxSamples(const KeyFileSpec& spec) {
+    return spec.positionColumns.empty() ? kMaxSamplesPerFile : kMaxSamplesWithPositions;
+}
 /// The largest scene time, in seconds either side of 0, a data file's sample
 /// may have once time_scale and time_offset are applied (time_offset's own
 /// range): every duration and loop derived from such times stays finite.

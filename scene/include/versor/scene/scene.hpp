@@ -107,6 +107,10 @@ struct SampledRotations {
     Interpolation interp = Interpolation::Linear;
     std::string file;              ///< the data file as the scene names it
     std::size_t signFlips = 0;     ///< samples negated to take the shorter path
+    /// The object's position at each sample, when the file gives one
+    /// (`position = [...]`); the loader moves them into the object's
+    /// translation curve, so this is empty once a scene is loaded.
+    std::vector<Vec3> positions;
 };
 
 /// A glTF animation channel's keys (glTF 2.0, "Animations"): times, and per
