@@ -18,14 +18,13 @@ void addBackendOption(CLI::App& command, std::string& backend) {
     command.add_option("--backend", backend, help + render::builtBackends());
 }
 
-std::optional<render::Backend> chooseBackend(const std::string& option, std::string& error) {
+base::Result<render::Backend> chooseBackend(const std::string& option) {
     const char* environment = std::getenv("VERSOR_BACKEND");
     const bool fromOption = !option.empty();
     const std::string name = fromOption ? option : environment && *environment ? environment : std::string(render::nameOf(render::Backend::Auto));
-    if (const auto backend = render::parseBackend(name)) return backend;
-    error = std::string(fromOption ? "--backend" : "VERSOR_BACKEND") + ": unknown backend \"" + base::printable(name, 40) +
-            "\"; expected " + render::kBackendNames;
-    return std::nullopt;
+    if (const auto backend = render::parseBackend(name)) return *backend;
+    return base::Error::badInput(std::string(fromOption ? "--backend" : "VERSOR_BACKEND") + ": unknown backend \"" +
+                                 base::printable(name, 40) + "\"; expected " + render::kBackendNames);
 }
 
 }  // namespace versor::cli

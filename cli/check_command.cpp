@@ -54,8 +54,9 @@ struct Suite {
 /// The scene files named by the arguments: a folder gives its scene files
 /// (every format versor reads, any case), a glob its matches (folders among
 /// them skipped with a note), both sorted; anything else is taken as a file.
-/// Empty, with `error` set, when a folder holds no scene or a glob matches nothing.
-std::optional<Suite> expandScenes(const std::vector<std::string>& arguments, std::string& error) {
+/// Fails (bad input: the arguments are the user's to fix, a folder that
+/// cannot be listed too) when a folder holds no scene or a glob matches nothing.
+base::Result<Suite> expandScenes(const std::vector<std::string>& arguments) {
     Suite suite;
     for (const std::string& a : arguments) {
         std::error_code ec;
@@ -65,14 +66,8 @@ std::optional<Suite> expandScenes(const std::vector<std::string>& arguments, std
                 std::error_code typeError;
                 if (isSceneFile(it->path()) && !it->is_directory(typeError)) found.push_back(it->path().string());
             }
-            if (ec) {
-                error = shown(a) + ": cannot list the folder: " + ec.message();
-                return std::nullopt;
-            }
-            if (found.empty()) {
-                error = shown(a) + ": a folder with no scene (*.toml, *.gltf, *.glb) in it";
-                return std::nullopt;
-            }
+            if (ec) return base::Error::badInput(shown(a) + ": cannot list the folder: " + ec.message());
+            if (found.empty()) return base::Error::badInput(shown(a) + ": a folder with no scene (*.toml, *.gltf, *.glb) in it");
             std::sort(found.begin(), found.end());
             suite.scenes.insert(suite.scenes.end(), found.begin(), found.end());
             suite.enumerated = true;
@@ -91,10 +86,7 @@ std::optional<Suite> expandScenes(const std::vector<std::string>& arguments, std
                     ++taken;
                 }
             globfree(&matches);
-            if (status != 0 || taken == 0) {
-                error = shown(a) + ": no scene matches the pattern";
-                return std::nullopt;
-            }
+            if (status != 0 || taken == 0) return base::Error::badInput(shown(a) + ": no scene matches the pattern");
             suite.enumerated = true;
         } else {
             suite.scenes.push_back(a);
@@ -187,11 +179,10 @@ Command addCheckCommand(CLI::App& app) {
     addToleranceOptions(*cmd, o->tolerances);
     addSceneInputOptions(*cmd, o->input);
     return {cmd, [o]() {
-        std::string error;
-        const auto expanded = expandScenes(o->scenes, error);
+        const auto expanded = expandScenes(o->scenes);
         if (!expanded) {
-            std::cerr << "versor check: " << error << "\n";
-            return int(kBadInput);
+            std::cerr << "versor check: " << expanded.error().message << "\n";
+            return base::exitStatusOf(expanded.error().kind);
         }
         std::vector<std::string> scenes = expanded->scenes;
         const std::vector<std::string> wholeSuite = scenes;
@@ -227,9 +218,9 @@ Command addCheckCommand(CLI::App& app) {
             std::cerr << "versor check: --pattern: " << pattern.error().message << "\n";
             return int(kBadInput);
         }
-        const auto backend = chooseBackend(o->backend, error);
+        const auto backend = chooseBackend(o->backend);
         if (!backend) {
-            std::cerr << "versor check: " << error << "\n";
+            std::cerr << "versor check: " << backend.error().message << "\n";
             return int(kBadInput);
         }
         regression::UpdateMode update = regression::UpdateMode::None;
@@ -435,8 +426,8 @@ Command addCheckCommand(CLI::App& app) {
                 if (const auto note = outcome.environmentNote()) std::cout << prefix << "note: " << *note << "\n";
                 worse(kDiffer);
                 if (!request.reportDirectory.empty()) {
-                    if (auto sheet = writeReportSheet(outcome, request.reportDirectory, error)) result.sheetPath = std::move(*sheet);
-                    else std::cerr << "versor check: " << prefix << "no contact sheet in the report: " << error << "\n";
+                    if (auto sheet = writeReportSheet(outcome, request.reportDirectory)) result.sheetPath = std::move(*sheet);
+                    else std::cerr << "versor check: " << prefix << "no contact sheet in the report: " << sheet.error().message << "\n";
                 }
             }
             results.push_back(std::move(result));

@@ -69,8 +69,10 @@ Command addDiffCommand(CLI::App& app) {
                 std::cout << "no difference image: the images are not comparable\n";
             } else {
                 std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
-                if (auto problem = regression::writeDifferenceImage(*reference, *actual, o->output)) {
-                    std::cerr << "versor diff: error: " << *problem << "\n";
+                // outputProblem judged the request and the images are comparable, so a failure here is the
+                // write's own: the system's, whatever its kind.
+                if (const base::Status written = regression::writeDifferenceImage(*reference, *actual, o->output); !written) {
+                    std::cerr << "versor diff: error: " << written.error().message << "\n";
                     return int(kSystemFailure);
                 }
                 std::cout << "difference image: " << o->output << "\n";

@@ -189,7 +189,6 @@ int run(const Options& o) {
         request.size.width = size->first, request.size.height = size->second;
     }
     if (o.samples) request.size.samples = o.samples;
-    std::string error;
     const auto pattern = sequence::FramePattern::parse(o.pattern);
     if (!pattern) return badInput("--pattern: " + pattern.error().message);
     // Whether the pattern's format can be written is asked by renderSequence
@@ -216,8 +215,8 @@ int run(const Options& o) {
     // keeps them ~175% busy: a second saved ~4% of W1's time for 20% more
     // memory, and made W2 slower; so it is the default only from 4 cores.
     request.contexts = o.contexts > 0 ? o.contexts : usableCores() >= 4 ? 2 : 1;
-    const auto backend = chooseBackend(o.backend, error);
-    if (!backend) return badInput(error);
+    const auto backend = chooseBackend(o.backend);
+    if (!backend) return badInput(backend.error().message);
     request.backend = *backend;
     request.encode.pngCompression = o.pngCompression;
     request.encode.pngFilter = parsePngFilter(o.pngFilter);

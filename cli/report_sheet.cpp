@@ -16,39 +16,26 @@ constexpr int kColumns = 6;
 constexpr std::size_t kMostTiles = 24;
 }  // namespace
 
-std::optional<std::string> writeReportSheet(const regression::CheckOutcome& outcome, const std::string& directory,
-                                            std::string& error) {
+base::Result<std::string> writeReportSheet(const regression::CheckOutcome& outcome, const std::string& directory) {
     const auto font = pictures::findFont();
-    if (!font) {
-        error = font.error().message;
-        return std::nullopt;
-    }
+    if (!font) return font.error();
     std::vector<pictures::SheetTile> tiles;
     for (const std::size_t i : pictures::pickEvenly(outcome.frames.size(), kMostTiles)) {
         const regression::FrameCheck& f = outcome.frames[i];
         auto tile = pictures::readFrameFile({f.actualPath, f.frame});
-        if (!tile) {
-            error = tile.error().message;
-            return std::nullopt;
-        }
-        if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height)) {
-            error = "the checked frames differ in size";
-            return std::nullopt;
-        }
+        if (!tile) return tile.error();
+        if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height))
+            // One scene's frames share its size: frames of two sizes are no longer the ones it drew.
+            return base::Error::system("the checked frames differ in size");
         tiles.push_back(std::move(*tile));
     }
     const auto sheet = pictures::makeSheet(tiles, kColumns, *font);
-    if (!sheet) {
-        error = sheet.error().message;
-        return std::nullopt;
-    }
+    if (!sheet) return sheet.error();
     const std::string path = (std::filesystem::path(directory) / "sheet.png").string();
     if (const base::Status written = image::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
                                                            {9, image::PngFilter::Adaptive});
-        !written) {
-        error = written.error().message;
-        return std::nullopt;
-    }
+        !written)
+        return written.error();
     return path;
 }
 

@@ -45,9 +45,8 @@ Command addSheetCommand(CLI::App& app) {
     return {cmd, [o]() {
         if (const auto problem = outputFileProblem(o->output, {".png"}))
             return badInput("-o " + base::printable(o->output, 4096) + ": " + *problem);
-        std::string error;
-        const auto backend = chooseBackend(o->backend, error);
-        if (!backend) return badInput(error);
+        const auto backend = chooseBackend(o->backend);
+        if (!backend) return badInput(backend.error().message);
         const auto grid = pictures::parseGrid(o->grid);
         if (!grid) return badInput("--grid: " + grid.error().message);
         const std::size_t cells = std::size_t(grid->first) * std::size_t(grid->second);

@@ -2,10 +2,9 @@
 
 #include <toml++/toml.h>
 
-#include <sstream>
-
 #include "toml/toml_reader.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/io/scene_loader.hpp"
 
 namespace versor::io {
@@ -16,13 +15,6 @@ using namespace versor::scene;
 namespace {
 constexpr std::size_t kMaxPolicyBytes = 64 << 10;
 
-std::string number(double v) {
-    std::ostringstream out;
-    out.precision(6);
-    out << v;
-    return out.str();
-}
-
 // One table's four tolerances against the policy's.
 template <class Settings>
 void judge(const CheckPolicy& policy, const Settings& settings, const ToleranceSources& where, const std::string& table,
@@ -32,9 +24,10 @@ void judge(const CheckPolicy& policy, const Settings& settings, const ToleranceS
         const std::optional<double>& value = fieldOf(settings, m);
         if (!value || !policy.loosest[i] || *value <= *policy.loosest[i]) continue;
         const std::string key(infoOf(m).key);
+        // Both as written (they read back as themselves): a value a hair looser than the policy never reads as equal to it.
         out.push_back({base::Severity::Error, where[i], table + "." + key,
-                       "asks for " + key + " = " + number(*value) + ", looser than the CI policy " +
-                           base::printable(policy.file, 4096) + " allows (at most " + number(*policy.loosest[i]) + ")"});
+                       "asks for " + key + " = " + base::roundTripText(*value) + ", looser than the CI policy " +
+                           base::printable(policy.file, 4096) + " allows (at most " + base::roundTripText(*policy.loosest[i]) + ")"});
     }
 }
 }  // namespace

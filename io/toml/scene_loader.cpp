@@ -462,10 +462,12 @@ private:
     std::optional<Easing> easing(const TableReader& t) {
         const auto s = t.string("ease");
         if (!s) return std::nullopt;
-        std::string error;
-        auto e = Easing::parse(*s, error);
-        if (!e) t.error("ease", error + ", found \"" + *s + "\"");
-        return e;
+        auto e = Easing::parse(*s);
+        if (!e) {
+            t.error("ease", e.error().message + ", found \"" + *s + "\"");
+            return std::nullopt;
+        }
+        return *std::move(e);
     }
 
     void loadObject(const TableReader& t) {
@@ -963,7 +965,7 @@ private:
                 if (i >= scene_.objects.size() || !scene_.objects[i].track.samples) continue;  // an object that failed to load
                 const auto& times = scene_.objects[i].track.samples->times;
                 if (file.path == source.path && times.front() > times.back() - times.front())
-                    hint = "; its times start at " + numberText(times.front()) +
+                    hint = "; its times start at " + base::roundTripText(times.front()) +
                            " s, like epoch timestamps: time_origin = \"first\" counts them from the first row";
             }
             context_.diagnostics.error(source.where, source.path,
@@ -984,8 +986,8 @@ private:
             const auto& times = scene_.objects[i].track.samples->times;
             if (times.size() > 1 && times.front() > lastFrameTime)
                 context_.diagnostics.error(file.where, file.path,
-                                           "every frame (t = 0 to " + numberText(lastFrameTime) +
-                                               " s) falls before the data file's first sample, at " + numberText(times.front()) +
+                                           "every frame (t = 0 to " + base::roundTripText(lastFrameTime) +
+                                               " s) falls before the data file's first sample, at " + base::roundTripText(times.front()) +
                                                " s, so the object never moves; set time_origin = \"first\" to count the log's "
                                                "times from its first row, or a time_offset that moves them into the render");
         }
@@ -1011,12 +1013,11 @@ private:
                 for (const glm::dvec3& corner : {o.mesh->bounds.min, o.mesh->bounds.max}) meshRadius = std::max(meshRadius, glm::length(corner));
             const double extent = reach[i].offset + reach[i].scale * meshRadius;
             if (!(extent <= base::Limits::maxWorldExtent) || !(reach[i].scale <= base::Limits::maxWorldExtent)) {
-                std::ostringstream n;
-                n.precision(3);
-                n << extent;
+                // Digits enough that a reach a hair past the bound never reads as the bound.
+                const base::FiguresBeside shown = base::figuresBeside(extent, base::Limits::maxWorldExtent, 3);
                 context_.diagnostics.error(objectWhere_[i], objectPath_[i],
-                                           "with its parents' scales and positions, \"" + base::printable(o.name) +
-                                               "\" reaches " + n.str() + " units from the origin; versor draws scenes within 1e+12");
+                                           "with its parents' scales and positions, \"" + base::printable(o.name) + "\" reaches " +
+                                               shown.measured + " units from the origin; versor draws scenes within " + shown.limit);
                 return;
             }
         }
@@ -1090,7 +1091,7 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
                                      std::string(option) + " applies to a glTF asset given as the scene (.gltf, .glb); this TOML "
                                                            "scene chooses with " + instead);
     if (options.fps && !(*options.fps > 0 && *options.fps <= base::Limits::maxFps))
-        result.diagnostics.error({file, 0, 0}, "", "--fps expects frames a second above 0 and at most " + numberText(base::Limits::maxFps));
+        result.diagnostics.error({file, 0, 0}, "", "--fps expects frames a second above 0 and at most " + base::roundTripText(base::Limits::maxFps));
     if (result.diagnostics.hasErrors()) return result;
     Loader loader(context, baseDirectory, policy, options.fps);
     auto scene = loader.load(root);

@@ -1,25 +1,18 @@
 #include "toml/toml_reader.hpp"
 
 #include "versor/base/file_access.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/io/scene_loader.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include <sstream>
 
 namespace versor::io::detail {
 
 // The readers fill the scene model: its types read best unqualified here.
 using namespace versor::scene;
-
-std::string numberText(double v) {
-    std::ostringstream out;
-    out.precision(15);
-    out << v;
-    return out.str();
-}
 
 namespace {
 
@@ -56,7 +49,7 @@ std::string describe(const toml::node& node) {
     switch (node.type()) {
         case toml::node_type::string: return "the string \"" + base::printable(node.as_string()->get()) + "\"";
         case toml::node_type::integer: return "the integer " + std::to_string(node.as_integer()->get());
-        case toml::node_type::floating_point: return "the number " + numberText(node.as_floating_point()->get());
+        case toml::node_type::floating_point: return "the number " + base::roundTripText(node.as_floating_point()->get());
         case toml::node_type::boolean: return node.as_boolean()->get() ? "true" : "false";
         case toml::node_type::array: {
             const std::size_t n = node.as_array()->size();
@@ -143,8 +136,8 @@ std::optional<double> TableReader::number(std::string_view key, double lo, doubl
     const auto v = number(key);
     if (!v) return std::nullopt;
     if ((openLow ? *v <= lo : *v < lo) || *v > hi) {
-        error(key, "expected a number " + std::string(openLow ? "above " : "from ") + numberText(lo) +
-                       (openLow ? " up to " : " to ") + numberText(hi) + ", found " + describe(*node(key)));
+        error(key, "expected a number " + std::string(openLow ? "above " : "from ") + base::roundTripText(lo) +
+                       (openLow ? " up to " : " to ") + base::roundTripText(hi) + ", found " + describe(*node(key)));
         return std::nullopt;
     }
     return v;
@@ -247,7 +240,7 @@ std::optional<Vec3> TableReader::point(std::string_view key) const {
     if (!v) return std::nullopt;
     for (int i = 0; i < 3; ++i)
         if (std::abs((*v)[i]) > base::Limits::maxCoordinate) {
-            error(key, "coordinates lie within ±" + numberText(base::Limits::maxCoordinate) + ", found " + numberText((*v)[i]));
+            error(key, "coordinates lie within ±" + base::roundTripText(base::Limits::maxCoordinate) + ", found " + base::roundTripText((*v)[i]));
             return std::nullopt;
         }
     return v;

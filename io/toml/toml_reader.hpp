@@ -27,8 +27,6 @@ struct LoadContext {
 };
 
 base::SourceLocation locate(const LoadContext& context, const toml::source_region& region);
-/// A number for messages: up to 15 significant digits.
-std::string numberText(double v);
 /// "the string \"abc\"", "the integer 3", "an array of 2 values", ...
 std::string describe(const toml::node& node);
 /// The closest of `candidates` to `word` when it is close enough to be a typo;

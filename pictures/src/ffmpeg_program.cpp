@@ -85,9 +85,8 @@ std::optional<std::string> ffmpegEncoderProblem(const std::string& encoder) {
         return "this preview is encoded by the ffmpeg program, which is not on PATH: install " + std::string(kPackage);
     }
     // `ffmpeg -encoders` lists one encoder a line: " V....D libx264   libx264 H.264 ...".
-    std::string error;
-    auto process = startFfmpeg(*program, {"-hide_banner", "-loglevel", "error", "-encoders"}, -1, error);
-    if (!process) return error;
+    auto process = startFfmpeg(*program, {"-hide_banner", "-loglevel", "error", "-encoders"}, -1);
+    if (!process) return process.error().message;
     // Its list went to the error file too (startFfmpeg sends both there).
     ::close(process->input);
     process->input = -1;
@@ -117,13 +116,10 @@ std::optional<std::string> ffmpegEncoderProblem(const std::string& encoder) {
     return std::nullopt;
 }
 
-std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::vector<std::string>& arguments,
-                                         int outputFd, std::string& error) {
+base::Result<FfmpegProcess> startFfmpeg(const std::string& program, const std::vector<std::string>& arguments, int outputFd) {
     int sockets[2];
-    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
-        error = "cannot make a socket for ffmpeg: " + reason(errno);
-        return std::nullopt;
-    }
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0)
+        return base::Error::system("cannot make a socket for ffmpeg: " + reason(errno));
     FfmpegProcess process;
     process.input = sockets[0];
     // Written without blocking, so a program that stops reading cannot hold
@@ -131,10 +127,10 @@ std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::
     (void)::fcntl(sockets[0], F_SETFL, ::fcntl(sockets[0], F_GETFL) | O_NONBLOCK);
     process.errorFd = scratchFile();
     if (process.errorFd < 0) {
-        error = "cannot make a scratch file for ffmpeg's messages: " + reason(errno);
+        const int e = errno;
         ::close(sockets[0]);
         ::close(sockets[1]);
-        return std::nullopt;
+        return base::Error::system("cannot make a scratch file for ffmpeg's messages: " + reason(e));
     }
     posix_spawn_file_actions_t actions;
     posix_spawnattr_t attributes;
@@ -165,10 +161,9 @@ std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::
     posix_spawnattr_destroy(&attributes);
     ::close(sockets[1]);
     if (e != 0) {
-        error = "cannot run " + base::printable(program, 400) + ": " + reason(e) + " (install " + kPackage + ")";
         ::close(process.input);
         ::close(process.errorFd);
-        return std::nullopt;
+        return base::Error::system("cannot run " + base::printable(program, 400) + ": " + reason(e) + " (install " + kPackage + ")");
     }
     return process;
 }

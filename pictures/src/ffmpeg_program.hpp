@@ -13,6 +13,7 @@
 #include <sys/types.h>
 #include <vector>
 
+#include "versor/base/result.hpp"
 #include "versor/pictures/preview.hpp"
 
 namespace versor::pictures::detail {
@@ -39,9 +40,9 @@ struct FfmpegProcess {
 
 /// Starts `program` with `arguments` in a process group of its own, so a
 /// Ctrl-C at the terminal stops versor, which then stops ffmpeg, rather
-/// than both at once. Empty, with `error`, when it cannot.
-std::optional<FfmpegProcess> startFfmpeg(const std::string& program, const std::vector<std::string>& arguments,
-                                         int outputFd, std::string& error);
+/// than both at once. Fails (the system's failure: no socket, no scratch
+/// file, a program that cannot be run) saying why.
+base::Result<FfmpegProcess> startFfmpeg(const std::string& program, const std::vector<std::string>& arguments, int outputFd);
 
 /// What bounds a wait on the encoder: a stop request (SIGINT or SIGTERM to
 /// versor), and the longest it may go without taking data or, its input

@@ -175,14 +175,14 @@ public:
         }
         args.push_back("/dev/fd/3");
         const auto program = detail::findFfmpeg();
-        std::string error = "the ffmpeg program is not on PATH: install the Debian package ffmpeg";
-        std::optional<detail::FfmpegProcess> process;
-        if (program) process = detail::startFfmpeg(*program, args, temporary_.fd, error);
+        const base::Result<detail::FfmpegProcess> process =
+            program ? detail::startFfmpeg(*program, args, temporary_.fd)
+                    : base::Error::system("the ffmpeg program is not on PATH: install the Debian package ffmpeg");
         ::close(temporary_.fd);
         temporary_.fd = -1;
         if (!process) {
             ::unlink(temporary_.path.c_str());
-            throw base::SystemFailure("--preview: " + error);
+            throw base::SystemFailure("--preview: " + process.error().message);
         }
         process_ = *process;
     }

@@ -72,9 +72,9 @@ std::optional<std::string> CheckOutcome::environmentNote() const {
     return std::nullopt;
 }
 
-std::string whatIsNotAnImage(const std::string& path, const std::string& error) {
+std::string whatIsNotAnImage(const std::string& path, const std::string& decoderMessage) {
     const auto head = base::readWholeFile(path, image::kMaxImageFileBytes);
-    if (!head) return error;
+    if (!head) return decoderMessage;
     const std::string_view bytes(*head);
     if (bytes.empty()) return "an empty file (0 bytes), not an image";
     if (bytes.substr(0, 40).find("version https://git-lfs.github.com/spec/") == 0)
@@ -82,7 +82,7 @@ std::string whatIsNotAnImage(const std::string& path, const std::string& error) 
     const bool text = std::all_of(bytes.begin(), bytes.begin() + std::ptrdiff_t(std::min<std::size_t>(bytes.size(), 4096)),
                                   [](char c) { return c == '\n' || c == '\r' || c == '\t' || (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f); });
     if (text) return "a text file, not an image";
-    return "not an image versor can read (cut short, or of another format): " + error;
+    return "not an image versor can read (cut short, or of another format): " + decoderMessage;
 }
 
 namespace {
@@ -151,17 +151,20 @@ void judgeIgnoredShare(const CheckRequest& request, const PixelPartition& partit
     const double share = double(c.ignored) / double(total);
     std::string by;
     for (const std::string& name : partition.ignoredBy) by += (by.empty() ? "" : ", ") + name;
-    const std::string percent = base::significant(100 * share, 3) + "%";
+    // The share as a percentage beside its limit, a fraction as the user
+    // wrote it: the percentage has the digits it takes to differ from the
+    // limit's (figuresBeside), and the limit reads back as itself.
+    const auto percentBeside = [&](double limit) { return base::figuresBeside(100 * share, 100 * limit, 3).measured + "%"; };
     if (request.policyMaxIgnored && share > *request.policyMaxIgnored)
         throw base::UnsupportedRequest(base::format(
             {base::Severity::Error, partition.firstIgnoredAt, "check",
-             "frame " + std::to_string(check.frame) + " leaves out " + percent + " of its pixels (" + by +
-                 "), more than the CI policy allows (max_ignored = " + base::significant(*request.policyMaxIgnored, 3) + ")"}));
+             "frame " + std::to_string(check.frame) + " leaves out " + percentBeside(*request.policyMaxIgnored) + " of its pixels (" +
+                 by + "), more than the CI policy allows (max_ignored = " + base::roundTripText(*request.policyMaxIgnored) + ")"}));
     std::string why;
     if (c.compared == 0) why = "compares no pixel at all: every pixel is ignored by " + by;
     else if (share > request.maxIgnored)
-        why = "ignores " + percent + " of its pixels, more than --max-ignored " + base::significant(request.maxIgnored, 3) +
-              " allows, by " + by;
+        why = "ignores " + percentBeside(request.maxIgnored) + " of its pixels, more than --max-ignored " +
+              base::roundTripText(request.maxIgnored) + " allows, by " + by;
     if (why.empty()) return;
     c.message = why + (c.message.empty() ? "" : "; " + c.message);
     c.verdict = Verdict::Fail;
@@ -202,7 +205,9 @@ void compareWithGolden(const CheckRequest& request, const fs::path& diffDir, boo
     if (comparable || check.comparison.verdict == Verdict::Exact) judgeIgnoredShare(request, partition, check);
     if (!scratch && comparable) {
         const fs::path diff = (diffDir / check.fileName).replace_extension(".png");
-        if (const auto problem = writeDifferenceImage(*golden, actual, diff.string(), &partition)) throw base::SystemFailure(*problem);
+        // The images are comparable, so only the write can fail: the system's failure, whatever its kind.
+        if (const base::Status written = writeDifferenceImage(*golden, actual, diff.string(), &partition); !written)
+            throw base::SystemFailure(written.error().message);
         check.diffPath = diff.string();
     }
 }

@@ -22,13 +22,8 @@ struct OverBlack {
     }
 };
 
-std::optional<image::ImageFile> readUserImage(const std::string& path, std::string& error) {
-    base::Result<image::ImageFile> image = image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels);
-    if (!image) {
-        error = image.error().message;
-        return std::nullopt;
-    }
-    return std::move(image).value();
+base::Result<image::ImageFile> readUserImage(const std::string& path) {
+    return image::readImageFile(path, image::FinalSymlink::Follow, image::ImageContent::Pixels);
 }
 
 // What one part of a partition measured.
@@ -45,8 +40,9 @@ std::optional<std::string> Tolerances::problem() const {
         const scene::CheckMetricInfo& info = scene::infoOf(m);
         const double value = scene::fieldOf(*this, m);
         if (!(value >= info.low && value <= info.high))  // false for NaN
-            return "the tolerance " + std::string(info.key) + " is " + base::significant(value, 4) + ", not a number from " +
-                   base::significant(info.low, 4) + " to " + base::significant(info.high, 4);
+            // The value exactly, so that one a hair out of range never reads as the end it passed.
+            return "the tolerance " + std::string(info.key) + " is " + base::roundTripText(value) + ", not a number from " +
+                   base::roundTripText(info.low) + " to " + base::roundTripText(info.high);
     }
     return std::nullopt;
 }
@@ -144,13 +140,23 @@ Comparison compareImages(const image::ImageFile& reference, const image::ImageFi
         const auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
         // Within only when provably so: a NaN on either side fails.
         const auto exceeds = [](double value, double limit) { return !(value <= limit); };
-        if (exceeds(percent, t.failPercent))
-            add(base::significant(percent, 3) + "%" + " of pixels" + in + " differ by more than " + base::significant(t.fail, 4) +
-                " (at most " + base::significant(t.failPercent, 3) + "%" + " may)");
-        if (exceeds(f.max, t.hardFail))
-            add("a pixel" + in + " differs by " + base::significant(f.max, 4) + ", above the hard limit " + base::significant(t.hardFail, 4));
-        if (exceeds(mean, t.meanFail))
-            add("the mean error" + in + " " + base::significant(mean, 3) + " is above " + base::significant(t.meanFail, 3));
+        // A figure printed beside the limit it failed is printed with
+        // figuresBeside, so the two never read the same ("0.001 is above
+        // 0.001"); figures that are only reported (describe(), the HTML
+        // report's tables and bars) keep their few digits.
+        if (exceeds(percent, t.failPercent)) {
+            const base::FiguresBeside shown = base::figuresBeside(percent, t.failPercent, 3);
+            add(shown.measured + "%" + " of pixels" + in + " differ by more than " + base::significant(t.fail, 4) + " (at most " +
+                shown.limit + "%" + " may)");
+        }
+        if (exceeds(f.max, t.hardFail)) {
+            const base::FiguresBeside shown = base::figuresBeside(f.max, t.hardFail, 4);
+            add("a pixel" + in + " differs by " + shown.measured + ", above the hard limit " + shown.limit);
+        }
+        if (exceeds(mean, t.meanFail)) {
+            const base::FiguresBeside shown = base::figuresBeside(mean, t.meanFail, 3);
+            add("the mean error" + in + " " + shown.measured + " is above " + shown.limit);
+        }
     }
     c.meanError = compared ? sum / (double(compared) * double(n)) : 0;
     c.differingPercent = compared ? 100.0 * double(c.differing) / double(compared) : 0;
@@ -161,10 +167,16 @@ Comparison compareImages(const image::ImageFile& reference, const image::ImageFi
 
 Comparison compareFiles(const std::string& reference, const std::string& actual, const Tolerances& t) {
     Comparison c;
-    const auto a = readUserImage(reference, c.message);
-    if (!a) return c;
-    const auto b = readUserImage(actual, c.message);
-    if (!b) return c;
+    const auto a = readUserImage(reference);
+    if (!a) {
+        c.message = a.error().message;
+        return c;
+    }
+    const auto b = readUserImage(actual);
+    if (!b) {
+        c.message = b.error().message;
+        return c;
+    }
     return compareImages(*a, *b, t);
 }
 
@@ -186,13 +198,14 @@ std::array<float, 3> differenceColour(double error) {
     return {lo[1] + u * (hi[1] - lo[1]), lo[2] + u * (hi[2] - lo[2]), lo[3] + u * (hi[3] - lo[3])};
 }
 
-std::optional<std::string> writeDifferenceImage(const image::ImageFile& reference, const image::ImageFile& actual,
-                                                const std::string& output, const PixelPartition* partition) {
+base::Status writeDifferenceImage(const image::ImageFile& reference, const image::ImageFile& actual, const std::string& output,
+                                  const PixelPartition* partition) {
     if (reference.width != actual.width || reference.height != actual.height || reference.channels != actual.channels)
-        return "cannot write " + base::printable(output, 4096) + ": the images are not the same size";
+        return base::Error::badInput("cannot write " + base::printable(output, 4096) + ": the images are not the same size");
     const std::size_t w = std::size_t(reference.width), h = std::size_t(reference.height);
     if (partition && !partition->partOf.empty() && partition->partOf.size() != w * h)
-        return "cannot write " + base::printable(output, 4096) + ": the pixels to compare do not match the images' size";
+        return base::Error::badInput("cannot write " + base::printable(output, 4096) +
+                                     ": the pixels to compare do not match the images' size");
     const OverBlack a{reference}, b{actual};
     image::Image picture;
     picture.width = reference.width;
@@ -220,16 +233,14 @@ std::optional<std::string> writeDifferenceImage(const image::ImageFile& referenc
             for (int ch = 0; ch < 3; ++ch) row[x * 4 + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
         }
     }
-    return base::failureMessage(image::writeImageFile(output, picture, {}, {}));
+    return image::writeImageFile(output, picture, {}, {});
 }
 
-std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
-                                                const std::string& output) {
-    std::string error;
-    const auto a = readUserImage(reference, error);
-    if (!a) return error;
-    const auto b = readUserImage(actual, error);
-    if (!b) return error;
+base::Status writeDifferenceImage(const std::string& reference, const std::string& actual, const std::string& output) {
+    const auto a = readUserImage(reference);
+    if (!a) return a.error();
+    const auto b = readUserImage(actual);
+    if (!b) return b.error();
     return writeDifferenceImage(*a, *b, output);
 }
 

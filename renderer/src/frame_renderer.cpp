@@ -82,7 +82,9 @@ GpuMesh upload(const GlFunctions& gl, const scene::Mesh& mesh) {
 // texels, decoded to linear light by the GL when sampled; mipmaps made when
 // the minification filter uses them.
 GlTexture uploadTexture(const GlFunctions& gl, const scene::TextureImage& image, const scene::TextureSampler& sampler) {
-    const TexturePixels pixels = decodeTextureImage(image);
+    const base::Result<TexturePixels> decoded = decodeTextureImage(image);
+    if (!decoded) throw base::UnsupportedRequest(decoded.error().message);  // exit 2: the asset's bytes
+    const TexturePixels& pixels = *decoded;
     GlTexture texture(gl);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_2D, texture.id());

@@ -15,7 +15,6 @@
 #include <string_view>
 
 #include "versor/image/image_file.hpp"
-#include "versor/base/errors.hpp"
 #include "versor/base/limits.hpp"
 
 namespace versor::render {
@@ -31,17 +30,18 @@ const char* decoderNameOf(const std::vector<unsigned char>& b) {
 
 // What the decoder said, without its "cannot read texture.png: " prefix,
 // which names the decoder's made-up file rather than the asset's image.
-std::string reasonOf(const std::string& error, const std::string& name) {
+std::string reasonOf(const base::Error& failure, const std::string& name) {
     const std::string prefix = "cannot read " + name + ": ";
-    return error.rfind(prefix, 0) == 0 ? error.substr(prefix.size()) : error;
+    const std::string& said = failure.message;
+    return said.rfind(prefix, 0) == 0 ? said.substr(prefix.size()) : said;
 }
 
 }  // namespace
 
-TexturePixels decodeTextureImage(const scene::TextureImage& image) {
-    const auto fail = [&](const std::string& why) -> TexturePixels {
-        throw base::UnsupportedRequest(image.file + ": " + image.path + ": " + why);
-    };
+base::Result<TexturePixels> decodeTextureImage(const scene::TextureImage& image) {
+    // Every failure is the asset's, whatever kind the decoder gave it: bytes
+    // the decoder cannot read are bad input.
+    const auto fail = [&](const std::string& why) { return base::Error::badInput(image.file + ": " + image.path + ": " + why); };
     const char* name = decoderNameOf(image.bytes);
     if (!name) return fail("not a PNG or JPEG image, the formats versor decodes for textures");
     const std::string_view bytes(reinterpret_cast<const char*>(image.bytes.data()), image.bytes.size());
@@ -49,13 +49,13 @@ TexturePixels decodeTextureImage(const scene::TextureImage& image) {
     // The header first: a texture is bounded by its own limit, smaller per
     // side than the frames the generic decoder allows.
     const auto header = image::decodeImageFile(bytes, name, image::ImageContent::Header);
-    if (!header) return fail(reasonOf(header.error().message, name));
+    if (!header) return fail(reasonOf(header.error(), name));
     constexpr int kMaxSide = base::Limits::maxTextureSide;
     if (header->width > kMaxSide || header->height > kMaxSide)
         return fail("it claims " + std::to_string(header->width) + "x" + std::to_string(header->height) +
                     " pixels; versor decodes textures of at most " + std::to_string(kMaxSide) + " pixels a side");
     const auto decoded = image::decodeImageFile(bytes, name, image::ImageContent::Pixels);
-    if (!decoded) return fail(reasonOf(decoded.error().message, name));
+    if (!decoded) return fail(reasonOf(decoded.error(), name));
 
     TexturePixels out;
     out.width = decoded->width;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "versor/base/result.hpp"
 #include "versor/scene/material.hpp"
 
 namespace versor::render {
@@ -17,7 +18,8 @@ struct TexturePixels {
 /// Decodes `image` (PNG or JPEG, by its bytes) to RGBA; grey and grey-alpha
 /// images are expanded, opaque images get alpha 255. An image that does not
 /// decode, or claims more than base::Limits::maxTextureSide pixels a side,
-/// throws UnsupportedRequest naming `image.path` and `image.file` (exit 2).
-TexturePixels decodeTextureImage(const scene::TextureImage& image);
+/// fails as bad input (the asset's bytes are the user's), naming
+/// `image.path` and `image.file`.
+base::Result<TexturePixels> decodeTextureImage(const scene::TextureImage& image);
 
 }  // namespace versor::render

@@ -63,34 +63,28 @@ constexpr NamedCurve kNamedCurves[] = {
 };
 }  // namespace
 
-std::optional<Easing> Easing::parse(std::string_view text, std::string& error) {
+base::Result<Easing> Easing::parse(std::string_view text) {
     if (text == "linear") return Easing();
     for (const NamedCurve& c : kNamedCurves)
         if (text == c.name) return cubicBezier(c.x1, c.y1, c.x2, c.y2);
     std::vector<double> n;
     if (parseCall(text, "cubic-bezier", n)) {
-        if (n.size() != 4 || !std::all_of(n.begin(), n.end(), [](double v) { return std::isfinite(v); })) {
-            error = "expected cubic-bezier(x1, y1, x2, y2) with four numbers";
-            return std::nullopt;
-        }
-        if (n[0] < 0 || n[0] > 1 || n[2] < 0 || n[2] > 1) {
-            error = "cubic-bezier x1 and x2 must lie in [0, 1] so the curve is a function of time";
-            return std::nullopt;
-        }
+        if (n.size() != 4 || !std::all_of(n.begin(), n.end(), [](double v) { return std::isfinite(v); }))
+            return base::Error::badInput("expected cubic-bezier(x1, y1, x2, y2) with four numbers");
+        if (n[0] < 0 || n[0] > 1 || n[2] < 0 || n[2] > 1)
+            return base::Error::badInput("cubic-bezier x1 and x2 must lie in [0, 1] so the curve is a function of time");
         return cubicBezier(n[0], n[1], n[2], n[3]);
     }
     n.clear();
     if (parseCall(text, "steps", n)) {
-        if (n.size() != 1 || n[0] < 1 || n[0] > 10000 || n[0] != std::floor(n[0])) {
-            error = "expected steps(n) with a whole number n from 1 to 10000";
-            return std::nullopt;
-        }
+        if (n.size() != 1 || n[0] < 1 || n[0] > 10000 || n[0] != std::floor(n[0]))
+            return base::Error::badInput("expected steps(n) with a whole number n from 1 to 10000");
         return steps(int(n[0]));
     }
-    error = "expected linear";
-    for (const NamedCurve& c : kNamedCurves) error.append(", ").append(c.name);
-    error += ", cubic-bezier(x1, y1, x2, y2) or steps(n)";
-    return std::nullopt;
+    std::string expected = "expected linear";
+    for (const NamedCurve& c : kNamedCurves) expected.append(", ").append(c.name);
+    expected += ", cubic-bezier(x1, y1, x2, y2) or steps(n)";
+    return base::Error::badInput(std::move(expected));
 }
 
 double Easing::operator()(double s) const {

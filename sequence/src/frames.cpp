@@ -19,76 +19,62 @@ bool parseWhole(std::string_view text, std::int64_t& value) {
 }
 
 // "A-B" (inclusive) or "N": one item of a frame list without its step.
-std::optional<FrameRange> parseFrameRange(std::string_view text, std::string& error) {
+base::Result<FrameRange> parseFrameRange(std::string_view text) {
     const auto dash = text.find('-');
     FrameRange range;
     const bool ok = dash == std::string_view::npos
                         ? parseWhole(text, range.first) && (range.last = range.first, true)
                         : parseWhole(text.substr(0, dash), range.first) && parseWhole(text.substr(dash + 1), range.last);
-    if (!ok) {
-        error = "expected a frame number N or an inclusive range A-B of frame numbers, found \"" + base::printable(text, 40) + "\"";
-        return std::nullopt;
-    }
+    if (!ok)
+        return base::Error::badInput("expected a frame number N or an inclusive range A-B of frame numbers, found \"" +
+                                     base::printable(text, 40) + "\"");
     // Bounded here, where every frame list is read, so that no sum, count or
     // step on a frame number can overflow later.
-    if (range.first > kLargestFrameNumber || range.last > kLargestFrameNumber) {
-        error = "frame numbers go up to " + std::to_string(kLargestFrameNumber) + " (a scene has at most " +
-                std::to_string(base::Limits::maxFrames) + " frames); found \"" + base::printable(text, 40) + "\"";
-        return std::nullopt;
-    }
-    if (range.last < range.first) {
-        error = "the range " + base::printable(text, 40) + " ends before it starts";
-        return std::nullopt;
-    }
+    if (range.first > kLargestFrameNumber || range.last > kLargestFrameNumber)
+        return base::Error::badInput("frame numbers go up to " + std::to_string(kLargestFrameNumber) + " (a scene has at most " +
+                                     std::to_string(base::Limits::maxFrames) + " frames); found \"" + base::printable(text, 40) + "\"");
+    if (range.last < range.first) return base::Error::badInput("the range " + base::printable(text, 40) + " ends before it starts");
     return range;
 }
 
 // One item of a frame list: "N", "A-B" or "A-B:STEP". A step-1 item joins
 // `ranges`; a stepped one adds its frames to `stepped`, whose total is bounded.
-bool readItem(std::string_view item, std::int64_t frameCount, std::vector<FrameRange>& ranges, std::vector<std::int64_t>& stepped,
-              std::int64_t& steppedTotal, std::string& error) {
+base::Status readItem(std::string_view item, std::int64_t frameCount, std::vector<FrameRange>& ranges,
+                      std::vector<std::int64_t>& stepped, std::int64_t& steppedTotal) {
     std::int64_t step = 1;
     if (const auto colon = item.find(':'); colon != std::string_view::npos) {
         const std::string_view stepText = item.substr(colon + 1);
-        if (!parseWhole(stepText, step) || step < 1) {
-            error = "expected a step of 1 or more after ':' in \"" + base::printable(item, 40) + "\", found \"" + base::printable(stepText, 40) + "\"";
-            return false;
-        }
-        if (step > kLargestFrameNumber) {
-            error = "a step goes up to " + std::to_string(kLargestFrameNumber) + ", the largest frame number; found \"" +
-                    base::printable(stepText, 40) + "\" in \"" + base::printable(item, 40) + "\"";
-            return false;
-        }
+        if (!parseWhole(stepText, step) || step < 1)
+            return base::Error::badInput("expected a step of 1 or more after ':' in \"" + base::printable(item, 40) + "\", found \"" +
+                                         base::printable(stepText, 40) + "\"");
+        if (step > kLargestFrameNumber)
+            return base::Error::badInput("a step goes up to " + std::to_string(kLargestFrameNumber) + ", the largest frame number; found \"" +
+                                         base::printable(stepText, 40) + "\" in \"" + base::printable(item, 40) + "\"");
         item = item.substr(0, colon);
-        if (item.find('-') == std::string_view::npos) {
-            error = "a step needs a range A-B before it, as in 0-99:5; found \"" + base::printable(item, 40) + "\"";
-            return false;
-        }
+        if (item.find('-') == std::string_view::npos)
+            return base::Error::badInput("a step needs a range A-B before it, as in 0-99:5; found \"" + base::printable(item, 40) + "\"");
     }
-    const auto range = parseFrameRange(item, error);
-    if (!range) return false;
-    if (range->last >= frameCount) {
-        error = "the scene has frames 0 to " + std::to_string(frameCount - 1) + "; asked for " + std::to_string(range->first) +
-                (range->count() > 1 ? " to " + std::to_string(range->last) : "");
-        return false;
-    }
+    const auto range = parseFrameRange(item);
+    if (!range) return range.error();
+    if (range->last >= frameCount)
+        return base::Error::badInput("the scene has frames 0 to " + std::to_string(frameCount - 1) + "; asked for " +
+                                     std::to_string(range->first) + (range->count() > 1 ? " to " + std::to_string(range->last) : ""));
     if (step == 1 || range->count() == 1) {
         ranges.push_back(*range);
-        return true;
+        return {};
     }
     // Both ends are at most kLargestFrameNumber, so the span cannot overflow;
     // the step is compared with what is left rather than added past the end.
     const std::int64_t count = (range->last - range->first) / step + 1;
-    if (steppedTotal > kMaxSteppedFrames - count) {
-        error = "the list's stepped items name more than " + std::to_string(kMaxSteppedFrames) + " frames in all, repeats counted";
-        return false;
-    }
+    if (steppedTotal > kMaxSteppedFrames - count)
+        return base::Error::badInput("the list's stepped items name more than " + std::to_string(kMaxSteppedFrames) +
+                                     " frames in all, repeats counted");
     steppedTotal += count;
     for (std::int64_t f = range->first;; f += step) {
         stepped.push_back(f);
         if (range->last - f < step) break;
     }
-    return true;
+    return {};
 }
 
 // Sorts `ranges` and joins those that overlap or touch.
@@ -106,7 +92,6 @@ void mergeRanges(std::vector<FrameRange>& ranges) {
 namespace {
 // The items of a non-empty list, each within a scene of `frameCount` frames.
 base::Result<std::vector<FrameRange>> readList(std::string_view text, std::int64_t frameCount) {
-    std::string error;
     std::vector<FrameRange> ranges;
     std::vector<std::int64_t> stepped;
     std::int64_t steppedTotal = 0;
@@ -115,7 +100,7 @@ base::Result<std::vector<FrameRange>> readList(std::string_view text, std::int64
         if (++items > kMaxFrameListItems) return base::Error::badInput("a frame list holds at most " + std::to_string(kMaxFrameListItems) + " items");
         const std::size_t comma = text.find(',', start);
         const std::string_view item = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-        if (!readItem(item, frameCount, ranges, stepped, steppedTotal, error)) return base::Error::badInput(error);
+        if (base::Status read = readItem(item, frameCount, ranges, stepped, steppedTotal); !read) return std::move(read).error();
         if (comma == std::string_view::npos) break;
         start = comma + 1;
     }

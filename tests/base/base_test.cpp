@@ -2,6 +2,7 @@
 // bounded lists of them, text made safe to print, and counts for people.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -47,4 +48,32 @@ TEST_CASE("counts are grouped by thousands and numbers keep the digits asked for
     CHECK(base::grouped(-1234567) == "-1,234,567");
     CHECK(base::significant(3.14159, 3) == "3.14");
     CHECK(base::significant(1e-7, 2) == "1e-07");
+}
+
+TEST_CASE("a measured figure beside its limit never prints as the limit unless it is the limit, and stays short when clear of it") {
+    const auto parsed = [](const std::string& text) { return std::stod(text); };
+    // Clear of the limit: the digits asked for.
+    CHECK(base::figuresBeside(0.0123456, 0.001, 3).measured == "0.0123");
+    CHECK(base::figuresBeside(0.0123456, 0.001, 3).limit == "0.001");
+    // A hair either side of limits short and long, down to one ulp: the texts differ and keep the order.
+    for (const double limit : {0.001, 0.25, 4.0 / 255, 0.05, 1.0, 100.0}) {
+        for (const double measured : {std::nextafter(limit, 2 * limit + 1), std::nextafter(limit, -1.0), limit * (1 + 1e-9),
+                                      limit * (1 - 1e-9), limit * 1.0004}) {
+            for (const int digits : {3, 4}) {
+                const base::FiguresBeside f = base::figuresBeside(measured, limit, digits);
+                CAPTURE(f.measured);
+                CAPTURE(f.limit);
+                CHECK(f.measured != f.limit);
+                CHECK((parsed(f.measured) > parsed(f.limit)) == (measured > limit));
+            }
+        }
+        // Equal numbers print equal.
+        const base::FiguresBeside same = base::figuresBeside(limit, limit, 3);
+        CHECK(same.measured == same.limit);
+    }
+    // At one ulp the figures need all their digits, and then read back as themselves.
+    const double above = std::nextafter(0.001, 1.0);
+    const base::FiguresBeside ulp = base::figuresBeside(above, 0.001, 3);
+    CHECK(parsed(ulp.measured) == above);
+    CHECK(parsed(ulp.limit) == 0.001);
 }

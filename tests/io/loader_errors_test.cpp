@@ -2,6 +2,7 @@
 // found and what was expected.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "scene_test_support.hpp"
@@ -51,6 +52,26 @@ TEST_CASE("paths index objects and keys from 0") {
                             "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\n"
                             "[[object.keys]]\ntime = 1\naxis = [0, 1, 0]\nangle = \"ninety\"\n");
     CHECK(messages(r) == "test.toml:14:9: error: object[1].keys[1].angle: expected a number, found the string \"ninety\"\n");
+}
+
+TEST_CASE("a number one ulp past its bound is refused with its own digits, never the bound's") {
+    const double above = std::nextafter(1.0, 2.0);
+    char written[32];
+    std::snprintf(written, sizeof written, "%.17g", above);  // 17 digits name every double
+    const std::string m = onlyError(std::string("[camera]\nfit = ") + written + "\n");
+    CHECK_CONTAINS(m, "test.toml:2:7: error: camera.fit: expected a number above 0 up to 1, found the number ");
+    const std::string found = m.substr(m.find("found the number ") + 17, m.find('\n') - m.find("found the number ") - 17);
+    CAPTURE(found);
+    CHECK(found != "1");
+    CHECK(versor::base::parseDouble(found) == above);
+    // The same far from 1: a coordinate a hair past the bound of 1e9.
+    const double far = std::nextafter(1e9, 2e9);
+    std::snprintf(written, sizeof written, "%.17g", far);
+    const std::string c = onlyError(std::string(kCube) + "position = [" + written + ", 0, 0]\n");
+    CHECK_CONTAINS(c, "coordinates lie within ±1e+09, found ");
+    const std::string coordinate = c.substr(c.find(", found ") + 8, c.find('\n') - c.find(", found ") - 8);
+    CAPTURE(coordinate);
+    CHECK(versor::base::parseDouble(coordinate) == far);
 }
 
 TEST_CASE("all errors in a file are reported together, in file order") {
@@ -280,7 +301,7 @@ TEST_CASE("huge finite vectors are normalized without overflow or refused at loa
     CHECK(ok.scene->lights[0].direction.y == doctest::Approx(-std::sqrt(0.5)));
     CHECK(ok.scene->camera->up.y == 1.0);
     // Positions and scales are bounded, each at its own line.
-    CHECK(onlyError(std::string(kCube) + "position = [1e200, 0, 0]\n").find("test.toml:4:12: error: object[0].position: coordinates lie within ±1000000000, found 1e+200") == 0);
+    CHECK(onlyError(std::string(kCube) + "position = [1e200, 0, 0]\n").find("test.toml:4:12: error: object[0].position: coordinates lie within ±1e+09, found 1e+200") == 0);
     CHECK_CONTAINS(onlyError(std::string(kCube) + "pivot = [0, 1e10, 0]\n"), "object[0].pivot: coordinates lie within");
     CHECK_CONTAINS(onlyError(std::string(kCube) + "scale = 1e300\n"), "object[0].scale: scale factors lie within 1e-06 to 1e+06");
     CHECK_CONTAINS(onlyError(std::string(kCube) + "scale = [1, 1e-300, 1]\n"), "object[0].scale: scale factors lie within");

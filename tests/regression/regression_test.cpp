@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -17,6 +18,7 @@
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/base/errors.hpp"
+#include "versor/base/number_text.hpp"
 #include "test_files.hpp"
 #include "text_checks.hpp"
 
@@ -149,6 +151,55 @@ TEST_CASE("each tolerance can fail on its own") {
     CHECK(compareFiles(base, all, looseMean).verdict == Verdict::Pass);
 }
 
+TEST_CASE("a figure a hair above its tolerance never prints as the tolerance") {
+    // 10x10 grey pixels of 3 channels; one channel of one pixel raised by 0.1.
+    image::ImageFile reference;
+    reference.width = reference.height = 10;
+    reference.channels = 3;
+    reference.pixels.assign(300, 0.5f);
+    image::ImageFile actual = reference;
+    actual.pixels[0] = 0.6f;
+    // The measures by their definitions (image_compare.hpp): the largest channel
+    // error, the channel errors summed over pixels times channels, and 1 pixel in 100.
+    const double error = double(0.6f) - double(0.5f), mean = error / 300, percent = 1.0;
+    Tolerances t;
+    t.fail = 0.01;
+    t.hardFail = std::nextafter(error, 0.0);  // each limit one ulp below its figure
+    t.meanFail = std::nextafter(mean, 0.0);
+    t.failPercent = std::nextafter(percent, 0.0);
+    const Comparison c = compareImages(reference, actual, t);
+    REQUIRE(c.verdict == Verdict::Fail);
+    CAPTURE(c.message);
+    // The text between `before` and `after` (or the end) in the message.
+    const auto between = [&](const std::string& before, const std::string& after) {
+        const std::size_t start = c.message.find(before);
+        REQUIRE(start != std::string::npos);
+        const std::size_t from = start + before.size(), to = after.empty() ? c.message.size() : c.message.find(after, from);
+        REQUIRE(to != std::string::npos);
+        return c.message.substr(from, to - from);
+    };
+    const auto above = [](const std::string& measured, const std::string& limit, double limitValue) {
+        CAPTURE(measured);
+        CAPTURE(limit);
+        CHECK(measured != limit);
+        CHECK(std::stod(measured) > std::stod(limit));
+        CHECK(std::stod(limit) == doctest::Approx(limitValue).epsilon(1e-12));
+    };
+    above(between("the mean error ", " is above"), between(" is above ", ""), t.meanFail);  // the last reason
+    above(between("a pixel differs by ", ", above"), between("above the hard limit ", ";"), t.hardFail);
+    above(between("", "% of pixels"), between("(at most ", "% may)"), t.failPercent);
+    // Clear of their limits, the figures keep their few digits.
+    Tolerances clear;
+    clear.fail = 0.01;
+    clear.hardFail = 0.05;
+    clear.meanFail = 1e-5;
+    clear.failPercent = 0.5;
+    const Comparison short_ = compareImages(reference, actual, clear);
+    CHECK(short_.message == "1% of pixels differ by more than 0.01 (at most 0.5% may); a pixel differs by " +
+                                base::significant(error, 4) + ", above the hard limit 0.05; the mean error " +
+                                base::significant(mean, 3) + " is above 1e-05");
+}
+
 TEST_CASE("a tolerance that is not a number in its range fails every comparison, exact ones too") {
     const fs::path dir = scratchDirectory("compare-nan-tolerance");
     const auto a = writeImage(dir / "a.png", nothing), b = writeImage(dir / "b.png", shiftPixels(64 * 64, 0.4f));
@@ -212,7 +263,7 @@ TEST_CASE("the difference image is a heat map over a grey copy, with ignored pix
         image.setpixel(0, 0, small, 3);
         image.setpixel(1, 0, large, 3);
     });
-    REQUIRE_FALSE(writeDifferenceImage(base, one, (dir / "diff.png").string()));
+    REQUIRE(writeDifferenceImage(base, one, (dir / "diff.png").string()));
     OIIO::ImageBuf diff((dir / "diff.png").string());
     float faint[3], gross[3], still[3];
     diff.getpixel(0, 0, faint, 3);
@@ -238,13 +289,27 @@ TEST_CASE("the difference image is a heat map over a grey copy, with ignored pix
     scene::CheckSettings s = ignoring({{0, 0, 2, 8}});
     const image::ImageFile a = readPixels(base), b = readPixels(one);
     const PixelPartition p = partitionFor(s, {}, 0, 64, 64, {});
-    REQUIRE_FALSE(writeDifferenceImage(a, b, (dir / "masked.png").string(), &p));
+    REQUIRE(writeDifferenceImage(a, b, (dir / "masked.png").string(), &p));
     OIIO::ImageBuf masked((dir / "masked.png").string());
     float stripe[3], between[3];
     masked.getpixel(1, 0, stripe, 3);
     masked.getpixel(1, 4, between, 3);
     CHECK(stripe[2] > stripe[0] + 0.4f);  // cyan
     CHECK(between[0] == doctest::Approx(still[0]).epsilon(0.02));
+}
+
+TEST_CASE("a difference image of images of two sizes is refused as bad input, and a missing file keeps its reading's kind") {
+    const fs::path dir = scratchDirectory("compare-diffimage-fails");
+    const auto narrow = writeImage(dir / "narrow.png", nothing, 32), wide = writeImage(dir / "wide.png", nothing);
+    const base::Status sizes = writeDifferenceImage(readPixels(narrow), readPixels(wide), (dir / "d.png").string());
+    CHECK(test::failureOf(sizes) == "cannot write " + (dir / "d.png").string() + ": the images are not the same size");
+    CHECK(sizes.error().isBadInput());
+    CHECK_FALSE(fs::exists(dir / "d.png"));
+    const base::Status missing = writeDifferenceImage((dir / "none.png").string(), wide, (dir / "d.png").string());
+    const auto reading = image::readImageFile((dir / "none.png").string(), image::FinalSymlink::Follow, image::ImageContent::Pixels);
+    REQUIRE_FALSE(reading);
+    CHECK(test::failureOf(missing) == reading.error().message);
+    CHECK(missing.error().kind == reading.error().kind);
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include "versor/base/errors.hpp"
 #include "versor/io/gltf_export.hpp"
 #include "text_checks.hpp"
+#include "texture_images.hpp"
 
 using namespace versor;
 using namespace versor::test;
@@ -283,6 +284,29 @@ TEST_CASE("glTF texture: the texels are decoded from sRGB, and lit like any base
     CHECK(std::abs(a.r - b.r) <= 1);
     CHECK(a.r > 40);
     CHECK(a.r < 200);
+}
+
+TEST_CASE("a texture that does not decode is bad input naming the image and the file, not the decoder's own name" *
+          doctest::test_suite("without-gl")) {
+    scene::TextureImage image;
+    image.path = "images[3]";
+    image.file = "asset.gltf";
+    image.bytes = {'G', 'I', 'F', '8', '9', 'a'};
+    const auto gif = render::decodeTextureImage(image);
+    REQUIRE_FALSE(gif);
+    CHECK(gif.error().isBadInput());
+    CHECK(gif.error().message == "asset.gltf: images[3]: not a PNG or JPEG image, the formats versor decodes for textures");
+    image.bytes = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};  // cut short in its header
+    const auto cut = render::decodeTextureImage(image);
+    REQUIRE_FALSE(cut);
+    CHECK(cut.error().isBadInput());
+    CHECK(cut.error().message.rfind("asset.gltf: images[3]: ", 0) == 0);
+    CHECK(cut.error().message.find("texture.png") == std::string::npos);
+    image.bytes = png(2, 1, {255, 0, 0, 255, 0, 0, 255, 255});
+    const auto decoded = render::decodeTextureImage(image);
+    REQUIRE(decoded);
+    CHECK(decoded->width == 2);
+    CHECK(decoded->rgba == std::vector<std::uint8_t>{255, 0, 0, 255, 0, 0, 255, 255});
 }
 
 TEST_CASE("glTF texture: an image that does not decode is an error naming the image and the file") {

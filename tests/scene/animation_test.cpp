@@ -83,9 +83,8 @@ TEST_CASE("step holds each key until the next") {
 
 TEST_CASE("easing curves match the CSS definitions") {
     using scene::Easing;
-    std::string error;
-    const Easing ease = *Easing::parse("ease", error), in = *Easing::parse("ease-in", error),
-                 out = *Easing::parse("ease-out", error), inOut = *Easing::parse("ease-in-out", error);
+    const Easing ease = Easing::parse("ease").value(), in = Easing::parse("ease-in").value(),
+                 out = Easing::parse("ease-out").value(), inOut = Easing::parse("ease-in-out").value();
     CHECK(ease(0.5) == doctest::Approx(0.8024033877).epsilon(1e-8));
     CHECK(in(0.5) == doctest::Approx(0.3153568).epsilon(1e-6));
     CHECK(inOut(0.5) == doctest::Approx(0.5).epsilon(1e-12));
@@ -94,14 +93,14 @@ TEST_CASE("easing curves match the CSS definitions") {
         CHECK(inOut(s) == doctest::Approx(1 - inOut(1 - s)).epsilon(1e-10));
     }
     // Any cubic-bezier: y(u) at the u where x(u) = s, checked by an independent bisection.
-    const Easing custom = *Easing::parse("cubic-bezier(0.1, 0.7, 1.0, 0.1)", error);
+    const Easing custom = Easing::parse("cubic-bezier(0.1, 0.7, 1.0, 0.1)").value();
     for (double s = 0.05; s < 1; s += 0.1) {
         const auto bez = [](double a, double b, double u) { return 3 * (1 - u) * (1 - u) * u * a + 3 * (1 - u) * u * u * b + u * u * u; };
         double lo = 0, hi = 1;
         for (int i = 0; i < 200; ++i) (bez(0.1, 1.0, (lo + hi) / 2) < s ? lo : hi) = (lo + hi) / 2;
         CHECK(custom(s) == doctest::Approx(bez(0.7, 0.1, lo)).epsilon(1e-9));
     }
-    const Easing steps = *Easing::parse("steps(4)", error);
+    const Easing steps = Easing::parse("steps(4)").value();
     CHECK(steps(0.2) == 0.0);
     CHECK(steps(0.3) == 0.25);
     CHECK(steps(0.99) == 0.75);
@@ -110,14 +109,29 @@ TEST_CASE("easing curves match the CSS definitions") {
         CHECK(e(0.0) == 0.0);
         CHECK(e(1.0) == 1.0);
     }
-    CHECK_FALSE(Easing::parse("steps(0)", error));
-    CHECK_FALSE(Easing::parse("bounce", error));
+    CHECK_FALSE(Easing::parse("steps(0)"));
+    CHECK_FALSE(Easing::parse("bounce"));
+}
+
+TEST_CASE("an easing that cannot be parsed is bad input that says what was expected") {
+    using scene::Easing;
+    const auto steps = Easing::parse("steps(0)");
+    REQUIRE_FALSE(steps);
+    CHECK(steps.error().isBadInput());
+    CHECK(steps.error().message == "expected steps(n) with a whole number n from 1 to 10000");
+    const auto bezier = Easing::parse("cubic-bezier(1.5, 0, 0.5, 1)");
+    REQUIRE_FALSE(bezier);
+    CHECK(bezier.error().isBadInput());
+    CHECK(bezier.error().message.find("x1 and x2 must lie in [0, 1]") != std::string::npos);
+    const auto unknown = Easing::parse("bounce");
+    REQUIRE_FALSE(unknown);
+    CHECK(unknown.error().isBadInput());
+    CHECK(unknown.error().message == "expected linear, ease, ease-in, ease-out, ease-in-out, cubic-bezier(x1, y1, x2, y2) or steps(n)");
 }
 
 TEST_CASE("easing shapes the motion of a segment") {
     const scene::Scene s = loadValid(object("ease = \"ease-in\"\n") + axisKey(0, 0) + axisKey(1, 90));
-    std::string error;
-    const double eased = (*scene::Easing::parse("ease-in", error))(0.3);
+    const double eased = scene::Easing::parse("ease-in").value()(0.3);
     CHECK(test::sameRotation(at(s, 0.3), fromAxisAngle<double>({0, 1, 0}, Degrees<double>(90 * eased)), 1e-13));
 }
 

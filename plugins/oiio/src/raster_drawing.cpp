@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "image_functions.hpp"
 #include "versor/base/file_access.hpp"
@@ -19,10 +20,14 @@ constexpr int kScale = 2;  // supersampling: drawn at twice the size, then box-f
 
 std::array<float, 3> rgb(Colour c) { return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f}; }
 
+// A visitor of the drawing's shapes. Only text can fail; the first text the
+// font cannot draw is kept (the rest are skipped), and rasterize returns it.
+// The plugin table itself (image_library.hpp) already carries base::Result
+// across the dlopen boundary, so this is the plugin's own business.
 struct Painter {
     OIIO::ImageBuf& buffer;
     const std::string& font;
-    std::string& error;
+    std::optional<base::Error> failure;
 
     int px(double v) const { return int(std::lround(v * kScale)); }
 
@@ -73,25 +78,24 @@ struct Painter {
         }
     }
     void operator()(const Text& t) {
-        if (!error.empty() || t.text.empty()) return;
+        if (failure || t.text.empty()) return;
         static const OIIO::ImageBufAlgo::TextAlignX align[] = {IBA::TextAlignX::Left, IBA::TextAlignX::Center,
                                                                IBA::TextAlignX::Right};
         const auto colour = rgb(t.colour);
         if (!IBA::render_text(buffer, px(t.at.x), px(t.at.y), t.text, px(t.size), font, colour, align[int(t.anchor)]))
-            error = "cannot draw text with the font " + base::printable(font, 4096) + ": " +
-                    base::printable(buffer.geterror(), 1000);
+            failure = base::Error::system("cannot draw text with the font " + base::printable(font, 4096) + ": " +
+                                          base::printable(buffer.geterror(), 1000));
     }
 };
 }  // namespace
 
 base::Result<image::Image> rasterize(const Drawing& drawing, const std::string& fontPath) {
-    std::string error;  // the first text the font cannot draw
     // Eight bits a channel: a tall page of plots at twice its size stays within a few hundred megabytes.
     OIIO::ImageBuf big(OIIO::ImageSpec(drawing.width * kScale, drawing.height * kScale, 3, OIIO::TypeDesc::UINT8));
     IBA::fill(big, rgb(drawing.background));
-    Painter painter{big, fontPath, error};
+    Painter painter{big, fontPath, std::nullopt};
     for (const Shape& s : drawing.shapes) std::visit(painter, s);
-    if (!error.empty()) return base::Error::system(error);
+    if (painter.failure) return *std::move(painter.failure);
     OIIO::ImageBuf small;
     const OIIO::ROI roi(0, drawing.width, 0, drawing.height, 0, 1, 0, 3);
     if (!IBA::resize(small, big, "box", 1.0f, roi))

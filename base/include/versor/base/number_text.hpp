@@ -2,7 +2,8 @@
 // Numbers in messages and reports: the text of a double that reads back as
 // itself (the one way a message prints a value it compares or refuses),
 // %g-style figures with a given number of significant digits for measures
-// people read, and counts with their thousands grouped.
+// people read, a measured figure beside the limit it is judged by, and
+// counts with their thousands grouped.
 #include <charconv>
 #include <cstdint>
 #include <sstream>
@@ -27,6 +28,25 @@ inline std::string significant(double v, int digits) {
     out.precision(digits);
     out << v;
     return out.str();
+}
+
+/// A measured figure and the limit it was judged by, for a message that
+/// prints both ("the mean error 0.00103 is above 0.001").
+struct FiguresBeside {
+    std::string measured, limit;
+};
+
+/// `measured` and `limit`, each with `digits` significant digits, or with as
+/// many more as it takes for the two texts to differ when the numbers do (at
+/// 17 digits every double has a text of its own). Rounding both to the same
+/// digits keeps their order, so a figure that fails its limit can never read
+/// as the limit itself ("0.001 is above 0.001"), and one that passes never
+/// reads as above it, while a figure well clear of its limit stays short.
+inline FiguresBeside figuresBeside(double measured, double limit, int digits) {
+    FiguresBeside out{significant(measured, digits), significant(limit, digits)};
+    for (int d = digits + 1; d <= 17 && out.measured == out.limit && !(measured == limit); ++d)
+        out = {significant(measured, d), significant(limit, d)};
+    return out;
 }
 
 /// A count with its thousands grouped: 7200 as "7,200".

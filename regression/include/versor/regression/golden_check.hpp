@@ -105,8 +105,8 @@ struct CheckOutcome {
 
 /// What the file at `path`, which could not be decoded as an image, is
 /// instead, in words: "an empty file", "a Git LFS pointer, not the image
-/// (run git lfs pull)", "a text file", or the decoder's `error`.
-std::string whatIsNotAnImage(const std::string& path, const std::string& error);
+/// (run git lfs pull)", "a text file", or the decoder's own message.
+std::string whatIsNotAnImage(const std::string& path, const std::string& decoderMessage);
 
 /// Runs the check of every frame the scene compares (narrowed by
 /// request.frames and request.shard). Prepares every folder it writes

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "versor/base/result.hpp"
 #include "versor/regression/pixel_partition.hpp"
 #include "versor/regression/tolerances.hpp"
 #include "versor/scene/scene.hpp"
@@ -70,14 +71,14 @@ Comparison compareFiles(const std::string& reference, const std::string& actual,
 /// pixels that are the same show the reference in grey, each differing pixel
 /// the colour of its largest channel error on differenceColour's scale, and
 /// pixels the partition ignores (when given) grey and cyan stripes. No
-/// colour of the scene can be mistaken for a difference. Returns an error
-/// message, or nothing.
-[[nodiscard]] std::optional<std::string> writeDifferenceImage(const image::ImageFile& reference,
-                                                              const image::ImageFile& actual, const std::string& output,
-                                                              const PixelPartition* partition = nullptr);
-/// The same for files a user named.
-[[nodiscard]] std::optional<std::string> writeDifferenceImage(const std::string& reference, const std::string& actual,
-                                                              const std::string& output);
+/// colour of the scene can be mistaken for a difference. Fails as bad input
+/// when the images (or the partition) are not of one size, and with the
+/// kind of image::writeImageFile's failure when the file cannot be written.
+base::Status writeDifferenceImage(const image::ImageFile& reference, const image::ImageFile& actual, const std::string& output,
+                                  const PixelPartition* partition = nullptr);
+/// The same for files a user named; a file that cannot be read fails with
+/// the kind of image::readImageFile's failure.
+base::Status writeDifferenceImage(const std::string& reference, const std::string& actual, const std::string& output);
 
 /// The difference image's colour for a largest channel error `error` > 0:
 /// violet at one 8-bit level, through magenta and orange, to yellow at

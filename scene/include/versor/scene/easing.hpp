@@ -3,9 +3,10 @@
 // fraction of its motion. The CSS Easing Functions Level 1 curves:
 // linear, ease, ease-in, ease-out, ease-in-out, cubic-bezier(x1, y1, x2, y2),
 // and steps(n) (jump-end).
-#include <optional>
 #include <string>
 #include <string_view>
+
+#include "versor/base/result.hpp"
 
 namespace versor::scene {
 
@@ -19,8 +20,8 @@ public:
     static Easing steps(int count);
     /// Parses "linear", "ease", "ease-in", "ease-out", "ease-in-out",
     /// "cubic-bezier(x1, y1, x2, y2)" with x1, x2 in [0, 1], or "steps(n)"
-    /// with n >= 1. On failure, `error` says what was expected.
-    static std::optional<Easing> parse(std::string_view text, std::string& error);
+    /// with n >= 1. Fails (bad input) saying what was expected.
+    static base::Result<Easing> parse(std::string_view text);
 
     /// The eased fraction for s in [0, 1]; 0 at 0 and 1 at 1 exactly.
     double operator()(double s) const;
