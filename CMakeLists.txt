@@ -17,20 +17,41 @@ endif()
 # build tree, a subproject's and an install (a directory-scoped setting: the
 # parent's targets are not moved).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-option(VERSOR_BUILD_TESTS "Build versor's tests" ${VERSOR_TOP_LEVEL})
-option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${VERSOR_TOP_LEVEL})
-option(VERSOR_INSTALL "Add versor's install and package rules" ${VERSOR_TOP_LEVEL})
+# OFF builds the command without its image plugin (plugins/oiio) and needs no
+# OpenImageIO, whose Debian package brings GDAL, DCMTK, OpenVDB and ffmpeg's
+# libraries: PNG frames, check, verify and resume work as before, and what
+# needs the plugin (other formats, text in plots and sheets, GIF previews)
+# fails naming it. make demo builds so; the tests, benchmarks and the install
+# (whose package config finds OpenImageIO) need the plugin.
+option(VERSOR_WITH_OIIO "Build the image plugin, OpenImageIO's formats and text drawing" ON)
+set(versor_full_build OFF)
+if(VERSOR_TOP_LEVEL AND VERSOR_WITH_OIIO)
+  set(versor_full_build ON)
+endif()
+option(VERSOR_BUILD_TESTS "Build versor's tests" ${versor_full_build})
+option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${versor_full_build})
+option(VERSOR_INSTALL "Add versor's install and package rules" ${versor_full_build})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # the plugin folder is the same in the build tree as installed
 include(VersorCompileOptions)
 include(VersorLibrary)
+if(NOT VERSOR_WITH_OIIO)
+  foreach(needs_oiio VERSOR_BUILD_TESTS VERSOR_BUILD_BENCH VERSOR_INSTALL VERSOR_FUZZ)
+    if(${needs_oiio})
+      message(FATAL_ERROR "${needs_oiio}=ON needs the image plugin (OpenImageIO), and VERSOR_WITH_OIIO is OFF: "
+        "configure with -D${needs_oiio}=OFF, or with -DVERSOR_WITH_OIIO=ON and libopenimageio-dev installed")
+    endif()
+  endforeach()
+endif()
 
 find_package(glm REQUIRED)
 # OpenImageIO through pkg-config: Debian 12's CMake package for it names
 # OpenCV include paths and tool binaries that its -dev package does not bring.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
+if(VERSOR_WITH_OIIO)
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
+endif()
 # PNG, read and written by versor::image itself (image/png_codec.hpp).
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET GLOBAL spng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
@@ -43,7 +64,9 @@ add_subdirectory(scene)
 add_subdirectory(overlays)
 add_subdirectory(io)
 add_subdirectory(image)
-add_subdirectory(plugins/oiio)
+if(VERSOR_WITH_OIIO)
+  add_subdirectory(plugins/oiio)
+endif()
 add_subdirectory(sequence)
 add_subdirectory(renderer)
 add_subdirectory(regression)

@@ -1,8 +1,8 @@
 # Thin wrapper over CMake. Every target first installs the missing Debian
 # packages of the lists it needs, and only those (scripts/install-deps reads
 # scripts/deps/<purpose>.txt), so on a fresh Debian 12 machine `make demo` and
-# `make test` are the whole set-up, and `make demo` does not wait for the test,
-# fuzzing, packaging and benchmark packages.
+# `make test` are the whole set-up, and `make demo` does not wait for
+# OpenImageIO (images.txt) or the test, fuzzing, packaging and benchmark packages.
 BUILD      ?= build
 DEMO_BUILD ?= build-demo
 DEMO_OUT   ?= out/demo
@@ -17,18 +17,20 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON
 
 all: build
 
-# What building and running the versor command needs (scripts/deps/build.txt).
+# What building and running the versor command without its image plugin
+# needs (scripts/deps/build.txt): the demo's PNG frames.
 deps-run:
 	@scripts/install-deps build
 
-# The full build in $(BUILD) has the tests and benchmarks, whose configure
-# needs doctest and Google Benchmark; the tests need the rest.
+# The full build in $(BUILD) has the image plugin (OpenImageIO, images.txt),
+# the tests and benchmarks, whose configure needs doctest and Google
+# Benchmark; the tests need the rest.
 deps:
-	@scripts/install-deps build tests packaging bench
+	@scripts/install-deps build images tests packaging bench
 
 # The tests alone, for the builds without benchmarks (sanitize, test-egl-only).
 deps-test:
-	@scripts/install-deps build tests packaging
+	@scripts/install-deps build images tests packaging
 
 $(BUILD)/CMakeCache.txt: | deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) >/dev/null
@@ -36,14 +38,16 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The demo has its own build folder with neither tests nor benchmarks, so it
-# configures with build.txt alone, compiles only the command and its image
-# plugin, and leaves $(BUILD) to `make test`.
+# The demo has its own build folder with neither tests, benchmarks nor the
+# image plugin (its frames are PNG, which versor writes itself), so it
+# configures with build.txt alone, compiles only the command, and leaves
+# $(BUILD) to `make test`.
 $(DEMO_BUILD)/CMakeCache.txt: | deps-run
-	@cmake -S . -B $(DEMO_BUILD) $(CMAKE_FLAGS) -DVERSOR_BUILD_TESTS=OFF -DVERSOR_BUILD_BENCH=OFF >/dev/null
+	@cmake -S . -B $(DEMO_BUILD) $(CMAKE_FLAGS) -DVERSOR_WITH_OIIO=OFF -DVERSOR_BUILD_TESTS=OFF -DVERSOR_BUILD_BENCH=OFF \
+	  -DVERSOR_INSTALL=OFF >/dev/null
 
 demo: deps-run $(DEMO_BUILD)/CMakeCache.txt
-	@cmake --build $(DEMO_BUILD) -j $(JOBS) --target versor versor_imaging_plugin
+	@cmake --build $(DEMO_BUILD) -j $(JOBS) --target versor
 	@$(DEMO_BUILD)/bin/versor render --demo -o $(DEMO_OUT)
 	@echo "versor: the demo's $$(ls $(DEMO_OUT) | grep -c '^frame_[0-9]*\.png$$') frames are in $(abspath $(DEMO_OUT))/"
 
@@ -75,9 +79,10 @@ sanitize: deps-test
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 
 # libFuzzer targets (docs/fuzzing.md), built by clang in their own folder:
-# the libraries and the targets only, so build.txt and fuzzing.txt.
+# the libraries and the targets only (two link OpenImageIO), so build.txt,
+# images.txt and fuzzing.txt.
 deps-fuzz:
-	@scripts/install-deps build fuzzing
+	@scripts/install-deps build images fuzzing
 
 $(FUZZ_BUILD)/CMakeCache.txt: | deps-fuzz
 	@CC=clang-15 CXX=clang++-15 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVERSOR_WERROR=ON \

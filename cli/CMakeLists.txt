@@ -6,7 +6,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${demo_source})
 file(READ ${demo_source} VERSOR_DEMO_SCENE)
 configure_file(demo_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp @ONLY)
 
-add_executable(versor
+# The command's objects, linked twice when the tests are built: into versor,
+# and into versor_without_image_plugin, the command as VERSOR_WITH_OIIO=OFF
+# builds it (the loader that says it has no plugin), which the tests run.
+add_library(versor_command OBJECT
   backend_option.cpp
   check_command.cpp
   diff_command.cpp
@@ -24,15 +27,25 @@ add_executable(versor
   validate_command.cpp
   verify_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)
-target_include_directories(versor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(versor PRIVATE versor::pictures versor::regression versor::render versor::io versor::sequence
-  versor::image versor::scene versor::base versor::quat versor_image_plugin_loader CLI11::CLI11 versor::compile_options)
+target_include_directories(versor_command PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set(command_libraries versor::pictures versor::regression versor::render versor::io versor::sequence
+  versor::image versor::scene versor::base versor::quat CLI11::CLI11)
+target_link_libraries(versor_command PRIVATE ${command_libraries} versor::compile_options)
+target_compile_definitions(versor_command PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")
+add_executable(versor $<TARGET_OBJECTS:versor_command>)
+target_link_libraries(versor PRIVATE ${command_libraries} versor_image_plugin_loader versor::compile_options)
+if(VERSOR_BUILD_TESTS)
+  add_executable(versor_without_image_plugin $<TARGET_OBJECTS:versor_command>)
+  target_link_libraries(versor_without_image_plugin PRIVATE ${command_libraries} versor_image_without_plugin_loader
+    versor::compile_options)
+endif()
 # The command links neither OpenImageIO nor a GL library, so `--version`,
 # `validate`, `sample` and `export` start in milliseconds: image functions
 # come from versor-imaging.so (plugins/oiio/), GL from libEGL or libOSMesa opened
 # when a context is made (renderer/src/gl_library.hpp).
 if(VERSOR_SANITIZE)
-  target_sources(versor PRIVATE sanitizer_defaults.cpp)
+  target_sources(versor_command PRIVATE sanitizer_defaults.cpp)
 endif()
-add_dependencies(versor versor_imaging_plugin)
-target_compile_definitions(versor PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")
+if(VERSOR_WITH_OIIO)
+  add_dependencies(versor versor_imaging_plugin)
+endif()

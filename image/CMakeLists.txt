@@ -26,12 +26,23 @@ versor_add_library(image
 string(REGEX MATCH "^[0-9]+\\.[0-9]+" oiio_series "${OIIO_VERSION}")
 set(VERSOR_IMAGE_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/versor CACHE INTERNAL "")
 file(RELATIVE_PATH plugin_from_bindir /${CMAKE_INSTALL_BINDIR} /${VERSOR_IMAGE_PLUGIN_DIR}/versor-imaging.so)
+# The command's side: imageLibrary() from the plugin, or, built without it
+# (VERSOR_WITH_OIIO=OFF), a message saying so. Linked by the versor executable;
+# the tests link the second kind too, to check that message.
+function(versor_add_plugin_loader name with_plugin)
+  add_library(${name} STATIC src/plugin_image_library.cpp)
+  target_link_libraries(${name} PUBLIC versor::image Threads::Threads ${CMAKE_DL_LIBS} PRIVATE versor::compile_options)
+  target_compile_definitions(${name} PRIVATE VERSOR_VERSION="${PROJECT_VERSION}"
+    VERSOR_IMAGE_PLUGIN_FROM_BINDIR="${plugin_from_bindir}" VERSOR_OIIO_PACKAGE="libopenimageio${oiio_series}"
+    VERSOR_IMAGE_PLUGIN_BUILT=${with_plugin})
+endfunction()
 if(NOT VERSOR_FUZZ)
-  # The command's side: imageLibrary() from the plugin. Linked by the versor
-  # executable only.
-  add_library(versor_image_plugin_loader STATIC src/plugin_image_library.cpp)
-  target_link_libraries(versor_image_plugin_loader PUBLIC versor::image Threads::Threads ${CMAKE_DL_LIBS}
-    PRIVATE versor::compile_options)
-  target_compile_definitions(versor_image_plugin_loader PRIVATE VERSOR_VERSION="${PROJECT_VERSION}"
-    VERSOR_IMAGE_PLUGIN_FROM_BINDIR="${plugin_from_bindir}" VERSOR_OIIO_PACKAGE="libopenimageio${oiio_series}")
+  if(VERSOR_WITH_OIIO)
+    versor_add_plugin_loader(versor_image_plugin_loader 1)
+  else()
+    versor_add_plugin_loader(versor_image_plugin_loader 0)
+  endif()
+  if(VERSOR_BUILD_TESTS)
+    versor_add_plugin_loader(versor_image_without_plugin_loader 0)
+  endif()
 endif()

@@ -108,7 +108,8 @@ add_test(NAME package/deb-unpacked-into-a-scratch-root-runs
 set_tests_properties(package/deb-unpacked-into-a-scratch-root-runs PROPERTIES LABELS package TIMEOUT 300)
 
 # make demo on a fresh machine: it installs scripts/deps/build.txt alone, and
-# its build configures with the test, fuzzing and benchmark packages out of reach.
+# its build configures with OpenImageIO (images.txt) and the test, fuzzing and
+# benchmark packages out of reach; the full build without OpenImageIO does not.
 add_test(NAME deps/demo-needs-the-build-list-alone
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/demo_deps_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deps-scratch)
 set_tests_properties(deps/demo-needs-the-build-list-alone PROPERTIES LABELS deps TIMEOUT 120)

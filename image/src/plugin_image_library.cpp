@@ -2,7 +2,8 @@
 // versor-imaging.so, opened with dlopen from beside the command
 // (../<libdir>/versor/ from the folder the executable is in: the same in the
 // build tree and in an installation), so that commands that write no image
-// never load OpenImageIO and its libraries.
+// never load OpenImageIO and its libraries. Built without the plugin
+// (VERSOR_IMAGE_PLUGIN_BUILT 0), it never looks for one and says why.
 #include <dlfcn.h>
 
 #include <atomic>
@@ -24,14 +25,23 @@ struct Loaded {
     std::string error;  ///< why there is no table
 };
 
+#if VERSOR_IMAGE_PLUGIN_BUILT
 std::string pluginPath() {
     std::error_code ec;
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
     const std::filesystem::path folder = ec ? std::filesystem::path(".") : self.parent_path();
     return (folder / VERSOR_IMAGE_PLUGIN_FROM_BINDIR).lexically_normal().string();
 }
+#endif
 
 Loaded load() {
+#if !VERSOR_IMAGE_PLUGIN_BUILT
+    // Configured with VERSOR_WITH_OIIO=OFF (make demo): there is no plugin to
+    // look for, and saying that it is missing would send the user to reinstall.
+    return {nullptr, "this versor was built without its image plugin (OpenImageIO): PNG works; every other image "
+                     "format, the text of plots and contact sheets and GIF previews need it (build versor with "
+                     "-DVERSOR_WITH_OIIO=ON, or install the Debian package versor)"};
+#else
     const std::string path = pluginPath();
     const std::string reinstall = "; it is part of versor: install versor again (Debian package versor), or build "
                                   "it (the versor_imaging_plugin target)";
@@ -55,6 +65,7 @@ Loaded load() {
         return {nullptr, "the image library plugin " + path + " belongs to another version of versor (" +
                              (e && e->version ? e->version : "unknown") + ", this is " VERSOR_VERSION ")" + reinstall};
     return {e->table, ""};  // never closed: its functions are used until the process ends
+#endif
 }
 
 struct State {
