@@ -28,6 +28,13 @@ set(versor_full_build OFF)
 if(VERSOR_TOP_LEVEL AND VERSOR_WITH_OIIO)
   set(versor_full_build ON)
 endif()
+# A faster build from scratch (make demo, which builds once and without
+# ccache): CLI11, which every file of the command includes, compiled once
+# rather than once a file (cli/CMakeLists.txt; docs/performance.md, "Setting
+# up"). Off by default: ccache does not cache a compile that uses a
+# precompiled header unless its sloppiness allows it, so a developer's
+# rebuilds would all miss.
+option(VERSOR_PRECOMPILE_HEADERS "Precompile CLI11 for the command, for a build from scratch" OFF)
 option(VERSOR_BUILD_TESTS "Build versor's tests" ${versor_full_build})
 option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${versor_full_build})
 option(VERSOR_INSTALL "Add versor's install and package rules" ${versor_full_build})

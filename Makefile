@@ -41,10 +41,11 @@ build: deps $(BUILD)/CMakeCache.txt
 # The demo has its own build folder with neither tests, benchmarks nor the
 # image plugin (its frames are PNG, which versor writes itself), so it
 # configures with build.txt alone, compiles only the command, and leaves
-# $(BUILD) to `make test`.
+# $(BUILD) to `make test`. It is built once, from scratch, so it precompiles
+# CLI11 (VERSOR_PRECOMPILE_HEADERS), which ccache'd builds do not.
 $(DEMO_BUILD)/CMakeCache.txt: | deps-run
 	@cmake -S . -B $(DEMO_BUILD) $(CMAKE_FLAGS) -DVERSOR_WITH_OIIO=OFF -DVERSOR_BUILD_TESTS=OFF -DVERSOR_BUILD_BENCH=OFF \
-	  -DVERSOR_INSTALL=OFF >/dev/null
+	  -DVERSOR_INSTALL=OFF -DVERSOR_PRECOMPILE_HEADERS=ON >/dev/null
 
 demo: deps-run $(DEMO_BUILD)/CMakeCache.txt
 	@cmake --build $(DEMO_BUILD) -j $(JOBS) --target versor

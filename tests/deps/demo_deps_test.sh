@@ -12,7 +12,9 @@ source=$1 scratch=$2
 fail() { echo "demo deps test: FAILED: $*" >&2; exit 1; }
 rm -rf "$scratch"
 mkdir -p "$scratch"
-plan=$(make -s -n -C "$source" --no-print-directory demo DEMO_BUILD="$scratch/build-demo" DEMO_OUT="$scratch/out" JOBS=1)
+# (A command the Makefile continues over lines with a backslash is joined into one.)
+plan=$(make -s -n -C "$source" --no-print-directory demo DEMO_BUILD="$scratch/build-demo" DEMO_OUT="$scratch/out" JOBS=1 |
+  sed -e ':joined' -e '/\\$/{N;s/\\\n//;b joined}')
 
 # Which lists it installs: exactly build.
 installs=$(grep -E '^scripts/install-deps( |$)' <<<"$plan") || fail "make demo runs no scripts/install-deps: $plan"
@@ -47,6 +49,9 @@ configure=${configure% >/dev/null}
 if cmake --build "$scratch/build-demo" --target help | grep -q versor_imaging_plugin; then
   fail "make demo's build folder has the image plugin's target"
 fi
+# It is built from scratch, so CLI11 is precompiled for the command's files.
+grep -qs 'cmake_pch.hxx' "$scratch/build-demo/cli/CMakeFiles/versor_command.dir/flags.make" ||
+  fail "make demo's build does not precompile CLI11 for the command"
 
 # The full build without OpenImageIO stops at configure, naming it.
 status=0
