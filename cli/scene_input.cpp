@@ -1,6 +1,5 @@
 #include "scene_input.hpp"
 
-#include <algorithm>
 #include <iostream>
 
 namespace versor::cli {
@@ -27,19 +26,8 @@ std::optional<scene::Scene> loadSceneReporting(const std::string& path, const Sc
     io::LoadResult result = io::loadSceneFile(path, {options.allowRead, options.animation, options.camera, options.fps});
     result.diagnostics.print(std::cerr);
     if (!result.scene) {
-        const std::size_t n = result.diagnostics.errorCount();
-        std::cerr << path << ": " << n << (n == 1 ? " error" : " errors") << "\n";
-        if (firstError) {
-            const auto& all = result.diagnostics.all();
-            const auto first = std::find_if(all.begin(), all.end(),
-                                            [](const base::Diagnostic& d) { return d.severity == base::Severity::Error; });
-            if (first != all.end()) {
-                *firstError = *first;
-            } else {  // every message was dropped past the limit: only the count is known
-                firstError->where.file = path;
-                firstError->message = std::to_string(n) + " errors";
-            }
-        }
+        std::cerr << result.diagnostics.errorSummary(path) << "\n";
+        if (firstError) *firstError = result.diagnostics.firstError(path);
     }
     return std::move(result.scene);
 }

@@ -1,5 +1,6 @@
 #include "versor/base/diagnostics.hpp"
 
+#include <algorithm>
 #include <ostream>
 
 namespace versor::base {
@@ -34,6 +35,19 @@ void Diagnostics::print(std::ostream& out) const {
     if (dropped_ > 0)
         out << (items_.back().where.file.empty() ? "<scene>" : items_.back().where.file) << ": " << dropped_
             << " more errors and warnings not shown\n";
+}
+
+Diagnostic Diagnostics::firstError(const std::string& file) const {
+    const auto first = std::find_if(items_.begin(), items_.end(), [](const Diagnostic& d) { return d.severity == Severity::Error; });
+    if (first != items_.end()) return *first;
+    Diagnostic counted;
+    counted.where.file = file;
+    counted.message = std::to_string(errorCount_) + " errors";
+    return counted;
+}
+
+std::string Diagnostics::errorSummary(const std::string& file) const {
+    return file + ": " + std::to_string(errorCount_) + (errorCount_ == 1 ? " error" : " errors");
 }
 
 }  // namespace versor::base

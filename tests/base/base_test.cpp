@@ -31,6 +31,21 @@ TEST_CASE("diagnostics keep a bounded number of messages and count the rest") {
     CHECK(out.str().find(std::to_string(extra)) != std::string::npos);
 }
 
+TEST_CASE("a failed load's first error skips the warnings before it, and its summary counts every error") {
+    base::Diagnostics found;
+    found.warning({"s.toml", 2, 1}, "output", "a warning first");
+    found.error({"s.toml", 7, 9}, "object[0]", "the first error");
+    found.error({"s.toml", 9, 3}, "object[1]", "the second");
+    const base::Diagnostic first = found.firstError("s.toml");
+    CHECK(first.where.line == 7);
+    CHECK(first.where.column == 9);
+    CHECK(first.message == "the first error");
+    CHECK(found.errorSummary("s.toml") == "s.toml: 2 errors");
+    base::Diagnostics one;
+    one.error({"t.toml", 1, 1}, "", "bad");
+    CHECK(one.errorSummary("t.toml") == "t.toml: 1 error");
+}
+
 TEST_CASE("printable escapes controls and stray bytes and cuts long text") {
     CHECK(base::printable("plain") == "plain");
     CHECK(base::printable(std::string("a\x1b[2Jb")) == "a\\x1b[2Jb");

@@ -43,6 +43,12 @@ public:
     const std::vector<Diagnostic>& all() const { return items_; }
     /// Every message, one a line, in the order found.
     void print(std::ostream& out) const;
+    /// The first error kept; where every message was dropped past kMaxKept,
+    /// one naming `file` and the count, which is all that is known.
+    /// Contract: hasErrors().
+    Diagnostic firstError(const std::string& file) const;
+    /// "FILE: 3 errors", the line that ends a failed load's messages.
+    std::string errorSummary(const std::string& file) const;
 
 private:
     void add(Diagnostic d);
