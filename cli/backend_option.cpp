@@ -1,9 +1,5 @@
 #include "backend_option.hpp"
 
-#include <cstdlib>
-
-#include "versor/base/file_access.hpp"
-
 namespace versor::cli {
 
 void addBackendOption(CLI::App& command, std::string& backend) {
@@ -16,16 +12,6 @@ void addBackendOption(CLI::App& command, std::string& backend) {
     }
     help += "; default $VERSOR_BACKEND, else " + std::string(render::nameOf(render::Backend::Auto)) + ". This build has: ";
     command.add_option("--backend", backend, help + render::builtBackends());
-}
-
-std::optional<render::Backend> chooseBackend(const std::string& option, std::string& error) {
-    const char* environment = std::getenv("VERSOR_BACKEND");
-    const bool fromOption = !option.empty();
-    const std::string name = fromOption ? option : environment && *environment ? environment : std::string(render::nameOf(render::Backend::Auto));
-    if (const auto backend = render::parseBackend(name)) return backend;
-    error = std::string(fromOption ? "--backend" : "VERSOR_BACKEND") + ": unknown backend \"" + base::printable(name, 40) +
-            "\"; expected " + render::kBackendNames;
-    return std::nullopt;
 }
 
 }  // namespace versor::cli

@@ -10,10 +10,6 @@
 namespace versor::cli {
 
 void addBackendOption(CLI::App& command, std::string& backend);
-
-/// The backend the option (or else VERSOR_BACKEND, or else auto) names.
-/// Empty, with `error` set to a message naming the accepted values, for an
-/// unknown name.
-std::optional<render::Backend> chooseBackend(const std::string& option, std::string& error);
+using render::chooseBackend;  // the option's value, else VERSOR_BACKEND, else auto
 
 }  // namespace versor::cli

@@ -348,20 +348,8 @@ int run(const Options& o) {
         const render::RenderReport report = render::renderSequence(
             s, request, [&](const render::RenderProgress& p) { progress.update(p); }, gStop);
         // The manifest lists what is on disk, an interrupted run's frames too.
-        sequence::Manifest manifest;
-        manifest.scene = o.demo ? std::string("<demo>") : o.scene;
-        manifest.stamp = report.stamp.text();
-        manifest.options = {request.size.width, request.size.height, request.size.samples, pattern->extension()};
-        manifest.channels = report.channels;
-        manifest.pattern = o.pattern;
-        manifest.frameCount = s.output.frameCount;
-        manifest.shard = shard;
-        manifest.sequence = sequence::rangesOfFrames(*sequence);
-        manifest.frames = sequence::rangesOfFrames(request.frames);
-        manifest.files = report.files;
-        // An earlier manifest that cannot be read is simply replaced.
-        if (const auto earlier = sequence::readManifest(manifestPath)) sequence::mergeEarlier(*earlier, manifest);
-        if (const base::Status written = sequence::writeManifest(request.outputDirectory, manifest); !written) {
+        const render::ManifestFacts facts{o.demo ? std::string("<demo>") : o.scene, o.pattern, s.output.frameCount, shard, *sequence};
+        if (const base::Status written = render::writeRenderManifest(request, report, facts); !written) {
             progress.abandon();
             std::cerr << "versor render: error: the manifest: " << written.error().message << "\n";
             return kSystemFailure;

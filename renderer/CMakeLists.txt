@@ -66,6 +66,7 @@ versor_add_library(render
     src/texture_images.cpp
     src/readback_ring.cpp
     src/render_job.cpp
+    src/render_manifest.cpp
     ${backend_sources}
   PUBLIC versor::sequence versor::image versor::scene versor::base
   PRIVATE Threads::Threads ${CMAKE_DL_LIBS})

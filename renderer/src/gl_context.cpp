@@ -7,8 +7,19 @@
 #include "gl.hpp"
 #include "gl_backends.hpp"
 #include "versor/base/errors.hpp"
+#include "versor/base/file_access.hpp"
 
 namespace versor::render {
+
+std::optional<Backend> chooseBackend(const std::string& option, std::string& error) {
+    const char* environment = std::getenv("VERSOR_BACKEND");
+    const bool fromOption = !option.empty();
+    const std::string name = fromOption ? option : environment && *environment ? environment : std::string(nameOf(Backend::Auto));
+    if (const auto backend = parseBackend(name)) return backend;
+    error = std::string(fromOption ? "--backend" : "VERSOR_BACKEND") + ": unknown backend \"" + base::printable(name, 40) +
+            "\"; expected " + kBackendNames;
+    return std::nullopt;
+}
 
 std::string builtBackends() {
     std::string names;

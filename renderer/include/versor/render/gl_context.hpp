@@ -53,6 +53,10 @@ inline const std::string kBackendNames = base::listIn(kBackends);
 inline constexpr const char* kSoftwareDeviceVariable = "VERSOR_EGL_SOFTWARE_DEVICE";
 /// Which backends this build of versor has, e.g. "egl, osmesa".
 std::string builtBackends();
+/// The backend `option` names (`--backend`, the Python module's `backend=`),
+/// else VERSOR_BACKEND, else auto. Empty, with `error` set to a message
+/// naming the accepted values, for an unknown name.
+std::optional<Backend> chooseBackend(const std::string& option, std::string& error);
 
 /// One step of a render's start-up, on the steady clock: what `--timings`
 /// lays out from the command's start to the first frame on disk.

@@ -113,4 +113,18 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                             const std::function<void(const RenderProgress&)>& onProgress,
                             const std::atomic<bool>& stop);
 
+/// What a render's manifest records beside its request and report.
+struct ManifestFacts {
+    std::string scene;                   ///< the scene as given ("<demo>" for the built-in)
+    std::string pattern;                 ///< the file name pattern's text as given
+    std::int64_t frameCount = 0;         ///< the scene's
+    sequence::Shard shard;               ///< the part of `sequence` this render was given
+    std::vector<std::int64_t> sequence;  ///< every frame of the render, all shards
+};
+
+/// Writes the manifest of a finished or interrupted render (what is on disk)
+/// into the request's output folder, merged with an earlier one there that
+/// can be read (an unreadable one is replaced). A failed write is a System error.
+base::Status writeRenderManifest(const RenderRequest& request, const RenderReport& report, const ManifestFacts& facts);
+
 }  // namespace versor::render
