@@ -20,6 +20,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(VERSOR_BUILD_TESTS "Build versor's tests" ${VERSOR_TOP_LEVEL})
 option(VERSOR_BUILD_BENCH "Build versor's benchmarks" ${VERSOR_TOP_LEVEL})
 option(VERSOR_INSTALL "Add versor's install and package rules" ${VERSOR_TOP_LEVEL})
+# The Python module (python/, docs/python.md) is part of every build with
+# tests, whose pytest suite runs it; a sanitizer build leaves it out, since
+# python3 itself is not built with the sanitizers its module would need.
+if(VERSOR_BUILD_TESTS AND NOT VERSOR_SANITIZE)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(VERSOR_BUILD_PYTHON "Build the Python module, import versor (needs pybind11 and Python 3's headers)" ${python_default})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)  # the plugin folder is the same in the build tree as installed
@@ -60,6 +69,20 @@ endif()
 # Pictures for people (plots, contact sheets) serve the command line only.
 add_subdirectory(pictures)
 add_subdirectory(cli)
+if(VERSOR_BUILD_PYTHON)
+  # Debian's python3, whose python3-numpy and python3-pytest the tests use,
+  # before any other on PATH (a pyenv shim): -DPython3_EXECUTABLE= picks another.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(FATAL_ERROR "VERSOR_BUILD_PYTHON needs Python 3's headers and pybind11 (Debian: python3-dev pybind11-dev; "
+                        "scripts/install-deps tests), or configure with -DVERSOR_BUILD_PYTHON=OFF")
+  endif()
+  add_subdirectory(python)
+endif()
 if(VERSOR_INSTALL)
   include(VersorInstall)
   include(VersorPackage)

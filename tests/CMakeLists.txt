@@ -35,6 +35,9 @@ add_subdirectory(render)
 add_subdirectory(regression)
 add_subdirectory(pictures)
 add_subdirectory(cli)
+if(VERSOR_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The layering of the libraries against the table in docs/architecture.md,
 # and the check's own proof that it catches each kind of fault.
