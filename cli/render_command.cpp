@@ -239,31 +239,15 @@ int run(const Options& o) {
     // render: refused unless --clean removes them, since they are files this
     // render did not draw (docs/scale-out.md, "A shorter render").
     {
-        const auto tail = sequence::framesBeyond(request.outputDirectory, *pattern, s.output.frameCount, ec);
-        if (ec) {
-            std::cerr << "versor render: error: cannot list " << base::printable(request.outputDirectory, 4096) << ": " << ec.message() << "\n";
+        const auto removed = sequence::clearFramesBeyond(request.outputDirectory, *pattern, s.output.frameCount, o.clean, o.pattern,
+                                                         "--pattern", "--clean");
+        if (!removed) {
+            if (removed.error().isBadInput()) return badInput(removed.error().message);
+            std::cerr << "versor render: error: " << removed.error().message << "\n";
             return kSystemFailure;
         }
-        if (!tail.empty() && !o.clean) {
-            std::string names;
-            for (std::size_t i = 0; i < std::min<std::size_t>(tail.size(), 3); ++i) names += (i ? ", " : "") + tail[i].second;
-            if (tail.size() > 3) names += ", ... " + tail.back().second;
-            return badInput("the output folder " + base::printable(request.outputDirectory, 4096) + " holds " + std::to_string(tail.size()) +
-                            (tail.size() == 1 ? " frame" : " frames") + " of --pattern " + base::printable(o.pattern, 200) +
-                            " beyond this scene's " + std::to_string(s.output.frameCount) + " (frames 0 to " +
-                            std::to_string(s.output.frameCount - 1) + "), left by a longer render: " + base::printable(names, 4096) +
-                            ". They would play after this render's frames; remove them, or run again with --clean to remove them");
-        }
-        for (const auto& [frame, name] : tail) {
-            std::error_code removeError;
-            std::filesystem::remove(std::filesystem::path(request.outputDirectory) / name, removeError);
-            if (removeError) {
-                std::cerr << "versor render: error: --clean: cannot remove " << base::printable(name, 300) << ": " << removeError.message() << "\n";
-                return kSystemFailure;
-            }
-        }
-        if (!tail.empty() && !o.quiet)
-            std::printf("removed %zu %s beyond the scene's %lld (--clean)\n", tail.size(), tail.size() == 1 ? "frame" : "frames",
+        if (!removed->empty() && !o.quiet)
+            std::printf("removed %zu %s beyond the scene's %lld (--clean)\n", removed->size(), removed->size() == 1 ? "frame" : "frames",
                         static_cast<long long>(s.output.frameCount));
     }
 

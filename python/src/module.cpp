@@ -171,7 +171,7 @@ public:
 
     std::vector<std::string> renderSequence(const std::filesystem::path& directory, const py::object& framesArgument,
                                             const std::string& patternText, int jobs, int pngCompression,
-                                            const std::optional<std::string>& backendName) {
+                                            const std::optional<std::string>& backendName, bool clean) {
         render::RenderRequest request;
         request.software = software();
         request.size = {scene_.output.width, scene_.output.height, scene_.output.samples};
@@ -193,6 +193,13 @@ public:
             if (const base::Status prepared = base::prepareOutputFolder(request.outputDirectory, "output folder"); !prepared) {
                 if (prepared.error().isBadInput()) throw base::UnsupportedRequest(prepared.error().message);
                 throw base::SystemFailure(prepared.error().message);
+            }
+            // A longer render's frames beyond this scene's, as `versor render` refuses or removes them.
+            const auto cleared = sequence::clearFramesBeyond(request.outputDirectory, request.pattern, scene_.output.frameCount, clean,
+                                                             patternText, "pattern", "clean=True");
+            if (!cleared) {
+                if (cleared.error().isBadInput()) throw base::UnsupportedRequest(cleared.error().message);
+                throw base::SystemFailure(cleared.error().message);
             }
             if (!context_) context_ = render::createOffscreenContext(request.backend);
             request.context = context_.get();
@@ -340,12 +347,15 @@ PYBIND11_MODULE(_versor, m) {
         .def("render_sequence", &PyScene::renderSequence, py::arg("directory"), py::arg("frames") = py::none(),
              py::arg("pattern") = "frame_####.png", py::arg("jobs") = 1,
              py::arg("png_compression") = image::EncodeOptions{}.pngCompression, py::arg("backend") = py::none(),
+             py::arg("clean") = false,
              "Renders frames into `directory` (made if missing) as `versor render -o directory` does: the\n"
              "same files, byte for byte, and its manifest. Returns the paths written, in frame order.\n"
              "The GIL is released while it draws and encodes.\n\n"
              "frames: as sample()'s. pattern: file names, # runs the zero-padded frame number; the\n"
              "extension picks the format. jobs: encoder threads. png_compression: 0 to 9. backend: as\n"
-             "render()'s (the context render() started is used if there is one).")
+             "render()'s (the context render() started is used if there is one). clean: remove the\n"
+             "pattern's frames in `directory` numbered beyond the scene's last (a longer render's);\n"
+             "without it such frames raise ValueError before anything is drawn, as with `--clean`.")
         .def("__repr__", [](const PyScene& s) {
             return "<versor.Scene " + s.scene().file + ": " + std::to_string(s.sampled().size()) + " objects, " +
                    std::to_string(s.scene().output.frameCount) + " frames>";

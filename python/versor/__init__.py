@@ -18,3 +18,8 @@ from ._versor import (
 )
 
 __all__ = ["SceneError", "SystemFailure", "Samples", "Scene", "load_scene", "__version__"]
+
+# help() and repr() name the package, where the classes are used from.
+for _type in (Samples, Scene):
+    _type.__module__ = __name__
+del _type

@@ -57,6 +57,7 @@ class Scene:
         jobs: int = 1,
         png_compression: int = 5,
         backend: Optional[str] = None,
+        clean: bool = False,
     ) -> list[str]: ...
 
 def load_scene(

@@ -90,4 +90,32 @@ std::vector<std::pair<std::int64_t, std::string>> framesBeyond(const std::filesy
     return tail;
 }
 
+base::Result<std::vector<std::string>> clearFramesBeyond(const std::filesystem::path& folder, const FramePattern& pattern,
+                                                         std::int64_t frameCount, bool clean, std::string_view patternText,
+                                                         std::string_view patternOption, std::string_view cleanOption) {
+    std::error_code ec;
+    const auto tail = framesBeyond(folder, pattern, frameCount, ec);
+    if (ec) return base::Error::system("cannot list " + base::printable(folder.string(), 4096) + ": " + ec.message());
+    if (!tail.empty() && !clean) {
+        std::string names;
+        for (std::size_t i = 0; i < std::min<std::size_t>(tail.size(), 3); ++i) names += (i ? ", " : "") + tail[i].second;
+        if (tail.size() > 3) names += ", ... " + tail.back().second;
+        return base::Error::badInput("the output folder " + base::printable(folder.string(), 4096) + " holds " + std::to_string(tail.size()) +
+                                     (tail.size() == 1 ? " frame" : " frames") + " of " + std::string(patternOption) + " " +
+                                     base::printable(patternText, 200) + " beyond this scene's " + std::to_string(frameCount) +
+                                     " (frames 0 to " + std::to_string(frameCount - 1) + "), left by a longer render: " +
+                                     base::printable(names, 4096) + ". They would play after this render's frames; remove them, or run again with " +
+                                     std::string(cleanOption) + " to remove them");
+    }
+    std::vector<std::string> removed;
+    for (const auto& [frame, name] : tail) {
+        std::error_code removeError;
+        std::filesystem::remove(folder / name, removeError);
+        if (removeError)
+            return base::Error::system(std::string(cleanOption) + ": cannot remove " + base::printable(name, 300) + ": " + removeError.message());
+        removed.push_back(name);
+    }
+    return removed;
+}
+
 }  // namespace versor::sequence

@@ -126,3 +126,14 @@ def test_ctrl_c_stops_a_sequence_with_whole_frames_and_their_manifest(tmp_path, 
         assert read(out / name).shape == (48, 64, 3), name
     manifest = json.loads((out / "versor-manifest-0-of-1.json").read_text())
     assert sorted(f["file"] for f in manifest["files"]) == frames
+
+
+def test_a_longer_renders_frames_are_refused_unless_clean_removes_them(tmp_path, half_turn):
+    out = tmp_path / "out"
+    versor.load_scene(half_turn, fps=4).render_sequence(out)  # 1 s at 4 fps: frames 0 to 4
+    short = versor.load_scene(half_turn)                      # frames 0 to 2
+    with pytest.raises(ValueError, match=r"holds 2 frames of pattern frame_####.png beyond this scene's 3.*frame_0003.png, frame_0004.png.*clean=True"):
+        short.render_sequence(out)
+    assert sorted(p for p in os.listdir(out) if p.endswith(".png"))[-1] == "frame_0004.png", "nothing was removed"
+    short.render_sequence(out, clean=True)
+    assert sorted(p for p in os.listdir(out) if p.endswith(".png")) == ["frame_0000.png", "frame_0001.png", "frame_0002.png"]

@@ -47,4 +47,14 @@ private:
 std::vector<std::pair<std::int64_t, std::string>> framesBeyond(const std::filesystem::path& folder, const FramePattern& pattern,
                                                                std::int64_t frameCount, std::error_code& ec);
 
+/// Before a render into `folder`: framesBeyond's files, a longer render's
+/// tail, which would play after this render's frames. With `clean` they are
+/// removed and their names returned; without, a BadInput error names them
+/// and how to proceed, in the caller's words for the pattern and the clean
+/// option (`--pattern` and `--clean` on the command line). A System error
+/// when the folder cannot be listed or a file cannot be removed.
+base::Result<std::vector<std::string>> clearFramesBeyond(const std::filesystem::path& folder, const FramePattern& pattern,
+                                                         std::int64_t frameCount, bool clean, std::string_view patternText,
+                                                         std::string_view patternOption, std::string_view cleanOption);
+
 }  // namespace versor::sequence
