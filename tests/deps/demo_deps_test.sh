@@ -1,7 +1,7 @@
 #!/bin/bash
 # make demo on a fresh machine: it installs scripts/deps/build.txt alone, and
 # its configure succeeds with every package outside that list out of reach
-# (doctest, Google Benchmark, Python: CMAKE_DISABLE_FIND_PACKAGE_<name>), so
+# (doctest, Google Benchmark, Python, pybind11: CMAKE_DISABLE_FIND_PACKAGE_<name>), so
 # the test, fuzzing, packaging and benchmark lists are not needed to draw the
 # demo. The commands are the ones the Makefile runs (make -n), not a copy.
 # usage: demo_deps_test.sh SOURCE_DIR SCRATCH
@@ -23,7 +23,7 @@ done
 configure=$(grep -E '^cmake -S \. -B ' <<<"$plan") || fail "make demo configures nothing: $plan"
 configure=${configure% >/dev/null}
 (cd "$source" && eval "$configure -DCMAKE_DISABLE_FIND_PACKAGE_doctest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
-  -DCMAKE_DISABLE_FIND_PACKAGE_Python3=ON") >"$scratch/configure.log" 2>&1 ||
+  -DCMAKE_DISABLE_FIND_PACKAGE_Python3=ON -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON") >"$scratch/configure.log" 2>&1 ||
   fail "make demo's configure needs a package outside scripts/deps/build.txt: $(tail -15 "$scratch/configure.log")"
 
 # It builds the command and its plugin alone, and says where the frames went.
