@@ -10,10 +10,6 @@
 namespace versor::cli {
 
 void addBackendOption(CLI::App& command, std::string& backend);
-
-/// The backend the option (or else VERSOR_BACKEND, or else auto) names.
-/// Fails (bad input) with a message naming the accepted values for an
-/// unknown name.
-base::Result<render::Backend> chooseBackend(const std::string& option);
+using render::chooseBackend;  // the option's value, else VERSOR_BACKEND, else auto
 
 }  // namespace versor::cli

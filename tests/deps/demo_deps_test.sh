@@ -1,7 +1,7 @@
 #!/bin/bash
 # make demo on a fresh machine: it installs scripts/deps/build.txt alone, and
 # its configure succeeds with every package outside that list out of reach
-# (doctest, Google Benchmark, Python: CMAKE_DISABLE_FIND_PACKAGE_<name>;
+# (doctest, Google Benchmark, Python, pybind11: CMAKE_DISABLE_FIND_PACKAGE_<name>;
 # OpenImageIO, of images.txt: a pkg-config that cannot find it), so the image
 # plugin's, test, fuzzing, packaging and benchmark lists are not needed to draw
 # the demo; while the full build's configure, without OpenImageIO, fails
@@ -44,7 +44,7 @@ without_oiio="-DPKG_CONFIG_EXECUTABLE=$scratch/bin/pkg-config"
 configure=$(grep -E '^cmake -S \. -B ' <<<"$plan") || fail "make demo configures nothing: $plan"
 configure=${configure% >/dev/null}
 (cd "$source" && eval "$configure -DCMAKE_DISABLE_FIND_PACKAGE_doctest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
-  -DCMAKE_DISABLE_FIND_PACKAGE_Python3=ON $without_oiio") >"$scratch/configure.log" 2>&1 ||
+  -DCMAKE_DISABLE_FIND_PACKAGE_Python3=ON -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON $without_oiio") >"$scratch/configure.log" 2>&1 ||
   fail "make demo's configure needs a package outside scripts/deps/build.txt: $(tail -15 "$scratch/configure.log")"
 if cmake --build "$scratch/build-demo" --target help | grep -q versor_imaging_plugin; then
   fail "make demo's build folder has the image plugin's target"

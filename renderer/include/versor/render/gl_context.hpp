@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "versor/base/name_table.hpp"
+#include "versor/base/result.hpp"
 #include "versor/sequence/render_stamp.hpp"
 
 namespace versor::render {
@@ -53,6 +54,10 @@ inline const std::string kBackendNames = base::listIn(kBackends);
 inline constexpr const char* kSoftwareDeviceVariable = "VERSOR_EGL_SOFTWARE_DEVICE";
 /// Which backends this build of versor has, e.g. "egl, osmesa".
 std::string builtBackends();
+/// The backend `option` names (`--backend`, the Python module's `backend=`),
+/// else VERSOR_BACKEND, else auto. Fails (bad input) with a message naming
+/// the accepted values for an unknown name.
+base::Result<Backend> chooseBackend(const std::string& option);
 
 /// One step of a render's start-up, on the steady clock: what `--timings`
 /// lays out from the command's start to the first frame on disk.
