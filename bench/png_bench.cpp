@@ -46,14 +46,14 @@ std::string readFile(const fs::path& p) {
     return *bytes;
 }
 
-// A decoded PNG back as a frame (bottom-up RGBA rows), as the renderer hands it over.
+// A decoded PNG back as a frame (bottom-up rows, RGBA or RGB), as the renderer hands it over.
 Image frameOf(const versor::image::ImageFile& f) {
-    Image image{f.width, f.height, f.channels == 4, {}};
+    Image image{f.width, f.height, f.channels == 4, {}, f.channels == 4 ? 4 : 3};
     image.pixels.resize(image.byteCount());
     for (int y = 0; y < f.height; ++y)
         for (int x = 0; x < f.width; ++x) {
-            unsigned char* p = image.pixels.data() + std::size_t(f.height - 1 - y) * image.rowBytes() + std::size_t(x) * 4;
-            for (int c = 0; c < 4; ++c)
+            unsigned char* p = image.pixels.data() + std::size_t(f.height - 1 - y) * image.rowBytes() + std::size_t(x) * image.stride();
+            for (int c = 0; c < image.channels; ++c)
                 p[c] = c < f.channels ? static_cast<unsigned char>(f.pixels[(std::size_t(y) * std::size_t(f.width) + std::size_t(x)) *
                                                                                  std::size_t(f.channels) + std::size_t(c)] * 255 + 0.5f)
                                       : 255;

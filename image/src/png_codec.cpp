@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "versor/base/file_access.hpp"
 #include "versor/base/limits.hpp"
@@ -163,6 +165,16 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
         return base::Error::system("cannot encode " + base::printable(path, kShownImagePathBytes) + ": out of memory");
     const std::size_t channels = std::size_t(image.fileChannels());
     const std::size_t rowBytes = std::size_t(image.width) * channels;
+    // Rows in memory are the file's rows when the image holds just the
+    // channels written (RGB frames, RGBA ones); an opaque RGBA image drops alpha.
+    if (image.alpha && image.channels != 4)
+        throw std::logic_error("encodePng(): an image with alpha has " + std::to_string(image.channels) + " channels in memory");
+    const bool asStored = image.stride() == channels;
+    const auto fileRow = [&](const std::uint8_t* src, unsigned char* to) {
+        if (asStored) std::memcpy(to, src, rowBytes);
+        else
+            for (std::size_t x = 0; x < std::size_t(image.width); ++x) std::memcpy(to + x * 3, src + x * image.stride(), 3);
+    };
 
     // The rows top-down, alpha dropped from opaque frames, each behind its
     // filter-type byte. The buffers stay with the encoder thread for its
@@ -182,14 +194,10 @@ base::Result<std::vector<unsigned char>> encodePng(const std::string& path, cons
         unsigned char* out = filtered.data() + std::size_t(y) * (rowBytes + 1);
         if (fixed == 0) {  // no filter: the row goes straight to its place
             out[0] = 0;
-            if (channels == 4) std::memcpy(out + 1, src, rowBytes);
-            else
-                for (std::size_t x = 0; x < std::size_t(image.width); ++x) std::memcpy(out + 1 + x * 3, src + x * 4, 3);
+            fileRow(src, out + 1);
             continue;
         }
-        if (channels == 4) std::memcpy(cur.data(), src, rowBytes);
-        else
-            for (std::size_t x = 0; x < std::size_t(image.width); ++x) std::memcpy(&cur[x * 3], src + x * 4, 3);
+        fileRow(src, cur.data());
         const int type = fixed >= 0 ? fixed : adaptiveFilter(cur.data(), prev.data(), rowBytes, channels, scratch);
         out[0] = static_cast<unsigned char>(type);
         filterRow(type, cur.data(), prev.data(), rowBytes, channels, out + 1);

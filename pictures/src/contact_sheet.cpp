@@ -114,8 +114,9 @@ base::Result<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns, 
     image.width = l.width;
     image.height = l.height;
     image.alpha = false;
+    image.channels = 3;
     image.pixels.assign(image.byteCount(), 255);
-    for (std::size_t p = 0; p < image.pixels.size(); p += image::Image::kStride)
+    for (std::size_t p = 0; p < image.pixels.size(); p += image.stride())
         std::copy(kSheet, kSheet + 3, image.pixels.begin() + std::ptrdiff_t(p));
     std::vector<image::Label> labels;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
@@ -123,9 +124,9 @@ base::Result<Sheet> makeSheet(const std::vector<SheetTile>& tiles, int columns, 
         const std::vector<std::uint8_t> tile = downscaled(tiles[i].image, l);
         for (int row = 0; row < l.tileHeight; ++row) {
             std::uint8_t* to = image.pixels.data() + std::size_t(l.height - 1 - (y + row)) * image.rowBytes() +
-                               std::size_t(x) * image::Image::kStride;
+                               std::size_t(x) * image.stride();
             const std::uint8_t* from = tile.data() + std::size_t(row) * std::size_t(l.tileWidth) * 3;
-            for (int column = 0; column < l.tileWidth; ++column, to += image::Image::kStride, from += 3)
+            for (int column = 0; column < l.tileWidth; ++column, to += image.stride(), from += 3)
                 std::copy(from, from + 3, to);
         }
         labels.push_back({x + l.tileWidth / 2, y + l.tileHeight + 15, tileLabel(tiles[i], l.tileWidth, font)});

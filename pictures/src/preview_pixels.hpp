@@ -18,7 +18,7 @@ inline void previewPixels(const image::Image& image, int channels, int width, in
     for (int y = 0; y < height; ++y) {
         const std::uint8_t* row = image.pixelFromTop(0, std::min(y, image.height - 1));
         for (int x = 0; x < width; ++x) {
-            const std::uint8_t* p = row + std::size_t(std::min(x, image.width - 1)) * image::Image::kStride;
+            const std::uint8_t* p = row + std::size_t(std::min(x, image.width - 1)) * image.stride();
             const int a = image.alpha ? p[3] : 255;
             for (int c = 0; c < 3; ++c) *o++ = std::uint8_t((p[c] * a + 255 * (255 - a) + 127) / 255);
             if (channels == 4) *o++ = 255;

@@ -93,7 +93,7 @@ base::Result<SheetTile> readFrameFile(const FrameFile& file) {
         for (int x = 0; x < out.width; ++x) {
             const float* p = image->pixels.data() + (std::size_t(y) * std::size_t(out.width) + std::size_t(x)) * std::size_t(n);
             const float a = out.alpha ? p[image->alphaChannel] : 1.0f;
-            std::uint8_t* q = out.pixels.data() + std::size_t(out.height - 1 - y) * out.rowBytes() + std::size_t(x) * 4;
+            std::uint8_t* q = out.pixels.data() + std::size_t(out.height - 1 - y) * out.rowBytes() + std::size_t(x) * out.stride();
             for (int c = 0; c < 3; ++c) {
                 float v = p[n >= 3 ? c : 0];
                 if (out.alpha && !image->straightAlpha) v = a > 0 ? v / a : 0.0f;

@@ -217,7 +217,7 @@ std::optional<std::string> writeDifferenceImage(const image::ImageFile& referenc
             } else if (error > 0) {
                 rgb = differenceColour(error);
             }
-            for (int ch = 0; ch < 3; ++ch) row[x * 4 + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
+            for (int ch = 0; ch < 3; ++ch) row[x * picture.stride() + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
         }
     }
     return base::failureMessage(image::writeImageFile(output, picture, {}, {}));

@@ -198,7 +198,8 @@ struct FrameRenderer::Impl {
 
     Impl(const scene::Scene& s, const FrameSize& fs, const GlContext& context)
         : gl(context.gl()), scene(s), size(checked(fs, context.info())), transparent(s.output.transparent()),
-          readback(gl, size.width, size.height) {
+          // Opaque frames come back as RGB: their files hold no alpha.
+          readback(gl, size.width, size.height, transparent ? 4 : 3) {
         const double aspect = double(size.width) / double(size.height);
         view = makeView(s, animationBounds(s), aspect);
         lighting = makeLighting(s, view);
@@ -419,6 +420,7 @@ struct FrameRenderer::Impl {
         image.width = size.width;
         image.height = size.height;
         image.alpha = transparent;
+        image.channels = transparent ? 4 : 3;
         image.pixels.resize(image.byteCount());
         readback.finish(image.pixels.data());
         if (transparent) unpremultiply(image);

@@ -2,20 +2,27 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "versor/base/errors.hpp"
 
 namespace versor::render {
 
-ReadbackRing::ReadbackRing(const GlFunctions& gl, int width, int height)
-    : gl_(gl), width_(width), height_(height), bytes_(std::size_t(width) * std::size_t(height) * 4) {
+ReadbackRing::ReadbackRing(const GlFunctions& gl, int width, int height, int channels)
+    : gl_(gl),
+      width_(width),
+      height_(height),
+      format_(channels == 4 ? GL_RGBA : GL_RGB),
+      bytes_(std::size_t(width) * std::size_t(height) * std::size_t(channels)) {
+    if (channels != 3 && channels != 4)
+        throw std::logic_error("ReadbackRing: " + std::to_string(channels) + " channels, not 3 or 4");
     for (GlBuffer& buffer : buffers_) {
         buffer = GlBuffer(gl);
         gl.BindBuffer(GL_PIXEL_PACK_BUFFER, buffer.id());
         gl.BufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(bytes_), nullptr, GL_STREAM_READ);
     }
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);  // RGB rows of any width, tightly packed
     gl.check("making the read-back buffers");
 }
 
@@ -26,7 +33,7 @@ void ReadbackRing::start(GLuint framebuffer) {
     gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, buffers_[std::size_t(slot)].id());
     // Rows come out bottom-up, as GL numbers them, whichever backend made
     // the context: versor only ever reads its own framebuffer objects.
-    gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl_.ReadPixels(0, 0, width_, height_, format_, GL_UNSIGNED_BYTE, nullptr);
     gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     fences_[std::size_t(slot)] = GlFence(gl_, gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
     gl_.Flush();

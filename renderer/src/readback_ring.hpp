@@ -15,14 +15,15 @@ class ReadbackRing {
 public:
     static constexpr int kSlots = 2;
 
-    /// Buffers for frames of width x height RGBA8 pixels.
-    ReadbackRing(const GlFunctions& gl, int width, int height);
+    /// Buffers for frames of width x height pixels of `channels` bytes:
+    /// 4 (RGBA8) or 3 (RGB8, for frames whose files hold no alpha).
+    ReadbackRing(const GlFunctions& gl, int width, int height, int channels);
 
     /// Queues the copy of `framebuffer`'s colour. Contract: a slot is free
     /// (fewer than kSlots frames waiting).
     void start(GLuint framebuffer);
     /// Waits for the oldest queued copy and writes its bottom-up rows into
-    /// `pixels` (width * height * 4 bytes). Contract: a frame is waiting.
+    /// `pixels` (width * height * channels bytes). Contract: a frame is waiting.
     void finish(std::uint8_t* pixels);
 
     int waiting() const { return waiting_; }
@@ -30,6 +31,7 @@ public:
 private:
     const GlFunctions& gl_;
     int width_, height_;
+    GLenum format_;
     std::size_t bytes_;
     std::array<GlBuffer, kSlots> buffers_;
     std::array<GlFence, kSlots> fences_;

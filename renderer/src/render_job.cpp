@@ -27,8 +27,8 @@ constexpr std::size_t kFramesPerContext = 8;
 // Frames in flight: one per encoder, the ones the GL is finishing, one more
 // so the drawing thread can work ahead, and one held back for each sink that
 // needs order; capped so large frames never hold more than ~512 MiB.
-std::size_t buffersInFlight(const FrameSize& size, int jobs) {
-    const double frameBytes = double(size.width) * size.height * image::Image::kStride;
+std::size_t buffersInFlight(const FrameSize& size, int channels, int jobs) {
+    const double frameBytes = double(size.width) * size.height * channels;
     const auto byMemory = std::size_t(std::max(double(FrameRenderer::kFramesInFlight + 1), (512.0 * 1024 * 1024) / frameBytes));
     return std::min<std::size_t>(std::size_t(jobs) + FrameRenderer::kFramesInFlight + 1, byMemory);
 }
@@ -41,13 +41,14 @@ base::Status loadEarlierFrame(const std::string& path, int channels, image::Imag
     image.width = file->width;
     image.height = file->height;
     image.alpha = channels == 4;
+    image.channels = channels;
     image.pixels.assign(image.byteCount(), 255);
     const int c = file->channels;
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
-            auto* out = image.pixels.data() + std::size_t(image.height - 1 - y) * image.rowBytes() + std::size_t(x) * image::Image::kStride;
+            auto* out = image.pixels.data() + std::size_t(image.height - 1 - y) * image.rowBytes() + std::size_t(x) * image.stride();
             const float* in = file->pixels.data() + (std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * std::size_t(c);
-            for (int k = 0; k < std::min(c, 4); ++k) out[k] = std::uint8_t(std::clamp(in[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+            for (int k = 0; k < std::min(c, channels); ++k) out[k] = std::uint8_t(std::clamp(in[k], 0.0f, 1.0f) * 255.0f + 0.5f);
         }
     return {};
 }
@@ -122,7 +123,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const int worthIt = int(std::max<std::size_t>(1, request.frames.size() / kFramesPerContext));
     const int contexts = anyOrder ? std::clamp(std::min(request.contexts, worthIt), 1, kMaxContexts) : 1;
     detail::FramePipeline pipeline(sinks, jobs,
-                                   buffersInFlight(request.size, jobs) + request.sinks.size() +
+                                   buffersInFlight(request.size, channels, jobs) + request.sinks.size() +
                                        std::size_t(contexts - 1) * FrameRenderer::kFramesInFlight);
     const bool showEarlierFrames = pipeline.wantsEarlierFrames();
 

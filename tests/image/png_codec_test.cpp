@@ -211,6 +211,29 @@ TEST_CASE("a frame OpenImageIO wrote reads, verifies and resumes through versor'
     CHECK_FALSE(sequence::frameMismatch(disk, 20, stamp, 40, 30, 3).has_value());
 }
 
+TEST_CASE("an opaque frame held as RGB gives the bytes the same frame held as RGBA gives, for every filter and level") {
+    using image::PngFilter;
+    for (const PngFilter filter : {PngFilter::None, PngFilter::Sub, PngFilter::Up, PngFilter::Average, PngFilter::Paeth,
+                                   PngFilter::Adaptive})
+        for (const int level : {0, 1, 6, 9}) {
+            INFO("filter " << int(filter) << ", level " << level);
+            const image::Image rgba = testFrame(67, 23, false, unsigned(level) + 10u * unsigned(filter));
+            // The same pixels three bytes each, alpha dropped by hand.
+            image::Image rgb{rgba.width, rgba.height, false, {}, 3};
+            for (std::size_t i = 0; i < rgba.pixels.size(); i += 4)
+                rgb.pixels.insert(rgb.pixels.end(), rgba.pixels.begin() + std::ptrdiff_t(i), rgba.pixels.begin() + std::ptrdiff_t(i + 3));
+            REQUIRE(rgb.pixels.size() == rgb.byteCount());
+            const auto fromRgba = image::encodePng("f.png", rgba, kMetadata, {level, filter});
+            const auto fromRgb = image::encodePng("f.png", rgb, kMetadata, {level, filter});
+            REQUIRE(fromRgba.ok());
+            REQUIRE(fromRgb.ok());
+            CHECK(*fromRgb == *fromRgba);
+            const auto read = image::decodePng(text(*fromRgb), "f.png", ImageContent::Pixels);
+            REQUIRE_MESSAGE(read.ok(), test::messageOf(read));
+            checkPixelsOf(*read, rgba);
+        }
+}
+
 TEST_CASE("the same frame gives the same PNG bytes on every call and every thread") {
     const image::Image frame = testFrame(128, 64, true, 3);
     const auto first = image::encodePng("f.png", frame, kMetadata, {6, image::PngFilter::None});

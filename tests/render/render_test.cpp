@@ -26,6 +26,32 @@ TEST_CASE("the background colour fills the corners") {
     CHECK(isObject(image, 32, 32, kBackground));
 }
 
+TEST_CASE("an opaque frame is read back as RGB, three bytes a pixel, and a transparent one as RGBA") {
+    const Image opaque = renderText(rotatedCube(0));
+    CHECK_FALSE(opaque.alpha);
+    CHECK(opaque.channels == 3);
+    CHECK(opaque.pixels.size() == std::size_t(64 * 64 * 3));
+    // The corners' three bytes are the background's sRGB bytes, [0.2, 0.4, 0.6] x 255.
+    for (std::size_t corner : {std::size_t(0), std::size_t(63 * 3), std::size_t(63 * 64 * 3), std::size_t((64 * 64 - 1) * 3)}) {
+        CAPTURE(corner);
+        CHECK(int(opaque.pixels[corner]) == 51);
+        CHECK(int(opaque.pixels[corner + 1]) == 102);
+        CHECK(int(opaque.pixels[corner + 2]) == 153);
+    }
+    std::string text = rotatedCube(0);
+    text.replace(text.find("background = [0.2, 0.4, 0.6]"), 28, "background = [0.2, 0.4, 0.6, 0.0]");
+    const Image transparent = renderText(text);
+    CHECK(transparent.channels == 4);
+    CHECK(transparent.pixels.size() == std::size_t(64 * 64 * 4));
+    // The object's pixels are the same colours either way: only the background's alpha differs.
+    for (auto [x, y] : {std::pair{32, 32}, {20, 40}, {40, 20}}) {
+        CAPTURE(x);
+        CAPTURE(y);
+        const Rgba a = pixel(opaque, x, y), b = pixel(transparent, x, y);
+        CHECK(a == Rgba{b.r, b.g, b.b, 255});
+    }
+}
+
 TEST_CASE("a cube rotated about the view axis has the outline of the rotated square") {
     for (double degrees : {0.0, 20.0, 45.0, 73.0}) {
         CAPTURE(degrees);

@@ -61,7 +61,7 @@ struct Rgba {
 
 inline Rgba pixel(const image::Image& image, int x, int yFromTop) {
     const std::uint8_t* p = image.pixelFromTop(x, yFromTop);
-    return {p[0], p[1], p[2], p[3]};
+    return {p[0], p[1], p[2], image.channels == 4 ? p[3] : 255};
 }
 
 /// Differs from `background` by more than 8 levels in some channel.

@@ -130,10 +130,10 @@ base::Result<std::vector<unsigned char>> encode(const std::string& path, const I
         encoded = out->write_image(OIIO::TypeDesc::FLOAT, light.data());
     } else if (encoded) {
         // Rows are bottom-up in memory: a negative row stride writes them
-        // top-down; a pixel stride of 4 bytes skips alpha in opaque frames.
+        // top-down; a pixel stride of 4 bytes skips alpha in opaque RGBA frames.
         const auto rowBytes = OIIO::stride_t(image.rowBytes());
         const std::uint8_t* topRow = image.pixels.data() + std::size_t(image.height - 1) * image.rowBytes();
-        encoded = out->write_image(OIIO::TypeDesc::UINT8, topRow, Image::kStride, -rowBytes);
+        encoded = out->write_image(OIIO::TypeDesc::UINT8, topRow, OIIO::stride_t(image.stride()), -rowBytes);
     }
     const bool closed = out->close();
     if (!encoded || !closed) {

@@ -35,7 +35,8 @@ public:
     /// can finish it while the next frame is drawn. Contract: fewer than
     /// kFramesInFlight frames are waiting to be read.
     void draw(const std::vector<scene::ObjectState>& states);
-    /// Reads the oldest drawn frame into `image` (resized as needed).
+    /// Reads the oldest drawn frame into `image` (resized as needed): RGBA
+    /// when the frames carry alpha, RGB (3 bytes a pixel) when they do not.
     /// Contract: a frame is waiting.
     void read(image::Image& image);
 
