@@ -230,7 +230,7 @@ base::Status writeDifferenceImage(const image::ImageFile& reference, const image
             } else if (error > 0) {
                 rgb = differenceColour(error);
             }
-            for (int ch = 0; ch < 3; ++ch) row[x * 4 + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
+            for (int ch = 0; ch < 3; ++ch) row[x * picture.stride() + std::size_t(ch)] = byte(rgb[std::size_t(ch)]);
         }
     }
     return image::writeImageFile(output, picture, {}, {});
