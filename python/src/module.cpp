@@ -160,10 +160,21 @@ public:
         // Top row first, as images are read; opaque frames get alpha 255, as their RGB files read back.
         py::array_t<std::uint8_t> out({py::ssize_t(picture.height), py::ssize_t(picture.width), py::ssize_t(4)});
         std::uint8_t* to = out.mutable_data();
+        // The renderer reads opaque frames back as RGB (Image::channels 3).
+        const std::size_t outRow = std::size_t(picture.width) * 4;
         for (int y = 0; y < picture.height; ++y) {
-            std::memcpy(to + std::size_t(y) * picture.rowBytes(), picture.pixelFromTop(0, y), picture.rowBytes());
-            if (!picture.alpha)
-                for (int x = 0; x < picture.width; ++x) to[std::size_t(y) * picture.rowBytes() + std::size_t(x) * 4 + 3] = 255;
+            std::uint8_t* row = to + std::size_t(y) * outRow;
+            const std::uint8_t* from = picture.pixelFromTop(0, y);
+            if (picture.channels == 4) {
+                std::memcpy(row, from, outRow);
+                if (!picture.alpha)
+                    for (int x = 0; x < picture.width; ++x) row[std::size_t(x) * 4 + 3] = 255;
+                continue;
+            }
+            for (int x = 0; x < picture.width; ++x) {
+                std::memcpy(row + std::size_t(x) * 4, from + std::size_t(x) * 3, 3);
+                row[std::size_t(x) * 4 + 3] = 255;
+            }
         }
         return out;
     }
