@@ -85,7 +85,8 @@ public:
                      {"type", "direction", "color", "intensity"});
         forEachTable(top, "object", [&](const TableReader& t) { loadObject(t); },
                      {"name", "mesh", "asset", "animation", "time_offset", "speed", "color", "position", "scale", "pivot",
-                      "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show", "trail"});
+                      "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show", "trail",
+                      "position_interp"});
         resolveParents();
         resolveFrameCount();
         resolveCheckedFrames();
@@ -536,6 +537,8 @@ private:
         }
         if (const toml::node* k = t.node("keys"); k && k->is_table()) loadKeyFile(t, object, interp);
         else if (k) loadKeys(t, object, interp, ease);
+        if (t.has("position_interp") && !(t.node("keys") && t.node("keys")->is_array()))
+            t.warning("position_interp", "only applies to [[object.keys]] with positions (a data file takes it in keys = { ... })");
         for (std::string_view key : {"loop", "interp", "ease"})
             if (t.has(key) && !t.has("keys")) t.warning(key, "only applies to keys; this object has none");
         if (t.has("asset") && t.has("mesh")) t.error("asset", "give an object a mesh or an asset, not both");
@@ -656,9 +659,11 @@ private:
             return;
         }
         bool ok = true;
+        std::vector<Vec3> positions;
+        std::optional<std::size_t> firstWithPosition, firstWithoutPosition;
         for (std::size_t i = 0; i < array->size(); ++i) {
             const TableReader k(context_, *array->get(i)->as_table(), t.pathOf(indexed("keys", i)),
-                                {"time", "frame", "interp", "ease", "turns", VERSOR_ROTATION_KEYS});
+                                {"time", "frame", "interp", "ease", "turns", "position", VERSOR_ROTATION_KEYS});
             Key key;
             key.path = k.path();
             key.where = k.where();
@@ -679,6 +684,14 @@ private:
                 key.angle = rotation->angle;
             }
             if (!time || !rotation) ok = false;
+            if (k.has("position")) {
+                const auto p = k.point("position");
+                if (!p) ok = false;
+                positions.push_back(p.value_or(Vec3{}));
+                if (!firstWithPosition) firstWithPosition = i;
+            } else if (!firstWithoutPosition) {
+                firstWithoutPosition = i;
+            }
             if (time && !object.track.keys.empty() && ok && key.time <= object.track.keys.back().time) {
                 const Key& previous = object.track.keys.back();
                 context_.diagnostics.error(k.where(k.has("time") ? "time" : "frame"), key.path,
@@ -688,6 +701,35 @@ private:
                 ok = false;
             }
             object.track.keys.push_back(std::move(key));
+        }
+        // Positions on keys: the object moves along them as it turns, so
+        // every key gives one (or none does); they play once, as a path
+        // from a data file does.
+        if (firstWithPosition) {
+            const std::string firstPath = t.pathOf(indexed("keys", *firstWithPosition));
+            const auto firstError = [&](const std::string& message) {
+                const toml::node* position = array->get(*firstWithPosition)->as_table()->get("position");
+                context_.diagnostics.error(locate(context_, position->source()), firstPath + ".position", message);
+                ok = false;
+            };
+            if (firstWithoutPosition) {
+                context_.diagnostics.error(locate(context_, array->get(*firstWithoutPosition)->source()), t.pathOf(indexed("keys", *firstWithoutPosition)),
+                                           "missing position; " + firstPath + " gives one, so every key must (the object moves along them)");
+                ok = false;
+            }
+            if (t.has("position")) firstError("the keys give the object's position; remove the object's own position");
+            if (object.track.loop != LoopMode::Hold)
+                firstError("a path on keys plays once; loop = \"" + std::string(nameOf(object.track.loop)) +
+                           "\" applies to rotations alone, so remove loop or the keys' positions");
+        }
+        Interpolation positionInterp = Interpolation::Linear;
+        if (const auto i = t.choice("position_interp", {"linear", "cubic", "step"}))
+            positionInterp = *i == "cubic" ? Interpolation::Cubic : *i == "step" ? Interpolation::Step : Interpolation::Linear;
+        if (t.has("position_interp") && !firstWithPosition) t.warning("position_interp", "only applies to keys with a position");
+        if (ok && firstWithPosition) {
+            std::vector<double> times;
+            for (const Key& key : object.track.keys) times.push_back(key.time);
+            object.translationCurve = std::make_shared<const Vec3Curve>(pathCurve(times, positions, positionInterp, t.pathOf("keys")));
         }
         if (ok) prepareTrack(object.track, context_.diagnostics);
         else object.track.keys.clear();
@@ -819,22 +861,21 @@ private:
         if (!samples) return;
         samples->file = *file;
         if (!samples->positions.empty())
-            target.translationCurve = std::make_shared<const Vec3Curve>(pathCurve(*samples, positionInterp, t.pathOf("position")));
+            target.translationCurve = std::make_shared<const Vec3Curve>(pathCurve(samples->times, samples->positions, positionInterp, t.pathOf("position")));
         samples->positions = {};
         target.track.samples = std::make_shared<const SampledRotations>(std::move(*samples));
         dataFiles_[scene_.objects.size()] = {at, t.pathOf("file"), "the data file's last sample time"};
     }
 
-    // A data file's positions as the object's translation curve: glTF's
+    // Positions at key or sample times as the object's translation curve: glTF's
     // LINEAR or STEP on the samples, or for cubic its CUBICSPLINE with
     // Catmull-Rom velocities (central differences over uneven times,
     // one-sided at the ends), which passes through every sample with a
     // continuous velocity.
-    static Vec3Curve pathCurve(const SampledRotations& samples, Interpolation interp, std::string channel) {
+    static Vec3Curve pathCurve(const std::vector<double>& times, const std::vector<Vec3>& p, Interpolation interp, std::string channel) {
         Vec3Curve curve;
-        curve.times = samples.times;
+        curve.times = times;
         curve.channel = std::move(channel);
-        const auto& p = samples.positions;
         const std::size_t n = p.size();
         if (interp != Interpolation::Cubic || n < 2) {
             curve.interp = interp == Interpolation::Step ? CurveInterpolation::Step : CurveInterpolation::Linear;
@@ -843,7 +884,7 @@ private:
         }
         curve.interp = CurveInterpolation::CubicSpline;
         curve.values.reserve(3 * n);
-        const auto& t = samples.times;
+        const auto& t = times;
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == n ? k : k + 1;
             const Vec3 velocity = (p[b] - p[a]) / (t[b] - t[a]);

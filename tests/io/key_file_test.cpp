@@ -660,3 +660,38 @@ TEST_CASE("position columns move the object along the log's path, scaled, linear
                        "no column is named \"h\"");
     }
 }
+
+TEST_CASE("positions on [[object.keys]] move the object along them, every key or none, played once") {
+    const std::string keys = "[[object]]\nname = \"b\"\nmesh = \"cube\"\n%s"
+                             "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\nposition = [0, 0, 0]\n"
+                             "[[object.keys]]\ntime = 2\naxis = [0, 1, 0]\nangle = 90\nposition = [4, 0, -2]\n"
+                             "[[object.keys]]\ntime = 3\naxis = [0, 1, 0]\nangle = 90\n%s\n";
+    const auto scene = [&](const std::string& object, const std::string& lastKey) {
+        std::string text = keys;
+        text.replace(text.find("%s"), 2, object);
+        text.replace(text.find("%s"), 2, lastKey);
+        return text;
+    };
+    const auto translationAt = [](const scene::Scene& s, double t) {
+        std::vector<scene::ObjectState> states;
+        scene::evaluateScene(s, t, states);
+        return Vector3<double>(states[0].world[3][0], states[0].world[3][1], states[0].world[3][2]);
+    };
+    const scene::Scene linear = test::loadValid(scene("", "position = [4, 3, -2]"));
+    CHECK(test::close(translationAt(linear, 1), Vector3<double>(2, 0, -1), 1e-15));
+    CHECK(test::close(translationAt(linear, 2.5), Vector3<double>(4, 1.5, -2), 1e-15));
+    CHECK(test::close(translationAt(linear, 7), Vector3<double>(4, 3, -2), 0.0));
+    // The rotation is the keys' own: 45° about y at 1 s.
+    REQUIRE(linear.objects[0].track.keys.size() == 3);
+    CHECK(test::close(scene::evaluateRotation(linear.objects[0].track, 1), fromAxisAngle<double>({0, 1, 0}, Radians<double>(std::numbers::pi / 4)), 1e-15));
+
+    const scene::Scene step = test::loadValid(scene("position_interp = \"step\"\n", "position = [4, 3, -2]"));
+    CHECK(test::close(translationAt(step, 1.9), Vector3<double>(0, 0, 0), 0.0));
+
+    const std::string missing = test::messages(test::loadText(scene("", "")));
+    CHECK_CONTAINS(missing, "test.toml:14:1: error: object[0].keys[2]: missing position; object[0].keys[0] gives one, so every key must");
+    CHECK_CONTAINS(test::messages(test::loadText(scene("position = [1, 0, 0]\n", "position = [4, 3, -2]"))),
+                   "object[0].keys[0].position: the keys give the object's position; remove the object's own position");
+    CHECK_CONTAINS(test::messages(test::loadText(scene("loop = \"pingpong\"\n", "position = [4, 3, -2]"))),
+                   "a path on keys plays once; loop = \"pingpong\" applies to rotations alone");
+}
