@@ -170,8 +170,10 @@ void printSummary(const scene::Scene& s, bool verbose) {
         if (o.showTrail) std::printf(", shows its trail");
         if (o.showGhosts) std::printf(", shows its key poses");
         const scene::RotationTrack& t = o.track;
-        // A path from a data file is a translation curve beside the file's samples, not a glTF channel.
-        if (t.curve || (o.translationCurve && !t.samples) || o.scaleCurve || o.weightsCurve) {
+        // A path from a data file or from keys is a translation curve beside
+        // the samples or keys, not a glTF channel.
+        const bool path = o.translationCurve && (t.samples || !t.keys.empty());
+        if (t.curve || (o.translationCurve && !path) || o.scaleCurve || o.weightsCurve) {
             std::printf(", glTF channels\n");
             if (o.translationCurve) printCurve(*o.translationCurve, "translation");
             if (t.curve) printCurveRotation(*t.curve, verbose);
@@ -192,7 +194,7 @@ void printSummary(const scene::Scene& s, bool verbose) {
             std::printf(", static\n");
         if (t.samples && t.samples->times.size() > 1) printSamples(*t.samples, verbose);
         else printKeys(t, verbose);
-        if (t.samples && o.translationCurve) printPath(*o.translationCurve);
+        if (path) printPath(*o.translationCurve);
     }
 }
 }  // namespace

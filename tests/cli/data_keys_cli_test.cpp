@@ -101,3 +101,16 @@ TEST_CASE("validate summarizes a path from a log: its extent, largest step and f
     CHECK_CONTAINS(r.out, "4 samples from path.csv, 0 s to 2.5 s, linear, loop hold");
     CHECK_CONTAINS(r.out, "path: cubic, extent 2 x 3 x 0, largest step 3 (segment 2), fastest 6 a second (segment 2)");
 }
+
+TEST_CASE("validate summarizes a path on keys beside the keys, not as a glTF channel") {
+    const auto dir = scratchDirectory("keys-path-validate");
+    writeFile(dir / "s.toml", "[[object]]\nname = \"b\"\nmesh = \"cube\"\n"
+                              "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\nposition = [0, 0, 0]\n"
+                              "[[object.keys]]\ntime = 2\naxis = [0, 1, 0]\nangle = 90\nposition = [0, 4, 3]\n");
+    const auto r = runVersor("validate " + (dir / "s.toml").string());
+    INFO(r.err);
+    CHECK(r.status == 0);
+    CHECK_CONTAINS(r.out, "2 keys, loop hold");
+    CHECK_CONTAINS(r.out, "path: linear, extent 0 x 4 x 3, largest step 5 (segment 0), fastest 2.5 a second (segment 0)");
+    CHECK(r.out.find("glTF channels") == std::string::npos);
+}
