@@ -386,14 +386,19 @@ private:
     // {"pose": {"position": {"x": ...}}}), as ROS and many loggers write.
     // A field whose name holds the dots itself wins: it is what was written.
     static simdjson::error_code findField(simdjson::ondemand::object& object, std::string_view name, simdjson::ondemand::value& value) {
-        const auto found = object.find_field_unordered(name).get(value);
-        if (found != simdjson::NO_SUCH_FIELD || name.find('.') == std::string_view::npos) return found;
-        simdjson::ondemand::value outer;
-        const std::size_t dot = name.find('.');
-        if (const auto head = object.find_field_unordered(name.substr(0, dot)).get(outer); head != simdjson::SUCCESS) return head;
-        simdjson::ondemand::object inner;
-        if (outer.get_object().get(inner) != simdjson::SUCCESS) return simdjson::NO_SUCH_FIELD;
-        return findField(inner, name.substr(dot + 1), value);
+        // A loop, not recursion: a name may hold any number of dots, and the
+        // line's objects nest at most kMaxJsonDepth deep (checked first), so
+        // the descent ends there whatever the name.
+        simdjson::ondemand::object current = object;
+        while (true) {
+            const auto found = current.find_field_unordered(name).get(value);
+            const std::size_t dot = name.find('.');
+            if (found != simdjson::NO_SUCH_FIELD || dot == std::string_view::npos) return found;
+            simdjson::ondemand::value outer;
+            if (const auto head = current.find_field_unordered(name.substr(0, dot)).get(outer); head != simdjson::SUCCESS) return head;
+            if (outer.get_object().get(current) != simdjson::SUCCESS) return simdjson::NO_SUCH_FIELD;
+            name.remove_prefix(dot + 1);
+        }
     }
 
     // values_ hold this row's numbers (time first when there is a time column).

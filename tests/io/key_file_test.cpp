@@ -337,6 +337,13 @@ TEST_CASE("JSON Lines fields nested in objects are named by their path, and a fi
     CHECK_CONTAINS(broken, "broken.jsonl:1:1: error:");
     CHECK_CONTAINS(broken, "broken.jsonl:2:1: error:");
     CHECK_CONTAINS(broken, "not well formed, or nested over 64 deep");
+
+    // A name of 200,000 dots is looked up in as many steps as the line nests, no more.
+    std::string dots;
+    for (int i = 0; i < 200000; ++i) dots += "a.";
+    write(dir / "deep.jsonl", "{\"a\": {\"a\": {\"w\": 1}}, \"x\": 0, \"y\": 0, \"z\": 0}\n");
+    CHECK_CONTAINS(onlyErrorWithData(dir, "{ file = \"deep.jsonl\", rate = 10, wxyz = [\"" + dots + "w\", \"x\", \"y\", \"z\"] }"),
+                   "deep.jsonl:1:1: error:");
 }
 
 TEST_CASE("two sample times one bit apart print as two different numbers, each reading back as itself") {
