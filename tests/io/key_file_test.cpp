@@ -668,7 +668,7 @@ TEST_CASE("position columns move the object along the log's path, scaled, linear
     }
 }
 
-TEST_CASE("positions on [[object.keys]] move the object along them, every key or none, played once") {
+TEST_CASE("positions on object keys move the object along them, every key or none, played once") {
     const std::string keys = "[[object]]\nname = \"b\"\nmesh = \"cube\"\n%s"
                              "[[object.keys]]\ntime = 0\naxis = [0, 1, 0]\nangle = 0\nposition = [0, 0, 0]\n"
                              "[[object.keys]]\ntime = 2\naxis = [0, 1, 0]\nangle = 90\nposition = [4, 0, -2]\n"
