@@ -252,7 +252,7 @@ private:
         for (std::size_t k = 0; k < spec_.where.size(); ++k) {
             const Cell& cell = cells_[names_.size() + k];
             if (cell.column == 0) return missing(spec_.where[k].column);
-            seen_[k].add(cell.text);
+            if (matchedRows_ == 0) seen_[k].add(cell.text);  // listed only when no row matches
             keep = keep && detail::cellMatches(spec_.where[k], cell.text);
         }
         if (!keep) return true;
@@ -312,7 +312,7 @@ private:
                 error(number, 1, "expected a JSON object on each line");
                 return errors_ < kMaxErrors;
             }
-            seen_[k].add(shown);
+            if (matchedRows_ == 0) seen_[k].add(shown);  // listed only when no row matches
             keep = keep && matches;
         }
         if (!keep) return true;
