@@ -30,3 +30,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/versorConfigVersion
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/versorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/versorConfigVersion.cmake
   DESTINATION ${VERSOR_CMAKE_DIR})
+# The recipes for running versor elsewhere, for a site to copy from
+# share/versor/: the Slurm array job, the Kubernetes Job and its image, and the
+# GitHub Action (docs/scale-out.md, docs/packaging.md).
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/slurm/versor-render.sbatch DESTINATION ${CMAKE_INSTALL_DATADIR}/versor/slurm)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/kubernetes/Containerfile ${PROJECT_SOURCE_DIR}/deploy/kubernetes/versor-render-job.yaml
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/versor/kubernetes)
+install(FILES ${PROJECT_SOURCE_DIR}/action.yml DESTINATION ${CMAKE_INSTALL_DATADIR}/versor/github-action)

@@ -22,6 +22,13 @@ if("osmesa" IN_LIST VERSOR_GL_BACKENDS)
   list(APPEND gl_depends "libosmesa6")
 endif()
 list(JOIN gl_depends ", " CPACK_DEBIAN_PACKAGE_DEPENDS)
+# The Python module (usr/lib/python3/dist-packages/versor) is built for one
+# Python: recommended, not required, since the command needs no Python.
+if(VERSOR_BUILD_PYTHON)
+  math(EXPR python_next_minor "${Python3_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+      "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${python_next_minor}), python3-numpy")
+endif()
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # CPack (and `make install`) would otherwise build the whole tree first, the
 # .deb test included: run beside the other tests of a tree that is out of

@@ -17,3 +17,30 @@ foreach(file __init__.py __init__.pyi py.typed)
   configure_file(versor/${file} ${versor_python_dir}/${file} COPYONLY)
 endforeach()
 set(VERSOR_PYTHON_PATH ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
+
+# Installed where Debian's python3 looks (/usr/lib/python3/dist-packages in
+# the .deb, whose prefix is /usr); from another prefix, PYTHONPATH names
+# <prefix>/lib/python3/dist-packages (docs/packaging.md). The extension is
+# for this build's Python alone (its file name says cpython-3XY).
+if(VERSOR_INSTALL)
+  set(VERSOR_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING
+      "Where cmake --install puts the Python package versor, relative to the prefix")
+  install(TARGETS versor_python LIBRARY DESTINATION ${VERSOR_INSTALL_PYTHONDIR}/versor)
+  # Every module and stub of the package, the pytest plugin among them.
+  install(DIRECTORY versor/ DESTINATION ${VERSOR_INSTALL_PYTHONDIR}/versor
+    FILES_MATCHING PATTERN "*.py" PATTERN "*.pyi" PATTERN "py.typed" PATTERN "__pycache__" EXCLUDE)
+  # The distribution's metadata, as a Debian python3 package ships it, so
+  # importlib.metadata knows versor and pytest finds the plugin's pytest11
+  # entry point (pyproject.toml declares the same for pip).
+  set(dist_info ${CMAKE_CURRENT_BINARY_DIR}/versor-${PROJECT_VERSION}.dist-info)
+  file(WRITE ${dist_info}/METADATA "Metadata-Version: 2.1\nName: versor\nVersion: ${PROJECT_VERSION}\n"
+       "Summary: ${PROJECT_DESCRIPTION}\nRequires-Dist: numpy\n")
+  file(WRITE ${dist_info}/top_level.txt "versor\n")
+  file(WRITE ${dist_info}/INSTALLER "cmake\n")
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/versor/pytest.py)
+    file(WRITE ${dist_info}/entry_points.txt "[pytest11]\nversor = versor.pytest\n")
+  else()
+    file(REMOVE ${dist_info}/entry_points.txt)
+  endif()
+  install(DIRECTORY ${dist_info} DESTINATION ${VERSOR_INSTALL_PYTHONDIR})
+endif()

@@ -90,7 +90,26 @@ add_test(NAME kubernetes/indexed-job-command-per-index
           ${PROJECT_SOURCE_DIR}/deploy/kubernetes/versor-render-job.yaml ${PROJECT_SOURCE_DIR}/scenes/two-turns.toml
           ${CMAKE_CURRENT_BINARY_DIR}/kubernetes-scratch)
 set_tests_properties(kubernetes/indexed-job-command-per-index PROPERTIES LABELS kubernetes TIMEOUT 120)
+# The container image: the Containerfile's COPY lines assembled into a folder
+# from this build, what they load checked against the packages its runtime
+# stage installs, and frames rendered from that folder alone.
+add_test(NAME kubernetes/image-files-render-alone
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes/image_files_test.py
+          ${PROJECT_SOURCE_DIR}/deploy/kubernetes/Containerfile ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/image-scratch)
+set_tests_properties(kubernetes/image-files-render-alone PROPERTIES LABELS kubernetes TIMEOUT 120)
 
+# The GitHub Action (action.yml), without GitHub: its steps read from the
+# YAML and run as a runner runs a composite action, in a repository of scenes.
+add_test(NAME action/composite-steps-against-a-repository-of-scenes
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/action/action_test.py ${PROJECT_SOURCE_DIR}/action.yml
+          $<TARGET_FILE:versor> ${CMAKE_CURRENT_BINARY_DIR}/action-scratch)
+set_tests_properties(action/composite-steps-against-a-repository-of-scenes PROPERTIES LABELS action TIMEOUT 120)
+
+# The module's tests run it with the python3 it was built for; "" without it.
+set(versor_python_for_tests "")
+if(VERSOR_BUILD_PYTHON)
+  set(versor_python_for_tests "${Python3_EXECUTABLE}")
+endif()
 # The installed package: cmake --install into a scratch prefix, then a project
 # of its own finds versor there with find_package(versor) and links every library.
 # Libraries built with the sanitizers need them in the program that links them.
@@ -100,15 +119,33 @@ if(VERSOR_SANITIZE)
 endif()
 add_test(NAME package/find-package-from-a-staged-install
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/find_package_test.sh ${CMAKE_BINARY_DIR}
-          ${CMAKE_CURRENT_SOURCE_DIR}/package/downstream ${CMAKE_CURRENT_BINARY_DIR}/package-scratch "${downstream_flags}")
+          ${CMAKE_CURRENT_SOURCE_DIR}/package/downstream ${CMAKE_CURRENT_BINARY_DIR}/package-scratch "${downstream_flags}"
+          "${versor_python_for_tests}")
 set_tests_properties(package/find-package-from-a-staged-install PROPERTIES LABELS package TIMEOUT 300)
 
 # The .deb: CPack builds it, its Depends come from the real shared libraries,
 # and the package unpacked into a scratch root runs.
 add_test(NAME package/deb-unpacked-into-a-scratch-root-runs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION}
-          ${CMAKE_CURRENT_BINARY_DIR}/deb-scratch "${VERSOR_GL_BACKENDS}")
+          ${CMAKE_CURRENT_BINARY_DIR}/deb-scratch "${VERSOR_GL_BACKENDS}" "${versor_python_for_tests}")
 set_tests_properties(package/deb-unpacked-into-a-scratch-root-runs PROPERTIES LABELS package TIMEOUT 300)
+
+# pip install . from a copy of the source tree, offline (Debian's setuptools,
+# --no-build-isolation), then the module it installed renders. Its CMake build
+# has this build's options and compiler launcher, so with ccache it compiles
+# little; label pip, to run or leave out alone (ctest -L pip, -LE pip).
+if(VERSOR_BUILD_PYTHON)
+  set(pip_cmake_args "-DVERSOR_WERROR=${VERSOR_WERROR} -DVERSOR_WITH_EGL=${VERSOR_WITH_EGL} -DVERSOR_WITH_OSMESA=${VERSOR_WITH_OSMESA}")
+  foreach(launcher CMAKE_CXX_COMPILER_LAUNCHER CMAKE_C_COMPILER_LAUNCHER)
+    if(${launcher})
+      string(APPEND pip_cmake_args " -D${launcher}=${${launcher}}")
+    endif()
+  endforeach()
+  add_test(NAME package/pip-install-from-a-source-tree
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/pip_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip-scratch
+            ${Python3_EXECUTABLE} $<TARGET_FILE:versor> "${pip_cmake_args}")
+  set_tests_properties(package/pip-install-from-a-source-tree PROPERTIES LABELS "package;pip" TIMEOUT 900)
+endif()
 
 # make demo on a fresh machine: it installs scripts/deps/build.txt alone, and
 # its build configures with OpenImageIO (images.txt) and the test, fuzzing and
