@@ -37,6 +37,8 @@ if(VERSOR_INSTALL)
        "Summary: ${PROJECT_DESCRIPTION}\nRequires-Dist: numpy\n")
   file(WRITE ${dist_info}/top_level.txt "versor\n")
   file(WRITE ${dist_info}/INSTALLER "cmake\n")
+  # Configured again when a module is added to the package (the plugin among them).
+  file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/versor/*.py)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/versor/pytest.py)
     file(WRITE ${dist_info}/entry_points.txt "[pytest11]\nversor = versor.pytest\n")
   else()
