@@ -13,7 +13,8 @@ line of the Containerfile copies that file of this build (the build stage's
   plugin links but the image lacks fails here;
 - the libraries versor opens with dlopen (the GL backend's, which ldd cannot
   see) likewise, for the backend the image has;
-- every plugin this build has in lib/versor/ is copied;
+- every plugin this build has in lib/versor/ is copied, and the build stage
+  builds what is copied (its --target list, and not VERSOR_WITH_OIIO=OFF);
 - the copied command renders a PNG frame (drawn by versor itself) and a TIFF
   frame (written by the image plugin) from the scratch root alone, and the
   same root with the plugin taken out fails the TIFF with exit 3, as an image
@@ -55,7 +56,7 @@ def runtime_stage(text):
             current["lines"].append(line)
     if len(stages) != 2 or "AS build" not in text:
         fail("expected two stages, a build stage named build and the runtime stage")
-    return stages[-1]
+    return stages
 
 
 def installed_packages():
@@ -134,7 +135,14 @@ def render(versor, out, pattern):
 
 def main():
     containerfile, build, scratch = (pathlib.Path(a).resolve() for a in sys.argv[1:4])
-    stage = runtime_stage(containerfile.read_text())
+    build_stage, stage = runtime_stage(containerfile.read_text())
+    # What the build stage builds: the files copied below must be among its targets' outputs.
+    build_runs = " ".join(build_stage["lines"])
+    targets = re.findall(r"--target((?:\s+[\w-]+)+)", build_runs)
+    targets = targets[0].split() if targets else []
+    if "VERSOR_WITH_OIIO=OFF" in build_runs:
+        fail("the build stage builds without the image plugin (VERSOR_WITH_OIIO=OFF)")
+    made_by = {"versor": "versor", "versor-imaging.so": "versor_imaging_plugin"}
     if not stage["from"].startswith("debian:12"):
         fail(f"the runtime stage is {stage['from']}, not Debian 12")
     runs = " ".join(line for line in stage["lines"] if line.upper().startswith("RUN "))
@@ -154,6 +162,8 @@ def main():
         if not source.startswith("/build/"):
             fail(f"COPY {source}: the build stage builds in /build")
         local = build / source[len("/build/"):]
+        if made_by.get(local.name) not in targets:
+            fail(f"COPY {source}: the build stage's --target {' '.join(targets)} does not build it")
         if not local.is_file():
             fail(f"COPY {source}: this build has no {local}")
         target = root / destination.lstrip("/")
