@@ -16,7 +16,8 @@ package of this build's versor and its plugin.
 Three runs: every scene passes (every step exits 0, no annotation); one scene
 moved and one does not load (annotations on both files, the bad one at the
 line of its error; summary, report and the job's exit status 2, bad input
-outranking differences); and a release install with no version to take.
+outranking differences); a release install at a tag, which downloads that
+release's asset; and a release install with no version to take.
 
 usage: action_test.py ACTION_YML VERSOR SCRATCH
 """
@@ -160,6 +161,8 @@ class Runner:
             "RUNNER_TEMP": str(self.temp), "STUB_LOG": str(self.temp / "apt-get.log"),
             "FAKE_ROOT": str(self.temp / "fake-root"),
         }
+        if "DEB" in os.environ:  # for the curl stub
+            env["DEB"] = os.environ["DEB"]
         for backend in ("VERSOR_BACKEND",):  # the machine's choice of GL backend, as a job's env would carry it
             if backend in os.environ:
                 env[backend] = os.environ[backend]
@@ -313,6 +316,23 @@ def main():
         fail(f"install: release at a branch: expected exit 2 and an error naming the version, got {status}: {out}")
     if [step for step, code in unpinned.statuses() if code is not None] != ["Install versor"]:
         fail(f"steps ran after the install failed: {unpinned.statuses()}")
+    # install: release at a tag: the release's .deb, by GitHub's download address for a
+    # release asset (curl stubbed: it records the address and hands over this build's .deb).
+    curl_stubs = scratch / "curl-stub"
+    curl_stubs.mkdir()
+    (curl_stubs / "curl").write_text('#!/bin/sh\n'
+                                     'echo "$*" >> "$STUB_LOG.curl"\n'
+                                     'while [ $# -gt 0 ]; do [ "$1" = -o ] && cp "$DEB" "$2"; shift; done\n')
+    (curl_stubs / "curl").chmod(0o755)
+    tagged = job("tagged", {}, {"action_repository": "someone/versor", "action_ref": "v1.2.3"})
+    tagged.path = f"{curl_stubs}:{tagged.path}"
+    os.environ["DEB"] = str(deb)
+    tagged.run()
+    url = "https://github.com/someone/versor/releases/download/v1.2.3/versor_1.2.3_amd64.deb"
+    curl = (tagged.temp / "apt-get.log.curl").read_text().split()
+    if url not in curl or dict(tagged.statuses()).get("Install versor") != 0:
+        fail(f"install: release at v1.2.3: expected {url} downloaded and installed, curl was given {curl}, "
+             f"the steps exited {tagged.statuses()}")
     print(f"action test: {len(action['runs']['steps'])} steps; passing, failing (annotations at lines "
           f"{[a[1] for a in annotations]}) and unpinned jobs as expected")
 
