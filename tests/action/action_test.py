@@ -17,7 +17,8 @@ Three runs: every scene passes (every step exits 0, no annotation); one scene
 moved and one does not load (annotations on both files, the bad one at the
 line of its error; summary, report and the job's exit status 2, bad input
 outranking differences); a release install at a tag, which downloads that
-release's asset; and a release install with no version to take.
+release's asset; a build of the action's source (cmake stubbed); and a
+release install with no version to take.
 
 usage: action_test.py ACTION_YML VERSOR SCRATCH
 """
@@ -161,8 +162,9 @@ class Runner:
             "RUNNER_TEMP": str(self.temp), "STUB_LOG": str(self.temp / "apt-get.log"),
             "FAKE_ROOT": str(self.temp / "fake-root"),
         }
-        if "DEB" in os.environ:  # for the curl stub
-            env["DEB"] = os.environ["DEB"]
+        for stub in ("DEB", "VERSOR_REAL"):  # for the curl and cmake stubs
+            if stub in os.environ:
+                env[stub] = os.environ[stub]
         for backend in ("VERSOR_BACKEND",):  # the machine's choice of GL backend, as a job's env would carry it
             if backend in os.environ:
                 env[backend] = os.environ[backend]
@@ -333,6 +335,33 @@ def main():
     if url not in curl or dict(tagged.statuses()).get("Install versor") != 0:
         fail(f"install: release at v1.2.3: expected {url} downloaded and installed, curl was given {curl}, "
              f"the steps exited {tagged.statuses()}")
+    # install: build: the action's own source built (cmake stubbed: it records its
+    # arguments and lays this build's command into the folder it is asked to build).
+    cmake_stubs = scratch / "cmake-stub"
+    cmake_stubs.mkdir()
+    (cmake_stubs / "cmake").write_text('#!/bin/sh\n'
+                                       'echo "cmake $*" >> "$STUB_LOG.cmake"\n'
+                                       'if [ "$1" = --build ]; then mkdir -p "$2/bin" && ln -s "$VERSOR_REAL" "$2/bin/versor"; fi\n')
+    (cmake_stubs / "cmake").chmod(0o755)
+    os.environ["VERSOR_REAL"] = versor
+    built = job("built", {"install": "build"})
+    built.path = f"{cmake_stubs}:{built.path}"
+    built.run()
+    if dict(built.statuses()).get("Install versor") != 0:
+        fail(f"install: build: the install step failed: {built.stdout('Install versor')}")
+    lists = [action_yml.parent / "scripts/deps" / f"{name}.txt" for name in ("build", "images")]
+    packages = [word for path in lists for line in path.read_text().splitlines()
+                for word in line.split("#")[0].split()]
+    apt = (built.temp / "apt-get.log").read_text().splitlines()
+    if apt != ["apt-get update -q", "apt-get install -y --no-install-recommends " + " ".join(packages)]:
+        fail(f"install: build: expected apt-get to install build.txt and images.txt, it ran {apt}")
+    cmake = (built.temp / "apt-get.log.cmake").read_text().splitlines()
+    folder = built.temp / "versor-build"
+    if len(cmake) != 2 or not cmake[0].startswith(f"cmake -S {action_yml.parent} -B {folder} ") or \
+            not cmake[1].startswith(f"cmake --build {folder} ") or "--target versor versor_imaging_plugin" not in cmake[1]:
+        fail(f"install: build: cmake ran {cmake}")
+    if "versor check" not in dict(built.statuses()) or dict(built.statuses())["versor check"] != 0:
+        fail(f"install: build: the check step did not run with the built versor: {built.statuses()}")
     print(f"action test: {len(action['runs']['steps'])} steps; passing, failing (annotations at lines "
           f"{[a[1] for a in annotations]}) and unpinned jobs as expected")
 
