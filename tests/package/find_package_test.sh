@@ -1,6 +1,8 @@
 #!/bin/bash
 # find_package(versor) from a staged install: `cmake --install` of this build
-# into a scratch prefix, then tests/package/downstream configured against it
+# into a scratch prefix (with share/versor/'s recipes, byte for byte, and the
+# Python module, which must import and render from there alone), then
+# tests/package/downstream configured against it
 # alone, built and run; then tests/package/downstream-quat, which asks for
 # COMPONENTS quat with every package but GLM made unfindable; then
 # tests/package/parent, which includes versor's source with add_subdirectory
