@@ -79,6 +79,10 @@ runs:
               version=${VERSOR_VERSION:-${VERSOR_ACTION_REF#v}}
               [[ "$version" =~ ^[0-9]+\.[0-9]+\.[0-9]+$ ]] ||
                 fail "install: release needs a version such as 0.1.0 (input version, or the action used at a tag v0.1.0), found '$version'"
+              # github.action_repository reaches a composite action's steps through env: only,
+              # and not on every runner (actions/runner#2473): then deb: says where the package is.
+              [ -n "$VERSOR_ACTION_REPOSITORY" ] ||
+                fail "install: release does not know the action's repository here; give deb: (the .deb's URL or path)"
               deb="https://github.com/$VERSOR_ACTION_REPOSITORY/releases/download/v$version/versor_${version}_amd64.deb"
             fi
             $sudo apt-get update -q

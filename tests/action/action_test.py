@@ -362,6 +362,12 @@ def main():
         fail(f"install: build: cmake ran {cmake}")
     if "versor check" not in dict(built.statuses()) or dict(built.statuses())["versor check"] != 0:
         fail(f"install: build: the check step did not run with the built versor: {built.statuses()}")
+    # A runner that gives no github.action_repository to the steps: a clear error asking for deb:.
+    nameless = job("nameless", {"version": "0.1.0"}, {"action_repository": "", "action_ref": ""})
+    status = nameless.run()
+    out = nameless.stdout("Install versor")
+    if status != 2 or "give deb:" not in out:
+        fail(f"install: release without the action's repository: expected exit 2 asking for deb:, got {status}: {out}")
     print(f"action test: {len(action['runs']['steps'])} steps; passing, failing (annotations at lines "
           f"{[a[1] for a in annotations]}) and unpinned jobs as expected")
 
