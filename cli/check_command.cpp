@@ -21,6 +21,7 @@
 #include "shell_word.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/golden_manifest.hpp"
+#include "versor/regression/golden_root.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/base/errors.hpp"
 #include "versor/base/safe_files.hpp"
@@ -143,6 +144,7 @@ Command addCheckCommand(CLI::App& app) {
     struct Options {
         std::vector<std::string> scenes;
         std::string golden, goldenRoot, frames, report, update, shard, summary, pattern = "frame_####.png", backend, policy;
+        std::string reportImages = "failed";
         int jobs = 0;
         bool quiet = false, allowObsolete = false;
         std::optional<double> maxIgnored;
@@ -154,11 +156,16 @@ Command addCheckCommand(CLI::App& app) {
     cmd->add_option("scenes", o->scenes,
                     "Scene files (TOML, glTF, GLB), folders of them (every scene file in it) or globs")->required();
     cmd->add_option("--golden", o->golden, "Folder of golden frames (for exactly one scene)");
-    cmd->add_option("--golden-root", o->goldenRoot, "Folder of golden folders: those of scene S are in ROOT/S");
+    cmd->add_option("--golden-root", o->goldenRoot, "Folder of golden folders: those of scene S are in ROOT/S; {backend}, {renderer} and {mesa} in it "
+                    "name the GL that draws (goldens/{renderer}), to keep each platform's goldens apart");
     cmd->add_option("--frames", o->frames,
                     "Narrow the frames checked: N, A-B, A-B:STEP or a list of them (default: every frame the scene compares, "
                     "all of them or its [check] frames)");
     cmd->add_option("--report", o->report, "Write one HTML report and one JUnit XML for all scenes into this folder");
+    cmd->add_option("--report-images", o->reportImages,
+                    "Which frames the HTML report embeds at full size: failed (passing ones as thumbnails linking to their "
+                    "files beside the report) or all")
+        ->capture_default_str();
     cmd->add_option("--summary", o->summary, "Write a Markdown summary of the check into this file");
     cmd->add_option("--update", o->update,
                     "Write goldens and record them in the folder's manifest: missing (new ones only), changed (failing "
@@ -188,6 +195,16 @@ Command addCheckCommand(CLI::App& app) {
         const std::vector<std::string> wholeSuite = scenes;
         if (o->golden.empty() == o->goldenRoot.empty()) {
             std::cerr << "versor check: give either --golden DIR (one scene) or --golden-root ROOT (any number of scenes)\n";
+            return int(kBadInput);
+        }
+        const auto rootTemplate = regression::GoldenRootTemplate::parse(o->goldenRoot);
+        if (!rootTemplate) {
+            std::cerr << "versor check: " << rootTemplate.error().message << "\n";
+            return int(kBadInput);
+        }
+        const auto reportImages = regression::parseReportImages(o->reportImages);
+        if (!reportImages) {
+            std::cerr << "versor check: --report-images: expected failed or all, found \"" << shown(o->reportImages) << "\"\n";
             return int(kBadInput);
         }
         if (!o->golden.empty() && scenes.size() != 1) {
@@ -275,6 +292,24 @@ Command addCheckCommand(CLI::App& app) {
 
         // One context for every scene, made when the first scene is drawn.
         std::unique_ptr<render::GlContext> context;
+        // --golden-root's placeholders name the GL that draws: known once its
+        // context exists, so it is made first. The accept commands keep them.
+        std::string goldenRoot = o->goldenRoot;
+        if (rootTemplate->hasPlaceholders()) {
+            try {
+                limitLlvmpipeThreads();
+                context = render::createOffscreenContext(*backend);
+            } catch (const base::UnsupportedRequest& e) {
+                std::cerr << "versor check: " << e.what() << "\n";
+                return int(kBadInput);
+            } catch (const std::exception& e) {
+                std::cerr << "versor check: error: " << e.what() << "\n";
+                return int(kSystemFailure);
+            }
+            const render::GlContextInfo& gl = context->info();
+            goldenRoot = rootTemplate->expand({gl.backend, gl.renderer, gl.version});
+            if (!o->quiet) std::cout << "golden root " << shown(o->goldenRoot) << ": " << shown(goldenRoot) << "\n";
+        }
         std::vector<regression::SceneCheck> results;
         std::set<std::string> names;
         int status = kSuccess;
@@ -321,7 +356,7 @@ Command addCheckCommand(CLI::App& app) {
                 notChecked("another scene of the suite has the name " + scene->name + ", and so the same golden folder", kBadInput);
                 continue;
             }
-            const std::string goldens = suite ? (fs::path(o->goldenRoot) / scene->name).string() : o->golden;
+            const std::string goldens = suite ? (fs::path(goldenRoot) / scene->name).string() : o->golden;
             regression::CheckRequest request;
             request.goldenDirectory = goldens;
             if (!o->report.empty()) request.reportDirectory = suite ? (fs::path(o->report) / "scenes" / scene->name).string() : o->report;
@@ -439,7 +474,7 @@ Command addCheckCommand(CLI::App& app) {
         if (suite && expanded->enumerated && firstShard) {
             std::set<std::string> sceneNames = names;
             for (const std::string& file : wholeSuite) sceneNames.insert(fs::path(file).stem().string());
-            for (const std::string& folder : goldenFoldersWithoutScene(o->goldenRoot, sceneNames, pattern->extension())) {
+            for (const std::string& folder : goldenFoldersWithoutScene(goldenRoot, sceneNames, pattern->extension())) {
                 regression::SceneCheck orphan;
                 orphan.name = fs::path(folder).filename().string();
                 orphan.file = folder;
@@ -470,7 +505,7 @@ Command addCheckCommand(CLI::App& app) {
             failingScenes += r.passed() ? 0 : 1;
         }
         if (!o->report.empty()) {
-            if (auto problem = regression::writeReports(o->report, results, acceptAll)) {
+            if (auto problem = regression::writeReports(o->report, results, acceptAll, *reportImages)) {
                 std::cerr << "versor check: error: " << *problem << "\n";
                 worse(kSystemFailure);
             } else if (!o->quiet) {

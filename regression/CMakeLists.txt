@@ -3,6 +3,7 @@ versor_add_library(regression
   SOURCES
     src/golden_check.cpp
     src/golden_manifest.cpp
+    src/golden_root.cpp
     src/image_compare.cpp
     src/pixel_partition.cpp
     src/report.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cctype>
 #include <filesystem>
 #include <iterator>
@@ -10,6 +11,7 @@
 
 #include "versor/base/number_text.hpp"
 #include "versor/regression/golden_manifest.hpp"
+#include "versor/regression/golden_root.hpp"
 #include "versor/base/content_hash.hpp"
 #include "versor/image/image_file.hpp"
 #include "versor/base/errors.hpp"
@@ -29,7 +31,7 @@ Environment environmentOf(const image::ImageFile& image) {
     // Text from a file, shown on terminals and in reports: at most 200 bytes
     // of it (base::printable), every byte that is not a printable character visible as \xNN.
     const auto shown = [&](std::string_view name) { return base::printable(image.textValue(name)); };
-    return {shown("Software"), shown("versor:gl_renderer"), shown("versor:gl_version")};
+    return {shown("Software"), shown("versor:gl_renderer"), shown("versor:gl_version"), shown("versor:gl_backend")};
 }
 
 Environment environmentOf(const std::string& imagePath) {
@@ -54,6 +56,27 @@ bool CheckOutcome::anyGoldenUnreadable() const {
     return std::any_of(frames.begin(), frames.end(), [](const FrameCheck& f) { return f.goldenUnreadable() && !f.updated; });
 }
 
+namespace {
+// Which placeholder of --golden-root gives each of two environments its own
+// goldens, in words; "" when none does (versor's version, or the GL version
+// of a driver that is not Mesa, is all that differs).
+std::string separatingPlaceholder(const Environment& golden, const Environment& run) {
+    const auto keepsApart = [](const std::string& placeholder, const std::string& what) {
+        return "; the goldens were made with " + what + ": --golden-root goldens/" + placeholder +
+               " (any root with " + placeholder + " in it) keeps the goldens of each apart";
+    };
+    std::string which;
+    if (golden.glRenderer != run.glRenderer) {
+        which = keepsApart("{renderer}", "renderer " + golden.glRenderer + " and this run uses " + run.glRenderer);
+        if (!golden.glBackend.empty() && golden.glBackend != run.glBackend)
+            which += " (so does {backend}: " + golden.glBackend + " and " + run.glBackend + ")";
+    } else if (mesaVersion(golden.glVersion) != mesaVersion(run.glVersion)) {
+        which = keepsApart("{mesa}", "Mesa " + mesaVersion(golden.glVersion) + " and this run uses Mesa " + mesaVersion(run.glVersion));
+    }
+    return which;
+}
+}  // namespace
+
 std::optional<std::string> CheckOutcome::environmentNote() const {
     for (const FrameCheck& f : frames) {
         if (f.passed() || f.updated || f.goldenMissing || f.comparison.verdict == Verdict::Unreadable) continue;
@@ -66,7 +89,8 @@ std::optional<std::string> CheckOutcome::environmentNote() const {
                 return "the goldens were made in this same environment (" + environment.describe() +
                        "): what changed is the scene or how versor draws it";
             return "the goldens were made in another environment (" + f.goldenEnvironment.describe() + "); this run uses " +
-                   environment.describe() + ". A different renderer or Mesa release moves pixels: make goldens where they are checked";
+                   environment.describe() + ". A different renderer or Mesa release moves pixels: make goldens where they are checked" +
+                   separatingPlaceholder(f.goldenEnvironment, environment);
         }
     }
     return std::nullopt;
@@ -307,13 +331,19 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     CheckOutcome outcome;
     outcome.sequenceLength = scene.output.frameCount;
     outcome.obsoleteAllowed = request.allowObsolete;
+    using Clock = std::chrono::steady_clock;
+    const auto secondsSince = [](Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    double renderShare = 0;
     if (!frames.empty()) {
+        const auto start = Clock::now();
         const render::RenderReport report = render::renderSequence(scene, renderRequest, {}, never);
-        outcome.environment = {request.render.software, report.glRenderer, report.glVersion};
+        outcome.environment = {request.render.software, report.glRenderer, report.glVersion, report.glBackend};
+        renderShare = secondsSince(start) / double(frames.size());
     }
 
     bool anyGolden = false;
     for (const std::int64_t f : frames) {
+        const auto start = Clock::now();
         FrameCheck check;
         check.frame = f;
         check.fileName = pattern.fileName(f);
@@ -337,6 +367,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
             check.updated = true;
             outcome.written.push_back(check.goldenPath);
         }
+        check.seconds = renderShare + secondsSince(start);
         outcome.frames.push_back(std::move(check));
     }
 

@@ -2,6 +2,7 @@
 #include "versor/regression/report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -11,6 +12,7 @@
 
 #include "versor/base/number_text.hpp"
 #include "versor/image/image_file.hpp"
+#include "versor/image/png_codec.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/text_escaping.hpp"
@@ -41,6 +43,66 @@ std::string base64(const std::string& bytes) {
 std::string dataUri(const std::string& path) {
     const auto bytes = base::readWholeFile(path, image::kMaxImageFileBytes);
     return bytes ? "data:image/png;base64," + base64(*bytes) : "";
+}
+
+/// The image at `path` at most kThumbnailSize pixels on its longer side, as
+/// a PNG data: URI; "" when it cannot be read. Each thumbnail pixel is the
+/// mean of the block of pixels it covers (colour weighted by alpha, so a
+/// transparent pixel's colour does not bleed in).
+std::string thumbnailUri(const std::string& path) {
+    const auto file = image::readImageFile(path, image::FinalSymlink::Refuse, image::ImageContent::Pixels);
+    if (!file || file->width <= 0 || file->height <= 0 || file->channels <= 0) return "";
+    const int longer = std::max(file->width, file->height);
+    const int step = (longer + kThumbnailSize - 1) / kThumbnailSize;  // the smallest whole factor that fits
+    image::Image thumb;
+    thumb.width = (file->width + step - 1) / step;
+    thumb.height = (file->height + step - 1) / step;
+    thumb.alpha = file->alphaChannel >= 0;
+    thumb.channels = thumb.alpha ? 4 : 3;
+    thumb.pixels.resize(thumb.byteCount());
+    const int n = file->channels;
+    const int colour[3] = {0, n >= 3 ? 1 : 0, n >= 3 ? 2 : 0};  // grey images give their one channel to all three
+    for (int ty = 0; ty < thumb.height; ++ty)
+        for (int tx = 0; tx < thumb.width; ++tx) {
+            double sum[3] = {0, 0, 0}, alpha = 0;
+            int count = 0;
+            for (int y = ty * step; y < std::min(file->height, (ty + 1) * step); ++y)
+                for (int x = tx * step; x < std::min(file->width, (tx + 1) * step); ++x) {
+                    const float* p = file->pixels.data() + (std::size_t(y) * std::size_t(file->width) + std::size_t(x)) * std::size_t(n);
+                    const double a = thumb.alpha ? p[file->alphaChannel] : 1.0;
+                    for (int c = 0; c < 3; ++c) sum[c] += a * p[colour[c]];
+                    alpha += a;
+                    ++count;
+                }
+            // Bottom-up rows, as image::Image holds them.
+            std::uint8_t* out = thumb.pixels.data() + std::size_t(thumb.height - 1 - ty) * thumb.rowBytes() + std::size_t(tx) * thumb.stride();
+            const auto byte = [](double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+            for (int c = 0; c < 3; ++c) out[c] = byte(alpha > 0 ? sum[c] / alpha : 0);
+            if (thumb.alpha) out[3] = byte(alpha / count);
+        }
+    const auto png = image::encodePng(path, thumb, {}, {});
+    return png ? "data:image/png;base64," + base64(std::string(png->begin(), png->end())) : "";
+}
+
+/// `path` as a link from the page in `directory`: relative, so the report
+/// folder can be moved or downloaded whole, and percent-encoded.
+std::string linkFrom(const std::string& directory, const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path from = fs::absolute(directory, ec).lexically_normal(), to = fs::absolute(path, ec).lexically_normal();
+    const std::string relative = to.lexically_relative(from).generic_string();
+    std::string out;
+    for (const char c : relative) {
+        const auto u = static_cast<unsigned char>(c);
+        if (std::isalnum(u) && u < 0x80) out += c;
+        else if (std::string_view("/-._~").find(c) != std::string_view::npos) out += c;
+        else {
+            char hex[4];
+            std::snprintf(hex, sizeof hex, "%%%02X", unsigned(u));
+            out += hex;
+        }
+    }
+    return out;
 }
 
 std::string statusOf(const FrameCheck& f) {
@@ -97,7 +159,12 @@ details.passing-images > summary { cursor: pointer; font-size: 12px; color: #555
 #viewer .bar .hint { color: #aaa; margin-left: auto; }
 #viewer .pane { flex: 1; overflow: hidden; position: relative; cursor: grab; }
 #viewer .pane.dragging { cursor: grabbing; }
+#viewer .pane { display: flex; gap: 4px; }
+#viewer .pane .cell { flex: 1; position: relative; overflow: hidden; }
+#viewer .pane .cell .label { position: absolute; left: 8px; top: 6px; color: #eee; background: #16181ccc; padding: 1px 6px; border-radius: 3px; font-size: 12px; pointer-events: none; }
+#viewer .pane:not(.side) .cell .label { display: none; }
 #viewer .pane img { position: absolute; left: 0; top: 0; transform-origin: 0 0; image-rendering: pixelated; max-width: none; border: 0; }
+figure.thumb img { max-width: 160px; }
 .stack { position: relative; } .stack img.top { position: absolute; left: 0; top: 0; }
 .controls { display: flex; gap: 8px; align-items: center; justify-content: center; margin-top: 4px; }
 table.suite { border-collapse: collapse; background: #fff; margin: 0 0 12px; }
@@ -136,26 +203,35 @@ if (only) {
   apply();
 }
 for (const flip of document.querySelectorAll('.flip')) {
+  // Each image is embedded once: the flip takes the sources of the frame's golden and actual.
+  for (const img of flip.querySelectorAll('img[data-same]')) {
+    const same = flip.closest('.images').querySelector(`figure:not(.flip) img[alt="${img.dataset.same}"]`);
+    if (same) img.src = same.src;
+  }
   const top = flip.querySelector('img.top'), slider = flip.querySelector('input'), label = flip.querySelector('.which');
   const show = v => { top.style.opacity = v / 100; label.textContent = v >= 50 ? 'actual' : 'golden'; };
   slider.addEventListener('input', () => show(slider.value));
-  flip.querySelector('button').addEventListener('click', () => { slider.value = slider.value >= 50 ? 0 : 100; show(slider.value); });
+  flip.querySelector('.flip-button').addEventListener('click', () => { slider.value = slider.value >= 50 ? 0 : 100; show(slider.value); });
   show(slider.value);
 }
 // The viewer: any image at full size, zoomed (wheel, + and -) around the
 // cursor and panned by dragging; the golden, actual and difference of a
-// frame switch in place (g, a, d) at the same zoom, so a change shows as a flicker.
+// frame switch in place (g, a, d) at the same zoom, so a change shows as a
+// flicker, or stand side by side (s), each at the same zoom and place.
 const viewer = document.getElementById('viewer');
 if (viewer) {
-  const pane = viewer.querySelector('.pane'), big = pane.querySelector('img'), tabs = viewer.querySelector('.tabs');
+  const pane = viewer.querySelector('.pane'), tabs = viewer.querySelector('.tabs'), sideButton = viewer.querySelector('.side');
   const zoomLabel = viewer.querySelector('.zoom'), where = viewer.querySelector('.where');
-  let scale = 1, x = 0, y = 0, images = [], drag = null;
+  let scale = 1, x = 0, y = 0, images = [], current = 0, side = false, cells = [], drag = null;
+  // A thumbnail stands for its file beside the report, which the viewer shows.
+  const full = im => im.dataset.full || im.src;
+  const first = () => cells[0].querySelector('img');
   const place = () => {
-    big.style.transform = `translate(${x}px, ${y}px) scale(${scale})`;
+    for (const cell of cells) cell.querySelector('img').style.transform = `translate(${x}px, ${y}px) scale(${scale})`;
     zoomLabel.textContent = Math.round(scale * 100) + '%';
   };
   const fit = () => {
-    const r = pane.getBoundingClientRect();
+    const r = cells[0].getBoundingClientRect(), big = first();
     scale = Math.min(r.width / big.naturalWidth, r.height / big.naturalHeight, 8);
     if (!(scale > 0)) scale = 1;
     x = (r.width - big.naturalWidth * scale) / 2;
@@ -169,12 +245,46 @@ if (viewer) {
     scale = s;
     place();
   };
-  const actualSize = () => { const r = pane.getBoundingClientRect(); zoomAt(1 / scale, r.width / 2, r.height / 2); };
+  const centre = () => { const r = cells[0].getBoundingClientRect(); return [r.width / 2, r.height / 2]; };
+  const actualSize = () => zoomAt(1 / scale, ...centre());
+  // One cell for the image shown, or one each for golden, actual and difference side by side.
+  const layout = () => {
+    const shown = side ? images : [images[current]];
+    cells = shown.map(im => {
+      const cell = document.createElement('div'), img = document.createElement('img'), label = document.createElement('span');
+      cell.className = 'cell';
+      img.alt = im.alt;
+      img.src = full(im);
+      label.className = 'label';
+      label.textContent = im.alt;
+      cell.append(img, label);
+      return cell;
+    });
+    pane.replaceChildren(...cells);
+    pane.classList.toggle('side', side);
+    sideButton.classList.toggle('on', side);
+    [...tabs.children].forEach((b, k) => b.classList.toggle('on', side || k === current));
+  };
   const show = i => {
-    big.src = images[i].src;
+    current = i;
+    if (side) return;
+    const big = first();
+    big.src = full(images[i]);
+    big.alt = cells[0].querySelector('.label').textContent = images[i].alt;
     [...tabs.children].forEach((b, k) => b.classList.toggle('on', k === i));
   };
-  const open = img => {
+  const fitWhenLoaded = () => {
+    const big = first();
+    if (big.complete && big.naturalWidth) fit();
+    else big.onload = () => { big.onload = null; fit(); };
+  };
+  const setSide = on => {
+    side = on && images.length > 1;
+    layout();
+    place();
+    fitWhenLoaded();
+  };
+  const open = (img, sideBySide) => {
     const section = img.closest('section');
     images = section ? [...section.querySelectorAll('.images figure:not(.flip) img')] : [img];
     if (!images.length) images = [img];
@@ -182,27 +292,36 @@ if (viewer) {
       const b = document.createElement('button');
       b.type = 'button';
       b.textContent = im.alt;
-      b.addEventListener('click', () => show(k));
+      b.addEventListener('click', () => { if (side) setSide(false); show(k); });
       return b;
     }));
     viewer.querySelector('.title').textContent = section ? section.querySelector('h2').firstChild.textContent : '';
     viewer.hidden = false;
-    const i = Math.max(0, images.findIndex(im => im.alt === img.alt));
-    big.onload = () => { big.onload = null; fit(); };
-    show(i);
-    if (big.complete && big.naturalWidth) { big.onload = null; fit(); }
+    current = Math.max(0, images.findIndex(im => im.alt === img.alt));
+    setSide(!!sideBySide);
   };
-  const close = () => { viewer.hidden = true; };
-  for (const img of document.querySelectorAll('figure img')) img.addEventListener('click', () => open(img));
+  const close = () => {
+    viewer.hidden = true;
+    // So that the same link opens the view again.
+    if (location.hash.startsWith('#compare=')) try { history.replaceState(null, '', '#'); } catch (e) {}
+  };
+  for (const img of document.querySelectorAll('figure img')) img.addEventListener('click', e => { e.preventDefault(); open(img); });
+  for (const button of document.querySelectorAll('button.side-by-side'))
+    button.addEventListener('click', () => open(button.closest('.images').querySelector('figure:not(.flip) img'), true));
   viewer.querySelector('.close').addEventListener('click', close);
   viewer.querySelector('.fit').addEventListener('click', fit);
   viewer.querySelector('.one').addEventListener('click', actualSize);
-  viewer.querySelector('.in').addEventListener('click', () => { const r = pane.getBoundingClientRect(); zoomAt(2, r.width / 2, r.height / 2); });
-  viewer.querySelector('.out').addEventListener('click', () => { const r = pane.getBoundingClientRect(); zoomAt(0.5, r.width / 2, r.height / 2); });
+  sideButton.addEventListener('click', () => setSide(!side));
+  viewer.querySelector('.in').addEventListener('click', () => zoomAt(2, ...centre()));
+  viewer.querySelector('.out').addEventListener('click', () => zoomAt(0.5, ...centre()));
+  // Coordinates within the cell under the pointer: every cell shows the same place.
+  const within = e => {
+    const cell = e.target.closest && e.target.closest('.cell') || cells[0], r = cell.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
   pane.addEventListener('wheel', e => {
     e.preventDefault();
-    const r = pane.getBoundingClientRect();
-    zoomAt(e.deltaY < 0 ? 1.25 : 0.8, e.clientX - r.left, e.clientY - r.top);
+    zoomAt(e.deltaY < 0 ? 1.25 : 0.8, ...within(e));
   }, { passive: false });
   pane.addEventListener('pointerdown', e => {
     drag = { px: e.clientX, py: e.clientY, x, y };
@@ -210,8 +329,8 @@ if (viewer) {
     pane.classList.add('dragging');
   });
   pane.addEventListener('pointermove', e => {
-    const r = pane.getBoundingClientRect();
-    const px = Math.floor((e.clientX - r.left - x) / scale), py = Math.floor((e.clientY - r.top - y) / scale);
+    const [cx, cy] = within(e), big = first();
+    const px = Math.floor((cx - x) / scale), py = Math.floor((cy - y) / scale);
     where.textContent = px >= 0 && py >= 0 && px < big.naturalWidth && py < big.naturalHeight ? `pixel ${px}, ${py}` : '';
     if (!drag) return;
     x = drag.x + e.clientX - drag.px;
@@ -229,18 +348,28 @@ if (viewer) {
     else if (k === '-') viewer.querySelector('.out').click();
     else if (k === '0') fit();
     else if (k === '1') actualSize();
+    else if (k === 's') setSide(!side);
     else {
       const i = images.findIndex(im => im.alt[0] === k);
-      if (i >= 0) show(i);
+      if (i >= 0) { if (side) setSide(false); show(i); }
     }
   });
+  // A link to #compare=FRAME (a frame's section) opens that frame side by side.
+  const fromHash = () => {
+    if (!location.hash.startsWith('#compare=')) return;
+    const section = document.getElementById(decodeURIComponent(location.hash.slice(9)));
+    const img = section && section.querySelector('.images figure:not(.flip) img');
+    if (img) open(img, true);
+  };
+  window.addEventListener('hashchange', fromHash);
+  fromHash();
 }
 )js";
 
 constexpr const char* kViewer = R"html(<div id="viewer" hidden><div class="bar"><strong class="title"></strong><span class="tabs"></span>
-<button type="button" class="fit">fit</button><button type="button" class="one">1:1</button><button type="button" class="in">+</button><button type="button" class="out">&minus;</button>
-<span class="zoom"></span><span class="where"></span><span class="hint">wheel or +/&minus;: zoom &middot; drag: pan &middot; g, a, d: golden, actual, difference &middot; 0: fit &middot; 1: 1:1 &middot; Esc: close</span>
-<button type="button" class="close" title="close (Esc)">&times;</button></div><div class="pane"><img alt=""></div></div>
+<button type="button" class="side" title="golden, actual and difference side by side (s)">side by side</button><button type="button" class="fit">fit</button><button type="button" class="one">1:1</button><button type="button" class="in">+</button><button type="button" class="out">&minus;</button>
+<span class="zoom"></span><span class="where"></span><span class="hint">wheel or +/&minus;: zoom &middot; drag: pan &middot; g, a, d: golden, actual, difference &middot; s: side by side &middot; 0: fit &middot; 1: 1:1 &middot; Esc: close</span>
+<button type="button" class="close" title="close (Esc)">&times;</button></div><div class="pane"><div class="cell"><img alt=""><span class="label"></span></div></div></div>
 )html";
 
 // The colour scale of the difference images, drawn from differenceColour so
@@ -376,7 +505,8 @@ std::string commandBlock(const std::string& label, const std::string& command) {
            "</code> <button type=\"button\" class=\"copy\" data-command=\"" + base::htmlEscaped(command) + "\">copy</button></p>\n";
 }
 
-void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t index, bool alone) {
+void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t index, bool alone, const std::string& directory,
+                ReportImages images) {
     const CheckOutcome& outcome = scene.outcome;
     const Tolerances& t = scene.tolerances;
     const std::string id = "scene-" + std::to_string(index);
@@ -455,20 +585,38 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
              << "</p>\n<div class=\"images\">";
         // A passing frame keeps its images a click away: the page is about what failed.
         const bool fold = f.passed() || f.updated;
-        if (fold) html << "<details class=\"passing-images\"><summary>images</summary><div class=\"images\">";
         // A golden that is no image is not embedded: the page shows images only.
         const bool showGolden = !f.goldenMissing && f.comparison.verdict != Verdict::Unreadable;
+        if (fold && images == ReportImages::Failed) {
+            // A thumbnail of the frame and links to its files beside the
+            // report: a suite of large frames would otherwise make a page of
+            // hundreds of megabytes. The viewer opens the files themselves.
+            const std::string actualLink = linkFrom(directory, f.actualPath);
+            html << "<figure class=\"thumb\"><a href=\"" << base::htmlEscaped(actualLink) << "\"><img alt=\"actual\" data-full=\""
+                 << base::htmlEscaped(actualLink) << "\" src=\"" << thumbnailUri(f.actualPath)
+                 << "\"></a><figcaption>actual, a thumbnail: <a href=\"" << base::htmlEscaped(actualLink) << "\">full size</a>";
+            if (!f.diffPath.empty()) {
+                const std::string diffLink = linkFrom(directory, f.diffPath);
+                html << ", <a href=\"" << base::htmlEscaped(diffLink) << "\">difference</a>";
+            }
+            html << "</figcaption></figure></div></section>\n";
+            continue;
+        }
+        if (fold) html << "<details class=\"passing-images\"><summary>images</summary><div class=\"images\">";
         const std::string golden = showGolden ? dataUri(f.goldenPath) : "", actual = dataUri(f.actualPath);
         if (!golden.empty()) html << "<figure><img alt=\"golden\" src=\"" << golden << "\"><figcaption>golden</figcaption></figure>";
         html << "<figure><img alt=\"actual\" src=\"" << actual << "\"><figcaption>actual</figcaption></figure>";
         if (!f.diffPath.empty())
             html << "<figure><img alt=\"difference\" src=\"" << dataUri(f.diffPath)
                  << "\"><figcaption>difference (the scale below)</figcaption></figure>";
+        // The flip's images are the golden's and the actual's above, given
+        // their source by the script: each image is embedded once.
         if (!golden.empty())
-            html << "<figure class=\"flip\"><div class=\"stack\"><img alt=\"golden\" src=\"" << golden
-                 << "\"><img class=\"top\" alt=\"actual\" src=\"" << actual
-                 << "\"></div><div class=\"controls\">golden<input type=\"range\" min=\"0\" max=\"100\" value=\"100\">actual"
-                    "<button type=\"button\">flip</button></div><figcaption>showing <span class=\"which\">actual</span></figcaption></figure>";
+            html << "<figure class=\"flip\"><div class=\"stack\"><img alt=\"golden\" data-same=\"golden\"><img class=\"top\" alt=\"actual\" "
+                    "data-same=\"actual\"></div><div class=\"controls\">golden<input type=\"range\" min=\"0\" max=\"100\" value=\"100\">actual"
+                    "<button type=\"button\" class=\"flip-button\">flip</button><button type=\"button\" class=\"side-by-side\" title=\"golden, actual "
+                    "and difference side by side, at the same zoom and place (s)\">side by side</button></div><figcaption>showing <span "
+                    "class=\"which\">actual</span></figcaption></figure>";
         if (fold) html << "</div></details>";
         html << "</div>";
         html << "</section>\n";
@@ -485,8 +633,14 @@ std::vector<SceneCheck> suiteOfOne(const std::string& sceneName, const CheckOutc
 }
 }  // namespace
 
+std::optional<ReportImages> parseReportImages(std::string_view name) {
+    if (name == "failed") return ReportImages::Failed;
+    if (name == "all") return ReportImages::All;
+    return std::nullopt;
+}
+
 std::optional<std::string> writeReports(const std::string& directory, const std::vector<SceneCheck>& scenes,
-                                        const std::string& acceptAll) {
+                                        const std::string& acceptAll, ReportImages images) {
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(directory, ec);
@@ -525,7 +679,7 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     }
     html << "</table>\n<p><label><input type=\"checkbox\" id=\"failures-only\""
          << (failingScenes ? " checked" : "") << "> failures only</label></p>\n";
-    for (const SceneCheck* s : order) writeScene(html, *s, indexOf(s), scenes.size() == 1);
+    for (const SceneCheck* s : order) writeScene(html, *s, indexOf(s), scenes.size() == 1, directory, images);
     html << kViewer << "<script>" << kScript << "</script>\n</body></html>\n";
 
     const fs::path dir(directory);
@@ -553,6 +707,15 @@ std::vector<std::string> folderProblems(const SceneCheck& s) {
 bool hasFolderCase(const SceneCheck& s) { return s.orphanFolder || !folderProblems(s).empty(); }
 }  // namespace
 
+namespace {
+// JUnit's time: decimal seconds (xs:decimal, so never "1e-05"), to the millisecond.
+std::string seconds(double s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", std::isfinite(s) ? std::max(0.0, s) : 0.0);
+    return text;
+}
+}  // namespace
+
 std::string junitXml(const std::vector<SceneCheck>& scenes) {
     std::size_t tests = 0, failures = 0, errors = 0;
     for (const SceneCheck& s : scenes) {
@@ -578,16 +741,20 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
             << "\" failures=\"" << s.failing() + (problems.empty() ? 0 : 1) << "\">\n";
         const auto note = s.outcome.environmentNote();
         for (const FrameCheck& f : s.outcome.frames) {
+            // The scene file and the frame, so a CI page links each case to
+            // its source and can group by frame; the time the frame took.
             xml << "    <testcase classname=\"versor.check." << name << "\" name=\"frame " << f.frame << " ("
-                << junitText(f.fileName) << ")\"";
+                << junitText(f.fileName) << ")\" file=\"" << junitText(s.file) << "\" line=\"" << s.line << "\" time=\""
+                << seconds(f.seconds) << "\">\n      <properties><property name=\"frame\" value=\"" << f.frame
+                << "\"/></properties>\n";
             if (f.passed() || f.updated) {
                 // A pass that left pixels out says how many, as the terminal does.
-                if (f.comparison.ignored == 0) xml << "/>\n";
-                else xml << "><system-out>" << junitText(frameMessage(f, s.tolerances)) << "</system-out></testcase>\n";
+                if (f.comparison.ignored != 0) xml << "      <system-out>" << junitText(frameMessage(f, s.tolerances)) << "</system-out>\n";
+                xml << "    </testcase>\n";
                 continue;
             }
             const std::string message = frameMessage(f, s.tolerances);
-            xml << ">\n      <failure message=\"" << junitText(message) << "\">" << junitText(message);
+            xml << "      <failure message=\"" << junitText(message) << "\">" << junitText(message);
             if (note) xml << "\n" << junitText(*note);
             if (!s.acceptCommand.empty()) xml << "\nto accept: " << junitText(s.acceptCommand);
             xml << "</failure>\n    </testcase>\n";

@@ -147,8 +147,12 @@ TEST_CASE("the report replaces symlinks planted at its file names and embeds no 
 
     auto request = checkRequest(golden);
     request.reportDirectory = report.string();
-    const CheckOutcome outcome = runCheck(test::parseScene(cubeScene(60)), request);
-    REQUIRE_FALSE(writeReports(report.string(), "cube", outcome, request.tolerances));
+    SceneCheck scene;
+    scene.name = "cube";
+    scene.outcome = runCheck(test::parseScene(cubeScene(60)), request);
+    scene.tolerances = request.tolerances;
+    // Every frame embedded whole, passing ones too: the golden that is a symlink alone is left out.
+    REQUIRE_FALSE(writeReports(report.string(), {scene}, "", ReportImages::All));
     CHECK(bytesOf(dir / "victim") == "not versor's to write");
     CHECK(fs::is_regular_file(fs::symlink_status(report / "index.html")));
     CHECK(fs::is_regular_file(fs::symlink_status(report / "junit.xml")));

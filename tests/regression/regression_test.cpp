@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -387,7 +388,9 @@ TEST_CASE("the report is one self-contained page with every frame, and JUnit XML
     runCheck(test::parseScene(cubeScene(60)), checkRequest(golden, UpdateMode::Missing));
     auto request = checkRequest(golden);
     request.reportDirectory = report.string();
+    const auto checkStart = std::chrono::steady_clock::now();
     const CheckOutcome outcome = runCheck(test::parseScene(cubeScene(62)), request);
+    const double checkSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - checkStart).count();
     REQUIRE_FALSE(writeReports(report.string(), "cube", outcome, request.tolerances));
     const std::string html = text(report / "index.html");
     CHECK_CONTAINS(html, "<section id=\"frame-0\" class=\"exact\">");
@@ -402,11 +405,15 @@ TEST_CASE("the report is one self-contained page with every frame, and JUnit XML
     CHECK_CONTAINS(html, "<div id=\"viewer\" hidden>");
     CHECK_CONTAINS(html, "addEventListener('wheel'");
     CHECK_CONTAINS(html, "pointermove");
-    // The passing frame's images are folded away; the failing frames' are not.
+    // The passing frame is a thumbnail linking to its file beside the report; the failing frames' images are whole.
     const std::size_t exactFrame = html.find("<section id=\"frame-0\""), failingFrame = html.find("<section id=\"frame-1\"");
     REQUIRE(failingFrame != std::string::npos);
-    CHECK_CONTAINS(html.substr(exactFrame, failingFrame - exactFrame), "<details class=\"passing-images\">");
+    CHECK_CONTAINS(html.substr(exactFrame, failingFrame - exactFrame), "<figure class=\"thumb\"><a href=\"actual/frame_0000.png\">");
     CHECK_NOT_CONTAINS(html.substr(failingFrame, html.find("</section>", failingFrame) - failingFrame), "<details");
+    CHECK_NOT_CONTAINS(html.substr(failingFrame, html.find("</section>", failingFrame) - failingFrame), "class=\"thumb\"");
+    // The side-by-side view, beside the flip and the crossfade.
+    CHECK_CONTAINS(html, "<button type=\"button\" class=\"side\"");
+    CHECK_CONTAINS(html, "class=\"side-by-side\"");
     // The legend's scale is the difference image's own: its ends are differenceColour's.
     const auto rgb = [](std::array<float, 3> c) {
         return "rgb(" + std::to_string(std::lround(c[0] * 255)) + "," + std::to_string(std::lround(c[1] * 255)) + "," +
@@ -417,7 +424,13 @@ TEST_CASE("the report is one self-contained page with every frame, and JUnit XML
     CHECK_CONTAINS(html, "class=\"swatch ignored\"");
     const std::string junit = text(report / "junit.xml");
     CHECK_CONTAINS(junit, "<testsuite name=\"cube\" tests=\"4\" failures=\"3\">");
-    CHECK_CONTAINS(junit, "<testcase classname=\"versor.check.cube\" name=\"frame 0 (frame_0000.png)\"/>");
+    CHECK_CONTAINS(junit, "<testcase classname=\"versor.check.cube\" name=\"frame 0 (frame_0000.png)\" file=\"\" line=\"1\" time=\"");
+    CHECK_CONTAINS(junit, "<property name=\"frame\" value=\"3\"/>");
+    // Each frame's time is measured: more than nothing, and no more than the whole check took.
+    CHECK(outcome.frames[0].seconds > 0);
+    double sum = 0;
+    for (const FrameCheck& f : outcome.frames) sum += f.seconds;
+    CHECK(sum <= checkSeconds);
     CHECK_CONTAINS(junit, "<failure message=\"FAIL: ");
 }
 
@@ -472,7 +485,7 @@ TEST_CASE("a suite's report has a summary table with failures first, a failures-
     CHECK_CONTAINS(junit, "<testsuites name=\"versor check\" tests=\"6\" failures=\"2\" errors=\"1\">");
     CHECK_CONTAINS(junit, "<testsuite name=\"alpha\" tests=\"2\" failures=\"0\">");
     CHECK_CONTAINS(junit, "<testsuite name=\"beta\" tests=\"3\" failures=\"2\">");
-    CHECK_CONTAINS(junit, "<testcase classname=\"versor.check.beta\" name=\"frame 1 (frame_0001.png)\">");
+    CHECK_CONTAINS(junit, "<testcase classname=\"versor.check.beta\" name=\"frame 1 (frame_0001.png)\" file=\"scenes/beta.toml\" line=\"1\"");
     CHECK_CONTAINS(junit, "<failure message=\"FAIL: ");
     CHECK_CONTAINS(junit, "<error message=\"scenes/delta.toml:3:1: error: output.size");
 

@@ -21,7 +21,12 @@ enum class UpdateMode { None, Missing, Changed, All };
 /// version (which names the Mesa release). Read from a golden's metadata.
 struct Environment {
     std::string software, glRenderer, glVersion;
-    bool operator==(const Environment&) const = default;
+    /// GlContextInfo::backend ("osmesa", ...): the backends draw the same
+    /// pixels with the same renderer, so it is not part of equality.
+    std::string glBackend;
+    bool operator==(const Environment& o) const {
+        return software == o.software && glRenderer == o.glRenderer && glVersion == o.glVersion;
+    }
     /// Whether versor's own record is there: the GL fields are versor's
     /// alone ("Software" is written by any tool that re-saves an image).
     bool recorded() const { return !glRenderer.empty() || !glVersion.empty(); }
@@ -72,6 +77,9 @@ struct FrameCheck {
     bool updated = false;  ///< the golden was (re)written from this run
     Comparison comparison;
     Environment goldenEnvironment;
+    /// Wall time spent on the frame: its share of the scene's render (frames
+    /// are drawn as one sequence) and its own comparison (JUnit's `time`).
+    double seconds = 0;
     bool passed() const { return !goldenMissing && recordProblem.empty() && comparison.passed(); }
     /// The golden is not an image that can be read (a text file, a Git LFS
     /// pointer, a truncated file): bad input, not a difference.
@@ -99,7 +107,8 @@ struct CheckOutcome {
     bool allPassed() const;
     /// Whether a golden could not be read as an image (bad input).
     bool anyGoldenUnreadable() const;
-    /// For a failing run: whether the goldens were made elsewhere, in words.
+    /// For a failing run: whether the goldens were made elsewhere, in words,
+    /// and which `--golden-root` placeholder would keep the two apart.
     std::optional<std::string> environmentNote() const;
 };
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "versor/regression/golden_check.hpp"
@@ -45,11 +46,20 @@ std::string frameMessage(const FrameCheck& f, const Tolerances& tolerances);
 /// the worst, the manifest's problems, the obsolete goldens; "" when it passes.
 std::string failureSummary(const SceneCheck& scene);
 
+/// Which frames the HTML page embeds at full size (`--report-images`).
+/// Failed: the failing ones; a passing frame is a thumbnail (at most
+/// kThumbnailSize pixels on its longer side) linking to its file beside the
+/// report, so a page of a large suite stays small. All: every frame.
+enum class ReportImages { Failed, All };
+inline constexpr int kThumbnailSize = 160;
+/// "failed" or "all"; nothing for any other text.
+std::optional<ReportImages> parseReportImages(std::string_view name);
+
 /// Writes DIR/index.html and DIR/junit.xml for the suite; `acceptAll`, when
 /// not empty, is the command that accepts every failing scene. Returns an
 /// error message, or nothing.
 std::optional<std::string> writeReports(const std::string& directory, const std::vector<SceneCheck>& scenes,
-                                        const std::string& acceptAll = "");
+                                        const std::string& acceptAll = "", ReportImages images = ReportImages::Failed);
 /// The same for one scene.
 std::optional<std::string> writeReports(const std::string& directory, const std::string& sceneName,
                                         const CheckOutcome& outcome, const Tolerances& tolerances);
