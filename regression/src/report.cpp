@@ -732,7 +732,7 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
         if (!s.problem.empty()) {
             // A scene that could not be checked is one testcase in error.
             xml << "  <testsuite name=\"" << name << "\" tests=\"1\" failures=\"0\" errors=\"1\">\n    <testcase classname=\"versor.check."
-                << name << "\" name=\"load\">\n      <error message=\"" << junitText(s.problem) << "\">" << junitText(s.problem)
+                << name << "\" name=\"load\" file=\"" << junitText(s.file) << "\" line=\"" << s.line << "\">\n      <error message=\"" << junitText(s.problem) << "\">" << junitText(s.problem)
                 << "</error>\n    </testcase>\n  </testsuite>\n";
             continue;
         }
@@ -760,7 +760,7 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
             xml << "</failure>\n    </testcase>\n";
         }
         if (hasFolderCase(s)) {
-            xml << "    <testcase classname=\"versor.check." << name << "\" name=\"golden folder\"";
+            xml << "    <testcase classname=\"versor.check." << name << "\" name=\"golden folder\" file=\"" << junitText(s.file) << "\"";
             if (problems.empty()) xml << "/>\n";
             else {
                 std::string all;

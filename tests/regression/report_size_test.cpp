@@ -247,4 +247,12 @@ TEST_CASE("JUnit test cases carry the scene file, its line, the frame and the ti
                           "line=\"1\" time=\"0.250\">\n      <properties><property name=\"frame\" value=\"3\"/></properties>\n    </testcase>");
     CHECK_CONTAINS(junit, "name=\"frame 7 (frame_0007.png)\" file=\"scenes/spin &amp; co.toml\" line=\"1\" time=\"1.500\">\n      "
                           "<properties><property name=\"frame\" value=\"7\"/></properties>\n      <failure message=\"");
+
+    // A scene that did not load is a case at the line of its first error.
+    SceneCheck broken;
+    broken.name = "broken";
+    broken.file = "scenes/broken.toml";
+    broken.line = 5;
+    broken.problem = "scenes/broken.toml:5:1: error: mesh: unknown";
+    CHECK_CONTAINS(junitXml({broken}), "<testcase classname=\"versor.check.broken\" name=\"load\" file=\"scenes/broken.toml\" line=\"5\">");
 }
