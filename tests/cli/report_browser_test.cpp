@@ -1,6 +1,7 @@
-// The report of a failing suite, opened in a real headless browser (Debian's
-// chromium), after its script ran: the counts, the accept command and the
-// side-by-side view are on the page a reviewer sees.
+// The report as a reviewer meets it: opened in a real headless browser
+// (Debian's chromium) after its script ran, the counts, the accept command and
+// the side-by-side view are on the page; passing frames are thumbnails linking
+// to their files unless --report-images all embeds them.
 #include <doctest/doctest.h>
 
 #include <array>
@@ -92,4 +93,26 @@ TEST_CASE("the report of a failing suite in headless Chromium shows the counts, 
     CHECK(same);
     // The flip took its images from the frame's own (each image is embedded once).
     CHECK_CONTAINS(dom, "data-same=\"golden\" src=\"data:image/png;base64,");
+}
+
+TEST_CASE("check --report-images: passing frames as thumbnails linking to their files by default, whole with all") {
+    const auto dir = scratchDirectory("report-images");
+    versor::test::writeFile(dir / "cube.toml", cube(40));
+    const std::string base = "check " + (dir / "cube.toml").string() + " --golden-root " + (dir / "goldens").string();
+    REQUIRE(runVersor(base + " --update missing").status == 0);
+    REQUIRE(runVersor(base + " --report " + (dir / "thumbs").string()).status == 0);
+    const std::string thumbs = versor::test::bytesOf(dir / "thumbs" / "index.html");
+    CHECK_CONTAINS(thumbs, "<figure class=\"thumb\"><a href=\"scenes/cube/actual/frame_0000.png\">");
+    CHECK(fs::is_regular_file(dir / "thumbs" / "scenes" / "cube" / "actual" / "frame_0000.png"));
+    CHECK_NOT_CONTAINS(thumbs, "<details class=\"passing-images\">");
+
+    REQUIRE(runVersor(base + " --report " + (dir / "all").string() + " --report-images all").status == 0);
+    const std::string all = versor::test::bytesOf(dir / "all" / "index.html");
+    CHECK_CONTAINS(all, "<details class=\"passing-images\">");
+    CHECK_NOT_CONTAINS(all, "class=\"thumb\"");
+
+    const auto bad = runVersor(base + " --report " + (dir / "bad").string() + " --report-images passing");
+    CHECK(bad.status == 2);
+    CHECK_CONTAINS(bad.err, "versor check: --report-images: expected failed or all, found \"passing\"");
+    CHECK_FALSE(fs::exists(dir / "bad"));
 }
