@@ -2,13 +2,16 @@
 #include "versor/regression/report.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <string_view>
+#include <thread>
 
 #include "versor/base/number_text.hpp"
 #include "versor/image/image_file.hpp"
@@ -82,6 +85,32 @@ std::string thumbnailUri(const std::string& path) {
         }
     const auto png = image::encodePng(path, thumb, {}, {});
     return png ? "data:image/png;base64," + base64(std::string(png->begin(), png->end())) : "";
+}
+
+/// The thumbnails of the frames `images` shows as thumbnails (the passing
+/// ones of checked scenes), made on several threads: decoding the frames of a
+/// large suite is most of a report's time. Decoders are safe to run side by
+/// side (versor's PNG reader keeps no state; the image library serializes itself).
+std::map<const FrameCheck*, std::string> thumbnailsOf(const std::vector<SceneCheck>& scenes, ReportImages images) {
+    std::vector<const FrameCheck*> wanted;
+    if (images == ReportImages::Failed)
+        for (const SceneCheck& s : scenes)
+            if (s.problem.empty() && !s.orphanFolder)
+                for (const FrameCheck& f : s.outcome.frames)
+                    if (f.passed() || f.updated) wanted.push_back(&f);
+    std::vector<std::string> made(wanted.size());
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+        for (std::size_t i = next++; i < wanted.size(); i = next++) made[i] = thumbnailUri(wanted[i]->actualPath);
+    };
+    const std::size_t helpers = std::min<std::size_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u) - 1, wanted.size());
+    std::vector<std::thread> threads;
+    for (std::size_t k = 0; k < helpers; ++k) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    std::map<const FrameCheck*, std::string> byFrame;
+    for (std::size_t i = 0; i < wanted.size(); ++i) byFrame.emplace(wanted[i], std::move(made[i]));
+    return byFrame;
 }
 
 /// `path` as a link from the page in `directory`: relative, so the report
@@ -506,7 +535,7 @@ std::string commandBlock(const std::string& label, const std::string& command) {
 }
 
 void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t index, bool alone, const std::string& directory,
-                ReportImages images) {
+                ReportImages images, const std::map<const FrameCheck*, std::string>& thumbnails) {
     const CheckOutcome& outcome = scene.outcome;
     const Tolerances& t = scene.tolerances;
     const std::string id = "scene-" + std::to_string(index);
@@ -593,7 +622,7 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
             // hundreds of megabytes. The viewer opens the files themselves.
             const std::string actualLink = linkFrom(directory, f.actualPath);
             html << "<figure class=\"thumb\"><a href=\"" << base::htmlEscaped(actualLink) << "\"><img alt=\"actual\" data-full=\""
-                 << base::htmlEscaped(actualLink) << "\" src=\"" << thumbnailUri(f.actualPath)
+                 << base::htmlEscaped(actualLink) << "\" src=\"" << (thumbnails.count(&f) ? thumbnails.at(&f) : "")
                  << "\"></a><figcaption>actual, a thumbnail: <a href=\"" << base::htmlEscaped(actualLink) << "\">full size</a>";
             if (!f.diffPath.empty()) {
                 const std::string diffLink = linkFrom(directory, f.diffPath);
@@ -679,7 +708,8 @@ std::optional<std::string> writeReports(const std::string& directory, const std:
     }
     html << "</table>\n<p><label><input type=\"checkbox\" id=\"failures-only\""
          << (failingScenes ? " checked" : "") << "> failures only</label></p>\n";
-    for (const SceneCheck* s : order) writeScene(html, *s, indexOf(s), scenes.size() == 1, directory, images);
+    const auto thumbnails = thumbnailsOf(scenes, images);
+    for (const SceneCheck* s : order) writeScene(html, *s, indexOf(s), scenes.size() == 1, directory, images, thumbnails);
     html << kViewer << "<script>" << kScript << "</script>\n</body></html>\n";
 
     const fs::path dir(directory);
