@@ -10,6 +10,7 @@ configure_file(demo_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp @ONL
 # and into versor_without_image_plugin, the command as VERSOR_WITH_OIIO=OFF
 # builds it (the loader that says it has no plugin), which the tests run.
 add_library(versor_command OBJECT
+  accept_command.cpp
   backend_option.cpp
   check_command.cpp
   diff_command.cpp
@@ -19,6 +20,7 @@ add_library(versor_command OBJECT
   plot_command.cpp
   progress_printer.cpp
   render_command.cpp
+  report_command.cpp
   report_sheet.cpp
   sample_command.cpp
   sheet_command.cpp

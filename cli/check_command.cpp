@@ -22,6 +22,8 @@
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/golden_manifest.hpp"
 #include "versor/regression/report.hpp"
+#include "versor/regression/report_record.hpp"
+#include "versor/base/content_hash.hpp"
 #include "versor/base/errors.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/io/check_policy.hpp"
@@ -178,7 +180,44 @@ Command addCheckCommand(CLI::App& app) {
     addBackendOption(*cmd, o->backend);
     addToleranceOptions(*cmd, o->tolerances);
     addSceneInputOptions(*cmd, o->input);
-    return {cmd, [o]() {
+    // DIR/report.json: the run as `versor accept` and `versor report merge` read it.
+    const auto writeRecord = [o](const std::string& directory, std::size_t suiteSize, const std::vector<regression::SceneCheck>& results,
+                                 std::vector<regression::SceneRecord> records) -> std::optional<std::string> {
+        regression::ReportRecord r;
+        r.versor = std::string("versor ") + VERSOR_VERSION;
+        r.goldenRoot = o->goldenRoot;
+        r.golden = o->golden;
+        r.pattern = o->pattern;
+        r.shard = o->shard;
+        r.suiteSize = suiteSize;
+        r.allowRead = o->input.allowRead;
+        r.animation = o->input.animation;
+        r.camera = o->input.camera;
+        r.fps = o->input.fps;
+        r.backend = o->backend;
+        r.framesOption = o->frames;
+        for (std::size_t i = 0; i < results.size() && i < records.size(); ++i) {
+            regression::SceneRecord& s = records[i];
+            s.check = results[i];
+            if (!s.check.orphanFolder)
+                for (const std::string& obsolete : s.check.outcome.obsolete) s.obsoleteNames.push_back(fs::path(obsolete).filename().string());
+            // The bytes compared and kept: accept copies only an actual that is still
+            // the one checked, and records a passing golden only if it is still the one compared.
+            for (const regression::FrameCheck& f : s.check.outcome.frames) {
+                regression::FrameRecord fr;
+                std::error_code ec;
+                if (!f.goldenMissing && fs::is_regular_file(fs::symlink_status(f.goldenPath, ec)))
+                    if (const auto hash = base::hashFile(f.goldenPath)) fr.goldenHash = *hash;
+                if (!f.actualPath.empty() && fs::is_regular_file(fs::symlink_status(f.actualPath, ec)))
+                    if (const auto hash = base::hashFile(f.actualPath)) fr.actualHash = *hash;
+                s.frames.push_back(std::move(fr));
+            }
+            r.scenes.push_back(std::move(s));
+        }
+        return base::failureMessage(
+            base::replaceFile(fs::path(directory) / regression::kReportRecordName, regression::reportRecordJson(r, directory)));
+    };
+    return {cmd, [o, writeRecord]() {
         const auto expanded = expandScenes(o->scenes);
         if (!expanded) {
             std::cerr << "versor check: " << expanded.error().message << "\n";
@@ -276,6 +315,8 @@ Command addCheckCommand(CLI::App& app) {
         // One context for every scene, made when the first scene is drawn.
         std::unique_ptr<render::GlContext> context;
         std::vector<regression::SceneCheck> results;
+        // What report.json records of each scene beyond its SceneCheck, one per result.
+        std::vector<regression::SceneRecord> records;
         std::set<std::string> names;
         int status = kSuccess;
         const auto worse = [&](int s) {
@@ -298,10 +339,16 @@ Command addCheckCommand(CLI::App& app) {
             if (!o->frames.empty()) command += " " + shellWord("--frames=" + shown(o->frames));
             return command + " " + updateOption;
         };
+        // With a report, `versor accept` takes the frames it kept: nothing is drawn again.
+        const auto acceptFromReport = [&](const std::string& sceneName) {
+            return acceptFromReportCommand(shown(o->report), shown(sceneName));
+        };
         for (const std::string& path : scenes) {
             regression::SceneCheck result;
             result.file = path;
             result.name = fs::path(path).stem().string();
+            regression::SceneRecord record;
+            record.order = std::size_t(std::find(wholeSuite.begin(), wholeSuite.end(), path) - wholeSuite.begin());
             // `why` goes to stderr unless it is there already (a scene's own errors).
             const auto notChecked = [&](const std::string& why, int code, bool printed = false) {
                 if (!printed) std::cerr << "versor check: " << (suite ? shown(path) + ": " : "") << why << "\n";
@@ -309,6 +356,7 @@ Command addCheckCommand(CLI::App& app) {
                 result.problem = why;
                 worse(code);
                 results.push_back(std::move(result));
+                records.push_back(std::move(record));
             };
             base::Diagnostic loadError;
             const auto scene = loadSceneReporting(path, o->input, &loadError);
@@ -322,6 +370,12 @@ Command addCheckCommand(CLI::App& app) {
                 continue;
             }
             const std::string goldens = suite ? (fs::path(o->goldenRoot) / scene->name).string() : o->golden;
+            record.goldenFolder = goldens;
+            if (!o->report.empty()) {
+                // What `versor accept` compares before it copies: the scene file as it is now.
+                const auto sceneHash = base::hashFile(path);
+                if (sceneHash) record.sceneHash = *sceneHash;
+            }
             regression::CheckRequest request;
             request.goldenDirectory = goldens;
             if (!o->report.empty()) request.reportDirectory = suite ? (fs::path(o->report) / "scenes" / scene->name).string() : o->report;
@@ -368,7 +422,7 @@ Command addCheckCommand(CLI::App& app) {
                 notChecked((suite ? "golden folder " : "--golden ") + shown(goldens) + ": a file, not a folder", kBadInput);
                 continue;
             }
-            result.acceptCommand = acceptCommand({path}, "--update changed,obsolete");
+            result.acceptCommand = o->report.empty() ? acceptCommand({path}, "--update changed,obsolete") : acceptFromReport(scene->name);
             try {
                 if (!context) {
                     limitLlvmpipeThreads();
@@ -430,7 +484,9 @@ Command addCheckCommand(CLI::App& app) {
                     else std::cerr << "versor check: " << prefix << "no contact sheet in the report: " << sheet.error().message << "\n";
                 }
             }
+            record.stamp = result.outcome.stamp;
             results.push_back(std::move(result));
+            records.push_back(std::move(record));
         }
         context.reset();
 
@@ -439,6 +495,7 @@ Command addCheckCommand(CLI::App& app) {
         if (suite && expanded->enumerated && firstShard) {
             std::set<std::string> sceneNames = names;
             for (const std::string& file : wholeSuite) sceneNames.insert(fs::path(file).stem().string());
+            std::size_t orphans = 0;
             for (const std::string& folder : goldenFoldersWithoutScene(o->goldenRoot, sceneNames, pattern->extension())) {
                 regression::SceneCheck orphan;
                 orphan.name = fs::path(folder).filename().string();
@@ -455,12 +512,17 @@ Command addCheckCommand(CLI::App& app) {
                     worse(kDiffer);
                 }
                 results.push_back(std::move(orphan));
+                regression::SceneRecord record;
+                record.order = wholeSuite.size() + orphans++;  // after every scene, in the order found
+                records.push_back(std::move(record));
             }
         }
         std::vector<std::string> failingFiles;
         for (const regression::SceneCheck& r : results)
             if (!r.passed() && r.problem.empty() && !r.orphanFolder && !r.acceptCommand.empty()) failingFiles.push_back(r.file);
-        const std::string acceptAll = failingFiles.empty() ? "" : acceptCommand(failingFiles, "--update changed,obsolete");
+        const std::string acceptAll = failingFiles.empty()   ? ""
+                                      : o->report.empty() ? acceptCommand(failingFiles, "--update changed,obsolete")
+                                                          : acceptFromReport("");
         if (failingFiles.size() > 1) std::cout << "to accept every failing scene as drawn now: " << acceptAll << "\n";
 
         std::size_t frames = 0, failing = 0, failingScenes = 0;
@@ -473,8 +535,12 @@ Command addCheckCommand(CLI::App& app) {
             if (auto problem = regression::writeReports(o->report, results, acceptAll)) {
                 std::cerr << "versor check: error: " << *problem << "\n";
                 worse(kSystemFailure);
+            } else if (auto recordProblem = writeRecord(o->report, wholeSuite.size(), results, std::move(records))) {
+                std::cerr << "versor check: error: " << *recordProblem << "\n";
+                worse(kSystemFailure);
             } else if (!o->quiet) {
-                std::cout << "report: " << o->report << "/index.html, " << o->report << "/junit.xml\n";
+                std::cout << "report: " << o->report << "/index.html, " << o->report << "/junit.xml, " << o->report << "/"
+                          << regression::kReportRecordName << "\n";
             }
         }
         const char* actions = std::getenv("GITHUB_ACTIONS");

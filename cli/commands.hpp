@@ -33,5 +33,7 @@ Command addPlotCommand(CLI::App& app);
 Command addSheetCommand(CLI::App& app);
 Command addExportCommand(CLI::App& app);
 Command addVerifyCommand(CLI::App& app);
+Command addAcceptCommand(CLI::App& app);
+Command addReportCommand(CLI::App& app);
 
 }  // namespace versor::cli

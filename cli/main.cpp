@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
                "3 a failure of the system (GL, the image library, the disk); 4 a bug in versor (please report it); 130 interrupted.");
     const std::vector<Command> commands{addRenderCommand(app), addValidateCommand(app), addSampleCommand(app),
                                         addCheckCommand(app),  addDiffCommand(app),     addPlotCommand(app),
-                                        addSheetCommand(app),  addExportCommand(app),   addVerifyCommand(app)};
+                                        addSheetCommand(app),  addExportCommand(app),   addVerifyCommand(app),
+                                        addAcceptCommand(app), addReportCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -28,4 +28,10 @@ inline std::string shellPathWord(const std::string& path) {
     return shellWord(!path.empty() && path.front() == '-' ? "./" + path : path);
 }
 
+/// The command that accepts what a check with `--report DIR` kept: of the
+/// scene `scene`, or of every failing scene when `scene` is empty.
+inline std::string acceptFromReportCommand(const std::string& reportDirectory, const std::string& scene) {
+    return "versor accept " + shellPathWord(reportDirectory) + (scene.empty() ? "" : " --scene " + shellWord(scene));
+}
+
 }  // namespace versor::cli

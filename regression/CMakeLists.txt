@@ -6,4 +6,6 @@ versor_add_library(regression
     src/image_compare.cpp
     src/pixel_partition.cpp
     src/report.cpp
-  PUBLIC versor::render versor::io versor::sequence versor::image versor::scene versor::base)
+    src/report_record.cpp
+  PUBLIC versor::render versor::io versor::sequence versor::image versor::scene versor::base
+  PRIVATE simdjson::simdjson)

@@ -310,6 +310,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
     if (!frames.empty()) {
         const render::RenderReport report = render::renderSequence(scene, renderRequest, {}, never);
         outcome.environment = {request.render.software, report.glRenderer, report.glVersion};
+        outcome.stamp = report.stamp.text();
     }
 
     bool anyGolden = false;

@@ -82,6 +82,7 @@ struct CheckOutcome {
     std::vector<FrameCheck> frames;
     std::int64_t sequenceLength = 0;  ///< frames in the scene, for placing the checked ones
     Environment environment;          ///< of this run
+    std::string stamp;                ///< the render stamp (sequence::RenderStamp::text) of the frames drawn; empty: none drawn
     std::vector<std::string> written; ///< goldens written by --update
     /// Files in the golden folder that no frame the scene compares has as its
     /// name (frames cut from the scene, a renamed pattern), sorted. They fail
