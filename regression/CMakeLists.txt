@@ -1,4 +1,5 @@
 # versor::regression — image comparison, goldens, and check reports.
+find_package(simdjson REQUIRED)  # report.json is read with it
 versor_add_library(regression
   SOURCES
     src/golden_check.cpp

@@ -4,6 +4,7 @@
 #include <simdjson.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -22,7 +23,7 @@ constexpr std::string_view kFormat = "versor-report/1";
 
 // ---- writing ----
 
-std::string quoted(std::string_view s) { return "\"" + base::jsonEscaped(s) + "\""; }
+std::string jsonString(std::string_view s) { return "\"" + base::jsonEscaped(s) + "\""; }
 
 // A double that reads back as itself; JSON has no infinity or NaN, so those
 // (a comparison of an image holding them) are the strings "inf", "-inf", "nan".
@@ -34,7 +35,7 @@ std::string number(double v) {
 
 std::string stringArray(const std::vector<std::string>& items) {
     std::string out = "[";
-    for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + quoted(items[i]);
+    for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + jsonString(items[i]);
     return out + "]";
 }
 
@@ -58,8 +59,8 @@ const char* verdictName(Verdict v) {
 }
 
 std::string environmentJson(const Environment& e) {
-    return "{\"software\": " + quoted(e.software) + ", \"gl_renderer\": " + quoted(e.glRenderer) +
-           ", \"gl_version\": " + quoted(e.glVersion) + "}";
+    return "{\"software\": " + jsonString(e.software) + ", \"gl_renderer\": " + jsonString(e.glRenderer) +
+           ", \"gl_version\": " + jsonString(e.glVersion) + "}";
 }
 
 // ---- reading ----
@@ -323,24 +324,24 @@ bool isPlainName(std::string_view name) {
 
 std::string reportRecordJson(const ReportRecord& r, const fs::path& directory) {
     std::ostringstream out;
-    out << "{\n  \"format\": " << quoted(kFormat) << ",\n  \"versor\": " << quoted(r.versor) << ",\n  \"golden_root\": "
-        << quoted(r.goldenRoot) << ",\n  \"golden\": " << quoted(r.golden) << ",\n  \"pattern\": " << quoted(r.pattern)
-        << ",\n  \"shard\": " << quoted(r.shard) << ",\n  \"suite_size\": " << r.suiteSize << ",\n  \"allow_read\": "
-        << stringArray(r.allowRead) << ",\n  \"animation\": " << quoted(r.animation) << ",\n  \"camera\": " << quoted(r.camera)
-        << ",\n  \"fps\": " << (r.fps ? number(*r.fps) : "null") << ",\n  \"backend\": " << quoted(r.backend)
-        << ",\n  \"frames_option\": " << quoted(r.framesOption) << ",\n  \"scenes\": [";
+    out << "{\n  \"format\": " << jsonString(kFormat) << ",\n  \"versor\": " << jsonString(r.versor) << ",\n  \"golden_root\": "
+        << jsonString(r.goldenRoot) << ",\n  \"golden\": " << jsonString(r.golden) << ",\n  \"pattern\": " << jsonString(r.pattern)
+        << ",\n  \"shard\": " << jsonString(r.shard) << ",\n  \"suite_size\": " << r.suiteSize << ",\n  \"allow_read\": "
+        << stringArray(r.allowRead) << ",\n  \"animation\": " << jsonString(r.animation) << ",\n  \"camera\": " << jsonString(r.camera)
+        << ",\n  \"fps\": " << (r.fps ? number(*r.fps) : "null") << ",\n  \"backend\": " << jsonString(r.backend)
+        << ",\n  \"frames_option\": " << jsonString(r.framesOption) << ",\n  \"scenes\": [";
     for (std::size_t i = 0; i < r.scenes.size(); ++i) {
         const SceneRecord& s = r.scenes[i];
         const SceneCheck& c = s.check;
         const CheckOutcome& o = c.outcome;
-        out << (i ? "," : "") << "\n    {\"order\": " << s.order << ", \"name\": " << quoted(c.name) << ", \"file\": " << quoted(c.file)
-            << ", \"problem\": " << quoted(c.problem) << ", \"line\": " << c.line
-            << ", \"orphan_folder\": " << (c.orphanFolder ? "true" : "false") << ",\n     \"golden_folder\": " << quoted(s.goldenFolder)
-            << ", \"scene_hash\": " << quoted(s.sceneHash) << ",\n     \"stamp\": " << quoted(s.stamp)
-            << ",\n     \"accept_command\": " << quoted(c.acceptCommand) << ", \"sheet\": " << quoted(inFolder(c.sheetPath, directory))
+        out << (i ? "," : "") << "\n    {\"order\": " << s.order << ", \"name\": " << jsonString(c.name) << ", \"file\": " << jsonString(c.file)
+            << ", \"problem\": " << jsonString(c.problem) << ", \"line\": " << c.line
+            << ", \"orphan_folder\": " << (c.orphanFolder ? "true" : "false") << ",\n     \"golden_folder\": " << jsonString(s.goldenFolder)
+            << ", \"scene_hash\": " << jsonString(s.sceneHash) << ",\n     \"stamp\": " << jsonString(s.stamp)
+            << ",\n     \"accept_command\": " << jsonString(c.acceptCommand) << ", \"sheet\": " << jsonString(inFolder(c.sheetPath, directory))
             << ",\n     \"tolerances\": {";
         for (const scene::CheckMetric m : scene::kAllCheckMetrics)
-            out << (m == scene::kAllCheckMetrics.front() ? "" : ", ") << quoted(scene::infoOf(m).key) << ": "
+            out << (m == scene::kAllCheckMetrics.front() ? "" : ", ") << jsonString(scene::infoOf(m).key) << ": "
                 << number(scene::fieldOf(c.tolerances, m));
         out << "},\n     \"sequence_length\": " << o.sequenceLength << ", \"environment\": " << environmentJson(o.environment)
             << ",\n     \"written\": " << stringArray(o.written) << ", \"obsolete\": " << stringArray(o.obsolete)
@@ -353,13 +354,13 @@ std::string reportRecordJson(const ReportRecord& r, const fs::path& directory) {
             const FrameRecord none;
             const FrameRecord& fr = k < s.frames.size() ? s.frames[k] : none;
             const Comparison& m = f.comparison;
-            out << (k ? "," : "") << "\n      {\"frame\": " << f.frame << ", \"file_name\": " << quoted(f.fileName)
-                << ", \"golden\": " << quoted(f.goldenPath) << ", \"actual\": " << quoted(inFolder(f.actualPath, directory))
-                << ", \"diff\": " << quoted(inFolder(f.diffPath, directory)) << ", \"golden_missing\": " << (f.goldenMissing ? "true" : "false")
-                << ", \"record_problem\": " << quoted(f.recordProblem) << ", \"updated\": " << (f.updated ? "true" : "false")
-                << ", \"golden_hash\": " << quoted(fr.goldenHash) << ", \"actual_hash\": " << quoted(fr.actualHash)
+            out << (k ? "," : "") << "\n      {\"frame\": " << f.frame << ", \"file_name\": " << jsonString(f.fileName)
+                << ", \"golden\": " << jsonString(f.goldenPath) << ", \"actual\": " << jsonString(inFolder(f.actualPath, directory))
+                << ", \"diff\": " << jsonString(inFolder(f.diffPath, directory)) << ", \"golden_missing\": " << (f.goldenMissing ? "true" : "false")
+                << ", \"record_problem\": " << jsonString(f.recordProblem) << ", \"updated\": " << (f.updated ? "true" : "false")
+                << ", \"golden_hash\": " << jsonString(fr.goldenHash) << ", \"actual_hash\": " << jsonString(fr.actualHash)
                 << ", \"golden_environment\": " << environmentJson(f.goldenEnvironment) << ",\n       \"comparison\": {\"verdict\": \""
-                << verdictName(m.verdict) << "\", \"message\": " << quoted(m.message) << ", \"width\": " << m.width
+                << verdictName(m.verdict) << "\", \"message\": " << jsonString(m.message) << ", \"width\": " << m.width
                 << ", \"height\": " << m.height << ", \"channels\": " << m.channels << ", \"max_error\": " << number(m.maxError)
                 << ", \"mean_error\": " << number(m.meanError) << ", \"max_x\": " << m.maxX << ", \"max_y\": " << m.maxY
                 << ", \"max_channel\": " << m.maxChannel << ", \"differing\": " << m.differing

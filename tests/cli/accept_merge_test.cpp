@@ -232,8 +232,8 @@ TEST_CASE("report merge: the shards' reports merge into the unsharded check's re
     };
     const auto unsharded = check("whole", "");
     REQUIRE(unsharded.status == 1);
-    REQUIRE(check("s0", "--shard 0/2").status == 1);  // a, b
-    REQUIRE(check("s1", "--shard 1/2").status == 1);  // c, d, e
+    REQUIRE(check("s0", "--shard 0/2").status == 1);  // a, b, c
+    REQUIRE(check("s1", "--shard 1/2").status == 1);  // d, e
     const std::string merged = (dir / "merged").string();
     // In either order: the merged report is in the suite's order.
     const auto m = runVersor("report merge " + (dir / "s1").string() + " " + (dir / "s0").string() + " -o " + merged);
