@@ -154,7 +154,7 @@ void forEachField(value& v, std::string_view what, Field field) {
     std::set<std::string, std::less<>> seen;
     for (auto f : fields) {
         std::string_view key;
-        if (f.unescaped_key().get(key) != simdjson::SUCCESS) throw Bad{nullptr, "expected a key of " + std::string(what)};
+        if (f.unescaped_key().get(key) != simdjson::SUCCESS) throw Bad{nullptr, "expected a field (\"key\": value) of " + std::string(what) + ", or its end"};
         value inner;
         if (f.value().get(inner) != simdjson::SUCCESS) throw Bad{nullptr, "expected the value of \"" + std::string(key) + "\""};
         const char* keyAt = whereOf(inner);
