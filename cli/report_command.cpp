@@ -161,9 +161,12 @@ int merge(const std::vector<std::string>& inputs, const std::string& output, con
                 return p.compare(0, prefix.size(), prefix) == 0;
             });
         });
-        // Every image the report shows, in the merged folder.
+        // Every image the report shows, in the merged folder; a golden is read
+        // only where the check's options put it (the page embeds what it reads).
+        const fs::path goldens = first.goldenRoot.empty() ? fs::path(first.golden) : fs::path(first.goldenRoot) / s.check.name;
         for (std::size_t k = 0; k < o.frames.size(); ++k) {
             regression::FrameCheck& f = o.frames[k];
+            if (!s.check.orphanFolder) f.goldenPath = (goldens / f.fileName).string();
             // The shard that checked this frame: the one whose folder holds its actual.
             for (const std::string& dir : inputs) {
                 const std::string copied = copyInto(f.actualPath, dir, out);

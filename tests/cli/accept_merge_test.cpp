@@ -98,7 +98,7 @@ TEST_CASE("accept: a changed scene fails with a report, accept copies its actual
     for (const std::string& name : failingFrames) CHECK(fs::is_regular_file(dir / "report" / "scenes" / "spin" / "actual" / name));
 
     const auto accepted = runVersor("accept " + report + " --scene spin");
-    CHECK_MESSAGE(accepted.status == 0, accepted.out + accepted.err);
+    CHECK_MESSAGE(accepted.status == 0, (accepted.out + accepted.err));
     CHECK(contains(accepted.out, "versor accept: " + std::to_string(failingFrames.size()) + " goldens accepted, of 1 scene"));
     // The goldens are the actual frames, byte for byte, and the manifest records exactly them.
     for (const std::string& name : failingFrames)
@@ -237,7 +237,7 @@ TEST_CASE("report merge: the shards' reports merge into the unsharded check's re
     const std::string merged = (dir / "merged").string();
     // In either order: the merged report is in the suite's order.
     const auto m = runVersor("report merge " + (dir / "s1").string() + " " + (dir / "s0").string() + " -o " + merged);
-    CHECK_MESSAGE(m.status == 1, m.out + m.err);
+    CHECK_MESSAGE(m.status == 1, (m.out + m.err));
     std::smatch counts;
     REQUIRE(std::regex_search(unsharded.out, counts, std::regex("versor check: ([0-9]+ of 20 frames pass, 3 of 5 scenes pass)\n")));
     CHECK(contains(m.out, "versor report merge: " + counts[1].str() + "\n"));
