@@ -147,7 +147,13 @@ Plan planScene(const regression::ReportRecord& record, const regression::SceneRe
         const std::string actualHash = i < s.frames.size() ? s.frames[i].actualHash : "";
         if (actualHash.empty())
             throw Refusal{kBadInput, "scene " + shown(name) + ": the report kept no actual frame for frame " + std::to_string(f.frame)};
-        plan.copies.push_back({f.frame, kept / f.fileName, plan.goldens / f.fileName, actualHash});
+        const fs::path actual = kept / f.fileName;
+        const auto keptHash = base::hashFile(actual);
+        if (!keptHash) throw Refusal{base::exitStatusOf(keptHash.error().kind), "scene " + shown(name) + ": " + keptHash.error().message};
+        if (*keptHash != actualHash)
+            throw Refusal{kBadInput, "scene " + shown(name) + ": " + shown(actual.string()) +
+                                         " is not the frame the check kept (its bytes changed since): check again"};
+        plan.copies.push_back({f.frame, actual, plan.goldens / f.fileName, actualHash});
     }
     // Obsolete goldens go with the whole scene, as --update changed,obsolete
     // removes them; a narrowed accept leaves them.

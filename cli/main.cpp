@@ -11,8 +11,8 @@ int main(int argc, char** argv) {
     CLI::App app{"versor: headless renderer for rotation animations"};
     app.set_version_flag("--version", std::string("versor ") + VERSOR_VERSION);
     app.require_subcommand(0, 1);
-    app.footer("Exit status: 0 success; 1 images differ or a frame has no golden, an obsolete or unrecorded one (check, diff), or frames are\n"
-               "missing, corrupt or stale (verify); 2 bad input (a scene, an option, a golden that is no image, a scene beyond --policy);\n"
+    app.footer("Exit status: 0 success; 1 images differ or a frame has no golden, an obsolete or unrecorded one (check, diff, report merge), or\n"
+               "frames are missing, corrupt or stale (verify); 2 bad input (a scene, an option, a golden that is no image, a scene beyond --policy);\n"
                "3 a failure of the system (GL, the image library, the disk); 4 a bug in versor (please report it); 130 interrupted.");
     const std::vector<Command> commands{addRenderCommand(app), addValidateCommand(app), addSampleCommand(app),
                                         addCheckCommand(app),  addDiffCommand(app),     addPlotCommand(app),

@@ -168,6 +168,19 @@ TEST_CASE("accept: refused when the scene, a file it reads or versor changed sin
     CHECK(contains(otherVersor.err, "was made by versor 0.0.1"));
     CHECK(filesUnder(dir / "golden") == before);
 
+    // A kept actual that is not the frame the check drew.
+    fail();
+    for (const auto& e : fs::directory_iterator(dir / "report" / "actual")) {
+        if (e.path().filename() != "frame_0001.png") continue;
+        std::string bytes = bytesOf(e.path());
+        bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 1);
+        writeFile(e.path(), bytes);
+    }
+    const auto tampered = runVersor("accept " + report);
+    CHECK(tampered.status == 2);
+    CHECK(contains(tampered.err, (dir / "report" / "actual" / "frame_0001.png").string() + " is not the frame the check kept"));
+    CHECK(filesUnder(dir / "golden") == before);
+
     // As made, the report is accepted.
     fail();
     CHECK(runVersor("accept " + report).status == 0);
