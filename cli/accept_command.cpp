@@ -242,10 +242,12 @@ Command addAcceptCommand(CLI::App& app) {
         bool quiet = false;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand(
-        "accept",
-        "Copy the actual frames a `check --report DIR` kept over their goldens and record them in the golden folders' manifests, "
-        "as `check --update changed,obsolete` would; refused when a scene file, a file it reads or versor changed since");
+    CLI::App* cmd = app.add_subcommand("accept", "Copy the frames a `check --report DIR` kept over their goldens, as --update changed would");
+    cmd->footer(
+        "Each failing frame's kept actual is copied over its golden (by rename), the scene's obsolete goldens are removed, and the\n"
+        "golden folder's manifest is written, as `check --update changed,obsolete` would; nothing is drawn again. Refused (exit 2,\n"
+        "nothing written) when the report was made by another versor, a scene file or a file it reads changed since, a kept frame's\n"
+        "bytes changed, or report.json is not a record versor wrote (it never names a file outside the golden folders).");
     cmd->add_option("report", o->report, "The report folder of the check (holding report.json)")->required();
     cmd->add_option("--scene", o->scenes, "Accept only this scene (repeatable; default: every failing scene of the report)");
     cmd->add_option("--frames", o->frames,
