@@ -1,4 +1,5 @@
 # versor::regression — image comparison, goldens, and check reports.
+find_package(simdjson REQUIRED)  # report.json is read with it
 versor_add_library(regression
   SOURCES
     src/golden_check.cpp
@@ -7,4 +8,6 @@ versor_add_library(regression
     src/image_compare.cpp
     src/pixel_partition.cpp
     src/report.cpp
-  PUBLIC versor::render versor::io versor::sequence versor::image versor::scene versor::base)
+    src/report_record.cpp
+  PUBLIC versor::render versor::io versor::sequence versor::image versor::scene versor::base
+  PRIVATE simdjson::simdjson)

@@ -338,6 +338,7 @@ CheckOutcome runCheck(const scene::Scene& scene, const CheckRequest& request) {
         const auto start = Clock::now();
         const render::RenderReport report = render::renderSequence(scene, renderRequest, {}, never);
         outcome.environment = {request.render.software, report.glRenderer, report.glVersion, report.glBackend};
+        outcome.stamp = report.stamp.text();
         renderShare = secondsSince(start) / double(frames.size());
     }
 
