@@ -60,7 +60,7 @@ const char* verdictName(Verdict v) {
 
 std::string environmentJson(const Environment& e) {
     return "{\"software\": " + jsonString(e.software) + ", \"gl_renderer\": " + jsonString(e.glRenderer) +
-           ", \"gl_version\": " + jsonString(e.glVersion) + "}";
+           ", \"gl_version\": " + jsonString(e.glVersion) + ", \"gl_backend\": " + jsonString(e.glBackend) + "}";
 }
 
 // ---- reading ----
@@ -170,6 +170,7 @@ Environment environmentFrom(value& v) {
         if (key == "software") e.software = base::printable(text(x, key));
         else if (key == "gl_renderer") e.glRenderer = base::printable(text(x, key));
         else if (key == "gl_version") e.glVersion = base::printable(text(x, key));
+        else if (key == "gl_backend") e.glBackend = base::printable(text(x, key));
         else return false;
         return true;
     });
