@@ -19,7 +19,6 @@ add_library(versor_command OBJECT
   plot_command.cpp
   progress_printer.cpp
   render_command.cpp
-  report_sheet.cpp
   sample_command.cpp
   sheet_command.cpp
   scene_input.cpp

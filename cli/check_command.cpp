@@ -1,8 +1,6 @@
 // versor check SCENE... --golden DIR | --golden-root ROOT: render the frames
 // that have goldens and compare them, scene after scene in one process with
 // one GL context; update goldens; write one report for the whole suite.
-#include <glob.h>
-
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
@@ -12,18 +10,19 @@
 
 #include "backend_option.hpp"
 #include "commands.hpp"
-#include "report_sheet.hpp"
 #include "scene_input.hpp"
 #include "tolerance_options.hpp"
 #include "usable_cores.hpp"
 #include "versor/image/image_library.hpp"
 #include "versor/image/png_codec.hpp"
-#include "shell_word.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/golden_manifest.hpp"
 #include "versor/regression/report.hpp"
+#include "versor/regression/suite.hpp"
+#include "versor/pictures/check_sheet.hpp"
 #include "versor/base/errors.hpp"
 #include "versor/base/safe_files.hpp"
+#include "versor/base/shell_word.hpp"
 #include "versor/io/check_policy.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/number_text.hpp"
@@ -35,89 +34,6 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string shown(const std::string& s) { return base::printable(s, 4096); }
-
-/// Whether `path` names a file of a scene format versor reads (TOML, glTF,
-/// GLB), whatever the case of its extension.
-bool isSceneFile(const fs::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == ".toml" || ext == ".gltf" || ext == ".glb";
-}
-
-struct Suite {
-    std::vector<std::string> scenes;
-    /// versor listed the scenes itself (a folder or a glob was given), so the
-    /// suite is the whole of it and a golden folder without a scene is obsolete.
-    bool enumerated = false;
-};
-
-/// The scene files named by the arguments: a folder gives its scene files
-/// (every format versor reads, any case), a glob its matches (folders among
-/// them skipped with a note), both sorted; anything else is taken as a file.
-/// Fails (bad input: the arguments are the user's to fix, a folder that
-/// cannot be listed too) when a folder holds no scene or a glob matches nothing.
-base::Result<Suite> expandScenes(const std::vector<std::string>& arguments) {
-    Suite suite;
-    for (const std::string& a : arguments) {
-        std::error_code ec;
-        if (fs::is_directory(a, ec)) {
-            std::vector<std::string> found;
-            for (fs::directory_iterator it(a, ec), end; !ec && it != end; it.increment(ec)) {
-                std::error_code typeError;
-                if (isSceneFile(it->path()) && !it->is_directory(typeError)) found.push_back(it->path().string());
-            }
-            if (ec) return base::Error::badInput(shown(a) + ": cannot list the folder: " + ec.message());
-            if (found.empty()) return base::Error::badInput(shown(a) + ": a folder with no scene (*.toml, *.gltf, *.glb) in it");
-            std::sort(found.begin(), found.end());
-            suite.scenes.insert(suite.scenes.end(), found.begin(), found.end());
-            suite.enumerated = true;
-        } else if (a.find_first_of("*?[") != std::string::npos && !fs::exists(a, ec)) {
-            glob_t matches{};
-            const int status = ::glob(a.c_str(), 0, nullptr, &matches);  // glob sorts its matches
-            std::size_t taken = 0;
-            if (status == 0)
-                for (std::size_t i = 0; i < matches.gl_pathc; ++i) {
-                    std::error_code typeError;
-                    if (fs::is_directory(matches.gl_pathv[i], typeError)) {
-                        std::cout << "note: " << shown(matches.gl_pathv[i]) << " matches " << shown(a) << " but is a folder: skipped\n";
-                        continue;
-                    }
-                    suite.scenes.emplace_back(matches.gl_pathv[i]);
-                    ++taken;
-                }
-            globfree(&matches);
-            if (status != 0 || taken == 0) return base::Error::badInput(shown(a) + ": no scene matches the pattern");
-            suite.enumerated = true;
-        } else {
-            suite.scenes.push_back(a);
-        }
-    }
-    return suite;
-}
-
-/// Golden folders under `root` (folders holding a golden manifest or files
-/// with the pattern's extension) whose name is no scene's of the suite.
-std::vector<std::string> goldenFoldersWithoutScene(const fs::path& root, const std::set<std::string>& sceneNames,
-                                                   const std::string& extension) {
-    std::vector<std::string> orphans;
-    std::error_code ec;
-    for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
-        std::error_code typeError;
-        if (!it->is_directory(typeError) || it->is_symlink(typeError)) continue;
-        const std::string name = it->path().filename().string();
-        if (sceneNames.count(name)) continue;
-        bool goldens = false;
-        std::error_code inner;
-        for (fs::directory_iterator g(it->path(), inner), gend; !inner && g != gend && !goldens; g.increment(inner)) {
-            std::string ext = g->path().extension().string();
-            std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-            goldens = ext == extension || g->path().filename() == regression::kGoldenManifestName;
-        }
-        if (goldens) orphans.push_back(it->path().string());
-    }
-    std::sort(orphans.begin(), orphans.end());
-    return orphans;
-}
 
 /// Shard `shard` of the scenes of a suite.
 std::vector<std::string> shardOf(const std::vector<std::string>& scenes, sequence::Shard shard) {
@@ -179,7 +95,7 @@ Command addCheckCommand(CLI::App& app) {
     addToleranceOptions(*cmd, o->tolerances);
     addSceneInputOptions(*cmd, o->input);
     return {cmd, [o]() {
-        const auto expanded = expandScenes(o->scenes);
+        const auto expanded = regression::expandScenes(o->scenes);
         if (!expanded) {
             std::cerr << "versor check: " << expanded.error().message << "\n";
             return base::exitStatusOf(expanded.error().kind);
@@ -223,28 +139,13 @@ Command addCheckCommand(CLI::App& app) {
             std::cerr << "versor check: " << backend.error().message << "\n";
             return int(kBadInput);
         }
-        regression::UpdateMode update = regression::UpdateMode::None;
-        bool removeObsolete = false;
-        for (std::size_t start = 0; !o->update.empty() && start <= o->update.size();) {
-            const std::size_t comma = std::min(o->update.find(',', start), o->update.size());
-            const std::string word = o->update.substr(start, comma - start);
-            start = comma + 1;
-            const auto mode = word == "missing" ? regression::UpdateMode::Missing
-                              : word == "changed" ? regression::UpdateMode::Changed
-                              : word == "all"     ? regression::UpdateMode::All
-                                                  : regression::UpdateMode::None;
-            if (word == "obsolete" || word == "all") removeObsolete = true;
-            if (mode == regression::UpdateMode::None && word != "obsolete") {
-                std::cerr << "versor check: --update: expected missing, changed, all or obsolete (two joined by a comma), found \""
-                          << shown(o->update) << "\"\n";
-                return int(kBadInput);
-            }
-            if (mode != regression::UpdateMode::None && update != regression::UpdateMode::None && mode != update) {
-                std::cerr << "versor check: --update: give one of missing, changed and all, found \"" << shown(o->update) << "\"\n";
-                return int(kBadInput);
-            }
-            if (mode != regression::UpdateMode::None) update = mode;
+        const auto updateWords = regression::parseUpdateWords(o->update);
+        if (!updateWords) {
+            std::cerr << "versor check: --update: " << updateWords.error().message << "\n";
+            return int(kBadInput);
         }
+        const regression::UpdateMode update = updateWords->mode;
+        const bool removeObsolete = updateWords->removeObsolete;
         std::optional<io::CheckPolicy> policy;
         if (!o->policy.empty()) {
             base::Diagnostics diagnostics;
@@ -285,18 +186,10 @@ Command addCheckCommand(CLI::App& app) {
         };
         // The command that accepts the frames of `files` as they are drawn now:
         // the same goldens, pattern, inputs and backend as this run.
+        const regression::AcceptFacts acceptFacts{suite, suite ? o->goldenRoot : o->golden, o->pattern, o->input.allowRead,
+                                                  o->input.animation, o->input.camera, o->input.fps, o->backend, o->frames};
         const auto acceptCommand = [&](const std::vector<std::string>& files, const std::string& updateOption) {
-            std::string command = "versor check";
-            for (const std::string& f : files) command += " " + shellPathWord(shown(f));
-            command += suite ? " --golden-root " + shellPathWord(shown(o->goldenRoot)) : " --golden " + shellPathWord(shown(o->golden));
-            if (o->pattern != "frame_####.png") command += " " + shellWord("--pattern=" + shown(o->pattern));
-            for (const std::string& dir : o->input.allowRead) command += " --allow-read " + shellPathWord(shown(dir));
-            if (!o->input.animation.empty()) command += " " + shellWord("--animation=" + shown(o->input.animation));
-            if (!o->input.camera.empty()) command += " " + shellWord("--camera=" + shown(o->input.camera));
-            if (o->input.fps) command += " --fps " + base::roundTripText(*o->input.fps);  // the rate as given, to the last bit
-            if (!o->backend.empty()) command += " " + shellWord("--backend=" + shown(o->backend));
-            if (!o->frames.empty()) command += " " + shellWord("--frames=" + shown(o->frames));
-            return command + " " + updateOption;
+            return regression::acceptCommand(files, acceptFacts, updateOption);
         };
         for (const std::string& path : scenes) {
             regression::SceneCheck result;
@@ -426,7 +319,9 @@ Command addCheckCommand(CLI::App& app) {
                 if (const auto note = outcome.environmentNote()) std::cout << prefix << "note: " << *note << "\n";
                 worse(kDiffer);
                 if (!request.reportDirectory.empty()) {
-                    if (auto sheet = writeReportSheet(outcome, request.reportDirectory)) result.sheetPath = std::move(*sheet);
+                    std::vector<pictures::FrameFile> drawn;
+                    for (const regression::FrameCheck& f : outcome.frames) drawn.push_back({f.actualPath, f.frame});
+                    if (auto sheet = pictures::writeCheckSheet(drawn, request.reportDirectory)) result.sheetPath = std::move(*sheet);
                     else std::cerr << "versor check: " << prefix << "no contact sheet in the report: " << sheet.error().message << "\n";
                 }
             }
@@ -439,14 +334,14 @@ Command addCheckCommand(CLI::App& app) {
         if (suite && expanded->enumerated && firstShard) {
             std::set<std::string> sceneNames = names;
             for (const std::string& file : wholeSuite) sceneNames.insert(fs::path(file).stem().string());
-            for (const std::string& folder : goldenFoldersWithoutScene(o->goldenRoot, sceneNames, pattern->extension())) {
+            for (const std::string& folder : regression::goldenFoldersWithoutScene(o->goldenRoot, sceneNames, pattern->extension())) {
                 regression::SceneCheck orphan;
                 orphan.name = fs::path(folder).filename().string();
                 orphan.file = folder;
                 orphan.orphanFolder = true;
                 orphan.outcome.obsolete = {shown(folder)};
                 orphan.outcome.obsoleteAllowed = o->allowObsolete;
-                orphan.acceptCommand = "rm -r " + shellPathWord(shown(folder));
+                orphan.acceptCommand = "rm -r " + base::shellPathWord(shown(folder));
                 if (o->allowObsolete) {
                     if (!o->quiet) std::cout << "golden folder with no scene in the suite (allowed): " << shown(folder) << "\n";
                 } else {

@@ -17,7 +17,7 @@
 
 
 #include "commands.hpp"
-#include "shell_word.hpp"
+#include "versor/base/shell_word.hpp"
 #include "scene_input.hpp"
 #include "usable_cores.hpp"
 #include "versor/sequence/frame_inspection.hpp"
@@ -32,6 +32,8 @@ namespace versor::cli {
 
 namespace {
 namespace fs = std::filesystem;
+using base::shellPathWord;
+using base::shellWord;
 
 struct Options {
     std::string folder, scene, frames;

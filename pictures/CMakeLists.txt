@@ -8,6 +8,7 @@
 pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux libwebp)
 versor_add_library(pictures
   SOURCES
+    src/check_sheet.cpp
     src/contact_sheet.cpp
     src/ffmpeg_program.cpp
     src/font.cpp

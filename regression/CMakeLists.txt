@@ -6,4 +6,5 @@ versor_add_library(regression
     src/image_compare.cpp
     src/pixel_partition.cpp
     src/report.cpp
+    src/suite.cpp
   PUBLIC versor::render versor::io versor::sequence versor::image versor::scene versor::base)

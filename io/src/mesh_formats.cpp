@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 #include <cmath>
+#include <limits>
 #include <new>
 
 #include <glm/geometric.hpp>
@@ -316,6 +317,47 @@ std::optional<Mesh> readMeshFile(const std::filesystem::path& path, const base::
     }
     const MeshSource source{.name = path.filename().string(), .folder = path.parent_path(), .policy = &policy};
     return parseMesh(*bytes, *format, source, maxTriangles, error);
+}
+
+std::optional<Mesh> meshFromArrays(const std::vector<double>& positions, const std::vector<std::int64_t>& triangles,
+                                   const std::string& name, std::size_t maxTriangles, std::string& error) {
+    MeshSource source;
+    source.name = name;
+    if (positions.size() % 3 != 0 || triangles.size() % 3 != 0) {
+        error = detail::at(source, "expected three numbers a vertex and three indices a triangle");
+        return std::nullopt;
+    }
+    // The counts first, before memory is taken for the vertices.
+    if (triangles.size() / 3 > maxTriangles) {
+        error = detail::at(source, detail::tooManyTriangles(maxTriangles));
+        return std::nullopt;
+    }
+    if (positions.size() / 3 > detail::maxVertices(maxTriangles)) {
+        error = detail::at(source, detail::tooManyVertices(maxTriangles));
+        return std::nullopt;
+    }
+    Mesh mesh;
+    mesh.vertices.resize(positions.size() / 3);
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+        glm::vec3& p = mesh.vertices[v].position;
+        // A double beyond a float's range is not finite as one: finishMesh says so.
+        for (int k = 0; k < 3; ++k)
+            if (!detail::toFiniteFloat(positions[3 * v + std::size_t(k)], p[k])) p[k] = std::numeric_limits<float>::infinity();
+        mesh.vertices[v].normal = glm::vec3(0);
+    }
+    mesh.indices.reserve(triangles.size());
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        if (triangles[i] < 0) {
+            error = detail::at(source, "triangle " + std::to_string(i / 3) + " uses the vertex " + std::to_string(triangles[i]) +
+                                           "; vertices count from 0");
+            return std::nullopt;
+        }
+        // One past the vertices stands for every index beyond them, which finishMesh reports.
+        mesh.indices.push_back(std::uint32_t(std::min<std::uint64_t>(std::uint64_t(triangles[i]), mesh.vertices.size())));
+    }
+    if (!detail::finishMesh(mesh, source, maxTriangles, error)) return std::nullopt;
+    useFaceNormals(mesh);  // no normals given: flat, as a mesh file without normals is drawn
+    return mesh;
 }
 
 }  // namespace versor::io

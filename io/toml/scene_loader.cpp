@@ -1,6 +1,7 @@
 // The scene loader: TOML text -> a validated Scene, or every error found.
 #include "versor/io/mesh_formats.hpp"
 #include "versor/io/scene_loader.hpp"
+#include "versor/io/scene_table.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -20,6 +21,7 @@
 #include "toml/toml_reader.hpp"
 #include "gltf/gltf_scene.hpp"
 #include "versor/base/file_access.hpp"
+#include "versor/base/content_hash.hpp"
 #include "versor/base/number_parsing.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
@@ -70,8 +72,9 @@ namespace {
 
 class Loader {
 public:
-    Loader(LoadContext& context, std::string baseDirectory, const base::ReadPolicy& policy, std::optional<double> fps)
-        : context_(context), base_(std::move(baseDirectory)), policy_(policy), fpsOverride_(fps) {}
+    Loader(LoadContext& context, std::string baseDirectory, const base::ReadPolicy& policy, std::optional<double> fps,
+           const std::map<std::string, MeshArrays>& meshArrays)
+        : context_(context), base_(std::move(baseDirectory)), policy_(policy), fpsOverride_(fps), meshArrays_(meshArrays) {}
 
     std::optional<Scene> load(const toml::table& root) {
         const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
@@ -397,6 +400,18 @@ private:
             return nullptr;
         }
         written = name;
+        if (const auto arrays = meshArrays_.find(name); arrays != meshArrays_.end()) {
+            // A scene built in code: the mesh came as arrays, under this name.
+            std::string error;
+            auto made = meshFromArrays(arrays->second.positions, arrays->second.triangles, "the arrays",
+                                       base::Limits::maxTriangles - std::min(triangles_, base::Limits::maxTriangles), error);
+            if (!made) {
+                t.error("mesh", error);
+                return nullptr;
+            }
+            auto mesh = std::make_shared<const Mesh>(std::move(*made));
+            return withinBudget(t, mesh->triangleCount()) ? mesh : nullptr;
+        }
         const bool builtin = isBuiltinMesh(name);
         std::string cacheKey = name;
         std::filesystem::path file;
@@ -1167,6 +1182,7 @@ private:
     std::optional<double> fpsOverride_;  ///< --fps
     double keyFps_ = 30;                 ///< the scene's own fps, for keys written as frame = N
     std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
+    const std::map<std::string, MeshArrays>& meshArrays_;
     std::map<std::string, std::size_t> names_;
     std::vector<ParentReference> parents_;
     struct SpinSpeed {
@@ -1185,6 +1201,12 @@ private:
     double assetEnd_ = 0;  ///< the scene time of the last key of any placed asset
     LengthSource assetEndSource_;
 };
+
+void loadParsed(const toml::table& root, std::string_view text, LoadContext& context, const base::ReadPolicy& policy,
+                const std::string& baseDirectory, const LoadOptions& options, const std::map<std::string, MeshArrays>& meshArrays,
+                LoadResult& result);
+bool allowReading(const std::string& file, const std::string& baseDirectory, const LoadOptions& options,
+                  base::ReadPolicy& policy, LoadResult& result);
 }  // namespace
 
 LoadResult loadSceneText(std::string_view text, const std::string& file, const std::string& baseDirectory,
@@ -1192,11 +1214,7 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
     LoadResult result;
     LoadContext context{file, result.diagnostics, text};
     base::ReadPolicy policy;
-    for (const std::string& folder : options.allowRead)
-        if (const base::Status allowed = policy.allow(folder); !allowed) result.diagnostics.error({file, 0, 0}, "", allowed.error().message);
-    // The scene's own folder; a folder that does not exist simply allows nothing.
-    (void)policy.allow(baseDirectory);
-    if (result.diagnostics.hasErrors()) return result;
+    if (!allowReading(file, baseDirectory, options, policy, result)) return result;
     if (const auto problem = findTextProblem(text, base::Limits::maxNesting)) {
         result.diagnostics.error({file, problem->where.line, problem->where.column}, "",
                                  problem->kind == TextProblem::TooDeep
@@ -1216,6 +1234,16 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
         result.diagnostics.error(locate(context, e.source()), "", "not valid TOML: " + base::printable(e.description(), 300));
         return result;
     }
+    loadParsed(root, text, context, policy, baseDirectory, options, {}, result);
+    return result;
+}
+
+namespace {
+// A scene's table, parsed from text or built in code, loaded into `result`.
+void loadParsed(const toml::table& root, std::string_view text, LoadContext& context, const base::ReadPolicy& policy,
+                const std::string& baseDirectory, const LoadOptions& options, const std::map<std::string, MeshArrays>& meshArrays,
+                LoadResult& result) {
+    const std::string& file = context.file;
     // A TOML scene chooses its animations and camera itself: the options
     // for an asset given as the scene would do nothing here.
     for (const auto& [option, value, instead] :
@@ -1227,8 +1255,8 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
                                                            "scene chooses with " + instead);
     if (options.fps && !(*options.fps > 0 && *options.fps <= base::Limits::maxFps))
         result.diagnostics.error({file, 0, 0}, "", "--fps expects frames a second above 0 and at most " + base::roundTripText(base::Limits::maxFps));
-    if (result.diagnostics.hasErrors()) return result;
-    Loader loader(context, baseDirectory, policy, options.fps);
+    if (result.diagnostics.hasErrors()) return;
+    Loader loader(context, baseDirectory, policy, options.fps, meshArrays);
     auto scene = loader.load(root);
     if (scene) {
         scene->file = file;
@@ -1237,6 +1265,35 @@ LoadResult loadSceneText(std::string_view text, const std::string& file, const s
         scene->inputFiles = policy.resolvedFiles();
         result.scene = std::move(scene);
     }
+}
+
+// The folders a scene may read from: `options.allowRead` and its own.
+bool allowReading(const std::string& file, const std::string& baseDirectory, const LoadOptions& options,
+                  base::ReadPolicy& policy, LoadResult& result) {
+    for (const std::string& folder : options.allowRead)
+        if (const base::Status allowed = policy.allow(folder); !allowed) result.diagnostics.error({file, 0, 0}, "", allowed.error().message);
+    // The scene's own folder; a folder that does not exist simply allows nothing.
+    (void)policy.allow(baseDirectory);
+    return !result.diagnostics.hasErrors();
+}
+}  // namespace
+
+LoadResult loadSceneTable(const toml::table& root, const std::string& file, const std::string& baseDirectory,
+                          const LoadOptions& options, const std::map<std::string, MeshArrays>& meshArrays) {
+    LoadResult result;
+    // What the scene is, for a render's stamp: the table as TOML, and the meshes given as arrays.
+    std::ostringstream source;
+    source << toml::toml_formatter(root) << "\n";
+    for (const auto& [name, arrays] : meshArrays) {
+        const auto bytes = [](const auto& v) { return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0])); };
+        source << "# mesh arrays " << base::printable(name) << ": " << base::hashBytes(bytes(arrays.positions)) << " "
+               << base::hashBytes(bytes(arrays.triangles)) << "\n";
+    }
+    const std::string text = source.str();
+    LoadContext context{file, result.diagnostics, {}};
+    base::ReadPolicy policy;
+    if (!allowReading(file, baseDirectory, options, policy, result)) return result;
+    loadParsed(root, text, context, policy, baseDirectory, options, meshArrays, result);
     return result;
 }
 

@@ -4,10 +4,12 @@
 // reader. A new format is one folder under io/, one row there, and one fuzz
 // target (docs/architecture.md).
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "versor/base/file_access.hpp"
 #include "versor/scene/mesh.hpp"
@@ -67,5 +69,14 @@ std::optional<scene::Mesh> parseMesh(std::string_view bytes, MeshFormat format, 
 /// `error` to what went wrong.
 std::optional<scene::Mesh> readMeshFile(const std::filesystem::path& path, const base::ReadPolicy& policy,
                                  std::size_t maxTriangles, std::string& error);
+
+/// A mesh from arrays (LoadOptions::meshArrays), checked as a file's mesh
+/// is: at most `maxTriangles` triangles and three vertices for each, every
+/// index one of the vertices, every position finite as a float; drawn flat,
+/// each triangle with its face's normal, as a mesh file without normals is
+/// (the triangles then have vertices of their own). On failure returns nothing and sets
+/// `error` to a message naming `name`.
+std::optional<scene::Mesh> meshFromArrays(const std::vector<double>& positions, const std::vector<std::int64_t>& triangles,
+                                          const std::string& name, std::size_t maxTriangles, std::string& error);
 
 }  // namespace versor::io

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace versor::cli {
+namespace versor::base {
 
 /// `s` as one word of a POSIX shell command: as it is when every character
 /// is plain, else in single quotes (a quote inside as '\''), so a command can
@@ -28,4 +28,4 @@ inline std::string shellPathWord(const std::string& path) {
     return shellWord(!path.empty() && path.front() == '-' ? "./" + path : path);
 }
 
-}  // namespace versor::cli
+}  // namespace versor::base

@@ -1,4 +1,4 @@
-#include "report_sheet.hpp"
+#include "versor/pictures/check_sheet.hpp"
 
 #include <filesystem>
 
@@ -8,7 +8,7 @@
 #include "versor/image/image_writing.hpp"
 #include "versor/sequence/frame_pattern.hpp"
 
-namespace versor::cli {
+namespace versor::pictures {
 
 namespace {
 constexpr int kColumns = 6;
@@ -16,20 +16,19 @@ constexpr int kColumns = 6;
 constexpr std::size_t kMostTiles = 24;
 }  // namespace
 
-base::Result<std::string> writeReportSheet(const regression::CheckOutcome& outcome, const std::string& directory) {
-    const auto font = pictures::findFont();
+base::Result<std::string> writeCheckSheet(const std::vector<FrameFile>& frames, const std::string& directory) {
+    const auto font = findFont();
     if (!font) return font.error();
-    std::vector<pictures::SheetTile> tiles;
-    for (const std::size_t i : pictures::pickEvenly(outcome.frames.size(), kMostTiles)) {
-        const regression::FrameCheck& f = outcome.frames[i];
-        auto tile = pictures::readFrameFile({f.actualPath, f.frame});
+    std::vector<SheetTile> tiles;
+    for (const std::size_t i : pickEvenly(frames.size(), kMostTiles)) {
+        auto tile = readFrameFile(frames[i]);
         if (!tile) return tile.error();
         if (!tiles.empty() && (tile->image.width != tiles[0].image.width || tile->image.height != tiles[0].image.height))
             // One scene's frames share its size: frames of two sizes are no longer the ones it drew.
             return base::Error::system("the checked frames differ in size");
         tiles.push_back(std::move(*tile));
     }
-    const auto sheet = pictures::makeSheet(tiles, kColumns, *font);
+    const auto sheet = makeSheet(tiles, kColumns, *font);
     if (!sheet) return sheet.error();
     const std::string path = (std::filesystem::path(directory) / "sheet.png").string();
     if (const base::Status written = image::writeImageFile(path, sheet->image, {{{"versor:sheet", sheet->layout.describe()}}},
@@ -39,4 +38,4 @@ base::Result<std::string> writeReportSheet(const regression::CheckOutcome& outco
     return path;
 }
 
-}  // namespace versor::cli
+}  // namespace versor::pictures
