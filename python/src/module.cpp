@@ -9,19 +9,33 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <atomic>
+#include <functional>
+#include <limits>
+#include <map>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "versor/base/errors.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/io/scene_loader.hpp"
+#include "versor/io/scene_table.hpp"
+#include "versor/io/check_policy.hpp"
+#include "versor/pictures/check_sheet.hpp"
+#include "versor/regression/golden_check.hpp"
+#include "versor/regression/golden_manifest.hpp"
+#include "versor/regression/report.hpp"
+#include "versor/regression/suite.hpp"
+#include "versor/base/shell_word.hpp"
+#include "versor/base/limits.hpp"
 #include "versor/render/frame_renderer.hpp"
 #include "versor/render/gl_context.hpp"
 #include "versor/render/render_job.hpp"
@@ -257,18 +271,629 @@ private:
     std::vector<scene::ObjectState> states_;
 };
 
+// A load's result as Python sees it: SceneError for errors, a UserWarning for each warning.
+std::unique_ptr<PyScene> finishLoad(const std::string& path, io::LoadResult result) {
+    if (!result.scene) raiseSceneError(path, result.diagnostics);
+    for (const base::Diagnostic& d : result.diagnostics.all())
+        if (d.severity == base::Severity::Warning && PyErr_WarnEx(PyExc_UserWarning, base::format(d).c_str(), 1) != 0)
+            throw py::error_already_set();  // warnings turned into errors
+    return std::make_unique<PyScene>(std::move(*result.scene));
+}
+
+// Scene.build: Python values become the TOML table a scene file would hold,
+// which io::loadSceneTable then checks by the file's rules, so a built scene
+// and a file get the same messages (with key paths, as the table's own:
+// object[0].keys[3].wxyz). Only what TOML cannot hold is handled here:
+// meshes as numpy arrays, and keys as columns of arrays (one key a row).
+class TableBuilder {
+public:
+    explicit TableBuilder(std::string file) : file_(std::move(file)) {}
+
+    base::Diagnostics diagnostics;
+    std::map<std::string, io::MeshArrays> meshes;
+
+    // Sets `table[key]` to `value` converted; None leaves the key out.
+    void put(toml::table& table, const std::string& key, py::handle value, const std::string& path, std::size_t depth = 1) {
+        toml::array one;
+        convert(value, path, depth, one);
+        if (!one.empty()) table.insert_or_assign(key, std::move(*one.get(0)));
+    }
+
+    // A list of tables ([[light]], [[object]]); each element a dict.
+    toml::array tables(py::handle list, const std::string& path, const std::function<void(toml::table&, py::dict, const std::string&)>& fill) {
+        toml::array out;
+        py::sequence items;
+        if (!sequenceOf(list, path, "a list of dicts", items)) return out;
+        const std::size_t n = items.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::string at = path + "[" + std::to_string(i) + "]";
+            py::object item = items[i];
+            if (!py::isinstance<py::dict>(item)) {
+                error(at, "expected a dict of the table's keys, found " + typeName(item));
+                continue;
+            }
+            toml::table table;
+            fill(table, item.cast<py::dict>(), at);
+            out.push_back(std::move(table));
+        }
+        return out;
+    }
+
+    // An [[object]]: its mesh may be arrays, its keys columns.
+    void object(toml::table& table, py::dict object, const std::string& path, std::size_t index) {
+        for (const auto& [keyHandle, value] : object) {
+            const std::string key = keyOf(keyHandle, path);
+            if (key.empty()) continue;
+            if (key == "mesh" && py::isinstance<py::dict>(value) && value.cast<py::dict>().contains("vertices")) {
+                meshArrays(table, value.cast<py::dict>(), path + ".mesh", index);
+            } else if (key == "keys" && py::isinstance<py::dict>(value) && value.cast<py::dict>().contains("times")) {
+                table.insert_or_assign("keys", keyColumns(value.cast<py::dict>(), path + ".keys"));
+            } else {
+                put(table, key, value, path + "." + key, 2);
+            }
+        }
+    }
+
+    void plain(toml::table& table, py::dict values, const std::string& path) {
+        for (const auto& [keyHandle, value] : values) {
+            const std::string key = keyOf(keyHandle, path);
+            if (!key.empty()) put(table, key, value, path + "." + key, 2);
+        }
+    }
+
+    void error(const std::string& path, std::string message) { diagnostics.error({file_, 0, 0}, path, std::move(message)); }
+
+private:
+    static std::string typeName(py::handle value) { return "a " + py::str(py::type::of(value).attr("__name__")).cast<std::string>(); }
+
+    std::string keyOf(py::handle key, const std::string& path) {
+        if (py::isinstance<py::str>(key)) return key.cast<std::string>();
+        error(path, "keys are strings, found " + typeName(key));
+        return {};
+    }
+
+    bool sequenceOf(py::handle value, const std::string& path, const char* expected, py::sequence& out) {
+        if (py::isinstance<py::str>(value) || py::isinstance<py::dict>(value) || !py::isinstance<py::sequence>(value)) {
+            error(path, std::string("expected ") + expected + ", found " + typeName(value));
+            return false;
+        }
+        out = py::reinterpret_borrow<py::sequence>(value);
+        return true;
+    }
+
+    // numpy's arrays and scalars as Python lists and numbers (their tolist()).
+    static py::object plainValue(py::handle value) {
+        if (py::hasattr(value, "tolist") && py::hasattr(value, "dtype")) return value.attr("tolist")();
+        return py::reinterpret_borrow<py::object>(value);
+    }
+
+    // Appends `raw` converted to `out` (nothing for None, or when reported).
+    void convert(py::handle raw, const std::string& path, std::size_t depth, toml::array& out) {
+        if (depth > base::Limits::maxNesting) {
+            error(path, "values nest more than " + std::to_string(base::Limits::maxNesting) + " levels deep");
+            return;
+        }
+        const py::object value = plainValue(raw);
+        if (value.is_none()) return;
+        if (py::isinstance<py::bool_>(value)) {
+            out.push_back(value.cast<bool>());
+        } else if (py::isinstance<py::int_>(value)) {
+            int overflow = 0;
+            const long long v = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+            if (overflow != 0) error(path, "an integer beyond 64 bits");
+            else out.push_back(std::int64_t(v));
+        } else if (py::isinstance<py::float_>(value)) {
+            out.push_back(value.cast<double>());
+        } else if (py::isinstance<py::str>(value)) {
+            out.push_back(value.cast<std::string>());
+        } else if (py::isinstance<py::dict>(value)) {
+            toml::table table;
+            for (const auto& [keyHandle, item] : value.cast<py::dict>()) {
+                const std::string key = keyOf(keyHandle, path);
+                if (!key.empty()) put(table, key, item, path + "." + key, depth + 1);
+            }
+            out.push_back(std::move(table));
+        } else if (py::isinstance<py::sequence>(value) && !py::isinstance<py::bytes>(value)) {
+            toml::array array;
+            const auto items = py::reinterpret_borrow<py::sequence>(value);
+            const std::size_t n = items.size();
+            for (std::size_t i = 0; i < n; ++i) convert(items[i], path + "[" + std::to_string(i) + "]", depth + 1, array);
+            out.push_back(std::move(array));
+        } else {
+            error(path, "expected a number, a string, a boolean, a list or a dict, found " + typeName(value));
+        }
+    }
+
+    // An (N, columns) array as a list of N rows, or nothing (reported) when it is not one.
+    std::optional<py::list> rowsOf(py::handle value, const std::string& path, std::size_t columns) {
+        py::object array;
+        try {
+            array = py::module_::import("numpy").attr("asarray")(value);
+        } catch (const py::error_already_set&) {
+            error(path, "expected an array of numbers");
+            return std::nullopt;
+        }
+        const auto shape = array.attr("shape").cast<std::vector<py::ssize_t>>();
+        const bool fits = columns == 0 ? shape.size() == 1 : shape.size() == 2 && shape[1] == py::ssize_t(columns);
+        if (!fits || array.attr("dtype").attr("kind").cast<std::string>().find_first_of("biuf") != 0) {
+            std::string found = "(";
+            for (std::size_t i = 0; i < shape.size(); ++i) found += (i ? ", " : "") + std::to_string(shape[i]);
+            found += shape.size() == 1 ? ",)" : ")";
+            error(path, std::string("expected an array of numbers of shape ") + (columns == 0 ? "(N,)" : "(N, " + std::to_string(columns) + ")") +
+                            ", found one of shape " + found + " and dtype " + py::str(array.attr("dtype")).cast<std::string>());
+            return std::nullopt;
+        }
+        return array.attr("tolist")().cast<py::list>();
+    }
+
+    void meshArrays(toml::table& table, py::dict mesh, const std::string& path, std::size_t index) {
+        for (const auto& [keyHandle, value] : mesh) {
+            const std::string key = keyOf(keyHandle, path);
+            if (!key.empty() && key != "vertices" && key != "triangles")
+                error(path + "." + key, "a mesh given as arrays has `vertices` (N, 3) and `triangles` (M, 3), nothing else");
+        }
+        if (!mesh.contains("triangles")) {
+            error(path, "missing `triangles`: an (M, 3) array of vertex indices from 0, counter-clockwise outside");
+            return;
+        }
+        const auto vertices = rowsOf(mesh["vertices"], path + ".vertices", 3);
+        const auto triangles = rowsOf(mesh["triangles"], path + ".triangles", 3);
+        if (!vertices || !triangles) return;
+        io::MeshArrays arrays;
+        const py::object numpy = py::module_::import("numpy");
+        arrays.positions = numpy.attr("ascontiguousarray")(mesh["vertices"], "float64").attr("ravel")().cast<std::vector<double>>();
+        const py::object indices = numpy.attr("asarray")(mesh["triangles"]);
+        if (indices.attr("dtype").attr("kind").cast<std::string>() == "f") {
+            error(path + ".triangles", "expected integer vertex indices, found an array of dtype " + py::str(indices.attr("dtype")).cast<std::string>());
+            return;
+        }
+        // Beyond int64 (uint64's top half) is past any vertex; clipped so the loader says so.
+        arrays.triangles = numpy.attr("clip")(indices, std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max())
+                               .attr("astype")("int64").attr("ravel")().cast<std::vector<std::int64_t>>();
+        const std::string name = "arrays of object[" + std::to_string(index) + "]";
+        meshes[name] = std::move(arrays);
+        table.insert_or_assign("mesh", name);
+    }
+
+    // keys = {"times": (N,), "wxyz": (N, 4), ...}: N [[object.keys]] tables.
+    toml::array keyColumns(py::dict keys, const std::string& path) {
+        toml::array out;
+        const auto times = rowsOf(keys["times"], path + ".times", 0);
+        if (!times) return out;
+        // Past the loader's limit by one at most, so that it reports the limit and no more is built.
+        const std::size_t n = std::min(times->size(), base::Limits::maxKeysPerObject + 1);
+        struct Column {
+            std::string key;
+            py::list rows;
+        };
+        std::vector<Column> columns;
+        std::vector<std::pair<std::string, py::handle>> shared;
+        for (const auto& [keyHandle, value] : keys) {
+            const std::string key = keyOf(keyHandle, path);
+            if (key.empty() || key == "times") continue;
+            const auto width = key == "wxyz" || key == "xyzw" ? 4 : key == "euler" || key == "axis" || key == "position" ? 3
+                               : key == "angle" || key == "turns" || key == "time" || key == "frame"                ? 0
+                                                                                                                      : -1;
+            if (width < 0) {  // the same on every key: order, convention, interp, ease, ...
+                shared.emplace_back(key, value);
+                continue;
+            }
+            if (key == "time" || key == "frame") {
+                error(path + "." + key, "the keys' times are `times`, seconds, one a key");
+                continue;
+            }
+            auto rows = rowsOf(value, path + "." + key, std::size_t(width));
+            if (!rows) continue;
+            if (rows->size() != times->size()) {
+                error(path + "." + key, std::to_string(rows->size()) + " rows, and `times` has " + std::to_string(times->size()) +
+                                            ": one row a key");
+                continue;
+            }
+            columns.push_back({key, std::move(*rows)});
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::string at = path + "[" + std::to_string(i) + "]";
+            toml::table key;
+            put(key, "time", (*times)[i], at + ".time", 3);
+            for (const Column& c : columns) put(key, c.key, c.rows[i], at + "." + c.key, 3);
+            for (const auto& [k, v] : shared) put(key, k, v, at + "." + k, 3);
+            out.push_back(std::move(key));
+        }
+        return out;
+    }
+
+    std::string file_;
+};
+
+std::unique_ptr<PyScene> buildScene(const py::object& objects, const py::object& output, const py::object& camera,
+                                    const py::object& lights, const py::object& check, const std::string& name,
+                                    const std::filesystem::path& baseDirectory, const std::vector<std::filesystem::path>& allowRead) {
+    TableBuilder builder(name);
+    toml::table root;
+    const auto section = [&](const char* key, const py::object& value) {
+        if (value.is_none()) return;
+        if (!py::isinstance<py::dict>(value)) {
+            builder.error(key, "expected a dict of the [" + std::string(key) + "] table's keys");
+            return;
+        }
+        toml::table table;
+        builder.plain(table, value.cast<py::dict>(), key);
+        root.insert_or_assign(key, std::move(table));
+    };
+    section("output", output);
+    section("camera", camera);
+    section("check", check);
+    if (!lights.is_none())
+        root.insert_or_assign("light", builder.tables(lights, "light", [&](toml::table& t, py::dict d, const std::string& at) {
+            builder.plain(t, d, at);
+        }));
+    std::size_t index = 0;
+    root.insert_or_assign("object", builder.tables(objects, "object", [&](toml::table& t, py::dict d, const std::string& at) {
+        builder.object(t, d, at, index++);
+    }));
+    if (builder.diagnostics.hasErrors()) raiseSceneError(name, builder.diagnostics);
+    io::LoadOptions options;
+    for (const auto& folder : allowRead) options.allowRead.push_back(folder.string());
+    return finishLoad(name, io::loadSceneTable(root, name, baseDirectory.string(), options, builder.meshes));
+}
+
 std::unique_ptr<PyScene> loadScene(const std::filesystem::path& file, const std::vector<std::filesystem::path>& allowRead,
                                    const std::optional<std::string>& animation, const std::optional<std::string>& camera,
                                    std::optional<double> fps) {
     const std::string path = file.string();
     std::vector<std::string> folders;
     for (const auto& folder : allowRead) folders.push_back(folder.string());
-    io::LoadResult result = io::loadSceneFile(path, {folders, animation.value_or(""), camera.value_or(""), fps});
-    if (!result.scene) raiseSceneError(path, result.diagnostics);
-    for (const base::Diagnostic& d : result.diagnostics.all())
-        if (d.severity == base::Severity::Warning && PyErr_WarnEx(PyExc_UserWarning, base::format(d).c_str(), 1) != 0)
-            throw py::error_already_set();  // warnings turned into errors
-    return std::make_unique<PyScene>(std::move(*result.scene));
+    io::LoadOptions options;
+    options.allowRead = std::move(folders);
+    options.animation = animation.value_or("");
+    options.camera = camera.value_or("");
+    options.fps = fps;
+    return finishLoad(path, io::loadSceneFile(path, options));
+}
+
+// versor.check: `versor check` from Python. The scenes, the goldens, the
+// report, JUnit and summary are those of the command for the same options
+// (the suite's helpers are regression/suite.hpp's, the report's writers
+// regression/report.hpp's, the contact sheet pictures'), and the result is
+// returned as Python values instead of printed.
+enum Status : int { kPassed = 0, kDiffer = 1, kBadInput = 2, kSystemFailure = 3 };
+
+const char* frameStatus(const regression::FrameCheck& f) {
+    if (f.updated) return "updated";
+    if (f.goldenMissing) return "missing";
+    if (!f.recordProblem.empty()) return "unrecorded";
+    switch (f.comparison.verdict) {
+        case regression::Verdict::Exact: return "exact";
+        case regression::Verdict::Pass: return "pass";
+        case regression::Verdict::Fail: return "fail";
+        case regression::Verdict::Mismatch: return "mismatch";
+        case regression::Verdict::Unreadable: return "unreadable";
+    }
+    return "fail";
+}
+
+py::dict frameDict(const regression::FrameCheck& f, const regression::Tolerances& tolerances) {
+    py::dict d;
+    const regression::Comparison& c = f.comparison;
+    d["frame"] = f.frame;
+    d["status"] = frameStatus(f);
+    d["passed"] = f.passed() || f.updated;
+    d["message"] = regression::frameMessage(f, tolerances);
+    d["golden"] = f.goldenPath;
+    d["actual"] = f.actualPath;
+    d["diff"] = f.diffPath;
+    d["max_error"] = c.maxError;
+    d["mean_error"] = c.meanError;
+    d["max_at"] = py::make_tuple(c.maxX, c.maxY, c.maxChannel);
+    d["differing"] = c.differing;
+    d["differing_percent"] = c.differingPercent;
+    d["compared"] = c.compared;
+    d["ignored"] = c.ignored;
+    d["width"] = c.width;
+    d["height"] = c.height;
+    return d;
+}
+
+py::dict sceneDict(const regression::SceneCheck& r) {
+    py::dict d;
+    d["name"] = r.name;
+    d["file"] = r.file;
+    d["problem"] = r.problem;
+    d["line"] = r.line;
+    d["passed"] = r.passed();
+    d["orphan_folder"] = r.orphanFolder;
+    d["accept_command"] = r.acceptCommand;
+    d["sheet"] = r.sheetPath;
+    d["failure_summary"] = regression::failureSummary(r);
+    py::list frames;
+    for (const regression::FrameCheck& f : r.outcome.frames) frames.append(frameDict(f, r.tolerances));
+    d["frames"] = frames;
+    d["failing"] = r.failing();
+    d["written"] = r.outcome.written;
+    d["removed"] = r.outcome.removed;
+    d["obsolete"] = r.outcome.obsolete;
+    d["obsolete_failing"] = r.outcome.obsoleteFailing();
+    d["record_problems"] = r.outcome.recordProblems;
+    d["manifest_written"] = r.outcome.manifestWritten;
+    d["environment_note"] = r.outcome.environmentNote().value_or("");
+    py::dict t;
+    t["fail"] = r.tolerances.fail;
+    t["fail_percent"] = r.tolerances.failPercent;
+    t["hard_fail"] = r.tolerances.hardFail;
+    t["mean_fail"] = r.tolerances.meanFail;
+    d["tolerances"] = t;
+    return d;
+}
+
+// The tolerance overrides: a dict of [check]'s metric keys (fail, fail_percent, hard_fail, mean_fail).
+regression::ToleranceOverrides toleranceOverrides(const py::object& given) {
+    regression::ToleranceOverrides o;
+    if (given.is_none()) return o;
+    for (const auto& [key, value] : given.cast<py::dict>()) {
+        const std::string name = py::str(key).cast<std::string>();
+        bool known = false;
+        for (const scene::CheckMetric m : scene::kAllCheckMetrics) {
+            const scene::CheckMetricInfo& info = scene::infoOf(m);
+            if (name != info.key) continue;
+            known = true;
+            const double v = value.cast<double>();
+            if (!(v >= info.low && v <= info.high))
+                throw py::value_error("tolerances: " + name + ": expected a number from " + info.rangeText() + ", found " +
+                                      py::repr(value).cast<std::string>());
+            scene::fieldOf(o, m) = v;
+        }
+        if (!known) {
+            std::string names;
+            for (const auto& info : scene::kCheckMetrics) names += (names.empty() ? "" : ", ") + std::string(info.key);
+            throw py::value_error("tolerances: no tolerance named \"" + name + "\"; they are " + names);
+        }
+    }
+    return o;
+}
+
+// A check's scenes as the report writers take them, kept for a report written later.
+struct SceneChecks {
+    std::shared_ptr<const std::vector<regression::SceneCheck>> scenes;
+};
+
+py::tuple checkScenes(const py::object& scenesArgument, const std::optional<std::string>& golden,
+                      const std::optional<std::string>& goldenRoot, const std::optional<std::string>& report,
+                      const std::optional<std::string>& summary, const std::optional<std::string>& updateText,
+                      const std::optional<std::string>& framesText, bool allowObsolete, std::optional<double> maxIgnoredGiven,
+                      const py::object& tolerancesGiven, const std::optional<std::string>& policyFile, const std::string& patternText,
+                      std::optional<int> jobs, const std::optional<std::string>& backendName,
+                      const std::vector<std::filesystem::path>& allowReadGiven, const std::optional<std::string>& animation,
+                      const std::optional<std::string>& camera, std::optional<double> fps, bool wholeReport) {
+    namespace fs = std::filesystem;
+    // The scenes: paths (files, folders, globs, as the command takes them) and Scene objects.
+    struct Entry {
+        std::string path;                   ///< a file to load
+        const PyScene* built = nullptr;     ///< or a scene already loaded or built
+    };
+    std::vector<Entry> entries;
+    std::vector<std::string> wholeSuite;
+    bool enumerated = false;
+    std::vector<py::object> items;  // holds the Scenes while they are checked
+    {
+        if (py::isinstance<PyScene>(scenesArgument) || py::isinstance<py::str>(scenesArgument) ||
+            py::hasattr(scenesArgument, "__fspath__"))
+            items.push_back(scenesArgument);
+        else
+            for (const py::handle item : scenesArgument) items.push_back(py::reinterpret_borrow<py::object>(item));
+        if (items.empty()) throw py::value_error("scenes: expected one or more scene files or Scenes");
+        for (const py::object& item : items) {
+            if (py::isinstance<PyScene>(item)) {
+                entries.push_back({"", &item.cast<const PyScene&>()});
+                wholeSuite.push_back(entries.back().built->scene().file);
+                continue;
+            }
+            const std::string path = item.cast<fs::path>().string();
+            const auto expanded = regression::expandScenes({path});
+            if (!expanded) throw py::value_error("scenes: " + expanded.error().message);
+            enumerated = enumerated || expanded->enumerated;
+            for (const std::string& file : expanded->scenes) {
+                entries.push_back({file, nullptr});
+                wholeSuite.push_back(file);
+            }
+        }
+    }
+    if (golden.has_value() == goldenRoot.has_value())
+        throw py::value_error("give either golden (the folder of one scene) or golden_root (ROOT/<scene name>/ for each scene)");
+    if (golden && entries.size() != 1)
+        throw py::value_error("golden is the folder of one scene, and " + std::to_string(entries.size()) +
+                              " were given: use golden_root for ROOT/<scene>/");
+    const bool suite = goldenRoot.has_value();
+    const auto pattern = sequence::FramePattern::parse(patternText);
+    if (!pattern) throw py::value_error("pattern: " + pattern.error().message);
+    const render::Backend backend = chooseBackend(backendName);
+    const auto updateWords = regression::parseUpdateWords(updateText.value_or(""));
+    if (!updateWords) throw py::value_error("update: " + updateWords.error().message);
+    const regression::ToleranceOverrides tolerances = toleranceOverrides(tolerancesGiven);
+    if (maxIgnoredGiven && !(*maxIgnoredGiven >= scene::kMaxIgnored.low && *maxIgnoredGiven <= scene::kMaxIgnored.high))
+        throw py::value_error("max_ignored: expected a number from " + scene::kMaxIgnored.rangeText());
+    if (jobs && (*jobs < 1 || *jobs > 256)) throw py::value_error("jobs: expected 1 to 256, found " + std::to_string(*jobs));
+    std::optional<io::CheckPolicy> policy;
+    if (policyFile) {
+        base::Diagnostics diagnostics;
+        policy = io::loadCheckPolicy(*policyFile, diagnostics);
+        if (!policy) raiseSceneError(*policyFile, diagnostics);
+    }
+    std::vector<std::string> allowRead;
+    for (const auto& folder : allowReadGiven) allowRead.push_back(folder.string());
+    io::LoadOptions loadOptions;
+    loadOptions.allowRead = allowRead;
+    loadOptions.animation = animation.value_or("");
+    loadOptions.camera = camera.value_or("");
+    loadOptions.fps = fps;
+    const std::string reportDirectory = report.value_or("");
+    const regression::AcceptFacts acceptFacts{suite, suite ? *goldenRoot : *golden, patternText, allowRead, animation.value_or(""),
+                                              camera.value_or(""), fps, backendName.value_or(""), framesText.value_or("")};
+
+    std::vector<regression::SceneCheck> results;
+    int status = kPassed;
+    const auto worse = [&](int s) {
+        const auto rank = [](int x) { return x == kSystemFailure ? 3 : x == kBadInput ? 2 : x == kDiffer ? 1 : 0; };
+        if (rank(s) > rank(status)) status = s;
+    };
+    std::vector<std::string> failingFiles;
+    {
+        py::gil_scoped_release released;
+        if (!reportDirectory.empty()) {
+            if (const base::Status prepared = base::prepareOutputFolder(reportDirectory, "report folder"); !prepared) {
+                if (prepared.error().isBadInput()) throw base::UnsupportedRequest(prepared.error().message);
+                throw base::SystemFailure(prepared.error().message);
+            }
+            if (suite && wholeReport) {
+                std::error_code ec;
+                fs::remove_all(fs::path(reportDirectory) / "scenes", ec);
+                if (ec) throw base::SystemFailure("cannot clear " + (fs::path(reportDirectory) / "scenes").string() + ": " + ec.message());
+            }
+        }
+        std::unique_ptr<render::GlContext> context;
+        std::set<std::string> names;
+        for (const Entry& entry : entries) {
+            regression::SceneCheck result;
+            std::optional<scene::Scene> loaded;
+            const scene::Scene* scene = entry.built ? &entry.built->scene() : nullptr;
+            result.file = entry.built ? scene->file : entry.path;
+            result.name = entry.built ? scene->name : fs::path(entry.path).stem().string();
+            const auto notChecked = [&](const std::string& why, int code) {
+                result.problem = why;
+                worse(code);
+                results.push_back(std::move(result));
+            };
+            if (!scene) {
+                io::LoadResult load = io::loadSceneFile(entry.path, loadOptions);
+                if (!load.scene) {
+                    const base::Diagnostic first = load.diagnostics.firstError(entry.path);
+                    result.line = std::max<std::uint32_t>(1, first.where.line);
+                    notChecked(base::format(first), kBadInput);
+                    continue;
+                }
+                loaded = std::move(load.scene);
+                scene = &*loaded;
+            }
+            if (!names.insert(scene->name).second) {
+                notChecked("another scene of the suite has the name " + scene->name + ", and so the same golden folder", kBadInput);
+                continue;
+            }
+            const std::string goldens = suite ? (fs::path(*goldenRoot) / scene->name).string() : *golden;
+            regression::CheckRequest request;
+            request.goldenDirectory = goldens;
+            if (!reportDirectory.empty())
+                request.reportDirectory = suite ? (fs::path(reportDirectory) / "scenes" / scene->name).string() : reportDirectory;
+            request.update = updateWords->mode;
+            request.removeObsolete = updateWords->removeObsolete;
+            request.allowObsolete = allowObsolete;
+            request.maxIgnored = maxIgnoredGiven.value_or(regression::kDefaultMaxIgnored);
+            if (policy) {
+                request.policyMaxIgnored = policy->maxIgnored;
+                const auto violations = io::policyViolations(*policy, scene->check);
+                if (!violations.empty()) {
+                    result.line = std::max<std::uint32_t>(1, violations.front().where.line);
+                    notChecked(base::format(violations.front()) +
+                                   (violations.size() > 1 ? " (and " + std::to_string(violations.size() - 1) + " more)" : ""),
+                               kBadInput);
+                    continue;
+                }
+            }
+            // Defaults, then the scene's [check] table, then the caller's.
+            const scene::CheckSettings& c = scene->check;
+            request.tolerances = tolerances.over(regression::overridesOf(c).over({}));
+            result.tolerances = request.tolerances;
+            request.pixels = c;
+            request.render.pattern = *pattern;
+            request.render.size = {scene->output.width, scene->output.height, scene->output.samples};
+            request.render.jobs = jobs.value_or(int(std::max(1u, std::thread::hardware_concurrency())));
+            request.render.software = software();
+            if (framesText) {
+                auto frames = sequence::selectFrameList(*framesText, scene->output.frameCount);
+                if (!frames) {
+                    notChecked("--frames: " + frames.error().message, kBadInput);
+                    continue;
+                }
+                request.frames = std::move(*frames);
+            }
+            std::error_code ec;
+            if (updateWords->mode == regression::UpdateMode::None && !updateWords->removeObsolete && fs::exists(goldens, ec) &&
+                !fs::is_directory(goldens, ec)) {
+                notChecked((suite ? "golden folder " : "--golden ") + base::printable(goldens, 4096) + ": a file, not a folder", kBadInput);
+                continue;
+            }
+            // A scene built in code has no file the command could be given.
+            if (!entry.built) result.acceptCommand = regression::acceptCommand({entry.path}, acceptFacts, "--update changed,obsolete");
+            try {
+                if (!context) context = render::createOffscreenContext(backend);
+                request.render.context = context.get();
+                result.outcome = regression::runCheck(*scene, request);
+            } catch (const base::UnsupportedFormat& e) {
+                notChecked(std::string("--pattern: ") + e.what(), kBadInput);
+                continue;
+            } catch (const base::UnsupportedRequest& e) {
+                notChecked(e.what(), kBadInput);
+                continue;
+            } catch (const std::exception& e) {
+                notChecked(std::string("error: ") + e.what(), kSystemFailure);
+                continue;
+            }
+            if (result.outcome.anyGoldenUnreadable()) {
+                worse(kBadInput);
+                result.acceptCommand.clear();
+            }
+            if (!result.passed()) {
+                worse(kDiffer);
+                if (!request.reportDirectory.empty()) {
+                    std::vector<pictures::FrameFile> drawn;
+                    for (const regression::FrameCheck& f : result.outcome.frames) drawn.push_back({f.actualPath, f.frame});
+                    if (auto sheet = pictures::writeCheckSheet(drawn, request.reportDirectory)) result.sheetPath = std::move(*sheet);
+                }
+            }
+            results.push_back(std::move(result));
+        }
+        context.reset();
+        if (suite && enumerated) {
+            std::set<std::string> sceneNames = names;
+            for (const std::string& file : wholeSuite) sceneNames.insert(fs::path(file).stem().string());
+            for (const std::string& folder : regression::goldenFoldersWithoutScene(*goldenRoot, sceneNames, pattern->extension())) {
+                regression::SceneCheck orphan;
+                orphan.name = fs::path(folder).filename().string();
+                orphan.file = folder;
+                orphan.orphanFolder = true;
+                orphan.outcome.obsolete = {base::printable(folder, 4096)};
+                orphan.outcome.obsoleteAllowed = allowObsolete;
+                orphan.acceptCommand = "rm -r " + base::shellPathWord(base::printable(folder, 4096));
+                if (!allowObsolete) worse(kDiffer);
+                results.push_back(std::move(orphan));
+            }
+        }
+        for (const regression::SceneCheck& r : results)
+            if (!r.passed() && r.problem.empty() && !r.orphanFolder && !r.acceptCommand.empty()) failingFiles.push_back(r.file);
+        const std::string acceptAll = failingFiles.empty() ? "" : regression::acceptCommand(failingFiles, acceptFacts, "--update changed,obsolete");
+        if (!reportDirectory.empty() && wholeReport)
+            if (auto problem = regression::writeReports(reportDirectory, results, acceptAll)) throw base::SystemFailure(*problem);
+        if (summary)
+            if (const base::Status written = base::replaceFile(*summary, regression::markdownSummary(results, acceptAll)); !written)
+                throw base::SystemFailure("summary: " + written.error().message);
+    }
+    py::list scenes;
+    for (const regression::SceneCheck& r : results) scenes.append(sceneDict(r));
+    return py::make_tuple(status, scenes, SceneChecks{std::make_shared<const std::vector<regression::SceneCheck>>(std::move(results))});
+}
+
+// Several checks' scenes in one report (the pytest plugin's --versor-report:
+// one check a test, one report a run), as writeReports writes a suite's.
+void writeCombinedReport(const std::string& directory, const std::vector<SceneChecks>& checks, const std::optional<std::string>& summary) {
+    std::vector<regression::SceneCheck> all;
+    for (const SceneChecks& c : checks) all.insert(all.end(), c.scenes->begin(), c.scenes->end());
+    const py::gil_scoped_release released;
+    if (const base::Status prepared = base::prepareOutputFolder(directory, "report folder"); !prepared) {
+        if (prepared.error().isBadInput()) throw base::UnsupportedRequest(prepared.error().message);
+        throw base::SystemFailure(prepared.error().message);
+    }
+    if (auto problem = regression::writeReports(directory, all)) throw base::SystemFailure(*problem);
+    if (summary)
+        if (const base::Status written = base::replaceFile(*summary, regression::markdownSummary(all)); !written)
+            throw base::SystemFailure("summary: " + written.error().message);
 }
 
 }  // namespace
@@ -366,11 +991,41 @@ PYBIND11_MODULE(_versor, m) {
              "render()'s (the context render() started is used if there is one). clean: remove the\n"
              "pattern's frames in `directory` numbered beyond the scene's last (a longer render's);\n"
              "without it such frames raise ValueError before anything is drawn, as with `--clean`.")
+        .def_static("build", &python::buildScene, py::arg("objects"), py::kw_only(), py::arg("output") = py::none(),
+                    py::arg("camera") = py::none(), py::arg("lights") = py::none(), py::arg("check") = py::none(),
+                    py::arg("name") = "scene", py::arg("base_directory") = std::filesystem::path("."),
+                    py::arg("allow_read") = std::vector<std::filesystem::path>{},
+                    "Builds a scene in code and validates it as a scene file with the same tables would be\n"
+                    "(docs/scene-format.md), with the same messages: the values are a scene file's, as\n"
+                    "Python values (dicts for tables, lists or numpy arrays for arrays).\n\n"
+                    "objects: a list of dicts, each an [[object]] table (`name`, `mesh`, `rotation`, `keys`, ...).\n"
+                    "  mesh: a built-in name ('cube'), a dict of a built-in's parameters, a mesh file's path\n"
+                    "  (relative to base_directory), or {'vertices': (N, 3) floats, 'triangles': (M, 3) ints}.\n"
+                    "  keys: a list of key dicts, a data file's dict ({'file': ...}), or columns of arrays:\n"
+                    "  {'times': (N,) seconds, and one of 'wxyz'/'xyzw' (N, 4), 'euler' (N, 3) with 'order'\n"
+                    "  (and 'convention'), 'axis' (N, 3) with 'angle' (N,) degrees; optional 'position' (N, 3),\n"
+                    "  'turns' (N,); any other entry ('interp', 'ease', 'order') applies to every key}.\n"
+                    "output, camera, check: dicts of the [output], [camera] and [check] tables. lights: a list of\n"
+                    "dicts, each a [[light]]. name: names the scene in messages and is its name (the golden\n"
+                    "folder versor.check compares with). base_directory: where relative mesh and data file paths\n"
+                    "lead, and the folder the scene may read from; allow_read: more such folders.\n\n"
+                    "Raises versor.SceneError, carrying every message (paths as in a file: object[0].keys[3].wxyz),\n"
+                    "when the scene has errors; each warning is issued as a UserWarning.")
         .def("__repr__", [](const PyScene& s) {
             return "<versor.Scene " + s.scene().file + ": " + std::to_string(s.sampled().size()) + " objects, " +
                    std::to_string(s.scene().output.frameCount) + " frames>";
         });
 
+    m.def("_check", &python::checkScenes, py::arg("scenes"), py::arg("golden"), py::arg("golden_root"), py::arg("report"),
+          py::arg("summary"), py::arg("update"), py::arg("frames"), py::arg("allow_obsolete"), py::arg("max_ignored"),
+          py::arg("tolerances"), py::arg("policy"), py::arg("pattern"), py::arg("jobs"), py::arg("backend"), py::arg("allow_read"),
+          py::arg("animation"), py::arg("camera"), py::arg("fps"), py::arg("whole_report") = true,
+          "versor.check's work (python/versor/checking.py): (status, a dict for each scene, the scenes for a report).\n"
+          "whole_report=False writes each scene's frames into report/scenes/ but neither clears that folder first\n"
+          "nor writes index.html: _write_report writes one for several checks.");
+    py::class_<python::SceneChecks>(m, "_SceneChecks", "A check's scenes, for _write_report.");
+    m.def("_write_report", &python::writeCombinedReport, py::arg("directory"), py::arg("checks"), py::arg("summary") = py::none(),
+          "Writes one report (index.html, junit.xml) and optionally a Markdown summary of several checks' scenes.");
     m.def("load_scene", &python::loadScene, py::arg("path"), py::arg("allow_read") = std::vector<std::filesystem::path>{},
           py::arg("animation") = py::none(), py::arg("camera") = py::none(), py::arg("fps") = py::none(),
           "Loads and validates a scene: TOML (docs/scene-format.md) or a glTF asset (.gltf, .glb) played\n"

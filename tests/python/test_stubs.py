@@ -18,10 +18,12 @@ def stub_tree():
 
 
 def parameters_of(node):
-    return [a.arg for a in node.args.args if a.arg != "self"]
+    return [a.arg for a in node.args.args + node.args.kwonlyargs if a.arg != "self"]
 
 
 def bound_parameters(function):
+    if inspect.isfunction(function):  # written in Python
+        return [n for n in inspect.signature(function).parameters if n != "self" and not n.startswith("_")]
     # pybind11 writes the signature as the first line of the docstring: name(self: ..., a: ..., b: ...) -> ...
     first = function.__doc__.splitlines()[0]
     inside = first[first.index("(") + 1:first.rindex(")")]
@@ -46,5 +48,7 @@ def test_functions_and_methods_take_the_stubs_parameters():
         assert set(members) == actual, name
         for member, stub in members.items():
             value = vars(cls)[member]
+            if isinstance(value, staticmethod):
+                value = value.__func__
             if not isinstance(value, property):
                 assert bound_parameters(value) == parameters_of(stub), "%s.%s" % (name, member)
