@@ -10,8 +10,11 @@ add_executable(io_tests
   obj_reader_test.cpp
   off_reader_test.cpp
   ply_reader_test.cpp
+  scene_table_test.cpp
   stl_reader_test.cpp)
-target_link_libraries(io_tests PRIVATE versor::io versor_test_main versor::compile_options)
+# toml++ for the tables scene_table_test builds.
+find_package(tomlplusplus REQUIRED)
+target_link_libraries(io_tests PRIVATE versor::io tomlplusplus::tomlplusplus versor_test_main versor::compile_options)
 target_compile_definitions(io_tests PRIVATE
   VERSOR_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   VERSOR_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
