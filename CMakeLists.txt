@@ -96,7 +96,8 @@ if(VERSOR_FUZZ)
   return()
 endif()
 
-# Pictures for people (plots, contact sheets) serve the command line only.
+# Pictures for people (plots, contact sheets) serve the command line and the
+# Python module (the contact sheet of a check's report).
 add_subdirectory(pictures)
 add_subdirectory(cli)
 if(VERSOR_BUILD_PYTHON)
