@@ -21,7 +21,6 @@ add_library(versor_command OBJECT
   progress_printer.cpp
   render_command.cpp
   report_command.cpp
-  report_sheet.cpp
   sample_command.cpp
   sheet_command.cpp
   scene_input.cpp

@@ -11,7 +11,7 @@
 #include <set>
 
 #include "commands.hpp"
-#include "shell_word.hpp"
+#include "versor/regression/suite.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/image/image_file.hpp"
@@ -183,12 +183,12 @@ int merge(const std::vector<std::string>& inputs, const std::string& output, con
             }
         // Accept commands name the merged report.
         const bool acceptable = !s.check.acceptCommand.empty() && !s.check.orphanFolder;
-        if (acceptable) s.check.acceptCommand = acceptFromReportCommand(shown(output), shown(s.check.name));
+        if (acceptable) s.check.acceptCommand = regression::acceptFromReportCommand(shown(output), shown(s.check.name));
         if (acceptable && !s.check.passed() && s.check.problem.empty()) failingScenes.push_back(s.check.name);
         checks.push_back(s.check);
         merged.scenes.push_back(s);
     }
-    const std::string acceptAll = failingScenes.empty() ? "" : acceptFromReportCommand(shown(output), "");
+    const std::string acceptAll = failingScenes.empty() ? "" : regression::acceptFromReportCommand(shown(output), "");
     if (auto problem = regression::writeReports(output, checks, acceptAll)) throw Refusal{kSystemFailure, *problem};
     if (const base::Status written = base::replaceFile(out / regression::kReportRecordName, regression::reportRecordJson(merged, out));
         !written)

@@ -9,5 +9,6 @@ versor_add_library(regression
     src/pixel_partition.cpp
     src/report.cpp
     src/report_record.cpp
+    src/suite.cpp
   PUBLIC versor::render versor::io versor::sequence versor::image versor::scene versor::base
   PRIVATE simdjson::simdjson)
