@@ -36,7 +36,7 @@ ReportRecord sample() {
     s.stamp = "versor-stamp/1 scene=...";
     s.obsoleteNames = {"frame_0099.png"};
     s.check.outcome.sequenceLength = 120;
-    s.check.outcome.environment = {"versor 9.8.7", "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6"};
+    s.check.outcome.environment = {"versor 9.8.7", "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6", "egl-surfaceless"};
     s.check.outcome.obsolete = {"tests/golden/spin/frame_0099.png"};
     s.check.outcome.recordProblems = {"line one\nline two\ttab"};
     FrameCheck f;
@@ -123,6 +123,7 @@ TEST_CASE("report record: what is written reads back as the same, to the last bi
     CHECK(s.stamp == want.stamp);
     CHECK(s.obsoleteNames == want.obsoleteNames);
     CHECK(s.check.outcome.environment == want.check.outcome.environment);
+    CHECK(s.check.outcome.environment.glBackend == want.check.outcome.environment.glBackend);  // not part of ==
     CHECK(s.check.outcome.recordProblems == want.check.outcome.recordProblems);
     CHECK(s.check.outcome.sequenceLength == 120);
     REQUIRE(s.check.outcome.frames.size() == 2);
