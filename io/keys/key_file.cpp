@@ -247,6 +247,11 @@ private:
                   "the row has " + std::to_string(index) + " cells; column \"" + base::printable(name, 40) + "\" is missing");
             return errors_ < kMaxErrors;
         };
+        // The log's first row with a time sets its time origin, whichever
+        // vehicle it is of; a cell that is no number is left to the row's
+        // own reading, when the filters keep it.
+        if (!spec_.timeColumn.empty() && !originPlaced_ && !spec_.where.empty() && cells_[0].column != 0)
+            if (const auto first = parseExactNumber(cells_[0].text); first && std::isfinite(first->fraction)) placeOrigin(*first);
         // The filters first: another vehicle's row is skipped whatever its other cells hold.
         bool keep = true;
         for (std::size_t k = 0; k < spec_.where.size(); ++k) {
@@ -294,6 +299,24 @@ private:
                                      std::to_string(kMaxJsonDepth) + " deep)");
                 return errors_ < kMaxErrors;
             }
+            document.rewind();
+            if (document.get_object().get(object) != simdjson::SUCCESS) {
+                error(number, 1, "expected a JSON object on each line");
+                return errors_ < kMaxErrors;
+            }
+        }
+        // The log's first line with a numeric time sets its time origin,
+        // whichever vehicle or kind of message it is of.
+        if (!spec_.timeColumn.empty() && !originPlaced_ && !spec_.where.empty()) {
+            simdjson::ondemand::value value;
+            simdjson::ondemand::json_type type;
+            if (findField(object, names_[0], value) == simdjson::SUCCESS && value.type().get(type) == simdjson::SUCCESS &&
+                type == simdjson::ondemand::json_type::number) {
+                std::string_view token = value.raw_json_token();
+                while (!token.empty() && (token.back() == ' ' || token.back() == '\t')) token.remove_suffix(1);
+                if (const auto first = parseExactNumber(token)) placeOrigin(*first);
+            }
+            // The filters look from the line's start again.
             document.rewind();
             if (document.get_object().get(object) != simdjson::SUCCESS) {
                 error(number, 1, "expected a JSON object on each line");
@@ -416,7 +439,7 @@ private:
         // computed once, as exactly as the offset was written.
         double relative, logTime;  // relative: seconds after the first row; logTime: the log's seconds
         if (first) {
-            if (rows_ == 0) placeOrigin();
+            if (!originPlaced_) placeOrigin(time_);
             relative = difference(time_, origin_) / spec_.unitsPerSecond;
             logTime = spec_.origin == TimeOrigin::First ? relative : originSeconds_ + relative;
         } else {
@@ -494,11 +517,14 @@ private:
         return true;
     }
 
-    // The first row's time is the origin; place_ is the scene time of that
-    // row: offset (time_origin = "first"), else its log time · scale +
-    // offset, whose whole seconds cancel exactly when scale is 1.
-    void placeOrigin() {
-        origin_ = time_;
+    // The log's first row's time is the origin (with a row filter, the first
+    // row of any vehicle, so vehicles of one log keep one clock); place_ is
+    // the scene time of that row: offset (time_origin = "first"), else its
+    // log time · scale + offset, whose whole seconds cancel exactly when
+    // scale is 1.
+    void placeOrigin(const ExactNumber& time) {
+        originPlaced_ = true;
+        origin_ = time;
         const ExactNumber& offset = spec_.exactOffset;
         const auto units = std::int64_t(spec_.unitsPerSecond);  // 1, 1e3, 1e6 or 1e9
         const std::int64_t q = origin_.whole / units, r = origin_.whole % units;
@@ -579,6 +605,7 @@ private:
     std::uint32_t previousLine_ = 0;
     ExactNumber time_, origin_;  // this row's time as written, and the first row's
     double originSeconds_ = 0, place_ = 0;
+    bool originPlaced_ = false;
 };
 
 // Splits a stream of bytes into lines for the parser, holding at most one

@@ -563,12 +563,29 @@ TEST_CASE("where keeps the rows whose cells equal the values, several columns AN
         CHECK(test::close(objects[1].track.samples->rotations[1], fromAxisAngle<double>({0, 0, 1}, Radians<double>(std::numbers::pi / 2)), 1e-15));
         CHECK(test::close(scene::evaluateRotation(objects[0].track, 11.5), Quatd(), 1e-15));
     }
-    SUBCASE("time_origin = \"first\" counts from each object's own first row") {
+    SUBCASE("time_origin = \"first\" counts from the log's first row, so vehicles that start apart keep one clock") {
+        // Vehicle 2 starts 0.5 s after the log's first row (vehicle 1's):
+        // each time minus 10 s, the first row's.
         const auto r = loadFleet(dir, {"{ vehicle = 1 }", "{ vehicle = 2 }"}, ", time_origin = \"first\"");
         INFO(test::messages(r));
         REQUIRE(r.scene);
-        CHECK(r.scene->objects[0].track.samples->times == std::vector<double>{0, 1, 2});
-        CHECK(r.scene->objects[1].track.samples->times == std::vector<double>{0, 1, 2});
+        CHECK(r.scene->objects[0].track.samples->times == std::vector<double>{10 - 10., 11 - 10., 12 - 10.});
+        CHECK(r.scene->objects[1].track.samples->times == std::vector<double>{10.5 - 10, 11.5 - 10, 12.5 - 10});
+        // Only vehicle 2: the origin is still the log's first row, not vehicle 2's.
+        const auto alone = loadFleet(dir, {"{ vehicle = 2 }"}, ", time_origin = \"first\", time_offset = 1");
+        INFO(test::messages(alone));
+        REQUIRE(alone.scene);
+        CHECK(alone.scene->objects[0].track.samples->times == std::vector<double>{1.5, 2.5, 3.5});
+    }
+    SUBCASE("JSON Lines: the origin is the first line with a numeric time, whatever kind of message it is") {
+        write(dir / "mixed.jsonl",
+              "{\"type\": \"gps\", \"lat\": 48.1}\n"
+              "{\"type\": \"baro\", \"t\": 100.25}\n"
+              "{\"type\": \"att\", \"t\": 101, \"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}\n"
+              "{\"type\": \"att\", \"t\": 102.5, \"w\": 0, \"x\": 1, \"y\": 0, \"z\": 0}\n");
+        const scene::Scene s = loadValidWithData(dir, "{ file = \"mixed.jsonl\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], "
+                                                      "time_origin = \"first\", where = { type = \"att\" } }");
+        CHECK(s.objects[0].track.samples->times == std::vector<double>{101 - 100.25, 102.5 - 100.25});
     }
     SUBCASE("a filter no row matches lists the values the column holds") {
         const auto r = loadFleet(dir, {"{ vehicle = 7 }"});
