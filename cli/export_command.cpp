@@ -17,12 +17,18 @@ namespace versor::cli {
 Command addExportCommand(CLI::App& app) {
     struct Options {
         std::string path, output;
+        std::string keys = "frames";
         SceneInputOptions input;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("export", "Write a scene as a glTF 2.0 asset, its animation baked one key a frame");
+    CLI::App* cmd = app.add_subcommand("export", "Write a scene as a glTF 2.0 asset, its animation baked one key a frame (or at a data file's sample times)");
     cmd->add_option("scene", o->path, "Scene file (TOML, or a glTF asset)")->required();
     cmd->add_option("-o,--output", o->output, "The glTF file to write: .glb (binary) or .gltf (JSON, one file)")->required();
+    cmd->add_option("--keys", o->keys,
+                    "Where the keys go: \"frames\" (the default), one a frame at the scene's rate (--fps to choose it); "
+                    "\"source\", an object whose keys come from a data file at the file's own sample times (the others "
+                    "one a frame)")
+        ->check(CLI::IsMember({"frames", "source"}));
     addSceneInputOptions(*cmd, o->input);
     return {cmd, [o]() -> int {
         std::string extension = std::filesystem::path(o->output).extension().string();
@@ -38,12 +44,13 @@ Command addExportCommand(CLI::App& app) {
         }
         const auto scene = loadSceneReporting(o->path, o->input);
         if (!scene) return kBadInput;
-        if (const auto refusal = io::exportRefusal(*scene)) {
+        const io::ExportKeys keys = o->keys == "source" ? io::ExportKeys::Source : io::ExportKeys::Frames;
+        if (const auto refusal = io::exportRefusal(*scene, keys)) {
             std::cerr << "versor export: " << base::printable(o->path, 4096) << ": error: " << *refusal << "\n";
             return kBadInput;
         }
         std::string bytes;
-        if (const auto problem = io::exportGltf(*scene, extension == ".glb", bytes)) {
+        if (const auto problem = io::exportGltf(*scene, extension == ".glb", bytes, keys)) {
             std::cerr << "versor export: error: " << *problem << "\n";
             return kSystemFailure;
         }

@@ -7,6 +7,7 @@
 // Animated nodes get that TRS sampled at every frame time, as LINEAR keys.
 #include "versor/base/file_access.hpp"
 #include "versor/base/limits.hpp"
+#include "versor/base/number_text.hpp"
 #include "versor/io/gltf_export.hpp"
 
 #include <tiny_gltf.h>
@@ -36,7 +37,7 @@ double linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055)
 
 class Writer {
 public:
-    explicit Writer(const Scene& scene) : scene_(scene) {
+    Writer(const Scene& scene, ExportKeys keys) : scene_(scene), keys_(keys) {
         model_.asset.version = "2.0";
         model_.asset.generator = "versor";
         model_.buffers.emplace_back();
@@ -188,6 +189,30 @@ private:
 
     static bool moves(const Object& o) { return !o.matrix && (o.track.animated() || o.translationCurve || o.scaleCurve); }
 
+public:
+    // Whether --keys source keys the object at its data file's samples.
+    static bool keyedAtSamples(const Object& o) { return !o.overlayOf && o.track.samples && moves(o); }
+
+    // The sample times within the render, [0, the last frame's time], and
+    // those two ends where the samples span them: the asset then holds the
+    // poses the render starts and ends with.
+    static std::vector<std::pair<double, float>> sampleKeyTimes(const Scene& scene, const Object& o) {
+        const std::vector<double>& samples = o.track.samples->times;
+        const double end = scene.output.timeOfFrame(scene.output.frameCount - 1);
+        std::vector<std::pair<double, float>> times;
+        const auto add = [&](double t) {
+            if (times.empty() || t > times.back().first) times.emplace_back(t, float(t));
+        };
+        if (samples.front() < 0 && samples.back() > 0) add(0);
+        for (const double t : samples)
+            if (t >= 0 && t <= end) add(t);
+        if (samples.front() < end && samples.back() > end) add(end);
+        if (times.empty()) add(std::clamp(0.0, samples.front(), samples.back()));  // every sample outside the render: its held pose
+        return times;
+    }
+
+private:
+
     // The frames keyed: every frame, and for a looping scene the frame after
     // the last too (time N / fps, where the loop closes), so a player that
     // loops over the key range turns through the seam. A key whose float
@@ -225,15 +250,21 @@ private:
 
     void writeAnimation() {
         if (scene_.output.frameCount < 2) return;
-        const std::vector<std::pair<double, float>> keys = keyTimes(scene_);
-        std::vector<float> times;
-        for (const auto& key : keys) times.push_back(key.second);
+        const std::vector<std::pair<double, float>> frameKeys = keyTimes(scene_);
         tinygltf::Animation animation;
         animation.name = scene_.name;
-        int input = -1;
+        int frameInput = -1;  // the frame times' accessor, shared by every channel keyed at them
         for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
             const Object& o = scene_.objects[i];
             if (!moves(o)) continue;
+            const bool atSamples = keys_ == ExportKeys::Source && keyedAtSamples(o);
+            const std::vector<std::pair<double, float>> keys = atSamples ? sampleKeyTimes(scene_, o) : frameKeys;
+            std::vector<float> times;
+            for (const auto& key : keys) times.push_back(key.second);
+            int ownInput = -1;
+            int& input = atSamples ? ownInput : frameInput;
+            const CurveInterpolation interp =
+                atSamples && o.track.samples->interp == Interpolation::Step ? CurveInterpolation::Step : CurveInterpolation::Linear;
             std::vector<float> translation, rotation, scale;
             Quatd previous;
             for (std::size_t f = 0; f < keys.size(); ++f) {
@@ -256,7 +287,7 @@ private:
                 tinygltf::AnimationSampler sampler;
                 sampler.input = input;
                 sampler.output = floats(values, type, components);
-                sampler.interpolation = nameOf(CurveInterpolation::Linear);
+                sampler.interpolation = nameOf(interp);
                 animation.samplers.push_back(sampler);
                 tinygltf::AnimationChannel c;
                 c.sampler = int(animation.samplers.size()) - 1;
@@ -309,6 +340,7 @@ private:
     std::map<const Mesh*, Geometry> geometry_;
     std::map<std::pair<const Mesh*, std::array<double, 3>>, int> meshes_;
     int cameraNode_ = -1;
+    ExportKeys keys_;
 };
 
 }  // namespace
@@ -325,14 +357,55 @@ bool loops(const Scene& scene) {
     return any;
 }
 
-std::optional<std::string> exportRefusal(const Scene& scene) {
+namespace {
+// Why an object keyed at its samples would play differently in glTF, or nothing.
+std::optional<std::string> sampleKeysRefusal(const Scene& scene, const Object& o) {
+    const std::string which = "\"" + o.name + "\"";
+    const std::string instead = "; export with --keys frames, which bakes it one key a frame";
+    const SampledRotations& samples = *o.track.samples;
+    if (samples.interp == Interpolation::Cubic)
+        return "--keys source: " + which + " interpolates its samples cubically, which glTF's CUBICSPLINE does not reproduce" + instead;
+    if (o.track.loop != LoopMode::Hold)
+        return "--keys source: " + which + " plays its samples with loop = \"" + std::string(nameOf(o.track.loop)) +
+               "\", and keys at its samples play them once" + instead;
+    if (o.pivot != Vec3(0, 0, 0))
+        return "--keys source: " + which + " turns about a pivot, which moves its glTF translation along an arc between samples" + instead;
+    if (o.scaleCurve) return "--keys source: " + which + " scales over time" + instead;
+    if (const Vec3Curve* path = o.translationCurve.get()) {
+        if (path->interp == CurveInterpolation::CubicSpline)
+            return "--keys source: " + which + " moves along a cubic path (position_interp = \"cubic\"), which glTF's LINEAR keys cut" + instead;
+        if (path->times != samples.times || path->interp != (samples.interp == Interpolation::Step ? CurveInterpolation::Step : CurveInterpolation::Linear))
+            return "--keys source: " + which + " moves along a path keyed at other times or interpolated otherwise than its rotation" + instead;
+    }
+    const auto times = Writer::sampleKeyTimes(scene, o);
+    if (times.size() > base::Limits::maxKeysPerObject)
+        return "--keys source: " + which + " has " + std::to_string(times.size()) + " samples within the render, and glTF assets versor reads hold at most " +
+               std::to_string(base::Limits::maxKeysPerObject) + " keys a channel; export a part with [output] frames or duration, or use --keys frames";
+    for (std::size_t k = 1; k < times.size(); ++k)
+        if (!(times[k].second > times[k - 1].second))
+            return "--keys source: " + which + "'s samples at " + base::roundTripText(times[k - 1].first) + " s and " +
+                   base::roundTripText(times[k].first) + " s are one time in glTF's float32 seconds" + instead +
+                   ", or move the samples nearer time 0 with time_offset";
+    return std::nullopt;
+}
+}  // namespace
+
+std::optional<std::string> exportRefusal(const Scene& scene, ExportKeys keys) {
     // One limit for the writer and versor's own reader: an asset it writes, it reads.
-    const std::int64_t keys = scene.output.frameCount + (loops(scene) ? 1 : 0);
+    const std::int64_t frameKeys = scene.output.frameCount + (loops(scene) ? 1 : 0);
     const bool animated = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) {
         return !o.overlayOf && !o.matrix && (o.track.animated() || o.translationCurve || o.scaleCurve);
     });
-    if (animated && scene.output.frameCount >= 2 && keys > std::int64_t(base::Limits::maxKeysPerObject))
-        return "the animation is " + std::to_string(scene.output.frameCount) + " frames, a key each (" + std::to_string(keys) +
+    const bool frameKeyed = std::any_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
+        return !o.overlayOf && !o.matrix && (o.track.animated() || o.translationCurve || o.scaleCurve) &&
+               !(keys == ExportKeys::Source && Writer::keyedAtSamples(o));
+    });
+    if (keys == ExportKeys::Source && scene.output.frameCount >= 2)
+        for (const Object& o : scene.objects)
+            if (Writer::keyedAtSamples(o))
+                if (auto refusal = sampleKeysRefusal(scene, o)) return refusal;
+    if (animated && frameKeyed && scene.output.frameCount >= 2 && frameKeys > std::int64_t(base::Limits::maxKeysPerObject))
+        return "the animation is " + std::to_string(scene.output.frameCount) + " frames, a key each (" + std::to_string(frameKeys) +
                " keys a channel), and glTF assets versor reads hold at most " + std::to_string(base::Limits::maxKeysPerObject) +
                " keys a channel; export a part with [output] frames or duration, or fewer frames with --fps";
     for (const Object& o : scene.objects) {
@@ -352,9 +425,9 @@ std::optional<std::string> exportRefusal(const Scene& scene) {
     return std::nullopt;
 }
 
-std::optional<std::string> exportGltf(const Scene& scene, bool binary, std::string& bytes) {
+std::optional<std::string> exportGltf(const Scene& scene, bool binary, std::string& bytes, ExportKeys keys) {
     try {
-        tinygltf::Model model = Writer(scene).build();
+        tinygltf::Model model = Writer(scene, keys).build();
         if (model.buffers[0].data.empty()) model.buffers.clear();  // nothing to store: no empty buffer (the spec forbids it)
         std::ostringstream out;
         tinygltf::TinyGLTF writer;

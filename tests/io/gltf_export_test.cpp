@@ -4,7 +4,10 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "scene_test_support.hpp"
 #include "versor/quat/rotation.hpp"
@@ -141,4 +144,131 @@ TEST_CASE("export: a pivot and an orient become one glTF TRS, and a still scene 
     CHECK(difference(a[0].world, b[0].world) < 4e-6);
     CHECK(back.output.frameCount == 1);
     CHECK_FALSE(back.objects[0].track.curve);
+}
+
+namespace {
+// A folder of this process's own for a test's files.
+fs::path exportScratch(const std::string& name) {
+    const fs::path dir = fs::path(VERSOR_TEST_SCRATCH_DIR) / (name + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// The scene at `dir`/scene.toml exported with `keys`, and read back: the asset's scene.
+scene::Scene exportedAndRead(const scene::Scene& s, io::ExportKeys keys, const fs::path& dir) {
+    std::string bytes;
+    REQUIRE_FALSE(io::exportRefusal(s, keys));
+    const auto problem = io::exportGltf(s, false, bytes, keys);
+    REQUIRE_MESSAGE(!problem, problem.value_or(""));
+    const fs::path file = dir / "exported.gltf";
+    std::ofstream(file, std::ios::binary) << bytes;
+    auto r = io::loadSceneFile(file.string());
+    INFO(test::messages(r));
+    REQUIRE(r.scene);
+    return std::move(*r.scene);
+}
+
+// Uneven sample times (seconds), as a log has them; a turn about y and a walk along x.
+const std::vector<double> kLogTimes = {0, 0.13, 0.5, 0.51, 1.1, 1.7, 2};
+
+std::string writeLog(const fs::path& dir, const std::string& objectExtra = "", const std::string& keysExtra = "") {
+    std::ostringstream csv;
+    csv.precision(17);
+    csv << "t,w,x,y,z,px,py,pz\n";
+    for (const double t : kLogTimes)
+        csv << t << "," << std::cos(0.4 * t) << ",0," << std::sin(0.4 * t) << ",0," << t << ",0,0\n";
+    std::ofstream(dir / "log.csv", std::ios::binary) << csv.str();
+    return "[output]\nfps = 10\n[[object]]\nname = \"o\"\nmesh = \"cube\"\n" + objectExtra +
+           "keys = { file = \"log.csv\", time = \"t\", wxyz = [\"w\", \"x\", \"y\", \"z\"], position = [\"px\", \"py\", \"pz\"]" + keysExtra + " }\n";
+}
+
+scene::Scene loadIn(const fs::path& dir, const std::string& text, std::optional<double> fps = std::nullopt) {
+    std::ofstream(dir / "scene.toml", std::ios::binary) << text;
+    io::LoadOptions options;
+    options.fps = fps;
+    auto r = io::loadSceneFile((dir / "scene.toml").string(), options);
+    INFO(test::messages(r));
+    REQUIRE(r.scene);
+    return std::move(*r.scene);
+}
+
+std::vector<double> asFloats(const std::vector<double>& times) {
+    std::vector<double> out;
+    for (const double t : times) out.push_back(double(float(t)));
+    return out;
+}
+}  // namespace
+
+TEST_CASE("export --keys source: the sampler inputs are the log's own sample times, and the poses there the log's") {
+    const fs::path dir = exportScratch("export-source");
+    const scene::Scene s = loadIn(dir, writeLog(dir));
+    const scene::Scene back = exportedAndRead(s, io::ExportKeys::Source, dir);
+    REQUIRE(back.objects.size() == 1);
+    const scene::Object& o = back.objects[0];
+    REQUIRE(o.track.curve);
+    REQUIRE(o.translationCurve);
+    // float32 seconds, as glTF holds them.
+    CHECK(o.track.curve->times == asFloats(kLogTimes));
+    CHECK(o.translationCurve->times == asFloats(kLogTimes));
+    CHECK(o.track.curve->interp == scene::CurveInterpolation::Linear);
+    for (std::size_t k = 0; k < kLogTimes.size(); ++k) {
+        const double t = kLogTimes[k];
+        const Quatd expected = Quatd::fromWxyz(std::cos(0.4 * t), 0, std::sin(0.4 * t), 0);
+        CHECK(std::abs(dot(scene::keyRotation(*o.track.curve, k), expected)) == doctest::Approx(1).epsilon(1e-6));
+        CHECK(o.translationCurve->value(k).x == doctest::Approx(t).epsilon(1e-6));
+    }
+    // The frames' keys instead: k / fps.
+    const scene::Scene frames = exportedAndRead(s, io::ExportKeys::Frames, dir);
+    std::vector<double> expected;
+    for (int k = 0; k <= 20; ++k) expected.push_back(double(k) / 10);
+    CHECK(frames.objects[0].track.curve->times == asFloats(expected));
+}
+
+TEST_CASE("export --fps N keys every frame at k / N") {
+    const fs::path dir = exportScratch("export-fps");
+    for (const double fps : {7.0, 24.0}) {
+        const scene::Scene s = loadIn(dir, writeLog(dir), fps);
+        const scene::Scene back = exportedAndRead(s, io::ExportKeys::Frames, dir);
+        // The last key time 2 s at N fps: ceil(2N) + 1 frames, the last clamped to 2 s.
+        const auto n = std::int64_t(std::ceil(2 * fps - 1e-6)) + 1;
+        std::vector<double> expected;
+        for (std::int64_t k = 0; k < n; ++k) expected.push_back(std::min(double(k) / fps, 2.0));
+        CHECK(back.objects[0].track.curve->times == asFloats(expected));
+    }
+}
+
+TEST_CASE("export --keys source: samples outside the render are left out, and its ends are keyed") {
+    const fs::path dir = exportScratch("export-source-ends");
+    // Scene time = log time - 0.3; 11 frames at 10 fps: 0 to 1 s.
+    std::string text = writeLog(dir, "", ", time_offset = -0.3");
+    text.replace(text.find("fps = 10\n"), 9, "fps = 10\nframes = 11\n");
+    const scene::Scene s = loadIn(dir, text);
+    const scene::Scene back = exportedAndRead(s, io::ExportKeys::Source, dir);
+    const scene::QuatCurve& curve = *back.objects[0].track.curve;
+    std::vector<double> expected = {0};
+    for (const double t : kLogTimes)
+        if (t - 0.3 >= 0 && t - 0.3 <= 1) expected.push_back(t - 0.3);
+    expected.push_back(1);
+    CHECK(curve.times == asFloats(expected));
+    // The ends hold the poses the render starts and ends with.
+    for (const std::size_t k : {std::size_t(0), curve.keyCount() - 1}) {
+        const Quatd drawn = scene::evaluateRotation(s.objects[0].track, expected[k]);
+        CHECK(std::abs(dot(scene::keyRotation(curve, k), drawn)) == doctest::Approx(1).epsilon(1e-6));
+    }
+}
+
+TEST_CASE("export --keys source refuses what glTF would play differently between samples") {
+    const fs::path dir = exportScratch("export-source-refusals");
+    const auto refusal = [&](const std::string& objectExtra, const std::string& keysExtra) {
+        const scene::Scene s = loadIn(dir, writeLog(dir, objectExtra, keysExtra));
+        CHECK_FALSE(io::exportRefusal(s, io::ExportKeys::Frames));
+        return io::exportRefusal(s, io::ExportKeys::Source).value_or("");
+    };
+    CHECK_CONTAINS(refusal("", ", interp = \"cubic\""), "\"o\" interpolates its samples cubically");
+    CHECK_CONTAINS(refusal("pivot = [0, 1, 0]\n", ""), "\"o\" turns about a pivot");
+    CHECK_CONTAINS(refusal("", ", position_interp = \"cubic\""), "moves along a cubic path");
+    CHECK_CONTAINS(refusal("", ", position_interp = \"step\""), "moves along a path keyed at other times or interpolated otherwise");
+    // Steps on both: glTF's STEP keys play them.
+    CHECK(refusal("", ", interp = \"step\", position_interp = \"step\"") == "");
 }
