@@ -375,11 +375,11 @@ Command addCheckCommand(CLI::App& app) {
                     context = render::createOffscreenContext(*backend);
                 }
                 request.render.context = context.get();
-                // OpenImageIO (for frames that are not PNG, and the report's
-                // labelled sheets) loads on its own thread while the shaders
+                // OpenImageIO (for frames that are not PNG, the report's
+                // labelled sheets and a scene's label) loads on its own thread while the shaders
                 // compile and the first frames are drawn; after the GL's
                 // libraries, which glibc's loader would otherwise open only after it.
-                if (!image::isPngExtension(pattern->extension().substr(1)) || !request.reportDirectory.empty())
+                if (!image::isPngExtension(pattern->extension().substr(1)) || !request.reportDirectory.empty() || scene->output.label)
                     image::startLoadingImageLibrary();
                 result.outcome = regression::runCheck(*scene, request);
             } catch (const base::UnsupportedFormat& e) {

@@ -302,10 +302,10 @@ int run(const Options& o) {
         startup.insert(startup.end(), contextSteps.begin(), contextSteps.end());
         request.context = context.get();
         // PNG frames are written by versor itself; the image library is
-        // loaded (in the background) only for another format or a preview.
+        // loaded (in the background) only for another format, a preview or a label.
         // With --timings it is awaited on a thread of this command's, which
         // times it; the render waits for it the same way.
-        const bool needsImageLibrary = !image::isPngExtension(request.pattern.extension().substr(1)) || previewFormat;
+        const bool needsImageLibrary = !image::isPngExtension(request.pattern.extension().substr(1)) || previewFormat || s.output.label.has_value();
         std::future<std::optional<render::TimedStep>> imageLoad;
         if (needsImageLibrary && o.timings) {
             imageLoad = std::async(std::launch::async, []() -> std::optional<render::TimedStep> {

@@ -15,6 +15,7 @@ find_package(Threads REQUIRED)
 versor_add_library(image
   SOURCES
     src/image_file.cpp
+    src/font.cpp
     src/image_writing.cpp
     src/png_codec.cpp
     src/png_structure.cpp

@@ -10,7 +10,6 @@ versor_add_library(pictures
   SOURCES
     src/contact_sheet.cpp
     src/ffmpeg_program.cpp
-    src/font.cpp
     src/preview_format.cpp
     src/preview_sinks.cpp
     src/raster.cpp

@@ -57,6 +57,7 @@ versor_add_library(render
   SOURCES
     src/camera_rig.cpp
     src/frame_file_sink.cpp
+    src/frame_labels.cpp
     src/frame_pipeline.cpp
     src/frame_renderer.cpp
     src/gl_context.cpp

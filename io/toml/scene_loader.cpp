@@ -78,7 +78,7 @@ public:
         if (const toml::table* t = top.subtable("check")) loadCheck(TableReader(context_, *t, "check",
             withMetricKeys({}, {"frames", "ignore", "ignore_mask", "region"})));
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
-            {"size", "fps", "frames", "duration", "samples", "background"}));
+            {"size", "fps", "frames", "duration", "samples", "background", "label", "label_corner"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
             {"position", "target", "up", "fov", "projection", "height", "fit"}));
         forEachTable(top, "light", [&](const TableReader& t) { loadLight(t); },
@@ -88,6 +88,7 @@ public:
                       "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show", "trail",
                       "position_interp"});
         resolveParents();
+        resolveLabel();
         resolveFrameCount();
         resolveCheckedFrames();
         warnOfRegionsPastTheEnd();
@@ -173,6 +174,37 @@ private:
             for (std::size_t i = 0; i < bg->size(); ++i) out.background[i] = (*bg)[i];
             if (bg->size() == 3) out.background[3] = 1;
         }
+        loadLabel(t);
+    }
+
+    // [output] label and label_corner. The label's fields name objects, so
+    // it is parsed once they are loaded (resolveLabel).
+    void loadLabel(const TableReader& t) {
+        const auto corner = t.choice("label_corner", {"top-left", "top-right", "bottom-left", "bottom-right"});
+        if (t.has("label_corner") && !t.has("label")) t.warning("label_corner", "has no label to place; add label = \"...\"");
+        const auto text = t.string("label");
+        if (!text) return;
+        labelSource_ = {t.where("label"), t.pathOf("label"), *text};
+        const toml::source_region& region = t.node("label")->source();
+        // A one-line string without escapes spans its text and its two
+        // quotes: then a fault's column is exact, otherwise the string's start.
+        labelExactColumns_ = region.begin.line == region.end.line && region.end.column - region.begin.column == text->size() + 2;
+        FrameLabel& label = scene_.output.label.emplace();
+        label.source = *text;
+        if (corner) label.corner = *parseLabelCorner(*corner);
+    }
+
+    void resolveLabel() {
+        if (!scene_.output.label) return;
+        std::vector<std::string> names;
+        for (const Object& o : scene_.objects) names.push_back(o.overlayOf ? std::string() : o.name);
+        ParsedLabel parsed = parseLabel(labelSource_.text, names);
+        for (const LabelProblem& p : parsed.problems) {
+            base::SourceLocation at = labelSource_.where;
+            if (labelExactColumns_) at.column += std::uint32_t(1 + p.offset);
+            context_.diagnostics.error(at, labelSource_.path, p.message);
+        }
+        scene_.output.label->pieces = std::move(parsed.pieces);
     }
 
     // A [check] or [[check.region]] table's keys: `before`, the metrics', `after`.
@@ -1176,6 +1208,11 @@ private:
     };
     std::vector<SpinSpeed> spinSpeeds_;
     LengthSource lengthSetBy_, framesSetBy_;
+    struct LabelSource {
+        base::SourceLocation where;
+        std::string path, text;
+    } labelSource_;
+    bool labelExactColumns_ = false;  ///< a fault in the label can be placed at its own column
     std::map<std::size_t, LengthSource> dataFiles_;  ///< by object index
     base::SourceLocation checkFramesWhere_;  ///< where [check] frames was written; line 0: absent
     std::vector<base::SourceLocation> objectWhere_;  ///< each object's table, for messages about it as a whole

@@ -7,10 +7,12 @@
 #include <map>
 #include <string>
 
+#include "versor/render/frame_labels.hpp"
 #include "versor/render/frame_renderer.hpp"
 #include "versor/render/gl_context.hpp"
 #include "versor/image/image_file.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/base/errors.hpp"
 #include "versor/base/file_access.hpp"
 
 namespace versor::pictures {
@@ -107,6 +109,9 @@ base::Result<SheetTile> readFrameFile(const FrameFile& file) {
 std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector<std::int64_t>& frames, render::Backend backend) {
     const auto context = render::createOffscreenContext(backend);
     render::FrameRenderer renderer(scene, {scene.output.width, scene.output.height, scene.output.samples}, *context);
+    // Labelled as a render labels its frames, so the sheet shows what the files would.
+    const base::Result<std::string> labelFont = render::prepareFrameLabels(scene);
+    if (!labelFont) throw base::SystemFailure(labelFont.error().message);
     std::vector<SheetTile> tiles;
     std::vector<scene::ObjectState> states;
     for (const std::int64_t frame : frames) {
@@ -117,6 +122,8 @@ std::vector<SheetTile> renderFrames(const scene::Scene& scene, const std::vector
         tile.frame = frame;
         tile.time = t;
         renderer.read(tile.image);
+        if (const base::Status labelled = render::labelFrame(tile.image, scene, frame, t, states, *labelFont); !labelled)
+            throw base::SystemFailure("frame " + std::to_string(frame) + ": " + labelled.error().message);
         tiles.push_back(std::move(tile));
     }
     return tiles;

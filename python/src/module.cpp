@@ -22,6 +22,7 @@
 #include "versor/base/file_access.hpp"
 #include "versor/base/safe_files.hpp"
 #include "versor/io/scene_loader.hpp"
+#include "versor/render/frame_labels.hpp"
 #include "versor/render/frame_renderer.hpp"
 #include "versor/render/gl_context.hpp"
 #include "versor/render/render_job.hpp"
@@ -153,9 +154,17 @@ public:
             const std::lock_guard lock(gl_);
             startRenderer(backend);
             context_->makeCurrent();
-            scene::evaluateScene(scene_, scene_.output.timeOfFrame(frame), states_);
+            const double time = scene_.output.timeOfFrame(frame);
+            scene::evaluateScene(scene_, time, states_);
             renderer_->draw(states_);
             renderer_->read(picture);
+            // The label as `versor render` draws it.
+            if (scene_.output.label) {
+                const base::Result<std::string> font = render::prepareFrameLabels(scene_);
+                if (!font) throw base::SystemFailure(font.error().message);
+                if (const base::Status labelled = render::labelFrame(picture, scene_, frame, time, states_, *font); !labelled)
+                    throw base::SystemFailure(labelled.error().message);
+            }
         }
         // Top row first, as images are read; opaque frames get alpha 255, as their RGB files read back.
         py::array_t<std::uint8_t> out({py::ssize_t(picture.height), py::ssize_t(picture.width), py::ssize_t(4)});

@@ -10,6 +10,7 @@
 
 #include "frame_file_sink.hpp"
 #include "frame_pipeline.hpp"
+#include "versor/render/frame_labels.hpp"
 #include "versor/sequence/frame_inspection.hpp"
 #include "versor/image/image_file.hpp"
 #include "versor/base/errors.hpp"
@@ -81,6 +82,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     if (const base::Status writable = image::canWrite(request.pattern.extension(), scene.output.transparent()); !writable)
         throw base::UnsupportedFormat(writable.error().message);
     report.startup.push_back({"pattern's format checked (waits for the image library unless PNG)", asked, Clock::now()});
+    // Before any frame: a label that cannot be drawn fails the render, never leaves frames without it.
+    const base::Result<std::string> labelFont = prepareFrameLabels(scene);
+    if (!labelFont) throw base::SystemFailure(labelFont.error().message);
+    const scene::FrameLabel* label = scene.output.label ? &*scene.output.label : nullptr;
     const int channels = renderer.alpha() ? 4 : 3;
 
     report.glBackend = context->info().backend;
@@ -146,8 +151,10 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
     const auto drawFrames = [&](FrameRenderer& drawer, StageTimes& stages, std::int64_t& count, std::vector<TimedStep>* firstSteps) {
         bool firstDrawn = false, firstRead = false;
         std::vector<scene::ObjectState> states;
-        // Frames drawn whose pixels the GL is still copying out, oldest first.
+        // Frames drawn whose pixels the GL is still copying out, oldest
+        // first, and the text of each one's label.
         std::deque<detail::DrawnFrame> drawn;
+        std::deque<std::string> labelTexts;
         auto t0 = Clock::now();
         const auto lap = [&t0](double& stage) {
             const auto now = Clock::now();
@@ -166,6 +173,12 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                 firstRead = true;
             }
             lap(stages.read);
+            if (label) {
+                const base::Status labelled = drawFrameLabel(drawn.front().image, labelTexts.front(), label->corner,
+                                                             scene.output.background, *labelFont);
+                if (!labelled) throw base::SystemFailure("frame " + std::to_string(drawn.front().frame) + ": " + labelled.error().message);
+                labelTexts.pop_front();
+            }
             pipeline.submit(std::move(drawn.front()));
             drawn.pop_front();
             ++count;
@@ -210,6 +223,7 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
             image::Image buffer = pipeline.takeBuffer();
             lap(stages.waitForBuffer);
             scene::evaluateScene(scene, time, states);
+            if (label) labelTexts.push_back(scene::labelText(*label, scene, f, time, states));
             lap(stages.evaluate);
             // Draw this frame before reading the previous one, so the GL
             // finishes that one while this one is being set up.

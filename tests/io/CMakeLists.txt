@@ -1,5 +1,6 @@
 add_executable(io_tests
   example_scenes_test.cpp
+  frame_label_test.cpp
   gltf_export_test.cpp
   gltf_reader_test.cpp
   gltf_scene_test.cpp

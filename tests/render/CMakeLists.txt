@@ -4,7 +4,7 @@
 # runs the cases in the doctest suite "without-gl" (the framing, the frame
 # pipeline, errors found while loading), which draw nothing, once: render/...
 add_library(render_test_cases OBJECT render_test.cpp gltf_render_test.cpp framing_test.cpp overlay_test.cpp
-  render_job_test.cpp lighting_test.cpp frame_files_test.cpp gl_failure_test.cpp
+  render_job_test.cpp lighting_test.cpp frame_files_test.cpp gl_failure_test.cpp frame_label_render_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/heap_peak.cpp frame_sink_test.cpp rotation_overlays_test.cpp)
 target_link_libraries(render_test_cases PUBLIC versor::render versor::io PkgConfig::OIIO doctest::doctest
   PRIVATE versor::compile_options)

@@ -17,6 +17,7 @@
 #include "versor/base/diagnostics.hpp"
 #include "versor/base/frame_range.hpp"
 #include "versor/scene/easing.hpp"
+#include "versor/scene/frame_label.hpp"
 #include "versor/scene/mesh.hpp"
 
 namespace versor::scene {
@@ -36,6 +37,8 @@ struct Output {
     /// after its last key); infinity when `frames` was given or the render
     /// loops without a seam.
     double endTime = std::numeric_limits<double>::infinity();
+    /// `label = "..."`: text drawn onto every frame at a corner; none: no label.
+    std::optional<FrameLabel> label;
     bool transparent() const { return background[3] < 1.0; }
     double timeOfFrame(std::int64_t frame) const { return std::min(double(frame) / fps, endTime); }
 };

@@ -1,4 +1,4 @@
-#include "versor/pictures/font.hpp"
+#include "versor/image/font.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -6,7 +6,7 @@
 
 #include "versor/base/file_access.hpp"
 
-namespace versor::pictures {
+namespace versor::image {
 
 base::Result<std::string> findFont() {
     const char* chosen = std::getenv("VERSOR_FONT");
@@ -57,4 +57,4 @@ std::string drawableText(std::string_view utf8) {
     return out;
 }
 
-}  // namespace versor::pictures
+}  // namespace versor::image
