@@ -112,6 +112,7 @@ std::string formatted(const LabelNumberFormat& f, double value) {
     // Literal conversions, one for each pair of flags, so the compiler checks every one.
     char buffer[400];  // the widest: 40 digits of width, or a double's 309 digits and 12 of precision
     const int w = f.width, p = f.precision;
+    if (value == 0) value = 0;  // an exact zero is printed without a sign ("-0.0" of an identity's Euler angle says nothing)
     int n;
     if (f.integer) {
         const auto v = static_cast<long long>(value);
