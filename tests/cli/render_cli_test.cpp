@@ -289,3 +289,14 @@ TEST_CASE("--timings times the image library's load when the frames need it") {
     CHECK(load->to <= wallMs);
     CHECK(startupLine(r.out, "pattern's format checked"));
 }
+
+TEST_CASE("render: a scene with a label and no font is exit 3 naming the font, before any frame") {
+    const fs::path dir = versor::test::scratchDirectory("render-label-font");
+    const std::string scene = std::string(VERSOR_SCENES_DIR) + "/two_vehicles.toml";
+    const auto r = versor::test::runVersor("render " + scene + " --frames 0 -q -o " + (dir / "frames").string(),
+                                           "VERSOR_FONT=" + (dir / "gone.ttf").string());
+    CHECK(r.status == 3);
+    CHECK_CONTAINS(r.err, "[output] label");
+    CHECK_CONTAINS(r.err, "gone.ttf");
+    CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
+}

@@ -82,3 +82,13 @@ TEST_CASE("built without its image plugin, a TIFF render, a PNG plot and a conta
     checkRefusal(plain("sheet " + (dir / "frames").string() + " -o " + (dir / "sheet.png").string()));
     CHECK_FALSE(fs::exists(dir / "sheet.png"));
 }
+
+TEST_CASE("built without its image plugin, a scene with a label is exit 3 before any frame, never an unlabelled frame") {
+    const fs::path dir = scratchDirectory("without-plugin-label");
+    const std::string scene = std::string(VERSOR_SCENES_DIR) + "/two_vehicles.toml";
+    const auto r = plain("render " + scene + " --frames 0-1 -q -o " + (dir / "frames").string());
+    checkRefusal(r);
+    CHECK_CONTAINS(r.err, "[output] label");
+    CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
+    CHECK_FALSE(fs::exists(dir / "frames" / "frame_0001.png"));
+}
