@@ -2,7 +2,7 @@
 // `check` read one from a pull request, then what they do with a scene that
 // loads before any GL call: print its diagnostics, evaluate its animation at
 // its first, middle and last frames, and frame and light it (the camera rig
-// bounds the animation over up to 512 frames). The scene's folder does not
+// bounds the animation over up to 512 frames), and its label's text at those frames. The scene's folder does not
 // exist, so a mesh path is refused and never read (mesh files have targets of
 // their own).
 #include <cstddef>
@@ -12,6 +12,7 @@
 
 #include "versor/render/camera_rig.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/scene/frame_label.hpp"
 #include "versor/io/scene_loader.hpp"
 
 using namespace versor;  // the libraries by their own names: io::, sequence::, image::, base::
@@ -26,8 +27,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     const scene::Scene& s = *result.scene;
     std::vector<scene::ObjectState> states;
-    for (const std::int64_t frame : {std::int64_t(0), s.output.frameCount / 2, s.output.frameCount - 1})
+    for (const std::int64_t frame : {std::int64_t(0), s.output.frameCount / 2, s.output.frameCount - 1}) {
         scene::evaluateScene(s, s.output.timeOfFrame(frame), states);
+        // The label's text, as the renderer draws it: bounded whatever the fields and formats.
+        if (s.output.label &&
+            scene::labelText(*s.output.label, s, frame, s.output.timeOfFrame(frame), states).size() > scene::kMaxLabelTextBytes)
+            __builtin_trap();
+    }
     const double aspect = double(s.output.width) / double(s.output.height);
     const render::View view = render::makeView(s, render::animationBounds(s), aspect);
     (void)render::makeLighting(s, view);
