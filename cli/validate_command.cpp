@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "scene_input.hpp"
+#include "versor/image/font.hpp"
 #include "versor/scene/animation.hpp"
 #include "versor/scene/names.hpp"
 #include "versor/base/file_access.hpp"
@@ -151,6 +152,14 @@ void printSummary(const scene::Scene& s, bool verbose) {
     }
     std::printf("  output: %dx%d, %g fps, %s, %d samples%s\n", out.width, out.height, out.fps, frames.c_str(), out.samples,
                 out.transparent() ? ", transparent background" : "");
+    if (out.label) {
+        // The first frame's text as it is drawn, so a label can be checked without rendering.
+        std::vector<scene::ObjectState> states;
+        scene::evaluateScene(s, out.timeOfFrame(0), states);
+        const std::string text = image::drawableText(scene::labelText(*out.label, s, 0, out.timeOfFrame(0), states));
+        std::printf("  label: %s, frame 0 reads \"%s\"\n", std::string(scene::nameOf(out.label->corner)).c_str(),
+                    base::printable(text).c_str());
+    }
     std::printf("  camera: %s\n", s.camera && !s.camera->automatic ? "given" : "framed automatically");
     std::printf("  lights: %zu%s\n", s.lights.size(), s.lights.empty() ? " (the default rig)" : "");
     printCheck(s.check);

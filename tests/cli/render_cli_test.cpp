@@ -300,3 +300,10 @@ TEST_CASE("render: a scene with a label and no font is exit 3 naming the font, b
     CHECK_CONTAINS(r.err, "gone.ttf");
     CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
 }
+
+TEST_CASE("validate: a label's corner and its first frame's text as drawn") {
+    const auto r = versor::test::runVersor("validate " + std::string(VERSOR_SCENES_DIR) + "/two_vehicles.toml");
+    CHECK(r.status == 0);
+    // At 0 s both vehicles are at their first samples, the identity: every angle 0.
+    CHECK_CONTAINS(r.out, "  label: top-left, frame 0 reads \"0.0 s  frame 0  v1 yaw +0.0 deg  v2 roll +0.0 deg\"\n");
+}
