@@ -172,13 +172,13 @@ RenderReport renderSequence(const scene::Scene& scene, const RenderRequest& requ
                 firstSteps->push_back({"first frame read back", t0, Clock::now()});
                 firstRead = true;
             }
-            lap(stages.read);
             if (label) {
                 const base::Status labelled = drawFrameLabel(drawn.front().image, labelTexts.front(), label->corner,
                                                              scene.output.background, *labelFont);
                 if (!labelled) throw base::SystemFailure("frame " + std::to_string(drawn.front().frame) + ": " + labelled.error().message);
                 labelTexts.pop_front();
             }
+            lap(stages.read);
             pipeline.submit(std::move(drawn.front()));
             drawn.pop_front();
             ++count;

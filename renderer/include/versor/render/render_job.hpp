@@ -69,7 +69,7 @@ struct RenderProgress {
 struct StageTimes {
     double evaluate = 0;       ///< animation: every object's transform
     double draw = 0;           ///< issuing GL commands (llvmpipe rasterizes asynchronously)
-    double read = 0;           ///< waiting for the frame to finish and copying it out
+    double read = 0;           ///< waiting for the frame to finish and copying it out, and drawing its label
     double waitForBuffer = 0;  ///< the drawing thread idle because every buffer is queued
     double encode = 0;         ///< encoding and writing files, all encoder threads together
 };
