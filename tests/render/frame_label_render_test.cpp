@@ -83,10 +83,12 @@ TEST_CASE("a label is drawn at its corner, within the text's box, and nowhere el
         const bool left = corner == scene::LabelCorner::TopLeft || corner == scene::LabelCorner::BottomLeft;
         const bool top = corner == scene::LabelCorner::TopLeft || corner == scene::LabelCorner::TopRight;
         // Within the margin's box of the text's width and its size (a pixel of anti-aliasing either side).
-        if (left) CHECK(box.left >= margin - 1), CHECK(box.right <= margin + width + 1);
-        else CHECK(box.right <= 160 - margin), CHECK(box.left >= 160 - margin - width - 1);
-        if (top) CHECK(box.top >= margin - 1), CHECK(box.bottom <= margin + size + 1);
-        else CHECK(box.bottom <= 120 - margin), CHECK(box.top >= 120 - margin - size - 1);
+        const int x0 = left ? margin - 1 : 160 - margin - width - 1, x1 = left ? margin + width + 1 : 160 - margin;
+        const int y0 = top ? margin - 1 : 120 - margin - size - 1, y1 = top ? margin + size + 1 : 120 - margin;
+        CHECK(box.left >= x0);
+        CHECK(box.right <= x1);
+        CHECK(box.top >= y0);
+        CHECK(box.bottom <= y1);
         // Upright, not mirrored: the T's bar is its top rows, wider than its stem below.
         const auto rowCount = [&](int y) {
             int n = 0;
