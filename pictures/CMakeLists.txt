@@ -11,7 +11,6 @@ versor_add_library(pictures
     src/check_sheet.cpp
     src/contact_sheet.cpp
     src/ffmpeg_program.cpp
-    src/font.cpp
     src/preview_format.cpp
     src/preview_sinks.cpp
     src/raster.cpp

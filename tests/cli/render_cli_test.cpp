@@ -289,3 +289,21 @@ TEST_CASE("--timings times the image library's load when the frames need it") {
     CHECK(load->to <= wallMs);
     CHECK(startupLine(r.out, "pattern's format checked"));
 }
+
+TEST_CASE("render: a scene with a label and no font is exit 3 naming the font, before any frame") {
+    const fs::path dir = versor::test::scratchDirectory("render-label-font");
+    const std::string scene = std::string(VERSOR_SCENES_DIR) + "/two_vehicles.toml";
+    const auto r = versor::test::runVersor("render " + scene + " --frames 0 -q -o " + (dir / "frames").string(),
+                                           "VERSOR_FONT=" + (dir / "gone.ttf").string());
+    CHECK(r.status == 3);
+    CHECK_CONTAINS(r.err, "[output] label");
+    CHECK_CONTAINS(r.err, "gone.ttf");
+    CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
+}
+
+TEST_CASE("validate: a label's corner and its first frame's text as drawn") {
+    const auto r = versor::test::runVersor("validate " + std::string(VERSOR_SCENES_DIR) + "/two_vehicles.toml");
+    CHECK(r.status == 0);
+    // At 0 s both vehicles are at their first samples, the identity: every angle 0.
+    CHECK_CONTAINS(r.out, "  label: top-left, frame 0 reads \"0.0 s  frame 0  v1 yaw +0.0 deg  v2 roll +0.0 deg\"\n");
+}
