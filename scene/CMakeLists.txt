@@ -6,4 +6,5 @@ versor_add_library(scene
     src/animation.cpp
     src/builtin_meshes.cpp
     src/easing.cpp
+    src/frames.cpp
   PUBLIC versor::quat versor::base glm::glm)

@@ -23,6 +23,7 @@
 #include "versor/base/number_parsing.hpp"
 #include "versor/quat/rotation.hpp"
 #include "versor/scene/animation.hpp"
+#include "versor/scene/frames.hpp"
 #include "versor/scene/names.hpp"
 #include "versor/sequence/frames.hpp"
 
@@ -74,20 +75,23 @@ public:
         : context_(context), base_(std::move(baseDirectory)), policy_(policy), fpsOverride_(fps) {}
 
     std::optional<Scene> load(const toml::table& root) {
-        const TableReader top(context_, root, "", {"output", "camera", "light", "object", "check"});
+        const TableReader top(context_, root, "", {"scene", "output", "camera", "light", "object", "check"});
+        if (const toml::table* t = top.subtable("scene")) loadSceneTable(TableReader(context_, *t, "scene", {"frame", "body"}));
         if (const toml::table* t = top.subtable("check")) loadCheck(TableReader(context_, *t, "check",
             withMetricKeys({}, {"frames", "ignore", "ignore_mask", "region"})));
         if (const toml::table* t = top.subtable("output")) loadOutput(TableReader(context_, *t, "output",
             {"size", "fps", "frames", "duration", "samples", "background"}));
         if (const toml::table* t = top.subtable("camera")) loadCamera(TableReader(context_, *t, "camera",
-            {"position", "target", "up", "fov", "projection", "height", "fit"}));
+            {"position", "target", "up", "fov", "projection", "height", "fit", "parent", "follow", "target_point"}));
         forEachTable(top, "light", [&](const TableReader& t) { loadLight(t); },
                      {"type", "direction", "color", "intensity"});
         forEachTable(top, "object", [&](const TableReader& t) { loadObject(t); },
                      {"name", "mesh", "asset", "animation", "time_offset", "speed", "color", "position", "scale", "pivot",
                       "parent", "orient", "rotation", "spin", "keys", "loop", "interp", "ease", "shading", "show", "trail",
-                      "position_interp"});
+                      "position_interp", "frame", "body"});
         resolveParents();
+        applyFrames();
+        resolveCameraObjects();
         resolveFrameCount();
         resolveCheckedFrames();
         warnOfRegionsPastTheEnd();
@@ -339,7 +343,8 @@ private:
                                      " places the camera, but fit asks versor to frame the scene; write one or the other");
         }
         if (const auto v = t.point("position")) camera.position = *v;
-        if (const auto v = t.point("target")) camera.target = *v;
+        if (!loadCameraFollowing(t, camera))
+            if (const auto v = t.point("target")) camera.target = *v;
         if (const auto v = t.direction("up", "the up vector")) camera.up = *v;
         if (const auto fov = t.number("fov", 0, 180, true)) {
             if (*fov >= 180) t.error("fov", "the vertical field of view must be below 180 degrees");
@@ -352,14 +357,93 @@ private:
         if (camera.automatic && camera.projection == Projection::Orthographic && t.has("fov"))
             t.warning("fov", "only applies with projection = \"perspective\"");
         const Vec3 view = camera.target - camera.position;
-        if (camera.automatic) {
-            // placed when the bounds are known
+        if (camera.automatic || camera.targetObject) {
+            // placed when the bounds are known, or aimed at an object each frame
         } else if (glm::length(view) < 1e-12) {
             t.error("target", "the camera's target is its position; there is no view direction");
         } else if (glm::length(glm::cross(glm::normalize(view), camera.up)) < 1e-9) {
             t.warning("up", "up is parallel to the view direction; versor picks another up vector");
         }
         scene_.camera = camera;
+    }
+
+    // --- Frames of data and cameras that follow (frames.hpp) -------------------
+
+    // [scene] frame and body: the defaults of every object without a parent.
+    void loadSceneTable(const TableReader& t) {
+        if (const auto f = t.choice("frame", kDataFrames)) sceneFrame_ = *f;
+        if (const auto b = t.choice("body", kBodyAxes)) sceneBody_ = *b;
+    }
+
+    // An object's own `frame` and `body`; applied once parents are known.
+    void readObjectFrame(const TableReader& t, std::size_t index) {
+        FrameChoice& c = frameChoices_[index];
+        c.frame = t.choice("frame", kDataFrames);
+        c.body = t.choice("body", kBodyAxes);
+        if (t.has("frame") && t.has("asset")) t.warning("frame", "a glTF asset is Y-up; frame turns the object that holds it, with its nodes");
+    }
+
+    // Each object's data into versor's axes. An object without a parent takes
+    // the [scene] defaults; a child's data are in its parent's axes, so it
+    // converts only what it names itself.
+    void applyFrames() {
+        for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+            Object& o = scene_.objects[i];
+            const auto it = frameChoices_.find(i);
+            const FrameChoice own = it != frameChoices_.end() ? it->second : FrameChoice{};
+            const bool top = !o.parent;
+            o.frame = own.frame.value_or(top ? sceneFrame_ : DataFrame::YUp);
+            o.body = own.body ? own.body : top ? sceneBody_ : std::nullopt;
+            applyFrame(o, worldFromFrame(o.frame), bodyFromModel(o.body));
+        }
+        // The scene's frame holds for what is placed in the world's axes: a
+        // camera without a parent, a chase camera's offsets (follow =
+        // "position"; one that turns with its parent is in the parent's axes)
+        // and the lights. An up left unwritten is the world's up, whatever the frame.
+        const glm::dmat3 w = worldFromFrame(sceneFrame_);
+        if (Camera* c = scene_.camera ? &*scene_.camera : nullptr; c && !c->automatic && (!cameraHasParent_ || c->follow == CameraFollow::Position)) {
+            c->position = w * c->position;
+            c->target = w * c->target;
+            if (cameraUpGiven_) c->up = w * c->up;
+        }
+        for (Light& l : scene_.lights) l.direction = w * l.direction;
+    }
+
+    // [camera] parent, follow, target = "name" and target_point; true when
+    // `target` names an object (so it is not a point).
+    bool loadCameraFollowing(const TableReader& t, Camera& camera) {
+        cameraHasParent_ = t.has("parent");
+        cameraUpGiven_ = t.has("up");
+        if (const auto p = t.string("parent")) cameraRefs_.push_back({0, *p, t.where("parent"), "camera.parent"});
+        if (const auto f = t.choice("follow", kCameraFollows)) camera.follow = *f;
+        if (t.has("follow") && !t.has("parent")) t.error("follow", "follow says how the camera rides with its parent; give parent = \"name\" too");
+        const toml::node* target = t.node("target");
+        const bool named = target && target->is_string();
+        if (named) cameraRefs_.push_back({1, target->as_string()->get(), t.where("target"), "camera.target"});
+        if (const auto v = t.point("target_point")) camera.targetPoint = *v;
+        if (t.has("target_point") && !named)
+            t.error("target_point", "target_point is a point on the object target names; write target = \"name\" too (or target = [x, y, z])");
+        if (camera.automatic)
+            for (const char* key : {"parent", "follow", "target_point"})
+                if (t.has(key)) t.error(key, std::string(key) + " places the camera, but fit asks versor to frame the scene; write one or the other");
+        return named;
+    }
+
+    void resolveCameraObjects() {
+        std::vector<std::string> names;
+        for (const auto& [name, index] : names_) names.push_back(name);
+        for (const ParentReference& ref : cameraRefs_) {
+            const auto it = names_.find(ref.name);
+            if (it == names_.end()) {
+                std::string message = "no object is named \"" + base::printable(ref.name) + "\"";
+                if (const auto guess = closestMatch(ref.name, names)) message += "; did you mean \"" + *guess + "\"?";
+                context_.diagnostics.error(ref.where, ref.path, message);
+                continue;
+            }
+            if (!scene_.camera) continue;
+            if (ref.child == 0) scene_.camera->parent = it->second;
+            else scene_.camera->targetObject = it->second;
+        }
     }
 
     void loadLight(const TableReader& t) {
@@ -544,6 +628,7 @@ private:
         if (t.has("asset") && t.has("mesh")) t.error("asset", "give an object a mesh or an asset, not both");
         for (std::string_view key : {"animation", "time_offset", "speed"})
             if (t.has(key) && !t.has("asset")) t.warning(key, "only applies to an asset; this object has none");
+        readObjectFrame(t, index);
         if (t.has("show")) loadShow(t, object);
         if (const toml::table* trail = t.subtable("trail")) {
             const TableReader tr(context_, *trail, t.pathOf("trail"), {"point"});
@@ -1169,6 +1254,15 @@ private:
     std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
     std::map<std::string, std::size_t> names_;
     std::vector<ParentReference> parents_;
+    struct FrameChoice {
+        std::optional<DataFrame> frame;
+        std::optional<BodyAxes> body;
+    };
+    std::map<std::size_t, FrameChoice> frameChoices_;  ///< by object index
+    DataFrame sceneFrame_ = DataFrame::YUp;
+    std::optional<BodyAxes> sceneBody_;
+    std::vector<ParentReference> cameraRefs_;  ///< child 0: camera.parent, 1: camera.target
+    bool cameraHasParent_ = false, cameraUpGiven_ = false;
     struct SpinSpeed {
         std::size_t object;
         base::SourceLocation where;

@@ -41,6 +41,27 @@ inline constexpr base::NameTable<Projection, 2> kProjections{{
     {Projection::Orthographic, "orthographic", ""},
 }};
 
+/// An object's (or [scene]'s) `frame`: the axes its data are written in.
+inline constexpr base::NameTable<DataFrame, 5> kDataFrames{{
+    {DataFrame::Ned, "ned", "north, east, down"},
+    {DataFrame::Enu, "enu", "east, north, up"},
+    {DataFrame::Nwu, "nwu", "north, west, up"},
+    {DataFrame::YUp, "y-up", "versor's own axes"},
+    {DataFrame::ZUp, "z-up", "x, y level, z up"},
+}};
+
+/// An object's (or [scene]'s) `body`: a vehicle's body axes.
+inline constexpr base::NameTable<BodyAxes, 2> kBodyAxes{{
+    {BodyAxes::Frd, "frd", "forward, right, down"},
+    {BodyAxes::Flu, "flu", "forward, left, up"},
+}};
+
+/// [camera] `follow`, with `parent`.
+inline constexpr base::NameTable<CameraFollow, 2> kCameraFollows{{
+    {CameraFollow::Pose, "pose", ""},
+    {CameraFollow::Position, "position", ""},
+}};
+
 /// [[light]] `type`.
 inline constexpr base::NameTable<LightType, 2> kLightTypes{{
     {LightType::Directional, "directional", ""},
@@ -59,6 +80,9 @@ constexpr std::string_view nameOf(LoopMode v) { return base::nameIn(kLoopModes, 
 constexpr std::string_view nameOf(Projection v) { return base::nameIn(kProjections, v); }
 constexpr std::string_view nameOf(LightType v) { return base::nameIn(kLightTypes, v); }
 constexpr std::string_view nameOf(Shading v) { return base::nameIn(kShadings, v); }
+constexpr std::string_view nameOf(DataFrame v) { return base::nameIn(kDataFrames, v); }
+constexpr std::string_view nameOf(BodyAxes v) { return base::nameIn(kBodyAxes, v); }
+constexpr std::string_view nameOf(CameraFollow v) { return base::nameIn(kCameraFollows, v); }
 
 /// "cubic spline" where nameOf says "CUBICSPLINE": the words of a legend.
 constexpr std::string_view descriptionOf(CurveInterpolation v) { return base::descriptionIn(kCurveInterpolations, v); }

@@ -42,6 +42,15 @@ struct Output {
 
 enum class Projection { Perspective, Orthographic };
 
+/// The axes a log's positions and rotations are written in (`frame`), and
+/// a vehicle's body axes (`body`): frames.hpp, docs/conventions.md.
+enum class DataFrame { YUp, ZUp, Ned, Enu, Nwu };
+enum class BodyAxes { Frd, Flu };
+
+/// How a camera with a `parent` rides with it: its whole pose (turning as
+/// it turns), or its position alone (a chase camera that keeps the world's axes).
+enum class CameraFollow { Pose, Position };
+
 struct Camera {
     /// Framed by versor (`fit` written, or no [camera] table): the position,
     /// target and up below are then computed from the animation's bounds.
@@ -55,6 +64,16 @@ struct Camera {
     Projection projection = Projection::Perspective;
     double fovDegrees = 40;  ///< vertical field of view (perspective)
     double height = 3;       ///< world units visible vertically (orthographic)
+    /// `parent = "name"`: position, target (when a point) and up are in this
+    /// object's frame at each frame (its world origin and unit axes), so the
+    /// camera rides with it; `follow` says whether it turns with it too.
+    std::optional<std::size_t> parent;
+    CameraFollow follow = CameraFollow::Pose;
+    /// `target = "name"`: looks at `targetPoint`, in this object's frame.
+    std::optional<std::size_t> targetObject;
+    Vec3 targetPoint{0, 0, 0};
+    /// Whether the pose changes from frame to frame (it follows an object).
+    bool follows() const { return parent.has_value() || targetObject.has_value(); }
 };
 
 enum class LightType { Directional, Ambient };
@@ -177,6 +196,10 @@ struct Object {
     std::optional<std::array<double, 16>> matrix;
     Quatd orient;                 ///< fixed rotation applied to the mesh before the animated one
     std::optional<std::size_t> parent;  ///< index into Scene::objects
+    /// The frame its data were written in and its body axes, as the scene
+    /// says (the loader has already turned position and track into versor's axes).
+    DataFrame frame = DataFrame::YUp;
+    std::optional<BodyAxes> body;
     Shading shading = Shading::Smooth;
     RotationTrack track;
     /// A glTF skin its mesh follows: the mesh is drawn by its joints, and
