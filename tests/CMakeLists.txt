@@ -46,6 +46,11 @@ add_test(NAME layering/includes-point-down
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layering/the-check-catches-each-fault
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
+# Frame conventions (frame, body) and following cameras, recomputed with numpy
+# from `versor sample`'s world matrices and camera poses (docs/conventions.md).
+add_test(NAME frames/world-matrices-and-camera-poses-match-numpy
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/frames/frames_test.py $<TARGET_FILE:versor>
+          ${CMAKE_CURRENT_BINARY_DIR}/frames)
 # Every public header compiles on its own (tests/layering/CMakeLists.txt).
 add_subdirectory(layering)
 

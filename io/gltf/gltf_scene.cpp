@@ -412,7 +412,15 @@ private:
         bool moving = o.track.curve || o.translationCurve || o.scaleCurve;
         for (std::size_t p = o.parent ? *o.parent : kNone; p != kNone && !moving; p = scene_.objects[p].parent.value_or(kNone))
             moving = scene_.objects[p].track.curve || scene_.objects[p].translationCurve || scene_.objects[p].scaleCurve;
-        if (moving) warning(nodePath(n), "the camera is animated; versor looks through it as it is at t = 0");
+        // An animated camera node carries the camera as a [camera] parent
+        // does (follow = "pose"): its eye at the node's origin, looking down
+        // the node's −z with its +y up, at every frame.
+        if (moving) {
+            scene_.camera->parent = objectOfNode_[n];
+            scene_.camera->position = {0, 0, 0};
+            scene_.camera->target = {0, 0, -1};
+            scene_.camera->up = {0, 1, 0};
+        }
         return true;
     }
 

@@ -199,7 +199,9 @@ BoundingSphere animationBounds(const scene::Scene& scene) {
     return all;
 }
 
-View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double aspect) {
+namespace {
+// The camera settings with an automatic camera framed from the bounds.
+scene::Camera placedCamera(const scene::Scene& scene, const BoundingSphere& bounds, double aspect) {
     scene::Camera camera;
     camera.automatic = true;
     if (scene.camera) camera = *scene.camera;
@@ -218,9 +220,62 @@ View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double as
         // Orthographic: the sphere's radius is `fit` of half the shorter side.
         camera.height = 2 * bounds.radius / camera.fit / std::min(aspect, 1.0);
     }
+    return camera;
+}
+
+// An object's frame: its world origin, and its world axes at unit length (a
+// scale does not stretch the camera's offset).
+struct Frame {
+    glm::dvec3 origin{0};
+    glm::dmat3 axes{1.0};
+    glm::dvec3 point(const glm::dvec3& p) const { return origin + axes * p; }
+};
+Frame frameOf(const scene::ObjectState& state, bool turning) {
+    Frame f;
+    f.origin = glm::dvec3(state.world[3]);
+    if (turning)
+        for (int c = 0; c < 3; ++c) {
+            const glm::dvec3 axis(state.world[c]);
+            const double length = glm::length(axis);
+            f.axes[c] = length > 0 ? axis / length : axis;
+        }
+    return f;
+}
+}  // namespace
+
+CameraPose cameraPose(const scene::Scene& scene, const BoundingSphere& bounds, double aspect,
+                      const std::vector<scene::ObjectState>& states) {
+    const scene::Camera camera = placedCamera(scene, bounds, aspect);
+    CameraPose pose{camera.position, camera.target, camera.up};
+    if (camera.parent && *camera.parent < states.size()) {
+        const Frame f = frameOf(states[*camera.parent], camera.follow == scene::CameraFollow::Pose);
+        pose.position = f.point(camera.position);
+        pose.target = f.point(camera.target);
+        pose.up = f.axes * camera.up;
+    }
+    if (camera.targetObject && *camera.targetObject < states.size())
+        pose.target = frameOf(states[*camera.targetObject], true).point(camera.targetPoint);
+    return pose;
+}
+
+View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double aspect, const std::vector<scene::ObjectState>* states) {
+    scene::Camera camera = placedCamera(scene, bounds, aspect);
+    if (camera.follows()) {
+        std::vector<scene::ObjectState> atZero;
+        if (!states) scene::evaluateScene(scene, 0, atZero);
+        const CameraPose pose = cameraPose(scene, bounds, aspect, states ? *states : atZero);
+        camera.position = pose.position;
+        camera.target = pose.target;
+        camera.up = pose.up;
+    }
     View v;
     v.eye = camera.position;
-    v.forward = glm::normalize(camera.target - camera.position);
+    // A camera that follows an object can reach its target's place; it then
+    // keeps looking down the world's −Z rather than nowhere.
+    const glm::dvec3 view = camera.target - camera.position;
+    const bool degenerate = !(glm::length(view) > 1e-12);
+    v.forward = degenerate ? glm::dvec3(0, 0, -1) : glm::normalize(view);
+    if (degenerate) camera.target = camera.position + v.forward;
     // lookAt with versor's fallback when up is parallel to the view.
     const Quatd orientation = lookAt(v.forward, camera.up);
     const glm::dvec3 up = rotate(orientation, glm::dvec3(0, 1, 0));

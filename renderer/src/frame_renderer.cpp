@@ -137,6 +137,8 @@ struct FrameRenderer::Impl {
     bool transparent = false;
     View view;
     Lighting lighting;
+    BoundingSphere bounds;  ///< of the whole animation, for a camera that follows an object
+    double aspect = 1;
     std::vector<glm::vec3> albedo;  ///< each object's colour in linear light
     ReadbackRing readback;
     struct Uniforms {
@@ -202,8 +204,9 @@ struct FrameRenderer::Impl {
         : gl(context.gl()), scene(s), size(checked(fs, context.info())), transparent(s.output.transparent()),
           // Opaque frames come back as RGB: their files hold no alpha.
           readback(gl, size.width, size.height, transparent ? 4 : 3) {
-        const double aspect = double(size.width) / double(size.height);
-        view = makeView(s, animationBounds(s), aspect);
+        aspect = double(size.width) / double(size.height);
+        bounds = animationBounds(s);
+        view = makeView(s, bounds, aspect);
         lighting = makeLighting(s, view);
         // The loader refuses scenes with more lights than this; the shader
         // has a uniform slot for each.
@@ -340,9 +343,19 @@ struct FrameRenderer::Impl {
         return glm::dot(centre - view.eye, view.forward);
     }
 
+    // A camera that follows an object: this frame's view, and the default
+    // light rig, which is placed relative to the view.
+    void placeCamera(const std::vector<scene::ObjectState>& states) {
+        view = makeView(scene, bounds, aspect, &states);
+        lighting = makeLighting(scene, view);
+        setConstants(program, u);
+        if (materialProgram.id()) setConstants(materialProgram, mu);
+    }
+
     void drawFrame(const std::vector<scene::ObjectState>& states) {
         if (readback.waiting() >= kFramesInFlight)
             throw std::logic_error("FrameRenderer::draw(): every pixel buffer holds an unread frame");
+        if (scene.camera && scene.camera->follows()) placeCamera(states);
         gl.BindFramebuffer(GL_FRAMEBUFFER, draw.fbo.id());
         const auto& bg = scene.output.background;
         // Premultiplied: edge samples then average correctly against a

@@ -5,6 +5,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "versor/scene/animation.hpp"
 #include "versor/scene/scene.hpp"
 
 namespace versor::render {
@@ -29,12 +30,28 @@ struct View {
     bool orthographic = false;
 };
 
+/// Where the camera stands, what it looks at and its up, in the world.
+struct CameraPose {
+    glm::dvec3 position{0}, target{0, 0, -1}, up{0, 1, 0};
+};
+
+/// The camera's pose with the objects as `states` places them (evaluateScene
+/// at the frame's time): a `parent` carries position, target and up from its
+/// frame (its world origin and unit axes, or the origin alone with
+/// follow = "position"), and `target = "name"` aims at a point of that
+/// object. An automatic camera is framed from `bounds` and does not move.
+CameraPose cameraPose(const scene::Scene& scene, const BoundingSphere& bounds, double aspect,
+                      const std::vector<scene::ObjectState>& states);
+
 /// The scene's camera, or, when it is automatic (no [camera], or [camera]
 /// with `fit`), a three-quarter view from above and to the right in which
 /// the bounds' sphere spans `fit` of the frame's shorter side, in
 /// perspective or orthographic projection. Near and far planes hug the
 /// bounds, for depth precision.
-View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double aspect);
+/// A camera that follows an object is placed as at time 0 unless `states`
+/// gives the frame's poses.
+View makeView(const scene::Scene& scene, const BoundingSphere& bounds, double aspect,
+              const std::vector<scene::ObjectState>* states = nullptr);
 
 struct DirectionalLight {
     glm::dvec3 towardLight;  ///< unit, world space
