@@ -37,6 +37,9 @@ TEST_CASE("every name table names each of its enum's values once and parses its 
     checkTable(kProjections, 2);
     checkTable(kLightTypes, 2);
     checkTable(kShadings, 2);
+    checkTable(kDataFrames, 5);
+    checkTable(kBodyAxes, 2);
+    checkTable(kCameraFollows, 2);
 }
 
 TEST_CASE("the names are the words of the scene format and of glTF 2.0") {
