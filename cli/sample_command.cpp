@@ -108,7 +108,7 @@ Command addSampleCommand(CLI::App& app) {
             line = "frame,time,object,w,x,y,z";
             for (int c = 0; c < 4; ++c)
                 for (int r = 0; r < 4; ++r) line += ",m" + std::to_string(r) + std::to_string(c);
-            line += ",weights,px,py,pz";  // the position last, so the columns before it keep their places
+            line += ",px,py,pz,weights";  // weights last: a cell of its own that may be empty
             std::puts(line.c_str());
         }
         std::vector<scene::ObjectState> states;
@@ -127,10 +127,10 @@ Command addSampleCommand(CLI::App& app) {
                     appendCsvString(line, scene->objects[i].name);
                     for (double v : {q.w(), q.x(), q.y(), q.z()}) line += ",", appendNumber(line, v);
                     for (int k = 0; k < 16; ++k) line += ",", appendNumber(line, m[k]);
+                    appendNumbers(line, m + 12, 3, true);  // the world translation
                     // Morph target weights, space-separated in one cell (empty without targets).
                     line += ",";
                     for (std::size_t w = 0; w < states[i].morphWeights.size(); ++w) (w ? line += " " : line), appendNumber(line, states[i].morphWeights[w]);
-                    appendNumbers(line, m + 12, 3, true);  // the world translation
                 } else {
                     line += "{\"frame\":" + std::to_string(f) + ",\"time\":";
                     appendNumber(line, time);
