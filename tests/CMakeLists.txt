@@ -49,7 +49,7 @@ add_test(NAME layering/the-check-catches-each-fault
 # Frame conventions (frame, body) and following cameras, recomputed with numpy
 # from `versor sample`'s world matrices and camera poses (docs/conventions.md).
 add_test(NAME frames/world-matrices-and-camera-poses-match-numpy
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/frames/frames_test.py $<TARGET_FILE:versor>
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/frames/frames_test.py $<TARGET_FILE:versor>
           ${CMAKE_CURRENT_BINARY_DIR}/frames)
 # Every public header compiles on its own (tests/layering/CMakeLists.txt).
 add_subdirectory(layering)
