@@ -304,6 +304,26 @@ if failures:
     print("\n".join(failures))
     print(f"0 passed, {len(failures)} failed")
     sys.exit(1)
+# Camera keys that cannot go together, each at its own line and column.
+bad = os.path.join(WORK, "bad-camera.toml")
+with open(bad, "w") as f:
+    f.write('[camera]\nfollow = "position"\ntarget = [1, 2, 3]\ntarget_point = [0, 0, 0]\n'
+            '[[object]]\nname = "drone"\nmesh = "cube"\n')
+r = subprocess.run([VERSOR, "validate", bad], capture_output=True, text=True)
+for needle in ("bad-camera.toml:2:10: error: camera.follow", "give parent = \"name\" too",
+               "bad-camera.toml:4:16: error: camera.target_point", 'write target = \"name\" too'):
+    if needle not in r.stderr:
+        failures.append(f"validate's message lacks {needle!r}:\n{r.stderr}")
+with open(bad, "w") as f:
+    f.write('[camera]\nfit = 0.8\nparent = "drone"\ntarget = "dron"\n[[object]]\nname = "drone"\nmesh = "cube"\n')
+r = subprocess.run([VERSOR, "validate", bad], capture_output=True, text=True)
+for needle in ("bad-camera.toml:3:10: error: camera.parent: parent places the camera, but fit asks versor to frame the scene",
+               'bad-camera.toml:4:10: error: camera.target: no object is named "dron"; did you mean "drone"?'):
+    if needle not in r.stderr:
+        failures.append(f"validate's message lacks {needle!r}:\n{r.stderr}")
+if r.returncode != 2:
+    failures.append(f"a bad camera exits {r.returncode}, not 2")
+
 # Every section ran (a scene that sampled no rows would check nothing).
 for prefix, least in (("ned/frd", 10), ("z-up/None", 10), ("upright", 4), ("log", 5), ("camera rides csv", 20),
                       ("camera chases jsonl", 20), ("camera looks", 40), ("glTF camera", 9)):
