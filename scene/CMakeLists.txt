@@ -7,4 +7,5 @@ versor_add_library(scene
     src/builtin_meshes.cpp
     src/easing.cpp
     src/frame_label.cpp
+    src/frames.cpp
   PUBLIC versor::quat versor::base glm::glm)
