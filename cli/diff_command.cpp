@@ -64,6 +64,9 @@ Command addDiffCommand(CLI::App& app) {
         const regression::Tolerances t = o->tolerances.over({});
         const regression::Comparison c = regression::compareImages(*reference, *actual, t);
         std::cout << o->actual << ": " << regression::describe(c, t) << "\n";
+        // On lines of their own, for scripts: what the options asked to measure.
+        if (t.antialiasing == scene::AntialiasingMode::Tolerate) std::cout << "antialiased " << c.antialiased << "\n";
+        if (c.ssim) std::cout << "ssim " << base::significant(*c.ssim, 10) << "\n";
         if (!o->output.empty()) {
             if (c.verdict == regression::Verdict::Mismatch) {
                 std::cout << "no difference image: the images are not comparable\n";

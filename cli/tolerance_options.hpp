@@ -5,7 +5,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "versor/base/number_text.hpp"
 #include "versor/regression/tolerances.hpp"
@@ -40,8 +42,24 @@ CLI::Option* addMetricOption(CLI::App& cmd, const scene::CheckMetricInfo& info, 
         ->check(finiteNumberFrom(info.low, info.high, info.rangeText()));
 }
 
+/// An option whose value is one of the names of `table`, stored as its enumerator.
+template <class Enum, std::size_t N>
+CLI::Option* addChoiceOption(CLI::App& cmd, const std::string& flag, std::optional<Enum>& value,
+                             const base::NameTable<Enum, N>& table, const std::string& help) {
+    return cmd
+        .add_option_function<std::string>(
+            flag, [&value, &table](const std::string& text) { value = base::parseIn(table, text); }, help)
+        ->check(CLI::IsMember(base::namesIn(table)));
+}
+
 inline void addToleranceOptions(CLI::App& cmd, regression::ToleranceOverrides& o) {
     for (const scene::CheckMetric m : scene::kAllCheckMetrics) addMetricOption(cmd, scene::infoOf(m), scene::fieldOf(o, m));
+    addChoiceOption(cmd, "--antialiasing", o.antialiasing, scene::kAntialiasingModes,
+                    "strict (default) or tolerate: forgive differing pixels that look like anti-aliasing in either image "
+                    "(pixelmatch's rule), counted apart");
+    addChoiceOption(cmd, "--metric", o.metric, scene::kCompareMetrics,
+                    "pixels (default: the per-pixel tolerances) or ssim: judge by the mean structural similarity "
+                    "against --ssim-fail");
 }
 
 }  // namespace versor::cli

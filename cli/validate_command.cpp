@@ -123,6 +123,8 @@ void printCheck(const scene::CheckSettings& c) {
     for (const scene::CheckMetric m : scene::kAllCheckMetrics)
         if (const auto& value = scene::fieldOf(c, m))
             set += (set.empty() ? "" : ", ") + std::string(scene::infoOf(m).key) + " = " + base::significant(*value, 6);
+    if (c.antialiasing) set += (set.empty() ? "" : ", ") + std::string("antialiasing = ") + std::string(base::nameIn(scene::kAntialiasingModes, *c.antialiasing));
+    if (c.metric) set += (set.empty() ? "" : ", ") + std::string("metric = ") + std::string(base::nameIn(scene::kCompareMetrics, *c.metric));
     if (set.empty() && c.regions.empty()) return;
     std::printf("  check: %s", set.empty() ? "versor's tolerances" : (set + " (others: versor's defaults)").c_str());
     if (!c.regions.empty()) std::printf(", %zu region%s", c.regions.size(), c.regions.size() == 1 ? "" : "s");

@@ -48,6 +48,8 @@ add_test(NAME layering/the-check-catches-each-fault
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
 # Every public header compiles on its own (tests/layering/CMakeLists.txt).
 add_subdirectory(layering)
+# The anti-aliasing rule and SSIM against pixelmatch's and scikit-image's.
+add_subdirectory(compare)
 
 # versor's own golden tests: every example scene against its goldens in
 # tests/golden/<scene>/, through `versor check`, the path users take.

@@ -179,6 +179,7 @@ private:
     static std::vector<std::string_view> withMetricKeys(std::vector<std::string_view> before,
                                                         const std::vector<std::string_view>& after) {
         for (const CheckMetricInfo& info : kCheckMetrics) before.push_back(info.key);
+        before.insert(before.end(), {"antialiasing", "metric"});
         before.insert(before.end(), after.begin(), after.end());
         return before;
     }
@@ -192,6 +193,10 @@ private:
             fieldOf(settings, m) = t.number(info.key, info.low, info.high);
             if (t.has(info.key)) sources[std::size_t(m)] = t.where(info.key);
         }
+        settings.antialiasing = t.choice("antialiasing", kAntialiasingModes);
+        settings.metric = t.choice("metric", kCompareMetrics);
+        if (t.has("antialiasing")) settings.antialiasingWhere = t.where("antialiasing");
+        if (t.has("metric")) settings.metricWhere = t.where("metric");
         return sources;
     }
 
@@ -243,8 +248,8 @@ private:
         r.ignore = t.boolean("ignore").value_or(false);
         r.toleranceSources = tolerancesOf(t, r);
         if (r.ignore)
-            for (const CheckMetricInfo& info : kCheckMetrics)
-                if (t.has(info.key)) t.warning(info.key, "has no effect in a region with ignore = true");
+            for (const std::string_view key : withMetricKeys({}, {}))
+                if (t.has(key)) t.warning(key, "has no effect in a region with ignore = true");
         scene_.check.regions.push_back(std::move(r));
     }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "versor/base/number_text.hpp"
+#include "versor/regression/antialiasing.hpp"
+#include "versor/regression/ssim.hpp"
 #include "versor/image/image_writing.hpp"
 #include "versor/sequence/frame_pattern.hpp"
 #include "versor/base/file_access.hpp"
@@ -28,10 +30,13 @@ base::Result<image::ImageFile> readUserImage(const std::string& path) {
 
 // What one part of a partition measured.
 struct PartFigures {
-    std::int64_t pixels = 0, differing = 0;
+    std::int64_t pixels = 0, differing = 0, antialiased = 0;
     double sum = 0, max = 0;
     std::size_t maxPixel = 0;
     int maxChannel = 0;
+    std::int64_t ssimPixels = 0;  ///< of `pixels`, those SSIM is measured at
+    double ssimSum = 0, ssimWorst = 1;
+    std::size_t ssimWorstPixel = 0;
 };
 }  // namespace
 
@@ -90,6 +95,13 @@ Comparison compareImages(const image::ImageFile& reference, const image::ImageFi
     std::vector<PartFigures> figures(partition.parts.size());
     bool storedSame = true;
     const OverBlack a{reference}, b{actual};
+    bool tolerateAntialiasing = false, judgeSsim = false;
+    for (const JudgedPart& part : partition.parts) {
+        tolerateAntialiasing = tolerateAntialiasing || part.tolerances.antialiasing == scene::AntialiasingMode::Tolerate;
+        judgeSsim = judgeSsim || part.tolerances.metric == scene::CompareMetric::Ssim;
+    }
+    const AntialiasingRule antialiasing(reference, actual);
+    const SsimMap ssim = judgeSsim ? ssimMap(reference, actual) : SsimMap{};
     for (std::size_t p = 0; p < pixelCount; ++p) {
         const std::uint16_t label = partition.at(p);
         if (label == PixelPartition::kIgnored || label >= figures.size()) {
@@ -101,33 +113,60 @@ Comparison compareImages(const image::ImageFile& reference, const image::ImageFi
             continue;
         }
         PartFigures& f = figures[label];
-        const double failAbove = partition.parts[label].tolerances.fail;
+        const Tolerances& t = partition.parts[label].tolerances;
         ++f.pixels;
-        bool differs = false;
+        double pixelSum = 0, pixelMax = 0;
+        int pixelMaxChannel = 0;
         for (int ch = 0; ch < int(n); ++ch) {
             const std::size_t i = p * n + std::size_t(ch);
             storedSame = storedSame && reference.pixels[i] == actual.pixels[i];
             const double e = std::fabs(double(a.at(p, ch)) - double(b.at(p, ch)));
-            f.sum += e;
-            if (e > f.max) f.max = e, f.maxPixel = p, f.maxChannel = ch;
-            differs = differs || e > failAbove;
+            pixelSum += e;
+            if (e > pixelMax) pixelMax = e, pixelMaxChannel = ch;
         }
+        if (t.metric == scene::CompareMetric::Ssim) {
+            const int x = int(p % std::size_t(reference.width)), y = int(p / std::size_t(reference.width));
+            if (ssim.inside(x, y)) {
+                const double s = ssim.values[p];
+                ++f.ssimPixels;
+                f.ssimSum += s;
+                if (s < f.ssimWorst || f.ssimPixels == 1) f.ssimWorst = s, f.ssimWorstPixel = p;
+            }
+        }
+        const bool differs = pixelMax > t.fail;
+        if (differs && t.antialiasing == scene::AntialiasingMode::Tolerate && antialiasing.forgives(p)) {
+            ++f.antialiased;  // forgiven: judged as if equal
+            continue;
+        }
+        f.sum += pixelSum;
+        if (pixelMax > f.max) f.max = pixelMax, f.maxPixel = p, f.maxChannel = pixelMaxChannel;
         f.differing += differs;
     }
     c.compared = std::int64_t(pixelCount) - c.ignored;
     if (storedSame && c.ignoredDiffering == 0) {
         c.verdict = Verdict::Exact;
+        if (judgeSsim) c.ssim = 1;  // equal images are perfectly similar, whatever their size
         return c;
     }
     std::string why;
-    std::int64_t compared = 0;
-    double sum = 0;
+    std::int64_t compared = 0, ssimPixels = 0;
+    double sum = 0, ssimSum = 0;
     for (std::size_t k = 0; k < figures.size(); ++k) {
         const PartFigures& f = figures[k];
         const Tolerances& t = partition.parts[k].tolerances;
         compared += f.pixels;
         sum += f.sum;
         c.differing += f.differing;
+        c.antialiased += f.antialiased;
+        if (f.ssimPixels) {
+            if (ssimPixels == 0 || f.ssimWorst < c.ssimWorst) {
+                c.ssimWorst = f.ssimWorst;
+                c.ssimWorstX = int(f.ssimWorstPixel % std::size_t(reference.width));
+                c.ssimWorstY = int(f.ssimWorstPixel / std::size_t(reference.width));
+            }
+            ssimPixels += f.ssimPixels;
+            ssimSum += f.ssimSum;
+        }
         if (f.max > c.maxError) {
             c.maxError = f.max;
             c.maxX = int(f.maxPixel % std::size_t(reference.width)), c.maxY = int(f.maxPixel / std::size_t(reference.width));
@@ -144,6 +183,16 @@ Comparison compareImages(const image::ImageFile& reference, const image::ImageFi
         // figuresBeside, so the two never read the same ("0.001 is above
         // 0.001"); figures that are only reported (describe(), the HTML
         // report's tables and bars) keep their few digits.
+        if (t.metric == scene::CompareMetric::Ssim) {
+            // SSIM alone judges the part; the pixel figures are still reported.
+            if (f.ssimPixels == 0) {
+                add("no pixel" + in + " lies " + std::to_string(kSsimRadius) + " or more pixels inside the frame, where SSIM is measured");
+            } else if (const double ssimMean = f.ssimSum / double(f.ssimPixels); !(ssimMean >= t.ssimFail)) {
+                const base::FiguresBeside shown = base::figuresBeside(ssimMean, t.ssimFail, 4);
+                add("the mean SSIM" + in + " " + shown.measured + " is below " + shown.limit);
+            }
+            continue;
+        }
         if (exceeds(percent, t.failPercent)) {
             const base::FiguresBeside shown = base::figuresBeside(percent, t.failPercent, 3);
             add(shown.measured + "%" + " of pixels" + in + " differ by more than " + base::significant(t.fail, 4) + " (at most " +
@@ -159,6 +208,7 @@ Comparison compareImages(const image::ImageFile& reference, const image::ImageFi
         }
     }
     c.meanError = compared ? sum / (double(compared) * double(n)) : 0;
+    if (ssimPixels) c.ssim = ssimSum / double(ssimPixels);
     c.differingPercent = compared ? 100.0 * double(c.differing) / double(compared) : 0;
     c.verdict = why.empty() ? Verdict::Pass : Verdict::Fail;
     c.message = why;
@@ -269,6 +319,10 @@ std::string describe(const Comparison& c, const Tolerances& t) {
                           std::to_string(c.maxY) + "), mean " + base::significant(c.meanError, 3) + ", " +
                           std::to_string(c.differing) + " pixels (" + base::significant(c.differingPercent, 3) + "%" +
                           ") differ by more than " + base::significant(t.fail, 4);
+    if (c.antialiased) figures += ", " + base::grouped(c.antialiased) + " more forgiven as anti-aliasing";
+    if (c.ssim)
+        figures += "; mean SSIM " + base::significant(*c.ssim, 6) + ", worst " + base::significant(c.ssimWorst, 4) + " at (" +
+                   std::to_string(c.ssimWorstX) + ", " + std::to_string(c.ssimWorstY) + ")";
     if (!counted.empty()) figures += "; " + counted;
     return c.verdict == Verdict::Pass ? "pass: " + figures : "FAIL: " + c.message + " [" + figures + "]";
 }

@@ -348,6 +348,15 @@ double worstPercent(const SceneCheck& s) {
     return m;
 }
 
+// "30 pixels in 2 frames forgiven as anti-aliasing", or "" when none were.
+std::string forgivenAntialiasing(const SceneCheck& s) {
+    std::int64_t pixels = 0, frames = 0;
+    for (const FrameCheck& f : s.outcome.frames) pixels += f.comparison.antialiased, frames += f.comparison.antialiased ? 1 : 0;
+    if (pixels == 0) return "";
+    return base::grouped(pixels) + (pixels == 1 ? " pixel in " : " pixels in ") + std::to_string(frames) +
+           (frames == 1 ? " frame" : " frames") + " forgiven as anti-aliasing";
+}
+
 // The largest share of a frame's pixels the scene left out, "0%" when none.
 std::string mostIgnored(const SceneCheck& s) {
     double most = 0;
@@ -413,8 +422,12 @@ void writeScene(std::ostringstream& html, const SceneCheck& scene, std::size_t i
     html << "<p class=\"summary\">" << outcome.frames.size() << " frames compared: " << exact << " exact, " << pass
          << " within tolerance, " << fail << " failing. Tolerances:";
     for (const scene::CheckMetric m : scene::kAllCheckMetrics)  // named as their flags, "fail-percent 0.05%"
-        html << (m == scene::kAllCheckMetrics.front() ? " " : ", ") << scene::infoOf(m).flag.substr(2) << " "
-             << base::significant(scene::fieldOf(t, m), 4) << (m == scene::CheckMetric::FailPercent ? "%" : "");
+        if (m != scene::CheckMetric::SsimFail || t.metric == scene::CompareMetric::Ssim)
+            html << (m == scene::kAllCheckMetrics.front() ? " " : ", ") << scene::infoOf(m).flag.substr(2) << " "
+                 << base::significant(scene::fieldOf(t, m), 4) << (m == scene::CheckMetric::FailPercent ? "%" : "");
+    if (t.metric == scene::CompareMetric::Ssim) html << ", metric ssim";
+    if (t.antialiasing == scene::AntialiasingMode::Tolerate) html << ", antialiasing tolerate";
+    if (const std::string forgiven = forgivenAntialiasing(scene); !forgiven.empty()) html << "; " << forgiven;
     html << ". This run: " << base::htmlEscaped(outcome.environment.describe()) << ".</p>\n";
     if (const auto note = outcome.environmentNote()) html << "<p class=\"note\">" << base::htmlEscaped(*note) << "</p>\n";
     if (!outcome.obsolete.empty()) {
@@ -582,7 +595,7 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
                 << junitText(f.fileName) << ")\"";
             if (f.passed() || f.updated) {
                 // A pass that left pixels out says how many, as the terminal does.
-                if (f.comparison.ignored == 0) xml << "/>\n";
+                if (f.comparison.ignored == 0 && f.comparison.antialiased == 0) xml << "/>\n";
                 else xml << "><system-out>" << junitText(frameMessage(f, s.tolerances)) << "</system-out></testcase>\n";
                 continue;
             }
@@ -657,6 +670,8 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes, const std::st
         md << " |\n";
     }
     md << "\n";
+    for (const SceneCheck& s : scenes)
+        if (const std::string forgiven = forgivenAntialiasing(s); !forgiven.empty()) md << "- " << cell(s.name) << ": " << cell(forgiven) << "\n";
     // The commands to accept what failed, to paste (code spans keep them verbatim).
     bool any = false;
     for (const SceneCheck* s : failuresFirst(scenes)) {

@@ -1,4 +1,4 @@
-add_executable(regression_tests check_metrics_test.cpp golden_files_test.cpp golden_manifest_test.cpp regression_test.cpp)
+add_executable(regression_tests check_metrics_test.cpp comparison_modes_test.cpp golden_files_test.cpp golden_manifest_test.cpp regression_test.cpp)
 target_link_libraries(regression_tests PRIVATE versor::regression versor::render versor::io versor::oiio PkgConfig::OIIO versor_test_main versor::compile_options)
 target_compile_definitions(regression_tests PRIVATE VERSOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   VERSOR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

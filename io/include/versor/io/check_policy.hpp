@@ -29,6 +29,10 @@ struct CheckPolicy {
     /// scene::kCheckMetrics); none: any.
     std::array<std::optional<double>, scene::kCheckMetrics.size()> loosest;
     std::optional<double> maxIgnored;  ///< 0..1; none: --max-ignored alone decides
+    /// "strict": no scene or region may tolerate anti-aliasing; none or "tolerate": any may.
+    std::optional<scene::AntialiasingMode> antialiasing;
+    /// "pixels": no scene or region may be judged by SSIM instead; none or "ssim": any may.
+    std::optional<scene::CompareMetric> metric;
 };
 
 /// Reads a policy file. Its errors (file:line:column) go to `diagnostics`;

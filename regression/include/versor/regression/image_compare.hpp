@@ -15,7 +15,10 @@
 // channels' errors is above its part's Tolerances::fail; the maximum is the
 // largest channel error, and the mean the sum of channel errors over pixels
 // times channels. Each part of a partition is judged on its own figures
-// (fail_percent, hard_fail, mean_fail). An image holding NaN or infinity
+// (fail_percent, hard_fail, mean_fail), or with metric = "ssim" on its mean
+// SSIM alone (ssim_fail; ssim.hpp); with antialiasing = "tolerate" a
+// differing pixel that looks like anti-aliasing (antialiasing.hpp) is
+// counted apart and judged as if equal. An image holding NaN or infinity
 // fails: no tolerance can measure it.
 #include <array>
 #include <cstdint>
@@ -50,6 +53,16 @@ struct Comparison {
     std::int64_t compared = 0;               ///< pixels compared
     std::int64_t ignored = 0;                ///< pixels left out by the scene's ignore rectangles, masks and regions
     std::int64_t ignoredDiffering = 0;       ///< of those, pixels whose stored values differ
+    /// Pixels that differ but were forgiven as anti-aliasing (antialiasing =
+    /// "tolerate", antialiasing.hpp): not in `differing`, nor in the
+    /// maximum and mean, which measure the pixels judged.
+    std::int64_t antialiased = 0;
+    /// The mean SSIM (ssim.hpp) over the pixels of the parts judged by it
+    /// (metric = "ssim"), and its worst pixel's: the centre of the least
+    /// similar window; none when no part is.
+    std::optional<double> ssim;
+    double ssimWorst = 1;
+    int ssimWorstX = 0, ssimWorstY = 0;
     bool passed() const { return verdict == Verdict::Exact || verdict == Verdict::Pass; }
 };
 

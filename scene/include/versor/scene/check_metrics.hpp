@@ -19,13 +19,14 @@
 #include <string>
 #include <string_view>
 
+#include "versor/base/name_table.hpp"
 #include "versor/base/number_text.hpp"
 
 namespace versor::scene {
 
-/// The four tolerances, in the order of kCheckMetrics, ToleranceSources and
-/// a policy's `loosest`.
-enum class CheckMetric { Fail, FailPercent, HardFail, MeanFail };
+/// The tolerances, in the order of kCheckMetrics, ToleranceSources and a
+/// policy's `loosest`.
+enum class CheckMetric { Fail, FailPercent, HardFail, MeanFail, SsimFail };
 
 struct CheckMetricInfo {
     std::string_view key;   ///< under [check], [[check.region]] and in a --policy file
@@ -35,12 +36,15 @@ struct CheckMetricInfo {
     std::string_view defaultText;  ///< the default as docs write it ("4/255" for 4/255)
     std::string_view unit;
     std::string_view description;  ///< one line, lower case, no full stop
+    /// A measure that must stay at least this (a similarity), not at most:
+    /// a smaller value is the looser one.
+    bool atLeast = false;
 
     /// "0 to 1": for messages and --help.
     std::string rangeText() const;
 };
 
-inline constexpr std::array<CheckMetricInfo, 4> kCheckMetrics{{
+inline constexpr std::array<CheckMetricInfo, 5> kCheckMetrics{{
     {"fail", "--fail", 0, 1, 4.0 / 255, "4/255", "per channel",
      "a pixel is different when any channel differs by more than this"},
     {"fail_percent", "--fail-percent", 0, 100, 0.05, "0.05", "percent of the pixels compared",
@@ -49,6 +53,10 @@ inline constexpr std::array<CheckMetricInfo, 4> kCheckMetrics{{
      "no channel of any pixel may differ by more than this"},
     {"mean_fail", "--mean-fail", 0, 1, 0.001, "0.001", "per channel",
      "the mean error over all channels and pixels may not exceed this"},
+    // 0.99: a 0.1° change of a key on the example scenes keeps its mean SSIM
+    // above 0.999 (docs/regression-testing.md), a 1° change does not.
+    {"ssim_fail", "--ssim-fail", 0, 1, 0.99, "0.99", "mean SSIM",
+     "with metric = \"ssim\", the mean structural similarity may not fall below this", true},
 }};
 
 /// Not a tolerance of a comparison but a bound on what a scene leaves out:
@@ -58,12 +66,13 @@ inline constexpr CheckMetricInfo kMaxIgnored{"max_ignored", "--max-ignored", 0, 
                                              "a fraction",
                                              "the largest share of a frame's pixels a scene may leave out"};
 
-inline constexpr std::array<CheckMetric, 4> kAllCheckMetrics{CheckMetric::Fail, CheckMetric::FailPercent,
-                                                             CheckMetric::HardFail, CheckMetric::MeanFail};
+inline constexpr std::array<CheckMetric, 5> kAllCheckMetrics{CheckMetric::Fail, CheckMetric::FailPercent,
+                                                             CheckMetric::HardFail, CheckMetric::MeanFail,
+                                                             CheckMetric::SsimFail};
 
 constexpr const CheckMetricInfo& infoOf(CheckMetric metric) { return kCheckMetrics[std::size_t(metric)]; }
 
-/// The field of `metric` in any struct that has the four by their names
+/// The field of `metric` in any struct that has the five by their names
 /// (CheckSettings, CheckRegion, regression::Tolerances, ToleranceOverrides).
 template <class Settings>
 constexpr auto& fieldOf(Settings& settings, CheckMetric metric) {
@@ -71,9 +80,10 @@ constexpr auto& fieldOf(Settings& settings, CheckMetric metric) {
         case CheckMetric::Fail: return settings.fail;
         case CheckMetric::FailPercent: return settings.failPercent;
         case CheckMetric::HardFail: return settings.hardFail;
-        case CheckMetric::MeanFail: break;
+        case CheckMetric::MeanFail: return settings.meanFail;
+        case CheckMetric::SsimFail: break;
     }
-    return settings.meanFail;
+    return settings.ssimFail;
 }
 
 static_assert([] {
@@ -81,6 +91,24 @@ static_assert([] {
         if (!(m.low <= m.defaultValue && m.defaultValue <= m.high)) return false;
     return kMaxIgnored.low <= kMaxIgnored.defaultValue && kMaxIgnored.defaultValue <= kMaxIgnored.high;
 }(), "every default lies in its range");
+
+/// How a differing pixel that looks like anti-aliasing is judged
+/// ([check] antialiasing, --antialiasing): Strict counts it as any other,
+/// Tolerate forgives it by pixelmatch's rule (regression/antialiasing.hpp).
+enum class AntialiasingMode { Strict, Tolerate };
+inline constexpr base::NameTable<AntialiasingMode, 2> kAntialiasingModes{{
+    {AntialiasingMode::Strict, "strict", "every differing pixel counts"},
+    {AntialiasingMode::Tolerate, "tolerate", "differing pixels that look like anti-aliasing are forgiven, and counted apart"},
+}};
+
+/// What judges a frame ([check] metric, --metric): Pixels, the per-pixel
+/// tolerances; Ssim, the mean structural similarity against ssim_fail
+/// (regression/ssim.hpp).
+enum class CompareMetric { Pixels, Ssim };
+inline constexpr base::NameTable<CompareMetric, 2> kCompareMetrics{{
+    {CompareMetric::Pixels, "pixels", "the per-pixel tolerances"},
+    {CompareMetric::Ssim, "ssim", "the mean structural similarity against ssim_fail"},
+}};
 
 inline std::string CheckMetricInfo::rangeText() const {
     return base::significant(low, 15) + " to " + base::significant(high, 15);

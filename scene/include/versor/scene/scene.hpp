@@ -235,16 +235,22 @@ struct CheckRegion {
     /// Its frames (the grammar of `render --frames`), sorted, disjoint; none: every frame.
     std::optional<std::vector<base::FrameRange>> frames;
     bool ignore = false;                ///< not compared at all
-    std::optional<double> fail, failPercent, hardFail, meanFail;  ///< unset: the scene's
+    std::optional<double> fail, failPercent, hardFail, meanFail, ssimFail;  ///< unset: the scene's
+    std::optional<AntialiasingMode> antialiasing;  ///< unset: the scene's
+    std::optional<CompareMetric> metric;           ///< unset: the scene's
     ToleranceSources toleranceSources;
+    base::SourceLocation antialiasingWhere, metricWhere;  ///< line 0 where absent
     bool appliesTo(std::int64_t frame) const { return !frames || base::rangesContain(*frames, frame); }
 };
 
 /// A scene's own tolerances for `versor check` (its [check] table); unset
 /// values keep versor's defaults.
 struct CheckSettings {
-    std::optional<double> fail, failPercent, hardFail, meanFail;
+    std::optional<double> fail, failPercent, hardFail, meanFail, ssimFail;
+    std::optional<AntialiasingMode> antialiasing;  ///< unset: strict, or the command line's
+    std::optional<CompareMetric> metric;           ///< unset: pixels, or the command line's
     ToleranceSources toleranceSources;
+    base::SourceLocation antialiasingWhere, metricWhere;  ///< line 0 where absent
     /// The frames `versor check` compares ([check] frames, the grammar of
     /// `render --frames`), sorted, each once; none: every frame of the scene.
     std::optional<std::vector<std::int64_t>> frames;
