@@ -2,7 +2,7 @@
 # the anti-aliasing rule against npm's pixelmatch, SSIM against Debian's
 # scikit-image, on the same image pairs.
 add_executable(versor_comparison_pairs comparison_pairs.cpp)
-target_link_libraries(versor_comparison_pairs PRIVATE versor::regression versor::image versor::compile_options)
+target_link_libraries(versor_comparison_pairs PRIVATE versor::regression versor::image versor::oiio versor::compile_options)
 
 add_test(NAME compare/antialiasing-flags-what-pixelmatch-flags
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pixelmatch-agrees $<TARGET_FILE:versor> $<TARGET_FILE:versor_comparison_pairs>
