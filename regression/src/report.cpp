@@ -670,8 +670,11 @@ std::string markdownSummary(const std::vector<SceneCheck>& scenes, const std::st
         md << " |\n";
     }
     md << "\n";
+    bool forgave = false;
     for (const SceneCheck& s : scenes)
-        if (const std::string forgiven = forgivenAntialiasing(s); !forgiven.empty()) md << "- " << cell(s.name) << ": " << cell(forgiven) << "\n";
+        if (const std::string forgiven = forgivenAntialiasing(s); !forgiven.empty())
+            md << "- " << cell(s.name) << ": " << cell(forgiven) << "\n", forgave = true;
+    if (forgave) md << "\n";
     // The commands to accept what failed, to paste (code spans keep them verbatim).
     bool any = false;
     for (const SceneCheck* s : failuresFirst(scenes)) {

@@ -4,8 +4,12 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
+
+#include "test_files.hpp"
 
 #include "versor/base/diagnostics.hpp"
 #include "versor/io/check_policy.hpp"
@@ -13,6 +17,7 @@
 #include "versor/regression/antialiasing.hpp"
 #include "versor/regression/image_compare.hpp"
 #include "versor/regression/pixel_partition.hpp"
+#include "versor/regression/report.hpp"
 #include "versor/regression/ssim.hpp"
 
 using namespace versor;
@@ -226,4 +231,33 @@ TEST_CASE("a CI policy may keep every scene strict about anti-aliasing and judge
     strict.metric = scene::CompareMetric::Pixels;
     CHECK(io::policyViolations(policy, strict).empty());
     CHECK(io::policyViolations(io::CheckPolicy{}, asks).empty());
+}
+
+TEST_CASE("the HTML report, JUnit and the job summary count the pixels forgiven as anti-aliasing") {
+    SceneCheck s;
+    s.name = "edges";
+    s.file = "scenes/edges.toml";
+    s.tolerances = tolerating();
+    s.outcome.sequenceLength = 3;
+    for (int i = 0; i < 3; ++i) {
+        FrameCheck f;
+        f.frame = i;
+        f.fileName = "frame_000" + std::to_string(i) + ".png";
+        f.comparison.verdict = i == 0 ? Verdict::Exact : Verdict::Pass;
+        f.comparison.antialiased = i == 0 ? 0 : 20 * i;  // 20 and 40
+        s.outcome.frames.push_back(f);
+    }
+    const auto dir = test::scratchDirectory("report-antialiased");
+    REQUIRE_FALSE(writeReports(dir.string(), {s}));
+    const auto read = [](const std::filesystem::path& p) {
+        std::ifstream in(p);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string html = read(dir / "index.html");
+    CHECK(html.find("antialiasing tolerate; 60 pixels in 2 frames forgiven as anti-aliasing") != std::string::npos);
+    CHECK(html.find("40 more forgiven as anti-aliasing") != std::string::npos);  // the frame's own line
+    const std::string junit = read(dir / "junit.xml");
+    CHECK(junit.find("<system-out>pass: ") != std::string::npos);
+    CHECK(junit.find("20 more forgiven as anti-aliasing</system-out>") != std::string::npos);
+    CHECK(markdownSummary({s}).find("- edges: 60 pixels in 2 frames forgiven as anti-aliasing") != std::string::npos);
 }
