@@ -2,6 +2,7 @@
 find_package(simdjson REQUIRED)  # report.json is read with it
 versor_add_library(regression
   SOURCES
+    src/antialiasing.cpp
     src/golden_check.cpp
     src/golden_manifest.cpp
     src/golden_root.cpp
@@ -9,6 +10,7 @@ versor_add_library(regression
     src/pixel_partition.cpp
     src/report.cpp
     src/report_record.cpp
+    src/ssim.cpp
     src/suite.cpp
   PUBLIC versor::render versor::io versor::sequence versor::image versor::scene versor::base
   PRIVATE simdjson::simdjson)

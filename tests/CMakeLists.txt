@@ -53,6 +53,8 @@ add_test(NAME frames/world-matrices-and-camera-poses-match-numpy
           ${CMAKE_CURRENT_BINARY_DIR}/frames)
 # Every public header compiles on its own (tests/layering/CMakeLists.txt).
 add_subdirectory(layering)
+# The anti-aliasing rule and SSIM against pixelmatch's and scikit-image's.
+add_subdirectory(compare)
 
 # versor's own golden tests: every example scene against its goldens in
 # tests/golden/<scene>/, through `versor check`, the path users take.
