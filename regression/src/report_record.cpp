@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "versor/base/file_access.hpp"
+#include "versor/base/name_table.hpp"
 #include "versor/base/number_text.hpp"
 #include "versor/base/text_escaping.hpp"
 
@@ -109,6 +110,14 @@ std::int64_t whole(value& v, std::string_view what, std::int64_t low, std::int64
     if (v.get_int64().get(i) != simdjson::SUCCESS || i < low || i > high)
         throw Bad{at, "expected " + std::string(what) + ", a whole number from " + std::to_string(low) + " to " + std::to_string(high)};
     return i;
+}
+
+// One of a name table's names.
+template <class Enum, std::size_t N>
+Enum named(value& v, std::string_view what, const base::NameTable<Enum, N>& table) {
+    const char* at = whereOf(v);
+    if (const auto found = base::parseIn(table, text(v, what))) return *found;
+    throw Bad{at, "expected " + std::string(what) + ", " + base::listIn(table, "\"")};
 }
 
 bool flag(value& v, std::string_view what) {
@@ -216,6 +225,14 @@ Comparison comparisonFrom(value& v) {
         else if (key == "compared") c.compared = whole(x, key, 0, kBig);
         else if (key == "ignored") c.ignored = whole(x, key, 0, kBig);
         else if (key == "ignored_differing") c.ignoredDiffering = whole(x, key, 0, kBig);
+        else if (key == "antialiased") c.antialiased = whole(x, key, 0, kBig);
+        else if (key == "ssim") {
+            bool null = false;
+            if (x.is_null().get(null) == simdjson::SUCCESS && null) c.ssim.reset();
+            else c.ssim = real(x, key);
+        } else if (key == "ssim_worst") c.ssimWorst = real(x, key);
+        else if (key == "ssim_worst_x") c.ssimWorstX = int(whole(x, key, 0, 1 << 30));
+        else if (key == "ssim_worst_y") c.ssimWorstY = int(whole(x, key, 0, 1 << 30));
         else return false;
         return true;
     });
@@ -240,6 +257,7 @@ void frameFrom(value& v, const fs::path& directory, SceneRecord& scene) {
         else if (key == "golden_missing") f.goldenMissing = flag(x, key);
         else if (key == "record_problem") f.recordProblem = text(x, key);
         else if (key == "updated") f.updated = flag(x, key);
+        else if (key == "seconds") f.seconds = real(x, key);
         else if (key == "golden_hash") r.goldenHash = hashText(x, key);
         else if (key == "actual_hash") r.actualHash = hashText(x, key);
         else if (key == "golden_environment") f.goldenEnvironment = environmentFrom(x);
@@ -260,7 +278,10 @@ Tolerances tolerancesFrom(value& v) {
                 scene::fieldOf(t, m) = real(x, key);
                 return true;
             }
-        return false;
+        if (key == "antialiasing") t.antialiasing = named(x, key, scene::kAntialiasingModes);
+        else if (key == "metric") t.metric = named(x, key, scene::kCompareMetrics);
+        else return false;
+        return true;
     });
     return t;
 }
@@ -344,6 +365,8 @@ std::string reportRecordJson(const ReportRecord& r, const fs::path& directory) {
         for (const scene::CheckMetric m : scene::kAllCheckMetrics)
             out << (m == scene::kAllCheckMetrics.front() ? "" : ", ") << jsonString(scene::infoOf(m).key) << ": "
                 << number(scene::fieldOf(c.tolerances, m));
+        out << ", \"antialiasing\": " << jsonString(std::string(base::nameIn(scene::kAntialiasingModes, c.tolerances.antialiasing)))
+            << ", \"metric\": " << jsonString(std::string(base::nameIn(scene::kCompareMetrics, c.tolerances.metric)));
         out << "},\n     \"sequence_length\": " << o.sequenceLength << ", \"environment\": " << environmentJson(o.environment)
             << ",\n     \"written\": " << stringArray(o.written) << ", \"obsolete\": " << stringArray(o.obsolete)
             << ", \"obsolete_names\": " << stringArray(s.obsoleteNames) << ", \"removed\": " << stringArray(o.removed)
@@ -358,7 +381,7 @@ std::string reportRecordJson(const ReportRecord& r, const fs::path& directory) {
             out << (k ? "," : "") << "\n      {\"frame\": " << f.frame << ", \"file_name\": " << jsonString(f.fileName)
                 << ", \"golden\": " << jsonString(f.goldenPath) << ", \"actual\": " << jsonString(inFolder(f.actualPath, directory))
                 << ", \"diff\": " << jsonString(inFolder(f.diffPath, directory)) << ", \"golden_missing\": " << (f.goldenMissing ? "true" : "false")
-                << ", \"record_problem\": " << jsonString(f.recordProblem) << ", \"updated\": " << (f.updated ? "true" : "false")
+                << ", \"record_problem\": " << jsonString(f.recordProblem) << ", \"updated\": " << (f.updated ? "true" : "false") << ", \"seconds\": " << number(f.seconds)
                 << ", \"golden_hash\": " << jsonString(fr.goldenHash) << ", \"actual_hash\": " << jsonString(fr.actualHash)
                 << ", \"golden_environment\": " << environmentJson(f.goldenEnvironment) << ",\n       \"comparison\": {\"verdict\": \""
                 << verdictName(m.verdict) << "\", \"message\": " << jsonString(m.message) << ", \"width\": " << m.width
@@ -366,7 +389,9 @@ std::string reportRecordJson(const ReportRecord& r, const fs::path& directory) {
                 << ", \"mean_error\": " << number(m.meanError) << ", \"max_x\": " << m.maxX << ", \"max_y\": " << m.maxY
                 << ", \"max_channel\": " << m.maxChannel << ", \"differing\": " << m.differing
                 << ", \"differing_percent\": " << number(m.differingPercent) << ", \"compared\": " << m.compared
-                << ", \"ignored\": " << m.ignored << ", \"ignored_differing\": " << m.ignoredDiffering << "}}";
+                << ", \"ignored\": " << m.ignored << ", \"ignored_differing\": " << m.ignoredDiffering << ", \"antialiased\": " << m.antialiased
+                << ", \"ssim\": " << (m.ssim ? number(*m.ssim) : "null") << ", \"ssim_worst\": " << number(m.ssimWorst)
+                << ", \"ssim_worst_x\": " << m.ssimWorstX << ", \"ssim_worst_y\": " << m.ssimWorstY << "}}";
         }
         out << "]}";
     }

@@ -31,6 +31,9 @@ ReportRecord sample() {
     s.check.sheetPath = "out/scenes/spin/sheet.png";
     s.check.tolerances.fail = 0.1;
     s.check.tolerances.meanFail = 1e-300;
+    s.check.tolerances.ssimFail = 0.999;
+    s.check.tolerances.antialiasing = scene::AntialiasingMode::Tolerate;
+    s.check.tolerances.metric = scene::CompareMetric::Ssim;
     s.goldenFolder = "tests/golden/spin";
     s.sceneHash = "0123456789abcdef0123456789abcdef";
     s.stamp = "versor-stamp/1 scene=...";
@@ -58,6 +61,12 @@ ReportRecord sample() {
     f.comparison.differing = 137;
     f.comparison.differingPercent = 100.0 * 137 / 1200;
     f.comparison.compared = 1200;
+    f.comparison.antialiased = 21;
+    f.comparison.ssim = 0.9987654321;
+    f.comparison.ssimWorst = 0.25;
+    f.comparison.ssimWorstX = 12;
+    f.comparison.ssimWorstY = 7;
+    f.seconds = 0.125;
     s.check.outcome.frames.push_back(f);
     FrameCheck nan = f;
     nan.frame = 4;
@@ -68,6 +77,7 @@ ReportRecord sample() {
     nan.updated = true;
     nan.comparison.maxError = std::numeric_limits<double>::infinity();
     nan.comparison.meanError = std::numeric_limits<double>::quiet_NaN();
+    nan.comparison.ssim.reset();
     s.check.outcome.frames.push_back(nan);
     s.frames = {{"fedcba9876543210fedcba9876543210", "00000000000000000000000000000001"}, {}};
     r.scenes.push_back(s);
@@ -118,6 +128,9 @@ TEST_CASE("report record: what is written reads back as the same, to the last bi
     CHECK(s.check.tolerances.fail == 0.1);
     CHECK(s.check.tolerances.meanFail == 1e-300);
     CHECK(s.check.tolerances.hardFail == want.check.tolerances.hardFail);
+    CHECK(s.check.tolerances.ssimFail == 0.999);
+    CHECK(s.check.tolerances.antialiasing == scene::AntialiasingMode::Tolerate);
+    CHECK(s.check.tolerances.metric == scene::CompareMetric::Ssim);
     CHECK(s.goldenFolder == want.goldenFolder);
     CHECK(s.sceneHash == want.sceneHash);
     CHECK(s.stamp == want.stamp);
@@ -147,6 +160,12 @@ TEST_CASE("report record: what is written reads back as the same, to the last bi
         CHECK(f.comparison.compared == w.comparison.compared);
         CHECK(f.comparison.maxX == w.comparison.maxX);
         CHECK(f.comparison.maxChannel == w.comparison.maxChannel);
+        CHECK(f.comparison.antialiased == w.comparison.antialiased);
+        CHECK(f.comparison.ssim == w.comparison.ssim);
+        CHECK(f.comparison.ssimWorst == w.comparison.ssimWorst);
+        CHECK(f.comparison.ssimWorstX == w.comparison.ssimWorstX);
+        CHECK(f.comparison.ssimWorstY == w.comparison.ssimWorstY);
+        CHECK(f.seconds == w.seconds);
         CHECK(s.frames[i].goldenHash == want.frames[i].goldenHash);
         CHECK(s.frames[i].actualHash == want.frames[i].actualHash);
     }

@@ -53,11 +53,11 @@ inline constexpr std::array<CheckMetricInfo, 5> kCheckMetrics{{
      "no channel of any pixel may differ by more than this"},
     {"mean_fail", "--mean-fail", 0, 1, 0.001, "0.001", "per channel",
      "the mean error over all channels and pixels may not exceed this"},
-    // 0.99, the threshold the issue asked for: on the example scenes it
-    // forgives every frame of a 0.1° change of a key, but also 22 of 24
-    // frames of a 1° change; 0.999 keeps 17 of the 18 frames a 1° change
-    // fails strictly (docs/regression-testing.md, measured).
-    {"ssim_fail", "--ssim-fail", 0, 1, 0.99, "0.99", "mean SSIM",
+    // 0.999: on the example scenes it forgives a 0.1° change of a key (one
+    // frame of 24 fails) and keeps 17 of the 18 frames a 1° change fails
+    // strictly, as versor's defaults keep a wrong rotation failing; 0.99
+    // would forgive 22 of 24 frames of a 1° change (docs/regression-testing.md, measured).
+    {"ssim_fail", "--ssim-fail", 0, 1, 0.999, "0.999", "mean SSIM",
      "with metric = \"ssim\", the mean structural similarity may not fall below this", true},
 }};
 
