@@ -793,10 +793,8 @@ std::string junitXml(const std::vector<SceneCheck>& scenes) {
             if (f.passed() || f.updated) {
                 // A pass that left pixels out says how many, as the terminal does.
                 if (f.comparison.ignored != 0 || f.comparison.antialiased != 0)
-                    xml << "      <system-out>" << junitText(frameMessage(f, s.tolerances)) << "</system-out>
-";
-                xml << "    </testcase>
-";
+                    xml << "      <system-out>" << junitText(frameMessage(f, s.tolerances)) << "</system-out>\n";
+                xml << "    </testcase>\n";
                 continue;
             }
             const std::string message = frameMessage(f, s.tolerances);
