@@ -99,6 +99,8 @@ endif()
 # Pictures for people (plots, contact sheets) serve the command line and the
 # Python module (the contact sheet of a check's report).
 add_subdirectory(pictures)
+# One suite check for the command line and the Python module.
+add_subdirectory(suite)
 add_subdirectory(cli)
 if(VERSOR_BUILD_PYTHON)
   # Debian's python3, whose python3-numpy and python3-pytest the tests use,

@@ -29,7 +29,7 @@ add_library(versor_command OBJECT
   verify_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/demo_scene.cpp)
 target_include_directories(versor_command PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set(command_libraries versor::pictures versor::regression versor::render versor::io versor::sequence
+set(command_libraries versor::suite versor::pictures versor::regression versor::render versor::io versor::sequence
   versor::image versor::scene versor::base versor::quat CLI11::CLI11)
 target_link_libraries(versor_command PRIVATE ${command_libraries} versor::compile_options)
 target_compile_definitions(versor_command PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")

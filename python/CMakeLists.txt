@@ -8,7 +8,7 @@ find_package(tomlplusplus REQUIRED)
 pybind11_add_module(versor_python MODULE NO_EXTRAS src/module.cpp)
 # OpenImageIO linked in (versor::oiio), not opened as the command's plugin:
 # the plugin is found beside the program, and the program here is python3.
-target_link_libraries(versor_python PRIVATE versor::regression versor::pictures versor::render versor::io versor::sequence versor::image versor::scene
+target_link_libraries(versor_python PRIVATE versor::suite versor::regression versor::pictures versor::render versor::io versor::sequence versor::image versor::scene
   versor::base versor::oiio tomlplusplus::tomlplusplus versor::compile_options)
 target_compile_definitions(versor_python PRIVATE VERSOR_VERSION="${PROJECT_VERSION}")
 set(versor_python_dir ${PROJECT_BINARY_DIR}/python/versor)

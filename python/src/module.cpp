@@ -32,8 +32,10 @@
 #include "versor/pictures/check_sheet.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/golden_manifest.hpp"
+#include "versor/regression/golden_root.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/regression/suite.hpp"
+#include "versor/suite/suite_check.hpp"
 #include "versor/base/shell_word.hpp"
 #include "versor/base/limits.hpp"
 #include "versor/render/frame_renderer.hpp"
@@ -663,7 +665,8 @@ py::tuple checkScenes(const py::object& scenesArgument, const std::optional<std:
                       const py::object& tolerancesGiven, const std::optional<std::string>& policyFile, const std::string& patternText,
                       std::optional<int> jobs, const std::optional<std::string>& backendName,
                       const std::vector<std::filesystem::path>& allowReadGiven, const std::optional<std::string>& animation,
-                      const std::optional<std::string>& camera, std::optional<double> fps, bool wholeReport) {
+                      const std::optional<std::string>& camera, std::optional<double> fps,
+                      const std::string& reportImagesText, bool wholeReport) {
     namespace fs = std::filesystem;
     // The scenes: paths (files, folders, globs, as the command takes them) and Scene objects.
     struct Entry {
@@ -718,163 +721,50 @@ py::tuple checkScenes(const py::object& scenesArgument, const std::optional<std:
         policy = io::loadCheckPolicy(*policyFile, diagnostics);
         if (!policy) raiseSceneError(*policyFile, diagnostics);
     }
-    std::vector<std::string> allowRead;
-    for (const auto& folder : allowReadGiven) allowRead.push_back(folder.string());
-    io::LoadOptions loadOptions;
-    loadOptions.allowRead = allowRead;
-    loadOptions.animation = animation.value_or("");
-    loadOptions.camera = camera.value_or("");
-    loadOptions.fps = fps;
-    const std::string reportDirectory = report.value_or("");
-    const regression::AcceptFacts acceptFacts{suite, suite ? *goldenRoot : *golden, patternText, allowRead, animation.value_or(""),
-                                              camera.value_or(""), fps, backendName.value_or(""), framesText.value_or("")};
+    const auto reportImages = regression::parseReportImages(reportImagesText);
+    if (!reportImages) throw py::value_error("report_images: expected 'failed' or 'all', found " + py::repr(py::str(reportImagesText)).cast<std::string>());
+    if (goldenRoot)
+        if (const auto rootTemplate = regression::GoldenRootTemplate::parse(*goldenRoot); !rootTemplate)
+            throw py::value_error("golden_root: " + rootTemplate.error().message);
 
-    std::vector<regression::SceneCheck> results;
-    int status = kPassed;
-    const auto worse = [&](int s) {
-        const auto rank = [](int x) { return x == kSystemFailure ? 3 : x == kBadInput ? 2 : x == kDiffer ? 1 : 0; };
-        if (rank(s) > rank(status)) status = s;
-    };
-    std::vector<std::string> failingFiles;
+    // The suite check the command runs (versor/suite/suite_check.hpp), with its files and statuses.
+    suite::SuiteRequest request;
+    for (const Entry& entry : entries) request.scenes.push_back({entry.path, entry.built ? &entry.built->scene() : nullptr});
+    request.wholeSuite = wholeSuite;
+    request.enumerated = enumerated;
+    request.golden = golden.value_or("");
+    request.goldenRoot = goldenRoot.value_or("");
+    request.report = report.value_or("");
+    request.wholeReport = wholeReport;
+    request.reportImages = *reportImages;
+    request.summary = summary.value_or("");
+    request.frames = framesText.value_or("");
+    request.update = *updateWords;
+    request.allowObsolete = allowObsolete;
+    request.tolerances.overrides = tolerances;
+    request.tolerances.maxIgnored = maxIgnoredGiven.value_or(regression::kDefaultMaxIgnored);
+    request.tolerances.policy = std::move(policy);
+    request.pattern = patternText;
+    request.jobs = jobs.value_or(int(std::max(1u, std::thread::hardware_concurrency())));
+    request.backend = backend;
+    request.backendName = backendName.value_or("");
+    for (const auto& folder : allowReadGiven) request.input.allowRead.push_back(folder.string());
+    request.input.animation = animation.value_or("");
+    request.input.camera = camera.value_or("");
+    request.input.fps = fps;
+    request.software = software();
+    suite::SuiteResult run;
     {
         py::gil_scoped_release released;
-        if (!reportDirectory.empty()) {
-            if (const base::Status prepared = base::prepareOutputFolder(reportDirectory, "report folder"); !prepared) {
-                if (prepared.error().isBadInput()) throw base::UnsupportedRequest(prepared.error().message);
-                throw base::SystemFailure(prepared.error().message);
-            }
-            if (suite && wholeReport) {
-                std::error_code ec;
-                fs::remove_all(fs::path(reportDirectory) / "scenes", ec);
-                if (ec) throw base::SystemFailure("cannot clear " + (fs::path(reportDirectory) / "scenes").string() + ": " + ec.message());
-            }
-        }
-        std::unique_ptr<render::GlContext> context;
-        std::set<std::string> names;
-        for (const Entry& entry : entries) {
-            regression::SceneCheck result;
-            std::optional<scene::Scene> loaded;
-            const scene::Scene* scene = entry.built ? &entry.built->scene() : nullptr;
-            result.file = entry.built ? scene->file : entry.path;
-            result.name = entry.built ? scene->name : fs::path(entry.path).stem().string();
-            const auto notChecked = [&](const std::string& why, int code) {
-                result.problem = why;
-                worse(code);
-                results.push_back(std::move(result));
-            };
-            if (!scene) {
-                io::LoadResult load = io::loadSceneFile(entry.path, loadOptions);
-                if (!load.scene) {
-                    const base::Diagnostic first = load.diagnostics.firstError(entry.path);
-                    result.line = std::max<std::uint32_t>(1, first.where.line);
-                    notChecked(base::format(first), kBadInput);
-                    continue;
-                }
-                loaded = std::move(load.scene);
-                scene = &*loaded;
-            }
-            if (!names.insert(scene->name).second) {
-                notChecked("another scene of the suite has the name " + scene->name + ", and so the same golden folder", kBadInput);
-                continue;
-            }
-            const std::string goldens = suite ? (fs::path(*goldenRoot) / scene->name).string() : *golden;
-            regression::CheckRequest request;
-            request.goldenDirectory = goldens;
-            if (!reportDirectory.empty())
-                request.reportDirectory = suite ? (fs::path(reportDirectory) / "scenes" / scene->name).string() : reportDirectory;
-            request.update = updateWords->mode;
-            request.removeObsolete = updateWords->removeObsolete;
-            request.allowObsolete = allowObsolete;
-            request.maxIgnored = maxIgnoredGiven.value_or(regression::kDefaultMaxIgnored);
-            if (policy) {
-                request.policyMaxIgnored = policy->maxIgnored;
-                const auto violations = io::policyViolations(*policy, scene->check);
-                if (!violations.empty()) {
-                    result.line = std::max<std::uint32_t>(1, violations.front().where.line);
-                    notChecked(base::format(violations.front()) +
-                                   (violations.size() > 1 ? " (and " + std::to_string(violations.size() - 1) + " more)" : ""),
-                               kBadInput);
-                    continue;
-                }
-            }
-            // Defaults, then the scene's [check] table, then the caller's.
-            const scene::CheckSettings& c = scene->check;
-            request.tolerances = tolerances.over(regression::overridesOf(c).over({}));
-            result.tolerances = request.tolerances;
-            request.pixels = c;
-            request.render.pattern = *pattern;
-            request.render.size = {scene->output.width, scene->output.height, scene->output.samples};
-            request.render.jobs = jobs.value_or(int(std::max(1u, std::thread::hardware_concurrency())));
-            request.render.software = software();
-            if (framesText) {
-                auto frames = sequence::selectFrameList(*framesText, scene->output.frameCount);
-                if (!frames) {
-                    notChecked("--frames: " + frames.error().message, kBadInput);
-                    continue;
-                }
-                request.frames = std::move(*frames);
-            }
-            std::error_code ec;
-            if (updateWords->mode == regression::UpdateMode::None && !updateWords->removeObsolete && fs::exists(goldens, ec) &&
-                !fs::is_directory(goldens, ec)) {
-                notChecked((suite ? "golden folder " : "--golden ") + base::printable(goldens, 4096) + ": a file, not a folder", kBadInput);
-                continue;
-            }
-            // A scene built in code has no file the command could be given.
-            if (!entry.built) result.acceptCommand = regression::acceptCommand({entry.path}, acceptFacts, "--update changed,obsolete");
-            try {
-                if (!context) context = render::createOffscreenContext(backend);
-                request.render.context = context.get();
-                result.outcome = regression::runCheck(*scene, request);
-            } catch (const base::UnsupportedFormat& e) {
-                notChecked(std::string("--pattern: ") + e.what(), kBadInput);
-                continue;
-            } catch (const base::UnsupportedRequest& e) {
-                notChecked(e.what(), kBadInput);
-                continue;
-            } catch (const std::exception& e) {
-                notChecked(std::string("error: ") + e.what(), kSystemFailure);
-                continue;
-            }
-            if (result.outcome.anyGoldenUnreadable()) {
-                worse(kBadInput);
-                result.acceptCommand.clear();
-            }
-            if (!result.passed()) {
-                worse(kDiffer);
-                if (!request.reportDirectory.empty()) {
-                    std::vector<pictures::FrameFile> drawn;
-                    for (const regression::FrameCheck& f : result.outcome.frames) drawn.push_back({f.actualPath, f.frame});
-                    if (auto sheet = pictures::writeCheckSheet(drawn, request.reportDirectory)) result.sheetPath = std::move(*sheet);
-                }
-            }
-            results.push_back(std::move(result));
-        }
-        context.reset();
-        if (suite && enumerated) {
-            std::set<std::string> sceneNames = names;
-            for (const std::string& file : wholeSuite) sceneNames.insert(fs::path(file).stem().string());
-            for (const std::string& folder : regression::goldenFoldersWithoutScene(*goldenRoot, sceneNames, pattern->extension())) {
-                regression::SceneCheck orphan;
-                orphan.name = fs::path(folder).filename().string();
-                orphan.file = folder;
-                orphan.orphanFolder = true;
-                orphan.outcome.obsolete = {base::printable(folder, 4096)};
-                orphan.outcome.obsoleteAllowed = allowObsolete;
-                orphan.acceptCommand = "rm -r " + base::shellPathWord(base::printable(folder, 4096));
-                if (!allowObsolete) worse(kDiffer);
-                results.push_back(std::move(orphan));
-            }
-        }
-        for (const regression::SceneCheck& r : results)
-            if (!r.passed() && r.problem.empty() && !r.orphanFolder && !r.acceptCommand.empty()) failingFiles.push_back(r.file);
-        const std::string acceptAll = failingFiles.empty() ? "" : regression::acceptCommand(failingFiles, acceptFacts, "--update changed,obsolete");
-        if (!reportDirectory.empty() && wholeReport)
-            if (auto problem = regression::writeReports(reportDirectory, results, acceptAll)) throw base::SystemFailure(*problem);
-        if (summary)
-            if (const base::Status written = base::replaceFile(*summary, regression::markdownSummary(results, acceptAll)); !written)
-                throw base::SystemFailure("summary: " + written.error().message);
+        run = suite::checkSuite(request);
     }
+    if (!run.stopped.empty()) {
+        if (run.status == suite::kBadInput) throw base::UnsupportedRequest(run.stopped);
+        throw base::SystemFailure(run.stopped);
+    }
+    if (!run.failures.empty()) throw base::SystemFailure(run.failures.front());
+    const int status = run.status;
+    std::vector<regression::SceneCheck> results = std::move(run.scenes);
     py::list scenes;
     for (const regression::SceneCheck& r : results) scenes.append(sceneDict(r));
     return py::make_tuple(status, scenes, SceneChecks{std::make_shared<const std::vector<regression::SceneCheck>>(std::move(results))});
@@ -1019,7 +909,7 @@ PYBIND11_MODULE(_versor, m) {
     m.def("_check", &python::checkScenes, py::arg("scenes"), py::arg("golden"), py::arg("golden_root"), py::arg("report"),
           py::arg("summary"), py::arg("update"), py::arg("frames"), py::arg("allow_obsolete"), py::arg("max_ignored"),
           py::arg("tolerances"), py::arg("policy"), py::arg("pattern"), py::arg("jobs"), py::arg("backend"), py::arg("allow_read"),
-          py::arg("animation"), py::arg("camera"), py::arg("fps"), py::arg("whole_report") = true,
+          py::arg("animation"), py::arg("camera"), py::arg("fps"), py::arg("report_images") = "failed", py::arg("whole_report") = true,
           "versor.check's work (python/versor/checking.py): (status, a dict for each scene, the scenes for a report).\n"
           "whole_report=False writes each scene's frames into report/scenes/ but neither clears that folder first\n"
           "nor writes index.html: _write_report writes one for several checks.");

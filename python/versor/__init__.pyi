@@ -158,6 +158,7 @@ def check(
     animation: Optional[str] = None,
     camera: Optional[str] = None,
     fps: Optional[float] = None,
+    report_images: str = "failed",
 ) -> CheckResult: ...
 
 def write_report(directory: Path, results: Iterable[CheckResult], summary: Optional[Path] = None) -> None: ...

@@ -142,13 +142,17 @@ def check(scenes, *, golden=None, golden_root=None, report=None, summary=None, u
           frames: Optional[str] = None, tolerances: Optional[Dict[str, float]] = None, max_ignored: Optional[float] = None,
           allow_obsolete: bool = False, policy=None, pattern: str = "frame_####.png", jobs: Optional[int] = None,
           backend: Optional[str] = None, allow_read: Iterable = (), animation: Optional[str] = None,
-          camera: Optional[str] = None, fps: Optional[float] = None, _whole_report: bool = True) -> CheckResult:
+          camera: Optional[str] = None, fps: Optional[float] = None, report_images: str = "failed",
+          _whole_report: bool = True) -> CheckResult:
     """Renders each scene's frames that have goldens and compares them, as `versor check` does.
 
     scenes: a scene file, a folder of them or a glob (as the command takes them), a versor.Scene
     (loaded or built), or a list of any of these. golden: the golden folder of one scene
-    (--golden); golden_root: ROOT, whose ROOT/<scene name>/ holds each scene's (--golden-root).
-    report: a folder for one HTML report and JUnit XML of every scene (--report); summary: a
+    (--golden); golden_root: ROOT, whose ROOT/<scene name>/ holds each scene's (--golden-root;
+    {backend}, {renderer} and {mesa} in it name the GL that draws).
+    report: a folder for one HTML report, JUnit XML and report.json of every scene (--report;
+    `versor accept REPORT` takes its frames); report_images: 'failed' (passing frames as
+    thumbnails) or 'all', the frames the report embeds at full size (--report-images); summary: a
     Markdown file (--summary). update: 'missing', 'changed', 'all' or 'obsolete', two joined by a
     comma (--update). frames: narrows the frames checked ('0-9:3'; --frames). tolerances: a dict of
     fail, fail_percent, hard_fail and mean_fail over each scene's [check] (--fail, ...);
@@ -161,7 +165,7 @@ def check(scenes, *, golden=None, golden_root=None, report=None, summary=None, u
     status, found, checks = _versor._check(
         scenes, _path(golden), _path(golden_root), _path(report), _path(summary), update, frames, bool(allow_obsolete),
         max_ignored, tolerances, _path(policy), pattern, jobs, backend, [os.fspath(p) for p in allow_read], animation,
-        camera, fps, _whole_report)
+        camera, fps, report_images, _whole_report)
     results = []
     for s in found:
         s = dict(s)

@@ -5,8 +5,8 @@
 # and the CTest test below, which builds the same target. Compiled with the
 # rest of the build (and cached by ccache when nothing changed), so the check
 # costs CI no run time of its own.
-set(header_libraries quat base scene image sequence overlays io render regression pictures)
-set(header_folders quat base scene image sequence overlays io renderer regression pictures)
+set(header_libraries quat base scene image sequence overlays io render regression pictures suite)
+set(header_folders quat base scene image sequence overlays io renderer regression pictures suite)
 add_custom_target(versor_self_contained_headers ALL)
 foreach(library folder IN ZIP_LISTS header_libraries header_folders)
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/include/versor/${library}/*.hpp)
