@@ -61,7 +61,7 @@ std::optional<std::string> appendToFile(const std::string& path, const std::stri
 /// `versor check`'s lines, as each scene is checked.
 class PrintedEvents : public suite::SuiteEvents {
 public:
-    PrintedEvents(bool quiet, bool suite, std::string goldenRoot) : quiet_(quiet), suite_(suite), goldenRoot_(std::move(goldenRoot)) {}
+    PrintedEvents(bool quiet, bool rooted, std::string goldenRoot) : quiet_(quiet), suite_(rooted), goldenRoot_(std::move(goldenRoot)) {}
 
     void beforeFirstContext() override { limitLlvmpipeThreads(); }
     void goldenRootExpanded(const std::string& expanded) override {
@@ -239,7 +239,7 @@ Command addCheckCommand(CLI::App& app) {
             for (const base::Diagnostic& d : diagnostics.all()) std::cerr << base::format(d) << "\n";
             if (!policy) return int(kBadInput);
         }
-        const bool suite = !o->goldenRoot.empty();
+        const bool rooted = !o->goldenRoot.empty();
         std::signal(SIGXFSZ, SIG_IGN);  // a file size limit fails the write (EFBIG), which is reported
 
         suite::SuiteRequest request;
@@ -267,7 +267,7 @@ Command addCheckCommand(CLI::App& app) {
         request.input = {o->input.allowRead, o->input.animation, o->input.camera, o->input.fps};
         request.software = std::string("versor ") + VERSOR_VERSION;
         request.preloadImageLibrary = true;
-        PrintedEvents events(o->quiet, suite, o->goldenRoot);
+        PrintedEvents events(o->quiet, rooted, o->goldenRoot);
         const suite::SuiteResult run = suite::checkSuite(request, &events);
         if (!run.stopped.empty()) {
             std::cerr << "versor check: " << (run.status == suite::kSystemFailure ? "error: " : "") << run.stopped << "\n";
@@ -328,7 +328,7 @@ Command addCheckCommand(CLI::App& app) {
             }
         }
         std::cout << "versor check: " << frames - failing << " of " << frames << " frames pass";
-        if (suite || results.size() != 1)
+        if (rooted || results.size() != 1)
             std::cout << ", " << results.size() - failingScenes << " of " << results.size() << " scenes pass";
         std::cout << "\n";
         return status;

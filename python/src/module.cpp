@@ -705,7 +705,6 @@ py::tuple checkScenes(const py::object& scenesArgument, const std::optional<std:
     if (golden && entries.size() != 1)
         throw py::value_error("golden is the folder of one scene, and " + std::to_string(entries.size()) +
                               " were given: use golden_root for ROOT/<scene>/");
-    const bool suite = goldenRoot.has_value();
     const auto pattern = sequence::FramePattern::parse(patternText);
     if (!pattern) throw py::value_error("pattern: " + pattern.error().message);
     const render::Backend backend = chooseBackend(backendName);

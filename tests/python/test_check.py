@@ -1,6 +1,8 @@
 """versor.check: the goldens, report, JUnit and summary of `versor check` for the same run, and the
 figures of each frame, recomputed here from the PNG files with numpy."""
 import os
+import re
+import shlex
 import shutil
 
 import numpy as np
@@ -10,7 +12,7 @@ import versor
 from conftest import HALF_TURN, run_cli
 from png_reading import read_png
 
-SCENE_FILES = ("index.html", "junit.xml")
+SCENE_FILES = ("index.html", "junit.xml", "report.json")
 
 
 @pytest.fixture
@@ -33,6 +35,19 @@ def files_of(folder):
     return out
 
 
+def same_files(files, cli_files):
+    """The two reports' files, byte for byte, but for the seconds each frame took (JUnit's time
+    attribute), which no two runs share: both must still give every frame a number."""
+    assert files.keys() == cli_files.keys()
+    timed = re.compile(rb'time="(\d+\.\d{3})"')
+    for name in files:
+        mine, theirs = files[name], cli_files[name]
+        if name == "junit.xml":
+            assert len(timed.findall(mine)) == len(timed.findall(theirs)) == mine.count(b"<testcase ") > 0
+            mine, theirs = timed.sub(b'time=""', mine), timed.sub(b'time=""', theirs)
+        assert mine == theirs, name
+
+
 def both(cli_args, **python_args):
     """Runs the command with --report cli and versor.check with report=python, into folders of the same
     name in turn (the report names its own folder nowhere, but both see 'report'); their files."""
@@ -51,9 +66,8 @@ def test_a_passing_check_writes_the_commands_report(suite):
     [scene] = result.scenes
     assert scene.name == "half_turn" and scene.status == "passed"
     assert [f.frame for f in scene.frames] == [0, 1, 2] and {f.status for f in scene.frames} == {"exact"}
-    assert files.keys() == cli_files.keys() and set(SCENE_FILES) <= files.keys()
-    for name in files:
-        assert files[name] == cli_files[name], name
+    assert set(SCENE_FILES) <= files.keys()
+    same_files(files, cli_files)
     assert summary == cli_summary
 
 
@@ -66,14 +80,13 @@ def test_a_failing_check_has_the_commands_figures_and_files(suite):
     [scene] = result.scenes
     assert scene.status == "failed" and [f.status for f in scene.frames] == ["exact", "fail", "fail"]
     assert scene.failing == 2
-    assert files.keys() == cli_files.keys()
-    for name in files:
-        assert files[name] == cli_files[name], name
+    same_files(files, cli_files)
     assert summary == cli_summary
     # The command's lines for the frames are the messages.
     for f in scene.frames:
         assert "half_turn frame %d: %s" % (f.frame, f.message) in done.stdout
-    assert scene.accept_command == "versor check scenes/half_turn.toml --golden-root golden --update changed,obsolete"
+    # With a report, the frames it kept are accepted from it (versor accept), as the command says.
+    assert scene.accept_command == "versor accept report --scene half_turn"
     assert "to accept this scene's frames as they are now: " + scene.accept_command in done.stdout
     # The figures, from the two PNG files: per-channel errors in 0..1.
     for f in scene.frames[1:]:
@@ -88,6 +101,42 @@ def test_a_failing_check_has_the_commands_figures_and_files(suite):
         different = (error > scene.tolerances["fail"]).any(axis=-1)
         assert f.differing == different.sum() and f.compared == different.size
         assert f.differing_percent == pytest.approx(100 * different.mean(), rel=1e-9) and f.differing > 0
+
+
+def test_a_failing_check_is_accepted_from_its_report(suite):
+    (suite / "scenes" / "half_turn.toml").write_text(HALF_TURN.replace("angle = 180", "angle = 90"))
+    failed = versor.check("scenes/half_turn.toml", golden_root="golden", report="report")
+    assert failed.status == 1 and failed.scenes[0].accept_command == "versor accept report --scene half_turn"
+    frames = failed.scenes[0].frames
+    assert [f.status for f in frames] == ["exact", "fail", "fail"]
+    golden = lambda frame: open(os.path.join("golden", "half_turn", "frame_%04d.png" % frame), "rb").read()
+    passing, kept = golden(0), {f.frame: open(f.actual, "rb").read() for f in frames if f.status == "fail"}
+    # The command takes the report versor.check wrote: its failing frames become the goldens, not drawn again.
+    run_cli(*shlex.split(failed.scenes[0].accept_command)[1:])
+    assert golden(0) == passing and kept.keys() == {1, 2}
+    for frame, png in kept.items():
+        assert golden(frame) == png
+    assert versor.check("scenes/half_turn.toml", golden_root="golden").passed
+
+
+def test_golden_root_placeholders_and_report_images_are_the_commands(suite):
+    # {backend} names the GL that draws: the command and versor.check write the same folder.
+    run_cli("check", "scenes/half_turn.toml", "--golden-root", "cli/{backend}", "--update", "missing")
+    made = versor.check("scenes/half_turn.toml", golden_root="py/{backend}", update="missing")
+    [backend] = os.listdir("cli")
+    assert backend in ("egl-device", "egl-surfaceless", "osmesa") and os.listdir("py") == [backend]
+    assert made.passed and files_of(os.path.join("py", backend)) == files_of(os.path.join("cli", backend))
+    # report_images='all' embeds every frame, as --report-images all does: the same files.
+    done, cli_files, cli_summary, result, files, summary = both(
+        ["scenes/half_turn.toml", "--golden-root", "py/{backend}", "--report-images", "all"],
+        scenes="scenes/half_turn.toml", golden_root="py/{backend}", report_images="all")
+    assert done.returncode == 0 and result.passed and summary == cli_summary
+    same_files(files, cli_files)
+    thumbnails = versor.check("scenes/half_turn.toml", golden_root="py/{backend}", report="thumbs")
+    assert files_of("thumbs")["index.html"] != files["index.html"]
+    assert thumbnails.passed
+    with pytest.raises(ValueError, match="report_images: expected 'failed' or 'all', found 'some'"):
+        versor.check("scenes/half_turn.toml", golden_root="golden", report="report", report_images="some")
 
 
 def test_missing_goldens_fail_and_update_missing_writes_the_commands_goldens(suite):
