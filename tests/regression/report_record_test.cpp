@@ -36,7 +36,7 @@ ReportRecord sample() {
     s.stamp = "versor-stamp/1 scene=...";
     s.obsoleteNames = {"frame_0099.png"};
     s.check.outcome.sequenceLength = 120;
-    s.check.outcome.environment = {"versor 9.8.7", "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6"};
+    s.check.outcome.environment = {"versor 9.8.7", "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6", "osmesa"};
     s.check.outcome.obsolete = {"tests/golden/spin/frame_0099.png"};
     s.check.outcome.recordProblems = {"line one\nline two\ttab"};
     FrameCheck f;
