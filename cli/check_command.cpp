@@ -1,31 +1,26 @@
 // versor check SCENE... --golden DIR | --golden-root ROOT: render the frames
 // that have goldens and compare them, scene after scene in one process with
-// one GL context; update goldens; write one report for the whole suite.
-#include <algorithm>
+// one GL context; update goldens; write one report for the whole suite. The
+// check itself is suite::checkSuite, which versor.check runs too: this file
+// reads the options and prints what the check reports as it goes.
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <set>
 
 #include "backend_option.hpp"
 #include "commands.hpp"
 #include "scene_input.hpp"
 #include "tolerance_options.hpp"
 #include "usable_cores.hpp"
-#include "versor/image/image_library.hpp"
-#include "versor/image/png_codec.hpp"
 #include "versor/regression/golden_check.hpp"
 #include "versor/regression/golden_manifest.hpp"
 #include "versor/regression/golden_root.hpp"
 #include "versor/regression/report.hpp"
 #include "versor/regression/report_record.hpp"
 #include "versor/regression/suite.hpp"
-#include "versor/pictures/check_sheet.hpp"
-#include "versor/base/content_hash.hpp"
 #include "versor/base/errors.hpp"
 #include "versor/base/safe_files.hpp"
-#include "versor/base/shell_word.hpp"
 #include "versor/io/check_policy.hpp"
 #include "versor/base/file_access.hpp"
 #include "versor/base/number_text.hpp"
@@ -287,10 +282,10 @@ Command addCheckCommand(CLI::App& app) {
             failing += r.failing();
             failingScenes += r.passed() ? 0 : 1;
         }
-        for (const std::string& failure : run.failures) std::cerr << "versor check: error: " << failure << "\n";
         if (run.reportWritten && !o->quiet)
             std::cout << "report: " << o->report << "/index.html, " << o->report << "/junit.xml, " << o->report << "/"
                       << regression::kReportRecordName << "\n";
+        for (const std::string& failure : run.failures) std::cerr << "versor check: error: " << failure << "\n";
         const auto worse = [&](int s) {
             // System failure over bad input over differences.
             const auto rank = [](int x) { return x == kSystemFailure ? 3 : x == kBadInput ? 2 : x == kDiffer ? 1 : 0; };
