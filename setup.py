@@ -54,7 +54,7 @@ class CMakeBuild(build_ext):
 def entry_points():
     """The pytest plugin, registered when installed (pytest11), if the package has it."""
     if (ROOT / "python" / "versor" / "pytest.py").is_file():
-        return {"pytest11": ["versor = versor.pytest"]}
+        return {"pytest11": ["versor.pytest = versor.pytest"]}
     return {}
 
 

@@ -42,7 +42,7 @@ if(VERSOR_INSTALL)
   # Configured again when a module is added to the package (the plugin among them).
   file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/versor/*.py)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/versor/pytest.py)
-    file(WRITE ${dist_info}/entry_points.txt "[pytest11]\nversor = versor.pytest\n")
+    file(WRITE ${dist_info}/entry_points.txt "[pytest11]\nversor.pytest = versor.pytest\n")
   else()
     file(REMOVE ${dist_info}/entry_points.txt)
   endif()

@@ -3,7 +3,8 @@
     def test_spin(versor_check):
         versor_check("scenes/spin.toml")        # compares with <versor_golden_root>/spin/
 
-Registered by the `pytest11` entry point `versor` when versor is installed; from a build tree,
+Registered by the `pytest11` entry point `versor.pytest` when versor is installed (named as the
+module, so that `-p versor.pytest` beside an installed versor loads it once); from a build tree,
 `pytest -p versor.pytest` (with PYTHONPATH=<build>/python). Configured in pytest.ini,
 pyproject.toml ([tool.pytest.ini_options]), tox.ini or setup.cfg:
 

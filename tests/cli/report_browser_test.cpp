@@ -56,7 +56,8 @@ TEST_CASE("the report of a failing suite in headless Chromium shows the counts, 
     REQUIRE_MESSAGE(r.out.find(said) != std::string::npos, r.out);
     const std::size_t from = r.out.find(said) + said.size();
     const std::string accept = r.out.substr(from, r.out.find('\n', from) - from);
-    CHECK_CONTAINS(accept, (dir / "scenes" / "moved.toml").string());
+    // With a report, the command takes the frames the report kept.
+    CHECK(accept == "versor accept " + (dir / "report").string() + " --scene moved");
     // The job summary names it too, as a code span to paste.
     CHECK_CONTAINS(versor::test::bytesOf(dir / "summary.md"), "- moved: `" + accept + "`");
 

@@ -51,8 +51,8 @@ def main():
         fail(f"the metadata says {distribution.version}, the module {versor.__version__}")
     plugin = [e for e in distribution.entry_points if e.group == "pytest11"]
     if (source_package / "pytest.py").is_file():
-        if [(e.name, e.value) for e in plugin] != [("versor", "versor.pytest")]:
-            fail(f"expected the pytest11 entry point versor = versor.pytest, found {plugin}")
+        if [(e.name, e.value) for e in plugin] != [("versor.pytest", "versor.pytest")]:
+            fail(f"expected the pytest11 entry point versor.pytest = versor.pytest, found {plugin}")
     elif plugin:
         fail(f"a pytest11 entry point {plugin} names a plugin the package lacks")
 
