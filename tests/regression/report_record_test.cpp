@@ -32,8 +32,8 @@ ReportRecord sample() {
     s.check.tolerances.fail = 0.1;
     s.check.tolerances.meanFail = 1e-300;
     s.check.tolerances.ssimFail = 0.999;
-    s.check.tolerances.antialiasing = scene::AntialiasingMode::Tolerate;
-    s.check.tolerances.metric = scene::CompareMetric::Ssim;
+    s.check.tolerances.antialiasing = versor::scene::AntialiasingMode::Tolerate;
+    s.check.tolerances.metric = versor::scene::CompareMetric::Ssim;
     s.goldenFolder = "tests/golden/spin";
     s.sceneHash = "0123456789abcdef0123456789abcdef";
     s.stamp = "versor-stamp/1 scene=...";
@@ -129,8 +129,8 @@ TEST_CASE("report record: what is written reads back as the same, to the last bi
     CHECK(s.check.tolerances.meanFail == 1e-300);
     CHECK(s.check.tolerances.hardFail == want.check.tolerances.hardFail);
     CHECK(s.check.tolerances.ssimFail == 0.999);
-    CHECK(s.check.tolerances.antialiasing == scene::AntialiasingMode::Tolerate);
-    CHECK(s.check.tolerances.metric == scene::CompareMetric::Ssim);
+    CHECK(s.check.tolerances.antialiasing == versor::scene::AntialiasingMode::Tolerate);
+    CHECK(s.check.tolerances.metric == versor::scene::CompareMetric::Ssim);
     CHECK(s.goldenFolder == want.goldenFolder);
     CHECK(s.sceneHash == want.sceneHash);
     CHECK(s.stamp == want.stamp);
