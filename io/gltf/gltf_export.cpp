@@ -408,6 +408,10 @@ std::optional<std::string> exportRefusal(const Scene& scene, ExportKeys keys) {
         return "the animation is " + std::to_string(scene.output.frameCount) + " frames, a key each (" + std::to_string(frameKeys) +
                " keys a channel), and glTF assets versor reads hold at most " + std::to_string(base::Limits::maxKeysPerObject) +
                " keys a channel; export a part with [output] frames or duration, or fewer frames with --fps";
+    // glTF has no camera that chases a node without turning with it, and a
+    // camera written at one pose would show another animation than versor draws.
+    if (scene.camera && scene.camera->follows())
+        return "the camera follows an object (parent or target); versor export writes a camera that stays where it is only";
     for (const Object& o : scene.objects) {
         if (o.overlayOf || !o.mesh) continue;
         const std::string which = "\"" + o.name + "\"";

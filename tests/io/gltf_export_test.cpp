@@ -133,6 +133,24 @@ TEST_CASE("export: one key limit for the writer and versor's reader") {
     CHECK_FALSE(io::exportRefusal(most));
 }
 
+TEST_CASE("export: a camera that follows an object is refused, a camera that stays is written") {
+    const std::string objects = "[[object]]\nname = \"o\"\nmesh = \"cube\"\n"
+                                "keys = [{ time = 0, axis = [0, 1, 0], angle = 0 }, { time = 1, axis = [0, 1, 0], angle = 90 }]\n";
+    for (const char* camera : {"[camera]\nparent = \"o\"\nposition = [0, 1, 5]\n",
+                               "[camera]\nparent = \"o\"\nfollow = \"position\"\nposition = [0, 1, 5]\n",
+                               "[camera]\nposition = [0, 1, 5]\ntarget = \"o\"\n"}) {
+        CAPTURE(camera);
+        const scene::Scene s = test::loadValid(std::string(camera) + objects);
+        REQUIRE(s.camera);
+        REQUIRE(s.camera->follows());
+        const auto refusal = io::exportRefusal(s);
+        REQUIRE(refusal);
+        CHECK_CONTAINS(*refusal, "the camera follows an object");
+    }
+    const scene::Scene still = test::loadValid("[camera]\nposition = [0, 1, 5]\n" + objects);
+    CHECK_FALSE(io::exportRefusal(still));
+}
+
 TEST_CASE("export: a pivot and an orient become one glTF TRS, and a still scene has no animation") {
     const scene::Scene s = test::loadValid(
         "[[object]]\nname = \"lever\"\nmesh = \"cube\"\nposition = [1, 2, 3]\npivot = [0, -1, 0]\nscale = [0.5, 2, 0.5]\n"
