@@ -162,7 +162,17 @@ void printSummary(const scene::Scene& s, bool verbose) {
         std::printf("  label: %s, frame 0 reads \"%s\"\n", std::string(scene::nameOf(out.label->corner)).c_str(),
                     base::printable(text).c_str());
     }
-    std::printf("  camera: %s\n", s.camera && !s.camera->automatic ? "given" : "framed automatically");
+    if (s.camera && s.camera->follows()) {
+        // Which object it rides with or looks at, as the scene names them.
+        const scene::Camera& c = *s.camera;
+        std::string how;
+        if (c.parent)
+            how = std::string(c.follow == scene::CameraFollow::Position ? "moves with " : "rides with ") + s.objects[*c.parent].name;
+        if (c.targetObject) how += (how.empty() ? "" : ", ") + std::string("looks at ") + s.objects[*c.targetObject].name;
+        std::printf("  camera: follows: %s\n", base::printable(how).c_str());
+    } else {
+        std::printf("  camera: %s\n", s.camera && !s.camera->automatic ? "given" : "framed automatically");
+    }
     std::printf("  lights: %zu%s\n", s.lights.size(), s.lights.empty() ? " (the default rig)" : "");
     printCheck(s.check);
     const auto own = std::count_if(s.objects.begin(), s.objects.end(), [](const scene::Object& o) { return !o.overlayOf; });

@@ -58,3 +58,26 @@ TEST_CASE("validate lists the tolerances a scene's check table sets, by their ke
     CHECK(plain.status == 0);
     CHECK_NOT_CONTAINS(plain.out, "check:");
 }
+
+TEST_CASE("validate says which object a following camera rides with or looks at") {
+    const auto dir = versor::test::scratchDirectory("validate-camera");
+    const std::string objects = "[[object]]\nname = \"drone\"\nmesh = \"cube\"\n[[object]]\nname = \"pad\"\nmesh = \"cube\"\n";
+    const struct {
+        const char* camera;
+        const char* line;
+    } cases[] = {
+        {"[camera]\nparent = \"drone\"\nposition = [0, 1, 5]\n", "  camera: follows: rides with drone\n"},
+        {"[camera]\nparent = \"drone\"\nfollow = \"position\"\nposition = [0, 1, 5]\n", "  camera: follows: moves with drone\n"},
+        {"[camera]\nposition = [0, 1, 5]\ntarget = \"pad\"\n", "  camera: follows: looks at pad\n"},
+        {"[camera]\nparent = \"drone\"\nfollow = \"position\"\nposition = [0, 1, 5]\ntarget = \"pad\"\n",
+         "  camera: follows: moves with drone, looks at pad\n"},
+        {"[camera]\nposition = [0, 1, 5]\n", "  camera: given\n"},
+    };
+    for (const auto& c : cases) {
+        CAPTURE(c.camera);
+        versor::test::writeFile(dir / "s.toml", std::string(c.camera) + objects);
+        const auto r = runVersor("validate " + (dir / "s.toml").string());
+        CHECK(r.status == 0);
+        CHECK_CONTAINS(r.out, c.line);
+    }
+}
