@@ -293,7 +293,11 @@ private:
         // was well formed; going down into nested objects and back up to
         // look again is safe only on a line whose every bracket and comma
         // has been checked. So a line read by paths is walked whole first.
-        if (nestedNames_) {
+        // The first line with a numeric time sets the origin of a filtered
+        // log (below): it is looked up there and then the line is read from
+        // its start again, so that line is walked whole first too.
+        const bool placesOrigin = !spec_.timeColumn.empty() && !originPlaced_ && !spec_.where.empty();
+        if (nestedNames_ || placesOrigin) {
             if (!wellFormed(object, 1)) {
                 error(number, 1, "expected a JSON object on each line (this one is not well formed, or nested over " +
                                      std::to_string(kMaxJsonDepth) + " deep)");
@@ -307,7 +311,7 @@ private:
         }
         // The log's first line with a numeric time sets its time origin,
         // whichever vehicle or kind of message it is of.
-        if (!spec_.timeColumn.empty() && !originPlaced_ && !spec_.where.empty()) {
+        if (placesOrigin) {
             simdjson::ondemand::value value;
             simdjson::ondemand::json_type type;
             if (findField(object, names_[0], value) == simdjson::SUCCESS && value.type().get(type) == simdjson::SUCCESS &&

@@ -52,6 +52,15 @@ std::string replaced(std::string text, const std::string& from, const std::strin
     return text;
 }
 
+/// JUnit text with each test case's `time` (seconds, which no two runs
+/// share) as "T", after checking that every one is a number.
+std::string timesMasked(const std::string& junit) {
+    const std::regex time(" time=\"([^\"]*)\"");
+    for (auto it = std::sregex_iterator(junit.begin(), junit.end(), time); it != std::sregex_iterator(); ++it)
+        CHECK_MESSAGE(std::regex_match((*it)[1].str(), std::regex("[0-9]+\\.[0-9]{3}")), (*it)[1].str());
+    return std::regex_replace(junit, time, " time=\"T\"");
+}
+
 /// The record of `report` with its first `"key": "old"` field set to `"key": "value"` (raw JSON value).
 void editRecord(const fs::path& report, const std::string& key, const std::string& value) {
     const std::string text = bytesOf(report / "report.json");
@@ -255,7 +264,7 @@ TEST_CASE("report merge: the shards' reports merge into the unsharded check's re
     REQUIRE(std::regex_search(unsharded.out, counts, std::regex("versor check: ([0-9]+ of 20 frames pass, 3 of 5 scenes pass)\n")));
     CHECK(contains(m.out, "versor report merge: " + counts[1].str() + "\n"));
     const std::string whole = (dir / "whole").string();
-    CHECK(replaced(bytesOf(dir / "merged" / "junit.xml"), merged, whole) == bytesOf(dir / "whole" / "junit.xml"));
+    CHECK(timesMasked(replaced(bytesOf(dir / "merged" / "junit.xml"), merged, whole)) == timesMasked(bytesOf(dir / "whole" / "junit.xml")));
     CHECK(replaced(bytesOf(dir / "merged" / "summary.md"), merged, whole) == bytesOf(dir / "whole.md"));
     // The images it shows are its own.
     for (const auto& [path, bytes] : filesUnder(dir / "whole" / "scenes")) {
@@ -288,7 +297,8 @@ TEST_CASE("report merge: a scene whose frames were sharded is one scene again") 
     const std::string merged = (dir / "merged").string();
     const auto m = runVersor("report merge " + (dir / "s0").string() + " " + (dir / "s1").string() + " -o " + merged);
     CHECK(m.status == 1);
-    CHECK(replaced(bytesOf(dir / "merged" / "junit.xml"), merged, (dir / "whole").string()) == bytesOf(dir / "whole" / "junit.xml"));
+    CHECK(timesMasked(replaced(bytesOf(dir / "merged" / "junit.xml"), merged, (dir / "whole").string())) ==
+          timesMasked(bytesOf(dir / "whole" / "junit.xml")));
 }
 
 TEST_CASE("report merge: refused for reports of other versor versions or overlapping scenes, naming both") {

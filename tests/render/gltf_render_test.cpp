@@ -1,6 +1,8 @@
 // What glTF skins, textures and materials must show on small frames: an arm
 // whose forearm a joint bends, a checker texture's squares, a cut-out and a
 // blend, each where the geometry says, computed in the test.
+#include <unistd.h>
+
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
@@ -147,9 +149,10 @@ TEST_CASE("glTF skin: past the joint limit, and weights of zero, are errors nami
 
 namespace {
 
-// A PNG of `w` x `h` RGBA pixels, encoded by OpenImageIO.
+// A PNG of `w` x `h` RGBA pixels, encoded by OpenImageIO. Many test cases
+// make one, and CTest runs them side by side: each process has its own folder.
 std::vector<unsigned char> png(int w, int h, const std::vector<std::uint8_t>& rgba) {
-    const auto dir = scratchDirectory("gltf-png");
+    const auto dir = scratchDirectory("gltf-png-" + std::to_string(::getpid()));
     const std::string file = (dir / "t.png").string();
     auto out = OIIO::ImageOutput::create(file);
     REQUIRE(out);
