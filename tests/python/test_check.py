@@ -37,7 +37,8 @@ def files_of(folder):
 
 def same_files(files, cli_files):
     """The two reports' files, byte for byte, but for the seconds each frame took (JUnit's time
-    attribute), which no two runs share: both must still give every frame a number."""
+    attribute, report.json's "seconds"), which no two runs share: both must still give every
+    frame a number."""
     assert files.keys() == cli_files.keys()
     timed = re.compile(rb'time="(\d+\.\d{3})"')
     for name in files:
@@ -45,6 +46,10 @@ def same_files(files, cli_files):
         if name == "junit.xml":
             assert len(timed.findall(mine)) == len(timed.findall(theirs)) == mine.count(b"<testcase ") > 0
             mine, theirs = timed.sub(b'time=""', mine), timed.sub(b'time=""', theirs)
+        if name == "report.json":
+            seconds = re.compile(rb'"seconds": ([0-9.e+-]+)')
+            assert len(seconds.findall(mine)) == len(seconds.findall(theirs)) == mine.count(b'"frame": ') > 0
+            mine, theirs = seconds.sub(b'"seconds": 0', mine), seconds.sub(b'"seconds": 0', theirs)
         assert mine == theirs, name
 
 
