@@ -411,7 +411,7 @@ std::optional<std::string> exportRefusal(const Scene& scene, ExportKeys keys) {
     // glTF has no camera that chases a node without turning with it, and a
     // camera written at one pose would show another animation than versor draws.
     if (scene.camera && scene.camera->follows())
-        return "the camera follows an object (parent or target); versor export writes a camera that stays where it is only";
+        return "the camera follows an object (parent or target); versor export does not write a camera that moves";
     for (const Object& o : scene.objects) {
         if (o.overlayOf || !o.mesh) continue;
         const std::string which = "\"" + o.name + "\"";
