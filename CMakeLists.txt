@@ -102,12 +102,13 @@ add_subdirectory(pictures)
 # One suite check for the command line and the Python module.
 add_subdirectory(suite)
 add_subdirectory(cli)
+# Debian's python3, whose python3-numpy, python3-skimage and python3-pytest
+# the tests use, before any other on PATH (a pyenv shim), in every build
+# (the sanitizer build too, which has no module): -DPython3_EXECUTABLE= picks another.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+endif()
 if(VERSOR_BUILD_PYTHON)
-  # Debian's python3, whose python3-numpy and python3-pytest the tests use,
-  # before any other on PATH (a pyenv shim): -DPython3_EXECUTABLE= picks another.
-  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
-  endif()
   find_package(Python3 COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG)
   if(NOT Python3_FOUND OR NOT pybind11_FOUND)

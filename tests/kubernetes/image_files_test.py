@@ -108,6 +108,9 @@ def owner(path, owners):
     return None
 
 
+SANITIZER_RUNTIME = re.compile(r"lib(asan|ubsan|lsan|tsan)\.so")
+
+
 def loaded_libraries(elf):
     done = subprocess.run(["ldd", str(elf)], capture_output=True, text=True)
     if done.returncode != 0:
@@ -184,6 +187,10 @@ def main():
     needed = {}
     for elf in copied:
         for library in loaded_libraries(elf):
+            # A sanitizer build (make sanitize) links the sanitizers' runtimes,
+            # which the image's Release build does not: they are no part of it.
+            if SANITIZER_RUNTIME.match(pathlib.Path(library).name):
+                continue
             needed.setdefault(library, elf.name)
     backends = [b for b in DLOPENED if any(p in wanted for p in {"osmesa": ["libosmesa6"], "egl": ["libegl1"]}[b])]
     if not backends:
